@@ -1,0 +1,97 @@
+//! Wheel–rail contact (model.md §5): a single Hertz spring, or the Winkler
+//! bedding of `n_c` independent springs along the contact zone (paper eq. 20).
+//! Both are unilateral: a negative penetration carries no force.
+//!
+//! The penetration of the point at offset `ξ` from the contact point is
+//! `δ(ξ) = z_w − z_r(x_c+ξ) − r − (R − sqrt(R² − ξ²)) − e(θ_c + ξ/R)`;
+//! this module holds the parts that depend on `ξ` only (offsets, the circle
+//! term, the per-spring law) so the right-hand side does no trigonometry here.
+
+use crate::params::{ContactModel, ContactParams};
+
+/// The force law of one spring.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SpringLaw {
+    /// `F = (δ/G)^{3/2}` with the Hertz constant `G`, m/N^(2/3).
+    Hertz {
+        /// Hertz constant `G`.
+        constant: f64,
+    },
+    /// `F = k·δ` with the stiffness `k = 2δ_b K_W / n_c` of one bedding spring, N/m.
+    Linear {
+        /// Spring stiffness.
+        stiffness: f64,
+    },
+}
+
+impl SpringLaw {
+    /// Force for penetration `delta` (zero when separated), N.
+    #[inline]
+    pub fn force(&self, delta: f64) -> f64 {
+        if delta > 0.0 {
+            match *self {
+                SpringLaw::Hertz { constant } => {
+                    let r = delta / constant;
+                    r * r.sqrt()
+                }
+                SpringLaw::Linear { stiffness } => stiffness * delta,
+            }
+        } else {
+            0.0
+        }
+    }
+}
+
+/// The contact points of one wheel, relative to its contact point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ContactPatch {
+    /// Offsets `ξ_i` of the springs from the contact point, m.
+    pub offsets: Vec<f64>,
+    /// Circle term `R − sqrt(R² − ξ_i²)`, m.
+    pub circle: Vec<f64>,
+    /// The law each spring follows.
+    pub law: SpringLaw,
+}
+
+impl ContactPatch {
+    /// The patch of a wheel of radius `radius` under the validated contact parameters.
+    pub fn new(p: &ContactParams, radius: f64) -> Self {
+        let offsets: Vec<f64> = match p.model {
+            ContactModel::Hertz => vec![0.0],
+            ContactModel::Winkler => {
+                let n = p.springs;
+                let spacing = 2.0 * p.bedding_half_length / (n as f64 - 1.0);
+                (0..n).map(|i| (i as f64 - (n as f64 - 1.0) / 2.0) * spacing).collect()
+            }
+        };
+        let circle = offsets.iter().map(|xi| radius - (radius * radius - xi * xi).sqrt()).collect();
+        let law = match p.model {
+            ContactModel::Hertz => SpringLaw::Hertz { constant: p.hertz_constant_for(radius) },
+            ContactModel::Winkler => SpringLaw::Linear {
+                stiffness: 2.0 * p.bedding_half_length * p.bedding_modulus_for(radius) / p.springs as f64,
+            },
+        };
+        ContactPatch { offsets, circle, law }
+    }
+
+    /// A single point that carries a prescribed force (the moving-force model).
+    pub fn point() -> Self {
+        ContactPatch { offsets: vec![0.0], circle: vec![0.0], law: SpringLaw::Linear { stiffness: 0.0 } }
+    }
+
+    /// Number of contact points.
+    pub fn len(&self) -> usize {
+        self.offsets.len()
+    }
+
+    /// Whether the patch has no points (never, for a built patch).
+    pub fn is_empty(&self) -> bool {
+        self.offsets.is_empty()
+    }
+
+    /// Total force of a round wheel on a rigid, smooth rail at approach `delta`, N:
+    /// the patch's own static force–penetration curve.
+    pub fn rigid_rail_force(&self, delta: f64) -> f64 {
+        self.circle.iter().map(|c| self.law.force(delta - c)).sum()
+    }
+}

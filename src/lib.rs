@@ -1,0 +1,37 @@
+//! # wheeltrack
+//!
+//! Vertical dynamics of a railway wheel–rail–track system with out-of-round
+//! wheels: a modal, discretely supported Euler–Bernoulli rail on rail pads,
+//! sleepers, ballast with shear coupling and subgrade; a moving force or a
+//! 5-DOF half vehicle; Hertz or Winkler-bedding contact with loss of contact;
+//! harmonic out-of-roundness and wheel flats; classical RK4. A finite element
+//! rail serves as reference. The model is specified in `model.md`.
+//!
+//! Units are SI throughout; vertical displacements are positive **downward**
+//! and contact forces positive in compression.
+//!
+//! ```
+//! use wheeltrack::{Driver, Params, Simulation};
+//! let mut sim = Simulation::new(Params::default()).unwrap();
+//! sim.step_to(0.001).unwrap();
+//! let out = sim.outputs();
+//! assert!((out.wheels[0].force_ratio - 1.0).abs() < 0.05);
+//! ```
+
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+pub mod contact;
+pub mod error;
+pub mod params;
+pub mod simulation;
+pub mod solver;
+pub mod system;
+pub mod track;
+pub mod vehicle;
+pub mod wheel;
+
+pub use error::{Error, Result};
+pub use params::Params;
+pub use simulation::{Driver, Simulation, Snapshot};
+pub use system::{Outputs, WheelOutputs};

@@ -1,0 +1,635 @@
+//! Model parameters: plain serde structs in SI units whose `Default` is the
+//! table of `model.md` §2 (paper Table 1) and §3.1, with a `validate()` that
+//! rejects every non-physical value, naming the parameter and its allowed range.
+
+use crate::error::{Error, Result};
+use serde::{Deserialize, Serialize};
+
+/// Standard gravity, m/s².
+pub const GRAVITY: f64 = 9.81;
+
+/// Track: rail, rail pads, sleepers, ballast and subgrade (model.md §2, paper Table 1).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TrackParams {
+    /// Young's modulus of the rail `E`, N/m². Default 210e9 (Table 1).
+    pub youngs_modulus: f64,
+    /// Second moment of area of the rail `I`, m⁴. Default 3.05e-5 (UIC60, Table 1).
+    pub second_moment: f64,
+    /// Cross-section area of the rail `S`, m². Default 0.007686 (UIC60, Table 1).
+    pub area: f64,
+    /// Rail density `ρ`, kg/m³. Default 7700 (Table 1).
+    pub density: f64,
+    /// Poisson's ratio `ν`, –. Default 0.3 (Table 1; unused by an Euler–Bernoulli rail).
+    pub poisson_ratio: f64,
+    /// Sleeper spacing `l`, m. Default 0.6 (Table 1).
+    pub sleeper_spacing: f64,
+    /// Number of sleepers `m`; the rail has `m + 1` spans. Default 14 (Table 1).
+    pub sleepers: usize,
+    /// Number of assumed sine modes `n`. Default 45 = 3·(m+1) (paper §2).
+    pub modes: usize,
+    /// Rail pad stiffness `k_t`, N/m. Default 1.2e8 (Table 1).
+    pub railpad_stiffness: f64,
+    /// Rail pad damping `c_t`, N·s/m. Default 1.24e5 (Table 1).
+    pub railpad_damping: f64,
+    /// Half sleeper mass `m_s`, kg. Default 237 (Table 1).
+    pub sleeper_mass: f64,
+    /// Ballast stiffness `k_s`, N/m. Default 2.4e8 (Table 1).
+    pub ballast_stiffness: f64,
+    /// Ballast damping `c_s`, N·s/m. Default 5.88e4 (Table 1).
+    pub ballast_damping: f64,
+    /// Ballast mass `m_b`, kg. Default 683 (Table 1, as printed; see model.md §12).
+    pub ballast_mass: f64,
+    /// Subgrade stiffness `k_g`, N/m. Default 6.5e7 (Table 1).
+    pub subgrade_stiffness: f64,
+    /// Subgrade damping `c_g`, N·s/m. Default 3.12e4 (Table 1).
+    pub subgrade_damping: f64,
+    /// Ballast shear stiffness `k_b`, N/m. Default 7.84e7 (Table 1).
+    pub shear_stiffness: f64,
+    /// Ballast shear damping `c_b`, N·s/m. Default 8.0e4 (Table 1).
+    pub shear_damping: f64,
+    /// Modal damping ratio `ζ_r` of the rail, –. Default 0 (extension, not in the paper).
+    pub rail_damping_ratio: f64,
+}
+
+impl Default for TrackParams {
+    fn default() -> Self {
+        TrackParams {
+            youngs_modulus: 210e9,
+            second_moment: 3.05e-5,
+            area: 0.007686,
+            density: 7700.0,
+            poisson_ratio: 0.3,
+            sleeper_spacing: 0.6,
+            sleepers: 14,
+            modes: 45,
+            railpad_stiffness: 1.2e8,
+            railpad_damping: 1.24e5,
+            sleeper_mass: 237.0,
+            ballast_stiffness: 2.4e8,
+            ballast_damping: 5.88e4,
+            ballast_mass: 683.0,
+            subgrade_stiffness: 6.5e7,
+            subgrade_damping: 3.12e4,
+            shear_stiffness: 7.84e7,
+            shear_damping: 8.0e4,
+            rail_damping_ratio: 0.0,
+        }
+    }
+}
+
+impl TrackParams {
+    /// Rail length `L = (m+1)·l`, m.
+    pub fn rail_length(&self) -> f64 {
+        (self.sleepers as f64 + 1.0) * self.sleeper_spacing
+    }
+
+    /// Rail mass per unit length `m_r = ρ·S`, kg/m.
+    pub fn rail_mass_per_length(&self) -> f64 {
+        self.density * self.area
+    }
+
+    /// Bending stiffness `EI`, N·m².
+    pub fn bending_stiffness(&self) -> f64 {
+        self.youngs_modulus * self.second_moment
+    }
+
+    /// Position of sleeper `j` (1-based), m.
+    pub fn sleeper_position(&self, j: usize) -> f64 {
+        j as f64 * self.sleeper_spacing
+    }
+
+    /// Checks every field; the error names the first parameter out of range.
+    pub fn validate(&self) -> Result<()> {
+        positive("track.youngs_modulus", self.youngs_modulus)?;
+        positive("track.second_moment", self.second_moment)?;
+        positive("track.area", self.area)?;
+        positive("track.density", self.density)?;
+        in_range("track.poisson_ratio", self.poisson_ratio, -1.0, 0.5, "in (-1, 0.5)", false)?;
+        positive("track.sleeper_spacing", self.sleeper_spacing)?;
+        count("track.sleepers", self.sleepers, 1, 2000)?;
+        count("track.modes", self.modes, 1, 5000)?;
+        positive("track.railpad_stiffness", self.railpad_stiffness)?;
+        non_negative("track.railpad_damping", self.railpad_damping)?;
+        positive("track.sleeper_mass", self.sleeper_mass)?;
+        positive("track.ballast_stiffness", self.ballast_stiffness)?;
+        non_negative("track.ballast_damping", self.ballast_damping)?;
+        positive("track.ballast_mass", self.ballast_mass)?;
+        positive("track.subgrade_stiffness", self.subgrade_stiffness)?;
+        non_negative("track.subgrade_damping", self.subgrade_damping)?;
+        non_negative("track.shear_stiffness", self.shear_stiffness)?;
+        non_negative("track.shear_damping", self.shear_damping)?;
+        in_range("track.rail_damping_ratio", self.rail_damping_ratio, 0.0, 1.0, "in [0, 1)", true)?;
+        Ok(())
+    }
+}
+
+/// Which load runs over the track (model.md §3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum VehicleModel {
+    /// A constant force `P` (FMI code 0).
+    MovingForce,
+    /// The 5-DOF half car with two wheels (FMI code 1).
+    HalfCar,
+}
+
+/// Vehicle: moving force or 5-DOF half car (model.md §3, §3.1; one rail's share).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct VehicleParams {
+    /// Load model. Default `half_car`.
+    pub model: VehicleModel,
+    /// Moving constant load `P`, N. Default 250e3 (Table 1).
+    pub moving_force: f64,
+    /// Car body mass over one bogie, one rail `m_c`, kg. Default 10 140 (Zhai, `Mc/4`).
+    pub body_mass: f64,
+    /// Bogie frame mass, one rail `m_t`, kg. Default 1 587.5 (Zhai, `Mt/2`).
+    pub bogie_mass: f64,
+    /// Bogie pitch inertia, one rail `J_t`, kg·m². Default 1 355 (Zhai, `Jt/2`).
+    pub bogie_inertia: f64,
+    /// Wheel (half wheelset) mass `m_w`, kg. Default 950 (Zhai, `Mw/2`).
+    pub wheel_mass: f64,
+    /// Primary suspension stiffness per axle box `k_1`, N/m. Default 0.805e6 (Zhai).
+    pub primary_stiffness: f64,
+    /// Primary suspension damping per axle box `c_1`, N·s/m. Default 2.0e4 (Zhai).
+    pub primary_damping: f64,
+    /// Secondary suspension stiffness per bogie side `k_2`, N/m. Default 0.309e6 (Zhai).
+    pub secondary_stiffness: f64,
+    /// Secondary suspension damping per bogie side `c_2`, N·s/m. Default 4.0e4 (Zhai).
+    pub secondary_damping: f64,
+    /// Half of the bogie wheelbase `l_t`, m. Default 1.25 (Zhai).
+    pub half_wheelbase: f64,
+    /// Nominal wheel radius `R`, m. Default 0.46 (the paper).
+    pub wheel_radius: f64,
+    /// Start position, m: the moving force's `x_P0`, or the half car's front
+    /// wheel `x_10`. Default: `None` = 0 for the force, `2·l_t + 2·l` for the car.
+    pub initial_position: Option<f64>,
+    /// Initial rotation angles `θ_i0` of wheel 1 (front) and 2 (rear), rad. Default 0.
+    pub initial_angle: [f64; 2],
+    /// External vertical force on the car body `F_ext`, N (positive down). Default 0.
+    pub external_force: f64,
+}
+
+impl Default for VehicleParams {
+    fn default() -> Self {
+        VehicleParams {
+            model: VehicleModel::HalfCar,
+            moving_force: 250e3,
+            body_mass: 10_140.0,
+            bogie_mass: 1_587.5,
+            bogie_inertia: 1_355.0,
+            wheel_mass: 950.0,
+            primary_stiffness: 0.805e6,
+            primary_damping: 2.0e4,
+            secondary_stiffness: 0.309e6,
+            secondary_damping: 4.0e4,
+            half_wheelbase: 1.25,
+            wheel_radius: 0.46,
+            initial_position: None,
+            initial_angle: [0.0, 0.0],
+            external_force: 0.0,
+        }
+    }
+}
+
+impl VehicleParams {
+    /// Number of wheels in contact with the rail: 1 for the force, 2 for the car.
+    pub fn wheel_count(&self) -> usize {
+        match self.model {
+            VehicleModel::MovingForce => 1,
+            VehicleModel::HalfCar => 2,
+        }
+    }
+
+    /// Static load of one wheel on the rail `P_w = ((m_c + m_t)/2 + m_w)·g + F_ext/2`, N;
+    /// `P` for the moving force.
+    pub fn static_wheel_load(&self) -> f64 {
+        match self.model {
+            VehicleModel::MovingForce => self.moving_force,
+            VehicleModel::HalfCar => {
+                ((self.body_mass + self.bogie_mass) / 2.0 + self.wheel_mass) * GRAVITY
+                    + self.external_force / 2.0
+            }
+        }
+    }
+
+    /// Start position of the front wheel (or the force), m.
+    pub fn start_position(&self, track: &TrackParams) -> f64 {
+        self.initial_position.unwrap_or(match self.model {
+            VehicleModel::MovingForce => 0.0,
+            VehicleModel::HalfCar => 2.0 * self.half_wheelbase + 2.0 * track.sleeper_spacing,
+        })
+    }
+
+    /// Checks every field; the error names the first parameter out of range.
+    pub fn validate(&self) -> Result<()> {
+        finite("vehicle.moving_force", self.moving_force)?;
+        positive("vehicle.body_mass", self.body_mass)?;
+        positive("vehicle.bogie_mass", self.bogie_mass)?;
+        positive("vehicle.bogie_inertia", self.bogie_inertia)?;
+        positive("vehicle.wheel_mass", self.wheel_mass)?;
+        positive("vehicle.primary_stiffness", self.primary_stiffness)?;
+        non_negative("vehicle.primary_damping", self.primary_damping)?;
+        positive("vehicle.secondary_stiffness", self.secondary_stiffness)?;
+        non_negative("vehicle.secondary_damping", self.secondary_damping)?;
+        positive("vehicle.half_wheelbase", self.half_wheelbase)?;
+        positive("vehicle.wheel_radius", self.wheel_radius)?;
+        if let Some(x) = self.initial_position {
+            finite("vehicle.initial_position", x)?;
+        }
+        finite("wheel[1].initial_angle", self.initial_angle[0])?;
+        finite("wheel[2].initial_angle", self.initial_angle[1])?;
+        finite("body.external_force", self.external_force)?;
+        if self.model == VehicleModel::HalfCar && self.static_wheel_load() <= 0.0 {
+            return Err(Error::invalid(
+                "body.external_force",
+                self.external_force,
+                "greater than -(m_c + m_t + 2 m_w)·g, so that the wheels press on the rail",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Contact law (model.md §5).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ContactModel {
+    /// Single nonlinear Hertz spring (FMI code 0).
+    Hertz,
+    /// Winkler bedding of `n_c` independent springs (FMI code 1).
+    Winkler,
+}
+
+/// Wheel–rail contact (model.md §5).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ContactParams {
+    /// Contact law. Default `winkler` (the paper's non-Hertzian model).
+    pub model: ContactModel,
+    /// Hertz constant `G`, m/N^(2/3). Default `None` = `4.57·R^(−0.149)·1e−8` (Zhai, conical tread).
+    pub hertz_constant: Option<f64>,
+    /// Number of bedding springs `n_c`. Default 81 (convergence study, README).
+    pub springs: usize,
+    /// Bedding half-length `δ_b`, m. Default 0.04 (convergence study, README).
+    pub bedding_half_length: f64,
+    /// Bedding modulus `K_W`, N/m². Default `None` = `3/(4·sqrt(2R)·G^(3/2))`,
+    /// which makes the bedding agree with Hertz for a round wheel.
+    pub bedding_modulus: Option<f64>,
+}
+
+impl Default for ContactParams {
+    fn default() -> Self {
+        ContactParams {
+            model: ContactModel::Winkler,
+            hertz_constant: None,
+            springs: 81,
+            bedding_half_length: 0.04,
+            bedding_modulus: None,
+        }
+    }
+}
+
+impl ContactParams {
+    /// The Hertz constant `G` for wheel radius `radius`, m/N^(2/3).
+    pub fn hertz_constant_for(&self, radius: f64) -> f64 {
+        self.hertz_constant
+            .unwrap_or_else(|| 4.57e-8 * radius.powf(-0.149))
+    }
+
+    /// The bedding modulus `K_W` for wheel radius `radius`, N/m².
+    pub fn bedding_modulus_for(&self, radius: f64) -> f64 {
+        self.bedding_modulus.unwrap_or_else(|| {
+            let g = self.hertz_constant_for(radius);
+            3.0 / (4.0 * (2.0 * radius).sqrt() * g.powf(1.5))
+        })
+    }
+
+    /// Checks every field against the wheel radius `radius`.
+    pub fn validate(&self, radius: f64) -> Result<()> {
+        if let Some(g) = self.hertz_constant {
+            positive("contact.hertz_constant", g)?;
+        }
+        count("contact.springs", self.springs, 3, 10_000)?;
+        if !(self.bedding_half_length > 0.0 && self.bedding_half_length < radius) {
+            return Err(Error::invalid(
+                "contact.bedding_half_length",
+                self.bedding_half_length,
+                &format!("in (0, R = {radius} m)"),
+            ));
+        }
+        if let Some(k) = self.bedding_modulus {
+            positive("contact.bedding_modulus", k)?;
+        }
+        Ok(())
+    }
+}
+
+/// One harmonic of the periodic out-of-roundness `A sin(f ψ + χ)` (paper eq. 16).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Harmonic {
+    /// Half amplitude `A` (radius deficit amplitude), m.
+    pub amplitude: f64,
+    /// Order `f` (waves per revolution), 1..=100.
+    pub order: u32,
+    /// Phase `χ`, rad. Default 0.
+    #[serde(default)]
+    pub phase: f64,
+}
+
+/// Stage of a wheel flat (paper §3.2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FlatType {
+    /// New flat, sharp edged, `l = sqrt(8Rd − 4d²)` (FMI code 1).
+    New,
+    /// Partially rounded flat, `l = (l_NFF + l_CRF)/2` (FMI code 2).
+    PartiallyRounded,
+    /// Completely rounded flat, `l = 4 sqrt(Rd)` (FMI code 3).
+    CompletelyRounded,
+}
+
+/// Profile of a flat's radius deficit (model.md §4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum FlatShape {
+    /// `d·cos(u·π/Φ)`, the paper's eq. 22 (FMI code 0).
+    #[default]
+    Paper,
+    /// The exact circle chord of a sharp new flat (FMI code 1).
+    Chord,
+    /// `(d/2)(1 + cos(2πu/Φ))`, the usual rounded flat (FMI code 2).
+    RaisedCosine,
+}
+
+/// One wheel flat.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Flat {
+    /// Stage of the flat, which sets the default length.
+    #[serde(rename = "type")]
+    pub kind: FlatType,
+    /// Depth `d`, m.
+    pub depth: f64,
+    /// Length `l_F`, m. Default `None` = from the depth by eqs. 17–19.
+    #[serde(default)]
+    pub length: Option<f64>,
+    /// Centre angle on the tread `χ_F`, rad.
+    pub position: f64,
+    /// Profile. Default `paper`.
+    #[serde(default)]
+    pub shape: FlatShape,
+}
+
+/// Out-of-roundness of one wheel (model.md §4).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct WheelDefects {
+    /// Periodic out-of-roundness, at most [`MAX_HARMONICS`] terms.
+    pub harmonics: Vec<Harmonic>,
+    /// Wheel flats, at most [`MAX_FLATS`]; overlapping flats add up.
+    pub flats: Vec<Flat>,
+}
+
+/// Harmonic orders a wheel may carry (paper §3.1: orders 1 to 20).
+pub const MAX_HARMONICS: usize = 20;
+/// Flats a wheel may carry.
+pub const MAX_FLATS: usize = 6;
+
+impl WheelDefects {
+    /// Whether the wheel is perfectly round.
+    pub fn is_round(&self) -> bool {
+        self.harmonics.iter().all(|h| h.amplitude == 0.0) && self.flats.iter().all(|f| f.depth == 0.0)
+    }
+
+    /// Checks every defect of wheel `wheel` (1-based) against the radius `radius`.
+    pub fn validate(&self, wheel: usize, radius: f64) -> Result<()> {
+        if self.harmonics.len() > MAX_HARMONICS {
+            return Err(Error::invalid(
+                &format!("wheel[{wheel}].harmonics"),
+                format!("{} terms", self.harmonics.len()),
+                &format!("at most {MAX_HARMONICS} terms"),
+            ));
+        }
+        for (j, h) in self.harmonics.iter().enumerate() {
+            let p = format!("wheel[{wheel}].harmonic[{}]", j + 1);
+            if !(h.amplitude.is_finite() && h.amplitude.abs() < 0.1 * radius) {
+                return Err(Error::invalid(&format!("{p}.amplitude"), h.amplitude, &format!("|A| < 0.1·R = {} m", 0.1 * radius)));
+            }
+            if !(1..=100).contains(&h.order) {
+                return Err(Error::invalid(&format!("{p}.order"), h.order, "an integer in 1..=100"));
+            }
+            finite(&format!("{p}.phase"), h.phase)?;
+        }
+        if self.flats.len() > MAX_FLATS {
+            return Err(Error::invalid(
+                &format!("wheel[{wheel}].flats"),
+                format!("{} flats", self.flats.len()),
+                &format!("at most {MAX_FLATS} flats"),
+            ));
+        }
+        let circumference = 2.0 * std::f64::consts::PI * radius;
+        for (k, f) in self.flats.iter().enumerate() {
+            let p = format!("wheel[{wheel}].flat[{}]", k + 1);
+            if !(f.depth > 0.0 && f.depth < 0.25 * radius) {
+                return Err(Error::invalid(&format!("{p}.depth"), f.depth, &format!("in (0, R/4 = {} m)", 0.25 * radius)));
+            }
+            if let Some(l) = f.length {
+                if !(l > 0.0 && l < circumference) {
+                    return Err(Error::invalid(
+                        &format!("{p}.length"),
+                        l,
+                        &format!("in (0, wheel circumference 2πR = {circumference:.4} m)"),
+                    ));
+                }
+            }
+            finite(&format!("{p}.position"), f.position)?;
+        }
+        Ok(())
+    }
+}
+
+/// Time integration (model.md §7).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SolverParams {
+    /// Internal RK4 step `h`, s. Default 1e-5 (step convergence study, V6).
+    pub step: f64,
+}
+
+impl Default for SolverParams {
+    fn default() -> Self {
+        SolverParams { step: 1e-5 }
+    }
+}
+
+impl SolverParams {
+    /// Checks the step.
+    pub fn validate(&self) -> Result<()> {
+        if self.step.is_finite() && self.step > 0.0 && self.step <= 1e-3 {
+            Ok(())
+        } else {
+            Err(Error::invalid("solver.step", self.step, "in (0, 1e-3] s"))
+        }
+    }
+}
+
+/// Everything a simulation needs.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Params {
+    /// The track.
+    pub track: TrackParams,
+    /// The vehicle or moving force.
+    pub vehicle: VehicleParams,
+    /// Wheel–rail contact.
+    pub contact: ContactParams,
+    /// Defects of wheel 1 (front) and wheel 2 (rear).
+    pub wheels: [WheelDefects; 2],
+    /// Time integration.
+    pub solver: SolverParams,
+    /// Initial speed `v`, m/s (an input in co-simulation). Default 120 km/h.
+    pub speed: Speed,
+    /// Observation point `x_obs` for the rail displacement, m; the pad force and
+    /// sleeper displacement are taken at the nearest sleeper. Default 4.8 m (sleeper 8).
+    pub observation_point: f64,
+}
+
+/// A speed in m/s; its own type so that scenario files can also say km/h.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(transparent)]
+pub struct Speed(pub f64);
+
+impl Default for Speed {
+    fn default() -> Self {
+        Speed(120.0 / 3.6)
+    }
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Params {
+            track: TrackParams::default(),
+            vehicle: VehicleParams::default(),
+            contact: ContactParams::default(),
+            wheels: Default::default(),
+            solver: SolverParams::default(),
+            speed: Speed::default(),
+            observation_point: 4.8,
+        }
+    }
+}
+
+impl Params {
+    /// Default parameters with the moving force instead of the half car.
+    pub fn moving_force() -> Self {
+        let mut p = Params::default();
+        p.vehicle.model = VehicleModel::MovingForce;
+        p
+    }
+
+    /// Checks all parameters together, including the ones that depend on each other.
+    pub fn validate(&self) -> Result<()> {
+        self.track.validate()?;
+        self.vehicle.validate()?;
+        let radius = self.vehicle.wheel_radius;
+        self.contact.validate(radius)?;
+        for (i, w) in self.wheels.iter().enumerate() {
+            w.validate(i + 1, radius)?;
+        }
+        self.solver.validate()?;
+        let v = self.speed.0;
+        if !(v.is_finite() && (0.0..=150.0).contains(&v)) {
+            return Err(Error::invalid("speed", v, "in [0, 150] m/s (0 to 540 km/h)"));
+        }
+        let length = self.track.rail_length();
+        if !(self.observation_point > 0.0 && self.observation_point < length) {
+            return Err(Error::invalid(
+                "observation_point",
+                self.observation_point,
+                &format!("inside the rail (0, L = {length} m)"),
+            ));
+        }
+        let x0 = self.vehicle.start_position(&self.track);
+        let half = self.contact_half_length();
+        let rear = x0 - self.wheel_offset(1);
+        let (lo, hi) = (rear - half, x0 + half);
+        let start_inside = if self.vehicle.model == VehicleModel::MovingForce {
+            (0.0..length).contains(&x0)
+        } else {
+            lo > 0.0 && hi < length
+        };
+        if !start_inside {
+            return Err(Error::invalid(
+                "vehicle.initial_position",
+                x0,
+                &format!(
+                    "such that every wheel and bedding point lies inside the rail (0, {length} m); the vehicle spans {lo:.4} to {hi:.4} m"
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Distance of wheel `i` (0-based) behind the front wheel, m.
+    pub fn wheel_offset(&self, i: usize) -> f64 {
+        if i == 0 || self.vehicle.model == VehicleModel::MovingForce {
+            0.0
+        } else {
+            2.0 * self.vehicle.half_wheelbase
+        }
+    }
+
+    /// Half-length of the zone a wheel acts on: the bedding half-length for
+    /// the Winkler model, 0 for a point contact.
+    pub fn contact_half_length(&self) -> f64 {
+        match (self.vehicle.model, self.contact.model) {
+            (VehicleModel::HalfCar, ContactModel::Winkler) => self.contact.bedding_half_length,
+            _ => 0.0,
+        }
+    }
+}
+
+fn finite(name: &str, v: f64) -> Result<()> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(Error::invalid(name, v, "a finite number"))
+    }
+}
+
+fn positive(name: &str, v: f64) -> Result<()> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(Error::invalid(name, v, "> 0 and finite"))
+    }
+}
+
+fn non_negative(name: &str, v: f64) -> Result<()> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(())
+    } else {
+        Err(Error::invalid(name, v, ">= 0 and finite"))
+    }
+}
+
+fn count(name: &str, v: usize, lo: usize, hi: usize) -> Result<()> {
+    if (lo..=hi).contains(&v) {
+        Ok(())
+    } else {
+        Err(Error::invalid(name, v, &format!("an integer in {lo}..={hi}")))
+    }
+}
+
+/// `lo < v < hi`, or `lo <= v < hi` with `low_closed`.
+fn in_range(name: &str, v: f64, lo: f64, hi: f64, allowed: &str, low_closed: bool) -> Result<()> {
+    let low_ok = if low_closed { v >= lo } else { v > lo };
+    if v.is_finite() && low_ok && v < hi {
+        Ok(())
+    } else {
+        Err(Error::invalid(name, v, allowed))
+    }
+}

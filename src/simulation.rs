@@ -1,0 +1,263 @@
+//! The public driver shared by the CLI, the FMI layer and the tests:
+//! build from parameters, advance to a time, read outputs.
+
+use crate::error::{Error, Result};
+use crate::params::Params;
+use crate::solver::Rk4;
+use crate::system::{Outputs, System, Workspace, MAX_WHEELS};
+use serde::{Deserialize, Serialize};
+
+/// What every track model offers its users: advance in time and report the
+/// outputs of model.md §8. Implemented by the modal [`Simulation`] and by the
+/// finite element reference [`crate::track::fe::FeSimulation`].
+pub trait Driver {
+    /// Current simulated time, s.
+    fn time(&self) -> f64;
+    /// Advances to time `t` (≥ the current time).
+    fn step_to(&mut self, t: f64) -> Result<()>;
+    /// The outputs at the current time.
+    fn outputs(&self) -> Outputs;
+}
+
+/// A running simulation of the modal model with RK4.
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    params: Params,
+    system: System,
+    state: Vec<f64>,
+    time: f64,
+    peak: [f64; MAX_WHEELS],
+    rk4: Rk4,
+    ws: Workspace,
+    outputs: Outputs,
+}
+
+/// Everything that evolves in a [`Simulation`], pointer-free, for FMU
+/// states and rollback.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Snapshot {
+    /// Simulated time, s.
+    pub time: f64,
+    /// The state vector.
+    pub state: Vec<f64>,
+    /// Peak contact force per wheel, N.
+    pub peak: [f64; MAX_WHEELS],
+    /// Inputs: speed (m/s), rail irregularity per wheel (m), external force (N).
+    pub speed: f64,
+    /// Rail irregularity under each wheel, m.
+    pub rail_irregularity: [f64; MAX_WHEELS],
+    /// External force on the body, N.
+    pub external_force: f64,
+}
+
+impl Simulation {
+    /// Validates `params`, builds the system and puts it in static equilibrium at t = 0.
+    pub fn new(params: Params) -> Result<Self> {
+        params.validate()?;
+        let system = System::new(&params);
+        system.check_on_track(0.0, 0.0)?;
+        let state = system.static_equilibrium(0.0)?;
+        let mut ws = system.workspace();
+        let outputs = system.outputs(0.0, &state, &mut ws, params.observation_point, [0.0; MAX_WHEELS]);
+        let mut sim = Simulation {
+            rk4: Rk4::new(state.len()),
+            params,
+            system,
+            state,
+            time: 0.0,
+            peak: [0.0; MAX_WHEELS],
+            ws,
+            outputs,
+        };
+        sim.check_bedding()?;
+        for c in 0..sim.system.wheel_count() {
+            sim.peak[c] = sim.outputs.wheels[c].contact_force;
+        }
+        Ok(sim)
+    }
+
+    /// The parameters this simulation was built from.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// The coupled system.
+    pub fn system(&self) -> &System {
+        &self.system
+    }
+
+    /// The full state vector (layout in [`crate::system`]).
+    pub fn state(&self) -> &[f64] {
+        &self.state
+    }
+
+    /// Right-hand-side evaluations so far.
+    pub fn rhs_evaluations(&self) -> u64 {
+        self.rk4.evaluations
+    }
+
+    /// Sets the speed input, m/s.
+    pub fn set_speed(&mut self, v: f64) -> Result<()> {
+        if !(v.is_finite() && (0.0..=150.0).contains(&v)) {
+            return Err(Error::invalid("speed", v, "in [0, 150] m/s"));
+        }
+        self.system.inputs.speed = v;
+        Ok(())
+    }
+
+    /// Sets the rail irregularity input under wheel `wheel` (0-based), m.
+    pub fn set_rail_irregularity(&mut self, wheel: usize, r: f64) -> Result<()> {
+        let name = format!("wheel[{}].rail_irregularity", wheel + 1);
+        if wheel >= MAX_WHEELS {
+            return Err(Error::invalid(&name, wheel + 1, "wheel 1 or 2"));
+        }
+        if !(r.is_finite() && r.abs() < 0.05) {
+            return Err(Error::invalid(&name, r, "|r| < 0.05 m"));
+        }
+        self.system.inputs.rail_irregularity[wheel] = r;
+        self.refresh_outputs();
+        Ok(())
+    }
+
+    /// Sets the external vertical force on the car body, N.
+    pub fn set_external_force(&mut self, f: f64) -> Result<()> {
+        if !(f.is_finite() && f.abs() < 1e7) {
+            return Err(Error::invalid("body.external_force", f, "|F| < 1e7 N"));
+        }
+        self.system.inputs.external_force = f;
+        self.refresh_outputs();
+        Ok(())
+    }
+
+    /// The internal RK4 step, s.
+    pub fn step_size(&self) -> f64 {
+        self.params.solver.step
+    }
+
+    /// Number of equal substeps that cover an interval `dt`: `ceil(dt/h)`,
+    /// forgiving rounding noise so that `dt = k·h` gives exactly `k`.
+    pub fn substeps(&self, dt: f64) -> u64 {
+        let ratio = dt / self.params.solver.step;
+        let nearest = ratio.round();
+        if (ratio - nearest).abs() <= 1e-9 * nearest.max(1.0) {
+            nearest.max(1.0) as u64
+        } else {
+            ratio.ceil() as u64
+        }
+    }
+
+    /// Advances by `dt` in `ceil(dt/h)` equal RK4 substeps; `dt = 0` does nothing.
+    pub fn advance(&mut self, dt: f64) -> Result<()> {
+        if !(dt.is_finite() && dt >= 0.0) {
+            return Err(Error::TimeBackwards { requested: self.time + dt, current: self.time });
+        }
+        if dt == 0.0 {
+            return Ok(());
+        }
+        let n = self.substeps(dt);
+        let h = dt / n as f64;
+        let start = self.time;
+        let distance = self.system.layout().distance();
+        for i in 0..n {
+            let t = start + i as f64 * h;
+            self.system.check_on_track(self.state[distance], t)?;
+            let wheels = self.system.wheel_count();
+            let peak = &mut self.peak;
+            let mut edge = None;
+            self.rk4.step(&self.system, &mut self.state, h, &mut self.ws, |ws| {
+                for c in 0..wheels {
+                    peak[c] = peak[c].max(ws.contact[c].force);
+                    if ws.contact[c].edge_loaded {
+                        edge = Some(c);
+                    }
+                }
+            });
+            if let Some(c) = edge {
+                return Err(self.bedding_error(c, t));
+            }
+        }
+        self.time = start + dt;
+        if !self.state.iter().all(|v| v.is_finite()) {
+            return Err(Error::NonFinite { t: self.time });
+        }
+        self.system.check_on_track(self.state[distance], self.time)?;
+        self.refresh_outputs();
+        self.check_bedding()?;
+        for c in 0..self.system.wheel_count() {
+            self.peak[c] = self.outputs.wheels[c].peak_contact_force;
+        }
+        Ok(())
+    }
+
+    /// A pointer-free copy of everything that evolves.
+    pub fn snapshot(&self) -> Snapshot {
+        let i = self.system.inputs;
+        Snapshot {
+            time: self.time,
+            state: self.state.clone(),
+            peak: self.peak,
+            speed: i.speed,
+            rail_irregularity: i.rail_irregularity,
+            external_force: i.external_force,
+        }
+    }
+
+    /// Restores a snapshot taken from a simulation with the same parameters.
+    pub fn restore(&mut self, snap: &Snapshot) -> Result<()> {
+        if snap.state.len() != self.state.len() || !snap.state.iter().all(|v| v.is_finite()) {
+            return Err(Error::invalid(
+                "snapshot.state",
+                format!("{} values", snap.state.len()),
+                &format!("{} finite values from a simulation with the same parameters", self.state.len()),
+            ));
+        }
+        self.time = snap.time;
+        self.state.copy_from_slice(&snap.state);
+        self.peak = snap.peak;
+        self.set_speed(snap.speed)?;
+        self.system.inputs.rail_irregularity = snap.rail_irregularity;
+        self.system.inputs.external_force = snap.external_force;
+        self.refresh_outputs();
+        Ok(())
+    }
+
+    fn current_outputs(&mut self) -> Outputs {
+        self.system.outputs(self.time, &self.state, &mut self.ws, self.params.observation_point, self.peak)
+    }
+
+    fn refresh_outputs(&mut self) {
+        self.outputs = self.current_outputs();
+    }
+
+    fn bedding_error(&self, wheel: usize, t: f64) -> Error {
+        Error::BeddingTooShort { wheel: wheel + 1, half_length: self.params.contact.bedding_half_length, t }
+    }
+
+    fn check_bedding(&self) -> Result<()> {
+        for c in 0..self.system.wheel_count() {
+            if self.ws.contact[c].edge_loaded {
+                return Err(self.bedding_error(c, self.time));
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Driver for Simulation {
+    fn time(&self) -> f64 {
+        self.time
+    }
+
+    fn step_to(&mut self, t: f64) -> Result<()> {
+        if !(t.is_finite() && t >= self.time) {
+            return Err(Error::TimeBackwards { requested: t, current: self.time });
+        }
+        self.advance(t - self.time)?;
+        self.time = t;
+        Ok(())
+    }
+
+    fn outputs(&self) -> Outputs {
+        self.outputs
+    }
+}

@@ -1,0 +1,261 @@
+//! The assumed-mode rail on discrete supports (model.md §2, paper eqs. 1–15).
+//!
+//! The rail is a pinned–pinned Euler–Bernoulli beam of length `L = (m+1)·l`
+//! described by `n` sine modes `φ_k(x) = sin(kπx/L)`. Each of the `m` sleepers
+//! carries a rail pad (`k_t`, `c_t`), a half sleeper `m_s`, ballast (`k_s`,
+//! `c_s`, `m_b`), subgrade (`k_g`, `c_g`) and shear coupling between
+//! neighbouring ballast blocks (`k_b`, `c_b`, the tridiagonal `K` of eq. 8).
+//! Because the modes are orthogonal, the modal mass `m_r·L/2` and modal
+//! stiffness `EI·(kπ/L)⁴·L/2` are diagonal (Appendix A).
+
+use crate::params::TrackParams;
+
+/// The modal rail and its support layers, with everything that does not
+/// change in time precomputed.
+#[derive(Debug, Clone)]
+pub struct ModalTrack {
+    /// Number of modes `n`.
+    pub modes: usize,
+    /// Number of sleepers `m`.
+    pub sleepers: usize,
+    /// Rail length `L`, m.
+    pub length: f64,
+    /// Sleeper spacing `l`, m.
+    pub spacing: f64,
+    /// Modal mass `m_r·L/2`, kg (the same for every mode).
+    pub modal_mass: f64,
+    /// Modal stiffness `EI·(kπ/L)⁴·L/2` per mode, N/m.
+    pub modal_stiffness: Vec<f64>,
+    /// Modal damping `2 ζ_r ω_k m_r L/2` per mode, N·s/m.
+    pub modal_damping: Vec<f64>,
+    /// `Δ_jk = sin(jkπ/(m+1))`, row-major `m × n` (eq. 7).
+    pub delta: Vec<f64>,
+    layers: SupportLayers,
+}
+
+/// Stiffness, damping and mass of the layers under each sleeper.
+#[derive(Debug, Clone, Copy)]
+struct SupportLayers {
+    railpad_stiffness: f64,
+    railpad_damping: f64,
+    sleeper_mass: f64,
+    ballast_stiffness: f64,
+    ballast_damping: f64,
+    ballast_mass: f64,
+    subgrade_stiffness: f64,
+    subgrade_damping: f64,
+    shear_stiffness: f64,
+    shear_damping: f64,
+}
+
+/// Views of the track part of a state vector (positions or velocities).
+#[derive(Debug, Clone, Copy)]
+pub struct TrackState<'a> {
+    /// Modal coordinates `q_k` (or `q̇_k`).
+    pub modal: &'a [f64],
+    /// Sleeper displacements `Z_s,j` (or velocities).
+    pub sleepers: &'a [f64],
+    /// Ballast displacements `Z_b,j` (or velocities).
+    pub ballast: &'a [f64],
+}
+
+/// Accelerations of the track degrees of freedom, written by [`ModalTrack::accelerations`].
+#[derive(Debug)]
+pub struct TrackAccelerations<'a> {
+    /// `q̈_k`.
+    pub modal: &'a mut [f64],
+    /// `Z̈_s,j`.
+    pub sleepers: &'a mut [f64],
+    /// `Z̈_b,j`.
+    pub ballast: &'a mut [f64],
+}
+
+/// Scratch memory for [`ModalTrack::accelerations`], allocated once.
+#[derive(Debug, Clone)]
+pub struct TrackWorkspace {
+    /// Rail pad force at each sleeper, N (compression positive).
+    pub railpad_force: Vec<f64>,
+}
+
+impl ModalTrack {
+    /// Builds the modal rail from validated track parameters.
+    pub fn new(p: &TrackParams) -> Self {
+        let n = p.modes;
+        let m = p.sleepers;
+        let length = p.rail_length();
+        let modal_mass = p.rail_mass_per_length() * length / 2.0;
+        let ei = p.bending_stiffness();
+        let modal_stiffness: Vec<f64> = (1..=n)
+            .map(|k| {
+                let beta = k as f64 * std::f64::consts::PI / length;
+                ei * beta.powi(4) * length / 2.0
+            })
+            .collect();
+        let modal_damping = modal_stiffness
+            .iter()
+            .map(|&kk| 2.0 * p.rail_damping_ratio * (kk * modal_mass).sqrt())
+            .collect();
+        let mut delta = vec![0.0; m * n];
+        for j in 1..=m {
+            for k in 1..=n {
+                // Reduce j·k modulo 2(m+1) first so the sine argument stays small and exact.
+                let jk = (j * k) % (2 * (m + 1));
+                delta[(j - 1) * n + (k - 1)] =
+                    (jk as f64 * std::f64::consts::PI / (m as f64 + 1.0)).sin();
+            }
+        }
+        ModalTrack {
+            modes: n,
+            sleepers: m,
+            length,
+            spacing: p.sleeper_spacing,
+            modal_mass,
+            modal_stiffness,
+            modal_damping,
+            delta,
+            layers: SupportLayers {
+                railpad_stiffness: p.railpad_stiffness,
+                railpad_damping: p.railpad_damping,
+                sleeper_mass: p.sleeper_mass,
+                ballast_stiffness: p.ballast_stiffness,
+                ballast_damping: p.ballast_damping,
+                ballast_mass: p.ballast_mass,
+                subgrade_stiffness: p.subgrade_stiffness,
+                subgrade_damping: p.subgrade_damping,
+                shear_stiffness: p.shear_stiffness,
+                shear_damping: p.shear_damping,
+            },
+        }
+    }
+
+    /// A workspace sized for this track.
+    pub fn workspace(&self) -> TrackWorkspace {
+        TrackWorkspace { railpad_force: vec![0.0; self.sleepers] }
+    }
+
+    /// Natural circular frequencies of the unsupported pinned rail,
+    /// `ω_k = (kπ/L)²·sqrt(EI/ρS)`, rad/s.
+    pub fn unsupported_frequencies(&self) -> Vec<f64> {
+        self.modal_stiffness
+            .iter()
+            .map(|k| (k / self.modal_mass).sqrt())
+            .collect()
+    }
+
+    /// Writes `φ_k(x) = sin(kπx/L)` for `k = 1..n` into `shapes`.
+    ///
+    /// One sine and one cosine, then the angle-addition recurrence: the
+    /// rounding error grows only linearly with `k`.
+    pub fn mode_shapes(&self, x: f64, shapes: &mut [f64]) {
+        let theta = std::f64::consts::PI * x / self.length;
+        let (s1, c1) = theta.sin_cos();
+        let (mut s, mut c) = (s1, c1);
+        for shape in shapes.iter_mut().take(self.modes) {
+            *shape = s;
+            let next_s = s * c1 + c * s1;
+            c = c * c1 - s * s1;
+            s = next_s;
+        }
+    }
+
+    /// Rail displacement `z_r(x) = Σ φ_k(x) q_k` given precomputed shapes.
+    #[inline]
+    pub fn displacement_from_shapes(shapes: &[f64], modal: &[f64]) -> f64 {
+        shapes.iter().zip(modal).map(|(a, b)| a * b).sum()
+    }
+
+    /// Rail displacement at `x` (allocates nothing; evaluates the sines directly).
+    pub fn displacement_at(&self, modal: &[f64], x: f64) -> f64 {
+        let theta = std::f64::consts::PI * x / self.length;
+        modal
+            .iter()
+            .enumerate()
+            .map(|(k, q)| ((k as f64 + 1.0) * theta).sin() * q)
+            .sum()
+    }
+
+    /// Rail displacement over sleeper `j` (0-based): `(Δ q)_j`.
+    #[inline]
+    pub fn displacement_at_sleeper(&self, modal: &[f64], j: usize) -> f64 {
+        let row = &self.delta[j * self.modes..(j + 1) * self.modes];
+        row.iter().zip(modal).map(|(a, b)| a * b).sum()
+    }
+
+    /// Rail pad force at sleeper `j` (0-based), N, compression positive.
+    pub fn railpad_force(&self, pos: TrackState<'_>, vel: TrackState<'_>, j: usize) -> f64 {
+        let l = &self.layers;
+        l.railpad_stiffness * (self.displacement_at_sleeper(pos.modal, j) - pos.sleepers[j])
+            + l.railpad_damping * (self.displacement_at_sleeper(vel.modal, j) - vel.sleepers[j])
+    }
+
+    /// Track accelerations (eqs. 13–15 with the erratum of §12) under the
+    /// generalised modal load `modal_load_k = Σ F φ_k(x_F)`.
+    pub fn accelerations(
+        &self,
+        pos: TrackState<'_>,
+        vel: TrackState<'_>,
+        modal_load: &[f64],
+        ws: &mut TrackWorkspace,
+        acc: TrackAccelerations<'_>,
+    ) {
+        let n = self.modes;
+        let m = self.sleepers;
+        let l = &self.layers;
+        for j in 0..m {
+            ws.railpad_force[j] = self.railpad_force(pos, vel, j);
+        }
+        // q̈ = (load − K q − C q̇ − Δᵀ F_pad) / (m_r L/2)
+        for k in 0..n {
+            acc.modal[k] = modal_load[k]
+                - self.modal_stiffness[k] * pos.modal[k]
+                - self.modal_damping[k] * vel.modal[k];
+        }
+        for j in 0..m {
+            let f = ws.railpad_force[j];
+            let row = &self.delta[j * n..(j + 1) * n];
+            for (a, d) in acc.modal.iter_mut().zip(row) {
+                *a -= d * f;
+            }
+        }
+        let inv_mass = 1.0 / self.modal_mass;
+        for a in acc.modal.iter_mut() {
+            *a *= inv_mass;
+        }
+        for j in 0..m {
+            let ballast_force = l.ballast_stiffness * (pos.sleepers[j] - pos.ballast[j])
+                + l.ballast_damping * (vel.sleepers[j] - vel.ballast[j]);
+            acc.sleepers[j] = (ws.railpad_force[j] - ballast_force) / l.sleeper_mass;
+            let shear = |z: &[f64]| {
+                // (K z)_j with K = tridiag(−1, [1, 2, …, 2, 1], −1) (eq. 8)
+                let mut s = 0.0;
+                if j > 0 {
+                    s += z[j] - z[j - 1];
+                }
+                if j + 1 < m {
+                    s += z[j] - z[j + 1];
+                }
+                s
+            };
+            acc.ballast[j] = (ballast_force
+                - l.subgrade_stiffness * pos.ballast[j]
+                - l.subgrade_damping * vel.ballast[j]
+                - l.shear_stiffness * shear(pos.ballast)
+                - l.shear_damping * shear(vel.ballast))
+                / l.ballast_mass;
+        }
+    }
+
+    /// Index of the sleeper (0-based) nearest to `x`.
+    pub fn nearest_sleeper(&self, x: f64) -> usize {
+        let j = (x / self.spacing).round() as i64;
+        (j.clamp(1, self.sleepers as i64) - 1) as usize
+    }
+
+    /// Masses of the track DOFs in state order (modal, sleepers, ballast),
+    /// used to weigh residuals in the static solve.
+    pub fn masses(&self) -> impl Iterator<Item = f64> + '_ {
+        std::iter::repeat_n(self.modal_mass, self.modes)
+            .chain(std::iter::repeat_n(self.layers.sleeper_mass, self.sleepers))
+            .chain(std::iter::repeat_n(self.layers.ballast_mass, self.sleepers))
+    }
+}

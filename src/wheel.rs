@@ -1,0 +1,132 @@
+//! Wheel tread: the radius deficit `e(ψ) = PI(ψ) + LI(ψ)` of an out-of-round
+//! wheel (model.md §4): harmonic out-of-roundness (paper eq. 16) plus any
+//! number of wheel flats, which superpose by addition. Flat lengths follow
+//! paper eqs. 17–19 unless given explicitly.
+
+use crate::params::{Flat, FlatShape, FlatType, WheelDefects};
+use std::f64::consts::PI;
+
+/// Length of a new (sharp) flat of depth `d` on a wheel of radius `r`: `sqrt(8Rd − 4d²)` (eq. 17).
+pub fn new_flat_length(r: f64, d: f64) -> f64 {
+    (8.0 * r * d - 4.0 * d * d).sqrt()
+}
+
+/// Length of a completely rounded flat: `4·sqrt(Rd)` (eq. 18).
+pub fn rounded_flat_length(r: f64, d: f64) -> f64 {
+    4.0 * (r * d).sqrt()
+}
+
+/// Default length of a flat of the given stage (eqs. 17–19; PRF halfway between).
+pub fn default_flat_length(kind: FlatType, r: f64, d: f64) -> f64 {
+    match kind {
+        FlatType::New => new_flat_length(r, d),
+        FlatType::CompletelyRounded => rounded_flat_length(r, d),
+        FlatType::PartiallyRounded => 0.5 * (new_flat_length(r, d) + rounded_flat_length(r, d)),
+    }
+}
+
+/// Maps an angle to (−π, π].
+pub fn wrap_angle(a: f64) -> f64 {
+    let w = a.rem_euclid(2.0 * PI);
+    if w > PI {
+        w - 2.0 * PI
+    } else {
+        w
+    }
+}
+
+/// One flat, reduced to what the profile needs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FlatProfile {
+    /// Depth `d`, m.
+    pub depth: f64,
+    /// Angle the flat spans, `Φ_F`, rad.
+    pub span: f64,
+    /// Centre angle `χ_F`, rad.
+    pub centre: f64,
+    /// Shape of the deficit.
+    pub shape: FlatShape,
+    radius: f64,
+}
+
+impl FlatProfile {
+    /// The flat of `f` on a wheel of radius `radius`.
+    pub fn new(f: &Flat, radius: f64) -> Self {
+        let span = match f.shape {
+            // The chord's extent follows from its depth alone.
+            FlatShape::Chord => 2.0 * ((radius - f.depth) / radius).acos(),
+            _ => f.length.unwrap_or_else(|| default_flat_length(f.kind, radius, f.depth)) / radius,
+        };
+        FlatProfile { depth: f.depth, span, centre: f.position, shape: f.shape, radius }
+    }
+
+    /// Length of the flat along the tread, `R·Φ_F`, m.
+    pub fn length(&self) -> f64 {
+        self.radius * self.span
+    }
+
+    /// Radius deficit at wheel angle `psi`, m (zero outside the flat).
+    pub fn deficit(&self, psi: f64) -> f64 {
+        let u = wrap_angle(psi - self.centre);
+        if u.abs() > 0.5 * self.span {
+            return 0.0;
+        }
+        let d = self.depth;
+        match self.shape {
+            FlatShape::Paper => d * (u * PI / self.span).cos(),
+            FlatShape::Chord => (self.radius - (self.radius - d) / u.cos()).max(0.0),
+            FlatShape::RaisedCosine => 0.5 * d * (1.0 + (2.0 * PI * u / self.span).cos()),
+        }
+    }
+}
+
+/// The tread of one wheel: harmonics and flats ready for evaluation.
+#[derive(Debug, Clone, Default)]
+pub struct WheelTread {
+    harmonics: Vec<(f64, f64, f64)>,
+    flats: Vec<FlatProfile>,
+}
+
+impl WheelTread {
+    /// The tread described by validated `defects` on a wheel of radius `radius`.
+    pub fn new(defects: &WheelDefects, radius: f64) -> Self {
+        WheelTread {
+            harmonics: defects
+                .harmonics
+                .iter()
+                .filter(|h| h.amplitude != 0.0)
+                .map(|h| (h.amplitude, h.order as f64, h.phase))
+                .collect(),
+            flats: defects.flats.iter().map(|f| FlatProfile::new(f, radius)).collect(),
+        }
+    }
+
+    /// Whether the tread is a perfect circle.
+    pub fn is_round(&self) -> bool {
+        self.harmonics.is_empty() && self.flats.is_empty()
+    }
+
+    /// The flats of this wheel.
+    pub fn flats(&self) -> &[FlatProfile] {
+        &self.flats
+    }
+
+    /// Periodic part `PI(ψ) = Σ A sin(f ψ + χ)`, m.
+    pub fn periodic_deficit(&self, psi: f64) -> f64 {
+        self.harmonics.iter().map(|&(a, f, chi)| a * (f * psi + chi).sin()).sum()
+    }
+
+    /// Local part `LI(ψ)`: the sum of all flats, m.
+    pub fn local_deficit(&self, psi: f64) -> f64 {
+        self.flats.iter().map(|f| f.deficit(psi)).sum()
+    }
+
+    /// Total radius deficit `e(ψ)`, m, positive inward.
+    #[inline]
+    pub fn deficit(&self, psi: f64) -> f64 {
+        if self.is_round() {
+            return 0.0;
+        }
+        self.periodic_deficit(psi) + self.local_deficit(psi)
+    }
+}
