@@ -165,9 +165,9 @@ impl Simulation {
             let peak = &mut self.peak;
             let mut edge = None;
             self.rk4.step(&self.system, &mut self.state, h, &mut self.ws, |ws| {
-                for c in 0..wheels {
-                    peak[c] = peak[c].max(ws.contact[c].force);
-                    if ws.contact[c].edge_loaded {
+                for (c, (p, contact)) in peak.iter_mut().zip(&ws.contact).take(wheels).enumerate() {
+                    *p = p.max(contact.force);
+                    if contact.edge_loaded {
                         edge = Some(c);
                     }
                 }

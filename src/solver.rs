@@ -55,8 +55,8 @@ impl Rk4 {
         Self::stage_state(&mut self.stage, y, &self.k3, h);
         system.rhs(&self.stage, &mut self.k4, ws);
         let w = h / 6.0;
-        for i in 0..y.len() {
-            y[i] += w * (self.k1[i] + 2.0 * (self.k2[i] + self.k3[i]) + self.k4[i]);
+        for (i, yi) in y.iter_mut().enumerate() {
+            *yi += w * (self.k1[i] + 2.0 * (self.k2[i] + self.k3[i]) + self.k4[i]);
         }
         self.evaluations += 4;
     }

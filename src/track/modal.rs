@@ -205,10 +205,8 @@ impl ModalTrack {
             ws.railpad_force[j] = self.railpad_force(pos, vel, j);
         }
         // q̈ = (load − K q − C q̇ − Δᵀ F_pad) / (m_r L/2)
-        for k in 0..n {
-            acc.modal[k] = modal_load[k]
-                - self.modal_stiffness[k] * pos.modal[k]
-                - self.modal_damping[k] * vel.modal[k];
+        for (k, a) in acc.modal.iter_mut().enumerate() {
+            *a = modal_load[k] - self.modal_stiffness[k] * pos.modal[k] - self.modal_damping[k] * vel.modal[k];
         }
         for j in 0..m {
             let f = ws.railpad_force[j];
