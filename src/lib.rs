@@ -24,6 +24,7 @@
 pub mod contact;
 pub mod error;
 pub mod params;
+pub mod scenario;
 pub mod simulation;
 pub mod solver;
 pub mod system;
