@@ -23,8 +23,7 @@ impl Scenario {
     /// The shipped default: the paper's case 3, sequence 1 (NFF, PRF, CRF,
     /// 3 mm deep, 105/135/165 mm long at 90°, 210°, 330° on the front wheel), 120 km/h.
     pub fn default_scenario() -> Self {
-        let mut params = Params::default();
-        params.speed = Speed(120.0 / 3.6);
+        let mut params = Params { speed: Speed(120.0 / 3.6), ..Params::default() };
         let flat = |kind, length: f64, deg: f64| Flat {
             kind,
             depth: 3e-3,
