@@ -18,11 +18,14 @@
 //! assert!((out.wheels[0].force_ratio - 1.0).abs() < 0.05);
 //! ```
 
-#![forbid(unsafe_code)]
+#![deny(unsafe_code)]
 #![warn(missing_docs)]
 
 pub mod contact;
 pub mod error;
+#[allow(unsafe_code)]
+pub mod fmi2;
+pub mod outputs;
 pub mod params;
 pub mod scenario;
 pub mod simulation;
@@ -35,4 +38,4 @@ pub mod wheel;
 pub use error::{Error, Result};
 pub use params::Params;
 pub use simulation::{Driver, Simulation, Snapshot};
-pub use system::{Outputs, WheelOutputs};
+pub use outputs::{output_variables, OutputVariable, Outputs, WheelOutputs};

@@ -4,7 +4,8 @@
 use crate::error::{Error, Result};
 use crate::params::Params;
 use crate::solver::Rk4;
-use crate::system::{Outputs, System, Workspace, MAX_WHEELS};
+use crate::outputs::{Outputs, MAX_WHEELS};
+use crate::system::{System, Workspace};
 use serde::{Deserialize, Serialize};
 
 /// What every track model offers its users: advance in time and report the

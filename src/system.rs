@@ -7,6 +7,7 @@
 
 use crate::contact::ContactPatch;
 use crate::error::{Error, Result};
+use crate::outputs::{Outputs, WheelOutputs};
 use crate::params::{Params, VehicleModel};
 use crate::solver::OdeSystem;
 use crate::track::modal::{ModalTrack, TrackAccelerations, TrackState, TrackWorkspace};
@@ -14,8 +15,7 @@ use crate::vehicle::{dof, HalfCar};
 use crate::wheel::WheelTread;
 use nalgebra::{DMatrix, DVector};
 
-/// Most wheels a vehicle has on the modelled rail.
-pub const MAX_WHEELS: usize = 2;
+pub use crate::outputs::MAX_WHEELS;
 
 /// Where each block lives in the state vector.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -452,48 +452,3 @@ fn invert_monotone(f: impl Fn(f64) -> f64, target: f64) -> f64 {
     0.5 * (lo + hi)
 }
 
-/// Outputs of one wheel (model.md §8), named as the FMI variables `wheel[i].*`.
-#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
-pub struct WheelOutputs {
-    /// `wheel[i].contact_force`: total contact force `F_c`, N.
-    pub contact_force: f64,
-    /// `wheel[i].force_ratio`: `F_c / P_w`, –.
-    pub force_ratio: f64,
-    /// `wheel[i].penetration`: largest penetration over the patch, m.
-    pub penetration: f64,
-    /// `wheel[i].in_contact`: whether the wheel carries load.
-    pub in_contact: bool,
-    /// `wheel[i].displacement`: wheel centre `z_w`, m, downward.
-    pub displacement: f64,
-    /// `wheel[i].position`: contact point `x_c`, m.
-    pub position: f64,
-    /// `wheel[i].rail_displacement`: rail displacement under the wheel, m.
-    pub rail_displacement: f64,
-    /// `wheel[i].peak_contact_force`: largest contact force so far, N.
-    pub peak_contact_force: f64,
-}
-
-/// All outputs at one time (model.md §8).
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub struct Outputs {
-    /// Simulated time, s.
-    pub time: f64,
-    /// Distance travelled `s`, m.
-    pub distance: f64,
-    /// How many entries of `wheels` are used.
-    pub wheel_count: usize,
-    /// Per-wheel outputs; wheel 1 is the front wheel (or the moving force).
-    pub wheels: [WheelOutputs; MAX_WHEELS],
-    /// `rail.observed_displacement`: rail displacement at `x_obs`, m.
-    pub rail_observed_displacement: f64,
-    /// `sleeper.observed_displacement`: displacement of the sleeper nearest `x_obs`, m.
-    pub sleeper_observed_displacement: f64,
-    /// `railpad.observed_force`: pad force at the sleeper nearest `x_obs`, N.
-    pub railpad_observed_force: f64,
-    /// `bogie.displacement`: bogie bounce `z_t`, m.
-    pub bogie_displacement: f64,
-    /// `bogie.pitch`: bogie pitch `β_t`, rad.
-    pub bogie_pitch: f64,
-    /// `body.displacement`: car body bounce `z_c`, m.
-    pub body_displacement: f64,
-}

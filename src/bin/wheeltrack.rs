@@ -1,17 +1,48 @@
-//! The `wheeltrack` command-line tool.
-use wheeltrack::{Driver, Params, Simulation};
+//! The `wheeltrack` command-line tool: studies (CSV + SVG), FMU packaging,
+//! benchmark and variable listing.
 
-fn main() {
-    let mut p = Params::moving_force();
-    p.speed = wheeltrack::params::Speed(30.0 / 3.6);
-    let mut sim = Simulation::new(p).expect("valid");
-    let t_end = 8.9 / (30.0 / 3.6);
-    let mut peak: f64 = 0.0;
-    let mut t = 0.0;
-    while t < t_end {
-        t += 1e-3;
-        sim.step_to(t).expect("runs");
-        peak = peak.max(sim.outputs().wheels[0].rail_displacement);
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(name = "wheeltrack", version, about = "Railway wheel-rail-track vertical dynamics with out-of-round wheels")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Package the FMI 2.0 Co-Simulation FMU.
+    Fmu {
+        /// Where to write the FMU.
+        #[arg(long, default_value = "fmu/WheelTrack.fmu")]
+        out: PathBuf,
+        /// The built shared library (default: libwheeltrack.so next to this executable).
+        #[arg(long)]
+        library: Option<PathBuf>,
+    },
+}
+
+fn library_next_to_exe() -> PathBuf {
+    let exe = std::env::current_exe().unwrap_or_else(|_| PathBuf::from("wheeltrack"));
+    exe.parent().map(|d| d.join("libwheeltrack.so")).unwrap_or_else(|| PathBuf::from("libwheeltrack.so"))
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Fmu { out, library } => {
+            let library = library.unwrap_or_else(library_next_to_exe);
+            wheeltrack::fmi2::package::write_fmu(&out, &library).map(|()| println!("wrote {}", out.display()))
+        }
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
     }
-    println!("peak rail displacement under the moving force: {:.4} mm", peak * 1e3);
 }

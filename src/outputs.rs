@@ -1,0 +1,105 @@
+//! Outputs of the model (model.md §8) and the one list of their names,
+//! units and descriptions, shared by CSV files, the FMI variable table and
+//! the documentation.
+
+/// Most wheels a vehicle has on the modelled rail.
+pub const MAX_WHEELS: usize = 2;
+
+/// Outputs of one wheel (model.md §8), named as the FMI variables `wheel[i].*`.
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
+pub struct WheelOutputs {
+    /// `wheel[i].contact_force`: total contact force `F_c`, N.
+    pub contact_force: f64,
+    /// `wheel[i].force_ratio`: `F_c / P_w`, –.
+    pub force_ratio: f64,
+    /// `wheel[i].penetration`: largest penetration over the patch, m.
+    pub penetration: f64,
+    /// `wheel[i].in_contact`: whether the wheel carries load.
+    pub in_contact: bool,
+    /// `wheel[i].displacement`: wheel centre `z_w`, m, downward.
+    pub displacement: f64,
+    /// `wheel[i].position`: contact point `x_c`, m.
+    pub position: f64,
+    /// `wheel[i].rail_displacement`: rail displacement under the wheel, m.
+    pub rail_displacement: f64,
+    /// `wheel[i].peak_contact_force`: largest contact force so far, N.
+    pub peak_contact_force: f64,
+}
+
+/// All outputs at one time (model.md §8).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Outputs {
+    /// Simulated time, s.
+    pub time: f64,
+    /// Distance travelled `s`, m.
+    pub distance: f64,
+    /// How many entries of `wheels` are used.
+    pub wheel_count: usize,
+    /// Per-wheel outputs; wheel 1 is the front wheel (or the moving force).
+    pub wheels: [WheelOutputs; MAX_WHEELS],
+    /// `rail.observed_displacement`: rail displacement at `x_obs`, m.
+    pub rail_observed_displacement: f64,
+    /// `sleeper.observed_displacement`: displacement of the sleeper nearest `x_obs`, m.
+    pub sleeper_observed_displacement: f64,
+    /// `railpad.observed_force`: pad force at the sleeper nearest `x_obs`, N.
+    pub railpad_observed_force: f64,
+    /// `bogie.displacement`: bogie bounce `z_t`, m.
+    pub bogie_displacement: f64,
+    /// `bogie.pitch`: bogie pitch `β_t`, rad.
+    pub bogie_pitch: f64,
+    /// `body.displacement`: car body bounce `z_c`, m.
+    pub body_displacement: f64,
+}
+
+/// One output quantity: its FMI / CSV name, unit, description and how to read it.
+#[derive(Debug, Clone, Copy)]
+pub struct OutputVariable {
+    /// Structured name, e.g. `wheel[1].contact_force`.
+    pub name: &'static str,
+    /// SI unit (empty for dimensionless and Boolean).
+    pub unit: &'static str,
+    /// What it is.
+    pub description: &'static str,
+    /// Whether it is a Boolean (FMI type Boolean, 0/1 in CSV).
+    pub boolean: bool,
+    /// The wheel it belongs to (1-based), 0 for track and vehicle outputs.
+    pub wheel: usize,
+    /// Reads it from the outputs.
+    pub read: fn(&Outputs) -> f64,
+}
+
+macro_rules! wheel_outputs {
+    ($i:literal, $idx:literal) => {
+        [
+            OutputVariable { name: concat!("wheel[", $i, "].contact_force"), unit: "N", description: "total wheel-rail contact force F_c, compression positive", boolean: false, wheel: $i, read: |o| o.wheels[$idx].contact_force },
+            OutputVariable { name: concat!("wheel[", $i, "].force_ratio"), unit: "1", description: "dimensionless contact force F_c / P_w (P_w: static wheel load)", boolean: false, wheel: $i, read: |o| o.wheels[$idx].force_ratio },
+            OutputVariable { name: concat!("wheel[", $i, "].in_contact"), unit: "", description: "true while the wheel carries load (false: loss of contact)", boolean: true, wheel: $i, read: |o| if o.wheels[$idx].in_contact { 1.0 } else { 0.0 } },
+            OutputVariable { name: concat!("wheel[", $i, "].penetration"), unit: "m", description: "largest wheel-rail penetration over the contact patch (negative when separated)", boolean: false, wheel: $i, read: |o| o.wheels[$idx].penetration },
+            OutputVariable { name: concat!("wheel[", $i, "].displacement"), unit: "m", description: "wheel centre displacement z_w, downward positive", boolean: false, wheel: $i, read: |o| o.wheels[$idx].displacement },
+            OutputVariable { name: concat!("wheel[", $i, "].position"), unit: "m", description: "position of the contact point along the rail x_c", boolean: false, wheel: $i, read: |o| o.wheels[$idx].position },
+            OutputVariable { name: concat!("wheel[", $i, "].rail_displacement"), unit: "m", description: "rail displacement under the wheel, downward positive", boolean: false, wheel: $i, read: |o| o.wheels[$idx].rail_displacement },
+            OutputVariable { name: concat!("wheel[", $i, "].peak_contact_force"), unit: "N", description: "largest contact force so far", boolean: false, wheel: $i, read: |o| o.wheels[$idx].peak_contact_force },
+        ]
+    };
+}
+
+const WHEEL1: [OutputVariable; 8] = wheel_outputs!(1, 0);
+const WHEEL2: [OutputVariable; 8] = wheel_outputs!(2, 1);
+const TRACK_AND_VEHICLE: [OutputVariable; 6] = [
+    OutputVariable { name: "rail.observed_displacement", unit: "m", description: "rail displacement at the observation point x_obs, downward positive", boolean: false, wheel: 0, read: |o| o.rail_observed_displacement },
+    OutputVariable { name: "sleeper.observed_displacement", unit: "m", description: "displacement of the sleeper nearest x_obs, downward positive", boolean: false, wheel: 0, read: |o| o.sleeper_observed_displacement },
+    OutputVariable { name: "railpad.observed_force", unit: "N", description: "rail pad force at the sleeper nearest x_obs, compression positive", boolean: false, wheel: 0, read: |o| o.railpad_observed_force },
+    OutputVariable { name: "bogie.displacement", unit: "m", description: "bogie bounce z_t, downward positive", boolean: false, wheel: 0, read: |o| o.bogie_displacement },
+    OutputVariable { name: "bogie.pitch", unit: "rad", description: "bogie pitch beta_t, positive when the front end goes down", boolean: false, wheel: 0, read: |o| o.bogie_pitch },
+    OutputVariable { name: "body.displacement", unit: "m", description: "car body bounce z_c, downward positive", boolean: false, wheel: 0, read: |o| o.body_displacement },
+];
+
+/// Every output, wheel 1 first, then wheel 2, then track and vehicle.
+pub fn output_variables() -> impl Iterator<Item = &'static OutputVariable> {
+    WHEEL1.iter().chain(WHEEL2.iter()).chain(TRACK_AND_VEHICLE.iter())
+}
+
+/// The output with this name.
+pub fn output_variable(name: &str) -> Option<&'static OutputVariable> {
+    output_variables().find(|v| v.name == name)
+}
