@@ -5,6 +5,9 @@
 use crate::error::{Error, Result};
 use serde::{Deserialize, Serialize};
 
+/// `h·ω` allowed for the fastest mode; RK4's stability bound on the imaginary axis is 2√2 ≈ 2.83.
+pub const RK4_STABILITY_MARGIN: f64 = 2.5;
+
 /// Standard gravity, m/s².
 pub const GRAVITY: f64 = 9.81;
 
@@ -270,7 +273,7 @@ pub struct ContactParams {
     pub model: ContactModel,
     /// Hertz constant `G`, m/N^(2/3). Default `None` = `4.57·R^(−0.149)·1e−8` (Zhai, conical tread).
     pub hertz_constant: Option<f64>,
-    /// Number of bedding springs `n_c`. Default 81 (convergence study, README).
+    /// Number of bedding springs `n_c`. Default 161 (V4 and the convergence study, README).
     pub springs: usize,
     /// Bedding half-length `δ_b`, m. Default 0.04 (convergence study, README).
     pub bedding_half_length: f64,
@@ -284,7 +287,7 @@ impl Default for ContactParams {
         ContactParams {
             model: ContactModel::Winkler,
             hertz_constant: None,
-            springs: 81,
+            springs: 161,
             bedding_half_length: 0.04,
             bedding_modulus: None,
         }
@@ -455,13 +458,14 @@ impl WheelDefects {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct SolverParams {
-    /// Internal RK4 step `h`, s. Default 1e-5 (step convergence study, V6).
+    /// Internal RK4 step `h`, s. Default 2e-5 (step convergence study, V6); it
+    /// must also satisfy `h·ω_n ≤ 2.5` for the highest rail mode (RK4 stability).
     pub step: f64,
 }
 
 impl Default for SolverParams {
     fn default() -> Self {
-        SolverParams { step: 1e-5 }
+        SolverParams { step: 2e-5 }
     }
 }
 
@@ -540,6 +544,17 @@ impl Params {
             w.validate(i + 1, radius)?;
         }
         self.solver.validate()?;
+        let h_max = self.largest_stable_step();
+        if self.solver.step > h_max {
+            return Err(Error::invalid(
+                "solver.step",
+                self.solver.step,
+                &format!(
+                    "<= {h_max:.3e} s for track.modes = {}: RK4 needs h·ω_n <= {RK4_STABILITY_MARGIN} for the highest rail mode",
+                    self.track.modes
+                ),
+            ));
+        }
         let v = self.speed.0;
         if !(v.is_finite() && (0.0..=150.0).contains(&v)) {
             return Err(Error::invalid("speed", v, "in [0, 150] m/s (0 to 540 km/h)"));
@@ -571,6 +586,15 @@ impl Params {
             ));
         }
         Ok(())
+    }
+
+    /// Largest RK4 step that keeps the highest rail mode stable,
+    /// `2.5/ω_n` with `ω_n = (nπ/L)²·sqrt(EI/ρS)`, s.
+    pub fn largest_stable_step(&self) -> f64 {
+        let t = &self.track;
+        let beta = t.modes as f64 * std::f64::consts::PI / t.rail_length();
+        let omega = beta * beta * (t.bending_stiffness() / t.rail_mass_per_length()).sqrt();
+        RK4_STABILITY_MARGIN / omega
     }
 
     /// Distance of wheel `i` (0-based) behind the front wheel, m.

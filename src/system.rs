@@ -10,7 +10,7 @@ use crate::error::{Error, Result};
 use crate::outputs::{Outputs, WheelOutputs};
 use crate::params::{Params, VehicleModel};
 use crate::solver::OdeSystem;
-use crate::track::modal::{ModalTrack, TrackAccelerations, TrackState, TrackWorkspace};
+use crate::track::modal::{sin_cos_series, ModalTrack, PatchModeTable, TrackAccelerations, TrackState, TrackWorkspace};
 use crate::vehicle::{dof, HalfCar};
 use crate::wheel::WheelTread;
 use nalgebra::{DMatrix, DVector};
@@ -87,8 +87,50 @@ pub struct Workspace {
     track: TrackWorkspace,
     shapes: Vec<f64>,
     modal_load: Vec<f64>,
+    separable: SeparableWorkspace,
     /// Contact results of the last evaluation.
     pub contact: [WheelContact; MAX_WHEELS],
+}
+
+/// Per-mode scratch of the separable patch evaluation.
+#[derive(Debug, Clone)]
+struct SeparableWorkspace {
+    centre_sin: Vec<f64>,
+    centre_cos: Vec<f64>,
+    q_sin: Vec<f64>,
+    q_cos: Vec<f64>,
+    load_cos: Vec<f64>,
+    load_sin: Vec<f64>,
+}
+
+/// How the rail under a contact patch is evaluated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PatchEvaluation {
+    /// Mode shapes at every patch point: the straightforward reference.
+    Direct,
+    /// Angle addition with tabulated offset factors (default; same result to rounding).
+    Separable,
+}
+
+/// Dot product with four independent partial sums, so it pipelines and vectorises.
+#[inline]
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let tail: f64 = ca.remainder().iter().zip(cb.remainder()).map(|(x, y)| x * y).sum();
+    let mut acc = [0.0f64; 4];
+    for (x, y) in ca.zip(cb) {
+        for ((s, xi), yi) in acc.iter_mut().zip(x).zip(y) {
+            *s += xi * yi;
+        }
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+}
+
+#[inline]
+fn axpy(a: f64, x: &[f64], y: &mut [f64]) {
+    for (yi, xi) in y.iter_mut().zip(x) {
+        *yi += a * xi;
+    }
 }
 
 /// The coupled system built from validated parameters.
@@ -100,6 +142,8 @@ pub struct System {
     pub vehicle: Option<HalfCar>,
     /// The contact points of each wheel.
     pub patch: ContactPatch,
+    patch_table: PatchModeTable,
+    evaluation: PatchEvaluation,
     treads: [WheelTread; MAX_WHEELS],
     wheel_count: usize,
     radius: f64,
@@ -119,7 +163,11 @@ impl System {
         let v = &params.vehicle;
         let half_car = v.model == VehicleModel::HalfCar;
         let radius = v.wheel_radius;
+        let patch = if half_car { ContactPatch::new(&params.contact, radius) } else { ContactPatch::point() };
         System {
+            patch_table: PatchModeTable::new(&track, &patch.offsets),
+            evaluation: PatchEvaluation::Separable,
+            patch,
             layout: Layout {
                 modes: track.modes,
                 sleepers: track.sleepers,
@@ -127,7 +175,6 @@ impl System {
             },
             track,
             vehicle: half_car.then(|| HalfCar::new(v)),
-            patch: if half_car { ContactPatch::new(&params.contact, radius) } else { ContactPatch::point() },
             treads: [
                 WheelTread::new(&params.wheels[0], radius),
                 WheelTread::new(&params.wheels[1], radius),
@@ -144,6 +191,11 @@ impl System {
                 external_force: v.external_force,
             },
         }
+    }
+
+    /// Chooses how the rail under the contact patches is evaluated.
+    pub fn set_patch_evaluation(&mut self, evaluation: PatchEvaluation) {
+        self.evaluation = evaluation;
     }
 
     /// The state layout.
@@ -167,6 +219,14 @@ impl System {
             track: self.track.workspace(),
             shapes: vec![0.0; self.track.modes],
             modal_load: vec![0.0; self.track.modes],
+            separable: SeparableWorkspace {
+                centre_sin: vec![0.0; self.track.modes],
+                centre_cos: vec![0.0; self.track.modes],
+                q_sin: vec![0.0; self.track.modes],
+                q_cos: vec![0.0; self.track.modes],
+                load_cos: vec![0.0; self.track.modes],
+                load_sin: vec![0.0; self.track.modes],
+            },
             contact: [WheelContact::default(); MAX_WHEELS],
         }
     }
@@ -230,23 +290,59 @@ impl System {
         let theta = self.wheel_angle(c, s);
         let tread = &self.treads[c];
         let irregularity = self.inputs.rail_irregularity[c];
+        // Geometry of the wheel at patch point i, everything but the rail.
+        let gap = |i: usize| {
+            let xi = self.patch.offsets[i];
+            z_w - irregularity - self.patch.circle[i] - tread.deficit(theta + xi / self.radius)
+        };
         let mut total = 0.0;
         let mut deepest = f64::NEG_INFINITY;
         let last = self.patch.len() - 1;
         let mut edge_loaded = false;
-        for (i, (&xi, &circle)) in self.patch.offsets.iter().zip(&self.patch.circle).enumerate() {
-            self.track.mode_shapes(x_c + xi, &mut ws.shapes);
-            let z_r = ModalTrack::displacement_from_shapes(&ws.shapes, modal);
-            let delta = z_w - z_r - irregularity - circle - tread.deficit(theta + xi / self.radius);
+        let mut record = |i: usize, delta: f64, f: f64| {
             deepest = deepest.max(delta);
-            let f = self.patch.law.force(delta);
             if f > 0.0 {
                 total += f;
-                for (l, phi) in ws.modal_load.iter_mut().zip(&ws.shapes) {
-                    *l += f * phi;
+                edge_loaded |= last > 0 && (i == 0 || i == last);
+            }
+        };
+        match self.evaluation {
+            PatchEvaluation::Direct => {
+                for (i, &xi) in self.patch.offsets.iter().enumerate() {
+                    self.track.mode_shapes(x_c + xi, &mut ws.shapes);
+                    let delta = gap(i) - ModalTrack::displacement_from_shapes(&ws.shapes, modal);
+                    let f = self.patch.law.force(delta);
+                    record(i, delta, f);
+                    if f > 0.0 {
+                        for (l, phi) in ws.modal_load.iter_mut().zip(&ws.shapes) {
+                            *l += f * phi;
+                        }
+                    }
                 }
-                if last > 0 && (i == 0 || i == last) {
-                    edge_loaded = true;
+            }
+            PatchEvaluation::Separable => {
+                // z_r(x_c+ξ_i) = Σ_k (q_k S_k) cos_ik + (q_k C_k) sin_ik with S_k, C_k at x_c.
+                let sep = &mut ws.separable;
+                sin_cos_series(x_c, self.track.length, &mut sep.centre_sin, &mut sep.centre_cos);
+                for k in 0..lay.modes {
+                    sep.q_sin[k] = modal[k] * sep.centre_sin[k];
+                    sep.q_cos[k] = modal[k] * sep.centre_cos[k];
+                }
+                sep.load_cos.fill(0.0);
+                sep.load_sin.fill(0.0);
+                for i in 0..self.patch.len() {
+                    let (cos_row, sin_row) = self.patch_table.row(i);
+                    let z_r = dot(&sep.q_sin, cos_row) + dot(&sep.q_cos, sin_row);
+                    let delta = gap(i) - z_r;
+                    let f = self.patch.law.force(delta);
+                    record(i, delta, f);
+                    if f > 0.0 {
+                        axpy(f, cos_row, &mut sep.load_cos);
+                        axpy(f, sin_row, &mut sep.load_sin);
+                    }
+                }
+                for k in 0..lay.modes {
+                    ws.modal_load[k] += sep.centre_sin[k] * sep.load_cos[k] + sep.centre_cos[k] * sep.load_sin[k];
                 }
             }
         }

@@ -143,19 +143,9 @@ impl ModalTrack {
     }
 
     /// Writes `φ_k(x) = sin(kπx/L)` for `k = 1..n` into `shapes`.
-    ///
-    /// One sine and one cosine, then the angle-addition recurrence: the
-    /// rounding error grows only linearly with `k`.
     pub fn mode_shapes(&self, x: f64, shapes: &mut [f64]) {
-        let theta = std::f64::consts::PI * x / self.length;
-        let (s1, c1) = theta.sin_cos();
-        let (mut s, mut c) = (s1, c1);
-        for shape in shapes.iter_mut().take(self.modes) {
-            *shape = s;
-            let next_s = s * c1 + c * s1;
-            c = c * c1 - s * s1;
-            s = next_s;
-        }
+        let n = self.modes.min(shapes.len());
+        for_each_mode(x, self.length, n, |k, s, _| shapes[k] = s);
     }
 
     /// Rail displacement `z_r(x) = Σ φ_k(x) q_k` given precomputed shapes.
@@ -255,5 +245,68 @@ impl ModalTrack {
         std::iter::repeat_n(self.modal_mass, self.modes)
             .chain(std::iter::repeat_n(self.layers.sleeper_mass, self.sleepers))
             .chain(std::iter::repeat_n(self.layers.ballast_mass, self.sleepers))
+    }
+}
+
+/// Mode shapes at the points `x_c + ξ_i` of a contact patch that moves with
+/// the wheel, without a sine per point and mode: by angle addition
+/// `sin(kπ(x_c+ξ)/L) = sin(kπx_c/L)·cos(kπξ/L) + cos(kπx_c/L)·sin(kπξ/L)`,
+/// where the `ξ` factors are tabulated once and the `x_c` factors are computed
+/// once per wheel and evaluation.
+#[derive(Debug, Clone)]
+pub struct PatchModeTable {
+    modes: usize,
+    cos: Vec<f64>,
+    sin: Vec<f64>,
+}
+
+impl PatchModeTable {
+    /// Tabulates `cos(kπξ_i/L)` and `sin(kπξ_i/L)` for every offset and mode.
+    pub fn new(track: &ModalTrack, offsets: &[f64]) -> Self {
+        let n = track.modes;
+        let mut cos = Vec::with_capacity(offsets.len() * n);
+        let mut sin = Vec::with_capacity(offsets.len() * n);
+        for &xi in offsets {
+            let theta = std::f64::consts::PI * xi / track.length;
+            for k in 1..=n {
+                let (s, c) = (k as f64 * theta).sin_cos();
+                sin.push(s);
+                cos.push(c);
+            }
+        }
+        PatchModeTable { modes: n, cos, sin }
+    }
+
+    /// `(cos(kπξ_i/L), sin(kπξ_i/L))` for `k = 1..n` at offset `i`.
+    #[inline]
+    pub fn row(&self, i: usize) -> (&[f64], &[f64]) {
+        let r = i * self.modes..(i + 1) * self.modes;
+        (&self.cos[r.clone()], &self.sin[r])
+    }
+}
+
+/// Writes `sin(kπx/L)` and `cos(kπx/L)` for `k = 1..n` (`n` = slice length).
+pub fn sin_cos_series(x: f64, length: f64, sin: &mut [f64], cos: &mut [f64]) {
+    let n = sin.len().min(cos.len());
+    for_each_mode(x, length, n, |k, s, c| {
+        sin[k] = s;
+        cos[k] = c;
+    });
+}
+
+/// Calls `each(k − 1, sin(kθ), cos(kθ))` for `k = 1..=count`, `θ = πx/L`.
+///
+/// One sine and one cosine, then the angle-addition recurrence, whose
+/// rounding error grows only linearly with `k`.
+#[inline]
+fn for_each_mode(x: f64, length: f64, count: usize, mut each: impl FnMut(usize, f64, f64)) {
+    let theta = std::f64::consts::PI * x / length;
+    let (s1, c1) = theta.sin_cos();
+    let (mut s, mut c) = (s1, c1);
+    for k in 0..count {
+        each(k, s, c);
+        let next_s = s * c1 + c * s1;
+        c = c * c1 - s * s1;
+        s = next_s;
     }
 }
