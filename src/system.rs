@@ -103,6 +103,48 @@ struct SeparableWorkspace {
     load_sin: Vec<f64>,
 }
 
+impl SeparableWorkspace {
+    /// Mode factors at the patch centre `x_c`: `S_k = sin(kπx_c/L)`, `C_k = cos(kπx_c/L)`,
+    /// and the products `q_k S_k`, `q_k C_k`; clears the force sums.
+    fn prepare(&mut self, x_c: f64, length: f64, modal: &[f64]) {
+        sin_cos_series(x_c, length, &mut self.centre_sin, &mut self.centre_cos);
+        for (((qs, qc), &q), (&s, &c)) in self
+            .q_sin
+            .iter_mut()
+            .zip(self.q_cos.iter_mut())
+            .zip(modal)
+            .zip(self.centre_sin.iter().zip(&self.centre_cos))
+        {
+            *qs = q * s;
+            *qc = q * c;
+        }
+        self.load_cos.fill(0.0);
+        self.load_sin.fill(0.0);
+    }
+
+    /// `z_r(x_c + ξ_i) = Σ_k (q_k S_k) cos(kπξ_i/L) + (q_k C_k) sin(kπξ_i/L)`.
+    #[inline]
+    fn rail_displacement(&self, (cos_row, sin_row): (&[f64], &[f64])) -> f64 {
+        dot(&self.q_sin, cos_row) + dot(&self.q_cos, sin_row)
+    }
+
+    /// Adds a spring force `f` acting at offset row `(cos_row, sin_row)`.
+    #[inline]
+    fn add_force(&mut self, (cos_row, sin_row): (&[f64], &[f64]), f: f64) {
+        axpy(f, cos_row, &mut self.load_cos);
+        axpy(f, sin_row, &mut self.load_sin);
+    }
+
+    /// Adds the generalised load `Σ_i F_i φ_k(x_c + ξ_i)` of the recorded forces.
+    fn add_modal_load(&self, modal_load: &mut [f64]) {
+        for (l, ((&s, &c), (&fc, &fs))) in modal_load.iter_mut().zip(
+            self.centre_sin.iter().zip(&self.centre_cos).zip(self.load_cos.iter().zip(&self.load_sin)),
+        ) {
+            *l += s * fc + c * fs;
+        }
+    }
+}
+
 /// How the rail under a contact patch is evaluated.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum PatchEvaluation {
@@ -321,29 +363,18 @@ impl System {
                 }
             }
             PatchEvaluation::Separable => {
-                // z_r(x_c+ξ_i) = Σ_k (q_k S_k) cos_ik + (q_k C_k) sin_ik with S_k, C_k at x_c.
                 let sep = &mut ws.separable;
-                sin_cos_series(x_c, self.track.length, &mut sep.centre_sin, &mut sep.centre_cos);
-                for k in 0..lay.modes {
-                    sep.q_sin[k] = modal[k] * sep.centre_sin[k];
-                    sep.q_cos[k] = modal[k] * sep.centre_cos[k];
-                }
-                sep.load_cos.fill(0.0);
-                sep.load_sin.fill(0.0);
+                sep.prepare(x_c, self.track.length, modal);
                 for i in 0..self.patch.len() {
-                    let (cos_row, sin_row) = self.patch_table.row(i);
-                    let z_r = dot(&sep.q_sin, cos_row) + dot(&sep.q_cos, sin_row);
-                    let delta = gap(i) - z_r;
+                    let row = self.patch_table.row(i);
+                    let delta = gap(i) - sep.rail_displacement(row);
                     let f = self.patch.law.force(delta);
                     record(i, delta, f);
                     if f > 0.0 {
-                        axpy(f, cos_row, &mut sep.load_cos);
-                        axpy(f, sin_row, &mut sep.load_sin);
+                        sep.add_force(row, f);
                     }
                 }
-                for k in 0..lay.modes {
-                    ws.modal_load[k] += sep.centre_sin[k] * sep.load_cos[k] + sep.centre_cos[k] * sep.load_sin[k];
-                }
+                sep.add_modal_load(&mut ws.modal_load);
             }
         }
         ws.contact[c] = WheelContact { force: total, penetration: deepest, edge_loaded };
