@@ -82,6 +82,12 @@ impl Simulation {
         &self.params
     }
 
+    /// Chooses how the rail under the contact patches is evaluated: the
+    /// default expansion, or the direct reference evaluation.
+    pub fn set_patch_evaluation(&mut self, evaluation: crate::system::PatchEvaluation) {
+        self.system.set_patch_evaluation(evaluation);
+    }
+
     /// The coupled system.
     pub fn system(&self) -> &System {
         &self.system

@@ -10,9 +10,9 @@ use crate::error::{Error, Result};
 use crate::outputs::{Outputs, WheelOutputs};
 use crate::params::{Params, VehicleModel};
 use crate::solver::OdeSystem;
-use crate::track::modal::{sin_cos_series, ModalTrack, PatchModeTable, TrackAccelerations, TrackState, TrackWorkspace};
+use crate::track::modal::{ModalTrack, PatchExpansion, PatchScratch, TrackAccelerations, TrackState, TrackWorkspace};
 use crate::vehicle::{dof, HalfCar};
-use crate::wheel::WheelTread;
+use crate::wheel::{PatchTread, WheelTread};
 use nalgebra::{DMatrix, DVector};
 
 pub use crate::outputs::MAX_WHEELS;
@@ -75,7 +75,8 @@ pub struct Inputs {
 pub struct WheelContact {
     /// Total contact force `F_c`, N.
     pub force: f64,
-    /// Largest penetration over the patch, m (negative when separated).
+    /// Largest penetration over the evaluated patch points, m (negative when
+    /// separated); exact over the whole patch only after an exhaustive evaluation.
     pub penetration: f64,
     /// Whether an outermost bedding spring carries load (the bedding is too short).
     pub edge_loaded: bool,
@@ -87,62 +88,14 @@ pub struct Workspace {
     track: TrackWorkspace,
     shapes: Vec<f64>,
     modal_load: Vec<f64>,
-    separable: SeparableWorkspace,
+    patch: Option<PatchScratch>,
+    deficits: Vec<f64>,
+    rail: Vec<f64>,
+    /// Evaluate every patch point, so that `contact[c].penetration` is exact
+    /// even where no spring is in contact (set while computing outputs).
+    exhaustive: bool,
     /// Contact results of the last evaluation.
     pub contact: [WheelContact; MAX_WHEELS],
-}
-
-/// Per-mode scratch of the separable patch evaluation.
-#[derive(Debug, Clone)]
-struct SeparableWorkspace {
-    centre_sin: Vec<f64>,
-    centre_cos: Vec<f64>,
-    q_sin: Vec<f64>,
-    q_cos: Vec<f64>,
-    load_cos: Vec<f64>,
-    load_sin: Vec<f64>,
-}
-
-impl SeparableWorkspace {
-    /// Mode factors at the patch centre `x_c`: `S_k = sin(kπx_c/L)`, `C_k = cos(kπx_c/L)`,
-    /// and the products `q_k S_k`, `q_k C_k`; clears the force sums.
-    fn prepare(&mut self, x_c: f64, length: f64, modal: &[f64]) {
-        sin_cos_series(x_c, length, &mut self.centre_sin, &mut self.centre_cos);
-        for (((qs, qc), &q), (&s, &c)) in self
-            .q_sin
-            .iter_mut()
-            .zip(self.q_cos.iter_mut())
-            .zip(modal)
-            .zip(self.centre_sin.iter().zip(&self.centre_cos))
-        {
-            *qs = q * s;
-            *qc = q * c;
-        }
-        self.load_cos.fill(0.0);
-        self.load_sin.fill(0.0);
-    }
-
-    /// `z_r(x_c + ξ_i) = Σ_k (q_k S_k) cos(kπξ_i/L) + (q_k C_k) sin(kπξ_i/L)`.
-    #[inline]
-    fn rail_displacement(&self, (cos_row, sin_row): (&[f64], &[f64])) -> f64 {
-        dot(&self.q_sin, cos_row) + dot(&self.q_cos, sin_row)
-    }
-
-    /// Adds a spring force `f` acting at offset row `(cos_row, sin_row)`.
-    #[inline]
-    fn add_force(&mut self, (cos_row, sin_row): (&[f64], &[f64]), f: f64) {
-        axpy(f, cos_row, &mut self.load_cos);
-        axpy(f, sin_row, &mut self.load_sin);
-    }
-
-    /// Adds the generalised load `Σ_i F_i φ_k(x_c + ξ_i)` of the recorded forces.
-    fn add_modal_load(&self, modal_load: &mut [f64]) {
-        for (l, ((&s, &c), (&fc, &fs))) in modal_load.iter_mut().zip(
-            self.centre_sin.iter().zip(&self.centre_cos).zip(self.load_cos.iter().zip(&self.load_sin)),
-        ) {
-            *l += s * fc + c * fs;
-        }
-    }
 }
 
 /// How the rail under a contact patch is evaluated.
@@ -150,29 +103,9 @@ impl SeparableWorkspace {
 pub enum PatchEvaluation {
     /// Mode shapes at every patch point: the straightforward reference.
     Direct,
-    /// Angle addition with tabulated offset factors (default; same result to rounding).
-    Separable,
-}
-
-/// Dot product with four independent partial sums, so it pipelines and vectorises.
-#[inline]
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
-    let tail: f64 = ca.remainder().iter().zip(cb.remainder()).map(|(x, y)| x * y).sum();
-    let mut acc = [0.0f64; 4];
-    for (x, y) in ca.zip(cb) {
-        for ((s, xi), yi) in acc.iter_mut().zip(x).zip(y) {
-            *s += xi * yi;
-        }
-    }
-    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
-}
-
-#[inline]
-fn axpy(a: f64, x: &[f64], y: &mut [f64]) {
-    for (yi, xi) in y.iter_mut().zip(x) {
-        *yi += a * xi;
-    }
+    /// Taylor expansion of the rail about the patch centre ([`PatchExpansion`]);
+    /// the default, equal to the direct evaluation to rounding.
+    Expanded,
 }
 
 /// The coupled system built from validated parameters.
@@ -184,7 +117,10 @@ pub struct System {
     pub vehicle: Option<HalfCar>,
     /// The contact points of each wheel.
     pub patch: ContactPatch,
-    patch_table: PatchModeTable,
+    expansion: Option<PatchExpansion>,
+    /// Patch offsets divided by the half-length, for the expansion.
+    patch_normalised: Vec<f64>,
+    patch_treads: [PatchTread; MAX_WHEELS],
     evaluation: PatchEvaluation,
     treads: [WheelTread; MAX_WHEELS],
     wheel_count: usize,
@@ -206,9 +142,18 @@ impl System {
         let half_car = v.model == VehicleModel::HalfCar;
         let radius = v.wheel_radius;
         let patch = if half_car { ContactPatch::new(&params.contact, radius) } else { ContactPatch::point() };
+        let treads = [WheelTread::new(&params.wheels[0], radius), WheelTread::new(&params.wheels[1], radius)];
+        let half_length = patch.offsets.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let expansion = if half_length > 0.0 { PatchExpansion::new(&track, half_length) } else { None };
         System {
-            patch_table: PatchModeTable::new(&track, &patch.offsets),
-            evaluation: PatchEvaluation::Separable,
+            patch_treads: [
+                PatchTread::new(&treads[0], &patch.offsets, radius),
+                PatchTread::new(&treads[1], &patch.offsets, radius),
+            ],
+            evaluation: if expansion.is_some() { PatchEvaluation::Expanded } else { PatchEvaluation::Direct },
+            patch_normalised: expansion.as_ref().map(|e| e.normalised(&patch.offsets)).unwrap_or_default(),
+            expansion,
+            treads,
             patch,
             layout: Layout {
                 modes: track.modes,
@@ -217,10 +162,6 @@ impl System {
             },
             track,
             vehicle: half_car.then(|| HalfCar::new(v)),
-            treads: [
-                WheelTread::new(&params.wheels[0], radius),
-                WheelTread::new(&params.wheels[1], radius),
-            ],
             wheel_count: v.wheel_count(),
             radius,
             start_position: v.start_position(&params.track),
@@ -235,9 +176,10 @@ impl System {
         }
     }
 
-    /// Chooses how the rail under the contact patches is evaluated.
+    /// Chooses how the rail under the contact patches is evaluated; the
+    /// expansion is used only where it was built (a patch of finite length).
     pub fn set_patch_evaluation(&mut self, evaluation: PatchEvaluation) {
-        self.evaluation = evaluation;
+        self.evaluation = if self.expansion.is_some() { evaluation } else { PatchEvaluation::Direct };
     }
 
     /// The state layout.
@@ -261,14 +203,10 @@ impl System {
             track: self.track.workspace(),
             shapes: vec![0.0; self.track.modes],
             modal_load: vec![0.0; self.track.modes],
-            separable: SeparableWorkspace {
-                centre_sin: vec![0.0; self.track.modes],
-                centre_cos: vec![0.0; self.track.modes],
-                q_sin: vec![0.0; self.track.modes],
-                q_cos: vec![0.0; self.track.modes],
-                load_cos: vec![0.0; self.track.modes],
-                load_sin: vec![0.0; self.track.modes],
-            },
+            patch: self.expansion.as_ref().map(PatchExpansion::scratch),
+            deficits: vec![0.0; self.patch.len()],
+            rail: vec![0.0; self.patch.len()],
+            exhaustive: false,
             contact: [WheelContact::default(); MAX_WHEELS],
         }
     }
@@ -329,14 +267,9 @@ impl System {
             return;
         };
         let z_w = y[lay.vehicle_start() + dof::WHEEL + c];
-        let theta = self.wheel_angle(c, s);
-        let tread = &self.treads[c];
-        let irregularity = self.inputs.rail_irregularity[c];
-        // Geometry of the wheel at patch point i, everything but the rail.
-        let gap = |i: usize| {
-            let xi = self.patch.offsets[i];
-            z_w - irregularity - self.patch.circle[i] - tread.deficit(theta + xi / self.radius)
-        };
+        // Everything in the penetration but the rail: δ_i = base_i − z_r(x_c + ξ_i).
+        self.patch_treads[c].deficits(self.wheel_angle(c, s), &mut ws.deficits);
+        let approach = z_w - self.inputs.rail_irregularity[c];
         let mut total = 0.0;
         let mut deepest = f64::NEG_INFINITY;
         let last = self.patch.len() - 1;
@@ -348,11 +281,38 @@ impl System {
                 edge_loaded |= last > 0 && (i == 0 || i == last);
             }
         };
-        match self.evaluation {
-            PatchEvaluation::Direct => {
-                for (i, &xi) in self.patch.offsets.iter().enumerate() {
+        match (self.evaluation, &self.expansion, &mut ws.patch) {
+            (PatchEvaluation::Expanded, Some(expansion), Some(scratch)) => {
+                expansion.prepare(x_c, self.track.length, modal, scratch);
+                // Only springs whose penetration can be positive for some rail
+                // shape within the bound need the rail: the others carry nothing.
+                let reach = approach - PatchExpansion::centre_displacement(scratch)
+                    + expansion.variation_bound(scratch, modal);
+                let candidate = |i: usize| ws.exhaustive || reach - self.patch.circle[i] - ws.deficits[i] > 0.0;
+                let first = (0..=last).find(|&i| candidate(i));
+                if let Some(first) = first {
+                    let end = (first..=last).rev().find(|&i| candidate(i)).map_or(first + 1, |i| i + 1);
+                    let range = first..end;
+                    PatchExpansion::rail_displacements(
+                        scratch,
+                        &self.patch_normalised[range.clone()],
+                        &mut ws.rail[range.clone()],
+                    );
+                    for i in range.clone() {
+                        let delta = approach - self.patch.circle[i] - ws.deficits[i] - ws.rail[i];
+                        let f = self.patch.law.force(delta);
+                        record(i, delta, f);
+                        ws.rail[i] = f; // the rail values are used up: keep the forces there
+                    }
+                    PatchExpansion::add_forces(scratch, &self.patch_normalised[range.clone()], &mut ws.rail[range]);
+                }
+                expansion.add_modal_load(scratch, &mut ws.modal_load);
+            }
+            _ => {
+                let points = self.patch.offsets.iter().zip(&self.patch.circle).zip(&ws.deficits).enumerate();
+                for (i, ((&xi, &circle), &deficit)) in points {
                     self.track.mode_shapes(x_c + xi, &mut ws.shapes);
-                    let delta = gap(i) - ModalTrack::displacement_from_shapes(&ws.shapes, modal);
+                    let delta = approach - circle - deficit - ModalTrack::displacement_from_shapes(&ws.shapes, modal);
                     let f = self.patch.law.force(delta);
                     record(i, delta, f);
                     if f > 0.0 {
@@ -361,20 +321,6 @@ impl System {
                         }
                     }
                 }
-            }
-            PatchEvaluation::Separable => {
-                let sep = &mut ws.separable;
-                sep.prepare(x_c, self.track.length, modal);
-                for i in 0..self.patch.len() {
-                    let row = self.patch_table.row(i);
-                    let delta = gap(i) - sep.rail_displacement(row);
-                    let f = self.patch.law.force(delta);
-                    record(i, delta, f);
-                    if f > 0.0 {
-                        sep.add_force(row, f);
-                    }
-                }
-                sep.add_modal_load(&mut ws.modal_load);
             }
         }
         ws.contact[c] = WheelContact { force: total, penetration: deepest, edge_loaded };
@@ -472,7 +418,9 @@ impl System {
     /// Outputs at state `y` (model.md §8); `peak` is the peak contact force so far.
     pub fn outputs(&self, t: f64, y: &[f64], ws: &mut Workspace, observation_point: f64, peak: [f64; MAX_WHEELS]) -> Outputs {
         let mut dy = vec![0.0; y.len()];
+        ws.exhaustive = true;
         self.rhs(y, &mut dy, ws);
+        ws.exhaustive = false;
         let lay = self.layout;
         let np = lay.positions();
         let s = y[lay.distance()];

@@ -67,7 +67,12 @@ impl FlatProfile {
 
     /// Radius deficit at wheel angle `psi`, m (zero outside the flat).
     pub fn deficit(&self, psi: f64) -> f64 {
-        let u = wrap_angle(psi - self.centre);
+        self.deficit_at(wrap_angle(psi - self.centre))
+    }
+
+    /// Radius deficit at angle `u` from the flat's centre, `u` already in (−π, π], m.
+    #[inline]
+    pub fn deficit_at(&self, u: f64) -> f64 {
         if u.abs() > 0.5 * self.span {
             return 0.0;
         }
@@ -128,5 +133,82 @@ impl WheelTread {
             return 0.0;
         }
         self.periodic_deficit(psi) + self.local_deficit(psi)
+    }
+}
+
+/// The tread deficit at the points of a contact patch, `e(θ + ξ_i/R)` for
+/// every spring `i`, evaluated together: harmonics by angle addition with
+/// tabulated `cos/sin(f ξ_i/R)`, flats only when they are near the patch.
+#[derive(Debug, Clone)]
+pub struct PatchTread {
+    /// `(A, f, χ)` of each harmonic.
+    harmonics: Vec<(f64, f64, f64)>,
+    /// `cos(f ξ_i/R)`, row per harmonic.
+    harmonic_cos: Vec<f64>,
+    /// `sin(f ξ_i/R)`, row per harmonic.
+    harmonic_sin: Vec<f64>,
+    flats: Vec<FlatProfile>,
+    /// `ξ_i/R`.
+    angles: Vec<f64>,
+    half_angle: f64,
+}
+
+impl PatchTread {
+    /// The patch view of `tread` for springs at `offsets` on a wheel of radius `radius`.
+    pub fn new(tread: &WheelTread, offsets: &[f64], radius: f64) -> Self {
+        let angles: Vec<f64> = offsets.iter().map(|xi| xi / radius).collect();
+        let mut harmonic_cos = Vec::with_capacity(tread.harmonics.len() * angles.len());
+        let mut harmonic_sin = Vec::with_capacity(tread.harmonics.len() * angles.len());
+        for &(_, f, _) in &tread.harmonics {
+            for a in &angles {
+                let (s, c) = (f * a).sin_cos();
+                harmonic_sin.push(s);
+                harmonic_cos.push(c);
+            }
+        }
+        PatchTread {
+            harmonics: tread.harmonics.clone(),
+            harmonic_cos,
+            harmonic_sin,
+            flats: tread.flats.clone(),
+            half_angle: angles.iter().fold(0.0f64, |m, a| m.max(a.abs())),
+            angles,
+        }
+    }
+
+    /// Whether the tread is round (every deficit is zero).
+    pub fn is_round(&self) -> bool {
+        self.harmonics.is_empty() && self.flats.is_empty()
+    }
+
+    /// Writes `e(θ + ξ_i/R)` for every patch point into `out`.
+    pub fn deficits(&self, theta: f64, out: &mut [f64]) {
+        out.fill(0.0);
+        let n = self.angles.len();
+        for (h, &(a, f, chi)) in self.harmonics.iter().enumerate() {
+            // A sin(fθ + χ + fξ/R) = A sin(fθ+χ) cos(fξ/R) + A cos(fθ+χ) sin(fξ/R)
+            let (s, c) = (f * theta + chi).sin_cos();
+            let (cs, sn) = (&self.harmonic_cos[h * n..(h + 1) * n], &self.harmonic_sin[h * n..(h + 1) * n]);
+            for ((o, &ci), &si) in out.iter_mut().zip(cs).zip(sn) {
+                *o += a * (s * ci + c * si);
+            }
+        }
+        for flat in &self.flats {
+            let u_centre = wrap_angle(theta - flat.centre);
+            let reach = 0.5 * flat.span + self.half_angle;
+            if u_centre.abs() > reach {
+                continue; // the flat is nowhere under the patch
+            }
+            if reach + self.half_angle < PI {
+                for (o, &a) in out.iter_mut().zip(&self.angles) {
+                    *o += flat.deficit_at(u_centre + a);
+                }
+            } else {
+                // A flat spanning almost the whole wheel: wrap every point.
+                for (o, &a) in out.iter_mut().zip(&self.angles) {
+                    *o += flat.deficit(theta + a);
+                }
+            }
+        }
     }
 }

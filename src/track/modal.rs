@@ -167,8 +167,7 @@ impl ModalTrack {
     /// Rail displacement over sleeper `j` (0-based): `(Δ q)_j`.
     #[inline]
     pub fn displacement_at_sleeper(&self, modal: &[f64], j: usize) -> f64 {
-        let row = &self.delta[j * self.modes..(j + 1) * self.modes];
-        row.iter().zip(modal).map(|(a, b)| a * b).sum()
+        dot(&self.delta[j * self.modes..(j + 1) * self.modes], modal)
     }
 
     /// Rail pad force at sleeper `j` (0-based), N, compression positive.
@@ -191,8 +190,10 @@ impl ModalTrack {
         let n = self.modes;
         let m = self.sleepers;
         let l = &self.layers;
-        for j in 0..m {
-            ws.railpad_force[j] = self.railpad_force(pos, vel, j);
+        for (j, f) in ws.railpad_force.iter_mut().enumerate() {
+            let row = &self.delta[j * n..(j + 1) * n];
+            let (z, v) = dot2(row, pos.modal, vel.modal);
+            *f = l.railpad_stiffness * (z - pos.sleepers[j]) + l.railpad_damping * (v - vel.sleepers[j]);
         }
         // q̈ = (load − K q − C q̇ − Δᵀ F_pad) / (m_r L/2)
         for (k, a) in acc.modal.iter_mut().enumerate() {
@@ -248,41 +249,221 @@ impl ModalTrack {
     }
 }
 
-/// Mode shapes at the points `x_c + ξ_i` of a contact patch that moves with
-/// the wheel, without a sine per point and mode: by angle addition
-/// `sin(kπ(x_c+ξ)/L) = sin(kπx_c/L)·cos(kπξ/L) + cos(kπx_c/L)·sin(kπξ/L)`,
-/// where the `ξ` factors are tabulated once and the `x_c` factors are computed
-/// once per wheel and evaluation.
+/// The rail under a contact patch that moves with the wheel, as a Taylor
+/// polynomial in the offset `ξ` from the patch centre `x_c`:
+///
+/// `z_r(x_c + ξ) = Σ_k q_k sin(β_k x_c + β_k ξ) = Σ_p c_p u^p`, `u = ξ/δ`, `β_k = kπ/L`,
+/// `c_p = Σ_k q_k (β_k δ)^p/p! · sin(β_k x_c + pπ/2)`.
+///
+/// The same expansion distributes the spring forces back onto the modes
+/// through their moments `μ_p = Σ_i F_i u_i^p`. The order `P` is chosen so
+/// that the series remainder `(β_n δ)^(P+1)/(P+1)!` is below [`PatchExpansion::TOLERANCE`],
+/// so the result equals the direct evaluation to rounding, at a cost of
+/// `O((P+1)·n)` per patch instead of `O(n_c·n)`.
 #[derive(Debug, Clone)]
-pub struct PatchModeTable {
+pub struct PatchExpansion {
     modes: usize,
-    cos: Vec<f64>,
-    sin: Vec<f64>,
+    order: usize,
+    half_length: f64,
+    /// `(β_k δ)^p / p!`, row `p`, column `k`.
+    weights: Vec<f64>,
 }
 
-impl PatchModeTable {
-    /// Tabulates `cos(kπξ_i/L)` and `sin(kπξ_i/L)` for every offset and mode.
-    pub fn new(track: &ModalTrack, offsets: &[f64]) -> Self {
+/// Per-evaluation scratch of a [`PatchExpansion`], sized once.
+#[derive(Debug, Clone)]
+pub struct PatchScratch {
+    centre_sin: Vec<f64>,
+    centre_cos: Vec<f64>,
+    q_sin: Vec<f64>,
+    q_cos: Vec<f64>,
+    /// Polynomial coefficients `c_p` of the rail displacement.
+    coefficients: Vec<f64>,
+    /// Force moments `μ_p`.
+    moments: Vec<f64>,
+}
+
+impl PatchExpansion {
+    /// Largest neglected term of the series, relative to `Σ|q_k|`.
+    pub const TOLERANCE: f64 = 1e-12;
+    /// Above this order the patch is too long for the expansion to pay.
+    pub const MAX_ORDER: usize = 40;
+
+    /// The expansion for patch points within `±half_length` of the centre, or
+    /// `None` when it would need more than [`Self::MAX_ORDER`] terms.
+    pub fn new(track: &ModalTrack, half_length: f64) -> Option<Self> {
         let n = track.modes;
-        let mut cos = Vec::with_capacity(offsets.len() * n);
-        let mut sin = Vec::with_capacity(offsets.len() * n);
-        for &xi in offsets {
-            let theta = std::f64::consts::PI * xi / track.length;
-            for k in 1..=n {
-                let (s, c) = (k as f64 * theta).sin_cos();
-                sin.push(s);
-                cos.push(c);
+        let beta = |k: usize| k as f64 * std::f64::consts::PI / track.length;
+        let largest = beta(n) * half_length;
+        let mut order = 0;
+        let mut term = largest; // a^(P+1)/(P+1)! for P = order
+        while term > Self::TOLERANCE {
+            order += 1;
+            term *= largest / (order as f64 + 1.0);
+            if order > Self::MAX_ORDER {
+                return None;
             }
         }
-        PatchModeTable { modes: n, cos, sin }
+        let mut weights = vec![0.0; (order + 1) * n];
+        for k in 0..n {
+            let a = beta(k + 1) * half_length;
+            let mut w = 1.0;
+            for p in 0..=order {
+                weights[p * n + k] = w;
+                w *= a / (p as f64 + 1.0);
+            }
+        }
+        Some(PatchExpansion { modes: n, order, half_length, weights })
     }
 
-    /// `(cos(kπξ_i/L), sin(kπξ_i/L))` for `k = 1..n` at offset `i`.
-    #[inline]
-    pub fn row(&self, i: usize) -> (&[f64], &[f64]) {
-        let r = i * self.modes..(i + 1) * self.modes;
-        (&self.cos[r.clone()], &self.sin[r])
+    /// Polynomial order `P`.
+    pub fn order(&self) -> usize {
+        self.order
     }
+
+    /// Scratch memory for this expansion.
+    pub fn scratch(&self) -> PatchScratch {
+        let n = self.modes;
+        PatchScratch {
+            centre_sin: vec![0.0; n],
+            centre_cos: vec![0.0; n],
+            q_sin: vec![0.0; n],
+            q_cos: vec![0.0; n],
+            coefficients: vec![0.0; self.order + 1],
+            moments: vec![0.0; self.order + 1],
+        }
+    }
+
+    /// Normalised offsets `u = ξ/δ` of patch points.
+    pub fn normalised(&self, offsets: &[f64]) -> Vec<f64> {
+        offsets.iter().map(|xi| xi / self.half_length).collect()
+    }
+
+    /// Expands the rail displacement about `x_c` and clears the force moments.
+    pub fn prepare(&self, x_c: f64, length: f64, modal: &[f64], ws: &mut PatchScratch) {
+        let n = self.modes;
+        sin_cos_series(x_c, length, &mut ws.centre_sin, &mut ws.centre_cos);
+        let centre = ws.centre_sin.iter().zip(&ws.centre_cos);
+        for (((qs, qc), &q), (&s, &c)) in ws.q_sin.iter_mut().zip(ws.q_cos.iter_mut()).zip(modal).zip(centre) {
+            *qs = q * s;
+            *qc = q * c;
+        }
+        for (p, c) in ws.coefficients.iter_mut().enumerate() {
+            let w = &self.weights[p * n..(p + 1) * n];
+            // d^p/dξ^p sin(βx + βξ) = β^p sin(βx + βξ + pπ/2)
+            *c = match p % 4 {
+                0 => dot(w, &ws.q_sin),
+                1 => dot(w, &ws.q_cos),
+                2 => -dot(w, &ws.q_sin),
+                _ => -dot(w, &ws.q_cos),
+            };
+        }
+        ws.moments.fill(0.0);
+    }
+
+    /// Bound on `|z_r(x_c + ξ) − z_r(x_c)|` over the whole patch (`|u| ≤ 1`),
+    /// including the neglected remainder of the series.
+    pub fn variation_bound(&self, ws: &PatchScratch, modal: &[f64]) -> f64 {
+        let polynomial: f64 = ws.coefficients.iter().skip(1).map(|c| c.abs()).sum();
+        let remainder = 10.0 * Self::TOLERANCE * modal.iter().fold(0.0f64, |m, q| m.max(q.abs())) * modal.len() as f64;
+        polynomial + remainder
+    }
+
+    /// Rail displacement at the patch centre, `z_r(x_c)`.
+    pub fn centre_displacement(ws: &PatchScratch) -> f64 {
+        ws.coefficients[0]
+    }
+
+    /// Rail displacements at the normalised offsets `u` into `out`: Horner's
+    /// scheme run across all points at once, so the points pipeline.
+    pub fn rail_displacements(ws: &PatchScratch, u: &[f64], out: &mut [f64]) {
+        let mut coefficients = ws.coefficients.iter().rev();
+        let top = coefficients.next().copied().unwrap_or(0.0);
+        out.fill(top);
+        for &c in coefficients {
+            for (z, &ui) in out.iter_mut().zip(u) {
+                *z = *z * ui + c;
+            }
+        }
+    }
+
+    /// Records the spring forces `forces` at normalised offsets `u` (the
+    /// forces buffer is consumed as scratch): `μ_p += Σ_i F_i u_i^p`.
+    pub fn add_forces(ws: &mut PatchScratch, u: &[f64], forces: &mut [f64]) {
+        for m in ws.moments.iter_mut() {
+            *m += sum(forces);
+            for (f, &ui) in forces.iter_mut().zip(u) {
+                *f *= ui;
+            }
+        }
+    }
+
+    /// Adds the generalised load `Σ_i F_i φ_k(x_c + ξ_i)` of the recorded forces.
+    pub fn add_modal_load(&self, ws: &PatchScratch, modal_load: &mut [f64]) {
+        let n = self.modes;
+        for (p, &mu) in ws.moments.iter().enumerate() {
+            if mu == 0.0 {
+                continue;
+            }
+            let w = &self.weights[p * n..(p + 1) * n];
+            let (factor, sign) = match p % 4 {
+                0 => (&ws.centre_sin, 1.0),
+                1 => (&ws.centre_cos, 1.0),
+                2 => (&ws.centre_sin, -1.0),
+                _ => (&ws.centre_cos, -1.0),
+            };
+            let a = sign * mu;
+            for ((l, &wk), &fk) in modal_load.iter_mut().zip(w).zip(factor.iter()) {
+                *l += a * wk * fk;
+            }
+        }
+    }
+}
+
+/// Sum with four independent partial sums.
+#[inline]
+fn sum(a: &[f64]) -> f64 {
+    let chunks = a.chunks_exact(4);
+    let tail: f64 = chunks.remainder().iter().sum();
+    let mut acc = [0.0f64; 4];
+    for x in chunks {
+        for (s, xi) in acc.iter_mut().zip(x) {
+            *s += xi;
+        }
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+}
+
+/// `(a·b, a·c)` in one pass over `a`.
+#[inline]
+fn dot2(a: &[f64], b: &[f64], c: &[f64]) -> (f64, f64) {
+    let (ca, cb, cc) = (a.chunks_exact(4), b.chunks_exact(4), c.chunks_exact(4));
+    let mut tail = (0.0, 0.0);
+    for ((x, y), z) in ca.remainder().iter().zip(cb.remainder()).zip(cc.remainder()) {
+        tail.0 += x * y;
+        tail.1 += x * z;
+    }
+    let (mut sb, mut sc) = ([0.0f64; 4], [0.0f64; 4]);
+    for ((x, y), z) in ca.zip(cb).zip(cc) {
+        for l in 0..4 {
+            sb[l] += x[l] * y[l];
+            sc[l] += x[l] * z[l];
+        }
+    }
+    ((sb[0] + sb[1]) + (sb[2] + sb[3]) + tail.0, (sc[0] + sc[1]) + (sc[2] + sc[3]) + tail.1)
+}
+
+/// Dot product with four independent partial sums, so it pipelines and vectorises.
+#[inline]
+pub fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let tail: f64 = ca.remainder().iter().zip(cb.remainder()).map(|(x, y)| x * y).sum();
+    let mut acc = [0.0f64; 4];
+    for (x, y) in ca.zip(cb) {
+        for ((s, xi), yi) in acc.iter_mut().zip(x).zip(y) {
+            *s += xi * yi;
+        }
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
 /// Writes `sin(kπx/L)` and `cos(kπx/L)` for `k = 1..n` (`n` = slice length).
