@@ -1,6 +1,10 @@
 use wheeltrack::{Driver, Simulation, scenario::Scenario};
 fn main() {
-    let sc = Scenario::default_scenario();
+    let mut sc = Scenario::default_scenario();
+    if let Some(m) = std::env::args().nth(1).and_then(|a| a.parse::<usize>().ok()) {
+        sc.params.track.sleepers = m;
+        sc.params.track.modes = 3 * (m + 1);
+    }
     let t0 = std::time::Instant::now();
     let mut sim = Simulation::new(sc.params.clone()).unwrap();
     println!("init {:?} out {:?}", t0.elapsed(), sim.outputs().wheels[0]);

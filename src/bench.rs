@@ -1,0 +1,162 @@
+//! The benchmark of issue 5: reference cases R1–R4 run side by side in one
+//! process, each reporting its real-time factor (simulated seconds per wall
+//! second), right-hand-side evaluations per second and peak memory.
+//! R5 (the FMU driven by fmpy) runs from `scripts/bench_fmu.py`.
+
+use crate::error::Result;
+use crate::params::{ContactModel, Params, Speed};
+use crate::scenario::Scenario;
+use crate::simulation::{Driver, Simulation};
+use crate::track::fe::FeSimulation;
+use std::time::Instant;
+
+/// Figures of one benchmark case.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CaseResult {
+    /// Case label, e.g. `R1`.
+    pub case: String,
+    /// What it runs.
+    pub description: String,
+    /// Simulated time, s.
+    pub simulated: f64,
+    /// Wall time, s.
+    pub wall: f64,
+    /// Right-hand-side evaluations (0 where not applicable).
+    pub rhs_evaluations: u64,
+    /// Peak resident memory during the case, bytes (0 where unknown).
+    pub peak_memory: u64,
+}
+
+impl CaseResult {
+    /// Simulated seconds per wall second.
+    pub fn real_time_factor(&self) -> f64 {
+        self.simulated / self.wall
+    }
+
+    /// Wall seconds per simulated second.
+    pub fn cost_per_simulated_second(&self) -> f64 {
+        self.wall / self.simulated
+    }
+}
+
+/// Resets the kernel's peak-RSS mark for this process (Linux), so the next
+/// reading covers only what follows.
+fn reset_peak_memory() {
+    let _ = std::fs::write("/proc/self/clear_refs", "5");
+}
+
+/// Peak resident set size since the last reset, bytes (0 if unknown).
+fn peak_memory() -> u64 {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("VmHWM:"))
+                .and_then(|l| l.split_whitespace().nth(1))
+                .and_then(|kb| kb.parse::<u64>().ok())
+        })
+        .map_or(0, |kb| kb * 1024)
+}
+
+fn time_driver(case: &str, description: String, driver: &mut dyn Driver, duration: f64, output_step: f64, rhs: impl Fn(&dyn Driver) -> u64) -> Result<CaseResult> {
+    let start = Instant::now();
+    let steps = (duration / output_step).round() as u64;
+    for k in 1..=steps {
+        driver.step_to(k as f64 * output_step)?;
+        std::hint::black_box(driver.outputs());
+    }
+    let wall = start.elapsed().as_secs_f64();
+    Ok(CaseResult {
+        case: case.into(),
+        description,
+        simulated: duration,
+        wall,
+        rhs_evaluations: rhs(driver),
+        peak_memory: peak_memory(),
+    })
+}
+
+fn run_modal(case: &str, description: String, params: Params, duration: f64, output_step: f64) -> Result<CaseResult> {
+    reset_peak_memory();
+    let mut sim = Simulation::new(params)?;
+    let start_evals = sim.rhs_evaluations();
+    let mut r = time_driver(case, description, &mut sim, duration, output_step, |_| 0)?;
+    r.rhs_evaluations = sim.rhs_evaluations() - start_evals;
+    Ok(r)
+}
+
+/// R1: the default scenario. R2: R1 with Hertz contact and round wheels.
+fn r1_r2(scale: f64) -> Result<Vec<CaseResult>> {
+    let sc = Scenario::default_scenario();
+    let duration = sc.duration * scale;
+    let r1 = run_modal("R1", "default scenario: half car, Winkler, three 3 mm flats, 120 km/h".into(), sc.params.clone(), duration, sc.output_step)?;
+    let mut hertz = sc.params.clone();
+    hertz.contact.model = ContactModel::Hertz;
+    hertz.wheels = Default::default();
+    let r2 = run_modal("R2", "R1 with Hertz contact and round wheels".into(), hertz, duration, sc.output_step)?;
+    Ok(vec![r1, r2])
+}
+
+/// R3: V2 (250 kN at 30 km/h), modal n = 45 against FE n_elt = 8.
+fn r3(scale: f64) -> Result<Vec<CaseResult>> {
+    let params = Params { speed: Speed(30.0 / 3.6), ..Params::moving_force() };
+    let duration = 0.5 * scale;
+    let modal = run_modal("R3 modal", "V2 moving force, modal n = 45".into(), params.clone(), duration, 1e-3)?;
+    reset_peak_memory();
+    let mut fe = FeSimulation::new(&params, 8, params.solver.step)?;
+    let fe = time_driver("R3 FE", "V2 moving force, FE n_elt = 8, Newmark".into(), &mut fe, duration, 1e-3, |_| 0)?;
+    Ok(vec![modal, fe])
+}
+
+/// R4: R1 on tracks of m = 14, 29, 59, 119 sleepers with n = 3(m+1) modes.
+fn r4(scale: f64) -> Result<Vec<CaseResult>> {
+    let sc = Scenario::default_scenario();
+    [14usize, 29, 59, 119]
+        .iter()
+        .map(|&m| {
+            let mut p = sc.params.clone();
+            p.track.sleepers = m;
+            p.track.modes = 3 * (m + 1);
+            run_modal(&format!("R4 m={m}"), format!("R1 on {m} sleepers, n = {} modes", 3 * (m + 1)), p, sc.duration * scale, sc.output_step)
+        })
+        .collect()
+}
+
+/// Runs every in-process case; `scale` shortens the simulated durations (1 = full).
+pub fn run_all(scale: f64) -> Result<Vec<CaseResult>> {
+    let mut all = r1_r2(scale)?;
+    all.extend(r3(scale)?);
+    all.extend(r4(scale)?);
+    Ok(all)
+}
+
+/// The results as a Markdown table, with the derived ratios the issue asks for.
+pub fn report(results: &[CaseResult]) -> String {
+    let mut s = String::from(
+        "| case | what | simulated s | wall s | real-time factor | RHS evaluations/s | peak memory MiB |\n|---|---|---:|---:|---:|---:|---:|\n",
+    );
+    for r in results {
+        let evals = if r.rhs_evaluations > 0 { format!("{:.3e}", r.rhs_evaluations as f64 / r.wall) } else { "–".into() };
+        s += &format!(
+            "| {} | {} | {:.3} | {:.3} | {:.2} | {} | {:.1} |\n",
+            r.case,
+            r.description,
+            r.simulated,
+            r.wall,
+            r.real_time_factor(),
+            evals,
+            r.peak_memory as f64 / (1024.0 * 1024.0)
+        );
+    }
+    let find = |c: &str| results.iter().find(|r| r.case == c);
+    if let (Some(m), Some(f)) = (find("R3 modal"), find("R3 FE")) {
+        s += &format!("\nR3: FE / modal wall-time ratio = {:.1}\n", f.cost_per_simulated_second() / m.cost_per_simulated_second());
+    }
+    if let (Some(a), Some(b)) = (find("R4 m=14"), find("R4 m=119")) {
+        s += &format!(
+            "R4: cost per simulated second at m = 119 / m = 14 = {:.1}\n",
+            b.cost_per_simulated_second() / a.cost_per_simulated_second()
+        );
+    }
+    s
+}
