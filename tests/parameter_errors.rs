@@ -1,0 +1,260 @@
+//! Bad parameters give `Error::InvalidParameter` naming the parameter by its
+//! dotted name, with the offending value and the allowed range in the
+//! message — never a panic or a NaN. One group per parameter class: track,
+//! vehicle, contact, wheel defects (harmonics and flats), solver, speed,
+//! observation point, the FE reference rail, and the inputs of a running
+//! simulation.
+
+use wheeltrack::params::{Flat, FlatShape, FlatType, Harmonic, Params, VehicleModel};
+use wheeltrack::track::{static_deflection_under_load, FeSimulation};
+use wheeltrack::{Driver, Error, Result, Simulation};
+
+/// Asserts that `result` is an `InvalidParameter` for `name` with value
+/// `value` whose allowed range contains `allowed`, and that the message shows
+/// all three.
+#[track_caller]
+fn assert_invalid<T>(result: Result<T>, name: &str, value: &str, allowed: &str) {
+    let err = match result {
+        Ok(_) => panic!("{name} = {value} was accepted"),
+        Err(e) => e,
+    };
+    let message = err.to_string();
+    match &err {
+        Error::InvalidParameter { name: n, value: v, allowed: a } => {
+            assert_eq!(n, name, "wrong parameter named: {message}");
+            assert_eq!(v, value, "wrong value shown: {message}");
+            assert!(a.contains(allowed), "allowed range {a:?} should mention {allowed:?}");
+        }
+        other => panic!("expected InvalidParameter for {name}, got {other:?}"),
+    }
+    for part in [name, value, allowed] {
+        assert!(message.contains(part), "message {message:?} should show {part:?}");
+    }
+}
+
+/// `Simulation::new` on the default half car changed by `change`.
+fn half_car(change: impl FnOnce(&mut Params)) -> Result<Simulation> {
+    let mut p = Params::default();
+    change(&mut p);
+    Simulation::new(p)
+}
+
+/// `Simulation::new` on the default moving force changed by `change`.
+fn moving_force(change: impl FnOnce(&mut Params)) -> Result<Simulation> {
+    let mut p = Params::moving_force();
+    change(&mut p);
+    Simulation::new(p)
+}
+
+#[test]
+fn defaults_are_valid() {
+    Params::default().validate().unwrap();
+    Params::moving_force().validate().unwrap();
+    FeSimulation::new(&Params::moving_force(), 8, 1e-5).unwrap();
+}
+
+#[test]
+fn track_parameters() {
+    assert_invalid(half_car(|p| p.track.sleepers = 0), "track.sleepers", "0", "an integer in 1..=2000");
+    assert_invalid(half_car(|p| p.track.modes = 0), "track.modes", "0", "an integer in 1..=5000");
+    assert_invalid(half_car(|p| p.track.modes = 100_000), "track.modes", "100000", "1..=5000");
+    assert_invalid(half_car(|p| p.track.railpad_damping = -1.0), "track.railpad_damping", "-1", ">= 0");
+    assert_invalid(half_car(|p| p.track.ballast_damping = -5.88e4), "track.ballast_damping", "-58800", ">= 0");
+    assert_invalid(half_car(|p| p.track.subgrade_damping = -1.0), "track.subgrade_damping", "-1", ">= 0");
+    assert_invalid(half_car(|p| p.track.shear_damping = -8e4), "track.shear_damping", "-80000", ">= 0");
+    assert_invalid(half_car(|p| p.track.shear_stiffness = -1.0), "track.shear_stiffness", "-1", ">= 0");
+    assert_invalid(half_car(|p| p.track.sleeper_mass = 0.0), "track.sleeper_mass", "0", "> 0");
+    assert_invalid(half_car(|p| p.track.ballast_mass = -683.0), "track.ballast_mass", "-683", "> 0");
+    assert_invalid(half_car(|p| p.track.railpad_stiffness = 0.0), "track.railpad_stiffness", "0", "> 0");
+    assert_invalid(half_car(|p| p.track.ballast_stiffness = -2.4e8), "track.ballast_stiffness", "-240000000", "> 0");
+    assert_invalid(half_car(|p| p.track.subgrade_stiffness = 0.0), "track.subgrade_stiffness", "0", "> 0");
+    assert_invalid(half_car(|p| p.track.youngs_modulus = 0.0), "track.youngs_modulus", "0", "> 0");
+    assert_invalid(half_car(|p| p.track.second_moment = f64::INFINITY), "track.second_moment", "inf", "finite");
+    assert_invalid(half_car(|p| p.track.area = -0.007686), "track.area", "-0.007686", "> 0");
+    assert_invalid(half_car(|p| p.track.density = f64::NAN), "track.density", "NaN", "> 0");
+    assert_invalid(half_car(|p| p.track.sleeper_spacing = 0.0), "track.sleeper_spacing", "0", "> 0");
+    assert_invalid(half_car(|p| p.track.sleeper_spacing = -0.6), "track.sleeper_spacing", "-0.6", "> 0");
+    assert_invalid(half_car(|p| p.track.poisson_ratio = 0.5), "track.poisson_ratio", "0.5", "(-1, 0.5)");
+    assert_invalid(half_car(|p| p.track.rail_damping_ratio = 1.0), "track.rail_damping_ratio", "1", "[0, 1)");
+    assert_invalid(half_car(|p| p.track.rail_damping_ratio = -0.01), "track.rail_damping_ratio", "-0.01", "[0, 1)");
+}
+
+#[test]
+fn vehicle_parameters() {
+    assert_invalid(half_car(|p| p.vehicle.body_mass = 0.0), "vehicle.body_mass", "0", "> 0");
+    assert_invalid(half_car(|p| p.vehicle.bogie_mass = -1.0), "vehicle.bogie_mass", "-1", "> 0");
+    assert_invalid(half_car(|p| p.vehicle.bogie_inertia = f64::NAN), "vehicle.bogie_inertia", "NaN", "> 0");
+    assert_invalid(half_car(|p| p.vehicle.wheel_mass = 0.0), "vehicle.wheel_mass", "0", "> 0");
+    assert_invalid(half_car(|p| p.vehicle.primary_stiffness = 0.0), "vehicle.primary_stiffness", "0", "> 0");
+    assert_invalid(half_car(|p| p.vehicle.primary_damping = -2e4), "vehicle.primary_damping", "-20000", ">= 0");
+    assert_invalid(half_car(|p| p.vehicle.secondary_stiffness = -1.0), "vehicle.secondary_stiffness", "-1", "> 0");
+    assert_invalid(half_car(|p| p.vehicle.secondary_damping = -1.0), "vehicle.secondary_damping", "-1", ">= 0");
+    assert_invalid(half_car(|p| p.vehicle.half_wheelbase = 0.0), "vehicle.half_wheelbase", "0", "> 0");
+    assert_invalid(half_car(|p| p.vehicle.wheel_radius = -0.46), "vehicle.wheel_radius", "-0.46", "> 0");
+    assert_invalid(moving_force(|p| p.vehicle.moving_force = f64::NAN), "vehicle.moving_force", "NaN", "finite");
+    assert_invalid(half_car(|p| p.vehicle.initial_position = Some(f64::NAN)), "vehicle.initial_position", "NaN", "finite");
+    // The half car must start with every wheel and bedding point on the rail (0, 9 m).
+    assert_invalid(half_car(|p| p.vehicle.initial_position = Some(2.0)), "vehicle.initial_position", "2", "inside the rail (0, 9 m)");
+    assert_invalid(moving_force(|p| p.vehicle.initial_position = Some(-0.1)), "vehicle.initial_position", "-0.1", "inside the rail");
+    assert_invalid(half_car(|p| p.vehicle.initial_angle[1] = f64::INFINITY), "wheel[2].initial_angle", "inf", "finite");
+    assert_invalid(half_car(|p| p.vehicle.external_force = -2e5), "body.external_force", "-200000", "greater than");
+}
+
+#[test]
+fn contact_parameters() {
+    assert_invalid(half_car(|p| p.contact.springs = 0), "contact.springs", "0", "an integer in 3..=10000");
+    assert_invalid(half_car(|p| p.contact.springs = 2), "contact.springs", "2", "3..=10000");
+    assert_invalid(half_car(|p| p.contact.bedding_half_length = 0.0), "contact.bedding_half_length", "0", "(0, R = 0.46 m)");
+    assert_invalid(half_car(|p| p.contact.bedding_half_length = 0.5), "contact.bedding_half_length", "0.5", "(0, R = 0.46 m)");
+    assert_invalid(half_car(|p| p.contact.bedding_half_length = f64::NAN), "contact.bedding_half_length", "NaN", "(0, R");
+    assert_invalid(half_car(|p| p.contact.hertz_constant = Some(-1e-8)), "contact.hertz_constant", "-0.00000001", "> 0");
+    assert_invalid(half_car(|p| p.contact.bedding_modulus = Some(0.0)), "contact.bedding_modulus", "0", "> 0");
+}
+
+fn flat(depth: f64, length: Option<f64>, position: f64) -> Flat {
+    Flat { kind: FlatType::CompletelyRounded, depth, length, position, shape: FlatShape::Paper }
+}
+
+fn harmonic(amplitude: f64, order: u32, phase: f64) -> Harmonic {
+    Harmonic { amplitude, order, phase }
+}
+
+#[test]
+fn wheel_defect_parameters() {
+    // Harmonics.
+    assert_invalid(
+        half_car(|p| p.wheels[0].harmonics = vec![harmonic(0.05, 1, 0.0)]),
+        "wheel[1].harmonic[1].amplitude",
+        "0.05",
+        "|A| < 0.1·R",
+    );
+    assert_invalid(
+        half_car(|p| p.wheels[1].harmonics = vec![harmonic(1e-4, 0, 0.0)]),
+        "wheel[2].harmonic[1].order",
+        "0",
+        "an integer in 1..=100",
+    );
+    assert_invalid(
+        half_car(|p| p.wheels[0].harmonics = vec![harmonic(1e-4, 1, 0.0), harmonic(1e-4, 101, 0.0)]),
+        "wheel[1].harmonic[2].order",
+        "101",
+        "1..=100",
+    );
+    assert_invalid(
+        half_car(|p| p.wheels[0].harmonics = vec![harmonic(f64::NAN, 2, 0.0)]),
+        "wheel[1].harmonic[1].amplitude",
+        "NaN",
+        "|A| < 0.1·R",
+    );
+    assert_invalid(
+        half_car(|p| p.wheels[0].harmonics = vec![harmonic(1e-4, 2, f64::NAN)]),
+        "wheel[1].harmonic[1].phase",
+        "NaN",
+        "finite",
+    );
+    assert_invalid(
+        half_car(|p| p.wheels[0].harmonics = vec![harmonic(1e-5, 1, 0.0); 21]),
+        "wheel[1].harmonics",
+        "21 terms",
+        "at most 20 terms",
+    );
+    // Flats.
+    assert_invalid(half_car(|p| p.wheels[0].flats = vec![flat(0.0, None, 0.0)]), "wheel[1].flat[1].depth", "0", "(0, R/4");
+    assert_invalid(half_car(|p| p.wheels[1].flats = vec![flat(-1e-3, None, 0.0)]), "wheel[2].flat[1].depth", "-0.001", "(0, R/4");
+    assert_invalid(half_car(|p| p.wheels[0].flats = vec![flat(0.2, None, 0.0)]), "wheel[1].flat[1].depth", "0.2", "R/4 = 0.115 m");
+    assert_invalid(
+        half_car(|p| p.wheels[0].flats = vec![flat(1e-3, Some(0.095), 1.0), flat(1e-3, Some(-0.1), 2.0)]),
+        "wheel[1].flat[2].length",
+        "-0.1",
+        "wheel circumference",
+    );
+    assert_invalid(
+        half_car(|p| p.wheels[1].flats = vec![flat(1e-3, Some(3.0), 1.0)]),
+        "wheel[2].flat[1].length",
+        "3",
+        "(0, wheel circumference 2πR = 2.8903 m)",
+    );
+    assert_invalid(
+        half_car(|p| p.wheels[0].flats = vec![flat(1e-3, None, f64::INFINITY)]),
+        "wheel[1].flat[1].position",
+        "inf",
+        "finite",
+    );
+    assert_invalid(
+        half_car(|p| p.wheels[0].flats = vec![flat(1e-3, None, 0.0); 7]),
+        "wheel[1].flats",
+        "7 flats",
+        "at most 6 flats",
+    );
+}
+
+#[test]
+fn solver_parameters() {
+    assert_invalid(half_car(|p| p.solver.step = 0.0), "solver.step", "0", "(0, 1e-3] s");
+    assert_invalid(half_car(|p| p.solver.step = -1e-5), "solver.step", "-0.00001", "(0, 1e-3] s");
+    assert_invalid(half_car(|p| p.solver.step = f64::NAN), "solver.step", "NaN", "(0, 1e-3] s");
+    assert_invalid(half_car(|p| p.solver.step = 0.01), "solver.step", "0.01", "(0, 1e-3] s");
+}
+
+#[test]
+fn speed() {
+    assert_invalid(half_car(|p| p.speed.0 = -1.0), "speed", "-1", "[0, 150] m/s");
+    assert_invalid(half_car(|p| p.speed.0 = 200.0), "speed", "200", "[0, 150] m/s");
+    assert_invalid(moving_force(|p| p.speed.0 = f64::NAN), "speed", "NaN", "[0, 150] m/s");
+}
+
+#[test]
+fn observation_point() {
+    assert_invalid(half_car(|p| p.observation_point = 0.0), "observation_point", "0", "inside the rail (0, L = 9 m)");
+    assert_invalid(half_car(|p| p.observation_point = 9.0), "observation_point", "9", "(0, L = 9 m)");
+    assert_invalid(moving_force(|p| p.observation_point = f64::NAN), "observation_point", "NaN", "(0, L = 9 m)");
+}
+
+#[test]
+fn fe_reference_rail_parameters() {
+    let p = Params::moving_force();
+    assert_invalid(FeSimulation::new(&p, 0, 1e-5), "fe.elements_per_span", "0", "an integer in 1..=64");
+    assert_invalid(FeSimulation::new(&p, 65, 1e-5), "fe.elements_per_span", "65", "1..=64");
+    assert_invalid(FeSimulation::new(&p, usize::MAX, 1e-5), "fe.elements_per_span", &usize::MAX.to_string(), "1..=64");
+    assert_invalid(static_deflection_under_load(&p, 4.5, 250e3, 0), "fe.elements_per_span", "0", "1..=64");
+    // A long track: 2000 sleepers with 64 elements per span would be 128 064 elements.
+    let mut long = p.clone();
+    long.track.sleepers = 2000;
+    assert_invalid(FeSimulation::new(&long, 64, 1e-5), "fe.elements_per_span", "64", "at most 20000 elements");
+    assert_invalid(FeSimulation::new(&p, 8, 0.0), "fe.step", "0", "(0, 1e-3] s");
+    assert_invalid(FeSimulation::new(&p, 8, f64::NAN), "fe.step", "NaN", "(0, 1e-3] s");
+    // The FE rail carries the moving force only, and has no rail damping.
+    assert_invalid(FeSimulation::new(&Params::default(), 8, 1e-5), "vehicle.model", "half_car", "moving_force");
+    let mut damped = p.clone();
+    damped.track.rail_damping_ratio = 0.02;
+    assert_invalid(FeSimulation::new(&damped, 8, 1e-5), "track.rail_damping_ratio", "0.02", "no rail damping");
+    // The FE rail validates the shared parameters as the modal one does.
+    let mut no_sleepers = p.clone();
+    no_sleepers.track.sleepers = 0;
+    assert_invalid(FeSimulation::new(&no_sleepers, 8, 1e-5), "track.sleepers", "0", "1..=2000");
+    let mut bad_pad = p.clone();
+    bad_pad.track.railpad_stiffness = f64::NAN;
+    assert_invalid(static_deflection_under_load(&bad_pad, 4.5, 250e3, 8), "track.railpad_stiffness", "NaN", "> 0");
+    assert_invalid(static_deflection_under_load(&p, 9.5, 250e3, 8), "fe.load_position", "9.5", "[0, L = 9 m]");
+    assert_invalid(static_deflection_under_load(&p, 4.5, f64::NAN, 8), "fe.load", "NaN", "finite");
+    // Its time grid is fixed by the step the Newmark matrix was factored for.
+    let mut sim = FeSimulation::new(&p, 8, 1e-5).unwrap();
+    assert_invalid(sim.step_to(1.5e-5), "time", "0.000015", "a whole number of FE steps h = 0.00001 s");
+    sim.step_to(1e-4).unwrap();
+    assert!(matches!(sim.step_to(5e-5), Err(Error::TimeBackwards { .. })));
+    assert!(matches!(sim.step_to(f64::NAN), Err(Error::TimeBackwards { .. })));
+}
+
+#[test]
+fn simulation_inputs() {
+    let mut sim = Simulation::new(Params::default()).unwrap();
+    assert_invalid(sim.set_speed(-3.0), "speed", "-3", "[0, 150] m/s");
+    assert_invalid(sim.set_speed(f64::NAN), "speed", "NaN", "[0, 150] m/s");
+    assert_invalid(sim.set_rail_irregularity(0, 0.1), "wheel[1].rail_irregularity", "0.1", "|r| < 0.05 m");
+    assert_invalid(sim.set_rail_irregularity(5, 0.0), "wheel[6].rail_irregularity", "6", "wheel 1 or 2");
+    assert_invalid(sim.set_external_force(f64::INFINITY), "body.external_force", "inf", "|F| < 1e7 N");
+    // A rejected input leaves the simulation running.
+    sim.step_to(1e-4).unwrap();
+    assert!(sim.outputs().wheels[0].contact_force > 0.0);
+    assert_eq!(Params::default().vehicle.model, VehicleModel::HalfCar);
+}

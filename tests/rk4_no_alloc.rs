@@ -1,0 +1,167 @@
+//! The hot path allocates nothing (style.md, model.md §7): a counting global
+//! allocator (this test binary only) wraps the system allocator, and 1000
+//! `Rk4::step` calls — and 1000 FE Newmark steps — must make no heap
+//! allocation at all.
+//!
+//! Only allocations made on the measuring thread while it measures are
+//! counted, so the test harness's own threads cannot disturb the count.
+
+use std::alloc::{GlobalAlloc, Layout, System as SystemAllocator};
+use std::cell::Cell;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use wheeltrack::params::{ContactModel, Params, VehicleModel};
+use wheeltrack::scenario::Scenario;
+use wheeltrack::solver::Rk4;
+use wheeltrack::system::System;
+use wheeltrack::track::FeSimulation;
+
+struct CountingAllocator;
+
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+thread_local! {
+    static MEASURING: Cell<bool> = const { Cell::new(false) };
+}
+
+fn note_allocation() {
+    if MEASURING.with(|m| m.get()) {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+    }
+}
+
+// SAFETY: every call is forwarded unchanged to the system allocator; the
+// counter only observes.
+#[allow(unsafe_code)]
+unsafe impl GlobalAlloc for CountingAllocator {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        note_allocation();
+        // SAFETY: same contract as the caller's.
+        unsafe { SystemAllocator.alloc(layout) }
+    }
+
+    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
+        note_allocation();
+        // SAFETY: same contract as the caller's.
+        unsafe { SystemAllocator.alloc_zeroed(layout) }
+    }
+
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        note_allocation();
+        // SAFETY: same contract as the caller's.
+        unsafe { SystemAllocator.realloc(ptr, layout, new_size) }
+    }
+
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: same contract as the caller's.
+        unsafe { SystemAllocator.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: CountingAllocator = CountingAllocator;
+
+/// Heap allocations `f` makes on this thread.
+fn allocations_in(f: impl FnOnce()) -> usize {
+    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    MEASURING.with(|m| m.set(true));
+    f();
+    MEASURING.with(|m| m.set(false));
+    ALLOCATIONS.load(Ordering::SeqCst) - before
+}
+
+/// Builds the system in static equilibrium and counts the allocations of
+/// `steps` RK4 steps; returns (allocations, distance travelled, smallest
+/// contact force of wheel 1 seen).
+fn rk4_allocations(params: &Params, steps: usize) -> (usize, f64, f64) {
+    params.validate().unwrap();
+    let system = System::new(params);
+    let mut y = system.static_equilibrium(0.0).unwrap();
+    let mut ws = system.workspace();
+    let mut rk4 = Rk4::new(y.len());
+    let h = params.solver.step;
+    let mut peak = 0.0_f64;
+    let mut least = f64::INFINITY;
+    let allocations = allocations_in(|| {
+        for _ in 0..steps {
+            rk4.step(&system, &mut y, h, &mut ws, |ws| {
+                peak = peak.max(ws.contact[0].force);
+                least = least.min(ws.contact[0].force);
+            });
+        }
+    });
+    assert!(y.iter().all(|v| v.is_finite()));
+    assert!(peak > 0.0, "the wheel carries load");
+    assert_eq!(rk4.evaluations, 4 * steps as u64);
+    (allocations, y[system.layout().distance()], least)
+}
+
+/// The counter works: a `Vec` allocation is seen.
+#[test]
+fn counter_sees_allocations() {
+    let n = allocations_in(|| {
+        let v: Vec<f64> = std::hint::black_box(vec![1.0; 100]);
+        drop(v);
+    });
+    assert_eq!(n, 1);
+}
+
+/// The default scenario (half car, Winkler bedding of 81 springs, three
+/// 3 mm flats on the front wheel, 120 km/h) with the front wheel turned so
+/// that its 3 mm new flat (at 90°) reaches the rail 0.2 m after the start:
+/// the 1000 RK4 steps (0.33 m) cover the impact and the loss of contact.
+fn half_car_meeting_a_flat() -> Params {
+    let mut params = Scenario::default_scenario().params;
+    params.vehicle.initial_angle[0] = std::f64::consts::FRAC_PI_2 - 0.2 / params.vehicle.wheel_radius;
+    params
+}
+
+/// Half car with Winkler contact and three flats: 1000 RK4 steps through a
+/// flat impact, no allocation.
+#[test]
+fn rk4_step_of_half_car_with_flats_does_not_allocate() {
+    let params = half_car_meeting_a_flat();
+    assert_eq!(params.vehicle.model, VehicleModel::HalfCar);
+    assert_eq!(params.contact.model, ContactModel::Winkler);
+    assert_eq!(params.wheels[0].flats.len(), 3);
+    let (allocations, distance, least) = rk4_allocations(&params, 1000);
+    assert!((distance - 1000.0 * params.solver.step * params.speed.0).abs() < 1e-9);
+    assert_eq!(least, 0.0, "the flat makes the wheel lose contact within the measured steps");
+    assert_eq!(allocations, 0, "1000 RK4 steps of the half car allocated {allocations} times");
+}
+
+/// Hertz contact, same vehicle and flats: no allocation either.
+#[test]
+fn rk4_step_with_hertz_contact_does_not_allocate() {
+    let mut params = half_car_meeting_a_flat();
+    params.contact.model = ContactModel::Hertz;
+    let (allocations, _, _) = rk4_allocations(&params, 1000);
+    assert_eq!(allocations, 0, "1000 RK4 steps with Hertz contact allocated {allocations} times");
+}
+
+/// The moving force: 1000 RK4 steps, no allocation.
+#[test]
+fn rk4_step_of_moving_force_does_not_allocate() {
+    let mut params = Params::moving_force();
+    params.vehicle.initial_position = Some(1.0);
+    let (allocations, _, _) = rk4_allocations(&params, 1000);
+    assert_eq!(allocations, 0, "1000 RK4 steps of the moving force allocated {allocations} times");
+}
+
+/// The FE reference rail: 1000 Newmark steps (the matrix was factored once,
+/// in `new`), no allocation.
+#[test]
+fn fe_newmark_step_does_not_allocate() {
+    let params = Params::moving_force();
+    let mut fe = FeSimulation::new(&params, 8, 1e-5).unwrap();
+    let mut failed_steps = 0;
+    let allocations = allocations_in(|| {
+        for _ in 0..1000 {
+            failed_steps += usize::from(fe.newmark_step().is_err());
+        }
+    });
+    assert_eq!(failed_steps, 0);
+    assert_eq!(fe.steps(), 1000);
+    assert!(fe.displacement().iter().any(|&u| u > 0.0), "the rail deflects under the force");
+    assert_eq!(allocations, 0, "1000 Newmark steps allocated {allocations} times");
+}
