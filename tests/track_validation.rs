@@ -57,6 +57,8 @@ fn history(sim: &mut dyn Driver, v: f64, x_end: f64) -> Vec<(f64, f64)> {
 fn modal_static_deflection(modes: usize, x: f64) -> f64 {
     let mut p = moving_force(modes, 0.0);
     p.vehicle.initial_position = Some(x);
+    p.solver.step = rk4_step_for(&p); // never used for a static state, but validated
+
     let sim = Simulation::new(p).unwrap();
     let o = sim.outputs();
     assert!((o.wheels[0].position - x).abs() < 1e-12);
