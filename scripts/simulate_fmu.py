@@ -1,0 +1,46 @@
+#!/usr/bin/env python3
+"""Simulates WheelTrack.fmu's default experiment with fmpy, writes every output
+to a CSV, and, given the native CLI's CSV of the same scenario, reports the
+largest difference between the two.
+
+usage: simulate_fmu.py FMU OUT_CSV [NATIVE_CSV]
+"""
+import sys
+
+import numpy as np
+from fmpy import read_model_description, simulate_fmu
+
+
+def main(fmu, out_csv, native_csv=None):
+    md = read_model_description(fmu)
+    outputs = [v.name for v in md.modelVariables if v.causality == "output"]
+    result = simulate_fmu(fmu, output=outputs)
+    names = ["time"] + outputs
+    table = np.column_stack([result[n].astype(float) for n in names])
+    np.savetxt(out_csv, table, delimiter=",", header=",".join(names), comments="", fmt="%.17g")
+    print(f"wrote {out_csv}: {len(table)} rows, stop time {result['time'][-1]:.4f} s")
+    for wheel in (1, 2):
+        ratio = result[f"wheel[{wheel}].force_ratio"]
+        k = int(np.argmax(ratio))
+        print(
+            f"  wheel[{wheel}]: peak force ratio {ratio[k]:.4f} at t = {result['time'][k]:.4f} s, "
+            f"x = {result[f'wheel[{wheel}].position'][k]:.3f} m"
+        )
+    if native_csv:
+        native = np.genfromtxt(native_csv, delimiter=",", names=True, deletechars="")
+        worst, where = 0.0, ""
+        for n in outputs:
+            a = result[n].astype(float)
+            b = native[n].astype(float)
+            m = min(len(a), len(b))
+            scale = max(np.max(np.abs(b[:m])), 1e-300)
+            d = float(np.max(np.abs(a[:m] - b[:m])) / scale)
+            if d > worst:
+                worst, where = d, n
+        print(f"  FMU vs native CLI: largest difference {worst:.3e} of the output's peak ({where})")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) not in (3, 4):
+        sys.exit(__doc__)
+    main(*sys.argv[1:])

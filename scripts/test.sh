@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Runs every test of wheeltrack on a fresh machine: lint, the Rust suite in
+# release mode (physics, FMI exports, header, C examples under sanitizers)
+# and the FMU tests with fmpy in a virtual environment it sets up itself.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+echo "== Python tools (.venv)"
+./scripts/setup-python.sh
+
+echo "== build (release): the library, the CLI and the FMU"
+cargo build --release --all-targets
+./target/release/wheeltrack fmu --out fmu/WheelTrack.fmu
+
+echo "== clippy"
+cargo clippy --release --all-targets -- -D warnings
+
+echo "== Rust tests (release)"
+cargo test --release
+
+echo "== FMU tests (fmpy)"
+.venv/bin/python -m pytest -q tests/python
