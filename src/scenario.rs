@@ -1,47 +1,501 @@
 //! Scenarios: a named set of parameters plus how long to run and how often
-//! to record. (Minimal first version: the default scenario in code; the TOML
-//! scenario files extend this.)
+//! to record, read from TOML scenario files (`scenarios/*.toml`), optionally
+//! with several variants that a study compares.
+//!
+//! # File format
+//!
+//! Every table rejects unknown keys; a parse error names the file, the key
+//! and its line. Units are SI, except where a key says otherwise
+//! (`speed_kmh`, `position_deg`, `phase_deg`).
+//!
+//! ```toml
+//! name = "my_study"            # output file stem; default: the file's stem
+//! title = "One 1 mm CRF"       # one-line description
+//! duration = 0.1               # simulated time, s
+//! output_step = 1e-4           # output interval, s (default 1e-4)
+//! speed_kmh = 120              # or `speed` in m/s (default 120 km/h)
+//! observation_point = 4.8      # x_obs, m (default 4.8)
+//!
+//! [track]                      # any field of TrackParams (defaults: model.md §2)
+//! [vehicle]                    # any field of VehicleParams, e.g. model = "moving_force"
+//! [contact]                    # any field of ContactParams, e.g. model = "hertz"
+//! [solver]                     # step = 1e-5
+//!
+//! [[wheel1.flats]]             # front wheel (FMI wheel[1]); wheel2 is the rear wheel
+//! type = "completely_rounded"  # new | partially_rounded | completely_rounded
+//! depth = 1e-3                 # m
+//! length = 0.095               # m (default: from the depth, paper eqs. 17–19)
+//! position_deg = 90            # or `position` in rad
+//! shape = "paper"              # paper | chord | raised_cosine (default paper)
+//!
+//! [[wheel1.harmonics]]
+//! amplitude = 1e-4             # half amplitude A, m
+//! order = 1
+//! phase_deg = 0                # or `phase` in rad (default 0)
+//!
+//! [[variants]]                 # optional; each variant is one run
+//! label = "80 km/h"            # legend text; its slug names the CSV file
+//! speed_kmh = 80               # overrides: speed / speed_kmh, duration,
+//! duration = 0.2               #   wheel1 / wheel2 harmonics and flats
+//! [variants.wheel1]            # a list given here replaces the base list;
+//! flats = []                   #   a list not given is kept from the base
+//! ```
+//!
+//! A scenario with variants runs each variant (not the base case); one
+//! without variants runs the base case.
 
-use crate::params::{Flat, FlatShape, FlatType, Params, Speed};
+use crate::error::{Error, Result};
+use crate::params::{
+    ContactParams, Flat, FlatShape, FlatType, Harmonic, Params, SolverParams, Speed, TrackParams,
+    VehicleModel, VehicleParams, WheelDefects,
+};
+use serde::Deserialize;
+use std::path::Path;
 
-/// A simulation study: parameters, duration and output interval.
+/// The default output interval, s.
+pub const DEFAULT_OUTPUT_STEP: f64 = 1e-4;
+
+/// Most output rows one run may write.
+pub const MAX_OUTPUT_ROWS: usize = 10_000_000;
+
+/// The shipped default scenario file, embedded.
+pub const DEFAULT_SCENARIO_TOML: &str = include_str!("../scenarios/default.toml");
+
+/// A simulation study: parameters, duration and output interval, and
+/// optionally variants of them.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scenario {
     /// Short name, used for output file names.
     pub name: String,
     /// One-line description.
     pub title: String,
-    /// The model parameters.
+    /// The model parameters of the base case.
     pub params: Params,
-    /// Simulated duration, s.
+    /// Simulated duration of the base case, s.
     pub duration: f64,
     /// Output (communication) interval, s.
     pub output_step: f64,
+    /// Variants, each run on its own; empty: the base case is run.
+    pub variants: Vec<Variant>,
+}
+
+/// One variant of a scenario: the base parameters with some overrides.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Variant {
+    /// Legend text.
+    pub label: String,
+    /// The resolved parameters.
+    pub params: Params,
+    /// Simulated duration, s.
+    pub duration: f64,
+}
+
+/// One run of a scenario: the base case or one variant.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Run {
+    /// The variant's label; `None` for the base case.
+    pub label: Option<String>,
+    /// File-name form of the label; `None` for the base case.
+    pub slug: Option<String>,
+    /// The parameters.
+    pub params: Params,
+    /// Simulated duration, s.
+    pub duration: f64,
+}
+
+impl Run {
+    /// The label, or `"base"` for the base case.
+    pub fn display_label(&self) -> &str {
+        self.label.as_deref().unwrap_or("base")
+    }
 }
 
 impl Scenario {
-    /// The shipped default: the paper's case 3, sequence 1 (NFF, PRF, CRF,
-    /// 3 mm deep, 105/135/165 mm long at 90°, 210°, 330° on the front wheel), 120 km/h.
+    /// The shipped default: `scenarios/default.toml`, the paper's case 3,
+    /// sequence 1 (NFF, PRF, CRF, 3 mm deep, 105/135/165 mm long at 90°,
+    /// 210°, 330° on the front wheel), 120 km/h, 0.15 s.
     pub fn default_scenario() -> Self {
-        let mut params = Params { speed: Speed(120.0 / 3.6), ..Params::default() };
-        let flat = |kind, length: f64, deg: f64| Flat {
-            kind,
-            depth: 3e-3,
-            length: Some(length),
-            position: deg.to_radians(),
-            shape: FlatShape::Paper,
-        };
-        params.wheels[0].flats = vec![
-            flat(FlatType::New, 0.105, 90.0),
-            flat(FlatType::PartiallyRounded, 0.135, 210.0),
-            flat(FlatType::CompletelyRounded, 0.165, 330.0),
-        ];
-        Scenario {
-            name: "default".into(),
-            title: "Paper case 3, sequence 1: 3 mm NFF, PRF, CRF at 90°, 210°, 330°; 120 km/h".into(),
-            params,
-            duration: 0.15,
-            output_step: 1e-4,
+        Scenario::from_toml_str(DEFAULT_SCENARIO_TOML, "default.toml")
+            .expect("the embedded scenarios/default.toml is valid (checked by tests/scenario_files.rs)")
+    }
+
+    /// Reads and validates a scenario file.
+    pub fn load(path: &Path) -> Result<Self> {
+        let file = path.display().to_string();
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| Error::Scenario { file: file.clone(), message: format!("cannot read: {e}") })?;
+        let stem = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+        Scenario::parse(&text, &file, &stem)
+    }
+
+    /// Parses and validates scenario text; `file` names it in errors, and its
+    /// stem is the default `name`.
+    pub fn from_toml_str(text: &str, file: &str) -> Result<Self> {
+        let stem = Path::new(file).file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+        Scenario::parse(text, file, &stem)
+    }
+
+    fn parse(text: &str, file: &str, stem: &str) -> Result<Self> {
+        let scenario_error = |message: String| Error::Scenario { file: file.to_string(), message };
+        let raw: ScenarioFile = toml::from_str(text).map_err(|e| scenario_error(describe_toml_error(text, &e)))?;
+        let scenario = raw.resolve(stem).map_err(scenario_error)?;
+        scenario.validate().map_err(|e| scenario_error(e.to_string()))?;
+        Ok(scenario)
+    }
+
+    /// The runs: one per variant, or the base case alone.
+    pub fn runs(&self) -> Vec<Run> {
+        if self.variants.is_empty() {
+            vec![Run { label: None, slug: None, params: self.params.clone(), duration: self.duration }]
+        } else {
+            self.variants
+                .iter()
+                .map(|v| Run {
+                    label: Some(v.label.clone()),
+                    slug: Some(slug(&v.label)),
+                    params: v.params.clone(),
+                    duration: v.duration,
+                })
+                .collect()
         }
+    }
+
+    /// Number of output intervals of a run of `duration`: rows are written at
+    /// `t = k·output_step` for `k = 0..=output_count(duration)`.
+    pub fn output_count(&self, duration: f64) -> usize {
+        let ratio = duration / self.output_step;
+        let nearest = ratio.round();
+        if (ratio - nearest).abs() <= 1e-9 * nearest.max(1.0) {
+            nearest as usize
+        } else {
+            ratio.floor() as usize
+        }
+    }
+
+    /// Checks the scenario-level fields and the parameters of every run.
+    pub fn validate(&self) -> Result<()> {
+        if self.name.is_empty()
+            || !self.name.chars().all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.'))
+            || self.name.starts_with('.')
+        {
+            return Err(Error::invalid(
+                "name",
+                format!("{:?}", self.name),
+                "a non-empty file name of letters, digits, '_', '-' and '.' (not starting with '.')",
+            ));
+        }
+        if !(self.output_step.is_finite() && self.output_step > 0.0) {
+            return Err(Error::invalid("output_step", self.output_step, "> 0 s and finite"));
+        }
+        let mut slugs: Vec<String> = Vec::new();
+        for run in self.runs() {
+            let in_variant = |e: Error| match (&run.label, e) {
+                (Some(label), Error::InvalidParameter { name, value, allowed }) => {
+                    Error::InvalidParameter { name: format!("{name} (variant \"{label}\")"), value, allowed }
+                }
+                (_, e) => e,
+            };
+            if let Some(s) = &run.slug {
+                if s.is_empty() {
+                    return Err(Error::invalid(
+                        "variants.label",
+                        format!("{:?}", run.display_label()),
+                        "a label with at least one letter or digit",
+                    ));
+                }
+                if slugs.contains(s) {
+                    return Err(Error::invalid(
+                        "variants.label",
+                        format!("{:?}", run.display_label()),
+                        &format!("labels that differ in their letters and digits (file-name form \"{s}\" is used twice)"),
+                    ));
+                }
+                slugs.push(s.clone());
+            }
+            run.params.validate().map_err(in_variant)?;
+            self.check_run(&run.params, run.duration).map_err(in_variant)?;
+        }
+        Ok(())
+    }
+
+    /// Duration, output interval and the distance travelled of one run.
+    fn check_run(&self, params: &Params, duration: f64) -> Result<()> {
+        if !(duration.is_finite() && duration > 0.0) {
+            return Err(Error::invalid("duration", duration, "> 0 s and finite"));
+        }
+        if self.output_step > duration * (1.0 + 1e-12) {
+            return Err(Error::invalid("output_step", self.output_step, &format!("<= duration = {duration} s")));
+        }
+        if self.output_count(duration) > MAX_OUTPUT_ROWS {
+            return Err(Error::invalid(
+                "output_step",
+                self.output_step,
+                &format!("at least duration / {MAX_OUTPUT_ROWS} = {:e} s", duration / MAX_OUTPUT_ROWS as f64),
+            ));
+        }
+        let v = params.speed.0;
+        let length = params.track.rail_length();
+        let start = params.vehicle.start_position(&params.track);
+        let half = params.contact_half_length();
+        let room = length - start - half;
+        let travel = v * duration;
+        let stays_on = match params.vehicle.model {
+            VehicleModel::MovingForce => travel <= room,
+            VehicleModel::HalfCar => travel < room,
+        };
+        if !stays_on {
+            return Err(Error::invalid(
+                "duration",
+                duration,
+                &format!(
+                    "< {max:.6} s at speed = {v:.4} m/s ({kmh:.1} km/h): the front wheel starts at x = {start} m and \
+                     must stay on the rail (L = {length} m, contact half-length {half} m), so it may travel at most \
+                     {room:.4} m, but duration·speed = {travel:.4} m; shorten duration or lower speed",
+                    max = room / v,
+                    kmh = v * 3.6,
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// File-name form of a label: lower-case letters and digits, other runs of
+/// characters replaced by one `-`, e.g. `"f = 12"` → `"f-12"`.
+pub fn slug(label: &str) -> String {
+    let mut s = String::new();
+    for c in label.chars() {
+        if c.is_ascii_alphanumeric() {
+            s.push(c.to_ascii_lowercase());
+        } else if c == '.' && s.chars().last().is_some_and(|l| l.is_ascii_digit()) {
+            s.push('.');
+        } else if !s.is_empty() && !s.ends_with('-') {
+            s.push('-');
+        }
+    }
+    while s.ends_with('-') || s.ends_with('.') {
+        s.pop();
+    }
+    s
+}
+
+/// One line: `line L, column C (in [table]): message`.
+fn describe_toml_error(text: &str, e: &toml::de::Error) -> String {
+    let message = e.message().trim().replace('\n', " ");
+    let Some(span) = e.span() else { return message };
+    let start = span.start.min(text.len());
+    let before = &text[..start];
+    let line = before.matches('\n').count() + 1;
+    let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+    let error_line = text.lines().nth(line - 1).unwrap_or("").trim();
+    let table = if error_line.starts_with('[') {
+        None
+    } else {
+        text.lines().take(line - 1).filter(|l| l.trim_start().starts_with('[')).last().map(|l| {
+            let header = l.trim();
+            header.split('#').next().unwrap_or(header).trim().to_string()
+        })
+    };
+    match table {
+        Some(t) => format!("line {line}, column {column} (in {t}): {message}"),
+        None => format!("line {line}, column {column}: {message}"),
+    }
+}
+
+// ----- The file format (deserialized, then resolved into a Scenario). -----
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ScenarioFile {
+    name: Option<String>,
+    title: Option<String>,
+    duration: f64,
+    output_step: Option<f64>,
+    speed: Option<f64>,
+    speed_kmh: Option<f64>,
+    observation_point: Option<f64>,
+    #[serde(default)]
+    track: TrackParams,
+    #[serde(default)]
+    vehicle: VehicleParams,
+    #[serde(default)]
+    contact: ContactParams,
+    #[serde(default)]
+    solver: SolverParams,
+    #[serde(default)]
+    wheel1: WheelFile,
+    #[serde(default)]
+    wheel2: WheelFile,
+    #[serde(default)]
+    variants: Vec<VariantFile>,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct WheelFile {
+    #[serde(default)]
+    harmonics: Vec<HarmonicFile>,
+    #[serde(default)]
+    flats: Vec<FlatFile>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct WheelOverride {
+    harmonics: Option<Vec<HarmonicFile>>,
+    flats: Option<Vec<FlatFile>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct HarmonicFile {
+    amplitude: f64,
+    order: u32,
+    phase: Option<f64>,
+    phase_deg: Option<f64>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FlatFile {
+    #[serde(rename = "type")]
+    kind: FlatType,
+    depth: f64,
+    length: Option<f64>,
+    position: Option<f64>,
+    position_deg: Option<f64>,
+    shape: Option<FlatShape>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct VariantFile {
+    label: String,
+    duration: Option<f64>,
+    speed: Option<f64>,
+    speed_kmh: Option<f64>,
+    wheel1: Option<WheelOverride>,
+    wheel2: Option<WheelOverride>,
+}
+
+/// An angle given in rad (`key`) or degrees (`key_deg`), not both.
+fn angle(rad: Option<f64>, deg: Option<f64>, what: &str, key: &str, required: bool) -> std::result::Result<f64, String> {
+    match (rad, deg) {
+        (Some(_), Some(_)) => Err(format!("{what}: give either {key} (rad) or {key}_deg, not both")),
+        (Some(r), None) => Ok(r),
+        (None, Some(d)) => {
+            if d.is_finite() {
+                Ok(d.to_radians())
+            } else {
+                Err(format!("{what}.{key}_deg = {d}: allowed a finite number"))
+            }
+        }
+        (None, None) if required => Err(format!("{what}: missing {key} (rad) or {key}_deg")),
+        (None, None) => Ok(0.0),
+    }
+}
+
+/// A speed given in m/s (`speed`) or km/h (`speed_kmh`), not both.
+fn speed(ms: Option<f64>, kmh: Option<f64>, what: &str) -> std::result::Result<Option<Speed>, String> {
+    match (ms, kmh) {
+        (Some(_), Some(_)) => Err(format!("{what}give either speed (m/s) or speed_kmh, not both")),
+        (Some(v), None) => Ok(Some(Speed(v))),
+        (None, Some(k)) => {
+            if k.is_finite() && (0.0..=540.0).contains(&k) {
+                Ok(Some(Speed(k / 3.6)))
+            } else {
+                Err(format!("{what}invalid parameter speed_kmh = {k}: allowed in [0, 540] km/h"))
+            }
+        }
+        (None, None) => Ok(None),
+    }
+}
+
+impl HarmonicFile {
+    fn resolve(&self, what: &str) -> std::result::Result<Harmonic, String> {
+        Ok(Harmonic { amplitude: self.amplitude, order: self.order, phase: angle(self.phase, self.phase_deg, what, "phase", false)? })
+    }
+}
+
+impl FlatFile {
+    fn resolve(&self, what: &str) -> std::result::Result<Flat, String> {
+        Ok(Flat {
+            kind: self.kind,
+            depth: self.depth,
+            length: self.length,
+            position: angle(self.position, self.position_deg, what, "position", true)?,
+            shape: self.shape.unwrap_or_default(),
+        })
+    }
+}
+
+fn harmonics(list: &[HarmonicFile], prefix: &str) -> std::result::Result<Vec<Harmonic>, String> {
+    list.iter().enumerate().map(|(j, h)| h.resolve(&format!("{prefix}.harmonics[{}]", j + 1))).collect()
+}
+
+fn flats(list: &[FlatFile], prefix: &str) -> std::result::Result<Vec<Flat>, String> {
+    list.iter().enumerate().map(|(k, f)| f.resolve(&format!("{prefix}.flats[{}]", k + 1))).collect()
+}
+
+impl ScenarioFile {
+    fn resolve(self, stem: &str) -> std::result::Result<Scenario, String> {
+        let mut params = Params {
+            track: self.track,
+            vehicle: self.vehicle,
+            contact: self.contact,
+            solver: self.solver,
+            ..Params::default()
+        };
+        if let Some(x) = self.observation_point {
+            params.observation_point = x;
+        }
+        if let Some(v) = speed(self.speed, self.speed_kmh, "")? {
+            params.speed = v;
+        }
+        for (i, w) in [&self.wheel1, &self.wheel2].into_iter().enumerate() {
+            let prefix = format!("wheel{}", i + 1);
+            params.wheels[i] = WheelDefects { harmonics: harmonics(&w.harmonics, &prefix)?, flats: flats(&w.flats, &prefix)? };
+        }
+        let mut variants = Vec::with_capacity(self.variants.len());
+        for (k, v) in self.variants.iter().enumerate() {
+            let what = format!("variants[{}] (\"{}\")", k + 1, v.label);
+            let mut p = params.clone();
+            if let Some(s) = speed(v.speed, v.speed_kmh, &format!("{what}: "))? {
+                p.speed = s;
+            }
+            for (i, w) in [&v.wheel1, &v.wheel2].into_iter().enumerate() {
+                let Some(w) = w else { continue };
+                let prefix = format!("{what}.wheel{}", i + 1);
+                if let Some(h) = &w.harmonics {
+                    p.wheels[i].harmonics = harmonics(h, &prefix)?;
+                }
+                if let Some(f) = &w.flats {
+                    p.wheels[i].flats = flats(f, &prefix)?;
+                }
+            }
+            variants.push(Variant { label: v.label.clone(), params: p, duration: v.duration.unwrap_or(self.duration) });
+        }
+        Ok(Scenario {
+            name: self.name.unwrap_or_else(|| stem.to_string()),
+            title: self.title.unwrap_or_default(),
+            params,
+            duration: self.duration,
+            output_step: self.output_step.unwrap_or(DEFAULT_OUTPUT_STEP),
+            variants,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn slugs_are_file_names() {
+        assert_eq!(slug("f = 12"), "f-12");
+        assert_eq!(slug("A = 0.05 mm"), "a-0.05-mm");
+        assert_eq!(slug("Sequence 2 (NFF <-> CRF)"), "sequence-2-nff-crf");
+        assert_eq!(slug("160 km/h"), "160-km-h");
+        assert_eq!(slug("..."), "");
     }
 }
