@@ -27,6 +27,7 @@ pub mod error;
 pub mod fmi2;
 pub mod outputs;
 pub mod params;
+pub mod report;
 pub mod scenario;
 pub mod simulation;
 pub mod solver;

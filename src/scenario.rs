@@ -260,6 +260,43 @@ impl Scenario {
     }
 }
 
+/// The default parameters as a scenario file (with `duration = 0.1`), for
+/// `wheeltrack describe` and as a template: every key it lists may be set.
+pub fn default_parameters_toml() -> String {
+    #[derive(serde::Serialize)]
+    struct Template<'a> {
+        name: &'a str,
+        title: &'a str,
+        duration: f64,
+        output_step: f64,
+        speed: f64,
+        observation_point: f64,
+        track: &'a TrackParams,
+        vehicle: &'a VehicleParams,
+        contact: &'a ContactParams,
+        solver: &'a SolverParams,
+    }
+    let p = Params::default();
+    let template = Template {
+        name: "defaults",
+        title: "Default parameters (model.md §2, §3.1, §5, §7), round wheels",
+        duration: 0.1,
+        output_step: DEFAULT_OUTPUT_STEP,
+        speed: p.speed.0,
+        observation_point: p.observation_point,
+        track: &p.track,
+        vehicle: &p.vehicle,
+        contact: &p.contact,
+        solver: &p.solver,
+    };
+    let body = toml::to_string(&template).unwrap_or_else(|e| format!("# cannot serialize the defaults: {e}\n"));
+    format!(
+        "# speed in m/s (or speed_kmh); vehicle.initial_position, contact.hertz_constant and\n\
+         # contact.bedding_modulus default to values derived from the others (model.md §3, §5).\n\
+         # Wheel defects: [[wheel1.flats]], [[wheel1.harmonics]] (and wheel2), see scenarios/.\n{body}"
+    )
+}
+
 /// File-name form of a label: lower-case letters and digits, other runs of
 /// characters replaced by one `-`, e.g. `"f = 12"` → `"f-12"`.
 pub fn slug(label: &str) -> String {

@@ -2,8 +2,11 @@
 //! benchmark and variable listing.
 
 use clap::{Parser, Subcommand};
-use std::path::PathBuf;
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::time::{Duration, Instant};
+use wheeltrack::scenario::Scenario;
 
 #[derive(Parser)]
 #[command(name = "wheeltrack", version, about = "Railway wheel-rail-track vertical dynamics with out-of-round wheels")]
@@ -23,6 +26,22 @@ enum Command {
         #[arg(long)]
         library: Option<PathBuf>,
     },
+    /// Run a scenario file: every variant (or the base case) as CSV time
+    /// histories, one SVG figure of all runs, and a summary table.
+    ///
+    /// Writes OUT/<name>.csv for a scenario without variants, else
+    /// OUT/<name>-<variant>.csv per variant, and OUT/<name>.svg. Nothing is
+    /// left in OUT when a run fails.
+    Simulate {
+        /// The scenario file (TOML), e.g. scenarios/default.toml.
+        scenario: PathBuf,
+        /// Output directory (created if missing).
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// List the output variables (name, unit, description) and print the
+    /// default parameters as a scenario file.
+    Describe,
 }
 
 fn library_next_to_exe() -> PathBuf {
@@ -37,6 +56,11 @@ fn main() -> ExitCode {
             let library = library.unwrap_or_else(library_next_to_exe);
             wheeltrack::fmi2::package::write_fmu(&out, &library).map(|()| println!("wrote {}", out.display()))
         }
+        Command::Simulate { scenario, out } => simulate(&scenario, &out),
+        Command::Describe => {
+            describe();
+            Ok(())
+        }
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -45,4 +69,87 @@ fn main() -> ExitCode {
             ExitCode::FAILURE
         }
     }
+}
+
+/// A progress bar that appears only when stdout is a terminal and the study
+/// has already taken more than a second.
+struct Progress {
+    start: Instant,
+    terminal: bool,
+    bar: Option<indicatif::ProgressBar>,
+}
+
+impl Progress {
+    fn new() -> Self {
+        Progress { start: Instant::now(), terminal: std::io::stdout().is_terminal(), bar: None }
+    }
+
+    fn update(&mut self, done: u64, total: u64) {
+        if !self.terminal {
+            return;
+        }
+        if self.bar.is_none() && self.start.elapsed() > Duration::from_secs(1) && done < total {
+            let bar = indicatif::ProgressBar::new(total);
+            if let Ok(style) = indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {percent:>3}% rows, eta {eta}") {
+                bar.set_style(style.progress_chars("=> "));
+            }
+            self.bar = Some(bar);
+        }
+        if let Some(bar) = &self.bar {
+            bar.set_position(done);
+        }
+    }
+
+    fn finish(&mut self) {
+        if let Some(bar) = self.bar.take() {
+            bar.finish_and_clear();
+        }
+    }
+}
+
+fn simulate(path: &Path, out: &Path) -> wheeltrack::Result<()> {
+    let scenario = Scenario::load(path)?;
+    let runs = scenario.runs();
+    println!(
+        "{}: {} ({} run{}, output every {} s)",
+        scenario.name,
+        scenario.title,
+        runs.len(),
+        if runs.len() == 1 { "" } else { "s" },
+        scenario.output_step
+    );
+    let mut progress = Progress::new();
+    let result = wheeltrack::report::simulate(&scenario, &path.display().to_string(), out, &mut |done, total| {
+        progress.update(done, total)
+    });
+    progress.finish();
+    let report = result?;
+    for (run, r) in runs.iter().zip(&report.runs) {
+        println!(
+            "  {:<w$}  {:.1} km/h, {} s, {} rows -> {}",
+            r.label,
+            run.params.speed.0 * 3.6,
+            run.duration,
+            r.rows,
+            r.csv.display(),
+            w = report.runs.iter().map(|r| r.label.chars().count()).max().unwrap_or(0)
+        );
+    }
+    println!("  figure -> {}", report.svg.display());
+    println!();
+    print!("{}", report.table());
+    Ok(())
+}
+
+fn describe() {
+    println!("Output variables (CSV columns after `time`; wheel[2].* only for the half car):");
+    let width = wheeltrack::output_variables().map(|v| v.name.len()).max().unwrap_or(0);
+    for v in wheeltrack::output_variables() {
+        let unit = if v.boolean { "0/1" } else if v.unit.is_empty() { "-" } else { v.unit };
+        println!("  {:<width$}  {:<4} {}", v.name, unit, v.description);
+    }
+    println!();
+    println!("Default parameters, as a scenario file (every key optional except duration):");
+    println!();
+    print!("{}", wheeltrack::scenario::default_parameters_toml());
 }

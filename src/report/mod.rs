@@ -1,0 +1,203 @@
+//! Running a scenario as a study: every run's time history as CSV, one SVG
+//! figure of all runs, and a summary per run and wheel. Used by
+//! `wheeltrack simulate`; the physics modules never depend on this.
+//!
+//! Output files, in the output directory:
+//! - `<name>.csv` for a scenario without variants, else `<name>-<slug>.csv`
+//!   per variant (`slug`: the label in file-name form, [`crate::scenario::slug`]);
+//! - `<name>.svg`, the figure of all runs.
+//!
+//! Everything is written to hidden temporary files in the output directory
+//! and renamed only when every run has succeeded; on any error the temporary
+//! files (and an output directory this call created) are removed, so no
+//! partial output is left behind.
+
+pub mod csv;
+pub mod plot;
+pub mod summary;
+
+use crate::error::{Error, Result};
+use crate::scenario::{Run, Scenario};
+use crate::simulation::{Driver, Simulation};
+use std::fs::File;
+use std::io::BufWriter;
+use std::path::{Path, PathBuf};
+
+pub use plot::PlotSeries;
+pub use summary::{WheelSummary, WheelTracker};
+
+/// The result of one run.
+#[derive(Debug, Clone)]
+pub struct RunReport {
+    /// The variant's label, or `"base"`.
+    pub label: String,
+    /// The CSV file written.
+    pub csv: PathBuf,
+    /// Output rows written.
+    pub rows: usize,
+    /// Summary per wheel.
+    pub wheels: Vec<WheelSummary>,
+}
+
+/// The result of a study.
+#[derive(Debug, Clone)]
+pub struct StudyReport {
+    /// One per run, in the scenario's order.
+    pub runs: Vec<RunReport>,
+    /// The SVG figure written.
+    pub svg: PathBuf,
+}
+
+impl StudyReport {
+    /// The summary table of every run and wheel.
+    pub fn table(&self) -> String {
+        let rows: Vec<(String, Vec<WheelSummary>)> = self.runs.iter().map(|r| (r.label.clone(), r.wheels.clone())).collect();
+        summary::table(&rows)
+    }
+}
+
+/// File name of the CSV of `run` of scenario `name`.
+pub fn csv_file_name(name: &str, run: &Run) -> String {
+    match &run.slug {
+        Some(slug) => format!("{name}-{slug}.csv"),
+        None => format!("{name}.csv"),
+    }
+}
+
+/// Output rows of all runs together (for progress reporting).
+pub fn total_rows(scenario: &Scenario) -> u64 {
+    scenario.runs().iter().map(|r| scenario.output_count(r.duration) as u64 + 1).sum()
+}
+
+/// Runs every run of `scenario`, writing into `out_dir` (created if missing).
+/// `source` names the scenario (its file) in errors; `progress(rows_done,
+/// rows_total)` is called after each output row.
+pub fn simulate(scenario: &Scenario, source: &str, out_dir: &Path, progress: &mut dyn FnMut(u64, u64)) -> Result<StudyReport> {
+    scenario.validate().map_err(|e| Error::Scenario { file: source.to_string(), message: e.to_string() })?;
+    let runs = scenario.runs();
+    let run_error = |run: &Run, e: Error| {
+        let what = match &run.label {
+            Some(l) => format!("variant \"{l}\""),
+            None => "base case".to_string(),
+        };
+        Error::Scenario { file: source.to_string(), message: format!("{what}: {e}") }
+    };
+    // Build every simulation first: bad parameters and a bedding too short at
+    // rest fail here, before any file is touched.
+    let mut sims = Vec::with_capacity(runs.len());
+    for run in &runs {
+        sims.push(Simulation::new(run.params.clone()).map_err(|e| run_error(run, e))?);
+    }
+    let mut files = PendingFiles::create(out_dir)?;
+    let total = total_rows(scenario);
+    let mut done = 0u64;
+    let mut reports = Vec::with_capacity(runs.len());
+    let mut series = Vec::with_capacity(runs.len());
+    for (run, mut sim) in runs.iter().zip(sims) {
+        let csv_path = out_dir.join(csv_file_name(&scenario.name, run));
+        let tmp = files.add(&csv_path)?;
+        let wheels = sim.system().wheel_count();
+        let io = |e: std::io::Error| Error::Io(format!("{}: {e}", tmp.display()));
+        let mut writer = csv::CsvWriter::new(BufWriter::new(File::create(&tmp).map_err(io)?), wheels).map_err(io)?;
+        let mut trackers: Vec<WheelTracker> = (1..=wheels).map(WheelTracker::new).collect();
+        let mut plot = PlotSeries::new(run.display_label());
+        let n = scenario.output_count(run.duration);
+        for k in 0..=n {
+            let t = k as f64 * scenario.output_step;
+            if k > 0 {
+                sim.step_to(t).map_err(|e| run_error(run, e))?;
+            }
+            let o = sim.outputs();
+            writer.write_row(t, &o).map_err(io)?;
+            for tr in &mut trackers {
+                tr.sample(t, &o);
+            }
+            plot.distance.push(o.distance);
+            for c in 0..wheels {
+                plot.force_ratio[c].push(o.wheels[c].force_ratio);
+                plot.rail_displacement_mm[c].push(o.wheels[c].rail_displacement * 1e3);
+            }
+            done += 1;
+            progress(done, total);
+        }
+        writer.finish().map_err(io)?;
+        reports.push(RunReport {
+            label: run.display_label().to_string(),
+            csv: csv_path,
+            rows: n + 1,
+            wheels: trackers.into_iter().map(WheelTracker::finish).collect(),
+        });
+        series.push(plot);
+    }
+    let svg_path = out_dir.join(format!("{}.svg", scenario.name));
+    let tmp = files.add(&svg_path)?;
+    let title = if scenario.title.is_empty() { scenario.name.as_str() } else { scenario.title.as_str() };
+    let wheels = runs.first().map_or(1, |r| r.params.vehicle.wheel_count());
+    let svg = plot::render_svg(title, &series, wheels)?;
+    std::fs::write(&tmp, svg).map_err(|e| Error::Io(format!("{}: {e}", tmp.display())))?;
+    files.commit()?;
+    Ok(StudyReport { runs: reports, svg: svg_path })
+}
+
+/// Output files written under temporary names, renamed on commit and
+/// removed (with any directories created for them) when dropped uncommitted.
+struct PendingFiles {
+    pending: Vec<(PathBuf, PathBuf)>,
+    created_dirs: Vec<PathBuf>,
+}
+
+impl PendingFiles {
+    fn create(dir: &Path) -> Result<Self> {
+        let mut created_dirs = Vec::new();
+        let mut d = Some(dir);
+        while let Some(p) = d {
+            if p.as_os_str().is_empty() || p.exists() {
+                break;
+            }
+            created_dirs.push(p.to_path_buf());
+            d = p.parent();
+        }
+        std::fs::create_dir_all(dir)
+            .map_err(|e| Error::Io(format!("cannot create the output directory {}: {e}", dir.display())))?;
+        if !dir.is_dir() {
+            return Err(Error::Io(format!("the output path {} is not a directory", dir.display())));
+        }
+        Ok(PendingFiles { pending: Vec::new(), created_dirs })
+    }
+
+    /// Registers `target` and returns the temporary path to write instead.
+    fn add(&mut self, target: &Path) -> Result<PathBuf> {
+        let name = target.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        let tmp = target.with_file_name(format!(".{name}.tmp{}", std::process::id()));
+        self.pending.push((tmp.clone(), target.to_path_buf()));
+        Ok(tmp)
+    }
+
+    fn commit(mut self) -> Result<()> {
+        for (k, (tmp, target)) in self.pending.iter().enumerate() {
+            if let Err(e) = std::fs::rename(tmp, target) {
+                // Leave no partial set of results: drop what was already renamed
+                // (the temporary files left are removed on drop).
+                for (_, done) in &self.pending[..k] {
+                    let _ = std::fs::remove_file(done);
+                }
+                return Err(Error::Io(format!("cannot rename {} to {}: {e}", tmp.display(), target.display())));
+            }
+        }
+        self.pending.clear();
+        self.created_dirs.clear();
+        Ok(())
+    }
+}
+
+impl Drop for PendingFiles {
+    fn drop(&mut self) {
+        for (tmp, _) in &self.pending {
+            let _ = std::fs::remove_file(tmp);
+        }
+        // Innermost first; remove_dir only removes empty directories.
+        for d in &self.created_dirs {
+            let _ = std::fs::remove_dir(d);
+        }
+    }
+}

@@ -1,0 +1,195 @@
+//! Per-run, per-wheel summary of a time history: peak force ratio and where
+//! it occurred, contact losses (count and total duration) and the peak rail
+//! displacement under the wheel.
+//!
+//! Everything is taken from the output samples (every `output_step`); the
+//! start and end of a contact loss are placed by linear interpolation of the
+//! penetration between the samples around its sign change.
+
+use crate::outputs::Outputs;
+use std::fmt::Write as _;
+
+/// Summary of one wheel over one run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WheelSummary {
+    /// Wheel number, 1-based.
+    pub wheel: usize,
+    /// Largest sampled force ratio `F_c / P_w`.
+    pub peak_force_ratio: f64,
+    /// Time of the peak, s.
+    pub peak_time: f64,
+    /// Distance travelled at the peak, m.
+    pub peak_distance: f64,
+    /// Position of the wheel on the rail at the peak, m.
+    pub peak_position: f64,
+    /// Number of contact losses.
+    pub contact_losses: usize,
+    /// Total time out of contact, s.
+    pub loss_duration: f64,
+    /// Largest rail displacement under the wheel (downward positive), m.
+    pub peak_rail_displacement: f64,
+}
+
+/// Accumulates a [`WheelSummary`] sample by sample.
+#[derive(Debug, Clone)]
+pub struct WheelTracker {
+    summary: WheelSummary,
+    previous: Option<(f64, f64, bool)>,
+    loss_start: Option<f64>,
+}
+
+impl WheelTracker {
+    /// A tracker of wheel `wheel` (1-based).
+    pub fn new(wheel: usize) -> Self {
+        WheelTracker {
+            summary: WheelSummary {
+                wheel,
+                peak_force_ratio: f64::NEG_INFINITY,
+                peak_time: 0.0,
+                peak_distance: 0.0,
+                peak_position: 0.0,
+                contact_losses: 0,
+                loss_duration: 0.0,
+                peak_rail_displacement: f64::NEG_INFINITY,
+            },
+            previous: None,
+            loss_start: None,
+        }
+    }
+
+    /// Takes the sample `o` at time `t`.
+    pub fn sample(&mut self, t: f64, o: &Outputs) {
+        let w = &o.wheels[self.summary.wheel - 1];
+        let s = &mut self.summary;
+        if w.force_ratio > s.peak_force_ratio {
+            s.peak_force_ratio = w.force_ratio;
+            s.peak_time = t;
+            s.peak_distance = o.distance;
+            s.peak_position = w.position;
+        }
+        s.peak_rail_displacement = s.peak_rail_displacement.max(w.rail_displacement);
+        match self.previous {
+            None if !w.in_contact => {
+                s.contact_losses += 1;
+                self.loss_start = Some(t);
+            }
+            Some((t0, p0, was)) if was != w.in_contact => {
+                let crossing = zero_crossing(t0, p0, t, w.penetration);
+                if was {
+                    s.contact_losses += 1;
+                    self.loss_start = Some(crossing);
+                } else if let Some(start) = self.loss_start.take() {
+                    s.loss_duration += crossing - start;
+                }
+            }
+            _ => {}
+        }
+        self.previous = Some((t, w.penetration, w.in_contact));
+    }
+
+    /// The summary; a loss still open at the end counts up to the last sample.
+    pub fn finish(mut self) -> WheelSummary {
+        if let (Some(start), Some((t, _, _))) = (self.loss_start.take(), self.previous) {
+            self.summary.loss_duration += t - start;
+        }
+        self.summary
+    }
+}
+
+/// Where the penetration crosses zero between `(t0, p0)` and `(t1, p1)`.
+fn zero_crossing(t0: f64, p0: f64, t1: f64, p1: f64) -> f64 {
+    let denominator = p0 - p1;
+    let fraction = if denominator != 0.0 && denominator.is_finite() { (p0 / denominator).clamp(0.0, 1.0) } else { 0.5 };
+    t0 + fraction * (t1 - t0)
+}
+
+/// A plain-text table of the summaries of several runs, one row per run and wheel.
+pub fn table(rows: &[(String, Vec<WheelSummary>)]) -> String {
+    let label_width = rows.iter().map(|(l, _)| l.chars().count()).max().unwrap_or(0).max(3);
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "{:<label_width$}  {:>5}  {:>9}  {:>8}  {:>8}  {:>8}  {:>6}  {:>9}  {:>12}",
+        "run", "wheel", "peak F/Pw", "at t (s)", "at s (m)", "at x (m)", "losses", "lost (ms)", "max z_r (mm)"
+    );
+    for (label, wheels) in rows {
+        for w in wheels {
+            let pad = label_width - label.chars().count();
+            let _ = writeln!(
+                out,
+                "{label}{:pad$}  {:>5}  {:>9.4}  {:>8.5}  {:>8.4}  {:>8.4}  {:>6}  {:>9.3}  {:>12.4}",
+                "",
+                w.wheel,
+                w.peak_force_ratio,
+                w.peak_time,
+                w.peak_distance,
+                w.peak_position,
+                w.contact_losses,
+                w.loss_duration * 1e3,
+                w.peak_rail_displacement * 1e3,
+            );
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::outputs::{WheelOutputs, MAX_WHEELS};
+
+    fn sample(t: f64, ratio: f64, penetration: f64) -> Outputs {
+        let w = WheelOutputs {
+            force_ratio: ratio,
+            penetration,
+            in_contact: penetration > 0.0,
+            position: 3.7 + 10.0 * t,
+            rail_displacement: 1e-3 * ratio,
+            ..WheelOutputs::default()
+        };
+        Outputs {
+            time: t,
+            distance: 10.0 * t,
+            wheel_count: 1,
+            wheels: [w; MAX_WHEELS],
+            rail_observed_displacement: 0.0,
+            sleeper_observed_displacement: 0.0,
+            railpad_observed_force: 0.0,
+            bogie_displacement: 0.0,
+            bogie_pitch: 0.0,
+            body_displacement: 0.0,
+        }
+    }
+
+    #[test]
+    fn losses_are_counted_and_timed_by_interpolation() {
+        // Penetration 1, -1, -1, 1, 1, -3, 1 at t = 0..6: losses start at 0.5 and
+        // 4.25 and end at 2.5 and 5.75, so two losses lasting 2 + 1.5 = 3.5.
+        let pens = [1.0, -1.0, -1.0, 1.0, 1.0, -3.0, 1.0];
+        let ratios = [1.0, 0.0, 0.0, 2.5, 1.2, 0.0, 0.8];
+        let mut tr = WheelTracker::new(1);
+        for (k, (&p, &r)) in pens.iter().zip(&ratios).enumerate() {
+            tr.sample(k as f64, &sample(k as f64, r, p));
+        }
+        let s = tr.finish();
+        assert_eq!(s.contact_losses, 2);
+        assert!((s.loss_duration - 3.5).abs() < 1e-12, "{}", s.loss_duration);
+        assert_eq!(s.peak_force_ratio, 2.5);
+        assert_eq!(s.peak_time, 3.0);
+        assert_eq!(s.peak_distance, 30.0);
+        assert_eq!(s.peak_position, 33.7);
+        assert!((s.peak_rail_displacement - 2.5e-3).abs() < 1e-15);
+    }
+
+    #[test]
+    fn a_loss_open_at_the_end_counts_to_the_last_sample() {
+        let mut tr = WheelTracker::new(1);
+        for (k, p) in [-1.0, -1.0, 1.0, 1.0, -1.0, -1.0].into_iter().enumerate() {
+            tr.sample(k as f64, &sample(k as f64, 1.0, p));
+        }
+        let s = tr.finish();
+        // From the start to 1.5, and from 3.5 to the end at 5.
+        assert_eq!(s.contact_losses, 2);
+        assert!((s.loss_duration - 3.0).abs() < 1e-12);
+    }
+}
