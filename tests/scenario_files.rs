@@ -1,0 +1,350 @@
+//! Scenario files: every shipped scenario parses and validates, the study
+//! cases say what model.md §11 says, the default file is the default
+//! scenario, and each kind of bad input gives one clear error.
+
+use std::f64::consts::PI;
+use std::path::{Path, PathBuf};
+use wheeltrack::params::{Flat, FlatShape, FlatType, Params, Speed, VehicleModel};
+use wheeltrack::scenario::{default_parameters_toml, Scenario};
+use wheeltrack::{Error, Simulation};
+
+fn scenarios_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios")
+}
+
+fn load(name: &str) -> Scenario {
+    let path = scenarios_dir().join(name);
+    Scenario::load(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// The error message of a scenario text that must be rejected.
+fn rejected(text: &str) -> String {
+    match Scenario::from_toml_str(text, "study.toml") {
+        Ok(_) => panic!("accepted:\n{text}"),
+        Err(e) => {
+            assert!(matches!(e, Error::Scenario { ref file, .. } if file == "study.toml"), "{e:?}");
+            let m = e.to_string();
+            assert!(!m.contains('\n'), "one line: {m}");
+            assert!(m.starts_with("study.toml: "), "{m}");
+            m
+        }
+    }
+}
+
+fn kmh(s: &Speed) -> f64 {
+    s.0 * 3.6
+}
+
+#[test]
+fn every_shipped_scenario_parses_validates_and_reaches_its_defects() {
+    let mut names: Vec<String> = std::fs::read_dir(scenarios_dir())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".toml"))
+        .collect();
+    names.sort();
+    let expected = [
+        "case1_harmonic_orders.toml",
+        "case2_runout_amplitudes.toml",
+        "case3_flat_sequences.toml",
+        "case4_flat_speeds.toml",
+        "case5_harmonic_wheel.toml",
+        "case6_combined_flats.toml",
+        "case7_harmonic_plus_flats.toml",
+        "default.toml",
+    ];
+    assert_eq!(names, expected);
+    for name in &names {
+        let sc = load(name);
+        assert_eq!(format!("{}.toml", sc.name), *name, "name matches the file");
+        assert!(!sc.title.is_empty(), "{name}: has a title");
+        for run in sc.runs() {
+            let p = &run.params;
+            let r = p.vehicle.wheel_radius;
+            let travel = p.speed.0 * run.duration;
+            let what = format!("{name} / {}", run.display_label());
+            // Model.md §11: half car, Winkler contact, rear wheel round.
+            assert_eq!(p.vehicle.model, VehicleModel::HalfCar, "{what}");
+            assert_eq!(p.contact.model, wheeltrack::params::ContactModel::Winkler, "{what}");
+            assert!(p.wheels[1].is_round(), "{what}: rear wheel round");
+            // Every flat passes the contact point completely at least once.
+            for f in &p.wheels[0].flats {
+                let centre = r * f.position.rem_euclid(2.0 * PI);
+                let half = 0.5 * f.length.unwrap();
+                assert!(centre + half < travel, "{what}: flat at {centre:.3} m not reached in {travel:.3} m");
+                assert!(centre - half > 0.04, "{what}: flat at {centre:.3} m lies under the bedding at rest");
+            }
+            // A harmonic profile is seen over at least one whole revolution.
+            if !p.wheels[0].harmonics.is_empty() {
+                assert!(travel > 2.0 * PI * r, "{what}: travels {travel:.3} m < one revolution");
+            }
+        }
+    }
+}
+
+#[test]
+fn default_file_is_the_default_scenario() {
+    // The default scenario as it was defined in code before the file existed.
+    let mut params = Params { speed: Speed(120.0 / 3.6), ..Params::default() };
+    let flat = |kind, length: f64, deg: f64| Flat {
+        kind,
+        depth: 3e-3,
+        length: Some(length),
+        position: deg.to_radians(),
+        shape: FlatShape::Paper,
+    };
+    params.wheels[0].flats = vec![
+        flat(FlatType::New, 0.105, 90.0),
+        flat(FlatType::PartiallyRounded, 0.135, 210.0),
+        flat(FlatType::CompletelyRounded, 0.165, 330.0),
+    ];
+    let reference = Scenario {
+        name: "default".into(),
+        title: "Paper case 3, sequence 1: 3 mm NFF, PRF, CRF at 90°, 210°, 330°; 120 km/h".into(),
+        params,
+        duration: 0.15,
+        output_step: 1e-4,
+        variants: vec![],
+    };
+    assert_eq!(load("default.toml"), reference);
+    assert_eq!(Scenario::default_scenario(), reference);
+    assert_eq!(reference.output_count(reference.duration), 1500);
+}
+
+#[test]
+fn study_cases_follow_model_md_section_11() {
+    let mm = 1e-3;
+    let c1 = load("case1_harmonic_orders.toml");
+    let orders: Vec<u32> = c1.runs().iter().map(|r| r.params.wheels[0].harmonics[0].order).collect();
+    assert_eq!(orders, [1, 2, 4, 8, 12]);
+    assert!(c1.runs().iter().all(|r| r.params.wheels[0].harmonics.len() == 1
+        && r.params.wheels[0].harmonics[0].amplitude == 0.1 * mm
+        && (kmh(&r.params.speed) - 120.0).abs() < 1e-9));
+
+    let c2 = load("case2_runout_amplitudes.toml");
+    let amplitudes: Vec<f64> = c2.runs().iter().map(|r| r.params.wheels[0].harmonics[0].amplitude / mm).collect();
+    assert_eq!(amplitudes.len(), 5);
+    for (a, e) in amplitudes.iter().zip([0.05, 0.1, 0.5, 1.0, 2.0]) {
+        assert!((a - e).abs() < 1e-12, "{a} vs {e}");
+    }
+    assert!(c2.runs().iter().all(|r| r.params.wheels[0].harmonics[0].order == 1));
+
+    // Sequence 1 and 2: NFF and CRF swap places, PRF stays at 210°.
+    let c3 = load("case3_flat_sequences.toml");
+    let at = |r: &wheeltrack::scenario::Run, kind| {
+        let f = r.params.wheels[0].flats.iter().find(|f| f.kind == kind).unwrap();
+        (f.position.to_degrees(), f.length.unwrap(), f.depth)
+    };
+    let runs = c3.runs();
+    assert_eq!(runs.len(), 2);
+    let close = |a: (f64, f64, f64), b: (f64, f64, f64)| (a.0 - b.0).abs() < 1e-9 && a.1 == b.1 && a.2 == b.2;
+    assert!(close(at(&runs[0], FlatType::New), (90.0, 0.105, 3.0 * mm)));
+    assert!(close(at(&runs[0], FlatType::PartiallyRounded), (210.0, 0.135, 3.0 * mm)));
+    assert!(close(at(&runs[0], FlatType::CompletelyRounded), (330.0, 0.165, 3.0 * mm)));
+    assert!(close(at(&runs[1], FlatType::New), (330.0, 0.105, 3.0 * mm)));
+    assert!(close(at(&runs[1], FlatType::PartiallyRounded), (210.0, 0.135, 3.0 * mm)));
+    assert!(close(at(&runs[1], FlatType::CompletelyRounded), (90.0, 0.165, 3.0 * mm)));
+    assert_eq!(runs[0].params, Scenario::default_scenario().params, "sequence 1 is the default scenario");
+
+    let c4 = load("case4_flat_speeds.toml");
+    let speeds: Vec<f64> = c4.runs().iter().map(|r| kmh(&r.params.speed)).collect();
+    for (v, e) in speeds.iter().zip([80.0, 120.0, 160.0]) {
+        assert!((v - e).abs() < 1e-9);
+    }
+    assert!(c4.runs().iter().all(|r| r.params.wheels[0] == runs[0].params.wheels[0]));
+
+    // Case 5: the harmonic wheel against a round one; PI(ψ) at ψ = 0 is
+    // 0.125 sin(3π/8) + 0.1 sin(7π/8) + 0.075 sin(−π/8) mm.
+    let c5 = load("case5_harmonic_wheel.toml");
+    let r5 = c5.runs();
+    assert!(r5[0].params.wheels[0].is_round());
+    let pi_at = |h: &[wheeltrack::params::Harmonic], psi: f64| -> f64 {
+        h.iter().map(|h| h.amplitude * (h.order as f64 * psi + h.phase).sin()).sum()
+    };
+    let h = &r5[1].params.wheels[0].harmonics;
+    let expected = |psi: f64| {
+        mm * (0.125 * (psi + 3.0 * PI / 8.0).sin() + 0.1 * (psi + 7.0 * PI / 8.0).sin() + 0.075 * (psi - PI / 8.0).sin()
+            + 0.025 * (4.0 * psi).sin()
+            + 0.005 * (12.0 * psi).sin())
+    };
+    for k in 0..360 {
+        let psi = (k as f64).to_radians();
+        assert!((pi_at(h, psi) - expected(psi)).abs() < 1e-15, "ψ = {k}°");
+    }
+
+    // Case 6: ω = two 95 mm CRFs end to end (centres one length apart),
+    // u = two overlapping by half a length.
+    let c6 = load("case6_combined_flats.toml");
+    let pair = &c6.runs()[1].params.wheels[0].flats;
+    assert_eq!(pair.len(), 4);
+    let r = 0.46;
+    assert!(((pair[1].position - pair[0].position) * r - 0.095).abs() < 1e-9);
+    assert!(((pair[3].position - pair[2].position) * r - 0.0475).abs() < 1e-9);
+    assert!((0.5 * (pair[0].position + pair[1].position) - PI / 2.0).abs() < 1e-9);
+    assert!((0.5 * (pair[2].position + pair[3].position) - 1.5 * PI).abs() < 1e-9);
+    assert!(pair.iter().all(|f| f.depth == 1e-3 && f.length == Some(0.095) && f.kind == FlatType::CompletelyRounded));
+
+    // Case 7: the flats sit at the extremes of case 5's profile (to 0.01°).
+    let c7 = load("case7_harmonic_plus_flats.toml");
+    let (argmax, argmin) = {
+        let n = 360_000;
+        let psis = (0..n).map(|k| 2.0 * PI * k as f64 / n as f64);
+        let max = psis.clone().max_by(|a, b| expected(*a).total_cmp(&expected(*b))).unwrap();
+        let min = psis.min_by(|a, b| expected(*a).total_cmp(&expected(*b))).unwrap();
+        (max, min)
+    };
+    let r7 = c7.runs();
+    assert_eq!(r7.len(), 4);
+    assert!(r7[0].params.wheels[0].flats.is_empty());
+    for (run, (d, l)) in r7[1..].iter().zip([(1.0, 95.0), (0.5, 67.0), (0.1, 30.0)]) {
+        assert_eq!(&run.params.wheels[0].harmonics, h, "case 5's harmonic wheel");
+        let f = &run.params.wheels[0].flats;
+        assert_eq!(f.len(), 2);
+        assert!((f[0].position - argmax).abs().to_degrees() < 0.01 && (f[1].position - argmin).abs().to_degrees() < 0.01);
+        assert!(f.iter().all(|f| (f.depth - d * mm).abs() < 1e-15 && (f.length.unwrap() - l * mm).abs() < 1e-15));
+    }
+}
+
+#[test]
+fn units_degrees_and_overrides() {
+    let sc = Scenario::from_toml_str(
+        r#"
+duration = 0.1
+speed = 30
+[[wheel1.flats]]
+type = "new"
+depth = 1e-3
+position_deg = 90
+[[wheel1.harmonics]]
+amplitude = 1e-4
+order = 2
+phase_deg = 45
+[[wheel2.flats]]
+type = "completely_rounded"
+depth = 5e-4
+position = 1.0
+shape = "raised_cosine"
+[[variants]]
+label = "base defects"
+[[variants]]
+label = "fast, no flats"
+speed_kmh = 72
+duration = 0.05
+[variants.wheel1]
+flats = []
+"#,
+        "units.toml",
+    )
+    .unwrap();
+    assert_eq!(sc.name, "units", "name defaults to the file stem");
+    assert_eq!(sc.output_step, 1e-4, "default output step");
+    assert_eq!(sc.params.speed.0, 30.0);
+    let f = &sc.params.wheels[0].flats[0];
+    assert!((f.position - PI / 2.0).abs() < 1e-15 && f.length.is_none() && f.shape == FlatShape::Paper);
+    assert!((sc.params.wheels[0].harmonics[0].phase - PI / 4.0).abs() < 1e-15);
+    assert_eq!(sc.params.wheels[1].flats[0].position, 1.0);
+    assert_eq!(sc.params.wheels[1].flats[0].shape, FlatShape::RaisedCosine);
+    let runs = sc.runs();
+    assert_eq!(runs.len(), 2);
+    assert_eq!(runs[0].params, sc.params);
+    assert_eq!(runs[0].duration, 0.1);
+    assert_eq!(runs[0].slug.as_deref(), Some("base-defects"));
+    // The variant replaces wheel 1's flats, keeps its harmonics and wheel 2.
+    let p = &runs[1].params;
+    assert!((p.speed.0 - 20.0).abs() < 1e-12);
+    assert_eq!(runs[1].duration, 0.05);
+    assert!(p.wheels[0].flats.is_empty());
+    assert_eq!(p.wheels[0].harmonics, sc.params.wheels[0].harmonics);
+    assert_eq!(p.wheels[1], sc.params.wheels[1]);
+    assert_eq!(runs[1].slug.as_deref(), Some("fast-no-flats"));
+}
+
+#[test]
+fn the_default_parameters_template_round_trips() {
+    let sc = Scenario::from_toml_str(&default_parameters_toml(), "defaults.toml").unwrap();
+    assert_eq!(sc.params, Params::default());
+    assert_eq!(sc.duration, 0.1);
+}
+
+#[test]
+fn unknown_keys_name_file_key_and_line() {
+    let m = rejected("duration = 0.1\n\n[contact]\nmodel = \"winkler\"\nbedding_halflength = 0.04\n");
+    assert!(m.contains("study.toml") && m.contains("`bedding_halflength`") && m.contains("line 5"), "{m}");
+    assert!(m.contains("[contact]") && m.contains("bedding_half_length"), "names the table and the right key: {m}");
+
+    let m = rejected("duration = 0.1\n[[variants]]\nlabel = \"a\"\nspeed_kmhh = 80\n");
+    assert!(m.contains("`speed_kmhh`") && m.contains("line 4") && m.contains("[[variants]]"), "{m}");
+
+    let m = rejected("duration = 0.1\n[[wheel1.flats]]\ntype = \"new\"\ndepth = 1e-3\nposition_deg = 9\nangle = 3\n");
+    assert!(m.contains("`angle`") && m.contains("line 6"), "{m}");
+
+    let m = rejected("duration = 0.1\nsped = 3\n");
+    assert!(m.contains("`sped`") && m.contains("line 2"), "{m}");
+}
+
+#[test]
+fn bad_values_give_one_clear_error() {
+    let flat = |extra: &str| format!("duration = 0.1\n[[wheel1.flats]]\ntype = \"new\"\nposition_deg = 90\n{extra}\n");
+    let m = rejected(&flat("depth = -1e-3"));
+    assert!(m.contains("wheel[1].flat[1].depth = -0.001") && m.contains("(0, R/4"), "{m}");
+    let m = rejected(&flat("depth = 1e-3\nlength = 3.0"));
+    assert!(m.contains("wheel[1].flat[1].length = 3") && m.contains("circumference"), "{m}");
+    let m = rejected("duration = 0.1\nspeed = -3\n");
+    assert!(m.contains("speed = -3") && m.contains("[0, 150] m/s"), "{m}");
+    let m = rejected("duration = 0.1\nspeed_kmh = -10\n");
+    assert!(m.contains("speed_kmh = -10") && m.contains("km/h"), "{m}");
+    let m = rejected("duration = 0.1\nspeed = 3\nspeed_kmh = 10\n");
+    assert!(m.contains("speed") && m.contains("not both"), "{m}");
+    let m = rejected(&flat("depth = 1e-3\nposition = 1.0"));
+    assert!(m.contains("wheel1.flats[1]") && m.contains("not both"), "{m}");
+    let m = rejected("duration = 0.1\n[[wheel1.flats]]\ntype = \"new\"\ndepth = 1e-3\n");
+    assert!(m.contains("wheel1.flats[1]") && m.contains("position_deg"), "{m}");
+    let m = rejected("duration = 0\n");
+    assert!(m.contains("duration = 0") && m.contains("> 0"), "{m}");
+    let m = rejected("duration = 0.01\noutput_step = 0.02\n");
+    assert!(m.contains("output_step = 0.02") && m.contains("<= duration"), "{m}");
+    let m = rejected("duration = 0.01\noutput_step = -1e-4\n");
+    assert!(m.contains("output_step = -0.0001"), "{m}");
+    let m = rejected("duration = 0.1\n[[wheel1.harmonics]]\namplitude = 1e-4\norder = -2\n");
+    assert!(m.contains("line 4") && m.contains("-2"), "{m}");
+    let m = rejected("duration = 0.1\n[[variants]]\nlabel = \"a b\"\n[[variants]]\nlabel = \"a-b\"\n");
+    assert!(m.contains("variants.label") && m.contains("a-b"), "{m}");
+    // A variant's own values are checked, and the error names the variant.
+    let m = rejected("duration = 0.1\n[[variants]]\nlabel = \"deep\"\n[[variants.wheel1.flats]]\ntype = \"new\"\ndepth = 0.2\nposition = 1\n");
+    assert!(m.contains("wheel[1].flat[1].depth (variant \"deep\") = 0.2"), "{m}");
+}
+
+#[test]
+fn the_vehicle_must_stay_on_the_rail_for_the_whole_duration() {
+    // Half car from x = 3.7 m on the 9 m rail with a 40 mm bedding: 5.26 m of room.
+    let room: f64 = 9.0 - 0.04 - 3.7;
+    let v = 120.0 / 3.6;
+    let ok = format!("duration = {}\nspeed_kmh = 120\n", 0.999 * room / v);
+    assert!(Scenario::from_toml_str(&ok, "study.toml").is_ok());
+    let m = rejected(&format!("duration = {}\nspeed_kmh = 120\n", 1.001 * room / v));
+    assert!(m.contains("invalid parameter duration") && m.contains("speed = 33.3333 m/s") && m.contains("5.2600 m"), "{m}");
+    // A variant at a higher speed runs off the rail where the base case does not.
+    let m = rejected("duration = 0.15\nspeed_kmh = 120\n[[variants]]\nlabel = \"fast\"\nspeed_kmh = 160\n");
+    assert!(m.contains("duration (variant \"fast\") = 0.15") && m.contains("160.0 km/h"), "{m}");
+    // The moving force starts at 0 and may cross the whole rail.
+    let mf = |t: f64| format!("duration = {t}\nspeed = 10\n[vehicle]\nmodel = \"moving_force\"\n");
+    assert!(Scenario::from_toml_str(&mf(0.89), "study.toml").is_ok());
+    assert!(rejected(&mf(0.91)).contains("duration"));
+}
+
+#[test]
+fn a_bedding_shorter_than_the_contact_zone_is_reported() {
+    // The static contact zone of the round wheel is about ±9 mm; a ±3 mm
+    // bedding loads its outermost spring already at rest.
+    let sc = Scenario::from_toml_str("duration = 0.01\n[contact]\nbedding_half_length = 0.003\n", "study.toml").unwrap();
+    match Simulation::new(sc.params.clone()) {
+        Err(Error::BeddingTooShort { wheel: 1, half_length, t }) => {
+            assert_eq!(half_length, 0.003);
+            assert_eq!(t, 0.0);
+        }
+        other => panic!("expected BeddingTooShort for wheel 1, got {other:?}"),
+    }
+    // The default 40 mm bedding holds the same wheel.
+    let sc = Scenario::from_toml_str("duration = 0.01\n", "study.toml").unwrap();
+    assert!(Simulation::new(sc.params).is_ok());
+}
