@@ -110,10 +110,10 @@ impl Progress {
 fn simulate(path: &Path, out: &Path) -> wheeltrack::Result<()> {
     let scenario = Scenario::load(path)?;
     let runs = scenario.runs();
+    let title = if scenario.title.is_empty() { String::new() } else { format!(": {}", scenario.title) };
     println!(
-        "{}: {} ({} run{}, output every {} s)",
+        "{}{title} ({} run{}, output every {} s)",
         scenario.name,
-        scenario.title,
         runs.len(),
         if runs.len() == 1 { "" } else { "s" },
         scenario.output_step

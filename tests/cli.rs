@@ -1,0 +1,263 @@
+//! The `wheeltrack simulate` command, run as the built binary: the files it
+//! writes (CSV columns, rows, time column; SVG), the summary it prints, and
+//! that every bad input ends with one message, a non-zero exit code and no
+//! files left in the output directory.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use wheeltrack::output_variables;
+
+const BIN: &str = env!("CARGO_BIN_EXE_wheeltrack");
+
+/// A fresh, empty directory for one test.
+fn fresh_dir(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli-tests").join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn simulate(scenario: &Path, out: &Path) -> Output {
+    Command::new(BIN).arg("simulate").arg(scenario).arg("--out").arg(out).output().unwrap()
+}
+
+fn entries(dir: &Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    v.sort();
+    v
+}
+
+/// Two short runs at 120 km/h: a round front wheel and one with a 1 mm CRF
+/// that reaches the rail after 0.12 m and has passed it after 0.17 m.
+const SHORT: &str = r#"
+name = "short"
+title = "Short test: round wheel and a 1 mm CRF"
+duration = 0.006
+output_step = 1e-4
+speed_kmh = 120
+
+[[variants]]
+label = "round"
+
+[[variants]]
+label = "1 mm flat"
+[[variants.wheel1.flats]]
+type = "completely_rounded"
+depth = 1e-3
+length = 0.095
+position_deg = 15
+"#;
+
+struct Csv {
+    header: Vec<String>,
+    rows: Vec<Vec<f64>>,
+}
+
+fn read_csv(path: &Path) -> Csv {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|v| v.parse::<f64>().unwrap_or_else(|e| panic!("{v}: {e}"))).collect::<Vec<f64>>())
+        .collect();
+    Csv { header, rows }
+}
+
+impl Csv {
+    fn column(&self, name: &str) -> Vec<f64> {
+        let i = self.header.iter().position(|h| h == name).unwrap_or_else(|| panic!("no column {name}"));
+        self.rows.iter().map(|r| r[i]).collect()
+    }
+}
+
+/// The peak force ratio the summary prints for `label`, wheel `wheel`.
+fn printed_peak(stdout: &str, label: &str, wheel: usize) -> f64 {
+    let line = stdout
+        .lines()
+        .find(|l| l.starts_with(label) && l[label.len()..].split_whitespace().next() == Some(&wheel.to_string()))
+        .unwrap_or_else(|| panic!("no summary row for {label}, wheel {wheel} in\n{stdout}"));
+    line[label.len()..].split_whitespace().nth(1).unwrap().parse().unwrap()
+}
+
+#[test]
+fn simulate_writes_csv_svg_and_summary() {
+    let dir = fresh_dir("short");
+    let scenario = dir.join("short.toml");
+    std::fs::write(&scenario, SHORT).unwrap();
+    let out = dir.join("results");
+    let o = simulate(&scenario, &out);
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "stdout:\n{stdout}\nstderr:\n{stderr}");
+    assert!(stderr.is_empty(), "no progress bar or messages when not on a terminal: {stderr}");
+    assert_eq!(entries(&out), ["short-1-mm-flat.csv", "short-round.csv", "short.svg"], "no temporary files left");
+
+    let expected_header: Vec<String> =
+        std::iter::once("time".to_string()).chain(output_variables().map(|v| v.name.to_string())).collect();
+    let mut peaks = Vec::new();
+    for file in ["short-round.csv", "short-1-mm-flat.csv"] {
+        let csv = read_csv(&out.join(file));
+        assert_eq!(csv.header, expected_header, "{file}");
+        assert_eq!(csv.rows.len(), 61, "{file}: t = 0, 1e-4, …, 6e-3");
+        for (k, r) in csv.rows.iter().enumerate() {
+            assert_eq!(r.len(), expected_header.len());
+            assert_eq!(r[0], k as f64 * 1e-4, "{file}: time column exactly k·output_step");
+            assert!(r.iter().all(|v| v.is_finite()));
+        }
+        for flag in ["wheel[1].in_contact", "wheel[2].in_contact"] {
+            assert!(csv.column(flag).iter().all(|&v| v == 0.0 || v == 1.0));
+        }
+        // Distance travelled at 120 km/h: x_c = 3.7 m + v·t.
+        let x = csv.column("wheel[1].position");
+        for (k, x) in x.iter().enumerate() {
+            assert!((x - (3.7 + 120.0 / 3.6 * k as f64 * 1e-4)).abs() < 1e-9);
+        }
+        // At rest at t = 0: both wheels carry their static load.
+        assert!((csv.column("wheel[1].force_ratio")[0] - 1.0).abs() < 1e-6);
+        assert!((csv.column("wheel[2].force_ratio")[0] - 1.0).abs() < 1e-6);
+        let ratio = csv.column("wheel[1].force_ratio");
+        let peak = ratio.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        // The printed peak is the CSV's peak.
+        let label = if file.contains("round") { "round" } else { "1 mm flat" };
+        assert!((printed_peak(&stdout, label, 1) - peak).abs() < 1e-4, "{label}: {peak}\n{stdout}");
+        peaks.push((peak, csv.column("wheel[1].in_contact")));
+    }
+    // A round wheel stays near its static load; the flat's impact is far above it,
+    // after a loss of contact.
+    assert!((peaks[0].0 - 1.0).abs() < 0.05, "round wheel peak {}", peaks[0].0);
+    assert!(peaks[0].1.iter().all(|&c| c == 1.0));
+    assert!(peaks[1].0 > 2.0, "flat impact {}", peaks[1].0);
+    assert!(peaks[1].1.contains(&0.0));
+    assert!(stdout.contains("peak F/Pw") && stdout.contains("losses") && stdout.contains("max z_r (mm)"), "{stdout}");
+
+    let svg = std::fs::read_to_string(out.join("short.svg")).unwrap();
+    assert!(svg.trim_start().starts_with("<svg") && svg.trim_end().ends_with("</svg>"), "an SVG document");
+    assert!(svg.matches("<polyline").count() >= 6, "two runs in three panels");
+    for text in ["round", "1 mm flat", "distance travelled s (m)", "F_c / P_w (-)", "z_r (mm)", "Short test"] {
+        assert!(svg.contains(text), "the SVG shows {text:?}");
+    }
+}
+
+#[test]
+fn the_moving_force_has_no_wheel_2_columns() {
+    let dir = fresh_dir("moving-force");
+    let scenario = dir.join("force.toml");
+    std::fs::write(&scenario, "duration = 0.002\nspeed = 10\n[vehicle]\nmodel = \"moving_force\"\n").unwrap();
+    let o = simulate(&scenario, &dir.join("out"));
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(entries(&dir.join("out")), ["force.csv", "force.svg"]);
+    let csv = read_csv(&dir.join("out/force.csv"));
+    let expected: Vec<String> = std::iter::once("time".to_string())
+        .chain(output_variables().filter(|v| v.wheel != 2).map(|v| v.name.to_string()))
+        .collect();
+    assert_eq!(csv.header, expected);
+    assert_eq!(csv.rows.len(), 21);
+    // The moving force is the static 250 kN load at every instant.
+    assert!(csv.column("wheel[1].contact_force").iter().all(|&f| f == 250e3));
+    let svg = std::fs::read_to_string(dir.join("out/force.svg")).unwrap();
+    assert!(!svg.contains("wheel 2"), "no wheel 2 panel for the moving force");
+}
+
+/// Runs a bad scenario into an existing empty directory and into a missing
+/// one; both times: exit code ≠ 0, one line on stderr naming the file and
+/// containing every `needle`, and nothing left behind.
+fn fails_cleanly(name: &str, text: &str, needles: &[&str]) {
+    let dir = fresh_dir(name);
+    let scenario = dir.join(format!("{name}.toml"));
+    std::fs::write(&scenario, text).unwrap();
+    let existing = dir.join("existing");
+    std::fs::create_dir(&existing).unwrap();
+    let missing = dir.join("missing");
+    for out in [&existing, &missing] {
+        let o = simulate(&scenario, out);
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success(), "{name}: must fail");
+        assert_ne!(o.status.code(), Some(0));
+        let lines: Vec<&str> = stderr.lines().collect();
+        assert_eq!(lines.len(), 1, "{name}: one message, got:\n{stderr}");
+        assert!(lines[0].starts_with("error: ") && lines[0].contains(&format!("{name}.toml")), "{name}: {stderr}");
+        for n in needles {
+            assert!(lines[0].contains(n), "{name}: {n:?} not in {stderr}");
+        }
+        assert!(!lines[0].contains("panicked"), "{stderr}");
+    }
+    assert!(entries(&existing).is_empty(), "{name}: files left: {:?}", entries(&existing));
+    assert!(!missing.exists(), "{name}: created output directory left behind");
+}
+
+#[test]
+fn an_unknown_key_fails_cleanly() {
+    fails_cleanly(
+        "unknown-key",
+        "duration = 0.005\n[contact]\nmodel = \"winkler\"\nbedding_halflength = 0.04\n",
+        &["`bedding_halflength`", "line 4", "[contact]"],
+    );
+}
+
+#[test]
+fn a_negative_flat_depth_fails_cleanly() {
+    fails_cleanly(
+        "negative-depth",
+        "duration = 0.005\n[[wheel1.flats]]\ntype = \"new\"\ndepth = -1e-3\nposition_deg = 90\n",
+        &["wheel[1].flat[1].depth = -0.001", "(0, R/4"],
+    );
+}
+
+#[test]
+fn a_flat_longer_than_the_wheel_fails_cleanly() {
+    fails_cleanly(
+        "long-flat",
+        "duration = 0.005\n[[wheel1.flats]]\ntype = \"completely_rounded\"\ndepth = 1e-3\nlength = 3.0\nposition_deg = 90\n",
+        &["wheel[1].flat[1].length = 3", "circumference"],
+    );
+}
+
+#[test]
+fn a_negative_speed_fails_cleanly() {
+    fails_cleanly("negative-speed", "duration = 0.005\nspeed = -5\n", &["speed = -5", "[0, 150] m/s"]);
+}
+
+#[test]
+fn running_off_the_rail_fails_cleanly() {
+    fails_cleanly("off-the-rail", "duration = 0.2\nspeed_kmh = 120\n", &["duration = 0.2", "speed = 33.3333 m/s"]);
+}
+
+#[test]
+fn a_bedding_too_short_at_rest_fails_cleanly() {
+    fails_cleanly(
+        "short-bedding",
+        "duration = 0.005\n[contact]\nbedding_half_length = 0.003\n",
+        &["contact.bedding_half_length = 0.003 m is too short", "wheel[1]"],
+    );
+}
+
+#[test]
+fn a_failure_in_a_later_run_leaves_nothing_behind() {
+    // A ±9.5 mm bedding holds the round wheel at rest (contact zone about
+    // ±9 mm) but not the flat's impact: the second variant fails mid-run,
+    // after the first one has been written.
+    let text = SHORT.replace("speed_kmh = 120\n", "speed_kmh = 120\n[contact]\nbedding_half_length = 0.0095\n");
+    fails_cleanly("late-failure", &text, &["variant \"1 mm flat\"", "bedding_half_length = 0.0095 m is too short", "t = 0.00"]);
+}
+
+#[test]
+fn a_missing_scenario_file_fails_cleanly() {
+    let dir = fresh_dir("missing-file");
+    let o = simulate(&dir.join("nowhere.toml"), &dir.join("out"));
+    assert!(!o.status.success());
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    assert!(stderr.contains("nowhere.toml") && stderr.contains("cannot read"), "{stderr}");
+    assert!(!dir.join("out").exists());
+}
+
+#[test]
+fn describe_lists_every_output() {
+    let o = Command::new(BIN).arg("describe").output().unwrap();
+    assert!(o.status.success());
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    for v in output_variables() {
+        assert!(stdout.contains(v.name) && stdout.contains(v.description), "{}", v.name);
+    }
+    assert!(stdout.contains("[track]") && stdout.contains("railpad_stiffness = 120000000.0"));
+}
