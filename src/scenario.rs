@@ -139,7 +139,16 @@ impl Scenario {
         let scenario_error = |message: String| Error::Scenario { file: file.to_string(), message };
         let raw: ScenarioFile = toml::from_str(text).map_err(|e| scenario_error(describe_toml_error(text, &e)))?;
         let scenario = raw.resolve(stem).map_err(scenario_error)?;
-        scenario.validate().map_err(|e| scenario_error(e.to_string()))?;
+        scenario.validate().map_err(|e| {
+            let line = match &e {
+                Error::InvalidParameter { name, .. } => locate(text, name),
+                _ => None,
+            };
+            scenario_error(match line {
+                Some(line) => format!("line {line}: {e}"),
+                None => e.to_string(),
+            })
+        })?;
         Ok(scenario)
     }
 
@@ -314,6 +323,82 @@ pub fn slug(label: &str) -> String {
         s.pop();
     }
     s
+}
+
+/// The line (1-based) of the key in `text` that sets parameter `name` (as
+/// [`Params::validate`] names it, optionally followed by ` (variant "label")`),
+/// when it is written as `key = value` under a `[table]` header.
+fn locate(text: &str, name: &str) -> Option<usize> {
+    let (name, variant) = match name.split_once(" (variant \"") {
+        Some((n, rest)) => (n, Some(rest.strip_suffix("\")")?)),
+        None => (name, None),
+    };
+    // (table, occurrence of the table, keys that may set it)
+    let indexed = |s: &str, what: &str| -> Option<(usize, String)> {
+        let rest = s.strip_prefix(what)?.strip_prefix('[')?;
+        let (k, field) = rest.split_once("].")?;
+        Some((k.parse().ok()?, field.to_string()))
+    };
+    let (table, occurrence, key) = if let Some(rest) = name.strip_prefix("wheel[") {
+        let (i, rest) = rest.split_once("].")?;
+        if let Some((k, field)) = indexed(rest, "flat") {
+            (format!("wheel{i}.flats"), k, field)
+        } else if let Some((k, field)) = indexed(rest, "harmonic") {
+            (format!("wheel{i}.harmonics"), k, field)
+        } else if rest == "initial_angle" {
+            ("vehicle".to_string(), 1, rest.to_string())
+        } else {
+            return None;
+        }
+    } else if let Some(key) = name.strip_prefix("body.") {
+        ("vehicle".to_string(), 1, key.to_string())
+    } else if let Some((table, key)) = name.split_once('.') {
+        (table.to_string(), 1, key.to_string())
+    } else {
+        (String::new(), 1, name.to_string())
+    };
+    let keys = [key.clone(), format!("{key}_deg"), format!("{key}_kmh")];
+    let lines: Vec<&str> = text.lines().collect();
+    let header = |l: &str| -> Option<String> {
+        let t = l.trim();
+        t.starts_with('[').then(|| t.split('#').next().unwrap_or(t).trim().trim_matches(|c| c == '[' || c == ']').trim().to_string())
+    };
+    let sets_key = |l: &str| {
+        let t = l.trim_start();
+        keys.iter().any(|k| t.strip_prefix(k.as_str()).is_some_and(|r| r.trim_start().starts_with('=')))
+    };
+    // The block to search: the whole file, or the variant's `[[variants]]` block.
+    let (range, table) = match variant {
+        None => (0..lines.len(), table),
+        Some(label) => {
+            let starts: Vec<usize> = (0..lines.len()).filter(|&i| header(lines[i]).as_deref() == Some("variants")).collect();
+            let block = starts.iter().enumerate().map(|(j, &a)| a..starts.get(j + 1).copied().unwrap_or(lines.len())).find(|r| {
+                lines[r.clone()].iter().any(|l| {
+                    let t = l.trim_start();
+                    t.strip_prefix("label").is_some_and(|r| r.trim_start().strip_prefix('=').is_some_and(|v| {
+                        v.trim().trim_matches('"') == label
+                    }))
+                })
+            })?;
+            let table = if table.is_empty() { "variants".to_string() } else { format!("variants.{table}") };
+            (block, table)
+        }
+    };
+    let mut current = if variant.is_some() { None } else { Some(String::new()) };
+    let mut seen = if table.is_empty() || (variant.is_some() && table == "variants") { 1 } else { 0 };
+    for i in range {
+        if let Some(h) = header(lines[i]) {
+            if h == table {
+                seen += usize::from(!(variant.is_some() && h == "variants"));
+            }
+            current = Some(h);
+            continue;
+        }
+        if current.as_deref() == Some(table.as_str()) && seen == occurrence && sets_key(lines[i]) {
+            return Some(i + 1);
+        }
+    }
+    None
 }
 
 /// One line: `line L, column C (in [table]): message`.

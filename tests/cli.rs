@@ -199,7 +199,7 @@ fn a_negative_flat_depth_fails_cleanly() {
     fails_cleanly(
         "negative-depth",
         "duration = 0.005\n[[wheel1.flats]]\ntype = \"new\"\ndepth = -1e-3\nposition_deg = 90\n",
-        &["wheel[1].flat[1].depth = -0.001", "(0, R/4"],
+        &["line 4: invalid parameter wheel[1].flat[1].depth = -0.001", "(0, R/4"],
     );
 }
 

@@ -286,11 +286,11 @@ fn unknown_keys_name_file_key_and_line() {
 fn bad_values_give_one_clear_error() {
     let flat = |extra: &str| format!("duration = 0.1\n[[wheel1.flats]]\ntype = \"new\"\nposition_deg = 90\n{extra}\n");
     let m = rejected(&flat("depth = -1e-3"));
-    assert!(m.contains("wheel[1].flat[1].depth = -0.001") && m.contains("(0, R/4"), "{m}");
+    assert!(m.contains("line 5: invalid parameter wheel[1].flat[1].depth = -0.001") && m.contains("(0, R/4"), "{m}");
     let m = rejected(&flat("depth = 1e-3\nlength = 3.0"));
-    assert!(m.contains("wheel[1].flat[1].length = 3") && m.contains("circumference"), "{m}");
+    assert!(m.contains("line 6: invalid parameter wheel[1].flat[1].length = 3") && m.contains("circumference"), "{m}");
     let m = rejected("duration = 0.1\nspeed = -3\n");
-    assert!(m.contains("speed = -3") && m.contains("[0, 150] m/s"), "{m}");
+    assert!(m.contains("line 2: invalid parameter speed = -3") && m.contains("[0, 150] m/s"), "{m}");
     let m = rejected("duration = 0.1\nspeed_kmh = -10\n");
     assert!(m.contains("speed_kmh = -10") && m.contains("km/h"), "{m}");
     let m = rejected("duration = 0.1\nspeed = 3\nspeed_kmh = 10\n");
@@ -300,7 +300,7 @@ fn bad_values_give_one_clear_error() {
     let m = rejected("duration = 0.1\n[[wheel1.flats]]\ntype = \"new\"\ndepth = 1e-3\n");
     assert!(m.contains("wheel1.flats[1]") && m.contains("position_deg"), "{m}");
     let m = rejected("duration = 0\n");
-    assert!(m.contains("duration = 0") && m.contains("> 0"), "{m}");
+    assert!(m.contains("line 1: invalid parameter duration = 0") && m.contains("> 0"), "{m}");
     let m = rejected("duration = 0.01\noutput_step = 0.02\n");
     assert!(m.contains("output_step = 0.02") && m.contains("<= duration"), "{m}");
     let m = rejected("duration = 0.01\noutput_step = -1e-4\n");
@@ -311,7 +311,18 @@ fn bad_values_give_one_clear_error() {
     assert!(m.contains("variants.label") && m.contains("a-b"), "{m}");
     // A variant's own values are checked, and the error names the variant.
     let m = rejected("duration = 0.1\n[[variants]]\nlabel = \"deep\"\n[[variants.wheel1.flats]]\ntype = \"new\"\ndepth = 0.2\nposition = 1\n");
-    assert!(m.contains("wheel[1].flat[1].depth (variant \"deep\") = 0.2"), "{m}");
+    assert!(m.contains("line 6: invalid parameter wheel[1].flat[1].depth (variant \"deep\") = 0.2"), "{m}");
+    // Lines are found in tables and in the right one of several variants.
+    let m = rejected("duration = 0.1\n[track]\nsleepers = 14\n\n[contact]\nsprings = 1\n");
+    assert!(m.contains("line 6: invalid parameter contact.springs = 1"), "{m}");
+    let m = rejected(
+        "duration = 0.1\n[[wheel1.flats]]\ntype = \"new\"\ndepth = 1e-3\nposition = 1\n[[variants]]\nlabel = \"a\"\n\
+         [[variants]]\nlabel = \"b\"\nspeed = 200\n[[variants.wheel1.flats]]\ntype = \"new\"\ndepth = 1e-3\nposition = 1\n\
+         [[variants.wheel1.flats]]\ntype = \"new\"\nposition = 1\ndepth = 1\n",
+    );
+    assert!(m.contains("line 18: invalid parameter wheel[1].flat[2].depth (variant \"b\") = 1"), "{m}");
+    let m = rejected("duration = 0.1\n[[variants]]\nlabel = \"a\"\n[[variants]]\nlabel = \"b\"\nspeed = 200\n");
+    assert!(m.contains("line 6: invalid parameter speed (variant \"b\") = 200"), "{m}");
 }
 
 #[test]
