@@ -77,6 +77,11 @@ fn every_shipped_scenario_parses_validates_and_reaches_its_defects() {
             // A harmonic profile is seen over at least one whole revolution.
             if !p.wheels[0].harmonics.is_empty() {
                 assert!(travel > 2.0 * PI * r, "{what}: travels {travel:.3} m < one revolution");
+                // ... and away from the last span, where the pinned rail end
+                // raises the force of a round wheel by more than small defects do.
+                let end = p.vehicle.start_position(&p.track) + travel;
+                let last_span = p.track.rail_length() - p.track.sleeper_spacing;
+                assert!(end < last_span, "{what}: front wheel ends at {end:.3} m, in the last span");
             }
         }
     }
