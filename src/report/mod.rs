@@ -148,6 +148,9 @@ struct PendingFiles {
 
 impl PendingFiles {
     fn create(dir: &Path) -> Result<Self> {
+        if dir.exists() && !dir.is_dir() {
+            return Err(Error::Io(format!("the output path {} is not a directory", dir.display())));
+        }
         let mut created_dirs = Vec::new();
         let mut d = Some(dir);
         while let Some(p) = d {
@@ -159,9 +162,6 @@ impl PendingFiles {
         }
         std::fs::create_dir_all(dir)
             .map_err(|e| Error::Io(format!("cannot create the output directory {}: {e}", dir.display())))?;
-        if !dir.is_dir() {
-            return Err(Error::Io(format!("the output path {} is not a directory", dir.display())));
-        }
         Ok(PendingFiles { pending: Vec::new(), created_dirs })
     }
 
