@@ -21,13 +21,14 @@
 #![deny(unsafe_code)]
 #![warn(missing_docs)]
 
+pub mod bench;
 pub mod contact;
 pub mod error;
 #[allow(unsafe_code)]
 pub mod fmi2;
 pub mod outputs;
 pub mod params;
-pub mod bench;
+pub mod report;
 pub mod scenario;
 pub mod simulation;
 pub mod solver;
