@@ -113,7 +113,7 @@ impl Run {
 impl Scenario {
     /// The shipped default: `scenarios/default.toml`, the paper's case 3,
     /// sequence 1 (NFF, PRF, CRF, 3 mm deep, 105/135/165 mm long at 90°,
-    /// 210°, 330° on the front wheel), 120 km/h, 0.15 s.
+    /// 210°, 330° on the front wheel), 120 km/h, 0.12 s.
     pub fn default_scenario() -> Self {
         Scenario::from_toml_str(DEFAULT_SCENARIO_TOML, "default.toml")
             .expect("the embedded scenarios/default.toml is valid (checked by tests/scenario_files.rs)")

@@ -107,13 +107,13 @@ fn default_file_is_the_default_scenario() {
         name: "default".into(),
         title: "Paper case 3, sequence 1: 3 mm NFF, PRF, CRF at 90°, 210°, 330°; 120 km/h".into(),
         params,
-        duration: 0.15,
+        duration: 0.12,
         output_step: 1e-4,
         variants: vec![],
     };
     assert_eq!(load("default.toml"), reference);
     assert_eq!(Scenario::default_scenario(), reference);
-    assert_eq!(reference.output_count(reference.duration), 1500);
+    assert_eq!(reference.output_count(reference.duration), 1200);
 }
 
 #[test]

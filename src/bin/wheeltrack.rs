@@ -42,6 +42,14 @@ enum Command {
     /// List the output variables (name, unit, description) and print the
     /// default parameters as a scenario file.
     Describe,
+    /// Run the benchmark reference cases R1–R4 in this process and print,
+    /// per case, the real-time factor, right-hand-side evaluations per second
+    /// and peak memory (R5, the FMU under fmpy: scripts/bench_fmu.py).
+    Bench {
+        /// Fraction of each case's full simulated duration to run.
+        #[arg(long, default_value_t = 1.0)]
+        scale: f64,
+    },
 }
 
 fn library_next_to_exe() -> PathBuf {
@@ -61,6 +69,7 @@ fn main() -> ExitCode {
             describe();
             Ok(())
         }
+        Command::Bench { scale } => bench(scale),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -69,6 +78,15 @@ fn main() -> ExitCode {
             ExitCode::FAILURE
         }
     }
+}
+
+fn bench(scale: f64) -> wheeltrack::Result<()> {
+    if !(scale.is_finite() && scale > 0.0 && scale <= 10.0) {
+        return Err(wheeltrack::Error::invalid("--scale", scale, "in (0, 10]"));
+    }
+    let results = wheeltrack::bench::run_all(scale)?;
+    print!("{}", wheeltrack::bench::report(&results));
+    Ok(())
 }
 
 /// A progress bar that appears only when stdout is a terminal and the study
