@@ -1,0 +1,71 @@
+//! The README's parameter tables against the code: every parameter of
+//! `Params` is listed, and every numeric default the README states is the
+//! default the code uses.
+
+use wheeltrack::Params;
+
+fn readme() -> String {
+    std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).expect("README.md")
+}
+
+/// `(name, default)` of the README's parameter table rows.
+fn parameter_rows(text: &str) -> Vec<(String, String)> {
+    text.lines()
+        .filter(|l| l.starts_with("| `"))
+        .filter_map(|l| {
+            let cols: Vec<&str> = l.split('|').map(str::trim).collect();
+            let name = cols.get(1)?.trim_matches('`').to_string();
+            let default = cols.get(4)?.to_string();
+            Some((name, default))
+        })
+        .collect()
+}
+
+fn defaults() -> toml::Table {
+    toml::Table::try_from(Params::default()).expect("params serialise")
+}
+
+fn lookup<'a>(table: &'a toml::Table, dotted: &str) -> Option<&'a toml::Value> {
+    let mut parts = dotted.split('.');
+    let first = table.get(parts.next()?)?;
+    parts.try_fold(first, |v, key| v.get(key))
+}
+
+#[test]
+fn every_parameter_is_in_the_readme() {
+    let text = readme();
+    let table = defaults();
+    for section in ["track", "vehicle", "contact", "solver"] {
+        let keys = table[section].as_table().expect("a section");
+        for key in keys.keys() {
+            let name = format!("`{section}.{key}`");
+            assert!(text.contains(&name), "README does not list {name}");
+        }
+    }
+}
+
+#[test]
+fn numeric_defaults_in_the_readme_are_the_code_defaults() {
+    let table = defaults();
+    let mut checked = 0;
+    for (name, default) in parameter_rows(&readme()) {
+        if !name.contains(".") {
+            continue; // speed and observation_point are stated with their units
+        }
+        let Some(value) = lookup(&table, &name) else { continue };
+        let code = match value {
+            toml::Value::Float(f) => *f,
+            toml::Value::Integer(i) => *i as f64,
+            toml::Value::String(s) => {
+                assert_eq!(&default, s, "{name}");
+                checked += 1;
+                continue;
+            }
+            _ => continue,
+        };
+        let stated: f64 = default.parse().unwrap_or_else(|_| panic!("{name}: README default {default:?} is not a number"));
+        assert!((stated - code).abs() <= 1e-12 * code.abs(), "{name}: README says {stated}, code has {code}");
+        checked += 1;
+    }
+    assert!(checked >= 35, "only {checked} defaults checked");
+}
