@@ -1,5 +1,23 @@
 //! The FMI 2.0 Co-Simulation layer: C exports, the instance state machine,
 //! the one variable table, the logger, modelDescription.xml and packaging.
 //! It knows nothing of rails: it drives [`crate::Simulation`].
+//!
+//! - [`variables`]: the one table every other part is generated from.
+//! - [`instance`]: the state machine (safe Rust).
+//! - [`exports`]: the C ABI, the only place with raw pointers (plus the
+//!   logger call in [`logger`]).
+//! - [`fmu_state`]: FMU states and their versioned serialized form.
+//! - [`model_description`]: `modelDescription.xml`.
+//! - [`package`]: `WheelTrack.fmu` with its documentation.
 
+#![deny(unsafe_op_in_unsafe_fn)]
+
+pub mod exports;
+pub mod fmu_state;
+pub mod instance;
+pub mod logger;
+pub mod model_description;
 pub mod package;
+pub mod types;
+pub mod value_references;
+pub mod variables;

@@ -1,0 +1,167 @@
+//! FMU states (`fmi2GetFMUstate` …) and their serialized form.
+//!
+//! A state is a pointer-free [`SavedState`]. Serialized, it is
+//!
+//! ```text
+//! magic "WHLTRKST" (8 bytes) | format version u32 LE | GUID length u32 LE | GUID (UTF-8)
+//! | payload length u64 LE | payload (bincode, fixed-width integers) | FNV-1a 64 checksum u64 LE
+//! ```
+//!
+//! The checksum covers every byte before it, so a truncated, corrupted or
+//! foreign blob (another FMU, another build with another GUID, another
+//! format version) is rejected with a message saying which, before any
+//! decoding; decoding is bounded by the blob's own length.
+
+use super::instance::{Clock, Experiment, Mode};
+use super::variables::{guid, Config};
+use crate::simulation::Snapshot;
+use bincode::Options;
+use serde::{Deserialize, Serialize};
+
+/// First bytes of a serialized state.
+pub const MAGIC: [u8; 8] = *b"WHLTRKST";
+/// Version of the serialized layout; bump it when [`SavedState`] changes.
+pub const FORMAT_VERSION: u32 = 1;
+/// Marks a live in-memory state handle.
+pub const HANDLE_MAGIC: u64 = 0x5748_4c54_524b_5331; // "WHLTRKS1"
+
+/// Everything an instance needs to continue from a point.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SavedState {
+    /// The state-machine state.
+    pub mode: Mode,
+    /// Parameters and inputs.
+    pub config: Config,
+    /// Start and stop time.
+    pub experiment: Experiment,
+    /// Communication time bookkeeping.
+    pub clock: Clock,
+    /// End of the last successful step, s.
+    pub last_successful_time: f64,
+    /// Whether the slave asked to end the simulation.
+    pub terminated: bool,
+    /// Whether the last fmi2DoStep returned fmi2Discard.
+    pub last_step_discarded: bool,
+    /// The simulation, once built.
+    pub simulation: Option<Snapshot>,
+}
+
+/// What `fmi2FMUstate` points to.
+#[derive(Debug)]
+pub struct StateHandle {
+    /// [`HANDLE_MAGIC`] while alive.
+    pub magic: u64,
+    /// The state.
+    pub state: SavedState,
+}
+
+fn options() -> impl Options {
+    bincode::DefaultOptions::new().with_fixint_encoding().with_little_endian()
+}
+
+/// FNV-1a, 64 bit.
+pub fn checksum(bytes: &[u8]) -> u64 {
+    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in bytes {
+        hash ^= u64::from(*b);
+        hash = hash.wrapping_mul(0x0100_0000_01b3);
+    }
+    hash
+}
+
+/// Serializes a state.
+pub fn serialize(state: &SavedState) -> Result<Vec<u8>, String> {
+    let payload = options().serialize(state).map_err(|e| format!("cannot serialize the FMU state: {e}"))?;
+    let g = guid().as_bytes();
+    let mut out = Vec::with_capacity(8 + 4 + 4 + g.len() + 8 + payload.len() + 8);
+    out.extend_from_slice(&MAGIC);
+    out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+    out.extend_from_slice(&(g.len() as u32).to_le_bytes());
+    out.extend_from_slice(g);
+    out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+    out.extend_from_slice(&payload);
+    let sum = checksum(&out);
+    out.extend_from_slice(&sum.to_le_bytes());
+    Ok(out)
+}
+
+struct Reader<'a> {
+    bytes: &'a [u8],
+    at: usize,
+}
+
+impl<'a> Reader<'a> {
+    fn take(&mut self, n: usize, what: &str) -> Result<&'a [u8], String> {
+        let end = self.at.checked_add(n).filter(|&e| e <= self.bytes.len()).ok_or_else(|| {
+            format!("the serialized FMU state is truncated: {} bytes end inside the {what}", self.bytes.len())
+        })?;
+        let part = &self.bytes[self.at..end];
+        self.at = end;
+        Ok(part)
+    }
+
+    fn u32(&mut self, what: &str) -> Result<u32, String> {
+        let b = self.take(4, what)?;
+        Ok(u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+    }
+
+    fn u64(&mut self, what: &str) -> Result<u64, String> {
+        let b = self.take(8, what)?;
+        let mut a = [0u8; 8];
+        a.copy_from_slice(b);
+        Ok(u64::from_le_bytes(a))
+    }
+}
+
+/// Deserializes and checks a state.
+pub fn deserialize(bytes: &[u8]) -> Result<SavedState, String> {
+    let mut r = Reader { bytes, at: 0 };
+    if r.take(8, "magic")? != MAGIC {
+        return Err("these bytes are not a serialized WheelTrack FMU state (wrong magic)".into());
+    }
+    let version = r.u32("format version")?;
+    if version != FORMAT_VERSION {
+        return Err(format!(
+            "the serialized FMU state has format version {version}; this FMU reads version {FORMAT_VERSION}"
+        ));
+    }
+    let guid_len = r.u32("GUID length")? as usize;
+    if guid_len > 256 {
+        return Err(format!("the serialized FMU state is corrupted (GUID length {guid_len})"));
+    }
+    let their_guid = r.take(guid_len, "GUID")?;
+    if their_guid != guid().as_bytes() {
+        return Err(format!(
+            "the serialized FMU state belongs to another FMU (GUID {}), not to {}",
+            String::from_utf8_lossy(their_guid),
+            guid()
+        ));
+    }
+    let payload_len = r.u64("payload length")?;
+    let payload_len = usize::try_from(payload_len)
+        .ok()
+        .filter(|&n| n <= bytes.len())
+        .ok_or_else(|| format!("the serialized FMU state is truncated or corrupted (payload length {payload_len})"))?;
+    let payload = r.take(payload_len, "payload")?;
+    let covered = r.at;
+    let sum = r.u64("checksum")?;
+    if r.at != bytes.len() {
+        return Err(format!("the serialized FMU state has {} unexpected trailing bytes", bytes.len() - r.at));
+    }
+    if sum != checksum(&bytes[..covered]) {
+        return Err("the serialized FMU state is corrupted (checksum mismatch)".into());
+    }
+    let state: SavedState = options()
+        .with_limit(payload.len() as u64)
+        .deserialize(payload)
+        .map_err(|e| format!("the serialized FMU state cannot be decoded: {e}"))?;
+    if state.mode == Mode::Fatal {
+        return Err("the serialized FMU state comes from an unusable (fmi2Fatal) instance".into());
+    }
+    if let Some(snap) = &state.simulation {
+        if !snap.state.iter().all(|x| x.is_finite()) || !snap.time.is_finite() {
+            return Err("the serialized FMU state holds non-finite values".into());
+        }
+    }
+    Ok(state)
+}

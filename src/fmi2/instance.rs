@@ -1,0 +1,873 @@
+//! One FMU instance: the FMI 2.0 Co-Simulation state machine around a
+//! [`Simulation`]. Safe Rust only; `exports.rs` turns C arguments into the
+//! slices and strings these methods take.
+//!
+//! States and the functions allowed in each follow the FMI 2.0 standard
+//! (§4.2.4) and the Reference-FMUs: one allowed-state mask per function,
+//! checked on entry. `fmi2Error` moves the instance to `Terminated` (from
+//! where `fmi2SetFMUstate`, `fmi2Reset` and `fmi2FreeInstance` remain);
+//! `fmi2Fatal` (a caught defect) leaves it unusable.
+//!
+//! Time is kept as `anchor + count·H`: while the importer repeats the same
+//! communication step `H` (to 1e-9 relative), the end of step `count` is
+//! computed from the integer `count`, so it never drifts; a new `H` starts
+//! a new anchor at the current time.
+
+use super::fmu_state::SavedState;
+use super::logger::{status_category, Logger, LOG_ALL, LOG_EVENTS};
+use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status, FmuType, StatusKind};
+use super::variables::{
+    by_value_reference, guid, read_output, Access, Causality, Config, InputField, SlotMap, Value, VarType, Variable,
+};
+use crate::error::Error;
+use crate::outputs::{Outputs, MAX_WHEELS};
+use crate::simulation::{Driver, Simulation};
+use serde::{Deserialize, Serialize};
+use std::path::PathBuf;
+
+/// Relative tolerance, in units of the communication step, for matching
+/// communication points and recognising a repeated step size.
+pub const TIME_TOLERANCE: f64 = 1e-9;
+
+/// The states of the FMI 2.0 Co-Simulation state machine that this FMU can be in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Mode {
+    /// After `fmi2Instantiate` or `fmi2Reset`.
+    Instantiated,
+    /// Between `fmi2EnterInitializationMode` and `fmi2ExitInitializationMode`.
+    InitializationMode,
+    /// Ready for `fmi2DoStep`.
+    StepComplete,
+    /// `fmi2DoStep` returned `fmi2Discard`.
+    StepFailed,
+    /// After `fmi2Terminate` or an `fmi2Error`.
+    Terminated,
+    /// After `fmi2Fatal`: unusable.
+    Fatal,
+}
+
+impl Mode {
+    const fn bit(self) -> u8 {
+        match self {
+            Mode::Instantiated => 1,
+            Mode::InitializationMode => 2,
+            Mode::StepComplete => 4,
+            Mode::StepFailed => 8,
+            Mode::Terminated => 16,
+            Mode::Fatal => 32,
+        }
+    }
+
+    /// The state name as the standard spells it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Mode::Instantiated => "Instantiated",
+            Mode::InitializationMode => "InitializationMode",
+            Mode::StepComplete => "StepComplete",
+            Mode::StepFailed => "StepFailed",
+            Mode::Terminated => "Terminated",
+            Mode::Fatal => "Fatal",
+        }
+    }
+
+    const ALL: [Mode; 6] =
+        [Mode::Instantiated, Mode::InitializationMode, Mode::StepComplete, Mode::StepFailed, Mode::Terminated, Mode::Fatal];
+}
+
+const I: u8 = Mode::Instantiated.bit();
+const N: u8 = Mode::InitializationMode.bit();
+const C: u8 = Mode::StepComplete.bit();
+const F: u8 = Mode::StepFailed.bit();
+const T: u8 = Mode::Terminated.bit();
+const X: u8 = Mode::Fatal.bit();
+
+/// Every FMI function that takes an instance.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[allow(missing_docs)]
+pub enum Function {
+    SetDebugLogging,
+    FreeInstance,
+    SetupExperiment,
+    EnterInitializationMode,
+    ExitInitializationMode,
+    Terminate,
+    Reset,
+    GetReal,
+    GetInteger,
+    GetBoolean,
+    GetString,
+    SetReal,
+    SetInteger,
+    SetBoolean,
+    SetString,
+    GetFMUstate,
+    SetFMUstate,
+    FreeFMUstate,
+    SerializedFMUstateSize,
+    SerializeFMUstate,
+    DeSerializeFMUstate,
+    GetDirectionalDerivative,
+    SetRealInputDerivatives,
+    GetRealOutputDerivatives,
+    DoStep,
+    CancelStep,
+    GetStatus,
+    GetRealStatus,
+    GetIntegerStatus,
+    GetBooleanStatus,
+    GetStringStatus,
+}
+
+impl Function {
+    /// The C name.
+    pub fn name(self) -> &'static str {
+        use Function::*;
+        match self {
+            SetDebugLogging => "fmi2SetDebugLogging",
+            FreeInstance => "fmi2FreeInstance",
+            SetupExperiment => "fmi2SetupExperiment",
+            EnterInitializationMode => "fmi2EnterInitializationMode",
+            ExitInitializationMode => "fmi2ExitInitializationMode",
+            Terminate => "fmi2Terminate",
+            Reset => "fmi2Reset",
+            GetReal => "fmi2GetReal",
+            GetInteger => "fmi2GetInteger",
+            GetBoolean => "fmi2GetBoolean",
+            GetString => "fmi2GetString",
+            SetReal => "fmi2SetReal",
+            SetInteger => "fmi2SetInteger",
+            SetBoolean => "fmi2SetBoolean",
+            SetString => "fmi2SetString",
+            GetFMUstate => "fmi2GetFMUstate",
+            SetFMUstate => "fmi2SetFMUstate",
+            FreeFMUstate => "fmi2FreeFMUstate",
+            SerializedFMUstateSize => "fmi2SerializedFMUstateSize",
+            SerializeFMUstate => "fmi2SerializeFMUstate",
+            DeSerializeFMUstate => "fmi2DeSerializeFMUstate",
+            GetDirectionalDerivative => "fmi2GetDirectionalDerivative",
+            SetRealInputDerivatives => "fmi2SetRealInputDerivatives",
+            GetRealOutputDerivatives => "fmi2GetRealOutputDerivatives",
+            DoStep => "fmi2DoStep",
+            CancelStep => "fmi2CancelStep",
+            GetStatus => "fmi2GetStatus",
+            GetRealStatus => "fmi2GetRealStatus",
+            GetIntegerStatus => "fmi2GetIntegerStatus",
+            GetBooleanStatus => "fmi2GetBooleanStatus",
+            GetStringStatus => "fmi2GetStringStatus",
+        }
+    }
+
+    /// The states in which the function may be called (FMI 2.0 §4.2.4, as in the Reference-FMUs).
+    /// Freeing (the instance or a state) is allowed in every state, so nothing leaks after `fmi2Fatal`.
+    pub fn mask(self) -> u8 {
+        use Function::*;
+        match self {
+            FreeInstance | FreeFMUstate => I | N | C | F | T | X,
+            SetDebugLogging | Reset => I | N | C | F | T,
+            SetupExperiment | EnterInitializationMode => I,
+            ExitInitializationMode => N,
+            Terminate => C | F,
+            GetReal | GetInteger | GetBoolean | GetString | GetDirectionalDerivative => N | C | F | T,
+            SetReal | SetInteger | SetBoolean | SetString | SetRealInputDerivatives => I | N | C,
+            GetFMUstate | SetFMUstate | SerializedFMUstateSize | SerializeFMUstate | DeSerializeFMUstate => {
+                I | N | C | F | T
+            }
+            GetRealOutputDerivatives => C | F | T,
+            DoStep => C,
+            CancelStep | GetStatus | GetRealStatus | GetIntegerStatus | GetBooleanStatus | GetStringStatus => C | F | T,
+        }
+    }
+
+    /// Whether the function may be called in `mode`.
+    pub fn allowed_in(self, mode: Mode) -> bool {
+        self.mask() & mode.bit() != 0
+    }
+
+    /// The names of the states the function is allowed in.
+    pub fn allowed_states(self) -> String {
+        let names: Vec<_> = Mode::ALL.iter().filter(|m| self.allowed_in(**m)).map(|m| m.name()).collect();
+        names.join(", ")
+    }
+}
+
+/// Why a function did not return `fmi2OK`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Failure {
+    /// `fmi2Discard`, `fmi2Error` or `fmi2Fatal`.
+    pub status: fmi2Status,
+    /// What went wrong, for the log.
+    pub message: String,
+}
+
+impl Failure {
+    /// An `fmi2Error`.
+    pub fn error(message: impl Into<String>) -> Self {
+        Failure { status: fmi2Status::fmi2Error, message: message.into() }
+    }
+    /// An `fmi2Discard`.
+    pub fn discard(message: impl Into<String>) -> Self {
+        Failure { status: fmi2Status::fmi2Discard, message: message.into() }
+    }
+    /// An `fmi2Fatal`.
+    pub fn fatal(message: impl Into<String>) -> Self {
+        Failure { status: fmi2Status::fmi2Fatal, message: message.into() }
+    }
+}
+
+/// The result of an instance method.
+pub type Outcome<T> = Result<T, Failure>;
+
+/// What `fmi2SetupExperiment` said.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Experiment {
+    /// Start time, s.
+    pub start: f64,
+    /// Stop time, s, if defined.
+    pub stop: Option<f64>,
+    /// Tolerance, if defined (unused: RK4 with a fixed step).
+    pub tolerance: Option<f64>,
+}
+
+impl Default for Experiment {
+    fn default() -> Self {
+        Experiment { start: 0.0, stop: None, tolerance: None }
+    }
+}
+
+/// Communication time as `anchor + count·step`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Clock {
+    /// Time at which the current step size started, s.
+    pub anchor: f64,
+    /// The repeated communication step, s (0 before the first step).
+    pub step: f64,
+    /// Steps of size `step` since `anchor`.
+    pub count: u64,
+}
+
+impl Clock {
+    fn at(t: f64) -> Self {
+        Clock { anchor: t, step: 0.0, count: 0 }
+    }
+
+    /// The current communication time, s.
+    pub fn now(&self) -> f64 {
+        if self.count == 0 {
+            self.anchor
+        } else {
+            self.anchor + self.count as f64 * self.step
+        }
+    }
+
+    /// The clock after one more step of size `h`.
+    fn advanced(&self, h: f64) -> Clock {
+        if self.step > 0.0 && (h - self.step).abs() <= TIME_TOLERANCE * self.step {
+            Clock { count: self.count + 1, ..*self }
+        } else {
+            Clock { anchor: self.now(), step: h, count: 1 }
+        }
+    }
+}
+
+/// A file: URI turned into a path: `file:///a/b`, `file:/a/b` and
+/// `file://localhost/a/b` all give `/a/b`; `%XX` escapes are decoded.
+pub fn resource_path(uri: &str) -> Option<PathBuf> {
+    let rest = uri.strip_prefix("file:")?;
+    let path = if let Some(after) = rest.strip_prefix("//") {
+        let slash = after.find('/')?;
+        let host = &after[..slash];
+        if !(host.is_empty() || host.eq_ignore_ascii_case("localhost")) {
+            return None;
+        }
+        &after[slash..]
+    } else {
+        rest
+    };
+    if !path.starts_with('/') {
+        return None;
+    }
+    let bytes = path.as_bytes();
+    let mut decoded = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        if bytes[i] == b'%' {
+            let hex = std::str::from_utf8(bytes.get(i + 1..i + 3)?).ok()?;
+            decoded.push(u8::from_str_radix(hex, 16).ok()?);
+            i += 3;
+        } else {
+            decoded.push(bytes[i]);
+            i += 1;
+        }
+    }
+    Some(PathBuf::from(String::from_utf8(decoded).ok()?))
+}
+
+/// Marks a live instance.
+pub const INSTANCE_MAGIC: u64 = 0x5748_4c54_524b_4931; // "WHLTRKI1"
+
+/// One FMU instance.
+#[derive(Debug)]
+pub struct Instance {
+    magic: u64,
+    /// The importer's logger and the logging switches.
+    pub logger: Logger,
+    mode: Mode,
+    config: Config,
+    experiment: Experiment,
+    clock: Clock,
+    simulation: Option<Simulation>,
+    last_successful_time: f64,
+    terminated: bool,
+    last_step_status: fmi2Status,
+    resources: Option<PathBuf>,
+}
+
+/// Arguments of `fmi2Instantiate`, already read from C.
+#[derive(Debug)]
+pub struct InstantiateArgs<'a> {
+    /// `instanceName`.
+    pub name: Option<&'a str>,
+    /// `fmuType`.
+    pub fmu_type: Result<FmuType, String>,
+    /// `fmuGUID`.
+    pub guid: Option<&'a str>,
+    /// `fmuResourceLocation`.
+    pub resource_location: Option<&'a str>,
+    /// `functions->logger`.
+    pub logger: fmi2CallbackLogger,
+    /// `functions->componentEnvironment`.
+    pub environment: fmi2ComponentEnvironment,
+    /// `visible`.
+    pub visible: Result<bool, String>,
+    /// `loggingOn`.
+    pub logging_on: Result<bool, String>,
+}
+
+impl Instance {
+    /// `fmi2Instantiate`; the error is the message to log.
+    pub fn instantiate(args: InstantiateArgs<'_>) -> Result<Instance, (Logger, String)> {
+        let name = args.name.unwrap_or("");
+        let logger = Logger::new(args.logger, args.environment, name, *args.logging_on.as_ref().unwrap_or(&false));
+        let fail = |logger, message: String| Err((logger, format!("fmi2Instantiate: {message}")));
+        if args.name.is_none() {
+            return fail(logger, "instanceName is NULL".into());
+        }
+        if name.is_empty() {
+            return fail(logger, "instanceName is empty".into());
+        }
+        let logging_on = match args.logging_on {
+            Ok(b) => b,
+            Err(e) => return fail(logger, e),
+        };
+        if let Err(e) = args.visible {
+            return fail(logger, e);
+        }
+        match args.fmu_type {
+            Ok(FmuType::CoSimulation) => {}
+            Ok(FmuType::ModelExchange) => {
+                return fail(logger, "fmuType = fmi2ModelExchange, but WheelTrack is a Co-Simulation FMU only (fmuType must be fmi2CoSimulation = 1)".into())
+            }
+            Err(e) => return fail(logger, e),
+        }
+        match args.guid {
+            None => return fail(logger, "fmuGUID is NULL".into()),
+            Some(g) if g != guid() => {
+                return fail(
+                    logger,
+                    format!("fmuGUID {g} does not match this FMU's GUID {}: the modelDescription.xml belongs to another build", guid()),
+                )
+            }
+            Some(_) => {}
+        }
+        let resources = match args.resource_location {
+            None => None,
+            Some(uri) => resource_path(uri),
+        };
+        let instance = Instance {
+            magic: INSTANCE_MAGIC,
+            logger: Logger::new(args.logger, args.environment, name, logging_on),
+            mode: Mode::Instantiated,
+            config: Config::default_scenario(),
+            experiment: Experiment::default(),
+            clock: Clock::at(0.0),
+            simulation: None,
+            last_successful_time: 0.0,
+            terminated: false,
+            last_step_status: fmi2Status::fmi2OK,
+            resources,
+        };
+        let location = match (args.resource_location, &instance.resources) {
+            (None, _) => "no resource location".to_string(),
+            (Some(_), Some(p)) => format!("resources at {}", p.display()),
+            (Some(uri), None) => format!("resource location {uri} (not a file: URI; unused)"),
+        };
+        instance.event(&format!("fmi2Instantiate: WheelTrack {} instantiated, {location}", guid()));
+        Ok(instance)
+    }
+
+    /// Whether this is a live instance (its magic is intact).
+    pub fn is_live(&self) -> bool {
+        self.magic == INSTANCE_MAGIC
+    }
+
+    /// Clears the magic before the instance is dropped.
+    pub fn retire(&mut self) {
+        self.magic = 0;
+    }
+
+    /// The current state.
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+
+    /// Logs a lifecycle event (category logEvents).
+    pub fn event(&self, message: &str) {
+        self.logger.log(fmi2Status::fmi2OK, LOG_EVENTS, message);
+    }
+
+    /// Logs a function call (category logAll) if that category is on.
+    pub fn trace(&self, function: Function, details: impl FnOnce() -> String) {
+        if self.logger.emits(LOG_ALL) {
+            self.logger.log(fmi2Status::fmi2OK, LOG_ALL, &format!("{}({})", function.name(), details()));
+        }
+    }
+
+    /// Checks the state machine; the failure names the function and the state.
+    pub fn check_state(&self, function: Function) -> Outcome<()> {
+        if function.allowed_in(self.mode) {
+            Ok(())
+        } else if self.mode == Mode::Fatal {
+            Err(Failure::error(format!(
+                "{} called after an earlier fmi2Fatal: this instance is unusable, only fmi2FreeInstance is allowed",
+                function.name()
+            )))
+        } else {
+            Err(Failure::error(format!(
+                "{} is not allowed in state {} (allowed in: {})",
+                function.name(),
+                self.mode.name(),
+                function.allowed_states()
+            )))
+        }
+    }
+
+    /// Logs a failure of `function` and applies its consequence for the state machine.
+    pub fn fail(&mut self, function: Function, failure: Failure) -> fmi2Status {
+        let message = if failure.message.starts_with(function.name()) {
+            failure.message
+        } else {
+            format!("{}: {}", function.name(), failure.message)
+        };
+        self.logger.log(failure.status, status_category(failure.status), &message);
+        match failure.status {
+            fmi2Status::fmi2Error if self.mode != Mode::Fatal => self.mode = Mode::Terminated,
+            fmi2Status::fmi2Fatal => self.mode = Mode::Fatal,
+            _ => {}
+        }
+        failure.status
+    }
+
+    /// Marks the instance unusable.
+    pub fn make_fatal(&mut self) {
+        self.mode = Mode::Fatal;
+    }
+
+    /// `fmi2SetDebugLogging`.
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Outcome<fmi2Status> {
+        self.logger.set_debug_logging(on, categories).map_err(Failure::error)?;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2SetupExperiment`.
+    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Outcome<fmi2Status> {
+        if !start.is_finite() {
+            return Err(Failure::error(format!("startTime = {start} is not finite")));
+        }
+        if let Some(stop) = stop {
+            if !(stop.is_finite() && stop >= start) {
+                return Err(Failure::error(format!("stopTime = {stop} must be finite and >= startTime = {start}")));
+            }
+        }
+        if let Some(tol) = tolerance {
+            if !(tol.is_finite() && tol > 0.0) {
+                return Err(Failure::error(format!("tolerance = {tol} must be finite and > 0")));
+            }
+        }
+        self.experiment = Experiment { start, stop, tolerance };
+        self.clock = Clock::at(start);
+        self.last_successful_time = start;
+        let stop_text = stop.map(|s| format!("{s} s")).unwrap_or_else(|| "undefined".into());
+        self.event(&format!(
+            "fmi2SetupExperiment: start {start} s, stop {stop_text}{}",
+            if tolerance.is_some() { " (the tolerance is not used: fixed-step RK4)" } else { "" }
+        ));
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2EnterInitializationMode`.
+    pub fn enter_initialization_mode(&mut self) -> Outcome<fmi2Status> {
+        self.mode = Mode::InitializationMode;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2ExitInitializationMode`: builds the simulation (validation and static equilibrium).
+    pub fn exit_initialization_mode(&mut self) -> Outcome<fmi2Status> {
+        self.ensure_simulation()?;
+        self.clock = Clock::at(self.experiment.start);
+        self.last_successful_time = self.experiment.start;
+        self.terminated = false;
+        self.last_step_status = fmi2Status::fmi2OK;
+        self.mode = Mode::StepComplete;
+        if let Some(sim) = &self.simulation {
+            let o = sim.outputs();
+            self.event(&format!(
+                "fmi2ExitInitializationMode: static equilibrium found, wheel[1].contact_force = {:.6e} N, RK4 step {} s",
+                o.wheels[0].contact_force,
+                sim.step_size()
+            ));
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2Terminate`.
+    pub fn terminate(&mut self) -> Outcome<fmi2Status> {
+        self.mode = Mode::Terminated;
+        self.event("fmi2Terminate: terminated");
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2Reset`: back to the instantiated state with the start values.
+    pub fn reset(&mut self) -> Outcome<fmi2Status> {
+        self.mode = Mode::Instantiated;
+        self.config = Config::default_scenario();
+        self.experiment = Experiment::default();
+        self.clock = Clock::at(0.0);
+        self.simulation = None;
+        self.last_successful_time = 0.0;
+        self.terminated = false;
+        self.last_step_status = fmi2Status::fmi2OK;
+        self.event("fmi2Reset: back to the start values");
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    fn rename(error: Error, map: &SlotMap) -> String {
+        match error {
+            Error::InvalidParameter { name, value, allowed } => {
+                Error::InvalidParameter { name: map.variable_name(&name), value, allowed }.to_string()
+            }
+            other => other.to_string(),
+        }
+    }
+
+    /// Builds the simulation from the configuration unless it is built already.
+    fn ensure_simulation(&mut self) -> Outcome<&mut Simulation> {
+        if self.simulation.is_none() {
+            let (params, map) = self.config.to_params().map_err(Failure::error)?;
+            let mut sim = Simulation::new(params).map_err(|e| Failure::error(Self::rename(e, &map)))?;
+            let inputs = self.config.inputs;
+            for w in 0..MAX_WHEELS {
+                sim.set_rail_irregularity(w, inputs.rail_irregularity[w]).map_err(|e| Failure::error(e.to_string()))?;
+            }
+            sim.set_external_force(inputs.external_force).map_err(|e| Failure::error(e.to_string()))?;
+            self.simulation = Some(sim);
+        }
+        match self.simulation.as_mut() {
+            Some(sim) => Ok(sim),
+            None => Err(Failure::fatal("the simulation vanished while being built")),
+        }
+    }
+
+    fn outputs(&mut self) -> Outcome<Outputs> {
+        match self.mode {
+            Mode::InitializationMode => Ok(self.ensure_simulation()?.outputs()),
+            _ => match &self.simulation {
+                Some(sim) => Ok(sim.outputs()),
+                None => Err(Failure::error(
+                    "no outputs: the simulation was never initialized (fmi2ExitInitializationMode did not succeed)",
+                )),
+            },
+        }
+    }
+
+    fn variable(vr: u32, kind: VarType) -> Outcome<&'static Variable> {
+        let v = by_value_reference(vr).ok_or_else(|| Failure::error(format!("unknown value reference {vr}")))?;
+        if v.kind != kind {
+            return Err(Failure::error(format!(
+                "value reference {vr} is the {} variable {}, not a {}",
+                v.kind.name(),
+                v.name,
+                kind.name()
+            )));
+        }
+        Ok(v)
+    }
+
+    /// `fmi2GetReal`, `fmi2GetInteger`, `fmi2GetBoolean`: `write(i, value)` stores result `i`.
+    pub fn get_values(&mut self, vrs: &[u32], kind: VarType, mut write: impl FnMut(usize, Value)) -> Outcome<fmi2Status> {
+        let mut outputs = None;
+        for (i, &vr) in vrs.iter().enumerate() {
+            let v = Self::variable(vr, kind)?;
+            let value = match v.access {
+                Access::Output(output) => {
+                    if outputs.is_none() {
+                        outputs = Some(self.outputs()?);
+                    }
+                    match &outputs {
+                        Some(o) => read_output(output, o),
+                        None => return Err(Failure::fatal("outputs vanished")),
+                    }
+                }
+                access => self.config.get(&access).ok_or_else(|| Failure::error(format!("{} cannot be read", v.name)))?,
+            };
+            write(i, value);
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2GetString`: this FMU has no String variables.
+    pub fn get_strings(&mut self, vrs: &[u32]) -> Outcome<fmi2Status> {
+        match vrs.first() {
+            None => Ok(fmi2Status::fmi2OK),
+            Some(vr) => Err(Self::not_a_string(*vr)),
+        }
+    }
+
+    fn not_a_string(vr: u32) -> Failure {
+        match by_value_reference(vr) {
+            Some(v) => Failure::error(format!(
+                "value reference {vr} is the {} variable {}, not a String (this FMU has no String variables)",
+                v.kind.name(),
+                v.name
+            )),
+            None => Failure::error(format!("unknown value reference {vr} (this FMU has no String variables)")),
+        }
+    }
+
+    /// `fmi2SetReal`, `fmi2SetInteger`, `fmi2SetBoolean`: `read(i)` is value `i`.
+    pub fn set_values(&mut self, vrs: &[u32], kind: VarType, read: impl Fn(usize) -> Value) -> Outcome<fmi2Status> {
+        for (i, &vr) in vrs.iter().enumerate() {
+            let v = Self::variable(vr, kind)?;
+            let value = read(i);
+            if let Value::Real(x) = value {
+                if !x.is_finite() {
+                    return Err(Failure::error(format!("{} = {x}: the value must be finite", v.name)));
+                }
+            }
+            match v.causality {
+                Causality::Output => return Err(Failure::error(format!("{} is an output and cannot be set", v.name))),
+                Causality::Parameter => {
+                    if !matches!(self.mode, Mode::Instantiated | Mode::InitializationMode) {
+                        return Err(Failure::error(format!(
+                            "{} is a fixed parameter: it can only be set before fmi2ExitInitializationMode (state is {})",
+                            v.name,
+                            self.mode.name()
+                        )));
+                    }
+                    self.config.set(v, value).map_err(Failure::error)?;
+                    self.simulation = None;
+                }
+                Causality::Input => {
+                    self.config.set(v, value).map_err(Failure::error)?;
+                    if let (Some(sim), Access::Input(input), Value::Real(x)) = (self.simulation.as_mut(), v.access, value) {
+                        let applied = match input {
+                            InputField::Speed => sim.set_speed(x),
+                            InputField::RailIrregularity(w) => sim.set_rail_irregularity(w, x),
+                            InputField::ExternalForce => sim.set_external_force(x),
+                        };
+                        applied.map_err(|e| Failure::error(e.to_string()))?;
+                    }
+                }
+            }
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2SetString`: this FMU has no String variables.
+    pub fn set_strings(&mut self, vrs: &[u32]) -> Outcome<fmi2Status> {
+        self.get_strings(vrs)
+    }
+
+    /// `fmi2DoStep`.
+    pub fn do_step(&mut self, current: f64, h: f64) -> Outcome<fmi2Status> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(Failure::error(format!("communicationStepSize = {h} s: it must be > 0 and finite")));
+        }
+        let now = self.clock.now();
+        if !current.is_finite() || (current - now).abs() > TIME_TOLERANCE * h {
+            return Err(Failure::error(format!(
+                "currentCommunicationPoint = {current} s does not match the FMU time {now} s (a gap of {:.3e} s; tolerated: {:.1e}·communicationStepSize)",
+                current - now,
+                TIME_TOLERANCE
+            )));
+        }
+        let next = self.clock.advanced(h);
+        let end = next.now();
+        if let Some(stop) = self.experiment.stop {
+            if end > stop + TIME_TOLERANCE * h {
+                return Err(Failure::error(format!(
+                    "the step from {now} s by {h} s would end at {end} s, past the stop time {stop} s"
+                )));
+            }
+        }
+        let start = self.experiment.start;
+        let sim = match self.simulation.as_mut() {
+            Some(sim) => sim,
+            None => return Err(Failure::fatal("fmi2DoStep in StepComplete without a simulation")),
+        };
+        let before = sim.snapshot();
+        match sim.step_to(end - start) {
+            Ok(()) => {
+                self.clock = next;
+                self.last_successful_time = end;
+                self.last_step_status = fmi2Status::fmi2OK;
+                Ok(fmi2Status::fmi2OK)
+            }
+            Err(error) => {
+                let restored = sim.restore(&before);
+                let message = format!(
+                    "{error}; the FMU stays at t = {now} s{}",
+                    if restored.is_err() { " (but its state could not be restored)" } else { "" }
+                );
+                match error {
+                    Error::LeftTrack { .. } => {
+                        self.mode = Mode::StepFailed;
+                        self.terminated = true;
+                        self.last_step_status = fmi2Status::fmi2Discard;
+                        Err(Failure::discard(format!(
+                            "{message}; the simulation must end here (fmi2GetBooleanStatus(fmi2Terminated) is true)"
+                        )))
+                    }
+                    _ => Err(Failure::error(message)),
+                }
+            }
+        }
+    }
+
+    /// `fmi2GetStatus`.
+    pub fn status(&self, kind: StatusKind) -> Outcome<fmi2Status> {
+        match kind {
+            StatusKind::DoStep => Ok(self.last_step_status),
+            other => Err(Self::status_unavailable("fmi2GetStatus", other)),
+        }
+    }
+
+    /// `fmi2GetRealStatus`.
+    pub fn real_status(&self, kind: StatusKind) -> Outcome<f64> {
+        match kind {
+            StatusKind::LastSuccessfulTime => Ok(self.last_successful_time),
+            other => Err(Self::status_unavailable("fmi2GetRealStatus", other)),
+        }
+    }
+
+    /// `fmi2GetBooleanStatus`.
+    pub fn boolean_status(&self, kind: StatusKind) -> Outcome<bool> {
+        match kind {
+            StatusKind::Terminated => Ok(self.terminated),
+            other => Err(Self::status_unavailable("fmi2GetBooleanStatus", other)),
+        }
+    }
+
+    /// Status information a function cannot give: `fmi2Discard` (FMI 2.0 §4.2.3).
+    pub fn status_unavailable(function: &str, kind: StatusKind) -> Failure {
+        Failure::discard(format!(
+            "{function}: {} is not available from this function (available: fmi2GetStatus(fmi2DoStepStatus), fmi2GetRealStatus(fmi2LastSuccessfulTime), fmi2GetBooleanStatus(fmi2Terminated))",
+            kind.name()
+        ))
+    }
+
+    /// `fmi2GetFMUstate`: a pointer-free copy of everything that evolves.
+    pub fn save(&self) -> SavedState {
+        SavedState {
+            mode: self.mode,
+            config: self.config.clone(),
+            experiment: self.experiment,
+            clock: self.clock,
+            last_successful_time: self.last_successful_time,
+            terminated: self.terminated,
+            last_step_discarded: self.last_step_status == fmi2Status::fmi2Discard,
+            simulation: self.simulation.as_ref().map(|s| s.snapshot()),
+        }
+    }
+
+    /// `fmi2SetFMUstate`.
+    pub fn restore(&mut self, saved: &SavedState) -> Outcome<fmi2Status> {
+        if saved.mode == Mode::Fatal {
+            return Err(Failure::error("the FMU state was taken from an unusable (fmi2Fatal) instance"));
+        }
+        let same_model = self.config.params == saved.config.params
+            && self.config.harmonics == saved.config.harmonics
+            && self.config.flats == saved.config.flats;
+        if !same_model {
+            self.simulation = None;
+        }
+        self.config = saved.config.clone();
+        match &saved.simulation {
+            Some(snapshot) => {
+                let sim = self.ensure_simulation()?;
+                sim.restore(snapshot).map_err(|e| Failure::error(format!("the FMU state does not fit: {e}")))?;
+            }
+            None => self.simulation = None,
+        }
+        self.mode = saved.mode;
+        self.experiment = saved.experiment;
+        self.clock = saved.clock;
+        self.last_successful_time = saved.last_successful_time;
+        self.terminated = saved.terminated;
+        self.last_step_status = if saved.last_step_discarded { fmi2Status::fmi2Discard } else { fmi2Status::fmi2OK };
+        self.event(&format!("fmi2SetFMUstate: state {} at t = {} s restored", self.mode.name(), self.clock.now()));
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// Where the resources are, if the importer gave a file: URI.
+    pub fn resources(&self) -> Option<&std::path::Path> {
+        self.resources.as_deref()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn both_file_uri_forms_give_the_same_path() {
+        let want = Some(PathBuf::from("/tmp/a b/resources"));
+        assert_eq!(resource_path("file:///tmp/a%20b/resources"), want);
+        assert_eq!(resource_path("file:/tmp/a%20b/resources"), want);
+        assert_eq!(resource_path("file://localhost/tmp/a%20b/resources"), want);
+        assert_eq!(resource_path("file://otherhost/tmp"), None);
+        assert_eq!(resource_path("http://example.org/x"), None);
+        assert_eq!(resource_path("file:relative"), None);
+        assert_eq!(resource_path("file:///bad%2"), None);
+    }
+
+    #[test]
+    fn clock_repeats_a_step_from_an_integer_count() {
+        let mut clock = Clock::at(0.0);
+        let h = 1e-4;
+        for n in 1..=1500u64 {
+            let now = clock.now();
+            // the importer's own step: the difference of its points, which wobbles by ulps
+            let step = n as f64 * h - (n - 1) as f64 * h;
+            assert!((now - (n - 1) as f64 * h).abs() <= 1e-15);
+            clock = clock.advanced(step);
+            assert_eq!(clock.now(), clock.anchor + n as f64 * clock.step);
+        }
+        assert_eq!(clock.count, 1500);
+        assert_eq!(clock.now(), 1500.0 * h);
+        let c2 = clock.advanced(5e-5);
+        assert_eq!((c2.anchor, c2.count), (clock.now(), 1));
+    }
+
+    #[test]
+    fn masks_follow_the_standard() {
+        assert!(Function::DoStep.allowed_in(Mode::StepComplete));
+        assert!(!Function::DoStep.allowed_in(Mode::Instantiated));
+        assert!(Function::SetReal.allowed_in(Mode::Instantiated));
+        assert!(!Function::GetReal.allowed_in(Mode::Instantiated));
+        assert!(!Function::SetReal.allowed_in(Mode::Terminated));
+        assert!(Function::SetFMUstate.allowed_in(Mode::Terminated));
+        assert!(Function::FreeInstance.allowed_in(Mode::Fatal));
+        assert!(!Function::Reset.allowed_in(Mode::Fatal));
+        assert_eq!(Function::ExitInitializationMode.allowed_states(), "InitializationMode");
+    }
+}

@@ -1,0 +1,919 @@
+//! The one FMI variable table. Every variable of the FMU is declared here,
+//! once: name, value reference, type, causality, variability, start, unit,
+//! description, and how it is read from or written to the instance. From
+//! this table come the getters and setters, `modelDescription.xml`, the
+//! value-reference constants of `include/wheeltrack.h`
+//! (`value_references.rs`, checked by a test), the ModelStructure, the GUID
+//! and the variable list of the FMU documentation.
+//!
+//! Parameters live in a [`Config`]: the crate's [`Params`] plus fixed slots
+//! for the wheel defects (up to [`MAX_HARMONICS`] harmonics and
+//! [`MAX_FLATS`] flats per wheel) and the input values. Start values are
+//! read from the default scenario
+//! ([`crate::scenario::Scenario::default_scenario`]) through the same
+//! accessors, so they cannot drift from it.
+//!
+//! Encodings of values that `Params` keeps as `Option` (documented in each
+//! description): `0` means "the default" for `vehicle.initial_position`,
+//! `contact.hertz_constant`, `contact.bedding_modulus` and
+//! `wheel[i].flat[k].length` (length from the depth by the paper's eqs. 17–19).
+//! A harmonic slot with amplitude 0 and a flat slot of type 0 are unused.
+
+use crate::outputs::{output_variables, OutputVariable, Outputs, MAX_WHEELS};
+use crate::params::{
+    ContactModel, Flat, FlatShape, FlatType, Harmonic, Params, Speed, VehicleModel, MAX_FLATS, MAX_HARMONICS,
+};
+use crate::scenario::Scenario;
+use serde::{Deserialize, Serialize};
+use std::sync::OnceLock;
+
+/// FMI base type of a variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum VarType {
+    /// `fmi2Real`.
+    Real,
+    /// `fmi2Integer`.
+    Integer,
+    /// `fmi2Boolean`.
+    Boolean,
+}
+
+impl VarType {
+    /// The XML element name.
+    pub fn name(self) -> &'static str {
+        match self {
+            VarType::Real => "Real",
+            VarType::Integer => "Integer",
+            VarType::Boolean => "Boolean",
+        }
+    }
+}
+
+/// FMI causality.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    /// A fixed model parameter, settable before the end of initialization.
+    Parameter,
+    /// A co-simulation input, settable at any communication point.
+    Input,
+    /// A computed output.
+    Output,
+}
+
+impl Causality {
+    /// The XML attribute value.
+    pub fn name(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+        }
+    }
+}
+
+/// FMI variability.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    /// Fixed after initialization.
+    Fixed,
+    /// Changes only at communication points (Boolean outputs).
+    Discrete,
+    /// Changes continuously in time.
+    Continuous,
+}
+
+impl Variability {
+    /// The XML attribute value.
+    pub fn name(self) -> &'static str {
+        match self {
+            Variability::Fixed => "fixed",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        }
+    }
+}
+
+/// A value of one of the three base types.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Value {
+    /// Real.
+    Real(f64),
+    /// Integer.
+    Integer(i32),
+    /// Boolean.
+    Boolean(bool),
+}
+
+/// Fields of a harmonic slot.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum HarmonicField {
+    /// Half amplitude `A`, m.
+    Amplitude,
+    /// Order `f`.
+    Order,
+    /// Phase `χ`, rad.
+    Phase,
+}
+
+/// Fields of a flat slot.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FlatField {
+    /// Type code 0..=3.
+    Type,
+    /// Depth `d`, m.
+    Depth,
+    /// Length `l_F`, m (0 = from the depth).
+    Length,
+    /// Centre angle `χ_F`, rad.
+    Position,
+    /// Shape code 0..=2.
+    Shape,
+}
+
+/// The co-simulation inputs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum InputField {
+    /// `speed`, m/s.
+    Speed,
+    /// `wheel[i].rail_irregularity`, m (0-based wheel).
+    RailIrregularity(usize),
+    /// `body.external_force`, N.
+    ExternalForce,
+}
+
+/// How a variable is read and written.
+#[derive(Clone, Copy)]
+pub enum Access {
+    /// A Real parameter of the configuration.
+    Real(fn(&Config) -> f64, fn(&mut Config, f64)),
+    /// An Integer parameter; the setter rejects values it cannot represent.
+    Integer(fn(&Config) -> i32, fn(&mut Config, i32) -> Result<(), String>),
+    /// A field of harmonic `slot` (0-based) of wheel `wheel` (0-based).
+    Harmonic(usize, usize, HarmonicField),
+    /// A field of flat `slot` (0-based) of wheel `wheel` (0-based).
+    Flat(usize, usize, FlatField),
+    /// An input.
+    Input(InputField),
+    /// An output of [`crate::output_variables`].
+    Output(&'static OutputVariable),
+}
+
+impl std::fmt::Debug for Access {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Access::Real(..) => write!(f, "Real"),
+            Access::Integer(..) => write!(f, "Integer"),
+            Access::Harmonic(w, s, x) => write!(f, "Harmonic({w}, {s}, {x:?})"),
+            Access::Flat(w, s, x) => write!(f, "Flat({w}, {s}, {x:?})"),
+            Access::Input(i) => write!(f, "Input({i:?})"),
+            Access::Output(o) => write!(f, "Output({})", o.name),
+        }
+    }
+}
+
+/// One FMI variable.
+#[derive(Debug, Clone)]
+pub struct Variable {
+    /// Structured name, e.g. `wheel[1].flat[2].depth`.
+    pub name: String,
+    /// Value reference (unique over all types).
+    pub value_reference: u32,
+    /// Base type.
+    pub kind: VarType,
+    /// Causality.
+    pub causality: Causality,
+    /// Variability.
+    pub variability: Variability,
+    /// Start value (parameters and inputs), from the default scenario.
+    pub start: Option<Value>,
+    /// SI unit name (a `UnitDefinitions` entry), if any.
+    pub unit: Option<&'static str>,
+    /// What it is, with its allowed range or integer codes.
+    pub description: String,
+    /// Smallest allowed value (Integer codes only).
+    pub min: Option<i32>,
+    /// Largest allowed value (Integer codes only).
+    pub max: Option<i32>,
+    /// How to read and write it.
+    pub access: Access,
+}
+
+impl Variable {
+    /// `initial="exact"` for parameters; no `initial` attribute otherwise.
+    pub fn initial(&self) -> Option<&'static str> {
+        (self.causality == Causality::Parameter).then_some("exact")
+    }
+}
+
+/// First value reference of the parameters.
+pub const FIRST_PARAMETER_VR: u32 = 1;
+/// First value reference of the inputs.
+pub const FIRST_INPUT_VR: u32 = 1001;
+/// First value reference of the outputs.
+pub const FIRST_OUTPUT_VR: u32 = 2001;
+
+/// A harmonic slot of the configuration.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct HarmonicSlot {
+    /// Half amplitude `A`, m; 0 = unused.
+    pub amplitude: f64,
+    /// Order `f`.
+    pub order: i32,
+    /// Phase `χ`, rad.
+    pub phase: f64,
+}
+
+/// A flat slot of the configuration.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FlatSlot {
+    /// 0 none, 1 NFF, 2 PRF, 3 CRF.
+    pub kind: i32,
+    /// Depth `d`, m.
+    pub depth: f64,
+    /// Length `l_F`, m; 0 = from the depth (eqs. 17–19).
+    pub length: f64,
+    /// Centre angle `χ_F`, rad.
+    pub position: f64,
+    /// 0 paper, 1 chord, 2 raised cosine.
+    pub shape: i32,
+}
+
+/// Values of the inputs.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct InputValues {
+    /// Speed, m/s.
+    pub speed: f64,
+    /// Rail irregularity under each wheel, m.
+    pub rail_irregularity: [f64; MAX_WHEELS],
+    /// External force on the body, N.
+    pub external_force: f64,
+}
+
+/// Everything an importer can set: parameters in FMI form and input values.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Config {
+    /// The scalar parameters (its `wheels`, `speed` and
+    /// `vehicle.external_force` are ignored: slots and inputs hold them).
+    pub params: Params,
+    /// Harmonic slots per wheel.
+    pub harmonics: [[HarmonicSlot; MAX_HARMONICS]; MAX_WHEELS],
+    /// Flat slots per wheel.
+    pub flats: [[FlatSlot; MAX_FLATS]; MAX_WHEELS],
+    /// The inputs.
+    pub inputs: InputValues,
+}
+
+/// Integer code of a flat type (0 is "none").
+pub fn flat_type_code(kind: FlatType) -> i32 {
+    match kind {
+        FlatType::New => 1,
+        FlatType::PartiallyRounded => 2,
+        FlatType::CompletelyRounded => 3,
+    }
+}
+
+/// Integer code of a flat shape.
+pub fn flat_shape_code(shape: FlatShape) -> i32 {
+    match shape {
+        FlatShape::Paper => 0,
+        FlatShape::Chord => 1,
+        FlatShape::RaisedCosine => 2,
+    }
+}
+
+fn flat_type_from(code: i32) -> Option<FlatType> {
+    match code {
+        1 => Some(FlatType::New),
+        2 => Some(FlatType::PartiallyRounded),
+        3 => Some(FlatType::CompletelyRounded),
+        _ => None,
+    }
+}
+
+fn flat_shape_from(code: i32) -> Option<FlatShape> {
+    match code {
+        0 => Some(FlatShape::Paper),
+        1 => Some(FlatShape::Chord),
+        2 => Some(FlatShape::RaisedCosine),
+        _ => None,
+    }
+}
+
+/// Where each wheel's compact defect lists came from: `harmonics[w][k]` is
+/// the slot (0-based) of the `k`-th harmonic handed to `Params`.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct SlotMap {
+    harmonics: [Vec<usize>; MAX_WHEELS],
+    flats: [Vec<usize>; MAX_WHEELS],
+}
+
+impl SlotMap {
+    /// Rewrites a parameter name of `Params::validate` (compact indices,
+    /// e.g. `wheel[1].flat[1].depth`) into the FMI variable name (slot indices).
+    pub fn variable_name(&self, name: &str) -> String {
+        for (w, (harmonics, flats)) in self.harmonics.iter().zip(&self.flats).enumerate() {
+            for (list, word) in [(harmonics, "harmonic"), (flats, "flat")] {
+                let prefix = format!("wheel[{}].{word}[", w + 1);
+                if let Some(rest) = name.strip_prefix(&prefix) {
+                    if let Some((index, tail)) = rest.split_once(']') {
+                        if let Some(slot) = index.parse::<usize>().ok().and_then(|k| list.get(k.wrapping_sub(1))) {
+                            return format!("{prefix}{}]{tail}", slot + 1);
+                        }
+                    }
+                }
+            }
+        }
+        name.to_string()
+    }
+}
+
+impl Config {
+    /// The configuration of `params`: its defects spread over the slots.
+    pub fn from_params(params: &Params) -> Self {
+        let mut harmonics = [[HarmonicSlot { amplitude: 0.0, order: 1, phase: 0.0 }; MAX_HARMONICS]; MAX_WHEELS];
+        let mut flats = [[FlatSlot { kind: 0, depth: 0.0, length: 0.0, position: 0.0, shape: 0 }; MAX_FLATS]; MAX_WHEELS];
+        for (w, defects) in params.wheels.iter().enumerate() {
+            for (j, slot) in harmonics[w].iter_mut().enumerate() {
+                slot.order = j as i32 + 1;
+            }
+            for (slot, h) in harmonics[w].iter_mut().zip(&defects.harmonics) {
+                *slot = HarmonicSlot { amplitude: h.amplitude, order: h.order as i32, phase: h.phase };
+            }
+            for (slot, f) in flats[w].iter_mut().zip(&defects.flats) {
+                *slot = FlatSlot {
+                    kind: flat_type_code(f.kind),
+                    depth: f.depth,
+                    length: f.length.unwrap_or(0.0),
+                    position: f.position,
+                    shape: flat_shape_code(f.shape),
+                };
+            }
+        }
+        Config {
+            params: params.clone(),
+            harmonics,
+            flats,
+            inputs: InputValues {
+                speed: params.speed.0,
+                rail_irregularity: [0.0; MAX_WHEELS],
+                external_force: params.vehicle.external_force,
+            },
+        }
+    }
+
+    /// The start configuration: the shipped default scenario.
+    pub fn default_scenario() -> Self {
+        Config::from_params(&Scenario::default_scenario().params)
+    }
+
+    /// The `Params` this configuration describes (not yet validated), and
+    /// the slot map that names validation errors by FMI variable.
+    pub fn to_params(&self) -> Result<(Params, SlotMap), String> {
+        let mut params = self.params.clone();
+        let mut map = SlotMap::default();
+        for w in 0..MAX_WHEELS {
+            let defects = &mut params.wheels[w];
+            defects.harmonics.clear();
+            defects.flats.clear();
+            for (j, h) in self.harmonics[w].iter().enumerate() {
+                if h.amplitude != 0.0 {
+                    let order = u32::try_from(h.order).map_err(|_| {
+                        format!("invalid parameter wheel[{}].harmonic[{}].order = {}: allowed an integer in 1..=100", w + 1, j + 1, h.order)
+                    })?;
+                    defects.harmonics.push(Harmonic { amplitude: h.amplitude, order, phase: h.phase });
+                    map.harmonics[w].push(j);
+                }
+            }
+            for (k, f) in self.flats[w].iter().enumerate() {
+                if f.kind == 0 {
+                    continue;
+                }
+                let p = format!("wheel[{}].flat[{}]", w + 1, k + 1);
+                let kind = flat_type_from(f.kind)
+                    .ok_or_else(|| format!("invalid parameter {p}.type = {}: allowed 0 none, 1 NFF, 2 PRF, 3 CRF", f.kind))?;
+                let shape = flat_shape_from(f.shape)
+                    .ok_or_else(|| format!("invalid parameter {p}.shape = {}: allowed 0 paper, 1 chord, 2 raised cosine", f.shape))?;
+                defects.flats.push(Flat {
+                    kind,
+                    depth: f.depth,
+                    length: (f.length != 0.0).then_some(f.length),
+                    position: f.position,
+                    shape,
+                });
+                map.flats[w].push(k);
+            }
+        }
+        params.speed = Speed(self.inputs.speed);
+        params.vehicle.external_force = self.inputs.external_force;
+        Ok((params, map))
+    }
+
+    /// Reads variable `v` (not an output).
+    pub fn get(&self, access: &Access) -> Option<Value> {
+        Some(match *access {
+            Access::Real(get, _) => Value::Real(get(self)),
+            Access::Integer(get, _) => Value::Integer(get(self)),
+            Access::Harmonic(w, s, field) => {
+                let h = &self.harmonics[w][s];
+                match field {
+                    HarmonicField::Amplitude => Value::Real(h.amplitude),
+                    HarmonicField::Order => Value::Integer(h.order),
+                    HarmonicField::Phase => Value::Real(h.phase),
+                }
+            }
+            Access::Flat(w, s, field) => {
+                let f = &self.flats[w][s];
+                match field {
+                    FlatField::Type => Value::Integer(f.kind),
+                    FlatField::Depth => Value::Real(f.depth),
+                    FlatField::Length => Value::Real(f.length),
+                    FlatField::Position => Value::Real(f.position),
+                    FlatField::Shape => Value::Integer(f.shape),
+                }
+            }
+            Access::Input(input) => Value::Real(match input {
+                InputField::Speed => self.inputs.speed,
+                InputField::RailIrregularity(w) => self.inputs.rail_irregularity[w],
+                InputField::ExternalForce => self.inputs.external_force,
+            }),
+            Access::Output(_) => return None,
+        })
+    }
+
+    /// Writes variable `v` (not an output); `value` has the variable's type.
+    pub fn set(&mut self, v: &Variable, value: Value) -> Result<(), String> {
+        let name = &v.name;
+        match (v.access, value) {
+            (Access::Real(_, set), Value::Real(x)) => set(self, x),
+            (Access::Integer(_, set), Value::Integer(i)) => set(self, i).map_err(|allowed| invalid(name, i, &allowed))?,
+            (Access::Harmonic(w, s, field), value) => {
+                let h = &mut self.harmonics[w][s];
+                match (field, value) {
+                    (HarmonicField::Amplitude, Value::Real(x)) => h.amplitude = x,
+                    (HarmonicField::Order, Value::Integer(i)) => {
+                        if i < 0 {
+                            return Err(invalid(name, i, "an integer in 1..=100"));
+                        }
+                        h.order = i;
+                    }
+                    (HarmonicField::Phase, Value::Real(x)) => h.phase = x,
+                    _ => return Err(format!("{name} has another type")),
+                }
+            }
+            (Access::Flat(w, s, field), value) => {
+                let f = &mut self.flats[w][s];
+                match (field, value) {
+                    (FlatField::Type, Value::Integer(i)) => {
+                        if flat_type_from(i).is_none() && i != 0 {
+                            return Err(invalid(name, i, "0 none, 1 NFF, 2 PRF or 3 CRF"));
+                        }
+                        f.kind = i;
+                    }
+                    (FlatField::Depth, Value::Real(x)) => f.depth = x,
+                    (FlatField::Length, Value::Real(x)) => f.length = x,
+                    (FlatField::Position, Value::Real(x)) => f.position = x,
+                    (FlatField::Shape, Value::Integer(i)) => {
+                        if flat_shape_from(i).is_none() {
+                            return Err(invalid(name, i, "0 paper, 1 chord or 2 raised cosine"));
+                        }
+                        f.shape = i;
+                    }
+                    _ => return Err(format!("{name} has another type")),
+                }
+            }
+            (Access::Input(input), Value::Real(x)) => match input {
+                InputField::Speed => self.inputs.speed = x,
+                InputField::RailIrregularity(w) => self.inputs.rail_irregularity[w] = x,
+                InputField::ExternalForce => self.inputs.external_force = x,
+            },
+            (Access::Output(_), _) => return Err(format!("{name} is an output and cannot be set")),
+            _ => return Err(format!("{name} has another type")),
+        }
+        Ok(())
+    }
+}
+
+fn invalid(name: &str, value: impl std::fmt::Display, allowed: &str) -> String {
+    format!("invalid parameter {name} = {value}: allowed {allowed}")
+}
+
+fn count_setter(value: i32) -> Result<usize, String> {
+    usize::try_from(value).map_err(|_| "a non-negative integer".to_string())
+}
+
+fn optional(x: Option<f64>) -> f64 {
+    x.unwrap_or(0.0)
+}
+
+fn zero_is_none(x: f64) -> Option<f64> {
+    (x != 0.0).then_some(x)
+}
+
+/// A unit of `UnitDefinitions`: name and SI base-unit exponents
+/// `[kg, m, s, A, K, mol, cd, rad]`; `None` when the exponents are not
+/// integers (FMI 2.0 cannot express them).
+pub const UNITS: &[(&str, Option<[i32; 8]>)] = &[
+    ("1", Some([0, 0, 0, 0, 0, 0, 0, 0])),
+    ("m", Some([0, 1, 0, 0, 0, 0, 0, 0])),
+    ("m2", Some([0, 2, 0, 0, 0, 0, 0, 0])),
+    ("m4", Some([0, 4, 0, 0, 0, 0, 0, 0])),
+    ("kg", Some([1, 0, 0, 0, 0, 0, 0, 0])),
+    ("kg/m3", Some([1, -3, 0, 0, 0, 0, 0, 0])),
+    ("kg.m2", Some([1, 2, 0, 0, 0, 0, 0, 0])),
+    ("s", Some([0, 0, 1, 0, 0, 0, 0, 0])),
+    ("m/s", Some([0, 1, -1, 0, 0, 0, 0, 0])),
+    ("N", Some([1, 1, -2, 0, 0, 0, 0, 0])),
+    ("N/m", Some([1, 0, -2, 0, 0, 0, 0, 0])),
+    ("N.s/m", Some([1, 0, -1, 0, 0, 0, 0, 0])),
+    ("N/m2", Some([1, -1, -2, 0, 0, 0, 0, 0])),
+    ("rad", Some([0, 0, 0, 0, 0, 0, 0, 1])),
+    ("m/N^(2/3)", None),
+];
+
+fn unit(name: &str) -> Option<&'static str> {
+    if name.is_empty() {
+        return None;
+    }
+    let found = UNITS.iter().find(|(u, _)| *u == name).map(|(u, _)| *u);
+    assert!(found.is_some(), "unit {name} has no UnitDefinitions entry");
+    found
+}
+
+/// One parameter before its value reference is known.
+struct Proto {
+    name: String,
+    kind: VarType,
+    unit: &'static str,
+    description: String,
+    range: Option<(i32, i32)>,
+    access: Access,
+}
+
+fn real(name: &str, unit: &'static str, description: &str, get: fn(&Config) -> f64, set: fn(&mut Config, f64)) -> Proto {
+    Proto { name: name.into(), kind: VarType::Real, unit, description: description.into(), range: None, access: Access::Real(get, set) }
+}
+
+fn integer(
+    name: &str,
+    description: &str,
+    range: Option<(i32, i32)>,
+    get: fn(&Config) -> i32,
+    set: fn(&mut Config, i32) -> Result<(), String>,
+) -> Proto {
+    Proto { name: name.into(), kind: VarType::Integer, unit: "", description: description.into(), range, access: Access::Integer(get, set) }
+}
+
+macro_rules! real_field {
+    ($name:literal, $unit:literal, $desc:literal, $($path:ident).+) => {
+        real($name, $unit, $desc, |c| c.params.$($path).+, |c, v| c.params.$($path).+ = v)
+    };
+}
+
+macro_rules! count_field {
+    ($name:literal, $desc:literal, $($path:ident).+) => {
+        integer($name, $desc, None, |c| i32::try_from(c.params.$($path).+).unwrap_or(i32::MAX), |c, v| {
+            c.params.$($path).+ = count_setter(v)?;
+            Ok(())
+        })
+    };
+}
+
+fn parameters() -> Vec<Proto> {
+    let mut p = vec![
+        real_field!("track.youngs_modulus", "N/m2", "Young's modulus of the rail E (> 0)", track.youngs_modulus),
+        real_field!("track.second_moment", "m4", "second moment of area of the rail I (> 0)", track.second_moment),
+        real_field!("track.area", "m2", "cross-section area of the rail S (> 0)", track.area),
+        real_field!("track.density", "kg/m3", "rail density rho (> 0)", track.density),
+        real_field!("track.poisson_ratio", "1", "Poisson's ratio of the rail nu, in (-1, 0.5) (unused by the Euler-Bernoulli rail)", track.poisson_ratio),
+        real_field!("track.sleeper_spacing", "m", "sleeper spacing l (> 0); the rail has track.sleepers + 1 spans", track.sleeper_spacing),
+        count_field!("track.sleepers", "number of sleepers m, in 1..=2000", track.sleepers),
+        count_field!("track.modes", "number of assumed sine modes of the rail n, in 1..=5000", track.modes),
+        real_field!("track.railpad_stiffness", "N/m", "rail pad stiffness k_t (> 0)", track.railpad_stiffness),
+        real_field!("track.railpad_damping", "N.s/m", "rail pad damping c_t (>= 0)", track.railpad_damping),
+        real_field!("track.sleeper_mass", "kg", "half sleeper mass m_s (> 0)", track.sleeper_mass),
+        real_field!("track.ballast_stiffness", "N/m", "ballast stiffness k_s (> 0)", track.ballast_stiffness),
+        real_field!("track.ballast_damping", "N.s/m", "ballast damping c_s (>= 0)", track.ballast_damping),
+        real_field!("track.ballast_mass", "kg", "ballast mass under one sleeper m_b (> 0)", track.ballast_mass),
+        real_field!("track.subgrade_stiffness", "N/m", "subgrade stiffness k_g (> 0)", track.subgrade_stiffness),
+        real_field!("track.subgrade_damping", "N.s/m", "subgrade damping c_g (>= 0)", track.subgrade_damping),
+        real_field!("track.shear_stiffness", "N/m", "ballast shear stiffness k_b (>= 0)", track.shear_stiffness),
+        real_field!("track.shear_damping", "N.s/m", "ballast shear damping c_b (>= 0)", track.shear_damping),
+        real_field!("track.rail_damping_ratio", "1", "modal damping ratio of the rail zeta_r, in [0, 1)", track.rail_damping_ratio),
+        integer(
+            "vehicle.model",
+            "load model: 0 moving constant force, 1 5-DOF half car",
+            Some((0, 1)),
+            |c| match c.params.vehicle.model {
+                VehicleModel::MovingForce => 0,
+                VehicleModel::HalfCar => 1,
+            },
+            |c, v| {
+                c.params.vehicle.model = match v {
+                    0 => VehicleModel::MovingForce,
+                    1 => VehicleModel::HalfCar,
+                    _ => return Err("0 (moving force) or 1 (half car)".into()),
+                };
+                Ok(())
+            },
+        ),
+        real_field!("vehicle.moving_force", "N", "moving constant load P (vehicle.model = 0), finite", vehicle.moving_force),
+        real_field!("vehicle.body_mass", "kg", "car body mass over one bogie, one rail m_c (> 0)", vehicle.body_mass),
+        real_field!("vehicle.bogie_mass", "kg", "bogie frame mass, one rail m_t (> 0)", vehicle.bogie_mass),
+        real_field!("vehicle.bogie_inertia", "kg.m2", "bogie pitch inertia, one rail J_t (> 0)", vehicle.bogie_inertia),
+        real_field!("vehicle.wheel_mass", "kg", "wheel (half wheelset) mass m_w (> 0)", vehicle.wheel_mass),
+        real_field!("vehicle.primary_stiffness", "N/m", "primary suspension stiffness per axle box k_1 (> 0)", vehicle.primary_stiffness),
+        real_field!("vehicle.primary_damping", "N.s/m", "primary suspension damping per axle box c_1 (>= 0)", vehicle.primary_damping),
+        real_field!("vehicle.secondary_stiffness", "N/m", "secondary suspension stiffness per bogie side k_2 (> 0)", vehicle.secondary_stiffness),
+        real_field!("vehicle.secondary_damping", "N.s/m", "secondary suspension damping per bogie side c_2 (>= 0)", vehicle.secondary_damping),
+        real_field!("vehicle.half_wheelbase", "m", "half of the bogie wheelbase l_t (> 0)", vehicle.half_wheelbase),
+        real_field!("vehicle.wheel_radius", "m", "nominal wheel radius R (> 0)", vehicle.wheel_radius),
+        real(
+            "vehicle.initial_position",
+            "m",
+            "start position of the front wheel (or the moving force) along the rail; 0 = default: 0 for the moving force, 2*l_t + 2*l for the half car; every wheel and bedding point must lie inside the rail",
+            |c| optional(c.params.vehicle.initial_position),
+            |c, v| c.params.vehicle.initial_position = zero_is_none(v),
+        ),
+    ];
+    p.push(real("wheel[1].initial_angle", "rad", "initial rotation angle of wheel 1 (front) theta_10, finite", |c| c.params.vehicle.initial_angle[0], |c, v| c.params.vehicle.initial_angle[0] = v));
+    p.push(real("wheel[2].initial_angle", "rad", "initial rotation angle of wheel 2 (rear) theta_20, finite", |c| c.params.vehicle.initial_angle[1], |c, v| c.params.vehicle.initial_angle[1] = v));
+    p.extend([
+        integer(
+            "contact.model",
+            "contact law: 0 Hertz point contact, 1 Winkler bedding (the paper's non-Hertzian model)",
+            Some((0, 1)),
+            |c| match c.params.contact.model {
+                ContactModel::Hertz => 0,
+                ContactModel::Winkler => 1,
+            },
+            |c, v| {
+                c.params.contact.model = match v {
+                    0 => ContactModel::Hertz,
+                    1 => ContactModel::Winkler,
+                    _ => return Err("0 (Hertz) or 1 (Winkler)".into()),
+                };
+                Ok(())
+            },
+        ),
+        real(
+            "contact.hertz_constant",
+            "m/N^(2/3)",
+            "Hertz constant G (> 0); 0 = default 4.57e-8*R^(-0.149) (Zhai, conical tread)",
+            |c| optional(c.params.contact.hertz_constant),
+            |c, v| c.params.contact.hertz_constant = zero_is_none(v),
+        ),
+        count_field!("contact.springs", "number of Winkler bedding springs n_c, in 3..=10000", contact.springs),
+        real_field!("contact.bedding_half_length", "m", "Winkler bedding half-length delta_b, in (0, R); too short for the contact zone is an error", contact.bedding_half_length),
+        real(
+            "contact.bedding_modulus",
+            "N/m2",
+            "Winkler bedding modulus K_W (> 0); 0 = default 3/(4*sqrt(2R)*G^(3/2)), which agrees with Hertz for a round wheel",
+            |c| optional(c.params.contact.bedding_modulus),
+            |c, v| c.params.contact.bedding_modulus = zero_is_none(v),
+        ),
+    ]);
+    for w in 0..MAX_WHEELS {
+        for j in 0..MAX_HARMONICS {
+            let p0 = format!("wheel[{}].harmonic[{}]", w + 1, j + 1);
+            let of = format!("harmonic {} of wheel {}", j + 1, w + 1);
+            p.push(Proto {
+                name: format!("{p0}.amplitude"),
+                kind: VarType::Real,
+                unit: "m",
+                description: format!("half amplitude A of {of} (radius deficit A*sin(f*psi + chi)), |A| < 0.1*R; 0 = unused"),
+                range: None,
+                access: Access::Harmonic(w, j, HarmonicField::Amplitude),
+            });
+            p.push(Proto {
+                name: format!("{p0}.order"),
+                kind: VarType::Integer,
+                unit: "",
+                description: format!("order f (waves per revolution) of {of}, in 1..=100"),
+                range: None,
+                access: Access::Harmonic(w, j, HarmonicField::Order),
+            });
+            p.push(Proto {
+                name: format!("{p0}.phase"),
+                kind: VarType::Real,
+                unit: "rad",
+                description: format!("phase chi of {of}, finite"),
+                range: None,
+                access: Access::Harmonic(w, j, HarmonicField::Phase),
+            });
+        }
+        for k in 0..MAX_FLATS {
+            let p0 = format!("wheel[{}].flat[{}]", w + 1, k + 1);
+            let of = format!("flat {} of wheel {}", k + 1, w + 1);
+            let field = |name: &str, kind, unit, description: String, range, f| Proto {
+                name: format!("{p0}.{name}"),
+                kind,
+                unit,
+                description,
+                range,
+                access: Access::Flat(w, k, f),
+            };
+            p.push(field("type", VarType::Integer, "", format!("type of {of}: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF"), Some((0, 3)), FlatField::Type));
+            p.push(field("depth", VarType::Real, "m", format!("depth d of {of}, in (0, R/4)"), None, FlatField::Depth));
+            p.push(field("length", VarType::Real, "m", format!("length l_F of {of}, in (0, 2*pi*R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4*sqrt(Rd), PRF their mean)"), None, FlatField::Length));
+            p.push(field("position", VarType::Real, "rad", format!("centre angle chi_F of {of} on the tread, finite"), None, FlatField::Position));
+            p.push(field("shape", VarType::Integer, "", format!("profile of {of}: 0 paper (d*cos(u*pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine"), Some((0, 2)), FlatField::Shape));
+        }
+    }
+    p.push(real_field!("solver.step", "s", "internal RK4 step h, in (0, 1e-3]; a communication step H runs ceil(H/h) equal substeps", solver.step));
+    p.push(real_field!(
+        "observation_point",
+        "m",
+        "observation point x_obs inside the rail (0, L) for rail.observed_displacement; the pad force and sleeper displacement are taken at the nearest sleeper",
+        observation_point
+    ));
+    p
+}
+
+fn inputs() -> Vec<(String, &'static str, String, InputField)> {
+    let mut v = vec![(
+        "speed".to_string(),
+        "m/s",
+        "vehicle speed v, in [0, 150] m/s; may change at every communication point".to_string(),
+        InputField::Speed,
+    )];
+    for w in 0..MAX_WHEELS {
+        v.push((
+            format!("wheel[{}].rail_irregularity", w + 1),
+            "m",
+            format!("rail surface irregularity r under wheel {}, positive = a dip (downward), |r| < 0.05 m", w + 1),
+            InputField::RailIrregularity(w),
+        ));
+    }
+    v.push((
+        "body.external_force".to_string(),
+        "N",
+        "external vertical force on the car body F_ext, positive down, |F| < 1e7 N; its value at initialization enters the static equilibrium".to_string(),
+        InputField::ExternalForce,
+    ));
+    v
+}
+
+fn build() -> Vec<Variable> {
+    let start = Config::default_scenario();
+    let mut table = Vec::new();
+    for (i, proto) in parameters().into_iter().enumerate() {
+        let variable = Variable {
+            value_reference: FIRST_PARAMETER_VR + i as u32,
+            start: start.get(&proto.access),
+            name: proto.name,
+            kind: proto.kind,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            unit: unit(proto.unit),
+            description: proto.description,
+            min: proto.range.map(|r| r.0),
+            max: proto.range.map(|r| r.1),
+            access: proto.access,
+        };
+        table.push(variable);
+    }
+    for (i, (name, u, description, field)) in inputs().into_iter().enumerate() {
+        let access = Access::Input(field);
+        table.push(Variable {
+            name,
+            value_reference: FIRST_INPUT_VR + i as u32,
+            kind: VarType::Real,
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+            start: start.get(&access),
+            unit: unit(u),
+            description,
+            min: None,
+            max: None,
+            access,
+        });
+    }
+    for (i, output) in output_variables().enumerate() {
+        table.push(Variable {
+            name: output.name.to_string(),
+            value_reference: FIRST_OUTPUT_VR + i as u32,
+            kind: if output.boolean { VarType::Boolean } else { VarType::Real },
+            causality: Causality::Output,
+            variability: if output.boolean { Variability::Discrete } else { Variability::Continuous },
+            start: None,
+            unit: if output.boolean { None } else { unit(output.unit) },
+            description: output.description.to_string(),
+            min: None,
+            max: None,
+            access: Access::Output(output),
+        });
+    }
+    table
+}
+
+/// Every variable, parameters first, then inputs, then outputs, sorted by value reference.
+pub fn variables() -> &'static [Variable] {
+    static TABLE: OnceLock<Vec<Variable>> = OnceLock::new();
+    TABLE.get_or_init(build)
+}
+
+/// The variable with value reference `vr`.
+pub fn by_value_reference(vr: u32) -> Option<&'static Variable> {
+    let table = variables();
+    table.binary_search_by_key(&vr, |v| v.value_reference).ok().map(|i| &table[i])
+}
+
+/// The variable named `name`.
+pub fn by_name(name: &str) -> Option<&'static Variable> {
+    variables().iter().find(|v| v.name == name)
+}
+
+/// Reads an output from the simulation outputs.
+pub fn read_output(output: &OutputVariable, outputs: &Outputs) -> Value {
+    let x = (output.read)(outputs);
+    if output.boolean {
+        Value::Boolean(x != 0.0)
+    } else {
+        Value::Real(x)
+    }
+}
+
+/// Formats a Real so that it reads back to the same `f64` (shortest round trip).
+pub fn format_real(x: f64) -> String {
+    if x == 0.0 || (1e-4..1e15).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+/// The text a start value has in `modelDescription.xml`.
+pub fn format_value(value: Value) -> String {
+    match value {
+        Value::Real(x) => format_real(x),
+        Value::Integer(i) => i.to_string(),
+        Value::Boolean(b) => b.to_string(),
+    }
+}
+
+/// The name of the C constant of a value reference: `WT_VR_` and the
+/// variable name in capitals with `.` as `_` and brackets dropped,
+/// e.g. `wheel[1].flat[2].depth` -> `WT_VR_WHEEL1_FLAT2_DEPTH`.
+pub fn constant_name(name: &str) -> String {
+    let mut s = String::from("WT_VR_");
+    for ch in name.chars() {
+        match ch {
+            '.' => s.push('_'),
+            '[' | ']' => {}
+            c => s.push(c.to_ascii_uppercase()),
+        }
+    }
+    s
+}
+
+/// The GUID: a UUID v5 (SHA-1, name based) of everything the table says
+/// and the crate version, so any change to the variables gives a new GUID.
+pub fn guid() -> &'static str {
+    static GUID: OnceLock<String> = OnceLock::new();
+    GUID.get_or_init(|| {
+        let mut text = format!("wheeltrack {}\n", env!("CARGO_PKG_VERSION"));
+        for v in variables() {
+            text.push_str(&format!(
+                "{}|{}|{}|{}|{}|{}|{}|{}|{:?}|{:?}\n",
+                v.name,
+                v.value_reference,
+                v.kind.name(),
+                v.causality.name(),
+                v.variability.name(),
+                v.start.map(format_value).unwrap_or_default(),
+                v.unit.unwrap_or(""),
+                v.description,
+                v.min,
+                v.max
+            ));
+        }
+        let namespace = uuid::Uuid::new_v5(&uuid::Uuid::NAMESPACE_URL, b"urn:wheeltrack:fmi2");
+        format!("{{{}}}", uuid::Uuid::new_v5(&namespace, text.as_bytes()))
+    })
+}
+
+/// The source text of `src/fmi2/value_references.rs`, generated from the table.
+pub fn value_references_source() -> String {
+    let mut s = String::from(
+        "// Generated from the variable table (src/fmi2/variables.rs); do not edit.\n\
+         // Regenerate: WHEELTRACK_BLESS=1 cargo test --release --test header_up_to_date\n\
+         //! Value references of every FMI variable, as C constants for `include/wheeltrack.h`.\n\n\
+         use super::types::fmi2ValueReference;\n\n",
+    );
+    for v in variables() {
+        let unit = v.unit.map(|u| format!(", {u}")).unwrap_or_default();
+        s.push_str(&format!(
+            "/// `{}` ({} {}{unit}): {}\n",
+            v.name,
+            v.causality.name(),
+            v.kind.name(),
+            v.description.replace('*', "·")
+        ));
+        s.push_str(&format!("pub const {}: fmi2ValueReference = {};\n", constant_name(&v.name), v.value_reference));
+    }
+    s.push_str(&format!(
+        "/// Number of FMI variables.\npub const WT_VARIABLE_COUNT: usize = {};\n",
+        variables().len()
+    ));
+    s
+}
