@@ -1,0 +1,549 @@
+//! Misuse through the exported C functions: every case returns the right
+//! status with a logged message naming the problem, and nothing crashes.
+
+mod fmi_support;
+
+use fmi_support::{vr, Args, Fmu};
+use std::ffi::CString;
+use std::ptr;
+use wheeltrack::fmi2::exports::*;
+use wheeltrack::fmi2::types::fmi2Status::{fmi2Discard, fmi2Error, fmi2OK};
+use wheeltrack::fmi2::types::*;
+use wheeltrack::fmi2::value_references::*;
+use wheeltrack::fmi2::variables::{variables, Causality, VarType};
+
+fn assert_logged(fmu: &Fmu, needles: &[&str]) {
+    let text = fmu.log.text();
+    for n in needles {
+        assert!(text.contains(n), "log lacks {n:?}:\n{text}");
+    }
+}
+
+#[test]
+fn instantiate_refuses_bad_arguments_with_a_message() {
+    let cases: Vec<(Args, &str)> = vec![
+        (Args { name: Some(c""), ..Args::default() }, "instanceName is empty"),
+        (Args { name: None, ..Args::default() }, "instanceName is NULL"),
+        (Args { guid: Some(CString::new("{00000000-0000-0000-0000-000000000000}").unwrap()), ..Args::default() }, "does not match"),
+        (Args { guid: None, ..Args::default() }, "fmuGUID is NULL"),
+        (Args { fmu_type: fmi2ModelExchange, ..Args::default() }, "Co-Simulation FMU only"),
+        (Args { fmu_type: 7, ..Args::default() }, "fmuType = 7 is not an fmi2Type"),
+        (Args { visible: 2, ..Args::default() }, "visible = 2 is not an fmi2Boolean"),
+        (Args { logging_on: -1, ..Args::default() }, "loggingOn = -1 is not an fmi2Boolean"),
+    ];
+    for (args, needle) in cases {
+        let fmu = Fmu::with(args);
+        assert!(fmu.c.is_null(), "instantiated despite: {needle}");
+        let messages = fmu.log.messages();
+        assert_eq!(messages.len(), 1, "{needle}: {}", fmu.log.text());
+        assert_eq!(messages[0].status, fmi2Error as i32);
+        assert_eq!(messages[0].category, "logStatusError");
+        assert!(messages[0].text.contains(needle), "{needle} not in {}", messages[0].text);
+    }
+    // Without a logger nothing can be said, and nothing crashes.
+    let fmu = Fmu::with(Args { name: Some(c""), logger: false, ..Args::default() });
+    assert!(fmu.c.is_null());
+    let guid = CString::new(wheeltrack::fmi2::variables::guid()).unwrap();
+    // SAFETY: NULL callbacks are refused before any use.
+    let c = unsafe { fmi2Instantiate(c"x".as_ptr(), fmi2CoSimulation, guid.as_ptr(), ptr::null(), ptr::null(), 0, 0) };
+    assert!(c.is_null());
+}
+
+#[test]
+fn resource_locations_null_and_both_file_uri_forms_are_accepted() {
+    for resources in [None, Some(c"file:///tmp/x/resources"), Some(c"file:/tmp/x/resources"), Some(c"http://example.org/r")] {
+        let fmu = Fmu::with(Args { resources, ..Args::default() });
+        assert!(!fmu.c.is_null(), "{resources:?}: {}", fmu.log.text());
+    }
+}
+
+#[test]
+fn a_null_logger_never_crashes_even_on_errors() {
+    let fmu = Fmu::with(Args { logger: false, logging_on: fmi2True, ..Args::default() });
+    assert!(!fmu.c.is_null());
+    assert_eq!(fmu.setup(0.0, None), fmi2OK);
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2OK);
+    assert_eq!(fmu.do_step(0.0, 1e-4), fmi2OK);
+    assert_eq!(fmu.do_step(5.0, 1e-4), fmi2Error);
+    assert!(fmu.log.messages().is_empty());
+}
+
+#[test]
+fn unknown_value_reference_and_wrong_type() {
+    let fmu = Fmu::initialized("vr", None);
+    let (status, _) = fmu.get_real(&[99_999]);
+    assert_eq!(status, fmi2Error);
+    assert_logged(&fmu, &["fmi2GetReal: unknown value reference 99999"]);
+    let fmu = Fmu::initialized("type", None);
+    let (status, _) = fmu.get_real(&[WT_VR_TRACK_SLEEPERS]);
+    assert_eq!(status, fmi2Error);
+    assert_logged(&fmu, &["is the Integer variable track.sleepers, not a Real"]);
+    let fmu = Fmu::initialized("type2", None);
+    let (status, _) = fmu.get_integer(&[WT_VR_SPEED]);
+    assert_eq!(status, fmi2Error);
+    let fmu = Fmu::initialized("string", None);
+    let mut s: fmi2String = ptr::null();
+    // SAFETY: arrays of length 1.
+    let status = unsafe { fmi2GetString(fmu.c, &WT_VR_SPEED, 1, &mut s) };
+    assert_eq!(status, fmi2Error);
+    assert_logged(&fmu, &["not a String (this FMU has no String variables)"]);
+}
+
+#[test]
+fn an_error_moves_the_instance_to_terminated_and_reset_recovers() {
+    let fmu = Fmu::initialized("terminated", None);
+    assert_eq!(fmu.get_real(&[4242]).0, fmi2Error);
+    assert_eq!(fmu.do_step(0.0, 1e-4), fmi2Error);
+    assert_logged(&fmu, &["fmi2DoStep is not allowed in state Terminated (allowed in: StepComplete)"]);
+    // Outputs can still be read for diagnosis.
+    assert!(fmu.real("wheel[1].contact_force") > 0.0);
+    assert_eq!(fmu.reset(), fmi2OK);
+    assert_eq!(fmu.setup(0.0, None), fmi2OK);
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2OK);
+    assert_eq!(fmu.do_step(0.0, 1e-4), fmi2OK);
+}
+
+#[test]
+fn non_finite_and_out_of_range_inputs_are_refused() {
+    for (name, bad, needle) in [
+        ("speed", f64::NAN, "speed = NaN: the value must be finite"),
+        ("speed", f64::INFINITY, "speed = inf: the value must be finite"),
+        ("wheel[2].rail_irregularity", f64::NEG_INFINITY, "wheel[2].rail_irregularity = -inf"),
+        ("body.external_force", f64::NAN, "body.external_force = NaN"),
+        ("speed", 200.0, "invalid parameter speed = 200: allowed in [0, 150] m/s"),
+        ("wheel[1].rail_irregularity", 0.2, "wheel[1].rail_irregularity = 0.2: allowed |r| < 0.05 m"),
+    ] {
+        let fmu = Fmu::initialized("inputs", None);
+        assert_eq!(fmu.set(name, bad), fmi2Error, "{name} = {bad}");
+        assert_logged(&fmu, &["fmi2SetReal: ", needle]);
+    }
+    // Non-finite also before initialization.
+    let fmu = Fmu::new("early");
+    assert_eq!(fmu.set("speed", f64::NAN), fmi2Error);
+    assert_logged(&fmu, &["speed = NaN"]);
+    // An out-of-range input set before initialization is named at fmi2ExitInitializationMode.
+    let fmu = Fmu::new("late");
+    assert_eq!(fmu.set("body.external_force", -5e7), fmi2OK);
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2Error);
+    assert_logged(&fmu, &["fmi2ExitInitializationMode: invalid parameter body.external_force = -50000000"]);
+    let fmu = Fmu::new("late2");
+    assert_eq!(fmu.set("wheel[1].rail_irregularity", 0.2), fmi2OK);
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2Error);
+    assert_logged(&fmu, &["fmi2ExitInitializationMode: invalid parameter wheel[1].rail_irregularity = 0.2"]);
+}
+
+#[test]
+fn fixed_parameters_and_outputs_cannot_be_set_after_initialization() {
+    let fmu = Fmu::initialized("fixed", None);
+    assert_eq!(fmu.set("track.railpad_stiffness", 2e8), fmi2Error);
+    assert_logged(&fmu, &["track.railpad_stiffness is a fixed parameter: it can only be set before fmi2ExitInitializationMode (state is StepComplete)"]);
+    let fmu = Fmu::initialized("fixed-int", None);
+    assert_eq!(fmu.set_integer(&[WT_VR_TRACK_MODES], &[30]), fmi2Error);
+    assert_logged(&fmu, &["track.modes is a fixed parameter"]);
+    let fmu = Fmu::initialized("output", None);
+    assert_eq!(fmu.set("wheel[1].contact_force", 1.0), fmi2Error);
+    assert_logged(&fmu, &["wheel[1].contact_force is an output and cannot be set"]);
+    // Inputs can be set in every settable state, including Instantiated.
+    let fmu = Fmu::new("inputs-early");
+    assert_eq!(fmu.set("speed", 20.0), fmi2OK);
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2OK);
+    assert_eq!(fmu.real("speed"), 20.0);
+    assert_eq!(fmu.set("speed", 25.0), fmi2OK);
+}
+
+#[test]
+fn every_parameter_out_of_range_is_named_at_exit_initialization_mode() {
+    // Values that break each Real parameter's rule (those that only need to be finite are skipped).
+    let only_finite = ["vehicle.moving_force", "wheel[1].initial_angle", "wheel[2].initial_angle"];
+    let mut checked = 0;
+    for v in variables().iter().filter(|v| v.causality == Causality::Parameter && v.kind == VarType::Real) {
+        if only_finite.contains(&v.name.as_str()) || v.name.ends_with(".phase") || v.name.ends_with(".position") {
+            continue;
+        }
+        // Only the slots that are in use are validated: use a flat slot of wheel 1 (in use) and
+        // make harmonic slots active through their amplitude.
+        if v.name.contains(".flat[") && !v.name.starts_with("wheel[1].flat[1]") && !v.name.starts_with("wheel[2].flat[6]") {
+            continue;
+        }
+        if v.name.contains(".harmonic[") && !v.name.contains("harmonic[1].") && !v.name.contains("harmonic[20].") {
+            continue;
+        }
+        let fmu = Fmu::new("range");
+        assert_eq!(fmu.enter_init(), fmi2OK);
+        if v.name.starts_with("wheel[2].flat[6]") {
+            assert_eq!(fmu.set_integer(&[vr("wheel[2].flat[6].type")], &[2]), fmi2OK);
+            assert_eq!(fmu.set("wheel[2].flat[6].depth", 1e-3), fmi2OK);
+        }
+        let bad = -1e30;
+        assert_eq!(fmu.set_real(&[v.value_reference], &[bad]), fmi2OK, "{}", v.name);
+        assert_eq!(fmu.exit_init(), fmi2Error, "{} = {bad} was accepted", v.name);
+        let error = fmu.last_error();
+        assert!(
+            error.starts_with(&format!("fmi2ExitInitializationMode: invalid parameter {} = ", v.name)) && error.contains("allowed"),
+            "{}: {error}",
+            v.name
+        );
+        checked += 1;
+    }
+    assert_eq!(checked, 41, "Real parameters with a range checked");
+}
+
+#[test]
+fn integer_parameters_and_codes_are_checked() {
+    for (name, bad, at_set, needle) in [
+        ("vehicle.model", 2, true, "invalid parameter vehicle.model = 2: allowed 0 (moving force) or 1 (half car)"),
+        ("contact.model", -1, true, "invalid parameter contact.model = -1: allowed 0 (Hertz) or 1 (Winkler)"),
+        ("wheel[1].flat[2].type", 4, true, "invalid parameter wheel[1].flat[2].type = 4"),
+        ("wheel[1].flat[2].shape", 3, true, "invalid parameter wheel[1].flat[2].shape = 3"),
+        ("track.sleepers", -3, true, "invalid parameter track.sleepers = -3: allowed a non-negative integer"),
+        ("track.sleepers", 0, false, "invalid parameter track.sleepers = 0: allowed an integer in 1..=2000"),
+        ("track.modes", 0, false, "invalid parameter track.modes = 0"),
+        ("contact.springs", 2, false, "invalid parameter contact.springs = 2: allowed an integer in 3..=10000"),
+    ] {
+        let fmu = Fmu::new("codes");
+        assert_eq!(fmu.enter_init(), fmi2OK);
+        let status = fmu.set_integer(&[vr(name)], &[bad]);
+        if at_set {
+            assert_eq!(status, fmi2Error, "{name} = {bad}");
+        } else {
+            assert_eq!(status, fmi2OK);
+            assert_eq!(fmu.exit_init(), fmi2Error, "{name} = {bad}");
+        }
+        assert_logged(&fmu, &[needle]);
+    }
+}
+
+#[test]
+fn validation_names_the_slot_not_the_compact_index() {
+    // Slot 2 of wheel 1 emptied: the flat in slot 3 is the second one handed to the model,
+    // yet the message must name slot 3.
+    let fmu = Fmu::new("slots");
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.set_integer(&[vr("wheel[1].flat[2].type")], &[0]), fmi2OK);
+    assert_eq!(fmu.set("wheel[1].flat[3].depth", 0.5), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2Error);
+    assert_logged(&fmu, &["invalid parameter wheel[1].flat[3].depth = 0.5: allowed in (0, R/4"]);
+    let fmu = Fmu::new("harmonic-slots");
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.set("wheel[2].harmonic[7].amplitude", 1e-5), fmi2OK);
+    assert_eq!(fmu.set_integer(&[vr("wheel[2].harmonic[7].order")], &[101]), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2Error);
+    assert_logged(&fmu, &["invalid parameter wheel[2].harmonic[7].order = 101: allowed an integer in 1..=100"]);
+}
+
+#[test]
+fn do_step_checks_the_communication_point_the_step_and_the_stop_time() {
+    let h = 1e-4;
+    let fmu = Fmu::initialized("gap", None);
+    assert_eq!(fmu.do_step(0.0, h), fmi2OK);
+    // Rounding drift of the importer's time is tolerated ...
+    assert_eq!(fmu.do_step(h * (1.0 + 1e-12), h), fmi2OK);
+    // ... a real gap is not.
+    assert_eq!(fmu.do_step(3.0 * h, h), fmi2Error);
+    assert_logged(&fmu, &["fmi2DoStep: currentCommunicationPoint = 0.0003", "does not match the FMU time 0.0002 s"]);
+    for bad in [-1e-4, 0.0, f64::NAN, f64::INFINITY] {
+        let fmu = Fmu::initialized("step", None);
+        assert_eq!(fmu.do_step(0.0, bad), fmi2Error, "h = {bad}");
+        assert_logged(&fmu, &["communicationStepSize", "it must be > 0 and finite"]);
+    }
+    let fmu = Fmu::initialized("stop", Some(2.5e-4));
+    assert_eq!(fmu.do_step(0.0, 1e-4), fmi2OK);
+    assert_eq!(fmu.do_step(1e-4, 1e-4), fmi2OK);
+    assert_eq!(fmu.do_step(2e-4, 1e-4), fmi2Error);
+    assert_logged(&fmu, &["past the stop time 0.00025 s"]);
+    let fmu = Fmu::initialized("stop-exact", Some(3e-4));
+    for k in 0..3 {
+        assert_eq!(fmu.do_step(k as f64 * 1e-4, 1e-4), fmi2OK, "the step ending on the stop time is allowed");
+    }
+    // A stop time is honoured only when defined: none here, so 1 ms is fine.
+    let fmu = Fmu::initialized("no-stop", None);
+    assert_eq!(fmu.do_step(0.0, 1e-3), fmi2OK);
+}
+
+#[test]
+fn calls_in_the_wrong_state() {
+    let fmu = Fmu::new("states");
+    assert_eq!(fmu.do_step(0.0, 1e-4), fmi2Error);
+    assert_logged(&fmu, &["fmi2DoStep is not allowed in state Instantiated"]);
+    let fmu = Fmu::new("states2");
+    assert_eq!(fmu.get_real(&[WT_VR_SPEED]).0, fmi2Error);
+    assert_logged(&fmu, &["fmi2GetReal is not allowed in state Instantiated"]);
+    let fmu = Fmu::new("states3");
+    assert_eq!(fmu.exit_init(), fmi2Error);
+    assert_logged(&fmu, &["fmi2ExitInitializationMode is not allowed in state Instantiated (allowed in: InitializationMode)"]);
+    let fmu = Fmu::new("states4");
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.setup(0.0, None), fmi2Error);
+    assert_logged(&fmu, &["fmi2SetupExperiment is not allowed in state InitializationMode"]);
+    let fmu = Fmu::initialized("states5", None);
+    assert_eq!(fmu.enter_init(), fmi2Error);
+    let fmu = Fmu::initialized("states6", None);
+    assert_eq!(fmu.terminate(), fmi2OK);
+    assert_eq!(fmu.terminate(), fmi2Error);
+    assert_logged(&fmu, &["fmi2Terminate is not allowed in state Terminated"]);
+}
+
+#[test]
+fn null_pointers_are_refused_and_null_components_are_harmless() {
+    let fmu = Fmu::initialized("nulls", None);
+    let mut x = 0.0;
+    // SAFETY: NULL arrays with nvr > 0 are refused before any use.
+    assert_eq!(unsafe { fmi2GetReal(fmu.c, ptr::null(), 1, &mut x) }, fmi2Error);
+    assert_logged(&fmu, &["fmi2GetReal: vr is NULL, but its length is 1"]);
+    let fmu = Fmu::initialized("nulls2", None);
+    // SAFETY: as above.
+    assert_eq!(unsafe { fmi2SetReal(fmu.c, &WT_VR_SPEED, 1, ptr::null()) }, fmi2Error);
+    assert_logged(&fmu, &["fmi2SetReal: value is NULL"]);
+    // nvr = 0 with NULL arrays is fine.
+    let fmu = Fmu::initialized("nulls3", None);
+    // SAFETY: nothing is read for nvr = 0.
+    unsafe {
+        assert_eq!(fmi2GetReal(fmu.c, ptr::null(), 0, ptr::null_mut()), fmi2OK);
+        assert_eq!(fmi2SetReal(fmu.c, ptr::null(), 0, ptr::null()), fmi2OK);
+        assert_eq!(fmi2GetBoolean(fmu.c, ptr::null(), 0, ptr::null_mut()), fmi2OK);
+        assert_eq!(fmi2SetString(fmu.c, ptr::null(), 0, ptr::null()), fmi2OK);
+        assert_eq!(fmi2GetFMUstate(fmu.c, ptr::null_mut()), fmi2Error);
+    }
+    assert_logged(&fmu, &["fmi2GetFMUstate: FMUstate is NULL"]);
+    // SAFETY (every call below): a NULL component is refused before any use.
+    let calls: [fn(fmi2Component) -> fmi2Status; 12] = [
+        |c| unsafe { fmi2EnterInitializationMode(c) },
+        |c| unsafe { fmi2ExitInitializationMode(c) },
+        |c| unsafe { fmi2DoStep(c, 0.0, 1e-4, 0) },
+        |c| unsafe { fmi2Terminate(c) },
+        |c| unsafe { fmi2Reset(c) },
+        |c| unsafe { fmi2SetDebugLogging(c, 1, 0, ptr::null()) },
+        |c| unsafe { fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) },
+        |c| unsafe { fmi2GetReal(c, ptr::null(), 0, ptr::null_mut()) },
+        |c| unsafe { fmi2SetFMUstate(c, ptr::null_mut()) },
+        |c| unsafe { fmi2FreeFMUstate(c, ptr::null_mut()) },
+        |c| unsafe { fmi2CancelStep(c) },
+        |c| unsafe { fmi2GetStatus(c, 0, ptr::null_mut()) },
+    ];
+    for (i, call) in calls.iter().enumerate() {
+        assert_eq!(call(ptr::null_mut()), fmi2Error, "call {i} with a NULL component");
+    }
+    // SAFETY: freeing NULL is a no-op.
+    unsafe { fmi2FreeInstance(ptr::null_mut()) };
+}
+
+#[test]
+fn unsupported_functions_say_why() {
+    let fmu = Fmu::initialized("unsupported", None);
+    let mut out = 0.0;
+    // SAFETY: the arguments are never read for an unsupported function; valid anyway.
+    let status = unsafe { fmi2GetDirectionalDerivative(fmu.c, &WT_VR_WHEEL1_CONTACT_FORCE, 1, &WT_VR_SPEED, 1, &1.0, &mut out) };
+    assert_eq!(status, fmi2Error);
+    assert_logged(&fmu, &["fmi2GetDirectionalDerivative: not supported: the FMU declares providesDirectionalDerivative=\"false\""]);
+    for (call, needle) in [
+        // SAFETY: valid one-element arrays.
+        (Box::new(|c| unsafe { fmi2SetRealInputDerivatives(c, &WT_VR_SPEED, 1, &1, &0.0) }) as Box<dyn Fn(fmi2Component) -> fmi2Status>, "canInterpolateInputs"),
+        // SAFETY: valid one-element arrays.
+        (Box::new(|c| unsafe { fmi2GetRealOutputDerivatives(c, &WT_VR_SPEED, 1, &1, &mut 0.0) }), "maxOutputDerivativeOrder"),
+        // SAFETY: a live instance.
+        (Box::new(|c| unsafe { fmi2CancelStep(c) }), "canRunAsynchronuously"),
+    ] {
+        let fmu = Fmu::initialized("unsupported", None);
+        assert_eq!(call(fmu.c), fmi2Error);
+        assert_logged(&fmu, &["not supported", needle]);
+    }
+}
+
+#[test]
+fn status_queries() {
+    let fmu = Fmu::initialized("status", None);
+    assert_eq!(fmu.do_step(0.0, 1e-4), fmi2OK);
+    let mut t = 0.0;
+    let mut b = -1;
+    let mut i = -1;
+    let mut s = fmi2OK;
+    // SAFETY: valid out-pointers.
+    unsafe {
+        assert_eq!(fmi2GetRealStatus(fmu.c, fmi2LastSuccessfulTime, &mut t), fmi2OK);
+        assert_eq!(fmi2GetBooleanStatus(fmu.c, fmi2Terminated, &mut b), fmi2OK);
+        assert_eq!(fmi2GetStatus(fmu.c, fmi2DoStepStatus, &mut s), fmi2OK);
+        assert_eq!(fmi2GetIntegerStatus(fmu.c, fmi2LastSuccessfulTime, &mut i), fmi2Discard);
+    }
+    assert_eq!((t, b, s), (1e-4, fmi2False, fmi2OK));
+    assert_logged(&fmu, &["fmi2GetIntegerStatus: fmi2LastSuccessfulTime is not available"]);
+    // Discard does not terminate: stepping goes on.
+    assert_eq!(fmu.do_step(1e-4, 1e-4), fmi2OK);
+    // SAFETY: valid out-pointer; the kind is checked.
+    assert_eq!(unsafe { fmi2GetRealStatus(fmu.c, 9, &mut t) }, fmi2Error);
+    assert_logged(&fmu, &["s = 9 is not an fmi2StatusKind"]);
+}
+
+#[test]
+fn serialized_states_that_are_corrupted_truncated_or_foreign_are_refused() {
+    let fmu = Fmu::initialized("blob", None);
+    assert_eq!(fmu.do_step(0.0, 1e-4), fmi2OK);
+    let mut state: fmi2FMUstate = ptr::null_mut();
+    let mut size = 0usize;
+    // SAFETY: valid pointers; the state is freed below.
+    unsafe {
+        assert_eq!(fmi2GetFMUstate(fmu.c, &mut state), fmi2OK);
+        assert_eq!(fmi2SerializedFMUstateSize(fmu.c, state, &mut size), fmi2OK);
+    }
+    let mut blob = vec![0u8; size];
+    // SAFETY: a buffer of `size` bytes.
+    assert_eq!(unsafe { fmi2SerializeFMUstate(fmu.c, state, blob.as_mut_ptr().cast(), size) }, fmi2OK);
+    // SAFETY: a buffer one byte short is refused before writing.
+    assert_eq!(unsafe { fmi2SerializeFMUstate(fmu.c, state, blob.as_mut_ptr().cast(), size - 1) }, fmi2Error);
+    assert_logged(&fmu, &["but this state serializes to"]);
+
+    let guid = wheeltrack::fmi2::variables::guid();
+    let mut corrupted = blob.clone();
+    corrupted[size / 2] ^= 0x40;
+    let mut foreign_guid = blob.clone();
+    let at = foreign_guid.windows(guid.len()).position(|w| w == guid.as_bytes()).unwrap();
+    foreign_guid[at + 1] = if foreign_guid[at + 1] == b'0' { b'1' } else { b'0' };
+    let mut newer = blob.clone();
+    newer[8] = 99;
+    let cases: [(&[u8], &str); 7] = [
+        (&blob[..size - 3], "truncated"),
+        (&blob[..10], "truncated"),
+        (&corrupted, "corrupted (checksum mismatch)"),
+        (&foreign_guid, "belongs to another FMU"),
+        (&newer, "format version 99"),
+        (b"PK\x03\x04 definitely not a state of this FMU, just bytes", "not a serialized WheelTrack FMU state"),
+        (&[blob.clone(), vec![0]].concat(), "trailing bytes"),
+    ];
+    for (bytes, needle) in cases {
+        let fresh = Fmu::new("fresh");
+        let mut restored: fmi2FMUstate = ptr::null_mut();
+        // SAFETY: `bytes` has the stated length.
+        let status = unsafe { fmi2DeSerializeFMUstate(fresh.c, bytes.as_ptr().cast(), bytes.len(), &mut restored) };
+        assert_eq!(status, fmi2Error, "{needle}");
+        assert!(restored.is_null());
+        assert_logged(&fresh, &["fmi2DeSerializeFMUstate: ", needle]);
+    }
+    // The intact blob works in a fresh instance.
+    let fresh = Fmu::new("fresh");
+    let mut restored: fmi2FMUstate = ptr::null_mut();
+    // SAFETY: valid blob and pointers; both states freed.
+    unsafe {
+        assert_eq!(fmi2DeSerializeFMUstate(fresh.c, blob.as_ptr().cast(), size, &mut restored), fmi2OK);
+        assert_eq!(fmi2SetFMUstate(fresh.c, restored), fmi2OK, "{}", fresh.log.text());
+        assert_eq!(fmi2FreeFMUstate(fresh.c, &mut restored), fmi2OK);
+        assert!(restored.is_null());
+        assert_eq!(fmi2FreeFMUstate(fresh.c, &mut restored), fmi2OK, "freeing NULL is a no-op");
+        assert_eq!(fmi2FreeFMUstate(fmu.c, &mut state), fmi2OK);
+    }
+    assert_eq!(fresh.do_step(1e-4, 1e-4), fmi2OK, "{}", fresh.log.text());
+}
+
+#[test]
+fn logging_honours_logging_on_and_categories_with_a_fixed_format() {
+    let quiet = Fmu::initialized("quiet", None);
+    assert!(quiet.log.messages().is_empty(), "loggingOn = false: no debug messages: {}", quiet.log.text());
+    let loud = Fmu::with(Args { logging_on: fmi2True, ..Args::default() });
+    assert_eq!(loud.setup(0.0, None), fmi2OK);
+    assert_eq!(loud.enter_init(), fmi2OK);
+    assert_eq!(loud.exit_init(), fmi2OK);
+    let messages = loud.log.messages();
+    assert!(messages.iter().any(|m| m.category == "logEvents" && m.text.contains("static equilibrium found")));
+    assert!(messages.iter().all(|m| m.instance == "test"));
+    assert!(messages.iter().any(|m| m.category == "logEvents" && m.text.starts_with("fmi2Instantiate: WheelTrack")));
+    // Only logStatusError: lifecycle events stop, errors still come.
+    let names = [c"logStatusError".as_ptr()];
+    // SAFETY: one valid category name.
+    assert_eq!(unsafe { fmi2SetDebugLogging(loud.c, fmi2True, 1, names.as_ptr()) }, fmi2OK);
+    loud.log.clear();
+    assert_eq!(loud.terminate(), fmi2OK);
+    assert!(loud.log.messages().is_empty(), "{}", loud.log.text());
+    // A '%' in a message is printed, never interpreted: the format is always "%s".
+    let evil = [c"%s%s%n%s".as_ptr()];
+    // SAFETY: one valid (if odd) category name.
+    assert_eq!(unsafe { fmi2SetDebugLogging(loud.c, fmi2True, 1, evil.as_ptr()) }, fmi2Error);
+    assert_logged(&loud, &["unknown log category \"%s%s%n%s\""]);
+    // Switching the status category off silences errors too.
+    let silenced = Fmu::initialized("silenced", None);
+    let off = [c"logStatusError".as_ptr()];
+    // SAFETY: one valid category name.
+    assert_eq!(unsafe { fmi2SetDebugLogging(silenced.c, fmi2False, 1, off.as_ptr()) }, fmi2OK);
+    assert_eq!(silenced.get_real(&[777_777]).0, fmi2Error);
+    assert!(silenced.log.messages().is_empty());
+}
+
+#[test]
+fn no_warnings_in_normal_operation() {
+    let fmu = Fmu::with(Args { logging_on: fmi2True, ..Args::default() });
+    let all = [c"logAll".as_ptr()];
+    // SAFETY: one valid category name.
+    assert_eq!(unsafe { fmi2SetDebugLogging(fmu.c, fmi2True, 1, all.as_ptr()) }, fmi2OK);
+    assert_eq!(fmu.setup(0.0, Some(0.01)), fmi2OK);
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2OK);
+    for k in 0..100 {
+        assert_eq!(fmu.do_step(k as f64 * 1e-4, 1e-4), fmi2OK);
+        fmu.outputs();
+    }
+    assert_eq!(fmu.terminate(), fmi2OK);
+    let messages = fmu.log.messages();
+    assert!(messages.iter().any(|m| m.category == "logAll" && m.text.starts_with("fmi2DoStep")), "logAll traces calls");
+    assert!(messages.iter().all(|m| m.status == fmi2OK as i32), "{}", fmu.log.text());
+}
+
+#[test]
+fn a_wheel_leaving_the_track_discards_the_step_and_asks_to_terminate() {
+    let fmu = Fmu::new("runaway");
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    // 9 m of rail; the front wheel starts 0.1 m before its end and runs at 33 m/s.
+    assert_eq!(fmu.set("vehicle.initial_position", 8.9), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2OK, "{}", fmu.log.text());
+    let h = 1e-4;
+    let mut k = 0;
+    let status = loop {
+        let s = fmu.do_step(k as f64 * h, h);
+        if s != fmi2OK || k > 100 {
+            break s;
+        }
+        k += 1;
+    };
+    assert_eq!(status, fmi2Discard, "{}", fmu.log.text());
+    // Its bedding reaches the rail end x + delta_b = L after (9 - 0.04 - 8.9) m / 33.3 m/s = 1.8 ms:
+    // the step from 1.7 ms (k = 17) is the one that fails.
+    assert_eq!(k, 17, "left in step {k}");
+    assert_logged(&fmu, &["fmi2DoStep: wheel[1] left the track", "fmi2GetBooleanStatus(fmi2Terminated) is true"]);
+    let mut terminated = 0;
+    let mut last = 0.0;
+    // SAFETY: valid out-pointers.
+    unsafe {
+        assert_eq!(fmi2GetBooleanStatus(fmu.c, fmi2Terminated, &mut terminated), fmi2OK);
+        assert_eq!(fmi2GetRealStatus(fmu.c, fmi2LastSuccessfulTime, &mut last), fmi2OK);
+    }
+    assert_eq!(terminated, fmi2True);
+    assert!((last - k as f64 * h).abs() < 1e-12);
+    // The outputs are those of the last good point, and the instance only terminates from here.
+    assert!(fmu.real("wheel[1].position") < 9.0);
+    assert_eq!(fmu.do_step(k as f64 * h, h), fmi2Error);
+    assert_logged(&fmu, &["fmi2DoStep is not allowed in state StepFailed"]);
+}
+
+#[test]
+fn a_non_finite_state_or_a_too_short_bedding_is_an_error_not_a_panic() {
+    // A Hertz spring a hundred thousand times too stiff for the RK4 step diverges.
+    let fmu = Fmu::new("diverges");
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.set_integer(&[WT_VR_CONTACT_MODEL], &[0]), fmi2OK);
+    assert_eq!(fmu.set("contact.hertz_constant", 1e-13), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2OK, "{}", fmu.log.text());
+    let status = (0..100).map(|k| fmu.do_step(k as f64 * 1e-4, 1e-4)).find(|s| *s != fmi2OK);
+    assert_eq!(status, Some(fmi2Error));
+    assert_logged(&fmu, &["fmi2DoStep: the state became non-finite"]);
+    assert!(fmu.real("wheel[1].displacement").is_finite(), "the last good state is kept for diagnosis");
+
+    // A bedding of 12 mm carries the static load but not the first flat impact.
+    let fmu = Fmu::new("bedding");
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.set("contact.bedding_half_length", 0.012), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2OK, "{}", fmu.log.text());
+    let status = (0..400).map(|k| fmu.do_step(k as f64 * 1e-4, 1e-4)).find(|s| *s != fmi2OK);
+    assert_eq!(status, Some(fmi2Error));
+    assert_logged(&fmu, &["contact.bedding_half_length = 0.012 m is too short for the contact zone of wheel[1]"]);
+}
