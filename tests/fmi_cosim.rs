@@ -1,0 +1,263 @@
+//! Co-simulation through the exported C functions: the FMU reproduces the
+//! native Simulation bit for bit, inputs act as they should, FMU states roll
+//! back exactly (in memory and serialized into a fresh instance), time never
+//! drifts, and Reset starts over.
+
+mod fmi_support;
+
+use fmi_support::{run, vr, Fmu};
+use std::ptr;
+use wheeltrack::fmi2::exports::*;
+use wheeltrack::fmi2::types::fmi2Status::fmi2OK;
+use wheeltrack::fmi2::types::*;
+use wheeltrack::params::GRAVITY;
+use wheeltrack::scenario::Scenario;
+use wheeltrack::{output_variables, Driver, Params, Simulation};
+
+const H: f64 = 1e-4;
+
+fn native_outputs(sim: &Simulation) -> Vec<f64> {
+    let o = sim.outputs();
+    output_variables().map(|v| (v.read)(&o)).collect()
+}
+
+fn default_params() -> Params {
+    Scenario::default_scenario().params
+}
+
+fn index(name: &str) -> usize {
+    output_variables().position(|v| v.name == name).unwrap()
+}
+
+fn get_state(fmu: &Fmu) -> fmi2FMUstate {
+    let mut state: fmi2FMUstate = ptr::null_mut();
+    // SAFETY: a live instance and a valid out-pointer.
+    assert_eq!(unsafe { fmi2GetFMUstate(fmu.c, &mut state) }, fmi2OK);
+    state
+}
+
+fn free_state(fmu: &Fmu, mut state: fmi2FMUstate) {
+    // SAFETY: a state from fmi2GetFMUstate / fmi2DeSerializeFMUstate, freed once.
+    assert_eq!(unsafe { fmi2FreeFMUstate(fmu.c, &mut state) }, fmi2OK);
+    assert!(state.is_null());
+}
+
+#[test]
+fn the_fmu_reproduces_the_native_simulation_bit_for_bit() {
+    let fmu = Fmu::initialized("native", Some(0.15));
+    let mut sim = Simulation::new(default_params()).unwrap();
+    assert_eq!(fmu.outputs(), native_outputs(&sim), "at t = 0 (static equilibrium)");
+    for (k, fmu_out) in run(&fmu, 300, H).into_iter().enumerate() {
+        sim.step_to((k + 1) as f64 * H).unwrap();
+        assert_eq!(fmu_out, native_outputs(&sim), "after step {}", k + 1);
+    }
+    // The first flat struck within these 30 ms: the comparison covers an impact.
+    let peak = sim.outputs().wheels[0].peak_contact_force / sim.system().static_wheel_load();
+    assert!(peak > 1.5, "peak force ratio {peak}");
+}
+
+#[test]
+fn variable_communication_steps_match_native_step_to() {
+    let fmu = Fmu::initialized("variable", None);
+    let mut sim = Simulation::new(default_params()).unwrap();
+    let steps = [1e-4, 2.5e-4, 0.5e-4, 0.5e-4, 1e-3, 3e-5, 1e-4];
+    let mut t = 0.0;
+    for h in steps {
+        assert_eq!(fmu.do_step(t, h), fmi2OK, "{}", fmu.log.text());
+        t += h;
+        sim.step_to(t).unwrap();
+        let (f, n) = (fmu.outputs(), native_outputs(&sim));
+        for (a, b) in f.iter().zip(&n) {
+            assert!((a - b).abs() <= 1e-12 * b.abs().max(1e-300), "{a} vs {b} at t = {t}");
+        }
+    }
+}
+
+#[test]
+fn time_is_counted_not_summed_so_it_never_drifts() {
+    let fmu = Fmu::initialized("clock", None);
+    // An importer that sums its steps: 0.1 ms added 500 times drifts from k·H by ulps,
+    // which the FMU tolerates while keeping its own time as k·H.
+    let mut summed = 0.0;
+    for _ in 0..500 {
+        assert_eq!(fmu.do_step(summed, H), fmi2OK, "{}", fmu.log.text());
+        summed += H;
+    }
+    let mut last = 0.0;
+    // SAFETY: valid out-pointer.
+    assert_eq!(unsafe { fmi2GetRealStatus(fmu.c, fmi2LastSuccessfulTime, &mut last) }, fmi2OK);
+    assert_eq!(last, 500.0 * H);
+    assert_ne!(summed, 500.0 * H, "the importer's sum drifted (else this test shows nothing)");
+}
+
+#[test]
+fn speed_changes_mid_run_act_on_the_next_step() {
+    let fmu = Fmu::initialized("speed", None);
+    let mut sim = Simulation::new(default_params()).unwrap();
+    run(&fmu, 50, H);
+    for k in 1..=50 {
+        sim.step_to(k as f64 * H).unwrap();
+    }
+    let x0 = fmu.real("wheel[1].position");
+    assert_eq!(fmu.set("speed", 20.0), fmi2OK);
+    sim.set_speed(20.0).unwrap();
+    for k in 50..100 {
+        assert_eq!(fmu.do_step(k as f64 * H, H), fmi2OK);
+        sim.step_to((k + 1) as f64 * H).unwrap();
+    }
+    let x1 = fmu.real("wheel[1].position");
+    assert!((x1 - x0 - 20.0 * 50.0 * H).abs() < 1e-12, "travelled {} m", x1 - x0);
+    assert_eq!(fmu.outputs(), native_outputs(&sim));
+    assert_eq!(fmu.real("speed"), 20.0);
+}
+
+#[test]
+fn a_rail_dip_under_a_wheel_unloads_it_momentarily_and_a_hump_loads_it() {
+    let force = index("wheel[2].contact_force");
+    let reference = Fmu::initialized("reference", None);
+    let dip = Fmu::initialized("dip", None);
+    let hump = Fmu::initialized("hump", None);
+    run(&reference, 20, H);
+    run(&dip, 20, H);
+    run(&hump, 20, H);
+    let load = reference.outputs()[force];
+    assert_eq!(dip.set("wheel[2].rail_irregularity", 2e-5), fmi2OK);
+    assert_eq!(hump.set("wheel[2].rail_irregularity", -2e-5), fmi2OK);
+    let mut dip_min = f64::MAX;
+    let mut hump_max = f64::MIN;
+    for k in 20..30 {
+        let t = k as f64 * H;
+        for f in [&reference, &dip, &hump] {
+            assert_eq!(f.do_step(t, H), fmi2OK);
+        }
+        let r = reference.outputs()[force];
+        assert!((r / load - 1.0).abs() < 0.01, "the reference rear wheel rolls steadily: {}", r / load);
+        dip_min = dip_min.min(dip.outputs()[force] / r);
+        if k == 25 {
+            let back = dip.outputs()[force] / r;
+            assert!((back - 1.0).abs() < 0.05, "0.5 ms later the wheel rests on the lowered rail again: {back}");
+        }
+        hump_max = hump_max.max(hump.outputs()[force] / r);
+    }
+    // 20 µm against a contact stiffness of about 1.5e9 N/m: a change of the order of 30 kN.
+    assert!(dip_min < 0.8, "dip: contact force down to {dip_min} of the reference");
+    assert!(hump_max > 1.2, "hump: contact force up to {hump_max} of the reference");
+    // The front wheel, 2.5 m ahead, barely notices within 1 ms.
+    let front = index("wheel[1].contact_force");
+    assert!((dip.outputs()[front] / reference.outputs()[front] - 1.0).abs() < 0.02);
+}
+
+#[test]
+fn the_external_force_at_initialization_enters_the_static_equilibrium() {
+    let fmu = Fmu::new("preload");
+    assert_eq!(fmu.set("body.external_force", 2e4), fmi2OK);
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    // Initial unknowns can be read in initialization mode.
+    let p = default_params().vehicle;
+    let expected = ((p.body_mass + p.bogie_mass) / 2.0 + p.wheel_mass) * GRAVITY + 1e4;
+    let f = fmu.real("wheel[1].contact_force");
+    assert!((f / expected - 1.0).abs() < 1e-6, "{f} vs {expected}");
+    // A parameter changed in initialization mode changes them.
+    assert_eq!(fmu.set("vehicle.wheel_mass", 1200.0), fmi2OK);
+    let f2 = fmu.real("wheel[1].contact_force");
+    assert!((f2 - f - 250.0 * GRAVITY).abs() < 1e-6 * f2, "{f2} - {f}");
+    assert_eq!(fmu.exit_init(), fmi2OK);
+    assert!((fmu.real("wheel[1].force_ratio") - 1.0).abs() < 1e-6);
+}
+
+#[test]
+fn get_and_set_fmu_state_rolls_back_exactly() {
+    let fmu = Fmu::initialized("rollback", None);
+    run(&fmu, 150, H);
+    let at_t1 = fmu.outputs();
+    let state = get_state(&fmu);
+    let first: Vec<_> = (150..300).map(|k| {
+        assert_eq!(fmu.do_step(k as f64 * H, H), fmi2OK);
+        fmu.outputs()
+    }).collect();
+    // SAFETY: a live state of this FMU.
+    assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, state) }, fmi2OK);
+    assert_eq!(fmu.outputs(), at_t1);
+    let second: Vec<_> = (150..300).map(|k| {
+        assert_eq!(fmu.do_step(k as f64 * H, H), fmi2OK);
+        fmu.outputs()
+    }).collect();
+    assert_eq!(first, second);
+    // The same state can be reused (overwritten in place) and set again.
+    let mut reused = state;
+    // SAFETY: a live state, overwritten in place.
+    assert_eq!(unsafe { fmi2GetFMUstate(fmu.c, &mut reused) }, fmi2OK);
+    assert_eq!(reused, state);
+    free_state(&fmu, reused);
+}
+
+#[test]
+fn a_serialized_state_continues_in_a_fresh_instance_with_its_parameters() {
+    let a = Fmu::new("a");
+    assert_eq!(a.set("track.railpad_stiffness", 1.5e8), fmi2OK);
+    assert_eq!(a.set_integer(&[vr("wheel[2].flat[1].type")], &[3]), fmi2OK);
+    assert_eq!(a.set("wheel[2].flat[1].depth", 1e-3), fmi2OK);
+    assert_eq!(a.setup(0.0, Some(0.1)), fmi2OK);
+    assert_eq!(a.enter_init(), fmi2OK);
+    assert_eq!(a.exit_init(), fmi2OK, "{}", a.log.text());
+    run(&a, 120, H);
+    let state = get_state(&a);
+    let mut size = 0;
+    // SAFETY: valid pointers.
+    assert_eq!(unsafe { fmi2SerializedFMUstateSize(a.c, state, &mut size) }, fmi2OK);
+    let mut blob = vec![0u8; size];
+    // SAFETY: a buffer of `size` bytes.
+    assert_eq!(unsafe { fmi2SerializeFMUstate(a.c, state, blob.as_mut_ptr().cast(), size) }, fmi2OK);
+    free_state(&a, state);
+    let tail_a: Vec<_> = (120..240).map(|k| {
+        assert_eq!(a.do_step(k as f64 * H, H), fmi2OK);
+        a.outputs()
+    }).collect();
+
+    let b = Fmu::new("b");
+    let mut restored: fmi2FMUstate = ptr::null_mut();
+    // SAFETY: a valid blob of `size` bytes and a valid out-pointer.
+    unsafe {
+        assert_eq!(fmi2DeSerializeFMUstate(b.c, blob.as_ptr().cast(), size, &mut restored), fmi2OK);
+        assert_eq!(fmi2SetFMUstate(b.c, restored), fmi2OK, "{}", b.log.text());
+    }
+    free_state(&b, restored);
+    assert_eq!(b.real("track.railpad_stiffness"), 1.5e8, "parameters travel with the state");
+    let tail_b: Vec<_> = (120..240).map(|k| {
+        assert_eq!(b.do_step(k as f64 * H, H), fmi2OK, "{}", b.log.text());
+        b.outputs()
+    }).collect();
+    assert_eq!(tail_a, tail_b);
+    // The stop time travelled too.
+    assert_eq!(b.do_step(240.0 * H, 0.1), wheeltrack::fmi2::types::fmi2Status::fmi2Error);
+}
+
+#[test]
+fn reset_starts_over_with_the_start_values() {
+    let fmu = Fmu::initialized("reset", None);
+    let first = run(&fmu, 60, H);
+    assert_eq!(fmu.reset(), fmi2OK);
+    assert_eq!(fmu.set("speed", 10.0), fmi2OK);
+    assert_eq!(fmu.reset(), fmi2OK);
+    assert_eq!(fmu.setup(0.0, None), fmi2OK);
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.real("speed"), 120.0 / 3.6, "Reset restores the start values");
+    assert_eq!(fmu.exit_init(), fmi2OK);
+    assert_eq!(run(&fmu, 60, H), first);
+}
+
+#[test]
+fn a_later_start_time_shifts_time_only() {
+    let shifted = Fmu::new("shifted");
+    assert_eq!(shifted.setup(2.0, Some(2.01)), fmi2OK);
+    assert_eq!(shifted.enter_init(), fmi2OK);
+    assert_eq!(shifted.exit_init(), fmi2OK);
+    let plain = Fmu::initialized("plain", None);
+    for k in 0..50 {
+        assert_eq!(shifted.do_step(2.0 + k as f64 * H, H), fmi2OK, "{}", shifted.log.text());
+        assert_eq!(plain.do_step(k as f64 * H, H), fmi2OK);
+    }
+    for (a, b) in shifted.outputs().iter().zip(plain.outputs()) {
+        assert!((a - b).abs() <= 1e-9 * b.abs().max(1e-12), "{a} vs {b}");
+    }
+}
