@@ -178,6 +178,33 @@ unsafe fn state_ref<'a>(state: fmi2FMUstate, what: &str) -> Outcome<&'a mut Stat
     Ok(handle)
 }
 
+/// Keeps this library loaded once an instance was made: `dlclose` by the
+/// importer then leaves it mapped (glibc's RTLD_NODELETE), so the
+/// process-wide tables (variable table, GUID) built on first use stay
+/// reachable instead of leaking on every load/unload cycle, and no code that
+/// a thread-local destructor may still need is unmapped. A second `dlopen`
+/// finds the same, already initialized library.
+fn pin_library() {
+    static PINNED: OnceLock<()> = OnceLock::new();
+    PINNED.get_or_init(|| {
+        let mut info = std::mem::MaybeUninit::<libc::Dl_info>::zeroed();
+        let address = fmi2Instantiate as *const std::ffi::c_void;
+        // SAFETY: `address` is a function of this object; dladdr only fills `info`.
+        let found = unsafe { libc::dladdr(address, info.as_mut_ptr()) };
+        if found == 0 {
+            return;
+        }
+        // SAFETY: dladdr succeeded, so `info` is initialized; dli_fname is NULL
+        // or the NUL-terminated path of the loaded object, owned by the loader.
+        let file = unsafe { info.assume_init() }.dli_fname;
+        if !file.is_null() {
+            // SAFETY: RTLD_NOLOAD only looks up the already loaded object and adds
+            // RTLD_NODELETE to it; the extra reference is deliberately never closed.
+            unsafe { libc::dlopen(file, libc::RTLD_LAZY | libc::RTLD_NOLOAD | libc::RTLD_NODELETE) };
+        }
+    });
+}
+
 fn new_state_handle(state: fmu_state::SavedState) -> fmi2FMUstate {
     Box::into_raw(Box::new(StateHandle { magic: HANDLE_MAGIC, state })).cast()
 }
@@ -260,6 +287,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     };
     let environment = callbacks.componentEnvironment;
     let result = catch_unwind(AssertUnwindSafe(|| {
+        pin_library();
         let mut problems = Vec::new();
         // SAFETY: NULL or NUL-terminated strings (FMI contract).
         let mut read = |p: *const c_char, what: &str| match unsafe { c_str(p, what) } {

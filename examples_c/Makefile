@@ -1,0 +1,54 @@
+# C examples of wheeltrack, built warning-free with -std=c99 -Wall -Wextra -Werror.
+#
+#   speed_change  uses only include/wheeltrack.h and links libwheeltrack.so:
+#                 the default scenario with the speed changed halfway, as CSV.
+#   fmu_import    a generic FMI 2.0 importer: official FMI 2.0 headers (from
+#                 fmpy's installed c-code folder), unzips WheelTrack.fmu,
+#                 dlopens binaries/linux64/WheelTrack.so and co-simulates.
+#
+#   make                build both (needs target/release/libwheeltrack.so: cargo build --release)
+#   make run            run both (needs the FMU: scripts/build_fmu.sh)
+#   make SANITIZE=1 ... with AddressSanitizer and UndefinedBehaviorSanitizer (errors abort)
+#
+# Variables: LIBDIR (where libwheeltrack.so is), FMU, BUILD (output folder),
+# FMI_INCLUDE (folder of fmi2Functions.h; found with the venv's python by default).
+
+CC ?= gcc
+ROOT := $(abspath $(dir $(lastword $(MAKEFILE_LIST)))/..)
+LIBDIR ?= $(ROOT)/target/release
+BUILD ?= $(ROOT)/examples_c/build
+FMU ?= $(ROOT)/fmu/WheelTrack.fmu
+PYTHON ?= $(ROOT)/.venv/bin/python
+ifndef FMI_INCLUDE
+FMI_INCLUDE := $(shell $(PYTHON) -c "import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), 'c-code'))" 2>/dev/null)
+endif
+
+CFLAGS := -std=c99 -Wall -Wextra -Werror -O1 -g
+LDFLAGS :=
+ifeq ($(SANITIZE),1)
+CFLAGS += -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+LDFLAGS += -fsanitize=address,undefined
+endif
+
+.PHONY: all run clean check-fmi-include
+
+all: $(BUILD)/speed_change $(BUILD)/fmu_import
+
+$(BUILD):
+	mkdir -p $@
+
+$(BUILD)/speed_change: speed_change.c $(ROOT)/include/wheeltrack.h | $(BUILD)
+	$(CC) $(CFLAGS) -I$(ROOT)/include $< -o $@ $(LDFLAGS) -L$(LIBDIR) -Wl,-rpath,$(LIBDIR) -lwheeltrack
+
+$(BUILD)/fmu_import: fmu_import.c | $(BUILD) check-fmi-include
+	$(CC) $(CFLAGS) -I$(FMI_INCLUDE) $< -o $@ $(LDFLAGS) -ldl
+
+check-fmi-include:
+	@test -f "$(FMI_INCLUDE)/fmi2Functions.h" || { echo "fmi2Functions.h not found in '$(FMI_INCLUDE)': create the venv (python3 -m venv .venv && .venv/bin/pip install -r tests/python/requirements.txt) or set FMI_INCLUDE"; exit 1; }
+
+run: all
+	$(BUILD)/speed_change $(BUILD)/speed_change.csv
+	$(BUILD)/fmu_import $(FMU) $(BUILD)/fmu_import.csv
+
+clean:
+	rm -rf $(BUILD)

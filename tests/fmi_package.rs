@@ -1,0 +1,90 @@
+//! WheelTrack.fmu: its entries, deflate without zip64, the library check,
+//! the generated documentation, and the atomic write.
+
+use std::io::Read;
+use std::path::{Path, PathBuf};
+use wheeltrack::fmi2::model_description::model_description;
+use wheeltrack::fmi2::package::{write_fmu, BINARY_PATH};
+use wheeltrack::fmi2::variables::{guid, variables};
+
+/// The cdylib cargo built for this test run (target/<profile>/deps/libwheeltrack.so).
+fn library() -> PathBuf {
+    let exe = std::env::current_exe().unwrap();
+    let lib = exe.parent().unwrap().join("libwheeltrack.so");
+    assert!(lib.exists(), "{} exists", lib.display());
+    lib
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn entry(archive: &mut zip::ZipArchive<std::fs::File>, name: &str) -> Vec<u8> {
+    let mut file = archive.by_name(name).unwrap_or_else(|_| panic!("the FMU has {name}"));
+    assert_eq!(file.compression(), zip::CompressionMethod::Deflated, "{name} is deflated");
+    let mut data = Vec::new();
+    file.read_to_end(&mut data).unwrap();
+    data
+}
+
+fn leftovers(dir: &Path) -> Vec<String> {
+    std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).filter(|n| n.contains(".tmp-")).collect()
+}
+
+#[test]
+fn the_fmu_holds_the_description_the_library_and_the_documentation() {
+    let dir = scratch("package");
+    let out = dir.join("sub/WheelTrack.fmu");
+    write_fmu(&out, &library()).unwrap();
+    let bytes = std::fs::read(&out).unwrap();
+    assert!(!bytes.windows(4).any(|w| w == b"PK\x06\x06" || w == b"PK\x06\x07"), "no zip64 records");
+    let mut archive = zip::ZipArchive::new(std::fs::File::open(&out).unwrap()).unwrap();
+    let names: Vec<_> = archive.file_names().map(str::to_string).collect();
+    assert_eq!(names.len(), 4, "{names:?}");
+    let xml = entry(&mut archive, "modelDescription.xml");
+    assert_eq!(String::from_utf8(xml).unwrap(), model_description().unwrap());
+    let so = entry(&mut archive, BINARY_PATH);
+    assert_eq!(so, std::fs::read(library()).unwrap(), "binaries/linux64/WheelTrack.so is a copy of libwheeltrack.so");
+    let html = String::from_utf8(entry(&mut archive, "documentation/index.html")).unwrap();
+    assert!(!html.contains("{{"), "every template field is filled");
+    assert!(html.contains(guid()));
+    for v in variables() {
+        let row = format!("<td><code>{}</code></td><td>{}</td>", v.name, v.value_reference);
+        assert!(html.contains(&row), "the documentation lists {}", v.name);
+    }
+    assert!(html.contains("src=\"default_force_ratio.svg\""));
+    let svg = String::from_utf8(entry(&mut archive, "documentation/default_force_ratio.svg")).unwrap();
+    assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+    assert_eq!(svg.matches("<polyline").count(), 2, "both wheels are plotted");
+    // 1501 samples of the default run (0.15 s every 0.1 ms) per curve.
+    let first = svg.split("points=\"").nth(1).unwrap().split('"').next().unwrap();
+    assert_eq!(first.split(' ').count(), 1501);
+    assert!(leftovers(out.parent().unwrap()).is_empty());
+}
+
+#[test]
+fn a_failed_write_leaves_the_previous_fmu_untouched() {
+    let dir = scratch("atomic");
+    let out = dir.join("WheelTrack.fmu");
+    std::fs::write(&out, b"previous").unwrap();
+    let missing = dir.join("no-such-library.so");
+    let e = write_fmu(&out, &missing).unwrap_err().to_string();
+    assert!(e.contains("cannot read the shared library") && e.contains("cargo build --release"), "{e}");
+    let not_elf = dir.join("text.so");
+    std::fs::write(&not_elf, "not a library").unwrap();
+    let e = write_fmu(&out, &not_elf).unwrap_err().to_string();
+    assert!(e.contains("is not an ELF shared library"), "{e}");
+    let libm = ["/lib/x86_64-linux-gnu/libm.so.6", "/usr/lib/x86_64-linux-gnu/libm.so.6", "/lib/aarch64-linux-gnu/libm.so.6"]
+        .into_iter()
+        .map(Path::new)
+        .find(|p| p.exists());
+    if let Some(libm) = libm {
+        let e = write_fmu(&out, libm).unwrap_err().to_string();
+        assert!(e.contains("does not export wheeltrack_guid"), "{e}");
+    }
+    assert_eq!(std::fs::read(&out).unwrap(), b"previous");
+    assert!(leftovers(&dir).is_empty());
+}
