@@ -1,0 +1,76 @@
+"""Shared fixtures: build the release library, the CLI and the native reference once per session,
+package the FMU with `wheeltrack fmu`, and give the tests its path and the native CSV."""
+
+import os
+import pathlib
+import subprocess
+
+import numpy as np
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+RELEASE = ROOT / "target" / "release"
+
+
+def run(*args, **kwargs):
+    return subprocess.run([str(a) for a in args], cwd=ROOT, check=True, **kwargs)
+
+
+@pytest.fixture(scope="session")
+def built():
+    """cargo build --release (library, CLI) and the native reference example."""
+    run("cargo", "build", "--release")
+    run("cargo", "build", "--release", "--example", "native_csv")
+    return RELEASE
+
+
+@pytest.fixture(scope="session")
+def fmu_path(built, tmp_path_factory):
+    """WheelTrack.fmu packaged by the CLI (as scripts/build_fmu.sh does)."""
+    out = tmp_path_factory.mktemp("fmu") / "WheelTrack.fmu"
+    run(built / "wheeltrack", "fmu", "--out", out)
+    return out
+
+
+@pytest.fixture(scope="session")
+def model_description(fmu_path):
+    from fmpy import read_model_description
+
+    return read_model_description(str(fmu_path))
+
+
+@pytest.fixture(scope="session")
+def unzipped(fmu_path, tmp_path_factory):
+    from fmpy import extract
+
+    return extract(str(fmu_path), str(tmp_path_factory.mktemp("unzipped")))
+
+
+def native_csv(built, tmp_path_factory, interval=None):
+    out = tmp_path_factory.mktemp("native")
+    args = [built / "examples" / "native_csv", out]
+    if interval is not None:
+        args.append(repr(interval))
+    run(*args, stdout=subprocess.DEVNULL)
+    return read_csv(out / "default.csv")
+
+
+def read_csv(path):
+    """A CSV with a header line as {column name: array}."""
+    with open(path) as f:
+        names = f.readline().strip().split(",")
+    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    return {name: data[:, i] for i, name in enumerate(names)}
+
+
+@pytest.fixture(scope="session")
+def native(built, tmp_path_factory):
+    """The native run of the default scenario, every output step."""
+    return native_csv(built, tmp_path_factory)
+
+
+@pytest.fixture(scope="session")
+def fmi_include():
+    import fmpy
+
+    return os.path.join(os.path.dirname(fmpy.__file__), "c-code")

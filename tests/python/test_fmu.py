@@ -1,0 +1,207 @@
+"""WheelTrack.fmu seen from fmpy: validation, the default experiment against the native run,
+stepping with inputs, rollback through FMU states, serialized states in a fresh instance,
+errors reported through the logger."""
+
+import ctypes
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+from fmpy.validation import validate_fmu
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+    fmi2Error,
+    fmi2LastSuccessfulTime,
+)
+
+H = 1e-4
+
+
+def outputs_of(model_description):
+    return [v for v in model_description.modelVariables if v.causality == "output"]
+
+
+def vr_of(model_description):
+    return {v.name: v.valueReference for v in model_description.modelVariables}
+
+
+class Slave:
+    """An FMU2Slave with a logger that keeps every formatted message."""
+
+    def __init__(self, model_description, unzipped, name):
+        self.messages = []
+        self.vr = vr_of(model_description)
+        self.outputs = outputs_of(model_description)
+        self.fmu = FMU2Slave(
+            guid=model_description.guid,
+            unzipDirectory=unzipped,
+            modelIdentifier=model_description.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
+        self._logger = fmi2CallbackLoggerTYPE(self._log)
+        self.callbacks = fmi2CallbackFunctions()
+        self.callbacks.logger = self._logger
+        from fmpy import calloc, free
+        from fmpy.logging import addLoggerProxy
+
+        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        addLoggerProxy(ctypes.byref(self.callbacks))
+        self.fmu.instantiate(callbacks=self.callbacks)
+
+    def _log(self, env, instance, status, category, message):
+        self.messages.append((status, category.decode(), message.decode()))
+
+    def init(self, stop=None, **start):
+        self.fmu.setupExperiment(startTime=0.0, stopTime=stop)
+        self.fmu.enterInitializationMode()
+        for name, value in start.items():
+            self.fmu.setReal([self.vr[name]], [value])
+        self.fmu.exitInitializationMode()
+        return self
+
+    def real(self, name):
+        return self.fmu.getReal([self.vr[name]])[0]
+
+    def read(self):
+        """Every output, Booleans as 0/1, in the order of modelDescription.xml."""
+        reals = [v.valueReference for v in self.outputs if v.type == "Real"]
+        bools = [v.valueReference for v in self.outputs if v.type == "Boolean"]
+        r = iter(self.fmu.getReal(reals))
+        b = iter(self.fmu.getBoolean(bools))
+        return np.array([next(r) if v.type == "Real" else float(next(b)) for v in self.outputs])
+
+    def steps(self, first, last):
+        rows = []
+        for k in range(first, last):
+            self.fmu.doStep(currentCommunicationPoint=k * H, communicationStepSize=H)
+            rows.append(self.read())
+        return np.array(rows)
+
+    def free(self):
+        self.fmu.freeInstance()
+
+
+@pytest.fixture
+def slave(model_description, unzipped):
+    made = []
+
+    def make(name="slave"):
+        s = Slave(model_description, unzipped, name)
+        made.append(s)
+        return s
+
+    yield make
+    for s in made:
+        s.free()
+
+
+def test_validate_fmu_reports_no_problems(fmu_path):
+    problems = validate_fmu(str(fmu_path))
+    print(f"validate_fmu: {len(problems)} problems {problems}")
+    assert problems == []
+
+
+def test_default_experiment_matches_the_native_run(fmu_path, model_description, native):
+    experiment = model_description.defaultExperiment
+    names = [v.name for v in outputs_of(model_description)]
+    assert names == list(native)[1:], "CSV header: time, then the outputs in output_variables() order"
+    # fmpy would double the interval above 1000 steps; give it the experiment's step size.
+    result = simulate_fmu(str(fmu_path), output_interval=float(experiment.stepSize), output=names)
+    assert len(result) == len(native["time"]) == 1501
+    assert np.array_equal(result["time"], native["time"])
+    worst = 0.0
+    for name in names:
+        fmu = result[name].astype(float)
+        ref = native[name]
+        scale = max(np.max(np.abs(ref)), 1e-300)
+        rel = np.max(np.abs(fmu - ref)) / scale
+        worst = max(worst, rel)
+        assert rel <= 1e-9, f"{name}: max relative difference {rel:.3e}"
+    print(f"max relative difference FMU vs native over {len(names)} outputs: {worst:.3e}")
+    assert result["wheel[1].force_ratio"].max() > 4.0, "the flats strike: the run is not trivial"
+
+
+def test_step_through_with_a_speed_change(slave):
+    s = slave("speed").init(stop=0.02)
+    x = [s.real("wheel[1].position")]
+    for k in range(200):
+        if k == 100:
+            s.fmu.setReal([s.vr["speed"]], [20.0])
+        s.fmu.doStep(currentCommunicationPoint=k * H, communicationStepSize=H)
+        x.append(s.real("wheel[1].position"))
+        assert s.read().shape == (22,)
+    dx = np.diff(x)
+    assert np.allclose(dx[:100], 120 / 3.6 * H, rtol=1e-9, atol=0)
+    assert np.allclose(dx[100:], 20.0 * H, rtol=1e-9, atol=0)
+    assert s.fmu.getRealStatus(fmi2LastSuccessfulTime) == pytest.approx(0.02, rel=1e-12)
+
+
+def test_a_dip_under_a_wheel_reduces_its_contact_force_momentarily(slave):
+    ref, dip = slave("ref").init(), slave("dip").init()
+    ref.steps(0, 20)
+    dip.steps(0, 20)
+    dip.fmu.setReal([dip.vr["wheel[2].rail_irregularity"]], [2e-5])
+    i = [v.name for v in ref.outputs].index("wheel[2].contact_force")
+    a, b = ref.steps(20, 30)[:, i], dip.steps(20, 30)[:, i]
+    ratio = b / a
+    assert ratio[0] < 0.8, ratio
+    assert abs(ratio[5] - 1) < 0.05, "it recovers within 0.5 ms"
+
+
+def test_rollback_gives_identical_outputs(slave):
+    s = slave("rollback").init()
+    s.steps(0, 100)
+    state = s.fmu.getFMUstate()
+    first = s.steps(100, 200)
+    s.fmu.setFMUstate(state)
+    second = s.steps(100, 200)
+    s.fmu.freeFMUstate(state)
+    assert np.array_equal(first, second)
+
+
+def test_a_serialized_state_continues_in_a_fresh_instance(slave):
+    a = slave("a").init(**{"speed": 25.0})
+    a.steps(0, 100)
+    state = a.fmu.getFMUstate()
+    blob = a.fmu.serializeFMUstate(state)
+    a.fmu.freeFMUstate(state)
+    tail_a = a.steps(100, 200)
+    b = slave("b")
+    restored = b.fmu.deSerializeFMUstate(blob)
+    b.fmu.setFMUstate(restored)
+    b.fmu.freeFMUstate(restored)
+    assert b.real("speed") == 25.0
+    assert np.array_equal(b.steps(100, 200), tail_a)
+    corrupted = bytearray(blob)
+    corrupted[len(blob) // 2] ^= 0xFF
+    c = slave("c")
+    with pytest.raises(FMICallException) as e:
+        c.fmu.deSerializeFMUstate(bytes(corrupted))
+    assert e.value.status == fmi2Error
+    assert any("checksum mismatch" in m for _, _, m in c.messages), c.messages
+
+
+def test_errors_are_reported_through_the_logger(slave):
+    s = slave("errors").init()
+    with pytest.raises(FMICallException) as e:
+        s.fmu.doStep(currentCommunicationPoint=1.0, communicationStepSize=H)
+    assert e.value.status == fmi2Error
+    status, category, message = s.messages[-1]
+    assert (status, category) == (fmi2Error, "logStatusError")
+    assert message.startswith("fmi2DoStep: currentCommunicationPoint = 1 s does not match the FMU time 0 s")
+    t = slave("fixed").init()
+    with pytest.raises(FMICallException):
+        t.fmu.setReal([t.vr["track.railpad_stiffness"]], [1e8])
+    assert "is a fixed parameter" in t.messages[-1][2]
+    u = slave("range")
+    u.fmu.enterInitializationMode()
+    u.fmu.setReal([u.vr["contact.bedding_half_length"]], [0.6])
+    with pytest.raises(FMICallException):
+        u.fmu.exitInitializationMode()
+    assert "invalid parameter contact.bedding_half_length = 0.6: allowed in (0, R = 0.46 m)" in u.messages[-1][2]
