@@ -155,7 +155,7 @@ fn structured(name: &str) -> bool {
         let ident_ok = !ident.is_empty()
             && ident.chars().next().unwrap().is_ascii_lowercase()
             && ident.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_');
-        let index_ok = index.map_or(true, |r| r.strip_suffix(']').is_some_and(|n| n.parse::<u32>().is_ok_and(|n| n >= 1)));
+        let index_ok = index.is_none_or(|r| r.strip_suffix(']').is_some_and(|n| n.parse::<u32>().is_ok_and(|n| n >= 1)));
         ident_ok && index_ok
     })
 }

@@ -847,7 +847,7 @@ mod tests {
         let refused = unsafe { in_slice::<u32>(ptr::null(), 3, "vr") }.unwrap_err();
         assert!(refused.message.contains("vr is NULL"));
         // SAFETY: a misaligned pointer is refused before any use.
-        let misaligned = unsafe { in_slice::<f64>(4usize as *const f64, 1, "value") }.unwrap_err();
+        let misaligned = unsafe { in_slice::<f64>(std::ptr::dangling::<f64>().wrapping_byte_add(4), 1, "value") }.unwrap_err();
         assert!(misaligned.message.contains("not aligned"));
     }
 }

@@ -2,13 +2,13 @@
 //! the one variable table, the logger, modelDescription.xml and packaging.
 //! It knows nothing of rails: it drives [`crate::Simulation`].
 //!
-//! - [`variables`]: the one table every other part is generated from.
-//! - [`instance`]: the state machine (safe Rust).
-//! - [`exports`]: the C ABI, the only place with raw pointers (plus the
+//! - [`variables`] holds the one table every other part is generated from.
+//! - [`instance`] is the state machine (safe Rust).
+//! - [`exports`] is the C ABI, the only place with raw pointers (plus the
 //!   logger call in [`logger`]).
-//! - [`fmu_state`]: FMU states and their versioned serialized form.
-//! - [`model_description`]: `modelDescription.xml`.
-//! - [`package`]: `WheelTrack.fmu` with its documentation.
+//! - [`fmu_state`] holds FMU states and their versioned serialized form.
+//! - [`model_description`] writes `modelDescription.xml`.
+//! - [`package`] writes `WheelTrack.fmu` with its documentation.
 
 #![deny(unsafe_op_in_unsafe_fn)]
 
