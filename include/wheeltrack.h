@@ -790,10 +790,10 @@ typedef int fmi2StatusKind;
 // `speed` (input Real, m/s): vehicle speed v, in [0, 150] m/s; may change at every communication point
 #define WT_VR_SPEED 1001
 
-// `wheel[1].rail_irregularity` (input Real, m): rail surface irregularity r under wheel 1, positive = a dip (downward), |r| < 0.05 m
+// `wheel[1].rail_irregularity` (input Real, m): rail surface irregularity r under wheel 1, positive = a dip (downward), |r| < 0.05 m; the static equilibrium at initialization is solved for r = 0
 #define WT_VR_WHEEL1_RAIL_IRREGULARITY 1002
 
-// `wheel[2].rail_irregularity` (input Real, m): rail surface irregularity r under wheel 2, positive = a dip (downward), |r| < 0.05 m
+// `wheel[2].rail_irregularity` (input Real, m): rail surface irregularity r under wheel 2, positive = a dip (downward), |r| < 0.05 m; the static equilibrium at initialization is solved for r = 0
 #define WT_VR_WHEEL2_RAIL_IRREGULARITY 1003
 
 // `body.external_force` (input Real, N): external vertical force on the car body F_ext, positive down, |F| < 1e7 N; its value at initialization enters the static equilibrium

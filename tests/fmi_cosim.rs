@@ -161,6 +161,10 @@ fn the_external_force_at_initialization_enters_the_static_equilibrium() {
     assert_eq!(fmu.set("vehicle.wheel_mass", 1200.0), fmi2OK);
     let f2 = fmu.real("wheel[1].contact_force");
     assert!((f2 - f - 250.0 * GRAVITY).abs() < 1e-6 * f2, "{f2} - {f}");
+    // So does the external force, an input, until initialization ends.
+    assert_eq!(fmu.set("body.external_force", 4e4), fmi2OK);
+    let f3 = fmu.real("wheel[1].contact_force");
+    assert!((f3 - f2 - 1e4).abs() < 1e-6 * f3, "{f3} - {f2}");
     assert_eq!(fmu.exit_init(), fmi2OK);
     assert!((fmu.real("wheel[1].force_ratio") - 1.0).abs() < 1e-6);
 }

@@ -11,7 +11,10 @@
 //! - Booleans and enums arrive as `int` and are converted with a check.
 //! - An instance is a `Box<Instance>` handed out as `fmi2Component` and
 //!   freed exactly once by `fmi2FreeInstance` (NULL is a no-op); FMU
-//!   states likewise with `fmi2FreeFMUstate`.
+//!   states likewise with `fmi2FreeFMUstate`. A state does not belong to
+//!   the instance that made it (it may be set into, and freed through,
+//!   any instance of this FMU), so `fmi2FreeInstance` does not free the
+//!   states still held by the importer.
 //!
 //! # Safety (for every function here)
 //!

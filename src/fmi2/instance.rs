@@ -668,6 +668,11 @@ impl Instance {
                 }
                 Causality::Input => {
                     self.config.set(v, value).map_err(Failure::error)?;
+                    if matches!(self.mode, Mode::Instantiated | Mode::InitializationMode) {
+                        // Before the end of initialization an input may change the static
+                        // equilibrium (the external force does): rebuild when next needed.
+                        self.simulation = None;
+                    }
                     if let (Some(sim), Access::Input(input), Value::Real(x)) = (self.simulation.as_mut(), v.access, value) {
                         let applied = match input {
                             InputField::Speed => sim.set_speed(x),

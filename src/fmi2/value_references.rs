@@ -448,9 +448,9 @@ pub const WT_VR_SOLVER_STEP: fmi2ValueReference = 220;
 pub const WT_VR_OBSERVATION_POINT: fmi2ValueReference = 221;
 /// `speed` (input Real, m/s): vehicle speed v, in [0, 150] m/s; may change at every communication point
 pub const WT_VR_SPEED: fmi2ValueReference = 1001;
-/// `wheel[1].rail_irregularity` (input Real, m): rail surface irregularity r under wheel 1, positive = a dip (downward), |r| < 0.05 m
+/// `wheel[1].rail_irregularity` (input Real, m): rail surface irregularity r under wheel 1, positive = a dip (downward), |r| < 0.05 m; the static equilibrium at initialization is solved for r = 0
 pub const WT_VR_WHEEL1_RAIL_IRREGULARITY: fmi2ValueReference = 1002;
-/// `wheel[2].rail_irregularity` (input Real, m): rail surface irregularity r under wheel 2, positive = a dip (downward), |r| < 0.05 m
+/// `wheel[2].rail_irregularity` (input Real, m): rail surface irregularity r under wheel 2, positive = a dip (downward), |r| < 0.05 m; the static equilibrium at initialization is solved for r = 0
 pub const WT_VR_WHEEL2_RAIL_IRREGULARITY: fmi2ValueReference = 1003;
 /// `body.external_force` (input Real, N): external vertical force on the car body F_ext, positive down, |F| < 1e7 N; its value at initialization enters the static equilibrium
 pub const WT_VR_BODY_EXTERNAL_FORCE: fmi2ValueReference = 1004;

@@ -740,7 +740,10 @@ fn inputs() -> Vec<(String, &'static str, String, InputField)> {
         v.push((
             format!("wheel[{}].rail_irregularity", w + 1),
             "m",
-            format!("rail surface irregularity r under wheel {}, positive = a dip (downward), |r| < 0.05 m", w + 1),
+            format!(
+                "rail surface irregularity r under wheel {}, positive = a dip (downward), |r| < 0.05 m; the static equilibrium at initialization is solved for r = 0",
+                w + 1
+            ),
             InputField::RailIrregularity(w),
         ));
     }

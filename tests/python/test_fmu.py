@@ -127,6 +127,22 @@ def test_default_experiment_matches_the_native_run(fmu_path, model_description, 
     assert result["wheel[1].force_ratio"].max() > 4.0, "the flats strike: the run is not trivial"
 
 
+def test_fmpy_default_communication_points_match_a_native_run_at_the_same_times(fmu_path, model_description, built,
+                                                                              tmp_path_factory):
+    """Left alone, fmpy doubles the 0.1 ms step until at most 1000 steps remain (0.2 ms here) and
+    computes the points as start + n*interval; the native run uses the same times."""
+    from conftest import native_csv
+
+    names = [v.name for v in outputs_of(model_description)]
+    result = simulate_fmu(str(fmu_path), output=names)
+    interval = result["time"][1] - result["time"][0]
+    assert interval == pytest.approx(2e-4, rel=1e-12)
+    native = native_csv(built, tmp_path_factory, interval=2e-4)
+    assert np.array_equal(result["time"], native["time"])
+    for name in names:
+        assert np.array_equal(result[name].astype(float), native[name]), name
+
+
 def test_step_through_with_a_speed_change(slave):
     s = slave("speed").init(stop=0.02)
     x = [s.real("wheel[1].position")]
