@@ -1,7 +1,7 @@
 /* The default scenario through the C ABI of libwheeltrack, using only
- * include/wheeltrack.h: 0.15 s in communication steps of 0.1 ms (the FMU's
- * default experiment), the speed input changed from 120 km/h to 90 km/h
- * halfway, every step written as CSV.
+ * include/wheeltrack.h: the FMU's default experiment (WT_DEFAULT_STOP_TIME
+ * in communication steps of WT_DEFAULT_STEP_SIZE), the speed input changed
+ * from 120 km/h to 90 km/h halfway, every step written as CSV.
  *
  *   speed_change [OUT.csv]
  */
@@ -33,8 +33,8 @@ static void logger(fmi2ComponentEnvironment env, fmi2String instance, enum fmi2S
 
 int main(int argc, char **argv) {
     const char *path = argc > 1 ? argv[1] : "speed_change.csv";
-    const double stop = 0.15, h = 1e-4, new_speed = 90.0 / 3.6;
-    const long steps = 1500;
+    const double stop = WT_DEFAULT_STOP_TIME, h = WT_DEFAULT_STEP_SIZE, new_speed = 90.0 / 3.6;
+    const long steps = (long)(stop / h + 0.5);
     int result = EXIT_FAILURE;
     FILE *csv = NULL;
     fmi2CallbackFunctions callbacks = {logger, NULL, NULL, NULL, NULL};

@@ -15,6 +15,12 @@
 // Number of FMI variables.
 #define WT_VARIABLE_COUNT 247
 
+// Stop time of the default experiment (the default scenario's duration), s.
+#define WT_DEFAULT_STOP_TIME 0.15
+
+// Communication step of the default experiment (the default scenario's output step), s.
+#define WT_DEFAULT_STEP_SIZE 0.0001
+
 // Status returned by every FMI function.
 typedef enum fmi2Status {
     // All well.

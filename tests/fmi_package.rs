@@ -59,9 +59,11 @@ fn the_fmu_holds_the_description_the_library_and_the_documentation() {
     let svg = String::from_utf8(entry(&mut archive, "documentation/default_force_ratio.svg")).unwrap();
     assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
     assert_eq!(svg.matches("<polyline").count(), 2, "both wheels are plotted");
-    // 1501 samples of the default run (0.15 s every 0.1 ms) per curve.
+    // One sample per output step of the default run, t = 0 included, per curve.
+    let scenario = wheeltrack::scenario::Scenario::default_scenario();
+    let samples = (scenario.duration / scenario.output_step).round() as usize + 1;
     let first = svg.split("points=\"").nth(1).unwrap().split('"').next().unwrap();
-    assert_eq!(first.split(' ').count(), 1501);
+    assert_eq!(first.split(' ').count(), samples);
     assert!(leftovers(out.parent().unwrap()).is_empty());
 }
 

@@ -918,5 +918,24 @@ pub fn value_references_source() -> String {
         "/// Number of FMI variables.\npub const WT_VARIABLE_COUNT: usize = {};\n",
         variables().len()
     ));
+    let scenario = Scenario::default_scenario();
+    s.push_str(&format!(
+        "/// Stop time of the default experiment (the default scenario's duration), s.\npub const WT_DEFAULT_STOP_TIME: f64 = {};\n",
+        format_real_rust(scenario.duration)
+    ));
+    s.push_str(&format!(
+        "/// Communication step of the default experiment (the default scenario's output step), s.\npub const WT_DEFAULT_STEP_SIZE: f64 = {};\n",
+        format_real_rust(scenario.output_step)
+    ));
     s
+}
+
+/// A Real as a Rust literal that reads back exactly.
+fn format_real_rust(x: f64) -> String {
+    let text = format_real(x);
+    if text.contains(['.', 'e']) {
+        text
+    } else {
+        format!("{text}.0")
+    }
 }

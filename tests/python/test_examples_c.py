@@ -21,7 +21,12 @@ def make(build, fmu_path, fmi_include, *targets, sanitize):
     )
 
 
-def test_c_examples_build_warning_free_and_run_clean_under_sanitizers(built, fmu_path, fmi_include, native, tmp_path):
+def test_c_examples_build_warning_free_and_run_clean_under_sanitizers(built, fmu_path, fmi_include, native, tmp_path,
+                                                                     model_description):
+    experiment = model_description.defaultExperiment
+    h = float(experiment.stepSize)
+    steps = round(float(experiment.stopTime) / h)
+    half = steps // 2
     plain = make(tmp_path / "plain", fmu_path, fmi_include, "all", sanitize=False)
     assert plain.returncode == 0, plain.stdout + plain.stderr
     assert plain.stdout.count("-std=c99 -Wall -Wextra -Werror") == 2
@@ -34,17 +39,17 @@ def test_c_examples_build_warning_free_and_run_clean_under_sanitizers(built, fmu
     assert "-fsanitize=address,undefined" in run.stdout
     for bad in ("AddressSanitizer", "LeakSanitizer", "runtime error"):
         assert bad not in output, output
-    assert "speed_change: 1500 steps" in run.stdout
-    assert "replay from t = 0.075 s identical" in run.stdout
+    assert f"speed_change: {steps} steps" in run.stdout
+    assert f"replay from t = {half * h:g} s identical" in run.stdout
 
     speed = read_csv(build / "speed_change.csv")
-    assert len(speed["time"]) == 1501
+    assert len(speed["time"]) == steps + 1
     v = speed["speed"]
-    assert np.all(v[:750] == 120 / 3.6) and np.all(v[750:] == 25.0)
+    assert np.all(v[:half] == 120 / 3.6) and np.all(v[half:] == 25.0)
     dx = np.diff(speed["wheel[1].position"])
-    assert np.allclose(dx[:750], 120 / 3.6 * 1e-4, rtol=1e-9) and np.allclose(dx[750:], 25.0 * 1e-4, rtol=1e-9)
+    assert np.allclose(dx[:half], 120 / 3.6 * h, rtol=1e-9) and np.allclose(dx[half:], 25.0 * h, rtol=1e-9)
     # Until the change the header-only client is the native run.
-    n = 751
+    n = half + 1
     assert np.array_equal(speed["wheel[1].contact_force"][:n], native["wheel[1].contact_force"][:n])
 
     imported = read_csv(build / "fmu_import.csv")

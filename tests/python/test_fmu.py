@@ -113,7 +113,8 @@ def test_default_experiment_matches_the_native_run(fmu_path, model_description, 
     assert names == list(native)[1:], "CSV header: time, then the outputs in output_variables() order"
     # fmpy would double the interval above 1000 steps; give it the experiment's step size.
     result = simulate_fmu(str(fmu_path), output_interval=float(experiment.stepSize), output=names)
-    assert len(result) == len(native["time"]) == 1501
+    steps = round(float(experiment.stopTime) / float(experiment.stepSize))
+    assert len(result) == len(native["time"]) == steps + 1
     assert np.array_equal(result["time"], native["time"])
     worst = 0.0
     for name in names:
