@@ -16,7 +16,7 @@
 #define WT_VARIABLE_COUNT 247
 
 // Stop time of the default experiment (the default scenario's duration), s.
-#define WT_DEFAULT_STOP_TIME 0.15
+#define WT_DEFAULT_STOP_TIME 0.12
 
 // Communication step of the default experiment (the default scenario's output step), s.
 #define WT_DEFAULT_STEP_SIZE 0.0001

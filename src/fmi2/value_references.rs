@@ -501,6 +501,6 @@ pub const WT_VR_BODY_DISPLACEMENT: fmi2ValueReference = 2022;
 /// Number of FMI variables.
 pub const WT_VARIABLE_COUNT: usize = 247;
 /// Stop time of the default experiment (the default scenario's duration), s.
-pub const WT_DEFAULT_STOP_TIME: f64 = 0.15;
+pub const WT_DEFAULT_STOP_TIME: f64 = 0.12;
 /// Communication step of the default experiment (the default scenario's output step), s.
 pub const WT_DEFAULT_STEP_SIZE: f64 = 0.0001;
