@@ -14,7 +14,8 @@ from fmpy import read_model_description, simulate_fmu
 def main(fmu, out_csv, native_csv=None):
     md = read_model_description(fmu)
     outputs = [v.name for v in md.modelVariables if v.causality == "output"]
-    result = simulate_fmu(fmu, output=outputs)
+    step = float(md.defaultExperiment.stepSize)
+    result = simulate_fmu(fmu, output_interval=step, output=outputs)
     names = ["time"] + outputs
     table = np.column_stack([result[n].astype(float) for n in names])
     np.savetxt(out_csv, table, delimiter=",", header=",".join(names), comments="", fmt="%.17g")
@@ -28,16 +29,17 @@ def main(fmu, out_csv, native_csv=None):
         )
     if native_csv:
         native = np.genfromtxt(native_csv, delimiter=",", names=True, deletechars="")
+        if not np.array_equal(result["time"], native["time"]):
+            sys.exit("FMU and native runs have different communication points")
         worst, where = 0.0, ""
         for n in outputs:
             a = result[n].astype(float)
             b = native[n].astype(float)
-            m = min(len(a), len(b))
-            scale = max(np.max(np.abs(b[:m])), 1e-300)
-            d = float(np.max(np.abs(a[:m] - b[:m])) / scale)
+            scale = max(np.max(np.abs(b)), 1e-300)
+            d = float(np.max(np.abs(a - b)) / scale)
             if d > worst:
                 worst, where = d, n
-        print(f"  FMU vs native CLI: largest difference {worst:.3e} of the output's peak ({where})")
+        print(f"  FMU vs native CLI at the same {len(a)} times: largest difference {worst:.3e} of the output's peak" + (f" ({where})" if where else " (identical)"))
 
 
 if __name__ == "__main__":

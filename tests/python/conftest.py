@@ -65,8 +65,11 @@ def read_csv(path):
 
 @pytest.fixture(scope="session")
 def native(built, tmp_path_factory):
-    """The native run of the default scenario, every output step."""
-    return native_csv(built, tmp_path_factory)
+    """The native CLI run of the shipped default scenario, every output step:
+    `wheeltrack simulate scenarios/default.toml --out DIR` writes DIR/default.csv."""
+    out = tmp_path_factory.mktemp("cli")
+    run(built / "wheeltrack", "simulate", ROOT / "scenarios" / "default.toml", "--out", out, stdout=subprocess.DEVNULL)
+    return read_csv(out / "default.csv")
 
 
 @pytest.fixture(scope="session")
