@@ -220,8 +220,8 @@ typedef int fmi2StatusKind;
 // `vehicle.half_wheelbase` (parameter Real, m): half of the bogie wheelbase l_t (> 0)
 #define WT_VR_VEHICLE_HALF_WHEELBASE 30
 
-// `vehicle.wheel_radius` (parameter Real, m): nominal wheel radius R (> 0)
-#define WT_VR_VEHICLE_WHEEL_RADIUS 31
+// `wheel.radius` (parameter Real, m): nominal wheel radius R (> 0), both wheels
+#define WT_VR_WHEEL_RADIUS 31
 
 // `vehicle.initial_position` (parameter Real, m): start position of the front wheel (or the moving force) along the rail; 0 = default: 0 for the moving force, 2·l_t + 2·l for the half car; every wheel and bedding point must lie inside the rail
 #define WT_VR_VEHICLE_INITIAL_POSITION 32

@@ -237,7 +237,7 @@ impl VehicleParams {
         positive("vehicle.secondary_stiffness", self.secondary_stiffness)?;
         non_negative("vehicle.secondary_damping", self.secondary_damping)?;
         positive("vehicle.half_wheelbase", self.half_wheelbase)?;
-        positive("vehicle.wheel_radius", self.wheel_radius)?;
+        positive("wheel.radius", self.wheel_radius)?;
         if let Some(x) = self.initial_position {
             finite("vehicle.initial_position", x)?;
         }

@@ -350,6 +350,8 @@ fn locate(text: &str, name: &str) -> Option<usize> {
         } else {
             return None;
         }
+    } else if name == "wheel.radius" {
+        ("vehicle".to_string(), 1, "wheel_radius".to_string())
     } else if let Some(key) = name.strip_prefix("body.") {
         ("vehicle".to_string(), 1, key.to_string())
     } else if let Some((table, key)) = name.split_once('.') {

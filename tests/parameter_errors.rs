@@ -90,7 +90,7 @@ fn vehicle_parameters() {
     assert_invalid(half_car(|p| p.vehicle.secondary_stiffness = -1.0), "vehicle.secondary_stiffness", "-1", "> 0");
     assert_invalid(half_car(|p| p.vehicle.secondary_damping = -1.0), "vehicle.secondary_damping", "-1", ">= 0");
     assert_invalid(half_car(|p| p.vehicle.half_wheelbase = 0.0), "vehicle.half_wheelbase", "0", "> 0");
-    assert_invalid(half_car(|p| p.vehicle.wheel_radius = -0.46), "vehicle.wheel_radius", "-0.46", "> 0");
+    assert_invalid(half_car(|p| p.vehicle.wheel_radius = -0.46), "wheel.radius", "-0.46", "> 0");
     assert_invalid(moving_force(|p| p.vehicle.moving_force = f64::NAN), "vehicle.moving_force", "NaN", "finite");
     assert_invalid(half_car(|p| p.vehicle.initial_position = Some(f64::NAN)), "vehicle.initial_position", "NaN", "finite");
     // The half car must start with every wheel and bedding point on the rail (0, 9 m).

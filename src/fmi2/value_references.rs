@@ -64,8 +64,8 @@ pub const WT_VR_VEHICLE_SECONDARY_STIFFNESS: fmi2ValueReference = 28;
 pub const WT_VR_VEHICLE_SECONDARY_DAMPING: fmi2ValueReference = 29;
 /// `vehicle.half_wheelbase` (parameter Real, m): half of the bogie wheelbase l_t (> 0)
 pub const WT_VR_VEHICLE_HALF_WHEELBASE: fmi2ValueReference = 30;
-/// `vehicle.wheel_radius` (parameter Real, m): nominal wheel radius R (> 0)
-pub const WT_VR_VEHICLE_WHEEL_RADIUS: fmi2ValueReference = 31;
+/// `wheel.radius` (parameter Real, m): nominal wheel radius R (> 0), both wheels
+pub const WT_VR_WHEEL_RADIUS: fmi2ValueReference = 31;
 /// `vehicle.initial_position` (parameter Real, m): start position of the front wheel (or the moving force) along the rail; 0 = default: 0 for the moving force, 2·l_t + 2·l for the half car; every wheel and bedding point must lie inside the rail
 pub const WT_VR_VEHICLE_INITIAL_POSITION: fmi2ValueReference = 32;
 /// `wheel[1].initial_angle` (parameter Real, rad): initial rotation angle of wheel 1 (front) theta_10, finite

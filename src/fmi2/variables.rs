@@ -626,7 +626,7 @@ fn parameters() -> Vec<Proto> {
         real_field!("vehicle.secondary_stiffness", "N/m", "secondary suspension stiffness per bogie side k_2 (> 0)", vehicle.secondary_stiffness),
         real_field!("vehicle.secondary_damping", "N.s/m", "secondary suspension damping per bogie side c_2 (>= 0)", vehicle.secondary_damping),
         real_field!("vehicle.half_wheelbase", "m", "half of the bogie wheelbase l_t (> 0)", vehicle.half_wheelbase),
-        real_field!("vehicle.wheel_radius", "m", "nominal wheel radius R (> 0)", vehicle.wheel_radius),
+        real_field!("wheel.radius", "m", "nominal wheel radius R (> 0), both wheels", vehicle.wheel_radius),
         real(
             "vehicle.initial_position",
             "m",
