@@ -48,7 +48,9 @@ fn every_parameter_is_in_the_readme() {
 fn numeric_defaults_in_the_readme_are_the_code_defaults() {
     let table = defaults();
     let mut checked = 0;
-    for (name, default) in parameter_rows(&readme()) {
+    let text = readme();
+    let parameters = &text[..text.find("## The FMU").expect("FMU section")];
+    for (name, default) in parameter_rows(parameters) {
         if !name.contains(".") {
             continue; // speed and observation_point are stated with their units
         }
@@ -68,4 +70,17 @@ fn numeric_defaults_in_the_readme_are_the_code_defaults() {
         checked += 1;
     }
     assert!(checked >= 35, "only {checked} defaults checked");
+}
+
+#[test]
+fn the_readme_variable_list_is_the_variable_table() {
+    let text = readme();
+    let begin = "<!-- fmi-variables:begin -->\n";
+    let start = text.find(begin).expect("begin marker") + begin.len();
+    let end = text.find("<!-- fmi-variables:end -->").expect("end marker");
+    assert_eq!(
+        &text[start..end],
+        wheeltrack::fmi2::package::variable_list_markdown(),
+        "README variable list is stale: paste `target/release/wheeltrack describe --fmi-variables` between the markers"
+    );
 }

@@ -41,7 +41,11 @@ enum Command {
     },
     /// List the output variables (name, unit, description) and print the
     /// default parameters as a scenario file.
-    Describe,
+    Describe {
+        /// Print instead the FMU's variable table as Markdown (the README's list).
+        #[arg(long)]
+        fmi_variables: bool,
+    },
     /// Run the benchmark reference cases R1–R4 in this process and print,
     /// per case, the real-time factor, right-hand-side evaluations per second
     /// and peak memory (R5, the FMU under fmpy: scripts/bench_fmu.py).
@@ -65,8 +69,12 @@ fn main() -> ExitCode {
             wheeltrack::fmi2::package::write_fmu(&out, &library).map(|()| println!("wrote {}", out.display()))
         }
         Command::Simulate { scenario, out } => simulate(&scenario, &out),
-        Command::Describe => {
-            describe();
+        Command::Describe { fmi_variables } => {
+            if fmi_variables {
+                print!("{}", wheeltrack::fmi2::package::variable_list_markdown());
+            } else {
+                describe();
+            }
             Ok(())
         }
         Command::Bench { scale } => bench(scale),

@@ -14,7 +14,7 @@
 //! it, so `out` is either the old FMU or the complete new one.
 
 use super::model_description::model_description;
-use super::variables::{format_value, guid, variables, Causality};
+use super::variables::{format_value, guid, variables, Causality, Variable};
 use crate::error::{Error, Result};
 use crate::scenario::Scenario;
 use crate::simulation::{Driver, Simulation};
@@ -313,4 +313,71 @@ pub fn plot_svg(t: &[f64], series: &[(&str, &str, &Vec<f64>)], x_label: &str, y_
         escape(y_label)
     ));
     s
+}
+
+/// The variable table as a compact Markdown table for the README: the
+/// per-wheel and per-slot variables folded into one row each
+/// (`wheel[i].flat[k].depth`, i = 1..2, k = 1..6).
+pub fn variable_list_markdown() -> String {
+    // (pattern, members) in first-appearance order
+    let mut groups: Vec<(String, Vec<&Variable>)> = Vec::new();
+    for v in variables() {
+        let pattern = index_pattern(&v.name);
+        match groups.iter_mut().find(|(p, _)| *p == pattern) {
+            Some((_, members)) => members.push(v),
+            None => groups.push((pattern, vec![v])),
+        }
+    }
+    let mut s = String::from("| name | value references | type | causality | start | unit | description |\n|---|---|---|---|---|---|---|\n");
+    for (pattern, members) in &groups {
+        let first = members[0];
+        let refs = match members.len() {
+            1 => first.value_reference.to_string(),
+            2 => format!("{}, {}", first.value_reference, members[1].value_reference),
+            n => format!("{}, {}, …, {} ({n})", first.value_reference, members[1].value_reference, members[n - 1].value_reference),
+        };
+        let starts: Vec<String> = members.iter().map(|v| v.start.map(format_value).unwrap_or_default()).collect();
+        let start = if starts.iter().all(|x| *x == starts[0]) { starts[0].clone() } else { "per slot".to_string() };
+        s.push_str(&format!(
+            "| `{pattern}` | {refs} | {} | {} | {start} | {} | {} |\n",
+            first.kind.name(),
+            first.causality.name(),
+            first.unit.unwrap_or(""),
+            generic_description(&first.description).replace('|', "\\|")
+        ));
+    }
+    s
+}
+
+/// `wheel[2].flat[3].depth` → `wheel[i].flat[k].depth`.
+fn index_pattern(name: &str) -> String {
+    let mut out = String::new();
+    let mut rest = name;
+    while let Some(open) = rest.find('[') {
+        let Some(close) = rest[open..].find(']').map(|c| open + c) else { break };
+        let head = &rest[..open];
+        let letter = if head.ends_with("wheel") {
+            "i"
+        } else if head.ends_with("harmonic") {
+            "j"
+        } else {
+            "k"
+        };
+        out.push_str(head);
+        out.push('[');
+        out.push_str(letter);
+        out.push(']');
+        rest = &rest[close + 1..];
+    }
+    out.push_str(rest);
+    out
+}
+
+/// The description of the first member of a group, its indices made generic.
+fn generic_description(text: &str) -> String {
+    text.replace("wheel 1 (front) theta_10", "wheel i (1 front, 2 rear) theta_i0")
+        .replace("of wheel 1", "of wheel i")
+        .replace("harmonic 1 ", "harmonic j ")
+        .replace("flat 1 ", "flat k ")
+        .replace("under wheel 1", "under wheel i")
 }
