@@ -2,8 +2,8 @@
 //! exact names and signatures of `fmi2Functions.h`, plus `wheeltrack_guid`.
 //!
 //! Rules (architecture.md, FFI rules):
-//! - Every body runs inside one boundary ([`boundary`] for functions that
-//!   take an instance, [`guard`] for the others) that catches panics: a
+//! - Every body runs inside one boundary (`boundary` for functions that
+//!   take an instance, `guard` for the others) that catches panics: a
 //!   panic becomes `fmi2Fatal` (NULL from `fmi2Instantiate`), logged, and
 //!   never unwinds into the importer.
 //! - Every pointer is checked before use; a slice is never built from a
