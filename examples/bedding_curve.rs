@@ -1,4 +1,5 @@
-//! Worst relative error of the bedding's rigid-rail force against Hertz over 0.2..8 P_w.
+//! Worst relative error of the bedding's rigid-rail force against Hertz over 0.2..8 P_w,
+//! for a grid of half-lengths and spring counts (the README's choice of n_c).
 use wheeltrack::{contact::ContactPatch, params::*};
 fn main() {
     let r = 0.46;
