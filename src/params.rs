@@ -454,18 +454,38 @@ impl WheelDefects {
     }
 }
 
+/// Time integrator (model.md §7).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum IntegrationMethod {
+    /// Classical fourth-order Runge–Kutta, the paper's method and the
+    /// reference; stable for `h·ω_n ≤ 2.5` with `ω_n` the highest rail mode.
+    Rk4,
+    /// Exponential RK4 (ETDRK4, Cox–Matthews): each rail mode, with its own
+    /// share of the rail pads, is integrated exactly, so the step is bounded
+    /// by accuracy and by the sleepers, ballast and wheel, not by the
+    /// highest rail mode. The default.
+    ExponentialRk4,
+}
+
 /// Time integration (model.md §7).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct SolverParams {
-    /// Internal RK4 step `h`, s. Default 2e-5 (step convergence study, V6); it
-    /// must also satisfy `h·ω_n ≤ 2.5` for the highest rail mode (RK4 stability).
+    /// Internal step `h`, s. Default 5e-5 for the default `exponential_rk4`
+    /// (step convergence study, V6: halving it changes the 1 mm flat's peak
+    /// force by 0.2 %); classical `rk4` needs about 2e-5 for the same
+    /// accuracy and at most 3.1e-5 for stability with 45 modes on 9 m. It
+    /// must be below [`Params::largest_stable_step`] of the method.
     pub step: f64,
+    /// Integrator: `exponential_rk4` (default; the rail modes exactly, 2.5
+    /// times the step of RK4 at the same accuracy) or `rk4` (the reference).
+    pub method: IntegrationMethod,
 }
 
 impl Default for SolverParams {
     fn default() -> Self {
-        SolverParams { step: 2e-5 }
+        SolverParams { step: 1e-4, method: IntegrationMethod::ExponentialRk4 }
     }
 }
 
@@ -549,10 +569,16 @@ impl Params {
             return Err(Error::invalid(
                 "solver.step",
                 self.solver.step,
-                &format!(
-                    "<= {h_max:.3e} s for track.modes = {}: RK4 needs h·ω_n <= {RK4_STABILITY_MARGIN} for the highest rail mode",
-                    self.track.modes
-                ),
+                &match self.solver.method {
+                    IntegrationMethod::Rk4 => format!(
+                        "<= {h_max:.3e} s for track.modes = {} with solver.method = rk4: RK4 needs h·ω <= {RK4_STABILITY_MARGIN} for the highest rail mode and the coupling (exponential_rk4 is not bound by the rail modes)",
+                        self.track.modes
+                    ),
+                    IntegrationMethod::ExponentialRk4 => format!(
+                        "<= {h_max:.3e} s for track.modes = {} with solver.method = exponential_rk4: h·λ <= {RK4_STABILITY_MARGIN} for the sleepers, ballast and the wheel on its contact spring",
+                        self.track.modes
+                    ),
+                },
             ));
         }
         let v = self.speed.0;
@@ -588,13 +614,97 @@ impl Params {
         Ok(())
     }
 
-    /// Largest RK4 step that keeps the highest rail mode stable,
-    /// `2.5/ω_n` with `ω_n = (nπ/L)²·sqrt(EI/ρS)`, s.
+    /// Largest step of `solver.method` that keeps the integration stable, s:
+    /// `h·λ ≤ 2.5` for the fastest rate `λ` the method treats explicitly.
+    ///
+    /// - `rk4`: the highest rail mode `ω_n = (nπ/L)²·sqrt(EI/ρS)` (by far the
+    ///   tightest), and the coupling of the rail to pads and wheel
+    ///   ([`Self::coupling_rate`]).
+    /// - `exponential_rk4`: the rail modes, each with its own share of the
+    ///   pads, are propagated exactly, so only the sleepers, the ballast and
+    ///   the wheel on its contact spring remain ([`Self::support_rate`]).
+    ///   The moving force on the default track is stable at this bound
+    ///   (2.0e-3 s) and unstable at 1.3 times it (tests/integrator_exponential.rs).
+    ///   Well below the bound, the step is set by accuracy (V6), not stability.
     pub fn largest_stable_step(&self) -> f64 {
+        match self.solver.method {
+            IntegrationMethod::Rk4 => {
+                RK4_STABILITY_MARGIN / self.highest_rail_frequency().max(self.coupling_rate())
+            }
+            IntegrationMethod::ExponentialRk4 => RK4_STABILITY_MARGIN / self.support_rate(),
+        }
+    }
+
+    /// Fastest rate of the supports and the wheel on their own, 1/s: the
+    /// larger of the sleeper on pad and ballast, `sqrt((k_t + k_s)/m_s)` and
+    /// `(c_t + c_s)/m_s`; the ballast on ballast, subgrade and shear
+    /// (Gershgorin bound of `K`: 4), `sqrt((k_s + k_g + 4k_b)/m_b)` and
+    /// `(c_s + c_g + 4c_b)/m_b`; and the wheel on its contact spring at 8
+    /// static wheel loads, `sqrt(k_c/m_w)` ([`Self::contact_stiffness`]).
+    pub fn support_rate(&self) -> f64 {
+        let t = &self.track;
+        let sleeper = ((t.railpad_stiffness + t.ballast_stiffness) / t.sleeper_mass)
+            .sqrt()
+            .max((t.railpad_damping + t.ballast_damping) / t.sleeper_mass);
+        let ballast = ((t.ballast_stiffness + t.subgrade_stiffness + 4.0 * t.shear_stiffness) / t.ballast_mass)
+            .sqrt()
+            .max((t.ballast_damping + t.subgrade_damping + 4.0 * t.shear_damping) / t.ballast_mass);
+        let wheel = match self.vehicle.model {
+            VehicleModel::MovingForce => 0.0,
+            VehicleModel::HalfCar => (self.contact_stiffness() / self.vehicle.wheel_mass).sqrt(),
+        };
+        sleeper.max(ballast).max(wheel)
+    }
+
+    /// Tangent stiffness of the contact at 8 static wheel loads (the range
+    /// of V4), N/m: `dF/dδ` of the Hertz law, or of the continuous Winkler
+    /// bedding `F = (4/3)·sqrt(2R)·K_W·δ^(3/2)`.
+    pub fn contact_stiffness(&self) -> f64 {
+        let radius = self.vehicle.wheel_radius;
+        let load = 8.0 * self.vehicle.static_wheel_load().abs();
+        match self.contact.model {
+            ContactModel::Hertz => 1.5 * load.cbrt() / self.contact.hertz_constant_for(radius),
+            ContactModel::Winkler => {
+                let k_w = self.contact.bedding_modulus_for(radius);
+                let root = (2.0 * radius).sqrt();
+                let delta = (0.75 * load / (root * k_w)).powf(2.0 / 3.0);
+                2.0 * root * k_w * delta.sqrt()
+            }
+        }
+    }
+
+    /// Highest unsupported rail mode `ω_n = (nπ/L)²·sqrt(EI/ρS)`, rad/s.
+    pub fn highest_rail_frequency(&self) -> f64 {
         let t = &self.track;
         let beta = t.modes as f64 * std::f64::consts::PI / t.rail_length();
-        let omega = beta * beta * (t.bending_stiffness() / t.rail_mass_per_length()).sqrt();
-        RK4_STABILITY_MARGIN / omega
+        beta * beta * (t.bending_stiffness() / t.rail_mass_per_length()).sqrt()
+    }
+
+    /// Fastest rate of the coupling between the rail modes and the rest,
+    /// 1/s, as classical RK4 sees it: the larger of
+    ///
+    /// - the rail pads: damping rate `c_t (λ/M + 1/m_s)` and frequency
+    ///   `sqrt(k_t (λ/M + 1/m_s))`, where `M = m_r L/2` is the modal mass and
+    ///   `λ = ⌈n/(m+1)⌉·(m+1)/2 ≥ ‖Δ Δᵀ‖` (the modes alias on the sleepers
+    ///   with period `2(m+1)` in `k`);
+    /// - the contact spring ([`Self::contact_stiffness`]) between the wheel
+    ///   and the rail's point mass `m_r L/n`: `sqrt(k_c (n/(m_r L) + 1/m_w))`;
+    /// - [`Self::support_rate`].
+    pub fn coupling_rate(&self) -> f64 {
+        let t = &self.track;
+        let spans = t.sleepers as f64 + 1.0;
+        let aliasing = (t.modes as f64 / spans).ceil() * spans / 2.0;
+        let modal_mass = t.rail_mass_per_length() * t.rail_length() / 2.0;
+        let pad_inverse_mass = aliasing / modal_mass + 1.0 / t.sleeper_mass;
+        let pad = (t.railpad_damping * pad_inverse_mass).max((t.railpad_stiffness * pad_inverse_mass).sqrt());
+        let contact = match self.vehicle.model {
+            VehicleModel::MovingForce => 0.0,
+            VehicleModel::HalfCar => {
+                let inverse_mass = t.modes as f64 / (t.rail_mass_per_length() * t.rail_length()) + 1.0 / self.vehicle.wheel_mass;
+                (self.contact_stiffness() * inverse_mass).sqrt()
+            }
+        };
+        pad.max(contact).max(self.support_rate())
     }
 
     /// Distance of wheel `i` (0-based) behind the front wheel, m.

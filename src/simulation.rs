@@ -3,7 +3,7 @@
 
 use crate::error::{Error, Result};
 use crate::params::Params;
-use crate::solver::Rk4;
+use crate::solver::{Integrator, SplitOdeSystem};
 use crate::outputs::{Outputs, MAX_WHEELS};
 use crate::system::{System, Workspace};
 use serde::{Deserialize, Serialize};
@@ -28,7 +28,7 @@ pub struct Simulation {
     state: Vec<f64>,
     time: f64,
     peak: [f64; MAX_WHEELS],
-    rk4: Rk4,
+    integrator: Integrator,
     ws: Workspace,
     outputs: Outputs,
 }
@@ -61,7 +61,7 @@ impl Simulation {
         let mut ws = system.workspace();
         let outputs = system.outputs(0.0, &state, &mut ws, params.observation_point, [0.0; MAX_WHEELS]);
         let mut sim = Simulation {
-            rk4: Rk4::new(state.len()),
+            integrator: Integrator::new(params.solver.method, state.len(), system.oscillators()),
             params,
             system,
             state,
@@ -100,7 +100,7 @@ impl Simulation {
 
     /// Right-hand-side evaluations so far.
     pub fn rhs_evaluations(&self) -> u64 {
-        self.rk4.evaluations
+        self.integrator.evaluations()
     }
 
     /// Sets the speed input, m/s.
@@ -144,12 +144,22 @@ impl Simulation {
     /// Number of equal substeps that cover an interval `dt`: `ceil(dt/h)`,
     /// forgiving rounding noise so that `dt = k·h` gives exactly `k`.
     pub fn substeps(&self, dt: f64) -> u64 {
-        let ratio = dt / self.params.solver.step;
+        self.partition(dt).0
+    }
+
+    /// Substeps covering `dt` and their length: exactly `solver.step` when
+    /// `dt` is a whole number of steps up to rounding noise (so the
+    /// integrator's step-dependent coefficients are reused), `dt/ceil(dt/h)`
+    /// otherwise.
+    fn partition(&self, dt: f64) -> (u64, f64) {
+        let step = self.params.solver.step;
+        let ratio = dt / step;
         let nearest = ratio.round();
-        if (ratio - nearest).abs() <= 1e-9 * nearest.max(1.0) {
-            nearest.max(1.0) as u64
+        if nearest >= 1.0 && (ratio - nearest).abs() <= 1e-9 * nearest {
+            (nearest as u64, step)
         } else {
-            ratio.ceil() as u64
+            let n = ratio.ceil().max(1.0);
+            (n as u64, dt / n)
         }
     }
 
@@ -161,8 +171,7 @@ impl Simulation {
         if dt == 0.0 {
             return Ok(());
         }
-        let n = self.substeps(dt);
-        let h = dt / n as f64;
+        let (n, h) = self.partition(dt);
         let start = self.time;
         let distance = self.system.layout().distance();
         for i in 0..n {
@@ -171,7 +180,7 @@ impl Simulation {
             let wheels = self.system.wheel_count();
             let peak = &mut self.peak;
             let mut edge = None;
-            self.rk4.step(&self.system, &mut self.state, h, &mut self.ws, |ws| {
+            self.integrator.step(&self.system, &mut self.state, h, &mut self.ws, |ws| {
                 for (c, (p, contact)) in peak.iter_mut().zip(&ws.contact).take(wheels).enumerate() {
                     *p = p.max(contact.force);
                     if contact.edge_loaded {

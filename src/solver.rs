@@ -1,6 +1,19 @@
-//! Fixed-step classical fourth-order Runge–Kutta (model.md §7), the paper's
-//! method. The step works in a workspace allocated once, so advancing the
-//! state allocates nothing.
+//! Fixed-step time integration (model.md §7).
+//!
+//! - [`Rk4`]: classical fourth-order Runge–Kutta, the paper's method and the
+//!   reference.
+//! - [`ExponentialRk4`]: exponential time differencing RK4 (ETDRK4, Cox and
+//!   Matthews 2002) for a system split as `ẏ = L y + N(y)`, where `L` is a
+//!   set of independent linear damped oscillators `ẍ + c ẋ + ω² x = …` (the
+//!   unsupported rail modes). The oscillators, and their response to a
+//!   forcing polynomial in time, are integrated exactly through `φ`
+//!   functions of `L h`, so the step is no longer bounded by the highest
+//!   rail mode but by the coupling left in `N` (rail pads, contact). An
+//!   equilibrium stays exactly at rest, and the scheme is classical RK4 on
+//!   every component outside the oscillators.
+//!
+//! Both steps work in workspaces allocated once, so advancing the state
+//! allocates nothing.
 
 /// A first-order ODE system `ẏ = f(y)` (time enters through the state).
 pub trait OdeSystem {
@@ -8,6 +21,42 @@ pub trait OdeSystem {
     type Workspace;
     /// Writes `f(y)` into `dy`.
     fn rhs(&self, y: &[f64], dy: &mut [f64], ws: &mut Self::Workspace);
+}
+
+/// Independent linear oscillators inside a state vector: oscillator `k` has
+/// its position at `positions + k` and its velocity at `velocities + k`, and
+/// obeys `ẍ = −ω_k² x − c_k ẋ + (the rest of the right-hand side)`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Oscillators {
+    /// Index of the first oscillator's position.
+    pub positions: usize,
+    /// Index of the first oscillator's velocity.
+    pub velocities: usize,
+    /// `ω_k²`, 1/s².
+    pub stiffness: Vec<f64>,
+    /// `c_k = 2 ζ_k ω_k`, 1/s (any `ζ_k ≥ 0`).
+    pub damping: Vec<f64>,
+}
+
+impl Oscillators {
+    /// Number of oscillators.
+    pub fn len(&self) -> usize {
+        self.stiffness.len()
+    }
+
+    /// Whether there are none.
+    pub fn is_empty(&self) -> bool {
+        self.stiffness.is_empty()
+    }
+}
+
+/// A system split as `f(y) = L y + N(y)` with `L` the [`Oscillators`].
+pub trait SplitOdeSystem: OdeSystem {
+    /// The linear oscillators `L`.
+    fn oscillators(&self) -> &Oscillators;
+    /// Writes `N(y) = f(y) − L y` into `dy`: zero at the oscillators'
+    /// positions, and their accelerations without `−ω² x − c ẋ`.
+    fn nonlinear_rhs(&self, y: &[f64], dy: &mut [f64], ws: &mut Self::Workspace);
 }
 
 /// The four stage derivatives and a stage state, sized once.
@@ -48,22 +97,344 @@ impl Rk4 {
     ) {
         system.rhs(y, &mut self.k1, ws);
         at_start(ws);
-        Self::stage_state(&mut self.stage, y, &self.k1, 0.5 * h);
+        axpy_into(&mut self.stage, y, &self.k1, 0.5 * h);
         system.rhs(&self.stage, &mut self.k2, ws);
-        Self::stage_state(&mut self.stage, y, &self.k2, 0.5 * h);
+        axpy_into(&mut self.stage, y, &self.k2, 0.5 * h);
         system.rhs(&self.stage, &mut self.k3, ws);
-        Self::stage_state(&mut self.stage, y, &self.k3, h);
+        axpy_into(&mut self.stage, y, &self.k3, h);
         system.rhs(&self.stage, &mut self.k4, ws);
         let w = h / 6.0;
-        for (i, yi) in y.iter_mut().enumerate() {
-            *yi += w * (self.k1[i] + 2.0 * (self.k2[i] + self.k3[i]) + self.k4[i]);
+        let n = y.len();
+        let (k1, k2, k3, k4) = (&self.k1[..n], &self.k2[..n], &self.k3[..n], &self.k4[..n]);
+        for i in 0..n {
+            y[i] += w * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
         }
         self.evaluations += 4;
     }
+}
 
-    fn stage_state(stage: &mut [f64], y: &[f64], k: &[f64], a: f64) {
-        for ((s, &yi), &ki) in stage.iter_mut().zip(y).zip(k) {
-            *s = yi + a * ki;
+/// `out = y + a·k`.
+#[inline]
+fn axpy_into(out: &mut [f64], y: &[f64], k: &[f64], a: f64) {
+    let n = out.len();
+    let (y, k) = (&y[..n], &k[..n]);
+    for i in 0..n {
+        out[i] = y[i] + a * k[i];
+    }
+}
+
+/// The matrix functions of every oscillator's `L = [0 1; −ω² −c]` that one
+/// step `h` needs, for `[x; v]` pairs:
+///
+/// - `exp(L h/2)` and `exp(L h)` in full (`[a11 a12; a21 a22]`),
+/// - `(h/2)·φ1(L h/2)·e_v` and `h·f_i(L h)·e_v` for the combinations
+///   `f_1 = φ1 − 3φ2 + 4φ3`, `f_2 = 2φ2 − 4φ3`, `f_3 = −φ2 + 4φ3` of
+///   ETDRK4, applied to a forcing in the velocity slot only (`e_v`), as
+///   `(into x, into v)` pairs.
+#[derive(Debug, Clone)]
+struct Propagators {
+    step: f64,
+    half: [Vec<f64>; 4],
+    half_forcing: [Vec<f64>; 2],
+    full: [Vec<f64>; 4],
+    forcing: [[Vec<f64>; 2]; 3],
+}
+
+impl Propagators {
+    fn new(count: usize) -> Self {
+        let v = || vec![0.0; count];
+        Propagators {
+            step: f64::NAN,
+            half: [v(), v(), v(), v()],
+            half_forcing: [v(), v()],
+            full: [v(), v(), v(), v()],
+            forcing: [[v(), v()], [v(), v()], [v(), v()]],
+        }
+    }
+
+    /// Sets the coefficients for step `h` (in place; nothing allocated).
+    fn set(&mut self, osc: &Oscillators, h: f64) {
+        self.step = h;
+        for k in 0..osc.len() {
+            let (omega2, c) = (osc.stiffness[k], osc.damping[k]);
+            let half = OscillatorFunctions::new(omega2, c, 0.5 * h);
+            let full = OscillatorFunctions::new(omega2, c, h);
+            for i in 0..4 {
+                self.half[i][k] = half.exponential[i];
+                self.full[i][k] = full.exponential[i];
+            }
+            for i in 0..2 {
+                self.half_forcing[i][k] = 0.5 * h * half.phi[0][i];
+                let [p1, p2, p3] = [full.phi[0][i], full.phi[1][i], full.phi[2][i]];
+                self.forcing[0][i][k] = h * (p1 - 3.0 * p2 + 4.0 * p3);
+                self.forcing[1][i][k] = h * (2.0 * p2 - 4.0 * p3);
+                self.forcing[2][i][k] = h * (-p2 + 4.0 * p3);
+            }
+        }
+    }
+}
+
+/// `exp(τL)` and `φ_j(τL)·e_v` (`j = 1, 2, 3`) of one oscillator
+/// `L = [0 1; −ω² −c]`, with `φ_1(z) = (e^z − 1)/z`, `φ_{j+1}(z) = (φ_j(z) − 1/j!)/z`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OscillatorFunctions {
+    /// `exp(τL)`, row-major.
+    pub exponential: [f64; 4],
+    /// `φ_j(τL)·e_v` as `(x, v)` for `j = 1, 2, 3`.
+    pub phi: [[f64; 2]; 3],
+}
+
+impl OscillatorFunctions {
+    /// The functions for `ω² = omega2`, `c = damping` and time `tau`.
+    ///
+    /// Computed as one exponential of the augmented matrix
+    /// `[A e_v 0 0; 0 0 1 0; 0 0 0 1; 0 0 0 0]` (Al-Mohy and Higham), whose
+    /// first row block holds `[exp(A) φ1(A)e_v φ2(A)e_v φ3(A)e_v]`, with
+    /// `A = τ·D⁻¹LD` balanced by `D = diag(1/ω, 1)` so that its entries are
+    /// `τω` and `τc` instead of `τ` and `τω²`; no cancellation for any `τω`.
+    pub fn new(omega2: f64, damping: f64, tau: f64) -> Self {
+        let omega = omega2.sqrt();
+        let mut m = [[0.0; 5]; 5];
+        m[0][1] = tau * omega;
+        m[1][0] = -tau * omega;
+        m[1][1] = -tau * damping;
+        m[1][2] = 1.0;
+        m[2][3] = 1.0;
+        m[3][4] = 1.0;
+        let e = small_expm(m);
+        // Undo the balancing: x = x̂/ω.
+        let exponential = [e[0][0], e[0][1] / omega, e[1][0] * omega, e[1][1]];
+        let phi = [[e[0][2] / omega, e[1][2]], [e[0][3] / omega, e[1][3]], [e[0][4] / omega, e[1][4]]];
+        OscillatorFunctions { exponential, phi }
+    }
+}
+
+/// Exponential of a small dense matrix by scaling and squaring with a
+/// Taylor polynomial (degree 18 on a norm ≤ 1/4: truncation below 1e-27).
+fn small_expm<const N: usize>(m: [[f64; N]; N]) -> [[f64; N]; N] {
+    let norm = (0..N).map(|j| (0..N).map(|i| m[i][j].abs()).sum::<f64>()).fold(0.0, f64::max);
+    let squarings = if norm > 0.25 { (norm / 0.25).log2().ceil() as i32 } else { 0 };
+    let scale = 0.5f64.powi(squarings);
+    let mut a = m;
+    for row in a.iter_mut() {
+        for x in row.iter_mut() {
+            *x *= scale;
+        }
+    }
+    let multiply = |x: &[[f64; N]; N], y: &[[f64; N]; N]| {
+        let mut z = [[0.0; N]; N];
+        for i in 0..N {
+            for k in 0..N {
+                for j in 0..N {
+                    z[i][j] += x[i][k] * y[k][j];
+                }
+            }
+        }
+        z
+    };
+    // Horner: I + a(I + a/2(I + a/3(…)))
+    let mut r = [[0.0; N]; N];
+    for (i, row) in r.iter_mut().enumerate() {
+        row[i] = 1.0;
+    }
+    for degree in (1..=18).rev() {
+        let mut t = multiply(&a, &r);
+        for (i, row) in t.iter_mut().enumerate() {
+            for x in row.iter_mut() {
+                *x /= degree as f64;
+            }
+            row[i] += 1.0;
+        }
+        r = t;
+    }
+    for _ in 0..squarings {
+        r = multiply(&r, &r);
+    }
+    r
+}
+
+/// Exponential time differencing RK4 (Cox and Matthews, 2002) for
+/// `ẏ = L y + N(y)` with `L` the system's [`Oscillators`]:
+///
+/// ```text
+/// a = e^{Lh/2} y + (h/2) φ1(Lh/2) N(y)
+/// b = e^{Lh/2} y + (h/2) φ1(Lh/2) N(a)
+/// c = e^{Lh/2} a + (h/2) φ1(Lh/2) (2N(b) − N(y))
+/// y ← e^{Lh} y + h [f1 N(y) + f2 (N(a) + N(b)) + f3 N(c)]
+/// f1 = φ1 − 3φ2 + 4φ3,  f2 = 2φ2 − 4φ3,  f3 = −φ2 + 4φ3   (at Lh)
+/// ```
+///
+/// Exact for the free oscillators and for any constant forcing, so a static
+/// equilibrium stays exactly at rest (V5) however large `h·ω` is; where
+/// `L = 0` it is classical RK4 term for term.
+#[derive(Debug, Clone)]
+pub struct ExponentialRk4 {
+    k1: Vec<f64>,
+    ka: Vec<f64>,
+    kb: Vec<f64>,
+    kc: Vec<f64>,
+    a: Vec<f64>,
+    stage: Vec<f64>,
+    /// The functions for the two most recent distinct steps (a regular
+    /// step and, say, a shorter last one), so neither is recomputed.
+    functions: [Propagators; 2],
+    /// Which of `functions` was set most recently.
+    latest: usize,
+    /// Right-hand-side evaluations so far.
+    pub evaluations: u64,
+}
+
+/// The index ranges of a state outside the oscillators.
+fn outside(osc: &Oscillators, len: usize) -> [std::ops::Range<usize>; 3] {
+    let n = osc.len();
+    let (p, v) = (osc.positions, osc.velocities);
+    debug_assert!(p + n <= v && v + n <= len);
+    [0..p, p + n..v, v + n..len]
+}
+
+impl ExponentialRk4 {
+    /// An integrator for states of length `len` holding `oscillators`.
+    pub fn new(len: usize, oscillators: &Oscillators) -> Self {
+        ExponentialRk4 {
+            k1: vec![0.0; len],
+            ka: vec![0.0; len],
+            kb: vec![0.0; len],
+            kc: vec![0.0; len],
+            a: vec![0.0; len],
+            stage: vec![0.0; len],
+            functions: [Propagators::new(oscillators.len()), Propagators::new(oscillators.len())],
+            latest: 0,
+            evaluations: 0,
+        }
+    }
+
+    /// A half-step stage: `out = e^{Lh/2} base + (h/2) φ1(Lh/2) g` with
+    /// `g = w·k + w2·k2` (RK4's `base + h/2·g` outside the oscillators).
+    #[allow(clippy::too_many_arguments)]
+    fn half_stage(
+        f: &Propagators,
+        osc: &Oscillators,
+        h: f64,
+        out: &mut [f64],
+        base: &[f64],
+        k: &[f64],
+        w: f64,
+        k2: &[f64],
+        w2: f64,
+    ) {
+        let len = out.len();
+        for r in outside(osc, len) {
+            let (o, b, k, k2) = (&mut out[r.clone()], &base[r.clone()], &k[r.clone()], &k2[r]);
+            for i in 0..o.len() {
+                o[i] = b[i] + 0.5 * h * (w * k[i] + w2 * k2[i]);
+            }
+        }
+        let n = osc.len();
+        let (p, v) = (osc.positions, osc.velocities);
+        let [e11, e12, e21, e22] = &f.half;
+        let [fx, fv] = &f.half_forcing;
+        let (bx, bv, gv, g2) = (&base[p..p + n], &base[v..v + n], &k[v..v + n], &k2[v..v + n]);
+        let (e11, e12, e21, e22, fx, fv) = (&e11[..n], &e12[..n], &e21[..n], &e22[..n], &fx[..n], &fv[..n]);
+        let (ox, ov) = out.split_at_mut(v);
+        let (ox, ov) = (&mut ox[p..p + n], &mut ov[..n]);
+        for i in 0..n {
+            let g = w * gv[i] + w2 * g2[i];
+            ox[i] = e11[i] * bx[i] + e12[i] * bv[i] + fx[i] * g;
+            ov[i] = e21[i] * bx[i] + e22[i] * bv[i] + fv[i] * g;
+        }
+    }
+
+    /// Advances `y` by one step `h`; `at_start` as in [`Rk4::step`].
+    pub fn step<S: SplitOdeSystem>(
+        &mut self,
+        system: &S,
+        y: &mut [f64],
+        h: f64,
+        ws: &mut S::Workspace,
+        mut at_start: impl FnMut(&S::Workspace),
+    ) {
+        let osc = system.oscillators();
+        if self.functions[self.latest].step != h {
+            if self.functions[1 - self.latest].step != h {
+                self.functions[1 - self.latest].set(osc, h);
+            }
+            self.latest = 1 - self.latest;
+        }
+        let f = &self.functions[self.latest];
+        system.nonlinear_rhs(y, &mut self.k1, ws);
+        at_start(ws);
+        Self::half_stage(f, osc, h, &mut self.a, y, &self.k1, 1.0, &self.k1, 0.0);
+        system.nonlinear_rhs(&self.a, &mut self.ka, ws);
+        Self::half_stage(f, osc, h, &mut self.stage, y, &self.ka, 1.0, &self.ka, 0.0);
+        system.nonlinear_rhs(&self.stage, &mut self.kb, ws);
+        // c = e^{Lh/2} a + (h/2) φ1(Lh/2) (2 N(b) − N(y))
+        Self::half_stage(f, osc, h, &mut self.stage, &self.a, &self.kb, 2.0, &self.k1, -1.0);
+        system.nonlinear_rhs(&self.stage, &mut self.kc, ws);
+        let len = y.len();
+        let (k1, ka, kb, kc) = (&self.k1[..len], &self.ka[..len], &self.kb[..len], &self.kc[..len]);
+        for r in outside(osc, len) {
+            for i in r {
+                y[i] += h * ((k1[i] + kc[i]) / 6.0 + (ka[i] + kb[i]) / 3.0);
+            }
+        }
+        let n = osc.len();
+        let (p, v) = (osc.positions, osc.velocities);
+        let [e11, e12, e21, e22] = &f.full;
+        let [[f1x, f1v], [f2x, f2v], [f3x, f3v]] = &f.forcing;
+        let (g1, ga, gb, gc) = (&k1[v..v + n], &ka[v..v + n], &kb[v..v + n], &kc[v..v + n]);
+        let (yx, yv) = y.split_at_mut(v);
+        let (yx, yv) = (&mut yx[p..p + n], &mut yv[..n]);
+        for i in 0..n {
+            let (x, u) = (yx[i], yv[i]);
+            let gab = ga[i] + gb[i];
+            yx[i] = e11[i] * x + e12[i] * u + f1x[i] * g1[i] + f2x[i] * gab + f3x[i] * gc[i];
+            yv[i] = e21[i] * x + e22[i] * u + f1v[i] * g1[i] + f2v[i] * gab + f3v[i] * gc[i];
+        }
+        self.evaluations += 4;
+    }
+}
+
+/// Either integrator, chosen by `solver.method`.
+#[derive(Debug, Clone)]
+pub enum Integrator {
+    /// Classical RK4.
+    Rk4(Rk4),
+    /// The exponential RK4 (ETDRK4 on the rail modes).
+    ExponentialRk4(Box<ExponentialRk4>),
+}
+
+impl Integrator {
+    /// The integrator for `method` and a system with state length `len`.
+    pub fn new(method: crate::params::IntegrationMethod, len: usize, oscillators: &Oscillators) -> Self {
+        match method {
+            crate::params::IntegrationMethod::Rk4 => Integrator::Rk4(Rk4::new(len)),
+            crate::params::IntegrationMethod::ExponentialRk4 => {
+                Integrator::ExponentialRk4(Box::new(ExponentialRk4::new(len, oscillators)))
+            }
+        }
+    }
+
+    /// One step `h`; `at_start` as in [`Rk4::step`].
+    #[inline]
+    pub fn step<S: SplitOdeSystem>(
+        &mut self,
+        system: &S,
+        y: &mut [f64],
+        h: f64,
+        ws: &mut S::Workspace,
+        at_start: impl FnMut(&S::Workspace),
+    ) {
+        match self {
+            Integrator::Rk4(i) => i.step(system, y, h, ws, at_start),
+            Integrator::ExponentialRk4(i) => i.step(system, y, h, ws, at_start),
+        }
+    }
+
+    /// Right-hand-side evaluations so far.
+    pub fn evaluations(&self) -> u64 {
+        match self {
+            Integrator::Rk4(i) => i.evaluations,
+            Integrator::ExponentialRk4(i) => i.evaluations,
         }
     }
 }

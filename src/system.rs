@@ -9,7 +9,7 @@ use crate::contact::ContactPatch;
 use crate::error::{Error, Result};
 use crate::outputs::{Outputs, WheelOutputs};
 use crate::params::{Params, VehicleModel};
-use crate::solver::OdeSystem;
+use crate::solver::{OdeSystem, Oscillators, SplitOdeSystem};
 use crate::track::modal::{ModalTrack, PatchExpansion, PatchScratch, TrackAccelerations, TrackState, TrackWorkspace};
 use crate::vehicle::{dof, HalfCar};
 use crate::wheel::{PatchTread, WheelTread};
@@ -91,6 +91,8 @@ pub struct Workspace {
     patch: Option<PatchScratch>,
     deficits: Vec<f64>,
     rail: Vec<f64>,
+    /// A state derivative for [`System::outputs`].
+    derivative: Vec<f64>,
     /// Evaluate every patch point, so that `contact[c].penetration` is exact
     /// even where no spring is in contact (set while computing outputs).
     exhaustive: bool,
@@ -132,6 +134,7 @@ pub struct System {
     /// Current inputs.
     pub inputs: Inputs,
     layout: Layout,
+    oscillators: Oscillators,
 }
 
 impl System {
@@ -159,6 +162,15 @@ impl System {
                 modes: track.modes,
                 sleepers: track.sleepers,
                 vehicle: if half_car { dof::COUNT } else { 0 },
+            },
+            oscillators: {
+                let (stiffness, damping) = track.mode_stiffness_and_damping();
+                Oscillators {
+                    positions: 0,
+                    velocities: track.modes + 2 * track.sleepers + if half_car { dof::COUNT } else { 0 },
+                    stiffness: stiffness.iter().map(|k| k / track.modal_mass).collect(),
+                    damping: damping.iter().map(|c| c / track.modal_mass).collect(),
+                }
             },
             track,
             vehicle: half_car.then(|| HalfCar::new(v)),
@@ -206,6 +218,7 @@ impl System {
             patch: self.expansion.as_ref().map(PatchExpansion::scratch),
             deficits: vec![0.0; self.patch.len()],
             rail: vec![0.0; self.patch.len()],
+            derivative: vec![0.0; self.layout.len()],
             exhaustive: false,
             contact: [WheelContact::default(); MAX_WHEELS],
         }
@@ -417,10 +430,11 @@ impl System {
 
     /// Outputs at state `y` (model.md §8); `peak` is the peak contact force so far.
     pub fn outputs(&self, t: f64, y: &[f64], ws: &mut Workspace, observation_point: f64, peak: [f64; MAX_WHEELS]) -> Outputs {
-        let mut dy = vec![0.0; y.len()];
+        let mut dy = std::mem::take(&mut ws.derivative);
         ws.exhaustive = true;
         self.rhs(y, &mut dy, ws);
         ws.exhaustive = false;
+        ws.derivative = dy;
         let lay = self.layout;
         let np = lay.positions();
         let s = y[lay.distance()];
@@ -473,13 +487,16 @@ impl System {
     }
 }
 
-impl OdeSystem for System {
-    type Workspace = Workspace;
-
-    fn rhs(&self, y: &[f64], dy: &mut [f64], ws: &mut Workspace) {
+impl System {
+    /// The right-hand side, with (`rail_bending`) or without the rail modes'
+    /// own stiffness and damping; without, the modal position rates are zero.
+    fn evaluate(&self, y: &[f64], dy: &mut [f64], ws: &mut Workspace, rail_bending: bool) {
         let lay = self.layout;
         let np = lay.positions();
         dy[..np].copy_from_slice(&y[np..2 * np]);
+        if !rail_bending {
+            dy[..lay.modes].fill(0.0);
+        }
         ws.modal_load.fill(0.0);
         for c in 0..self.wheel_count {
             self.wheel_contact(c, y, ws);
@@ -488,12 +505,13 @@ impl OdeSystem for System {
         let (acc_modal, rest) = acc.split_at_mut(lay.modes);
         let (acc_sleepers, rest) = rest.split_at_mut(lay.sleepers);
         let (acc_ballast, rest) = rest.split_at_mut(lay.sleepers);
-        self.track.accelerations(
+        self.track.accelerations_with(
             self.track_state(y, 0),
             self.track_state(y, np),
             &ws.modal_load,
             &mut ws.track,
             TrackAccelerations { modal: acc_modal, sleepers: acc_sleepers, ballast: acc_ballast },
+            rail_bending,
         );
         if let Some(car) = &self.vehicle {
             let v0 = lay.vehicle_start();
@@ -506,6 +524,29 @@ impl OdeSystem for System {
             );
         }
         dy[lay.distance()] = self.inputs.speed;
+    }
+}
+
+impl OdeSystem for System {
+    type Workspace = Workspace;
+
+    fn rhs(&self, y: &[f64], dy: &mut [f64], ws: &mut Workspace) {
+        self.evaluate(y, dy, ws, true);
+    }
+}
+
+impl SplitOdeSystem for System {
+    /// Each rail mode on its own: bending plus the pads' diagonal share,
+    /// `ω_k² = (EI (kπ/L)⁴ L/2 + k_t d_k)/(m_r L/2)`, `c_k = (2 ζ_r ω_k m_r L/2 + c_t d_k)/(m_r L/2)`
+    /// (`d_k = Σ_j Δ_jk²`). Keeping the pad damping in the exactly propagated
+    /// part damps every mode inside the propagator, which removes the
+    /// resonances of an exponential integrator at `h·ω_k ≈ 2π`.
+    fn oscillators(&self) -> &Oscillators {
+        &self.oscillators
+    }
+
+    fn nonlinear_rhs(&self, y: &[f64], dy: &mut [f64], ws: &mut Workspace) {
+        self.evaluate(y, dy, ws, false);
     }
 }
 

@@ -1,7 +1,8 @@
 //! The hot path allocates nothing (style.md, model.md §7): a counting global
 //! allocator (this test binary only) wraps the system allocator, and 1000
-//! `Rk4::step` calls — and 1000 FE Newmark steps — must make no heap
-//! allocation at all.
+//! `Rk4::step` calls, 1000 `ExponentialRk4::step` calls (including the
+//! steps that set up its step-dependent coefficients), 1000 steps of a whole
+//! `Simulation`, and 1000 FE Newmark steps must make no heap allocation at all.
 //!
 //! Only allocations made on the measuring thread while it measures are
 //! counted, so the test harness's own threads cannot disturb the count.
@@ -10,9 +11,9 @@ use std::alloc::{GlobalAlloc, Layout, System as SystemAllocator};
 use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use wheeltrack::params::{ContactModel, Params, VehicleModel};
+use wheeltrack::params::{ContactModel, IntegrationMethod, Params, VehicleModel};
 use wheeltrack::scenario::Scenario;
-use wheeltrack::solver::Rk4;
+use wheeltrack::solver::{ExponentialRk4, Rk4, SplitOdeSystem};
 use wheeltrack::system::System;
 use wheeltrack::track::FeSimulation;
 
@@ -71,29 +72,58 @@ fn allocations_in(f: impl FnOnce()) -> usize {
 }
 
 /// Builds the system in static equilibrium and counts the allocations of
-/// `steps` RK4 steps; returns (allocations, distance travelled, smallest
-/// contact force of wheel 1 seen).
-fn rk4_allocations(params: &Params, steps: usize) -> (usize, f64, f64) {
+/// `steps` steps of `params.solver.method`; returns (allocations, distance
+/// travelled, smallest contact force of wheel 1 seen).
+///
+/// Classical RK4 runs at 2e-5 s (its stable step for 45 modes is 3.1e-5 s),
+/// the exponential RK4 at the default step, alternating every 100 steps with
+/// a shorter one so that its coefficient set-up is measured too.
+fn step_allocations(params: &Params, steps: usize) -> (usize, f64, f64) {
+    let mut params = params.clone();
+    if params.solver.method == IntegrationMethod::Rk4 {
+        params.solver.step = 2e-5;
+    }
     params.validate().unwrap();
-    let system = System::new(params);
+    let system = System::new(&params);
     let mut y = system.static_equilibrium(0.0).unwrap();
     let mut ws = system.workspace();
-    let mut rk4 = Rk4::new(y.len());
     let h = params.solver.step;
     let mut peak = 0.0_f64;
     let mut least = f64::INFINITY;
-    let allocations = allocations_in(|| {
-        for _ in 0..steps {
-            rk4.step(&system, &mut y, h, &mut ws, |ws| {
-                peak = peak.max(ws.contact[0].force);
-                least = least.min(ws.contact[0].force);
+    let mut travelled = 0.0;
+    let mut record = |ws: &wheeltrack::system::Workspace| {
+        peak = peak.max(ws.contact[0].force);
+        least = least.min(ws.contact[0].force);
+    };
+    let (allocations, evaluations) = match params.solver.method {
+        IntegrationMethod::Rk4 => {
+            let mut rk4 = Rk4::new(y.len());
+            let allocations = allocations_in(|| {
+                for _ in 0..steps {
+                    rk4.step(&system, &mut y, h, &mut ws, &mut record);
+                    travelled += h;
+                }
             });
+            (allocations, rk4.evaluations)
         }
-    });
+        IntegrationMethod::ExponentialRk4 => {
+            let mut etd = ExponentialRk4::new(y.len(), system.oscillators());
+            let allocations = allocations_in(|| {
+                for i in 0..steps {
+                    let step = if i % 100 == 99 { 0.37 * h } else { h };
+                    etd.step(&system, &mut y, step, &mut ws, &mut record);
+                    travelled += step;
+                }
+            });
+            (allocations, etd.evaluations)
+        }
+    };
     assert!(y.iter().all(|v| v.is_finite()));
     assert!(peak > 0.0, "the wheel carries load");
-    assert_eq!(rk4.evaluations, 4 * steps as u64);
-    (allocations, y[system.layout().distance()], least)
+    assert_eq!(evaluations, 4 * steps as u64);
+    let distance = y[system.layout().distance()];
+    assert!((distance - travelled * params.speed.0).abs() < 1e-9, "distance {distance} m");
+    (allocations, distance, least)
 }
 
 /// The counter works: a `Vec` allocation is seen.
@@ -106,46 +136,83 @@ fn counter_sees_allocations() {
     assert_eq!(n, 1);
 }
 
-/// The default scenario (half car, Winkler bedding of 81 springs, three
-/// 3 mm flats on the front wheel, 120 km/h) with the front wheel turned so
-/// that its 3 mm new flat (at 90°) reaches the rail 0.2 m after the start:
-/// the 1000 RK4 steps (0.33 m) cover the impact and the loss of contact.
-fn half_car_meeting_a_flat() -> Params {
+/// The default scenario (half car, Winkler bedding, three 3 mm flats on the
+/// front wheel, 120 km/h) with the front wheel turned so that its 3 mm new
+/// flat (at 90°) reaches the rail 0.2 m after the start: 1000 RK4 steps of
+/// 2e-5 s (0.67 m) cover the impact and the loss of contact.
+fn half_car_meeting_a_flat(method: IntegrationMethod) -> Params {
     let mut params = Scenario::default_scenario().params;
     params.vehicle.initial_angle[0] = std::f64::consts::FRAC_PI_2 - 0.2 / params.vehicle.wheel_radius;
+    params.solver.method = method;
     params
+}
+
+fn half_car_with_flats_does_not_allocate(method: IntegrationMethod) {
+    let params = half_car_meeting_a_flat(method);
+    assert_eq!(params.vehicle.model, VehicleModel::HalfCar);
+    assert_eq!(params.contact.model, ContactModel::Winkler);
+    assert_eq!(params.wheels[0].flats.len(), 3);
+    let (allocations, distance, least) = step_allocations(&params, 1000);
+    assert!(distance > 0.5, "the wheel travels past the flat: {distance} m");
+    assert_eq!(least, 0.0, "the flat makes the wheel lose contact within the measured steps");
+    assert_eq!(allocations, 0, "1000 {method:?} steps of the half car allocated {allocations} times");
 }
 
 /// Half car with Winkler contact and three flats: 1000 RK4 steps through a
 /// flat impact, no allocation.
 #[test]
 fn rk4_step_of_half_car_with_flats_does_not_allocate() {
-    let params = half_car_meeting_a_flat();
-    assert_eq!(params.vehicle.model, VehicleModel::HalfCar);
-    assert_eq!(params.contact.model, ContactModel::Winkler);
-    assert_eq!(params.wheels[0].flats.len(), 3);
-    let (allocations, distance, least) = rk4_allocations(&params, 1000);
-    assert!((distance - 1000.0 * params.solver.step * params.speed.0).abs() < 1e-9);
-    assert_eq!(least, 0.0, "the flat makes the wheel lose contact within the measured steps");
-    assert_eq!(allocations, 0, "1000 RK4 steps of the half car allocated {allocations} times");
+    half_car_with_flats_does_not_allocate(IntegrationMethod::Rk4);
+}
+
+/// The same through the exponential RK4 (default step 1e-4 s, 3.3 m).
+#[test]
+fn exponential_rk4_step_of_half_car_with_flats_does_not_allocate() {
+    half_car_with_flats_does_not_allocate(IntegrationMethod::ExponentialRk4);
 }
 
 /// Hertz contact, same vehicle and flats: no allocation either.
 #[test]
-fn rk4_step_with_hertz_contact_does_not_allocate() {
-    let mut params = half_car_meeting_a_flat();
-    params.contact.model = ContactModel::Hertz;
-    let (allocations, _, _) = rk4_allocations(&params, 1000);
-    assert_eq!(allocations, 0, "1000 RK4 steps with Hertz contact allocated {allocations} times");
+fn rk4_and_exponential_rk4_steps_with_hertz_contact_do_not_allocate() {
+    for method in [IntegrationMethod::Rk4, IntegrationMethod::ExponentialRk4] {
+        let mut params = half_car_meeting_a_flat(method);
+        params.contact.model = ContactModel::Hertz;
+        let (allocations, _, _) = step_allocations(&params, 1000);
+        assert_eq!(allocations, 0, "1000 {method:?} steps with Hertz contact allocated {allocations} times");
+    }
 }
 
-/// The moving force: 1000 RK4 steps, no allocation.
+/// The moving force: 1000 steps of either method, no allocation.
 #[test]
-fn rk4_step_of_moving_force_does_not_allocate() {
-    let mut params = Params::moving_force();
-    params.vehicle.initial_position = Some(1.0);
-    let (allocations, _, _) = rk4_allocations(&params, 1000);
-    assert_eq!(allocations, 0, "1000 RK4 steps of the moving force allocated {allocations} times");
+fn rk4_and_exponential_rk4_steps_of_moving_force_do_not_allocate() {
+    for method in [IntegrationMethod::Rk4, IntegrationMethod::ExponentialRk4] {
+        let mut params = Params::moving_force();
+        params.vehicle.initial_position = Some(1.0);
+        params.solver.method = method;
+        let (allocations, _, _) = step_allocations(&params, 1000);
+        assert_eq!(allocations, 0, "1000 {method:?} steps of the moving force allocated {allocations} times");
+    }
+}
+
+/// A whole `Simulation` (default parameters: exponential RK4, Winkler):
+/// after the first call, 1000 `step_to` calls of one step each — each also
+/// refreshing the outputs — allocate nothing.
+#[test]
+fn simulation_steps_do_not_allocate() {
+    use wheeltrack::{Driver, Simulation};
+    let params = half_car_meeting_a_flat(IntegrationMethod::ExponentialRk4);
+    let h = params.solver.step;
+    let mut sim = Simulation::new(params).unwrap();
+    sim.step_to(h).unwrap();
+    let mut failed = 0;
+    let allocations = allocations_in(|| {
+        for k in 2..=1001 {
+            failed += usize::from(sim.step_to(k as f64 * h).is_err());
+        }
+    });
+    assert_eq!(failed, 0);
+    assert!(sim.outputs().wheels[0].peak_contact_force > 2.0 * sim.system().static_wheel_load(), "the flat hits");
+    assert_eq!(allocations, 0, "1000 Simulation steps allocated {allocations} times");
 }
 
 /// The FE reference rail: 1000 Newmark steps (the matrix was factored once,

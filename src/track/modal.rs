@@ -30,6 +30,8 @@ pub struct ModalTrack {
     pub modal_damping: Vec<f64>,
     /// `Δ_jk = sin(jkπ/(m+1))`, row-major `m × n` (eq. 7).
     pub delta: Vec<f64>,
+    /// `d_k = Σ_j Δ_jk²`.
+    railpad_diagonal: Vec<f64>,
     layers: SupportLayers,
 }
 
@@ -104,7 +106,10 @@ impl ModalTrack {
                     (jk as f64 * std::f64::consts::PI / (m as f64 + 1.0)).sin();
             }
         }
+        let railpad_diagonal =
+            (0..n).map(|k| (0..m).map(|j| delta[j * n + k] * delta[j * n + k]).sum()).collect();
         ModalTrack {
+            railpad_diagonal,
             modes: n,
             sleepers: m,
             length,
@@ -187,6 +192,41 @@ impl ModalTrack {
         ws: &mut TrackWorkspace,
         acc: TrackAccelerations<'_>,
     ) {
+        self.accelerations_with(pos, vel, modal_load, ws, acc, true);
+    }
+
+    /// `d_k = Σ_j Δ_jk²`: the diagonal of `ΔᵀΔ`, so that mode `k` alone on
+    /// the pads feels the stiffness `k_t d_k` and damping `c_t d_k`.
+    pub fn railpad_diagonal(&self) -> &[f64] {
+        &self.railpad_diagonal
+    }
+
+    /// Stiffness and damping of each rail mode on its own, N/m and N·s/m:
+    /// bending `EI(kπ/L)⁴L/2` plus the pads' diagonal `k_t d_k`, and the
+    /// modal damping plus `c_t d_k` ([`Self::railpad_diagonal`]).
+    pub fn mode_stiffness_and_damping(&self) -> (Vec<f64>, Vec<f64>) {
+        let l = &self.layers;
+        let d = self.railpad_diagonal.as_slice();
+        (
+            self.modal_stiffness.iter().zip(d).map(|(k, d)| k + l.railpad_stiffness * d).collect(),
+            self.modal_damping.iter().zip(d).map(|(c, d)| c + l.railpad_damping * d).collect(),
+        )
+    }
+
+    /// [`Self::accelerations`], leaving out each mode's own stiffness and
+    /// damping ([`Self::mode_stiffness_and_damping`]: bending, modal damping
+    /// and the pads' diagonal) when `rail_bending` is false: the part an
+    /// exponential integrator propagates exactly. Only the pads' coupling
+    /// between modes and to the sleepers stays.
+    pub fn accelerations_with(
+        &self,
+        pos: TrackState<'_>,
+        vel: TrackState<'_>,
+        modal_load: &[f64],
+        ws: &mut TrackWorkspace,
+        acc: TrackAccelerations<'_>,
+        rail_bending: bool,
+    ) {
         let n = self.modes;
         let m = self.sleepers;
         let l = &self.layers;
@@ -196,8 +236,15 @@ impl ModalTrack {
             *f = l.railpad_stiffness * (z - pos.sleepers[j]) + l.railpad_damping * (v - vel.sleepers[j]);
         }
         // q̈ = (load − K q − C q̇ − Δᵀ F_pad) / (m_r L/2)
-        for (k, a) in acc.modal.iter_mut().enumerate() {
-            *a = modal_load[k] - self.modal_stiffness[k] * pos.modal[k] - self.modal_damping[k] * vel.modal[k];
+        if rail_bending {
+            for (k, a) in acc.modal.iter_mut().enumerate() {
+                *a = modal_load[k] - self.modal_stiffness[k] * pos.modal[k] - self.modal_damping[k] * vel.modal[k];
+            }
+        } else {
+            let (kt, ct) = (l.railpad_stiffness, l.railpad_damping);
+            for (k, a) in acc.modal.iter_mut().enumerate() {
+                *a = modal_load[k] + self.railpad_diagonal[k] * (kt * pos.modal[k] + ct * vel.modal[k]);
+            }
         }
         for j in 0..m {
             let f = ws.railpad_force[j];
