@@ -29,6 +29,9 @@ pub struct Simulation {
     time: f64,
     peak: [f64; MAX_WHEELS],
     integrator: Integrator,
+    /// The inputs for which the integrator's first stage holds the
+    /// right-hand side at the current state (set with the outputs).
+    primed_inputs: Option<crate::system::Inputs>,
     ws: Workspace,
     outputs: Outputs,
 }
@@ -62,6 +65,7 @@ impl Simulation {
         let outputs = system.outputs(0.0, &state, &mut ws, params.observation_point, [0.0; MAX_WHEELS]);
         let mut sim = Simulation {
             integrator: Integrator::new(params.solver.method, state.len(), system.oscillators()),
+            primed_inputs: None,
             params,
             system,
             state,
@@ -86,6 +90,14 @@ impl Simulation {
     /// default expansion, or the direct reference evaluation.
     pub fn set_patch_evaluation(&mut self, evaluation: crate::system::PatchEvaluation) {
         self.system.set_patch_evaluation(evaluation);
+        self.refresh_outputs();
+    }
+
+    /// Chooses how the rail pad coupling is evaluated: the default folded
+    /// sine transform, or the dense reference `Δ`.
+    pub fn set_pad_coupling(&mut self, coupling: crate::track::modal::PadCoupling) {
+        self.system.track.pad_coupling = coupling;
+        self.refresh_outputs();
     }
 
     /// The coupled system.
@@ -172,6 +184,10 @@ impl Simulation {
             return Ok(());
         }
         let (n, h) = self.partition(dt);
+        // The first stage evaluated with the outputs is valid only for the
+        // inputs it was evaluated with.
+        let primed = self.primed_inputs.take() == Some(self.system.inputs);
+        self.integrator.prime(primed);
         let start = self.time;
         let distance = self.system.layout().distance();
         for i in 0..n {
@@ -237,12 +253,20 @@ impl Simulation {
         Ok(())
     }
 
-    fn current_outputs(&mut self) -> Outputs {
-        self.system.outputs(self.time, &self.state, &mut self.ws, self.params.observation_point, self.peak)
-    }
-
+    /// Recomputes the outputs; the right-hand side this evaluates at the
+    /// current state becomes the first stage of the next step.
     fn refresh_outputs(&mut self) {
-        self.outputs = self.current_outputs();
+        let full = self.integrator.first_stage_is_full();
+        self.outputs = self.system.outputs_and_derivative(
+            self.time,
+            &self.state,
+            &mut self.ws,
+            self.params.observation_point,
+            self.peak,
+            self.integrator.first_stage_mut(),
+            full,
+        );
+        self.primed_inputs = Some(self.system.inputs);
     }
 
     fn bedding_error(&self, wheel: usize, t: f64) -> Error {

@@ -69,6 +69,8 @@ pub struct Rk4 {
     stage: Vec<f64>,
     /// Right-hand-side evaluations so far.
     pub evaluations: u64,
+    /// The first stage already holds `f(y)` of the state the next step starts from.
+    primed: bool,
 }
 
 impl Rk4 {
@@ -81,12 +83,14 @@ impl Rk4 {
             k4: vec![0.0; len],
             stage: vec![0.0; len],
             evaluations: 0,
+            primed: false,
         }
     }
 
     /// Advances `y` by one step `h`. `at_start` sees the workspace right
     /// after the first stage, i.e. the right-hand side evaluated at the
-    /// accepted state `y_n`.
+    /// accepted state `y_n` (or, when primed, the workspace as the caller
+    /// left it after evaluating `f(y_n)` itself).
     pub fn step<S: OdeSystem>(
         &mut self,
         system: &S,
@@ -95,7 +99,10 @@ impl Rk4 {
         ws: &mut S::Workspace,
         mut at_start: impl FnMut(&S::Workspace),
     ) {
-        system.rhs(y, &mut self.k1, ws);
+        if !std::mem::take(&mut self.primed) {
+            system.rhs(y, &mut self.k1, ws);
+            self.evaluations += 1;
+        }
         at_start(ws);
         axpy_into(&mut self.stage, y, &self.k1, 0.5 * h);
         system.rhs(&self.stage, &mut self.k2, ws);
@@ -109,7 +116,7 @@ impl Rk4 {
         for i in 0..n {
             y[i] += w * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
         }
-        self.evaluations += 4;
+        self.evaluations += 3;
     }
 }
 
@@ -282,6 +289,8 @@ pub struct ExponentialRk4 {
     latest: usize,
     /// Right-hand-side evaluations so far.
     pub evaluations: u64,
+    /// The first stage already holds `N(y)` of the state the next step starts from.
+    primed: bool,
 }
 
 /// The index ranges of a state outside the oscillators.
@@ -305,6 +314,7 @@ impl ExponentialRk4 {
             functions: [Propagators::new(oscillators.len()), Propagators::new(oscillators.len())],
             latest: 0,
             evaluations: 0,
+            primed: false,
         }
     }
 
@@ -361,7 +371,10 @@ impl ExponentialRk4 {
             self.latest = 1 - self.latest;
         }
         let f = &self.functions[self.latest];
-        system.nonlinear_rhs(y, &mut self.k1, ws);
+        if !std::mem::take(&mut self.primed) {
+            system.nonlinear_rhs(y, &mut self.k1, ws);
+            self.evaluations += 1;
+        }
         at_start(ws);
         Self::half_stage(f, osc, h, &mut self.a, y, &self.k1, 1.0, &self.k1, 0.0);
         system.nonlinear_rhs(&self.a, &mut self.ka, ws);
@@ -390,7 +403,7 @@ impl ExponentialRk4 {
             yx[i] = e11[i] * x + e12[i] * u + f1x[i] * g1[i] + f2x[i] * gab + f3x[i] * gc[i];
             yv[i] = e21[i] * x + e22[i] * u + f1v[i] * g1[i] + f2v[i] * gab + f3v[i] * gc[i];
         }
-        self.evaluations += 4;
+        self.evaluations += 3;
     }
 }
 
@@ -427,6 +440,32 @@ impl Integrator {
         match self {
             Integrator::Rk4(i) => i.step(system, y, h, ws, at_start),
             Integrator::ExponentialRk4(i) => i.step(system, y, h, ws, at_start),
+        }
+    }
+
+    /// Whether the first stage is the full `f(y)` (RK4) or the exponential
+    /// method's `N(y)`.
+    pub fn first_stage_is_full(&self) -> bool {
+        matches!(self, Integrator::Rk4(_))
+    }
+
+    /// The first-stage buffer, for a caller that evaluates the right-hand
+    /// side at the current state anyway (outputs) and then calls
+    /// [`Self::prime`]: the next step starts from it instead of evaluating
+    /// it again.
+    pub fn first_stage_mut(&mut self) -> &mut [f64] {
+        match self {
+            Integrator::Rk4(i) => &mut i.k1,
+            Integrator::ExponentialRk4(i) => &mut i.k1,
+        }
+    }
+
+    /// Declares the first-stage buffer valid (`true`) for the state the next
+    /// step starts from, or stale (`false`).
+    pub fn prime(&mut self, valid: bool) {
+        match self {
+            Integrator::Rk4(i) => i.primed = valid,
+            Integrator::ExponentialRk4(i) => i.primed = valid,
         }
     }
 

@@ -122,6 +122,8 @@ pub struct System {
     expansion: Option<PatchExpansion>,
     /// Patch offsets divided by the half-length, for the expansion.
     patch_normalised: Vec<f64>,
+    /// Their powers `u_i^p`, row `p` ([`PatchExpansion::powers`]).
+    patch_powers: Vec<f64>,
     patch_treads: [PatchTread; MAX_WHEELS],
     evaluation: PatchEvaluation,
     treads: [WheelTread; MAX_WHEELS],
@@ -155,6 +157,7 @@ impl System {
             ],
             evaluation: if expansion.is_some() { PatchEvaluation::Expanded } else { PatchEvaluation::Direct },
             patch_normalised: expansion.as_ref().map(|e| e.normalised(&patch.offsets)).unwrap_or_default(),
+            patch_powers: expansion.as_ref().map(|e| e.powers(&e.normalised(&patch.offsets))).unwrap_or_default(),
             expansion,
             treads,
             patch,
@@ -317,7 +320,8 @@ impl System {
                         record(i, delta, f);
                         ws.rail[i] = f; // the rail values are used up: keep the forces there
                     }
-                    PatchExpansion::add_forces(scratch, &self.patch_normalised[range.clone()], &mut ws.rail[range]);
+                    let stride = self.patch_normalised.len();
+                    PatchExpansion::add_force_moments(scratch, &self.patch_powers, stride, range.clone(), &ws.rail[range]);
                 }
                 expansion.add_modal_load(scratch, &mut ws.modal_load);
             }
@@ -431,10 +435,28 @@ impl System {
     /// Outputs at state `y` (model.md §8); `peak` is the peak contact force so far.
     pub fn outputs(&self, t: f64, y: &[f64], ws: &mut Workspace, observation_point: f64, peak: [f64; MAX_WHEELS]) -> Outputs {
         let mut dy = std::mem::take(&mut ws.derivative);
-        ws.exhaustive = true;
-        self.rhs(y, &mut dy, ws);
-        ws.exhaustive = false;
+        let out = self.outputs_and_derivative(t, y, ws, observation_point, peak, &mut dy, true);
         ws.derivative = dy;
+        out
+    }
+
+    /// [`Self::outputs`], also writing the right-hand side at `y` into `dy`:
+    /// `f(y)` with `rail_bending`, else the exponential method's `N(y)`, so
+    /// that an integrator can start its next step from it.
+    #[allow(clippy::too_many_arguments)]
+    pub fn outputs_and_derivative(
+        &self,
+        t: f64,
+        y: &[f64],
+        ws: &mut Workspace,
+        observation_point: f64,
+        peak: [f64; MAX_WHEELS],
+        dy: &mut [f64],
+        rail_bending: bool,
+    ) -> Outputs {
+        ws.exhaustive = true;
+        self.evaluate(y, dy, ws, rail_bending);
+        ws.exhaustive = false;
         let lay = self.layout;
         let np = lay.positions();
         let s = y[lay.distance()];

@@ -1,6 +1,8 @@
-//! The fast patch evaluation (Taylor expansion of the rail under the bedding,
-//! only candidate springs evaluated) against the straightforward one (mode
-//! shapes at every spring): the same physics, so the same outputs.
+//! The fast paths against the straightforward ones: the patch evaluation
+//! (Taylor expansion of the rail under the bedding, only candidate springs
+//! evaluated) against mode shapes at every spring, and the rail pad coupling
+//! folded onto the sleeper harmonics against the dense `Δ`: the same
+//! physics, so the same outputs.
 
 use wheeltrack::scenario::Scenario;
 use wheeltrack::system::PatchEvaluation;
@@ -54,6 +56,72 @@ fn hertz_contact_is_evaluated_the_same_either_way() {
     for (f, d) in fast.iter().zip(&direct) {
         for (a, b) in f.iter().zip(d) {
             assert!((a - b).abs() <= 1e-12 * b.abs().max(1e-6), "{a} vs {b}");
+        }
+    }
+}
+
+/// The rail pad coupling folded onto the sleeper harmonics (`Δ_jk = σ_k
+/// S_{j r_k}`, then the m × m DST-I matrix) against the dense `Δ`: the
+/// right-hand side at a busy state agrees to 1e-12 of each block's scale,
+/// for several track sizes, including mode counts that are not a multiple
+/// of m + 1 and a multiple of 2(m + 1).
+#[test]
+fn folded_pad_coupling_matches_the_dense_delta() {
+    use wheeltrack::solver::OdeSystem;
+    use wheeltrack::system::System;
+    use wheeltrack::track::modal::PadCoupling;
+    for (sleepers, modes) in [(14, 45), (14, 60), (14, 7), (29, 90), (5, 37), (119, 360), (1, 3)] {
+        let mut p = Params::default();
+        p.track.sleepers = sleepers;
+        p.track.modes = modes;
+        let mut system = System::new(&p);
+        let lay = system.layout();
+        // A deterministic, irregular state: every mode, sleeper and ballast
+        // block displaced and moving.
+        let y: Vec<f64> = (0..lay.len())
+            .map(|i| 1e-4 * ((i as f64 * 0.7311).sin() + 0.3 * (i as f64 * 2.131).cos()))
+            .collect();
+        let mut ws = system.workspace();
+        let mut folded = vec![0.0; lay.len()];
+        let mut dense = vec![0.0; lay.len()];
+        system.track.pad_coupling = PadCoupling::Folded;
+        system.rhs(&y, &mut folded, &mut ws);
+        system.track.pad_coupling = PadCoupling::Dense;
+        system.rhs(&y, &mut dense, &mut ws);
+        let np = lay.positions();
+        let blocks = [("modes", np, np + lay.modes), ("sleepers", np + lay.sleeper_start(), np + lay.ballast_start()), ("ballast", np + lay.ballast_start(), np + lay.vehicle_start())];
+        for (name, lo, hi) in blocks {
+            let scale = dense[lo..hi].iter().fold(0.0f64, |m, a| m.max(a.abs()));
+            assert!(scale > 0.0);
+            let worst = folded[lo..hi].iter().zip(&dense[lo..hi]).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+            assert!(worst <= 1e-12 * scale, "m = {sleepers}, n = {modes}, {name}: {worst:e} of {scale:e}");
+        }
+    }
+}
+
+/// The default scenario with the folded pad coupling against the dense one:
+/// outputs within 1e-9 of each column's peak.
+#[test]
+fn default_scenario_outputs_match_with_the_dense_pad_coupling() {
+    use wheeltrack::track::modal::PadCoupling;
+    let sc = Scenario::default_scenario();
+    let run = |coupling: PadCoupling| {
+        let mut sim = Simulation::new(sc.params.clone()).unwrap();
+        sim.set_pad_coupling(coupling);
+        let n = (sc.duration / 1e-3).round() as usize;
+        (1..=n)
+            .map(|k| {
+                sim.step_to(k as f64 * 1e-3).unwrap();
+                let o = sim.outputs();
+                output_variables().map(|v| (v.read)(&o)).collect::<Vec<f64>>()
+            })
+            .collect::<Vec<_>>()
+    };
+    let (folded, dense) = (run(PadCoupling::Folded), run(PadCoupling::Dense));
+    for col in 0..folded[0].len() {
+        let scale = dense.iter().fold(0.0f64, |m, r| m.max(r[col].abs())).max(1e-30);
+        for (a, b) in folded.iter().zip(&dense) {
+            assert!((a[col] - b[col]).abs() <= 1e-9 * scale, "column {col}: {} vs {}", a[col], b[col]);
         }
     }
 }

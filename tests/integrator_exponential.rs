@@ -257,3 +257,41 @@ fn step_above_the_bound_is_rejected_naming_solver_step_and_the_method() {
     assert_eq!(parsed.method, IntegrationMethod::ExponentialRk4);
     assert!(toml::from_str::<SolverParams>("method = \"euler\"").is_err());
 }
+
+/// `Simulation` starts each step from the right-hand side it evaluated for
+/// the outputs at the same state (one evaluation saved per step): the state
+/// equals that of the bare integrator to rounding, with 3 evaluations per
+/// step, and a change of input between steps is honoured (no stale stage).
+#[test]
+fn simulation_reuses_the_output_evaluation_without_changing_the_result() {
+    let mut params = Scenario::default_scenario().params;
+    params.vehicle.initial_angle[0] = std::f64::consts::FRAC_PI_2 - 0.2 / params.vehicle.wheel_radius;
+    let h = params.solver.step;
+    let steps = 150; // 0.5 m: through the 3 mm flat impact
+    let mut sim = Simulation::new(params.clone()).unwrap();
+    let system = System::new(&params);
+    let mut y = system.static_equilibrium(0.0).unwrap();
+    let mut ws = system.workspace();
+    let mut etd = ExponentialRk4::new(y.len(), system.oscillators());
+    for k in 1..=steps {
+        if k == 100 {
+            // A new speed input: both runs must use it from this step on.
+            sim.set_speed(30.0).unwrap();
+        }
+        sim.step_to(k as f64 * h).unwrap();
+        let mut sys = system.clone();
+        if k >= 100 {
+            sys.inputs.speed = 30.0;
+        }
+        etd.step(&sys, &mut y, h, &mut ws, |_| {});
+    }
+    let scale = y.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let worst = sim.state().iter().zip(&y).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+    eprintln!("largest state difference {worst:.3e} of {scale:.3e}; evaluations {} for {steps} steps", sim.rhs_evaluations());
+    assert!(worst <= 1e-9 * scale, "state differs by {worst:e} (scale {scale:e})");
+    assert!(sim.outputs().wheels[0].peak_contact_force > 3.0 * params.vehicle.static_wheel_load(), "the flat hits");
+    // Primed steps: 3 evaluations; the first step (whose outputs
+    // `Simulation::new` computed before the integrator existed) and the step
+    // after the speed change: 4.
+    assert_eq!(sim.rhs_evaluations(), 3 * steps as u64 + 2);
+}

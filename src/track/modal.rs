@@ -32,6 +32,10 @@ pub struct ModalTrack {
     pub delta: Vec<f64>,
     /// `d_k = Σ_j Δ_jk²`.
     railpad_diagonal: Vec<f64>,
+    /// `S_jr = sin((j+1)(r+1)π/(m+1))`, row-major `m × m` (symmetric).
+    sine: Vec<f64>,
+    /// The evaluation used by [`Self::accelerations`].
+    pub pad_coupling: PadCoupling,
     layers: SupportLayers,
 }
 
@@ -77,6 +81,19 @@ pub struct TrackAccelerations<'a> {
 pub struct TrackWorkspace {
     /// Rail pad force at each sleeper, N (compression positive).
     pub railpad_force: Vec<f64>,
+    /// Folded modal pad input `W_r`, then the folded pad load `(S F)_r`.
+    folded: Vec<f64>,
+}
+
+/// How the pad coupling `Δq` and `ΔᵀF` is evaluated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PadCoupling {
+    /// The dense `m × n` matrix `Δ`: the straightforward reference.
+    Dense,
+    /// The modes folded onto the `m` sine harmonics of the sleepers
+    /// (`Δ_jk = σ_k S_{j r_k}`, see [`ModalTrack`]), then the `m × m` DST-I
+    /// matrix `S`: `O(n + m²)` instead of `O(n m)`. The default.
+    Folded,
 }
 
 impl ModalTrack {
@@ -108,8 +125,21 @@ impl ModalTrack {
         }
         let railpad_diagonal =
             (0..n).map(|k| (0..m).map(|j| delta[j * n + k] * delta[j * n + k]).sum()).collect();
+        // sin(jkπ/(m+1)) has period 2(m+1) in k and is odd about k = m+1:
+        // mode k aliases to harmonic r = k mod 2(m+1) (sign +) or
+        // 2(m+1) − (k mod 2(m+1)) (sign −), and vanishes at r = 0, m+1.
+        let period = 2 * (m + 1);
+        let mut sine = vec![0.0; m * m];
+        for j in 1..=m {
+            for r in 1..=m {
+                let jr = (j * r) % period;
+                sine[(j - 1) * m + (r - 1)] = (jr as f64 * std::f64::consts::PI / (m as f64 + 1.0)).sin();
+            }
+        }
         ModalTrack {
             railpad_diagonal,
+            sine,
+            pad_coupling: PadCoupling::Folded,
             modes: n,
             sleepers: m,
             length,
@@ -135,7 +165,7 @@ impl ModalTrack {
 
     /// A workspace sized for this track.
     pub fn workspace(&self) -> TrackWorkspace {
-        TrackWorkspace { railpad_force: vec![0.0; self.sleepers] }
+        TrackWorkspace { railpad_force: vec![0.0; self.sleepers], folded: vec![0.0; self.sleepers] }
     }
 
     /// Natural circular frequencies of the unsupported pinned rail,
@@ -159,14 +189,11 @@ impl ModalTrack {
         shapes.iter().zip(modal).map(|(a, b)| a * b).sum()
     }
 
-    /// Rail displacement at `x` (allocates nothing; evaluates the sines directly).
+    /// Rail displacement at `x` (allocates nothing; the sines by the angle-addition recurrence).
     pub fn displacement_at(&self, modal: &[f64], x: f64) -> f64 {
-        let theta = std::f64::consts::PI * x / self.length;
-        modal
-            .iter()
-            .enumerate()
-            .map(|(k, q)| ((k as f64 + 1.0) * theta).sin() * q)
-            .sum()
+        let mut z = 0.0;
+        for_each_mode(x, self.length, self.modes.min(modal.len()), |k, s, _| z += s * modal[k]);
+        z
     }
 
     /// Rail displacement over sleeper `j` (0-based): `(Δ q)_j`.
@@ -230,10 +257,39 @@ impl ModalTrack {
         let n = self.modes;
         let m = self.sleepers;
         let l = &self.layers;
-        for (j, f) in ws.railpad_force.iter_mut().enumerate() {
-            let row = &self.delta[j * n..(j + 1) * n];
-            let (z, v) = dot2(row, pos.modal, vel.modal);
-            *f = l.railpad_stiffness * (z - pos.sleepers[j]) + l.railpad_damping * (v - vel.sleepers[j]);
+        let (kt, ct) = (l.railpad_stiffness, l.railpad_damping);
+        match self.pad_coupling {
+            PadCoupling::Dense => {
+                for (j, f) in ws.railpad_force.iter_mut().enumerate() {
+                    let row = &self.delta[j * n..(j + 1) * n];
+                    let (z, v) = dot2(row, pos.modal, vel.modal);
+                    *f = kt * (z - pos.sleepers[j]) + ct * (v - vel.sleepers[j]);
+                }
+            }
+            PadCoupling::Folded => {
+                // F = k_t (Δq − Z_s) + c_t (Δq̇ − Ż_s) = S W − k_t Z_s − c_t Ż_s,
+                // W_r = Σ_{k: r_k = r} σ_k (k_t q_k + c_t q̇_k): modes in blocks of
+                // m+1, forward (+) in even blocks, backward (−) in odd ones.
+                let w = &mut ws.folded[..m];
+                w.fill(0.0);
+                for (b, start) in (0..n).step_by(m + 1).enumerate() {
+                    let len = m.min(n - start);
+                    let (q, v) = (&pos.modal[start..start + len], &vel.modal[start..start + len]);
+                    if b % 2 == 0 {
+                        for ((wr, &qk), &vk) in w.iter_mut().zip(q).zip(v) {
+                            *wr += kt * qk + ct * vk;
+                        }
+                    } else {
+                        for ((wr, &qk), &vk) in w.iter_mut().rev().zip(q).zip(v) {
+                            *wr -= kt * qk + ct * vk;
+                        }
+                    }
+                }
+                let (zs, vs) = (&pos.sleepers[..m], &vel.sleepers[..m]);
+                for (j, f) in ws.railpad_force[..m].iter_mut().enumerate() {
+                    *f = dot(&self.sine[j * m..(j + 1) * m], w) - kt * zs[j] - ct * vs[j];
+                }
+            }
         }
         // q̈ = (load − K q − C q̇ − Δᵀ F_pad) / (m_r L/2)
         if rail_bending {
@@ -246,38 +302,60 @@ impl ModalTrack {
                 *a = modal_load[k] + self.railpad_diagonal[k] * (kt * pos.modal[k] + ct * vel.modal[k]);
             }
         }
-        for j in 0..m {
-            let f = ws.railpad_force[j];
-            let row = &self.delta[j * n..(j + 1) * n];
-            for (a, d) in acc.modal.iter_mut().zip(row) {
-                *a -= d * f;
+        match self.pad_coupling {
+            PadCoupling::Dense => {
+                for j in 0..m {
+                    let f = ws.railpad_force[j];
+                    let row = &self.delta[j * n..(j + 1) * n];
+                    for (a, d) in acc.modal.iter_mut().zip(row) {
+                        *a -= d * f;
+                    }
+                }
+            }
+            PadCoupling::Folded => {
+                // (Δᵀ F)_k = σ_k (S F)_{r_k}, S symmetric.
+                let g = &mut ws.folded[..m];
+                for (r, gr) in g.iter_mut().enumerate() {
+                    *gr = dot(&self.sine[r * m..(r + 1) * m], &ws.railpad_force[..m]);
+                }
+                for (b, start) in (0..n).step_by(m + 1).enumerate() {
+                    let len = m.min(n - start);
+                    let a = &mut acc.modal[start..start + len];
+                    if b % 2 == 0 {
+                        for (ak, &gr) in a.iter_mut().zip(g.iter()) {
+                            *ak -= gr;
+                        }
+                    } else {
+                        for (ak, &gr) in a.iter_mut().zip(g.iter().rev()) {
+                            *ak += gr;
+                        }
+                    }
+                }
             }
         }
         let inv_mass = 1.0 / self.modal_mass;
         for a in acc.modal.iter_mut() {
             *a *= inv_mass;
         }
+        let (zs, vs) = (&pos.sleepers[..m], &vel.sleepers[..m]);
+        let (zb, vb) = (&pos.ballast[..m], &vel.ballast[..m]);
+        let pad = &ws.railpad_force[..m];
+        let (acc_s, acc_b) = (&mut acc.sleepers[..m], &mut acc.ballast[..m]);
+        let (inv_ms, inv_mb) = (1.0 / l.sleeper_mass, 1.0 / l.ballast_mass);
         for j in 0..m {
-            let ballast_force = l.ballast_stiffness * (pos.sleepers[j] - pos.ballast[j])
-                + l.ballast_damping * (vel.sleepers[j] - vel.ballast[j]);
-            acc.sleepers[j] = (ws.railpad_force[j] - ballast_force) / l.sleeper_mass;
-            let shear = |z: &[f64]| {
-                // (K z)_j with K = tridiag(−1, [1, 2, …, 2, 1], −1) (eq. 8)
-                let mut s = 0.0;
-                if j > 0 {
-                    s += z[j] - z[j - 1];
-                }
-                if j + 1 < m {
-                    s += z[j] - z[j + 1];
-                }
-                s
-            };
-            acc.ballast[j] = (ballast_force
-                - l.subgrade_stiffness * pos.ballast[j]
-                - l.subgrade_damping * vel.ballast[j]
-                - l.shear_stiffness * shear(pos.ballast)
-                - l.shear_damping * shear(vel.ballast))
-                / l.ballast_mass;
+            let ballast_force = l.ballast_stiffness * (zs[j] - zb[j]) + l.ballast_damping * (vs[j] - vb[j]);
+            acc_s[j] = (pad[j] - ballast_force) * inv_ms;
+            acc_b[j] = ballast_force - l.subgrade_stiffness * zb[j] - l.subgrade_damping * vb[j];
+        }
+        // Shear coupling −k_b (K Z_b)_j − c_b (K Ż_b)_j with K = tridiag(−1, [1, 2, …, 2, 1], −1)
+        // (eq. 8): each neighbour pair (j, j+1) pulls both ends together.
+        for j in 0..m.saturating_sub(1) {
+            let pair = l.shear_stiffness * (zb[j] - zb[j + 1]) + l.shear_damping * (vb[j] - vb[j + 1]);
+            acc_b[j] -= pair;
+            acc_b[j + 1] += pair;
+        }
+        for a in acc_b.iter_mut() {
+            *a *= inv_mb;
         }
     }
 
@@ -444,6 +522,27 @@ impl PatchExpansion {
         }
     }
 
+    /// The powers `u_i^p`, `p = 0..=P`, of normalised offsets `u`: row `p`
+    /// of length `u.len()`, for [`Self::add_force_moments`].
+    pub fn powers(&self, u: &[f64]) -> Vec<f64> {
+        let mut table = Vec::with_capacity((self.order + 1) * u.len());
+        for p in 0..=self.order {
+            table.extend(u.iter().map(|x| x.powi(p as i32)));
+        }
+        table
+    }
+
+    /// `μ_p += Σ_{i ∈ range} F_i u_i^p` with the tabulated powers of
+    /// [`Self::powers`] (`stride` = number of patch points) and the forces
+    /// `forces[i − range.start]`: one dot product per order, nothing written
+    /// but the moments.
+    pub fn add_force_moments(ws: &mut PatchScratch, powers: &[f64], stride: usize, range: std::ops::Range<usize>, forces: &[f64]) {
+        for (p, m) in ws.moments.iter_mut().enumerate() {
+            let row = &powers[p * stride + range.start..p * stride + range.end];
+            *m += dot(row, forces);
+        }
+    }
+
     /// Adds the generalised load `Σ_i F_i φ_k(x_c + ξ_i)` of the recorded forces.
     pub fn add_modal_load(&self, ws: &PatchScratch, modal_load: &mut [f64]) {
         let n = self.modes;
@@ -530,11 +629,20 @@ pub fn sin_cos_series(x: f64, length: f64, sin: &mut [f64], cos: &mut [f64]) {
 fn for_each_mode(x: f64, length: f64, count: usize, mut each: impl FnMut(usize, f64, f64)) {
     let theta = std::f64::consts::PI * x / length;
     let (s1, c1) = theta.sin_cos();
-    let (mut s, mut c) = (s1, c1);
-    for k in 0..count {
-        each(k, s, c);
-        let next_s = s * c1 + c * s1;
-        c = c * c1 - s * s1;
-        s = next_s;
+    // Two interleaved chains (odd and even k) stepping by 2θ, so that the
+    // recurrence's latency is halved.
+    let (s2, c2) = (2.0 * s1 * c1, c1 * c1 - s1 * s1);
+    let (mut sa, mut ca) = (s1, c1);
+    let (mut sb, mut cb) = (s2, c2);
+    let mut k = 0;
+    while k + 1 < count {
+        each(k, sa, ca);
+        each(k + 1, sb, cb);
+        (sa, ca) = (sa * c2 + ca * s2, ca * c2 - sa * s2);
+        (sb, cb) = (sb * c2 + cb * s2, cb * c2 - sb * s2);
+        k += 2;
+    }
+    if k < count {
+        each(k, sa, ca);
     }
 }
