@@ -304,16 +304,27 @@ impl System {
                 // shape within the bound need the rail: the others carry nothing.
                 let reach = approach - PatchExpansion::centre_displacement(scratch)
                     + expansion.variation_bound(scratch, modal);
-                let candidate = |i: usize| ws.exhaustive || reach - self.patch.circle[i] - ws.deficits[i] > 0.0;
+                let candidate = |i: usize| reach - self.patch.circle[i] - ws.deficits[i] > 0.0;
                 let first = (0..=last).find(|&i| candidate(i));
-                if let Some(first) = first {
-                    let end = (first..=last).rev().find(|&i| candidate(i)).map_or(first + 1, |i| i + 1);
-                    let range = first..end;
+                let range = match first {
+                    Some(first) => first..(first..=last).rev().find(|&i| candidate(i)).map_or(first + 1, |i| i + 1),
+                    None => 0..0,
+                };
+                if ws.exhaustive {
+                    // The penetration over the whole patch (for the outputs);
+                    // outside the candidates it is negative and carries nothing.
+                    PatchExpansion::rail_displacements(scratch, &self.patch_normalised, &mut ws.rail);
+                    for i in (0..range.start).chain(range.end..=last) {
+                        record(i, approach - self.patch.circle[i] - ws.deficits[i] - ws.rail[i], 0.0);
+                    }
+                } else {
                     PatchExpansion::rail_displacements(
                         scratch,
                         &self.patch_normalised[range.clone()],
                         &mut ws.rail[range.clone()],
                     );
+                }
+                if !range.is_empty() {
                     for i in range.clone() {
                         let delta = approach - self.patch.circle[i] - ws.deficits[i] - ws.rail[i];
                         let f = self.patch.law.force(delta);

@@ -148,9 +148,24 @@ pub struct PatchTread {
     /// `sin(f ξ_i/R)`, row per harmonic.
     harmonic_sin: Vec<f64>,
     flats: Vec<FlatProfile>,
+    /// Per flat, `cos(A ξ_i/R)` and `sin(A ξ_i/R)` with the flat's angular
+    /// wavenumber `A` ([`flat_wavenumber`]), so that the shape's cosine at
+    /// `u_c + ξ_i/R` follows by angle addition from one `sin_cos(A u_c)`.
+    flat_cos: Vec<Vec<f64>>,
+    flat_sin: Vec<Vec<f64>>,
     /// `ξ_i/R`.
     angles: Vec<f64>,
     half_angle: f64,
+}
+
+/// The wavenumber `A` of the cosine in a flat's shape: `π/Φ_F` (paper),
+/// `2π/Φ_F` (raised cosine), 1 (chord, `cos u`).
+fn flat_wavenumber(flat: &FlatProfile) -> f64 {
+    match flat.shape {
+        FlatShape::Paper => PI / flat.span,
+        FlatShape::RaisedCosine => 2.0 * PI / flat.span,
+        FlatShape::Chord => 1.0,
+    }
 }
 
 impl PatchTread {
@@ -166,7 +181,13 @@ impl PatchTread {
                 harmonic_cos.push(c);
             }
         }
+        let table = |f: fn(f64) -> f64| {
+            tread.flats.iter().map(|flat| angles.iter().map(|a| f(flat_wavenumber(flat) * a)).collect()).collect()
+        };
+        let (flat_cos, flat_sin) = (table(f64::cos), table(f64::sin));
         PatchTread {
+            flat_cos,
+            flat_sin,
             harmonics: tread.harmonics.clone(),
             harmonic_cos,
             harmonic_sin,
@@ -193,15 +214,26 @@ impl PatchTread {
                 *o += a * (s * ci + c * si);
             }
         }
-        for flat in &self.flats {
+        for (f, flat) in self.flats.iter().enumerate() {
             let u_centre = wrap_angle(theta - flat.centre);
             let reach = 0.5 * flat.span + self.half_angle;
             if u_centre.abs() > reach {
                 continue; // the flat is nowhere under the patch
             }
             if reach + self.half_angle < PI {
-                for (o, &a) in out.iter_mut().zip(&self.angles) {
-                    *o += flat.deficit_at(u_centre + a);
+                // cos(A(u_c + α_i)) = cos(A u_c) cos(A α_i) − sin(A u_c) sin(A α_i)
+                let (s, c) = (flat_wavenumber(flat) * u_centre).sin_cos();
+                let (half, d, r) = (0.5 * flat.span, flat.depth, flat.radius);
+                let points = out.iter_mut().zip(&self.angles).zip(&self.flat_cos[f]).zip(&self.flat_sin[f]);
+                for (((o, &a), &ca), &sa) in points {
+                    if (u_centre + a).abs() <= half {
+                        let cosine = c * ca - s * sa;
+                        *o += match flat.shape {
+                            FlatShape::Paper => d * cosine,
+                            FlatShape::RaisedCosine => 0.5 * d * (1.0 + cosine),
+                            FlatShape::Chord => (r - (r - d) / cosine).max(0.0),
+                        };
+                    }
                 }
             } else {
                 // A flat spanning almost the whole wheel: wrap every point.

@@ -125,3 +125,43 @@ fn default_scenario_outputs_match_with_the_dense_pad_coupling() {
         }
     }
 }
+
+/// The tread deficits over the patch by angle addition (one `sin_cos` per
+/// flat and harmonic, tabulated offsets) against the tread evaluated point
+/// by point, for every flat shape, overlapping flats and a harmonic, at
+/// wheel angles sweeping every flat across the patch: equal to 1e-15 m.
+#[test]
+fn patch_tread_deficits_match_the_pointwise_tread() {
+    use wheeltrack::contact::ContactPatch;
+    use wheeltrack::params::{Flat, FlatShape, FlatType, Harmonic, WheelDefects};
+    use wheeltrack::wheel::{PatchTread, WheelTread};
+    let p = Params::default();
+    let radius = p.vehicle.wheel_radius;
+    let patch = ContactPatch::new(&p.contact, radius);
+    let flat = |shape, depth: f64, length, position| Flat { kind: FlatType::CompletelyRounded, depth, length, position, shape };
+    let defects = WheelDefects {
+        harmonics: vec![Harmonic { amplitude: 0.1e-3, order: 4, phase: 0.2 }],
+        flats: vec![
+            flat(FlatShape::Paper, 3e-3, Some(0.105), 1.0),
+            flat(FlatShape::RaisedCosine, 1e-3, Some(0.095), 1.1),
+            flat(FlatShape::Chord, 2e-3, None, 3.0),
+            flat(FlatShape::Paper, 0.5e-3, Some(0.067), -3.1), // across the ±π seam
+        ],
+    };
+    let tread = WheelTread::new(&defects, radius);
+    let patch_tread = PatchTread::new(&tread, &patch.offsets, radius);
+    let mut out = vec![0.0; patch.len()];
+    let mut worst = 0.0f64;
+    let mut nonzero = 0;
+    for step in 0..20_000 {
+        let theta = -7.0 + step as f64 * 7e-4;
+        patch_tread.deficits(theta, &mut out);
+        for (o, xi) in out.iter().zip(&patch.offsets) {
+            let exact = tread.deficit(theta + xi / radius);
+            worst = worst.max((o - exact).abs());
+            nonzero += usize::from(exact.abs() > 0.2e-3);
+        }
+    }
+    assert!(nonzero > 100_000, "the flats pass under the patch: {nonzero}");
+    assert!(worst < 1e-15, "largest difference {worst:e} m");
+}

@@ -286,9 +286,11 @@ impl ModalTrack {
                     }
                 }
                 let (zs, vs) = (&pos.sleepers[..m], &vel.sleepers[..m]);
-                for (j, f) in ws.railpad_force[..m].iter_mut().enumerate() {
-                    *f = dot(&self.sine[j * m..(j + 1) * m], w) - kt * zs[j] - ct * vs[j];
+                let f = &mut ws.railpad_force[..m];
+                for ((fj, &z), &v) in f.iter_mut().zip(zs).zip(vs) {
+                    *fj = -kt * z - ct * v;
                 }
+                add_symmetric_product(&self.sine, w, f);
             }
         }
         // q̈ = (load − K q − C q̇ − Δᵀ F_pad) / (m_r L/2)
@@ -315,9 +317,8 @@ impl ModalTrack {
             PadCoupling::Folded => {
                 // (Δᵀ F)_k = σ_k (S F)_{r_k}, S symmetric.
                 let g = &mut ws.folded[..m];
-                for (r, gr) in g.iter_mut().enumerate() {
-                    *gr = dot(&self.sine[r * m..(r + 1) * m], &ws.railpad_force[..m]);
-                }
+                g.fill(0.0);
+                add_symmetric_product(&self.sine, &ws.railpad_force[..m], g);
                 for (b, start) in (0..n).step_by(m + 1).enumerate() {
                     let len = m.min(n - start);
                     let a = &mut acc.modal[start..start + len];
@@ -543,24 +544,51 @@ impl PatchExpansion {
         }
     }
 
-    /// Adds the generalised load `Σ_i F_i φ_k(x_c + ξ_i)` of the recorded forces.
+    /// Adds the generalised load `Σ_i F_i φ_k(x_c + ξ_i)` of the recorded forces:
+    /// `Σ_p μ_p (a_k^p/p!) sin(β_k x_c + pπ/2)` with `a_k = β_k δ`, as
+    /// `sin(β_k x_c)·E(a_k) + cos(β_k x_c)·O(a_k)`, the even and odd parts of
+    /// the polynomial `Σ_p ±μ_p a^p/p!` by Horner's scheme in `a²`, all in
+    /// registers, one pass over the modes.
     pub fn add_modal_load(&self, ws: &PatchScratch, modal_load: &mut [f64]) {
         let n = self.modes;
+        if ws.moments.iter().all(|&mu| mu == 0.0) {
+            return;
+        }
+        // c_p = ±μ_p/p!, sign + for p mod 4 ∈ {0, 1}.
+        let mut c = [0.0f64; Self::MAX_ORDER + 1];
+        let mut factorial = 1.0;
         for (p, &mu) in ws.moments.iter().enumerate() {
-            if mu == 0.0 {
-                continue;
+            if p > 0 {
+                factorial *= p as f64;
             }
-            let w = &self.weights[p * n..(p + 1) * n];
-            let (factor, sign) = match p % 4 {
-                0 => (&ws.centre_sin, 1.0),
-                1 => (&ws.centre_cos, 1.0),
-                2 => (&ws.centre_sin, -1.0),
-                _ => (&ws.centre_cos, -1.0),
-            };
-            let a = sign * mu;
-            for ((l, &wk), &fk) in modal_load.iter_mut().zip(w).zip(factor.iter()) {
-                *l += a * wk * fk;
+            c[p] = if p % 4 < 2 { mu } else { -mu } / factorial;
+        }
+        let order = self.order;
+        let top_even = order - order % 2;
+        let top_odd = if order % 2 == 1 { order } else { order.saturating_sub(1) };
+        // Row 1 of the weights is a_k = β_k δ (row 0, all ones, when P = 0: unused then).
+        let a = if order >= 1 { &self.weights[n..2 * n] } else { &self.weights[..n] };
+        let (sin, cos) = (&ws.centre_sin[..n], &ws.centre_cos[..n]);
+        let load = &mut modal_load[..n];
+        for k in 0..n {
+            let (ak, a2) = (a[k], a[k] * a[k]);
+            let mut even = c[top_even];
+            let mut p = top_even;
+            while p >= 2 {
+                p -= 2;
+                even = even * a2 + c[p];
             }
+            let mut odd = 0.0;
+            if order >= 1 {
+                odd = c[top_odd];
+                let mut p = top_odd;
+                while p >= 3 {
+                    p -= 2;
+                    odd = odd * a2 + c[p];
+                }
+                odd *= ak;
+            }
+            load[k] += sin[k] * even + cos[k] * odd;
         }
     }
 }
@@ -596,6 +624,19 @@ fn dot2(a: &[f64], b: &[f64], c: &[f64]) -> (f64, f64) {
         }
     }
     ((sb[0] + sb[1]) + (sb[2] + sb[3]) + tail.0, (sc[0] + sc[1]) + (sc[2] + sc[3]) + tail.1)
+}
+
+/// `out += A x` for a symmetric `m × m` matrix `A` (row-major, `m = x.len()`),
+/// as a sum of scaled rows: streaming, no horizontal reductions.
+#[inline]
+fn add_symmetric_product(a: &[f64], x: &[f64], out: &mut [f64]) {
+    let m = x.len();
+    let out = &mut out[..m];
+    for (row, &xr) in a.chunks_exact(m).zip(x) {
+        for (o, &arj) in out.iter_mut().zip(row) {
+            *o += arj * xr;
+        }
+    }
 }
 
 /// Dot product with four independent partial sums, so it pipelines and vectorises.
