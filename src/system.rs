@@ -286,17 +286,9 @@ impl System {
         // Everything in the penetration but the rail: δ_i = base_i − z_r(x_c + ξ_i).
         self.patch_treads[c].deficits(self.wheel_angle(c, s), &mut ws.deficits);
         let approach = z_w - self.inputs.rail_irregularity[c];
-        let mut total = 0.0;
-        let mut deepest = f64::NEG_INFINITY;
         let last = self.patch.len() - 1;
-        let mut edge_loaded = false;
-        let mut record = |i: usize, delta: f64, f: f64| {
-            deepest = deepest.max(delta);
-            if f > 0.0 {
-                total += f;
-                edge_loaded |= last > 0 && (i == 0 || i == last);
-            }
-        };
+        let mut tally = Tally { total: 0.0, deepest: f64::NEG_INFINITY, edge_loaded: false, last };
+        let mut record = |i: usize, delta: f64, f: f64| tally.add(i, delta, f);
         match (self.evaluation, &self.expansion, &mut ws.patch) {
             (PatchEvaluation::Expanded, Some(expansion), Some(scratch)) => {
                 expansion.prepare(x_c, self.track.length, modal, scratch);
@@ -310,20 +302,11 @@ impl System {
                     Some(first) => first..(first..=last).rev().find(|&i| candidate(i)).map_or(first + 1, |i| i + 1),
                     None => 0..0,
                 };
-                if ws.exhaustive {
-                    // The penetration over the whole patch (for the outputs);
-                    // outside the candidates it is negative and carries nothing.
-                    PatchExpansion::rail_displacements(scratch, &self.patch_normalised, &mut ws.rail);
-                    for i in (0..range.start).chain(range.end..=last) {
-                        record(i, approach - self.patch.circle[i] - ws.deficits[i] - ws.rail[i], 0.0);
-                    }
-                } else {
-                    PatchExpansion::rail_displacements(
-                        scratch,
-                        &self.patch_normalised[range.clone()],
-                        &mut ws.rail[range.clone()],
-                    );
-                }
+                PatchExpansion::rail_displacements(
+                    scratch,
+                    &self.patch_normalised[range.clone()],
+                    &mut ws.rail[range.clone()],
+                );
                 if !range.is_empty() {
                     for i in range.clone() {
                         let delta = approach - self.patch.circle[i] - ws.deficits[i] - ws.rail[i];
@@ -332,7 +315,19 @@ impl System {
                         ws.rail[i] = f; // the rail values are used up: keep the forces there
                     }
                     let stride = self.patch_normalised.len();
-                    PatchExpansion::add_force_moments(scratch, &self.patch_powers, stride, range.clone(), &ws.rail[range]);
+                    PatchExpansion::add_force_moments(scratch, &self.patch_powers, stride, range.clone(), &ws.rail[range.clone()]);
+                }
+                if ws.exhaustive && tally.total <= 0.0 {
+                    // The outputs' penetration over the whole patch: in contact,
+                    // the deepest point is a loaded candidate (every other
+                    // spring has δ ≤ 0); separated, evaluate the rest too.
+                    for part in [0..range.start, range.end..last + 1] {
+                        let u = &self.patch_normalised[part.clone()];
+                        PatchExpansion::rail_displacements(scratch, u, &mut ws.rail[part.clone()]);
+                        for i in part {
+                            tally.add(i, approach - self.patch.circle[i] - ws.deficits[i] - ws.rail[i], 0.0);
+                        }
+                    }
                 }
                 expansion.add_modal_load(scratch, &mut ws.modal_load);
             }
@@ -351,7 +346,7 @@ impl System {
                 }
             }
         }
-        ws.contact[c] = WheelContact { force: total, penetration: deepest, edge_loaded };
+        ws.contact[c] = WheelContact { force: tally.total, penetration: tally.deepest, edge_loaded: tally.edge_loaded };
     }
 
     /// Masses of the position DOFs, for weighing static residuals.
@@ -580,6 +575,25 @@ impl SplitOdeSystem for System {
 
     fn nonlinear_rhs(&self, y: &[f64], dy: &mut [f64], ws: &mut Workspace) {
         self.evaluate(y, dy, ws, false);
+    }
+}
+
+/// Running sums of one wheel's springs.
+struct Tally {
+    total: f64,
+    deepest: f64,
+    edge_loaded: bool,
+    last: usize,
+}
+
+impl Tally {
+    #[inline]
+    fn add(&mut self, i: usize, delta: f64, f: f64) {
+        self.deepest = self.deepest.max(delta);
+        if f > 0.0 {
+            self.total += f;
+            self.edge_loaded |= self.last > 0 && (i == 0 || i == self.last);
+        }
     }
 }
 
