@@ -545,48 +545,54 @@ impl PatchExpansion {
     }
 
     /// Adds the generalised load `Σ_i F_i φ_k(x_c + ξ_i)` of the recorded forces:
-    /// `Σ_p μ_p (a_k^p/p!) sin(β_k x_c + pπ/2)` with `a_k = β_k δ`, as
-    /// `sin(β_k x_c)·E(a_k) + cos(β_k x_c)·O(a_k)`, the even and odd parts of
-    /// the polynomial `Σ_p ±μ_p a^p/p!` by Horner's scheme in `a²`, all in
-    /// registers, one pass over the modes.
+    /// `Σ_p μ_p (a_k^p/p!) sin(β_k x_c + pπ/2)` with `a_k = β_k δ`, i.e.
+    /// `sin(β_k x_c)·E_k + cos(β_k x_c)·O_k` with the even and odd sums
+    /// `E_k = Σ_{p even} ±μ_p w_pk`, `O_k = Σ_{p odd} ±μ_p w_pk` over the
+    /// tabulated `w_pk = a_k^p/p!`, accumulated for four modes at a time in
+    /// registers: one pass over the modes.
     pub fn add_modal_load(&self, ws: &PatchScratch, modal_load: &mut [f64]) {
+        const LANES: usize = 4;
         let n = self.modes;
         if ws.moments.iter().all(|&mu| mu == 0.0) {
             return;
         }
-        // c_p = ±μ_p/p!, sign + for p mod 4 ∈ {0, 1}.
+        // ±μ_p, sign + for p mod 4 ∈ {0, 1}.
         let mut c = [0.0f64; Self::MAX_ORDER + 1];
-        let mut factorial = 1.0;
         for (p, &mu) in ws.moments.iter().enumerate() {
-            if p > 0 {
-                factorial *= p as f64;
-            }
-            c[p] = if p % 4 < 2 { mu } else { -mu } / factorial;
+            c[p] = if p % 4 < 2 { mu } else { -mu };
         }
-        let order = self.order;
-        let top_even = order - order % 2;
-        let top_odd = if order % 2 == 1 { order } else { order.saturating_sub(1) };
-        // Row 1 of the weights is a_k = β_k δ (row 0, all ones, when P = 0: unused then).
-        let a = if order >= 1 { &self.weights[n..2 * n] } else { &self.weights[..n] };
+        let c = &c[..=self.order];
         let (sin, cos) = (&ws.centre_sin[..n], &ws.centre_cos[..n]);
         let load = &mut modal_load[..n];
-        for k in 0..n {
-            let (ak, a2) = (a[k], a[k] * a[k]);
-            let mut even = c[top_even];
-            let mut p = top_even;
-            while p >= 2 {
-                p -= 2;
-                even = even * a2 + c[p];
-            }
-            let mut odd = 0.0;
-            if order >= 1 {
-                odd = c[top_odd];
-                let mut p = top_odd;
-                while p >= 3 {
-                    p -= 2;
-                    odd = odd * a2 + c[p];
+        let w = &self.weights[..(self.order + 1) * n];
+        let mut k0 = 0;
+        while k0 + LANES <= n {
+            let (mut even, mut odd) = ([0.0f64; LANES], [0.0f64; LANES]);
+            for p in (0..c.len()).step_by(2) {
+                let row = &w[p * n + k0..p * n + k0 + LANES];
+                for l in 0..LANES {
+                    even[l] += c[p] * row[l];
                 }
-                odd *= ak;
+                if p + 1 < c.len() {
+                    let row = &w[(p + 1) * n + k0..(p + 1) * n + k0 + LANES];
+                    for l in 0..LANES {
+                        odd[l] += c[p + 1] * row[l];
+                    }
+                }
+            }
+            for l in 0..LANES {
+                load[k0 + l] += sin[k0 + l] * even[l] + cos[k0 + l] * odd[l];
+            }
+            k0 += LANES;
+        }
+        for k in k0..n {
+            let (mut even, mut odd) = (0.0, 0.0);
+            for (p, &cp) in c.iter().enumerate() {
+                if p % 2 == 0 {
+                    even += cp * w[p * n + k];
+                } else {
+                    odd += cp * w[p * n + k];
+                }
             }
             load[k] += sin[k] * even + cos[k] * odd;
         }
