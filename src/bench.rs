@@ -1,6 +1,8 @@
 //! The benchmark of issue 5: reference cases R1–R4 run side by side in one
 //! process, each reporting its real-time factor (simulated seconds per wall
-//! second), right-hand-side evaluations per second and peak memory.
+//! second), right-hand-side evaluations per second and peak memory. Every
+//! case runs [`REPEATS`] times and reports its fastest run; set-up (static
+//! equilibrium, FE factorisation) is not timed.
 //! R5 (the FMU driven by fmpy) runs from `scripts/bench_fmu.py`.
 
 use crate::error::Result;
@@ -76,13 +78,31 @@ fn time_driver(case: &str, description: String, driver: &mut dyn Driver, duratio
     })
 }
 
+/// Each case runs this many times from a fresh start; the fastest run is
+/// reported (the machine may be shared: the fastest is the least disturbed).
+pub const REPEATS: usize = 3;
+
+/// The fastest of [`REPEATS`] runs of `run`.
+fn fastest(mut run: impl FnMut() -> Result<CaseResult>) -> Result<CaseResult> {
+    let mut best = run()?;
+    for _ in 1..REPEATS {
+        let r = run()?;
+        if r.wall < best.wall {
+            best = r;
+        }
+    }
+    Ok(best)
+}
+
 fn run_modal(case: &str, description: String, params: Params, duration: f64, output_step: f64) -> Result<CaseResult> {
-    reset_peak_memory();
-    let mut sim = Simulation::new(params)?;
-    let start_evals = sim.rhs_evaluations();
-    let mut r = time_driver(case, description, &mut sim, duration, output_step, |_| 0)?;
-    r.rhs_evaluations = sim.rhs_evaluations() - start_evals;
-    Ok(r)
+    fastest(|| {
+        reset_peak_memory();
+        let mut sim = Simulation::new(params.clone())?;
+        let start_evals = sim.rhs_evaluations();
+        let mut r = time_driver(case, description.clone(), &mut sim, duration, output_step, |_| 0)?;
+        r.rhs_evaluations = sim.rhs_evaluations() - start_evals;
+        Ok(r)
+    })
 }
 
 /// R1: the default scenario. R2: R1 with Hertz contact and round wheels.
@@ -102,9 +122,11 @@ fn r3(scale: f64) -> Result<Vec<CaseResult>> {
     let params = Params { speed: Speed(30.0 / 3.6), ..Params::moving_force() };
     let duration = 0.5 * scale;
     let modal = run_modal("R3 modal", "V2 moving force, modal n = 45".into(), params.clone(), duration, 1e-3)?;
-    reset_peak_memory();
-    let mut fe = FeSimulation::new(&params, 8, params.solver.step)?;
-    let fe = time_driver("R3 FE", "V2 moving force, FE n_elt = 8, Newmark".into(), &mut fe, duration, 1e-3, |_| 0)?;
+    let fe = fastest(|| {
+        reset_peak_memory();
+        let mut fe = FeSimulation::new(&params, 8, params.solver.step)?;
+        time_driver("R3 FE", "V2 moving force, FE n_elt = 8, Newmark, same step".into(), &mut fe, duration, 1e-3, |_| 0)
+    })?;
     Ok(vec![modal, fe])
 }
 
@@ -124,6 +146,9 @@ fn r4(scale: f64) -> Result<Vec<CaseResult>> {
 
 /// Runs every in-process case; `scale` shortens the simulated durations (1 = full).
 pub fn run_all(scale: f64) -> Result<Vec<CaseResult>> {
+    // Warm up (page faults, clock ramp) so that R1, the first case, is not
+    // measured cold; the warm-up's figures are discarded.
+    r1_r2(0.5 * scale)?;
     let mut all = r1_r2(scale)?;
     all.extend(r3(scale)?);
     all.extend(r4(scale)?);
@@ -148,9 +173,18 @@ pub fn report(results: &[CaseResult]) -> String {
             r.peak_memory as f64 / (1024.0 * 1024.0)
         );
     }
+    let solver = crate::params::SolverParams::default();
+    s += &format!(
+        "\nSolver (defaults, every case): {}, h = {:e} s; FE: Newmark, same h.\n",
+        match solver.method {
+            crate::params::IntegrationMethod::Rk4 => "rk4",
+            crate::params::IntegrationMethod::ExponentialRk4 => "exponential_rk4",
+        },
+        solver.step
+    );
     let find = |c: &str| results.iter().find(|r| r.case == c);
     if let (Some(m), Some(f)) = (find("R3 modal"), find("R3 FE")) {
-        s += &format!("\nR3: FE / modal wall-time ratio = {:.1}\n", f.cost_per_simulated_second() / m.cost_per_simulated_second());
+        s += &format!("R3: FE / modal wall-time ratio = {:.1}\n", f.cost_per_simulated_second() / m.cost_per_simulated_second());
     }
     if let (Some(a), Some(b)) = (find("R4 m=14"), find("R4 m=119")) {
         s += &format!(

@@ -93,6 +93,9 @@ pub struct Workspace {
     rail: Vec<f64>,
     /// A state derivative for [`System::outputs`].
     derivative: Vec<f64>,
+    /// Mode shapes at the observation point, and that point (NaN: none yet).
+    observation_shapes: Vec<f64>,
+    observation_point: f64,
     /// Evaluate every patch point, so that `contact[c].penetration` is exact
     /// even where no spring is in contact (set while computing outputs).
     exhaustive: bool,
@@ -222,6 +225,8 @@ impl System {
             deficits: vec![0.0; self.patch.len()],
             rail: vec![0.0; self.patch.len()],
             derivative: vec![0.0; self.layout.len()],
+            observation_shapes: vec![0.0; self.track.modes],
+            observation_point: f64::NAN,
             exhaustive: false,
             contact: [WheelContact::default(); MAX_WHEELS],
         }
@@ -496,7 +501,13 @@ impl System {
             distance: s,
             wheel_count: self.wheel_count,
             wheels,
-            rail_observed_displacement: self.track.displacement_at(modal, observation_point),
+            rail_observed_displacement: {
+                if ws.observation_point != observation_point {
+                    self.track.mode_shapes(observation_point, &mut ws.observation_shapes);
+                    ws.observation_point = observation_point;
+                }
+                crate::track::modal::dot(&ws.observation_shapes, modal)
+            },
             sleeper_observed_displacement: pos.sleepers[j],
             railpad_observed_force: self.track.railpad_force(pos, vel, j),
             bogie_displacement: vehicle(dof::BOGIE),
@@ -521,9 +532,11 @@ impl System {
     fn evaluate(&self, y: &[f64], dy: &mut [f64], ws: &mut Workspace, rail_bending: bool) {
         let lay = self.layout;
         let np = lay.positions();
-        dy[..np].copy_from_slice(&y[np..2 * np]);
-        if !rail_bending {
+        if rail_bending {
+            dy[..np].copy_from_slice(&y[np..2 * np]);
+        } else {
             dy[..lay.modes].fill(0.0);
+            dy[lay.modes..np].copy_from_slice(&y[np + lay.modes..2 * np]);
         }
         ws.modal_load.fill(0.0);
         for c in 0..self.wheel_count {

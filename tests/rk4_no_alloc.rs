@@ -5,11 +5,11 @@
 //! `Simulation`, and 1000 FE Newmark steps must make no heap allocation at all.
 //!
 //! Only allocations made on the measuring thread while it measures are
-//! counted, so the test harness's own threads cannot disturb the count.
+//! counted, in a per-thread counter, so neither the test harness's own
+//! threads nor other tests measuring at the same time disturb the count.
 
 use std::alloc::{GlobalAlloc, Layout, System as SystemAllocator};
 use std::cell::Cell;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 use wheeltrack::params::{ContactModel, IntegrationMethod, Params, VehicleModel};
 use wheeltrack::scenario::Scenario;
@@ -19,15 +19,17 @@ use wheeltrack::track::FeSimulation;
 
 struct CountingAllocator;
 
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
 thread_local! {
     static MEASURING: Cell<bool> = const { Cell::new(false) };
+    /// Allocations made on this thread while it measured: per thread, so
+    /// that tests measuring at the same time on other threads (the
+    /// harness runs them in parallel) cannot add to each other's counts.
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
 }
 
 fn note_allocation() {
     if MEASURING.with(|m| m.get()) {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        ALLOCATIONS.with(|a| a.set(a.get() + 1));
     }
 }
 
@@ -64,11 +66,11 @@ static GLOBAL: CountingAllocator = CountingAllocator;
 
 /// Heap allocations `f` makes on this thread.
 fn allocations_in(f: impl FnOnce()) -> usize {
-    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    let before = ALLOCATIONS.with(|a| a.get());
     MEASURING.with(|m| m.set(true));
     f();
     MEASURING.with(|m| m.set(false));
-    ALLOCATIONS.load(Ordering::SeqCst) - before
+    ALLOCATIONS.with(|a| a.get()) - before
 }
 
 /// Builds the system in static equilibrium and counts the allocations of

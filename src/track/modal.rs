@@ -300,8 +300,9 @@ impl ModalTrack {
             }
         } else {
             let (kt, ct) = (l.railpad_stiffness, l.railpad_damping);
-            for (k, a) in acc.modal.iter_mut().enumerate() {
-                *a = modal_load[k] + self.railpad_diagonal[k] * (kt * pos.modal[k] + ct * vel.modal[k]);
+            let (q, v, d, load) = (&pos.modal[..n], &vel.modal[..n], &self.railpad_diagonal[..n], &modal_load[..n]);
+            for (k, a) in acc.modal[..n].iter_mut().enumerate() {
+                *a = load[k] + d[k] * (kt * q[k] + ct * v[k]);
             }
         }
         match self.pad_coupling {
@@ -335,7 +336,7 @@ impl ModalTrack {
             }
         }
         let inv_mass = 1.0 / self.modal_mass;
-        for a in acc.modal.iter_mut() {
+        for a in acc.modal[..n].iter_mut() {
             *a *= inv_mass;
         }
         let (zs, vs) = (&pos.sleepers[..m], &vel.sleepers[..m]);
