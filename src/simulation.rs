@@ -3,7 +3,7 @@
 
 use crate::error::{Error, Result};
 use crate::params::Params;
-use crate::solver::Rk4;
+use crate::solver::{Integrator, SplitOdeSystem};
 use crate::outputs::{Outputs, MAX_WHEELS};
 use crate::system::{System, Workspace};
 use serde::{Deserialize, Serialize};
@@ -28,7 +28,10 @@ pub struct Simulation {
     state: Vec<f64>,
     time: f64,
     peak: [f64; MAX_WHEELS],
-    rk4: Rk4,
+    integrator: Integrator,
+    /// The inputs for which the integrator's first stage holds the
+    /// right-hand side at the current state (set with the outputs).
+    primed_inputs: Option<crate::system::Inputs>,
     ws: Workspace,
     outputs: Outputs,
 }
@@ -61,7 +64,8 @@ impl Simulation {
         let mut ws = system.workspace();
         let outputs = system.outputs(0.0, &state, &mut ws, params.observation_point, [0.0; MAX_WHEELS]);
         let mut sim = Simulation {
-            rk4: Rk4::new(state.len()),
+            integrator: Integrator::new(params.solver.method, state.len(), system.oscillators()),
+            primed_inputs: None,
             params,
             system,
             state,
@@ -86,6 +90,14 @@ impl Simulation {
     /// default expansion, or the direct reference evaluation.
     pub fn set_patch_evaluation(&mut self, evaluation: crate::system::PatchEvaluation) {
         self.system.set_patch_evaluation(evaluation);
+        self.refresh_outputs();
+    }
+
+    /// Chooses how the rail pad coupling is evaluated: the default folded
+    /// sine transform, or the dense reference `Δ`.
+    pub fn set_pad_coupling(&mut self, coupling: crate::track::modal::PadCoupling) {
+        self.system.track.pad_coupling = coupling;
+        self.refresh_outputs();
     }
 
     /// The coupled system.
@@ -100,7 +112,7 @@ impl Simulation {
 
     /// Right-hand-side evaluations so far.
     pub fn rhs_evaluations(&self) -> u64 {
-        self.rk4.evaluations
+        self.integrator.evaluations()
     }
 
     /// Sets the speed input, m/s.
@@ -144,12 +156,22 @@ impl Simulation {
     /// Number of equal substeps that cover an interval `dt`: `ceil(dt/h)`,
     /// forgiving rounding noise so that `dt = k·h` gives exactly `k`.
     pub fn substeps(&self, dt: f64) -> u64 {
-        let ratio = dt / self.params.solver.step;
+        self.partition(dt).0
+    }
+
+    /// Substeps covering `dt` and their length: exactly `solver.step` when
+    /// `dt` is a whole number of steps up to rounding noise (so the
+    /// integrator's step-dependent coefficients are reused), `dt/ceil(dt/h)`
+    /// otherwise.
+    fn partition(&self, dt: f64) -> (u64, f64) {
+        let step = self.params.solver.step;
+        let ratio = dt / step;
         let nearest = ratio.round();
-        if (ratio - nearest).abs() <= 1e-9 * nearest.max(1.0) {
-            nearest.max(1.0) as u64
+        if nearest >= 1.0 && (ratio - nearest).abs() <= 1e-9 * nearest {
+            (nearest as u64, step)
         } else {
-            ratio.ceil() as u64
+            let n = ratio.ceil().max(1.0);
+            (n as u64, dt / n)
         }
     }
 
@@ -161,8 +183,11 @@ impl Simulation {
         if dt == 0.0 {
             return Ok(());
         }
-        let n = self.substeps(dt);
-        let h = dt / n as f64;
+        let (n, h) = self.partition(dt);
+        // The first stage evaluated with the outputs is valid only for the
+        // inputs it was evaluated with.
+        let primed = self.primed_inputs.take() == Some(self.system.inputs);
+        self.integrator.prime(primed);
         let start = self.time;
         let distance = self.system.layout().distance();
         for i in 0..n {
@@ -171,7 +196,7 @@ impl Simulation {
             let wheels = self.system.wheel_count();
             let peak = &mut self.peak;
             let mut edge = None;
-            self.rk4.step(&self.system, &mut self.state, h, &mut self.ws, |ws| {
+            self.integrator.step(&self.system, &mut self.state, h, &mut self.ws, |ws| {
                 for (c, (p, contact)) in peak.iter_mut().zip(&ws.contact).take(wheels).enumerate() {
                     *p = p.max(contact.force);
                     if contact.edge_loaded {
@@ -228,12 +253,20 @@ impl Simulation {
         Ok(())
     }
 
-    fn current_outputs(&mut self) -> Outputs {
-        self.system.outputs(self.time, &self.state, &mut self.ws, self.params.observation_point, self.peak)
-    }
-
+    /// Recomputes the outputs; the right-hand side this evaluates at the
+    /// current state becomes the first stage of the next step.
     fn refresh_outputs(&mut self) {
-        self.outputs = self.current_outputs();
+        let full = self.integrator.first_stage_is_full();
+        self.outputs = self.system.outputs_and_derivative(
+            self.time,
+            &self.state,
+            &mut self.ws,
+            self.params.observation_point,
+            self.peak,
+            self.integrator.first_stage_mut(),
+            full,
+        );
+        self.primed_inputs = Some(self.system.inputs);
     }
 
     fn bedding_error(&self, wheel: usize, t: f64) -> Error {

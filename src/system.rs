@@ -9,7 +9,7 @@ use crate::contact::ContactPatch;
 use crate::error::{Error, Result};
 use crate::outputs::{Outputs, WheelOutputs};
 use crate::params::{Params, VehicleModel};
-use crate::solver::OdeSystem;
+use crate::solver::{OdeSystem, Oscillators, SplitOdeSystem};
 use crate::track::modal::{ModalTrack, PatchExpansion, PatchScratch, TrackAccelerations, TrackState, TrackWorkspace};
 use crate::vehicle::{dof, HalfCar};
 use crate::wheel::{PatchTread, WheelTread};
@@ -91,6 +91,11 @@ pub struct Workspace {
     patch: Option<PatchScratch>,
     deficits: Vec<f64>,
     rail: Vec<f64>,
+    /// A state derivative for [`System::outputs`].
+    derivative: Vec<f64>,
+    /// Mode shapes at the observation point, and that point (NaN: none yet).
+    observation_shapes: Vec<f64>,
+    observation_point: f64,
     /// Evaluate every patch point, so that `contact[c].penetration` is exact
     /// even where no spring is in contact (set while computing outputs).
     exhaustive: bool,
@@ -120,6 +125,8 @@ pub struct System {
     expansion: Option<PatchExpansion>,
     /// Patch offsets divided by the half-length, for the expansion.
     patch_normalised: Vec<f64>,
+    /// Their powers `u_i^p`, row `p` ([`PatchExpansion::powers`]).
+    patch_powers: Vec<f64>,
     patch_treads: [PatchTread; MAX_WHEELS],
     evaluation: PatchEvaluation,
     treads: [WheelTread; MAX_WHEELS],
@@ -132,6 +139,7 @@ pub struct System {
     /// Current inputs.
     pub inputs: Inputs,
     layout: Layout,
+    oscillators: Oscillators,
 }
 
 impl System {
@@ -152,6 +160,7 @@ impl System {
             ],
             evaluation: if expansion.is_some() { PatchEvaluation::Expanded } else { PatchEvaluation::Direct },
             patch_normalised: expansion.as_ref().map(|e| e.normalised(&patch.offsets)).unwrap_or_default(),
+            patch_powers: expansion.as_ref().map(|e| e.powers(&e.normalised(&patch.offsets))).unwrap_or_default(),
             expansion,
             treads,
             patch,
@@ -159,6 +168,15 @@ impl System {
                 modes: track.modes,
                 sleepers: track.sleepers,
                 vehicle: if half_car { dof::COUNT } else { 0 },
+            },
+            oscillators: {
+                let (stiffness, damping) = track.mode_stiffness_and_damping();
+                Oscillators {
+                    positions: 0,
+                    velocities: track.modes + 2 * track.sleepers + if half_car { dof::COUNT } else { 0 },
+                    stiffness: stiffness.iter().map(|k| k / track.modal_mass).collect(),
+                    damping: damping.iter().map(|c| c / track.modal_mass).collect(),
+                }
             },
             track,
             vehicle: half_car.then(|| HalfCar::new(v)),
@@ -206,6 +224,9 @@ impl System {
             patch: self.expansion.as_ref().map(PatchExpansion::scratch),
             deficits: vec![0.0; self.patch.len()],
             rail: vec![0.0; self.patch.len()],
+            derivative: vec![0.0; self.layout.len()],
+            observation_shapes: vec![0.0; self.track.modes],
+            observation_point: f64::NAN,
             exhaustive: false,
             contact: [WheelContact::default(); MAX_WHEELS],
         }
@@ -270,17 +291,9 @@ impl System {
         // Everything in the penetration but the rail: δ_i = base_i − z_r(x_c + ξ_i).
         self.patch_treads[c].deficits(self.wheel_angle(c, s), &mut ws.deficits);
         let approach = z_w - self.inputs.rail_irregularity[c];
-        let mut total = 0.0;
-        let mut deepest = f64::NEG_INFINITY;
         let last = self.patch.len() - 1;
-        let mut edge_loaded = false;
-        let mut record = |i: usize, delta: f64, f: f64| {
-            deepest = deepest.max(delta);
-            if f > 0.0 {
-                total += f;
-                edge_loaded |= last > 0 && (i == 0 || i == last);
-            }
-        };
+        let mut tally = Tally { total: 0.0, deepest: f64::NEG_INFINITY, edge_loaded: false, last };
+        let mut record = |i: usize, delta: f64, f: f64| tally.add(i, delta, f);
         match (self.evaluation, &self.expansion, &mut ws.patch) {
             (PatchEvaluation::Expanded, Some(expansion), Some(scratch)) => {
                 expansion.prepare(x_c, self.track.length, modal, scratch);
@@ -288,23 +301,38 @@ impl System {
                 // shape within the bound need the rail: the others carry nothing.
                 let reach = approach - PatchExpansion::centre_displacement(scratch)
                     + expansion.variation_bound(scratch, modal);
-                let candidate = |i: usize| ws.exhaustive || reach - self.patch.circle[i] - ws.deficits[i] > 0.0;
+                let candidate = |i: usize| reach - self.patch.circle[i] - ws.deficits[i] > 0.0;
                 let first = (0..=last).find(|&i| candidate(i));
-                if let Some(first) = first {
-                    let end = (first..=last).rev().find(|&i| candidate(i)).map_or(first + 1, |i| i + 1);
-                    let range = first..end;
-                    PatchExpansion::rail_displacements(
-                        scratch,
-                        &self.patch_normalised[range.clone()],
-                        &mut ws.rail[range.clone()],
-                    );
+                let range = match first {
+                    Some(first) => first..(first..=last).rev().find(|&i| candidate(i)).map_or(first + 1, |i| i + 1),
+                    None => 0..0,
+                };
+                PatchExpansion::rail_displacements(
+                    scratch,
+                    &self.patch_normalised[range.clone()],
+                    &mut ws.rail[range.clone()],
+                );
+                if !range.is_empty() {
                     for i in range.clone() {
                         let delta = approach - self.patch.circle[i] - ws.deficits[i] - ws.rail[i];
                         let f = self.patch.law.force(delta);
                         record(i, delta, f);
                         ws.rail[i] = f; // the rail values are used up: keep the forces there
                     }
-                    PatchExpansion::add_forces(scratch, &self.patch_normalised[range.clone()], &mut ws.rail[range]);
+                    let stride = self.patch_normalised.len();
+                    PatchExpansion::add_force_moments(scratch, &self.patch_powers, stride, range.clone(), &ws.rail[range.clone()]);
+                }
+                if ws.exhaustive && tally.total <= 0.0 {
+                    // The outputs' penetration over the whole patch: in contact,
+                    // the deepest point is a loaded candidate (every other
+                    // spring has δ ≤ 0); separated, evaluate the rest too.
+                    for part in [0..range.start, range.end..last + 1] {
+                        let u = &self.patch_normalised[part.clone()];
+                        PatchExpansion::rail_displacements(scratch, u, &mut ws.rail[part.clone()]);
+                        for i in part {
+                            tally.add(i, approach - self.patch.circle[i] - ws.deficits[i] - ws.rail[i], 0.0);
+                        }
+                    }
                 }
                 expansion.add_modal_load(scratch, &mut ws.modal_load);
             }
@@ -323,7 +351,7 @@ impl System {
                 }
             }
         }
-        ws.contact[c] = WheelContact { force: total, penetration: deepest, edge_loaded };
+        ws.contact[c] = WheelContact { force: tally.total, penetration: tally.deepest, edge_loaded: tally.edge_loaded };
     }
 
     /// Masses of the position DOFs, for weighing static residuals.
@@ -417,9 +445,28 @@ impl System {
 
     /// Outputs at state `y` (model.md §8); `peak` is the peak contact force so far.
     pub fn outputs(&self, t: f64, y: &[f64], ws: &mut Workspace, observation_point: f64, peak: [f64; MAX_WHEELS]) -> Outputs {
-        let mut dy = vec![0.0; y.len()];
+        let mut dy = std::mem::take(&mut ws.derivative);
+        let out = self.outputs_and_derivative(t, y, ws, observation_point, peak, &mut dy, true);
+        ws.derivative = dy;
+        out
+    }
+
+    /// [`Self::outputs`], also writing the right-hand side at `y` into `dy`:
+    /// `f(y)` with `rail_bending`, else the exponential method's `N(y)`, so
+    /// that an integrator can start its next step from it.
+    #[allow(clippy::too_many_arguments)]
+    pub fn outputs_and_derivative(
+        &self,
+        t: f64,
+        y: &[f64],
+        ws: &mut Workspace,
+        observation_point: f64,
+        peak: [f64; MAX_WHEELS],
+        dy: &mut [f64],
+        rail_bending: bool,
+    ) -> Outputs {
         ws.exhaustive = true;
-        self.rhs(y, &mut dy, ws);
+        self.evaluate(y, dy, ws, rail_bending);
         ws.exhaustive = false;
         let lay = self.layout;
         let np = lay.positions();
@@ -454,7 +501,13 @@ impl System {
             distance: s,
             wheel_count: self.wheel_count,
             wheels,
-            rail_observed_displacement: self.track.displacement_at(modal, observation_point),
+            rail_observed_displacement: {
+                if ws.observation_point != observation_point {
+                    self.track.mode_shapes(observation_point, &mut ws.observation_shapes);
+                    ws.observation_point = observation_point;
+                }
+                crate::track::modal::dot(&ws.observation_shapes, modal)
+            },
             sleeper_observed_displacement: pos.sleepers[j],
             railpad_observed_force: self.track.railpad_force(pos, vel, j),
             bogie_displacement: vehicle(dof::BOGIE),
@@ -473,13 +526,18 @@ impl System {
     }
 }
 
-impl OdeSystem for System {
-    type Workspace = Workspace;
-
-    fn rhs(&self, y: &[f64], dy: &mut [f64], ws: &mut Workspace) {
+impl System {
+    /// The right-hand side, with (`rail_bending`) or without the rail modes'
+    /// own stiffness and damping; without, the modal position rates are zero.
+    fn evaluate(&self, y: &[f64], dy: &mut [f64], ws: &mut Workspace, rail_bending: bool) {
         let lay = self.layout;
         let np = lay.positions();
-        dy[..np].copy_from_slice(&y[np..2 * np]);
+        if rail_bending {
+            dy[..np].copy_from_slice(&y[np..2 * np]);
+        } else {
+            dy[..lay.modes].fill(0.0);
+            dy[lay.modes..np].copy_from_slice(&y[np + lay.modes..2 * np]);
+        }
         ws.modal_load.fill(0.0);
         for c in 0..self.wheel_count {
             self.wheel_contact(c, y, ws);
@@ -488,12 +546,13 @@ impl OdeSystem for System {
         let (acc_modal, rest) = acc.split_at_mut(lay.modes);
         let (acc_sleepers, rest) = rest.split_at_mut(lay.sleepers);
         let (acc_ballast, rest) = rest.split_at_mut(lay.sleepers);
-        self.track.accelerations(
+        self.track.accelerations_with(
             self.track_state(y, 0),
             self.track_state(y, np),
             &ws.modal_load,
             &mut ws.track,
             TrackAccelerations { modal: acc_modal, sleepers: acc_sleepers, ballast: acc_ballast },
+            rail_bending,
         );
         if let Some(car) = &self.vehicle {
             let v0 = lay.vehicle_start();
@@ -506,6 +565,48 @@ impl OdeSystem for System {
             );
         }
         dy[lay.distance()] = self.inputs.speed;
+    }
+}
+
+impl OdeSystem for System {
+    type Workspace = Workspace;
+
+    fn rhs(&self, y: &[f64], dy: &mut [f64], ws: &mut Workspace) {
+        self.evaluate(y, dy, ws, true);
+    }
+}
+
+impl SplitOdeSystem for System {
+    /// Each rail mode on its own: bending plus the pads' diagonal share,
+    /// `ω_k² = (EI (kπ/L)⁴ L/2 + k_t d_k)/(m_r L/2)`, `c_k = (2 ζ_r ω_k m_r L/2 + c_t d_k)/(m_r L/2)`
+    /// (`d_k = Σ_j Δ_jk²`). Keeping the pad damping in the exactly propagated
+    /// part damps every mode inside the propagator, which removes the
+    /// resonances of an exponential integrator at `h·ω_k ≈ 2π`.
+    fn oscillators(&self) -> &Oscillators {
+        &self.oscillators
+    }
+
+    fn nonlinear_rhs(&self, y: &[f64], dy: &mut [f64], ws: &mut Workspace) {
+        self.evaluate(y, dy, ws, false);
+    }
+}
+
+/// Running sums of one wheel's springs.
+struct Tally {
+    total: f64,
+    deepest: f64,
+    edge_loaded: bool,
+    last: usize,
+}
+
+impl Tally {
+    #[inline]
+    fn add(&mut self, i: usize, delta: f64, f: f64) {
+        self.deepest = self.deepest.max(delta);
+        if f > 0.0 {
+            self.total += f;
+            self.edge_loaded |= self.last > 0 && (i == 0 || i == self.last);
+        }
     }
 }
 
