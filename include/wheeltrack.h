@@ -13,7 +13,7 @@
 #include <stddef.h>
 
 // Number of FMI variables.
-#define WT_VARIABLE_COUNT 247
+#define WT_VARIABLE_COUNT 248
 
 // Stop time of the default experiment (the default scenario's duration), s.
 #define WT_DEFAULT_STOP_TIME 0.12
@@ -787,11 +787,14 @@ typedef int fmi2StatusKind;
 // `wheel[2].flat[6].shape` (parameter Integer): profile of flat 6 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 #define WT_VR_WHEEL2_FLAT6_SHAPE 219
 
-// `solver.step` (parameter Real, s): internal RK4 step h, in (0, 1e-3]; a communication step H runs ceil(H/h) equal substeps
+// `solver.step` (parameter Real, s): internal step h of solver.method, in (0, 1e-3] and within the method's stability bound (checked at initialization); a communication step H runs ceil(H/h) equal substeps
 #define WT_VR_SOLVER_STEP 220
 
+// `solver.method` (parameter Integer): time integrator: 0 classical RK4 (the paper's method, the reference; h·omega_n <= 2.5 for the highest rail mode), 1 exponential RK4 (ETDRK4: the rail modes integrated exactly; the default)
+#define WT_VR_SOLVER_METHOD 221
+
 // `observation_point` (parameter Real, m): observation point x_obs inside the rail (0, L) for rail.observed_displacement; the pad force and sleeper displacement are taken at the nearest sleeper
-#define WT_VR_OBSERVATION_POINT 221
+#define WT_VR_OBSERVATION_POINT 222
 
 // `speed` (input Real, m/s): vehicle speed v, in [0, 150] m/s; may change at every communication point
 #define WT_VR_SPEED 1001

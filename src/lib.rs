@@ -4,7 +4,8 @@
 //! wheels: a modal, discretely supported Euler–Bernoulli rail on rail pads,
 //! sleepers, ballast with shear coupling and subgrade; a moving force or a
 //! 5-DOF half vehicle; Hertz or Winkler-bedding contact with loss of contact;
-//! harmonic out-of-roundness and wheel flats; classical RK4. A finite element
+//! harmonic out-of-roundness and wheel flats; classical RK4 (the reference) or
+//! exponential RK4 with the rail modes integrated exactly (the default). A finite element
 //! rail serves as reference. The model is specified in `model.md`.
 //!
 //! Units are SI throughout; vertical displacements are positive **downward**

@@ -142,9 +142,12 @@ fn a_rail_dip_under_a_wheel_unloads_it_momentarily_and_a_hump_loads_it() {
     // 20 µm against a contact stiffness of about 1.5e9 N/m: a change of the order of 30 kN.
     assert!(dip_min < 0.8, "dip: contact force down to {dip_min} of the reference");
     assert!(hump_max > 1.2, "hump: contact force up to {hump_max} of the reference");
-    // The front wheel, 2.5 m ahead, barely notices within 1 ms.
+    // The front wheel, 2.5 m ahead, feels only the fast bending waves within
+    // 1 ms: 1.95 % with a converged step (RK4 at 5e-6 s), against more than
+    // 20 % at the rear wheel.
     let front = index("wheel[1].contact_force");
-    assert!((dip.outputs()[front] / reference.outputs()[front] - 1.0).abs() < 0.02);
+    let front_change = dip.outputs()[front] / reference.outputs()[front] - 1.0;
+    assert!(front_change.abs() < 0.03, "front wheel changed by {front_change}");
 }
 
 #[test]

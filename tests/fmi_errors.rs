@@ -526,17 +526,15 @@ fn a_wheel_leaving_the_track_discards_the_step_and_asks_to_terminate() {
 }
 
 #[test]
-fn a_non_finite_state_or_a_too_short_bedding_is_an_error_not_a_panic() {
-    // A Hertz spring a hundred thousand times too stiff for the RK4 step diverges.
+fn an_unstable_step_is_refused_and_a_too_short_bedding_is_an_error_not_a_panic() {
+    // A Hertz spring a hundred thousand times too stiff for the step would
+    // diverge: the stability check refuses it at initialization, naming the step.
     let fmu = Fmu::new("diverges");
     assert_eq!(fmu.enter_init(), fmi2OK);
     assert_eq!(fmu.set_integer(&[WT_VR_CONTACT_MODEL], &[0]), fmi2OK);
     assert_eq!(fmu.set("contact.hertz_constant", 1e-13), fmi2OK);
-    assert_eq!(fmu.exit_init(), fmi2OK, "{}", fmu.log.text());
-    let status = (0..100).map(|k| fmu.do_step(k as f64 * 1e-4, 1e-4)).find(|s| *s != fmi2OK);
-    assert_eq!(status, Some(fmi2Error));
-    assert_logged(&fmu, &["fmi2DoStep: the state became non-finite"]);
-    assert!(fmu.real("wheel[1].displacement").is_finite(), "the last good state is kept for diagnosis");
+    assert_eq!(fmu.exit_init(), fmi2Error);
+    assert_logged(&fmu, &["fmi2ExitInitializationMode: invalid parameter solver.step", "the wheel on its contact spring"]);
 
     // A bedding of 12 mm carries the static load but not the first flat impact.
     let fmu = Fmu::new("bedding");

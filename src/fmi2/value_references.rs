@@ -442,10 +442,12 @@ pub const WT_VR_WHEEL2_FLAT6_LENGTH: fmi2ValueReference = 217;
 pub const WT_VR_WHEEL2_FLAT6_POSITION: fmi2ValueReference = 218;
 /// `wheel[2].flat[6].shape` (parameter Integer): profile of flat 6 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL2_FLAT6_SHAPE: fmi2ValueReference = 219;
-/// `solver.step` (parameter Real, s): internal RK4 step h, in (0, 1e-3]; a communication step H runs ceil(H/h) equal substeps
+/// `solver.step` (parameter Real, s): internal step h of solver.method, in (0, 1e-3] and within the method's stability bound (checked at initialization); a communication step H runs ceil(H/h) equal substeps
 pub const WT_VR_SOLVER_STEP: fmi2ValueReference = 220;
+/// `solver.method` (parameter Integer): time integrator: 0 classical RK4 (the paper's method, the reference; h·omega_n <= 2.5 for the highest rail mode), 1 exponential RK4 (ETDRK4: the rail modes integrated exactly; the default)
+pub const WT_VR_SOLVER_METHOD: fmi2ValueReference = 221;
 /// `observation_point` (parameter Real, m): observation point x_obs inside the rail (0, L) for rail.observed_displacement; the pad force and sleeper displacement are taken at the nearest sleeper
-pub const WT_VR_OBSERVATION_POINT: fmi2ValueReference = 221;
+pub const WT_VR_OBSERVATION_POINT: fmi2ValueReference = 222;
 /// `speed` (input Real, m/s): vehicle speed v, in [0, 150] m/s; may change at every communication point
 pub const WT_VR_SPEED: fmi2ValueReference = 1001;
 /// `wheel[1].rail_irregularity` (input Real, m): rail surface irregularity r under wheel 1, positive = a dip (downward), |r| < 0.05 m; the static equilibrium at initialization is solved for r = 0
@@ -499,7 +501,7 @@ pub const WT_VR_BOGIE_PITCH: fmi2ValueReference = 2021;
 /// `body.displacement` (output Real, m): car body bounce z_c, downward positive
 pub const WT_VR_BODY_DISPLACEMENT: fmi2ValueReference = 2022;
 /// Number of FMI variables.
-pub const WT_VARIABLE_COUNT: usize = 247;
+pub const WT_VARIABLE_COUNT: usize = 248;
 /// Stop time of the default experiment (the default scenario's duration), s.
 pub const WT_DEFAULT_STOP_TIME: f64 = 0.12;
 /// Communication step of the default experiment (the default scenario's output step), s.

@@ -21,7 +21,8 @@
 
 use crate::outputs::{output_variables, OutputVariable, Outputs, MAX_WHEELS};
 use crate::params::{
-    ContactModel, Flat, FlatShape, FlatType, Harmonic, Params, Speed, VehicleModel, MAX_FLATS, MAX_HARMONICS,
+    ContactModel, Flat, FlatShape, FlatType, Harmonic, IntegrationMethod, Params, Speed, VehicleModel, MAX_FLATS,
+    MAX_HARMONICS,
 };
 use crate::scenario::Scenario;
 use serde::{Deserialize, Serialize};
@@ -719,7 +720,29 @@ fn parameters() -> Vec<Proto> {
             p.push(field("shape", VarType::Integer, "", format!("profile of {of}: 0 paper (d*cos(u*pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine"), Some((0, 2)), FlatField::Shape));
         }
     }
-    p.push(real_field!("solver.step", "s", "internal RK4 step h, in (0, 1e-3]; a communication step H runs ceil(H/h) equal substeps", solver.step));
+    p.push(real_field!(
+        "solver.step",
+        "s",
+        "internal step h of solver.method, in (0, 1e-3] and within the method's stability bound (checked at initialization); a communication step H runs ceil(H/h) equal substeps",
+        solver.step
+    ));
+    p.push(integer(
+        "solver.method",
+        "time integrator: 0 classical RK4 (the paper's method, the reference; h*omega_n <= 2.5 for the highest rail mode), 1 exponential RK4 (ETDRK4: the rail modes integrated exactly; the default)",
+        Some((0, 1)),
+        |c| match c.params.solver.method {
+            IntegrationMethod::Rk4 => 0,
+            IntegrationMethod::ExponentialRk4 => 1,
+        },
+        |c, v| {
+            c.params.solver.method = match v {
+                0 => IntegrationMethod::Rk4,
+                1 => IntegrationMethod::ExponentialRk4,
+                _ => return Err("0 (RK4) or 1 (exponential RK4)".into()),
+            };
+            Ok(())
+        },
+    ));
     p.push(real_field!(
         "observation_point",
         "m",

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Regenerates the measured part of BENCHMARKS.md: builds, packages the FMU,
+# runs `wheeltrack bench` (R1-R4, in one process) and scripts/bench_fmu.py
+# (R5, the FMU under fmpy), and writes the figures with the machine they ran
+# on between the markers in BENCHMARKS.md.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+cargo build --release
+./target/release/wheeltrack fmu --out fmu/WheelTrack.fmu >/dev/null
+./scripts/setup-python.sh
+table=$(./target/release/wheeltrack bench)
+r1_wall=$(printf '%s\n' "$table" | awk -F'|' '$2 ~ /^ R1 $/ {gsub(/ /, "", $5); print $5}')
+r5=$(.venv/bin/python scripts/bench_fmu.py fmu/WheelTrack.fmu "$r1_wall")
+cpu=$(lscpu | sed -n 's/^Model name: *//p' | head -1)
+block=$(cat <<MD
+Measured $(date -u +%Y-%m-%d) on: ${cpu:-unknown CPU}, $(nproc) cores, $(rustc --version), one core per case.
+Regenerate with \`./scripts/bench.sh\`.
+
+$table
+
+$r5
+MD
+)
+python3 - "$block" <<'PY'
+import sys
+path = "BENCHMARKS.md"
+text = open(path).read()
+begin, end = "<!-- bench:begin -->\n", "<!-- bench:end -->"
+i, j = text.index(begin) + len(begin), text.index(end)
+open(path, "w").write(text[:i] + sys.argv[1] + "\n" + text[j:])
+PY
+echo "BENCHMARKS.md updated"
