@@ -34,13 +34,35 @@ fn leftovers(dir: &Path) -> Vec<String> {
     std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).filter(|n| n.contains(".tmp-")).collect()
 }
 
+/// No zip64 structures: no zip64 end-of-central-directory locator before the
+/// end record, and no zip64 extra field (header id 1) in any central entry.
+/// (Scanning the whole file for the signatures would also hit compressed data.)
+fn assert_no_zip64(bytes: &[u8]) {
+    let u16_at = |i: usize| u16::from_le_bytes([bytes[i], bytes[i + 1]]) as usize;
+    let u32_at = |i: usize| u32::from_le_bytes([bytes[i], bytes[i + 1], bytes[i + 2], bytes[i + 3]]) as usize;
+    let end = bytes.len() - 22;
+    assert_eq!(&bytes[end..end + 4], b"PK\x05\x06", "end of central directory, without a comment");
+    assert!(end < 20 || &bytes[end - 20..end - 16] != b"PK\x06\x07", "no zip64 locator");
+    let (entries, mut at) = (u16_at(end + 10), u32_at(end + 16));
+    for _ in 0..entries {
+        assert_eq!(&bytes[at..at + 4], b"PK\x01\x02", "central directory entry");
+        let (name, extra, comment) = (u16_at(at + 28), u16_at(at + 30), u16_at(at + 32));
+        let mut field = at + 46 + name;
+        while field < at + 46 + name + extra {
+            assert_ne!(u16_at(field), 1, "zip64 extra field");
+            field += 4 + u16_at(field + 2);
+        }
+        at += 46 + name + extra + comment;
+    }
+}
+
 #[test]
 fn the_fmu_holds_the_description_the_library_and_the_documentation() {
     let dir = scratch("package");
     let out = dir.join("sub/WheelTrack.fmu");
     write_fmu(&out, &library()).unwrap();
     let bytes = std::fs::read(&out).unwrap();
-    assert!(!bytes.windows(4).any(|w| w == b"PK\x06\x06" || w == b"PK\x06\x07"), "no zip64 records");
+    assert_no_zip64(&bytes);
     let mut archive = zip::ZipArchive::new(std::fs::File::open(&out).unwrap()).unwrap();
     let names: Vec<_> = archive.file_names().map(str::to_string).collect();
     assert_eq!(names.len(), 4, "{names:?}");
