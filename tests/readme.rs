@@ -84,3 +84,47 @@ fn the_readme_variable_list_is_the_variable_table() {
         "README variable list is stale: paste `target/release/wheeltrack describe --fmi-variables` between the markers"
     );
 }
+
+/// What `./scripts/run-all-scenarios.sh` prints of the summaries: each
+/// scenario's heading and its table, without the per-run file lines.
+fn study_summaries() -> String {
+    let dir = std::env::temp_dir().join(format!("wheeltrack-readme-{}", std::process::id()));
+    let mut files: Vec<_> = std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    files.sort();
+    let mut text = String::new();
+    for f in files {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_wheeltrack"))
+            .arg("simulate")
+            .arg(&f)
+            .arg("--out")
+            .arg(&dir)
+            .output()
+            .expect("run wheeltrack");
+        assert!(out.status.success(), "{}: {}", f.display(), String::from_utf8_lossy(&out.stderr));
+        for line in String::from_utf8(out.stdout).unwrap().lines() {
+            if !(line.is_empty() || line.starts_with("  ")) {
+                text.push_str(line);
+                text.push('\n');
+            }
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+    text
+}
+
+#[test]
+fn the_readme_study_tables_are_what_the_program_prints() {
+    let text = readme();
+    let begin = "<!-- study-summaries:begin -->\n```\n";
+    let start = text.find(begin).expect("begin marker") + begin.len();
+    let end = text.find("```\n<!-- study-summaries:end -->").expect("end marker");
+    assert_eq!(
+        &text[start..end],
+        study_summaries(),
+        "README study tables are stale: paste the summaries of ./scripts/run-all-scenarios.sh"
+    );
+}
