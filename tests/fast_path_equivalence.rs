@@ -8,17 +8,12 @@ use wheeltrack::scenario::Scenario;
 use wheeltrack::system::PatchEvaluation;
 use wheeltrack::{output_variables, Driver, Params, Simulation};
 
+mod common;
+
 fn history(params: Params, evaluation: PatchEvaluation, duration: f64, sample: f64) -> Vec<Vec<f64>> {
     let mut sim = Simulation::new(params).unwrap();
     sim.set_patch_evaluation(evaluation);
-    let n = (duration / sample).round() as usize;
-    (1..=n)
-        .map(|k| {
-            sim.step_to(k as f64 * sample).unwrap();
-            let o = sim.outputs();
-            output_variables().map(|v| (v.read)(&o)).collect()
-        })
-        .collect()
+    common::history(sim, duration, sample)
 }
 
 #[test]

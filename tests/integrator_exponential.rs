@@ -9,17 +9,11 @@ use wheeltrack::solver::{ExponentialRk4, OdeSystem, OscillatorFunctions, Oscilla
 use wheeltrack::system::System;
 use wheeltrack::{output_variables, Driver, Simulation};
 
+mod common;
+
 /// Every output column at every `sample` seconds.
 fn history(params: Params, duration: f64, sample: f64) -> Vec<Vec<f64>> {
-    let mut sim = Simulation::new(params).unwrap();
-    let n = (duration / sample).round() as usize;
-    (1..=n)
-        .map(|k| {
-            sim.step_to(k as f64 * sample).unwrap();
-            let o = sim.outputs();
-            output_variables().map(|v| (v.read)(&o)).collect()
-        })
-        .collect()
+    common::history(Simulation::new(params).unwrap(), duration, sample)
 }
 
 /// Largest difference over all samples, relative to the column's peak, and its column.
