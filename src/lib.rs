@@ -6,7 +6,7 @@
 //! 5-DOF half vehicle; Hertz or Winkler-bedding contact with loss of contact;
 //! harmonic out-of-roundness and wheel flats; classical RK4 (the reference) or
 //! exponential RK4 with the rail modes integrated exactly (the default). A finite element
-//! rail serves as reference. The model is specified in `model.md`.
+//! rail serves as reference. The model is specified in `docs/model.md`.
 //!
 //! Units are SI throughout; vertical displacements are positive **downward**
 //! and contact forces positive in compression.
