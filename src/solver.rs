@@ -319,9 +319,12 @@ impl ExponentialRk4 {
     }
 
     /// A half-step stage: `out = e^{Lh/2} base + (h/2) φ1(Lh/2) g` with
-    /// `g = w·k + w2·k2` (RK4's `base + h/2·g` outside the oscillators).
+    /// `g = w·k + w2·k2` if `PAIR`, else `g = k` (`w = 1`, `w2 = 0`, the
+    /// same values without the arithmetic); RK4's `base + h/2·g` outside
+    /// the oscillators.
     #[allow(clippy::too_many_arguments)]
-    fn half_stage(
+    #[inline]
+    fn half_stage<const PAIR: bool>(
         f: &Propagators,
         osc: &Oscillators,
         h: f64,
@@ -336,7 +339,8 @@ impl ExponentialRk4 {
         for r in outside(osc, len) {
             let (o, b, k, k2) = (&mut out[r.clone()], &base[r.clone()], &k[r.clone()], &k2[r]);
             for i in 0..o.len() {
-                o[i] = b[i] + 0.5 * h * (w * k[i] + w2 * k2[i]);
+                let g = if PAIR { w * k[i] + w2 * k2[i] } else { k[i] };
+                o[i] = b[i] + 0.5 * h * g;
             }
         }
         let n = osc.len();
@@ -348,7 +352,7 @@ impl ExponentialRk4 {
         let (ox, ov) = out.split_at_mut(v);
         let (ox, ov) = (&mut ox[p..p + n], &mut ov[..n]);
         for i in 0..n {
-            let g = w * gv[i] + w2 * g2[i];
+            let g = if PAIR { w * gv[i] + w2 * g2[i] } else { gv[i] };
             ox[i] = e11[i] * bx[i] + e12[i] * bv[i] + fx[i] * g;
             ov[i] = e21[i] * bx[i] + e22[i] * bv[i] + fv[i] * g;
         }
@@ -376,17 +380,18 @@ impl ExponentialRk4 {
             self.evaluations += 1;
         }
         at_start(ws);
-        Self::half_stage(f, osc, h, &mut self.a, y, &self.k1, 1.0, &self.k1, 0.0);
+        Self::half_stage::<false>(f, osc, h, &mut self.a, y, &self.k1, 1.0, &self.k1, 0.0);
         system.nonlinear_rhs(&self.a, &mut self.ka, ws);
-        Self::half_stage(f, osc, h, &mut self.stage, y, &self.ka, 1.0, &self.ka, 0.0);
+        Self::half_stage::<false>(f, osc, h, &mut self.stage, y, &self.ka, 1.0, &self.ka, 0.0);
         system.nonlinear_rhs(&self.stage, &mut self.kb, ws);
         // c = e^{Lh/2} a + (h/2) φ1(Lh/2) (2 N(b) − N(y))
-        Self::half_stage(f, osc, h, &mut self.stage, &self.a, &self.kb, 2.0, &self.k1, -1.0);
+        Self::half_stage::<true>(f, osc, h, &mut self.stage, &self.a, &self.kb, 2.0, &self.k1, -1.0);
         system.nonlinear_rhs(&self.stage, &mut self.kc, ws);
         let len = y.len();
         let (k1, ka, kb, kc) = (&self.k1[..len], &self.ka[..len], &self.kb[..len], &self.kc[..len]);
         for r in outside(osc, len) {
-            for i in r {
+            let (y, k1, ka, kb, kc) = (&mut y[r.clone()], &k1[r.clone()], &ka[r.clone()], &kb[r.clone()], &kc[r]);
+            for i in 0..y.len() {
                 y[i] += h * ((k1[i] + kc[i]) / 6.0 + (ka[i] + kb[i]) / 3.0);
             }
         }
@@ -394,6 +399,8 @@ impl ExponentialRk4 {
         let (p, v) = (osc.positions, osc.velocities);
         let [e11, e12, e21, e22] = &f.full;
         let [[f1x, f1v], [f2x, f2v], [f3x, f3v]] = &f.forcing;
+        let (e11, e12, e21, e22) = (&e11[..n], &e12[..n], &e21[..n], &e22[..n]);
+        let (f1x, f1v, f2x, f2v, f3x, f3v) = (&f1x[..n], &f1v[..n], &f2x[..n], &f2v[..n], &f3x[..n], &f3v[..n]);
         let (g1, ga, gb, gc) = (&k1[v..v + n], &ka[v..v + n], &kb[v..v + n], &kc[v..v + n]);
         let (yx, yv) = y.split_at_mut(v);
         let (yx, yv) = (&mut yx[p..p + n], &mut yv[..n]);

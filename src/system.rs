@@ -88,6 +88,10 @@ pub struct Workspace {
     track: TrackWorkspace,
     shapes: Vec<f64>,
     modal_load: Vec<f64>,
+    /// Where the moving force stood when `modal_load` was computed (NaN:
+    /// `modal_load` holds a wheel's load, or nothing yet), so that stages at
+    /// the same position (ETDRK4's second and third) reuse it.
+    load_at: f64,
     patch: Option<PatchScratch>,
     deficits: Vec<f64>,
     rail: Vec<f64>,
@@ -221,6 +225,7 @@ impl System {
             track: self.track.workspace(),
             shapes: vec![0.0; self.track.modes],
             modal_load: vec![0.0; self.track.modes],
+            load_at: f64::NAN,
             patch: self.expansion.as_ref().map(PatchExpansion::scratch),
             deficits: vec![0.0; self.patch.len()],
             rail: vec![0.0; self.patch.len()],
@@ -538,9 +543,21 @@ impl System {
             dy[..lay.modes].fill(0.0);
             dy[lay.modes..np].copy_from_slice(&y[np + lay.modes..2 * np]);
         }
-        ws.modal_load.fill(0.0);
-        for c in 0..self.wheel_count {
-            self.wheel_contact(c, y, ws);
+        if self.vehicle.is_none() {
+            // The moving force's load depends on its position only: the
+            // same bits give the same load.
+            let x = self.wheel_position(0, y[lay.distance()]);
+            if x.to_bits() != ws.load_at.to_bits() {
+                ws.modal_load.fill(0.0);
+                self.wheel_contact(0, y, ws);
+                ws.load_at = x;
+            }
+        } else {
+            ws.load_at = f64::NAN;
+            ws.modal_load.fill(0.0);
+            for c in 0..self.wheel_count {
+                self.wheel_contact(c, y, ws);
+            }
         }
         let (_, acc) = dy.split_at_mut(np);
         let (acc_modal, rest) = acc.split_at_mut(lay.modes);

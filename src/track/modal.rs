@@ -32,8 +32,11 @@ pub struct ModalTrack {
     pub delta: Vec<f64>,
     /// `d_k = Σ_j Δ_jk²`.
     railpad_diagonal: Vec<f64>,
-    /// `S_jr = sin((j+1)(r+1)π/(m+1))`, row-major `m × m` (symmetric).
+    /// `S_jr = sin((j+1)(r+1)π/(m+1))`, row-major `m × m` (symmetric), each
+    /// row padded with zeros to [`Self::sine_stride`] entries.
     sine: Vec<f64>,
+    /// Row length of `sine`: `m` rounded up to a multiple of [`BLOCK`].
+    sine_stride: usize,
     /// The evaluation used by [`Self::accelerations`].
     pub pad_coupling: PadCoupling,
     layers: SupportLayers,
@@ -129,16 +132,18 @@ impl ModalTrack {
         // mode k aliases to harmonic r = k mod 2(m+1) (sign +) or
         // 2(m+1) − (k mod 2(m+1)) (sign −), and vanishes at r = 0, m+1.
         let period = 2 * (m + 1);
-        let mut sine = vec![0.0; m * m];
+        let sine_stride = m.div_ceil(BLOCK) * BLOCK;
+        let mut sine = vec![0.0; m * sine_stride];
         for j in 1..=m {
             for r in 1..=m {
                 let jr = (j * r) % period;
-                sine[(j - 1) * m + (r - 1)] = (jr as f64 * std::f64::consts::PI / (m as f64 + 1.0)).sin();
+                sine[(j - 1) * sine_stride + (r - 1)] = (jr as f64 * std::f64::consts::PI / (m as f64 + 1.0)).sin();
             }
         }
         ModalTrack {
             railpad_diagonal,
             sine,
+            sine_stride,
             pad_coupling: PadCoupling::Folded,
             modes: n,
             sleepers: m,
@@ -290,18 +295,20 @@ impl ModalTrack {
                 for ((fj, &z), &v) in f.iter_mut().zip(zs).zip(vs) {
                     *fj = -kt * z - ct * v;
                 }
-                add_symmetric_product(&self.sine, w, f);
+                add_symmetric_product(&self.sine, self.sine_stride, w, f);
             }
         }
         // q̈ = (load − K q − C q̇ − Δᵀ F_pad) / (m_r L/2)
+        let inv_mass = 1.0 / self.modal_mass;
+        let (q, v, load) = (&pos.modal[..n], &vel.modal[..n], &modal_load[..n]);
+        let (stiffness, damping, d) = (&self.modal_stiffness[..n], &self.modal_damping[..n], &self.railpad_diagonal[..n]);
+        let acc_modal = &mut acc.modal[..n];
         if rail_bending {
-            for (k, a) in acc.modal.iter_mut().enumerate() {
-                *a = modal_load[k] - self.modal_stiffness[k] * pos.modal[k] - self.modal_damping[k] * vel.modal[k];
+            for (k, a) in acc_modal.iter_mut().enumerate() {
+                *a = load[k] - stiffness[k] * q[k] - damping[k] * v[k];
             }
         } else {
-            let (kt, ct) = (l.railpad_stiffness, l.railpad_damping);
-            let (q, v, d, load) = (&pos.modal[..n], &vel.modal[..n], &self.railpad_diagonal[..n], &modal_load[..n]);
-            for (k, a) in acc.modal[..n].iter_mut().enumerate() {
+            for (k, a) in acc_modal.iter_mut().enumerate() {
                 *a = load[k] + d[k] * (kt * q[k] + ct * v[k]);
             }
         }
@@ -310,34 +317,21 @@ impl ModalTrack {
                 for j in 0..m {
                     let f = ws.railpad_force[j];
                     let row = &self.delta[j * n..(j + 1) * n];
-                    for (a, d) in acc.modal.iter_mut().zip(row) {
+                    for (a, d) in acc_modal.iter_mut().zip(row) {
                         *a -= d * f;
                     }
+                }
+                for a in acc_modal.iter_mut() {
+                    *a *= inv_mass;
                 }
             }
             PadCoupling::Folded => {
                 // (Δᵀ F)_k = σ_k (S F)_{r_k}, S symmetric.
                 let g = &mut ws.folded[..m];
                 g.fill(0.0);
-                add_symmetric_product(&self.sine, &ws.railpad_force[..m], g);
-                for (b, start) in (0..n).step_by(m + 1).enumerate() {
-                    let len = m.min(n - start);
-                    let a = &mut acc.modal[start..start + len];
-                    if b % 2 == 0 {
-                        for (ak, &gr) in a.iter_mut().zip(g.iter()) {
-                            *ak -= gr;
-                        }
-                    } else {
-                        for (ak, &gr) in a.iter_mut().zip(g.iter().rev()) {
-                            *ak += gr;
-                        }
-                    }
-                }
+                add_symmetric_product(&self.sine, self.sine_stride, &ws.railpad_force[..m], g);
+                unfold_accelerations(acc_modal, g, inv_mass);
             }
-        }
-        let inv_mass = 1.0 / self.modal_mass;
-        for a in acc.modal[..n].iter_mut() {
-            *a *= inv_mass;
         }
         let (zs, vs) = (&pos.sleepers[..m], &vel.sleepers[..m]);
         let (zb, vb) = (&pos.ballast[..m], &vel.ballast[..m]);
@@ -633,14 +627,71 @@ fn dot2(a: &[f64], b: &[f64], c: &[f64]) -> (f64, f64) {
     ((sb[0] + sb[1]) + (sb[2] + sb[3]) + tail.0, (sc[0] + sc[1]) + (sc[2] + sc[3]) + tail.1)
 }
 
-/// `out += A x` for a symmetric `m × m` matrix `A` (row-major, `m = x.len()`),
-/// as a sum of scaled rows: streaming, no horizontal reductions.
+/// `a_k ← (a_k − σ_k g_{r_k}) · inv_mass` for every mode `k` (`m = g.len()`):
+/// the folded pad load taken back onto the modes (forward in even blocks
+/// of `m + 1` modes, backward with the opposite sign in odd ones, nothing
+/// at `r_k = m + 1`) and the division by the modal mass in one pass.
 #[inline]
-fn add_symmetric_product(a: &[f64], x: &[f64], out: &mut [f64]) {
+fn unfold_accelerations(acc: &mut [f64], g: &[f64], inv_mass: f64) {
+    let (n, m) = (acc.len(), g.len());
+    for (b, start) in (0..n).step_by(m + 1).enumerate() {
+        let len = m.min(n - start);
+        let a = &mut acc[start..start + len];
+        if b % 2 == 0 {
+            for (ak, &gr) in a.iter_mut().zip(g) {
+                *ak = (*ak - gr) * inv_mass;
+            }
+        } else {
+            for (ak, &gr) in a.iter_mut().zip(g.iter().rev()) {
+                *ak = (*ak + gr) * inv_mass;
+            }
+        }
+        if start + m < n {
+            acc[start + m] *= inv_mass;
+        }
+    }
+}
+
+/// Width of the output blocks of [`add_symmetric_product`], kept in registers.
+const BLOCK: usize = 16;
+
+/// `out += A x` for a symmetric `m × m` matrix `A` (row-major, rows padded
+/// with zeros to `stride`, a multiple of [`BLOCK`]; `m = x.len()`): each
+/// block of [`BLOCK`] outputs accumulates the scaled rows in registers, in
+/// the order of the rows, so every output is rounded exactly as in
+/// [`add_symmetric_product_reference`].
+#[inline]
+fn add_symmetric_product(a: &[f64], stride: usize, x: &[f64], out: &mut [f64]) {
+    let m = x.len();
+    assert!(stride % BLOCK == 0 && stride >= m && a.len() >= m * stride && out.len() >= m);
+    let mut b = 0;
+    while b < m {
+        let width = BLOCK.min(m - b);
+        let mut acc = [0.0f64; BLOCK];
+        for (a, &o) in acc.iter_mut().zip(&out[b..b + width]) {
+            *a = o;
+        }
+        for (r, &xr) in x.iter().enumerate() {
+            let row: &[f64; BLOCK] = a[r * stride + b..r * stride + b + BLOCK].try_into().expect("padded row");
+            for l in 0..BLOCK {
+                acc[l] += row[l] * xr;
+            }
+        }
+        for (o, &a) in out[b..b + width].iter_mut().zip(&acc) {
+            *o = a;
+        }
+        b += BLOCK;
+    }
+}
+
+/// The straightforward `out += A x` (row by row, `out[j] += A_rj x_r`) that
+/// [`add_symmetric_product`] reproduces bit for bit.
+#[cfg(test)]
+fn add_symmetric_product_reference(a: &[f64], stride: usize, x: &[f64], out: &mut [f64]) {
     let m = x.len();
     let out = &mut out[..m];
-    for (row, &xr) in a.chunks_exact(m).zip(x) {
-        for (o, &arj) in out.iter_mut().zip(row) {
+    for (row, &xr) in a.chunks_exact(stride).zip(x) {
+        for (o, &arj) in out.iter_mut().zip(&row[..m]) {
             *o += arj * xr;
         }
     }
@@ -692,5 +743,26 @@ fn for_each_mode(x: f64, length: f64, count: usize, mut each: impl FnMut(usize, 
     }
     if k < count {
         each(k, sa, ca);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The blocked product rounds every output exactly as the row-by-row one.
+    #[test]
+    fn blocked_symmetric_product_is_bitwise_the_reference() {
+        for m in [1usize, 3, 7, 8, 9, 14, 16, 29, 119] {
+            let p = TrackParams { sleepers: m, modes: 3 * (m + 1), ..Default::default() };
+            let t = ModalTrack::new(&p);
+            let x: Vec<f64> = (0..m).map(|i| ((i * 7 + 3) as f64).sin() * 1e-3).collect();
+            let init: Vec<f64> = (0..m).map(|i| ((i * 5 + 1) as f64).cos() * 1e4).collect();
+            let (mut a, mut b) = (init.clone(), init.clone());
+            add_symmetric_product(&t.sine, t.sine_stride, &x, &mut a);
+            add_symmetric_product_reference(&t.sine, t.sine_stride, &x, &mut b);
+            assert!(a.iter().zip(&b).all(|(u, v)| u.to_bits() == v.to_bits()), "m = {m}");
+            assert!(a.iter().zip(&init).any(|(u, v)| u != v), "m = {m}: the product did something");
+        }
     }
 }
