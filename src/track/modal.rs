@@ -32,10 +32,11 @@ pub struct ModalTrack {
     pub delta: Vec<f64>,
     /// `d_k = Σ_j Δ_jk²`.
     railpad_diagonal: Vec<f64>,
-    /// `S_jr = sin((j+1)(r+1)π/(m+1))`, row-major `m × m` (symmetric), each
-    /// row padded with zeros to [`Self::sine_stride`] entries.
+    /// The first `⌈m/2⌉` columns of `S_rj = sin((r+1)(j+1)π/(m+1))`
+    /// (symmetric), row-major `m × sine_stride`, padded with zeros: the
+    /// other half follows from `S_{r, m−1−j} = ±S_rj` ([`add_sine_product`]).
     sine: Vec<f64>,
-    /// Row length of `sine`: `m` rounded up to a multiple of [`BLOCK`].
+    /// Row length of `sine`: `⌈m/2⌉` rounded up to a multiple of [`BLOCK`].
     sine_stride: usize,
     /// The evaluation used by [`Self::accelerations`].
     pub pad_coupling: PadCoupling,
@@ -132,12 +133,13 @@ impl ModalTrack {
         // mode k aliases to harmonic r = k mod 2(m+1) (sign +) or
         // 2(m+1) − (k mod 2(m+1)) (sign −), and vanishes at r = 0, m+1.
         let period = 2 * (m + 1);
-        let sine_stride = m.div_ceil(BLOCK) * BLOCK;
+        let half = m.div_ceil(2);
+        let sine_stride = half.div_ceil(BLOCK) * BLOCK;
         let mut sine = vec![0.0; m * sine_stride];
-        for j in 1..=m {
-            for r in 1..=m {
+        for r in 1..=m {
+            for j in 1..=half {
                 let jr = (j * r) % period;
-                sine[(j - 1) * sine_stride + (r - 1)] = (jr as f64 * std::f64::consts::PI / (m as f64 + 1.0)).sin();
+                sine[(r - 1) * sine_stride + (j - 1)] = (jr as f64 * std::f64::consts::PI / (m as f64 + 1.0)).sin();
             }
         }
         ModalTrack {
@@ -295,7 +297,7 @@ impl ModalTrack {
                 for ((fj, &z), &v) in f.iter_mut().zip(zs).zip(vs) {
                     *fj = -kt * z - ct * v;
                 }
-                add_symmetric_product(&self.sine, self.sine_stride, w, f);
+                add_sine_product(&self.sine, self.sine_stride, w, f);
             }
         }
         // q̈ = (load − K q − C q̇ − Δᵀ F_pad) / (m_r L/2)
@@ -329,7 +331,7 @@ impl ModalTrack {
                 // (Δᵀ F)_k = σ_k (S F)_{r_k}, S symmetric.
                 let g = &mut ws.folded[..m];
                 g.fill(0.0);
-                add_symmetric_product(&self.sine, self.sine_stride, &ws.railpad_force[..m], g);
+                add_sine_product(&self.sine, self.sine_stride, &ws.railpad_force[..m], g);
                 unfold_accelerations(acc_modal, g, inv_mass);
             }
         }
@@ -652,46 +654,63 @@ fn unfold_accelerations(acc: &mut [f64], g: &[f64], inv_mass: f64) {
     }
 }
 
-/// Width of the output blocks of [`add_symmetric_product`], kept in registers.
-const BLOCK: usize = 16;
+/// Width of the output blocks of [`add_sine_product`], kept in registers.
+const BLOCK: usize = 8;
 
-/// `out += A x` for a symmetric `m × m` matrix `A` (row-major, rows padded
-/// with zeros to `stride`, a multiple of [`BLOCK`]; `m = x.len()`): each
-/// block of [`BLOCK`] outputs accumulates the scaled rows in registers, in
-/// the order of the rows, so every output is rounded exactly as in
-/// [`add_symmetric_product_reference`].
+/// `out += S x` for the DST-I matrix `S_rj = sin((r+1)(j+1)π/(m+1))`
+/// (`m = x.len()`), given its first `⌈m/2⌉` columns `half` (row-major,
+/// rows padded with zeros to `stride`, a multiple of [`BLOCK`]).
+///
+/// `S_{r, m−1−j} = (−1)^r S_rj` (0-based), so with the sums over even and
+/// odd rows `A_j = Σ_{r even} S_rj x_r`, `B_j = Σ_{r odd} S_rj x_r`:
+/// `(S x)_j = A_j + B_j` and `(S x)_{m−1−j} = A_j − B_j`: half the
+/// products of [`add_symmetric_product_reference`], each block of outputs
+/// accumulated in registers. Equal to it to rounding (unit test).
 #[inline]
-fn add_symmetric_product(a: &[f64], stride: usize, x: &[f64], out: &mut [f64]) {
+fn add_sine_product(half: &[f64], stride: usize, x: &[f64], out: &mut [f64]) {
     let m = x.len();
-    assert!(stride % BLOCK == 0 && stride >= m && a.len() >= m * stride && out.len() >= m);
+    let hm = m.div_ceil(2);
+    assert!(stride % BLOCK == 0 && stride >= hm && half.len() >= m * stride && out.len() >= m);
+    let row = |r: usize, b: usize| -> &[f64; BLOCK] { half[r * stride + b..r * stride + b + BLOCK].try_into().expect("padded row") };
     let mut b = 0;
-    while b < m {
-        let width = BLOCK.min(m - b);
-        let mut acc = [0.0f64; BLOCK];
-        for (a, &o) in acc.iter_mut().zip(&out[b..b + width]) {
-            *a = o;
-        }
-        for (r, &xr) in x.iter().enumerate() {
-            let row: &[f64; BLOCK] = a[r * stride + b..r * stride + b + BLOCK].try_into().expect("padded row");
+    while b < hm {
+        let (mut even, mut odd) = ([0.0f64; BLOCK], [0.0f64; BLOCK]);
+        let mut r = 0;
+        while r + 1 < m {
+            let (re, ro) = (row(r, b), row(r + 1, b));
+            let (xe, xo) = (x[r], x[r + 1]);
             for l in 0..BLOCK {
-                acc[l] += row[l] * xr;
+                even[l] += re[l] * xe;
+                odd[l] += ro[l] * xo;
+            }
+            r += 2;
+        }
+        if r < m {
+            let (re, xe) = (row(r, b), x[r]);
+            for l in 0..BLOCK {
+                even[l] += re[l] * xe;
             }
         }
-        for (o, &a) in out[b..b + width].iter_mut().zip(&acc) {
-            *o = a;
+        for l in 0..BLOCK.min(hm - b) {
+            let j = b + l;
+            out[j] += even[l] + odd[l];
+            if m - 1 - j != j {
+                out[m - 1 - j] += even[l] - odd[l];
+            }
         }
         b += BLOCK;
     }
 }
 
-/// The straightforward `out += A x` (row by row, `out[j] += A_rj x_r`) that
-/// [`add_symmetric_product`] reproduces bit for bit.
+/// The straightforward `out += A x` (row by row, `out[j] += A_rj x_r`) for a
+/// dense row-major `m × m` matrix: the reference for [`add_sine_product`]
+/// (and what the folded coupling computed before).
 #[cfg(test)]
-fn add_symmetric_product_reference(a: &[f64], stride: usize, x: &[f64], out: &mut [f64]) {
+fn add_symmetric_product_reference(a: &[f64], x: &[f64], out: &mut [f64]) {
     let m = x.len();
     let out = &mut out[..m];
-    for (row, &xr) in a.chunks_exact(stride).zip(x) {
-        for (o, &arj) in out.iter_mut().zip(&row[..m]) {
+    for (row, &xr) in a.chunks_exact(m).zip(x) {
+        for (o, &arj) in out.iter_mut().zip(row) {
             *o += arj * xr;
         }
     }
@@ -750,19 +769,30 @@ fn for_each_mode(x: f64, length: f64, count: usize, mut each: impl FnMut(usize, 
 mod tests {
     use super::*;
 
-    /// The blocked product rounds every output exactly as the row-by-row one.
+    /// The half-matrix DST-I product equals the dense product to rounding.
     #[test]
-    fn blocked_symmetric_product_is_bitwise_the_reference() {
-        for m in [1usize, 3, 7, 8, 9, 14, 16, 29, 119] {
+    fn sine_product_by_symmetry_equals_the_dense_product() {
+        for m in [1usize, 2, 3, 7, 8, 9, 14, 15, 16, 17, 29, 59, 119] {
             let p = TrackParams { sleepers: m, modes: 3 * (m + 1), ..Default::default() };
             let t = ModalTrack::new(&p);
+            let dense: Vec<f64> = (1..=m)
+                .flat_map(|r| (1..=m).map(move |j| ((r * j) as f64 * std::f64::consts::PI / (m as f64 + 1.0)).sin()))
+                .collect();
             let x: Vec<f64> = (0..m).map(|i| ((i * 7 + 3) as f64).sin() * 1e-3).collect();
-            let init: Vec<f64> = (0..m).map(|i| ((i * 5 + 1) as f64).cos() * 1e4).collect();
+            let init: Vec<f64> = (0..m).map(|i| ((i * 5 + 1) as f64).cos() * 1e-3).collect();
             let (mut a, mut b) = (init.clone(), init.clone());
-            add_symmetric_product(&t.sine, t.sine_stride, &x, &mut a);
-            add_symmetric_product_reference(&t.sine, t.sine_stride, &x, &mut b);
-            assert!(a.iter().zip(&b).all(|(u, v)| u.to_bits() == v.to_bits()), "m = {m}");
-            assert!(a.iter().zip(&init).any(|(u, v)| u != v), "m = {m}: the product did something");
+            add_sine_product(&t.sine, t.sine_stride, &x, &mut a);
+            add_symmetric_product_reference(&dense, &x, &mut b);
+            let scale: f64 = x.iter().chain(&init).map(|v| v.abs()).sum();
+            let worst = a.iter().zip(&b).map(|(u, v)| (u - v).abs()).fold(0.0, f64::max);
+            assert!(worst <= 1e-14 * scale, "m = {m}: {worst:e} of {scale:e}");
+            // And it is the product, not the initial values: S² = (m+1)/2 I.
+            let mut twice = vec![0.0; m];
+            let mut once = vec![0.0; m];
+            add_sine_product(&t.sine, t.sine_stride, &x, &mut once);
+            add_sine_product(&t.sine, t.sine_stride, &once, &mut twice);
+            let c = (m as f64 + 1.0) / 2.0;
+            assert!(twice.iter().zip(&x).all(|(u, v)| (u - c * v).abs() <= 1e-13 * c * scale), "m = {m}");
         }
     }
 }
