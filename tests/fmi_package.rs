@@ -80,12 +80,20 @@ fn the_fmu_holds_the_description_the_library_and_the_documentation() {
     assert!(html.contains("src=\"default_force_ratio.svg\""));
     let svg = String::from_utf8(entry(&mut archive, "documentation/default_force_ratio.svg")).unwrap();
     assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
-    assert_eq!(svg.matches("<polyline").count(), 2, "both wheels are plotted");
-    // One sample per output step of the default run, t = 0 included, per curve.
+    // The study figure of the CLI: both wheels' force ratio and the rail under the front wheel.
+    for panel in ["wheel 1: contact force ratio", "wheel 2: contact force ratio", "rail displacement under wheel 1"] {
+        assert!(svg.contains(panel), "the plot has the panel {panel:?}");
+    }
+    // One sample per output step of the default run, t = 0 included, per curve:
+    // the three data curves are the polylines with that many points.
     let scenario = wheeltrack::scenario::Scenario::default_scenario();
     let samples = (scenario.duration / scenario.output_step).round() as usize + 1;
-    let first = svg.split("points=\"").nth(1).unwrap().split('"').next().unwrap();
-    assert_eq!(first.split(' ').count(), samples);
+    let curves = svg
+        .split("points=\"")
+        .skip(1)
+        .filter(|rest| rest.split('"').next().unwrap().split_whitespace().count() == samples)
+        .count();
+    assert_eq!(curves, 3, "three curves of {samples} samples");
     assert!(leftovers(out.parent().unwrap()).is_empty());
 }
 

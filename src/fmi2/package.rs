@@ -16,6 +16,7 @@
 use super::model_description::model_description;
 use super::variables::{format_value, guid, variables, Causality, Variable};
 use crate::error::{Error, Result};
+use crate::report::plot::{render_svg, PlotSeries};
 use crate::scenario::Scenario;
 use crate::simulation::{Driver, Simulation};
 use std::ffi::{c_char, CStr, CString};
@@ -170,149 +171,43 @@ fn documentation(caption: &str, scenario_text: &str) -> String {
         .replace("{{VARIABLES}}", &variable_table_html())
 }
 
-/// Runs the default scenario natively (the same code the FMU runs) and plots
-/// the dimensionless contact force of both wheels.
+/// Runs the default scenario natively (the same code the FMU runs) and draws
+/// it with the study plot of the CLI ([`render_svg`]): force ratio of both
+/// wheels and rail displacement under the front wheel against distance.
 fn default_run_plot() -> Result<(String, String, String)> {
     let scenario = Scenario::default_scenario();
     let mut sim = Simulation::new(scenario.params.clone())?;
     let n = (scenario.duration / scenario.output_step).round() as usize;
-    let mut t = Vec::with_capacity(n + 1);
-    let mut front = Vec::with_capacity(n + 1);
-    let mut rear = Vec::with_capacity(n + 1);
-    let mut record = |sim: &Simulation, time: f64| {
+    let mut series = PlotSeries::new("default experiment");
+    let mut record = |sim: &Simulation| {
         let o = sim.outputs();
-        t.push(time);
-        front.push(o.wheels[0].force_ratio);
-        rear.push(o.wheels[1].force_ratio);
+        series.distance.push(o.distance);
+        for (c, w) in o.wheels.iter().enumerate() {
+            series.force_ratio[c].push(w.force_ratio);
+            series.rail_displacement_mm[c].push(w.rail_displacement * 1e3);
+        }
     };
-    record(&sim, 0.0);
+    record(&sim);
     for k in 1..=n {
-        let time = k as f64 * scenario.output_step;
-        sim.step_to(time)?;
-        record(&sim, time);
+        sim.step_to(k as f64 * scenario.output_step)?;
+        record(&sim);
     }
+    let front = &series.force_ratio[0];
     let peak = front.iter().copied().fold(f64::MIN, f64::max);
     let losses = front.windows(2).filter(|w| w[0] > 0.0 && w[1] <= 0.0).count();
-    let svg = plot_svg(
-        &t,
-        &[("wheel[1].force_ratio (front, flats)", "#c0392b", &front), ("wheel[2].force_ratio (rear, round)", "#2471a3", &rear)],
-        "time t [s]",
-        "contact force / static wheel load [-]",
-    );
+    let svg = render_svg(&scenario.title, std::slice::from_ref(&series), sim.system().wheel_count())?;
     let caption = format!(
-        "Dimensionless contact force F_c/P_w of both wheels in the default experiment, computed when this FMU was packaged by a native run of the same code (wheeltrack {}), sampled every {} s. Front wheel peak {:.3}; it lost contact {} time(s).",
+        "Dimensionless contact force F_c/P_w of both wheels and rail displacement under the front wheel against the distance travelled in the default experiment, computed when this FMU was packaged by a native run of the same code (wheeltrack {}), sampled every {} s. Front wheel peak {:.3}; it lost contact {} time(s).",
         env!("CARGO_PKG_VERSION"),
         scenario.output_step,
         peak,
         losses
     );
     let text = format!(
-        "{} — {} s simulated (DefaultExperiment stopTime), output every {} s (stepSize), RK4 step {} s.",
-        scenario.title, scenario.duration, scenario.output_step, scenario.params.solver.step
+        "{} — {} s simulated (DefaultExperiment stopTime), output every {} s (stepSize), integration step {} s ({:?}).",
+        scenario.title, scenario.duration, scenario.output_step, scenario.params.solver.step, scenario.params.solver.method
     );
     Ok((svg, caption, text))
-}
-
-fn nice_step(range: f64, ticks: f64) -> f64 {
-    let raw = (range / ticks).max(f64::MIN_POSITIVE);
-    let magnitude = 10f64.powf(raw.log10().floor());
-    let fraction = raw / magnitude;
-    let nice = if fraction <= 1.0 {
-        1.0
-    } else if fraction <= 2.0 {
-        2.0
-    } else if fraction <= 5.0 {
-        5.0
-    } else {
-        10.0
-    };
-    nice * magnitude
-}
-
-fn tick_label(x: f64, step: f64) -> String {
-    let decimals = (-step.log10().floor()).max(0.0) as usize;
-    format!("{x:.decimals$}")
-}
-
-/// A line plot as a self-contained SVG (no fonts or scripts needed).
-pub fn plot_svg(t: &[f64], series: &[(&str, &str, &Vec<f64>)], x_label: &str, y_label: &str) -> String {
-    let (width, height) = (800.0, 420.0);
-    let (left, right, top, bottom) = (80.0, 20.0, 40.0, 60.0);
-    let (pw, ph) = (width - left - right, height - top - bottom);
-    let x0 = t.first().copied().unwrap_or(0.0);
-    let x1 = t.last().copied().unwrap_or(1.0).max(x0 + f64::EPSILON);
-    let values = series.iter().flat_map(|(_, _, v)| v.iter().copied()).filter(|v| v.is_finite());
-    let (lo, hi) = values.fold((f64::MAX, f64::MIN), |(a, b), v| (a.min(v), b.max(v)));
-    let (lo, hi) = if lo <= hi { (lo, hi) } else { (0.0, 1.0) };
-    let y_step = nice_step((hi - lo).max(1e-9), 6.0);
-    let (y0, y1) = ((lo / y_step).floor() * y_step, (hi / y_step).ceil() * y_step);
-    let x_step = nice_step(x1 - x0, 8.0);
-    let px = |x: f64| left + (x - x0) / (x1 - x0) * pw;
-    let py = |y: f64| top + (y1 - y) / (y1 - y0) * ph;
-    let mut s = format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width}\" height=\"{height}\" viewBox=\"0 0 {width} {height}\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-    );
-    let mut k = (y0 / y_step).round() as i64;
-    while (k as f64) * y_step <= y1 + 1e-9 * y_step {
-        let y = k as f64 * y_step;
-        s.push_str(&format!(
-            "<line x1=\"{left}\" y1=\"{:.2}\" x2=\"{:.2}\" y2=\"{:.2}\" stroke=\"#ddd\"/><text x=\"{:.2}\" y=\"{:.2}\" text-anchor=\"end\">{}</text>\n",
-            py(y),
-            left + pw,
-            py(y),
-            left - 6.0,
-            py(y) + 4.0,
-            tick_label(y, y_step)
-        ));
-        k += 1;
-    }
-    let mut k = (x0 / x_step).ceil() as i64;
-    while (k as f64) * x_step <= x1 + 1e-9 * x_step {
-        let x = k as f64 * x_step;
-        s.push_str(&format!(
-            "<line x1=\"{:.2}\" y1=\"{top}\" x2=\"{:.2}\" y2=\"{:.2}\" stroke=\"#ddd\"/><text x=\"{:.2}\" y=\"{:.2}\" text-anchor=\"middle\">{}</text>\n",
-            px(x),
-            px(x),
-            top + ph,
-            px(x),
-            top + ph + 18.0,
-            tick_label(x, x_step)
-        ));
-        k += 1;
-    }
-    s.push_str(&format!(
-        "<rect x=\"{left}\" y=\"{top}\" width=\"{pw}\" height=\"{ph}\" fill=\"none\" stroke=\"#333\"/>\n"
-    ));
-    for (i, (name, color, v)) in series.iter().enumerate() {
-        let points: Vec<String> = t
-            .iter()
-            .zip(v.iter())
-            .filter(|(_, y)| y.is_finite())
-            .map(|(&x, &y)| format!("{:.2},{:.2}", px(x), py(y)))
-            .collect();
-        s.push_str(&format!(
-            "<polyline fill=\"none\" stroke=\"{color}\" stroke-width=\"1.2\" points=\"{}\"/>\n",
-            points.join(" ")
-        ));
-        let ly = top - 14.0;
-        let lx = left + 10.0 + i as f64 * 330.0;
-        s.push_str(&format!(
-            "<line x1=\"{lx}\" y1=\"{ly}\" x2=\"{}\" y2=\"{ly}\" stroke=\"{color}\" stroke-width=\"2\"/><text x=\"{}\" y=\"{}\">{}</text>\n",
-            lx + 24.0,
-            lx + 30.0,
-            ly + 4.0,
-            escape(name)
-        ));
-    }
-    s.push_str(&format!(
-        "<text x=\"{:.2}\" y=\"{:.2}\" text-anchor=\"middle\">{}</text>\n<text transform=\"translate(18 {:.2}) rotate(-90)\" text-anchor=\"middle\">{}</text>\n</svg>\n",
-        left + pw / 2.0,
-        height - 16.0,
-        escape(x_label),
-        top + ph / 2.0,
-        escape(y_label)
-    ));
-    s
 }
 
 /// The variable table as a compact Markdown table for the README: the
