@@ -208,11 +208,16 @@ impl VehicleParams {
     /// Static load of one wheel on the rail `P_w = ((m_c + m_t)/2 + m_w)·g + F_ext/2`, N;
     /// `P` for the moving force.
     pub fn static_wheel_load(&self) -> f64 {
+        self.static_wheel_load_with(self.external_force)
+    }
+
+    /// [`Self::static_wheel_load`] with the external body force `external_force`
+    /// (an input that may differ from the parameter's start value), N.
+    pub fn static_wheel_load_with(&self, external_force: f64) -> f64 {
         match self.model {
             VehicleModel::MovingForce => self.moving_force,
             VehicleModel::HalfCar => {
-                ((self.body_mass + self.bogie_mass) / 2.0 + self.wheel_mass) * GRAVITY
-                    + self.external_force / 2.0
+                ((self.body_mass + self.bogie_mass) / 2.0 + self.wheel_mass) * GRAVITY + external_force / 2.0
             }
         }
     }

@@ -8,7 +8,7 @@
 use crate::contact::ContactPatch;
 use crate::error::{Error, Result};
 use crate::outputs::{Outputs, WheelOutputs};
-use crate::params::{Params, VehicleModel};
+use crate::params::{Params, VehicleModel, VehicleParams};
 use crate::solver::{OdeSystem, Oscillators, SplitOdeSystem};
 use crate::track::modal::{ModalTrack, PatchExpansion, PatchScratch, TrackAccelerations, TrackState, TrackWorkspace};
 use crate::vehicle::{dof, HalfCar};
@@ -140,6 +140,8 @@ pub struct System {
     wheel_offsets: [f64; MAX_WHEELS],
     initial_angle: [f64; MAX_WHEELS],
     moving_force: f64,
+    /// The vehicle parameters, for the static wheel load.
+    vehicle_params: VehicleParams,
     /// Current inputs.
     pub inputs: Inputs,
     layout: Layout,
@@ -190,6 +192,7 @@ impl System {
             wheel_offsets: [params.wheel_offset(0), params.wheel_offset(1)],
             initial_angle: v.initial_angle,
             moving_force: v.moving_force,
+            vehicle_params: v.clone(),
             inputs: Inputs {
                 speed: params.speed.0,
                 rail_irregularity: [0.0; MAX_WHEELS],
@@ -249,13 +252,7 @@ impl System {
 
     /// Static load of one wheel with the current external force, N.
     pub fn static_wheel_load(&self) -> f64 {
-        match &self.vehicle {
-            None => self.moving_force,
-            Some(car) => {
-                let [mc, mt, _, mw, _] = car.masses();
-                ((mc + mt) / 2.0 + mw) * crate::params::GRAVITY + self.inputs.external_force / 2.0
-            }
-        }
+        self.vehicle_params.static_wheel_load_with(self.inputs.external_force)
     }
 
     /// Checks that every wheel and bedding point lies inside the rail at `s`.
