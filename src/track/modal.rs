@@ -38,7 +38,7 @@ pub struct ModalTrack {
     sine: Vec<f64>,
     /// Row length of `sine`: `⌈m/2⌉` rounded up to a multiple of [`BLOCK`].
     sine_stride: usize,
-    /// The evaluation used by [`Self::accelerations`].
+    /// The evaluation used by [`Self::accelerations_with`].
     pub pad_coupling: PadCoupling,
     layers: SupportLayers,
 }
@@ -69,7 +69,7 @@ pub struct TrackState<'a> {
     pub ballast: &'a [f64],
 }
 
-/// Accelerations of the track degrees of freedom, written by [`ModalTrack::accelerations`].
+/// Accelerations of the track degrees of freedom, written by [`ModalTrack::accelerations_with`].
 #[derive(Debug)]
 pub struct TrackAccelerations<'a> {
     /// `q̈_k`.
@@ -80,7 +80,7 @@ pub struct TrackAccelerations<'a> {
     pub ballast: &'a mut [f64],
 }
 
-/// Scratch memory for [`ModalTrack::accelerations`], allocated once.
+/// Scratch memory for [`ModalTrack::accelerations_with`], allocated once.
 #[derive(Debug, Clone)]
 pub struct TrackWorkspace {
     /// Rail pad force at each sleeper, N (compression positive).
@@ -247,11 +247,13 @@ impl ModalTrack {
         )
     }
 
-    /// [`Self::accelerations`], leaving out each mode's own stiffness and
-    /// damping ([`Self::mode_stiffness_and_damping`]: bending, modal damping
-    /// and the pads' diagonal) when `rail_bending` is false: the part an
-    /// exponential integrator propagates exactly. Only the pads' coupling
-    /// between modes and to the sleepers stays.
+    /// Track accelerations (eqs. 13–15 with the erratum of §12) under the
+    /// generalised modal load `modal_load_k = Σ F φ_k(x_F)`. With
+    /// `rail_bending` false, each mode's own stiffness and damping
+    /// ([`Self::mode_stiffness_and_damping`]: bending, modal damping and the
+    /// pads' diagonal) is left out: the part an exponential integrator
+    /// propagates exactly; only the pads' coupling between modes and to the
+    /// sleepers stays.
     pub fn accelerations_with(
         &self,
         pos: TrackState<'_>,
