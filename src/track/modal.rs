@@ -216,19 +216,6 @@ impl ModalTrack {
             + l.railpad_damping * (self.displacement_at_sleeper(vel.modal, j) - vel.sleepers[j])
     }
 
-    /// Track accelerations (eqs. 13–15 with the erratum of §12) under the
-    /// generalised modal load `modal_load_k = Σ F φ_k(x_F)`.
-    pub fn accelerations(
-        &self,
-        pos: TrackState<'_>,
-        vel: TrackState<'_>,
-        modal_load: &[f64],
-        ws: &mut TrackWorkspace,
-        acc: TrackAccelerations<'_>,
-    ) {
-        self.accelerations_with(pos, vel, modal_load, ws, acc, true);
-    }
-
     /// `d_k = Σ_j Δ_jk²`: the diagonal of `ΔᵀΔ`, so that mode `k` alone on
     /// the pads feels the stiffness `k_t d_k` and damping `c_t d_k`.
     pub fn railpad_diagonal(&self) -> &[f64] {
