@@ -175,11 +175,8 @@ pub fn report(results: &[CaseResult]) -> String {
     }
     let solver = crate::params::SolverParams::default();
     s += &format!(
-        "\nSolver (defaults, every case): {}, h = {:e} s; FE: Newmark, same h.\n",
-        match solver.method {
-            crate::params::IntegrationMethod::Rk4 => "rk4",
-            crate::params::IntegrationMethod::ExponentialRk4 => "exponential_rk4",
-        },
+        "\nSolver (defaults, every case): solver.method = {} (the half car runs exponential_rk4, the moving force exact_linear), h = {:e} s; FE: Newmark, same h.\n",
+        solver.method.name(),
         solver.step
     );
     let find = |c: &str| results.iter().find(|r| r.case == c);

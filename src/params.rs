@@ -469,8 +469,30 @@ pub enum IntegrationMethod {
     /// Exponential RK4 (ETDRK4, Cox–Matthews): each rail mode, with its own
     /// share of the rail pads, is integrated exactly, so the step is bounded
     /// by accuracy and by the sleepers, ballast and wheel, not by the
-    /// highest rail mode. The default.
+    /// highest rail mode. What `auto` runs for the half car.
     ExponentialRk4,
+    /// The moving force only: the linear track propagated exactly over each
+    /// step in sine-harmonic blocks ([`crate::track::exact`]); only the
+    /// ballast shear's two free ends are interpolated (trapezoidal rule).
+    /// No stability bound; needs at most
+    /// [`crate::track::exact::MAX_BLOCK_MODES`] modes per sleeper harmonic
+    /// (about the modes per span). What `auto` runs for the moving force.
+    ExactLinear,
+    /// `exact_linear` for the moving force where it applies, else
+    /// `exponential_rk4`. The default.
+    Auto,
+}
+
+impl IntegrationMethod {
+    /// The name used in scenario files.
+    pub fn name(self) -> &'static str {
+        match self {
+            IntegrationMethod::Rk4 => "rk4",
+            IntegrationMethod::ExponentialRk4 => "exponential_rk4",
+            IntegrationMethod::ExactLinear => "exact_linear",
+            IntegrationMethod::Auto => "auto",
+        }
+    }
 }
 
 /// Time integration (model.md §7).
@@ -483,14 +505,17 @@ pub struct SolverParams {
     /// accuracy and at most 3.1e-5 for stability with 45 modes on 9 m. It
     /// must be below [`Params::largest_stable_step`] of the method.
     pub step: f64,
-    /// Integrator: `exponential_rk4` (default; the rail modes exactly, 2.5
-    /// times the step of RK4 at the same accuracy) or `rk4` (the reference).
+    /// Integrator: `auto` (default: `exact_linear` for the moving force,
+    /// `exponential_rk4` for the half car), `exponential_rk4` (the rail
+    /// modes exactly, 2.5 times the step of RK4 at the same accuracy),
+    /// `exact_linear` (moving force only: the whole track exactly) or `rk4`
+    /// (the reference).
     pub method: IntegrationMethod,
 }
 
 impl Default for SolverParams {
     fn default() -> Self {
-        SolverParams { step: 1e-4, method: IntegrationMethod::ExponentialRk4 }
+        SolverParams { step: 1e-4, method: IntegrationMethod::Auto }
     }
 }
 
@@ -569,18 +594,42 @@ impl Params {
             w.validate(i + 1, radius)?;
         }
         self.solver.validate()?;
+        if self.solver.method == IntegrationMethod::ExactLinear {
+            if self.vehicle.model != VehicleModel::MovingForce {
+                return Err(Error::invalid(
+                    "solver.method",
+                    "exact_linear",
+                    "rk4, exponential_rk4 or auto for vehicle.model = half_car (exact_linear needs the linear track under the moving force)",
+                ));
+            }
+            let per_harmonic = crate::track::exact::ExactLinear::block_modes(self.track.modes, self.track.sleepers);
+            if per_harmonic > crate::track::exact::MAX_BLOCK_MODES {
+                return Err(Error::invalid(
+                    "solver.method",
+                    "exact_linear",
+                    &format!(
+                        "rk4, exponential_rk4 or auto for track.modes = {} on track.sleepers = {}: exact_linear needs at most {} modes per sleeper harmonic (about the modes per span), here {per_harmonic}",
+                        self.track.modes,
+                        self.track.sleepers,
+                        crate::track::exact::MAX_BLOCK_MODES
+                    ),
+                ));
+            }
+        }
+        let method = self.integration_method();
         let h_max = self.largest_stable_step();
         if self.solver.step > h_max {
+            let name = method.name();
             return Err(Error::invalid(
                 "solver.step",
                 self.solver.step,
-                &match self.solver.method {
+                &match method {
                     IntegrationMethod::Rk4 => format!(
-                        "<= {h_max:.3e} s for track.modes = {} with solver.method = rk4: RK4 needs h·ω <= {RK4_STABILITY_MARGIN} for the highest rail mode and the coupling (exponential_rk4 is not bound by the rail modes)",
+                        "<= {h_max:.3e} s for track.modes = {} with solver.method = {name}: RK4 needs h·ω <= {RK4_STABILITY_MARGIN} for the highest rail mode and the coupling (exponential_rk4 is not bound by the rail modes)",
                         self.track.modes
                     ),
-                    IntegrationMethod::ExponentialRk4 => format!(
-                        "<= {h_max:.3e} s for track.modes = {} with solver.method = exponential_rk4: h·λ <= {RK4_STABILITY_MARGIN} for the sleepers, ballast and the wheel on its contact spring",
+                    _ => format!(
+                        "<= {h_max:.3e} s for track.modes = {} with solver.method = {name} (runs exponential_rk4 here): h·λ <= {RK4_STABILITY_MARGIN} for the sleepers, ballast and the wheel on its contact spring",
                         self.track.modes
                     ),
                 },
@@ -628,15 +677,36 @@ impl Params {
     /// - `exponential_rk4`: the rail modes, each with its own share of the
     ///   pads, are propagated exactly, so only the sleepers, the ballast and
     ///   the wheel on its contact spring remain ([`Self::support_rate`]).
+    /// - `exact_linear`: none (infinite); the whole track is propagated exactly.
+    /// - `auto`: that of the method it resolves to ([`Self::integration_method`]).
     ///   The moving force on the default track is stable at this bound
     ///   (2.0e-3 s) and unstable at 1.3 times it (tests/integrator_exponential.rs).
     ///   Well below the bound, the step is set by accuracy (V6), not stability.
     pub fn largest_stable_step(&self) -> f64 {
-        match self.solver.method {
+        match self.integration_method() {
             IntegrationMethod::Rk4 => {
                 RK4_STABILITY_MARGIN / self.highest_rail_frequency().max(self.coupling_rate())
             }
-            IntegrationMethod::ExponentialRk4 => RK4_STABILITY_MARGIN / self.support_rate(),
+            IntegrationMethod::ExactLinear => f64::INFINITY,
+            _ => RK4_STABILITY_MARGIN / self.support_rate(),
+        }
+    }
+
+    /// The integrator `solver.method` runs for these parameters: `auto`
+    /// resolved to `exact_linear` (the moving force, at most
+    /// [`crate::track::exact::MAX_BLOCK_MODES`] modes per sleeper harmonic)
+    /// or `exponential_rk4`.
+    pub fn integration_method(&self) -> IntegrationMethod {
+        match self.solver.method {
+            IntegrationMethod::Auto => {
+                let per_harmonic = crate::track::exact::ExactLinear::block_modes(self.track.modes, self.track.sleepers);
+                if self.vehicle.model == VehicleModel::MovingForce && per_harmonic <= crate::track::exact::MAX_BLOCK_MODES {
+                    IntegrationMethod::ExactLinear
+                } else {
+                    IntegrationMethod::ExponentialRk4
+                }
+            }
+            method => method,
         }
     }
 

@@ -2,8 +2,9 @@
 //! build from parameters, advance to a time, read outputs.
 
 use crate::error::{Error, Result};
-use crate::params::Params;
+use crate::params::{IntegrationMethod, Params};
 use crate::solver::{Integrator, SplitOdeSystem};
+use crate::track::exact::ExactLinear;
 use crate::outputs::{Outputs, MAX_WHEELS};
 use crate::system::{System, Workspace};
 use serde::{Deserialize, Serialize};
@@ -28,12 +29,23 @@ pub struct Simulation {
     state: Vec<f64>,
     time: f64,
     peak: [f64; MAX_WHEELS],
-    integrator: Integrator,
+    stepper: Stepper,
     /// The inputs for which the integrator's first stage holds the
     /// right-hand side at the current state (set with the outputs).
     primed_inputs: Option<crate::system::Inputs>,
     ws: Workspace,
     outputs: Outputs,
+}
+
+/// How a [`Simulation`] advances its state.
+#[derive(Debug, Clone)]
+enum Stepper {
+    /// A Runge–Kutta integrator of the whole first-order system.
+    RungeKutta(Integrator),
+    /// The exact propagator of the linear track under the moving force, in
+    /// steps of exactly `solver.step`; what remains of an interval that is
+    /// not a whole number of steps is one step of the exponential RK4.
+    Exact { exact: Box<ExactLinear>, remainder: Box<Integrator> },
 }
 
 /// Everything that evolves in a [`Simulation`], pointer-free, for FMU
@@ -63,8 +75,18 @@ impl Simulation {
         let state = system.static_equilibrium(0.0)?;
         let mut ws = system.workspace();
         let outputs = system.outputs(0.0, &state, &mut ws, params.observation_point, [0.0; MAX_WHEELS]);
+        let stepper = match params.integration_method() {
+            IntegrationMethod::ExactLinear => {
+                let mut exact = ExactLinear::new(&system.track, params.vehicle.moving_force);
+                // The coefficients of the regular step, ready before the first one.
+                exact.prepare(params.solver.step, system.inputs.speed);
+                let remainder = Integrator::new(IntegrationMethod::ExponentialRk4, state.len(), system.oscillators());
+                Stepper::Exact { exact: Box::new(exact), remainder: Box::new(remainder) }
+            }
+            method => Stepper::RungeKutta(Integrator::new(method, state.len(), system.oscillators())),
+        };
         let mut sim = Simulation {
-            integrator: Integrator::new(params.solver.method, state.len(), system.oscillators()),
+            stepper,
             primed_inputs: None,
             params,
             system,
@@ -110,9 +132,26 @@ impl Simulation {
         &self.state
     }
 
-    /// Right-hand-side evaluations so far.
+    /// Right-hand-side evaluations so far (for `exact_linear`, those of the
+    /// remainder steps only).
     pub fn rhs_evaluations(&self) -> u64 {
-        self.integrator.evaluations()
+        match &self.stepper {
+            Stepper::RungeKutta(i) => i.evaluations(),
+            Stepper::Exact { remainder, .. } => remainder.evaluations(),
+        }
+    }
+
+    /// Internal steps of the exact propagator so far (0 for the Runge–Kutta methods).
+    pub fn exact_steps(&self) -> u64 {
+        match &self.stepper {
+            Stepper::RungeKutta(_) => 0,
+            Stepper::Exact { exact, .. } => exact.steps,
+        }
+    }
+
+    /// The integrator running, `auto` resolved.
+    pub fn integration_method(&self) -> IntegrationMethod {
+        self.params.integration_method()
     }
 
     /// Sets the speed input, m/s.
@@ -184,19 +223,72 @@ impl Simulation {
             return Ok(());
         }
         let (n, h) = self.partition(dt);
-        // The first stage evaluated with the outputs is valid only for the
-        // inputs it was evaluated with.
-        let primed = self.primed_inputs.take() == Some(self.system.inputs);
-        self.integrator.prime(primed);
         let start = self.time;
-        let distance = self.system.layout().distance();
+        let outcome = match &mut self.stepper {
+            Stepper::Exact { exact, remainder } => {
+                let step = self.params.solver.step;
+                let whole = if h == step { n } else { (dt / step).floor() as u64 };
+                let rest = dt - whole as f64 * step;
+                Self::advance_exact(&self.system, exact, &mut self.state, start, whole, step).and_then(|()| {
+                    if h == step || rest <= 0.0 {
+                        return Ok(());
+                    }
+                    let t = start + whole as f64 * step;
+                    self.system.check_on_track(self.state[self.system.layout().distance()], t)?;
+                    remainder.prime(false);
+                    remainder.step(&self.system, &mut self.state, rest, &mut self.ws, |_| {});
+                    Ok(())
+                })
+            }
+            Stepper::RungeKutta(integrator) => {
+                // The first stage evaluated with the outputs is valid only
+                // for the inputs it was evaluated with.
+                let primed = self.primed_inputs.take() == Some(self.system.inputs);
+                integrator.prime(primed);
+                let steps = Self::advance_runge_kutta(&self.system, integrator, &mut self.state, &mut self.ws, &mut self.peak, start, n, h);
+                match steps {
+                    Ok(Some((wheel, t))) => Err(self.bedding_error(wheel, t)),
+                    Ok(None) => Ok(()),
+                    Err(e) => Err(e),
+                }
+            }
+        };
+        self.primed_inputs = None;
+        outcome?;
+        self.time = start + dt;
+        if !self.state.iter().all(|v| v.is_finite()) {
+            return Err(Error::NonFinite { t: self.time });
+        }
+        self.system.check_on_track(self.state[self.system.layout().distance()], self.time)?;
+        self.refresh_outputs();
+        self.check_bedding()?;
+        for c in 0..self.system.wheel_count() {
+            self.peak[c] = self.outputs.wheels[c].peak_contact_force;
+        }
+        Ok(())
+    }
+
+    /// `n` Runge–Kutta steps `h` from time `start`, tracking the peak
+    /// contact forces; stops at a wheel off the rail (an error) or at an
+    /// edge-loaded bedding (`Some((wheel, t))`).
+    #[allow(clippy::too_many_arguments)]
+    fn advance_runge_kutta(
+        system: &System,
+        integrator: &mut Integrator,
+        state: &mut [f64],
+        ws: &mut Workspace,
+        peak: &mut [f64; MAX_WHEELS],
+        start: f64,
+        n: u64,
+        h: f64,
+    ) -> Result<Option<(usize, f64)>> {
+        let distance = system.layout().distance();
+        let wheels = system.wheel_count();
         for i in 0..n {
             let t = start + i as f64 * h;
-            self.system.check_on_track(self.state[distance], t)?;
-            let wheels = self.system.wheel_count();
-            let peak = &mut self.peak;
+            system.check_on_track(state[distance], t)?;
             let mut edge = None;
-            self.integrator.step(&self.system, &mut self.state, h, &mut self.ws, |ws| {
+            integrator.step(system, state, h, ws, |ws| {
                 for (c, (p, contact)) in peak.iter_mut().zip(&ws.contact).take(wheels).enumerate() {
                     *p = p.max(contact.force);
                     if contact.edge_loaded {
@@ -205,20 +297,34 @@ impl Simulation {
                 }
             });
             if let Some(c) = edge {
-                return Err(self.bedding_error(c, t));
+                return Ok(Some((c, t)));
             }
         }
-        self.time = start + dt;
-        if !self.state.iter().all(|v| v.is_finite()) {
-            return Err(Error::NonFinite { t: self.time });
+        Ok(None)
+    }
+
+    /// `n` exact steps `h` of the track under the moving force from time
+    /// `start`: the state goes into the propagator's harmonic coordinates
+    /// once and comes back once, also when the force leaves the rail.
+    fn advance_exact(system: &System, exact: &mut ExactLinear, state: &mut [f64], start: f64, n: u64, h: f64) -> Result<()> {
+        let distance = system.layout().distance();
+        let speed = system.inputs.speed;
+        exact.prepare(h, speed);
+        exact.load_state(state);
+        let mut s = state[distance];
+        let mut outcome = Ok(());
+        for i in 0..n {
+            let t = start + i as f64 * h;
+            if let Err(e) = system.check_on_track(s, t) {
+                outcome = Err(e);
+                break;
+            }
+            exact.step(system.wheel_position(0, s));
+            s += speed * h;
         }
-        self.system.check_on_track(self.state[distance], self.time)?;
-        self.refresh_outputs();
-        self.check_bedding()?;
-        for c in 0..self.system.wheel_count() {
-            self.peak[c] = self.outputs.wheels[c].peak_contact_force;
-        }
-        Ok(())
+        exact.store_state(state);
+        state[distance] = s;
+        outcome
     }
 
     /// A pointer-free copy of everything that evolves.
@@ -256,16 +362,15 @@ impl Simulation {
     /// Recomputes the outputs; the right-hand side this evaluates at the
     /// current state becomes the first stage of the next step.
     fn refresh_outputs(&mut self) {
-        let full = self.integrator.first_stage_is_full();
-        self.outputs = self.system.outputs_and_derivative(
-            self.time,
-            &self.state,
-            &mut self.ws,
-            self.params.observation_point,
-            self.peak,
-            self.integrator.first_stage_mut(),
-            full,
-        );
+        let observation = self.params.observation_point;
+        self.outputs = match &mut self.stepper {
+            Stepper::RungeKutta(integrator) => {
+                let full = integrator.first_stage_is_full();
+                let first_stage = integrator.first_stage_mut();
+                self.system.outputs_and_derivative(self.time, &self.state, &mut self.ws, observation, self.peak, first_stage, full)
+            }
+            Stepper::Exact { .. } => self.system.outputs(self.time, &self.state, &mut self.ws, observation, self.peak),
+        };
         self.primed_inputs = Some(self.system.inputs);
     }
 

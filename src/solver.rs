@@ -424,13 +424,14 @@ pub enum Integrator {
 }
 
 impl Integrator {
-    /// The integrator for `method` and a system with state length `len`.
+    /// The integrator for `method` and a system with state length `len`:
+    /// classical RK4 for `rk4`, else the exponential RK4 (`exact_linear` is
+    /// not a Runge–Kutta method and runs [`crate::track::exact`] instead;
+    /// callers resolve `auto` first, [`crate::params::Params::integration_method`]).
     pub fn new(method: crate::params::IntegrationMethod, len: usize, oscillators: &Oscillators) -> Self {
         match method {
             crate::params::IntegrationMethod::Rk4 => Integrator::Rk4(Rk4::new(len)),
-            crate::params::IntegrationMethod::ExponentialRk4 => {
-                Integrator::ExponentialRk4(Box::new(ExponentialRk4::new(len, oscillators)))
-            }
+            _ => Integrator::ExponentialRk4(Box::new(ExponentialRk4::new(len, oscillators))),
         }
     }
 

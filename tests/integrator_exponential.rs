@@ -73,7 +73,7 @@ fn exponential_rk4_agrees_with_rk4_at_small_step_on_the_default_scenario() {
 #[test]
 fn default_step_is_accurate_on_the_default_scenario() {
     let sc = Scenario::default_scenario();
-    assert_eq!(sc.params.solver.method, IntegrationMethod::ExponentialRk4);
+    assert_eq!(sc.params.integration_method(), IntegrationMethod::ExponentialRk4);
     assert_eq!(sc.params.solver.step, 1e-4);
     let reference = history(with_method(sc.params.clone(), IntegrationMethod::Rk4, 1e-5), sc.duration, 1e-4);
     let default = history(sc.params.clone(), sc.duration, 1e-4);
@@ -202,6 +202,7 @@ fn largest_stable_step_is_the_real_limit_for_the_moving_force() {
         let mut p = Params { speed: wheeltrack::params::Speed(30.0 / 3.6), ..Params::moving_force() };
         p.vehicle.initial_position = Some(1.0);
         p.track.modes = modes;
+        p.solver.method = IntegrationMethod::ExponentialRk4; // auto runs exact_linear here: no bound
         let bound = p.largest_stable_step();
         let run = |h: f64| {
             let system = System::new(&p);
@@ -248,7 +249,9 @@ fn step_above_the_bound_is_rejected_naming_solver_step_and_the_method() {
     let parsed: SolverParams = toml::from_str("method = \"rk4\"\nstep = 2e-5").unwrap();
     assert_eq!(parsed, SolverParams { step: 2e-5, method: IntegrationMethod::Rk4 });
     let parsed: SolverParams = toml::from_str("step = 5e-5").unwrap();
-    assert_eq!(parsed.method, IntegrationMethod::ExponentialRk4);
+    assert_eq!(parsed.method, IntegrationMethod::Auto);
+    let parsed: SolverParams = toml::from_str("method = \"exact_linear\"").unwrap();
+    assert_eq!(parsed.method, IntegrationMethod::ExactLinear);
     assert!(toml::from_str::<SolverParams>("method = \"euler\"").is_err());
 }
 

@@ -108,7 +108,8 @@ fn step_allocations(params: &Params, steps: usize) -> (usize, f64, f64) {
             });
             (allocations, rk4.evaluations)
         }
-        IntegrationMethod::ExponentialRk4 => {
+        // The exponential RK4 (the exact propagator has its own test below).
+        _ => {
             let mut etd = ExponentialRk4::new(y.len(), system.oscillators());
             let allocations = allocations_in(|| {
                 for i in 0..steps {
@@ -194,6 +195,34 @@ fn rk4_and_exponential_rk4_steps_of_moving_force_do_not_allocate() {
         let (allocations, _, _) = step_allocations(&params, 1000);
         assert_eq!(allocations, 0, "1000 {method:?} steps of the moving force allocated {allocations} times");
     }
+}
+
+/// The exact propagator of the moving force (`auto` runs `exact_linear`):
+/// after the first call, 200 communication steps of 1 ms (10 exact steps
+/// each), a speed change (new load responses) and steps of 0.35 ms (three
+/// exact steps and one exponential RK4 remainder each) allocate nothing.
+#[test]
+fn exact_linear_steps_of_moving_force_do_not_allocate() {
+    use wheeltrack::{Driver, Simulation};
+    let mut params = Params::moving_force();
+    params.vehicle.initial_position = Some(1.0);
+    params.speed = wheeltrack::params::Speed(30.0 / 3.6);
+    assert_eq!(params.integration_method(), IntegrationMethod::ExactLinear);
+    let mut sim = Simulation::new(params).unwrap();
+    sim.step_to(1e-3).unwrap();
+    let mut failed = 0;
+    let allocations = allocations_in(|| {
+        for k in 2..=200 {
+            failed += usize::from(sim.step_to(k as f64 * 1e-3).is_err());
+        }
+        failed += usize::from(sim.set_speed(20.0).is_err());
+        for k in 1..=100 {
+            failed += usize::from(sim.step_to(0.2 + k as f64 * 3.5e-4).is_err());
+        }
+    });
+    assert_eq!(failed, 0);
+    assert_eq!(sim.exact_steps(), 200 * 10 + 300);
+    assert_eq!(allocations, 0, "exact steps allocated {allocations} times");
 }
 
 /// A whole `Simulation` (default parameters: exponential RK4, Winkler):

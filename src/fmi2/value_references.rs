@@ -444,7 +444,7 @@ pub const WT_VR_WHEEL2_FLAT6_POSITION: fmi2ValueReference = 218;
 pub const WT_VR_WHEEL2_FLAT6_SHAPE: fmi2ValueReference = 219;
 /// `solver.step` (parameter Real, s): internal step h of solver.method, in (0, 1e-3] and within the method's stability bound (checked at initialization); a communication step H runs ceil(H/h) equal substeps
 pub const WT_VR_SOLVER_STEP: fmi2ValueReference = 220;
-/// `solver.method` (parameter Integer): time integrator: 0 classical RK4 (the paper's method, the reference; h·omega_n <= 2.5 for the highest rail mode), 1 exponential RK4 (ETDRK4: the rail modes integrated exactly; the default)
+/// `solver.method` (parameter Integer): time integrator: 0 classical RK4 (the paper's method, the reference; h·omega_n <= 2.5 for the highest rail mode), 1 exponential RK4 (ETDRK4: the rail modes integrated exactly), 2 exact linear (moving force only: the whole track propagated exactly per step), 3 auto (the default: 2 for the moving force, 1 for the half car)
 pub const WT_VR_SOLVER_METHOD: fmi2ValueReference = 221;
 /// `observation_point` (parameter Real, m): observation point x_obs inside the rail (0, L) for rail.observed_displacement; the pad force and sleeper displacement are taken at the nearest sleeper
 pub const WT_VR_OBSERVATION_POINT: fmi2ValueReference = 222;

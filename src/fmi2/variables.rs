@@ -728,17 +728,21 @@ fn parameters() -> Vec<Proto> {
     ));
     p.push(integer(
         "solver.method",
-        "time integrator: 0 classical RK4 (the paper's method, the reference; h*omega_n <= 2.5 for the highest rail mode), 1 exponential RK4 (ETDRK4: the rail modes integrated exactly; the default)",
-        Some((0, 1)),
+        "time integrator: 0 classical RK4 (the paper's method, the reference; h*omega_n <= 2.5 for the highest rail mode), 1 exponential RK4 (ETDRK4: the rail modes integrated exactly), 2 exact linear (moving force only: the whole track propagated exactly per step), 3 auto (the default: 2 for the moving force, 1 for the half car)",
+        Some((0, 3)),
         |c| match c.params.solver.method {
             IntegrationMethod::Rk4 => 0,
             IntegrationMethod::ExponentialRk4 => 1,
+            IntegrationMethod::ExactLinear => 2,
+            IntegrationMethod::Auto => 3,
         },
         |c, v| {
             c.params.solver.method = match v {
                 0 => IntegrationMethod::Rk4,
                 1 => IntegrationMethod::ExponentialRk4,
-                _ => return Err("0 (RK4) or 1 (exponential RK4)".into()),
+                2 => IntegrationMethod::ExactLinear,
+                3 => IntegrationMethod::Auto,
+                _ => return Err("0 (RK4), 1 (exponential RK4), 2 (exact linear) or 3 (auto)".into()),
             };
             Ok(())
         },

@@ -1,6 +1,8 @@
-//! Track models: the assumed-mode rail used in simulation (`modal`) and the
-//! finite element rail kept as its reference (`fe`).
+//! Track models: the assumed-mode rail used in simulation (`modal`), its
+//! exact propagator under the moving force (`exact`), and the finite
+//! element rail kept as their reference (`fe`).
 
+pub mod exact;
 pub mod fe;
 pub mod modal;
 

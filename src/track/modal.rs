@@ -45,17 +45,17 @@ pub struct ModalTrack {
 
 /// Stiffness, damping and mass of the layers under each sleeper.
 #[derive(Debug, Clone, Copy)]
-struct SupportLayers {
-    railpad_stiffness: f64,
-    railpad_damping: f64,
-    sleeper_mass: f64,
-    ballast_stiffness: f64,
-    ballast_damping: f64,
-    ballast_mass: f64,
-    subgrade_stiffness: f64,
-    subgrade_damping: f64,
-    shear_stiffness: f64,
-    shear_damping: f64,
+pub(crate) struct SupportLayers {
+    pub(crate) railpad_stiffness: f64,
+    pub(crate) railpad_damping: f64,
+    pub(crate) sleeper_mass: f64,
+    pub(crate) ballast_stiffness: f64,
+    pub(crate) ballast_damping: f64,
+    pub(crate) ballast_mass: f64,
+    pub(crate) subgrade_stiffness: f64,
+    pub(crate) subgrade_damping: f64,
+    pub(crate) shear_stiffness: f64,
+    pub(crate) shear_damping: f64,
 }
 
 /// Views of the track part of a state vector (positions or velocities).
@@ -168,6 +168,11 @@ impl ModalTrack {
                 shear_damping: p.shear_damping,
             },
         }
+    }
+
+    /// The support layers' stiffness, damping and masses.
+    pub(crate) fn layers(&self) -> &SupportLayers {
+        &self.layers
     }
 
     /// A workspace sized for this track.
