@@ -447,6 +447,11 @@ impl System {
 
     /// Outputs at state `y` (model.md §8); `peak` is the peak contact force so far.
     pub fn outputs(&self, t: f64, y: &[f64], ws: &mut Workspace, observation_point: f64, peak: [f64; MAX_WHEELS]) -> Outputs {
+        if self.vehicle.is_none() {
+            // The moving force's contact is the force itself: no evaluation needed.
+            ws.contact[0] = WheelContact { force: self.moving_force, penetration: 0.0, edge_loaded: false };
+            return self.outputs_of_contact(t, y, ws, observation_point, peak);
+        }
         let mut dy = std::mem::take(&mut ws.derivative);
         let out = self.outputs_and_derivative(t, y, ws, observation_point, peak, &mut dy, true);
         ws.derivative = dy;
@@ -470,6 +475,11 @@ impl System {
         ws.exhaustive = true;
         self.evaluate(y, dy, ws, rail_bending);
         ws.exhaustive = false;
+        self.outputs_of_contact(t, y, ws, observation_point, peak)
+    }
+
+    /// The outputs at state `y` given the contact results in `ws.contact`.
+    fn outputs_of_contact(&self, t: f64, y: &[f64], ws: &mut Workspace, observation_point: f64, peak: [f64; MAX_WHEELS]) -> Outputs {
         let lay = self.layout;
         let np = lay.positions();
         let s = y[lay.distance()];

@@ -52,10 +52,14 @@ impl Block {
     }
 }
 
-/// Blocks of one shape, stored interleaved (`value[slot·stride + member]`,
-/// `stride` = [`Group::stride`])
-/// so that one loop over the members does the same arithmetic for all of
-/// them and vectorises.
+/// Blocks of one shape, stored interleaved so that one loop over the
+/// members does the same arithmetic for all of them and vectorises.
+///
+/// Each block's state is extended by the load's `sin θ_k`, `cos θ_k` of its
+/// modes and by the drive `c = S_{1r} g_1 + S_{mr} g_m` of the end forces at
+/// the start of the step; its transition matrix by the matching responses
+/// (`Γ_sin,k`, `Γ_cos,k` and `Φ G_1 + G_0 − G_1`, see [`ExactLinear::step`]):
+/// one step is one product `next = [Φ Γ E] [z̃; sin; cos; c]`.
 #[derive(Debug, Clone)]
 struct Group {
     /// Positions per block; a block has twice as many states.
@@ -68,27 +72,23 @@ struct Group {
     count: usize,
     /// Indices into [`ExactLinear::blocks`].
     members: Vec<usize>,
-    /// Rail mode in slot `i` of member `b`: `mode[i·stride + b]`.
+    /// Rail mode in slot `i` of each member ([`Group::mode_at`]).
     mode: Vec<usize>,
-    /// `Φ_ij` of member `b`: `transition[(i·d + j)·stride + b]`, `d = 2·dofs`.
+    /// `[Φ Γ]` of every member ([`Group::transition_at`]).
     transition: Vec<f64>,
-    /// `Γ_sin` and `Γ_cos` of the mode in slot `i`, row `row`: `[(row·modes + i)·stride + b]`.
-    load_sin: Vec<f64>,
-    load_cos: Vec<f64>,
-    /// `h α^p φ_{p+1}(hA) e_k`, `p = 0..=order`, of the mode in slot `i` of member `b`
-    /// (index `i·stride + b`), for rebuilding `Γ` at a new speed.
+    /// `h α^p φ_{p+1}(hA) e_k`, `p = 0..=order`, of the mode in slot `i` of
+    /// each member ([`Group::mode_at`]), for rebuilding `Γ` at a new speed.
     series: Vec<Vec<f64>>,
-    /// `h (φ1 − φ2)(hA) U_e` and `h φ2(hA) U_e` of the end forces: `[e][row·stride + b]`.
-    end_start: [Vec<f64>; 2],
-    end_finish: [Vec<f64>; 2],
+    /// `G_1 = h φ2(hA) U` of a unit end force without its weight `S_{e r}`
+    /// (`U_e = S_{e r} U` in each block), in the layout of `z`.
+    end_finish: Vec<f64>,
     /// `S_{e r}` of each member's harmonic, first (`e = 0`) and last sleeper.
     end_weight: [Vec<f64>; 2],
-    /// State `[slot·stride + b]` and the next one.
+    /// Extended state ([`Group::state_at`]) and the next one. The states
+    /// are `z̃ = z − c G_1`: the true state without the end forces' share
+    /// that the next step adds through its last column.
     z: Vec<f64>,
     next: Vec<f64>,
-    /// `sin(β_k x)` and `cos(β_k x)` gathered in the layout of `mode`.
-    sin: Vec<f64>,
-    cos: Vec<f64>,
 }
 
 /// Members processed together; groups are padded with inert members to a multiple.
@@ -104,6 +104,16 @@ impl Group {
         2 * self.dofs
     }
 
+    /// Columns of `[Φ Γ E]`: the states, `sin θ_k`, `cos θ_k` of each mode, the end drive.
+    fn columns(&self) -> usize {
+        self.states() + 2 * self.modes + 1
+    }
+
+    /// The extended-state slot of the end drive `c`.
+    fn drive_slot(&self) -> usize {
+        self.columns() - 1
+    }
+
     /// Members including the padding.
     fn stride(&self) -> usize {
         self.count.div_ceil(LANES) * LANES
@@ -112,94 +122,137 @@ impl Group {
     // The layout: members in chunks of LANES; inside a chunk, everything one
     // member-chunk needs is contiguous, lanes innermost.
 
-    /// Index of state `slot` of `member` in `z`, `next` and the end vectors.
+    /// Index of extended state `slot` of `member` in `z`, `next` and the end vectors.
     fn state_at(&self, slot: usize, member: usize) -> usize {
-        ((member / LANES) * self.states() + slot) * LANES + member % LANES
+        ((member / LANES) * self.columns() + slot) * LANES + member % LANES
     }
-    /// Index of `Φ_{row, j}` of `member`.
-    fn transition_at(&self, row: usize, j: usize, member: usize) -> usize {
-        let d = self.states();
-        (((member / LANES) * d + row) * d + j) * LANES + member % LANES
+    /// Index of `[Φ Γ]_{row, column}` of `member`.
+    fn transition_at(&self, row: usize, column: usize, member: usize) -> usize {
+        (((member / LANES) * self.states() + row) * self.columns() + column) * LANES + member % LANES
     }
-    /// Index of row `row` of `Γ` of the mode in slot `i` of `member`.
-    fn load_at(&self, row: usize, i: usize, member: usize) -> usize {
-        (((member / LANES) * self.states() + row) * self.modes + i) * LANES + member % LANES
-    }
-    /// Index of the mode in slot `i` of `member` in `mode`, `sin`, `cos` and `series`.
+    /// Index of the mode in slot `i` of `member` in `mode` and `series`.
     fn mode_at(&self, i: usize, member: usize) -> usize {
         ((member / LANES) * self.modes + i) * LANES + member % LANES
     }
 
-    /// `next = Φ z + Σ_k (sin θ_k Γ_sin,k + cos θ_k Γ_cos,k) + Σ_e g_e G_start,e`,
-    /// with fused multiply–adds on 4-wide vectors where the CPU has them.
-    fn propagate(&mut self, sin: &[f64], cos: &[f64], start: [f64; 2], fused: bool) {
+    /// `next = [Φ Γ E] [z̃; sin θ; cos θ; c]`, with fused multiply–adds on
+    /// 4-wide vectors where the CPU has them.
+    fn propagate(&mut self, sin: &[f64], cos: &[f64], fused: bool) {
+        let (d, nb) = (self.states(), self.modes);
+        for i in 0..nb {
+            for b in 0..self.count {
+                let k = self.mode[self.mode_at(i, b)];
+                let (s, c) = (self.state_at(d + 2 * i, b), self.state_at(d + 2 * i + 1, b));
+                self.z[s] = sin[k];
+                self.z[c] = cos[k];
+            }
+        }
         #[cfg(target_arch = "x86_64")]
         #[allow(unsafe_code)]
         if fused {
             // SAFETY: `fused` is set only where the CPU reports AVX2 and FMA
             // ([`fused_multiply_add_available`]).
-            unsafe { self.propagate_fused(sin, cos, start) };
+            unsafe { self.propagate_fused() };
             return;
         }
         let _ = fused;
-        self.propagate_with::<false>(sin, cos, start);
+        self.propagate_with::<false>();
     }
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
     #[allow(unsafe_code)]
-    unsafe fn propagate_fused(&mut self, sin: &[f64], cos: &[f64], start: [f64; 2]) {
-        self.propagate_with::<true>(sin, cos, start);
+    unsafe fn propagate_fused(&mut self) {
+        self.propagate_with::<true>();
     }
 
-    /// [`Self::propagate`], [`LANES`] members at a time with the sums in
-    /// registers; `FUSED` uses `mul_add` (one rounding instead of two).
+    /// [`Self::propagate`] after the gather, [`LANES`] members and two rows
+    /// at a time with the sums in registers; `FUSED` uses `mul_add` (one
+    /// rounding instead of two).
     #[inline(always)]
-    fn propagate_with<const FUSED: bool>(&mut self, sin: &[f64], cos: &[f64], start: [f64; 2]) {
+    fn propagate_with<const FUSED: bool>(&mut self) {
         let madd = |a: f64, b: f64, c: f64| if FUSED { a.mul_add(b, c) } else { a * b + c };
-        for ((s, c), &k) in self.sin.iter_mut().zip(self.cos.iter_mut()).zip(&self.mode) {
-            *s = sin[k];
-            *c = cos[k];
-        }
-        let (d, nb) = (self.states(), self.modes);
-        let states = self.z.chunks_exact(d * LANES).zip(self.next.chunks_exact_mut(d * LANES));
-        let trig = self.sin.chunks_exact(nb * LANES).zip(self.cos.chunks_exact(nb * LANES));
-        let transition = self.transition.chunks_exact(d * d * LANES);
-        let loads = self.load_sin.chunks_exact(d * nb * LANES).zip(self.load_cos.chunks_exact(d * nb * LANES));
-        let ends = self.end_start[0].chunks_exact(d * LANES).zip(self.end_start[1].chunks_exact(d * LANES));
-        for (((((z, next), (sin, cos)), phi), (gs, gc)), (e0, e1)) in states.zip(trig).zip(transition).zip(loads).zip(ends) {
-            // Two rows at a time: two independent sums per lane, one load of z.
-            let pairs = next.chunks_exact_mut(2 * LANES).zip(phi.chunks_exact(2 * d * LANES));
-            let pair_loads = gs.chunks_exact(2 * nb * LANES).zip(gc.chunks_exact(2 * nb * LANES));
-            let pair_ends = e0.chunks_exact(2 * LANES).zip(e1.chunks_exact(2 * LANES));
-            for (((out, phi), (gs, gc)), (e0, e1)) in pairs.zip(pair_loads).zip(pair_ends) {
-                let (mut a, mut b) = ([0.0; LANES], [0.0; LANES]);
-                let (phi_a, phi_b) = phi.split_at(d * LANES);
-                for ((pa, pb), x) in phi_a.chunks_exact(LANES).zip(phi_b.chunks_exact(LANES)).zip(z.chunks_exact(LANES)) {
+        let (d, columns) = (self.states(), self.columns());
+        let chunk = columns * LANES;
+        let states = self.z.chunks_exact(chunk).zip(self.next.chunks_exact_mut(chunk));
+        for ((z, next), phi) in states.zip(self.transition.chunks_exact(d * chunk)) {
+            // Rows in pairs (d = 2·dofs is even), columns in pairs and a last
+            // odd one; two sums per row (even and odd columns) keep the
+            // chains of dependent additions short.
+            for (out, phi) in next[..d * LANES].chunks_exact_mut(2 * LANES).zip(phi.chunks_exact(2 * chunk)) {
+                let zero = [0.0; LANES];
+                let (mut a0, mut a1, mut b0, mut b1) = (zero, zero, zero, zero);
+                let (phi_a, phi_b) = phi.split_at(chunk);
+                let (pairs_a, pairs_b, pairs_z) = (phi_a.chunks_exact(2 * LANES), phi_b.chunks_exact(2 * LANES), z.chunks_exact(2 * LANES));
+                let (last_a, last_b, last_z) = (pairs_a.remainder(), pairs_b.remainder(), pairs_z.remainder());
+                for ((pa, pb), x) in pairs_a.zip(pairs_b).zip(pairs_z) {
+                    let (pa0, pa1) = pa.split_at(LANES);
+                    let (pb0, pb1) = pb.split_at(LANES);
+                    let (x0, x1) = x.split_at(LANES);
                     for l in 0..LANES {
-                        a[l] = madd(pa[l], x[l], a[l]);
-                        b[l] = madd(pb[l], x[l], b[l]);
+                        a0[l] = madd(pa0[l], x0[l], a0[l]);
+                        b0[l] = madd(pb0[l], x0[l], b0[l]);
+                        a1[l] = madd(pa1[l], x1[l], a1[l]);
+                        b1[l] = madd(pb1[l], x1[l], b1[l]);
                     }
                 }
-                let (gsa, gsb) = gs.split_at(nb * LANES);
-                let (gca, gcb) = gc.split_at(nb * LANES);
-                let sines = sin.chunks_exact(LANES).zip(cos.chunks_exact(LANES));
-                let gains = gsa.chunks_exact(LANES).zip(gca.chunks_exact(LANES)).zip(gsb.chunks_exact(LANES).zip(gcb.chunks_exact(LANES)));
-                for (((sa, ca), (sb, cb)), (s, c)) in gains.zip(sines) {
+                for ((pa, pb), x) in last_a.chunks_exact(LANES).zip(last_b.chunks_exact(LANES)).zip(last_z.chunks_exact(LANES)) {
                     for l in 0..LANES {
-                        a[l] = madd(s[l], sa[l], madd(c[l], ca[l], a[l]));
-                        b[l] = madd(s[l], sb[l], madd(c[l], cb[l], b[l]));
+                        a1[l] = madd(pa[l], x[l], a1[l]);
+                        b1[l] = madd(pb[l], x[l], b1[l]);
                     }
                 }
                 let (out_a, out_b) = out.split_at_mut(LANES);
-                let (e0a, e0b) = e0.split_at(LANES);
-                let (e1a, e1b) = e1.split_at(LANES);
                 for l in 0..LANES {
-                    out_a[l] = madd(start[0], e0a[l], madd(start[1], e1a[l], a[l]));
-                    out_b[l] = madd(start[0], e0b[l], madd(start[1], e1b[l], b[l]));
+                    out_a[l] = a0[l] + a1[l];
+                    out_b[l] = b0[l] + b1[l];
                 }
             }
         }
+    }
+
+    /// Writes the end drive `c = w_0 g_0 + w_1 g_1` of every member into `z`.
+    fn set_drive(z: &mut [f64], weights: &[Vec<f64>; 2], g: [f64; 2], columns: usize, slot: usize) {
+        let members = z.chunks_exact_mut(columns * LANES).zip(weights[0].chunks_exact(LANES).zip(weights[1].chunks_exact(LANES)));
+        for (z, (w0, w1)) in members {
+            let c = &mut z[slot * LANES..(slot + 1) * LANES];
+            for l in 0..LANES {
+                c[l] = w0[l] * g[0] + w1[l] * g[1];
+            }
+        }
+    }
+
+    /// `z += sign · c G_1` in place: between the true state and `z̃`.
+    fn apply_end_share(&mut self, sign: f64) {
+        let (d, chunk, slot) = (self.states(), self.columns() * LANES, self.drive_slot());
+        for (z, g1) in self.z.chunks_exact_mut(chunk).zip(self.end_finish.chunks_exact(chunk)) {
+            let mut c = [0.0; LANES];
+            c.copy_from_slice(&z[slot * LANES..(slot + 1) * LANES]);
+            for (zi, gi) in z[..d * LANES].chunks_exact_mut(LANES).zip(g1.chunks_exact(LANES)) {
+                for l in 0..LANES {
+                    zi[l] += sign * c[l] * gi[l];
+                }
+            }
+        }
+    }
+
+    /// The true state `z̃ + c G_1` at `slot` of `member`.
+    fn true_state(&self, slot: usize, member: usize) -> f64 {
+        let (at, c) = (self.state_at(slot, member), self.state_at(self.drive_slot(), member));
+        self.z[at] + self.z[c] * self.end_finish[at]
+    }
+
+    /// `v` with each member's states scaled by its end weight `S_{e r}`.
+    fn weighted(&self, e: usize, v: &[f64]) -> Vec<f64> {
+        let mut out = v.to_vec();
+        for (chunk, w) in out.chunks_exact_mut(self.columns() * LANES).zip(self.end_weight[e].chunks_exact(LANES)) {
+            for row in chunk.chunks_exact_mut(LANES) {
+                for (x, w) in row.iter_mut().zip(w) {
+                    *x *= w;
+                }
+            }
+        }
+        out
     }
 
     /// `Σ_b S_{e r_b} (k_b b_r + c_b ḃ_r)` of state `z` (in this group's layout).
@@ -210,7 +263,7 @@ impl Group {
         let d = self.states();
         let (ballast, velocity) = ((self.dofs - 1) * LANES, (d - 1) * LANES);
         let mut g = 0.0;
-        for (z, w) in z.chunks_exact(d * LANES).zip(self.end_weight[e].chunks_exact(LANES)) {
+        for (z, w) in z.chunks_exact(self.columns() * LANES).zip(self.end_weight[e].chunks_exact(LANES)) {
             let (zb, vb) = (&z[ballast..ballast + LANES], &z[velocity..velocity + LANES]);
             for l in 0..LANES {
                 g += w[l] * (shear.0 * zb[l] + shear.1 * vb[l]);
@@ -251,6 +304,9 @@ pub struct ExactLinear {
     cos: Vec<f64>,
     /// Whether the CPU has AVX2 and FMA (the kernel's fused variant).
     fused: bool,
+    /// The track state last written by [`Self::store_state`] (empty: none),
+    /// so that [`Self::load_state`] of the same state keeps the harmonic one.
+    stored: Vec<f64>,
     /// Steps taken so far.
     pub steps: u64,
 }
@@ -377,16 +433,11 @@ impl ExactLinear {
                         members: Vec::new(),
                         mode: Vec::new(),
                         transition: Vec::new(),
-                        load_sin: Vec::new(),
-                        load_cos: Vec::new(),
                         series: Vec::new(),
-                        end_start: [Vec::new(), Vec::new()],
-                        end_finish: [Vec::new(), Vec::new()],
+                        end_finish: Vec::new(),
                         end_weight: [Vec::new(), Vec::new()],
                         z: Vec::new(),
                         next: Vec::new(),
-                        sin: Vec::new(),
-                        cos: Vec::new(),
                     });
                     groups.len() - 1
                 }
@@ -410,13 +461,10 @@ impl ExactLinear {
                     group.mode[at] = k;
                 }
             }
-            group.transition = vec![0.0; d * d * stride];
-            group.load_sin = vec![0.0; d * nb * stride];
-            group.load_cos = vec![0.0; d * nb * stride];
+            let columns = group.columns();
+            group.transition = vec![0.0; d * columns * stride];
             group.series = vec![Vec::new(); nb * stride];
             for e in 0..2 {
-                group.end_start[e] = vec![0.0; d * stride];
-                group.end_finish[e] = vec![0.0; d * stride];
                 let row = if e == 0 { 0 } else { m - 1 };
                 group.end_weight[e] = group
                     .members
@@ -426,10 +474,9 @@ impl ExactLinear {
                     .take(stride)
                     .collect();
             }
-            group.z = vec![0.0; d * stride];
-            group.next = vec![0.0; d * stride];
-            group.sin = vec![0.0; nb * stride];
-            group.cos = vec![0.0; nb * stride];
+            group.end_finish = vec![0.0; columns * stride];
+            group.z = vec![0.0; columns * stride];
+            group.next = vec![0.0; columns * stride];
         }
         ExactLinear {
             modes: n,
@@ -451,6 +498,7 @@ impl ExactLinear {
             sin: vec![0.0; n],
             cos: vec![0.0; n],
             fused: fused_multiply_add_available(),
+            stored: Vec::new(),
             steps: 0,
         }
     }
@@ -507,16 +555,20 @@ impl ExactLinear {
                     }
                 }
                 if chain == 2 {
-                    let r = block.harmonic.unwrap_or(1);
-                    // U_e in this block: (2/(m+1)) S_{e r} / m_b on the ballast velocity.
-                    for (e, row) in [0, m - 1].into_iter().enumerate() {
-                        let w = 2.0 / (m as f64 + 1.0) * self.sine[row * m + (r - 1)] / self.ballast_mass;
-                        for (i, (&p1, &p2)) in series[0].iter().zip(&series[1]).enumerate() {
-                            let (p1, p2) = (unbalance.apply(i, p1), unbalance.apply(i, p2));
-                            let at = group.state_at(i, b);
-                            group.end_start[e][at] = w * h * (p1 - p2);
-                            group.end_finish[e][at] = w * h * p2;
-                        }
+                    // U_e in this block is S_{e r} (2/(m+1)) / m_b on the ballast
+                    // velocity; the weight S_{e r} is the drive's (set per step).
+                    // G_0 = h φ1(hA) U, G_1 = h φ2(hA) U; the end column of the
+                    // transition is Φ G_1 + G_0 − G_1 (see `ExactLinear::step`).
+                    let w = 2.0 / (m as f64 + 1.0) / self.ballast_mass;
+                    let g0: Vec<f64> = (0..d).map(|i| w * h * unbalance.apply(i, series[0][i])).collect();
+                    let g1: Vec<f64> = (0..d).map(|i| w * h * unbalance.apply(i, series[1][i])).collect();
+                    let drive = group.drive_slot();
+                    for i in 0..d {
+                        let at = group.state_at(i, b);
+                        group.end_finish[at] = g1[i];
+                        let phi_g1: f64 = (0..d).map(|j| unbalance.apply(i, phi[(i, j)]) * unbalance.factor(j) * g1[j]).sum();
+                        let at = group.transition_at(i, drive, b);
+                        group.transition[at] = phi_g1 + g0[i] - g1[i];
                     }
                 }
                 for (i, _) in block.modes.iter().enumerate() {
@@ -534,7 +586,7 @@ impl ExactLinear {
         let mut vg = [[0.0; 2]; 2];
         for (e, row) in vg.iter_mut().enumerate() {
             for (f, x) in row.iter_mut().enumerate() {
-                *x = self.groups.iter().map(|g| g.end_force(e, &g.end_finish[f], self.shear)).sum();
+                *x = self.groups.iter().map(|g| g.end_force(e, &g.weighted(f, &g.end_finish), self.shear)).sum();
             }
         }
         let a = [[1.0 - vg[0][0], -vg[0][1]], [-vg[1][0], 1.0 - vg[1][1]]];
@@ -565,9 +617,9 @@ impl ExactLinear {
                         power *= ratio;
                     }
                     for row in 0..d {
-                        let at = group.load_at(row, i, b);
-                        group.load_sin[at] = sin_part[row];
-                        group.load_cos[at] = cos_part[row];
+                        let (s, c) = (group.transition_at(row, d + 2 * i, b), group.transition_at(row, d + 2 * i + 1, b));
+                        group.transition[s] = sin_part[row];
+                        group.transition[c] = cos_part[row];
                     }
                 }
             }
@@ -580,9 +632,11 @@ impl ExactLinear {
     pub fn load_state(&mut self, y: &[f64]) {
         let (n, m) = (self.modes, self.sleepers);
         let np = n + 2 * m;
+        if self.stored.as_slice() == &y[..2 * np] {
+            return; // the state this propagator left: its own harmonic state is exact
+        }
         for (k, &(g, i, b)) in self.mode_place.iter().enumerate() {
             let group = &mut self.groups[g];
-            
             let (at, velocity) = (group.state_at(i, b), group.state_at(group.dofs + i, b));
             group.z[at] = y[k];
             group.z[velocity] = y[np + k];
@@ -597,17 +651,34 @@ impl ExactLinear {
                 group.z[at] = inverse * crate::track::modal::dot(row, &y[start..start + m]);
             }
         }
+        // The end forces of this state drive the first step; keep z̃ = z − c G_1.
+        let g = self.end_forces(|group| &group.z);
+        for group in &mut self.groups {
+            let (columns, slot) = (group.columns(), group.drive_slot());
+            Group::set_drive(&mut group.z, &group.end_weight, g, columns, slot);
+            group.apply_end_share(-1.0);
+        }
+    }
+
+    /// The end forces `(g_1, g_m)` of the states `state(group)` of every group.
+    fn end_forces<'a>(&'a self, state: impl Fn(&'a Group) -> &'a [f64]) -> [f64; 2] {
+        let mut g = [0.0; 2];
+        for group in &self.groups {
+            for (e, ge) in g.iter_mut().enumerate() {
+                *ge += group.end_force(e, state(group), self.shear);
+            }
+        }
+        g
     }
 
     /// Writes the harmonic state back into the track part of `y`: `Z_s = S u`.
-    pub fn store_state(&self, y: &mut [f64]) {
+    pub fn store_state(&mut self, y: &mut [f64]) {
         let (n, m) = (self.modes, self.sleepers);
         let np = n + 2 * m;
         for (k, &(g, i, b)) in self.mode_place.iter().enumerate() {
             let group = &self.groups[g];
-            
-            y[k] = group.z[group.state_at(i, b)];
-            y[np + k] = group.z[group.state_at(group.dofs + i, b)];
+            y[k] = group.true_state(i, b);
+            y[np + k] = group.true_state(group.dofs + i, b);
         }
         for start in [n, n + m, np + n, np + n + m] {
             y[start..start + m].fill(0.0);
@@ -618,43 +689,35 @@ impl ExactLinear {
             // S is symmetric: column r is row r.
             let column = &self.sine[r * m..(r + 1) * m];
             for (slot, start) in [(dofs - 2, n), (dofs - 1, n + m), (2 * dofs - 2, np + n), (2 * dofs - 1, np + n + m)] {
-                let amplitude = group.z[group.state_at(slot, b)];
+                let amplitude = group.true_state(slot, b);
                 for (yj, s) in y[start..start + m].iter_mut().zip(column) {
                     *yj += s * amplitude;
                 }
             }
         }
+        self.stored.clear();
+        self.stored.extend_from_slice(&y[..2 * np]);
     }
 
     /// One step with the force at `x` at the start of the step (coefficients
     /// from [`Self::prepare`]); allocates nothing.
+    ///
+    /// With `z_n = z̃_n + G_1 g_n` (`G_e` weighted by `S_{e r}`), the step is
+    /// `z̃_{n+1} = Φ z̃_n + Γ(θ) + (Φ G_1 + G_0 − G_1) g_n`: the exact
+    /// propagation of the blocks with the end forces linear over the step,
+    /// `g(s) = g_n + (g_{n+1} − g_n) s/h`; then
+    /// `g_{n+1} = (I − Vᵀ G_1)⁻¹ Vᵀ z̃_{n+1}` (`Vᵀ z = g`) closes it implicitly.
     pub fn step(&mut self, x: f64) {
         crate::track::modal::sin_cos_series(x, self.length, &mut self.sin, &mut self.cos);
-        let shear = self.shear;
-        let mut start = [0.0; 2];
-        for group in &self.groups {
-            for (e, g) in start.iter_mut().enumerate() {
-                *g += group.end_force(e, &group.z, shear);
-            }
-        }
-        // The end forces, linear over the step: z̃ = Φz + load + (G_0 − G_1) g_n,
-        // then g_{n+1} = (I − VᵀG_1)⁻¹ Vᵀ z̃ and z = z̃ + G_1 g_{n+1}.
-        let mut guess = [0.0; 2];
         for group in &mut self.groups {
-            group.propagate(&self.sin, &self.cos, start, self.fused);
-            for (e, g) in guess.iter_mut().enumerate() {
-                *g += group.end_force(e, &group.next, shear);
-            }
+            group.propagate(&self.sin, &self.cos, self.fused);
         }
+        let guess = self.end_forces(|group| &group.next);
         let s = &self.end_solve;
-        let finish = [s[0][0] * guess[0] + s[0][1] * guess[1], s[1][0] * guess[0] + s[1][1] * guess[1]];
+        let g = [s[0][0] * guess[0] + s[0][1] * guess[1], s[1][0] * guess[0] + s[1][1] * guess[1]];
         for group in &mut self.groups {
-            if group.harmonic {
-                let ends = group.end_finish[0].iter().zip(&group.end_finish[1]);
-                for (z, (a, b)) in group.next.iter_mut().zip(ends) {
-                    *z += finish[0] * a + finish[1] * b;
-                }
-            }
+            let (columns, slot) = (group.columns(), group.drive_slot());
+            Group::set_drive(&mut group.next, &group.end_weight, g, columns, slot);
             std::mem::swap(&mut group.z, &mut group.next);
         }
         self.steps += 1;
