@@ -7,36 +7,14 @@ use wheeltrack::params::{IntegrationMethod, Params, SolverParams};
 use wheeltrack::scenario::Scenario;
 use wheeltrack::solver::{ExponentialRk4, OdeSystem, OscillatorFunctions, Oscillators, SplitOdeSystem};
 use wheeltrack::system::System;
-use wheeltrack::{output_variables, Driver, Simulation};
+use wheeltrack::{Driver, Simulation};
 
 mod common;
+use common::{column, worst_difference};
 
 /// Every output column at every `sample` seconds.
 fn history(params: Params, duration: f64, sample: f64) -> Vec<Vec<f64>> {
     common::history(Simulation::new(params).unwrap(), duration, sample)
-}
-
-/// Largest difference over all samples, relative to the column's peak, and its column.
-fn worst_difference(a: &[Vec<f64>], b: &[Vec<f64>]) -> (f64, &'static str) {
-    let names: Vec<_> = output_variables().map(|v| (v.name, v.boolean)).collect();
-    let mut worst = (0.0f64, "");
-    for (col, &(name, boolean)) in names.iter().enumerate() {
-        if boolean {
-            continue; // compared as flags, below
-        }
-        let scale = b.iter().fold(0.0f64, |m, row| m.max(row[col].abs())).max(1e-30);
-        for (x, y) in a.iter().zip(b) {
-            let e = (x[col] - y[col]).abs() / scale;
-            if e > worst.0 {
-                worst = (e, name);
-            }
-        }
-    }
-    worst
-}
-
-fn column(name: &str) -> usize {
-    output_variables().position(|v| v.name == name).unwrap()
 }
 
 fn with_method(mut p: Params, method: IntegrationMethod, step: f64) -> Params {

@@ -503,6 +503,12 @@ impl ExactLinear {
         }
     }
 
+    /// Chooses the fused (AVX2 + FMA) kernel where the CPU has it (the
+    /// default) or the portable one; both give the same result to rounding.
+    pub fn use_fused_kernel(&mut self, on: bool) {
+        self.fused = on && fused_multiply_add_available();
+    }
+
     /// Order `P` of the load's Taylor series over a step (set with the step).
     pub fn order(&self) -> usize {
         self.order

@@ -14,3 +14,30 @@ pub fn history(mut sim: Simulation, duration: f64, sample: f64) -> Vec<Vec<f64>>
         })
         .collect()
 }
+
+/// Largest difference over all samples, relative to the column's peak, and
+/// its column (flags are left out).
+#[allow(dead_code)]
+pub fn worst_difference(a: &[Vec<f64>], b: &[Vec<f64>]) -> (f64, &'static str) {
+    let names: Vec<_> = output_variables().map(|v| (v.name, v.boolean)).collect();
+    let mut worst = (0.0f64, "");
+    for (col, &(name, boolean)) in names.iter().enumerate() {
+        if boolean {
+            continue;
+        }
+        let scale = b.iter().fold(0.0f64, |m, row| m.max(row[col].abs())).max(1e-30);
+        for (x, y) in a.iter().zip(b) {
+            let e = (x[col] - y[col]).abs() / scale;
+            if e > worst.0 {
+                worst = (e, name);
+            }
+        }
+    }
+    worst
+}
+
+/// Index of output `name` in a [`history`] row.
+#[allow(dead_code)]
+pub fn column(name: &str) -> usize {
+    output_variables().position(|v| v.name == name).unwrap()
+}
