@@ -25,6 +25,8 @@ pub struct CaseResult {
     pub wall: f64,
     /// Right-hand-side evaluations (0 where not applicable).
     pub rhs_evaluations: u64,
+    /// Steps of the exact propagator (`exact_linear`; 0 otherwise).
+    pub exact_steps: u64,
     /// Peak resident memory during the case, bytes (0 where unknown).
     pub peak_memory: u64,
 }
@@ -74,6 +76,7 @@ fn time_driver(case: &str, description: String, driver: &mut dyn Driver, duratio
         simulated: duration,
         wall,
         rhs_evaluations: rhs(driver),
+        exact_steps: 0,
         peak_memory: peak_memory(),
     })
 }
@@ -98,9 +101,10 @@ fn run_modal(case: &str, description: String, params: Params, duration: f64, out
     fastest(|| {
         reset_peak_memory();
         let mut sim = Simulation::new(params.clone())?;
-        let start_evals = sim.rhs_evaluations();
+        let (start_evals, start_steps) = (sim.rhs_evaluations(), sim.exact_steps());
         let mut r = time_driver(case, description.clone(), &mut sim, duration, output_step, |_| 0)?;
         r.rhs_evaluations = sim.rhs_evaluations() - start_evals;
+        r.exact_steps = sim.exact_steps() - start_steps;
         Ok(r)
     })
 }
@@ -161,7 +165,11 @@ pub fn report(results: &[CaseResult]) -> String {
         "| case | what | simulated s | wall s | real-time factor | RHS evaluations/s | peak memory MiB |\n|---|---|---:|---:|---:|---:|---:|\n",
     );
     for r in results {
-        let evals = if r.rhs_evaluations > 0 { format!("{:.3e}", r.rhs_evaluations as f64 / r.wall) } else { "–".into() };
+        let evals = match (r.rhs_evaluations, r.exact_steps) {
+            (0, 0) => "–".into(),
+            (0, steps) => format!("– (exact: {:.3e} steps/s)", steps as f64 / r.wall),
+            (evaluations, _) => format!("{:.3e}", evaluations as f64 / r.wall),
+        };
         s += &format!(
             "| {} | {} | {:.3} | {:.3} | {:.2} | {} | {:.1} |\n",
             r.case,
