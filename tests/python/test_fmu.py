@@ -222,3 +222,36 @@ def test_errors_are_reported_through_the_logger(slave):
     with pytest.raises(FMICallException):
         u.fmu.exitInitializationMode()
     assert "invalid parameter contact.bedding_half_length = 0.6: allowed in (0, R = 0.46 m)" in u.messages[-1][2]
+
+
+def test_moving_force_runs_the_exact_propagator_like_the_native_library(slave):
+    """vehicle.model = 0 with the default solver.method (auto) runs the exact propagation in
+    the FMU too; explicitly selecting it (2) gives the same bits, and RK4 (0) at a small step
+    agrees to 1e-4 of the peak rail deflection under the force."""
+    def run(**start):
+        s = slave(f"mf{len(start)}{start.get('solver.step', '')}")
+        s.fmu.setupExperiment(startTime=0.0, stopTime=0.05)
+        s.fmu.enterInitializationMode()
+        s.fmu.setInteger([s.vr["vehicle.model"]], [0])
+        s.fmu.setReal([s.vr["speed"]], [30 / 3.6])
+        for name, value in start.items():
+            if name == "solver.method":
+                s.fmu.setInteger([s.vr[name]], [value])
+            else:
+                s.fmu.setReal([s.vr[name]], [value])
+        s.fmu.exitInitializationMode()
+        rows = []
+        for k in range(50):
+            s.fmu.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
+            rows.append(s.real("wheel[1].rail_displacement"))
+        return np.array(rows)
+
+    auto = run()
+    exact = run(**{"solver.method": 2})
+    rk4 = run(**{"solver.method": 0, "solver.step": 5e-6})
+    assert np.array_equal(auto, exact)
+    peak = np.max(np.abs(rk4))
+    assert peak > 1e-3
+    worst = np.max(np.abs(auto - rk4)) / peak
+    print(f"exact (auto) vs RK4 at 5e-6 s through the FMU: {worst:.3e} of the {peak * 1e3:.4f} mm peak")
+    assert worst < 1e-4
