@@ -176,3 +176,28 @@ fn exact_linear_is_refused_where_it_does_not_apply() {
     assert!(message.contains("solver.method") && message.contains(&format!("at most {MAX_BLOCK_MODES} modes")), "{message}");
     assert_eq!(Params::default().integration_method(), IntegrationMethod::ExponentialRk4);
 }
+
+/// Tracks whose harmonics carry unequal numbers of modes or none, and a
+/// single sleeper: the blocks still add up to the modal track (RK4 at a
+/// small step, 0.1 s, every output within 1e-4 of its peak).
+#[test]
+fn uneven_and_tiny_tracks_match_rk4() {
+    for (sleepers, modes) in [(1, 6), (14, 5), (14, 50), (6, 30)] {
+        let mut p = moving_force();
+        p.track.sleepers = sleepers;
+        p.track.modes = modes;
+        p.vehicle.initial_position = Some(0.25 * p.track.rail_length());
+        p.observation_point = 0.5 * p.track.rail_length();
+        let rk4_step = 0.1 * rk4_bound(&p);
+        let rk4 = history(with_method(p.clone(), IntegrationMethod::Rk4, rk4_step), 0.1, 1e-3);
+        let exact = history(with_method(p, IntegrationMethod::ExactLinear, 1e-4), 0.1, 1e-3);
+        let (worst, name) = worst_difference(&exact, &rk4);
+        eprintln!("m = {sleepers}, n = {modes}: exact vs RK4 at {rk4_step:.2e} s: {worst:.3e} of the peak in {name}");
+        assert!(worst < 1e-4, "m = {sleepers}, n = {modes}: {name} differs by {worst:.3e}");
+    }
+}
+
+/// RK4's largest stable step for `p`, at most 1e-4 s.
+fn rk4_bound(p: &Params) -> f64 {
+    with_method(p.clone(), IntegrationMethod::Rk4, p.solver.step).largest_stable_step().min(1e-4)
+}
