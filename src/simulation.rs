@@ -77,7 +77,7 @@ impl Simulation {
         let outputs = system.outputs(0.0, &state, &mut ws, params.observation_point, [0.0; MAX_WHEELS]);
         let stepper = match params.integration_method() {
             IntegrationMethod::ExactLinear => {
-                let mut exact = ExactLinear::new(&system.track, params.vehicle.moving_force);
+                let mut exact = ExactLinear::new(&system.track, params.vehicle.moving_force)?;
                 // The coefficients of the regular step, ready before the first one.
                 exact.prepare(params.solver.step, system.inputs.speed);
                 let remainder = Integrator::new(IntegrationMethod::ExponentialRk4, state.len(), system.oscillators());

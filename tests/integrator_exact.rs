@@ -141,7 +141,7 @@ fn portable_and_fused_kernels_agree() {
     let sim = Simulation::new(p.clone()).unwrap();
     let track = sim.system().track.clone();
     let run = |fused: bool| {
-        let mut exact = ExactLinear::new(&track, p.vehicle.moving_force);
+        let mut exact = ExactLinear::new(&track, p.vehicle.moving_force).unwrap();
         exact.use_fused_kernel(fused);
         exact.prepare(1e-4, p.speed.0);
         let mut y = sim.state().to_vec();

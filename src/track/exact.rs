@@ -29,6 +29,7 @@
 //! (the exponential trapezoidal rule: second order in that small coupling,
 //! A-stable). Everything else is exact to rounding, for any step.
 
+use crate::error::{Error, Result};
 use crate::track::modal::ModalTrack;
 use nalgebra::DMatrix;
 
@@ -339,11 +340,19 @@ impl ExactLinear {
         (1..=sleepers).map(|r| congruent(r) + congruent(period - r)).max().unwrap_or(0)
     }
 
-    /// The propagator of `track` under the moving force `force`, N; the
-    /// track must have at most [`MAX_BLOCK_MODES`] modes per sleeper harmonic
-    /// ([`Self::block_modes`], checked by parameter validation).
-    pub fn new(track: &ModalTrack, force: f64) -> Self {
+    /// The propagator of `track` under the moving force `force`, N; an
+    /// error for more than [`MAX_BLOCK_MODES`] modes per sleeper harmonic
+    /// ([`Self::block_modes`]; parameter validation refuses those first).
+    pub fn new(track: &ModalTrack, force: f64) -> Result<Self> {
         let (n, m) = (track.modes, track.sleepers);
+        let per_harmonic = Self::block_modes(n, m);
+        if per_harmonic > MAX_BLOCK_MODES {
+            return Err(Error::invalid(
+                "track.modes",
+                n,
+                &format!("at most {MAX_BLOCK_MODES} modes per sleeper harmonic for exact propagation (here {per_harmonic} on {m} sleepers)"),
+            ));
+        }
         let period = 2 * (m + 1);
         // Mode k (1-based) aliases onto harmonic r with sign σ, or vanishes
         // at every sleeper (k ≡ 0 mod m+1).
@@ -478,7 +487,7 @@ impl ExactLinear {
             group.z = vec![0.0; columns * stride];
             group.next = vec![0.0; columns * stride];
         }
-        ExactLinear {
+        Ok(ExactLinear {
             modes: n,
             sleepers: m,
             length: track.length,
@@ -500,7 +509,7 @@ impl ExactLinear {
             fused: fused_multiply_add_available(),
             stored: Vec::new(),
             steps: 0,
-        }
+        })
     }
 
     /// Chooses the fused (AVX2 + FMA) kernel where the CPU has it (the
