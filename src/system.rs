@@ -301,14 +301,19 @@ impl System {
                 expansion.prepare(x_c, self.track.length, modal, scratch);
                 // Only springs whose penetration can be positive for some rail
                 // shape within the bound need the rail: the others carry nothing.
-                let reach = approach - PatchExpansion::centre_displacement(scratch)
-                    + expansion.variation_bound(scratch, modal);
+                let reach = approach - PatchExpansion::centre_displacement(scratch) + PatchExpansion::variation_bound(scratch);
                 let candidate = |i: usize| reach - self.patch.circle[i] - ws.deficits[i] > 0.0;
                 let first = (0..=last).find(|&i| candidate(i));
                 let range = match first {
                     Some(first) => first..(first..=last).rev().find(|&i| candidate(i)).map_or(first + 1, |i| i + 1),
                     None => 0..0,
                 };
+                // The expansion to the order the farthest candidate needs.
+                let farthest = match range.is_empty() {
+                    true => 0.0,
+                    false => self.patch_normalised[range.start].abs().max(self.patch_normalised[range.end - 1].abs()),
+                };
+                expansion.expand(scratch, expansion.order_for(farthest));
                 PatchExpansion::rail_displacements(
                     scratch,
                     &self.patch_normalised[range.clone()],
@@ -327,7 +332,9 @@ impl System {
                 if ws.exhaustive && tally.total <= 0.0 {
                     // The outputs' penetration over the whole patch: in contact,
                     // the deepest point is a loaded candidate (every other
-                    // spring has δ ≤ 0); separated, evaluate the rest too.
+                    // spring has δ ≤ 0); separated, evaluate the rest too, to
+                    // the full order (no force recorded: the moments stay zero).
+                    expansion.expand(scratch, expansion.order());
                     for part in [0..range.start, range.end..last + 1] {
                         let u = &self.patch_normalised[part.clone()];
                         PatchExpansion::rail_displacements(scratch, u, &mut ws.rail[part.clone()]);

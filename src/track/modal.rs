@@ -384,6 +384,9 @@ pub struct PatchExpansion {
     half_length: f64,
     /// `(β_k δ)^p / p!`, row `p`, column `k`.
     weights: Vec<f64>,
+    /// For each order `p ≤ P`, the largest `|u|` up to which it meets
+    /// [`PatchExpansion::TOLERANCE`]: points close to the centre need fewer terms.
+    reach: Vec<f64>,
 }
 
 /// Per-evaluation scratch of a [`PatchExpansion`], sized once.
@@ -393,10 +396,14 @@ pub struct PatchScratch {
     centre_cos: Vec<f64>,
     q_sin: Vec<f64>,
     q_cos: Vec<f64>,
-    /// Polynomial coefficients `c_p` of the rail displacement.
+    /// Polynomial coefficients `c_p` of the rail displacement, valid up to `order`.
     coefficients: Vec<f64>,
-    /// Force moments `μ_p`.
+    /// Force moments `μ_p`, up to `order`.
     moments: Vec<f64>,
+    /// Order of this evaluation ([`PatchExpansion::expand`]).
+    order: usize,
+    /// `Σ_k |q_k| β_k δ`: a bound on `|z_r(x_c + ξ) − z_r(x_c)|` over the patch.
+    variation: f64,
 }
 
 impl PatchExpansion {
@@ -429,7 +436,20 @@ impl PatchExpansion {
                 w *= a / (p as f64 + 1.0);
             }
         }
-        Some(PatchExpansion { modes: n, order, half_length, weights })
+        // (a·u)^(p+1)/(p+1)! ≤ TOLERANCE  ⇔  u ≤ (TOLERANCE·(p+1)!)^(1/(p+1)) / a
+        let mut factorial = 1.0;
+        let reach = (0..=order)
+            .map(|p| {
+                factorial *= (p + 1) as f64;
+                ((Self::TOLERANCE * factorial).powf(1.0 / (p + 1) as f64) / largest).min(1.0)
+            })
+            .collect();
+        Some(PatchExpansion { modes: n, order, half_length, weights, reach })
+    }
+
+    /// The smallest order that meets the tolerance for points with `|u| ≤ u_max`.
+    pub fn order_for(&self, u_max: f64) -> usize {
+        self.reach.iter().position(|&r| r >= u_max).unwrap_or(self.order)
     }
 
     /// Polynomial order `P`.
@@ -447,6 +467,8 @@ impl PatchExpansion {
             q_cos: vec![0.0; n],
             coefficients: vec![0.0; self.order + 1],
             moments: vec![0.0; self.order + 1],
+            order: 0,
+            variation: 0.0,
         }
     }
 
@@ -455,7 +477,8 @@ impl PatchExpansion {
         offsets.iter().map(|xi| xi / self.half_length).collect()
     }
 
-    /// Expands the rail displacement about `x_c` and clears the force moments.
+    /// Starts an evaluation about `x_c`: the rail at the centre `c_0` and the
+    /// variation bound; the other coefficients come with [`Self::expand`].
     pub fn prepare(&self, x_c: f64, length: f64, modal: &[f64], ws: &mut PatchScratch) {
         let n = self.modes;
         sin_cos_series(x_c, length, &mut ws.centre_sin, &mut ws.centre_cos);
@@ -464,7 +487,19 @@ impl PatchExpansion {
             *qs = q * s;
             *qc = q * c;
         }
-        for (p, c) in ws.coefficients.iter_mut().enumerate() {
+        ws.coefficients[0] = dot(&self.weights[..n], &ws.q_sin);
+        // |sin(β(x + ξ)) − sin(βx)| ≤ β|ξ| ≤ β δ = w_1k.
+        let slope = &self.weights[n.min(self.order * n)..(2 * n).min((self.order + 1) * n)];
+        ws.variation = if self.order == 0 { 0.0 } else { slope.iter().zip(modal).map(|(a, q)| a * q.abs()).sum() };
+        ws.order = 0;
+    }
+
+    /// The coefficients `c_1 … c_order` (`order ≤ P`, see [`Self::order_for`])
+    /// and cleared force moments.
+    pub fn expand(&self, ws: &mut PatchScratch, order: usize) {
+        let n = self.modes;
+        let order = order.min(self.order);
+        for (p, c) in ws.coefficients.iter_mut().enumerate().take(order + 1).skip(1) {
             let w = &self.weights[p * n..(p + 1) * n];
             // d^p/dξ^p sin(βx + βξ) = β^p sin(βx + βξ + pπ/2)
             *c = match p % 4 {
@@ -474,15 +509,14 @@ impl PatchExpansion {
                 _ => -dot(w, &ws.q_cos),
             };
         }
-        ws.moments.fill(0.0);
+        ws.order = order;
+        ws.moments[..=order].fill(0.0);
     }
 
-    /// Bound on `|z_r(x_c + ξ) − z_r(x_c)|` over the whole patch (`|u| ≤ 1`),
-    /// including the neglected remainder of the series.
-    pub fn variation_bound(&self, ws: &PatchScratch, modal: &[f64]) -> f64 {
-        let polynomial: f64 = ws.coefficients.iter().skip(1).map(|c| c.abs()).sum();
-        let remainder = 10.0 * Self::TOLERANCE * modal.iter().fold(0.0f64, |m, q| m.max(q.abs())) * modal.len() as f64;
-        polynomial + remainder
+    /// Bound on `|z_r(x_c + ξ) − z_r(x_c)|` over the whole patch (`|u| ≤ 1`):
+    /// `Σ_k |q_k| β_k δ` (each mode's slope times the half-length).
+    pub fn variation_bound(ws: &PatchScratch) -> f64 {
+        ws.variation
     }
 
     /// Rail displacement at the patch centre, `z_r(x_c)`.
@@ -493,7 +527,7 @@ impl PatchExpansion {
     /// Rail displacements at the normalised offsets `u` into `out`: Horner's
     /// scheme run across all points at once, so the points pipeline.
     pub fn rail_displacements(ws: &PatchScratch, u: &[f64], out: &mut [f64]) {
-        let mut coefficients = ws.coefficients.iter().rev();
+        let mut coefficients = ws.coefficients[..=ws.order].iter().rev();
         let top = coefficients.next().copied().unwrap_or(0.0);
         out.fill(top);
         for &c in coefficients {
@@ -506,7 +540,7 @@ impl PatchExpansion {
     /// Records the spring forces `forces` at normalised offsets `u` (the
     /// forces buffer is consumed as scratch): `μ_p += Σ_i F_i u_i^p`.
     pub fn add_forces(ws: &mut PatchScratch, u: &[f64], forces: &mut [f64]) {
-        for m in ws.moments.iter_mut() {
+        for m in ws.moments[..=ws.order].iter_mut() {
             *m += sum(forces);
             for (f, &ui) in forces.iter_mut().zip(u) {
                 *f *= ui;
@@ -529,7 +563,7 @@ impl PatchExpansion {
     /// `forces[i − range.start]`: one dot product per order, nothing written
     /// but the moments.
     pub fn add_force_moments(ws: &mut PatchScratch, powers: &[f64], stride: usize, range: std::ops::Range<usize>, forces: &[f64]) {
-        for (p, m) in ws.moments.iter_mut().enumerate() {
+        for (p, m) in ws.moments[..=ws.order].iter_mut().enumerate() {
             let row = &powers[p * stride + range.start..p * stride + range.end];
             *m += dot(row, forces);
         }
@@ -544,18 +578,19 @@ impl PatchExpansion {
     pub fn add_modal_load(&self, ws: &PatchScratch, modal_load: &mut [f64]) {
         const LANES: usize = 4;
         let n = self.modes;
-        if ws.moments.iter().all(|&mu| mu == 0.0) {
+        let moments = &ws.moments[..=ws.order];
+        if moments.iter().all(|&mu| mu == 0.0) {
             return;
         }
         // ±μ_p, sign + for p mod 4 ∈ {0, 1}.
         let mut c = [0.0f64; Self::MAX_ORDER + 1];
-        for (p, &mu) in ws.moments.iter().enumerate() {
+        for (p, &mu) in moments.iter().enumerate() {
             c[p] = if p % 4 < 2 { mu } else { -mu };
         }
-        let c = &c[..=self.order];
+        let c = &c[..=ws.order];
         let (sin, cos) = (&ws.centre_sin[..n], &ws.centre_cos[..n]);
         let load = &mut modal_load[..n];
-        let w = &self.weights[..(self.order + 1) * n];
+        let w = &self.weights[..(ws.order + 1) * n];
         let mut k0 = 0;
         while k0 + LANES <= n {
             let (mut even, mut odd) = ([0.0f64; LANES], [0.0f64; LANES]);
