@@ -75,7 +75,7 @@ struct Group {
     members: Vec<usize>,
     /// Rail mode in slot `i` of each member ([`Group::mode_at`]).
     mode: Vec<usize>,
-    /// `[Φ Γ]` of every member ([`Group::transition_at`]).
+    /// `[Φ Γ E]` of every member ([`Group::transition_at`]).
     transition: Vec<f64>,
     /// `h α^p φ_{p+1}(hA) e_k`, `p = 0..=order`, of the mode in slot `i` of
     /// each member ([`Group::mode_at`]), for rebuilding `Γ` at a new speed.
@@ -127,7 +127,7 @@ impl Group {
     fn state_at(&self, slot: usize, member: usize) -> usize {
         ((member / LANES) * self.columns() + slot) * LANES + member % LANES
     }
-    /// Index of `[Φ Γ]_{row, column}` of `member`.
+    /// Index of `[Φ Γ E]_{row, column}` of `member`.
     fn transition_at(&self, row: usize, column: usize, member: usize) -> usize {
         (((member / LANES) * self.states() + row) * self.columns() + column) * LANES + member % LANES
     }
