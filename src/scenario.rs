@@ -19,7 +19,7 @@
 //! [track]                      # any field of TrackParams (defaults: model.md §2)
 //! [vehicle]                    # any field of VehicleParams, e.g. model = "moving_force"
 //! [contact]                    # any field of ContactParams, e.g. model = "hertz"
-//! [solver]                     # step = 1e-5
+//! [solver]                     # step = 1e-4, method = "auto" (or "exponential_rk4", "exact_linear", "rk4")
 //!
 //! [[wheel1.flats]]             # front wheel (FMI wheel[1]); wheel2 is the rear wheel
 //! type = "completely_rounded"  # new | partially_rounded | completely_rounded
