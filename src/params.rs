@@ -499,9 +499,9 @@ impl IntegrationMethod {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct SolverParams {
-    /// Internal step `h`, s. Default 5e-5 for the default `exponential_rk4`
-    /// (step convergence study, V6: halving it changes the 1 mm flat's peak
-    /// force by 0.2 %); classical `rk4` needs about 2e-5 for the same
+    /// Internal step `h`, s. Default 1e-4 (step convergence study, V6:
+    /// halving it changes the 1 mm flat's peak force by 0.11 % with
+    /// `exponential_rk4`); classical `rk4` needs about 2e-5 for the same
     /// accuracy and at most 3.1e-5 for stability with 45 modes on 9 m. It
     /// must be below [`Params::largest_stable_step`] of the method.
     pub step: f64,
@@ -602,19 +602,8 @@ impl Params {
                     "rk4, exponential_rk4 or auto for vehicle.model = half_car (exact_linear needs the linear track under the moving force)",
                 ));
             }
-            let per_harmonic = crate::track::exact::ExactLinear::block_modes(self.track.modes, self.track.sleepers);
-            if per_harmonic > crate::track::exact::MAX_BLOCK_MODES {
-                return Err(Error::invalid(
-                    "solver.method",
-                    "exact_linear",
-                    &format!(
-                        "rk4, exponential_rk4 or auto for track.modes = {} on track.sleepers = {}: exact_linear needs at most {} modes per sleeper harmonic (about the modes per span), here {per_harmonic}",
-                        self.track.modes,
-                        self.track.sleepers,
-                        crate::track::exact::MAX_BLOCK_MODES
-                    ),
-                ));
-            }
+            let t = &self.track;
+            crate::track::exact::ExactLinear::check(t.modes, t.sleepers, t.rail_length(), self.solver.step)?;
         }
         let method = self.integration_method();
         let h_max = self.largest_stable_step();
@@ -677,7 +666,10 @@ impl Params {
     /// - `exponential_rk4`: the rail modes, each with its own share of the
     ///   pads, are propagated exactly, so only the sleepers, the ballast and
     ///   the wheel on its contact spring remain ([`Self::support_rate`]).
-    /// - `exact_linear`: none (infinite); the whole track is propagated exactly.
+    /// - `exact_linear`: none (infinite); the whole track is propagated
+    ///   exactly (a remainder shorter than `h` runs the exponential RK4 in
+    ///   pieces within its own bound; [`crate::track::exact::ExactLinear::check`]
+    ///   limits the step through the load's series instead).
     /// - `auto`: that of the method it resolves to ([`Self::integration_method`]).
     ///   The moving force on the default track is stable at this bound
     ///   (2.0e-3 s) and unstable at 1.3 times it (tests/integrator_exponential.rs).
@@ -693,14 +685,16 @@ impl Params {
     }
 
     /// The integrator `solver.method` runs for these parameters: `auto`
-    /// resolved to `exact_linear` (the moving force, at most
-    /// [`crate::track::exact::MAX_BLOCK_MODES`] modes per sleeper harmonic)
-    /// or `exponential_rk4`.
+    /// resolved to `exact_linear` (the moving force, where
+    /// [`crate::track::exact::ExactLinear::check`] allows it: at most
+    /// [`crate::track::exact::MAX_BLOCK_MODES`] modes per sleeper harmonic and
+    /// a step its load series covers) or `exponential_rk4`.
     pub fn integration_method(&self) -> IntegrationMethod {
         match self.solver.method {
             IntegrationMethod::Auto => {
-                let per_harmonic = crate::track::exact::ExactLinear::block_modes(self.track.modes, self.track.sleepers);
-                if self.vehicle.model == VehicleModel::MovingForce && per_harmonic <= crate::track::exact::MAX_BLOCK_MODES {
+                let t = &self.track;
+                let applies = crate::track::exact::ExactLinear::check(t.modes, t.sleepers, t.rail_length(), self.solver.step).is_ok();
+                if self.vehicle.model == VehicleModel::MovingForce && applies {
                     IntegrationMethod::ExactLinear
                 } else {
                     IntegrationMethod::ExponentialRk4

@@ -44,8 +44,9 @@ enum Stepper {
     RungeKutta(Integrator),
     /// The exact propagator of the linear track under the moving force, in
     /// steps of exactly `solver.step`; what remains of an interval that is
-    /// not a whole number of steps is one step of the exponential RK4.
-    Exact { exact: Box<ExactLinear>, remainder: Box<Integrator> },
+    /// not a whole number of steps is taken by the exponential RK4, in
+    /// pieces no longer than its stability bound `remainder_limit`.
+    Exact { exact: Box<ExactLinear>, remainder: Box<Integrator>, remainder_limit: f64 },
 }
 
 /// Everything that evolves in a [`Simulation`], pointer-free, for FMU
@@ -79,9 +80,12 @@ impl Simulation {
             IntegrationMethod::ExactLinear => {
                 let mut exact = ExactLinear::new(&system.track, params.vehicle.moving_force)?;
                 // The coefficients of the regular step, ready before the first one.
-                exact.prepare(params.solver.step, system.inputs.speed);
+                exact.prepare(params.solver.step, system.inputs.speed)?;
                 let remainder = Integrator::new(IntegrationMethod::ExponentialRk4, state.len(), system.oscillators());
-                Stepper::Exact { exact: Box::new(exact), remainder: Box::new(remainder) }
+                let mut etd = params.clone();
+                etd.solver.method = IntegrationMethod::ExponentialRk4;
+                let remainder_limit = etd.largest_stable_step();
+                Stepper::Exact { exact: Box::new(exact), remainder: Box::new(remainder), remainder_limit }
             }
             method => Stepper::RungeKutta(Integrator::new(method, state.len(), system.oscillators())),
         };
@@ -187,7 +191,7 @@ impl Simulation {
         Ok(())
     }
 
-    /// The internal RK4 step, s.
+    /// The internal step `h` (`solver.step`), s.
     pub fn step_size(&self) -> f64 {
         self.params.solver.step
     }
@@ -214,7 +218,10 @@ impl Simulation {
         }
     }
 
-    /// Advances by `dt` in `ceil(dt/h)` equal RK4 substeps; `dt = 0` does nothing.
+    /// Advances by `dt` in `ceil(dt/h)` equal substeps (`exact_linear`: whole
+    /// steps `h`, then exponential RK4 for a remainder); `dt = 0` does
+    /// nothing. On an error the time is that of the last completed substep,
+    /// so that time, state and outputs stay consistent.
     pub fn advance(&mut self, dt: f64) -> Result<()> {
         if !(dt.is_finite() && dt >= 0.0) {
             return Err(Error::TimeBackwards { requested: self.time + dt, current: self.time });
@@ -224,37 +231,39 @@ impl Simulation {
         }
         let (n, h) = self.partition(dt);
         let start = self.time;
+        let mut reached = start;
         let outcome = match &mut self.stepper {
-            Stepper::Exact { exact, remainder } => {
-                let step = self.params.solver.step;
-                let whole = if h == step { n } else { (dt / step).floor() as u64 };
-                let rest = dt - whole as f64 * step;
-                Self::advance_exact(&self.system, exact, &mut self.state, start, whole, step).and_then(|()| {
-                    if h == step || rest <= 0.0 {
-                        return Ok(());
-                    }
-                    let t = start + whole as f64 * step;
-                    self.system.check_on_track(self.state[self.system.layout().distance()], t)?;
-                    remainder.prime(false);
-                    remainder.step(&self.system, &mut self.state, rest, &mut self.ws, |_| {});
-                    Ok(())
-                })
+            Stepper::Exact { exact, remainder, remainder_limit } => {
+                let (whole, rest) = if h == self.params.solver.step { (n, 0.0) } else {
+                    let whole = (dt / self.params.solver.step).floor() as u64;
+                    (whole, dt - whole as f64 * self.params.solver.step)
+                };
+                let exact_steps = (whole, self.params.solver.step);
+                let remainder_steps = (rest, *remainder_limit);
+                Self::advance_exact(&self.system, exact, remainder, &mut self.state, &mut self.ws, &mut reached, exact_steps, remainder_steps)
+                    .map(|()| None)
             }
             Stepper::RungeKutta(integrator) => {
                 // The first stage evaluated with the outputs is valid only
                 // for the inputs it was evaluated with.
                 let primed = self.primed_inputs.take() == Some(self.system.inputs);
                 integrator.prime(primed);
-                let steps = Self::advance_runge_kutta(&self.system, integrator, &mut self.state, &mut self.ws, &mut self.peak, start, n, h);
-                match steps {
-                    Ok(Some((wheel, t))) => Err(self.bedding_error(wheel, t)),
-                    Ok(None) => Ok(()),
-                    Err(e) => Err(e),
-                }
+                Self::advance_runge_kutta(&self.system, integrator, &mut self.state, &mut self.ws, &mut self.peak, &mut reached, n, h)
             }
         };
         self.primed_inputs = None;
-        outcome?;
+        let outcome = match outcome {
+            Ok(Some((wheel, t))) => Err(self.bedding_error(wheel, t)),
+            Ok(None) => Ok(()),
+            Err(e) => Err(e),
+        };
+        if let Err(e) = outcome {
+            self.time = reached;
+            if self.state.iter().all(|v| v.is_finite()) {
+                self.refresh_outputs();
+            }
+            return Err(e);
+        }
         self.time = start + dt;
         if !self.state.iter().all(|v| v.is_finite()) {
             return Err(Error::NonFinite { t: self.time });
@@ -268,9 +277,9 @@ impl Simulation {
         Ok(())
     }
 
-    /// `n` Runge–Kutta steps `h` from time `start`, tracking the peak
-    /// contact forces; stops at a wheel off the rail (an error) or at an
-    /// edge-loaded bedding (`Some((wheel, t))`).
+    /// `n` Runge–Kutta steps `h` from time `reached`, tracking the peak
+    /// contact forces and `reached`; stops at a wheel off the rail (an
+    /// error) or at an edge-loaded bedding (`Some((wheel, t))`).
     #[allow(clippy::too_many_arguments)]
     fn advance_runge_kutta(
         system: &System,
@@ -278,12 +287,13 @@ impl Simulation {
         state: &mut [f64],
         ws: &mut Workspace,
         peak: &mut [f64; MAX_WHEELS],
-        start: f64,
+        reached: &mut f64,
         n: u64,
         h: f64,
     ) -> Result<Option<(usize, f64)>> {
         let distance = system.layout().distance();
         let wheels = system.wheel_count();
+        let start = *reached;
         for i in 0..n {
             let t = start + i as f64 * h;
             system.check_on_track(state[distance], t)?;
@@ -296,6 +306,7 @@ impl Simulation {
                     }
                 }
             });
+            *reached = start + (i + 1) as f64 * h;
             if let Some(c) = edge {
                 return Ok(Some((c, t)));
             }
@@ -303,28 +314,55 @@ impl Simulation {
         Ok(None)
     }
 
-    /// `n` exact steps `h` of the track under the moving force from time
-    /// `start`: the state goes into the propagator's harmonic coordinates
-    /// once and comes back once, also when the force leaves the rail.
-    fn advance_exact(system: &System, exact: &mut ExactLinear, state: &mut [f64], start: f64, n: u64, h: f64) -> Result<()> {
+    /// `whole.0` exact steps of `whole.1` of the track under the moving force,
+    /// then `rest.0` seconds of exponential RK4 in pieces of at most `rest.1`
+    /// (its stability bound). The state goes into the propagator's harmonic
+    /// coordinates once and comes back once, also when the force leaves the
+    /// rail; `reached` follows the completed steps.
+    #[allow(clippy::too_many_arguments)]
+    fn advance_exact(
+        system: &System,
+        exact: &mut ExactLinear,
+        remainder: &mut Integrator,
+        state: &mut [f64],
+        ws: &mut Workspace,
+        reached: &mut f64,
+        whole: (u64, f64),
+        rest: (f64, f64),
+    ) -> Result<()> {
         let distance = system.layout().distance();
         let speed = system.inputs.speed;
-        exact.prepare(h, speed);
-        exact.load_state(state);
-        let mut s = state[distance];
-        let mut outcome = Ok(());
-        for i in 0..n {
-            let t = start + i as f64 * h;
-            if let Err(e) = system.check_on_track(s, t) {
-                outcome = Err(e);
-                break;
+        let ((n, h), start) = (whole, *reached);
+        if n > 0 {
+            exact.prepare(h, speed)?;
+            exact.load_state(state);
+            let mut s = state[distance];
+            let mut outcome = Ok(());
+            for i in 0..n {
+                if let Err(e) = system.check_on_track(s, start + i as f64 * h) {
+                    outcome = Err(e);
+                    break;
+                }
+                exact.step(system.wheel_position(0, s));
+                s += speed * h;
+                *reached = start + (i + 1) as f64 * h;
             }
-            exact.step(system.wheel_position(0, s));
-            s += speed * h;
+            exact.store_state(state);
+            state[distance] = s;
+            outcome?;
         }
-        exact.store_state(state);
-        state[distance] = s;
-        outcome
+        let (duration, limit) = rest;
+        if duration > 0.0 {
+            let pieces = (duration / limit).ceil().max(1.0);
+            let (piece, start) = (duration / pieces, *reached);
+            remainder.prime(false);
+            for j in 0..pieces as u64 {
+                system.check_on_track(state[distance], start + j as f64 * piece)?;
+                remainder.step(system, state, piece, ws, |_| {});
+                *reached = start + (j + 1) as f64 * piece;
+            }
+        }
+        Ok(())
     }
 
     /// A pointer-free copy of everything that evolves.

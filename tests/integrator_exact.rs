@@ -143,7 +143,7 @@ fn portable_and_fused_kernels_agree() {
     let run = |fused: bool| {
         let mut exact = ExactLinear::new(&track, p.vehicle.moving_force).unwrap();
         exact.use_fused_kernel(fused);
-        exact.prepare(1e-4, p.speed.0);
+        exact.prepare(1e-4, p.speed.0).unwrap();
         let mut y = sim.state().to_vec();
         exact.load_state(&y);
         for i in 0..2000 {
@@ -179,7 +179,8 @@ fn exact_linear_is_refused_where_it_does_not_apply() {
 
 /// Tracks whose harmonics carry unequal numbers of modes or none, and a
 /// single sleeper: the blocks still add up to the modal track (RK4 at a
-/// small step, 0.1 s, every output within 1e-4 of its peak).
+/// small step, 0.1 s, every output within 1e-4 of its peak; 1e-6 for the
+/// single sleeper, which has no shear and so nothing interpolated).
 #[test]
 fn uneven_and_tiny_tracks_match_rk4() {
     for (sleepers, modes) in [(1, 6), (14, 5), (14, 50), (6, 30)] {
@@ -193,11 +194,89 @@ fn uneven_and_tiny_tracks_match_rk4() {
         let exact = history(with_method(p, IntegrationMethod::ExactLinear, 1e-4), 0.1, 1e-3);
         let (worst, name) = worst_difference(&exact, &rk4);
         eprintln!("m = {sleepers}, n = {modes}: exact vs RK4 at {rk4_step:.2e} s: {worst:.3e} of the peak in {name}");
-        assert!(worst < 1e-4, "m = {sleepers}, n = {modes}: {name} differs by {worst:.3e}");
+        let tolerance = if sleepers == 1 { 1e-6 } else { 1e-4 };
+        assert!(worst < tolerance, "m = {sleepers}, n = {modes}: {name} differs by {worst:.3e}");
     }
 }
 
 /// RK4's largest stable step for `p`, at most 1e-4 s.
 fn rk4_bound(p: &Params) -> f64 {
     with_method(p.clone(), IntegrationMethod::Rk4, p.solver.step).largest_stable_step().min(1e-4)
+}
+
+/// A step the moving load's Taylor series cannot cover in `MAX_ORDER` terms
+/// at 150 m/s (ten modes per span at 1e-3 s) is refused for `exact_linear`,
+/// naming `solver.step` and the largest allowed step; `auto` then runs the
+/// exponential RK4, and at that largest step `exact_linear` is accepted.
+#[test]
+fn a_step_beyond_the_load_series_is_refused() {
+    let mut p = with_method(moving_force(), IntegrationMethod::ExactLinear, 1e-3);
+    p.track.modes = 150;
+    let message = match Simulation::new(p.clone()).unwrap_err() {
+        wheeltrack::Error::InvalidParameter { name, allowed, .. } => {
+            assert_eq!(name, "solver.step");
+            allowed
+        }
+        other => panic!("unexpected {other:?}"),
+    };
+    assert!(message.contains("exact_linear") && message.contains("track.modes = 150"), "{message}");
+    let h_max: f64 = message.trim_start_matches("<= ").split(' ').next().unwrap().parse().unwrap();
+    assert!(h_max > 1e-4 && h_max < 1e-3, "{h_max}");
+    p.solver.method = IntegrationMethod::Auto;
+    assert_eq!(p.integration_method(), IntegrationMethod::ExponentialRk4);
+    p.solver = SolverParams { step: 0.999 * h_max, method: IntegrationMethod::Auto };
+    assert_eq!(p.integration_method(), IntegrationMethod::ExactLinear);
+    Simulation::new(p).unwrap();
+}
+
+/// Communication steps that leave a remainder longer than the exponential
+/// RK4's stability bound (light sleepers, h = 1e-3 s, 1.5 ms communication
+/// steps) stay bounded: the remainder runs in pieces within that bound, and
+/// the run matches the one with whole communication steps.
+#[test]
+fn long_remainders_stay_within_the_exponential_rk4_bound() {
+    let mut p = with_method(moving_force(), IntegrationMethod::Auto, 1e-3);
+    p.track.sleeper_mass = 20.0;
+    let mut etd = p.clone();
+    etd.solver.method = IntegrationMethod::ExponentialRk4;
+    assert!(etd.largest_stable_step() < 0.5 * p.solver.step, "the remainder would be unstable in one piece");
+    assert_eq!(p.integration_method(), IntegrationMethod::ExactLinear);
+    let rail = column("wheel[1].rail_displacement");
+    let sample = |step: f64| -> Vec<f64> {
+        let mut sim = Simulation::new(p.clone()).unwrap();
+        let mut out = Vec::new();
+        for k in 1..=300 {
+            sim.step_to(k as f64 * step).unwrap();
+            if k % (3e-3 / step).round() as usize == 0 {
+                let o = sim.outputs();
+                out.push(wheeltrack::output_variables().nth(rail).map(|v| (v.read)(&o)).unwrap());
+            }
+        }
+        out
+    };
+    let (odd, whole) = (sample(1.5e-3), sample(1e-3));
+    let n = odd.len().min(whole.len());
+    let peak = whole.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let worst = odd[..n].iter().zip(&whole[..n]).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max) / peak;
+    eprintln!("1.5 ms vs 1 ms communication steps over {n} samples: {worst:.3e} of the {peak:.4e} m peak");
+    assert!(peak > 1e-3 && worst < 1e-2, "{worst:.3e}");
+}
+
+/// A force that leaves the rail in the middle of a communication step is an
+/// error at the first step that would start outside; time, state and
+/// outputs stay together at the last completed step (the force at most one
+/// step past the end).
+#[test]
+fn leaving_the_rail_mid_step_keeps_time_and_state_together() {
+    let mut p = moving_force();
+    p.speed = Speed(10.0);
+    p.vehicle.initial_position = Some(8.95);
+    let mut sim = Simulation::new(p).unwrap();
+    let err = sim.step_to(0.01).unwrap_err();
+    assert!(matches!(err, wheeltrack::Error::LeftTrack { .. }), "{err}");
+    let (t, x) = (sim.time(), sim.outputs().wheels[0].position);
+    eprintln!("left the rail: time {t:.6} s, position {x:.6} m");
+    assert!(t > 0.004 && t < 0.0052, "time {t}");
+    assert!((x - (8.95 + 10.0 * t)).abs() < 1e-9, "position {x} at {t}");
+    assert!(x > 9.0 && x - 9.0 <= 10.0 * 1e-4 + 1e-12, "one step past the end: {x}");
 }

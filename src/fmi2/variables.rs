@@ -723,7 +723,7 @@ fn parameters() -> Vec<Proto> {
     p.push(real_field!(
         "solver.step",
         "s",
-        "internal step h of solver.method, in (0, 1e-3] and within the method's stability bound (checked at initialization); a communication step H runs ceil(H/h) equal substeps",
+        "internal step h of solver.method, in (0, 1e-3] and within the method's stability bound (checked at initialization); a communication step H runs ceil(H/h) equal substeps (exact linear: whole steps h, then exponential RK4 for a remainder)",
         solver.step
     ));
     p.push(integer(

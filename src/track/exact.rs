@@ -1,5 +1,6 @@
 //! The linear track under the moving force, propagated exactly over each
-//! step (`solver.method = "exact_linear"`, the default for the moving force).
+//! step (`solver.method = "exact_linear"`, what the default `auto` runs for
+//! the moving force).
 //!
 //! Under a prescribed load the modal track (model.md §2) is a linear,
 //! time-invariant system, so no Runge–Kutta stages are needed: one step is
@@ -20,14 +21,16 @@
 //!   response over the step is `sin(β_k x_n) Γ_sin,k + cos(β_k x_n) Γ_cos,k`,
 //!   with `Γ` from the Taylor series of the sine in `s` through
 //!   `h^{p+1} φ_{p+1}(hA) e_k`, summed to the order where the series
-//!   remainder `(β_n v h)^{P+1}/(P+1)!` at 150 m/s is below 1e-16 (at most
-//!   [`ExactLinear::MAX_ORDER`]).
+//!   remainder `(β_n v h)^{P+1}/(P+1)!` at 150 m/s is below 1e-16; the
+//!   propagator applies where that takes at most [`ExactLinear::MAX_ORDER`]
+//!   terms ([`ExactLinear::check`]: `h ≤ 1.8e-3 s` with 45 modes on 9 m).
 //!
 //! The free-end correction of the ballast shear couples the blocks through
 //! two scalars, the end forces `g_e = k_b Z_b,e + c_b Ż_b,e` (`e = 1, m`);
 //! they are taken linear in time over the step and solved for implicitly
 //! (the exponential trapezoidal rule: second order in that small coupling,
-//! A-stable). Everything else is exact to rounding, for any step.
+//! A-stable; with one sleeper the shear vanishes and so does this). Everything
+//! else is exact to rounding, at any step the series allows.
 
 use crate::error::{Error, Result};
 use crate::track::modal::ModalTrack;
@@ -326,9 +329,59 @@ pub fn fused_multiply_add_available() -> bool {
 
 impl ExactLinear {
     /// Largest Taylor order of the load over a step.
-    pub const MAX_ORDER: usize = 24;
+    pub const MAX_ORDER: usize = 32;
     /// Speed the series order is chosen for, m/s (the largest allowed).
     const DESIGN_SPEED: f64 = 150.0;
+    /// The series' largest neglected term, relative.
+    const SERIES_TOLERANCE: f64 = 1e-16;
+
+    /// `α = β_n · 150 m/s · h`: the largest load phase advance over a step.
+    fn series_scale_of(modes: usize, length: f64, h: f64) -> f64 {
+        modes as f64 * std::f64::consts::PI / length * Self::DESIGN_SPEED * h
+    }
+
+    /// Terms the load's series needs at phase advance `alpha` (beyond
+    /// [`Self::MAX_ORDER`]: `MAX_ORDER + 1`).
+    fn series_order(alpha: f64) -> usize {
+        let (mut order, mut term) = (0, alpha);
+        while term > Self::SERIES_TOLERANCE && order <= Self::MAX_ORDER {
+            order += 1;
+            term *= alpha / (order as f64 + 1.0);
+        }
+        order
+    }
+
+    /// Whether the propagator applies to `modes` modes on `sleepers`
+    /// sleepers and a rail of `length` m at step `h`: at most
+    /// [`MAX_BLOCK_MODES`] modes per sleeper harmonic, and the load's series
+    /// within [`Self::MAX_ORDER`] terms; the error names the parameter.
+    pub fn check(modes: usize, sleepers: usize, length: f64, h: f64) -> Result<()> {
+        let per_harmonic = Self::block_modes(modes, sleepers);
+        if per_harmonic > MAX_BLOCK_MODES {
+            return Err(Error::invalid(
+                "solver.method",
+                "exact_linear",
+                &format!(
+                    "rk4, exponential_rk4 or auto for track.modes = {modes} on track.sleepers = {sleepers}: exact_linear needs at most {MAX_BLOCK_MODES} modes per sleeper harmonic (about the modes per span), here {per_harmonic}"
+                ),
+            ));
+        }
+        if Self::series_order(Self::series_scale_of(modes, length, h)) > Self::MAX_ORDER {
+            // The largest α whose series fits: α^(P+1)/(P+1)! = tolerance.
+            let factorial: f64 = (1..=Self::MAX_ORDER + 1).map(|i| i as f64).product();
+            let alpha = (Self::SERIES_TOLERANCE * factorial).powf(1.0 / (Self::MAX_ORDER + 1) as f64);
+            let h_max = alpha / Self::series_scale_of(modes, length, 1.0);
+            return Err(Error::invalid(
+                "solver.step",
+                h,
+                &format!(
+                    "<= {h_max:.3e} s for solver.method = exact_linear with track.modes = {modes} on a {length} m rail: the moving load's phase advance over a step at 150 m/s must stay within {} terms of its series",
+                    Self::MAX_ORDER
+                ),
+            ));
+        }
+        Ok(())
+    }
 
     /// Rail modes on the most populated sleeper harmonic of a track with
     /// `modes` modes on `sleepers` sleepers (at most [`MAX_BLOCK_MODES`] for
@@ -342,17 +395,10 @@ impl ExactLinear {
 
     /// The propagator of `track` under the moving force `force`, N; an
     /// error for more than [`MAX_BLOCK_MODES`] modes per sleeper harmonic
-    /// ([`Self::block_modes`]; parameter validation refuses those first).
+    /// ([`Self::check`]; parameter validation refuses those first).
     pub fn new(track: &ModalTrack, force: f64) -> Result<Self> {
         let (n, m) = (track.modes, track.sleepers);
-        let per_harmonic = Self::block_modes(n, m);
-        if per_harmonic > MAX_BLOCK_MODES {
-            return Err(Error::invalid(
-                "track.modes",
-                n,
-                &format!("at most {MAX_BLOCK_MODES} modes per sleeper harmonic for exact propagation (here {per_harmonic} on {m} sleepers)"),
-            ));
-        }
+        Self::check(n, m, track.length, 0.0)?;
         let period = 2 * (m + 1);
         // Mode k (1-based) aliases onto harmonic r with sign σ, or vanishes
         // at every sleeper (k ≡ 0 mod m+1).
@@ -399,8 +445,9 @@ impl ExactLinear {
                 stiffness[(u, i)] -= kt * si;
                 damping[(u, i)] -= ct * si;
             }
-            // K_D's eigenvalue for harmonic r; the free ends enter through the end forces.
-            let lambda = 2.0 - 2.0 * (r as f64 * std::f64::consts::PI / (m as f64 + 1.0)).cos();
+            // K_D's eigenvalue for harmonic r (K = 0 for one sleeper); the free
+            // ends enter through the end forces.
+            let lambda = if m > 1 { 2.0 - 2.0 * (r as f64 * std::f64::consts::PI / (m as f64 + 1.0)).cos() } else { 0.0 };
             stiffness[(u, u)] += kt + layers.ballast_stiffness;
             damping[(u, u)] += ct + layers.ballast_damping;
             stiffness[(u, b)] -= layers.ballast_stiffness;
@@ -530,30 +577,30 @@ impl ExactLinear {
 
     /// Prepares the coefficients for step `h` and speed `v`, recomputing
     /// only what changed: a new step costs a few small matrix exponentials
-    /// per mode, a new speed `O(n P)`.
-    pub fn prepare(&mut self, h: f64, v: f64) {
+    /// per mode, a new speed `O(n P)`. An error for a step the load's series
+    /// does not cover ([`Self::check`]).
+    pub fn prepare(&mut self, h: f64, v: f64) -> Result<()> {
         if h != self.step {
+            Self::check(self.modes, self.sleepers, self.length, h)?;
             self.set_step(h);
             self.speed = f64::NAN;
         }
         if v != self.speed {
             self.set_speed(v);
         }
+        Ok(())
     }
 
     fn set_step(&mut self, h: f64) {
         self.step = h;
-        let alpha = self.modes as f64 * std::f64::consts::PI / self.length * Self::DESIGN_SPEED * h;
-        let (mut order, mut term) = (0, alpha);
-        while term > 1e-16 && order < Self::MAX_ORDER {
-            order += 1;
-            term *= alpha / (order as f64 + 1.0);
-        }
+        let alpha = Self::series_scale_of(self.modes, self.length, h);
+        let order = Self::series_order(alpha).min(Self::MAX_ORDER);
         self.order = order;
         self.series_scale = alpha;
         let m = self.sleepers;
         let (kb, cb) = self.shear;
-        let ends = kb != 0.0 || cb != 0.0;
+        // One sleeper has no neighbours: no shear and no ends (K = 0).
+        let ends = (kb != 0.0 || cb != 0.0) && m > 1;
         for group in &mut self.groups {
             let d = group.states();
             for (b, &index) in group.members.iter().enumerate() {

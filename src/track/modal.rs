@@ -478,7 +478,8 @@ impl PatchExpansion {
     }
 
     /// Starts an evaluation about `x_c`: the rail at the centre `c_0` and the
-    /// variation bound; the other coefficients come with [`Self::expand`].
+    /// variation bound. [`Self::expand`] must follow before the rail under the
+    /// springs is evaluated or forces are recorded (until then the order is 0).
     pub fn prepare(&self, x_c: f64, length: f64, modal: &[f64], ws: &mut PatchScratch) {
         let n = self.modes;
         sin_cos_series(x_c, length, &mut ws.centre_sin, &mut ws.centre_cos);
@@ -533,17 +534,6 @@ impl PatchExpansion {
         for &c in coefficients {
             for (z, &ui) in out.iter_mut().zip(u) {
                 *z = *z * ui + c;
-            }
-        }
-    }
-
-    /// Records the spring forces `forces` at normalised offsets `u` (the
-    /// forces buffer is consumed as scratch): `μ_p += Σ_i F_i u_i^p`.
-    pub fn add_forces(ws: &mut PatchScratch, u: &[f64], forces: &mut [f64]) {
-        for m in ws.moments[..=ws.order].iter_mut() {
-            *m += sum(forces);
-            for (f, &ui) in forces.iter_mut().zip(u) {
-                *f *= ui;
             }
         }
     }
@@ -623,20 +613,6 @@ impl PatchExpansion {
             load[k] += sin[k] * even + cos[k] * odd;
         }
     }
-}
-
-/// Sum with four independent partial sums.
-#[inline]
-fn sum(a: &[f64]) -> f64 {
-    let chunks = a.chunks_exact(4);
-    let tail: f64 = chunks.remainder().iter().sum();
-    let mut acc = [0.0f64; 4];
-    for x in chunks {
-        for (s, xi) in acc.iter_mut().zip(x) {
-            *s += xi;
-        }
-    }
-    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
 /// `(a·b, a·c)` in one pass over `a`.
