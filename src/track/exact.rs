@@ -72,9 +72,7 @@ struct Group {
     modes: usize,
     /// Whether the blocks carry a sleeper harmonic (and so the end forces).
     harmonic: bool,
-    /// Number of blocks.
-    count: usize,
-    /// Indices into [`ExactLinear::blocks`].
+    /// Indices into [`ExactLinear::blocks`] of the blocks in this group.
     members: Vec<usize>,
     /// Rail mode in slot `i` of each member ([`Group::mode_at`]).
     mode: Vec<usize>,
@@ -120,7 +118,7 @@ impl Group {
 
     /// Members including the padding.
     fn stride(&self) -> usize {
-        self.count.div_ceil(LANES) * LANES
+        self.members.len().div_ceil(LANES) * LANES
     }
 
     // The layout: members in chunks of LANES; inside a chunk, everything one
@@ -144,7 +142,7 @@ impl Group {
     fn propagate(&mut self, sin: &[f64], cos: &[f64], fused: bool) {
         let (d, nb) = (self.states(), self.modes);
         for i in 0..nb {
-            for b in 0..self.count {
+            for b in 0..self.members.len() {
                 let k = self.mode[self.mode_at(i, b)];
                 let (s, c) = (self.state_at(d + 2 * i, b), self.state_at(d + 2 * i + 1, b));
                 self.z[s] = sin[k];
@@ -485,7 +483,6 @@ impl ExactLinear {
                         dofs: block.dofs(),
                         modes: shape.0,
                         harmonic: shape.1,
-                        count: 0,
                         members: Vec::new(),
                         mode: Vec::new(),
                         transition: Vec::new(),
@@ -498,8 +495,7 @@ impl ExactLinear {
                     groups.len() - 1
                 }
             };
-            let member = groups[g].count;
-            groups[g].count += 1;
+            let member = groups[g].members.len();
             groups[g].members.push(index);
             for (i, &k) in block.modes.iter().enumerate() {
                 mode_place[k] = (g, i, member);
@@ -662,7 +658,7 @@ impl ExactLinear {
         for group in &mut self.groups {
             let d = group.states();
             for i in 0..group.modes {
-                for b in 0..group.count {
+                for b in 0..group.members.len() {
                     let at = group.mode_at(i, b);
                     let k = group.mode[at];
                     let omega_h = (k + 1) as f64 * std::f64::consts::PI / self.length * v * self.step;
