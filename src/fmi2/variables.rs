@@ -579,6 +579,32 @@ macro_rules! count_field {
     };
 }
 
+/// An Integer parameter coding a Rust enum field: each code with its variant
+/// (in increasing order: the range is first to last code) and the message for
+/// any other value.
+macro_rules! enum_field {
+    ($name:literal, $desc:literal, $($path:ident).+, $error:literal, [$($code:literal => $variant:path),+ $(,)?]) => {
+        integer(
+            $name,
+            $desc,
+            {
+                let codes = [$($code),+];
+                Some((codes[0], codes[codes.len() - 1]))
+            },
+            |c| match c.params.$($path).+ {
+                $($variant => $code),+
+            },
+            |c, v| {
+                c.params.$($path).+ = match v {
+                    $($code => $variant,)+
+                    _ => return Err($error.into()),
+                };
+                Ok(())
+            },
+        )
+    };
+}
+
 fn parameters() -> Vec<Proto> {
     let mut p = vec![
         real_field!("track.youngs_modulus", "N/m2", "Young's modulus of the rail E (> 0)", track.youngs_modulus),
@@ -600,22 +626,12 @@ fn parameters() -> Vec<Proto> {
         real_field!("track.shear_stiffness", "N/m", "ballast shear stiffness k_b (>= 0)", track.shear_stiffness),
         real_field!("track.shear_damping", "N.s/m", "ballast shear damping c_b (>= 0)", track.shear_damping),
         real_field!("track.rail_damping_ratio", "1", "modal damping ratio of the rail zeta_r, in [0, 1)", track.rail_damping_ratio),
-        integer(
+        enum_field!(
             "vehicle.model",
             "load model: 0 moving constant force, 1 5-DOF half car",
-            Some((0, 1)),
-            |c| match c.params.vehicle.model {
-                VehicleModel::MovingForce => 0,
-                VehicleModel::HalfCar => 1,
-            },
-            |c, v| {
-                c.params.vehicle.model = match v {
-                    0 => VehicleModel::MovingForce,
-                    1 => VehicleModel::HalfCar,
-                    _ => return Err("0 (moving force) or 1 (half car)".into()),
-                };
-                Ok(())
-            },
+            vehicle.model,
+            "0 (moving force) or 1 (half car)",
+            [0 => VehicleModel::MovingForce, 1 => VehicleModel::HalfCar]
         ),
         real_field!("vehicle.moving_force", "N", "moving constant load P (vehicle.model = 0), finite", vehicle.moving_force),
         real_field!("vehicle.body_mass", "kg", "car body mass over one bogie, one rail m_c (> 0)", vehicle.body_mass),
@@ -639,22 +655,12 @@ fn parameters() -> Vec<Proto> {
     p.push(real("wheel[1].initial_angle", "rad", "initial rotation angle of wheel 1 (front) theta_10, finite", |c| c.params.vehicle.initial_angle[0], |c, v| c.params.vehicle.initial_angle[0] = v));
     p.push(real("wheel[2].initial_angle", "rad", "initial rotation angle of wheel 2 (rear) theta_20, finite", |c| c.params.vehicle.initial_angle[1], |c, v| c.params.vehicle.initial_angle[1] = v));
     p.extend([
-        integer(
+        enum_field!(
             "contact.model",
             "contact law: 0 Hertz point contact, 1 Winkler bedding (the paper's non-Hertzian model)",
-            Some((0, 1)),
-            |c| match c.params.contact.model {
-                ContactModel::Hertz => 0,
-                ContactModel::Winkler => 1,
-            },
-            |c, v| {
-                c.params.contact.model = match v {
-                    0 => ContactModel::Hertz,
-                    1 => ContactModel::Winkler,
-                    _ => return Err("0 (Hertz) or 1 (Winkler)".into()),
-                };
-                Ok(())
-            },
+            contact.model,
+            "0 (Hertz) or 1 (Winkler)",
+            [0 => ContactModel::Hertz, 1 => ContactModel::Winkler]
         ),
         real(
             "contact.hertz_constant",
@@ -726,26 +732,17 @@ fn parameters() -> Vec<Proto> {
         "internal step h of solver.method, in (0, 1e-3] and within the method's stability bound (checked at initialization); a communication step H runs ceil(H/h) equal substeps (exact linear: whole steps h, then exponential RK4 for a remainder)",
         solver.step
     ));
-    p.push(integer(
+    p.push(enum_field!(
         "solver.method",
         "time integrator: 0 classical RK4 (the paper's method, the reference; h*omega_n <= 2.5 for the highest rail mode), 1 exponential RK4 (ETDRK4: the rail modes integrated exactly), 2 exact linear (moving force only: the whole track propagated exactly per step), 3 auto (the default: 2 for the moving force, 1 for the half car)",
-        Some((0, 3)),
-        |c| match c.params.solver.method {
-            IntegrationMethod::Rk4 => 0,
-            IntegrationMethod::ExponentialRk4 => 1,
-            IntegrationMethod::ExactLinear => 2,
-            IntegrationMethod::Auto => 3,
-        },
-        |c, v| {
-            c.params.solver.method = match v {
-                0 => IntegrationMethod::Rk4,
-                1 => IntegrationMethod::ExponentialRk4,
-                2 => IntegrationMethod::ExactLinear,
-                3 => IntegrationMethod::Auto,
-                _ => return Err("0 (RK4), 1 (exponential RK4), 2 (exact linear) or 3 (auto)".into()),
-            };
-            Ok(())
-        },
+        solver.method,
+        "0 (RK4), 1 (exponential RK4), 2 (exact linear) or 3 (auto)",
+        [
+            0 => IntegrationMethod::Rk4,
+            1 => IntegrationMethod::ExponentialRk4,
+            2 => IntegrationMethod::ExactLinear,
+            3 => IntegrationMethod::Auto,
+        ]
     ));
     p.push(real_field!(
         "observation_point",
