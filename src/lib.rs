@@ -33,6 +33,7 @@ pub mod report;
 pub mod scenario;
 pub mod simulation;
 pub mod solver;
+pub mod step_control;
 pub mod system;
 pub mod track;
 pub mod vehicle;

@@ -22,8 +22,27 @@ pub struct WheelOutputs {
     pub position: f64,
     /// `wheel[i].rail_displacement`: rail displacement under the wheel, m.
     pub rail_displacement: f64,
-    /// `wheel[i].peak_contact_force`: largest contact force so far, N.
+    /// `wheel[i].peak_contact_force`: largest contact force so far, N: the
+    /// maximum of the integrated solution, located inside the steps
+    /// ([`crate::step_control`]), not of the output samples.
     pub peak_contact_force: f64,
+    /// `wheel[i].peak_force_ratio`: that peak over the static wheel load, –.
+    pub peak_force_ratio: f64,
+    /// `wheel[i].peak_time`: when the peak occurred, s.
+    pub peak_time: f64,
+    /// `wheel[i].peak_position`: where the wheel stood on the rail at the peak, m.
+    pub peak_position: f64,
+}
+
+/// The largest contact force of one wheel so far, and when it occurred.
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Peak {
+    /// Contact force, N.
+    pub force: f64,
+    /// Time, s.
+    pub time: f64,
+    /// Distance travelled `s` at that time, m.
+    pub distance: f64,
 }
 
 /// All outputs at one time (model.md §8).
@@ -78,13 +97,16 @@ macro_rules! wheel_outputs {
             OutputVariable { name: concat!("wheel[", $i, "].displacement"), unit: "m", description: "wheel centre displacement z_w, downward positive", boolean: false, wheel: $i, read: |o| o.wheels[$idx].displacement },
             OutputVariable { name: concat!("wheel[", $i, "].position"), unit: "m", description: "position of the contact point along the rail x_c", boolean: false, wheel: $i, read: |o| o.wheels[$idx].position },
             OutputVariable { name: concat!("wheel[", $i, "].rail_displacement"), unit: "m", description: "rail displacement under the wheel, downward positive", boolean: false, wheel: $i, read: |o| o.wheels[$idx].rail_displacement },
-            OutputVariable { name: concat!("wheel[", $i, "].peak_contact_force"), unit: "N", description: "largest contact force so far", boolean: false, wheel: $i, read: |o| o.wheels[$idx].peak_contact_force },
+            OutputVariable { name: concat!("wheel[", $i, "].peak_contact_force"), unit: "N", description: "largest contact force so far, located inside the integration steps", boolean: false, wheel: $i, read: |o| o.wheels[$idx].peak_contact_force },
+            OutputVariable { name: concat!("wheel[", $i, "].peak_force_ratio"), unit: "1", description: "largest contact force so far over the static wheel load", boolean: false, wheel: $i, read: |o| o.wheels[$idx].peak_force_ratio },
+            OutputVariable { name: concat!("wheel[", $i, "].peak_time"), unit: "s", description: "time of the largest contact force so far", boolean: false, wheel: $i, read: |o| o.wheels[$idx].peak_time },
+            OutputVariable { name: concat!("wheel[", $i, "].peak_position"), unit: "m", description: "position of the contact point along the rail at the largest contact force so far", boolean: false, wheel: $i, read: |o| o.wheels[$idx].peak_position },
         ]
     };
 }
 
-const WHEEL1: [OutputVariable; 8] = wheel_outputs!(1, 0);
-const WHEEL2: [OutputVariable; 8] = wheel_outputs!(2, 1);
+const WHEEL1: [OutputVariable; 11] = wheel_outputs!(1, 0);
+const WHEEL2: [OutputVariable; 11] = wheel_outputs!(2, 1);
 const TRACK_AND_VEHICLE: [OutputVariable; 6] = [
     OutputVariable { name: "rail.observed_displacement", unit: "m", description: "rail displacement at the observation point x_obs, downward positive", boolean: false, wheel: 0, read: |o| o.rail_observed_displacement },
     OutputVariable { name: "sleeper.observed_displacement", unit: "m", description: "displacement of the sleeper nearest x_obs, downward positive", boolean: false, wheel: 0, read: |o| o.sleeper_observed_displacement },

@@ -511,22 +511,31 @@ pub struct SolverParams {
     /// `exact_linear` (moving force only: the whole track exactly) or `rk4`
     /// (the reference).
     pub method: IntegrationMethod,
+    /// Largest accepted estimate of one step's contact force error,
+    /// relative to the static wheel load `P_w`, –. Default 5e-3 (every
+    /// shipped scenario's peak within 0.06 % of RK4 at 2.5e-6 s); a step
+    /// above it is split in halves down to `step/64`
+    /// ([`crate::step_control`]). Not used by `exact_linear`, whose moving
+    /// force does not depend on the state.
+    pub tolerance: f64,
 }
 
 impl Default for SolverParams {
     fn default() -> Self {
-        SolverParams { step: 1e-4, method: IntegrationMethod::Auto }
+        SolverParams { step: 1e-4, method: IntegrationMethod::Auto, tolerance: 5e-3 }
     }
 }
 
 impl SolverParams {
-    /// Checks the step.
+    /// Checks the step and the tolerance.
     pub fn validate(&self) -> Result<()> {
-        if self.step.is_finite() && self.step > 0.0 && self.step <= 1e-3 {
-            Ok(())
-        } else {
-            Err(Error::invalid("solver.step", self.step, "in (0, 1e-3] s"))
+        if !(self.step.is_finite() && self.step > 0.0 && self.step <= 1e-3) {
+            return Err(Error::invalid("solver.step", self.step, "in (0, 1e-3] s"));
         }
+        if !(self.tolerance.is_finite() && (1e-8..=1.0).contains(&self.tolerance)) {
+            return Err(Error::invalid("solver.tolerance", self.tolerance, "in [1e-8, 1]"));
+        }
+        Ok(())
     }
 }
 

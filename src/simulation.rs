@@ -5,7 +5,8 @@ use crate::error::{Error, Result};
 use crate::params::{IntegrationMethod, Params};
 use crate::solver::{Integrator, SplitOdeSystem};
 use crate::track::exact::ExactLinear;
-use crate::outputs::{Outputs, MAX_WHEELS};
+use crate::outputs::{Outputs, Peak, MAX_WHEELS};
+use crate::step_control::{ControlledStepper, StepStatistics};
 use crate::system::{System, Workspace};
 use serde::{Deserialize, Serialize};
 
@@ -28,7 +29,7 @@ pub struct Simulation {
     system: System,
     state: Vec<f64>,
     time: f64,
-    peak: [f64; MAX_WHEELS],
+    peak: [Peak; MAX_WHEELS],
     stepper: Stepper,
     /// The inputs for which the integrator's first stage holds the
     /// right-hand side at the current state (set with the outputs).
@@ -40,8 +41,9 @@ pub struct Simulation {
 /// How a [`Simulation`] advances its state.
 #[derive(Debug, Clone)]
 enum Stepper {
-    /// A Runge–Kutta integrator of the whole first-order system.
-    RungeKutta(Integrator),
+    /// A Runge–Kutta integrator of the whole first-order system under
+    /// accuracy control.
+    RungeKutta(Box<ControlledStepper>),
     /// The exact propagator of the linear track under the moving force, in
     /// steps of exactly `solver.step`; what remains of an interval that is
     /// not a whole number of steps is taken by the exponential RK4, in
@@ -57,8 +59,8 @@ pub struct Snapshot {
     pub time: f64,
     /// The state vector.
     pub state: Vec<f64>,
-    /// Peak contact force per wheel, N.
-    pub peak: [f64; MAX_WHEELS],
+    /// Peak contact force per wheel, and when it occurred.
+    pub peak: [Peak; MAX_WHEELS],
     /// Inputs: speed (m/s), rail irregularity per wheel (m), external force (N).
     pub speed: f64,
     /// Rail irregularity under each wheel, m.
@@ -75,7 +77,7 @@ impl Simulation {
         system.check_on_track(0.0, 0.0)?;
         let state = system.static_equilibrium(0.0)?;
         let mut ws = system.workspace();
-        let outputs = system.outputs(0.0, &state, &mut ws, params.observation_point, [0.0; MAX_WHEELS]);
+        let outputs = system.outputs(0.0, &state, &mut ws, params.observation_point, [Peak::default(); MAX_WHEELS]);
         let stepper = match params.integration_method() {
             IntegrationMethod::ExactLinear => {
                 let mut exact = ExactLinear::new(&system.track, params.vehicle.moving_force)?;
@@ -87,7 +89,11 @@ impl Simulation {
                 let remainder_limit = etd.largest_stable_step();
                 Stepper::Exact { exact: Box::new(exact), remainder: Box::new(remainder), remainder_limit }
             }
-            method => Stepper::RungeKutta(Integrator::new(method, state.len(), system.oscillators())),
+            method => Stepper::RungeKutta(Box::new(ControlledStepper::new(
+                Integrator::new(method, state.len(), system.oscillators()),
+                state.len(),
+                params.solver.tolerance,
+            ))),
         };
         let mut sim = Simulation {
             stepper,
@@ -96,13 +102,13 @@ impl Simulation {
             system,
             state,
             time: 0.0,
-            peak: [0.0; MAX_WHEELS],
+            peak: [Peak::default(); MAX_WHEELS],
             ws,
             outputs,
         };
         sim.check_bedding()?;
         for c in 0..sim.system.wheel_count() {
-            sim.peak[c] = sim.outputs.wheels[c].contact_force;
+            sim.peak[c] = Peak { force: sim.outputs.wheels[c].contact_force, time: 0.0, distance: 0.0 };
         }
         Ok(sim)
     }
@@ -140,7 +146,7 @@ impl Simulation {
     /// remainder steps only).
     pub fn rhs_evaluations(&self) -> u64 {
         match &self.stepper {
-            Stepper::RungeKutta(i) => i.evaluations(),
+            Stepper::RungeKutta(i) => i.integrator.evaluations(),
             Stepper::Exact { remainder, .. } => remainder.evaluations(),
         }
     }
@@ -150,6 +156,14 @@ impl Simulation {
         match &self.stepper {
             Stepper::RungeKutta(_) => 0,
             Stepper::Exact { exact, .. } => exact.steps,
+        }
+    }
+
+    /// The accuracy control's counters (all zero for `exact_linear`).
+    pub fn step_statistics(&self) -> StepStatistics {
+        match &self.stepper {
+            Stepper::RungeKutta(control) => control.statistics,
+            Stepper::Exact { .. } => StepStatistics::default(),
         }
     }
 
@@ -243,12 +257,12 @@ impl Simulation {
                 Self::advance_exact(&self.system, exact, remainder, &mut self.state, &mut self.ws, &mut reached, exact_steps, remainder_steps)
                     .map(|()| None)
             }
-            Stepper::RungeKutta(integrator) => {
+            Stepper::RungeKutta(control) => {
                 // The first stage evaluated with the outputs is valid only
                 // for the inputs it was evaluated with.
                 let primed = self.primed_inputs.take() == Some(self.system.inputs);
-                integrator.prime(primed);
-                Self::advance_runge_kutta(&self.system, integrator, &mut self.state, &mut self.ws, &mut self.peak, &mut reached, n, h)
+                control.integrator.prime(primed);
+                control.advance(&self.system, &mut self.state, &mut self.ws, &mut self.peak, &mut reached, n, h)
             }
         };
         self.primed_inputs = None;
@@ -271,47 +285,7 @@ impl Simulation {
         self.system.check_on_track(self.state[self.system.layout().distance()], self.time)?;
         self.refresh_outputs();
         self.check_bedding()?;
-        for c in 0..self.system.wheel_count() {
-            self.peak[c] = self.outputs.wheels[c].peak_contact_force;
-        }
         Ok(())
-    }
-
-    /// `n` Runge–Kutta steps `h` from time `reached`, tracking the peak
-    /// contact forces and `reached`; stops at a wheel off the rail (an
-    /// error) or at an edge-loaded bedding (`Some((wheel, t))`).
-    #[allow(clippy::too_many_arguments)]
-    fn advance_runge_kutta(
-        system: &System,
-        integrator: &mut Integrator,
-        state: &mut [f64],
-        ws: &mut Workspace,
-        peak: &mut [f64; MAX_WHEELS],
-        reached: &mut f64,
-        n: u64,
-        h: f64,
-    ) -> Result<Option<(usize, f64)>> {
-        let distance = system.layout().distance();
-        let wheels = system.wheel_count();
-        let start = *reached;
-        for i in 0..n {
-            let t = start + i as f64 * h;
-            system.check_on_track(state[distance], t)?;
-            let mut edge = None;
-            integrator.step(system, state, h, ws, |ws| {
-                for (c, (p, contact)) in peak.iter_mut().zip(&ws.contact).take(wheels).enumerate() {
-                    *p = p.max(contact.force);
-                    if contact.edge_loaded {
-                        edge = Some(c);
-                    }
-                }
-            });
-            *reached = start + (i + 1) as f64 * h;
-            if let Some(c) = edge {
-                return Ok(Some((c, t)));
-            }
-        }
-        Ok(None)
     }
 
     /// `whole.0` exact steps of `whole.1` of the track under the moving force,
@@ -390,6 +364,9 @@ impl Simulation {
         self.time = snap.time;
         self.state.copy_from_slice(&snap.state);
         self.peak = snap.peak;
+        if let Stepper::RungeKutta(control) = &mut self.stepper {
+            control.forget_samples();
+        }
         self.set_speed(snap.speed)?;
         self.system.inputs.rail_irregularity = snap.rail_irregularity;
         self.system.inputs.external_force = snap.external_force;
@@ -402,7 +379,8 @@ impl Simulation {
     fn refresh_outputs(&mut self) {
         let observation = self.params.observation_point;
         self.outputs = match &mut self.stepper {
-            Stepper::RungeKutta(integrator) => {
+            Stepper::RungeKutta(control) => {
+                let integrator = &mut control.integrator;
                 let full = integrator.first_stage_is_full();
                 let first_stage = integrator.first_stage_mut();
                 self.system.outputs_and_derivative(self.time, &self.state, &mut self.ws, observation, self.peak, first_stage, full)

@@ -99,11 +99,24 @@ impl Rk4 {
         ws: &mut S::Workspace,
         mut at_start: impl FnMut(&S::Workspace),
     ) {
+        self.begin(system, y, ws);
+        at_start(ws);
+        self.finish(system, y, h, ws);
+    }
+
+    /// The first stage `f(y_n)`, unless primed; it does not depend on the
+    /// step, so a step rejected by the caller can be retried shorter
+    /// after [`Self::finish`] without evaluating it again.
+    pub fn begin<S: OdeSystem>(&mut self, system: &S, y: &[f64], ws: &mut S::Workspace) {
         if !std::mem::take(&mut self.primed) {
             system.rhs(y, &mut self.k1, ws);
             self.evaluations += 1;
         }
-        at_start(ws);
+    }
+
+    /// The other three stages and the update of `y` by `h`; `stage` keeps
+    /// the last stage's state `y_n + h·k3`.
+    pub fn finish<S: OdeSystem>(&mut self, system: &S, y: &mut [f64], h: f64, ws: &mut S::Workspace) {
         axpy_into(&mut self.stage, y, &self.k1, 0.5 * h);
         system.rhs(&self.stage, &mut self.k2, ws);
         axpy_into(&mut self.stage, y, &self.k2, 0.5 * h);
@@ -161,11 +174,18 @@ impl Propagators {
 
     /// Sets the coefficients for step `h` (in place; nothing allocated).
     fn set(&mut self, osc: &Oscillators, h: f64) {
-        self.step = h;
-        for k in 0..osc.len() {
+        self.fill(h, |k| {
             let (omega2, c) = (osc.stiffness[k], osc.damping[k]);
-            let half = OscillatorFunctions::new(omega2, c, 0.5 * h);
-            let full = OscillatorFunctions::new(omega2, c, h);
+            (OscillatorFunctions::new(omega2, c, 0.5 * h), OscillatorFunctions::new(omega2, c, h))
+        }, osc.len());
+    }
+
+    /// Sets the coefficients for step `h` from each oscillator's functions
+    /// at `h/2` and `h` (`functions(k)`).
+    fn fill(&mut self, h: f64, functions: impl Fn(usize) -> (OscillatorFunctions, OscillatorFunctions), count: usize) {
+        self.step = h;
+        for k in 0..count {
+            let (half, full) = functions(k);
             for i in 0..4 {
                 self.half[i][k] = half.exponential[i];
                 self.full[i][k] = full.exponential[i];
@@ -178,6 +198,58 @@ impl Propagators {
                 self.forcing[2][i][k] = h * (-p2 + 4.0 * p3);
             }
         }
+    }
+}
+
+/// The coefficients of the steps `H, H/2, …, H/2^DYADIC_LEVELS` from one
+/// exponential per oscillator at the finest time and squarings
+/// ([`OscillatorFunctions::doubling`]): the halved steps of the accuracy
+/// control and its peak search cost about as much as one set.
+#[derive(Debug, Clone)]
+struct DyadicPropagators {
+    /// `levels[j]` holds the step `H/2^j`.
+    levels: Vec<Propagators>,
+    /// Scratch: each oscillator's functions at `H/2^j`, `j = 0..=DYADIC_LEVELS + 1`.
+    chain: Vec<OscillatorFunctions>,
+}
+
+/// Finest level of [`DyadicPropagators`]: the accuracy control halves a
+/// step [`crate::step_control::MAX_LEVEL`] times and its peak search
+/// divides the finest pieces by 16.
+pub const DYADIC_LEVELS: usize = 10;
+
+impl DyadicPropagators {
+    fn new(count: usize) -> Self {
+        let zero = OscillatorFunctions { exponential: [0.0; 4], phi: [[0.0; 2]; 3] };
+        DyadicPropagators {
+            levels: (0..=DYADIC_LEVELS).map(|_| Propagators::new(count)).collect(),
+            chain: vec![zero; (DYADIC_LEVELS + 2) * count],
+        }
+    }
+
+    /// The base step `H` (NaN before the first [`Self::set`]).
+    fn step(&self) -> f64 {
+        self.levels[0].step
+    }
+
+    fn set(&mut self, osc: &Oscillators, step: f64) {
+        let (n, depth) = (osc.len(), DYADIC_LEVELS + 2);
+        let finest = step / (1u64 << (depth - 1)) as f64;
+        for k in 0..n {
+            OscillatorFunctions::doubling(osc.stiffness[k], osc.damping[k], finest, &mut self.chain[k * depth..(k + 1) * depth]);
+        }
+        // chain[k·depth + i] is at finest·2^i, i.e. at H/2^(depth − 1 − i).
+        let chain = &self.chain;
+        for (j, level) in self.levels.iter_mut().enumerate() {
+            let full = depth - 1 - j;
+            level.fill(step / (1u64 << j) as f64, |k| (chain[k * depth + full - 1], chain[k * depth + full]), n);
+        }
+    }
+
+    /// The level holding step `h`, if `h = H/2^j` exactly.
+    fn level_of(&self, h: f64) -> Option<usize> {
+        let step = self.step();
+        (0..=DYADIC_LEVELS).find(|&j| step / (1u64 << j) as f64 == h)
     }
 }
 
@@ -200,6 +272,34 @@ impl OscillatorFunctions {
     /// `A = τ·D⁻¹LD` balanced by `D = diag(1/ω, 1)` so that its entries are
     /// `τω` and `τc` instead of `τ` and `τω²`; no cancellation for any `τω`.
     pub fn new(omega2: f64, damping: f64, tau: f64) -> Self {
+        Self::from_augmented(&small_expm(Self::augmented(omega2, damping, tau)), omega2.sqrt())
+    }
+
+    /// The functions at `τ, 2τ, 4τ, …` (as many as `out` holds) from one
+    /// exponential at `τ`: with `M_τ` the augmented matrix of [`Self::new`],
+    /// `exp(M_{2τ}) = D⁻¹ exp(M_τ)² D`, `D = diag(1, 1, 1/2, 1/4, 1/8)`
+    /// (`M_{2τ} = D⁻¹ (2 M_τ) D`), which is the squaring phase of the
+    /// exponential itself.
+    pub fn doubling(omega2: f64, damping: f64, tau: f64, out: &mut [OscillatorFunctions]) {
+        let omega = omega2.sqrt();
+        let mut e = small_expm(Self::augmented(omega2, damping, tau));
+        let d = [1.0, 1.0, 0.5, 0.25, 0.125];
+        for (i, slot) in out.iter_mut().enumerate() {
+            if i > 0 {
+                let mut squared = [[0.0; 5]; 5];
+                for (r, row) in squared.iter_mut().enumerate() {
+                    for (c, x) in row.iter_mut().enumerate() {
+                        *x = (0..5).map(|k| e[r][k] * e[k][c]).sum::<f64>() * d[c] / d[r];
+                    }
+                }
+                e = squared;
+            }
+            *slot = Self::from_augmented(&e, omega);
+        }
+    }
+
+    /// `M_τ`: `[A e_v 0 0; 0 0 1 0; 0 0 0 1; 0 0 0 0]` with `A` balanced.
+    fn augmented(omega2: f64, damping: f64, tau: f64) -> [[f64; 5]; 5] {
         let omega = omega2.sqrt();
         let mut m = [[0.0; 5]; 5];
         m[0][1] = tau * omega;
@@ -208,8 +308,11 @@ impl OscillatorFunctions {
         m[1][2] = 1.0;
         m[2][3] = 1.0;
         m[3][4] = 1.0;
-        let e = small_expm(m);
-        // Undo the balancing: x = x̂/ω.
+        m
+    }
+
+    /// The functions from `exp(M_τ)`, undoing the balancing: `x = x̂/ω`.
+    fn from_augmented(e: &[[f64; 5]; 5], omega: f64) -> Self {
         let exponential = [e[0][0], e[0][1] / omega, e[1][0] * omega, e[1][1]];
         let phi = [[e[0][2] / omega, e[1][2]], [e[0][3] / omega, e[1][3]], [e[0][4] / omega, e[1][4]]];
         OscillatorFunctions { exponential, phi }
@@ -217,7 +320,8 @@ impl OscillatorFunctions {
 }
 
 /// Exponential of a small dense matrix by scaling and squaring with a
-/// Taylor polynomial (degree 18 on a norm ≤ 1/4: truncation below 1e-27).
+/// Taylor polynomial (degree 13 on a norm ≤ 1/4: truncation below
+/// `(1/4)^14/14!·e^{1/4}` = 5e-20 relative, far below rounding).
 fn small_expm<const N: usize>(m: [[f64; N]; N]) -> [[f64; N]; N] {
     let norm = (0..N).map(|j| (0..N).map(|i| m[i][j].abs()).sum::<f64>()).fold(0.0, f64::max);
     let squarings = if norm > 0.25 { (norm / 0.25).log2().ceil() as i32 } else { 0 };
@@ -244,7 +348,7 @@ fn small_expm<const N: usize>(m: [[f64; N]; N]) -> [[f64; N]; N] {
     for (i, row) in r.iter_mut().enumerate() {
         row[i] = 1.0;
     }
-    for degree in (1..=18).rev() {
+    for degree in (1..=13).rev() {
         let mut t = multiply(&a, &r);
         for (i, row) in t.iter_mut().enumerate() {
             for x in row.iter_mut() {
@@ -282,8 +386,10 @@ pub struct ExponentialRk4 {
     kc: Vec<f64>,
     a: Vec<f64>,
     stage: Vec<f64>,
-    /// The functions for the two most recent distinct steps (a regular
-    /// step and, say, a shorter last one), so neither is recomputed.
+    /// The regular step and its halvings ([`Self::prepare_halvings`]).
+    dyadic: DyadicPropagators,
+    /// Other steps: the two most recent distinct ones (say, a shorter last
+    /// step), so neither is recomputed.
     functions: [Propagators; 2],
     /// Which of `functions` was set most recently.
     latest: usize,
@@ -311,11 +417,41 @@ impl ExponentialRk4 {
             kc: vec![0.0; len],
             a: vec![0.0; len],
             stage: vec![0.0; len],
+            dyadic: DyadicPropagators::new(oscillators.len()),
             functions: [Propagators::new(oscillators.len()), Propagators::new(oscillators.len())],
             latest: 0,
             evaluations: 0,
             primed: false,
         }
+    }
+
+    /// Prepares the coefficients of `step` and of its halvings down to
+    /// `step/2^DYADIC_LEVELS` at once (unless they are ready).
+    pub fn prepare_halvings(&mut self, oscillators: &Oscillators, step: f64) {
+        if self.dyadic.step() != step {
+            self.dyadic.set(oscillators, step);
+        }
+    }
+
+    /// The coefficients for step `h`: a prepared halving, or one of the two
+    /// most recent other steps (set now if neither holds `h`).
+    fn propagators_for<'a>(
+        dyadic: &'a DyadicPropagators,
+        functions: &'a mut [Propagators; 2],
+        latest: &mut usize,
+        osc: &Oscillators,
+        h: f64,
+    ) -> &'a Propagators {
+        if let Some(j) = dyadic.level_of(h) {
+            return &dyadic.levels[j];
+        }
+        if functions[*latest].step != h {
+            if functions[1 - *latest].step != h {
+                functions[1 - *latest].set(osc, h);
+            }
+            *latest = 1 - *latest;
+        }
+        &functions[*latest]
     }
 
     /// A half-step stage: `out = e^{Lh/2} base + (h/2) φ1(Lh/2) g` with
@@ -367,19 +503,24 @@ impl ExponentialRk4 {
         ws: &mut S::Workspace,
         mut at_start: impl FnMut(&S::Workspace),
     ) {
-        let osc = system.oscillators();
-        if self.functions[self.latest].step != h {
-            if self.functions[1 - self.latest].step != h {
-                self.functions[1 - self.latest].set(osc, h);
-            }
-            self.latest = 1 - self.latest;
-        }
-        let f = &self.functions[self.latest];
+        self.begin(system, y, ws);
+        at_start(ws);
+        self.finish(system, y, h, ws);
+    }
+
+    /// The first stage `N(y_n)`, unless primed (as [`Rk4::begin`]).
+    pub fn begin<S: SplitOdeSystem>(&mut self, system: &S, y: &[f64], ws: &mut S::Workspace) {
         if !std::mem::take(&mut self.primed) {
             system.nonlinear_rhs(y, &mut self.k1, ws);
             self.evaluations += 1;
         }
-        at_start(ws);
+    }
+
+    /// The other three stages and the update of `y` by `h`; `stage` keeps
+    /// the last stage's state `c`.
+    pub fn finish<S: SplitOdeSystem>(&mut self, system: &S, y: &mut [f64], h: f64, ws: &mut S::Workspace) {
+        let osc = system.oscillators();
+        let f = Self::propagators_for(&self.dyadic, &mut self.functions, &mut self.latest, osc, h);
         Self::half_stage::<false>(f, osc, h, &mut self.a, y, &self.k1, 1.0, &self.k1, 0.0);
         system.nonlinear_rhs(&self.a, &mut self.ka, ws);
         Self::half_stage::<false>(f, osc, h, &mut self.stage, y, &self.ka, 1.0, &self.ka, 0.0);
@@ -448,6 +589,43 @@ impl Integrator {
         match self {
             Integrator::Rk4(i) => i.step(system, y, h, ws, at_start),
             Integrator::ExponentialRk4(i) => i.step(system, y, h, ws, at_start),
+        }
+    }
+
+    /// The first stage at `y` (unless primed); see [`Rk4::begin`].
+    #[inline]
+    pub fn begin<S: SplitOdeSystem>(&mut self, system: &S, y: &[f64], ws: &mut S::Workspace) {
+        match self {
+            Integrator::Rk4(i) => i.begin(system, y, ws),
+            Integrator::ExponentialRk4(i) => i.begin(system, y, ws),
+        }
+    }
+
+    /// Prepares the coefficients of `step` and its halvings (the exponential
+    /// RK4's; classical RK4 has none).
+    pub fn prepare_halvings(&mut self, oscillators: &Oscillators, step: f64) {
+        if let Integrator::ExponentialRk4(i) = self {
+            i.prepare_halvings(oscillators, step);
+        }
+    }
+
+    /// The rest of the step `h` after [`Self::begin`].
+    #[inline]
+    pub fn finish<S: SplitOdeSystem>(&mut self, system: &S, y: &mut [f64], h: f64, ws: &mut S::Workspace) {
+        match self {
+            Integrator::Rk4(i) => i.finish(system, y, h, ws),
+            Integrator::ExponentialRk4(i) => i.finish(system, y, h, ws),
+        }
+    }
+
+    /// The state of the last stage of the last step, a lower-order
+    /// approximation of the new state: its velocities against the new
+    /// state's give the embedded error estimate `h/6·(k4 − f(y_{n+1}))` of
+    /// the positions ([`crate::step_control`]).
+    pub fn last_stage(&self) -> &[f64] {
+        match self {
+            Integrator::Rk4(i) => &i.stage,
+            Integrator::ExponentialRk4(i) => &i.stage,
         }
     }
 

@@ -7,7 +7,7 @@
 
 use crate::contact::ContactPatch;
 use crate::error::{Error, Result};
-use crate::outputs::{Outputs, WheelOutputs};
+use crate::outputs::{Outputs, Peak, WheelOutputs};
 use crate::params::{Params, VehicleModel, VehicleParams};
 use crate::solver::{OdeSystem, Oscillators, SplitOdeSystem};
 use crate::track::modal::{ModalTrack, PatchExpansion, PatchScratch, TrackAccelerations, TrackState, TrackWorkspace};
@@ -136,6 +136,8 @@ pub struct System {
     treads: [WheelTread; MAX_WHEELS],
     wheel_count: usize,
     radius: f64,
+    /// Hertz constant `G`, m/N^(2/3), for the contact stiffness.
+    hertz_constant: f64,
     start_position: f64,
     wheel_offsets: [f64; MAX_WHEELS],
     initial_angle: [f64; MAX_WHEELS],
@@ -188,6 +190,7 @@ impl System {
             vehicle: half_car.then(|| HalfCar::new(v)),
             wheel_count: v.wheel_count(),
             radius,
+            hertz_constant: params.contact.hertz_constant_for(radius),
             start_position: v.start_position(&params.track),
             wheel_offsets: [params.wheel_offset(0), params.wheel_offset(1)],
             initial_angle: v.initial_angle,
@@ -253,6 +256,35 @@ impl System {
     /// Static load of one wheel with the current external force, N.
     pub fn static_wheel_load(&self) -> f64 {
         self.vehicle_params.static_wheel_load_with(self.inputs.external_force)
+    }
+
+    /// Contact stiffness `dF/dδ = 1.5·F^{1/3}/G` of the Hertz law at force
+    /// `force`, N/m; the bedding follows the same curve (V4).
+    pub fn contact_stiffness(&self, force: f64) -> f64 {
+        1.5 * force.max(0.0).cbrt() / self.hertz_constant
+    }
+
+    /// Embedded error estimate of each wheel's penetration `z_w − z_r(x_c)`
+    /// after a Runge–Kutta step `h` that ended at `y`, m: `h/6` times the
+    /// difference of the penetration rates of the step's last stage
+    /// (`last_stage`) and of `y` ([`crate::step_control`]). Zero for the
+    /// moving force, whose load does not depend on the state.
+    pub fn penetration_errors(&self, y: &[f64], last_stage: &[f64], h: f64) -> [f64; MAX_WHEELS] {
+        let mut errors = [0.0; MAX_WHEELS];
+        if self.vehicle.is_none() {
+            return errors;
+        }
+        let lay = self.layout;
+        let np = lay.positions();
+        let s = y[lay.distance()];
+        let (modal_end, modal_stage) = (&y[np..np + lay.modes], &last_stage[np..np + lay.modes]);
+        for (c, error) in errors.iter_mut().enumerate().take(self.wheel_count) {
+            let x = self.wheel_position(c, s);
+            let rail = self.track.displacement_difference_at(modal_stage, modal_end, x);
+            let w = np + lay.vehicle_start() + dof::WHEEL + c;
+            *error = h / 6.0 * ((last_stage[w] - y[w]) - rail).abs();
+        }
+        errors
     }
 
     /// Checks that every wheel and bedding point lies inside the rail at `s`.
@@ -452,8 +484,8 @@ impl System {
         })
     }
 
-    /// Outputs at state `y` (model.md §8); `peak` is the peak contact force so far.
-    pub fn outputs(&self, t: f64, y: &[f64], ws: &mut Workspace, observation_point: f64, peak: [f64; MAX_WHEELS]) -> Outputs {
+    /// Outputs at state `y` (model.md §8); `peak` is each wheel's peak contact force so far.
+    pub fn outputs(&self, t: f64, y: &[f64], ws: &mut Workspace, observation_point: f64, peak: [Peak; MAX_WHEELS]) -> Outputs {
         if self.vehicle.is_none() {
             // The moving force's contact is the force itself: no evaluation needed.
             ws.contact[0] = WheelContact { force: self.moving_force, penetration: 0.0, edge_loaded: false };
@@ -475,7 +507,7 @@ impl System {
         y: &[f64],
         ws: &mut Workspace,
         observation_point: f64,
-        peak: [f64; MAX_WHEELS],
+        peak: [Peak; MAX_WHEELS],
         dy: &mut [f64],
         rail_bending: bool,
     ) -> Outputs {
@@ -486,7 +518,7 @@ impl System {
     }
 
     /// The outputs at state `y` given the contact results in `ws.contact`.
-    fn outputs_of_contact(&self, t: f64, y: &[f64], ws: &mut Workspace, observation_point: f64, peak: [f64; MAX_WHEELS]) -> Outputs {
+    fn outputs_of_contact(&self, t: f64, y: &[f64], ws: &mut Workspace, observation_point: f64, peak: [Peak; MAX_WHEELS]) -> Outputs {
         let lay = self.layout;
         let np = lay.positions();
         let s = y[lay.distance()];
@@ -511,8 +543,18 @@ impl System {
                 },
                 position: x,
                 rail_displacement: rail,
-                peak_contact_force: peak[c].max(contact.force),
+                peak_contact_force: peak[c].force,
+                peak_force_ratio: peak[c].force / load,
+                peak_time: peak[c].time,
+                peak_position: self.wheel_position(c, peak[c].distance),
             };
+            if contact.force > peak[c].force {
+                // The current state is a sample the stepping has not seen yet.
+                w.peak_contact_force = contact.force;
+                w.peak_force_ratio = contact.force / load;
+                w.peak_time = t;
+                w.peak_position = x;
+            }
         }
         let vehicle = |d: usize| if self.vehicle.is_some() { y[lay.vehicle_start() + d] } else { 0.0 };
         Outputs {

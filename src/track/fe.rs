@@ -718,7 +718,11 @@ impl Driver for FeSimulation {
             displacement: rail,
             position: x,
             rail_displacement: rail,
+            // A constant force: its peak is where it started.
             peak_contact_force: self.force,
+            peak_force_ratio: 1.0,
+            peak_time: 0.0,
+            peak_position: x - self.distance,
         };
         Outputs {
             time: self.time,

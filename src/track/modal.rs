@@ -208,6 +208,13 @@ impl ModalTrack {
         z
     }
 
+    /// `Σ φ_k(x) (a_k − b_k)`: the difference of two rail shapes at `x` in one pass.
+    pub fn displacement_difference_at(&self, a: &[f64], b: &[f64], x: f64) -> f64 {
+        let mut z = 0.0;
+        for_each_mode(x, self.length, self.modes.min(a.len()).min(b.len()), |k, s, _| z += s * (a[k] - b[k]));
+        z
+    }
+
     /// Rail displacement over sleeper `j` (0-based): `(Δ q)_j`.
     #[inline]
     pub fn displacement_at_sleeper(&self, modal: &[f64], j: usize) -> f64 {
