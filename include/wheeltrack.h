@@ -13,7 +13,7 @@
 #include <stddef.h>
 
 // Number of FMI variables.
-#define WT_VARIABLE_COUNT 248
+#define WT_VARIABLE_COUNT 255
 
 // Stop time of the default experiment (the default scenario's duration), s.
 #define WT_DEFAULT_STOP_TIME 0.12
@@ -790,11 +790,14 @@ typedef int fmi2StatusKind;
 // `solver.step` (parameter Real, s): internal step h of solver.method, in (0, 1e-3] and within the method's stability bound (checked at initialization); a communication step H runs ceil(H/h) equal substeps (exact linear: whole steps h, then exponential RK4 for a remainder)
 #define WT_VR_SOLVER_STEP 220
 
+// `solver.tolerance` (parameter Real, 1): largest accepted estimate of one step's contact force error relative to the static wheel load, in [1e-8, 1]; a step above it is split in halves down to solver.step/64 (not used by the exact linear method)
+#define WT_VR_SOLVER_TOLERANCE 221
+
 // `solver.method` (parameter Integer): time integrator: 0 classical RK4 (the paper's method, the reference; h·omega_n <= 2.5 for the highest rail mode), 1 exponential RK4 (ETDRK4: the rail modes integrated exactly), 2 exact linear (moving force only: the whole track propagated exactly per step), 3 auto (the default: 2 for the moving force, 1 for the half car)
-#define WT_VR_SOLVER_METHOD 221
+#define WT_VR_SOLVER_METHOD 222
 
 // `observation_point` (parameter Real, m): observation point x_obs inside the rail (0, L) for rail.observed_displacement; the pad force and sleeper displacement are taken at the nearest sleeper
-#define WT_VR_OBSERVATION_POINT 222
+#define WT_VR_OBSERVATION_POINT 223
 
 // `speed` (input Real, m/s): vehicle speed v, in [0, 150] m/s; may change at every communication point
 #define WT_VR_SPEED 1001
@@ -829,50 +832,68 @@ typedef int fmi2StatusKind;
 // `wheel[1].rail_displacement` (output Real, m): rail displacement under the wheel, downward positive
 #define WT_VR_WHEEL1_RAIL_DISPLACEMENT 2007
 
-// `wheel[1].peak_contact_force` (output Real, N): largest contact force so far
+// `wheel[1].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL1_PEAK_CONTACT_FORCE 2008
 
+// `wheel[1].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+#define WT_VR_WHEEL1_PEAK_FORCE_RATIO 2009
+
+// `wheel[1].peak_time` (output Real, s): time of the largest contact force so far
+#define WT_VR_WHEEL1_PEAK_TIME 2010
+
+// `wheel[1].peak_position` (output Real, m): position of the contact point along the rail at the largest contact force so far
+#define WT_VR_WHEEL1_PEAK_POSITION 2011
+
 // `wheel[2].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
-#define WT_VR_WHEEL2_CONTACT_FORCE 2009
+#define WT_VR_WHEEL2_CONTACT_FORCE 2012
 
 // `wheel[2].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
-#define WT_VR_WHEEL2_FORCE_RATIO 2010
+#define WT_VR_WHEEL2_FORCE_RATIO 2013
 
 // `wheel[2].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
-#define WT_VR_WHEEL2_IN_CONTACT 2011
+#define WT_VR_WHEEL2_IN_CONTACT 2014
 
 // `wheel[2].penetration` (output Real, m): largest wheel-rail penetration over the contact patch (negative when separated)
-#define WT_VR_WHEEL2_PENETRATION 2012
+#define WT_VR_WHEEL2_PENETRATION 2015
 
 // `wheel[2].displacement` (output Real, m): wheel centre displacement z_w, downward positive
-#define WT_VR_WHEEL2_DISPLACEMENT 2013
+#define WT_VR_WHEEL2_DISPLACEMENT 2016
 
 // `wheel[2].position` (output Real, m): position of the contact point along the rail x_c
-#define WT_VR_WHEEL2_POSITION 2014
+#define WT_VR_WHEEL2_POSITION 2017
 
 // `wheel[2].rail_displacement` (output Real, m): rail displacement under the wheel, downward positive
-#define WT_VR_WHEEL2_RAIL_DISPLACEMENT 2015
+#define WT_VR_WHEEL2_RAIL_DISPLACEMENT 2018
 
-// `wheel[2].peak_contact_force` (output Real, N): largest contact force so far
-#define WT_VR_WHEEL2_PEAK_CONTACT_FORCE 2016
+// `wheel[2].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
+#define WT_VR_WHEEL2_PEAK_CONTACT_FORCE 2019
+
+// `wheel[2].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+#define WT_VR_WHEEL2_PEAK_FORCE_RATIO 2020
+
+// `wheel[2].peak_time` (output Real, s): time of the largest contact force so far
+#define WT_VR_WHEEL2_PEAK_TIME 2021
+
+// `wheel[2].peak_position` (output Real, m): position of the contact point along the rail at the largest contact force so far
+#define WT_VR_WHEEL2_PEAK_POSITION 2022
 
 // `rail.observed_displacement` (output Real, m): rail displacement at the observation point x_obs, downward positive
-#define WT_VR_RAIL_OBSERVED_DISPLACEMENT 2017
+#define WT_VR_RAIL_OBSERVED_DISPLACEMENT 2023
 
 // `sleeper.observed_displacement` (output Real, m): displacement of the sleeper nearest x_obs, downward positive
-#define WT_VR_SLEEPER_OBSERVED_DISPLACEMENT 2018
+#define WT_VR_SLEEPER_OBSERVED_DISPLACEMENT 2024
 
 // `railpad.observed_force` (output Real, N): rail pad force at the sleeper nearest x_obs, compression positive
-#define WT_VR_RAILPAD_OBSERVED_FORCE 2019
+#define WT_VR_RAILPAD_OBSERVED_FORCE 2025
 
 // `bogie.displacement` (output Real, m): bogie bounce z_t, downward positive
-#define WT_VR_BOGIE_DISPLACEMENT 2020
+#define WT_VR_BOGIE_DISPLACEMENT 2026
 
 // `bogie.pitch` (output Real, rad): bogie pitch beta_t, positive when the front end goes down
-#define WT_VR_BOGIE_PITCH 2021
+#define WT_VR_BOGIE_PITCH 2027
 
 // `body.displacement` (output Real, m): car body bounce z_c, downward positive
-#define WT_VR_BODY_DISPLACEMENT 2022
+#define WT_VR_BODY_DISPLACEMENT 2028
 
 #ifdef __cplusplus
 extern "C" {

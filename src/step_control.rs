@@ -39,7 +39,7 @@
 
 use crate::error::Result;
 use crate::outputs::{Peak, MAX_WHEELS};
-use crate::solver::{Integrator, OdeSystem, SplitOdeSystem};
+use crate::solver::{Integrator, SplitOdeSystem};
 use crate::system::{System, Workspace};
 
 /// Finest split of a step: `h/2^MAX_LEVEL`.
@@ -71,6 +71,9 @@ pub struct StepStatistics {
     pub worst_unresolved: f64,
     /// Integrations to a candidate peak inside a step.
     pub peak_probes: u64,
+    /// Right-hand-side evaluations spent locating peaks (included in the
+    /// integrator's count).
+    pub search_evaluations: u64,
 }
 
 /// An accepted state and the contact forces there.
@@ -98,7 +101,6 @@ pub struct ControlledStepper {
     /// How many of `samples` hold samples (0 to 2).
     count: usize,
     probe_state: Vec<f64>,
-    probe_rate: Vec<f64>,
     /// Counters.
     pub statistics: StepStatistics,
 }
@@ -114,7 +116,6 @@ impl ControlledStepper {
             newest: 0,
             count: 0,
             probe_state: vec![0.0; len],
-            probe_rate: vec![0.0; len],
             statistics: StepStatistics::default(),
         }
     }
@@ -154,10 +155,12 @@ impl ControlledStepper {
                     if let Some(c) = (0..system.wheel_count()).find(|&c| ws.contact[c].edge_loaded) {
                         return Ok(Some((c, t)));
                     }
+                    let before = self.integrator.evaluations();
                     if self.take_sample(system, ws, t, state, peaks) {
                         // The peak search used the integrator: the first stage again.
                         self.integrator.prime(false);
                         self.integrator.begin(system, state, ws);
+                        self.statistics.search_evaluations += self.integrator.evaluations() - before;
                     }
                 }
                 let piece = h / (1u64 << level) as f64;
@@ -227,7 +230,6 @@ impl ControlledStepper {
                 let probes = PeakProbes {
                     integrator: &mut self.integrator,
                     state: &mut self.probe_state,
-                    rate: &mut self.probe_rate,
                     count: &mut self.statistics.peak_probes,
                 };
                 if let Some(found) = probes.locate(system, ws, c, [oldest, middle], (t, forces[c]), resolution) {
@@ -258,7 +260,6 @@ impl ControlledStepper {
 struct PeakProbes<'a> {
     integrator: &'a mut Integrator,
     state: &'a mut Vec<f64>,
-    rate: &'a mut Vec<f64>,
     count: &'a mut u64,
 }
 
@@ -326,7 +327,9 @@ impl PeakProbes<'_> {
                 self.integrator.finish(system, self.state, span / (2u64 << bit) as f64, ws);
             }
         }
-        system.rhs(self.state, self.rate, ws);
+        // The first stage there evaluates the contact.
+        self.integrator.prime(false);
+        self.integrator.begin(system, self.state, ws);
         Peak { force: ws.contact[c].force, time, distance: self.state[system.layout().distance()] }
     }
 }

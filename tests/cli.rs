@@ -116,10 +116,13 @@ fn simulate_writes_csv_svg_and_summary() {
         assert!((csv.column("wheel[1].force_ratio")[0] - 1.0).abs() < 1e-6);
         assert!((csv.column("wheel[2].force_ratio")[0] - 1.0).abs() < 1e-6);
         let ratio = csv.column("wheel[1].force_ratio");
-        let peak = ratio.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        // The printed peak is the CSV's peak.
+        let sampled = ratio.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        // The printed peak is the model's (located inside the steps): the
+        // last value of the CSV's running peak, never below a sample.
+        let peak = *csv.column("wheel[1].peak_force_ratio").last().unwrap();
         let label = if file.contains("round") { "round" } else { "1 mm flat" };
         assert!((printed_peak(&stdout, label, 1) - peak).abs() < 1e-4, "{label}: {peak}\n{stdout}");
+        assert!(peak >= sampled, "{label}: peak {peak} below the largest sample {sampled}");
         peaks.push((peak, csv.column("wheel[1].in_contact")));
     }
     // A round wheel stays near its static load; the flat's impact is far above it,

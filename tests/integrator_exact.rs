@@ -18,7 +18,7 @@ fn moving_force() -> Params {
 }
 
 fn with_method(mut p: Params, method: IntegrationMethod, step: f64) -> Params {
-    p.solver = SolverParams { step, method };
+    p.solver = SolverParams { step, method, ..SolverParams::default() };
     p
 }
 
@@ -224,7 +224,7 @@ fn a_step_beyond_the_load_series_is_refused() {
     assert!(h_max > 1e-4 && h_max < 1e-3, "{h_max}");
     p.solver.method = IntegrationMethod::Auto;
     assert_eq!(p.integration_method(), IntegrationMethod::ExponentialRk4);
-    p.solver = SolverParams { step: 0.999 * h_max, method: IntegrationMethod::Auto };
+    p.solver = SolverParams { step: 0.999 * h_max, method: IntegrationMethod::Auto, ..SolverParams::default() };
     assert_eq!(p.integration_method(), IntegrationMethod::ExactLinear);
     Simulation::new(p).unwrap();
 }

@@ -18,7 +18,7 @@ fn history(params: Params, duration: f64, sample: f64) -> Vec<Vec<f64>> {
 }
 
 fn with_method(mut p: Params, method: IntegrationMethod, step: f64) -> Params {
-    p.solver = SolverParams { step, method };
+    p.solver = SolverParams { step, method, ..SolverParams::default() };
     p
 }
 
@@ -225,7 +225,7 @@ fn step_above_the_bound_is_rejected_naming_solver_step_and_the_method() {
     let err = Simulation::new(p).unwrap_err().to_string();
     assert!(err.contains("solver.step") && err.contains("rk4"), "{err}");
     let parsed: SolverParams = toml::from_str("method = \"rk4\"\nstep = 2e-5").unwrap();
-    assert_eq!(parsed, SolverParams { step: 2e-5, method: IntegrationMethod::Rk4 });
+    assert_eq!(parsed, SolverParams { step: 2e-5, method: IntegrationMethod::Rk4, ..SolverParams::default() });
     let parsed: SolverParams = toml::from_str("step = 5e-5").unwrap();
     assert_eq!(parsed.method, IntegrationMethod::Auto);
     let parsed: SolverParams = toml::from_str("method = \"exact_linear\"").unwrap();
@@ -241,6 +241,8 @@ fn step_above_the_bound_is_rejected_naming_solver_step_and_the_method() {
 fn simulation_reuses_the_output_evaluation_without_changing_the_result() {
     let mut params = Scenario::default_scenario().params;
     params.vehicle.initial_angle[0] = std::f64::consts::FRAC_PI_2 - 0.2 / params.vehicle.wheel_radius;
+    // Whole steps only (no split by the accuracy control), as below.
+    params.solver.tolerance = 1.0;
     let h = params.solver.step;
     let steps = 150; // 0.5 m: through the 3 mm flat impact
     let mut sim = Simulation::new(params.clone()).unwrap();
@@ -267,6 +269,8 @@ fn simulation_reuses_the_output_evaluation_without_changing_the_result() {
     assert!(sim.outputs().wheels[0].peak_contact_force > 3.0 * params.vehicle.static_wheel_load(), "the flat hits");
     // Primed steps: 3 evaluations; the first step (whose outputs
     // `Simulation::new` computed before the integrator existed) and the step
-    // after the speed change: 4.
-    assert_eq!(sim.rhs_evaluations(), 3 * steps as u64 + 2);
+    // after the speed change: 4; besides, what the peak search used.
+    let statistics = sim.step_statistics();
+    assert_eq!((statistics.accepted, statistics.rejected), (steps as u64, 0));
+    assert_eq!(sim.rhs_evaluations(), 3 * steps as u64 + 2 + statistics.search_evaluations);
 }

@@ -164,6 +164,14 @@ fn simulate(path: &Path, out: &Path) -> wheeltrack::Result<()> {
     println!("  figure -> {}", report.svg.display());
     println!();
     print!("{}", report.table());
+    for r in &report.runs {
+        if r.steps.unresolved > 0 {
+            eprintln!(
+                "warning: {}: {} piece(s) of solver.step/64 still exceeded solver.tolerance (largest estimate {:.3e} of the static wheel load); lower solver.step",
+                r.label, r.steps.unresolved, r.steps.worst_unresolved
+            );
+        }
+    }
     Ok(())
 }
 

@@ -499,7 +499,7 @@ impl Instance {
         let stop_text = stop.map(|s| format!("{s} s")).unwrap_or_else(|| "undefined".into());
         self.event(&format!(
             "fmi2SetupExperiment: start {start} s, stop {stop_text}{}",
-            if tolerance.is_some() { " (the tolerance is not used: fixed-step RK4)" } else { "" }
+            if tolerance.is_some() { " (the tolerance argument is not used: the accuracy control follows the parameter solver.tolerance)" } else { "" }
         ));
         Ok(fmi2Status::fmi2OK)
     }
@@ -720,12 +720,28 @@ impl Instance {
             None => return Err(Failure::fatal("fmi2DoStep in StepComplete without a simulation")),
         };
         let before = sim.snapshot();
+        let unresolved = sim.step_statistics().unresolved;
         match sim.step_to(end - start) {
             Ok(()) => {
                 self.clock = next;
                 self.last_successful_time = end;
-                self.last_step_status = fmi2Status::fmi2OK;
-                Ok(fmi2Status::fmi2OK)
+                let statistics = sim.step_statistics();
+                let status = if statistics.unresolved > unresolved {
+                    self.logger.log(
+                        fmi2Status::fmi2Warning,
+                        crate::fmi2::logger::LOG_STATUS_WARNING,
+                        &format!(
+                            "fmi2DoStep from {now} s: {} piece(s) of solver.step/64 still exceed solver.tolerance (largest estimate {:.3e} of the static wheel load): the contact force may be inaccurate here; lower solver.step",
+                            statistics.unresolved - unresolved,
+                            statistics.worst_unresolved
+                        ),
+                    );
+                    fmi2Status::fmi2Warning
+                } else {
+                    fmi2Status::fmi2OK
+                };
+                self.last_step_status = status;
+                Ok(status)
             }
             Err(error) => {
                 let restored = sim.restore(&before);

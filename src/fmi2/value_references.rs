@@ -444,10 +444,12 @@ pub const WT_VR_WHEEL2_FLAT6_POSITION: fmi2ValueReference = 218;
 pub const WT_VR_WHEEL2_FLAT6_SHAPE: fmi2ValueReference = 219;
 /// `solver.step` (parameter Real, s): internal step h of solver.method, in (0, 1e-3] and within the method's stability bound (checked at initialization); a communication step H runs ceil(H/h) equal substeps (exact linear: whole steps h, then exponential RK4 for a remainder)
 pub const WT_VR_SOLVER_STEP: fmi2ValueReference = 220;
+/// `solver.tolerance` (parameter Real, 1): largest accepted estimate of one step's contact force error relative to the static wheel load, in [1e-8, 1]; a step above it is split in halves down to solver.step/64 (not used by the exact linear method)
+pub const WT_VR_SOLVER_TOLERANCE: fmi2ValueReference = 221;
 /// `solver.method` (parameter Integer): time integrator: 0 classical RK4 (the paper's method, the reference; h·omega_n <= 2.5 for the highest rail mode), 1 exponential RK4 (ETDRK4: the rail modes integrated exactly), 2 exact linear (moving force only: the whole track propagated exactly per step), 3 auto (the default: 2 for the moving force, 1 for the half car)
-pub const WT_VR_SOLVER_METHOD: fmi2ValueReference = 221;
+pub const WT_VR_SOLVER_METHOD: fmi2ValueReference = 222;
 /// `observation_point` (parameter Real, m): observation point x_obs inside the rail (0, L) for rail.observed_displacement; the pad force and sleeper displacement are taken at the nearest sleeper
-pub const WT_VR_OBSERVATION_POINT: fmi2ValueReference = 222;
+pub const WT_VR_OBSERVATION_POINT: fmi2ValueReference = 223;
 /// `speed` (input Real, m/s): vehicle speed v, in [0, 150] m/s; may change at every communication point
 pub const WT_VR_SPEED: fmi2ValueReference = 1001;
 /// `wheel[1].rail_irregularity` (input Real, m): rail surface irregularity r under wheel 1, positive = a dip (downward), |r| < 0.05 m; the static equilibrium at initialization is solved for r = 0
@@ -470,38 +472,50 @@ pub const WT_VR_WHEEL1_DISPLACEMENT: fmi2ValueReference = 2005;
 pub const WT_VR_WHEEL1_POSITION: fmi2ValueReference = 2006;
 /// `wheel[1].rail_displacement` (output Real, m): rail displacement under the wheel, downward positive
 pub const WT_VR_WHEEL1_RAIL_DISPLACEMENT: fmi2ValueReference = 2007;
-/// `wheel[1].peak_contact_force` (output Real, N): largest contact force so far
+/// `wheel[1].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL1_PEAK_CONTACT_FORCE: fmi2ValueReference = 2008;
+/// `wheel[1].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+pub const WT_VR_WHEEL1_PEAK_FORCE_RATIO: fmi2ValueReference = 2009;
+/// `wheel[1].peak_time` (output Real, s): time of the largest contact force so far
+pub const WT_VR_WHEEL1_PEAK_TIME: fmi2ValueReference = 2010;
+/// `wheel[1].peak_position` (output Real, m): position of the contact point along the rail at the largest contact force so far
+pub const WT_VR_WHEEL1_PEAK_POSITION: fmi2ValueReference = 2011;
 /// `wheel[2].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
-pub const WT_VR_WHEEL2_CONTACT_FORCE: fmi2ValueReference = 2009;
+pub const WT_VR_WHEEL2_CONTACT_FORCE: fmi2ValueReference = 2012;
 /// `wheel[2].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
-pub const WT_VR_WHEEL2_FORCE_RATIO: fmi2ValueReference = 2010;
+pub const WT_VR_WHEEL2_FORCE_RATIO: fmi2ValueReference = 2013;
 /// `wheel[2].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
-pub const WT_VR_WHEEL2_IN_CONTACT: fmi2ValueReference = 2011;
+pub const WT_VR_WHEEL2_IN_CONTACT: fmi2ValueReference = 2014;
 /// `wheel[2].penetration` (output Real, m): largest wheel-rail penetration over the contact patch (negative when separated)
-pub const WT_VR_WHEEL2_PENETRATION: fmi2ValueReference = 2012;
+pub const WT_VR_WHEEL2_PENETRATION: fmi2ValueReference = 2015;
 /// `wheel[2].displacement` (output Real, m): wheel centre displacement z_w, downward positive
-pub const WT_VR_WHEEL2_DISPLACEMENT: fmi2ValueReference = 2013;
+pub const WT_VR_WHEEL2_DISPLACEMENT: fmi2ValueReference = 2016;
 /// `wheel[2].position` (output Real, m): position of the contact point along the rail x_c
-pub const WT_VR_WHEEL2_POSITION: fmi2ValueReference = 2014;
+pub const WT_VR_WHEEL2_POSITION: fmi2ValueReference = 2017;
 /// `wheel[2].rail_displacement` (output Real, m): rail displacement under the wheel, downward positive
-pub const WT_VR_WHEEL2_RAIL_DISPLACEMENT: fmi2ValueReference = 2015;
-/// `wheel[2].peak_contact_force` (output Real, N): largest contact force so far
-pub const WT_VR_WHEEL2_PEAK_CONTACT_FORCE: fmi2ValueReference = 2016;
+pub const WT_VR_WHEEL2_RAIL_DISPLACEMENT: fmi2ValueReference = 2018;
+/// `wheel[2].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
+pub const WT_VR_WHEEL2_PEAK_CONTACT_FORCE: fmi2ValueReference = 2019;
+/// `wheel[2].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+pub const WT_VR_WHEEL2_PEAK_FORCE_RATIO: fmi2ValueReference = 2020;
+/// `wheel[2].peak_time` (output Real, s): time of the largest contact force so far
+pub const WT_VR_WHEEL2_PEAK_TIME: fmi2ValueReference = 2021;
+/// `wheel[2].peak_position` (output Real, m): position of the contact point along the rail at the largest contact force so far
+pub const WT_VR_WHEEL2_PEAK_POSITION: fmi2ValueReference = 2022;
 /// `rail.observed_displacement` (output Real, m): rail displacement at the observation point x_obs, downward positive
-pub const WT_VR_RAIL_OBSERVED_DISPLACEMENT: fmi2ValueReference = 2017;
+pub const WT_VR_RAIL_OBSERVED_DISPLACEMENT: fmi2ValueReference = 2023;
 /// `sleeper.observed_displacement` (output Real, m): displacement of the sleeper nearest x_obs, downward positive
-pub const WT_VR_SLEEPER_OBSERVED_DISPLACEMENT: fmi2ValueReference = 2018;
+pub const WT_VR_SLEEPER_OBSERVED_DISPLACEMENT: fmi2ValueReference = 2024;
 /// `railpad.observed_force` (output Real, N): rail pad force at the sleeper nearest x_obs, compression positive
-pub const WT_VR_RAILPAD_OBSERVED_FORCE: fmi2ValueReference = 2019;
+pub const WT_VR_RAILPAD_OBSERVED_FORCE: fmi2ValueReference = 2025;
 /// `bogie.displacement` (output Real, m): bogie bounce z_t, downward positive
-pub const WT_VR_BOGIE_DISPLACEMENT: fmi2ValueReference = 2020;
+pub const WT_VR_BOGIE_DISPLACEMENT: fmi2ValueReference = 2026;
 /// `bogie.pitch` (output Real, rad): bogie pitch beta_t, positive when the front end goes down
-pub const WT_VR_BOGIE_PITCH: fmi2ValueReference = 2021;
+pub const WT_VR_BOGIE_PITCH: fmi2ValueReference = 2027;
 /// `body.displacement` (output Real, m): car body bounce z_c, downward positive
-pub const WT_VR_BODY_DISPLACEMENT: fmi2ValueReference = 2022;
+pub const WT_VR_BODY_DISPLACEMENT: fmi2ValueReference = 2028;
 /// Number of FMI variables.
-pub const WT_VARIABLE_COUNT: usize = 248;
+pub const WT_VARIABLE_COUNT: usize = 255;
 /// Stop time of the default experiment (the default scenario's duration), s.
 pub const WT_DEFAULT_STOP_TIME: f64 = 0.12;
 /// Communication step of the default experiment (the default scenario's output step), s.

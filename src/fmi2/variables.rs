@@ -732,6 +732,12 @@ fn parameters() -> Vec<Proto> {
         "internal step h of solver.method, in (0, 1e-3] and within the method's stability bound (checked at initialization); a communication step H runs ceil(H/h) equal substeps (exact linear: whole steps h, then exponential RK4 for a remainder)",
         solver.step
     ));
+    p.push(real_field!(
+        "solver.tolerance",
+        "1",
+        "largest accepted estimate of one step's contact force error relative to the static wheel load, in [1e-8, 1]; a step above it is split in halves down to solver.step/64 (not used by the exact linear method)",
+        solver.tolerance
+    ));
     p.push(enum_field!(
         "solver.method",
         "time integrator: 0 classical RK4 (the paper's method, the reference; h*omega_n <= 2.5 for the highest rail mode), 1 exponential RK4 (ETDRK4: the rail modes integrated exactly), 2 exact linear (moving force only: the whole track propagated exactly per step), 3 auto (the default: 2 for the moving force, 1 for the half car)",

@@ -37,6 +37,8 @@ pub struct RunReport {
     pub rows: usize,
     /// Summary per wheel.
     pub wheels: Vec<WheelSummary>,
+    /// The accuracy control's counters of the run.
+    pub steps: crate::step_control::StepStatistics,
 }
 
 /// The result of a study.
@@ -126,6 +128,7 @@ pub fn simulate(scenario: &Scenario, source: &str, out_dir: &Path, progress: &mu
             csv: csv_path,
             rows: n + 1,
             wheels: trackers.into_iter().map(WheelTracker::finish).collect(),
+            steps: sim.step_statistics(),
         });
         series.push(plot);
     }

@@ -2,7 +2,9 @@
 //! it occurred, contact losses (count and total duration) and the peak rail
 //! displacement under the wheel.
 //!
-//! Everything is taken from the output samples (every `output_step`); the
+//! The peak is the model's own (`wheel[i].peak_*`: the maximum of the
+//! integrated solution, located inside the steps, [`crate::step_control`]);
+//! the rest is taken from the output samples (every `output_step`): the
 //! start and end of a contact loss are placed by linear interpolation of the
 //! penetration between the samples around its sign change.
 
@@ -14,7 +16,7 @@ use std::fmt::Write as _;
 pub struct WheelSummary {
     /// Wheel number, 1-based.
     pub wheel: usize,
-    /// Largest sampled force ratio `F_c / P_w`.
+    /// Largest force ratio `F_c / P_w` of the integrated solution.
     pub peak_force_ratio: f64,
     /// Time of the peak, s.
     pub peak_time: f64,
@@ -61,11 +63,11 @@ impl WheelTracker {
     pub fn sample(&mut self, t: f64, o: &Outputs) {
         let w = &o.wheels[self.summary.wheel - 1];
         let s = &mut self.summary;
-        if w.force_ratio > s.peak_force_ratio {
-            s.peak_force_ratio = w.force_ratio;
-            s.peak_time = t;
-            s.peak_distance = o.distance;
-            s.peak_position = w.position;
+        if w.peak_force_ratio > s.peak_force_ratio {
+            s.peak_force_ratio = w.peak_force_ratio;
+            s.peak_time = w.peak_time;
+            s.peak_distance = o.distance - (w.position - w.peak_position);
+            s.peak_position = w.peak_position;
         }
         s.peak_rail_displacement = s.peak_rail_displacement.max(w.rail_displacement);
         match self.previous {
@@ -141,6 +143,9 @@ mod tests {
     fn sample(t: f64, ratio: f64, penetration: f64) -> Outputs {
         let w = WheelOutputs {
             force_ratio: ratio,
+            peak_force_ratio: ratio,
+            peak_time: t,
+            peak_position: 3.7 + 10.0 * t,
             penetration,
             in_contact: penetration > 0.0,
             position: 3.7 + 10.0 * t,
