@@ -40,6 +40,28 @@ impl SpringLaw {
             0.0
         }
     }
+
+    /// Stiffness `dF/dδ` at penetration `delta` (zero when separated), N/m.
+    #[inline]
+    pub fn stiffness(&self, delta: f64) -> f64 {
+        if delta > 0.0 {
+            match *self {
+                SpringLaw::Hertz { constant } => 1.5 * (delta / constant).sqrt() / constant,
+                SpringLaw::Linear { stiffness } => stiffness,
+            }
+        } else {
+            0.0
+        }
+    }
+
+    /// The penetration that carries `force ≥ 0`, m: the inverse of [`Self::force`].
+    #[inline]
+    pub fn penetration(&self, force: f64) -> f64 {
+        match *self {
+            SpringLaw::Hertz { constant } => constant * force.powf(2.0 / 3.0),
+            SpringLaw::Linear { stiffness } => force / stiffness,
+        }
+    }
 }
 
 /// The contact points of one wheel, relative to its contact point.

@@ -11,6 +11,7 @@ use crate::outputs::{Outputs, WheelOutputs};
 use crate::params::{Params, VehicleModel, VehicleParams};
 use crate::solver::{OdeSystem, Oscillators, SplitOdeSystem};
 use crate::track::modal::{ModalTrack, PatchExpansion, PatchScratch, TrackAccelerations, TrackState, TrackWorkspace};
+use crate::track::statics::TrackStatics;
 use crate::vehicle::{dof, HalfCar};
 use crate::wheel::{PatchTread, WheelTread};
 use nalgebra::{DMatrix, DVector};
@@ -80,6 +81,27 @@ pub struct WheelContact {
     pub penetration: f64,
     /// Whether an outermost bedding spring carries load (the bedding is too short).
     pub edge_loaded: bool,
+}
+
+/// Largest number of track solves in [`System::static_equilibrium`].
+const MAX_STATIC_ITERATIONS: usize = 60;
+
+/// Largest number of Newton steps for one wheel's position in the static solve.
+const MAX_WHEEL_ITERATIONS: usize = 100;
+
+/// What one static solve cost ([`System::static_equilibrium_with_stats`]).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct StaticStats {
+    /// Track solves, one per iteration.
+    pub iterations: usize,
+    /// Evaluations of the whole right-hand side (one per iteration and a last check).
+    pub rhs_evaluations: usize,
+    /// Solves of the linear track stiffness.
+    pub track_solves: usize,
+    /// Conjugate-gradient iterations over all track solves.
+    pub conjugate_gradient_iterations: usize,
+    /// Evaluations of one wheel's contact alone (placing the wheels).
+    pub contact_evaluations: usize,
 }
 
 /// Scratch memory of the right-hand side, allocated once.
@@ -373,9 +395,165 @@ impl System {
     }
 
     /// The static equilibrium state at distance `s` (model.md §6): zero
-    /// velocities, positions solving `acceleration(y) = 0` by Newton's method
-    /// on the very right-hand side used in time integration.
+    /// velocities, positions with `acceleration(y) = 0` for the very
+    /// right-hand side used in time integration (every mass-weighted
+    /// acceleration below `1e-10·P_w`).
+    ///
+    /// The vehicle's statics fix each contact force at the static wheel load
+    /// `P_w` and the suspension positions given the wheels; the track is
+    /// linear. So the solve alternates: each wheel's position such that its
+    /// contact carries `P_w` on the current rail (a monotone scalar
+    /// equation, solved by Newton's method from above), then the track's
+    /// correction under the residual forces ([`TrackStatics`], which uses the
+    /// track's structure and stores nothing of size `n²` or `m²`). The
+    /// correction of the rail shape under a patch is tiny against the
+    /// contact compliance, so this converges in a few iterations; a moving
+    /// force needs one track solve.
     pub fn static_equilibrium(&self, s: f64) -> Result<Vec<f64>> {
+        self.static_equilibrium_with_stats(s).map(|(y, _)| y)
+    }
+
+    /// [`Self::static_equilibrium`] and what it cost.
+    pub fn static_equilibrium_with_stats(&self, s: f64) -> Result<(Vec<f64>, StaticStats)> {
+        let lay = self.layout;
+        let np = lay.positions();
+        let (n, m) = (lay.modes, lay.sleepers);
+        let track_len = lay.vehicle_start();
+        let mut y = vec![0.0; lay.len()];
+        y[lay.distance()] = s;
+        let masses = self.masses();
+        let mut ws = self.workspace();
+        let mut dy = vec![0.0; lay.len()];
+        let statics = TrackStatics::new(&self.track);
+        let mut stats = StaticStats::default();
+        let load = self.static_wheel_load();
+        if self.vehicle.is_some() && !(load > 0.0 && load.is_finite()) {
+            return Err(Error::NoEquilibrium {
+                reason: format!("the static wheel load {load:.6e} N does not press the wheels on the rail"),
+            });
+        }
+        let scale = load.abs().max(1.0);
+        let mut touch = vec![0.0; self.patch.len()];
+        let mut residual = vec![0.0; np];
+        let mut correction = vec![0.0; track_len];
+        let mut iteration = 0;
+        let mut previous = f64::INFINITY;
+        let largest = loop {
+            if let Some(car) = &self.vehicle {
+                let w = lay.vehicle_start();
+                for c in 0..self.wheel_count {
+                    self.settle_wheel(c, &mut y, load, &mut touch, &mut ws, &mut stats);
+                }
+                let [zc, zt, beta] = car.static_suspension([y[w + dof::WHEEL], y[w + dof::WHEEL + 1]], self.inputs.external_force);
+                y[w + dof::BODY] = zc;
+                y[w + dof::BOGIE] = zt;
+                y[w + dof::PITCH] = beta;
+            }
+            self.rhs(&y, &mut dy, &mut ws);
+            stats.rhs_evaluations += 1;
+            for ((r, a), mass) in residual.iter_mut().zip(&dy[np..2 * np]).zip(&masses) {
+                *r = a * mass;
+            }
+            let largest = residual.iter().fold(0.0f64, |a, r| a.max(r.abs()));
+            if !largest.is_finite() {
+                return Err(Error::NoEquilibrium { reason: "the static iteration diverged".into() });
+            }
+            // Iterate to the rounding floor, well below the acceptance of
+            // 1e-10·P_w, and stop when the residual no longer halves there.
+            let converged = largest <= 1e-13 * scale || (largest <= 1e-10 * scale && largest > 0.5 * previous);
+            if converged || iteration == MAX_STATIC_ITERATIONS {
+                break largest;
+            }
+            previous = largest;
+            iteration += 1;
+            let forces = TrackState {
+                modal: &residual[..n],
+                sleepers: &residual[n..n + m],
+                ballast: &residual[n + m..track_len],
+            };
+            stats.conjugate_gradient_iterations += statics.solve(&self.track, forces, &mut correction);
+            stats.track_solves += 1;
+            for (yi, d) in y[..track_len].iter_mut().zip(&correction) {
+                *yi += d;
+            }
+        };
+        stats.iterations = iteration;
+        // As with the dense Newton: 1e-10·P_w, or 1e-7·P_w when the iteration
+        // ran out of steps.
+        if largest <= 1e-10 * scale || (iteration == MAX_STATIC_ITERATIONS && largest <= 1e-7 * scale) {
+            return Ok((y, stats));
+        }
+        Err(Error::NoEquilibrium {
+            reason: format!("the static iteration did not converge (largest residual force {largest:.3e} N)"),
+        })
+    }
+
+    /// Puts wheel `c` of `y` where its contact carries `load` on the rail
+    /// of `y`: `Σ_i F(z_w − a_i) = load` with `a_i` the wheel position at
+    /// which spring `i` touches (rail, irregularity, circle and tread
+    /// deficit at the wheel's angle). The sum is convex and increasing in
+    /// `z_w`, so Newton's method started above the root (where the first
+    /// spring to touch carries the load alone) descends onto it; a last
+    /// correction or two against the right-hand side's own contact
+    /// evaluation makes the force that of time integration to rounding.
+    fn settle_wheel(&self, c: usize, y: &mut [f64], load: f64, touch: &mut [f64], ws: &mut Workspace, stats: &mut StaticStats) {
+        let lay = self.layout;
+        let s = y[lay.distance()];
+        let x_c = self.wheel_position(c, s);
+        let modal = &y[..lay.modes];
+        self.patch_treads[c].deficits(self.wheel_angle(c, s), &mut ws.deficits);
+        match (self.evaluation, &self.expansion, &mut ws.patch) {
+            (PatchEvaluation::Expanded, Some(expansion), Some(scratch)) => {
+                expansion.prepare(x_c, self.track.length, modal, scratch);
+                expansion.expand(scratch, expansion.order());
+                PatchExpansion::rail_displacements(scratch, &self.patch_normalised, &mut ws.rail);
+            }
+            _ => {
+                for (rail, &xi) in ws.rail.iter_mut().zip(&self.patch.offsets) {
+                    self.track.mode_shapes(x_c + xi, &mut ws.shapes);
+                    *rail = ModalTrack::displacement_from_shapes(&ws.shapes, modal);
+                }
+            }
+        }
+        let irregularity = self.inputs.rail_irregularity[c];
+        for (((a, circle), deficit), rail) in touch.iter_mut().zip(&self.patch.circle).zip(&ws.deficits).zip(&ws.rail) {
+            *a = irregularity + circle + deficit + rail;
+        }
+        let law = self.patch.law;
+        let force_and_stiffness = |z: f64| {
+            touch.iter().fold((0.0, 0.0), |(f, k), &a| (f + law.force(z - a), k + law.stiffness(z - a)))
+        };
+        let first = touch.iter().copied().fold(f64::INFINITY, f64::min);
+        let mut z = first + law.penetration(load);
+        for _ in 0..MAX_WHEEL_ITERATIONS {
+            let (force, stiffness) = force_and_stiffness(z);
+            let excess = force - load;
+            if excess <= 1e-15 * load || stiffness <= 0.0 {
+                break;
+            }
+            z -= excess / stiffness;
+        }
+        let index = lay.vehicle_start() + dof::WHEEL + c;
+        for _ in 0..MAX_WHEEL_ITERATIONS {
+            y[index] = z;
+            ws.modal_load.fill(0.0);
+            self.wheel_contact(c, y, ws);
+            stats.contact_evaluations += 1;
+            let excess = ws.contact[c].force - load;
+            let (_, stiffness) = force_and_stiffness(z);
+            if excess.abs() <= 1e-14 * load || stiffness <= 0.0 {
+                break;
+            }
+            z -= excess / stiffness;
+        }
+    }
+
+    /// The static equilibrium by Newton's method with a dense
+    /// finite-difference Jacobian of all `n_p` positions: the
+    /// straightforward reference for [`Self::static_equilibrium`] (what it
+    /// computed before), `O(n_p³)`; for tests of small tracks only.
+    #[doc(hidden)]
+    pub fn static_equilibrium_dense(&self, s: f64) -> Result<Vec<f64>> {
         let lay = self.layout;
         let np = lay.positions();
         let mut y = vec![0.0; lay.len()];

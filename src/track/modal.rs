@@ -170,6 +170,14 @@ impl ModalTrack {
         }
     }
 
+    /// `out = S x` for the DST-I matrix `S_rj = sin((r+1)(j+1)π/(m+1))` of
+    /// the sleepers (`S² = (m+1)/2·I`), `O(m²/2)`.
+    pub(crate) fn sine_product(&self, x: &[f64], out: &mut [f64]) {
+        let m = self.sleepers;
+        out[..m].fill(0.0);
+        add_sine_product(&self.sine, self.sine_stride, &x[..m], &mut out[..m]);
+    }
+
     /// The support layers' stiffness, damping and masses.
     pub(crate) fn layers(&self) -> &SupportLayers {
         &self.layers
