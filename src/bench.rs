@@ -3,12 +3,15 @@
 //! second), right-hand-side evaluations per second and peak memory. Every
 //! case runs [`REPEATS`] times and reports its fastest run; set-up (static
 //! equilibrium, FE factorisation) is not timed.
-//! R5 (the FMU driven by fmpy) runs from `scripts/bench_fmu.py`.
+//! R5 (the FMU driven by fmpy) runs from `scripts/bench_fmu.py`. The
+//! start-up cases S1–S4 time `Simulation::new` (validation, build, static
+//! equilibrium) on the default and the largest tracks.
 
 use crate::error::Result;
 use crate::params::{ContactModel, Params, Speed};
 use crate::scenario::Scenario;
 use crate::simulation::{Driver, Simulation};
+use crate::system::StaticStats;
 use crate::track::fe::FeSimulation;
 use std::time::Instant;
 
@@ -157,6 +160,56 @@ pub fn run_all(scale: f64) -> Result<Vec<CaseResult>> {
     all.extend(r3(scale)?);
     all.extend(r4(scale)?);
     Ok(all)
+}
+
+/// Start-up figures of one track size.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StartResult {
+    /// Case label, e.g. `S2`.
+    pub case: String,
+    /// The track.
+    pub description: String,
+    /// Wall time of `Simulation::new`, s (fastest of [`REPEATS`]).
+    pub wall: f64,
+    /// What its static equilibrium cost.
+    pub stats: StaticStats,
+}
+
+/// S1–S4: `Simulation::new` of the default scenario's half car on the
+/// default track, 500 sleepers with 1503 modes, 2000 sleepers, 5000 modes.
+pub fn start_up() -> Result<Vec<StartResult>> {
+    let sc = Scenario::default_scenario();
+    [("S1", 14usize, 45usize), ("S2", 500, 1503), ("S3", 2000, 45), ("S4", 14, 5000)]
+        .iter()
+        .map(|&(case, sleepers, modes)| {
+            let mut p = sc.params.clone();
+            p.track.sleepers = sleepers;
+            p.track.modes = modes;
+            let mut wall = f64::INFINITY;
+            let mut stats = StaticStats::default();
+            for _ in 0..REPEATS {
+                let start = Instant::now();
+                let sim = Simulation::new(p.clone())?;
+                wall = wall.min(start.elapsed().as_secs_f64());
+                stats = sim.system().static_equilibrium_with_stats(0.0)?.1;
+            }
+            Ok(StartResult { case: case.into(), description: format!("half car on {sleepers} sleepers, n = {modes} modes"), wall, stats })
+        })
+        .collect()
+}
+
+/// The start-up results as a Markdown table.
+pub fn start_up_report(results: &[StartResult]) -> String {
+    let mut s = String::from(
+        "| case | what | Simulation::new s | static: track solves | RHS evaluations | CG iterations |\n|---|---|---:|---:|---:|---:|\n",
+    );
+    for r in results {
+        s += &format!(
+            "| {} | {} | {:.4} | {} | {} | {} |\n",
+            r.case, r.description, r.wall, r.stats.track_solves, r.stats.rhs_evaluations, r.stats.conjugate_gradient_iterations
+        );
+    }
+    s
 }
 
 /// The results as a Markdown table, with the derived ratios the issue asks for.

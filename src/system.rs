@@ -83,22 +83,90 @@ pub struct WheelContact {
     pub edge_loaded: bool,
 }
 
-/// Largest number of track solves in [`System::static_equilibrium`].
+/// Largest number of Newton iterations in [`System::static_equilibrium`].
 const MAX_STATIC_ITERATIONS: usize = 60;
 
 /// Largest number of Newton steps for one wheel's position in the static solve.
 const MAX_WHEEL_ITERATIONS: usize = 100;
 
+/// Corrections of a wheel's position against the right-hand side's own contact force.
+const WHEEL_POLISH: usize = 4;
+
+/// Largest number of conjugate-gradient iterations of one Newton step.
+const MAX_NEWTON_ITERATIONS: usize = 200;
+
+/// Relative residual at which a Newton step's conjugate gradients stop.
+const NEWTON_TOLERANCE: f64 = 1e-10;
+
+/// Scratch memory of the static solve.
+struct StaticScratch {
+    /// Masses of the position DOFs.
+    masses: Vec<f64>,
+    /// A state derivative.
+    derivative: Vec<f64>,
+    /// Residual forces of the positions, N.
+    residual: Vec<f64>,
+    /// Wheel position at which each spring touches, m.
+    touch: Vec<f64>,
+    /// Each wheel's spring stiffnesses at its settled position, N/m.
+    stiffness: Vec<Vec<f64>>,
+    /// Rail under the patch points, m.
+    rail: Vec<f64>,
+    /// Spring force changes, N.
+    forces: Vec<f64>,
+    shapes: Vec<f64>,
+    patch: Option<PatchScratch>,
+    track: TrackWorkspace,
+    /// Zero track velocities and load.
+    zero: Vec<f64>,
+    /// Track accelerations.
+    acceleration: Vec<f64>,
+}
+
+impl StaticScratch {
+    fn new(system: &System) -> Self {
+        let lay = system.layout;
+        let points = system.patch.len();
+        let track = lay.vehicle_start();
+        StaticScratch {
+            masses: system.masses(),
+            derivative: vec![0.0; lay.len()],
+            residual: vec![0.0; lay.positions()],
+            touch: vec![0.0; points],
+            stiffness: vec![vec![0.0; points]; system.wheel_count],
+            rail: vec![0.0; points],
+            forces: vec![0.0; points],
+            shapes: vec![0.0; lay.modes],
+            patch: system.expansion.as_ref().map(PatchExpansion::scratch),
+            track: system.track.workspace(),
+            zero: vec![0.0; track.max(lay.modes)],
+            acceleration: vec![0.0; track],
+        }
+    }
+}
+
+/// Euclidean norm.
+fn track_norm(a: &[f64]) -> f64 {
+    dot(a, a).sqrt()
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
 /// What one static solve cost ([`System::static_equilibrium_with_stats`]).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct StaticStats {
-    /// Track solves, one per iteration.
+    /// Newton iterations.
     pub iterations: usize,
-    /// Evaluations of the whole right-hand side (one per iteration and a last check).
+    /// Conjugate-gradient iterations over all Newton steps (products with
+    /// the Jacobian `K + Φ K_c Φᵀ`).
+    pub newton_iterations: usize,
+    /// Evaluations of the whole right-hand side (one per iteration, more in a line search, and a first one).
     pub rhs_evaluations: usize,
-    /// Solves of the linear track stiffness.
+    /// Solves of the linear track stiffness `K` (the preconditioner).
     pub track_solves: usize,
-    /// Conjugate-gradient iterations over all track solves.
+    /// Conjugate-gradient iterations inside all track solves.
     pub conjugate_gradient_iterations: usize,
     /// Evaluations of one wheel's contact alone (placing the wheels).
     pub contact_evaluations: usize,
@@ -401,14 +469,21 @@ impl System {
     ///
     /// The vehicle's statics fix each contact force at the static wheel load
     /// `P_w` and the suspension positions given the wheels; the track is
-    /// linear. So the solve alternates: each wheel's position such that its
-    /// contact carries `P_w` on the current rail (a monotone scalar
-    /// equation, solved by Newton's method from above), then the track's
-    /// correction under the residual forces ([`TrackStatics`], which uses the
-    /// track's structure and stores nothing of size `n²` or `m²`). The
-    /// correction of the rail shape under a patch is tiny against the
-    /// contact compliance, so this converges in a few iterations; a moving
-    /// force needs one track solve.
+    /// linear. So the wheels are eliminated: for given track displacements
+    /// `u`, each wheel sits where its contact carries `P_w` on that rail (a
+    /// monotone scalar equation, [`Self::settle_wheel`]). What remains is
+    /// Newton's method on `u` alone for the track's residual forces
+    /// `r(u) = Φ F(u) − K u`, whose Jacobian is `K + Φ K_c Φᵀ`: the track
+    /// stiffness plus the contact rows (`K_c = diag(k_i) − k kᵀ/Σk` per
+    /// wheel, the springs' stiffnesses with the wheel settled; zero for a
+    /// single Hertz spring and the moving force). That symmetric positive
+    /// definite system is solved by conjugate gradients preconditioned with
+    /// `K⁻¹` ([`TrackStatics`]: the track's structure, nothing of size `n²`
+    /// or `m²` stored), which converges in a few iterations because the
+    /// contact term has low rank and is small against `K` under a short
+    /// patch. The total potential energy is convex, so a halving line
+    /// search on the residual keeps the iteration safe where contact opens
+    /// or closes.
     pub fn static_equilibrium(&self, s: f64) -> Result<Vec<f64>> {
         self.static_equilibrium_with_stats(s).map(|(y, _)| y)
     }
@@ -416,15 +491,9 @@ impl System {
     /// [`Self::static_equilibrium`] and what it cost.
     pub fn static_equilibrium_with_stats(&self, s: f64) -> Result<(Vec<f64>, StaticStats)> {
         let lay = self.layout;
-        let np = lay.positions();
-        let (n, m) = (lay.modes, lay.sleepers);
         let track_len = lay.vehicle_start();
         let mut y = vec![0.0; lay.len()];
         y[lay.distance()] = s;
-        let masses = self.masses();
-        let mut ws = self.workspace();
-        let mut dy = vec![0.0; lay.len()];
-        let statics = TrackStatics::new(&self.track);
         let mut stats = StaticStats::default();
         let load = self.static_wheel_load();
         if self.vehicle.is_some() && !(load > 0.0 && load.is_finite()) {
@@ -433,28 +502,14 @@ impl System {
             });
         }
         let scale = load.abs().max(1.0);
-        let mut touch = vec![0.0; self.patch.len()];
-        let mut residual = vec![0.0; np];
-        let mut correction = vec![0.0; track_len];
-        let mut iteration = 0;
+        let statics = TrackStatics::new(&self.track);
+        let mut st = StaticScratch::new(self);
+        let mut ws = self.workspace();
+        let mut largest = self.static_residual(&mut y, load, &mut st, &mut ws, &mut stats);
+        let mut norm = track_norm(&st.residual[..track_len]);
         let mut previous = f64::INFINITY;
-        let largest = loop {
-            if let Some(car) = &self.vehicle {
-                let w = lay.vehicle_start();
-                for c in 0..self.wheel_count {
-                    self.settle_wheel(c, &mut y, load, &mut touch, &mut ws, &mut stats);
-                }
-                let [zc, zt, beta] = car.static_suspension([y[w + dof::WHEEL], y[w + dof::WHEEL + 1]], self.inputs.external_force);
-                y[w + dof::BODY] = zc;
-                y[w + dof::BOGIE] = zt;
-                y[w + dof::PITCH] = beta;
-            }
-            self.rhs(&y, &mut dy, &mut ws);
-            stats.rhs_evaluations += 1;
-            for ((r, a), mass) in residual.iter_mut().zip(&dy[np..2 * np]).zip(&masses) {
-                *r = a * mass;
-            }
-            let largest = residual.iter().fold(0.0f64, |a, r| a.max(r.abs()));
+        let mut iteration = 0;
+        loop {
             if !largest.is_finite() {
                 return Err(Error::NoEquilibrium { reason: "the static iteration diverged".into() });
             }
@@ -462,21 +517,28 @@ impl System {
             // 1e-10·P_w, and stop when the residual no longer halves there.
             let converged = largest <= 1e-13 * scale || (largest <= 1e-10 * scale && largest > 0.5 * previous);
             if converged || iteration == MAX_STATIC_ITERATIONS {
-                break largest;
+                break;
             }
             previous = largest;
             iteration += 1;
-            let forces = TrackState {
-                modal: &residual[..n],
-                sleepers: &residual[n..n + m],
-                ballast: &residual[n + m..track_len],
-            };
-            stats.conjugate_gradient_iterations += statics.solve(&self.track, forces, &mut correction);
-            stats.track_solves += 1;
-            for (yi, d) in y[..track_len].iter_mut().zip(&correction) {
-                *yi += d;
+            let step = self.newton_step(&statics, s, &mut st, &mut stats);
+            // Halving line search on the track residual.
+            let start = y.clone();
+            let mut lambda = 1.0;
+            loop {
+                for ((yi, &y0), &d) in y[..track_len].iter_mut().zip(&start[..track_len]).zip(&step) {
+                    *yi = y0 + lambda * d;
+                }
+                let trial = self.static_residual(&mut y, load, &mut st, &mut ws, &mut stats);
+                let trial_norm = track_norm(&st.residual[..track_len]);
+                if trial_norm < norm || trial <= 1e-10 * scale || lambda < 1.0 / 64.0 {
+                    largest = trial;
+                    norm = trial_norm;
+                    break;
+                }
+                lambda *= 0.5;
             }
-        };
+        }
         stats.iterations = iteration;
         // As with the dense Newton: 1e-10·P_w, or 1e-7·P_w when the iteration
         // ran out of steps.
@@ -488,6 +550,30 @@ impl System {
         })
     }
 
+    /// Settles the wheels and the suspension of `y` on its track (half car)
+    /// and writes the residual forces, mass-weighted accelerations of the
+    /// right-hand side, to `st.residual`; returns the largest.
+    fn static_residual(&self, y: &mut [f64], load: f64, st: &mut StaticScratch, ws: &mut Workspace, stats: &mut StaticStats) -> f64 {
+        let lay = self.layout;
+        let np = lay.positions();
+        if let Some(car) = &self.vehicle {
+            let w = lay.vehicle_start();
+            for c in 0..self.wheel_count {
+                self.settle_wheel(c, y, load, st, ws, stats);
+            }
+            let [zc, zt, beta] = car.static_suspension([y[w + dof::WHEEL], y[w + dof::WHEEL + 1]], self.inputs.external_force);
+            y[w + dof::BODY] = zc;
+            y[w + dof::BOGIE] = zt;
+            y[w + dof::PITCH] = beta;
+        }
+        self.rhs(y, &mut st.derivative, ws);
+        stats.rhs_evaluations += 1;
+        for ((r, a), mass) in st.residual.iter_mut().zip(&st.derivative[np..2 * np]).zip(&st.masses) {
+            *r = a * mass;
+        }
+        st.residual.iter().fold(0.0f64, |a, r| if r.is_nan() { f64::NAN } else { a.max(r.abs()) })
+    }
+
     /// Puts wheel `c` of `y` where its contact carries `load` on the rail
     /// of `y`: `Σ_i F(z_w − a_i) = load` with `a_i` the wheel position at
     /// which spring `i` touches (rail, irregularity, circle and tread
@@ -496,33 +582,21 @@ impl System {
     /// spring to touch carries the load alone) descends onto it; a last
     /// correction or two against the right-hand side's own contact
     /// evaluation makes the force that of time integration to rounding.
-    fn settle_wheel(&self, c: usize, y: &mut [f64], load: f64, touch: &mut [f64], ws: &mut Workspace, stats: &mut StaticStats) {
+    /// Leaves the springs' stiffnesses in `st.stiffness[c]`.
+    fn settle_wheel(&self, c: usize, y: &mut [f64], load: f64, st: &mut StaticScratch, ws: &mut Workspace, stats: &mut StaticStats) {
         let lay = self.layout;
         let s = y[lay.distance()];
         let x_c = self.wheel_position(c, s);
-        let modal = &y[..lay.modes];
+        self.patch_rail(x_c, &y[..lay.modes], &mut st.patch, &mut st.shapes, &mut st.rail);
         self.patch_treads[c].deficits(self.wheel_angle(c, s), &mut ws.deficits);
-        match (self.evaluation, &self.expansion, &mut ws.patch) {
-            (PatchEvaluation::Expanded, Some(expansion), Some(scratch)) => {
-                expansion.prepare(x_c, self.track.length, modal, scratch);
-                expansion.expand(scratch, expansion.order());
-                PatchExpansion::rail_displacements(scratch, &self.patch_normalised, &mut ws.rail);
-            }
-            _ => {
-                for (rail, &xi) in ws.rail.iter_mut().zip(&self.patch.offsets) {
-                    self.track.mode_shapes(x_c + xi, &mut ws.shapes);
-                    *rail = ModalTrack::displacement_from_shapes(&ws.shapes, modal);
-                }
-            }
-        }
         let irregularity = self.inputs.rail_irregularity[c];
-        for (((a, circle), deficit), rail) in touch.iter_mut().zip(&self.patch.circle).zip(&ws.deficits).zip(&ws.rail) {
+        let touch = &mut st.touch;
+        for (((a, circle), deficit), rail) in touch.iter_mut().zip(&self.patch.circle).zip(&ws.deficits).zip(&st.rail) {
             *a = irregularity + circle + deficit + rail;
         }
         let law = self.patch.law;
-        let force_and_stiffness = |z: f64| {
-            touch.iter().fold((0.0, 0.0), |(f, k), &a| (f + law.force(z - a), k + law.stiffness(z - a)))
-        };
+        let force_and_stiffness =
+            |z: f64| touch.iter().fold((0.0, 0.0), |(f, k), &a| (f + law.force(z - a), k + law.stiffness(z - a)));
         let first = touch.iter().copied().fold(f64::INFINITY, f64::min);
         let mut z = first + law.penetration(load);
         for _ in 0..MAX_WHEEL_ITERATIONS {
@@ -534,7 +608,7 @@ impl System {
             z -= excess / stiffness;
         }
         let index = lay.vehicle_start() + dof::WHEEL + c;
-        for _ in 0..MAX_WHEEL_ITERATIONS {
+        for _ in 0..WHEEL_POLISH {
             y[index] = z;
             ws.modal_load.fill(0.0);
             self.wheel_contact(c, y, ws);
@@ -546,6 +620,138 @@ impl System {
             }
             z -= excess / stiffness;
         }
+        y[index] = z;
+        for (k, &a) in st.stiffness[c].iter_mut().zip(touch.iter()) {
+            *k = law.stiffness(z - a);
+        }
+    }
+
+    /// The rail displacement under every patch point of a wheel at `x_c` for
+    /// the modal coordinates `modal`, evaluated as the right-hand side does.
+    fn patch_rail(&self, x_c: f64, modal: &[f64], patch: &mut Option<PatchScratch>, shapes: &mut [f64], rail: &mut [f64]) {
+        match (self.evaluation, &self.expansion, patch) {
+            (PatchEvaluation::Expanded, Some(expansion), Some(scratch)) => {
+                expansion.prepare(x_c, self.track.length, modal, scratch);
+                expansion.expand(scratch, expansion.order());
+                PatchExpansion::rail_displacements(scratch, &self.patch_normalised, rail);
+            }
+            _ => {
+                for (z, &xi) in rail.iter_mut().zip(&self.patch.offsets) {
+                    self.track.mode_shapes(x_c + xi, shapes);
+                    *z = ModalTrack::displacement_from_shapes(shapes, modal);
+                }
+            }
+        }
+    }
+
+    /// `out = (K + Φ K_c Φᵀ) u` for track displacements `u` (length
+    /// `n + 2m`): the Jacobian of the track's static residual with the
+    /// wheels settled.
+    fn static_jacobian_product(&self, s: f64, u: &[f64], out: &mut [f64], st: &mut StaticScratch) {
+        let lay = self.layout;
+        let (n, m) = (lay.modes, lay.sleepers);
+        // K u = −(masses × accelerations) without load and velocities.
+        let (acc_modal, rest) = st.acceleration.split_at_mut(n);
+        let (acc_sleepers, acc_ballast) = rest.split_at_mut(m);
+        let zero = &st.zero;
+        self.track.accelerations_with(
+            TrackState { modal: &u[..n], sleepers: &u[n..n + m], ballast: &u[n + m..n + 2 * m] },
+            TrackState { modal: &zero[..n], sleepers: &zero[n..n + m], ballast: &zero[n + m..n + 2 * m] },
+            &zero[..n],
+            &mut st.track,
+            TrackAccelerations { modal: acc_modal, sleepers: acc_sleepers, ballast: acc_ballast },
+            true,
+        );
+        for ((o, a), mass) in out.iter_mut().zip(&st.acceleration).zip(&st.masses) {
+            *o = -a * mass;
+        }
+        if self.vehicle.is_none() {
+            return;
+        }
+        // Φ K_c Φᵀ u: the rail under the patch, each spring's force change
+        // with the wheel settled (total unchanged), back onto the modes.
+        for c in 0..self.wheel_count {
+            let total: f64 = st.stiffness[c].iter().sum();
+            if total <= 0.0 {
+                continue;
+            }
+            let x_c = self.wheel_position(c, s);
+            self.patch_rail(x_c, &u[..n], &mut st.patch, &mut st.shapes, &mut st.rail);
+            let mean = st.stiffness[c].iter().zip(&st.rail).map(|(k, z)| k * z).sum::<f64>() / total;
+            for (f, (k, z)) in st.forces.iter_mut().zip(st.stiffness[c].iter().zip(&st.rail)) {
+                *f = k * (z - mean);
+            }
+            match (self.evaluation, &self.expansion, &mut st.patch) {
+                (PatchEvaluation::Expanded, Some(expansion), Some(scratch)) => {
+                    // The moments were cleared by `expand` in `patch_rail`.
+                    let points = self.patch_normalised.len();
+                    PatchExpansion::add_force_moments(scratch, &self.patch_powers, points, 0..points, &st.forces);
+                    expansion.add_modal_load(scratch, &mut out[..n]);
+                }
+                _ => {
+                    for (&f, &xi) in st.forces.iter().zip(&self.patch.offsets) {
+                        if f != 0.0 {
+                            self.track.mode_shapes(x_c + xi, &mut st.shapes);
+                            for (o, phi) in out[..n].iter_mut().zip(&st.shapes) {
+                                *o += f * phi;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// The Newton step `δu` for the track: `(K + Φ K_c Φᵀ) δu = r` with the
+    /// residual `r` in `st.residual`, by conjugate gradients preconditioned
+    /// with `K⁻¹`.
+    fn newton_step(&self, statics: &TrackStatics, s: f64, st: &mut StaticScratch, stats: &mut StaticStats) -> Vec<f64> {
+        let lay = self.layout;
+        let (n, m) = (lay.modes, lay.sleepers);
+        let len = lay.vehicle_start();
+        let b = st.residual[..len].to_vec();
+        let mut x = vec![0.0; len];
+        let norm_b = track_norm(&b);
+        if norm_b == 0.0 {
+            return x;
+        }
+        let precondition = |r: &[f64], z: &mut [f64], stats: &mut StaticStats| {
+            let forces = TrackState { modal: &r[..n], sleepers: &r[n..n + m], ballast: &r[n + m..len] };
+            stats.conjugate_gradient_iterations += statics.solve(&self.track, forces, z);
+            stats.track_solves += 1;
+        };
+        let mut r = b;
+        let (mut z, mut ap) = (vec![0.0; len], vec![0.0; len]);
+        precondition(&r, &mut z, stats);
+        let mut p = z.clone();
+        let mut rz = dot(&r, &z);
+        for _ in 0..MAX_NEWTON_ITERATIONS {
+            stats.newton_iterations += 1;
+            self.static_jacobian_product(s, &p, &mut ap, st);
+            let curvature = dot(&p, &ap);
+            if !(curvature > 0.0) {
+                break;
+            }
+            let alpha = rz / curvature;
+            for ((xi, ri), (pi, api)) in x.iter_mut().zip(r.iter_mut()).zip(p.iter().zip(&ap)) {
+                *xi += alpha * pi;
+                *ri -= alpha * api;
+            }
+            if track_norm(&r) <= NEWTON_TOLERANCE * norm_b {
+                break;
+            }
+            precondition(&r, &mut z, stats);
+            let rz_next = dot(&r, &z);
+            if rz_next <= 0.0 {
+                break;
+            }
+            let beta = rz_next / rz;
+            rz = rz_next;
+            for (pi, zi) in p.iter_mut().zip(&z) {
+                *pi = zi + beta * *pi;
+            }
+        }
+        x
     }
 
     /// The static equilibrium by Newton's method with a dense

@@ -84,6 +84,14 @@ fn cases() -> Vec<Case> {
     let mut shear_free = half_car.clone();
     shear_free.track.shear_stiffness = 0.0;
     list.push(case("half car, Winkler, no ballast shear", shear_free));
+    // Where the rail shape under the patch matters: a fixed-point iteration
+    // between wheel and track diverges here, Newton with the contact rows does not.
+    let mut thin_rail = half_car.clone();
+    thin_rail.track.second_moment *= 1e-4;
+    list.push(case("half car, Winkler, rail 1e4 times thinner in bending", thin_rail.clone()));
+    thin_rail.contact.bedding_half_length = 0.3;
+    thin_rail.track.railpad_stiffness = 1e6;
+    list.push(case("half car, Winkler, thin rail, soft pads, 0.3 m bedding", thin_rail));
     let mut longer = moving_force();
     longer.track.sleepers = 40;
     longer.track.modes = 100;
@@ -143,9 +151,13 @@ fn the_structured_solve_equals_the_dense_newton_and_is_an_equilibrium_of_the_rhs
         assert!(vehicle_error <= 1e-9, "{}: vehicle positions differ by {vehicle_error:e}", c.name);
         assert!(residual <= 1e-10 * load, "{}: residual force {residual:e} N against P_w = {load} N", c.name);
         // The structure: a moving force needs one track solve and one to
-        // refine it to rounding, the contact only a few more.
-        let solves = if system.vehicle.is_some() { 10 } else { 2 };
-        assert!(stats.track_solves <= solves, "{}: {} track solves", c.name, stats.track_solves);
+        // refine it to rounding; the half car a few Newton steps, each a few
+        // conjugate-gradient iterations on the track plus the contact rows.
+        if system.vehicle.is_some() {
+            assert!(stats.iterations <= 6 && stats.newton_iterations <= 40, "{}: {stats:?}", c.name);
+        } else {
+            assert!(stats.track_solves <= 2, "{}: {stats:?}", c.name);
+        }
     }
 }
 

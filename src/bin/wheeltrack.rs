@@ -48,7 +48,8 @@ enum Command {
     },
     /// Run the benchmark reference cases R1–R4 in this process and print,
     /// per case, the real-time factor, right-hand-side evaluations per second
-    /// and peak memory (R5, the FMU under fmpy: scripts/bench_fmu.py).
+    /// and peak memory (R5, the FMU under fmpy: scripts/bench_fmu.py), then
+    /// the start-up time of the default and the largest tracks (S1–S4).
     Bench {
         /// Fraction of each case's full simulated duration to run.
         #[arg(long, default_value_t = 1.0)]
@@ -94,6 +95,8 @@ fn bench(scale: f64) -> wheeltrack::Result<()> {
     }
     let results = wheeltrack::bench::run_all(scale)?;
     print!("{}", wheeltrack::bench::report(&results));
+    let start_up = wheeltrack::bench::start_up()?;
+    print!("\nStart-up (Simulation::new: validation, build, static equilibrium; fastest of {}):\n\n{}", wheeltrack::bench::REPEATS, wheeltrack::bench::start_up_report(&start_up));
     Ok(())
 }
 
