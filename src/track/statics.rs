@@ -11,51 +11,109 @@
 //! - ballast: `B Z_b − G = f_b` with `B = k_g I + k_b K_N`, `K_N` the
 //!   tridiagonal shear matrix of eq. 8 (free ends).
 //!
-//! Eliminating everything but the pad forces leaves one `m × m` system
+//! The supports under the sleepers are springs in series: for a rail
+//! deflection `w` at the sleepers they carry `F = T (w − h₀)` with the
+//! support stiffness `T = (c I + B⁻¹)⁻¹ = B (c B + I)⁻¹`, `c = 1/k_t + 1/k_s`,
+//! applied with one tridiagonal solve, and `h₀ = B⁻¹(f_b + f_s) + f_s/k_s`
+//! the supports' own deflection under their loads. Eliminating them leaves
+//! the modes alone:
 //!
-//! `M F = Δ K_d⁻¹ f_q − B⁻¹(f_b + f_s) − f_s/k_s`,
-//! `M = (1/k_t + 1/k_s) I + B⁻¹ + Δ K_d⁻¹ Δᵀ`,
+//! `(K_d + Δᵀ T Δ) q = f_q + Δᵀ T h₀`,
 //!
-//! where `Δ K_d⁻¹ Δᵀ = S D S` (the modes folded onto the sleeper harmonics,
-//! `D_r = Σ_{k → r} 1/K_k`, `S` the DST-I matrix of [`ModalTrack`]). Were the
-//! shear ends fixed (`K_D = tridiag(−1, 2, −1)`, diagonal in `S`), `M` would
-//! be diagonal in `S`; the free ends differ from it by a matrix of rank 2.
-//! So conjugate gradients on `M`, preconditioned by that fixed-end `M`
-//! (inverted exactly with two sine products), converge in three iterations
-//! in exact arithmetic, whatever the size: a solve costs a few products with
-//! `S` (`O(m²)`, like one right-hand side) plus `O(n)`, and nothing of size
-//! `n²` or `m²` is ever stored. The other unknowns follow from `F`:
-//! `Z_b = B⁻¹(f_b + f_s + F)`, `Z_s = Z_b + (F + f_s)/k_s`,
-//! `q = K_d⁻¹(f_q − Δᵀ F)`.
+//! where `Δ q = S W(q)` folds the modes onto the sleeper harmonics
+//! ([`ModalTrack`]: `Δ_jk = σ_k S_{j r_k}`, `S` the DST-I matrix,
+//! `S² = h I`, `h = (m+1)/2`). Were the shear ends fixed (`K_D =
+//! tridiag(−1, 2, −1) = S Λ S / h`), `T` would be `S diag(τ_r) S / h` with
+//! `τ_r = 1/(c + 1/(k_g + k_b Λ_r))` and `Δᵀ T Δ = h Wᵀ diag(τ) W`: one
+//! rank-one block per harmonic, over the modes that alias to it, inverted
+//! in `O(n)` by Sherman–Morrison. The free ends differ from that by a
+//! matrix of rank 2, so conjugate gradients preconditioned with it converge
+//! in three iterations in exact arithmetic, whatever the size. An iteration
+//! costs two products with `S` (`O(m²)`, like one right-hand side) and
+//! `O(n + m)`; nothing of size `n²` or `m²` is stored. The residual of the
+//! modal rows is formed without dividing by the (for long rails tiny)
+//! bending stiffness of the low modes, so the solve is accurate in the
+//! forces. Then `F = T (Δ q − h₀)`, `Z_b = B⁻¹(f_b + f_s + F)`,
+//! `Z_s = Z_b + (F + f_s)/k_s`.
 
 use super::modal::{ModalTrack, TrackState};
 
 /// Largest number of conjugate-gradient iterations of one solve (three
 /// suffice in exact arithmetic; the rest is rounding).
-const MAX_ITERATIONS: usize = 50;
+const MAX_ITERATIONS: usize = 30;
 
 /// Relative residual at which the conjugate gradients stop.
 const TOLERANCE: f64 = 1e-15;
+
+/// A symmetric tridiagonal matrix with constant off-diagonal and its
+/// `LDLᵀ` factors.
+#[derive(Debug, Clone)]
+struct Tridiagonal {
+    diagonal: Vec<f64>,
+    off: f64,
+    /// Pivots `d_j`.
+    pivots: Vec<f64>,
+    /// Multipliers `l_j` (row `j`, column `j − 1`; `l_0` unused).
+    multipliers: Vec<f64>,
+}
+
+impl Tridiagonal {
+    fn new(diagonal: Vec<f64>, off: f64) -> Self {
+        let m = diagonal.len();
+        let mut pivots = diagonal.clone();
+        let mut multipliers = vec![0.0; m];
+        for j in 1..m {
+            multipliers[j] = off / pivots[j - 1];
+            pivots[j] -= multipliers[j] * off;
+        }
+        Tridiagonal { diagonal, off, pivots, multipliers }
+    }
+
+    /// `x ← A⁻¹ x`.
+    fn solve(&self, x: &mut [f64]) {
+        let m = self.pivots.len();
+        let (d, l) = (&self.pivots, &self.multipliers);
+        for j in 1..m {
+            x[j] -= l[j] * x[j - 1];
+        }
+        x[m - 1] /= d[m - 1];
+        for j in (0..m - 1).rev() {
+            x[j] = x[j] / d[j] - l[j + 1] * x[j + 1];
+        }
+    }
+
+    /// `out = A x`.
+    fn product(&self, x: &[f64], out: &mut [f64]) {
+        let m = self.diagonal.len();
+        for j in 0..m {
+            let mut v = self.diagonal[j] * x[j];
+            if j > 0 {
+                v += self.off * x[j - 1];
+            }
+            if j + 1 < m {
+                v += self.off * x[j + 1];
+            }
+            out[j] = v;
+        }
+    }
+}
 
 /// The factors of the static track stiffness, built once per track.
 #[derive(Debug, Clone)]
 pub struct TrackStatics {
     modes: usize,
     sleepers: usize,
-    /// `1/K_k`, the bending compliance of each mode, m/N.
-    bending_compliance: Vec<f64>,
-    /// `D_r = Σ_{k → r} 1/K_k` over the modes aliasing to sleeper harmonic `r`.
-    folded_compliance: Vec<f64>,
-    /// `1/(h² E_r)`: the fixed-end `M⁻¹ = S diag(1/(h² E_r)) S`, `h = (m+1)/2`.
-    preconditioner: Vec<f64>,
-    /// `1/k_t + 1/k_s`: pad and ballast in series, m/N.
-    series_compliance: f64,
+    /// `K_k`, the bending stiffness of each mode, N/m.
+    bending: Vec<f64>,
+    /// Per harmonic `r`: `h τ_r / (1 + h τ_r D_r)` with `D_r = Σ_{k → r} 1/K_k`,
+    /// the Sherman–Morrison factor of the fixed-end preconditioner.
+    harmonic_factor: Vec<f64>,
     /// `1/k_s`, m/N.
     ballast_compliance: f64,
-    /// Pivots `d_j` of the `LDLᵀ` factors of `B`.
-    ballast_pivots: Vec<f64>,
-    /// Multipliers `l_j` (row `j`, column `j − 1`; `l_0` unused) of those factors.
-    ballast_multipliers: Vec<f64>,
+    /// `B = k_g I + k_b K_N`.
+    ground: Tridiagonal,
+    /// `c B + I`.
+    series: Tridiagonal,
 }
 
 /// Sleeper harmonic (0-based) and sign onto which mode `k` (0-based) folds:
@@ -76,84 +134,98 @@ impl TrackStatics {
     pub fn new(track: &ModalTrack) -> Self {
         let (n, m) = (track.modes, track.sleepers);
         let l = track.layers();
-        let bending_compliance: Vec<f64> = track.modal_stiffness.iter().map(|k| 1.0 / k).collect();
         let mut folded_compliance = vec![0.0; m];
-        for (k, c) in bending_compliance.iter().enumerate().take(n) {
+        for (k, stiffness) in track.modal_stiffness.iter().enumerate().take(n) {
             if let Some((r, _)) = alias(k, m) {
-                folded_compliance[r] += c;
+                folded_compliance[r] += 1.0 / stiffness;
             }
         }
         let series_compliance = 1.0 / l.railpad_stiffness + 1.0 / l.ballast_stiffness;
         let h = (m as f64 + 1.0) / 2.0;
-        let preconditioner = (0..m)
+        let harmonic_factor = (0..m)
             .map(|r| {
                 let shear = 2.0 - 2.0 * ((r as f64 + 1.0) * std::f64::consts::PI / (m as f64 + 1.0)).cos();
-                let e = series_compliance / h
-                    + folded_compliance[r]
-                    + 1.0 / (h * (l.subgrade_stiffness + l.shear_stiffness * shear));
-                1.0 / (h * h * e)
+                let tau = 1.0 / (series_compliance + 1.0 / (l.subgrade_stiffness + l.shear_stiffness * shear));
+                h * tau / (1.0 + h * tau * folded_compliance[r])
             })
             .collect();
         // B = k_g I + k_b K_N: each neighbour pair adds k_b to both diagonals.
-        let mut pivots: Vec<f64> = (0..m)
+        let diagonal: Vec<f64> = (0..m)
             .map(|j| {
                 let neighbours = usize::from(j > 0) + usize::from(j + 1 < m);
                 l.subgrade_stiffness + l.shear_stiffness * neighbours as f64
             })
             .collect();
-        let mut multipliers = vec![0.0; m];
         let off = -l.shear_stiffness;
-        for j in 1..m {
-            multipliers[j] = off / pivots[j - 1];
-            pivots[j] -= multipliers[j] * off;
-        }
+        let series = Tridiagonal::new(diagonal.iter().map(|b| series_compliance * b + 1.0).collect(), series_compliance * off);
         TrackStatics {
             modes: n,
             sleepers: m,
-            bending_compliance,
-            folded_compliance,
-            preconditioner,
-            series_compliance,
+            bending: track.modal_stiffness.clone(),
+            harmonic_factor,
             ballast_compliance: 1.0 / l.ballast_stiffness,
-            ballast_pivots: pivots,
-            ballast_multipliers: multipliers,
+            ground: Tridiagonal::new(diagonal, off),
+            series,
         }
     }
 
-    /// `x ← B⁻¹ x`.
-    fn ballast_solve(&self, x: &mut [f64]) {
+    /// `w = Δ q = S W(q)`; `folded` is scratch of length `m`.
+    fn rail_at_sleepers(&self, track: &ModalTrack, q: &[f64], w: &mut [f64], folded: &mut [f64]) {
         let m = self.sleepers;
-        let (d, l) = (&self.ballast_pivots, &self.ballast_multipliers);
-        for j in 1..m {
-            x[j] -= l[j] * x[j - 1];
+        folded.fill(0.0);
+        for (k, &qk) in q.iter().enumerate() {
+            if let Some((r, sign)) = alias(k, m) {
+                folded[r] += sign * qk;
+            }
         }
-        x[m - 1] /= d[m - 1];
-        for j in (0..m - 1).rev() {
-            x[j] = x[j] / d[j] - l[j + 1] * x[j + 1];
+        track.sine_product(folded, w);
+    }
+
+    /// `out += Δᵀ F`; `harmonics` is scratch of length `m`.
+    fn add_pad_load(&self, track: &ModalTrack, pad: &[f64], out: &mut [f64], harmonics: &mut [f64]) {
+        track.sine_product(pad, harmonics);
+        for (k, o) in out.iter_mut().enumerate() {
+            if let Some((r, sign)) = alias(k, self.sleepers) {
+                *o += sign * harmonics[r];
+            }
         }
     }
 
-    /// `out = M x`; `tmp` is scratch of length `m`.
-    fn apply(&self, track: &ModalTrack, x: &[f64], out: &mut [f64], tmp: &mut [f64]) {
-        track.sine_product(x, tmp);
-        for (t, d) in tmp.iter_mut().zip(&self.folded_compliance) {
-            *t *= d;
-        }
-        track.sine_product(tmp, out);
-        tmp.copy_from_slice(x);
-        self.ballast_solve(tmp);
-        for ((o, &t), &xj) in out.iter_mut().zip(tmp.iter()).zip(x) {
-            *o += t + self.series_compliance * xj;
-        }
+    /// `x ← T x = B (c B + I)⁻¹ x`; `tmp` is scratch.
+    fn support_stiffness(&self, x: &mut [f64], tmp: &mut [f64]) {
+        self.series.solve(x);
+        self.ground.product(x, tmp);
+        x.copy_from_slice(tmp);
     }
 
-    /// `out = P⁻¹ x` with the fixed-end preconditioner; `tmp` is scratch.
-    fn precondition(&self, track: &ModalTrack, x: &[f64], out: &mut [f64], tmp: &mut [f64]) {
-        track.sine_product(x, tmp);
-        for (t, p) in tmp.iter_mut().zip(&self.preconditioner) {
-            *t *= p;
+    /// `out = (K_d + Δᵀ T Δ) q`; `scratch` holds three vectors of length `m`.
+    fn apply(&self, track: &ModalTrack, q: &[f64], out: &mut [f64], scratch: &mut [Vec<f64>; 3]) {
+        let [w, folded, tmp] = scratch;
+        self.rail_at_sleepers(track, q, w, folded);
+        self.support_stiffness(w, tmp);
+        for ((o, &qk), &kk) in out.iter_mut().zip(q).zip(&self.bending) {
+            *o = kk * qk;
         }
-        track.sine_product(tmp, out);
+        self.add_pad_load(track, w, out, folded);
+    }
+
+    /// `out = P⁻¹ v` for the fixed-end preconditioner `P = K_d + h Wᵀ diag(τ) W`
+    /// by Sherman–Morrison per harmonic; `folded` is scratch of length `m`.
+    fn precondition(&self, v: &[f64], out: &mut [f64], folded: &mut [f64]) {
+        let m = self.sleepers;
+        folded.fill(0.0);
+        for (k, (&vk, &kk)) in v.iter().zip(&self.bending).enumerate() {
+            if let Some((r, sign)) = alias(k, m) {
+                folded[r] += sign * vk / kk;
+            }
+        }
+        for (f, g) in folded.iter_mut().zip(&self.harmonic_factor) {
+            *f *= g;
+        }
+        for (k, ((o, &vk), &kk)) in out.iter_mut().zip(v).zip(&self.bending).enumerate() {
+            let coupling = alias(k, m).map_or(0.0, |(r, sign)| sign * folded[r]);
+            *o = (vk - coupling) / kk;
+        }
     }
 
     /// Solves `K u = f` for the track displacements `u = [q | Z_s | Z_b]`
@@ -163,72 +235,76 @@ impl TrackStatics {
     pub fn solve(&self, track: &ModalTrack, f: TrackState<'_>, out: &mut [f64]) -> usize {
         let (n, m) = (self.modes, self.sleepers);
         let (f_q, f_s, f_b) = (&f.modal[..n], &f.sleepers[..m], &f.ballast[..m]);
-        // Right-hand side: Δ K_d⁻¹ f_q − B⁻¹(f_b + f_s) − f_s/k_s.
-        let mut folded = vec![0.0; m];
-        for k in 0..n {
-            if let Some((r, sign)) = alias(k, m) {
-                folded[r] += sign * f_q[k] * self.bending_compliance[k];
-            }
+        let mut scratch = [vec![0.0; m], vec![0.0; m], vec![0.0; m]];
+        // The supports' own deflection h₀ = B⁻¹(f_b + f_s) + f_s/k_s.
+        let mut own: Vec<f64> = f_b.iter().zip(f_s).map(|(a, c)| a + c).collect();
+        self.ground.solve(&mut own);
+        for (o, s) in own.iter_mut().zip(f_s) {
+            *o += s * self.ballast_compliance;
         }
-        let mut b = vec![0.0; m];
-        track.sine_product(&folded, &mut b);
-        let mut ground: Vec<f64> = f_b.iter().zip(f_s).map(|(a, c)| a + c).collect();
-        self.ballast_solve(&mut ground);
-        for ((bj, g), s) in b.iter_mut().zip(&ground).zip(f_s) {
-            *bj -= g + s * self.ballast_compliance;
-        }
-        let (pad, iterations) = self.conjugate_gradients(track, &b);
-        // Back substitution.
+        // Right-hand side f_q + Δᵀ T h₀.
+        let mut b = f_q.to_vec();
+        let mut support = own.clone();
+        self.support_stiffness(&mut support, &mut scratch[0]);
+        self.add_pad_load(track, &support, &mut b, &mut scratch[1]);
         let (q, rest) = out.split_at_mut(n);
+        let iterations = self.conjugate_gradients(track, &b, q, &mut scratch);
+        // Back substitution: F = T (Δq − h₀), then the ballast and sleepers.
+        let [pad, folded, tmp] = &mut scratch;
+        self.rail_at_sleepers(track, q, pad, folded);
+        for (p, o) in pad.iter_mut().zip(&own) {
+            *p -= o;
+        }
+        self.support_stiffness(pad, tmp);
         let (z_s, z_b) = rest.split_at_mut(m);
-        for ((zb, (a, c)), p) in z_b.iter_mut().zip(f_b.iter().zip(f_s)).zip(&pad) {
+        for ((zb, (a, c)), p) in z_b.iter_mut().zip(f_b.iter().zip(f_s)).zip(pad.iter()) {
             *zb = a + c + p;
         }
-        self.ballast_solve(z_b);
-        for (((zs, zb), p), s) in z_s.iter_mut().zip(z_b.iter()).zip(&pad).zip(f_s) {
+        self.ground.solve(z_b);
+        for (((zs, zb), p), s) in z_s.iter_mut().zip(z_b.iter()).zip(pad.iter()).zip(f_s) {
             *zs = zb + (p + s) * self.ballast_compliance;
-        }
-        let mut harmonics = vec![0.0; m];
-        track.sine_product(&pad, &mut harmonics);
-        for (k, qk) in q.iter_mut().enumerate() {
-            let pads = alias(k, m).map_or(0.0, |(r, sign)| sign * harmonics[r]);
-            *qk = (f_q[k] - pads) * self.bending_compliance[k];
         }
         iterations
     }
 
-    /// Preconditioned conjugate gradients for `M F = b`: `F` and the iterations.
-    fn conjugate_gradients(&self, track: &ModalTrack, b: &[f64]) -> (Vec<f64>, usize) {
-        let m = self.sleepers;
-        let mut x = vec![0.0; m];
+    /// Preconditioned conjugate gradients for `(K_d + Δᵀ T Δ) q = b`:
+    /// writes `q`, returns the iterations.
+    fn conjugate_gradients(&self, track: &ModalTrack, b: &[f64], x: &mut [f64], scratch: &mut [Vec<f64>; 3]) -> usize {
+        let n = self.modes;
+        x.fill(0.0);
         let norm_b = norm(b);
         if norm_b == 0.0 {
-            return (x, 0);
+            return 0;
         }
         let mut r = b.to_vec();
-        let (mut z, mut p, mut mp, mut tmp) = (vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m]);
-        self.precondition(track, &r, &mut z, &mut tmp);
+        let (mut z, mut p, mut ap) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        self.precondition(&r, &mut z, &mut scratch[0]);
         p.copy_from_slice(&z);
         let mut rz = dot(&r, &z);
         let mut iterations = 0;
+        let mut best = norm_b;
         while iterations < MAX_ITERATIONS {
             iterations += 1;
-            self.apply(track, &p, &mut mp, &mut tmp);
-            let curvature = dot(&p, &mp);
+            self.apply(track, &p, &mut ap, scratch);
+            let curvature = dot(&p, &ap);
             if !(curvature > 0.0) {
                 break;
             }
             let alpha = rz / curvature;
-            for ((xi, ri), (pi, mpi)) in x.iter_mut().zip(r.iter_mut()).zip(p.iter().zip(&mp)) {
+            for ((xi, ri), (pi, api)) in x.iter_mut().zip(r.iter_mut()).zip(p.iter().zip(&ap)) {
                 *xi += alpha * pi;
-                *ri -= alpha * mpi;
+                *ri -= alpha * api;
             }
-            if norm(&r) <= TOLERANCE * norm_b {
+            let norm_r = norm(&r);
+            // Converged, or stalled at rounding after the three iterations
+            // exact arithmetic needs.
+            if norm_r <= TOLERANCE * norm_b || (iterations > 3 && norm_r > 0.5 * best) {
                 break;
             }
-            self.precondition(track, &r, &mut z, &mut tmp);
+            best = best.min(norm_r);
+            self.precondition(&r, &mut z, &mut scratch[0]);
             let rz_next = dot(&r, &z);
-            if rz_next == 0.0 {
+            if !(rz_next > 0.0) {
                 break;
             }
             let beta = rz_next / rz;
@@ -237,7 +313,7 @@ impl TrackStatics {
                 *pi = zi + beta * *pi;
             }
         }
-        (x, iterations)
+        iterations
     }
 }
 
@@ -247,4 +323,60 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 
 fn norm(a: &[f64]) -> f64 {
     dot(a, a).sqrt()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::TrackParams;
+    use crate::track::modal::{PadCoupling, TrackAccelerations};
+
+    /// `K u` from the dense reference right-hand side (no load, no velocity).
+    fn stiffness_product(track: &ModalTrack, u: &[f64]) -> Vec<f64> {
+        let (n, m) = (track.modes, track.sleepers);
+        let zero = vec![0.0; n + 2 * m];
+        let mut acc = vec![0.0; n + 2 * m];
+        let (a_q, rest) = acc.split_at_mut(n);
+        let (a_s, a_b) = rest.split_at_mut(m);
+        let state = |v: &'_ [f64]| -> (Vec<f64>, Vec<f64>, Vec<f64>) { (v[..n].to_vec(), v[n..n + m].to_vec(), v[n + m..].to_vec()) };
+        let (q, zs, zb) = state(u);
+        track.accelerations_with(
+            TrackState { modal: &q, sleepers: &zs, ballast: &zb },
+            TrackState { modal: &zero[..n], sleepers: &zero[n..n + m], ballast: &zero[n + m..] },
+            &zero[..n],
+            &mut track.workspace(),
+            TrackAccelerations { modal: a_q, sleepers: a_s, ballast: a_b },
+            true,
+        );
+        acc.iter().zip(track.masses()).map(|(a, mass)| -a * mass).collect()
+    }
+
+    /// The structured solve inverts the stiffness of the right-hand side to
+    /// rounding in the forces, for one sleeper and up to the 2000 validation
+    /// allows, modes fewer and more than the spans (aliased, with modes at
+    /// multiples of `m + 1`), with and without ballast shear, in a few
+    /// iterations whatever the size.
+    #[test]
+    fn the_structured_solve_inverts_the_track_stiffness() {
+        for (m, n) in [(1usize, 1usize), (1, 7), (2, 9), (3, 4), (14, 45), (14, 100), (40, 41), (59, 180), (500, 1503), (2000, 45)] {
+            for shear in [0.0, 7.8e7, 1e10] {
+                let p = TrackParams { sleepers: m, modes: n, shear_stiffness: shear, ..Default::default() };
+                let mut track = ModalTrack::new(&p);
+                track.pad_coupling = PadCoupling::Dense;
+                let statics = TrackStatics::new(&track);
+                let f: Vec<f64> = (0..n + 2 * m).map(|i| 1e4 * ((i * 37 + 11) as f64).sin()).collect();
+                let mut u = vec![0.0; n + 2 * m];
+                let iterations = statics.solve(
+                    &track,
+                    TrackState { modal: &f[..n], sleepers: &f[n..n + m], ballast: &f[n + m..] },
+                    &mut u,
+                );
+                let ku = stiffness_product(&track, &u);
+                let scale = f.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+                let error = ku.iter().zip(&f).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+                assert!(error <= 1e-12 * scale, "m = {m}, n = {n}, k_b = {shear}: |K u − f| = {error:e} of {scale:e}");
+                assert!(iterations <= 8, "m = {m}, n = {n}, k_b = {shear}: {iterations} iterations");
+            }
+        }
+    }
 }
