@@ -729,7 +729,7 @@ impl System {
             stats.newton_iterations += 1;
             self.static_jacobian_product(s, &p, &mut ap, st);
             let curvature = dot(&p, &ap);
-            if !(curvature > 0.0) {
+            if curvature.is_nan() || curvature <= 0.0 {
                 break;
             }
             let alpha = rz / curvature;

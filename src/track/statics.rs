@@ -287,7 +287,7 @@ impl TrackStatics {
             iterations += 1;
             self.apply(track, &p, &mut ap, scratch);
             let curvature = dot(&p, &ap);
-            if !(curvature > 0.0) {
+            if curvature.is_nan() || curvature <= 0.0 {
                 break;
             }
             let alpha = rz / curvature;
@@ -304,7 +304,7 @@ impl TrackStatics {
             best = best.min(norm_r);
             self.precondition(&r, &mut z, &mut scratch[0]);
             let rz_next = dot(&r, &z);
-            if !(rz_next > 0.0) {
+            if rz_next.is_nan() || rz_next <= 0.0 {
                 break;
             }
             let beta = rz_next / rz;
