@@ -471,7 +471,7 @@ impl System {
     /// `P_w` and the suspension positions given the wheels; the track is
     /// linear. So the wheels are eliminated: for given track displacements
     /// `u`, each wheel sits where its contact carries `P_w` on that rail (a
-    /// monotone scalar equation, [`Self::settle_wheel`]). What remains is
+    /// monotone scalar equation solved by Newton's method from above). What remains is
     /// Newton's method on `u` alone for the track's residual forces
     /// `r(u) = Φ F(u) − K u`, whose Jacobian is `K + Φ K_c Φᵀ`: the track
     /// stiffness plus the contact rows (`K_c = diag(k_i) − k kᵀ/Σk` per
