@@ -159,9 +159,9 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 pub struct StaticStats {
     /// Newton iterations.
     pub iterations: usize,
-    /// Conjugate-gradient iterations over all Newton steps (products with
-    /// the Jacobian `K + Φ K_c Φᵀ`).
-    pub newton_iterations: usize,
+    /// Products with the Jacobian `K + Φ K_c Φᵀ`: the conjugate-gradient
+    /// iterations of all Newton steps.
+    pub jacobian_products: usize,
     /// Evaluations of the whole right-hand side (one per iteration, more in a line search, and a first one).
     pub rhs_evaluations: usize,
     /// Solves of the linear track stiffness `K` (the preconditioner).
@@ -726,7 +726,7 @@ impl System {
         let mut p = z.clone();
         let mut rz = dot(&r, &z);
         for _ in 0..MAX_NEWTON_ITERATIONS {
-            stats.newton_iterations += 1;
+            stats.jacobian_products += 1;
             self.static_jacobian_product(s, &p, &mut ap, st);
             let curvature = dot(&p, &ap);
             if curvature.is_nan() || curvature <= 0.0 {

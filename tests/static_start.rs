@@ -154,7 +154,7 @@ fn the_structured_solve_equals_the_dense_newton_and_is_an_equilibrium_of_the_rhs
         // refine it to rounding; the half car a few Newton steps, each a few
         // conjugate-gradient iterations on the track plus the contact rows.
         if system.vehicle.is_some() {
-            assert!(stats.iterations <= 6 && stats.newton_iterations <= 40, "{}: {stats:?}", c.name);
+            assert!(stats.iterations <= 6 && stats.jacobian_products <= 40, "{}: {stats:?}", c.name);
         } else {
             assert!(stats.track_solves <= 2, "{}: {stats:?}", c.name);
         }
