@@ -69,6 +69,11 @@ fn cases() -> Vec<Case> {
         case("half car, Winkler, 0.3 mm flat over the patch's front half", flat_at_contact(half_car.clone(), 0.3e-3, 0.05, 0.03 / half_car.vehicle.wheel_radius)),
         case("half car, Hertz, 0.1 mm flat at the contact", hertz(flat_at_contact(half_car.clone(), 0.1e-4, 0.03, 0.0))),
     ];
+    let mut flats = wheeltrack::scenario::Scenario::default_scenario().params;
+    list.push(case("default scenario (three 3 mm flats, none at the contact)", flats.clone()));
+    // The scenario's second flat (210°) turned under the front wheel's contact.
+    flats.vehicle.initial_angle[0] = flats.wheels[0].flats[1].position;
+    list.push(case("default scenario, a 3 mm flat at the front wheel's contact", flats));
     let mut inputs = case("half car, Winkler, irregularity and external force", half_car.clone());
     inputs.rail_irregularity = [2e-4, -1e-4];
     inputs.external_force = Some(3e4);
