@@ -35,7 +35,7 @@ fn main() {
     }
     if let Some(m) = args.get(1).and_then(|a| a.parse::<usize>().ok()) {
         sc.params.track.sleepers = m;
-        sc.params.track.modes = 3 * (m + 1);
+        sc.params.track.modes = None; // three per span
     }
     match args.get(2).map(String::as_str) {
         Some("rk4") => sc.params.solver.method = IntegrationMethod::Rk4,

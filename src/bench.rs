@@ -142,7 +142,7 @@ fn r4(scale: f64) -> Result<Vec<CaseResult>> {
         .map(|&m| {
             let mut p = sc.params.clone();
             p.track.sleepers = m;
-            p.track.modes = 3 * (m + 1);
+            p.track.modes = None; // three per span
             run_modal(&format!("R4 m={m}"), format!("R1 on {m} sleepers, n = {} modes", 3 * (m + 1)), p, sc.duration * scale, sc.output_step)
         })
         .collect()

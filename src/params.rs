@@ -29,8 +29,12 @@ pub struct TrackParams {
     pub sleeper_spacing: f64,
     /// Number of sleepers `m`; the rail has `m + 1` spans. Default 14 (Table 1).
     pub sleepers: usize,
-    /// Number of assumed sine modes `n`. Default 45 = 3·(m+1) (paper §2).
-    pub modes: usize,
+    /// Number of assumed sine modes `n`. Default `None` = three per span,
+    /// `3·(m+1)` (45 on the default 14 sleepers; paper §2): the modes follow
+    /// the sleepers unless given ([`Self::mode_count`]). At least
+    /// [`MIN_MODES_PER_SPAN`] per span, `2·(m+1)`, unless
+    /// [`Self::allow_under_resolved_modes`].
+    pub modes: Option<usize>,
     /// Rail pad stiffness `k_t`, N/m. Default 1.2e8 (Table 1).
     pub railpad_stiffness: f64,
     /// Rail pad damping `c_t`, N·s/m. Default 1.24e5 (Table 1).
@@ -53,7 +57,29 @@ pub struct TrackParams {
     pub shear_damping: f64,
     /// Modal damping ratio `ζ_r` of the rail, –. Default 0 (extension, not in the paper).
     pub rail_damping_ratio: f64,
+    /// Rust API only (not in scenario files or the FMU): accept fewer than
+    /// [`MIN_MODES_PER_SPAN`] modes per span, for convergence studies that
+    /// show the under-resolution (V3 runs `n = 15` on 14 sleepers). Default false.
+    #[serde(skip)]
+    pub allow_under_resolved_modes: bool,
 }
+
+/// Assumed modes per span when `track.modes` is not given (paper §2).
+pub const DEFAULT_MODES_PER_SPAN: usize = 3;
+
+/// Fewest assumed modes per span `track.modes` may give. With fewer the rail
+/// is under-resolved: the static deflection under a load at mid-span
+/// (V1-style, against the FE rail with 16 elements per span) is 1.8 % low
+/// with one mode per span, 0.32 % with two and 0.04 % with three, on 14 and
+/// on 100 sleepers alike; 45 modes on 100 sleepers (0.45 per span) are 11.7 % low.
+pub const MIN_MODES_PER_SPAN: usize = 2;
+
+/// Most sleepers `track.sleepers` may give.
+pub const MAX_SLEEPERS: usize = 2000;
+
+/// Most assumed modes `track.modes` may give: the default three per span on
+/// the longest track.
+pub const MAX_MODES: usize = DEFAULT_MODES_PER_SPAN * (MAX_SLEEPERS + 1);
 
 impl Default for TrackParams {
     fn default() -> Self {
@@ -65,7 +91,7 @@ impl Default for TrackParams {
             poisson_ratio: 0.3,
             sleeper_spacing: 0.6,
             sleepers: 14,
-            modes: 45,
+            modes: None,
             railpad_stiffness: 1.2e8,
             railpad_damping: 1.24e5,
             sleeper_mass: 237.0,
@@ -77,6 +103,7 @@ impl Default for TrackParams {
             shear_stiffness: 7.84e7,
             shear_damping: 8.0e4,
             rail_damping_ratio: 0.0,
+            allow_under_resolved_modes: false,
         }
     }
 }
@@ -85,6 +112,12 @@ impl TrackParams {
     /// Rail length `L = (m+1)·l`, m.
     pub fn rail_length(&self) -> f64 {
         (self.sleepers as f64 + 1.0) * self.sleeper_spacing
+    }
+
+    /// Number of assumed sine modes `n`: `track.modes` if given, else
+    /// [`DEFAULT_MODES_PER_SPAN`] per span, `3·(m+1)`.
+    pub fn mode_count(&self) -> usize {
+        self.modes.unwrap_or_else(|| DEFAULT_MODES_PER_SPAN.saturating_mul(self.sleepers.saturating_add(1)))
     }
 
     /// Rail mass per unit length `m_r = ρ·S`, kg/m.
@@ -110,8 +143,8 @@ impl TrackParams {
         positive("track.density", self.density)?;
         in_range("track.poisson_ratio", self.poisson_ratio, -1.0, 0.5, "in (-1, 0.5)", false)?;
         positive("track.sleeper_spacing", self.sleeper_spacing)?;
-        count("track.sleepers", self.sleepers, 1, 2000)?;
-        count("track.modes", self.modes, 1, 5000)?;
+        count("track.sleepers", self.sleepers, 1, MAX_SLEEPERS)?;
+        self.validate_modes()?;
         positive("track.railpad_stiffness", self.railpad_stiffness)?;
         non_negative("track.railpad_damping", self.railpad_damping)?;
         positive("track.sleeper_mass", self.sleeper_mass)?;
@@ -123,6 +156,28 @@ impl TrackParams {
         non_negative("track.shear_stiffness", self.shear_stiffness)?;
         non_negative("track.shear_damping", self.shear_damping)?;
         in_range("track.rail_damping_ratio", self.rail_damping_ratio, 0.0, 1.0, "in [0, 1)", true)?;
+        Ok(())
+    }
+
+    /// A given `track.modes` within `1..=MAX_MODES` and at least
+    /// [`MIN_MODES_PER_SPAN`] per span (the default, three per span, always is).
+    fn validate_modes(&self) -> Result<()> {
+        let Some(given) = self.modes else { return Ok(()) };
+        let m = self.sleepers;
+        let least = MIN_MODES_PER_SPAN * (m + 1);
+        count("track.modes", given, 1, MAX_MODES)?;
+        if given < least && !self.allow_under_resolved_modes {
+            return Err(Error::invalid(
+                "track.modes",
+                given,
+                &format!(
+                    "at least {MIN_MODES_PER_SPAN} per span, {MIN_MODES_PER_SPAN}·(track.sleepers + 1) = {least} for track.sleepers = {m}: \
+                     fewer under-resolve the rail (its static deflection under a load at mid-span is 1.8 % low with 1 mode per span, \
+                     0.3 % with 2 and 0.04 % with 3); leave track.modes out for the default {DEFAULT_MODES_PER_SPAN} per span ({})",
+                    DEFAULT_MODES_PER_SPAN * (m + 1)
+                ),
+            ));
+        }
         Ok(())
     }
 }
@@ -603,7 +658,7 @@ impl Params {
                 ));
             }
             let t = &self.track;
-            crate::track::exact::ExactLinear::check(t.modes, t.sleepers, t.rail_length(), self.solver.step)?;
+            crate::track::exact::ExactLinear::check(t.mode_count(), t.sleepers, t.rail_length(), self.solver.step)?;
         }
         let method = self.integration_method();
         let h_max = self.largest_stable_step();
@@ -615,11 +670,11 @@ impl Params {
                 &match method {
                     IntegrationMethod::Rk4 => format!(
                         "<= {h_max:.3e} s for track.modes = {} with solver.method = {name}: RK4 needs h·ω <= {RK4_STABILITY_MARGIN} for the highest rail mode and the coupling (exponential_rk4 is not bound by the rail modes)",
-                        self.track.modes
+                        self.track.mode_count()
                     ),
                     _ => format!(
                         "<= {h_max:.3e} s for track.modes = {} with solver.method = {name} (runs exponential_rk4 here): h·λ <= {RK4_STABILITY_MARGIN} for the sleepers, ballast and the wheel on its contact spring",
-                        self.track.modes
+                        self.track.mode_count()
                     ),
                 },
             ));
@@ -693,7 +748,7 @@ impl Params {
         match self.solver.method {
             IntegrationMethod::Auto => {
                 let t = &self.track;
-                let applies = crate::track::exact::ExactLinear::check(t.modes, t.sleepers, t.rail_length(), self.solver.step).is_ok();
+                let applies = crate::track::exact::ExactLinear::check(t.mode_count(), t.sleepers, t.rail_length(), self.solver.step).is_ok();
                 if self.vehicle.model == VehicleModel::MovingForce && applies {
                     IntegrationMethod::ExactLinear
                 } else {
@@ -745,7 +800,7 @@ impl Params {
     /// Highest unsupported rail mode `ω_n = (nπ/L)²·sqrt(EI/ρS)`, rad/s.
     pub fn highest_rail_frequency(&self) -> f64 {
         let t = &self.track;
-        let beta = t.modes as f64 * std::f64::consts::PI / t.rail_length();
+        let beta = t.mode_count() as f64 * std::f64::consts::PI / t.rail_length();
         beta * beta * (t.bending_stiffness() / t.rail_mass_per_length()).sqrt()
     }
 
@@ -762,14 +817,14 @@ impl Params {
     pub fn coupling_rate(&self) -> f64 {
         let t = &self.track;
         let spans = t.sleepers as f64 + 1.0;
-        let aliasing = (t.modes as f64 / spans).ceil() * spans / 2.0;
+        let aliasing = (t.mode_count() as f64 / spans).ceil() * spans / 2.0;
         let modal_mass = t.rail_mass_per_length() * t.rail_length() / 2.0;
         let pad_inverse_mass = aliasing / modal_mass + 1.0 / t.sleeper_mass;
         let pad = (t.railpad_damping * pad_inverse_mass).max((t.railpad_stiffness * pad_inverse_mass).sqrt());
         let contact = match self.vehicle.model {
             VehicleModel::MovingForce => 0.0,
             VehicleModel::HalfCar => {
-                let inverse_mass = t.modes as f64 / (t.rail_mass_per_length() * t.rail_length()) + 1.0 / self.vehicle.wheel_mass;
+                let inverse_mass = t.mode_count() as f64 / (t.rail_mass_per_length() * t.rail_length()) + 1.0 / self.vehicle.wheel_mass;
                 (self.contact_stiffness() * inverse_mass).sqrt()
             }
         };

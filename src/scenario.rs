@@ -300,8 +300,9 @@ pub fn default_parameters_toml() -> String {
     };
     let body = toml::to_string(&template).unwrap_or_else(|e| format!("# cannot serialize the defaults: {e}\n"));
     format!(
-        "# speed in m/s (or speed_kmh); vehicle.initial_position, contact.hertz_constant and\n\
-         # contact.bedding_modulus default to values derived from the others (model.md §3, §5).\n\
+        "# speed in m/s (or speed_kmh); track.modes (3 per span, 3·(track.sleepers + 1)),\n\
+         # vehicle.initial_position, contact.hertz_constant and contact.bedding_modulus\n\
+         # default to values derived from the others (model.md §2, §3, §5).\n\
          # Wheel defects: [[wheel1.flats]], [[wheel1.harmonics]] (and wheel2), see scenarios/.\n{body}"
     )
 }

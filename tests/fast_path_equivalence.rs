@@ -68,7 +68,7 @@ fn folded_pad_coupling_matches_the_dense_delta() {
     for (sleepers, modes) in [(14, 45), (14, 60), (14, 7), (29, 90), (5, 37), (119, 360), (1, 3)] {
         let mut p = Params::default();
         p.track.sleepers = sleepers;
-        p.track.modes = modes;
+        p.track.modes = Some(modes);
         let mut system = System::new(&p);
         let lay = system.layout();
         // A deterministic, irregular state: every mode, sleeper and ballast

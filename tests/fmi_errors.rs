@@ -202,7 +202,7 @@ fn integer_parameters_and_codes_are_checked() {
         ("wheel[1].flat[2].shape", 3, true, "invalid parameter wheel[1].flat[2].shape = 3"),
         ("track.sleepers", -3, true, "invalid parameter track.sleepers = -3: allowed a non-negative integer"),
         ("track.sleepers", 0, false, "invalid parameter track.sleepers = 0: allowed an integer in 1..=2000"),
-        ("track.modes", 0, false, "invalid parameter track.modes = 0"),
+        ("track.modes", 29, false, "invalid parameter track.modes = 29: allowed at least 2 per span, 2·(track.sleepers + 1) = 30"),
         ("contact.springs", 2, false, "invalid parameter contact.springs = 2: allowed an integer in 3..=10000"),
     ] {
         let fmu = Fmu::new("codes");

@@ -168,8 +168,8 @@ fn exact_linear_is_refused_where_it_does_not_apply() {
     let message = Simulation::new(half_car).unwrap_err().to_string();
     assert!(message.contains("solver.method") && message.contains("half_car"), "{message}");
     let mut dense = moving_force();
-    dense.track.modes = (MAX_BLOCK_MODES + 1) * (dense.track.sleepers + 1);
-    assert_eq!(ExactLinear::block_modes(dense.track.modes, dense.track.sleepers), MAX_BLOCK_MODES + 1);
+    dense.track.modes = Some((MAX_BLOCK_MODES + 1) * (dense.track.sleepers + 1));
+    assert_eq!(ExactLinear::block_modes(dense.track.mode_count(), dense.track.sleepers), MAX_BLOCK_MODES + 1);
     assert_eq!(dense.integration_method(), IntegrationMethod::ExponentialRk4);
     dense.solver.method = IntegrationMethod::ExactLinear;
     let message = Simulation::new(dense).unwrap_err().to_string();
@@ -186,7 +186,8 @@ fn uneven_and_tiny_tracks_match_rk4() {
     for (sleepers, modes) in [(1, 6), (14, 5), (14, 50), (6, 30)] {
         let mut p = moving_force();
         p.track.sleepers = sleepers;
-        p.track.modes = modes;
+        p.track.modes = Some(modes);
+        p.track.allow_under_resolved_modes = true; // (14, 5): a harmonic without modes
         p.vehicle.initial_position = Some(0.25 * p.track.rail_length());
         p.observation_point = 0.5 * p.track.rail_length();
         let rk4_step = 0.1 * rk4_bound(&p);
@@ -211,7 +212,7 @@ fn rk4_bound(p: &Params) -> f64 {
 #[test]
 fn a_step_beyond_the_load_series_is_refused() {
     let mut p = with_method(moving_force(), IntegrationMethod::ExactLinear, 1e-3);
-    p.track.modes = 150;
+    p.track.modes = Some(150);
     let message = match Simulation::new(p.clone()).unwrap_err() {
         wheeltrack::Error::InvalidParameter { name, allowed, .. } => {
             assert_eq!(name, "solver.step");

@@ -179,7 +179,7 @@ fn largest_stable_step_is_the_real_limit_for_the_moving_force() {
     for modes in [45, 90] {
         let mut p = Params { speed: wheeltrack::params::Speed(30.0 / 3.6), ..Params::moving_force() };
         p.vehicle.initial_position = Some(1.0);
-        p.track.modes = modes;
+        p.track.modes = Some(modes);
         p.solver.method = IntegrationMethod::ExponentialRk4; // auto runs exact_linear here: no bound
         let bound = p.largest_stable_step();
         let run = |h: f64| {

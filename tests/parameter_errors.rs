@@ -56,8 +56,8 @@ fn defaults_are_valid() {
 #[test]
 fn track_parameters() {
     assert_invalid(half_car(|p| p.track.sleepers = 0), "track.sleepers", "0", "an integer in 1..=2000");
-    assert_invalid(half_car(|p| p.track.modes = 0), "track.modes", "0", "an integer in 1..=5000");
-    assert_invalid(half_car(|p| p.track.modes = 100_000), "track.modes", "100000", "1..=5000");
+    assert_invalid(half_car(|p| p.track.modes = Some(0)), "track.modes", "0", "an integer in 1..=6003");
+    assert_invalid(half_car(|p| p.track.modes = Some(100_000)), "track.modes", "100000", "1..=6003");
     assert_invalid(half_car(|p| p.track.railpad_damping = -1.0), "track.railpad_damping", "-1", ">= 0");
     assert_invalid(half_car(|p| p.track.ballast_damping = -5.88e4), "track.ballast_damping", "-58800", ">= 0");
     assert_invalid(half_car(|p| p.track.subgrade_damping = -1.0), "track.subgrade_damping", "-1", ">= 0");
@@ -257,4 +257,54 @@ fn simulation_inputs() {
     sim.step_to(1e-4).unwrap();
     assert!(sim.outputs().wheels[0].contact_force > 0.0);
     assert_eq!(Params::default().vehicle.model, VehicleModel::HalfCar);
+}
+
+/// Issue 9, item 3: `track.modes` follows `track.sleepers` unless given (three
+/// per span), so a long track is not under-resolved without a word. Before,
+/// 100 sleepers kept 45 modes and the static rail deflection under the load
+/// at mid-span was 11.7 % below the FE rail's; with the default now 303 modes
+/// it is within 0.1 %. An explicit count is kept; fewer than two per span are
+/// refused, the reason stated.
+#[test]
+fn modes_follow_the_sleepers_unless_given() {
+    let mut p = Params::moving_force();
+    p.track.sleepers = 100;
+    p.speed.0 = 0.0;
+    assert_eq!(p.track.mode_count(), 303, "three per span by default");
+    let x = 50.0 * p.track.sleeper_spacing + 0.3; // mid-span at mid-track
+    p.vehicle.initial_position = Some(x);
+    let fe = static_deflection_under_load(&p, x, p.vehicle.moving_force, 16).unwrap();
+    let modal = Simulation::new(p.clone()).unwrap().outputs().wheels[0].rail_displacement;
+    let error = (modal - fe).abs() / fe;
+    eprintln!("100 sleepers, default modes: w = {:.5} mm, FE {:.5} mm, {:.3} % apart", modal * 1e3, fe * 1e3, 100.0 * error);
+    assert!(error < 1e-3, "default modes on 100 sleepers: {:.3} % off the FE rail", 100.0 * error);
+
+    // An explicit count is kept, also when the sleepers change.
+    let mut given = p.clone();
+    given.track.modes = Some(250);
+    assert_eq!(given.track.mode_count(), 250);
+    let sim = Simulation::new(given).unwrap();
+    assert_eq!(sim.system().layout().modes, 250);
+
+    // Fewer than two per span: refused with the reason.
+    for (modes, shown) in [(45, "45"), (201, "201")] {
+        let mut coarse = p.clone();
+        coarse.track.modes = Some(modes);
+        let e = Simulation::new(coarse).unwrap_err();
+        assert_invalid(Err::<(), _>(e.clone()), "track.modes", shown, "at least 2 per span, 2·(track.sleepers + 1) = 202");
+        let message = e.to_string();
+        assert!(message.contains("under-resolve") && message.contains("1.8 % low"), "{message}");
+    }
+    let mut two = p.clone();
+    two.track.modes = Some(202);
+    Simulation::new(two).unwrap();
+    // The Rust API may opt in, for convergence studies (V3 runs n = 15 on 14 sleepers).
+    let mut study = p.clone();
+    study.track.modes = Some(101);
+    study.track.allow_under_resolved_modes = true;
+    Simulation::new(study).unwrap();
+    // The longest track keeps its default: 3·2001 modes are allowed.
+    let mut longest = Params::moving_force();
+    longest.track.sleepers = 2000;
+    longest.track.validate().unwrap();
 }

@@ -21,7 +21,9 @@ const SPEED_30_KMH: f64 = 30.0 / 3.6;
 fn moving_force(modes: usize, v: f64) -> Params {
     let mut p = Params::moving_force();
     assert_eq!(p.vehicle.model, VehicleModel::MovingForce);
-    p.track.modes = modes;
+    p.track.modes = Some(modes);
+    // V3 runs n = 15 (one mode per span) to show what two or more per span buy.
+    p.track.allow_under_resolved_modes = true;
     p.speed = Speed(v);
     p
 }
@@ -31,7 +33,7 @@ fn moving_force(modes: usize, v: f64) -> Params {
 /// imaginary axis is 2.83), at most 1e-5 s, and dividing [`SAMPLE`] evenly.
 fn rk4_step_for(p: &Params) -> f64 {
     let t = &p.track;
-    let w_max = (t.modes as f64 * PI / t.rail_length()).powi(2) * (t.bending_stiffness() / t.rail_mass_per_length()).sqrt();
+    let w_max = (t.mode_count() as f64 * PI / t.rail_length()).powi(2) * (t.bending_stiffness() / t.rail_mass_per_length()).sqrt();
     let per_sample = (SAMPLE * w_max / 1.5).ceil().max(SAMPLE / 1e-5);
     SAMPLE / per_sample
 }

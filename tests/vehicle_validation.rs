@@ -250,7 +250,7 @@ fn too_short_bedding_is_an_error_naming_the_parameter() {
 #[test]
 fn too_large_step_for_the_mode_count_is_rejected_before_running() {
     let mut p = Params::default();
-    p.track.modes = 90;
+    p.track.modes = Some(90);
     p.solver.method = wheeltrack::params::IntegrationMethod::Rk4; // bound by the highest rail mode
     let err = Simulation::new(p).unwrap_err();
     match err {

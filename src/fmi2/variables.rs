@@ -14,7 +14,8 @@
 //! accessors, so they cannot drift from it.
 //!
 //! Encodings of values that `Params` keeps as `Option` (documented in each
-//! description): `0` means "the default" for `vehicle.initial_position`,
+//! description): `0` means "the default" for `track.modes` (3 per span),
+//! `vehicle.initial_position`,
 //! `contact.hertz_constant`, `contact.bedding_modulus` and
 //! `wheel[i].flat[k].length` (length from the depth by the paper's eqs. 17–19).
 //! A harmonic slot with amplitude 0 and a flat slot of type 0 are unused.
@@ -614,7 +615,16 @@ fn parameters() -> Vec<Proto> {
         real_field!("track.poisson_ratio", "1", "Poisson's ratio of the rail nu, in (-1, 0.5) (unused by the Euler-Bernoulli rail)", track.poisson_ratio),
         real_field!("track.sleeper_spacing", "m", "sleeper spacing l (> 0); the rail has track.sleepers + 1 spans", track.sleeper_spacing),
         count_field!("track.sleepers", "number of sleepers m, in 1..=2000", track.sleepers),
-        count_field!("track.modes", "number of assumed sine modes of the rail n, in 1..=5000", track.modes),
+        integer(
+            "track.modes",
+            "number of assumed sine modes of the rail n: 0 (the default) for 3 per span, 3*(track.sleepers + 1); else at least 2 per span, 2*(track.sleepers + 1), and at most 6003",
+            None,
+            |c| c.params.track.modes.map_or(0, |n| i32::try_from(n).unwrap_or(i32::MAX)),
+            |c, v| {
+                c.params.track.modes = Some(count_setter(v)?).filter(|&n| n != 0);
+                Ok(())
+            },
+        ),
         real_field!("track.railpad_stiffness", "N/m", "rail pad stiffness k_t (> 0)", track.railpad_stiffness),
         real_field!("track.railpad_damping", "N.s/m", "rail pad damping c_t (>= 0)", track.railpad_damping),
         real_field!("track.sleeper_mass", "kg", "half sleeper mass m_s (> 0)", track.sleeper_mass),

@@ -103,7 +103,7 @@ pub enum PadCoupling {
 impl ModalTrack {
     /// Builds the modal rail from validated track parameters.
     pub fn new(p: &TrackParams) -> Self {
-        let n = p.modes;
+        let n = p.mode_count();
         let m = p.sleepers;
         let length = p.rail_length();
         let modal_mass = p.rail_mass_per_length() * length / 2.0;
@@ -778,7 +778,7 @@ mod tests {
     #[test]
     fn sine_product_by_symmetry_equals_the_dense_product() {
         for m in [1usize, 2, 3, 7, 8, 9, 14, 15, 16, 17, 29, 59, 119] {
-            let p = TrackParams { sleepers: m, modes: 3 * (m + 1), ..Default::default() };
+            let p = TrackParams { sleepers: m, ..Default::default() };
             let t = ModalTrack::new(&p);
             let dense: Vec<f64> = (1..=m)
                 .flat_map(|r| (1..=m).map(move |j| ((r * j) as f64 * std::f64::consts::PI / (m as f64 + 1.0)).sin()))
