@@ -648,6 +648,7 @@ impl Params {
         for (i, w) in self.wheels.iter().enumerate() {
             w.validate(i + 1, radius)?;
         }
+        self.check_moving_force_has_no_defects()?;
         self.solver.validate()?;
         if self.solver.method == IntegrationMethod::ExactLinear {
             if self.vehicle.model != VehicleModel::MovingForce {
@@ -708,6 +709,26 @@ impl Params {
                     "such that every wheel and bedding point lies inside the rail (0, {length} m); the vehicle spans {lo:.4} to {hi:.4} m"
                 ),
             ));
+        }
+        Ok(())
+    }
+
+    /// The moving force has no wheel: a flat or harmonic given with it would
+    /// be ignored, so it is refused, named as the FMU names it
+    /// (`wheel[i].flat[k].type`, `wheel[i].harmonic[j].amplitude`).
+    fn check_moving_force_has_no_defects(&self) -> Result<()> {
+        if self.vehicle.model != VehicleModel::MovingForce {
+            return Ok(());
+        }
+        for (i, w) in self.wheels.iter().enumerate() {
+            let (wheel, allowed) = (i + 1, MOVING_FORCE_HAS_NO_WHEEL);
+            if let Some(f) = w.flats.first() {
+                let kind = flat_type_name(&f.kind);
+                return Err(Error::invalid(&format!("wheel[{wheel}].flat[1].type"), kind, allowed));
+            }
+            if let Some(h) = w.harmonics.first() {
+                return Err(Error::invalid(&format!("wheel[{wheel}].harmonic[1].amplitude"), h.amplitude, allowed));
+            }
         }
         Ok(())
     }
@@ -847,6 +868,19 @@ impl Params {
             (VehicleModel::HalfCar, ContactModel::Winkler) => self.contact.bedding_half_length,
             _ => 0.0,
         }
+    }
+}
+
+/// Why wheel defects are refused with the moving force.
+pub const MOVING_FORCE_HAS_NO_WHEEL: &str = "no flats or harmonics (FMI: flat type 0, harmonic amplitude 0) with \
+    vehicle.model = moving_force: the moving force has no wheel, so they would be ignored; remove them or use vehicle.model = half_car";
+
+/// The scenario-file name of a flat type, e.g. `completely_rounded`.
+fn flat_type_name(kind: &FlatType) -> &'static str {
+    match kind {
+        FlatType::New => "new",
+        FlatType::PartiallyRounded => "partially_rounded",
+        FlatType::CompletelyRounded => "completely_rounded",
     }
 }
 

@@ -221,6 +221,7 @@ impl Scenario {
                 }
                 slugs.push(s.clone());
             }
+            moving_force_has_no_defects(&run.params).map_err(in_variant)?;
             run.params.validate().map_err(in_variant)?;
             self.check_run(&run.params, run.duration).map_err(in_variant)?;
         }
@@ -267,6 +268,24 @@ impl Scenario {
         }
         Ok(())
     }
+}
+
+/// The moving force has no wheel: `wheel1.flats`, `wheel1.harmonics` (and
+/// wheel2's) given with it would be ignored, so they are refused, named as
+/// the file names them ([`Params::validate`] names the FMU's variables).
+fn moving_force_has_no_defects(params: &Params) -> Result<()> {
+    if params.vehicle.model != VehicleModel::MovingForce {
+        return Ok(());
+    }
+    for (i, w) in params.wheels.iter().enumerate() {
+        for (list, count, one) in [("flats", w.flats.len(), "flat"), ("harmonics", w.harmonics.len(), "harmonic")] {
+            if count > 0 {
+                let value = if count == 1 { format!("1 {one}") } else { format!("{count} {list}") };
+                return Err(Error::invalid(&format!("wheel{}.{list}", i + 1), value, crate::params::MOVING_FORCE_HAS_NO_WHEEL));
+            }
+        }
+    }
+    Ok(())
 }
 
 /// The default parameters as a scenario file (with `duration = 0.1`), for
@@ -330,6 +349,18 @@ pub fn slug(label: &str) -> String {
 /// [`Params::validate`] names it, optionally followed by ` (variant "label")`),
 /// when it is written as `key = value` under a `[table]` header.
 fn locate(text: &str, name: &str) -> Option<usize> {
+    locate_key(text, name).or_else(|| {
+        // `wheel1.flats` / `wheel1.harmonics` written as `[[wheel1.flats]]`.
+        let list = name.strip_prefix("wheel").and_then(|r| r.split_once('.')).filter(|(w, l)| {
+            w.parse::<usize>().is_ok() && matches!(*l, "flats" | "harmonics")
+        })?;
+        let header = format!("[[wheel{}.{}]]", list.0, list.1);
+        text.lines().position(|l| l.trim_start().starts_with(&header)).map(|i| i + 1)
+    })
+}
+
+/// [`locate`] for a `key = value` line.
+fn locate_key(text: &str, name: &str) -> Option<usize> {
     let (name, variant) = match name.split_once(" (variant \"") {
         Some((n, rest)) => (n, Some(rest.strip_suffix("\")")?)),
         None => (name, None),

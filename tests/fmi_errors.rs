@@ -545,3 +545,34 @@ fn an_unstable_step_is_refused_and_a_too_short_bedding_is_an_error_not_a_panic()
     assert_eq!(status, Some(fmi2Error));
     assert_logged(&fmu, &["contact.bedding_half_length = 0.012 m is too short for the contact zone of wheel[1]"]);
 }
+
+/// Issue 9, item 3: the moving force with the default flats (the start
+/// values carry the default scenario's three flats on wheel 1) is refused at
+/// ExitInitializationMode, naming the flat's slot; with the flats cleared it runs.
+#[test]
+fn the_moving_force_refuses_flats_and_harmonics() {
+    let fmu = Fmu::new("moving-force-flats");
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.set_integer(&[vr("vehicle.model")], &[0]), fmi2OK);
+    assert_eq!(fmu.set_integer(&[vr("wheel[1].flat[1].type")], &[0]), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2Error);
+    assert_logged(&fmu, &["invalid parameter wheel[1].flat[2].type", "the moving force has no wheel"]);
+
+    let fmu = Fmu::new("moving-force-harmonic");
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.set_integer(&[vr("vehicle.model")], &[0]), fmi2OK);
+    for k in 1..=6 {
+        assert_eq!(fmu.set_integer(&[vr(&format!("wheel[1].flat[{k}].type"))], &[0]), fmi2OK);
+    }
+    assert_eq!(fmu.set("wheel[2].harmonic[4].amplitude", 1e-5), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2Error);
+    assert_logged(&fmu, &["invalid parameter wheel[2].harmonic[4].amplitude = 0.00001", "the moving force has no wheel"]);
+
+    let fmu = Fmu::new("moving-force-round");
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.set_integer(&[vr("vehicle.model")], &[0]), fmi2OK);
+    for k in 1..=6 {
+        assert_eq!(fmu.set_integer(&[vr(&format!("wheel[1].flat[{k}].type"))], &[0]), fmi2OK);
+    }
+    assert_eq!(fmu.exit_init(), fmi2OK);
+}

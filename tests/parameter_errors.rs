@@ -308,3 +308,16 @@ fn modes_follow_the_sleepers_unless_given() {
     longest.track.sleepers = 2000;
     longest.track.validate().unwrap();
 }
+
+/// Issue 9, item 3: flats or harmonics on a moving-force run were ignored
+/// without a word; they are refused, named as the FMU names them.
+#[test]
+fn the_moving_force_refuses_wheel_defects() {
+    let flat = Flat { kind: FlatType::CompletelyRounded, depth: 1e-3, length: None, position: 0.0, shape: FlatShape::Paper };
+    let e = moving_force(|p| p.wheels[0].flats.push(flat.clone()));
+    assert_invalid(e, "wheel[1].flat[1].type", "completely_rounded", "the moving force has no wheel");
+    let e = moving_force(|p| p.wheels[1].harmonics.push(Harmonic { amplitude: 1e-4, order: 3, phase: 0.0 }));
+    assert_invalid(e, "wheel[2].harmonic[1].amplitude", "0.0001", "so they would be ignored");
+    // The half car keeps them.
+    half_car(|p| p.wheels[0].flats.push(flat)).unwrap();
+}

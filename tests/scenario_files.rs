@@ -364,3 +364,31 @@ fn a_bedding_shorter_than_the_contact_zone_is_reported() {
     let sc = Scenario::from_toml_str("duration = 0.01\n", "study.toml").unwrap();
     assert!(Simulation::new(sc.params).is_ok());
 }
+
+/// Issue 9, item 3: `track.sleepers` alone brings its three modes per span;
+/// `track.modes` given is kept; fewer than two per span are refused with the reason.
+#[test]
+fn track_modes_follow_the_sleepers_unless_given() {
+    let s = Scenario::from_toml_str("duration = 0.01\n[track]\nsleepers = 100\n", "long.toml").unwrap();
+    assert_eq!(s.params.track.mode_count(), 303);
+    let s = Scenario::from_toml_str("duration = 0.01\n[track]\nsleepers = 100\nmodes = 250\n", "long.toml").unwrap();
+    assert_eq!(s.params.track.mode_count(), 250);
+    let m = rejected("duration = 0.01\n[track]\nsleepers = 100\nmodes = 45\n");
+    assert!(m.contains("line 4: invalid parameter track.modes = 45: allowed at least 2 per span"), "{m}");
+    assert!(m.contains("under-resolve the rail") && m.contains("default 3 per span (303)"), "{m}");
+}
+
+/// Issue 9, item 3: flats or harmonics with the moving force are refused,
+/// naming the list and its line, in the base case and in a variant.
+#[test]
+fn the_moving_force_refuses_wheel_defects() {
+    let base = "duration = 0.01\nspeed = 10\n[vehicle]\nmodel = \"moving_force\"\n";
+    let m = rejected(&format!("{base}[[wheel1.flats]]\ntype = \"new\"\ndepth = 1e-3\nposition = 0\n"));
+    assert!(m.contains("line 5: invalid parameter wheel1.flats = 1 flat: allowed no flats or harmonics"), "{m}");
+    assert!(m.contains("the moving force has no wheel"), "{m}");
+    let m = rejected(&format!("{base}[[wheel2.harmonics]]\namplitude = 1e-4\norder = 2\n[[wheel2.harmonics]]\namplitude = 1e-4\norder = 3\n"));
+    assert!(m.contains("invalid parameter wheel2.harmonics = 2 harmonics"), "{m}");
+    let m = rejected(&format!("{base}[[variants]]\nlabel = \"flat\"\n[variants.wheel1]\nflats = [{{ type = \"new\", depth = 1e-3, position = 0 }}]\n"));
+    assert!(m.contains("line 8: invalid parameter wheel1.flats (variant \"flat\") = 1 flat"), "{m}");
+    Scenario::from_toml_str(base, "round.toml").unwrap();
+}

@@ -233,6 +233,8 @@ def test_moving_force_runs_the_exact_propagator_like_the_native_library(slave):
         s.fmu.setupExperiment(startTime=0.0, stopTime=0.05)
         s.fmu.enterInitializationMode()
         s.fmu.setInteger([s.vr["vehicle.model"]], [0])
+        # The start values carry the default scenario's flats; the moving force refuses them.
+        s.fmu.setInteger([s.vr[f"wheel[1].flat[{k}].type"] for k in range(1, 7)], [0] * 6)
         s.fmu.setReal([s.vr["speed"]], [30 / 3.6])
         for name, value in start.items():
             if name == "solver.method":
