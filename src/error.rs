@@ -59,47 +59,161 @@ pub enum Error {
         /// What is wrong, including key and line where known.
         message: String,
     },
+    /// A run stopped by a signal (SIGINT, SIGTERM); its output was removed.
+    Interrupted {
+        /// The signal, e.g. `SIGTERM`.
+        signal: String,
+    },
     /// An I/O failure while writing results.
     Io(String),
 }
 
 impl Error {
     /// Shorthand for an [`Error::InvalidParameter`].
+    /// Numbers in `value` and `allowed` are kept compact ([`compact_numbers`]).
     pub fn invalid(name: &str, value: impl fmt::Display, allowed: &str) -> Self {
         Error::InvalidParameter {
             name: name.to_string(),
-            value: value.to_string(),
-            allowed: allowed.to_string(),
+            value: compact_numbers(&value.to_string()),
+            allowed: compact_numbers(allowed),
+        }
+    }
+
+    /// The message without compacting its numbers.
+    fn text(&self) -> String {
+        match self {
+            Error::InvalidParameter { name, value, allowed } => {
+                format!("invalid parameter {name} = {value}: allowed {allowed}")
+            }
+            Error::LeftTrack { what, position, rail_length, t } => format!(
+                "{what} left the track at t = {t:.6} s: position {position:.4} m is outside (0, {rail_length} m)"
+            ),
+            Error::BeddingTooShort { wheel, half_length, t } => format!(
+                "contact.bedding_half_length = {half_length} m is too short for the contact zone of wheel[{wheel}] at t = {t:.6} s: its outermost spring is in contact; increase it"
+            ),
+            Error::NonFinite { t } => format!("the state became non-finite at t = {t:.6} s (reduce solver.step)"),
+            Error::NoEquilibrium { reason } => format!("no static equilibrium: {reason}"),
+            Error::TimeBackwards { requested, current } => {
+                format!("cannot advance to t = {requested} s: the simulation is already at {current} s")
+            }
+            Error::Scenario { file, message } => format!("{file}: {message}"),
+            Error::Interrupted { signal } => {
+                format!("interrupted by {signal}: the runs were stopped and their partial output removed")
+            }
+            Error::Io(m) => format!("I/O error: {m}"),
         }
     }
 }
 
+/// `x` as error messages print numbers: plain (shortest round trip) from
+/// 1e-4 to 1e15, else in `{:e}` form with at most 6 significant digits, e.g.
+/// `1e300`, `1.79769e308`, `-2.5e-20`; `NaN`, `inf`, `-inf` as such.
+pub fn compact_number(x: f64) -> String {
+    if !x.is_finite() || x == 0.0 || (1e-4..1e15).contains(&x.abs()) {
+        return if x == 0.0 { "0".to_string() } else { format!("{x}") };
+    }
+    let s = format!("{x:.5e}");
+    match s.split_once('e') {
+        Some((mantissa, exponent)) if mantissa.contains('.') => {
+            format!("{}e{exponent}", mantissa.trim_end_matches('0').trim_end_matches('.'))
+        }
+        _ => s,
+    }
+}
+
+/// `text` with every number that lies outside 1e-4..1e15 and is printed
+/// long (a decimal of 10 characters or more, an integer of more than 20
+/// digits: e.g. 301 digits for 1e300) rewritten by [`compact_number`];
+/// everything else, including integers up to u64's 20 digits, unchanged.
+pub fn compact_numbers(text: &str) -> String {
+    let bytes = text.as_bytes();
+    let digit = |i: usize| bytes.get(i).is_some_and(u8::is_ascii_digit);
+    let mut out = String::with_capacity(text.len());
+    let (mut i, mut copied) = (0, 0);
+    while i < bytes.len() {
+        let word_before = i > 0 && (bytes[i - 1].is_ascii_alphanumeric() || matches!(bytes[i - 1], b'_' | b'.'));
+        let starts = digit(i) || (matches!(bytes[i], b'-' | b'+' | b'.') && digit(i + 1));
+        if word_before || !starts {
+            i += 1;
+            continue;
+        }
+        let start = i;
+        if matches!(bytes[i], b'-' | b'+') {
+            i += 1;
+        }
+        while digit(i) {
+            i += 1;
+        }
+        if bytes.get(i) == Some(&b'.') && digit(i + 1) {
+            i += 1;
+            while digit(i) {
+                i += 1;
+            }
+        }
+        if matches!(bytes.get(i), Some(b'e' | b'E')) {
+            let sign = usize::from(matches!(bytes.get(i + 1), Some(b'-' | b'+')));
+            if digit(i + 1 + sign) {
+                i += 1 + sign;
+                while digit(i) {
+                    i += 1;
+                }
+            }
+        }
+        let token = &text[start..i];
+        // Integers (counts, indices) stay exact up to u64's 20 digits.
+        let integer = token.bytes().all(|b| b.is_ascii_digit() || b == b'-' || b == b'+');
+        if (integer && token.trim_start_matches(['-', '+']).len() > 20) || (!integer && token.len() >= 10) {
+            if let Ok(x) = token.parse::<f64>() {
+                if x == 0.0 || !(1e-4..1e15).contains(&x.abs()) {
+                    out.push_str(&text[copied..start]);
+                    out.push_str(&compact_number(x));
+                    copied = i;
+                }
+            }
+        }
+    }
+    out.push_str(&text[copied..]);
+    out
+}
+
 impl fmt::Display for Error {
+    /// Huge and tiny numbers print compactly ([`compact_numbers`]); file
+    /// names and I/O messages as they are.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Error::InvalidParameter { name, value, allowed } => {
-                write!(f, "invalid parameter {name} = {value}: allowed {allowed}")
-            }
-            Error::LeftTrack { what, position, rail_length, t } => write!(
-                f,
-                "{what} left the track at t = {t:.6} s: position {position:.4} m is outside (0, {rail_length} m)"
-            ),
-            Error::BeddingTooShort { wheel, half_length, t } => write!(
-                f,
-                "contact.bedding_half_length = {half_length} m is too short for the contact zone of wheel[{wheel}] at t = {t:.6} s: its outermost spring is in contact; increase it"
-            ),
-            Error::NonFinite { t } => write!(f, "the state became non-finite at t = {t:.6} s (reduce solver.step)"),
-            Error::NoEquilibrium { reason } => write!(f, "no static equilibrium: {reason}"),
-            Error::TimeBackwards { requested, current } => {
-                write!(f, "cannot advance to t = {requested} s: the simulation is already at {current} s")
-            }
-            Error::Scenario { file, message } => write!(f, "{file}: {message}"),
+            Error::Scenario { file, message } => write!(f, "{file}: {}", compact_numbers(message)),
             Error::Io(m) => write!(f, "I/O error: {m}"),
+            other => f.write_str(&compact_numbers(&other.text())),
         }
     }
 }
 
 impl std::error::Error for Error {}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_print_compactly() {
+        assert_eq!(compact_number(1e300), "1e300");
+        assert_eq!(compact_number(f64::MAX), "1.79769e308");
+        assert_eq!(compact_number(-2.5e-20), "-2.5e-20");
+        assert_eq!(compact_number(0.3), "0.3");
+        assert_eq!(compact_number(1.5e-5), "1.5e-5");
+        assert_eq!(compact_number(f64::NAN), "NaN");
+        let huge = format!("{}", 1e300);
+        assert_eq!(compact_numbers(&format!("x = {huge}: allowed < 1 and `{huge}.0`")), "x = 1e300: allowed < 1 and `1e300`");
+        assert_eq!(compact_numbers("-0.000000000001 and 123456789012345678901"), "-1e-12 and 1.23457e20");
+        assert_eq!(compact_numbers("n = 18446744073709551615"), "n = 18446744073709551615");
+        // Ordinary numbers, indices and names stay as they are.
+        for same in ["t = 0.000015 s", "wheel[1].flat[2]", "0.30000000000000004", "line 12, column 4", "track.sleepers = 2000", "12345678901234"] {
+            assert_eq!(compact_numbers(same), same);
+        }
+        let e = Error::invalid("duration", 1e300, &format!("< {} s", 1e-300));
+        assert_eq!(e.to_string(), "invalid parameter duration = 1e300: allowed < 1e-300 s");
+    }
+}
 
 impl From<std::io::Error> for Error {
     fn from(e: std::io::Error) -> Self {

@@ -55,8 +55,13 @@ use std::path::Path;
 /// The default output interval, s.
 pub const DEFAULT_OUTPUT_STEP: f64 = 1e-4;
 
-/// Most output rows one run may write.
-pub const MAX_OUTPUT_ROWS: usize = 10_000_000;
+/// Most output values (rows × columns, over all runs of a study) a scenario
+/// may ask for: about 3.8 GB of CSV at the ~19 bytes a value takes (8.7
+/// million rows of the half car's 23 columns).
+pub const MAX_OUTPUT_VALUES: f64 = 2e8;
+
+/// Approximate CSV bytes per output value (shortest round-trip `{:e}` and a comma).
+const CSV_BYTES_PER_VALUE: f64 = 19.0;
 
 /// The shipped default scenario file, embedded.
 pub const DEFAULT_SCENARIO_TOML: &str = include_str!("../scenarios/default.toml");
@@ -225,7 +230,41 @@ impl Scenario {
             run.params.validate().map_err(in_variant)?;
             self.check_run(&run.params, run.duration).map_err(in_variant)?;
         }
-        Ok(())
+        self.check_output_size()
+    }
+
+    /// Output columns of a run: `time` and the outputs of its wheels.
+    fn columns(params: &Params) -> usize {
+        let wheels = params.vehicle.wheel_count();
+        1 + crate::outputs::output_variables().filter(|v| v.wheel <= wheels).count()
+    }
+
+    /// The whole study's output, rows × columns over all runs, within
+    /// [`MAX_OUTPUT_VALUES`], checked before anything runs.
+    fn check_output_size(&self) -> Result<()> {
+        let runs = self.runs();
+        let rows = |d: f64| (d / self.output_step).floor() + 1.0;
+        let values: f64 = runs.iter().map(|r| rows(r.duration) * Self::columns(&r.params) as f64).sum();
+        if values <= MAX_OUTPUT_VALUES {
+            return Ok(());
+        }
+        let total_rows: f64 = runs.iter().map(|r| rows(r.duration)).sum();
+        // output_step ≥ Σ d·c / (cap − Σ c) keeps Σ (d/Δ + 1)·c within the cap.
+        let weighted: f64 = runs.iter().map(|r| r.duration * Self::columns(&r.params) as f64).sum();
+        let fixed: f64 = runs.iter().map(|r| Self::columns(&r.params) as f64).sum();
+        let duration = if runs.len() == 1 { format!("duration = {} s", runs[0].duration) } else { format!("durations of {} runs", runs.len()) };
+        Err(Error::invalid(
+            "output_step",
+            self.output_step,
+            &format!(
+                "at least {} s with {duration}: the output would be {total_rows:.0} rows, {values:.0} values \
+                 (rows × columns over all runs, about {:.1} GB of CSV), above the limit of {MAX_OUTPUT_VALUES:e} values \
+                 (about {:.1} GB); raise output_step or shorten duration",
+                crate::error::compact_number(weighted / (MAX_OUTPUT_VALUES - fixed)),
+                values * CSV_BYTES_PER_VALUE / 1e9,
+                MAX_OUTPUT_VALUES * CSV_BYTES_PER_VALUE / 1e9,
+            ),
+        ))
     }
 
     /// Duration, output interval and the distance travelled of one run.
@@ -235,13 +274,6 @@ impl Scenario {
         }
         if self.output_step > duration * (1.0 + 1e-12) {
             return Err(Error::invalid("output_step", self.output_step, &format!("<= duration = {duration} s")));
-        }
-        if self.output_count(duration) > MAX_OUTPUT_ROWS {
-            return Err(Error::invalid(
-                "output_step",
-                self.output_step,
-                &format!("at least duration / {MAX_OUTPUT_ROWS} = {:e} s", duration / MAX_OUTPUT_ROWS as f64),
-            ));
         }
         let v = params.speed.0;
         let length = params.track.rail_length();
@@ -437,9 +469,23 @@ fn locate_key(text: &str, name: &str) -> Option<usize> {
 
 /// One line: `line L, column C (in [table]): message`.
 fn describe_toml_error(text: &str, e: &toml::de::Error) -> String {
-    let message = e.message().trim().replace('\n', " ");
-    let Some(span) = e.span() else { return message };
-    let start = span.start.min(text.len());
+    let mut message = e.message().trim().replace('\n', " ");
+    let Some(span) = e.span() else {
+        return if message.is_empty() { "not a valid TOML file".to_string() } else { message };
+    };
+    let mut start = span.start.min(text.len());
+    while !text.is_char_boundary(start) {
+        start -= 1;
+    }
+    // toml's parser says little (or nothing) about a control character: name it.
+    let line_start = text[..start].rfind('\n').map_or(0, |i| i + 1);
+    let line_end = text[start..].find('\n').map_or(text.len(), |i| start + i);
+    if let Some(c) = control_character(&text[line_start..line_end]) {
+        let detail = if message.is_empty() { String::new() } else { format!(" ({message})") };
+        message = format!("{c} is not allowed in a scenario file (TOML allows only tab and line breaks){detail}");
+    } else if message.is_empty() {
+        message = "not valid TOML here".to_string();
+    }
     let before = &text[..start];
     let line = before.matches('\n').count() + 1;
     let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
@@ -456,6 +502,25 @@ fn describe_toml_error(text: &str, e: &toml::de::Error) -> String {
         Some(t) => format!("line {line}, column {column} (in {t}): {message}"),
         None => format!("line {line}, column {column}: {message}"),
     }
+}
+
+/// The first control character of `line` TOML does not allow, named: any
+/// of U+0000–U+001F and U+007F except tab, and a carriage return not
+/// followed by a line feed.
+fn control_character(line: &str) -> Option<String> {
+    let mut chars = line.chars().peekable();
+    while let Some(c) = chars.next() {
+        let allowed = c == '\t' || !c.is_control() || (c == '\r' && chars.peek() == Some(&'\n'));
+        if allowed {
+            continue;
+        }
+        return Some(match c {
+            '\0' => "the control character U+0000 (NUL)".to_string(),
+            '\r' => "a carriage return (U+000D) without a line feed".to_string(),
+            c => format!("the control character U+{:04X}", c as u32),
+        });
+    }
+    None
 }
 
 // ----- The file format (deserialized, then resolved into a Scenario). -----

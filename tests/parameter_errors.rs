@@ -107,7 +107,7 @@ fn contact_parameters() {
     assert_invalid(half_car(|p| p.contact.bedding_half_length = 0.0), "contact.bedding_half_length", "0", "(0, R = 0.46 m)");
     assert_invalid(half_car(|p| p.contact.bedding_half_length = 0.5), "contact.bedding_half_length", "0.5", "(0, R = 0.46 m)");
     assert_invalid(half_car(|p| p.contact.bedding_half_length = f64::NAN), "contact.bedding_half_length", "NaN", "(0, R");
-    assert_invalid(half_car(|p| p.contact.hertz_constant = Some(-1e-8)), "contact.hertz_constant", "-0.00000001", "> 0");
+    assert_invalid(half_car(|p| p.contact.hertz_constant = Some(-1e-8)), "contact.hertz_constant", "-1e-8", "> 0");
     assert_invalid(half_car(|p| p.contact.bedding_modulus = Some(0.0)), "contact.bedding_modulus", "0", "> 0");
 }
 

@@ -392,3 +392,31 @@ fn the_moving_force_refuses_wheel_defects() {
     assert!(m.contains("line 8: invalid parameter wheel1.flats (variant \"flat\") = 1 flat"), "{m}");
     Scenario::from_toml_str(base, "round.toml").unwrap();
 }
+
+/// Issue 9, item 9: a NUL, another control character or a lone carriage
+/// return gets a reason (a lone CR at the start gave `line 1, column 1: `),
+/// and huge or tiny numbers print compactly (1e300 gave 301 digits).
+#[test]
+fn control_characters_and_huge_numbers_give_readable_reasons() {
+    for (text, needle) in [
+        ("\rduration = 0.1\n", "a carriage return (U+000D) without a line feed is not allowed"),
+        ("dur\0ation = 0.1\n", "the control character U+0000 (NUL) is not allowed"),
+        ("duration = 0.1\u{1}\n", "the control character U+0001 is not allowed"),
+        ("duration = 0.1\nspeed = 10\rx = 1\n", "carriage return"),
+    ] {
+        let m = rejected(text);
+        let reason = m.split_once(": ").and_then(|(_, r)| r.split_once(": ")).map_or("", |(_, r)| r);
+        assert!(!reason.trim().is_empty(), "no reason: {m:?}");
+        assert!(m.contains(needle), "{m:?}");
+    }
+    for (text, needle) in [
+        ("duration = 0.1\nspeed_kmh = 1e300\n", "speed_kmh = 1e300: allowed in [0, 540] km/h"),
+        ("duration = 0.1\n[track]\nsleepers = 1e300\n", "invalid type: floating point `1e300`, expected usize"),
+        ("duration = 0.1\noutput_step = 1e-300\n", "output_step = 1e-300: allowed at least"),
+        ("duration = 1e300\n", "duration = 1e300: allowed < 0.157800 s"),
+        ("duration = 0.1\nspeed = -1.5e200\n", "speed = -1.5e200"),
+    ] {
+        let m = rejected(text);
+        assert!(m.contains(needle) && m.len() < 600, "{m:?}");
+    }
+}
