@@ -261,3 +261,58 @@ fn describe_lists_every_output() {
     }
     assert!(stdout.contains("[track]") && stdout.contains("railpad_stiffness = 120000000.0"));
 }
+
+/// Issue 9, item 8: an output beyond the stated size (2e8 values, rows ×
+/// columns) is refused before anything runs, naming output_step and
+/// duration. Before, 10 million rows per run were allowed: this one
+/// (0.1 s every 1e-8 s: 1e7 rows × 23 columns, about 4 GB) ran.
+#[test]
+fn an_output_too_large_is_refused_before_running() {
+    fails_cleanly(
+        "huge-output",
+        "duration = 0.1\noutput_step = 1e-8\n",
+        &["output_step = 1e-8", "duration = 0.1 s", "10000001 rows", "230000023 values", "limit of 2e8 values"],
+    );
+}
+
+/// Issue 9, item 8: SIGTERM or SIGINT during a long run (15 s at 1 km/h,
+/// 150 001 rows) removes the hidden temporary CSV once it is being written,
+/// and the process exits with 128 + the signal.
+#[test]
+fn an_interrupted_run_leaves_no_temporary_files() {
+    for (signal, code, name) in [(libc::SIGTERM, 143, "SIGTERM"), (libc::SIGINT, 130, "SIGINT")] {
+        let dir = fresh_dir(&format!("interrupted-{code}"));
+        let scenario = dir.join("long.toml");
+        std::fs::write(&scenario, "name = \"long\"\nduration = 15\nspeed_kmh = 1\n").unwrap();
+        let out = dir.join("out");
+        std::fs::create_dir(&out).unwrap();
+        let child = Command::new(BIN)
+            .arg("simulate")
+            .arg(&scenario)
+            .arg("--out")
+            .arg(&out)
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        let started = std::time::Instant::now();
+        let writing = loop {
+            let tmp: Vec<String> = entries(&out).into_iter().filter(|f| f.starts_with(".long.csv.tmp")).collect();
+            if let Some(f) = tmp.first() {
+                if std::fs::metadata(out.join(f)).is_ok_and(|m| m.len() > 100_000) {
+                    break f.clone();
+                }
+            }
+            assert!(started.elapsed().as_secs() < 120, "no temporary file appeared: {:?}", entries(&out));
+            std::thread::sleep(std::time::Duration::from_millis(20));
+        };
+        let pid = libc::pid_t::try_from(child.id()).unwrap();
+        // SAFETY: kill(2) with the pid of our own child, still running (not yet waited for).
+        assert_eq!(unsafe { libc::kill(pid, signal) }, 0);
+        let o = child.wait_with_output().unwrap();
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(code), "{name}: {stderr}");
+        assert!(stderr.contains(&format!("interrupted by {name}")), "{stderr}");
+        assert!(entries(&out).is_empty(), "{name}: left {:?} (was writing {writing})", entries(&out));
+    }
+}

@@ -31,7 +31,8 @@ enum Command {
     ///
     /// Writes OUT/<name>.csv for a scenario without variants, else
     /// OUT/<name>-<variant>.csv per variant, and OUT/<name>.svg. Nothing is
-    /// left in OUT when a run fails.
+    /// left in OUT when a run fails or is interrupted (SIGINT, SIGTERM: exit
+    /// status 130, 143).
     Simulate {
         /// The scenario file (TOML), e.g. scenarios/default.toml.
         scenario: PathBuf,
@@ -83,8 +84,64 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e}");
-            ExitCode::FAILURE
+            match e {
+                // 128 + the signal, as a shell reports a process it ended: 130 SIGINT, 143 SIGTERM.
+                wheeltrack::Error::Interrupted { .. } => ExitCode::from(128 + stop::signal() as u8),
+                _ => ExitCode::FAILURE,
+            }
         }
+    }
+}
+
+/// Stopping a study on SIGINT (Ctrl-C) or SIGTERM (`kill`, a timeout): the
+/// handler only records the signal; the study checks it after every output
+/// row and returns [`wheeltrack::Error::Interrupted`], which removes its
+/// temporary files (`.NAME.csv.tmpPID`) and exits with 128 + the signal.
+/// The handler is reset when it runs (`SA_RESETHAND`), so a second signal
+/// ends the process at once. libc (already a dependency for the FMI types)
+/// rather than a crate like `ctrlc`: the exit status needs the signal's number.
+mod stop {
+    use std::sync::atomic::{AtomicI32, Ordering};
+
+    /// The signal received, 0 for none.
+    static SIGNAL: AtomicI32 = AtomicI32::new(0);
+
+    extern "C" fn record(signal: libc::c_int) {
+        // A lock-free atomic store is async-signal-safe.
+        SIGNAL.store(signal, Ordering::SeqCst);
+    }
+
+    /// Installs the handler for SIGINT and SIGTERM.
+    pub fn install() {
+        for signal in [libc::SIGINT, libc::SIGTERM] {
+            // SAFETY: `action` is zero-initialised (a valid `sigaction`: no
+            // flags, empty mask) before its fields are set; `record` is an
+            // `extern "C" fn(c_int)` that only stores to an atomic, which is
+            // async-signal-safe; the old action is not asked for (NULL).
+            unsafe {
+                let mut action: libc::sigaction = std::mem::zeroed();
+                action.sa_sigaction = record as extern "C" fn(libc::c_int) as libc::sighandler_t;
+                action.sa_flags = libc::SA_RESETHAND | libc::SA_RESTART;
+                libc::sigemptyset(&mut action.sa_mask);
+                libc::sigaction(signal, &action, std::ptr::null_mut());
+            }
+        }
+    }
+
+    /// The signal received, 0 for none.
+    pub fn signal() -> i32 {
+        SIGNAL.load(Ordering::SeqCst)
+    }
+
+    /// An [`wheeltrack::Error::Interrupted`] once a signal was received.
+    pub fn check() -> wheeltrack::Result<()> {
+        let name = match signal() {
+            0 => return Ok(()),
+            libc::SIGINT => "SIGINT (Ctrl-C)",
+            libc::SIGTERM => "SIGTERM",
+            _ => "a signal",
+        };
+        Err(wheeltrack::Error::Interrupted { signal: name.to_string() })
     }
 }
 
@@ -145,8 +202,10 @@ fn simulate(path: &Path, out: &Path) -> wheeltrack::Result<()> {
         scenario.output_step
     );
     let mut progress = Progress::new();
+    stop::install();
     let result = wheeltrack::report::simulate(&scenario, &path.display().to_string(), out, &mut |done, total| {
-        progress.update(done, total)
+        progress.update(done, total);
+        stop::check()
     });
     progress.finish();
     let report = result?;

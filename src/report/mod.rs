@@ -71,8 +71,15 @@ pub fn total_rows(scenario: &Scenario) -> u64 {
 
 /// Runs every run of `scenario`, writing into `out_dir` (created if missing).
 /// `source` names the scenario (its file) in errors; `progress(rows_done,
-/// rows_total)` is called after each output row.
-pub fn simulate(scenario: &Scenario, source: &str, out_dir: &Path, progress: &mut dyn FnMut(u64, u64)) -> Result<StudyReport> {
+/// rows_total)` is called before the first row and after each output row:
+/// an error it returns (e.g. [`Error::Interrupted`]) stops the study, its
+/// temporary files are removed, and the error is returned.
+pub fn simulate(
+    scenario: &Scenario,
+    source: &str,
+    out_dir: &Path,
+    progress: &mut dyn FnMut(u64, u64) -> Result<()>,
+) -> Result<StudyReport> {
     scenario.validate().map_err(|e| Error::Scenario { file: source.to_string(), message: e.to_string() })?;
     let runs = scenario.runs();
     let run_error = |run: &Run, e: Error| {
@@ -91,6 +98,7 @@ pub fn simulate(scenario: &Scenario, source: &str, out_dir: &Path, progress: &mu
     let mut files = PendingFiles::create(out_dir)?;
     let total = total_rows(scenario);
     let mut done = 0u64;
+    progress(done, total)?;
     let mut reports = Vec::with_capacity(runs.len());
     let mut series = Vec::with_capacity(runs.len());
     for (run, mut sim) in runs.iter().zip(sims) {
@@ -118,7 +126,7 @@ pub fn simulate(scenario: &Scenario, source: &str, out_dir: &Path, progress: &mu
                 plot.rail_displacement_mm[c].push(o.wheels[c].rail_displacement * 1e3);
             }
             done += 1;
-            progress(done, total);
+            progress(done, total)?;
         }
         writer.finish().map_err(io)?;
         reports.push(RunReport {
