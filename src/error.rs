@@ -190,6 +190,15 @@ impl fmt::Display for Error {
 
 impl std::error::Error for Error {}
 
+impl From<std::io::Error> for Error {
+    fn from(e: std::io::Error) -> Self {
+        Error::Io(e.to_string())
+    }
+}
+
+/// Result with the crate's [`Error`].
+pub type Result<T> = std::result::Result<T, Error>;
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -214,12 +223,3 @@ mod tests {
         assert_eq!(e.to_string(), "invalid parameter duration = 1e300: allowed < 1e-300 s");
     }
 }
-
-impl From<std::io::Error> for Error {
-    fn from(e: std::io::Error) -> Self {
-        Error::Io(e.to_string())
-    }
-}
-
-/// Result with the crate's [`Error`].
-pub type Result<T> = std::result::Result<T, Error>;
