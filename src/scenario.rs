@@ -60,6 +60,15 @@ pub const DEFAULT_OUTPUT_STEP: f64 = 1e-4;
 /// million rows of the half car's 23 columns).
 pub const MAX_OUTPUT_VALUES: f64 = 2e8;
 
+/// Most solver steps one run may take: about 4 h at the default scenario's
+/// ~14 µs a step (BENCHMARKS.md R1). A stationary vehicle (speed 0) is not
+/// bounded by the rail's length, and a longer run would not finish in useful time.
+pub const MAX_RUN_STEPS: f64 = 1e9;
+
+/// Most solver steps between two output rows: about 14 s at the default's
+/// rate. `wheeltrack simulate` notices an interruption between rows.
+pub const MAX_STEPS_PER_OUTPUT: f64 = 1e6;
+
 /// Approximate CSV bytes per output value (shortest round-trip `{:e}` and a comma).
 const CSV_BYTES_PER_VALUE: f64 = 19.0;
 
@@ -295,6 +304,30 @@ impl Scenario {
                      {room:.4} m, but duration·speed = {travel:.4} m; shorten duration or lower speed",
                     max = room / v,
                     kmh = v * 3.6,
+                ),
+            ));
+        }
+        let h = params.solver.step;
+        if duration / h > MAX_RUN_STEPS {
+            return Err(Error::invalid(
+                "duration",
+                duration,
+                &format!(
+                    "<= {} s: at most {MAX_RUN_STEPS:e} steps of solver.step = {h} s (about 4 h at the default scenario's \
+                     14 µs a step); this run would take {} steps",
+                    crate::error::compact_number(MAX_RUN_STEPS * h),
+                    crate::error::compact_number((duration / h).round()),
+                ),
+            ));
+        }
+        if self.output_step / h > MAX_STEPS_PER_OUTPUT {
+            return Err(Error::invalid(
+                "output_step",
+                self.output_step,
+                &format!(
+                    "<= {} s: at most {MAX_STEPS_PER_OUTPUT:e} steps of solver.step = {h} s between output rows, \
+                     so that a study can be interrupted",
+                    crate::error::compact_number(MAX_STEPS_PER_OUTPUT * h),
                 ),
             ));
         }

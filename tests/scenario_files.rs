@@ -420,3 +420,16 @@ fn control_characters_and_huge_numbers_give_readable_reasons() {
         assert!(m.contains(needle) && m.len() < 600, "{m:?}");
     }
 }
+
+/// A run that cannot finish is refused (the issue: "nor wait on a call that
+/// cannot finish"): a stationary vehicle is not bounded by the rail, so
+/// `duration = 1e300` at speed 0 with one output row every 1e296 s was
+/// accepted and would have run for ever, uninterruptible between rows.
+#[test]
+fn runs_that_cannot_finish_are_refused() {
+    let m = rejected("duration = 1e300\nspeed = 0\noutput_step = 1e296\n");
+    assert!(m.contains("line 1: invalid parameter duration = 1e300: allowed <= 100000 s: at most 1e9 steps of solver.step = 0.0001 s"), "{m}");
+    let m = rejected("duration = 1e4\nspeed = 0\noutput_step = 1e3\n");
+    assert!(m.contains("line 3: invalid parameter output_step = 1000: allowed <= 100 s: at most 1e6 steps"), "{m}");
+    Scenario::from_toml_str("duration = 1e4\nspeed = 0\noutput_step = 100\n", "still.toml").unwrap();
+}
