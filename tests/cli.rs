@@ -278,6 +278,7 @@ fn an_output_too_large_is_refused_before_running() {
 /// Issue 9, item 8: SIGTERM or SIGINT during a long run (15 s at 1 km/h,
 /// 150 001 rows) removes the hidden temporary CSV once it is being written,
 /// and the process exits with 128 + the signal.
+#[cfg(unix)]
 #[test]
 fn an_interrupted_run_leaves_no_temporary_files() {
     for (signal, code, name) in [(libc::SIGTERM, 143, "SIGTERM"), (libc::SIGINT, 130, "SIGINT")] {

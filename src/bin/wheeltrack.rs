@@ -100,6 +100,7 @@ fn main() -> ExitCode {
 /// The handler is reset when it runs (`SA_RESETHAND`), so a second signal
 /// ends the process at once. libc (already a dependency for the FMI types)
 /// rather than a crate like `ctrlc`: the exit status needs the signal's number.
+#[cfg(unix)]
 mod stop {
     use std::sync::atomic::{AtomicI32, Ordering};
 
@@ -237,4 +238,18 @@ fn describe() {
     println!("Default parameters, as a scenario file (every key optional except duration):");
     println!();
     print!("{}", wheeltrack::scenario::default_parameters_toml());
+}
+
+/// Elsewhere than Unix, no handler: an interruption ends the process.
+#[cfg(not(unix))]
+mod stop {
+    pub fn install() {}
+
+    pub fn signal() -> i32 {
+        0
+    }
+
+    pub fn check() -> wheeltrack::Result<()> {
+        Ok(())
+    }
 }
