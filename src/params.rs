@@ -721,13 +721,14 @@ impl Params {
             return Ok(());
         }
         for (i, w) in self.wheels.iter().enumerate() {
-            let (wheel, allowed) = (i + 1, MOVING_FORCE_HAS_NO_WHEEL);
+            let wheel = i + 1;
             if let Some(f) = w.flats.first() {
-                let kind = flat_type_name(&f.kind);
-                return Err(Error::invalid(&format!("wheel[{wheel}].flat[1].type"), kind, allowed));
+                let allowed = format!("0 (no flat; no flats nor harmonics) {MOVING_FORCE_HAS_NO_WHEEL}");
+                return Err(Error::invalid(&format!("wheel[{wheel}].flat[1].type"), flat_type_name(&f.kind), &allowed));
             }
             if let Some(h) = w.harmonics.first() {
-                return Err(Error::invalid(&format!("wheel[{wheel}].harmonic[1].amplitude"), h.amplitude, allowed));
+                let allowed = format!("0 (no harmonic; no flats nor harmonics) {MOVING_FORCE_HAS_NO_WHEEL}");
+                return Err(Error::invalid(&format!("wheel[{wheel}].harmonic[1].amplitude"), h.amplitude, &allowed));
             }
         }
         Ok(())
@@ -872,8 +873,8 @@ impl Params {
 }
 
 /// Why wheel defects are refused with the moving force.
-pub const MOVING_FORCE_HAS_NO_WHEEL: &str = "no flats or harmonics (FMI: flat type 0, harmonic amplitude 0) with \
-    vehicle.model = moving_force: the moving force has no wheel, so they would be ignored; remove them or use vehicle.model = half_car";
+pub const MOVING_FORCE_HAS_NO_WHEEL: &str =
+    "with vehicle.model = moving_force: the moving force has no wheel, so they would be ignored; remove them or use vehicle.model = half_car";
 
 /// The scenario-file name of a flat type, e.g. `completely_rounded`.
 fn flat_type_name(kind: &FlatType) -> &'static str {

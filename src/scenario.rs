@@ -346,7 +346,8 @@ fn moving_force_has_no_defects(params: &Params) -> Result<()> {
         for (list, count, one) in [("flats", w.flats.len(), "flat"), ("harmonics", w.harmonics.len(), "harmonic")] {
             if count > 0 {
                 let value = if count == 1 { format!("1 {one}") } else { format!("{count} {list}") };
-                return Err(Error::invalid(&format!("wheel{}.{list}", i + 1), value, crate::params::MOVING_FORCE_HAS_NO_WHEEL));
+                let allowed = format!("none (no flats nor harmonics) {}", crate::params::MOVING_FORCE_HAS_NO_WHEEL);
+                return Err(Error::invalid(&format!("wheel{}.{list}", i + 1), value, &allowed));
             }
         }
     }

@@ -384,7 +384,7 @@ fn track_modes_follow_the_sleepers_unless_given() {
 fn the_moving_force_refuses_wheel_defects() {
     let base = "duration = 0.01\nspeed = 10\n[vehicle]\nmodel = \"moving_force\"\n";
     let m = rejected(&format!("{base}[[wheel1.flats]]\ntype = \"new\"\ndepth = 1e-3\nposition = 0\n"));
-    assert!(m.contains("line 5: invalid parameter wheel1.flats = 1 flat: allowed no flats or harmonics"), "{m}");
+    assert!(m.contains("line 5: invalid parameter wheel1.flats = 1 flat: allowed none (no flats nor harmonics) with vehicle.model = moving_force"), "{m}");
     assert!(m.contains("the moving force has no wheel"), "{m}");
     let m = rejected(&format!("{base}[[wheel2.harmonics]]\namplitude = 1e-4\norder = 2\n[[wheel2.harmonics]]\namplitude = 1e-4\norder = 3\n"));
     assert!(m.contains("invalid parameter wheel2.harmonics = 2 harmonics"), "{m}");
