@@ -55,8 +55,22 @@ use std::path::Path;
 /// The default output interval, s.
 pub const DEFAULT_OUTPUT_STEP: f64 = 1e-4;
 
-/// Most output rows one run may write.
-pub const MAX_OUTPUT_ROWS: usize = 10_000_000;
+/// Most output values (rows × columns, over all runs of a study) a scenario
+/// may ask for: about 3.8 GB of CSV at the ~19 bytes a value takes (8.7
+/// million rows of the half car's 23 columns).
+pub const MAX_OUTPUT_VALUES: f64 = 2e8;
+
+/// Most solver steps one run may take: about 4 h at the default scenario's
+/// ~14 µs a step (BENCHMARKS.md R1). A stationary vehicle (speed 0) is not
+/// bounded by the rail's length, and a longer run would not finish in useful time.
+pub const MAX_RUN_STEPS: f64 = 1e9;
+
+/// Most solver steps between two output rows: about 14 s at the default's
+/// rate. `wheeltrack simulate` notices an interruption between rows.
+pub const MAX_STEPS_PER_OUTPUT: f64 = 1e6;
+
+/// Approximate CSV bytes per output value (shortest round-trip `{:e}` and a comma).
+const CSV_BYTES_PER_VALUE: f64 = 19.0;
 
 /// The shipped default scenario file, embedded.
 pub const DEFAULT_SCENARIO_TOML: &str = include_str!("../scenarios/default.toml");
@@ -221,10 +235,45 @@ impl Scenario {
                 }
                 slugs.push(s.clone());
             }
+            moving_force_has_no_defects(&run.params).map_err(in_variant)?;
             run.params.validate().map_err(in_variant)?;
             self.check_run(&run.params, run.duration).map_err(in_variant)?;
         }
-        Ok(())
+        self.check_output_size()
+    }
+
+    /// Output columns of a run: `time` and the outputs of its wheels.
+    fn columns(params: &Params) -> usize {
+        let wheels = params.vehicle.wheel_count();
+        1 + crate::outputs::output_variables().filter(|v| v.wheel <= wheels).count()
+    }
+
+    /// The whole study's output, rows × columns over all runs, within
+    /// [`MAX_OUTPUT_VALUES`], checked before anything runs.
+    fn check_output_size(&self) -> Result<()> {
+        let runs = self.runs();
+        let rows = |d: f64| (d / self.output_step).floor() + 1.0;
+        let values: f64 = runs.iter().map(|r| rows(r.duration) * Self::columns(&r.params) as f64).sum();
+        if values <= MAX_OUTPUT_VALUES {
+            return Ok(());
+        }
+        let total_rows: f64 = runs.iter().map(|r| rows(r.duration)).sum();
+        // output_step ≥ Σ d·c / (cap − Σ c) keeps Σ (d/Δ + 1)·c within the cap.
+        let weighted: f64 = runs.iter().map(|r| r.duration * Self::columns(&r.params) as f64).sum();
+        let fixed: f64 = runs.iter().map(|r| Self::columns(&r.params) as f64).sum();
+        let duration = if runs.len() == 1 { format!("duration = {} s", runs[0].duration) } else { format!("durations of {} runs", runs.len()) };
+        Err(Error::invalid(
+            "output_step",
+            self.output_step,
+            &format!(
+                "at least {} s with {duration}: the output would be {total_rows:.0} rows, {values:.0} values \
+                 (rows × columns over all runs, about {:.1} GB of CSV), above the limit of {MAX_OUTPUT_VALUES:e} values \
+                 (about {:.1} GB); raise output_step or shorten duration",
+                crate::error::compact_number(weighted / (MAX_OUTPUT_VALUES - fixed)),
+                values * CSV_BYTES_PER_VALUE / 1e9,
+                MAX_OUTPUT_VALUES * CSV_BYTES_PER_VALUE / 1e9,
+            ),
+        ))
     }
 
     /// Duration, output interval and the distance travelled of one run.
@@ -234,13 +283,6 @@ impl Scenario {
         }
         if self.output_step > duration * (1.0 + 1e-12) {
             return Err(Error::invalid("output_step", self.output_step, &format!("<= duration = {duration} s")));
-        }
-        if self.output_count(duration) > MAX_OUTPUT_ROWS {
-            return Err(Error::invalid(
-                "output_step",
-                self.output_step,
-                &format!("at least duration / {MAX_OUTPUT_ROWS} = {:e} s", duration / MAX_OUTPUT_ROWS as f64),
-            ));
         }
         let v = params.speed.0;
         let length = params.track.rail_length();
@@ -265,8 +307,51 @@ impl Scenario {
                 ),
             ));
         }
+        let h = params.solver.step;
+        if duration / h > MAX_RUN_STEPS {
+            return Err(Error::invalid(
+                "duration",
+                duration,
+                &format!(
+                    "<= {} s: at most {MAX_RUN_STEPS:e} steps of solver.step = {h} s (about 4 h at the default scenario's \
+                     14 µs a step); this run would take {} steps",
+                    crate::error::compact_number(MAX_RUN_STEPS * h),
+                    crate::error::compact_number((duration / h).round()),
+                ),
+            ));
+        }
+        if self.output_step / h > MAX_STEPS_PER_OUTPUT {
+            return Err(Error::invalid(
+                "output_step",
+                self.output_step,
+                &format!(
+                    "<= {} s: at most {MAX_STEPS_PER_OUTPUT:e} steps of solver.step = {h} s between output rows, \
+                     so that a study can be interrupted",
+                    crate::error::compact_number(MAX_STEPS_PER_OUTPUT * h),
+                ),
+            ));
+        }
         Ok(())
     }
+}
+
+/// The moving force has no wheel: `wheel1.flats`, `wheel1.harmonics` (and
+/// wheel2's) given with it would be ignored, so they are refused, named as
+/// the file names them ([`Params::validate`] names the FMU's variables).
+fn moving_force_has_no_defects(params: &Params) -> Result<()> {
+    if params.vehicle.model != VehicleModel::MovingForce {
+        return Ok(());
+    }
+    for (i, w) in params.wheels.iter().enumerate() {
+        for (list, count, one) in [("flats", w.flats.len(), "flat"), ("harmonics", w.harmonics.len(), "harmonic")] {
+            if count > 0 {
+                let value = if count == 1 { format!("1 {one}") } else { format!("{count} {list}") };
+                let allowed = format!("none (no flats nor harmonics) {}", crate::params::MOVING_FORCE_HAS_NO_WHEEL);
+                return Err(Error::invalid(&format!("wheel{}.{list}", i + 1), value, &allowed));
+            }
+        }
+    }
+    Ok(())
 }
 
 /// The default parameters as a scenario file (with `duration = 0.1`), for
@@ -300,8 +385,9 @@ pub fn default_parameters_toml() -> String {
     };
     let body = toml::to_string(&template).unwrap_or_else(|e| format!("# cannot serialize the defaults: {e}\n"));
     format!(
-        "# speed in m/s (or speed_kmh); vehicle.initial_position, contact.hertz_constant and\n\
-         # contact.bedding_modulus default to values derived from the others (model.md §3, §5).\n\
+        "# speed in m/s (or speed_kmh); track.modes (3 per span, 3·(track.sleepers + 1)),\n\
+         # vehicle.initial_position, contact.hertz_constant and contact.bedding_modulus\n\
+         # default to values derived from the others (model.md §2, §3, §5).\n\
          # Wheel defects: [[wheel1.flats]], [[wheel1.harmonics]] (and wheel2), see scenarios/.\n{body}"
     )
 }
@@ -329,6 +415,18 @@ pub fn slug(label: &str) -> String {
 /// [`Params::validate`] names it, optionally followed by ` (variant "label")`),
 /// when it is written as `key = value` under a `[table]` header.
 fn locate(text: &str, name: &str) -> Option<usize> {
+    locate_key(text, name).or_else(|| {
+        // `wheel1.flats` / `wheel1.harmonics` written as `[[wheel1.flats]]`.
+        let list = name.strip_prefix("wheel").and_then(|r| r.split_once('.')).filter(|(w, l)| {
+            w.parse::<usize>().is_ok() && matches!(*l, "flats" | "harmonics")
+        })?;
+        let header = format!("[[wheel{}.{}]]", list.0, list.1);
+        text.lines().position(|l| l.trim_start().starts_with(&header)).map(|i| i + 1)
+    })
+}
+
+/// [`locate`] for a `key = value` line.
+fn locate_key(text: &str, name: &str) -> Option<usize> {
     let (name, variant) = match name.split_once(" (variant \"") {
         Some((n, rest)) => (n, Some(rest.strip_suffix("\")")?)),
         None => (name, None),
@@ -405,9 +503,23 @@ fn locate(text: &str, name: &str) -> Option<usize> {
 
 /// One line: `line L, column C (in [table]): message`.
 fn describe_toml_error(text: &str, e: &toml::de::Error) -> String {
-    let message = e.message().trim().replace('\n', " ");
-    let Some(span) = e.span() else { return message };
-    let start = span.start.min(text.len());
+    let mut message = e.message().trim().replace('\n', " ");
+    let Some(span) = e.span() else {
+        return if message.is_empty() { "not a valid TOML file".to_string() } else { message };
+    };
+    let mut start = span.start.min(text.len());
+    while !text.is_char_boundary(start) {
+        start -= 1;
+    }
+    // toml's parser says little (or nothing) about a control character: name it.
+    let line_start = text[..start].rfind('\n').map_or(0, |i| i + 1);
+    let line_end = text[start..].find('\n').map_or(text.len(), |i| start + i);
+    if let Some(c) = control_character(&text[line_start..line_end]) {
+        let detail = if message.is_empty() { String::new() } else { format!(" ({message})") };
+        message = format!("{c} is not allowed in a scenario file (TOML allows only tab and line breaks){detail}");
+    } else if message.is_empty() {
+        message = "not valid TOML here".to_string();
+    }
     let before = &text[..start];
     let line = before.matches('\n').count() + 1;
     let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
@@ -424,6 +536,25 @@ fn describe_toml_error(text: &str, e: &toml::de::Error) -> String {
         Some(t) => format!("line {line}, column {column} (in {t}): {message}"),
         None => format!("line {line}, column {column}: {message}"),
     }
+}
+
+/// The first control character of `line` TOML does not allow, named: any
+/// of U+0000–U+001F and U+007F except tab, and a carriage return not
+/// followed by a line feed.
+fn control_character(line: &str) -> Option<String> {
+    let mut chars = line.chars().peekable();
+    while let Some(c) = chars.next() {
+        let allowed = c == '\t' || !c.is_control() || (c == '\r' && chars.peek() == Some(&'\n'));
+        if allowed {
+            continue;
+        }
+        return Some(match c {
+            '\0' => "the control character U+0000 (NUL)".to_string(),
+            '\r' => "a carriage return (U+000D) without a line feed".to_string(),
+            c => format!("the control character U+{:04X}", c as u32),
+        });
+    }
+    None
 }
 
 // ----- The file format (deserialized, then resolved into a Scenario). -----

@@ -364,3 +364,72 @@ fn a_bedding_shorter_than_the_contact_zone_is_reported() {
     let sc = Scenario::from_toml_str("duration = 0.01\n", "study.toml").unwrap();
     assert!(Simulation::new(sc.params).is_ok());
 }
+
+/// Issue 9, item 3: `track.sleepers` alone brings its three modes per span;
+/// `track.modes` given is kept; fewer than two per span are refused with the reason.
+#[test]
+fn track_modes_follow_the_sleepers_unless_given() {
+    let s = Scenario::from_toml_str("duration = 0.01\n[track]\nsleepers = 100\n", "long.toml").unwrap();
+    assert_eq!(s.params.track.mode_count(), 303);
+    let s = Scenario::from_toml_str("duration = 0.01\n[track]\nsleepers = 100\nmodes = 250\n", "long.toml").unwrap();
+    assert_eq!(s.params.track.mode_count(), 250);
+    let m = rejected("duration = 0.01\n[track]\nsleepers = 100\nmodes = 45\n");
+    assert!(m.contains("line 4: invalid parameter track.modes = 45: allowed at least 2 per span"), "{m}");
+    assert!(m.contains("under-resolve the rail") && m.contains("default 3 per span (303)"), "{m}");
+}
+
+/// Issue 9, item 3: flats or harmonics with the moving force are refused,
+/// naming the list and its line, in the base case and in a variant.
+#[test]
+fn the_moving_force_refuses_wheel_defects() {
+    let base = "duration = 0.01\nspeed = 10\n[vehicle]\nmodel = \"moving_force\"\n";
+    let m = rejected(&format!("{base}[[wheel1.flats]]\ntype = \"new\"\ndepth = 1e-3\nposition = 0\n"));
+    assert!(m.contains("line 5: invalid parameter wheel1.flats = 1 flat: allowed none (no flats nor harmonics) with vehicle.model = moving_force"), "{m}");
+    assert!(m.contains("the moving force has no wheel"), "{m}");
+    let m = rejected(&format!("{base}[[wheel2.harmonics]]\namplitude = 1e-4\norder = 2\n[[wheel2.harmonics]]\namplitude = 1e-4\norder = 3\n"));
+    assert!(m.contains("invalid parameter wheel2.harmonics = 2 harmonics"), "{m}");
+    let m = rejected(&format!("{base}[[variants]]\nlabel = \"flat\"\n[variants.wheel1]\nflats = [{{ type = \"new\", depth = 1e-3, position = 0 }}]\n"));
+    assert!(m.contains("line 8: invalid parameter wheel1.flats (variant \"flat\") = 1 flat"), "{m}");
+    Scenario::from_toml_str(base, "round.toml").unwrap();
+}
+
+/// Issue 9, item 9: a NUL, another control character or a lone carriage
+/// return gets a reason (a lone CR at the start gave `line 1, column 1: `),
+/// and huge or tiny numbers print compactly (1e300 gave 301 digits).
+#[test]
+fn control_characters_and_huge_numbers_give_readable_reasons() {
+    for (text, needle) in [
+        ("\rduration = 0.1\n", "a carriage return (U+000D) without a line feed is not allowed"),
+        ("dur\0ation = 0.1\n", "the control character U+0000 (NUL) is not allowed"),
+        ("duration = 0.1\u{1}\n", "the control character U+0001 is not allowed"),
+        ("duration = 0.1\nspeed = 10\rx = 1\n", "carriage return"),
+    ] {
+        let m = rejected(text);
+        let reason = m.split_once(": ").and_then(|(_, r)| r.split_once(": ")).map_or("", |(_, r)| r);
+        assert!(!reason.trim().is_empty(), "no reason: {m:?}");
+        assert!(m.contains(needle), "{m:?}");
+    }
+    for (text, needle) in [
+        ("duration = 0.1\nspeed_kmh = 1e300\n", "speed_kmh = 1e300: allowed in [0, 540] km/h"),
+        ("duration = 0.1\n[track]\nsleepers = 1e300\n", "invalid type: floating point `1e300`, expected usize"),
+        ("duration = 0.1\noutput_step = 1e-300\n", "output_step = 1e-300: allowed at least"),
+        ("duration = 1e300\n", "duration = 1e300: allowed < 0.157800 s"),
+        ("duration = 0.1\nspeed = -1.5e200\n", "speed = -1.5e200"),
+    ] {
+        let m = rejected(text);
+        assert!(m.contains(needle) && m.len() < 600, "{m:?}");
+    }
+}
+
+/// A run that cannot finish is refused (the issue: "nor wait on a call that
+/// cannot finish"): a stationary vehicle is not bounded by the rail, so
+/// `duration = 1e300` at speed 0 with one output row every 1e296 s was
+/// accepted and would have run for ever, uninterruptible between rows.
+#[test]
+fn runs_that_cannot_finish_are_refused() {
+    let m = rejected("duration = 1e300\nspeed = 0\noutput_step = 1e296\n");
+    assert!(m.contains("line 1: invalid parameter duration = 1e300: allowed <= 100000 s: at most 1e9 steps of solver.step = 0.0001 s"), "{m}");
+    let m = rejected("duration = 1e4\nspeed = 0\noutput_step = 1e3\n");
+    assert!(m.contains("line 3: invalid parameter output_step = 1000: allowed <= 100 s: at most 1e6 steps"), "{m}");
+    Scenario::from_toml_str("duration = 1e4\nspeed = 0\noutput_step = 100\n", "still.toml").unwrap();
+}
