@@ -176,15 +176,15 @@ pub struct StartResult {
 }
 
 /// S1–S4: `Simulation::new` of the default scenario's half car on the
-/// default track, 500 sleepers with 1503 modes, 2000 sleepers, 5000 modes.
+/// default track, 500 sleepers with 1503 modes, 2000 sleepers with 6003 modes, 5000 modes.
 pub fn start_up() -> Result<Vec<StartResult>> {
     let sc = Scenario::default_scenario();
-    [("S1", 14usize, 45usize), ("S2", 500, 1503), ("S3", 2000, 45), ("S4", 14, 5000)]
+    [("S1", 14usize, 45usize), ("S2", 500, 1503), ("S3", 2000, 6003), ("S4", 14, 5000)]
         .iter()
         .map(|&(case, sleepers, modes)| {
             let mut p = sc.params.clone();
             p.track.sleepers = sleepers;
-            p.track.modes = modes;
+            p.track.modes = Some(modes);
             let mut wall = f64::INFINITY;
             let mut stats = StaticStats::default();
             for _ in 0..REPEATS {

@@ -268,13 +268,13 @@ fn describe_lists_every_output() {
 /// Issue 9, item 8: an output beyond the stated size (2e8 values, rows ×
 /// columns) is refused before anything runs, naming output_step and
 /// duration. Before, 10 million rows per run were allowed: this one
-/// (0.1 s every 1e-8 s: 1e7 rows × 23 columns, about 4 GB) ran.
+/// (0.1 s every 1e-8 s: 1e7 rows × 29 columns, about 5.5 GB) ran.
 #[test]
 fn an_output_too_large_is_refused_before_running() {
     fails_cleanly(
         "huge-output",
         "duration = 0.1\noutput_step = 1e-8\n",
-        &["output_step = 1e-8", "duration = 0.1 s", "10000001 rows", "230000023 values", "limit of 2e8 values"],
+        &["output_step = 1e-8", "duration = 0.1 s", "10000001 rows", "290000029 values", "limit of 2e8 values"],
     );
 }
 

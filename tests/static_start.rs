@@ -99,7 +99,7 @@ fn cases() -> Vec<Case> {
     list.push(case("half car, Winkler, thin rail, soft pads, 0.3 m bedding", thin_rail));
     let mut longer = moving_force();
     longer.track.sleepers = 40;
-    longer.track.modes = 100;
+    longer.track.modes = Some(100);
     list.push(case("moving force, 40 sleepers, 100 modes (modes alias)", longer));
     list
 }
@@ -174,7 +174,7 @@ fn every_wheel_starts_on_its_static_load() {
         let system = system_of(&c);
         let y = system.static_equilibrium(0.0).unwrap();
         let mut ws = system.workspace();
-        let o = system.outputs(0.0, &y, &mut ws, c.params.observation_point, [0.0; 2]);
+        let o = system.outputs(0.0, &y, &mut ws, c.params.observation_point, [wheeltrack::outputs::Peak::default(); 2]);
         for w in &o.wheels[..system.wheel_count()] {
             let ratio = w.contact_force / system.static_wheel_load();
             assert!((ratio - 1.0).abs() < 1e-12, "{}: force ratio {ratio}", c.name);
@@ -203,12 +203,12 @@ fn the_largest_tracks_start_with_as_many_solves_as_the_default() {
     let mut sizes = vec![("default", Params::default())];
     for (label, sleepers, modes) in [
         ("500 sleepers, 1503 modes", 500, 1503),
-        ("2000 sleepers", 2000, 45),
+        ("2000 sleepers, 6003 modes (three per span)", 2000, 6003),
         ("5000 modes", 14, 5000),
     ] {
         let mut p = Params::default();
         p.track.sleepers = sleepers;
-        p.track.modes = modes;
+        p.track.modes = Some(modes);
         sizes.push((label, p));
     }
     let mut all = Vec::new();

@@ -360,7 +360,7 @@ mod tests {
     fn the_structured_solve_inverts_the_track_stiffness() {
         for (m, n) in [(1usize, 1usize), (1, 7), (2, 9), (3, 4), (14, 45), (14, 100), (40, 41), (59, 180), (500, 1503), (2000, 45)] {
             for shear in [0.0, 7.8e7, 1e10] {
-                let p = TrackParams { sleepers: m, modes: n, shear_stiffness: shear, ..Default::default() };
+                let p = TrackParams { sleepers: m, modes: Some(n), shear_stiffness: shear, ..Default::default() };
                 let mut track = ModalTrack::new(&p);
                 track.pad_coupling = PadCoupling::Dense;
                 let statics = TrackStatics::new(&track);
