@@ -1,6 +1,7 @@
 use wheeltrack::params::IntegrationMethod;
 use wheeltrack::{scenario::Scenario, Driver, Simulation};
 fn run(p: &wheeltrack::params::Params, dur: f64, out: f64) -> Vec<f64> {
+    let out = if p.solver.step > 2e-4 { p.solver.step } else { out };
     let mut sim = Simulation::new(p.clone()).unwrap();
     let n = (dur / out).round() as usize;
     let t0 = std::time::Instant::now();
@@ -14,7 +15,7 @@ fn main() {
     let href: f64 = args.get(1).and_then(|a| a.parse().ok()).unwrap_or(2.5e-6);
     let h: f64 = args.get(2).and_then(|a| a.parse().ok()).unwrap_or(1e-4);
     for f in std::fs::read_dir("scenarios").unwrap() {
-        let path = f.unwrap().path(); if path.extension().map_or(true, |e| e != "toml") { continue; }
+        let path = f.unwrap().path(); if path.extension().is_none_or(|e| e != "toml") { continue; }
         let sc = Scenario::load(&path).unwrap();
         for r in sc.runs() {
             let mut p = r.params.clone(); if let Ok(t) = std::env::var("TOL") { p.solver.tolerance = t.parse().unwrap(); }

@@ -283,9 +283,8 @@ impl PeakProbes<'_> {
         // Known values by time: the three samples, then the probes.
         let mut points = [(0.0, 0.0); 5];
         points[..3].copy_from_slice(&[(oldest.time, oldest.forces[c]), (middle.time, middle.forces[c]), next]);
-        let mut known = 3;
         let mut best: Option<Peak> = None;
-        for _ in 0..2 {
+        for known in 3..5 {
             let m = (0..known).max_by(|&a, &b| points[a].1.total_cmp(&points[b].1))?;
             if m == 0 || m + 1 == known {
                 break;
@@ -301,8 +300,7 @@ impl PeakProbes<'_> {
             }
             let peak = self.force_at(system, ws, c, base, span, j, time);
             points[known] = (time, peak.force);
-            known += 1;
-            points[..known].sort_by(|a, b| a.0.total_cmp(&b.0));
+            points[..=known].sort_by(|a, b| a.0.total_cmp(&b.0));
             if best.is_none_or(|b| peak.force > b.force) {
                 best = Some(peak);
             }
@@ -348,7 +346,7 @@ fn parabola_vertex(points: [(f64, f64); 3]) -> Option<(f64, f64)> {
     let d01 = (f1 - f0) / (t1 - t0);
     let d12 = (f2 - f1) / (t2 - t1);
     let curvature = (d12 - d01) / (t2 - t0);
-    if !(curvature < 0.0) {
+    if curvature.is_nan() || curvature >= 0.0 {
         return None;
     }
     // f(t) = f0 + d01 (t − t0) + curvature (t − t0)(t − t1)

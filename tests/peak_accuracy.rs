@@ -1,0 +1,140 @@
+//! Peaks users can trust (issue 9, items 1 and 2): the peak contact force is
+//! the maximum of the integrated solution, located inside the steps, not of
+//! the output samples; and a step too long for accuracy is split by the
+//! accuracy control instead of running silently.
+//!
+//! The reference for every shipped scenario is classical RK4 at 2.5e-6 s
+//! with the same peak search; halving that step changes its peaks by at
+//! most 3.4e-5 relative (case 6's ω and u flats: 4.71547 → 4.71563).
+//! `cargo test --release --test peak_accuracy -- --nocapture` prints the
+//! figures.
+
+use wheeltrack::params::{IntegrationMethod, Params};
+use wheeltrack::scenario::Scenario;
+use wheeltrack::{Driver, Simulation};
+
+/// Peak force ratio of each wheel after `duration` with communication
+/// steps `output_step`, and the finished simulation.
+fn run(params: &Params, duration: f64, output_step: f64) -> (Vec<f64>, Simulation) {
+    let mut sim = Simulation::new(params.clone()).unwrap();
+    let n = (duration / output_step).round() as usize;
+    for k in 1..=n {
+        sim.step_to(k as f64 * output_step).unwrap();
+    }
+    let o = sim.outputs();
+    let peaks = (0..o.wheel_count).map(|c| o.wheels[c].peak_force_ratio).collect();
+    (peaks, sim)
+}
+
+fn reference(params: &Params) -> Params {
+    let mut p = params.clone();
+    p.solver.method = IntegrationMethod::Rk4;
+    p.solver.step = 2.5e-6;
+    p
+}
+
+fn shipped_runs() -> Vec<(String, Params, f64, f64)> {
+    let mut files: Vec<_> = std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    files.sort();
+    let mut runs = Vec::new();
+    for f in files {
+        let sc = Scenario::load(&f).unwrap();
+        for r in sc.runs() {
+            let label = format!("{} / {}", sc.name, r.display_label());
+            runs.push((label, r.params.clone(), r.duration, sc.output_step));
+        }
+    }
+    runs
+}
+
+#[test]
+fn every_shipped_scenario_peaks_within_0_2_percent_of_the_converged_peak() {
+    let mut worst = (0.0f64, String::new());
+    for (label, params, duration, output_step) in shipped_runs() {
+        let (peaks, sim) = run(&params, duration, output_step);
+        let (converged, _) = run(&reference(&params), duration, output_step);
+        for (c, (p, r)) in peaks.iter().zip(&converged).enumerate() {
+            let error = p / r - 1.0;
+            eprintln!(
+                "{label:<62} wheel {}: {p:.5} vs converged {r:.5} ({:+.3} %); {:?}",
+                c + 1,
+                100.0 * error,
+                sim.step_statistics()
+            );
+            if error.abs() > worst.0 {
+                worst = (error.abs(), format!("{label}, wheel {}", c + 1));
+            }
+            assert!(error.abs() < 2e-3, "{label}, wheel {}: peak {p} vs converged {r}", c + 1);
+        }
+    }
+    eprintln!("largest difference {:.3} % ({})", 100.0 * worst.0, worst.1);
+}
+
+/// Before: the default scenario's peak was the largest output sample,
+/// 6.1374 against 6.1697 converged (−0.52 %), and changed with the output step.
+#[test]
+fn the_peak_does_not_depend_on_the_output_step() {
+    let sc = Scenario::default_scenario();
+    let (every_step, _) = run(&sc.params, sc.duration, 1e-4);
+    let (every_ten, _) = run(&sc.params, sc.duration, 1e-3);
+    let (converged, _) = run(&reference(&sc.params), sc.duration, 1e-4);
+    eprintln!("default scenario peak: output every 1e-4 s {:.5}, every 1e-3 s {:.5}, converged {:.5}", every_step[0], every_ten[0], converged[0]);
+    for c in 0..2 {
+        assert!((every_step[c] - every_ten[c]).abs() <= 1e-12 * every_step[c], "wheel {}: {every_step:?} vs {every_ten:?}", c + 1);
+    }
+    assert!((every_step[0] / converged[0] - 1.0).abs() < 2e-3, "{every_step:?} vs {converged:?}");
+}
+
+/// Before: `solver.step = output_step = 5e-4` ran the default scenario
+/// silently with flat peaks tens of percent off. Now the steps across the
+/// impacts are split (the statistics say how often) and the peaks stay
+/// within 0.5 % of the converged ones for every flat scenario.
+#[test]
+fn a_step_too_long_for_accuracy_is_split_where_it_must_be() {
+    for (label, params, duration, _) in shipped_runs().into_iter().filter(|r| r.0.contains("flat") || r.0.starts_with("default")) {
+        let mut long = params.clone();
+        long.solver.step = 5e-4;
+        let (peaks, sim) = run(&long, duration, 5e-4);
+        let (converged, _) = run(&reference(&params), duration, 1e-4);
+        let statistics = sim.step_statistics();
+        let error = peaks[0] / converged[0] - 1.0;
+        eprintln!("{label:<62} h = 5e-4 s: {:.5} vs converged {:.5} ({:+.3} %); {statistics:?}", peaks[0], converged[0], 100.0 * error);
+        assert!(statistics.rejected > 0, "{label}: nothing was split");
+        assert_eq!(statistics.unresolved, 0, "{label}");
+        assert!(error.abs() < 5e-3, "{label}: {} vs {}", peaks[0], converged[0]);
+    }
+}
+
+/// With the loosest tolerance (1: a step is split only where its estimate
+/// exceeds the static wheel load) the same long step is far off (+12.8 %):
+/// what the default tolerance buys, and proof that the test above would
+/// fail without it.
+#[test]
+fn with_the_loosest_tolerance_the_long_step_is_wrong() {
+    let sc = Scenario::default_scenario();
+    let mut long = sc.params.clone();
+    long.solver.step = 5e-4;
+    long.solver.tolerance = 1.0;
+    let (uncontrolled, sim) = run(&long, sc.duration, 5e-4);
+    let (converged, _) = run(&reference(&sc.params), sc.duration, 1e-4);
+    let error = uncontrolled[0] / converged[0] - 1.0;
+    eprintln!("default scenario, h = 5e-4 s, tolerance 1: {:.4} vs converged {:.4} ({:+.1} %)", uncontrolled[0], converged[0], 100.0 * error);
+    eprintln!("{:?}", sim.step_statistics());
+    assert!(error.abs() > 0.02, "{uncontrolled:?} vs {converged:?}");
+}
+
+/// A tolerance the finest split cannot meet is reported, not hidden.
+#[test]
+fn an_unmeetable_tolerance_is_counted() {
+    let sc = Scenario::default_scenario();
+    let mut strict = sc.params.clone();
+    strict.solver.tolerance = 1e-8;
+    let (_, sim) = run(&strict, 0.1, 1e-4);
+    let statistics = sim.step_statistics();
+    eprintln!("tolerance 1e-8: {statistics:?}");
+    assert!(statistics.unresolved > 0 && statistics.worst_unresolved > 1e-8, "{statistics:?}");
+}
