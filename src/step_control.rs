@@ -100,6 +100,8 @@ pub struct ControlledStepper {
     newest: usize,
     /// How many of `samples` hold samples (0 to 2).
     count: usize,
+    /// The split (`h/2^level`) the next piece starts with.
+    level: u32,
     probe_state: Vec<f64>,
     /// Counters.
     pub statistics: StepStatistics,
@@ -115,6 +117,7 @@ impl ControlledStepper {
             samples: [sample(), sample()],
             newest: 0,
             count: 0,
+            level: 0,
             probe_state: vec![0.0; len],
             statistics: StepStatistics::default(),
         }
@@ -123,6 +126,7 @@ impl ControlledStepper {
     /// Forgets the samples (after the state was replaced from outside).
     pub fn forget_samples(&mut self) {
         self.count = 0;
+        self.level = 0;
     }
 
     /// `n` steps `h` from time `reached`, each split as its error estimate
@@ -147,7 +151,9 @@ impl ControlledStepper {
         for i in 0..n {
             let step_start = start + i as f64 * h;
             system.check_on_track(state[distance], step_start)?;
-            let (mut tick, mut level) = (0u64, 0u32);
+            // The split the last piece needed carries over: a landing spans
+            // several steps, and each attempt too long costs three stages.
+            let (mut tick, mut level) = (0u64, self.level);
             while tick < whole {
                 let t = step_start + h * (tick as f64 / whole as f64);
                 self.integrator.begin(system, state, ws);
@@ -187,6 +193,7 @@ impl ControlledStepper {
                     level -= 1;
                 }
             }
+            self.level = level;
             *reached = start + (i + 1) as f64 * h;
         }
         Ok(None)
