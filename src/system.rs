@@ -81,6 +81,9 @@ pub struct WheelContact {
     pub penetration: f64,
     /// Whether an outermost bedding spring carries load (the bedding is too short).
     pub edge_loaded: bool,
+    /// Rail displacement under the wheel `z_r(x_c)`, m, where the evaluation
+    /// had it at hand (the expansion's centre value, a point contact), else NaN.
+    pub rail_displacement: f64,
 }
 
 /// Largest number of Newton iterations in [`System::static_equilibrium`].
@@ -408,7 +411,7 @@ impl System {
             for (l, phi) in ws.modal_load.iter_mut().zip(&ws.shapes) {
                 *l += self.moving_force * phi;
             }
-            ws.contact[c] = WheelContact { force: self.moving_force, penetration: 0.0, edge_loaded: false };
+            ws.contact[c] = WheelContact { force: self.moving_force, penetration: 0.0, edge_loaded: false, rail_displacement: f64::NAN };
             return;
         };
         let z_w = y[lay.vehicle_start() + dof::WHEEL + c];
@@ -418,9 +421,11 @@ impl System {
         let last = self.patch.len() - 1;
         let mut tally = Tally { total: 0.0, deepest: f64::NEG_INFINITY, edge_loaded: false, last };
         let mut record = |i: usize, delta: f64, f: f64| tally.add(i, delta, f);
+        let mut rail_under = f64::NAN;
         match (self.evaluation, &self.expansion, &mut ws.patch) {
             (PatchEvaluation::Expanded, Some(expansion), Some(scratch)) => {
                 expansion.prepare(x_c, self.track.length, modal, scratch);
+                rail_under = PatchExpansion::centre_displacement(scratch);
                 // Only springs whose penetration can be positive for some rail
                 // shape within the bound need the rail: the others carry nothing.
                 let reach = approach - PatchExpansion::centre_displacement(scratch) + PatchExpansion::variation_bound(scratch);
@@ -471,7 +476,11 @@ impl System {
                 let points = self.patch.offsets.iter().zip(&self.patch.circle).zip(&ws.deficits).enumerate();
                 for (i, ((&xi, &circle), &deficit)) in points {
                     self.track.mode_shapes(x_c + xi, &mut ws.shapes);
-                    let delta = approach - circle - deficit - ModalTrack::displacement_from_shapes(&ws.shapes, modal);
+                    let rail = ModalTrack::displacement_from_shapes(&ws.shapes, modal);
+                    if xi == 0.0 {
+                        rail_under = rail;
+                    }
+                    let delta = approach - circle - deficit - rail;
                     let f = self.patch.law.force(delta);
                     record(i, delta, f);
                     if f > 0.0 {
@@ -482,7 +491,7 @@ impl System {
                 }
             }
         }
-        ws.contact[c] = WheelContact { force: tally.total, penetration: tally.deepest, edge_loaded: tally.edge_loaded };
+        ws.contact[c] = WheelContact { force: tally.total, penetration: tally.deepest, edge_loaded: tally.edge_loaded, rail_displacement: rail_under };
     }
 
     /// Masses of the position DOFs, for weighing static residuals.
@@ -872,7 +881,7 @@ impl System {
     pub fn outputs(&self, t: f64, y: &[f64], ws: &mut Workspace, observation_point: f64, peak: [Peak; MAX_WHEELS]) -> Outputs {
         if self.vehicle.is_none() {
             // The moving force's contact is the force itself: no evaluation needed.
-            ws.contact[0] = WheelContact { force: self.moving_force, penetration: 0.0, edge_loaded: false };
+            ws.contact[0] = WheelContact { force: self.moving_force, penetration: 0.0, edge_loaded: false, rail_displacement: f64::NAN };
             return self.outputs_of_contact(t, y, ws, observation_point, peak);
         }
         let mut dy = std::mem::take(&mut ws.derivative);
@@ -914,8 +923,8 @@ impl System {
         let mut wheels = [WheelOutputs::default(); MAX_WHEELS];
         for (c, w) in wheels.iter_mut().enumerate().take(self.wheel_count) {
             let x = self.wheel_position(c, s);
-            let rail = self.track.displacement_at(modal, x);
             let contact = ws.contact[c];
+            let rail = if contact.rail_displacement.is_nan() { self.track.displacement_at(modal, x) } else { contact.rail_displacement };
             *w = WheelOutputs {
                 contact_force: contact.force,
                 force_ratio: contact.force / load,
