@@ -185,8 +185,17 @@ pub struct Workspace {
     /// `modal_load` holds a wheel's load, or nothing yet), so that stages at
     /// the same position (ETDRK4's second and third) reuse it.
     load_at: f64,
-    patch: Option<PatchScratch>,
-    deficits: Vec<f64>,
+    /// Each wheel's expansion scratch: it keeps the sines at the patch
+    /// centre, which ETDRK4's second and third stages, and the last stage and
+    /// the next step's first, share.
+    patch: [Option<PatchScratch>; MAX_WHEELS],
+    /// Each wheel's mode shapes for a point contact, and where (NaN: none yet).
+    point_shapes: [Vec<f64>; MAX_WHEELS],
+    point_shapes_at: [f64; MAX_WHEELS],
+    /// Each wheel's tread deficits under the patch, and at which angle
+    /// (NaN: none yet): a function of the position only, shared by stages.
+    deficits: [Vec<f64>; MAX_WHEELS],
+    deficits_at: [f64; MAX_WHEELS],
     rail: Vec<f64>,
     /// A state derivative for [`System::outputs`].
     derivative: Vec<f64>,
@@ -325,8 +334,11 @@ impl System {
             shapes: vec![0.0; self.track.modes],
             modal_load: vec![0.0; self.track.modes],
             load_at: f64::NAN,
-            patch: self.expansion.as_ref().map(PatchExpansion::scratch),
-            deficits: vec![0.0; self.patch.len()],
+            patch: std::array::from_fn(|_| self.expansion.as_ref().map(PatchExpansion::scratch)),
+            point_shapes: std::array::from_fn(|_| vec![0.0; self.track.modes]),
+            point_shapes_at: [f64::NAN; MAX_WHEELS],
+            deficits: std::array::from_fn(|_| vec![0.0; self.patch.len()]),
+            deficits_at: [f64::NAN; MAX_WHEELS],
             rail: vec![0.0; self.patch.len()],
             derivative: vec![0.0; self.layout.len()],
             observation_shapes: vec![0.0; self.track.modes],
@@ -416,20 +428,25 @@ impl System {
         };
         let z_w = y[lay.vehicle_start() + dof::WHEEL + c];
         // Everything in the penetration but the rail: δ_i = base_i − z_r(x_c + ξ_i).
-        self.patch_treads[c].deficits(self.wheel_angle(c, s), &mut ws.deficits);
+        let angle = self.wheel_angle(c, s);
+        if angle.to_bits() != ws.deficits_at[c].to_bits() {
+            self.patch_treads[c].deficits(angle, &mut ws.deficits[c]);
+            ws.deficits_at[c] = angle;
+        }
+        let deficits = &ws.deficits[c];
         let approach = z_w - self.inputs.rail_irregularity[c];
         let last = self.patch.len() - 1;
         let mut tally = Tally { total: 0.0, deepest: f64::NEG_INFINITY, edge_loaded: false, last };
         let mut record = |i: usize, delta: f64, f: f64| tally.add(i, delta, f);
         let mut rail_under = f64::NAN;
-        match (self.evaluation, &self.expansion, &mut ws.patch) {
+        match (self.evaluation, &self.expansion, &mut ws.patch[c]) {
             (PatchEvaluation::Expanded, Some(expansion), Some(scratch)) => {
                 expansion.prepare(x_c, self.track.length, modal, scratch);
                 rail_under = PatchExpansion::centre_displacement(scratch);
                 // Only springs whose penetration can be positive for some rail
                 // shape within the bound need the rail: the others carry nothing.
                 let reach = approach - PatchExpansion::centre_displacement(scratch) + PatchExpansion::variation_bound(scratch);
-                let candidate = |i: usize| reach - self.patch.circle[i] - ws.deficits[i] > 0.0;
+                let candidate = |i: usize| reach - self.patch.circle[i] - deficits[i] > 0.0;
                 let first = (0..=last).find(|&i| candidate(i));
                 let range = match first {
                     Some(first) => first..(first..=last).rev().find(|&i| candidate(i)).map_or(first + 1, |i| i + 1),
@@ -448,7 +465,7 @@ impl System {
                 );
                 if !range.is_empty() {
                     for i in range.clone() {
-                        let delta = approach - self.patch.circle[i] - ws.deficits[i] - ws.rail[i];
+                        let delta = approach - self.patch.circle[i] - deficits[i] - ws.rail[i];
                         let f = self.patch.law.force(delta);
                         record(i, delta, f);
                         ws.rail[i] = f; // the rail values are used up: keep the forces there
@@ -466,17 +483,22 @@ impl System {
                         let u = &self.patch_normalised[part.clone()];
                         PatchExpansion::rail_displacements(scratch, u, &mut ws.rail[part.clone()]);
                         for i in part {
-                            tally.add(i, approach - self.patch.circle[i] - ws.deficits[i] - ws.rail[i], 0.0);
+                            tally.add(i, approach - self.patch.circle[i] - deficits[i] - ws.rail[i], 0.0);
                         }
                     }
                 }
                 expansion.add_modal_load(scratch, &mut ws.modal_load);
             }
             _ => {
-                let points = self.patch.offsets.iter().zip(&self.patch.circle).zip(&ws.deficits).enumerate();
+                let point = self.patch.len() == 1;
+                let shapes = if point { &mut ws.point_shapes[c] } else { &mut ws.shapes };
+                let points = self.patch.offsets.iter().zip(&self.patch.circle).zip(deficits).enumerate();
                 for (i, ((&xi, &circle), &deficit)) in points {
-                    self.track.mode_shapes(x_c + xi, &mut ws.shapes);
-                    let rail = ModalTrack::displacement_from_shapes(&ws.shapes, modal);
+                    if !point || (x_c + xi).to_bits() != ws.point_shapes_at[c].to_bits() {
+                        self.track.mode_shapes(x_c + xi, shapes);
+                        ws.point_shapes_at[c] = if point { x_c + xi } else { f64::NAN };
+                    }
+                    let rail = ModalTrack::displacement_from_shapes(shapes, modal);
                     if xi == 0.0 {
                         rail_under = rail;
                     }
@@ -484,7 +506,7 @@ impl System {
                     let f = self.patch.law.force(delta);
                     record(i, delta, f);
                     if f > 0.0 {
-                        for (l, phi) in ws.modal_load.iter_mut().zip(&ws.shapes) {
+                        for (l, phi) in ws.modal_load.iter_mut().zip(shapes.iter()) {
                             *l += f * phi;
                         }
                     }
@@ -629,10 +651,12 @@ impl System {
         let s = y[lay.distance()];
         let x_c = self.wheel_position(c, s);
         self.patch_rail(x_c, &y[..lay.modes], &mut st.patch, &mut st.shapes, &mut st.rail);
-        self.patch_treads[c].deficits(self.wheel_angle(c, s), &mut ws.deficits);
+        let angle = self.wheel_angle(c, s);
+        self.patch_treads[c].deficits(angle, &mut ws.deficits[c]);
+        ws.deficits_at[c] = angle;
         let irregularity = self.inputs.rail_irregularity[c];
         let touch = &mut st.touch;
-        for (((a, circle), deficit), rail) in touch.iter_mut().zip(&self.patch.circle).zip(&ws.deficits).zip(&st.rail) {
+        for (((a, circle), deficit), rail) in touch.iter_mut().zip(&self.patch.circle).zip(&ws.deficits[c]).zip(&st.rail) {
             *a = irregularity + circle + deficit + rail;
         }
         let law = self.patch.law;

@@ -419,6 +419,8 @@ pub struct PatchScratch {
     order: usize,
     /// `Σ_k |q_k| β_k δ`: a bound on `|z_r(x_c + ξ) − z_r(x_c)|` over the patch.
     variation: f64,
+    /// The centre `centre_sin` and `centre_cos` belong to (NaN: none yet).
+    centre_at: f64,
 }
 
 impl PatchExpansion {
@@ -484,6 +486,7 @@ impl PatchExpansion {
             moments: vec![0.0; self.order + 1],
             order: 0,
             variation: 0.0,
+            centre_at: f64::NAN,
         }
     }
 
@@ -497,7 +500,10 @@ impl PatchExpansion {
     /// springs is evaluated or forces are recorded (until then the order is 0).
     pub fn prepare(&self, x_c: f64, length: f64, modal: &[f64], ws: &mut PatchScratch) {
         let n = self.modes;
-        sin_cos_series(x_c, length, &mut ws.centre_sin, &mut ws.centre_cos);
+        if x_c.to_bits() != ws.centre_at.to_bits() {
+            sin_cos_series(x_c, length, &mut ws.centre_sin, &mut ws.centre_cos);
+            ws.centre_at = x_c;
+        }
         let centre = ws.centre_sin.iter().zip(&ws.centre_cos);
         for (((qs, qc), &q), (&s, &c)) in ws.q_sin.iter_mut().zip(ws.q_cos.iter_mut()).zip(modal).zip(centre) {
             *qs = q * s;
