@@ -103,6 +103,8 @@ pub struct ControlledStepper {
     /// The split (`h/2^level`) the next piece starts with.
     level: u32,
     probe_state: Vec<f64>,
+    /// The integrator's first stage, kept while the peak search uses it.
+    first_stage: Vec<f64>,
     /// Counters.
     pub statistics: StepStatistics,
 }
@@ -119,6 +121,7 @@ impl ControlledStepper {
             count: 0,
             level: 0,
             probe_state: vec![0.0; len],
+            first_stage: vec![0.0; len],
             statistics: StepStatistics::default(),
         }
     }
@@ -163,9 +166,9 @@ impl ControlledStepper {
                     }
                     let before = self.integrator.evaluations();
                     if self.take_sample(system, ws, t, state, peaks) {
-                        // The peak search used the integrator: the first stage again.
-                        self.integrator.prime(false);
-                        self.integrator.begin(system, state, ws);
+                        // The peak search used the integrator: its first stage back.
+                        // (`begin` has consumed the priming: the next step evaluates its own.)
+                        self.integrator.first_stage_mut().copy_from_slice(&self.first_stage);
                         self.statistics.search_evaluations += self.integrator.evaluations() - before;
                     }
                 }
@@ -233,7 +236,10 @@ impl ControlledStepper {
                 if !promising {
                     continue;
                 }
-                used_integrator = true;
+                if !used_integrator {
+                    self.first_stage.copy_from_slice(self.integrator.first_stage_mut());
+                    used_integrator = true;
+                }
                 let probes = PeakProbes {
                     integrator: &mut self.integrator,
                     state: &mut self.probe_state,
@@ -291,6 +297,8 @@ impl PeakProbes<'_> {
         let mut points = [(0.0, 0.0); 5];
         points[..3].copy_from_slice(&[(oldest.time, oldest.forces[c]), (middle.time, middle.forces[c]), next]);
         let mut best: Option<Peak> = None;
+        // Where `self.state` stands: its base sample and sixteenths from it.
+        let mut at: Option<(f64, u64)> = None;
         for known in 3..5 {
             let m = (0..known).max_by(|&a, &b| points[a].1.total_cmp(&points[b].1))?;
             if m == 0 || m + 1 == known {
@@ -305,7 +313,16 @@ impl PeakProbes<'_> {
             if points[..known].iter().any(|p| p.0 == time) {
                 break;
             }
-            let peak = self.force_at(system, ws, c, base, span, j, time);
+            // Continue from the last probe where it lies before this one.
+            let from = match at {
+                Some((base_time, done)) if base_time == base.time && done < j => done,
+                _ => {
+                    self.state.copy_from_slice(&base.state);
+                    0
+                }
+            };
+            let peak = self.force_at(system, ws, c, span, j - from, time);
+            at = Some((base.time, j));
             points[known] = (time, peak.force);
             points[..=known].sort_by(|a, b| a.0.total_cmp(&b.0));
             if best.is_none_or(|b| peak.force > b.force) {
@@ -318,13 +335,11 @@ impl PeakProbes<'_> {
         best
     }
 
-    /// Wheel `c`'s contact force at `base.time + span·j/2^PROBE_BITS`,
-    /// integrated from `base` in pieces `span/2, span/4, …` (the binary
-    /// digits of `j`), whose coefficients the stepping has cached.
-    #[allow(clippy::too_many_arguments)]
-    fn force_at(&mut self, system: &System, ws: &mut Workspace, c: usize, base: &Sample, span: f64, j: u64, time: f64) -> Peak {
+    /// Wheel `c`'s contact force `span·j/2^PROBE_BITS` after `self.state`
+    /// (at `time`), integrated in pieces `span/2, span/4, …` (the binary
+    /// digits of `j`), whose coefficients the stepping has prepared.
+    fn force_at(&mut self, system: &System, ws: &mut Workspace, c: usize, span: f64, j: u64, time: f64) -> Peak {
         *self.count += 1;
-        self.state.copy_from_slice(&base.state);
         for bit in 0..PROBE_BITS {
             if j & (1 << (PROBE_BITS - 1 - bit)) != 0 {
                 self.integrator.prime(false);
@@ -332,9 +347,7 @@ impl PeakProbes<'_> {
                 self.integrator.finish(system, self.state, span / (2u64 << bit) as f64, ws);
             }
         }
-        // The first stage there evaluates the contact.
-        self.integrator.prime(false);
-        self.integrator.begin(system, self.state, ws);
+        system.evaluate_contacts(self.state, ws);
         Peak { force: ws.contact[c].force, time, distance: self.state[system.layout().distance()] }
     }
 }

@@ -516,6 +516,17 @@ impl System {
         ws.contact[c] = WheelContact { force: tally.total, penetration: tally.deepest, edge_loaded: tally.edge_loaded, rail_displacement: rail_under };
     }
 
+    /// The contact of every wheel at state `y` into `ws.contact` (and their
+    /// loads into the workspace's modal load), without the rest of the
+    /// right-hand side.
+    pub fn evaluate_contacts(&self, y: &[f64], ws: &mut Workspace) {
+        ws.load_at = f64::NAN;
+        ws.modal_load.fill(0.0);
+        for c in 0..self.wheel_count {
+            self.wheel_contact(c, y, ws);
+        }
+    }
+
     /// Masses of the position DOFs, for weighing static residuals.
     fn masses(&self) -> Vec<f64> {
         let mut m: Vec<f64> = self.track.masses().collect();
