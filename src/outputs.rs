@@ -51,6 +51,20 @@ pub struct Outputs {
     pub body_displacement: f64,
 }
 
+impl Outputs {
+    /// The name of the first output (or `time`, `distance`) that is not
+    /// finite, if any.
+    pub fn non_finite(&self) -> Option<&'static str> {
+        if !self.time.is_finite() {
+            return Some("time");
+        }
+        if !self.distance.is_finite() {
+            return Some("distance");
+        }
+        output_variables().find(|v| !(v.read)(self).is_finite()).map(|v| v.name)
+    }
+}
+
 /// One output quantity: its FMI / CSV name, unit, description and how to read it.
 #[derive(Debug, Clone, Copy)]
 pub struct OutputVariable {

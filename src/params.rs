@@ -503,7 +503,8 @@ pub struct SolverParams {
     /// halving it changes the 1 mm flat's peak force by 0.11 % with
     /// `exponential_rk4`); classical `rk4` needs about 2e-5 for the same
     /// accuracy and at most 3.1e-5 for stability with 45 modes on 9 m. It
-    /// must be below [`Params::largest_stable_step`] of the method.
+    /// must lie in [[`MIN_STEP`], [`MAX_STEP`]] = [1e-7, 1e-3] s and below
+    /// [`Params::largest_stable_step`] of the method.
     pub step: f64,
     /// Integrator: `auto` (default: `exact_linear` for the moving force,
     /// `exponential_rk4` for the half car), `exponential_rk4` (the rail
@@ -519,13 +520,23 @@ impl Default for SolverParams {
     }
 }
 
+/// Smallest `solver.step`, s: 1e-7. Twenty-five times below the finest step
+/// any accuracy study here uses (RK4's reference runs at 2.5e-6 s), and small
+/// enough to stay finishable: the default 0.12 s scenario is then 1.2e6
+/// steps. A smaller step only buys rounding noise and hours of run time
+/// (1e-300 never finishes at all).
+pub const MIN_STEP: f64 = 1e-7;
+
+/// Largest `solver.step`, s: 1e-3.
+pub const MAX_STEP: f64 = 1e-3;
+
 impl SolverParams {
-    /// Checks the step.
+    /// Checks the step: in [[`MIN_STEP`], [`MAX_STEP`]].
     pub fn validate(&self) -> Result<()> {
-        if self.step.is_finite() && self.step > 0.0 && self.step <= 1e-3 {
+        if self.step.is_finite() && (MIN_STEP..=MAX_STEP).contains(&self.step) {
             Ok(())
         } else {
-            Err(Error::invalid("solver.step", self.step, "in (0, 1e-3] s"))
+            Err(Error::invalid("solver.step", self.step, "in [1e-7, 1e-3] s"))
         }
     }
 }

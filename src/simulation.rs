@@ -9,6 +9,14 @@ use crate::outputs::{Outputs, MAX_WHEELS};
 use crate::system::{System, Workspace};
 use serde::{Deserialize, Serialize};
 
+/// Most substeps one [`Simulation::advance`] may take (one FMI
+/// communication step, one output step of the CLI): 1e7. That is 1000 s of
+/// simulated time at the default step (1e-4 s) and a few minutes of
+/// computing at most; an interval that needs more (a communication step of
+/// 1e6 s at speed 0, or one so large that `dt/h` overflows) is refused
+/// before any work, naming the interval, `solver.step` and this cap.
+pub const MAX_SUBSTEPS: u64 = 10_000_000;
+
 /// What every track model offers its users: advance in time and report the
 /// outputs of model.md §8. Implemented by the modal [`Simulation`] and by the
 /// finite element reference [`crate::track::fe::FeSimulation`].
@@ -160,9 +168,7 @@ impl Simulation {
 
     /// Sets the speed input, m/s.
     pub fn set_speed(&mut self, v: f64) -> Result<()> {
-        if !(v.is_finite() && (0.0..=150.0).contains(&v)) {
-            return Err(Error::invalid("speed", v, "in [0, 150] m/s"));
-        }
+        check_speed("speed", v)?;
         self.system.inputs.speed = v;
         Ok(())
     }
@@ -173,9 +179,7 @@ impl Simulation {
         if wheel >= MAX_WHEELS {
             return Err(Error::invalid(&name, wheel + 1, "wheel 1 or 2"));
         }
-        if !(r.is_finite() && r.abs() < 0.05) {
-            return Err(Error::invalid(&name, r, "|r| < 0.05 m"));
-        }
+        check_rail_irregularity(&name, r)?;
         self.system.inputs.rail_irregularity[wheel] = r;
         self.refresh_outputs();
         Ok(())
@@ -183,9 +187,7 @@ impl Simulation {
 
     /// Sets the external vertical force on the car body, N.
     pub fn set_external_force(&mut self, f: f64) -> Result<()> {
-        if !(f.is_finite() && f.abs() < 1e7) {
-            return Err(Error::invalid("body.external_force", f, "|F| < 1e7 N"));
-        }
+        check_external_force("body.external_force", f)?;
         self.system.inputs.external_force = f;
         self.refresh_outputs();
         Ok(())
@@ -218,6 +220,25 @@ impl Simulation {
         }
     }
 
+    /// Refuses an interval `dt` that needs more than [`MAX_SUBSTEPS`]
+    /// substeps of `solver.step` (or whose `dt/h` is not even finite), before
+    /// any work.
+    pub fn check_substeps(&self, dt: f64) -> Result<()> {
+        let h = self.params.solver.step;
+        let substeps = (dt / h).ceil();
+        if substeps.is_finite() && substeps <= MAX_SUBSTEPS as f64 {
+            return Ok(());
+        }
+        Err(Error::invalid(
+            "interval dt",
+            format!("{dt} s"),
+            &format!(
+                "at most {MAX_SUBSTEPS} substeps of solver.step = {h} s in one call, i.e. dt <= {} s (this one needs {substeps:e}); advance in shorter intervals",
+                MAX_SUBSTEPS as f64 * h
+            ),
+        ))
+    }
+
     /// Advances by `dt` in `ceil(dt/h)` equal substeps (`exact_linear`: whole
     /// steps `h`, then exponential RK4 for a remainder); `dt = 0` does
     /// nothing. On an error the time is that of the last completed substep,
@@ -229,6 +250,7 @@ impl Simulation {
         if dt == 0.0 {
             return Ok(());
         }
+        self.check_substeps(dt)?;
         let (n, h) = self.partition(dt);
         let start = self.time;
         let mut reached = start;
@@ -378,23 +400,73 @@ impl Simulation {
         }
     }
 
-    /// Restores a snapshot taken from a simulation with the same parameters.
-    pub fn restore(&mut self, snap: &Snapshot) -> Result<()> {
-        if snap.state.len() != self.state.len() || !snap.state.iter().all(|v| v.is_finite()) {
+    /// Checks every field of a snapshot against this simulation, without
+    /// changing anything: the time finite and >= 0; the state as long as
+    /// this one's, finite, with every wheel (and bedding point) on the rail;
+    /// the peak forces finite and >= 0; the inputs within the ranges their
+    /// setters accept. The error names the field.
+    pub fn check_snapshot(&self, snap: &Snapshot) -> Result<()> {
+        if !(snap.time.is_finite() && snap.time >= 0.0) {
+            return Err(Error::invalid("snapshot.time", snap.time, "finite and >= 0 s"));
+        }
+        if snap.state.len() != self.state.len() {
             return Err(Error::invalid(
                 "snapshot.state",
                 format!("{} values", snap.state.len()),
                 &format!("{} finite values from a simulation with the same parameters", self.state.len()),
             ));
         }
+        if let Some(i) = snap.state.iter().position(|v| !v.is_finite()) {
+            return Err(Error::invalid(&format!("snapshot.state[{i}]"), snap.state[i], "finite"));
+        }
+        let distance = snap.state[self.system.layout().distance()];
+        if let Err(e) = self.system.check_on_track(distance, snap.time) {
+            return Err(Error::invalid(
+                "snapshot.state (distance travelled)",
+                format!("{distance} m"),
+                &format!("a position with every wheel on the rail ({e})"),
+            ));
+        }
+        for (c, &p) in snap.peak.iter().enumerate() {
+            if !(p.is_finite() && p >= 0.0) {
+                return Err(Error::invalid(&format!("snapshot.peak[{}]", c + 1), p, "finite and >= 0 N"));
+            }
+        }
+        check_speed("snapshot.speed", snap.speed)?;
+        for (w, &r) in snap.rail_irregularity.iter().enumerate() {
+            check_rail_irregularity(&format!("snapshot.rail_irregularity[{}]", w + 1), r)?;
+        }
+        check_external_force("snapshot.external_force", snap.external_force)
+    }
+
+    /// Restores a snapshot taken from a simulation with the same parameters.
+    /// All or nothing: a snapshot that fails [`Self::check_snapshot`], or
+    /// whose outputs are not finite (a finite state so large that the
+    /// contact or the rail overflow), is refused and the simulation stays
+    /// as it was.
+    pub fn restore(&mut self, snap: &Snapshot) -> Result<()> {
+        self.check_snapshot(snap)?;
+        let before = self.snapshot();
+        self.apply(snap);
+        if let Some(name) = self.outputs.non_finite() {
+            self.apply(&before);
+            return Err(Error::invalid(
+                "snapshot.state",
+                format!("a state whose output {name} is not finite"),
+                "a state with finite outputs",
+            ));
+        }
+        Ok(())
+    }
+
+    fn apply(&mut self, snap: &Snapshot) {
         self.time = snap.time;
         self.state.copy_from_slice(&snap.state);
         self.peak = snap.peak;
-        self.set_speed(snap.speed)?;
+        self.system.inputs.speed = snap.speed;
         self.system.inputs.rail_irregularity = snap.rail_irregularity;
         self.system.inputs.external_force = snap.external_force;
         self.refresh_outputs();
-        Ok(())
     }
 
     /// Recomputes the outputs; the right-hand side this evaluates at the
@@ -442,5 +514,32 @@ impl Driver for Simulation {
 
     fn outputs(&self) -> Outputs {
         self.outputs
+    }
+}
+
+/// The range `Simulation::set_speed` accepts: [0, 150] m/s.
+fn check_speed(name: &str, v: f64) -> Result<()> {
+    if v.is_finite() && (0.0..=150.0).contains(&v) {
+        Ok(())
+    } else {
+        Err(Error::invalid(name, v, "in [0, 150] m/s"))
+    }
+}
+
+/// The range `Simulation::set_rail_irregularity` accepts: |r| < 0.05 m.
+fn check_rail_irregularity(name: &str, r: f64) -> Result<()> {
+    if r.is_finite() && r.abs() < 0.05 {
+        Ok(())
+    } else {
+        Err(Error::invalid(name, r, "|r| < 0.05 m"))
+    }
+}
+
+/// The range `Simulation::set_external_force` accepts: |F| < 1e7 N.
+fn check_external_force(name: &str, f: f64) -> Result<()> {
+    if f.is_finite() && f.abs() < 1e7 {
+        Ok(())
+    } else {
+        Err(Error::invalid(name, f, "|F| < 1e7 N"))
     }
 }

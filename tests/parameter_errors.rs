@@ -190,10 +190,46 @@ fn wheel_defect_parameters() {
 
 #[test]
 fn solver_parameters() {
-    assert_invalid(half_car(|p| p.solver.step = 0.0), "solver.step", "0", "(0, 1e-3] s");
-    assert_invalid(half_car(|p| p.solver.step = -1e-5), "solver.step", "-0.00001", "(0, 1e-3] s");
-    assert_invalid(half_car(|p| p.solver.step = f64::NAN), "solver.step", "NaN", "(0, 1e-3] s");
-    assert_invalid(half_car(|p| p.solver.step = 0.01), "solver.step", "0.01", "(0, 1e-3] s");
+    assert_invalid(half_car(|p| p.solver.step = 0.0), "solver.step", "0", "[1e-7, 1e-3] s");
+    assert_invalid(half_car(|p| p.solver.step = -1e-5), "solver.step", "-0.00001", "[1e-7, 1e-3] s");
+    assert_invalid(half_car(|p| p.solver.step = f64::NAN), "solver.step", "NaN", "[1e-7, 1e-3] s");
+    assert_invalid(half_car(|p| p.solver.step = 0.01), "solver.step", "0.01", "[1e-7, 1e-3] s");
+}
+
+/// Issue 9, item 4: `solver.step = 1e-300` hung the CLI and fmi2DoStep,
+/// 1e-9 made the default 0.12 s run take about 50 minutes. Below 1e-7 s is
+/// now refused by name; 1e-7 itself is accepted.
+#[test]
+fn a_solver_step_below_1e_7_is_refused_instead_of_running_for_hours() {
+    for tiny in [1e-300, 1e-9, 9.99e-8, f64::MIN_POSITIVE] {
+        assert_invalid(half_car(|p| p.solver.step = tiny), "solver.step", &tiny.to_string(), "[1e-7, 1e-3] s");
+    }
+    assert!(half_car(|p| p.solver.step = 1e-7).is_ok());
+}
+
+/// Issue 9, item 5 in the Rust API (and so the CLI): an interval of more
+/// than 1e7 substeps, or one whose dt/h overflows, is refused before any
+/// work, naming the interval, solver.step and the cap; the simulation is
+/// untouched and goes on.
+#[test]
+fn an_advance_of_more_than_1e7_substeps_is_refused_before_any_work() {
+    use wheeltrack::simulation::MAX_SUBSTEPS;
+    let mut sim = half_car(|p| p.speed = wheeltrack::params::Speed(0.0)).unwrap();
+    let before = sim.snapshot();
+    for dt in [1e6, f64::MAX, 1e-4 * (MAX_SUBSTEPS as f64 + 1.0)] {
+        let started = std::time::Instant::now();
+        let err = sim.advance(dt).unwrap_err().to_string();
+        assert!(started.elapsed().as_secs_f64() < 0.1, "dt = {dt} took {:?}", started.elapsed());
+        for part in ["interval dt", "10000000 substeps", "solver.step = 0.0001 s", "dt <= 1000 s"] {
+            assert!(err.contains(part), "{err:?} lacks {part:?}");
+        }
+        assert_eq!(sim.snapshot(), before, "nothing was done");
+    }
+    let err = sim.step_to(1e9).unwrap_err().to_string();
+    assert!(err.contains("at most 10000000 substeps"), "{err}");
+    assert_eq!(sim.time(), 0.0);
+    sim.advance(1e-3).unwrap();
+    assert!((sim.time() - 1e-3).abs() < 1e-15);
 }
 
 #[test]
@@ -221,8 +257,8 @@ fn fe_reference_rail_parameters() {
     let mut long = p.clone();
     long.track.sleepers = 2000;
     assert_invalid(FeSimulation::new(&long, 64, 1e-5), "fe.elements_per_span", "64", "at most 20000 elements");
-    assert_invalid(FeSimulation::new(&p, 8, 0.0), "fe.step", "0", "(0, 1e-3] s");
-    assert_invalid(FeSimulation::new(&p, 8, f64::NAN), "fe.step", "NaN", "(0, 1e-3] s");
+    assert_invalid(FeSimulation::new(&p, 8, 0.0), "fe.step", "0", "[1e-7, 1e-3] s");
+    assert_invalid(FeSimulation::new(&p, 8, f64::NAN), "fe.step", "NaN", "[1e-7, 1e-3] s");
     // The FE rail carries the moving force only, and has no rail damping.
     assert_invalid(FeSimulation::new(&Params::default(), 8, 1e-5), "vehicle.model", "half_car", "moving_force");
     let mut damped = p.clone();

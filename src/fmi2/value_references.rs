@@ -442,7 +442,7 @@ pub const WT_VR_WHEEL2_FLAT6_LENGTH: fmi2ValueReference = 217;
 pub const WT_VR_WHEEL2_FLAT6_POSITION: fmi2ValueReference = 218;
 /// `wheel[2].flat[6].shape` (parameter Integer): profile of flat 6 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL2_FLAT6_SHAPE: fmi2ValueReference = 219;
-/// `solver.step` (parameter Real, s): internal step h of solver.method, in (0, 1e-3] and within the method's stability bound (checked at initialization); a communication step H runs ceil(H/h) equal substeps (exact linear: whole steps h, then exponential RK4 for a remainder)
+/// `solver.step` (parameter Real, s): internal step h of solver.method, in [1e-7, 1e-3] and within the method's stability bound (checked at initialization); a communication step H runs ceil(H/h) equal substeps, at most 1e7 (a longer step is refused) (exact linear: whole steps h, then exponential RK4 for a remainder)
 pub const WT_VR_SOLVER_STEP: fmi2ValueReference = 220;
 /// `solver.method` (parameter Integer): time integrator: 0 classical RK4 (the paper's method, the reference; h·omega_n <= 2.5 for the highest rail mode), 1 exponential RK4 (ETDRK4: the rail modes integrated exactly), 2 exact linear (moving force only: the whole track propagated exactly per step), 3 auto (the default: 2 for the moving force, 1 for the half car)
 pub const WT_VR_SOLVER_METHOD: fmi2ValueReference = 221;

@@ -729,7 +729,7 @@ fn parameters() -> Vec<Proto> {
     p.push(real_field!(
         "solver.step",
         "s",
-        "internal step h of solver.method, in (0, 1e-3] and within the method's stability bound (checked at initialization); a communication step H runs ceil(H/h) equal substeps (exact linear: whole steps h, then exponential RK4 for a remainder)",
+        "internal step h of solver.method, in [1e-7, 1e-3] and within the method's stability bound (checked at initialization); a communication step H runs ceil(H/h) equal substeps, at most 1e7 (a longer step is refused) (exact linear: whole steps h, then exponential RK4 for a remainder)",
         solver.step
     ));
     p.push(enum_field!(

@@ -556,8 +556,8 @@ impl FeSimulation {
             ));
         }
         let track = FeTrack::new(&params.track, elements_per_span)?;
-        if !(step.is_finite() && step > 0.0 && step <= 1e-3) {
-            return Err(Error::invalid("fe.step", step, "in (0, 1e-3] s"));
+        if !(step.is_finite() && (crate::params::MIN_STEP..=crate::params::MAX_STEP).contains(&step)) {
+            return Err(Error::invalid("fe.step", step, "in [1e-7, 1e-3] s"));
         }
         let effective = track
             .mass()
@@ -691,6 +691,14 @@ impl Driver for FeSimulation {
                 "time",
                 t,
                 &format!("a whole number of FE steps h = {} s (the Newmark matrix is factored for h)", self.step),
+            ));
+        }
+        let cap = crate::simulation::MAX_SUBSTEPS;
+        if target - self.steps as f64 > cap as f64 {
+            return Err(Error::invalid(
+                "time",
+                t,
+                &format!("at most {cap} FE steps of h = {} s beyond the current time {} s in one call", self.step, self.time),
             ));
         }
         let target = target as u64;
