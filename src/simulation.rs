@@ -75,6 +75,30 @@ pub struct Snapshot {
     pub external_force: f64,
 }
 
+impl Snapshot {
+    /// The checks that need no simulation: the time finite and >= 0, the
+    /// state finite, the peak forces finite and >= 0, the inputs within the
+    /// ranges their setters accept. The error names the field.
+    pub fn check(&self) -> Result<()> {
+        if !(self.time.is_finite() && self.time >= 0.0) {
+            return Err(Error::invalid("snapshot.time", self.time, "finite and >= 0 s"));
+        }
+        if let Some(i) = self.state.iter().position(|v| !v.is_finite()) {
+            return Err(Error::invalid(&format!("snapshot.state[{i}]"), self.state[i], "finite"));
+        }
+        for (c, &p) in self.peak.iter().enumerate() {
+            if !(p.is_finite() && p >= 0.0) {
+                return Err(Error::invalid(&format!("snapshot.peak[{}]", c + 1), p, "finite and >= 0 N"));
+            }
+        }
+        check_speed("snapshot.speed", self.speed)?;
+        for (w, &r) in self.rail_irregularity.iter().enumerate() {
+            check_rail_irregularity(&format!("snapshot.rail_irregularity[{}]", w + 1), r)?;
+        }
+        check_external_force("snapshot.external_force", self.external_force)
+    }
+}
+
 impl Simulation {
     /// Validates `params`, builds the system and puts it in static equilibrium at t = 0.
     pub fn new(params: Params) -> Result<Self> {
@@ -406,18 +430,13 @@ impl Simulation {
     /// the peak forces finite and >= 0; the inputs within the ranges their
     /// setters accept. The error names the field.
     pub fn check_snapshot(&self, snap: &Snapshot) -> Result<()> {
-        if !(snap.time.is_finite() && snap.time >= 0.0) {
-            return Err(Error::invalid("snapshot.time", snap.time, "finite and >= 0 s"));
-        }
+        snap.check()?;
         if snap.state.len() != self.state.len() {
             return Err(Error::invalid(
                 "snapshot.state",
                 format!("{} values", snap.state.len()),
                 &format!("{} finite values from a simulation with the same parameters", self.state.len()),
             ));
-        }
-        if let Some(i) = snap.state.iter().position(|v| !v.is_finite()) {
-            return Err(Error::invalid(&format!("snapshot.state[{i}]"), snap.state[i], "finite"));
         }
         let distance = snap.state[self.system.layout().distance()];
         if let Err(e) = self.system.check_on_track(distance, snap.time) {
@@ -427,16 +446,7 @@ impl Simulation {
                 &format!("a position with every wheel on the rail ({e})"),
             ));
         }
-        for (c, &p) in snap.peak.iter().enumerate() {
-            if !(p.is_finite() && p >= 0.0) {
-                return Err(Error::invalid(&format!("snapshot.peak[{}]", c + 1), p, "finite and >= 0 N"));
-            }
-        }
-        check_speed("snapshot.speed", snap.speed)?;
-        for (w, &r) in snap.rail_irregularity.iter().enumerate() {
-            check_rail_irregularity(&format!("snapshot.rail_irregularity[{}]", w + 1), r)?;
-        }
-        check_external_force("snapshot.external_force", snap.external_force)
+        Ok(())
     }
 
     /// Restores a snapshot taken from a simulation with the same parameters.

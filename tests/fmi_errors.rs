@@ -545,3 +545,196 @@ fn an_unstable_step_is_refused_and_a_too_short_bedding_is_an_error_not_a_panic()
     assert_eq!(status, Some(fmi2Error));
     assert_logged(&fmu, &["contact.bedding_half_length = 0.012 m is too short for the contact zone of wheel[1]"]);
 }
+
+/// Issue 9, item 5: `fmi2DoStep(c, 0, DBL_MAX, fmi2True)` never returned
+/// (H/h overflowed, the substep length became 0); at speed 0 a step of 1e6 s
+/// meant 1e10 substeps. Both are refused at once, before any work, naming
+/// communicationStepSize, solver.step and the cap; after fmi2Reset the
+/// instance runs again.
+#[test]
+fn do_step_with_a_step_of_more_than_1e7_substeps_returns_at_once_with_an_error() {
+    for (speed, h) in [(120.0 / 3.6, f64::MAX), (0.0, 1e6), (0.0, 1e-4 * 1.0e7 * (1.0 + 1e-9)), (33.0, 1e300)] {
+        let fmu = Fmu::new("huge");
+        assert_eq!(fmu.set("speed", speed), fmi2OK);
+        assert_eq!(fmu.enter_init(), fmi2OK);
+        assert_eq!(fmu.exit_init(), fmi2OK);
+        let started = std::time::Instant::now();
+        // SAFETY: a live instance.
+        let status = unsafe { fmi2DoStep(fmu.c, 0.0, h, fmi2True) };
+        assert!(started.elapsed().as_secs_f64() < 0.5, "H = {h}: {:?}", started.elapsed());
+        assert_eq!(status, fmi2Error, "H = {h}");
+        assert_logged(
+            &fmu,
+            &[
+                &format!("fmi2DoStep: communicationStepSize = {h:?} s needs"),
+                "substeps of solver.step = h = 0.0001 s, but one fmi2DoStep takes at most 10000000",
+                "communicationStepSize <= 1000 s",
+                "nothing was done",
+            ],
+        );
+        assert_eq!(fmu.real("wheel[1].position"), 3.7, "nothing moved");
+        assert_eq!(fmu.reset(), fmi2OK);
+        assert_eq!(fmu.setup(0.0, None), fmi2OK);
+        assert_eq!(fmu.enter_init(), fmi2OK);
+        assert_eq!(fmu.exit_init(), fmi2OK);
+        assert_eq!(fmu.do_step(0.0, 1e-4), fmi2OK);
+    }
+    // Exactly the cap is allowed: checked with a cheap model (the moving
+    // force at speed 0 and the largest step: 1e7 exact steps would be slow,
+    // so only the refusal of one more is run, and the count at the cap).
+    let sim = wheeltrack::Simulation::new(wheeltrack::Params::default()).unwrap();
+    assert_eq!(sim.substeps(1e-4 * 1e7), 10_000_000);
+    assert!(sim.check_substeps(1e-4 * 1e7).is_ok());
+    assert!(sim.check_substeps(1e-4 * 1e7 * (1.0 + 1e-9)).is_err());
+}
+
+/// Where the FMU's time cannot resolve the step (a start time of 1e300 s),
+/// the step would have returned fmi2OK without advancing anything: refused.
+#[test]
+fn a_step_the_fmu_time_cannot_resolve_is_refused_not_silently_skipped() {
+    let fmu = Fmu::new("far");
+    assert_eq!(fmu.setup(1e300, None), fmi2OK);
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2OK);
+    assert_eq!(fmu.do_step(1e300, 1e-4), fmi2Error);
+    assert_logged(&fmu, &["communicationStepSize = 0.0001 s cannot be resolved at the FMU time 1e300 s", "would advance the simulation by 0.0 s"]);
+    // A late but representable start works.
+    let fmu = Fmu::new("late");
+    assert_eq!(fmu.setup(1e4, None), fmi2OK);
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2OK);
+    for k in 0..3 {
+        assert_eq!(fmu.do_step(1e4 + k as f64 * 1e-4, 1e-4), fmi2OK, "{}", fmu.log.text());
+    }
+}
+
+/// Issue 9, item 4 through the FMU: solver.step = 1e-300 hung fmi2DoStep;
+/// now fmi2ExitInitializationMode refuses it, naming the range.
+#[test]
+fn a_solver_step_below_1e_7_is_refused_at_exit_initialization_mode() {
+    for tiny in [1e-300, 1e-9] {
+        let fmu = Fmu::new("tiny");
+        assert_eq!(fmu.enter_init(), fmi2OK);
+        assert_eq!(fmu.set("solver.step", tiny), fmi2OK);
+        assert_eq!(fmu.exit_init(), fmi2Error);
+        assert_logged(&fmu, &[&format!("fmi2ExitInitializationMode: invalid parameter solver.step = {tiny}: allowed in [1e-7, 1e-3] s")]);
+    }
+}
+
+/// A valid serialized state of an initialized instance after two steps, and
+/// the decoded state, to be changed and serialized again (with a correct
+/// checksum: what a crafted or buggy blob looks like).
+fn decoded_state() -> (Fmu, wheeltrack::fmi2::fmu_state::SavedState) {
+    let fmu = Fmu::initialized("source", None);
+    assert_eq!(fmu.do_step(0.0, 1e-4), fmi2OK);
+    assert_eq!(fmu.do_step(1e-4, 1e-4), fmi2OK);
+    let (status, mut state) = fmu.get_state();
+    assert_eq!(status, fmi2OK);
+    let (status, blob) = fmu.serialize(state);
+    assert_eq!(status, fmi2OK);
+    assert_eq!(fmu.free_state(&mut state), fmi2OK);
+    let saved = wheeltrack::fmi2::fmu_state::deserialize(&blob).unwrap();
+    (fmu, saved)
+}
+
+/// Issue 9, item 7: fmi2DeSerializeFMUstate checked only `state` and
+/// `time`; a NaN or infinite rail irregularity, external force, peak, clock
+/// or last successful time was accepted, and fmi2OK then came with
+/// penetration = -inf or a NaN force ratio. Every field is now checked and a
+/// bad one refused with fmi2Error naming it; fmi2SetFMUstate applies the
+/// same checks (and the model-dependent ones) to any handle.
+#[test]
+fn a_deserialized_state_with_a_non_finite_or_inconsistent_field_is_refused_naming_it() {
+    use wheeltrack::fmi2::fmu_state::{serialize, SavedState};
+    type Change = fn(&mut SavedState);
+    let nan = f64::NAN;
+    let inf = f64::INFINITY;
+    let cases: Vec<(Change, &str)> = vec![
+        (|s| s.simulation.as_mut().unwrap().rail_irregularity[0] = f64::NAN, "field simulation.rail_irregularity[1] = NaN: allowed |r| < 0.05 m"),
+        (|s| s.simulation.as_mut().unwrap().rail_irregularity[1] = f64::NEG_INFINITY, "field simulation.rail_irregularity[2] = -inf"),
+        (|s| s.simulation.as_mut().unwrap().rail_irregularity[0] = 0.2, "field simulation.rail_irregularity[1] = 0.2: allowed |r| < 0.05 m"),
+        (|s| s.simulation.as_mut().unwrap().external_force = f64::INFINITY, "field simulation.external_force = inf: allowed |F| < 1e7 N"),
+        (|s| s.simulation.as_mut().unwrap().peak[0] = f64::NAN, "field simulation.peak[1] = NaN: allowed finite and >= 0 N"),
+        (|s| s.simulation.as_mut().unwrap().peak[1] = -1.0, "field simulation.peak[2] = -1"),
+        (|s| s.simulation.as_mut().unwrap().speed = 151.0, "field simulation.speed = 151: allowed in [0, 150] m/s"),
+        (|s| s.simulation.as_mut().unwrap().time = f64::NAN, "field simulation.time = NaN"),
+        (|s| s.simulation.as_mut().unwrap().time = 1.0, "field simulation.time = 1: allowed the communication time"),
+        (|s| s.simulation.as_mut().unwrap().state[3] = f64::INFINITY, "field simulation.state[3] = inf: allowed finite"),
+        (|s| s.clock.anchor = f64::NAN, "field clock.anchor = NaN: allowed finite"),
+        (|s| s.clock.step = f64::INFINITY, "field clock.step = inf"),
+        (|s| s.clock.count = 0, "field clock.count = 0: allowed 0 exactly when clock.step = 0"),
+        (|s| s.clock.count = u64::MAX, "field simulation.time"),
+        (|s| s.last_successful_time = f64::INFINITY, "field last_successful_time = inf"),
+        (|s| s.last_successful_time = 1.0, "field last_successful_time = 1: allowed finite, in [experiment.start, communication time]"),
+        (|s| s.experiment.start = f64::NAN, "field experiment.start = NaN"),
+        (|s| s.experiment.stop = Some(1e-4), "field clock (communication time) = 0.0002 s: allowed <= experiment.stop"),
+        (|s| s.experiment.tolerance = Some(-1.0), "field experiment.tolerance = -1"),
+        (|s| s.config.inputs.speed = 20.0, "field simulation.speed = 33.33"),
+        (|s| s.config.params.track.railpad_stiffness = f64::NAN, "field config: track.railpad_stiffness = NaN: allowed finite"),
+        (|s| s.config.harmonics[0][3].order = -2, "config: invalid parameter wheel[1].harmonic[4].order = -2"),
+        (|s| s.config.flats[1][0].kind = 9, "config: invalid parameter wheel[2].flat[1].type = 9"),
+        (|s| s.terminated = true, "field terminated = true: allowed only in StepFailed or Terminated (mode is StepComplete)"),
+        (|s| s.simulation = None, "field simulation = none: allowed a simulation in mode StepComplete"),
+    ];
+    let _ = (nan, inf);
+    let (_source, saved) = decoded_state();
+    for (change, needle) in cases {
+        let mut bad = saved.clone();
+        change(&mut bad);
+        let blob = serialize(&bad).unwrap();
+        let fresh = Fmu::new("fresh");
+        let (status, state) = fresh.deserialize(&blob);
+        assert_eq!(status, fmi2Error, "accepted: {needle}");
+        assert!(state.is_null());
+        assert_logged(&fresh, &["fmi2DeSerializeFMUstate: the serialized FMU state is refused: ", needle]);
+    }
+    // The unchanged state round-trips, and its outputs are finite.
+    let fresh = Fmu::new("fresh");
+    let (status, mut state) = fresh.deserialize(&serialize(&saved).unwrap());
+    assert_eq!(status, fmi2OK, "{}", fresh.log.text());
+    assert_eq!(fresh.set_state(state), fmi2OK, "{}", fresh.log.text());
+    assert!(fresh.outputs().iter().all(|x| x.is_finite()));
+    assert_eq!(fresh.free_state(&mut state), fmi2OK);
+}
+
+/// What only the instance can check, at fmi2SetFMUstate: a state vector of
+/// another length, a vehicle off the rail, a finite state whose outputs
+/// overflow. Refused with the field named, and nothing changes: the
+/// instance keeps its time and outputs.
+#[test]
+fn set_fmu_state_refuses_a_state_that_does_not_fit_the_model_and_changes_nothing() {
+    use wheeltrack::fmi2::fmu_state::{serialize, SavedState};
+    type Change = fn(&mut SavedState);
+    let cases: Vec<(Change, &str)> = vec![
+        (|s| s.simulation.as_mut().unwrap().state.push(0.0), "field simulation.state = "),
+        (
+            |s| {
+                let snap = s.simulation.as_mut().unwrap();
+                *snap.state.last_mut().unwrap() = 50.0;
+            },
+            "field simulation.state (distance travelled) = 50 m: allowed a position with every wheel on the rail",
+        ),
+        (
+            |s| {
+                let snap = s.simulation.as_mut().unwrap();
+                snap.state[0] = f64::MAX;
+                snap.state[1] = f64::MAX;
+            },
+            "field simulation.state = a state whose output wheel[1].penetration is not finite: allowed a state with finite outputs",
+        ),
+    ];
+    let (_source, saved) = decoded_state();
+    for (change, needle) in cases {
+        let mut bad = saved.clone();
+        change(&mut bad);
+        let fmu = Fmu::initialized("target", None);
+        assert_eq!(fmu.do_step(0.0, 1e-4), fmi2OK);
+        let before = fmu.outputs();
+        let (status, mut state) = fmu.deserialize(&serialize(&bad).unwrap());
+        assert_eq!(status, fmi2OK, "{needle}: only the model can refuse it: {}", fmu.log.text());
+        assert_eq!(fmu.set_state(state), fmi2Error, "accepted: {needle}");
+        assert_logged(&fmu, &["fmi2SetFMUstate: the FMU state is refused: ", needle]);
+        assert_eq!(fmu.outputs(), before, "{needle}: the instance changed");
+        assert_eq!(fmu.free_state(&mut state), fmi2OK);
+    }
+}

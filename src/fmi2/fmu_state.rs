@@ -155,13 +155,150 @@ pub fn deserialize(bytes: &[u8]) -> Result<SavedState, String> {
         .with_limit(payload.len() as u64)
         .deserialize(payload)
         .map_err(|e| format!("the serialized FMU state cannot be decoded: {e}"))?;
-    if state.mode == Mode::Fatal {
-        return Err("the serialized FMU state comes from an unusable (fmi2Fatal) instance".into());
+    validate(&state).map_err(|e| format!("the serialized FMU state is refused: {e}"))?;
+    Ok(state)
+}
+
+fn field(name: &str, value: impl std::fmt::Display, allowed: &str) -> String {
+    format!("field {name} = {value}: allowed {allowed}")
+}
+
+/// The error of a [`crate::simulation::Snapshot`] check, as a state field.
+pub fn snapshot_field(error: crate::error::Error) -> String {
+    match error {
+        crate::error::Error::InvalidParameter { name, value, allowed } => {
+            field(&name.replacen("snapshot.", "simulation.", 1), value, &allowed)
+        }
+        other => other.to_string(),
     }
-    if let Some(snap) = &state.simulation {
-        if !snap.state.iter().all(|x| x.is_finite()) || !snap.time.is_finite() {
-            return Err("the serialized FMU state holds non-finite values".into());
+}
+
+/// Checks every field of a state that can be checked without building its
+/// simulation: the mode (not fmi2Fatal) and the flags consistent with it;
+/// the experiment as `fmi2SetupExperiment` accepts it; the clock finite,
+/// between the start and the stop time, its step and count consistent;
+/// `last_successful_time` between the start and the clock; every parameter
+/// and input finite and accepted by its setter; the simulation (present in
+/// StepComplete and StepFailed) at the clock's time, with its inputs equal
+/// to the configuration's and every field of [`crate::simulation::Snapshot::check`].
+/// What depends on the model (the state's length, the wheels on the rail,
+/// finite outputs) is checked by `fmi2SetFMUstate`. The error names the field.
+pub fn validate(state: &SavedState) -> Result<(), String> {
+    use super::instance::TIME_TOLERANCE;
+    use super::variables::{variables, Access, Causality, Value};
+    let mode = state.mode;
+    if mode == Mode::Fatal {
+        return Err("it comes from an unusable (fmi2Fatal) instance".into());
+    }
+    let e = &state.experiment;
+    if !e.start.is_finite() {
+        return Err(field("experiment.start", e.start, "finite"));
+    }
+    if let Some(stop) = e.stop {
+        if !(stop.is_finite() && stop >= e.start) {
+            return Err(field("experiment.stop", stop, &format!("finite and >= experiment.start = {}", e.start)));
         }
     }
-    Ok(state)
+    if let Some(tolerance) = e.tolerance {
+        if !(tolerance.is_finite() && tolerance > 0.0) {
+            return Err(field("experiment.tolerance", tolerance, "finite and > 0"));
+        }
+    }
+    let clock = &state.clock;
+    if !clock.anchor.is_finite() {
+        return Err(field("clock.anchor", clock.anchor, "finite"));
+    }
+    if !(clock.step.is_finite() && clock.step >= 0.0) {
+        return Err(field("clock.step", clock.step, "finite and >= 0 s"));
+    }
+    if (clock.count == 0) != (clock.step == 0.0) {
+        return Err(field(
+            "clock.count",
+            clock.count,
+            &format!("0 exactly when clock.step = 0 (clock.step = {})", clock.step),
+        ));
+    }
+    let now = clock.now();
+    // Rounding of anchor + count·step, in units of the time itself.
+    let slack = 1e-12 * now.abs().max(e.start.abs()) + TIME_TOLERANCE * clock.step;
+    if !(now.is_finite() && clock.anchor >= e.start - slack && now >= e.start - slack) {
+        return Err(field(
+            "clock (communication time anchor + count·step)",
+            format!("{} + {}·{} = {now} s", clock.anchor, clock.count, clock.step),
+            &format!("finite, from experiment.start = {} s on", e.start),
+        ));
+    }
+    if let Some(stop) = e.stop {
+        if now > stop + slack {
+            return Err(field("clock (communication time)", format!("{now} s"), &format!("<= experiment.stop = {stop} s")));
+        }
+    }
+    let last = state.last_successful_time;
+    if !(last.is_finite() && last >= e.start - slack && last <= now + slack) {
+        return Err(field(
+            "last_successful_time",
+            last,
+            &format!("finite, in [experiment.start, communication time] = [{}, {now}] s", e.start),
+        ));
+    }
+    if state.terminated && !matches!(mode, Mode::StepFailed | Mode::Terminated) {
+        return Err(field("terminated", true, &format!("only in StepFailed or Terminated (mode is {})", mode.name())));
+    }
+    if state.last_step_discarded && !matches!(mode, Mode::StepFailed | Mode::Terminated) {
+        return Err(field("last_step_discarded", true, &format!("only in StepFailed or Terminated (mode is {})", mode.name())));
+    }
+    if mode == Mode::StepFailed && !(state.terminated && state.last_step_discarded) {
+        return Err(field("mode", "StepFailed", "only after a discarded step (terminated and last_step_discarded true)"));
+    }
+    // Every parameter and input as its setter takes it: finite, and accepted.
+    let mut scratch = state.config.clone();
+    for v in variables().iter().filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input)) {
+        let Some(value) = state.config.get(&v.access) else { continue };
+        if let Value::Real(x) = value {
+            if !x.is_finite() {
+                return Err(field(&format!("config: {}", v.name), x, "finite"));
+            }
+        }
+        if !matches!(v.access, Access::Output(_)) {
+            scratch.set(v, value).map_err(|e| format!("config: {e}"))?;
+        }
+    }
+    match &state.simulation {
+        None if matches!(mode, Mode::StepComplete | Mode::StepFailed) => {
+            Err(field("simulation", "none", &format!("a simulation in mode {}", mode.name())))
+        }
+        None => Ok(()),
+        Some(snap) => {
+            snap.check().map_err(snapshot_field)?;
+            let expected = now - e.start;
+            if (snap.time - expected).abs() > slack {
+                return Err(field(
+                    "simulation.time",
+                    snap.time,
+                    &format!("the communication time {now} s - experiment.start {} s = {expected} s", e.start),
+                ));
+            }
+            let inputs = &state.config.inputs;
+            if snap.speed != inputs.speed {
+                return Err(field("simulation.speed", snap.speed, &format!("the input speed = {}", inputs.speed)));
+            }
+            for w in 0..snap.rail_irregularity.len() {
+                if snap.rail_irregularity[w] != inputs.rail_irregularity[w] {
+                    return Err(field(
+                        &format!("simulation.rail_irregularity[{}]", w + 1),
+                        snap.rail_irregularity[w],
+                        &format!("the input wheel[{}].rail_irregularity = {}", w + 1, inputs.rail_irregularity[w]),
+                    ));
+                }
+            }
+            if snap.external_force != inputs.external_force {
+                return Err(field(
+                    "simulation.external_force",
+                    snap.external_force,
+                    &format!("the input body.external_force = {}", inputs.external_force),
+                ));
+            }
+            Ok(())
+        }
+    }
 }

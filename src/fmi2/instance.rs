@@ -21,7 +21,7 @@ use super::variables::{
 };
 use crate::error::Error;
 use crate::outputs::{Outputs, MAX_WHEELS};
-use crate::simulation::{Driver, Simulation};
+use crate::simulation::{Driver, Simulation, MAX_SUBSTEPS};
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
@@ -559,17 +559,22 @@ impl Instance {
         }
     }
 
+    /// The simulation a configuration describes, in static equilibrium at t = 0.
+    fn build_simulation(config: &Config) -> Outcome<Simulation> {
+        let (params, map) = config.to_params().map_err(Failure::error)?;
+        let mut sim = Simulation::new(params).map_err(|e| Failure::error(Self::rename(e, &map)))?;
+        let inputs = config.inputs;
+        for w in 0..MAX_WHEELS {
+            sim.set_rail_irregularity(w, inputs.rail_irregularity[w]).map_err(|e| Failure::error(e.to_string()))?;
+        }
+        sim.set_external_force(inputs.external_force).map_err(|e| Failure::error(e.to_string()))?;
+        Ok(sim)
+    }
+
     /// Builds the simulation from the configuration unless it is built already.
     fn ensure_simulation(&mut self) -> Outcome<&mut Simulation> {
         if self.simulation.is_none() {
-            let (params, map) = self.config.to_params().map_err(Failure::error)?;
-            let mut sim = Simulation::new(params).map_err(|e| Failure::error(Self::rename(e, &map)))?;
-            let inputs = self.config.inputs;
-            for w in 0..MAX_WHEELS {
-                sim.set_rail_irregularity(w, inputs.rail_irregularity[w]).map_err(|e| Failure::error(e.to_string()))?;
-            }
-            sim.set_external_force(inputs.external_force).map_err(|e| Failure::error(e.to_string()))?;
-            self.simulation = Some(sim);
+            self.simulation = Some(Self::build_simulation(&self.config)?);
         }
         match self.simulation.as_mut() {
             Some(sim) => Ok(sim),
@@ -667,12 +672,14 @@ impl Instance {
                     self.simulation = None;
                 }
                 Causality::Input => {
-                    self.config.set(v, value).map_err(Failure::error)?;
                     if matches!(self.mode, Mode::Instantiated | Mode::InitializationMode) {
                         // Before the end of initialization an input may change the static
                         // equilibrium (the external force does): rebuild when next needed.
                         self.simulation = None;
                     }
+                    // The running simulation first: a value it refuses is not kept
+                    // in the configuration either, so fmi2GetReal never reports an
+                    // input the simulation does not run with.
                     if let (Some(sim), Access::Input(input), Value::Real(x)) = (self.simulation.as_mut(), v.access, value) {
                         let applied = match input {
                             InputField::Speed => sim.set_speed(x),
@@ -681,6 +688,7 @@ impl Instance {
                         };
                         applied.map_err(|e| Failure::error(e.to_string()))?;
                     }
+                    self.config.set(v, value).map_err(Failure::error)?;
                 }
             }
         }
@@ -692,10 +700,26 @@ impl Instance {
         self.get_strings(vrs)
     }
 
-    /// `fmi2DoStep`.
+    /// `fmi2DoStep`. Everything that could make the call not finish, or
+    /// finish with a wrong time, is refused before any work: a step that is
+    /// not finite and > 0, one of more than [`MAX_SUBSTEPS`] substeps (at
+    /// speed 0 nothing else bounds it), a wrong communication point, a step
+    /// past the stop time, and one that the FMU's time cannot resolve (at
+    /// t = 1e300 a step of 1e-4 s would not advance the time at all).
     pub fn do_step(&mut self, current: f64, h: f64) -> Outcome<fmi2Status> {
         if !(h.is_finite() && h > 0.0) {
             return Err(Failure::error(format!("communicationStepSize = {h} s: it must be > 0 and finite")));
+        }
+        let solver_step = match self.simulation.as_ref() {
+            Some(sim) => sim.step_size(),
+            None => return Err(Failure::fatal("fmi2DoStep in StepComplete without a simulation")),
+        };
+        let substeps = (h / solver_step).ceil();
+        if !(substeps.is_finite() && substeps <= MAX_SUBSTEPS as f64) {
+            return Err(Failure::error(format!(
+                "communicationStepSize = {h:?} s needs {substeps:e} substeps of solver.step = h = {solver_step} s, but one fmi2DoStep takes at most {MAX_SUBSTEPS} (communicationStepSize <= {} s); nothing was done: use shorter communication steps",
+                MAX_SUBSTEPS as f64 * solver_step
+            )));
         }
         let now = self.clock.now();
         if !current.is_finite() || (current - now).abs() > TIME_TOLERANCE * h {
@@ -719,8 +743,19 @@ impl Instance {
             Some(sim) => sim,
             None => return Err(Failure::fatal("fmi2DoStep in StepComplete without a simulation")),
         };
+        let advance = (end - start) - sim.time();
+        if !(end.is_finite() && (advance - h).abs() <= 1e-3 * h) {
+            return Err(Failure::error(format!(
+                "communicationStepSize = {h:?} s cannot be resolved at the FMU time {now:?} s (start time {start:?} s): the step would advance the simulation by {advance:?} s; nothing was done"
+            )));
+        }
         let before = sim.snapshot();
-        match sim.step_to(end - start) {
+        // A finite state can still overflow an output: never fmi2OK with it.
+        let outcome = sim.step_to(end - start).and_then(|()| match sim.outputs().non_finite() {
+            None => Ok(()),
+            Some(_) => Err(Error::NonFinite { t: end - start }),
+        });
+        match outcome {
             Ok(()) => {
                 self.clock = next;
                 self.last_successful_time = end;
@@ -794,25 +829,30 @@ impl Instance {
         }
     }
 
-    /// `fmi2SetFMUstate`.
+    /// `fmi2SetFMUstate`: all or nothing. The state is checked field by
+    /// field ([`super::fmu_state::validate`]: a handle from
+    /// `fmi2DeSerializeFMUstate` was checked already, but one may come from
+    /// another instance), then against its simulation (state length, wheels
+    /// on the rail, finite outputs); only then does anything change.
     pub fn restore(&mut self, saved: &SavedState) -> Outcome<fmi2Status> {
-        if saved.mode == Mode::Fatal {
-            return Err(Failure::error("the FMU state was taken from an unusable (fmi2Fatal) instance"));
-        }
+        super::fmu_state::validate(saved).map_err(|e| Failure::error(format!("the FMU state is refused: {e}")))?;
         let same_model = self.config.params == saved.config.params
             && self.config.harmonics == saved.config.harmonics
             && self.config.flats == saved.config.flats;
-        if !same_model {
-            self.simulation = None;
-        }
-        self.config = saved.config.clone();
+        let refused = |e| Failure::error(format!("the FMU state is refused: {}", super::fmu_state::snapshot_field(e)));
         match &saved.simulation {
-            Some(snapshot) => {
-                let sim = self.ensure_simulation()?;
-                sim.restore(snapshot).map_err(|e| Failure::error(format!("the FMU state does not fit: {e}")))?;
-            }
+            Some(snapshot) => match self.simulation.as_mut().filter(|_| same_model) {
+                Some(sim) => sim.restore(snapshot).map_err(refused)?,
+                None => {
+                    let mut sim = Self::build_simulation(&saved.config)
+                        .map_err(|f| Failure { message: format!("the FMU state is refused: {}", f.message), ..f })?;
+                    sim.restore(snapshot).map_err(refused)?;
+                    self.simulation = Some(sim);
+                }
+            },
             None => self.simulation = None,
         }
+        self.config = saved.config.clone();
         self.mode = saved.mode;
         self.experiment = saved.experiment;
         self.clock = saved.clock;

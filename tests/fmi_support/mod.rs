@@ -271,6 +271,43 @@ impl Fmu {
             })
             .collect()
     }
+    /// `fmi2GetFMUstate` into a new state.
+    pub fn get_state(&self) -> (fmi2Status, fmi2FMUstate) {
+        let mut state: fmi2FMUstate = std::ptr::null_mut();
+        // SAFETY: a live instance and a writable state pointer.
+        let status = unsafe { fmi2GetFMUstate(self.c, &mut state) };
+        (status, state)
+    }
+    /// `fmi2SetFMUstate`.
+    pub fn set_state(&self, state: fmi2FMUstate) -> fmi2Status {
+        // SAFETY: a state from this library (or NULL, which is refused).
+        unsafe { fmi2SetFMUstate(self.c, state) }
+    }
+    /// `fmi2FreeFMUstate`; the pointer becomes NULL.
+    pub fn free_state(&self, state: &mut fmi2FMUstate) -> fmi2Status {
+        // SAFETY: a state from this library, or NULL (a no-op).
+        unsafe { fmi2FreeFMUstate(self.c, state) }
+    }
+    /// `fmi2SerializedFMUstateSize` and `fmi2SerializeFMUstate`.
+    pub fn serialize(&self, state: fmi2FMUstate) -> (fmi2Status, Vec<u8>) {
+        let mut size = 0usize;
+        // SAFETY: a state from this library and a writable size.
+        let status = unsafe { fmi2SerializedFMUstateSize(self.c, state, &mut size) };
+        if status != fmi2Status::fmi2OK {
+            return (status, Vec::new());
+        }
+        let mut blob = vec![0u8; size];
+        // SAFETY: a buffer of `size` bytes.
+        let status = unsafe { fmi2SerializeFMUstate(self.c, state, blob.as_mut_ptr().cast(), size) };
+        (status, blob)
+    }
+    /// `fmi2DeSerializeFMUstate` into a new state.
+    pub fn deserialize(&self, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate) {
+        let mut state: fmi2FMUstate = std::ptr::null_mut();
+        // SAFETY: `bytes` has the stated length; a writable state pointer.
+        let status = unsafe { fmi2DeSerializeFMUstate(self.c, bytes.as_ptr().cast(), bytes.len(), &mut state) };
+        (status, state)
+    }
     /// The text of the last message with status fmi2Error (3) or worse.
     pub fn last_error(&self) -> String {
         self.log.messages().iter().rev().find(|m| m.status >= 2).map(|m| m.text.clone()).unwrap_or_default()
