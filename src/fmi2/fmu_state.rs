@@ -241,6 +241,19 @@ pub fn validate(state: &SavedState) -> Result<(), String> {
             &format!("finite, in [experiment.start, communication time] = [{}, {now}] s", e.start),
         ));
     }
+    if matches!(mode, Mode::Instantiated | Mode::InitializationMode) {
+        // Before the end of initialization the clock stands at the start.
+        if clock.count != 0 || clock.anchor != e.start || last != e.start {
+            return Err(field(
+                "clock",
+                format!("{now} s (last_successful_time {last} s)"),
+                &format!("experiment.start = {} s in mode {}", e.start, mode.name()),
+            ));
+        }
+    }
+    if mode == Mode::Instantiated && state.simulation.is_some() {
+        return Err(field("simulation", "a simulation", "none in mode Instantiated (it is built during initialization)"));
+    }
     if state.terminated && !matches!(mode, Mode::StepFailed | Mode::Terminated) {
         return Err(field("terminated", true, &format!("only in StepFailed or Terminated (mode is {})", mode.name())));
     }
