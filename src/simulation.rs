@@ -11,10 +11,11 @@ use serde::{Deserialize, Serialize};
 
 /// Most substeps one [`Simulation::advance`] may take (one FMI
 /// communication step, one output step of the CLI): 1e7. That is 1000 s of
-/// simulated time at the default step (1e-4 s) and a few minutes of
-/// computing at most; an interval that needs more (a communication step of
-/// 1e6 s at speed 0, or one so large that `dt/h` overflows) is refused
-/// before any work, naming the interval, `solver.step` and this cap.
+/// simulated time at the default step (1e-4 s), and about 100 s of
+/// computing for the default model (10 µs a substep on one core); an
+/// interval that needs more (a communication step of 1e6 s at speed 0, where
+/// no rail end stops the run, or one so large that `dt/h` overflows) is
+/// refused before any work, naming the interval, `solver.step` and this cap.
 pub const MAX_SUBSTEPS: u64 = 10_000_000;
 
 /// What every track model offers its users: advance in time and report the
