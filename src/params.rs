@@ -536,8 +536,18 @@ impl SolverParams {
         if self.step.is_finite() && (MIN_STEP..=MAX_STEP).contains(&self.step) {
             Ok(())
         } else {
-            Err(Error::invalid("solver.step", self.step, "in [1e-7, 1e-3] s"))
+            Err(Error::invalid("solver.step", readable(self.step), "in [1e-7, 1e-3] s"))
         }
+    }
+}
+
+/// `x` as Rust prints it, but in exponent form when that would be a long
+/// row of zeros (1e-300 prints as `1e-300`, not 300 digits).
+fn readable(x: f64) -> String {
+    if x != 0.0 && x.is_finite() && !(1e-6..1e15).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        x.to_string()
     }
 }
 

@@ -617,7 +617,7 @@ fn a_solver_step_below_1e_7_is_refused_at_exit_initialization_mode() {
         assert_eq!(fmu.enter_init(), fmi2OK);
         assert_eq!(fmu.set("solver.step", tiny), fmi2OK);
         assert_eq!(fmu.exit_init(), fmi2Error);
-        assert_logged(&fmu, &[&format!("fmi2ExitInitializationMode: invalid parameter solver.step = {tiny}: allowed in [1e-7, 1e-3] s")]);
+        assert_logged(&fmu, &[&format!("fmi2ExitInitializationMode: invalid parameter solver.step = {tiny:e}: allowed in [1e-7, 1e-3] s")]);
     }
 }
 

@@ -201,8 +201,8 @@ fn solver_parameters() {
 /// now refused by name; 1e-7 itself is accepted.
 #[test]
 fn a_solver_step_below_1e_7_is_refused_instead_of_running_for_hours() {
-    for tiny in [1e-300, 1e-9, 9.99e-8, f64::MIN_POSITIVE] {
-        assert_invalid(half_car(|p| p.solver.step = tiny), "solver.step", &tiny.to_string(), "[1e-7, 1e-3] s");
+    for (tiny, shown) in [(1e-300, "1e-300"), (1e-9, "1e-9"), (9.99e-8, "9.99e-8"), (f64::MIN_POSITIVE, "2.2250738585072014e-308")] {
+        assert_invalid(half_car(|p| p.solver.step = tiny), "solver.step", shown, "[1e-7, 1e-3] s");
     }
     assert!(half_car(|p| p.solver.step = 1e-7).is_ok());
 }
