@@ -105,6 +105,7 @@ impl Simulation {
     pub fn new(params: Params) -> Result<Self> {
         params.validate()?;
         let system = System::new(&params);
+        check_rail_modes(system.oscillators())?;
         system.check_on_track(0.0, 0.0)?;
         let state = system.static_equilibrium(0.0)?;
         let mut ws = system.workspace();
@@ -525,6 +526,23 @@ impl Driver for Simulation {
 
     fn outputs(&self) -> Outputs {
         self.outputs
+    }
+}
+
+/// Every rail mode's `ω²` and damping rate finite. Each parameter may be
+/// in its range while their combination overflows (track.youngs_modulus =
+/// 1.7e308 is finite and > 0): the exponential integrator's coefficients
+/// would then be infinite and their scaling-and-squaring loop would not end
+/// (fmi2DoStep hung). Refused before anything runs.
+fn check_rail_modes(oscillators: &crate::solver::Oscillators) -> Result<()> {
+    let rates = oscillators.stiffness.iter().zip(&oscillators.damping);
+    match rates.enumerate().find(|(_, (w2, c))| !(w2.is_finite() && c.is_finite())) {
+        None => Ok(()),
+        Some((k, (w2, c))) => Err(Error::invalid(
+            &format!("track (rail mode {})", k + 1),
+            format!("omega^2 = {w2:e} 1/s^2, damping {c:e} 1/s"),
+            "finite: track.youngs_modulus, track.second_moment, track.density, track.area, track.railpad_stiffness and track.rail_damping_ratio together overflow",
+        )),
     }
 }
 

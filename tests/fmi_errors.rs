@@ -739,3 +739,17 @@ fn set_fmu_state_refuses_a_state_that_does_not_fit_the_model_and_changes_nothing
         assert_eq!(fmu.free_state(&mut state), fmi2OK);
     }
 }
+
+/// Found by tests/fmi_fuzz.rs (a mutated state): track.youngs_modulus =
+/// 1.7e308 passed validation and the first fmi2DoStep never returned.
+/// Now fmi2ExitInitializationMode refuses it at once.
+#[test]
+fn a_track_whose_rail_modes_overflow_is_refused_at_initialization_not_hung_in_do_step() {
+    let fmu = Fmu::new("stiff");
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.set("track.youngs_modulus", 1.7e308), fmi2OK);
+    let started = std::time::Instant::now();
+    assert_eq!(fmu.exit_init(), fmi2Error);
+    assert!(started.elapsed().as_secs_f64() < 1.0);
+    assert_logged(&fmu, &["fmi2ExitInitializationMode: invalid parameter track (rail mode", "track.youngs_modulus"]);
+}

@@ -294,3 +294,32 @@ fn simulation_inputs() {
     assert!(sim.outputs().wheels[0].contact_force > 0.0);
     assert_eq!(Params::default().vehicle.model, VehicleModel::HalfCar);
 }
+
+/// Found by tests/fmi_fuzz.rs: every track parameter in its range, yet the
+/// rail modes' rates overflow (track.youngs_modulus = 1.7e308 is finite and
+/// positive, so is a density of 1e-300); the exponential integrator's
+/// scaling-and-squaring then never ended and the first step hung. Refused
+/// at construction, naming the mode and the parameters involved.
+#[test]
+fn rail_parameters_whose_mode_rates_overflow_are_refused_instead_of_hanging() {
+    let changes: [fn(&mut Params); 4] = [
+        |p| p.track.youngs_modulus = 1.7e308,
+        |p| p.track.density = 1e-300,
+        |p| p.track.area = 1e-306,
+        |p| p.track.second_moment = f64::MAX,
+    ];
+    for (i, change) in changes.iter().enumerate() {
+        for base in [Params::default(), Params::moving_force()] {
+            let mut p = base;
+            change(&mut p);
+            let started = std::time::Instant::now();
+            let err = match Simulation::new(p) {
+                Ok(mut sim) => sim.step_to(2e-4).expect_err("an overflowing track ran"),
+                Err(e) => e,
+            };
+            assert!(started.elapsed().as_secs_f64() < 1.0, "case {i} took {:?}", started.elapsed());
+            let message = err.to_string();
+            assert!(message.contains("track (rail mode") && message.contains("track.youngs_modulus, track.second_moment, track.density"), "case {i}: {message}");
+        }
+    }
+}
