@@ -21,6 +21,15 @@ pub trait OdeSystem {
     type Workspace;
     /// Writes `f(y)` into `dy`.
     fn rhs(&self, y: &[f64], dy: &mut [f64], ws: &mut Self::Workspace);
+
+    /// A component whose rate is constant over a step (a clock, such as the
+    /// distance travelled at the step's speed). The integrators give it the
+    /// last stage's value, which is exact, so that the last stage and the new
+    /// state stand at bitwise the same place and what depends only on it is
+    /// computed once.
+    fn clock(&self) -> Option<usize> {
+        None
+    }
 }
 
 /// Independent linear oscillators inside a state vector: oscillator `k` has
@@ -128,6 +137,9 @@ impl Rk4 {
         let (k1, k2, k3, k4) = (&self.k1[..n], &self.k2[..n], &self.k3[..n], &self.k4[..n]);
         for i in 0..n {
             y[i] += w * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+        }
+        if let Some(i) = system.clock() {
+            y[i] = self.stage[i];
         }
         self.evaluations += 3;
     }
@@ -535,6 +547,9 @@ impl ExponentialRk4 {
             for i in 0..y.len() {
                 y[i] += h * ((k1[i] + kc[i]) / 6.0 + (ka[i] + kb[i]) / 3.0);
             }
+        }
+        if let Some(i) = system.clock() {
+            y[i] = self.stage[i];
         }
         let n = osc.len();
         let (p, v) = (osc.positions, osc.velocities);

@@ -205,7 +205,7 @@ impl ControlledStepper {
     /// The largest contact force error of the step just taken to `state`,
     /// relative to `P_w` (`ws.contact` holds the last stage's contact).
     fn estimate(&self, system: &System, state: &[f64], h: f64, ws: &Workspace, start_forces: &[f64; MAX_WHEELS]) -> f64 {
-        let errors = system.penetration_errors(state, self.integrator.last_stage(), h);
+        let errors = system.penetration_errors(state, self.integrator.last_stage(), h, ws);
         let load = system.static_wheel_load();
         (0..system.wheel_count())
             .map(|c| {

@@ -209,6 +209,20 @@ pub struct Workspace {
     pub contact: [WheelContact; MAX_WHEELS],
 }
 
+impl Workspace {
+    /// Wheel `c`'s mode shapes `φ_k` at a point within 1e-9 m of `x`, if the
+    /// last contact evaluation left them (the patch centre's sines, or a
+    /// point contact's): for the error estimate, whose last stage stands
+    /// where the step ends up to the rounding of the distance travelled.
+    fn mode_shapes_near(&self, c: usize, x: f64) -> Option<&[f64]> {
+        const NEAR: f64 = 1e-9;
+        if let Some(sines) = self.patch[c].as_ref().and_then(|p| p.centre_sines_near(x, NEAR)) {
+            return Some(sines);
+        }
+        ((self.point_shapes_at[c] - x).abs() <= NEAR).then_some(&self.point_shapes[c][..])
+    }
+}
+
 /// How the rail under a contact patch is evaluated.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum PatchEvaluation {
@@ -374,7 +388,7 @@ impl System {
     /// difference of the penetration rates of the step's last stage
     /// (`last_stage`) and of `y` ([`crate::step_control`]). Zero for the
     /// moving force, whose load does not depend on the state.
-    pub fn penetration_errors(&self, y: &[f64], last_stage: &[f64], h: f64) -> [f64; MAX_WHEELS] {
+    pub fn penetration_errors(&self, y: &[f64], last_stage: &[f64], h: f64, ws: &Workspace) -> [f64; MAX_WHEELS] {
         let mut errors = [0.0; MAX_WHEELS];
         if self.vehicle.is_none() {
             return errors;
@@ -385,7 +399,12 @@ impl System {
         let (modal_end, modal_stage) = (&y[np..np + lay.modes], &last_stage[np..np + lay.modes]);
         for (c, error) in errors.iter_mut().enumerate().take(self.wheel_count) {
             let x = self.wheel_position(c, s);
-            let rail = self.track.displacement_difference_at(modal_stage, modal_end, x);
+            // The last stage stood where the step ends: its mode shapes at
+            // the wheel are usually still in the workspace.
+            let rail = match ws.mode_shapes_near(c, x) {
+                Some(shapes) => shapes.iter().zip(modal_stage.iter().zip(modal_end)).map(|(phi, (a, b))| phi * (a - b)).sum(),
+                None => self.track.displacement_difference_at(modal_stage, modal_end, x),
+            };
             let w = np + lay.vehicle_start() + dof::WHEEL + c;
             *error = h / 6.0 * ((last_stage[w] - y[w]) - rail).abs();
         }
@@ -1074,6 +1093,11 @@ impl OdeSystem for System {
 
     fn rhs(&self, y: &[f64], dy: &mut [f64], ws: &mut Workspace) {
         self.evaluate(y, dy, ws, true);
+    }
+
+    /// The distance travelled: its rate is the step's speed.
+    fn clock(&self) -> Option<usize> {
+        Some(self.layout.distance())
     }
 }
 

@@ -423,6 +423,14 @@ pub struct PatchScratch {
     centre_at: f64,
 }
 
+impl PatchScratch {
+    /// `sin(kπx_c/L)` for `k = 1..n` of the last [`PatchExpansion::prepare`],
+    /// if its centre `x_c` lies within `near` of `x`.
+    pub fn centre_sines_near(&self, x: f64, near: f64) -> Option<&[f64]> {
+        ((self.centre_at - x).abs() <= near).then_some(&self.centre_sin[..])
+    }
+}
+
 impl PatchExpansion {
     /// Largest neglected term of the series, relative to `Σ|q_k|`.
     pub const TOLERANCE: f64 = 1e-12;
