@@ -110,7 +110,7 @@ fn a_step_too_long_for_accuracy_is_split_where_it_must_be() {
 }
 
 /// With the loosest tolerance (1: a step is split only where its estimate
-/// exceeds the static wheel load) the same long step is far off (+12.8 %):
+/// exceeds the static wheel load) the same long step is far off (+14 %):
 /// what the default tolerance buys, and proof that the test above would
 /// fail without it.
 #[test]
