@@ -477,7 +477,7 @@ impl System {
                     false => self.patch_normalised[range.start].abs().max(self.patch_normalised[range.end - 1].abs()),
                 };
                 expansion.expand(scratch, expansion.order_for(farthest));
-                PatchExpansion::rail_displacements(
+                expansion.rail_displacements(
                     scratch,
                     &self.patch_normalised[range.clone()],
                     &mut ws.rail[range.clone()],
@@ -500,7 +500,7 @@ impl System {
                     expansion.expand(scratch, expansion.order());
                     for part in [0..range.start, range.end..last + 1] {
                         let u = &self.patch_normalised[part.clone()];
-                        PatchExpansion::rail_displacements(scratch, u, &mut ws.rail[part.clone()]);
+                        expansion.rail_displacements(scratch, u, &mut ws.rail[part.clone()]);
                         for i in part {
                             tally.add(i, approach - self.patch.circle[i] - deficits[i] - ws.rail[i], 0.0);
                         }
@@ -728,7 +728,7 @@ impl System {
             (PatchEvaluation::Expanded, Some(expansion), Some(scratch)) => {
                 expansion.prepare(x_c, self.track.length, modal, scratch);
                 expansion.expand(scratch, expansion.order());
-                PatchExpansion::rail_displacements(scratch, &self.patch_normalised, rail);
+                expansion.rail_displacements(scratch, &self.patch_normalised, rail);
             }
             _ => {
                 for (z, &xi) in rail.iter_mut().zip(&self.patch.offsets) {

@@ -381,6 +381,34 @@ impl ModalTrack {
     }
 }
 
+/// `pub fn NAME(&self, args)` that runs `WITH` compiled for AVX2 (`WIDE`)
+/// where [`PatchExpansion::wide_registers`] says the CPU has it, else as
+/// built for any x86-64: the same operations in the same order (no fused
+/// multiply–adds), so the results are bitwise the same; the explicit
+/// four-lane sums then take one register instead of two.
+macro_rules! wide_variant {
+    ($(#[$attr:meta])* $vis:vis fn $name:ident(&self $(, $arg:ident: $ty:ty)*) via $wide:ident, $with:ident) => {
+        $(#[$attr])*
+        $vis fn $name(&self $(, $arg: $ty)*) {
+            #[cfg(target_arch = "x86_64")]
+            #[allow(unsafe_code)]
+            if self.wide_registers {
+                // SAFETY: `wide_registers` is set only where the CPU reports AVX2.
+                unsafe { self.$wide($($arg),*) };
+                return;
+            }
+            self.$with($($arg),*);
+        }
+
+        #[cfg(target_arch = "x86_64")]
+        #[target_feature(enable = "avx2")]
+        #[allow(unsafe_code)]
+        unsafe fn $wide(&self $(, $arg: $ty)*) {
+            self.$with($($arg),*);
+        }
+    };
+}
+
 /// The rail under a contact patch that moves with the wheel, as a Taylor
 /// polynomial in the offset `ξ` from the patch centre `x_c`:
 ///
@@ -402,6 +430,9 @@ pub struct PatchExpansion {
     /// For each order `p ≤ P`, the largest `|u|` up to which it meets
     /// [`PatchExpansion::TOLERANCE`]: points close to the centre need fewer terms.
     reach: Vec<f64>,
+    /// Whether the CPU has AVX2 for the wide variants of the sums (the same
+    /// operations in the same order: bitwise the same results).
+    wide_registers: bool,
 }
 
 /// Per-evaluation scratch of a [`PatchExpansion`], sized once.
@@ -469,7 +500,7 @@ impl PatchExpansion {
                 ((Self::TOLERANCE * factorial).powf(1.0 / (p + 1) as f64) / largest).min(1.0)
             })
             .collect();
-        Some(PatchExpansion { modes: n, order, half_length, weights, reach })
+        Some(PatchExpansion { modes: n, order, half_length, weights, reach, wide_registers: wide_registers_available() })
     }
 
     /// The smallest order that meets the tolerance for points with `|u| ≤ u_max`.
@@ -503,10 +534,15 @@ impl PatchExpansion {
         offsets.iter().map(|xi| xi / self.half_length).collect()
     }
 
-    /// Starts an evaluation about `x_c`: the rail at the centre `c_0` and the
-    /// variation bound. [`Self::expand`] must follow before the rail under the
-    /// springs is evaluated or forces are recorded (until then the order is 0).
-    pub fn prepare(&self, x_c: f64, length: f64, modal: &[f64], ws: &mut PatchScratch) {
+    wide_variant! {
+        /// Starts an evaluation about `x_c`: the rail at the centre `c_0` and the
+        /// variation bound. [`Self::expand`] must follow before the rail under the
+        /// springs is evaluated or forces are recorded (until then the order is 0).
+        pub fn prepare(&self, x_c: f64, length: f64, modal: &[f64], ws: &mut PatchScratch) via prepare_wide, prepare_with
+    }
+
+    #[inline(always)]
+    fn prepare_with(&self, x_c: f64, length: f64, modal: &[f64], ws: &mut PatchScratch) {
         let n = self.modes;
         if x_c.to_bits() != ws.centre_at.to_bits() {
             sin_cos_series(x_c, length, &mut ws.centre_sin, &mut ws.centre_cos);
@@ -524,9 +560,14 @@ impl PatchExpansion {
         ws.order = 0;
     }
 
-    /// The coefficients `c_1 … c_order` (`order ≤ P`, see [`Self::order_for`])
-    /// and cleared force moments.
-    pub fn expand(&self, ws: &mut PatchScratch, order: usize) {
+    wide_variant! {
+        /// The coefficients `c_1 … c_order` (`order ≤ P`, see [`Self::order_for`])
+        /// and cleared force moments.
+        pub fn expand(&self, ws: &mut PatchScratch, order: usize) via expand_wide, expand_with
+    }
+
+    #[inline(always)]
+    fn expand_with(&self, ws: &mut PatchScratch, order: usize) {
         let n = self.modes;
         let order = order.min(self.order);
         for (p, c) in ws.coefficients.iter_mut().enumerate().take(order + 1).skip(1) {
@@ -554,9 +595,14 @@ impl PatchExpansion {
         ws.coefficients[0]
     }
 
-    /// Rail displacements at the normalised offsets `u` into `out`: Horner's
-    /// scheme run across all points at once, so the points pipeline.
-    pub fn rail_displacements(ws: &PatchScratch, u: &[f64], out: &mut [f64]) {
+    wide_variant! {
+        /// Rail displacements at the normalised offsets `u` into `out`: Horner's
+        /// scheme run across all points at once, so the points pipeline.
+        pub fn rail_displacements(&self, ws: &PatchScratch, u: &[f64], out: &mut [f64]) via rail_displacements_wide, rail_displacements_with
+    }
+
+    #[inline(always)]
+    fn rail_displacements_with(&self, ws: &PatchScratch, u: &[f64], out: &mut [f64]) {
         let mut coefficients = ws.coefficients[..=ws.order].iter().rev();
         let top = coefficients.next().copied().unwrap_or(0.0);
         out.fill(top);
@@ -588,13 +634,18 @@ impl PatchExpansion {
         }
     }
 
-    /// Adds the generalised load `Σ_i F_i φ_k(x_c + ξ_i)` of the recorded forces:
-    /// `Σ_p μ_p (a_k^p/p!) sin(β_k x_c + pπ/2)` with `a_k = β_k δ`, i.e.
-    /// `sin(β_k x_c)·E_k + cos(β_k x_c)·O_k` with the even and odd sums
-    /// `E_k = Σ_{p even} ±μ_p w_pk`, `O_k = Σ_{p odd} ±μ_p w_pk` over the
-    /// tabulated `w_pk = a_k^p/p!`, accumulated for four modes at a time in
-    /// registers: one pass over the modes.
-    pub fn add_modal_load(&self, ws: &PatchScratch, modal_load: &mut [f64]) {
+    wide_variant! {
+        /// Adds the generalised load `Σ_i F_i φ_k(x_c + ξ_i)` of the recorded forces:
+        /// `Σ_p μ_p (a_k^p/p!) sin(β_k x_c + pπ/2)` with `a_k = β_k δ`, i.e.
+        /// `sin(β_k x_c)·E_k + cos(β_k x_c)·O_k` with the even and odd sums
+        /// `E_k = Σ_{p even} ±μ_p w_pk`, `O_k = Σ_{p odd} ±μ_p w_pk` over the
+        /// tabulated `w_pk = a_k^p/p!`, accumulated for four modes at a time in
+        /// registers: one pass over the modes.
+        pub fn add_modal_load(&self, ws: &PatchScratch, modal_load: &mut [f64]) via add_modal_load_wide, add_modal_load_with
+    }
+
+    #[inline(always)]
+    fn add_modal_load_with(&self, ws: &PatchScratch, modal_load: &mut [f64]) {
         const LANES: usize = 4;
         let n = self.modes;
         let moments = &ws.moments[..=ws.order];
@@ -747,6 +798,18 @@ fn add_symmetric_product_reference(a: &[f64], x: &[f64], out: &mut [f64]) {
         for (o, &arj) in out.iter_mut().zip(row) {
             *o += arj * xr;
         }
+    }
+}
+
+/// Whether this CPU has AVX2 (for the wide variants of the contact's sums).
+fn wide_registers_available() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
     }
 }
 
