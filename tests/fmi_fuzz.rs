@@ -25,8 +25,11 @@
 //! one was changed, or restore to finite outputs and a working fmi2DoStep.
 
 mod fmi_support;
+#[path = "common/rng.rs"]
+mod rng;
 
 use fmi_support::{Args, Fmu};
+use rng::Rng;
 use std::collections::BTreeMap;
 use std::ffi::CString;
 use std::ptr;
@@ -44,31 +47,6 @@ const CALL_TIME_LIMIT: Duration = Duration::from_secs(2);
 /// Communication steps that must be refused at once: more than 1e7
 /// substeps at any allowed solver.step (<= 1e-3 s), overflowing H/h, or not > 0.
 const REFUSED_STEPS: [f64; 9] = [f64::MAX, 1e300, 1e6, 1e5, 0.0, -1e-4, f64::NAN, f64::INFINITY, f64::NEG_INFINITY];
-
-/// splitmix64.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
-    }
-    fn unit(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn chance(&mut self, p: f64) -> bool {
-        self.unit() < p
-    }
-    fn pick<T: Copy>(&mut self, items: &[T]) -> T {
-        items[self.below(items.len())]
-    }
-}
 
 fn env_u64(name: &str) -> Option<u64> {
     std::env::var(name).ok().and_then(|s| s.trim().parse().ok())

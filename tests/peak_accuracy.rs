@@ -9,6 +9,8 @@
 //! `cargo test --release --test peak_accuracy -- --nocapture` prints the
 //! figures.
 
+mod common;
+
 use wheeltrack::params::{IntegrationMethod, Params};
 use wheeltrack::scenario::Scenario;
 use wheeltrack::{Driver, Simulation};
@@ -34,14 +36,8 @@ fn reference(params: &Params) -> Params {
 }
 
 fn shipped_runs() -> Vec<(String, Params, f64, f64)> {
-    let mut files: Vec<_> = std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios"))
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
-        .collect();
-    files.sort();
     let mut runs = Vec::new();
-    for f in files {
+    for f in common::shipped_scenarios() {
         let sc = Scenario::load(&f).unwrap();
         for r in sc.runs() {
             let label = format!("{} / {}", sc.name, r.display_label());

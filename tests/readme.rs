@@ -2,6 +2,8 @@
 //! `Params` is listed, and every numeric default the README states is the
 //! default the code uses.
 
+mod common;
+
 use wheeltrack::Params;
 
 fn readme() -> String {
@@ -89,14 +91,8 @@ fn the_readme_variable_list_is_the_variable_table() {
 /// scenario's heading and its table, without the per-run file lines.
 fn study_summaries() -> String {
     let dir = std::env::temp_dir().join(format!("wheeltrack-readme-{}", std::process::id()));
-    let mut files: Vec<_> = std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios"))
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
-        .collect();
-    files.sort();
     let mut text = String::new();
-    for f in files {
+    for f in common::shipped_scenarios() {
         let out = std::process::Command::new(env!("CARGO_BIN_EXE_wheeltrack"))
             .arg("simulate")
             .arg(&f)

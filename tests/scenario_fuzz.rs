@@ -11,6 +11,11 @@
 //! `cargo test --release`); `WHEELTRACK_FUZZ_SCENARIOS=N` runs N, and
 //! `WHEELTRACK_FUZZ_SEED=S` another sequence. `-- --nocapture` prints a summary.
 
+mod common;
+#[path = "common/rng.rs"]
+mod rng;
+
+use rng::Rng;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::Path;
 use wheeltrack::scenario::Scenario;
@@ -18,27 +23,6 @@ use wheeltrack::{output_variables, Driver, Error, Simulation};
 
 /// Simulated time of each accepted run, s.
 const RUN_TIME: f64 = 2e-3;
-
-/// SplitMix64: a small, seeded, deterministic generator.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n.max(1) as u64) as usize
-    }
-
-    fn pick<'a, T>(&mut self, items: &'a [T]) -> &'a T {
-        &items[self.below(items.len())]
-    }
-}
 
 /// Values that replace a number (or any value): extreme, non-finite, of the
 /// wrong type, and some ordinary ones that keep the file valid.
@@ -87,7 +71,7 @@ fn mutate(rng: &mut Rng, text: &[u8]) -> Vec<u8> {
             if !bytes.is_empty() {
                 let i = rng.below(bytes.len());
                 bytes[i] = match rng.below(4) {
-                    0 => *rng.pick(&[0u8, b'\r', 0xff, 0x01, b'"', b'[', b'=', b'\n']),
+                    0 => *rng.pick_ref(&[0u8, b'\r', 0xff, 0x01, b'"', b'[', b'=', b'\n']),
                     _ => rng.next() as u8,
                 };
             }
@@ -109,11 +93,11 @@ fn mutate(rng: &mut Rng, text: &[u8]) -> Vec<u8> {
             let mut l = lines(&bytes);
             let candidates: Vec<usize> = (0..l.len()).filter(|&i| l[i].contains(&b'=') && !l[i].starts_with(b"#")).collect();
             if !candidates.is_empty() {
-                let i = *rng.pick(&candidates);
+                let i = *rng.pick_ref(&candidates);
                 let eq = l[i].iter().position(|&c| c == b'=').unwrap();
                 let mut line = l[i][..=eq].to_vec();
                 line.push(b' ');
-                line.extend_from_slice(rng.pick(REPLACEMENTS).as_bytes());
+                line.extend_from_slice(rng.pick_ref(REPLACEMENTS).as_bytes());
                 l[i] = line;
             }
             bytes = l.join(&b'\n');
@@ -122,7 +106,7 @@ fn mutate(rng: &mut Rng, text: &[u8]) -> Vec<u8> {
             // Insert a line (or a table) somewhere.
             let mut l = lines(&bytes);
             let i = rng.below(l.len() + 1);
-            l.insert(i, rng.pick(INSERTIONS).as_bytes().to_vec());
+            l.insert(i, rng.pick_ref(INSERTIONS).as_bytes().to_vec());
             bytes = l.join(&b'\n');
         }
     }
@@ -228,13 +212,7 @@ fn env_number(name: &str, default: u64) -> u64 {
 fn mutated_scenario_files_never_panic_and_always_explain() {
     let count = env_number("WHEELTRACK_FUZZ_SCENARIOS", 1500) as usize;
     let seed = env_number("WHEELTRACK_FUZZ_SEED", 9);
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
-    let mut files: Vec<_> = std::fs::read_dir(&dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
-        .collect();
-    files.sort();
+    let files = common::shipped_scenarios();
     let corpus: Vec<Vec<u8>> = files.iter().map(|f| std::fs::read(f).unwrap()).collect();
     assert!(corpus.len() >= 8, "the shipped scenarios");
     let scratch = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("scenario-fuzz-{}.toml", std::process::id()));
@@ -242,7 +220,7 @@ fn mutated_scenario_files_never_panic_and_always_explain() {
     let mut tally = Tally::default();
     let started = std::time::Instant::now();
     for i in 0..count {
-        let mut bytes = rng.pick(&corpus).clone();
+        let mut bytes = rng.pick_ref(&corpus).clone();
         for _ in 0..=rng.below(3) {
             bytes = mutate(&mut rng, &bytes);
         }

@@ -1,4 +1,5 @@
-//! Helpers shared by the integration tests.
+//! Helpers shared by the integration tests (each test uses some of them).
+#![allow(dead_code)]
 
 use wheeltrack::{output_variables, Driver, Simulation};
 
@@ -17,7 +18,6 @@ pub fn history(mut sim: Simulation, duration: f64, sample: f64) -> Vec<Vec<f64>>
 
 /// Largest difference over all samples, relative to the column's peak, and
 /// its column (flags are left out).
-#[allow(dead_code)]
 pub fn worst_difference(a: &[Vec<f64>], b: &[Vec<f64>]) -> (f64, &'static str) {
     let names: Vec<_> = output_variables().map(|v| (v.name, v.boolean)).collect();
     let mut worst = (0.0f64, "");
@@ -37,7 +37,17 @@ pub fn worst_difference(a: &[Vec<f64>], b: &[Vec<f64>]) -> (f64, &'static str) {
 }
 
 /// Index of output `name` in a [`history`] row.
-#[allow(dead_code)]
 pub fn column(name: &str) -> usize {
     output_variables().position(|v| v.name == name).unwrap()
+}
+
+/// The shipped scenario files (`scenarios/*.toml`), sorted.
+pub fn shipped_scenarios() -> Vec<std::path::PathBuf> {
+    let mut files: Vec<_> = std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    files.sort();
+    files
 }
