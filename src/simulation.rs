@@ -6,7 +6,7 @@ use crate::params::{IntegrationMethod, Params};
 use crate::solver::{Integrator, SplitOdeSystem};
 use crate::track::exact::ExactLinear;
 use crate::outputs::{Outputs, Peak, MAX_WHEELS};
-use crate::step_control::{ControlledStepper, StepStatistics};
+use crate::step_control::{ControlledStepper, StepHistory, StepStatistics};
 use crate::system::{System, Workspace};
 use serde::{Deserialize, Serialize};
 
@@ -76,6 +76,8 @@ pub struct Snapshot {
     pub rail_irregularity: [f64; MAX_WHEELS],
     /// External force on the body, N.
     pub external_force: f64,
+    /// The accuracy control's samples and split (empty for `exact_linear`).
+    pub history: StepHistory,
 }
 
 impl Snapshot {
@@ -404,6 +406,10 @@ impl Simulation {
             speed: i.speed,
             rail_irregularity: i.rail_irregularity,
             external_force: i.external_force,
+            history: match &self.stepper {
+                Stepper::RungeKutta(control) => control.history(),
+                Stepper::Exact { .. } => StepHistory::default(),
+            },
         }
     }
 
@@ -421,6 +427,7 @@ impl Simulation {
                 &format!("{} finite values from a simulation with the same parameters", self.state.len()),
             ));
         }
+        snap.history.check(snap.time, self.state.len())?;
         let distance = snap.state[self.system.layout().distance()];
         if let Err(e) = self.system.check_on_track(distance, snap.time) {
             return Err(Error::invalid(
@@ -457,7 +464,7 @@ impl Simulation {
         self.state.copy_from_slice(&snap.state);
         self.peak = snap.peak;
         if let Stepper::RungeKutta(control) = &mut self.stepper {
-            control.forget_samples();
+            control.set_history(&snap.history);
         }
         self.system.inputs.speed = snap.speed;
         self.system.inputs.rail_irregularity = snap.rail_irregularity;

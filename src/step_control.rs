@@ -37,7 +37,7 @@
 //! within `(π·h/(32 T))²/2` of the local maximum for an impact of period
 //! `T` (2e-5 relative at `h = 1e-4 s`, `T = 1.2 ms`).
 
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::outputs::{Peak, MAX_WHEELS};
 use crate::solver::{Integrator, SplitOdeSystem};
 use crate::system::{System, Workspace};
@@ -74,6 +74,60 @@ pub struct StepStatistics {
     /// Right-hand-side evaluations spent locating peaks (included in the
     /// integrator's count).
     pub search_evaluations: u64,
+}
+
+/// What a [`ControlledStepper`] carries from one step to the next, oldest
+/// sample first (at most two), pointer-free for FMU states.
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct StepHistory {
+    /// The split (`h/2^level`) the next piece starts with.
+    pub level: u32,
+    /// The last accepted states and their contact forces.
+    pub samples: Vec<SampleRecord>,
+}
+
+/// One accepted state of a [`StepHistory`].
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct SampleRecord {
+    /// Time, s.
+    pub time: f64,
+    /// The piece accepted from it, s.
+    pub piece: f64,
+    /// Each wheel's contact force there, N.
+    pub forces: [f64; MAX_WHEELS],
+    /// The state.
+    pub state: Vec<f64>,
+}
+
+impl StepHistory {
+    /// Checks it against a snapshot at `time` with states of length `len`;
+    /// the error names the field.
+    pub fn check(&self, time: f64, len: usize) -> Result<()> {
+        let name = |i: usize, field: &str| format!("snapshot.history.samples[{i}].{field}");
+        if self.level > MAX_LEVEL {
+            return Err(Error::invalid("snapshot.history.level", self.level, &format!("at most {MAX_LEVEL}")));
+        }
+        if self.samples.len() > 2 {
+            return Err(Error::invalid("snapshot.history.samples", self.samples.len(), "at most 2 samples"));
+        }
+        let mut previous = f64::NEG_INFINITY;
+        for (i, s) in self.samples.iter().enumerate() {
+            if !(s.time.is_finite() && s.time > previous && s.time <= time) {
+                return Err(Error::invalid(&name(i, "time"), s.time, "finite, increasing, at most snapshot.time"));
+            }
+            previous = s.time;
+            if !(s.piece.is_finite() && s.piece > 0.0) {
+                return Err(Error::invalid(&name(i, "piece"), s.piece, "finite and > 0 s"));
+            }
+            if !s.forces.iter().all(|f| f.is_finite() && *f >= 0.0) {
+                return Err(Error::invalid(&name(i, "forces"), format!("{:?}", s.forces), "finite and >= 0 N"));
+            }
+            if s.state.len() != len || !s.state.iter().all(|v| v.is_finite()) {
+                return Err(Error::invalid(&name(i, "state"), format!("{} values", s.state.len()), &format!("{len} finite values")));
+            }
+        }
+        Ok(())
+    }
 }
 
 /// An accepted state and the contact forces there.
@@ -126,10 +180,33 @@ impl ControlledStepper {
         }
     }
 
-    /// Forgets the samples (after the state was replaced from outside).
-    pub fn forget_samples(&mut self) {
-        self.count = 0;
-        self.level = 0;
+    /// The samples the peak search and the split carry from step to step,
+    /// for a snapshot: with them a restored run continues exactly as the
+    /// original would have.
+    pub fn history(&self) -> StepHistory {
+        let order = [1 - self.newest, self.newest];
+        let samples = order[2 - self.count..]
+            .iter()
+            .map(|&i| {
+                let s = &self.samples[i];
+                SampleRecord { time: s.time, piece: s.piece, forces: s.forces, state: s.state.clone() }
+            })
+            .collect();
+        StepHistory { level: self.level, samples }
+    }
+
+    /// Continues from `history` (checked with [`StepHistory::check`]).
+    pub fn set_history(&mut self, history: &StepHistory) {
+        self.level = history.level.min(MAX_LEVEL);
+        self.count = history.samples.len().min(2);
+        self.newest = 1;
+        for (slot, record) in (2 - self.count..2).zip(&history.samples) {
+            let sample = &mut self.samples[slot];
+            sample.time = record.time;
+            sample.piece = record.piece;
+            sample.forces = record.forces;
+            sample.state.copy_from_slice(&record.state);
+        }
     }
 
     /// `n` steps `h` from time `reached`, each split as its error estimate

@@ -134,3 +134,34 @@ fn an_unmeetable_tolerance_is_counted() {
     eprintln!("tolerance 1e-8: {statistics:?}");
     assert!(statistics.unresolved > 0 && statistics.worst_unresolved > 1e-8, "{statistics:?}");
 }
+
+/// A run restored from a snapshot continues exactly as the original: the
+/// snapshot carries the accuracy control's last samples. Before, they were
+/// forgotten, and a peak straddling the restore point stayed a sample: the
+/// default scenario restored at 0.0813 s (its impact peaks at 0.08124 s, the
+/// samples around it at 0.0812 and 0.0813 s) peaked at 6.1640 instead of 6.1698.
+#[test]
+fn a_restored_run_continues_exactly() {
+    let sc = Scenario::default_scenario();
+    let (straight, original) = run(&sc.params, sc.duration, 1e-4);
+    let mut first = Simulation::new(sc.params.clone()).unwrap();
+    for k in 1..=813 {
+        first.step_to(k as f64 * 1e-4).unwrap();
+    }
+    let snapshot = first.snapshot();
+    assert_eq!(snapshot.history.samples.len(), 2, "{:?}", snapshot.history.samples.iter().map(|s| s.time).collect::<Vec<_>>());
+    let mut restored = Simulation::new(sc.params.clone()).unwrap();
+    restored.restore(&snapshot).unwrap();
+    for k in 814..=1200 {
+        restored.step_to(k as f64 * 1e-4).unwrap();
+    }
+    let o = restored.outputs();
+    eprintln!("peak straight {:.5}, restored at 0.0813 s {:.5}", straight[0], o.wheels[0].peak_force_ratio);
+    assert_eq!(o.wheels[0].peak_force_ratio, straight[0]);
+    assert_eq!(restored.state(), original.state());
+    // A history that does not fit is refused by name.
+    let mut bad = snapshot.clone();
+    bad.history.samples[1].time = snapshot.time + 1.0;
+    let err = restored.restore(&bad).unwrap_err().to_string();
+    assert!(err.contains("snapshot.history.samples[1].time"), "{err}");
+}
