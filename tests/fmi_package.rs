@@ -4,7 +4,7 @@
 use std::io::Read;
 use std::path::{Path, PathBuf};
 use wheeltrack::fmi2::model_description::model_description;
-use wheeltrack::fmi2::package::{write_fmu, BINARY_PATH};
+use wheeltrack::fmi2::package::{write_fmu, BINARY_PATH, DEBUG_FILE};
 use wheeltrack::fmi2::variables::{guid, variables};
 
 /// The cdylib cargo built for this test run (target/<profile>/deps/libwheeltrack.so).
@@ -56,6 +56,29 @@ fn assert_no_zip64(bytes: &[u8]) {
     }
 }
 
+/// The section names and `(name, size)` of an ELF64 little-endian file
+/// (the section header table and its string table; enough for this test).
+fn elf_sections(elf: &[u8]) -> Vec<(String, Vec<u8>)> {
+    assert!(elf.starts_with(b"\x7fELF") && elf[4] == 2 && elf[5] == 1, "an ELF64 little-endian file");
+    let u16_at = |i: usize| u16::from_le_bytes([elf[i], elf[i + 1]]) as usize;
+    let u64_at = |i: usize| u64::from_le_bytes(elf[i..i + 8].try_into().unwrap()) as usize;
+    let (shoff, shentsize, shnum, shstrndx) = (u64_at(0x28), u16_at(0x3a), u16_at(0x3c), u16_at(0x3e));
+    let header = |k: usize| shoff + k * shentsize;
+    let strtab = u64_at(header(shstrndx) + 0x18);
+    (0..shnum)
+        .map(|k| {
+            let h = header(k);
+            let name_at = strtab + u32::from_le_bytes(elf[h..h + 4].try_into().unwrap()) as usize;
+            let name_len = elf[name_at..].iter().position(|&b| b == 0).unwrap();
+            let name = String::from_utf8(elf[name_at..name_at + name_len].to_vec()).unwrap();
+            let (kind, offset, size) = (u32::from_le_bytes(elf[h + 4..h + 8].try_into().unwrap()), u64_at(h + 0x18), u64_at(h + 0x20));
+            const SHT_NOBITS: u32 = 8;
+            let data = if kind == SHT_NOBITS { Vec::new() } else { elf[offset..offset + size].to_vec() };
+            (name, data)
+        })
+        .collect()
+}
+
 #[test]
 fn the_fmu_holds_the_description_the_library_and_the_documentation() {
     let dir = scratch("package");
@@ -68,8 +91,32 @@ fn the_fmu_holds_the_description_the_library_and_the_documentation() {
     assert_eq!(names.len(), 4, "{names:?}");
     let xml = entry(&mut archive, "modelDescription.xml");
     assert_eq!(String::from_utf8(xml).unwrap(), model_description().unwrap());
+    // The binary is the library stripped: no debug sections and no static
+    // symbol table (what `file` calls "stripped"), the dynamic symbols kept,
+    // and a debug link to WheelTrack.so.debug, written beside the FMU.
     let so = entry(&mut archive, BINARY_PATH);
-    assert_eq!(so, std::fs::read(library()).unwrap(), "binaries/linux64/WheelTrack.so is a copy of libwheeltrack.so");
+    let built = std::fs::read(library()).unwrap();
+    let sections = elf_sections(&so);
+    let names: Vec<&str> = sections.iter().map(|(n, _)| n.as_str()).collect();
+    for gone in [".debug_info", ".debug_line", ".symtab", ".strtab"] {
+        assert!(!names.contains(&gone), "the packaged binary has no {gone}: {names:?}");
+    }
+    for kept in [".dynsym", ".dynstr", ".text"] {
+        assert!(names.contains(&kept), "the packaged binary keeps {kept}: {names:?}");
+    }
+    let dynstr = &sections.iter().find(|(n, _)| n == ".dynstr").unwrap().1;
+    for export in ["fmi2Instantiate", "fmi2DoStep", "fmi2SerializeFMUstate", "wheeltrack_guid"] {
+        let mut name = export.as_bytes().to_vec();
+        name.push(0);
+        assert!(dynstr.windows(name.len()).any(|w| w == name.as_slice()), "{export} is still exported");
+    }
+    let link = &sections.iter().find(|(n, _)| n == ".gnu_debuglink").expect("a .gnu_debuglink section").1;
+    assert!(link.starts_with(format!("{DEBUG_FILE}\0").as_bytes()), "the debug link names {DEBUG_FILE}");
+    assert!(so.len() * 4 < built.len(), "stripped: {} bytes of the built {}", so.len(), built.len());
+    let debug = std::fs::read(out.parent().unwrap().join(DEBUG_FILE)).expect("WheelTrack.so.debug beside the FMU");
+    assert!(elf_sections(&debug).iter().any(|(n, _)| n == ".debug_info"), "the debug file has .debug_info");
+    assert!(bytes.len() < 3_000_000, "the FMU is smaller than 3 MB: {} bytes", bytes.len());
+    assert!(elf_sections(&built).iter().any(|(n, _)| n == ".debug_info"), "the built library keeps its debug info");
     let html = String::from_utf8(entry(&mut archive, "documentation/index.html")).unwrap();
     assert!(!html.contains("{{"), "every template field is filled");
     assert!(html.contains(guid()));

@@ -2,7 +2,7 @@
 //!
 //! ```text
 //! modelDescription.xml                  from the variable table
-//! binaries/linux64/WheelTrack.so        a copy of the built libwheeltrack.so
+//! binaries/linux64/WheelTrack.so        the built libwheeltrack.so, stripped
 //! documentation/index.html              fmu/documentation/index.html, filled in
 //! documentation/default_force_ratio.svg a run of the default scenario
 //! ```
@@ -12,6 +12,15 @@
 //! so that a stale build cannot be shipped with a newer modelDescription.xml.
 //! The archive is written to a temporary file beside `out` and renamed over
 //! it, so `out` is either the old FMU or the complete new one.
+//!
+//! The binary in the FMU is stripped (binutils `strip --strip-unneeded`: no
+//! debug sections, no static symbol table; the dynamic symbols, i.e. the FMI
+//! exports, stay): about 1.6 MB instead of the 18 MB of the release build
+//! with its line tables. Its debug information is kept beside the FMU, not
+//! inside, as `WheelTrack.so.debug` (`objcopy --only-keep-debug`), and the
+//! packaged binary names it in a `.gnu_debuglink` section, so gdb and
+//! backtraces find it when it sits next to the unzipped binary or in a debug
+//! directory. The stripped copy is the one whose GUID is checked.
 
 use super::model_description::model_description;
 use super::variables::{format_value, guid, variables, Causality, Variable};
@@ -29,6 +38,9 @@ pub const INDEX_TEMPLATE: &str = include_str!("../../fmu/documentation/index.htm
 /// Path of the shared library inside the FMU.
 pub const BINARY_PATH: &str = "binaries/linux64/WheelTrack.so";
 
+/// File name of the packaged binary's debug information, written beside the FMU.
+pub const DEBUG_FILE: &str = "WheelTrack.so.debug";
+
 fn io(context: &str, e: impl std::fmt::Display) -> Error {
     Error::Io(format!("{context}: {e}"))
 }
@@ -41,14 +53,7 @@ pub fn write_fmu(out: &Path, library: &Path) -> Result<()> {
     if !binary.starts_with(b"\x7fELF") {
         return Err(Error::Io(format!("{} is not an ELF shared library", library.display())));
     }
-    let library_guid = library_guid(library)?;
-    if library_guid != guid() {
-        return Err(Error::Io(format!(
-            "{} has GUID {library_guid}, but this wheeltrack writes {}: the library is stale, rebuild both with `cargo build --release`",
-            library.display(),
-            guid()
-        )));
-    }
+    check_guid(library)?;
     let xml = model_description()?;
     let (svg, caption, scenario_text) = default_run_plot()?;
     let html = documentation(&caption, &scenario_text);
@@ -57,13 +62,63 @@ pub fn write_fmu(out: &Path, library: &Path) -> Result<()> {
     std::fs::create_dir_all(dir).map_err(|e| io(&format!("cannot create {}", dir.display()), e))?;
     let file_name = out.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "WheelTrack.fmu".into());
     let temp = dir.join(format!(".{file_name}.tmp-{}", std::process::id()));
-    let written = write_zip(&temp, &xml, &binary, &html, &svg).and_then(|()| {
-        std::fs::rename(&temp, out).map_err(|e| io(&format!("cannot move {} to {}", temp.display(), out.display()), e))
+    let work = dir.join(format!(".{file_name}.tmp-{}.d", std::process::id()));
+    let written = strip_into(library, &work).and_then(|(stripped, debug)| {
+        check_guid(&stripped)?;
+        let binary = std::fs::read(&stripped).map_err(|e| io(&format!("cannot read {}", stripped.display()), e))?;
+        write_zip(&temp, &xml, &binary, &html, &svg)?;
+        std::fs::rename(&temp, out).map_err(|e| io(&format!("cannot move {} to {}", temp.display(), out.display()), e))?;
+        let debug_out = dir.join(DEBUG_FILE);
+        std::fs::rename(&debug, &debug_out)
+            .map_err(|e| io(&format!("cannot move {} to {}", debug.display(), debug_out.display()), e))
     });
-    if written.is_err() {
-        let _ = std::fs::remove_file(&temp);
-    }
+    let _ = std::fs::remove_file(&temp);
+    let _ = std::fs::remove_dir_all(&work);
     written
+}
+
+fn check_guid(library: &Path) -> Result<()> {
+    let library_guid = library_guid(library)?;
+    if library_guid != guid() {
+        return Err(Error::Io(format!(
+            "{} has GUID {library_guid}, but this wheeltrack writes {}: the library is stale, rebuild both with `cargo build --release`",
+            library.display(),
+            guid()
+        )));
+    }
+    Ok(())
+}
+
+/// Runs a binutils tool; a missing tool or a failure is an error that says so.
+fn binutils(tool: &str, args: &[&std::ffi::OsStr]) -> Result<()> {
+    let output = std::process::Command::new(tool).args(args).output().map_err(|e| {
+        io(&format!("cannot run `{tool}` to strip the FMU's binary (it is part of binutils: `apt-get install binutils`)"), e)
+    })?;
+    if !output.status.success() {
+        return Err(Error::Io(format!(
+            "`{tool} {}` failed ({}): {}",
+            args.iter().map(|a| a.to_string_lossy()).collect::<Vec<_>>().join(" "),
+            output.status,
+            String::from_utf8_lossy(&output.stderr).trim()
+        )));
+    }
+    Ok(())
+}
+
+/// Writes into the new folder `work` the stripped copy `WheelTrack.so` of
+/// `library` and its debug information `WheelTrack.so.debug`, which the copy
+/// names in its `.gnu_debuglink` section. Returns both paths.
+fn strip_into(library: &Path, work: &Path) -> Result<(std::path::PathBuf, std::path::PathBuf)> {
+    let _ = std::fs::remove_dir_all(work);
+    std::fs::create_dir(work).map_err(|e| io(&format!("cannot create {}", work.display()), e))?;
+    let stripped = work.join("WheelTrack.so");
+    let debug = work.join(DEBUG_FILE);
+    binutils("objcopy", &["--only-keep-debug".as_ref(), library.as_os_str(), debug.as_os_str()])?;
+    binutils("strip", &["--strip-unneeded".as_ref(), "-o".as_ref(), stripped.as_os_str(), library.as_os_str()])?;
+    // objcopy records the debug file's base name (DEBUG_FILE) and its CRC.
+    let link = std::ffi::OsString::from(format!("--add-gnu-debuglink={}", debug.display()));
+    binutils("objcopy", &[link.as_os_str(), stripped.as_os_str()])?;
+    Ok((stripped, debug))
 }
 
 fn write_zip(path: &Path, xml: &str, binary: &[u8], html: &str, svg: &str) -> Result<()> {
