@@ -10,6 +10,14 @@
 #   make run            run both (needs the FMU: scripts/build_fmu.sh)
 #   make SANITIZE=1 ... with AddressSanitizer and UndefinedBehaviorSanitizer (errors abort)
 #
+# This Makefile builds against the build tree; to build against an installed
+# copy (scripts/install-c.sh --prefix DIR) use pkg-config or CMake
+# (CMakeLists.txt beside it), as the README shows.
+#
+# The library's SONAME is libwheeltrack.so.0 (build.rs), the name a linked
+# program loads; cargo writes only libwheeltrack.so, so BUILD/lib holds a
+# symlink of that name to it and speed_change's run path is BUILD/lib.
+#
 # Variables: LIBDIR (where libwheeltrack.so is), FMU, BUILD (output folder),
 # FMI_INCLUDE (folder of fmi2Functions.h; found with the venv's python by default).
 
@@ -37,8 +45,14 @@ all: $(BUILD)/speed_change $(BUILD)/fmu_import
 $(BUILD):
 	mkdir -p $@
 
-$(BUILD)/speed_change: speed_change.c $(ROOT)/include/wheeltrack.h | $(BUILD)
-	$(CC) $(CFLAGS) -I$(ROOT)/include $< -o $@ $(LDFLAGS) -L$(LIBDIR) -Wl,-rpath,$(LIBDIR) -lwheeltrack
+SONAME := libwheeltrack.so.0
+
+$(BUILD)/lib/$(SONAME): | $(BUILD)
+	mkdir -p $(@D)
+	ln -sfn $(LIBDIR)/libwheeltrack.so $@
+
+$(BUILD)/speed_change: speed_change.c $(ROOT)/include/wheeltrack.h $(BUILD)/lib/$(SONAME) | $(BUILD)
+	$(CC) $(CFLAGS) -I$(ROOT)/include $< -o $@ $(LDFLAGS) -L$(LIBDIR) -Wl,-rpath,$(BUILD)/lib -lwheeltrack
 
 $(BUILD)/fmu_import: fmu_import.c | $(BUILD) check-fmi-include
 	$(CC) $(CFLAGS) -I$(FMI_INCLUDE) $< -o $@ $(LDFLAGS) -ldl
