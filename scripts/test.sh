@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs every test of wheeltrack on a fresh machine: lint, the Rust suite in
 # release mode (physics, FMI exports, header, C examples under sanitizers)
-# and the FMU tests with fmpy in a virtual environment it sets up itself.
+# and the FMU and C install tests (fmpy, cmake, pkgconf) in a virtual
+# environment it sets up itself.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
