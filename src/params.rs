@@ -64,6 +64,82 @@ pub struct TrackParams {
     pub allow_under_resolved_modes: bool,
 }
 
+/// A fixed interval a parameter is checked against: the one source of both
+/// the validation here and the `min`/`max` of the FMU's `modelDescription.xml`.
+/// An end is `None` when unbounded; `open` ends exclude the limit. FMI 2.0
+/// bounds are inclusive, so an open end is declared at its limit and the
+/// limit itself is still refused. Every bound here is also finite-only.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Range {
+    /// Lower limit.
+    pub min: Option<f64>,
+    /// Whether the lower limit itself is excluded.
+    pub min_open: bool,
+    /// Upper limit.
+    pub max: Option<f64>,
+    /// Whether the upper limit itself is excluded.
+    pub max_open: bool,
+}
+
+impl Range {
+    /// `[lo, hi]`.
+    pub const fn closed(lo: f64, hi: f64) -> Range {
+        Range { min: Some(lo), min_open: false, max: Some(hi), max_open: false }
+    }
+
+    /// `(lo, hi)`.
+    pub const fn open(lo: f64, hi: f64) -> Range {
+        Range { min: Some(lo), min_open: true, max: Some(hi), max_open: true }
+    }
+
+    /// The integers `lo..=hi`.
+    pub const fn integers(lo: usize, hi: usize) -> Range {
+        Range::closed(lo as f64, hi as f64)
+    }
+
+    /// Whether `v` is finite and inside.
+    pub fn contains(&self, v: f64) -> bool {
+        let low = match self.min {
+            Some(lo) if self.min_open => v > lo,
+            Some(lo) => v >= lo,
+            None => true,
+        };
+        let high = match self.max {
+            Some(hi) if self.max_open => v < hi,
+            Some(hi) => v <= hi,
+            None => true,
+        };
+        v.is_finite() && low && high
+    }
+}
+
+/// `> 0` (and finite).
+pub const POSITIVE: Range = Range { min: Some(0.0), min_open: true, max: None, max_open: false };
+/// `>= 0` (and finite).
+pub const NON_NEGATIVE: Range = Range { min: Some(0.0), min_open: false, max: None, max_open: false };
+/// `track.poisson_ratio`: `(-1, 0.5)`.
+pub const POISSON_RATIO: Range = Range::open(-1.0, 0.5);
+/// `track.rail_damping_ratio`: `[0, 1)`.
+pub const RAIL_DAMPING_RATIO: Range = Range { min: Some(0.0), min_open: false, max: Some(1.0), max_open: true };
+/// `track.sleepers`: `1..=MAX_SLEEPERS`.
+pub const SLEEPERS: Range = Range::integers(1, MAX_SLEEPERS);
+/// `track.modes` when given: `1..=MAX_MODES` (and at least [`MIN_MODES_PER_SPAN`] per span).
+pub const MODES: Range = Range::integers(1, MAX_MODES);
+/// `contact.springs`: `3..=10000`.
+pub const SPRINGS: Range = Range::integers(3, 10_000);
+/// `wheel[i].harmonic[j].order`: `1..=100`.
+pub const HARMONIC_ORDER: Range = Range::integers(1, 100);
+/// `solver.step`: `[MIN_STEP, MAX_STEP]` s (and the method's stability bound).
+pub const STEP: Range = Range::closed(MIN_STEP, MAX_STEP);
+/// `solver.tolerance`: `[1e-8, 1]`.
+pub const TOLERANCE: Range = Range::closed(1e-8, 1.0);
+/// `speed`: `[0, 150]` m/s.
+pub const SPEED: Range = Range::closed(0.0, 150.0);
+/// The rail irregularity under a wheel: `(-0.05, 0.05)` m.
+pub const RAIL_IRREGULARITY: Range = Range::open(-0.05, 0.05);
+/// The external force on the body: `(-1e7, 1e7)` N.
+pub const EXTERNAL_FORCE: Range = Range::open(-1e7, 1e7);
+
 /// Assumed modes per span when `track.modes` is not given (paper §2).
 pub const DEFAULT_MODES_PER_SPAN: usize = 3;
 
@@ -141,9 +217,9 @@ impl TrackParams {
         positive("track.second_moment", self.second_moment)?;
         positive("track.area", self.area)?;
         positive("track.density", self.density)?;
-        in_range("track.poisson_ratio", self.poisson_ratio, -1.0, 0.5, "in (-1, 0.5)", false)?;
+        in_range("track.poisson_ratio", self.poisson_ratio, POISSON_RATIO, "in (-1, 0.5)")?;
         positive("track.sleeper_spacing", self.sleeper_spacing)?;
-        count("track.sleepers", self.sleepers, 1, MAX_SLEEPERS)?;
+        count("track.sleepers", self.sleepers, SLEEPERS)?;
         self.validate_modes()?;
         positive("track.railpad_stiffness", self.railpad_stiffness)?;
         non_negative("track.railpad_damping", self.railpad_damping)?;
@@ -155,7 +231,7 @@ impl TrackParams {
         non_negative("track.subgrade_damping", self.subgrade_damping)?;
         non_negative("track.shear_stiffness", self.shear_stiffness)?;
         non_negative("track.shear_damping", self.shear_damping)?;
-        in_range("track.rail_damping_ratio", self.rail_damping_ratio, 0.0, 1.0, "in [0, 1)", true)?;
+        in_range("track.rail_damping_ratio", self.rail_damping_ratio, RAIL_DAMPING_RATIO, "in [0, 1)")?;
         Ok(())
     }
 
@@ -165,7 +241,7 @@ impl TrackParams {
         let Some(given) = self.modes else { return Ok(()) };
         let m = self.sleepers;
         let least = MIN_MODES_PER_SPAN * (m + 1);
-        count("track.modes", given, 1, MAX_MODES)?;
+        count("track.modes", given, MODES)?;
         if given < least && !self.allow_under_resolved_modes {
             return Err(Error::invalid(
                 "track.modes",
@@ -374,8 +450,8 @@ impl ContactParams {
         if let Some(g) = self.hertz_constant {
             positive("contact.hertz_constant", g)?;
         }
-        count("contact.springs", self.springs, 3, 10_000)?;
-        if !(self.bedding_half_length > 0.0 && self.bedding_half_length < radius) {
+        count("contact.springs", self.springs, SPRINGS)?;
+        if !(POSITIVE.contains(self.bedding_half_length) && self.bedding_half_length < radius) {
             return Err(Error::invalid(
                 "contact.bedding_half_length",
                 self.bedding_half_length,
@@ -481,7 +557,7 @@ impl WheelDefects {
             if !(h.amplitude.is_finite() && h.amplitude.abs() < 0.1 * radius) {
                 return Err(Error::invalid(&format!("{p}.amplitude"), h.amplitude, &format!("|A| < 0.1·R = {} m", 0.1 * radius)));
             }
-            if !(1..=100).contains(&h.order) {
+            if !HARMONIC_ORDER.contains(f64::from(h.order)) {
                 return Err(Error::invalid(&format!("{p}.order"), h.order, "an integer in 1..=100"));
             }
             finite(&format!("{p}.phase"), h.phase)?;
@@ -496,11 +572,11 @@ impl WheelDefects {
         let circumference = 2.0 * std::f64::consts::PI * radius;
         for (k, f) in self.flats.iter().enumerate() {
             let p = format!("wheel[{wheel}].flat[{}]", k + 1);
-            if !(f.depth > 0.0 && f.depth < 0.25 * radius) {
+            if !(POSITIVE.contains(f.depth) && f.depth < 0.25 * radius) {
                 return Err(Error::invalid(&format!("{p}.depth"), f.depth, &format!("in (0, R/4 = {} m)", 0.25 * radius)));
             }
             if let Some(l) = f.length {
-                if !(l > 0.0 && l < circumference) {
+                if !(POSITIVE.contains(l) && l < circumference) {
                     return Err(Error::invalid(
                         &format!("{p}.length"),
                         l,
@@ -595,10 +671,10 @@ pub const MAX_STEP: f64 = 1e-3;
 impl SolverParams {
     /// Checks the step (in [[`MIN_STEP`], [`MAX_STEP`]]) and the tolerance.
     pub fn validate(&self) -> Result<()> {
-        if !(self.step.is_finite() && (MIN_STEP..=MAX_STEP).contains(&self.step)) {
+        if !STEP.contains(self.step) {
             return Err(Error::invalid("solver.step", self.step, "in [1e-7, 1e-3] s"));
         }
-        if !(self.tolerance.is_finite() && (1e-8..=1.0).contains(&self.tolerance)) {
+        if !TOLERANCE.contains(self.tolerance) {
             return Err(Error::invalid("solver.tolerance", self.tolerance, "in [1e-8, 1]"));
         }
         Ok(())
@@ -701,11 +777,11 @@ impl Params {
             ));
         }
         let v = self.speed.0;
-        if !(v.is_finite() && (0.0..=150.0).contains(&v)) {
+        if !SPEED.contains(v) {
             return Err(Error::invalid("speed", v, "in [0, 150] m/s (0 to 540 km/h)"));
         }
         let length = self.track.rail_length();
-        if !(self.observation_point > 0.0 && self.observation_point < length) {
+        if !(POSITIVE.contains(self.observation_point) && self.observation_point < length) {
             return Err(Error::invalid(
                 "observation_point",
                 self.observation_point,
@@ -914,7 +990,7 @@ fn finite(name: &str, v: f64) -> Result<()> {
 }
 
 fn positive(name: &str, v: f64) -> Result<()> {
-    if v.is_finite() && v > 0.0 {
+    if POSITIVE.contains(v) {
         Ok(())
     } else {
         Err(Error::invalid(name, v, "> 0 and finite"))
@@ -922,25 +998,24 @@ fn positive(name: &str, v: f64) -> Result<()> {
 }
 
 fn non_negative(name: &str, v: f64) -> Result<()> {
-    if v.is_finite() && v >= 0.0 {
+    if NON_NEGATIVE.contains(v) {
         Ok(())
     } else {
         Err(Error::invalid(name, v, ">= 0 and finite"))
     }
 }
 
-fn count(name: &str, v: usize, lo: usize, hi: usize) -> Result<()> {
-    if (lo..=hi).contains(&v) {
+fn count(name: &str, v: usize, range: Range) -> Result<()> {
+    if range.contains(v as f64) {
         Ok(())
     } else {
+        let (lo, hi) = (range.min.unwrap_or(0.0), range.max.unwrap_or(f64::INFINITY));
         Err(Error::invalid(name, v, &format!("an integer in {lo}..={hi}")))
     }
 }
 
-/// `lo < v < hi`, or `lo <= v < hi` with `low_closed`.
-fn in_range(name: &str, v: f64, lo: f64, hi: f64, allowed: &str, low_closed: bool) -> Result<()> {
-    let low_ok = if low_closed { v >= lo } else { v > lo };
-    if v.is_finite() && low_ok && v < hi {
+fn in_range(name: &str, v: f64, range: Range, allowed: &str) -> Result<()> {
+    if range.contains(v) {
         Ok(())
     } else {
         Err(Error::invalid(name, v, allowed))

@@ -533,7 +533,7 @@ fn check_rail_modes(oscillators: &crate::solver::Oscillators) -> Result<()> {
 
 /// The range `Simulation::set_speed` accepts: [0, 150] m/s.
 fn check_speed(name: &str, v: f64) -> Result<()> {
-    if v.is_finite() && (0.0..=150.0).contains(&v) {
+    if crate::params::SPEED.contains(v) {
         Ok(())
     } else {
         Err(Error::invalid(name, v, "in [0, 150] m/s"))
@@ -542,7 +542,7 @@ fn check_speed(name: &str, v: f64) -> Result<()> {
 
 /// The range `Simulation::set_rail_irregularity` accepts: |r| < 0.05 m.
 fn check_rail_irregularity(name: &str, r: f64) -> Result<()> {
-    if r.is_finite() && r.abs() < 0.05 {
+    if crate::params::RAIL_IRREGULARITY.contains(r) {
         Ok(())
     } else {
         Err(Error::invalid(name, r, "|r| < 0.05 m"))
@@ -551,7 +551,7 @@ fn check_rail_irregularity(name: &str, r: f64) -> Result<()> {
 
 /// The range `Simulation::set_external_force` accepts: |F| < 1e7 N.
 fn check_external_force(name: &str, f: f64) -> Result<()> {
-    if f.is_finite() && f.abs() < 1e7 {
+    if crate::params::EXTERNAL_FORCE.contains(f) {
         Ok(())
     } else {
         Err(Error::invalid(name, f, "|F| < 1e7 N"))
