@@ -1,11 +1,18 @@
 //! modelDescription.xml agrees with the variable table, and the table's
-//! start values are the shipped default scenario.
+//! start values are the shipped default scenario; its min/max are the ranges
+//! the FMU refuses values outside of, and its enumerations the codes it takes.
+
+mod fmi_support;
 
 use quick_xml::events::Event;
 use quick_xml::Reader;
 use std::collections::{BTreeMap, HashSet};
 use wheeltrack::fmi2::model_description::model_description;
-use wheeltrack::fmi2::variables::{constant_name, guid, variables, Causality, Config, Value, VarType, Variable};
+use fmi_support::Fmu;
+use wheeltrack::fmi2::types::fmi2Status;
+use wheeltrack::fmi2::variables::{
+    constant_name, guid, variables, Causality, Config, Value, VarType, Variable, ENUMERATIONS,
+};
 use wheeltrack::scenario::Scenario;
 
 /// One XML element: name, attributes, and its parent's name.
@@ -119,7 +126,8 @@ fn every_scalar_variable_is_the_table_entry() {
         assert_eq!(e.attributes.get("initial").map(String::as_str), v.initial());
         let typed = &all[i + 1];
         assert_eq!(typed.parent, "ScalarVariable");
-        assert_eq!(typed.name, v.kind.name(), "{}", v.name);
+        assert_eq!(typed.name, v.type_name(), "{}", v.name);
+        assert_eq!(typed.attributes.get("declaredType").map(String::as_str), v.enumeration.map(|t| t.name), "{}", v.name);
         let start = typed.attributes.get("start").map(|s| parse_start(v.kind, s));
         assert_eq!(start, v.start, "{}: the start value reads back exactly", v.name);
         assert_eq!(typed.attributes.get("unit").map(String::as_str), v.unit, "{}", v.name);
@@ -214,4 +222,153 @@ fn the_guid_is_a_stable_name_based_uuid() {
     let u = uuid::Uuid::parse_str(&g[1..37]).unwrap();
     assert_eq!(u.get_version_num(), 5);
     assert_eq!(g, wheeltrack::fmi2::variables::guid());
+}
+
+/// The `min`/`max` of every typed element, by variable name, as numbers.
+fn declared_ranges(all: &[Element]) -> Vec<(&'static Variable, Option<f64>, Option<f64>)> {
+    let scalars: Vec<_> = all.iter().enumerate().filter(|(_, e)| e.name == "ScalarVariable").collect();
+    scalars
+        .iter()
+        .zip(variables())
+        .map(|((i, _), v)| {
+            let typed = &all[i + 1];
+            let bound = |k: &str| typed.attributes.get(k).map(|x| x.parse::<f64>().unwrap());
+            (v, bound("min"), bound("max"))
+        })
+        .collect()
+}
+
+#[test]
+fn min_max_are_the_validation_ranges_and_the_enumerations_are_declared() {
+    let xml = model_description().unwrap();
+    let all = elements(&xml);
+    for (v, min, max) in declared_ranges(&all) {
+        assert_eq!(min, v.range.and_then(|r| r.min), "{} min", v.name);
+        assert_eq!(max, v.range.and_then(|r| r.max), "{} max", v.name);
+        if let Some(s) = v.start {
+            let x = match s {
+                Value::Real(x) => x,
+                Value::Integer(i) => f64::from(i),
+                Value::Boolean(_) => continue,
+            };
+            assert!(min.is_none_or(|m| x >= m) && max.is_none_or(|m| x <= m), "{}: start {x} inside [{min:?}, {max:?}]", v.name);
+        }
+    }
+    let declared = |name: &str| declared_ranges(&all).into_iter().find(|(v, _, _)| v.name == name).map(|(_, a, b)| (a, b)).unwrap();
+    assert_eq!(declared("solver.step"), (Some(wheeltrack::params::MIN_STEP), Some(wheeltrack::params::MAX_STEP)));
+    assert_eq!(declared("speed"), (Some(0.0), Some(150.0)));
+    assert_eq!(declared("track.sleepers"), (Some(1.0), Some(wheeltrack::params::MAX_SLEEPERS as f64)));
+    assert_eq!(declared("track.sleeper_mass"), (Some(0.0), None));
+    // TypeDefinitions: one SimpleType per enumeration, its items in order, and
+    // the variables that use it are exactly the Integer codes of its range.
+    let types: Vec<_> = all.iter().filter(|e| e.name == "SimpleType").map(|e| attr(e, "name").to_string()).collect();
+    assert_eq!(types, ["VehicleModel", "ContactModel", "IntegrationMethod", "FlatType", "FlatShape"]);
+    let items: Vec<_> = all.iter().filter(|e| e.name == "Item").map(|e| (attr(e, "name").to_string(), attr(e, "value").parse::<i32>().unwrap())).collect();
+    let expected: Vec<_> = ENUMERATIONS.iter().flat_map(|t| t.items.iter().map(|(n, v, _)| (n.to_string(), *v))).collect();
+    assert_eq!(items, expected);
+    for t in ENUMERATIONS {
+        let values: Vec<i32> = t.items.iter().map(|i| i.1).collect();
+        let first = values[0];
+        assert_eq!(values, (first..first + values.len() as i32).collect::<Vec<_>>(), "{} items are consecutive", t.name);
+    }
+    let mut enumerated: Vec<_> = variables().iter().filter_map(|v| v.enumeration.map(|t| (v.name.as_str(), t.name))).collect();
+    enumerated.retain(|(n, _)| !n.starts_with("wheel[") || n.starts_with("wheel[1].flat[1]."));
+    assert_eq!(
+        enumerated,
+        [
+            ("vehicle.model", "VehicleModel"),
+            ("contact.model", "ContactModel"),
+            ("wheel[1].flat[1].type", "FlatType"),
+            ("wheel[1].flat[1].shape", "FlatShape"),
+            ("solver.method", "IntegrationMethod"),
+        ]
+    );
+    let root = &all[0];
+    assert!(!attr(root, "description").ends_with("RK4"), "the model description names the current integrators");
+    assert!(attr(root, "description").contains("exponential RK4"));
+}
+
+/// Whether the FMU, with `set` applied to the start values, refuses them
+/// (at the setter or at `fmi2ExitInitializationMode`); the error text if so.
+fn refused(set: impl Fn(&Fmu) -> fmi2Status) -> Option<String> {
+    let fmu = Fmu::new("range");
+    assert_eq!(fmu.setup(0.0, None), fmi2Status::fmi2OK);
+    assert_eq!(fmu.enter_init(), fmi2Status::fmi2OK);
+    if set(&fmu) != fmi2Status::fmi2OK {
+        return Some(fmu.last_error());
+    }
+    (fmu.exit_init() != fmi2Status::fmi2OK).then(|| fmu.last_error())
+}
+
+/// For a slot field: make the slot take part, so that its fields are checked.
+fn activate_slot(fmu: &Fmu, name: &str) {
+    if let Some(prefix) = name.strip_suffix(".order") {
+        assert_eq!(fmu.set(&format!("{prefix}.amplitude"), 1e-5), fmi2Status::fmi2OK);
+    }
+    if let Some(prefix) = name.strip_suffix(".depth").or_else(|| name.strip_suffix(".length")) {
+        assert_eq!(fmu.set_integer(&[fmi_support::vr(&format!("{prefix}.type"))], &[1]), fmi2Status::fmi2OK);
+    }
+}
+
+/// The XML's min/max tie to the code: for every parameter and input with a
+/// declared bound (the slot fields on wheel 1, slot 1), a value just outside
+/// it is refused and names the variable; the bound itself (nudged inward
+/// where the description says the end is open) is not refused on account of
+/// this variable. And every Enumeration item's value is taken.
+#[test]
+fn the_fmu_refuses_just_outside_the_declared_range_and_takes_just_inside() {
+    let xml = model_description().unwrap();
+    let all = elements(&xml);
+    let mut checked = 0;
+    for (v, min, max) in declared_ranges(&all) {
+        if v.name.starts_with("wheel[") && !v.name.starts_with("wheel[1].harmonic[1].") && !v.name.starts_with("wheel[1].flat[1].") {
+            continue;
+        }
+        let Some(range) = v.range else { continue };
+        let ends = [(min, range.min_open, -1.0), (max, range.max_open, 1.0)];
+        for (bound, open, outward) in ends {
+            let Some(b) = bound else { continue };
+            let (outside, inside) = match v.kind {
+                VarType::Real => {
+                    let step = |x: f64, dir: f64| if dir > 0.0 { x.next_up() } else { x.next_down() };
+                    let outside = if open { b } else { step(b, outward) };
+                    let inside = if open {
+                        // a small step in from the limit (the next float from 0 is a denormal no physics accepts)
+                        if b == 0.0 { -outward * 1e-9 } else { b - outward * b.abs() * 1e-9 }
+                    } else {
+                        b
+                    };
+                    (outside, inside)
+                }
+                _ => (b + outward, b),
+            };
+            let set = |x: f64| {
+
+                move |fmu: &Fmu| {
+                    activate_slot(fmu, &v.name);
+                    match v.kind {
+                        VarType::Real => fmu.set_real(&[v.value_reference], &[x]),
+                        _ => fmu.set_integer(&[v.value_reference], &[x as i32]),
+                    }
+                }
+            };
+            let error = refused(set(outside)).unwrap_or_else(|| panic!("{} = {outside} (just outside {b}) is refused", v.name));
+            assert!(error.contains(&v.name), "{} = {outside}: the error names it: {error}", v.name);
+            if let Some(error) = refused(set(inside)) {
+                // Bounds checked together with other parameters may still
+                // refuse the limit: say which, so that this list stays short.
+                let known = (v.name == "body.external_force" && error.contains("press on the rail"))
+                    || !error.contains(&format!("invalid parameter {} = ", v.name));
+                assert!(known, "{} = {inside} (at the declared bound {b}) is refused for itself: {error}", v.name);
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked >= 40, "{checked} bounds checked");
+    for v in variables().iter().filter(|v| v.enumeration.is_some() && !v.name.starts_with("wheel[2]")) {
+        for (item, value, _) in v.enumeration.unwrap().items {
+            let fmu = Fmu::new("enumeration");
+            assert_eq!(fmu.set_integer(&[v.value_reference], &[*value]), fmi2Status::fmi2OK, "{} = {value} ({item})", v.name);
+        }
+    }
 }

@@ -1,11 +1,12 @@
 //! `modelDescription.xml`, written with quick-xml from the variable table
 //! ([`super::variables`]): capabilities, units, log categories, the default
-//! experiment (the default scenario's duration and output step), every
-//! variable, and the ModelStructure (outputs and initial unknowns, by their
+//! experiment (the default scenario's duration and output step), the
+//! enumeration types of the Integer codes, every variable with the fixed
+//! range its value is checked against (`min`/`max`), and the ModelStructure (outputs and initial unknowns, by their
 //! 1-based index in `ModelVariables`).
 
 use super::logger::CATEGORIES;
-use super::variables::{format_real, format_value, guid, variables, Causality, VarType, UNITS};
+use super::variables::{format_real, format_value, guid, variables, Causality, VarType, Variable, ENUMERATIONS, UNITS};
 use crate::error::{Error, Result};
 use crate::scenario::Scenario;
 use quick_xml::events::{BytesDecl, Event};
@@ -68,7 +69,7 @@ fn write() -> io::Result<String> {
             ("guid", guid()),
             (
                 "description",
-                "Vertical dynamics of a railway wheel-rail-track system with out-of-round wheels: modal rail on discrete supports, 5-DOF half car or moving force, Hertz or Winkler contact, RK4",
+                "Vertical dynamics of a railway wheel-rail-track system with out-of-round wheels: modal rail on discrete supports, 5-DOF half car or moving force, Hertz or Winkler contact; exact linear integration for the moving force, exponential RK4 with contact-force step control for the half car, classical RK4 as the reference. min/max are inclusive as FMI 2.0 has them; where a variable's description says > 0 or a range with an open end, the FMU also refuses the limit itself",
             ),
             ("version", version),
             ("generationTool", generation.as_str()),
@@ -78,6 +79,7 @@ fn write() -> io::Result<String> {
         .write_inner_content(|w| {
             w.create_element("CoSimulation").with_attributes(CAPABILITIES).write_empty()?;
             write_units(w)?;
+            write_types(w)?;
             w.create_element("LogCategories").write_inner_content(|w| {
                 for c in CATEGORIES {
                     let name = c.name.to_string_lossy();
@@ -150,6 +152,37 @@ fn write_units(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     Ok(())
 }
 
+fn write_types(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    w.create_element("TypeDefinitions").write_inner_content(|w| {
+        for t in ENUMERATIONS {
+            w.create_element("SimpleType")
+                .with_attributes([("name", t.name), ("description", t.description)])
+                .write_inner_content(|w| {
+                    w.create_element("Enumeration").write_inner_content(|w| {
+                        for (name, value, description) in t.items {
+                            let value = value.to_string();
+                            w.create_element("Item")
+                                .with_attributes([("name", *name), ("value", value.as_str()), ("description", *description)])
+                                .write_empty()?;
+                        }
+                        Ok(())
+                    })?;
+                    Ok(())
+                })?;
+        }
+        Ok(())
+    })?;
+    Ok(())
+}
+
+/// A bound as its type writes it: an integer for Integer and Enumeration.
+fn format_bound(v: &Variable, x: f64) -> String {
+    match v.kind {
+        VarType::Real => format_real(x),
+        _ => format!("{}", x as i64),
+    }
+}
+
 fn write_variables(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     w.create_element("ModelVariables").write_inner_content(|w| {
         for (index, v) in variables().iter().enumerate() {
@@ -167,9 +200,12 @@ fn write_variables(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
             }
             w.create_element("ScalarVariable").with_attributes(attributes).write_inner_content(|w| {
                 let start = v.start.map(format_value);
-                let min = v.min.map(|m| m.to_string());
-                let max = v.max.map(|m| m.to_string());
+                let min = v.range.and_then(|r| r.min).map(|m| format_bound(v, m));
+                let max = v.range.and_then(|r| r.max).map(|m| format_bound(v, m));
                 let mut typed: Vec<(&str, &str)> = Vec::new();
+                if let Some(t) = v.enumeration {
+                    typed.push(("declaredType", t.name));
+                }
                 if let (VarType::Real, Some(unit)) = (v.kind, v.unit) {
                     typed.push(("unit", unit));
                 }
@@ -182,7 +218,7 @@ fn write_variables(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
                 if let Some(s) = &start {
                     typed.push(("start", s));
                 }
-                w.create_element(v.kind.name()).with_attributes(typed).write_empty()?;
+                w.create_element(v.type_name()).with_attributes(typed).write_empty()?;
                 Ok(())
             })?;
         }

@@ -149,7 +149,7 @@ pub fn variable_table_html() -> String {
             i + 1,
             escape(&v.name),
             v.value_reference,
-            v.kind.name(),
+            v.type_label(),
             v.causality.name(),
             v.variability.name(),
             v.start.map(format_value).unwrap_or_default(),
@@ -223,7 +223,9 @@ pub fn variable_list_markdown() -> String {
             None => groups.push((pattern, vec![v])),
         }
     }
-    let mut s = String::from("| name | value references | type | causality | start | unit | description |\n|---|---|---|---|---|---|---|\n");
+    let mut s = String::from(
+        "| name | value references | type | causality | start | range | unit | description |\n|---|---|---|---|---|---|---|---|\n",
+    );
     for (pattern, members) in &groups {
         let first = members[0];
         let refs = match members.len() {
@@ -234,9 +236,10 @@ pub fn variable_list_markdown() -> String {
         let starts: Vec<String> = members.iter().map(|v| v.start.map(format_value).unwrap_or_default()).collect();
         let start = if starts.iter().all(|x| *x == starts[0]) { starts[0].clone() } else { "per slot".to_string() };
         s.push_str(&format!(
-            "| `{pattern}` | {refs} | {} | {} | {start} | {} | {} |\n",
-            first.kind.name(),
+            "| `{pattern}` | {refs} | {} | {} | {start} | {} | {} | {} |\n",
+            first.type_label(),
             first.causality.name(),
+            first.range_text(),
             first.unit.unwrap_or(""),
             generic_description(&first.description).replace('|', "\\|")
         ));

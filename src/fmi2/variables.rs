@@ -22,8 +22,9 @@
 
 use crate::outputs::{output_variables, OutputVariable, Outputs, MAX_WHEELS};
 use crate::params::{
-    ContactModel, Flat, FlatShape, FlatType, Harmonic, IntegrationMethod, Params, Speed, VehicleModel, MAX_FLATS,
-    MAX_HARMONICS,
+    ContactModel, Flat, FlatShape, FlatType, Harmonic, IntegrationMethod, Params, Range, Speed, VehicleModel,
+    EXTERNAL_FORCE, HARMONIC_ORDER, MAX_FLATS, MAX_HARMONICS, MAX_MODES, NON_NEGATIVE, POISSON_RATIO, POSITIVE,
+    RAIL_DAMPING_RATIO, RAIL_IRREGULARITY, SLEEPERS, SPEED, SPRINGS, STEP, TOLERANCE,
 };
 use crate::scenario::Scenario;
 use serde::{Deserialize, Serialize};
@@ -192,20 +193,127 @@ pub struct Variable {
     pub unit: Option<&'static str>,
     /// What it is, with its allowed range or integer codes.
     pub description: String,
-    /// Smallest allowed value (Integer codes only).
-    pub min: Option<i32>,
-    /// Largest allowed value (Integer codes only).
-    pub max: Option<i32>,
+    /// The fixed range the FMU checks the value against (at
+    /// initialization for parameters, at `fmi2SetReal` for inputs): the
+    /// XML's `min`/`max`. Bounds that depend on other parameters (e.g.
+    /// `(0, R)`) give only their fixed end; they are in the description.
+    pub range: Option<Range>,
+    /// The enumeration type of an Integer code, declared in `TypeDefinitions`.
+    pub enumeration: Option<&'static EnumerationType>,
     /// How to read and write it.
     pub access: Access,
 }
 
 impl Variable {
+    /// The XML element of its type: `Enumeration` for an enumeration code
+    /// (read and written with `fmi2GetInteger`/`fmi2SetInteger`), else the base type.
+    pub fn type_name(&self) -> &'static str {
+        if self.enumeration.is_some() {
+            "Enumeration"
+        } else {
+            self.kind.name()
+        }
+    }
+
+    /// The type as the documentation shows it: `Enumeration (FlatType)` for a code.
+    pub fn type_label(&self) -> String {
+        match self.enumeration {
+            Some(t) => format!("Enumeration ({})", t.name),
+            None => self.kind.name().to_string(),
+        }
+    }
+
+    /// The checked range as an interval, open ends round, e.g. `(0, …)` or
+    /// `[1e-7, 0.001]`; empty without one.
+    pub fn range_text(&self) -> String {
+        let Some(r) = self.range else { return String::new() };
+        let end = |x: Option<f64>| match x {
+            Some(x) if self.kind == VarType::Real => format_real(x),
+            Some(x) => format!("{}", x as i64),
+            None => "…".to_string(),
+        };
+        let open = if r.min_open || r.min.is_none() { '(' } else { '[' };
+        let close = if r.max_open || r.max.is_none() { ')' } else { ']' };
+        format!("{open}{}, {}{close}", end(r.min), end(r.max))
+    }
+
     /// `initial="exact"` for parameters; no `initial` attribute otherwise.
     pub fn initial(&self) -> Option<&'static str> {
         (self.causality == Causality::Parameter).then_some("exact")
     }
 }
+
+/// An FMI `Enumeration` type of `TypeDefinitions`: the Integer codes of a
+/// Rust enum, each with the name it has in scenario files.
+#[derive(Debug)]
+pub struct EnumerationType {
+    /// The `SimpleType` name (the `declaredType` of its variables).
+    pub name: &'static str,
+    /// What it chooses.
+    pub description: &'static str,
+    /// `(name, value, description)`, values consecutive from the first.
+    pub items: &'static [(&'static str, i32, &'static str)],
+}
+
+impl EnumerationType {
+    /// The codes as a range, first to last item.
+    pub fn range(&'static self) -> Range {
+        let (first, last) = (self.items[0].1, self.items[self.items.len() - 1].1);
+        Range::closed(f64::from(first), f64::from(last))
+    }
+}
+
+/// `vehicle.model`.
+pub static VEHICLE_MODEL: EnumerationType = EnumerationType {
+    name: "VehicleModel",
+    description: "load model running over the track",
+    items: &[("moving_force", 0, "a constant moving force P"), ("half_car", 1, "the 5-DOF half car with two wheels")],
+};
+
+/// `contact.model`.
+pub static CONTACT_MODEL: EnumerationType = EnumerationType {
+    name: "ContactModel",
+    description: "wheel-rail contact law",
+    items: &[("hertz", 0, "Hertz point contact"), ("winkler", 1, "Winkler bedding (the paper's non-Hertzian model)")],
+};
+
+/// `solver.method`.
+pub static INTEGRATION_METHOD: EnumerationType = EnumerationType {
+    name: "IntegrationMethod",
+    description: "time integrator",
+    items: &[
+        ("rk4", 0, "classical RK4 (the paper's method, the reference)"),
+        ("exponential_rk4", 1, "exponential RK4 (ETDRK4: the rail modes integrated exactly)"),
+        ("exact_linear", 2, "exact linear (moving force only: the whole track propagated exactly per step)"),
+        ("auto", 3, "exact_linear for the moving force, exponential_rk4 for the half car"),
+    ],
+};
+
+/// `wheel[i].flat[k].type`.
+pub static FLAT_TYPE: EnumerationType = EnumerationType {
+    name: "FlatType",
+    description: "stage of a wheel flat (0: the slot is unused)",
+    items: &[
+        ("none", 0, "no flat (slot unused)"),
+        ("new", 1, "new flat NFF, sharp edged"),
+        ("partially_rounded", 2, "partially rounded flat PRF"),
+        ("completely_rounded", 3, "completely rounded flat CRF"),
+    ],
+};
+
+/// `wheel[i].flat[k].shape`.
+pub static FLAT_SHAPE: EnumerationType = EnumerationType {
+    name: "FlatShape",
+    description: "profile of a flat's radius deficit",
+    items: &[
+        ("paper", 0, "d*cos(u*pi/Phi), the paper's eq. 22"),
+        ("chord", 1, "the exact circle chord"),
+        ("raised_cosine", 2, "(d/2)(1 + cos(2*pi*u/Phi))"),
+    ],
+};
+
+/// Every enumeration type, in `TypeDefinitions` order.
+pub static ENUMERATIONS: [&EnumerationType; 5] = [&VEHICLE_MODEL, &CONTACT_MODEL, &INTEGRATION_METHOD, &FLAT_TYPE, &FLAT_SHAPE];
 
 /// First value reference of the parameters.
 pub const FIRST_PARAMETER_VR: u32 = 1;
@@ -547,22 +655,39 @@ struct Proto {
     kind: VarType,
     unit: &'static str,
     description: String,
-    range: Option<(i32, i32)>,
+    range: Option<Range>,
+    enumeration: Option<&'static EnumerationType>,
     access: Access,
 }
 
+impl Proto {
+    /// With the fixed range the validation checks it against.
+    fn range(mut self, range: Range) -> Proto {
+        self.range = Some(range);
+        self
+    }
+}
+
 fn real(name: &str, unit: &'static str, description: &str, get: fn(&Config) -> f64, set: fn(&mut Config, f64)) -> Proto {
-    Proto { name: name.into(), kind: VarType::Real, unit, description: description.into(), range: None, access: Access::Real(get, set) }
+    Proto { name: name.into(), kind: VarType::Real, unit, description: description.into(), range: None, enumeration: None, access: Access::Real(get, set) }
 }
 
 fn integer(
     name: &str,
     description: &str,
-    range: Option<(i32, i32)>,
+    range: Option<Range>,
     get: fn(&Config) -> i32,
     set: fn(&mut Config, i32) -> Result<(), String>,
 ) -> Proto {
-    Proto { name: name.into(), kind: VarType::Integer, unit: "", description: description.into(), range, access: Access::Integer(get, set) }
+    Proto {
+        name: name.into(),
+        kind: VarType::Integer,
+        unit: "",
+        description: description.into(),
+        range,
+        enumeration: None,
+        access: Access::Integer(get, set),
+    }
 }
 
 macro_rules! real_field {
@@ -572,26 +697,24 @@ macro_rules! real_field {
 }
 
 macro_rules! count_field {
-    ($name:literal, $desc:literal, $($path:ident).+) => {
-        integer($name, $desc, None, |c| i32::try_from(c.params.$($path).+).unwrap_or(i32::MAX), |c, v| {
+    ($name:literal, $desc:literal, $($path:ident).+, $range:expr) => {
+        integer($name, $desc, Some($range), |c| i32::try_from(c.params.$($path).+).unwrap_or(i32::MAX), |c, v| {
             c.params.$($path).+ = count_setter(v)?;
             Ok(())
         })
     };
 }
 
-/// An Integer parameter coding a Rust enum field: each code with its variant
-/// (in increasing order: the range is first to last code) and the message for
-/// any other value.
+/// An Integer parameter coding a Rust enum field, of enumeration type
+/// `$enumeration`: each code with its variant and the message for any other
+/// value. The range is that of the enumeration's items (`build` checks that
+/// the setter accepts exactly those codes).
 macro_rules! enum_field {
-    ($name:literal, $desc:literal, $($path:ident).+, $error:literal, [$($code:literal => $variant:path),+ $(,)?]) => {
-        integer(
+    ($name:literal, $desc:literal, $($path:ident).+, $enumeration:expr, $error:literal, [$($code:literal => $variant:path),+ $(,)?]) => {
+        Proto { enumeration: Some(&$enumeration), ..integer(
             $name,
             $desc,
-            {
-                let codes = [$($code),+];
-                Some((codes[0], codes[codes.len() - 1]))
-            },
+            Some($enumeration.range()),
             |c| match c.params.$($path).+ {
                 $($variant => $code),+
             },
@@ -602,58 +725,59 @@ macro_rules! enum_field {
                 };
                 Ok(())
             },
-        )
+        ) }
     };
 }
 
 fn parameters() -> Vec<Proto> {
     let mut p = vec![
-        real_field!("track.youngs_modulus", "N/m2", "Young's modulus of the rail E (> 0)", track.youngs_modulus),
-        real_field!("track.second_moment", "m4", "second moment of area of the rail I (> 0)", track.second_moment),
-        real_field!("track.area", "m2", "cross-section area of the rail S (> 0)", track.area),
-        real_field!("track.density", "kg/m3", "rail density rho (> 0)", track.density),
-        real_field!("track.poisson_ratio", "1", "Poisson's ratio of the rail nu, in (-1, 0.5) (unused by the Euler-Bernoulli rail)", track.poisson_ratio),
-        real_field!("track.sleeper_spacing", "m", "sleeper spacing l (> 0); the rail has track.sleepers + 1 spans", track.sleeper_spacing),
-        count_field!("track.sleepers", "number of sleepers m, in 1..=2000", track.sleepers),
+        real_field!("track.youngs_modulus", "N/m2", "Young's modulus of the rail E (> 0)", track.youngs_modulus).range(POSITIVE),
+        real_field!("track.second_moment", "m4", "second moment of area of the rail I (> 0)", track.second_moment).range(POSITIVE),
+        real_field!("track.area", "m2", "cross-section area of the rail S (> 0)", track.area).range(POSITIVE),
+        real_field!("track.density", "kg/m3", "rail density rho (> 0)", track.density).range(POSITIVE),
+        real_field!("track.poisson_ratio", "1", "Poisson's ratio of the rail nu, in (-1, 0.5) (unused by the Euler-Bernoulli rail)", track.poisson_ratio).range(POISSON_RATIO),
+        real_field!("track.sleeper_spacing", "m", "sleeper spacing l (> 0); the rail has track.sleepers + 1 spans", track.sleeper_spacing).range(POSITIVE),
+        count_field!("track.sleepers", "number of sleepers m, in 1..=2000", track.sleepers, SLEEPERS),
         integer(
             "track.modes",
             "number of assumed sine modes of the rail n: 0 (the default) for 3 per span, 3*(track.sleepers + 1); else at least 2 per span, 2*(track.sleepers + 1), and at most 6003",
-            None,
+            Some(Range::integers(0, MAX_MODES)),
             |c| c.params.track.modes.map_or(0, |n| i32::try_from(n).unwrap_or(i32::MAX)),
             |c, v| {
                 c.params.track.modes = Some(count_setter(v)?).filter(|&n| n != 0);
                 Ok(())
             },
         ),
-        real_field!("track.railpad_stiffness", "N/m", "rail pad stiffness k_t (> 0)", track.railpad_stiffness),
-        real_field!("track.railpad_damping", "N.s/m", "rail pad damping c_t (>= 0)", track.railpad_damping),
-        real_field!("track.sleeper_mass", "kg", "half sleeper mass m_s (> 0)", track.sleeper_mass),
-        real_field!("track.ballast_stiffness", "N/m", "ballast stiffness k_s (> 0)", track.ballast_stiffness),
-        real_field!("track.ballast_damping", "N.s/m", "ballast damping c_s (>= 0)", track.ballast_damping),
-        real_field!("track.ballast_mass", "kg", "ballast mass under one sleeper m_b (> 0)", track.ballast_mass),
-        real_field!("track.subgrade_stiffness", "N/m", "subgrade stiffness k_g (> 0)", track.subgrade_stiffness),
-        real_field!("track.subgrade_damping", "N.s/m", "subgrade damping c_g (>= 0)", track.subgrade_damping),
-        real_field!("track.shear_stiffness", "N/m", "ballast shear stiffness k_b (>= 0)", track.shear_stiffness),
-        real_field!("track.shear_damping", "N.s/m", "ballast shear damping c_b (>= 0)", track.shear_damping),
-        real_field!("track.rail_damping_ratio", "1", "modal damping ratio of the rail zeta_r, in [0, 1)", track.rail_damping_ratio),
+        real_field!("track.railpad_stiffness", "N/m", "rail pad stiffness k_t (> 0)", track.railpad_stiffness).range(POSITIVE),
+        real_field!("track.railpad_damping", "N.s/m", "rail pad damping c_t (>= 0)", track.railpad_damping).range(NON_NEGATIVE),
+        real_field!("track.sleeper_mass", "kg", "half sleeper mass m_s (> 0)", track.sleeper_mass).range(POSITIVE),
+        real_field!("track.ballast_stiffness", "N/m", "ballast stiffness k_s (> 0)", track.ballast_stiffness).range(POSITIVE),
+        real_field!("track.ballast_damping", "N.s/m", "ballast damping c_s (>= 0)", track.ballast_damping).range(NON_NEGATIVE),
+        real_field!("track.ballast_mass", "kg", "ballast mass under one sleeper m_b (> 0)", track.ballast_mass).range(POSITIVE),
+        real_field!("track.subgrade_stiffness", "N/m", "subgrade stiffness k_g (> 0)", track.subgrade_stiffness).range(POSITIVE),
+        real_field!("track.subgrade_damping", "N.s/m", "subgrade damping c_g (>= 0)", track.subgrade_damping).range(NON_NEGATIVE),
+        real_field!("track.shear_stiffness", "N/m", "ballast shear stiffness k_b (>= 0)", track.shear_stiffness).range(NON_NEGATIVE),
+        real_field!("track.shear_damping", "N.s/m", "ballast shear damping c_b (>= 0)", track.shear_damping).range(NON_NEGATIVE),
+        real_field!("track.rail_damping_ratio", "1", "modal damping ratio of the rail zeta_r, in [0, 1)", track.rail_damping_ratio).range(RAIL_DAMPING_RATIO),
         enum_field!(
             "vehicle.model",
             "load model: 0 moving constant force, 1 5-DOF half car",
             vehicle.model,
+            VEHICLE_MODEL,
             "0 (moving force) or 1 (half car)",
             [0 => VehicleModel::MovingForce, 1 => VehicleModel::HalfCar]
         ),
         real_field!("vehicle.moving_force", "N", "moving constant load P (vehicle.model = 0), finite", vehicle.moving_force),
-        real_field!("vehicle.body_mass", "kg", "car body mass over one bogie, one rail m_c (> 0)", vehicle.body_mass),
-        real_field!("vehicle.bogie_mass", "kg", "bogie frame mass, one rail m_t (> 0)", vehicle.bogie_mass),
-        real_field!("vehicle.bogie_inertia", "kg.m2", "bogie pitch inertia, one rail J_t (> 0)", vehicle.bogie_inertia),
-        real_field!("vehicle.wheel_mass", "kg", "wheel (half wheelset) mass m_w (> 0)", vehicle.wheel_mass),
-        real_field!("vehicle.primary_stiffness", "N/m", "primary suspension stiffness per axle box k_1 (> 0)", vehicle.primary_stiffness),
-        real_field!("vehicle.primary_damping", "N.s/m", "primary suspension damping per axle box c_1 (>= 0)", vehicle.primary_damping),
-        real_field!("vehicle.secondary_stiffness", "N/m", "secondary suspension stiffness per bogie side k_2 (> 0)", vehicle.secondary_stiffness),
-        real_field!("vehicle.secondary_damping", "N.s/m", "secondary suspension damping per bogie side c_2 (>= 0)", vehicle.secondary_damping),
-        real_field!("vehicle.half_wheelbase", "m", "half of the bogie wheelbase l_t (> 0)", vehicle.half_wheelbase),
-        real_field!("wheel.radius", "m", "nominal wheel radius R (> 0), both wheels", vehicle.wheel_radius),
+        real_field!("vehicle.body_mass", "kg", "car body mass over one bogie, one rail m_c (> 0)", vehicle.body_mass).range(POSITIVE),
+        real_field!("vehicle.bogie_mass", "kg", "bogie frame mass, one rail m_t (> 0)", vehicle.bogie_mass).range(POSITIVE),
+        real_field!("vehicle.bogie_inertia", "kg.m2", "bogie pitch inertia, one rail J_t (> 0)", vehicle.bogie_inertia).range(POSITIVE),
+        real_field!("vehicle.wheel_mass", "kg", "wheel (half wheelset) mass m_w (> 0)", vehicle.wheel_mass).range(POSITIVE),
+        real_field!("vehicle.primary_stiffness", "N/m", "primary suspension stiffness per axle box k_1 (> 0)", vehicle.primary_stiffness).range(POSITIVE),
+        real_field!("vehicle.primary_damping", "N.s/m", "primary suspension damping per axle box c_1 (>= 0)", vehicle.primary_damping).range(NON_NEGATIVE),
+        real_field!("vehicle.secondary_stiffness", "N/m", "secondary suspension stiffness per bogie side k_2 (> 0)", vehicle.secondary_stiffness).range(POSITIVE),
+        real_field!("vehicle.secondary_damping", "N.s/m", "secondary suspension damping per bogie side c_2 (>= 0)", vehicle.secondary_damping).range(NON_NEGATIVE),
+        real_field!("vehicle.half_wheelbase", "m", "half of the bogie wheelbase l_t (> 0)", vehicle.half_wheelbase).range(POSITIVE),
+        real_field!("wheel.radius", "m", "nominal wheel radius R (> 0), both wheels", vehicle.wheel_radius).range(POSITIVE),
         real(
             "vehicle.initial_position",
             "m",
@@ -669,6 +793,7 @@ fn parameters() -> Vec<Proto> {
             "contact.model",
             "contact law: 0 Hertz point contact, 1 Winkler bedding (the paper's non-Hertzian model)",
             contact.model,
+            CONTACT_MODEL,
             "0 (Hertz) or 1 (Winkler)",
             [0 => ContactModel::Hertz, 1 => ContactModel::Winkler]
         ),
@@ -678,16 +803,18 @@ fn parameters() -> Vec<Proto> {
             "Hertz constant G (> 0); 0 = default 4.57e-8*R^(-0.149) (Zhai, conical tread)",
             |c| optional(c.params.contact.hertz_constant),
             |c, v| c.params.contact.hertz_constant = zero_is_none(v),
-        ),
-        count_field!("contact.springs", "number of Winkler bedding springs n_c, in 3..=10000", contact.springs),
-        real_field!("contact.bedding_half_length", "m", "Winkler bedding half-length delta_b, in (0, R); too short for the contact zone is an error", contact.bedding_half_length),
+        )
+        .range(NON_NEGATIVE),
+        count_field!("contact.springs", "number of Winkler bedding springs n_c, in 3..=10000", contact.springs, SPRINGS),
+        real_field!("contact.bedding_half_length", "m", "Winkler bedding half-length delta_b, in (0, R); too short for the contact zone is an error", contact.bedding_half_length).range(POSITIVE),
         real(
             "contact.bedding_modulus",
             "N/m2",
             "Winkler bedding modulus K_W (> 0); 0 = default 3/(4*sqrt(2R)*G^(3/2)), which agrees with Hertz for a round wheel",
             |c| optional(c.params.contact.bedding_modulus),
             |c, v| c.params.contact.bedding_modulus = zero_is_none(v),
-        ),
+        )
+        .range(NON_NEGATIVE),
     ]);
     for w in 0..MAX_WHEELS {
         for j in 0..MAX_HARMONICS {
@@ -699,6 +826,7 @@ fn parameters() -> Vec<Proto> {
                 unit: "m",
                 description: format!("half amplitude A of {of} (radius deficit A*sin(f*psi + chi)), |A| < 0.1*R; 0 = unused"),
                 range: None,
+                enumeration: None,
                 access: Access::Harmonic(w, j, HarmonicField::Amplitude),
             });
             p.push(Proto {
@@ -706,7 +834,8 @@ fn parameters() -> Vec<Proto> {
                 kind: VarType::Integer,
                 unit: "",
                 description: format!("order f (waves per revolution) of {of}, in 1..=100"),
-                range: None,
+                range: Some(HARMONIC_ORDER),
+                enumeration: None,
                 access: Access::Harmonic(w, j, HarmonicField::Order),
             });
             p.push(Proto {
@@ -715,6 +844,7 @@ fn parameters() -> Vec<Proto> {
                 unit: "rad",
                 description: format!("phase chi of {of}, finite"),
                 range: None,
+                enumeration: None,
                 access: Access::Harmonic(w, j, HarmonicField::Phase),
             });
         }
@@ -727,13 +857,14 @@ fn parameters() -> Vec<Proto> {
                 unit,
                 description,
                 range,
+                enumeration: None,
                 access: Access::Flat(w, k, f),
             };
-            p.push(field("type", VarType::Integer, "", format!("type of {of}: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF"), Some((0, 3)), FlatField::Type));
-            p.push(field("depth", VarType::Real, "m", format!("depth d of {of}, in (0, R/4)"), None, FlatField::Depth));
-            p.push(field("length", VarType::Real, "m", format!("length l_F of {of}, in (0, 2*pi*R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4*sqrt(Rd), PRF their mean)"), None, FlatField::Length));
+            p.push(Proto { enumeration: Some(&FLAT_TYPE), ..field("type", VarType::Integer, "", format!("type of {of}: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF"), Some(FLAT_TYPE.range()), FlatField::Type) });
+            p.push(field("depth", VarType::Real, "m", format!("depth d of {of}, in (0, R/4)"), Some(POSITIVE), FlatField::Depth));
+            p.push(field("length", VarType::Real, "m", format!("length l_F of {of}, in (0, 2*pi*R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4*sqrt(Rd), PRF their mean)"), Some(NON_NEGATIVE), FlatField::Length));
             p.push(field("position", VarType::Real, "rad", format!("centre angle chi_F of {of} on the tread, finite"), None, FlatField::Position));
-            p.push(field("shape", VarType::Integer, "", format!("profile of {of}: 0 paper (d*cos(u*pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine"), Some((0, 2)), FlatField::Shape));
+            p.push(Proto { enumeration: Some(&FLAT_SHAPE), ..field("shape", VarType::Integer, "", format!("profile of {of}: 0 paper (d*cos(u*pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine"), Some(FLAT_SHAPE.range()), FlatField::Shape) });
         }
     }
     p.push(real_field!(
@@ -741,17 +872,20 @@ fn parameters() -> Vec<Proto> {
         "s",
         "internal step h of solver.method, in [1e-7, 1e-3] and within the method's stability bound (checked at initialization); a communication step H runs ceil(H/h) equal substeps, at most 1e7 (a longer step is refused) (exact linear: whole steps h, then exponential RK4 for a remainder)",
         solver.step
-    ));
+    )
+    .range(STEP));
     p.push(real_field!(
         "solver.tolerance",
         "1",
         "largest accepted estimate of one step's contact force error relative to the static wheel load, in [1e-8, 1]; a step above it is split in halves down to solver.step/64 (not used by the exact linear method)",
         solver.tolerance
-    ));
+    )
+    .range(TOLERANCE));
     p.push(enum_field!(
         "solver.method",
         "time integrator: 0 classical RK4 (the paper's method, the reference; h*omega_n <= 2.5 for the highest rail mode), 1 exponential RK4 (ETDRK4: the rail modes integrated exactly), 2 exact linear (moving force only: the whole track propagated exactly per step), 3 auto (the default: 2 for the moving force, 1 for the half car)",
         solver.method,
+        INTEGRATION_METHOD,
         "0 (RK4), 1 (exponential RK4), 2 (exact linear) or 3 (auto)",
         [
             0 => IntegrationMethod::Rk4,
@@ -765,16 +899,18 @@ fn parameters() -> Vec<Proto> {
         "m",
         "observation point x_obs inside the rail (0, L) for rail.observed_displacement; the pad force and sleeper displacement are taken at the nearest sleeper",
         observation_point
-    ));
+    )
+    .range(POSITIVE));
     p
 }
 
-fn inputs() -> Vec<(String, &'static str, String, InputField)> {
+fn inputs() -> Vec<(String, &'static str, String, InputField, Range)> {
     let mut v = vec![(
         "speed".to_string(),
         "m/s",
         "vehicle speed v, in [0, 150] m/s; may change at every communication point".to_string(),
         InputField::Speed,
+        SPEED,
     )];
     for w in 0..MAX_WHEELS {
         v.push((
@@ -785,6 +921,7 @@ fn inputs() -> Vec<(String, &'static str, String, InputField)> {
                 w + 1
             ),
             InputField::RailIrregularity(w),
+            RAIL_IRREGULARITY,
         ));
     }
     v.push((
@@ -792,6 +929,7 @@ fn inputs() -> Vec<(String, &'static str, String, InputField)> {
         "N",
         "external vertical force on the car body F_ext, positive down, |F| < 1e7 N; its value at initialization enters the static equilibrium".to_string(),
         InputField::ExternalForce,
+        EXTERNAL_FORCE,
     ));
     v
 }
@@ -809,13 +947,13 @@ fn build() -> Vec<Variable> {
             variability: Variability::Fixed,
             unit: unit(proto.unit),
             description: proto.description,
-            min: proto.range.map(|r| r.0),
-            max: proto.range.map(|r| r.1),
+            range: proto.range,
+            enumeration: proto.enumeration,
             access: proto.access,
         };
         table.push(variable);
     }
-    for (i, (name, u, description, field)) in inputs().into_iter().enumerate() {
+    for (i, (name, u, description, field, range)) in inputs().into_iter().enumerate() {
         let access = Access::Input(field);
         table.push(Variable {
             name,
@@ -826,8 +964,8 @@ fn build() -> Vec<Variable> {
             start: start.get(&access),
             unit: unit(u),
             description,
-            min: None,
-            max: None,
+            range: Some(range),
+            enumeration: None,
             access,
         });
     }
@@ -841,8 +979,8 @@ fn build() -> Vec<Variable> {
             start: None,
             unit: if output.boolean { None } else { unit(output.unit) },
             description: output.description.to_string(),
-            min: None,
-            max: None,
+            range: None,
+            enumeration: None,
             access: Access::Output(output),
         });
     }
@@ -926,8 +1064,8 @@ pub fn guid() -> &'static str {
                 v.start.map(format_value).unwrap_or_default(),
                 v.unit.unwrap_or(""),
                 v.description,
-                v.min,
-                v.max
+                v.range,
+                v.enumeration
             ));
         }
         let namespace = uuid::Uuid::new_v5(&uuid::Uuid::NAMESPACE_URL, b"urn:wheeltrack:fmi2");
