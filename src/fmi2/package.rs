@@ -136,7 +136,7 @@ fn escape(text: &str) -> String {
 /// The variable table as an HTML table.
 pub fn variable_table_html() -> String {
     let mut s = String::from(
-        "<table>\n<thead><tr><th>#</th><th>name</th><th>value reference</th><th>type</th><th>causality</th><th>variability</th><th>start</th><th>unit</th><th>description</th></tr></thead>\n<tbody>\n",
+        "<table>\n<thead><tr><th>#</th><th>name</th><th>value reference</th><th>type</th><th>causality</th><th>variability</th><th>start</th><th>range</th><th>unit</th><th>description</th></tr></thead>\n<tbody>\n",
     );
     for (i, v) in variables().iter().enumerate() {
         let class = match v.causality {
@@ -145,7 +145,7 @@ pub fn variable_table_html() -> String {
             Causality::Output => "output",
         };
         s.push_str(&format!(
-            "<tr class=\"{class}\"><td>{}</td><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            "<tr class=\"{class}\"><td>{}</td><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             i + 1,
             escape(&v.name),
             v.value_reference,
@@ -153,6 +153,7 @@ pub fn variable_table_html() -> String {
             v.causality.name(),
             v.variability.name(),
             v.start.map(format_value).unwrap_or_default(),
+            escape(&v.range_text()),
             escape(v.unit.unwrap_or("")),
             escape(&v.description)
         ));
