@@ -191,7 +191,7 @@ fn escape(text: &str) -> String {
 /// The variable table as an HTML table.
 pub fn variable_table_html() -> String {
     let mut s = String::from(
-        "<table>\n<thead><tr><th>#</th><th>name</th><th>value reference</th><th>type</th><th>causality</th><th>variability</th><th>start</th><th>unit</th><th>description</th></tr></thead>\n<tbody>\n",
+        "<table>\n<thead><tr><th>#</th><th>name</th><th>value reference</th><th>type</th><th>causality</th><th>variability</th><th>start</th><th>range</th><th>unit</th><th>description</th></tr></thead>\n<tbody>\n",
     );
     for (i, v) in variables().iter().enumerate() {
         let class = match v.causality {
@@ -200,14 +200,15 @@ pub fn variable_table_html() -> String {
             Causality::Output => "output",
         };
         s.push_str(&format!(
-            "<tr class=\"{class}\"><td>{}</td><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            "<tr class=\"{class}\"><td>{}</td><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             i + 1,
             escape(&v.name),
             v.value_reference,
-            v.kind.name(),
+            v.type_label(),
             v.causality.name(),
             v.variability.name(),
             v.start.map(format_value).unwrap_or_default(),
+            escape(&v.range_text()),
             escape(v.unit.unwrap_or("")),
             escape(&v.description)
         ));
@@ -278,7 +279,9 @@ pub fn variable_list_markdown() -> String {
             None => groups.push((pattern, vec![v])),
         }
     }
-    let mut s = String::from("| name | value references | type | causality | start | unit | description |\n|---|---|---|---|---|---|---|\n");
+    let mut s = String::from(
+        "| name | value references | type | causality | start | range | unit | description |\n|---|---|---|---|---|---|---|---|\n",
+    );
     for (pattern, members) in &groups {
         let first = members[0];
         let refs = match members.len() {
@@ -289,9 +292,10 @@ pub fn variable_list_markdown() -> String {
         let starts: Vec<String> = members.iter().map(|v| v.start.map(format_value).unwrap_or_default()).collect();
         let start = if starts.iter().all(|x| *x == starts[0]) { starts[0].clone() } else { "per slot".to_string() };
         s.push_str(&format!(
-            "| `{pattern}` | {refs} | {} | {} | {start} | {} | {} |\n",
-            first.kind.name(),
+            "| `{pattern}` | {refs} | {} | {} | {start} | {} | {} | {} |\n",
+            first.type_label(),
             first.causality.name(),
+            first.range_text(),
             first.unit.unwrap_or(""),
             generic_description(&first.description).replace('|', "\\|")
         ));
