@@ -139,3 +139,74 @@ pub fn output_variables() -> impl Iterator<Item = &'static OutputVariable> {
 pub fn output_variable(name: &str) -> Option<&'static OutputVariable> {
     output_variables().find(|v| v.name == name)
 }
+
+/// Whether `name` matches the glob `pattern`: `*` stands for any run of
+/// characters (also none), `?` for exactly one; every other character,
+/// `[` and `]` included, stands for itself (so `wheel[*].contact_force`
+/// matches both wheels' contact forces).
+pub fn glob_match(pattern: &str, name: &str) -> bool {
+    let (p, n): (Vec<char>, Vec<char>) = (pattern.chars().collect(), name.chars().collect());
+    // Iterative matching with one backtrack point (the last `*`): linear in
+    // practice, never exponential.
+    let (mut i, mut j) = (0, 0);
+    let mut star: Option<(usize, usize)> = None;
+    while j < n.len() {
+        if i < p.len() && (p[i] == '?' || (p[i] != '*' && p[i] == n[j])) {
+            i += 1;
+            j += 1;
+        } else if i < p.len() && p[i] == '*' {
+            star = Some((i, j));
+            i += 1;
+        } else if let Some((si, sj)) = star {
+            i = si + 1;
+            j = sj + 1;
+            star = Some((si, sj + 1));
+        } else {
+            return false;
+        }
+    }
+    p[i..].iter().all(|&c| c == '*')
+}
+
+/// The outputs of a vehicle with `wheel_count` wheels that match any of
+/// `patterns` ([`glob_match`]), in the order of [`output_variables`], each
+/// once. A pattern that matches none of them is an error naming it.
+pub fn select_outputs(patterns: &[String], wheel_count: usize) -> Result<Vec<&'static OutputVariable>, String> {
+    let available: Vec<&'static OutputVariable> = output_variables().filter(|v| v.wheel <= wheel_count).collect();
+    if let Some(p) = patterns.iter().find(|p| !available.iter().any(|v| glob_match(p, v.name))) {
+        let names: Vec<&str> = available.iter().map(|v| v.name).collect();
+        return Err(format!(
+            "the pattern {p:?} matches no output (`*` any characters, `?` one, everything else literal); the outputs are: {}",
+            names.join(", ")
+        ));
+    }
+    Ok(available.into_iter().filter(|v| patterns.iter().any(|p| glob_match(p, v.name))).collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn globs_treat_brackets_literally() {
+        assert!(glob_match("wheel[*].contact_force", "wheel[1].contact_force"));
+        assert!(glob_match("wheel[?].*", "wheel[2].peak_time"));
+        assert!(glob_match("*", "body.displacement"));
+        assert!(glob_match("*displacement", "body.displacement"));
+        assert!(glob_match("b*y.*", "body.displacement"));
+        assert!(!glob_match("wheel[1].contact_force", "wheel[2].contact_force"));
+        assert!(!glob_match("wheel[12]*", "wheel[1].contact_force"));
+        assert!(!glob_match("wheel?1].*", "wheel[2].position"));
+        assert!(!glob_match("*.pitch?", "bogie.pitch"));
+        assert!(glob_match("", "") && !glob_match("", "x"));
+    }
+
+    #[test]
+    fn selection_keeps_table_order_and_names_a_pattern_matching_nothing() {
+        let picked = select_outputs(&["body.*".into(), "wheel[*].contact_force".into(), "wheel[1].*force".into()], 2).unwrap();
+        let names: Vec<&str> = picked.iter().map(|v| v.name).collect();
+        assert_eq!(names, ["wheel[1].contact_force", "wheel[1].peak_contact_force", "wheel[2].contact_force", "body.displacement"]);
+        let e = select_outputs(&["wheel[2].*".into()], 1).unwrap_err();
+        assert!(e.contains("\"wheel[2].*\"") && e.contains("wheel[1].contact_force"), "{e}");
+    }
+}

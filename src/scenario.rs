@@ -39,7 +39,22 @@
 //! duration = 0.2               #   wheel1 / wheel2 harmonics and flats
 //! [variants.wheel1]            # a list given here replaces the base list;
 //! flats = []                   #   a list not given is kept from the base
+//!
+//! [output]                     # optional: the CSV columns after `time`
+//! variables = ["wheel[*].contact_force", "rail.*"]   # globs over the output
+//!                              #   names (`*` any characters, `?` one; `[`, `]`
+//!                              #   literal), in the table's order; default: all
+//!
+//! [[plot.panels]]              # optional: the SVG's panels, top to bottom
+//! variables = ["wheel[*].force_ratio"]  # globs as above, one line per output and run
+//! label = "contact force ratios"        # caption (default: the patterns)
+//! y_label = "F_c / P_w (-)"             # vertical axis (default: the unit)
+//! scale = 1.0                           # factor on the values, e.g. 1e3 for m → mm
 //! ```
+//!
+//! Without `[[plot.panels]]` the figure is the paper's: the force ratio of
+//! each wheel and the rail displacement under wheel 1 in mm
+//! ([`crate::report::plot::default_panels`]).
 //!
 //! A scenario with variants runs each variant (not the base case); one
 //! without variants runs the base case.
@@ -49,6 +64,8 @@ use crate::params::{
     ContactParams, Flat, FlatShape, FlatType, Harmonic, Params, SolverParams, Speed, TrackParams,
     VehicleModel, VehicleParams, WheelDefects,
 };
+use crate::outputs::{select_outputs, OutputVariable};
+use crate::report::plot::Panel;
 use serde::Deserialize;
 use std::path::Path;
 
@@ -69,7 +86,7 @@ pub const MAX_RUN_STEPS: f64 = 1e9;
 /// rate. `wheeltrack simulate` notices an interruption between rows.
 pub const MAX_STEPS_PER_OUTPUT: f64 = 1e6;
 
-/// Approximate CSV bytes per output value (shortest round-trip `{:e}` and a comma).
+/// Approximate CSV bytes per output value (shortest round-trip digits and a comma; at most 24).
 const CSV_BYTES_PER_VALUE: f64 = 19.0;
 
 /// The shipped default scenario file, embedded.
@@ -91,6 +108,32 @@ pub struct Scenario {
     pub output_step: f64,
     /// Variants, each run on its own; empty: the base case is run.
     pub variants: Vec<Variant>,
+    /// Which outputs go into the CSV files and the figure.
+    pub output: OutputChoice,
+}
+
+/// The outputs a study writes: `[output] variables` and `[[plot.panels]]`.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct OutputChoice {
+    /// Glob patterns of the CSV columns ([`crate::outputs::glob_match`]);
+    /// empty: every output of the vehicle.
+    pub variables: Vec<String>,
+    /// The figure's panels; empty: [`crate::report::plot::default_panels`].
+    pub panels: Vec<PanelChoice>,
+}
+
+/// One `[[plot.panels]]` entry.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PanelChoice {
+    /// Glob patterns of the outputs drawn.
+    pub variables: Vec<String>,
+    /// Caption; default: the patterns.
+    pub label: Option<String>,
+    /// Vertical axis label; default: the first output's unit.
+    pub y_label: Option<String>,
+    /// Factor applied to the values; default 1.
+    pub scale: Option<f64>,
 }
 
 /// One variant of a scenario: the base parameters with some overrides.
@@ -239,13 +282,57 @@ impl Scenario {
             run.params.validate().map_err(in_variant)?;
             self.check_run(&run.params, run.duration).map_err(in_variant)?;
         }
+        let wheels = self.params.vehicle.wheel_count();
+        self.csv_columns(wheels)?;
+        self.plot_panels(wheels)?;
         self.check_output_size()
     }
 
-    /// Output columns of a run: `time` and the outputs of its wheels.
-    fn columns(params: &Params) -> usize {
-        let wheels = params.vehicle.wheel_count();
-        1 + crate::outputs::output_variables().filter(|v| v.wheel <= wheels).count()
+    /// Output columns of a run: `time` and the chosen outputs of its wheels.
+    fn columns(&self, params: &Params) -> usize {
+        1 + self.csv_columns(params.vehicle.wheel_count()).map_or(0, |c| c.len())
+    }
+
+    /// The CSV columns after `time` for a vehicle with `wheel_count` wheels:
+    /// the outputs `[output] variables` match, or all of them.
+    pub fn csv_columns(&self, wheel_count: usize) -> Result<Vec<&'static OutputVariable>> {
+        if self.output.variables.is_empty() {
+            return Ok(crate::report::csv::columns(wheel_count));
+        }
+        select_outputs(&self.output.variables, wheel_count)
+            .map_err(|allowed| Error::invalid("output.variables", format!("{:?}", self.output.variables), &allowed))
+    }
+
+    /// The figure's panels for a vehicle with `wheel_count` wheels.
+    pub fn plot_panels(&self, wheel_count: usize) -> Result<Vec<Panel>> {
+        if self.output.panels.is_empty() {
+            return Ok(crate::report::plot::default_panels(wheel_count));
+        }
+        self.output
+            .panels
+            .iter()
+            .enumerate()
+            .map(|(k, p)| {
+                let key = |field: &str| format!("plot.panels[{}].{field}", k + 1);
+                if p.variables.is_empty() {
+                    return Err(Error::invalid(&key("variables"), "[]", "at least one pattern"));
+                }
+                let variables = select_outputs(&p.variables, wheel_count)
+                    .map_err(|allowed| Error::invalid(&key("variables"), format!("{:?}", p.variables), &allowed))?;
+                let scale = p.scale.unwrap_or(1.0);
+                if !(scale.is_finite() && scale != 0.0) {
+                    return Err(Error::invalid(&key("scale"), scale, "a finite, non-zero factor"));
+                }
+                let unit = variables[0].unit;
+                let y_label = match &p.y_label {
+                    Some(l) => l.clone(),
+                    None if unit.is_empty() || unit == "1" => "(-)".to_string(),
+                    None if scale == 1.0 => format!("({unit})"),
+                    None => format!("({scale} {unit})"),
+                };
+                Ok(Panel { caption: p.label.clone().unwrap_or_else(|| p.variables.join(", ")), y_label, variables, scale })
+            })
+            .collect()
     }
 
     /// The whole study's output, rows × columns over all runs, within
@@ -253,14 +340,14 @@ impl Scenario {
     fn check_output_size(&self) -> Result<()> {
         let runs = self.runs();
         let rows = |d: f64| (d / self.output_step).floor() + 1.0;
-        let values: f64 = runs.iter().map(|r| rows(r.duration) * Self::columns(&r.params) as f64).sum();
+        let values: f64 = runs.iter().map(|r| rows(r.duration) * self.columns(&r.params) as f64).sum();
         if values <= MAX_OUTPUT_VALUES {
             return Ok(());
         }
         let total_rows: f64 = runs.iter().map(|r| rows(r.duration)).sum();
         // output_step ≥ Σ d·c / (cap − Σ c) keeps Σ (d/Δ + 1)·c within the cap.
-        let weighted: f64 = runs.iter().map(|r| r.duration * Self::columns(&r.params) as f64).sum();
-        let fixed: f64 = runs.iter().map(|r| Self::columns(&r.params) as f64).sum();
+        let weighted: f64 = runs.iter().map(|r| r.duration * self.columns(&r.params) as f64).sum();
+        let fixed: f64 = runs.iter().map(|r| self.columns(&r.params) as f64).sum();
         let duration = if runs.len() == 1 { format!("duration = {} s", runs[0].duration) } else { format!("durations of {} runs", runs.len()) };
         Err(Error::invalid(
             "output_step",
@@ -583,6 +670,22 @@ struct ScenarioFile {
     wheel2: WheelFile,
     #[serde(default)]
     variants: Vec<VariantFile>,
+    #[serde(default)]
+    output: OutputFile,
+    #[serde(default)]
+    plot: PlotFile,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct OutputFile {
+    variables: Option<Vec<String>>,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct PlotFile {
+    panels: Option<Vec<PanelChoice>>,
 }
 
 #[derive(Deserialize, Default)]
@@ -694,6 +797,18 @@ fn flats(list: &[FlatFile], prefix: &str) -> std::result::Result<Vec<Flat>, Stri
 
 impl ScenarioFile {
     fn resolve(self, stem: &str) -> std::result::Result<Scenario, String> {
+        let variables = match self.output.variables {
+            Some(v) if v.is_empty() => {
+                return Err("output.variables = []: give at least one pattern (leave [output] out for every output)".into())
+            }
+            v => v.unwrap_or_default(),
+        };
+        let panels = match self.plot.panels {
+            Some(p) if p.is_empty() => {
+                return Err("plot.panels = []: give at least one panel (leave [plot] out for the default figure)".into())
+            }
+            p => p.unwrap_or_default(),
+        };
         let mut params = Params {
             track: self.track,
             vehicle: self.vehicle,
@@ -737,6 +852,7 @@ impl ScenarioFile {
             duration: self.duration,
             output_step: self.output_step.unwrap_or(DEFAULT_OUTPUT_STEP),
             variants,
+            output: OutputChoice { variables, panels },
         })
     }
 }

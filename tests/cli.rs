@@ -320,3 +320,111 @@ fn an_interrupted_run_leaves_no_temporary_files() {
         assert!(entries(&out).is_empty(), "{name}: left {:?} (was writing {writing})", entries(&out));
     }
 }
+
+/// `[output] variables` (globs: `*`, `?`; brackets literal) choose the CSV
+/// columns, in the table's order and each once; `[[plot.panels]]` choose
+/// the SVG's panels, their captions, axis labels and scale.
+const CHOSEN: &str = r#"
+name = "chosen"
+duration = 0.003
+speed_kmh = 120
+
+[output]
+variables = ["body.displacement", "wheel[*].contact_force", "rail.*", "wheel[1].contact_force", "wheel[?].in_contact"]
+
+[[plot.panels]]
+variables = ["wheel[*].contact_force"]
+label = "contact forces of both wheels"
+y_label = "F_c (N)"
+
+[[plot.panels]]
+variables = ["rail.observed_displacement"]
+scale = 1e3
+y_label = "z_obs (mm)"
+"#;
+
+#[test]
+fn output_variables_choose_the_csv_columns_and_plot_panels_the_figure() {
+    let dir = fresh_dir("chosen");
+    let scenario = dir.join("chosen.toml");
+    std::fs::write(&scenario, CHOSEN).unwrap();
+    let out = dir.join("out");
+    let o = simulate(&scenario, &out);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = read_csv(&out.join("chosen.csv"));
+    assert_eq!(
+        csv.header,
+        [
+            "time",
+            "wheel[1].contact_force",
+            "wheel[1].in_contact",
+            "wheel[2].contact_force",
+            "wheel[2].in_contact",
+            "rail.observed_displacement",
+            "body.displacement"
+        ]
+    );
+    assert_eq!(csv.rows.len(), 31);
+    assert!(csv.rows.iter().all(|r| r.len() == 7 && r.iter().all(|v| v.is_finite())));
+    let svg = std::fs::read_to_string(out.join("chosen.svg")).unwrap();
+    for text in ["contact forces of both wheels", "F_c (N)", "wheel[1].contact_force", "wheel[2].contact_force", "z_obs (mm)"] {
+        assert!(svg.contains(text), "the SVG shows {text:?}");
+    }
+    for text in ["F_c / P_w (-)", "z_r (mm)", "contact force ratio"] {
+        assert!(!svg.contains(text), "the default panels are replaced: {text:?}");
+    }
+}
+
+#[test]
+fn an_output_pattern_matching_nothing_fails_cleanly() {
+    fails_cleanly(
+        "no-such-output",
+        "duration = 0.005\n[output]\nvariables = [\"wheel[*].force_ratio\", \"wheel[3].*\"]\n",
+        &["output.variables", "line 3", "\"wheel[3].*\" matches no output", "wheel[2].force_ratio"],
+    );
+    fails_cleanly(
+        "moving-force-wheel-2",
+        "duration = 0.002\nspeed = 10\n[vehicle]\nmodel = \"moving_force\"\n[output]\nvariables = [\"wheel[2].contact_force\"]\n",
+        &["output.variables", "\"wheel[2].contact_force\" matches no output"],
+    );
+    fails_cleanly(
+        "no-such-panel-output",
+        "duration = 0.005\n[[plot.panels]]\nvariables = [\"bogie.roll\"]\n",
+        &["plot.panels[1].variables", "\"bogie.roll\" matches no output"],
+    );
+    fails_cleanly("empty-output", "duration = 0.005\n[output]\nvariables = []\n", &["output.variables = []"]);
+    fails_cleanly("unknown-panel-key", "duration = 0.005\n[[plot.panels]]\nvariables = [\"*\"]\ncolour = \"red\"\n", &["`colour`"]);
+}
+
+/// Every CSV number is the shortest text that reads back to the same value:
+/// Rust's positional `{}` unless `{:e}` is shorter, so `3.7`, `0`,
+/// `66842.8875` rather than `3.7e0`, `0e0`, `6.68428875e4`.
+#[test]
+fn csv_numbers_are_shortest_round_trip_and_read_back_exactly() {
+    let dir = fresh_dir("numbers");
+    let scenario = dir.join("numbers.toml");
+    std::fs::write(&scenario, "duration = 0.002\nspeed_kmh = 120\n").unwrap();
+    let out = dir.join("out");
+    let o = simulate(&scenario, &out);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(out.join("numbers.csv")).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    let at = |row: usize, name: &str| rows[row][header.iter().position(|h| *h == name).unwrap()];
+    assert_eq!(at(0, "time"), "0");
+    assert_eq!(at(1, "time"), "1e-4");
+    assert_eq!(at(0, "wheel[1].position"), "3.7", "the default start 2·l_t + 2·l");
+    assert_eq!(at(0, "wheel[1].in_contact"), "1");
+    let static_load = at(0, "wheel[1].contact_force");
+    assert!(!static_load.contains('e') && static_load.starts_with("668"), "{static_load}");
+    for row in &rows {
+        for token in row {
+            let v: f64 = token.parse().unwrap_or_else(|e| panic!("{token}: {e}"));
+            let (positional, scientific) = (format!("{v}"), format!("{v:e}"));
+            let shortest = if scientific.len() < positional.len() { scientific } else { positional };
+            assert_eq!(*token, shortest, "shortest round-trip text of {v:e}");
+            assert_eq!(shortest.parse::<f64>().unwrap().to_bits(), v.to_bits());
+        }
+    }
+}

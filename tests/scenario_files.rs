@@ -110,6 +110,7 @@ fn default_file_is_the_default_scenario() {
         duration: 0.12,
         output_step: 1e-4,
         variants: vec![],
+        output: Default::default(),
     };
     assert_eq!(load("default.toml"), reference);
     assert_eq!(Scenario::default_scenario(), reference);

@@ -1,6 +1,8 @@
-//! CSV time histories: a `time` column and one column per output of
-//! [`crate::outputs::output_variables`], written with Rust's shortest
-//! round-trip scientific notation (`{:e}`), Booleans as `0`/`1`.
+//! CSV time histories: a `time` column and one column per chosen output
+//! (by default every output of [`crate::outputs::output_variables`] the
+//! vehicle has), Booleans as `0`/`1`, numbers as [`write_number`] writes them:
+//! the shortest digits that read back to the same `f64`, without an exponent
+//! unless that is shorter (`66842.8875`, `0`, `3.7`, `1e-5`, `2.5e5`).
 
 use crate::outputs::{output_variables, OutputVariable, Outputs};
 use std::fmt::Write as _;
@@ -12,6 +14,25 @@ pub fn columns(wheel_count: usize) -> Vec<&'static OutputVariable> {
     output_variables().filter(|v| v.wheel <= wheel_count).collect()
 }
 
+/// Appends `v` in its shortest round-trip form: Rust's `{}` (positional,
+/// e.g. `0.00012`) unless the `{:e}` form (`1.2e-4`) is shorter. Both print
+/// the fewest significant digits that parse back to exactly `v`, so the
+/// file reads back bit for bit.
+pub fn write_number(line: &mut String, v: f64) {
+    let start = line.len();
+    // Writing into a String cannot fail. Both forms go into `line` (no
+    // allocation per value), then the longer one is cut out.
+    let _ = write!(line, "{v}");
+    let middle = line.len();
+    let _ = write!(line, "{v:e}");
+    let (positional, scientific) = (middle - start, line.len() - middle);
+    if scientific < positional {
+        line.replace_range(start..middle, "");
+    } else {
+        line.truncate(middle);
+    }
+}
+
 /// Writes rows of outputs as CSV.
 pub struct CsvWriter<W: Write> {
     out: W,
@@ -20,9 +41,14 @@ pub struct CsvWriter<W: Write> {
 }
 
 impl<W: Write> CsvWriter<W> {
-    /// Writes the header `time,<name>,<name>,…`.
-    pub fn new(mut out: W, wheel_count: usize) -> std::io::Result<Self> {
-        let columns = columns(wheel_count);
+    /// Writes the header `time,<name>,<name>,…` of every output of a vehicle
+    /// with `wheel_count` wheels ([`columns`]).
+    pub fn new(out: W, wheel_count: usize) -> std::io::Result<Self> {
+        Self::with_columns(out, columns(wheel_count))
+    }
+
+    /// Writes the header `time,<name>,…` of these columns, in this order.
+    pub fn with_columns(mut out: W, columns: Vec<&'static OutputVariable>) -> std::io::Result<Self> {
         let mut header = String::from("time");
         for c in &columns {
             header.push(',');
@@ -36,14 +62,14 @@ impl<W: Write> CsvWriter<W> {
     /// Writes one row: `time` then every column.
     pub fn write_row(&mut self, time: f64, outputs: &Outputs) -> std::io::Result<()> {
         self.line.clear();
-        // Writing into a String cannot fail.
-        let _ = write!(self.line, "{time:e}");
+        write_number(&mut self.line, time);
         for c in &self.columns {
             let v = (c.read)(outputs);
             if c.boolean {
                 self.line.push_str(if v != 0.0 { ",1" } else { ",0" });
             } else {
-                let _ = write!(self.line, ",{v:e}");
+                self.line.push(',');
+                write_number(&mut self.line, v);
             }
         }
         self.line.push('\n');
@@ -54,5 +80,54 @@ impl<W: Write> CsvWriter<W> {
     pub fn finish(mut self) -> std::io::Result<W> {
         self.out.flush()?;
         Ok(self.out)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn number(v: f64) -> String {
+        let mut s = String::new();
+        write_number(&mut s, v);
+        s
+    }
+
+    #[test]
+    fn numbers_are_short_and_read_back_exactly() {
+        for (v, text) in [
+            (3.7, "3.7"),
+            (0.0, "0"),
+            (-0.0, "-0"),
+            (66842.8874999999, "66842.8874999999"),
+            (1e-4, "1e-4"),
+            (0.0012, "0.0012"),
+            (1.5e-4, "1.5e-4"),
+            (-2.25e-7, "-2.25e-7"),
+            (1e-20, "1e-20"),
+            (1e20, "1e20"),
+            (123456.0, "123456"),
+            (100.0, "100"),
+            (250000.0, "2.5e5"),
+            (0.001, "1e-3"),
+            (0.01, "0.01"),
+            (1e15, "1e15"),
+            (0.1 + 0.2, "0.30000000000000004"),
+        ] {
+            assert_eq!(number(v), text, "{v:e}");
+        }
+        // Bit for bit, over many magnitudes and every digit count.
+        let mut x = 0x9E37_79B9_7F4A_7C15u64;
+        for _ in 0..100_000 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let v = f64::from_bits(x);
+            if v.is_finite() {
+                let s = number(v);
+                assert_eq!(s.parse::<f64>().unwrap().to_bits(), v.to_bits(), "{s}");
+                assert!(s.len() <= format!("{v:e}").len() && s.len() <= format!("{v}").len(), "{s}");
+            }
+        }
     }
 }

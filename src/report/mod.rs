@@ -7,6 +7,10 @@
 //!   per variant (`slug`: the label in file-name form, [`crate::scenario::slug`]);
 //! - `<name>.svg`, the figure of all runs.
 //!
+//! The CSV columns are `time` and the outputs the scenario's `[output]
+//! variables` choose (default: all); the figure's panels are its
+//! `[[plot.panels]]` (default: [`plot::default_panels`]).
+//!
 //! Everything is written to hidden temporary files in the output directory
 //! and renamed only when every run has succeeded; on any error the temporary
 //! files (and an output directory this call created) are removed, so no
@@ -23,7 +27,7 @@ use std::fs::File;
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
-pub use plot::PlotSeries;
+pub use plot::{PanelSeries, PlotSeries};
 pub use summary::{WheelSummary, WheelTracker};
 
 /// The result of one run.
@@ -97,6 +101,8 @@ pub fn simulate(
     for run in &runs {
         sims.push(Simulation::new(run.params.clone()).map_err(|e| run_error(run, e))?);
     }
+    let wheels = runs.first().map_or(1, |r| r.params.vehicle.wheel_count());
+    let panels = scenario.plot_panels(wheels)?;
     let mut files = PendingFiles::create(out_dir)?;
     let total = total_rows(scenario);
     let mut done = 0u64;
@@ -108,9 +114,10 @@ pub fn simulate(
         let tmp = files.add(&csv_path)?;
         let wheels = sim.system().wheel_count();
         let io = |e: std::io::Error| Error::Io(format!("{}: {e}", tmp.display()));
-        let mut writer = csv::CsvWriter::new(BufWriter::new(File::create(&tmp).map_err(io)?), wheels).map_err(io)?;
+        let columns = scenario.csv_columns(wheels)?;
+        let mut writer = csv::CsvWriter::with_columns(BufWriter::new(File::create(&tmp).map_err(io)?), columns).map_err(io)?;
         let mut trackers: Vec<WheelTracker> = (1..=wheels).map(WheelTracker::new).collect();
-        let mut plot = PlotSeries::new(run.display_label());
+        let mut plot = PanelSeries::new(run.display_label(), &panels);
         let n = scenario.output_count(run.duration);
         for k in 0..=n {
             let t = k as f64 * scenario.output_step;
@@ -122,11 +129,7 @@ pub fn simulate(
             for tr in &mut trackers {
                 tr.sample(t, &o);
             }
-            plot.distance.push(o.distance);
-            for c in 0..wheels {
-                plot.force_ratio[c].push(o.wheels[c].force_ratio);
-                plot.rail_displacement_mm[c].push(o.wheels[c].rail_displacement * 1e3);
-            }
+            plot.record(&panels, &o);
             done += 1;
             progress(done, total)?;
         }
@@ -143,8 +146,7 @@ pub fn simulate(
     let svg_path = out_dir.join(format!("{}.svg", scenario.name));
     let tmp = files.add(&svg_path)?;
     let title = if scenario.title.is_empty() { scenario.name.as_str() } else { scenario.title.as_str() };
-    let wheels = runs.first().map_or(1, |r| r.params.vehicle.wheel_count());
-    let svg = plot::render_svg(title, &series, wheels)?;
+    let svg = plot::render_panels(title, &panels, &series)?;
     std::fs::write(&tmp, svg).map_err(|e| Error::Io(format!("{}: {e}", tmp.display())))?;
     files.commit()?;
     Ok(StudyReport { runs: reports, svg: svg_path })

@@ -1,10 +1,80 @@
-//! SVG figure of a study, as the paper draws its results: the force ratio
-//! `F_c/P_w` of wheel 1 (and wheel 2 for the half car) and the rail
-//! displacement under wheel 1 against the distance travelled, every run of
-//! the study in each panel, with a legend.
+//! SVG figure of a study against the distance travelled, every run of the
+//! study in each panel, with a legend. By default as the paper draws its
+//! results ([`default_panels`]): the force ratio `F_c/P_w` of wheel 1 (and
+//! wheel 2 for the half car) and the rail displacement under wheel 1; a
+//! scenario's `[[plot.panels]]` choose other outputs ([`Panel`]).
 
 use crate::error::{Error, Result};
+use crate::outputs::{output_variable, OutputVariable, Outputs};
 use plotters::prelude::*;
+
+/// One panel of the figure: outputs drawn against the distance travelled.
+#[derive(Debug, Clone)]
+pub struct Panel {
+    /// Caption above the panel.
+    pub caption: String,
+    /// Label of the vertical axis.
+    pub y_label: String,
+    /// The outputs drawn, one line per output and run.
+    pub variables: Vec<&'static OutputVariable>,
+    /// Factor applied to every value before drawing (e.g. 1e3 for m → mm).
+    pub scale: f64,
+}
+
+impl Panel {
+    fn of(caption: &str, y_label: &str, variable: &str, scale: f64) -> Self {
+        let v = output_variable(variable).expect("a default panel draws an existing output");
+        Panel { caption: caption.to_string(), y_label: y_label.to_string(), variables: vec![v], scale }
+    }
+}
+
+/// Today's figure: the force ratio of wheel 1 (and wheel 2 when `wheels` > 1)
+/// and the rail displacement under wheel 1 in mm.
+pub fn default_panels(wheels: usize) -> Vec<Panel> {
+    let mut panels = vec![Panel::of("wheel 1: contact force ratio", "F_c / P_w (-)", "wheel[1].force_ratio", 1.0)];
+    if wheels > 1 {
+        panels.push(Panel::of("wheel 2: contact force ratio", "F_c / P_w (-)", "wheel[2].force_ratio", 1.0));
+    }
+    panels.push(Panel::of(
+        "rail displacement under wheel 1 (downward positive)",
+        "z_r (mm)",
+        "wheel[1].rail_displacement",
+        1e3,
+    ));
+    panels
+}
+
+/// The recorded lines of one run for a set of panels.
+#[derive(Debug, Clone)]
+pub struct PanelSeries {
+    /// Legend text.
+    pub label: String,
+    /// Distance travelled `s`, m.
+    pub distance: Vec<f64>,
+    /// `values[p][v]`: the scaled history of variable `v` of panel `p`.
+    pub values: Vec<Vec<Vec<f64>>>,
+}
+
+impl PanelSeries {
+    /// An empty series of one run for `panels`.
+    pub fn new(label: &str, panels: &[Panel]) -> Self {
+        PanelSeries {
+            label: label.to_string(),
+            distance: Vec::new(),
+            values: panels.iter().map(|p| vec![Vec::new(); p.variables.len()]).collect(),
+        }
+    }
+
+    /// Records one output sample.
+    pub fn record(&mut self, panels: &[Panel], outputs: &Outputs) {
+        self.distance.push(outputs.distance);
+        for (panel, lines) in panels.iter().zip(&mut self.values) {
+            for (v, line) in panel.variables.iter().zip(lines) {
+                line.push((v.read)(outputs) * panel.scale);
+            }
+        }
+    }
+}
 
 /// The plotted history of one run.
 #[derive(Debug, Clone, Default)]
@@ -39,12 +109,6 @@ const PALETTE: [RGBColor; 8] = [
     RGBColor(227, 119, 194),
     RGBColor(23, 190, 207),
 ];
-
-struct Panel {
-    caption: &'static str,
-    y_desc: &'static str,
-    values: fn(&PlotSeries) -> &[f64],
-}
 
 fn plot_error(e: impl std::fmt::Display) -> Error {
     Error::Io(format!("cannot draw the plot: {e}"))
@@ -92,22 +156,30 @@ fn range(values: impl Iterator<Item = f64>, entries: usize) -> (f64, f64) {
     (lo - 0.05 * span, hi + (0.08 + 0.06 * entries as f64) * span)
 }
 
-/// Renders the figure as SVG text; `wheels` is 1 (moving force) or 2 (half car).
+/// Renders the default figure ([`default_panels`]) as SVG text; `wheels` is
+/// 1 (moving force) or 2 (half car).
 pub fn render_svg(title: &str, series: &[PlotSeries], wheels: usize) -> Result<String> {
-    let mut panels = vec![Panel {
-        caption: "wheel 1: contact force ratio",
-        y_desc: "F_c / P_w (-)",
-        values: |s| &s.force_ratio[0],
-    }];
-    if wheels > 1 {
-        panels.push(Panel { caption: "wheel 2: contact force ratio", y_desc: "F_c / P_w (-)", values: |s| &s.force_ratio[1] });
-    }
-    panels.push(Panel {
-        caption: "rail displacement under wheel 1 (downward positive)",
-        y_desc: "z_r (mm)",
-        values: |s| &s.rail_displacement_mm[0],
-    });
-    let (width, height) = (1000u32, 60 + 340 * panels.len() as u32);
+    let panels = default_panels(wheels);
+    let general: Vec<PanelSeries> = series
+        .iter()
+        .map(|s| {
+            let mut values = vec![vec![s.force_ratio[0].clone()]];
+            if wheels > 1 {
+                values.push(vec![s.force_ratio[1].clone()]);
+            }
+            values.push(vec![s.rail_displacement_mm[0].clone()]);
+            PanelSeries { label: s.label.clone(), distance: s.distance.clone(), values }
+        })
+        .collect();
+    render_panels(title, &panels, &general)
+}
+
+/// Renders `panels` of every run in `series` (each recorded for these
+/// panels, [`PanelSeries::record`]) as SVG text. A panel of one output has
+/// one line per run, named by the run; a panel of several outputs names its
+/// lines by the output (and the run, when there are several).
+pub fn render_panels(title: &str, panels: &[Panel], series: &[PanelSeries]) -> Result<String> {
+    let (width, height) = (1000u32, 60 + 340 * panels.len().max(1) as u32);
     let (x_lo, x_hi) = {
         let lo = series.iter().filter_map(|s| s.distance.first().copied()).fold(f64::INFINITY, f64::min);
         let hi = series.iter().filter_map(|s| s.distance.last().copied()).fold(f64::NEG_INFINITY, f64::max);
@@ -118,10 +190,23 @@ pub fn render_svg(title: &str, series: &[PlotSeries], wheels: usize) -> Result<S
         let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
         root.fill(&WHITE).map_err(plot_error)?;
         let root = root.titled(title, ("sans-serif", 18)).map_err(plot_error)?;
-        for (area, panel) in root.split_evenly((panels.len(), 1)).iter().zip(&panels) {
-            let (y_lo, y_hi) = range(series.iter().flat_map(|s| (panel.values)(s).iter().copied()), series.len());
+        for (p, (area, panel)) in root.split_evenly((panels.len().max(1), 1)).iter().zip(panels).enumerate() {
+            let lines: Vec<(String, &[f64], &[f64])> = series
+                .iter()
+                .flat_map(|s| {
+                    panel.variables.iter().zip(&s.values[p]).map(move |(v, values)| {
+                        let legend = match (panel.variables.len(), series.len()) {
+                            (1, _) => s.label.clone(),
+                            (_, 1) => v.name.to_string(),
+                            _ => format!("{}: {}", s.label, v.name),
+                        };
+                        (legend, s.distance.as_slice(), values.as_slice())
+                    })
+                })
+                .collect();
+            let (y_lo, y_hi) = range(lines.iter().flat_map(|l| l.2.iter().copied()), lines.len());
             let mut chart = ChartBuilder::on(area)
-                .caption(panel.caption, ("sans-serif", 15))
+                .caption(panel.caption.as_str(), ("sans-serif", 15))
                 .margin(12)
                 .x_label_area_size(45)
                 .y_label_area_size(70)
@@ -130,17 +215,17 @@ pub fn render_svg(title: &str, series: &[PlotSeries], wheels: usize) -> Result<S
             chart
                 .configure_mesh()
                 .x_desc("distance travelled s (m)")
-                .y_desc(panel.y_desc)
+                .y_desc(panel.y_label.as_str())
                 .label_style(("sans-serif", 13))
                 .light_line_style(RGBColor(238, 238, 238))
                 .draw()
                 .map_err(plot_error)?;
-            for (k, s) in series.iter().enumerate() {
+            for (k, (legend, x, y)) in lines.iter().enumerate() {
                 let color = PALETTE[k % PALETTE.len()];
                 chart
-                    .draw_series(LineSeries::new(decimate(&s.distance, (panel.values)(s)), color.stroke_width(1)))
+                    .draw_series(LineSeries::new(decimate(x, y), color.stroke_width(1)))
                     .map_err(plot_error)?
-                    .label(s.label.as_str())
+                    .label(legend.as_str())
                     .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(2)));
             }
             chart
