@@ -21,11 +21,12 @@ def main(fmu, out_csv, native_csv=None):
     np.savetxt(out_csv, table, delimiter=",", header=",".join(names), comments="", fmt="%.17g")
     print(f"wrote {out_csv}: {len(table)} rows, stop time {result['time'][-1]:.4f} s")
     for wheel in (1, 2):
-        ratio = result[f"wheel[{wheel}].force_ratio"]
-        k = int(np.argmax(ratio))
+        # The FMU's own peak, located inside the integration steps (the
+        # largest output sample can miss an impact between samples).
+        w = f"wheel[{wheel}]"
         print(
-            f"  wheel[{wheel}]: peak force ratio {ratio[k]:.4f} at t = {result['time'][k]:.4f} s, "
-            f"x = {result[f'wheel[{wheel}].position'][k]:.3f} m"
+            f"  {w}: peak force ratio {result[w + '.peak_force_ratio'][-1]:.4f} at t = {result[w + '.peak_time'][-1]:.5f} s, "
+            f"x = {result[w + '.peak_position'][-1]:.4f} m (largest output sample {np.max(result[w + '.force_ratio']):.4f})"
         )
     if native_csv:
         native = np.genfromtxt(native_csv, delimiter=",", names=True, deletechars="")
