@@ -336,6 +336,11 @@ impl OscillatorFunctions {
 /// `(1/4)^14/14!·e^{1/4}` = 5e-20 relative, far below rounding).
 fn small_expm<const N: usize>(m: [[f64; N]; N]) -> [[f64; N]; N] {
     let norm = (0..N).map(|j| (0..N).map(|i| m[i][j].abs()).sum::<f64>()).fold(0.0, f64::max);
+    if !norm.is_finite() {
+        // No exponential to take (an overflowing rate): NaN, which the
+        // callers' finiteness checks report, instead of 2^31 squarings.
+        return [[f64::NAN; N]; N];
+    }
     let squarings = if norm > 0.25 { (norm / 0.25).log2().ceil() as i32 } else { 0 };
     let scale = 0.5f64.powi(squarings);
     let mut a = m;
@@ -676,5 +681,40 @@ impl Integrator {
             Integrator::Rk4(i) => i.evaluations,
             Integrator::ExponentialRk4(i) => i.evaluations,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::OscillatorFunctions;
+
+    /// The halvings' coefficients from one exponential and squarings equal
+    /// the exponential taken at each step, for soft and stiff modes.
+    #[test]
+    fn doubling_equals_the_exponential_at_every_level() {
+        for (omega2, damping) in [(1.0e6, 2.0), (3.4e6, 55.0), (6.6e9, 400.0)] {
+            let mut chain = [OscillatorFunctions { exponential: [0.0; 4], phi: [[0.0; 2]; 3] }; 12];
+            let finest = 1e-4 / 2048.0;
+            OscillatorFunctions::doubling(omega2, damping, finest, &mut chain);
+            for (i, got) in chain.iter().enumerate() {
+                let tau = finest * (1u64 << i) as f64;
+                let want = OscillatorFunctions::new(omega2, damping, tau);
+                let scale = want.exponential.iter().chain(want.phi.iter().flatten()).fold(0.0f64, |m, v| m.max(v.abs()));
+                let worst = got
+                    .exponential
+                    .iter()
+                    .zip(&want.exponential)
+                    .chain(got.phi.iter().flatten().zip(want.phi.iter().flatten()))
+                    .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+                assert!(worst <= 1e-12 * scale, "ω² {omega2}, τ {tau}: {worst:e} of {scale:e}");
+            }
+        }
+    }
+
+    /// An overflowing rate gives NaN at once (it was 2^31 squarings).
+    #[test]
+    fn an_infinite_rate_gives_nan_instead_of_hanging() {
+        let f = OscillatorFunctions::new(f64::INFINITY, 0.0, 1e-4);
+        assert!(f.exponential.iter().all(|v| v.is_nan()));
     }
 }
