@@ -34,6 +34,23 @@ pub struct WheelOutputs {
     pub peak_position: f64,
 }
 
+pub use crate::params::MAX_SENSORS;
+
+/// Outputs of one wayside sensor, named `sensor[k].*`. A sensor the
+/// modelled track does not cover (today: outside the rail `(0, L)`)
+/// reports 0 and `covered` false.
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
+pub struct SensorOutputs {
+    /// `sensor[k].rail_displacement`: rail displacement at the sensor, m, downward.
+    pub rail_displacement: f64,
+    /// `sensor[k].rail_acceleration`: rail vertical acceleration at the sensor, m/s², downward.
+    pub rail_acceleration: f64,
+    /// `sensor[k].railpad_force`: pad force of the sleeper nearest the sensor, N, compression positive.
+    pub railpad_force: f64,
+    /// `sensor[k].covered`: whether the modelled track covers the sensor.
+    pub covered: bool,
+}
+
 /// The largest contact force of one wheel so far, and when it occurred.
 #[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Peak {
@@ -68,6 +85,10 @@ pub struct Outputs {
     pub bogie_pitch: f64,
     /// `body.displacement`: car body bounce `z_c`, m.
     pub body_displacement: f64,
+    /// How many entries of `sensors` are used.
+    pub sensor_count: usize,
+    /// Wayside sensor outputs, `sensor[1]` first; unused slots are 0.
+    pub sensors: [SensorOutputs; MAX_SENSORS],
 }
 
 impl Outputs {
@@ -80,7 +101,10 @@ impl Outputs {
         if !self.distance.is_finite() {
             return Some("distance");
         }
-        output_variables().find(|v| !(v.read)(self).is_finite()).map(|v| v.name)
+        output_variables()
+            .chain(sensor_output_variables(self.sensor_count))
+            .find(|v| !(v.read)(self).is_finite())
+            .map(|v| v.name)
     }
 }
 
@@ -130,6 +154,47 @@ const TRACK_AND_VEHICLE: [OutputVariable; 6] = [
     OutputVariable { name: "body.displacement", unit: "m", description: "car body bounce z_c, downward positive", boolean: false, wheel: 0, read: |o| o.body_displacement },
 ];
 
+macro_rules! sensor_outputs {
+    ($k:literal, $idx:literal) => {
+        [
+            OutputVariable { name: concat!("sensor[", $k, "].rail_displacement"), unit: "m", description: "rail displacement at the wayside sensor, downward positive (0 when not covered)", boolean: false, wheel: 0, read: |o| o.sensors[$idx].rail_displacement },
+            OutputVariable { name: concat!("sensor[", $k, "].rail_acceleration"), unit: "m/s2", description: "rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)", boolean: false, wheel: 0, read: |o| o.sensors[$idx].rail_acceleration },
+            OutputVariable { name: concat!("sensor[", $k, "].railpad_force"), unit: "N", description: "rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)", boolean: false, wheel: 0, read: |o| o.sensors[$idx].railpad_force },
+            OutputVariable { name: concat!("sensor[", $k, "].covered"), unit: "", description: "true while the modelled track covers the sensor (today: its position inside the rail (0, L))", boolean: true, wheel: 0, read: |o| if o.sensors[$idx].covered { 1.0 } else { 0.0 } },
+        ]
+    };
+}
+
+/// Outputs per sensor.
+pub const SENSOR_OUTPUTS: usize = 4;
+
+const SENSORS: [[OutputVariable; SENSOR_OUTPUTS]; MAX_SENSORS] = [
+    sensor_outputs!(1, 0),
+    sensor_outputs!(2, 1),
+    sensor_outputs!(3, 2),
+    sensor_outputs!(4, 3),
+    sensor_outputs!(5, 4),
+    sensor_outputs!(6, 5),
+    sensor_outputs!(7, 6),
+    sensor_outputs!(8, 7),
+    sensor_outputs!(9, 8),
+    sensor_outputs!(10, 9),
+    sensor_outputs!(11, 10),
+    sensor_outputs!(12, 11),
+    sensor_outputs!(13, 12),
+    sensor_outputs!(14, 13),
+    sensor_outputs!(15, 14),
+    sensor_outputs!(16, 15),
+];
+
+/// The outputs `sensor[k].*` of the first `count` sensors (at most
+/// [`MAX_SENSORS`]), sensor 1 first. They are not among
+/// [`output_variables`]: CSV files have them only for the sensors a
+/// scenario defines.
+pub fn sensor_output_variables(count: usize) -> impl Iterator<Item = &'static OutputVariable> {
+    SENSORS[..count.min(MAX_SENSORS)].iter().flatten()
+}
+
 /// Every output, wheel 1 first, then wheel 2, then track and vehicle.
 pub fn output_variables() -> impl Iterator<Item = &'static OutputVariable> {
     WHEEL1.iter().chain(WHEEL2.iter()).chain(TRACK_AND_VEHICLE.iter())
@@ -172,7 +237,14 @@ pub fn glob_match(pattern: &str, name: &str) -> bool {
 /// `patterns` ([`glob_match`]), in the order of [`output_variables`], each
 /// once. A pattern that matches none of them is an error naming it.
 pub fn select_outputs(patterns: &[String], wheel_count: usize) -> Result<Vec<&'static OutputVariable>, String> {
-    let available: Vec<&'static OutputVariable> = output_variables().filter(|v| v.wheel <= wheel_count).collect();
+    select_outputs_with_sensors(patterns, wheel_count, 0)
+}
+
+/// [`select_outputs`] among the outputs of the vehicle and of the first
+/// `sensor_count` sensors (after them).
+pub fn select_outputs_with_sensors(patterns: &[String], wheel_count: usize, sensor_count: usize) -> Result<Vec<&'static OutputVariable>, String> {
+    let available: Vec<&'static OutputVariable> =
+        output_variables().filter(|v| v.wheel <= wheel_count).chain(sensor_output_variables(sensor_count)).collect();
     if let Some(p) = patterns.iter().find(|p| !available.iter().any(|v| glob_match(p, v.name))) {
         let names: Vec<&str> = available.iter().map(|v| v.name).collect();
         return Err(format!(

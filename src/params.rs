@@ -700,6 +700,22 @@ pub struct Params {
     /// Observation point `x_obs` for the rail displacement, m; the pad force and
     /// sleeper displacement are taken at the nearest sleeper. Default 4.8 m (sleeper 8).
     pub observation_point: f64,
+    /// Wayside sensors (at most [`MAX_SENSORS`]); default none.
+    pub sensors: Vec<SensorParams>,
+}
+
+/// Most wayside sensors a simulation has.
+pub const MAX_SENSORS: usize = 16;
+
+/// One wayside sensor at a fixed track position: it reports the rail
+/// displacement and vertical acceleration there and the pad force of the
+/// nearest sleeper. A sensor outside the rail `(0, L)` (not covered by the
+/// modelled track) reports 0.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SensorParams {
+    /// Position along the track, m (any finite value).
+    pub position: f64,
 }
 
 /// A speed in m/s; its own type so that scenario files can also say km/h.
@@ -723,6 +739,7 @@ impl Default for Params {
             solver: SolverParams::default(),
             speed: Speed::default(),
             observation_point: 4.8,
+            sensors: Vec::new(),
         }
     }
 }
@@ -787,6 +804,12 @@ impl Params {
                 self.observation_point,
                 &format!("inside the rail (0, L = {length} m)"),
             ));
+        }
+        if self.sensors.len() > MAX_SENSORS {
+            return Err(Error::invalid("sensors", format!("{} sensors", self.sensors.len()), &format!("at most {MAX_SENSORS} sensors")));
+        }
+        if let Some((k, s)) = self.sensors.iter().enumerate().find(|(_, s)| !s.position.is_finite()) {
+            return Err(Error::invalid(&format!("sensors[{}].position", k + 1), s.position, "a finite position along the track, m"));
         }
         let x0 = self.vehicle.start_position(&self.track);
         let half = self.contact_half_length();

@@ -16,6 +16,9 @@
 //! speed_kmh = 120              # or `speed` in m/s (default 120 km/h)
 //! observation_point = 4.8      # x_obs, m (default 4.8)
 //!
+//! [[sensors]]                  # wayside sensors (at most 16; default none)
+//! position = 40.0              # m; outputs sensor[k].* (CSV columns only for these)
+//!
 //! [track]                      # any field of TrackParams (defaults: model.md §2)
 //! [vehicle]                    # any field of VehicleParams, e.g. model = "moving_force"
 //! [contact]                    # any field of ContactParams, e.g. model = "hertz"
@@ -61,7 +64,7 @@
 
 use crate::error::{Error, Result};
 use crate::params::{
-    ContactParams, Flat, FlatShape, FlatType, Harmonic, Params, SolverParams, Speed, TrackParams,
+    ContactParams, Flat, FlatShape, FlatType, Harmonic, Params, SensorParams, SolverParams, Speed, TrackParams,
     VehicleModel, VehicleParams, WheelDefects,
 };
 use crate::outputs::{select_outputs, OutputVariable};
@@ -294,12 +297,14 @@ impl Scenario {
     }
 
     /// The CSV columns after `time` for a vehicle with `wheel_count` wheels:
-    /// the outputs `[output] variables` match, or all of them.
+    /// the outputs `[output] variables` match, or all of them; the
+    /// `sensor[k].*` outputs only of the sensors the scenario defines.
     pub fn csv_columns(&self, wheel_count: usize) -> Result<Vec<&'static OutputVariable>> {
+        let sensors = self.params.sensors.len();
         if self.output.variables.is_empty() {
-            return Ok(crate::report::csv::columns(wheel_count));
+            return Ok(crate::report::csv::columns_with_sensors(wheel_count, sensors));
         }
-        select_outputs(&self.output.variables, wheel_count)
+        crate::outputs::select_outputs_with_sensors(&self.output.variables, wheel_count, sensors)
             .map_err(|allowed| Error::invalid("output.variables", format!("{:?}", self.output.variables), &allowed))
     }
 
@@ -510,6 +515,13 @@ fn locate(text: &str, name: &str) -> Option<usize> {
         let header = format!("[[wheel{}.{}]]", list.0, list.1);
         text.lines().position(|l| l.trim_start().starts_with(&header)).map(|i| i + 1)
     })
+    .or_else(|| {
+        // Too many sensors: the first `[[sensors]]` beyond the last allowed.
+        (name == "sensors").then_some(())?;
+        let headers: Vec<usize> =
+            text.lines().enumerate().filter(|(_, l)| l.trim_start().starts_with("[[sensors]]")).map(|(i, _)| i + 1).collect();
+        headers.get(crate::params::MAX_SENSORS).or(headers.first()).copied()
+    })
 }
 
 /// [`locate`] for a `key = value` line.
@@ -535,6 +547,8 @@ fn locate_key(text: &str, name: &str) -> Option<usize> {
         } else {
             return None;
         }
+    } else if let Some((k, field)) = indexed(name, "sensors") {
+        ("sensors".to_string(), k, field)
     } else if name == "wheel.radius" {
         ("vehicle".to_string(), 1, "wheel_radius".to_string())
     } else if let Some(key) = name.strip_prefix("body.") {
@@ -656,6 +670,8 @@ struct ScenarioFile {
     speed: Option<f64>,
     speed_kmh: Option<f64>,
     observation_point: Option<f64>,
+    #[serde(default)]
+    sensors: Vec<SensorParams>,
     #[serde(default)]
     track: TrackParams,
     #[serde(default)]
@@ -819,6 +835,7 @@ impl ScenarioFile {
         if let Some(x) = self.observation_point {
             params.observation_point = x;
         }
+        params.sensors = self.sensors;
         if let Some(v) = speed(self.speed, self.speed_kmh, "")? {
             params.speed = v;
         }

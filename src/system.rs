@@ -7,7 +7,7 @@
 
 use crate::contact::ContactPatch;
 use crate::error::{Error, Result};
-use crate::outputs::{Outputs, Peak, WheelOutputs};
+use crate::outputs::{Outputs, Peak, SensorOutputs, WheelOutputs, MAX_SENSORS};
 use crate::params::{Params, VehicleModel, VehicleParams};
 use crate::solver::{OdeSystem, Oscillators, SplitOdeSystem};
 use crate::track::modal::{ModalTrack, PatchExpansion, PatchScratch, TrackAccelerations, TrackState, TrackWorkspace};
@@ -264,6 +264,10 @@ pub struct System {
     pub inputs: Inputs,
     layout: Layout,
     oscillators: Oscillators,
+    /// The wayside sensors the track covers: for each sensor, its mode
+    /// shapes (`modes` values) and its nearest sleeper, or `None` outside
+    /// the rail `(0, L)`. Positions are fixed per simulation.
+    sensors: Vec<Option<(Vec<f64>, usize)>>,
 }
 
 impl System {
@@ -277,7 +281,20 @@ impl System {
         let treads = [WheelTread::new(&params.wheels[0], radius), WheelTread::new(&params.wheels[1], radius)];
         let half_length = patch.offsets.iter().fold(0.0f64, |m, x| m.max(x.abs()));
         let expansion = if half_length > 0.0 { PatchExpansion::new(&track, half_length) } else { None };
+        let sensors = params
+            .sensors
+            .iter()
+            .map(|sensor| {
+                let x = sensor.position;
+                (x > 0.0 && x < track.length).then(|| {
+                    let mut shapes = vec![0.0; track.modes];
+                    track.mode_shapes(x, &mut shapes);
+                    (shapes, track.nearest_sleeper(x))
+                })
+            })
+            .collect();
         System {
+            sensors,
             patch_treads: [
                 PatchTread::new(&treads[0], &patch.offsets, radius),
                 PatchTread::new(&treads[1], &patch.offsets, radius),
@@ -935,8 +952,16 @@ impl System {
     pub fn outputs(&self, t: f64, y: &[f64], ws: &mut Workspace, observation_point: f64, peak: [Peak; MAX_WHEELS]) -> Outputs {
         if self.vehicle.is_none() {
             // The moving force's contact is the force itself: no evaluation needed.
+            // Sensors need the rail's accelerations: one right-hand side.
+            let mut dy = std::mem::take(&mut ws.derivative);
+            let sensed = !self.sensors.is_empty();
+            if sensed {
+                self.evaluate(y, &mut dy, ws, true);
+            }
             ws.contact[0] = WheelContact { force: self.moving_force, penetration: 0.0, edge_loaded: false, rail_displacement: f64::NAN };
-            return self.outputs_of_contact(t, y, ws, observation_point, peak);
+            let out = self.outputs_of_contact(t, y, ws, observation_point, peak, sensed.then_some((&dy[..], true)));
+            ws.derivative = dy;
+            return out;
         }
         let mut dy = std::mem::take(&mut ws.derivative);
         let out = self.outputs_and_derivative(t, y, ws, observation_point, peak, &mut dy, true);
@@ -961,11 +986,22 @@ impl System {
         ws.exhaustive = true;
         self.evaluate(y, dy, ws, rail_bending);
         ws.exhaustive = false;
-        self.outputs_of_contact(t, y, ws, observation_point, peak)
+        self.outputs_of_contact(t, y, ws, observation_point, peak, Some((&*dy, rail_bending)))
     }
 
-    /// The outputs at state `y` given the contact results in `ws.contact`.
-    fn outputs_of_contact(&self, t: f64, y: &[f64], ws: &mut Workspace, observation_point: f64, peak: [Peak; MAX_WHEELS]) -> Outputs {
+    /// The outputs at state `y` given the contact results in `ws.contact`;
+    /// `derivative` is the right-hand side at `y` (with `rail_bending`, or
+    /// without: then the modes' own stiffness and damping are added back for
+    /// the sensors' rail accelerations), `None` when no sensor needs it.
+    fn outputs_of_contact(
+        &self,
+        t: f64,
+        y: &[f64],
+        ws: &mut Workspace,
+        observation_point: f64,
+        peak: [Peak; MAX_WHEELS],
+        derivative: Option<(&[f64], bool)>,
+    ) -> Outputs {
         let lay = self.layout;
         let np = lay.positions();
         let s = y[lay.distance()];
@@ -1021,7 +1057,42 @@ impl System {
             bogie_displacement: vehicle(dof::BOGIE),
             bogie_pitch: vehicle(dof::PITCH),
             body_displacement: vehicle(dof::BODY),
+            sensor_count: self.sensors.len(),
+            sensors: self.sensor_outputs(y, derivative),
         }
+    }
+
+    /// Each sensor's rail displacement `Σ φ_k(x_s) q_k`, rail acceleration
+    /// `Σ φ_k(x_s) q̈_k` (the full modal accelerations) and nearest pad force.
+    fn sensor_outputs(&self, y: &[f64], derivative: Option<(&[f64], bool)>) -> [SensorOutputs; MAX_SENSORS] {
+        let mut out = [SensorOutputs::default(); MAX_SENSORS];
+        let lay = self.layout;
+        let np = lay.positions();
+        let (q, qd) = (&y[..lay.modes], &y[np..np + lay.modes]);
+        let pos = self.track_state(y, 0);
+        let vel = self.track_state(y, np);
+        let osc = &self.oscillators;
+        for (o, sensor) in out.iter_mut().zip(&self.sensors) {
+            let Some((shapes, j)) = sensor else { continue };
+            let acceleration = derivative.map_or(0.0, |(dy, full)| {
+                let qdd = &dy[np..np + lay.modes];
+                shapes
+                    .iter()
+                    .enumerate()
+                    .map(|(k, phi)| {
+                        let a = if full { qdd[k] } else { qdd[k] - osc.stiffness[k] * q[k] - osc.damping[k] * qd[k] };
+                        phi * a
+                    })
+                    .sum()
+            });
+            *o = SensorOutputs {
+                rail_displacement: crate::track::modal::dot(shapes, q),
+                rail_acceleration: acceleration,
+                railpad_force: self.track.railpad_force(pos, vel, *j),
+                covered: true,
+            };
+        }
+        out
     }
 
     fn track_state<'a>(&self, y: &'a [f64], offset: usize) -> TrackState<'a> {

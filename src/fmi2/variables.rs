@@ -20,9 +20,9 @@
 //! `wheel[i].flat[k].length` (length from the depth by the paper's eqs. 17–19).
 //! A harmonic slot with amplitude 0 and a flat slot of type 0 are unused.
 
-use crate::outputs::{output_variables, OutputVariable, Outputs, MAX_WHEELS};
+use crate::outputs::{output_variables, sensor_output_variables, OutputVariable, Outputs, MAX_SENSORS, MAX_WHEELS};
 use crate::params::{
-    ContactModel, Flat, FlatShape, FlatType, Harmonic, IntegrationMethod, Params, Range, Speed, VehicleModel,
+    ContactModel, Flat, FlatShape, FlatType, Harmonic, IntegrationMethod, Params, Range, SensorParams, Speed, VehicleModel,
     EXTERNAL_FORCE, HARMONIC_ORDER, MAX_FLATS, MAX_HARMONICS, MAX_MODES, NON_NEGATIVE, POISSON_RATIO, POSITIVE,
     RAIL_DAMPING_RATIO, RAIL_IRREGULARITY, SLEEPERS, SPEED, SPRINGS, STEP, TOLERANCE,
 };
@@ -155,6 +155,8 @@ pub enum Access {
     Harmonic(usize, usize, HarmonicField),
     /// A field of flat `slot` (0-based) of wheel `wheel` (0-based).
     Flat(usize, usize, FlatField),
+    /// The position of sensor slot `k` (0-based).
+    SensorPosition(usize),
     /// An input.
     Input(InputField),
     /// An output of [`crate::output_variables`].
@@ -168,6 +170,7 @@ impl std::fmt::Debug for Access {
             Access::Integer(..) => write!(f, "Integer"),
             Access::Harmonic(w, s, x) => write!(f, "Harmonic({w}, {s}, {x:?})"),
             Access::Flat(w, s, x) => write!(f, "Flat({w}, {s}, {x:?})"),
+            Access::SensorPosition(k) => write!(f, "SensorPosition({k})"),
             Access::Input(i) => write!(f, "Input({i:?})"),
             Access::Output(o) => write!(f, "Output({})", o.name),
         }
@@ -369,6 +372,10 @@ pub struct Config {
     pub harmonics: [[HarmonicSlot; MAX_HARMONICS]; MAX_WHEELS],
     /// Flat slots per wheel.
     pub flats: [[FlatSlot; MAX_FLATS]; MAX_WHEELS],
+    /// How many wayside sensor slots are active (`sensors.count`).
+    pub sensor_count: i32,
+    /// Position of each sensor slot, m (`sensor[k].position`).
+    pub sensor_positions: [f64; MAX_SENSORS],
     /// The inputs.
     pub inputs: InputValues,
 }
@@ -421,6 +428,12 @@ impl SlotMap {
     /// Rewrites a parameter name of `Params::validate` (compact indices,
     /// e.g. `wheel[1].flat[1].depth`) into the FMI variable name (slot indices).
     pub fn variable_name(&self, name: &str) -> String {
+        if let Some(rest) = name.strip_prefix("sensors[") {
+            return format!("sensor[{rest}");
+        }
+        if name == "sensors" {
+            return "sensors.count".to_string();
+        }
         for (w, (harmonics, flats)) in self.harmonics.iter().zip(&self.flats).enumerate() {
             for (list, word) in [(harmonics, "harmonic"), (flats, "flat")] {
                 let prefix = format!("wheel[{}].{word}[", w + 1);
@@ -459,10 +472,16 @@ impl Config {
                 };
             }
         }
+        let mut sensor_positions = [0.0; MAX_SENSORS];
+        for (slot, sensor) in sensor_positions.iter_mut().zip(&params.sensors) {
+            *slot = sensor.position;
+        }
         Config {
             params: params.clone(),
             harmonics,
             flats,
+            sensor_count: i32::try_from(params.sensors.len()).unwrap_or(i32::MAX),
+            sensor_positions,
             inputs: InputValues {
                 speed: params.speed.0,
                 rail_irregularity: [0.0; MAX_WHEELS],
@@ -513,6 +532,11 @@ impl Config {
                 map.flats[w].push(k);
             }
         }
+        let count = usize::try_from(self.sensor_count).unwrap_or(0);
+        if count > MAX_SENSORS {
+            return Err(invalid("sensors.count", count, &format!("an integer in 0..={MAX_SENSORS} (there are {MAX_SENSORS} sensor slots)")));
+        }
+        params.sensors = self.sensor_positions[..count].iter().map(|&position| SensorParams { position }).collect();
         params.speed = Speed(self.inputs.speed);
         params.vehicle.external_force = self.inputs.external_force;
         Ok((params, map))
@@ -541,6 +565,7 @@ impl Config {
                     FlatField::Shape => Value::Integer(f.shape),
                 }
             }
+            Access::SensorPosition(k) => Value::Real(self.sensor_positions[k]),
             Access::Input(input) => Value::Real(match input {
                 InputField::Speed => self.inputs.speed,
                 InputField::RailIrregularity(w) => self.inputs.rail_irregularity[w],
@@ -591,6 +616,7 @@ impl Config {
                     _ => return Err(format!("{name} has another type")),
                 }
             }
+            (Access::SensorPosition(k), Value::Real(x)) => self.sensor_positions[k] = x,
             (Access::Input(input), Value::Real(x)) => match input {
                 InputField::Speed => self.inputs.speed = x,
                 InputField::RailIrregularity(w) => self.inputs.rail_irregularity[w] = x,
@@ -901,8 +927,37 @@ fn parameters() -> Vec<Proto> {
         observation_point
     )
     .range(POSITIVE));
+    p.push(integer(
+        "sensors.count",
+        "number of active wayside sensors, in 0..=16: sensor[1] to sensor[sensors.count] report, the other slots output 0",
+        Some(SENSOR_COUNT),
+        |c| c.sensor_count,
+        |c, v| {
+            count_setter(v)?;
+            c.sensor_count = v;
+            Ok(())
+        },
+    ));
+    for k in 0..MAX_SENSORS {
+        p.push(Proto {
+            name: format!("sensor[{}].position", k + 1),
+            kind: VarType::Real,
+            unit: "m",
+            description: format!(
+                "position of wayside sensor {} along the track, finite (used when sensors.count >= {}); outside the rail (0, L) the sensor is not covered and reports 0",
+                k + 1,
+                k + 1
+            ),
+            range: None,
+            enumeration: None,
+            access: Access::SensorPosition(k),
+        });
+    }
     p
 }
+
+/// The range of `sensors.count`.
+const SENSOR_COUNT: Range = Range::integers(0, MAX_SENSORS);
 
 fn inputs() -> Vec<(String, &'static str, String, InputField, Range)> {
     let mut v = vec![(
@@ -969,7 +1024,7 @@ fn build() -> Vec<Variable> {
             access,
         });
     }
-    for (i, output) in output_variables().enumerate() {
+    for (i, output) in output_variables().chain(sensor_output_variables(MAX_SENSORS)).enumerate() {
         table.push(Variable {
             name: output.name.to_string(),
             value_reference: FIRST_OUTPUT_VR + i as u32,

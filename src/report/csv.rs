@@ -4,14 +4,19 @@
 //! the shortest digits that read back to the same `f64`, without an exponent
 //! unless that is shorter (`66842.8875`, `0`, `3.7`, `1e-5`, `2.5e5`).
 
-use crate::outputs::{output_variables, OutputVariable, Outputs};
+use crate::outputs::{output_variables, sensor_output_variables, OutputVariable, Outputs};
 use std::fmt::Write as _;
 use std::io::Write;
 
 /// The output columns of a vehicle with `wheel_count` wheels: every output
 /// whose wheel is at most `wheel_count` (track and vehicle outputs have wheel 0).
 pub fn columns(wheel_count: usize) -> Vec<&'static OutputVariable> {
-    output_variables().filter(|v| v.wheel <= wheel_count).collect()
+    columns_with_sensors(wheel_count, 0)
+}
+
+/// [`columns`], then the `sensor[k].*` outputs of the first `sensor_count` sensors.
+pub fn columns_with_sensors(wheel_count: usize, sensor_count: usize) -> Vec<&'static OutputVariable> {
+    output_variables().filter(|v| v.wheel <= wheel_count).chain(sensor_output_variables(sensor_count)).collect()
 }
 
 /// Appends `v` in its shortest round-trip form: Rust's `{}` (positional,

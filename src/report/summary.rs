@@ -163,6 +163,8 @@ mod tests {
             bogie_displacement: 0.0,
             bogie_pitch: 0.0,
             body_displacement: 0.0,
+            sensor_count: 0,
+            sensors: Default::default(),
         }
     }
 

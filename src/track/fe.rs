@@ -743,6 +743,8 @@ impl Driver for FeSimulation {
             bogie_displacement: 0.0,
             bogie_pitch: 0.0,
             body_displacement: 0.0,
+            sensor_count: 0,
+            sensors: Default::default(),
         }
     }
 }
