@@ -13,7 +13,7 @@
 #include <stddef.h>
 
 // Number of FMI variables.
-#define WT_VARIABLE_COUNT 255
+#define WT_VARIABLE_COUNT 336
 
 // Stop time of the default experiment (the default scenario's duration), s.
 #define WT_DEFAULT_STOP_TIME 0.12
@@ -799,6 +799,57 @@ typedef int fmi2StatusKind;
 // `observation_point` (parameter Real, m): observation point x_obs inside the rail (0, L) for rail.observed_displacement; the pad force and sleeper displacement are taken at the nearest sleeper
 #define WT_VR_OBSERVATION_POINT 223
 
+// `sensors.count` (parameter Integer): number of active wayside sensors, in 0..=16: sensor[1] to sensor[sensors.count] report, the other slots output 0
+#define WT_VR_SENSORS_COUNT 224
+
+// `sensor[1].position` (parameter Real, m): position of wayside sensor 1 along the track, finite (used when sensors.count >= 1); outside the rail (0, L) the sensor is not covered and reports 0
+#define WT_VR_SENSOR1_POSITION 225
+
+// `sensor[2].position` (parameter Real, m): position of wayside sensor 2 along the track, finite (used when sensors.count >= 2); outside the rail (0, L) the sensor is not covered and reports 0
+#define WT_VR_SENSOR2_POSITION 226
+
+// `sensor[3].position` (parameter Real, m): position of wayside sensor 3 along the track, finite (used when sensors.count >= 3); outside the rail (0, L) the sensor is not covered and reports 0
+#define WT_VR_SENSOR3_POSITION 227
+
+// `sensor[4].position` (parameter Real, m): position of wayside sensor 4 along the track, finite (used when sensors.count >= 4); outside the rail (0, L) the sensor is not covered and reports 0
+#define WT_VR_SENSOR4_POSITION 228
+
+// `sensor[5].position` (parameter Real, m): position of wayside sensor 5 along the track, finite (used when sensors.count >= 5); outside the rail (0, L) the sensor is not covered and reports 0
+#define WT_VR_SENSOR5_POSITION 229
+
+// `sensor[6].position` (parameter Real, m): position of wayside sensor 6 along the track, finite (used when sensors.count >= 6); outside the rail (0, L) the sensor is not covered and reports 0
+#define WT_VR_SENSOR6_POSITION 230
+
+// `sensor[7].position` (parameter Real, m): position of wayside sensor 7 along the track, finite (used when sensors.count >= 7); outside the rail (0, L) the sensor is not covered and reports 0
+#define WT_VR_SENSOR7_POSITION 231
+
+// `sensor[8].position` (parameter Real, m): position of wayside sensor 8 along the track, finite (used when sensors.count >= 8); outside the rail (0, L) the sensor is not covered and reports 0
+#define WT_VR_SENSOR8_POSITION 232
+
+// `sensor[9].position` (parameter Real, m): position of wayside sensor 9 along the track, finite (used when sensors.count >= 9); outside the rail (0, L) the sensor is not covered and reports 0
+#define WT_VR_SENSOR9_POSITION 233
+
+// `sensor[10].position` (parameter Real, m): position of wayside sensor 10 along the track, finite (used when sensors.count >= 10); outside the rail (0, L) the sensor is not covered and reports 0
+#define WT_VR_SENSOR10_POSITION 234
+
+// `sensor[11].position` (parameter Real, m): position of wayside sensor 11 along the track, finite (used when sensors.count >= 11); outside the rail (0, L) the sensor is not covered and reports 0
+#define WT_VR_SENSOR11_POSITION 235
+
+// `sensor[12].position` (parameter Real, m): position of wayside sensor 12 along the track, finite (used when sensors.count >= 12); outside the rail (0, L) the sensor is not covered and reports 0
+#define WT_VR_SENSOR12_POSITION 236
+
+// `sensor[13].position` (parameter Real, m): position of wayside sensor 13 along the track, finite (used when sensors.count >= 13); outside the rail (0, L) the sensor is not covered and reports 0
+#define WT_VR_SENSOR13_POSITION 237
+
+// `sensor[14].position` (parameter Real, m): position of wayside sensor 14 along the track, finite (used when sensors.count >= 14); outside the rail (0, L) the sensor is not covered and reports 0
+#define WT_VR_SENSOR14_POSITION 238
+
+// `sensor[15].position` (parameter Real, m): position of wayside sensor 15 along the track, finite (used when sensors.count >= 15); outside the rail (0, L) the sensor is not covered and reports 0
+#define WT_VR_SENSOR15_POSITION 239
+
+// `sensor[16].position` (parameter Real, m): position of wayside sensor 16 along the track, finite (used when sensors.count >= 16); outside the rail (0, L) the sensor is not covered and reports 0
+#define WT_VR_SENSOR16_POSITION 240
+
 // `speed` (input Real, m/s): vehicle speed v, in [0, 150] m/s; may change at every communication point
 #define WT_VR_SPEED 1001
 
@@ -894,6 +945,198 @@ typedef int fmi2StatusKind;
 
 // `body.displacement` (output Real, m): car body bounce z_c, downward positive
 #define WT_VR_BODY_DISPLACEMENT 2028
+
+// `sensor[1].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR1_RAIL_DISPLACEMENT 2029
+
+// `sensor[1].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR1_RAIL_ACCELERATION 2030
+
+// `sensor[1].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+#define WT_VR_SENSOR1_RAILPAD_FORCE 2031
+
+// `sensor[1].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+#define WT_VR_SENSOR1_COVERED 2032
+
+// `sensor[2].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR2_RAIL_DISPLACEMENT 2033
+
+// `sensor[2].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR2_RAIL_ACCELERATION 2034
+
+// `sensor[2].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+#define WT_VR_SENSOR2_RAILPAD_FORCE 2035
+
+// `sensor[2].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+#define WT_VR_SENSOR2_COVERED 2036
+
+// `sensor[3].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR3_RAIL_DISPLACEMENT 2037
+
+// `sensor[3].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR3_RAIL_ACCELERATION 2038
+
+// `sensor[3].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+#define WT_VR_SENSOR3_RAILPAD_FORCE 2039
+
+// `sensor[3].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+#define WT_VR_SENSOR3_COVERED 2040
+
+// `sensor[4].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR4_RAIL_DISPLACEMENT 2041
+
+// `sensor[4].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR4_RAIL_ACCELERATION 2042
+
+// `sensor[4].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+#define WT_VR_SENSOR4_RAILPAD_FORCE 2043
+
+// `sensor[4].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+#define WT_VR_SENSOR4_COVERED 2044
+
+// `sensor[5].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR5_RAIL_DISPLACEMENT 2045
+
+// `sensor[5].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR5_RAIL_ACCELERATION 2046
+
+// `sensor[5].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+#define WT_VR_SENSOR5_RAILPAD_FORCE 2047
+
+// `sensor[5].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+#define WT_VR_SENSOR5_COVERED 2048
+
+// `sensor[6].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR6_RAIL_DISPLACEMENT 2049
+
+// `sensor[6].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR6_RAIL_ACCELERATION 2050
+
+// `sensor[6].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+#define WT_VR_SENSOR6_RAILPAD_FORCE 2051
+
+// `sensor[6].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+#define WT_VR_SENSOR6_COVERED 2052
+
+// `sensor[7].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR7_RAIL_DISPLACEMENT 2053
+
+// `sensor[7].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR7_RAIL_ACCELERATION 2054
+
+// `sensor[7].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+#define WT_VR_SENSOR7_RAILPAD_FORCE 2055
+
+// `sensor[7].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+#define WT_VR_SENSOR7_COVERED 2056
+
+// `sensor[8].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR8_RAIL_DISPLACEMENT 2057
+
+// `sensor[8].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR8_RAIL_ACCELERATION 2058
+
+// `sensor[8].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+#define WT_VR_SENSOR8_RAILPAD_FORCE 2059
+
+// `sensor[8].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+#define WT_VR_SENSOR8_COVERED 2060
+
+// `sensor[9].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR9_RAIL_DISPLACEMENT 2061
+
+// `sensor[9].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR9_RAIL_ACCELERATION 2062
+
+// `sensor[9].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+#define WT_VR_SENSOR9_RAILPAD_FORCE 2063
+
+// `sensor[9].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+#define WT_VR_SENSOR9_COVERED 2064
+
+// `sensor[10].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR10_RAIL_DISPLACEMENT 2065
+
+// `sensor[10].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR10_RAIL_ACCELERATION 2066
+
+// `sensor[10].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+#define WT_VR_SENSOR10_RAILPAD_FORCE 2067
+
+// `sensor[10].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+#define WT_VR_SENSOR10_COVERED 2068
+
+// `sensor[11].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR11_RAIL_DISPLACEMENT 2069
+
+// `sensor[11].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR11_RAIL_ACCELERATION 2070
+
+// `sensor[11].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+#define WT_VR_SENSOR11_RAILPAD_FORCE 2071
+
+// `sensor[11].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+#define WT_VR_SENSOR11_COVERED 2072
+
+// `sensor[12].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR12_RAIL_DISPLACEMENT 2073
+
+// `sensor[12].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR12_RAIL_ACCELERATION 2074
+
+// `sensor[12].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+#define WT_VR_SENSOR12_RAILPAD_FORCE 2075
+
+// `sensor[12].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+#define WT_VR_SENSOR12_COVERED 2076
+
+// `sensor[13].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR13_RAIL_DISPLACEMENT 2077
+
+// `sensor[13].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR13_RAIL_ACCELERATION 2078
+
+// `sensor[13].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+#define WT_VR_SENSOR13_RAILPAD_FORCE 2079
+
+// `sensor[13].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+#define WT_VR_SENSOR13_COVERED 2080
+
+// `sensor[14].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR14_RAIL_DISPLACEMENT 2081
+
+// `sensor[14].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR14_RAIL_ACCELERATION 2082
+
+// `sensor[14].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+#define WT_VR_SENSOR14_RAILPAD_FORCE 2083
+
+// `sensor[14].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+#define WT_VR_SENSOR14_COVERED 2084
+
+// `sensor[15].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR15_RAIL_DISPLACEMENT 2085
+
+// `sensor[15].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR15_RAIL_ACCELERATION 2086
+
+// `sensor[15].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+#define WT_VR_SENSOR15_RAILPAD_FORCE 2087
+
+// `sensor[15].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+#define WT_VR_SENSOR15_COVERED 2088
+
+// `sensor[16].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR16_RAIL_DISPLACEMENT 2089
+
+// `sensor[16].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+#define WT_VR_SENSOR16_RAIL_ACCELERATION 2090
+
+// `sensor[16].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+#define WT_VR_SENSOR16_RAILPAD_FORCE 2091
+
+// `sensor[16].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+#define WT_VR_SENSOR16_COVERED 2092
 
 #ifdef __cplusplus
 extern "C" {

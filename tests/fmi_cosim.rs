@@ -12,13 +12,15 @@ use wheeltrack::fmi2::types::fmi2Status::fmi2OK;
 use wheeltrack::fmi2::types::*;
 use wheeltrack::params::GRAVITY;
 use wheeltrack::scenario::Scenario;
+use wheeltrack::outputs::{sensor_output_variables, MAX_SENSORS};
 use wheeltrack::{output_variables, Driver, Params, Simulation};
 
 const H: f64 = 1e-4;
 
 fn native_outputs(sim: &Simulation) -> Vec<f64> {
     let o = sim.outputs();
-    output_variables().map(|v| (v.read)(&o)).collect()
+    // The FMU's outputs: the crate's, then all 16 sensor slots (unused: 0).
+    output_variables().chain(sensor_output_variables(MAX_SENSORS)).map(|v| (v.read)(&o)).collect()
 }
 
 fn default_params() -> Params {
@@ -267,4 +269,30 @@ fn a_later_start_time_shifts_time_only() {
     for (a, b) in shifted.outputs().iter().zip(plain.outputs()) {
         assert!((a - b).abs() <= 1e-9 * b.abs().max(1e-12), "{a} vs {b}");
     }
+}
+
+#[test]
+fn fmu_sensors_report_what_the_native_sensors_report() {
+    let fmu = Fmu::new("sensors");
+    assert_eq!(fmu.setup(0.0, None), fmi2OK);
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.set_integer(&[vr("sensors.count")], &[2]), fmi2OK);
+    assert_eq!(fmu.set("sensor[1].position", 4.2), fmi2OK);
+    assert_eq!(fmu.set("sensor[2].position", -3.0), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2OK);
+    let mut p = default_params();
+    p.sensors = [4.2, -3.0].map(|position| wheeltrack::params::SensorParams { position }).to_vec();
+    let mut sim = Simulation::new(p).unwrap();
+    let mut peak = 0.0f64;
+    for (k, fmu_out) in run(&fmu, 300, H).into_iter().enumerate() {
+        sim.step_to((k + 1) as f64 * H).unwrap();
+        assert_eq!(fmu_out, native_outputs(&sim), "after step {}", k + 1);
+        let column = |name: &str| output_variables().chain(sensor_output_variables(MAX_SENSORS)).position(|v| v.name == name).unwrap();
+        peak = peak.max(fmu_out[column("sensor[1].railpad_force")]);
+        assert_eq!(fmu_out[column("sensor[1].covered")], 1.0);
+        assert_eq!(fmu_out[column("sensor[2].railpad_force")], 0.0);
+        assert_eq!(fmu_out[column("sensor[2].covered")], 0.0);
+    }
+    assert_eq!(fmu.real("sensor[1].railpad_force"), sim.outputs().sensors[0].railpad_force);
+    assert!(peak > 30e3, "{peak}");
 }

@@ -786,3 +786,28 @@ fn a_track_whose_rail_modes_overflow_is_refused_at_initialization_not_hung_in_do
     assert!(started.elapsed().as_secs_f64() < 1.0);
     assert_logged(&fmu, &["fmi2ExitInitializationMode: invalid parameter track (rail mode", "track.youngs_modulus"]);
 }
+
+#[test]
+fn sensors_beyond_16_and_a_position_that_is_not_finite_are_named_at_exit_initialization_mode() {
+    let fmu = Fmu::new("sensors");
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.set_integer(&[vr("sensors.count")], &[17]), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2Error);
+    assert_logged(&fmu, &["fmi2ExitInitializationMode: invalid parameter sensors.count = 17: allowed an integer in 0..=16"]);
+    let fmu = Fmu::new("sensors");
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.set_integer(&[vr("sensors.count")], &[-1]), fmi2Error);
+    assert_logged(&fmu, &["invalid parameter sensors.count = -1: allowed a non-negative integer"]);
+    let fmu = Fmu::new("sensors");
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.set_integer(&[vr("sensors.count")], &[3]), fmi2OK);
+    // As for every Real variable, fmi2SetReal itself refuses a value that is not finite.
+    assert_eq!(fmu.set("sensor[3].position", f64::NAN), fmi2Error);
+    assert_logged(&fmu, &["sensor[3].position = NaN: the value must be finite"]);
+    // 16 sensors, any finite positions (on and off the rail), initialize.
+    let fmu = Fmu::new("sensors");
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.set_integer(&[vr("sensors.count")], &[16]), fmi2OK);
+    assert_eq!(fmu.set("sensor[16].position", -1e6), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2OK, "{}", fmu.log.text());
+}

@@ -174,7 +174,11 @@ fn outputs_are_exactly_the_crate_outputs_and_the_model_structure_lists_them() {
     let all = elements(&xml);
     let scalars: Vec<_> = all.iter().filter(|e| e.name == "ScalarVariable").collect();
     let output_names: Vec<_> = scalars.iter().filter(|e| attr(e, "causality") == "output").map(|e| attr(e, "name")).collect();
-    let crate_names: Vec<_> = wheeltrack::output_variables().map(|o| o.name).collect();
+    // Every crate output, then the outputs of all 16 sensor slots.
+    let crate_names: Vec<_> = wheeltrack::output_variables()
+        .chain(wheeltrack::outputs::sensor_output_variables(wheeltrack::outputs::MAX_SENSORS))
+        .map(|o| o.name)
+        .collect();
     assert_eq!(output_names, crate_names);
     let in_contact: Vec<&Variable> = variables().iter().filter(|v| v.name.ends_with(".in_contact")).collect();
     assert_eq!(in_contact.len(), 2);

@@ -450,6 +450,40 @@ pub const WT_VR_SOLVER_TOLERANCE: fmi2ValueReference = 221;
 pub const WT_VR_SOLVER_METHOD: fmi2ValueReference = 222;
 /// `observation_point` (parameter Real, m): observation point x_obs inside the rail (0, L) for rail.observed_displacement; the pad force and sleeper displacement are taken at the nearest sleeper
 pub const WT_VR_OBSERVATION_POINT: fmi2ValueReference = 223;
+/// `sensors.count` (parameter Integer): number of active wayside sensors, in 0..=16: sensor[1] to sensor[sensors.count] report, the other slots output 0
+pub const WT_VR_SENSORS_COUNT: fmi2ValueReference = 224;
+/// `sensor[1].position` (parameter Real, m): position of wayside sensor 1 along the track, finite (used when sensors.count >= 1); outside the rail (0, L) the sensor is not covered and reports 0
+pub const WT_VR_SENSOR1_POSITION: fmi2ValueReference = 225;
+/// `sensor[2].position` (parameter Real, m): position of wayside sensor 2 along the track, finite (used when sensors.count >= 2); outside the rail (0, L) the sensor is not covered and reports 0
+pub const WT_VR_SENSOR2_POSITION: fmi2ValueReference = 226;
+/// `sensor[3].position` (parameter Real, m): position of wayside sensor 3 along the track, finite (used when sensors.count >= 3); outside the rail (0, L) the sensor is not covered and reports 0
+pub const WT_VR_SENSOR3_POSITION: fmi2ValueReference = 227;
+/// `sensor[4].position` (parameter Real, m): position of wayside sensor 4 along the track, finite (used when sensors.count >= 4); outside the rail (0, L) the sensor is not covered and reports 0
+pub const WT_VR_SENSOR4_POSITION: fmi2ValueReference = 228;
+/// `sensor[5].position` (parameter Real, m): position of wayside sensor 5 along the track, finite (used when sensors.count >= 5); outside the rail (0, L) the sensor is not covered and reports 0
+pub const WT_VR_SENSOR5_POSITION: fmi2ValueReference = 229;
+/// `sensor[6].position` (parameter Real, m): position of wayside sensor 6 along the track, finite (used when sensors.count >= 6); outside the rail (0, L) the sensor is not covered and reports 0
+pub const WT_VR_SENSOR6_POSITION: fmi2ValueReference = 230;
+/// `sensor[7].position` (parameter Real, m): position of wayside sensor 7 along the track, finite (used when sensors.count >= 7); outside the rail (0, L) the sensor is not covered and reports 0
+pub const WT_VR_SENSOR7_POSITION: fmi2ValueReference = 231;
+/// `sensor[8].position` (parameter Real, m): position of wayside sensor 8 along the track, finite (used when sensors.count >= 8); outside the rail (0, L) the sensor is not covered and reports 0
+pub const WT_VR_SENSOR8_POSITION: fmi2ValueReference = 232;
+/// `sensor[9].position` (parameter Real, m): position of wayside sensor 9 along the track, finite (used when sensors.count >= 9); outside the rail (0, L) the sensor is not covered and reports 0
+pub const WT_VR_SENSOR9_POSITION: fmi2ValueReference = 233;
+/// `sensor[10].position` (parameter Real, m): position of wayside sensor 10 along the track, finite (used when sensors.count >= 10); outside the rail (0, L) the sensor is not covered and reports 0
+pub const WT_VR_SENSOR10_POSITION: fmi2ValueReference = 234;
+/// `sensor[11].position` (parameter Real, m): position of wayside sensor 11 along the track, finite (used when sensors.count >= 11); outside the rail (0, L) the sensor is not covered and reports 0
+pub const WT_VR_SENSOR11_POSITION: fmi2ValueReference = 235;
+/// `sensor[12].position` (parameter Real, m): position of wayside sensor 12 along the track, finite (used when sensors.count >= 12); outside the rail (0, L) the sensor is not covered and reports 0
+pub const WT_VR_SENSOR12_POSITION: fmi2ValueReference = 236;
+/// `sensor[13].position` (parameter Real, m): position of wayside sensor 13 along the track, finite (used when sensors.count >= 13); outside the rail (0, L) the sensor is not covered and reports 0
+pub const WT_VR_SENSOR13_POSITION: fmi2ValueReference = 237;
+/// `sensor[14].position` (parameter Real, m): position of wayside sensor 14 along the track, finite (used when sensors.count >= 14); outside the rail (0, L) the sensor is not covered and reports 0
+pub const WT_VR_SENSOR14_POSITION: fmi2ValueReference = 238;
+/// `sensor[15].position` (parameter Real, m): position of wayside sensor 15 along the track, finite (used when sensors.count >= 15); outside the rail (0, L) the sensor is not covered and reports 0
+pub const WT_VR_SENSOR15_POSITION: fmi2ValueReference = 239;
+/// `sensor[16].position` (parameter Real, m): position of wayside sensor 16 along the track, finite (used when sensors.count >= 16); outside the rail (0, L) the sensor is not covered and reports 0
+pub const WT_VR_SENSOR16_POSITION: fmi2ValueReference = 240;
 /// `speed` (input Real, m/s): vehicle speed v, in [0, 150] m/s; may change at every communication point
 pub const WT_VR_SPEED: fmi2ValueReference = 1001;
 /// `wheel[1].rail_irregularity` (input Real, m): rail surface irregularity r under wheel 1, positive = a dip (downward), |r| < 0.05 m; the static equilibrium at initialization is solved for r = 0
@@ -514,8 +548,136 @@ pub const WT_VR_BOGIE_DISPLACEMENT: fmi2ValueReference = 2026;
 pub const WT_VR_BOGIE_PITCH: fmi2ValueReference = 2027;
 /// `body.displacement` (output Real, m): car body bounce z_c, downward positive
 pub const WT_VR_BODY_DISPLACEMENT: fmi2ValueReference = 2028;
+/// `sensor[1].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR1_RAIL_DISPLACEMENT: fmi2ValueReference = 2029;
+/// `sensor[1].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR1_RAIL_ACCELERATION: fmi2ValueReference = 2030;
+/// `sensor[1].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+pub const WT_VR_SENSOR1_RAILPAD_FORCE: fmi2ValueReference = 2031;
+/// `sensor[1].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+pub const WT_VR_SENSOR1_COVERED: fmi2ValueReference = 2032;
+/// `sensor[2].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR2_RAIL_DISPLACEMENT: fmi2ValueReference = 2033;
+/// `sensor[2].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR2_RAIL_ACCELERATION: fmi2ValueReference = 2034;
+/// `sensor[2].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+pub const WT_VR_SENSOR2_RAILPAD_FORCE: fmi2ValueReference = 2035;
+/// `sensor[2].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+pub const WT_VR_SENSOR2_COVERED: fmi2ValueReference = 2036;
+/// `sensor[3].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR3_RAIL_DISPLACEMENT: fmi2ValueReference = 2037;
+/// `sensor[3].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR3_RAIL_ACCELERATION: fmi2ValueReference = 2038;
+/// `sensor[3].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+pub const WT_VR_SENSOR3_RAILPAD_FORCE: fmi2ValueReference = 2039;
+/// `sensor[3].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+pub const WT_VR_SENSOR3_COVERED: fmi2ValueReference = 2040;
+/// `sensor[4].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR4_RAIL_DISPLACEMENT: fmi2ValueReference = 2041;
+/// `sensor[4].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR4_RAIL_ACCELERATION: fmi2ValueReference = 2042;
+/// `sensor[4].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+pub const WT_VR_SENSOR4_RAILPAD_FORCE: fmi2ValueReference = 2043;
+/// `sensor[4].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+pub const WT_VR_SENSOR4_COVERED: fmi2ValueReference = 2044;
+/// `sensor[5].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR5_RAIL_DISPLACEMENT: fmi2ValueReference = 2045;
+/// `sensor[5].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR5_RAIL_ACCELERATION: fmi2ValueReference = 2046;
+/// `sensor[5].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+pub const WT_VR_SENSOR5_RAILPAD_FORCE: fmi2ValueReference = 2047;
+/// `sensor[5].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+pub const WT_VR_SENSOR5_COVERED: fmi2ValueReference = 2048;
+/// `sensor[6].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR6_RAIL_DISPLACEMENT: fmi2ValueReference = 2049;
+/// `sensor[6].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR6_RAIL_ACCELERATION: fmi2ValueReference = 2050;
+/// `sensor[6].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+pub const WT_VR_SENSOR6_RAILPAD_FORCE: fmi2ValueReference = 2051;
+/// `sensor[6].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+pub const WT_VR_SENSOR6_COVERED: fmi2ValueReference = 2052;
+/// `sensor[7].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR7_RAIL_DISPLACEMENT: fmi2ValueReference = 2053;
+/// `sensor[7].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR7_RAIL_ACCELERATION: fmi2ValueReference = 2054;
+/// `sensor[7].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+pub const WT_VR_SENSOR7_RAILPAD_FORCE: fmi2ValueReference = 2055;
+/// `sensor[7].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+pub const WT_VR_SENSOR7_COVERED: fmi2ValueReference = 2056;
+/// `sensor[8].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR8_RAIL_DISPLACEMENT: fmi2ValueReference = 2057;
+/// `sensor[8].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR8_RAIL_ACCELERATION: fmi2ValueReference = 2058;
+/// `sensor[8].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+pub const WT_VR_SENSOR8_RAILPAD_FORCE: fmi2ValueReference = 2059;
+/// `sensor[8].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+pub const WT_VR_SENSOR8_COVERED: fmi2ValueReference = 2060;
+/// `sensor[9].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR9_RAIL_DISPLACEMENT: fmi2ValueReference = 2061;
+/// `sensor[9].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR9_RAIL_ACCELERATION: fmi2ValueReference = 2062;
+/// `sensor[9].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+pub const WT_VR_SENSOR9_RAILPAD_FORCE: fmi2ValueReference = 2063;
+/// `sensor[9].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+pub const WT_VR_SENSOR9_COVERED: fmi2ValueReference = 2064;
+/// `sensor[10].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR10_RAIL_DISPLACEMENT: fmi2ValueReference = 2065;
+/// `sensor[10].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR10_RAIL_ACCELERATION: fmi2ValueReference = 2066;
+/// `sensor[10].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+pub const WT_VR_SENSOR10_RAILPAD_FORCE: fmi2ValueReference = 2067;
+/// `sensor[10].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+pub const WT_VR_SENSOR10_COVERED: fmi2ValueReference = 2068;
+/// `sensor[11].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR11_RAIL_DISPLACEMENT: fmi2ValueReference = 2069;
+/// `sensor[11].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR11_RAIL_ACCELERATION: fmi2ValueReference = 2070;
+/// `sensor[11].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+pub const WT_VR_SENSOR11_RAILPAD_FORCE: fmi2ValueReference = 2071;
+/// `sensor[11].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+pub const WT_VR_SENSOR11_COVERED: fmi2ValueReference = 2072;
+/// `sensor[12].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR12_RAIL_DISPLACEMENT: fmi2ValueReference = 2073;
+/// `sensor[12].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR12_RAIL_ACCELERATION: fmi2ValueReference = 2074;
+/// `sensor[12].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+pub const WT_VR_SENSOR12_RAILPAD_FORCE: fmi2ValueReference = 2075;
+/// `sensor[12].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+pub const WT_VR_SENSOR12_COVERED: fmi2ValueReference = 2076;
+/// `sensor[13].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR13_RAIL_DISPLACEMENT: fmi2ValueReference = 2077;
+/// `sensor[13].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR13_RAIL_ACCELERATION: fmi2ValueReference = 2078;
+/// `sensor[13].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+pub const WT_VR_SENSOR13_RAILPAD_FORCE: fmi2ValueReference = 2079;
+/// `sensor[13].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+pub const WT_VR_SENSOR13_COVERED: fmi2ValueReference = 2080;
+/// `sensor[14].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR14_RAIL_DISPLACEMENT: fmi2ValueReference = 2081;
+/// `sensor[14].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR14_RAIL_ACCELERATION: fmi2ValueReference = 2082;
+/// `sensor[14].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+pub const WT_VR_SENSOR14_RAILPAD_FORCE: fmi2ValueReference = 2083;
+/// `sensor[14].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+pub const WT_VR_SENSOR14_COVERED: fmi2ValueReference = 2084;
+/// `sensor[15].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR15_RAIL_DISPLACEMENT: fmi2ValueReference = 2085;
+/// `sensor[15].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR15_RAIL_ACCELERATION: fmi2ValueReference = 2086;
+/// `sensor[15].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+pub const WT_VR_SENSOR15_RAILPAD_FORCE: fmi2ValueReference = 2087;
+/// `sensor[15].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+pub const WT_VR_SENSOR15_COVERED: fmi2ValueReference = 2088;
+/// `sensor[16].rail_displacement` (output Real, m): rail displacement at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR16_RAIL_DISPLACEMENT: fmi2ValueReference = 2089;
+/// `sensor[16].rail_acceleration` (output Real, m/s2): rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)
+pub const WT_VR_SENSOR16_RAIL_ACCELERATION: fmi2ValueReference = 2090;
+/// `sensor[16].railpad_force` (output Real, N): rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)
+pub const WT_VR_SENSOR16_RAILPAD_FORCE: fmi2ValueReference = 2091;
+/// `sensor[16].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
+pub const WT_VR_SENSOR16_COVERED: fmi2ValueReference = 2092;
 /// Number of FMI variables.
-pub const WT_VARIABLE_COUNT: usize = 255;
+pub const WT_VARIABLE_COUNT: usize = 336;
 /// Stop time of the default experiment (the default scenario's duration), s.
 pub const WT_DEFAULT_STOP_TIME: f64 = 0.12;
 /// Communication step of the default experiment (the default scenario's output step), s.
