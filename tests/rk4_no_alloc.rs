@@ -207,6 +207,8 @@ fn exact_linear_steps_of_moving_force_do_not_allocate() {
     let mut params = Params::moving_force();
     params.vehicle.initial_position = Some(1.0);
     params.speed = wheeltrack::params::Speed(30.0 / 3.6);
+    // Sensors (their outputs evaluate the right-hand side) allocate nothing either.
+    params.sensors = [1.5, 2.4, -1.0].map(|position| wheeltrack::params::SensorParams { position }).to_vec();
     assert_eq!(params.integration_method(), IntegrationMethod::ExactLinear);
     let mut sim = Simulation::new(params).unwrap();
     sim.step_to(1e-3).unwrap();
@@ -227,11 +229,12 @@ fn exact_linear_steps_of_moving_force_do_not_allocate() {
 
 /// A whole `Simulation` (default parameters: exponential RK4, Winkler):
 /// after the first call, 1000 `step_to` calls of one step each — each also
-/// refreshing the outputs — allocate nothing.
+/// refreshing the outputs, with 16 wayside sensors — allocate nothing.
 #[test]
 fn simulation_steps_do_not_allocate() {
     use wheeltrack::{Driver, Simulation};
-    let params = half_car_meeting_a_flat(IntegrationMethod::ExponentialRk4);
+    let mut params = half_car_meeting_a_flat(IntegrationMethod::ExponentialRk4);
+    params.sensors = (0..16).map(|k| wheeltrack::params::SensorParams { position: 0.6 * k as f64 }).collect();
     let h = params.solver.step;
     let mut sim = Simulation::new(params).unwrap();
     sim.step_to(h).unwrap();
