@@ -26,6 +26,15 @@ def outputs_of(model_description):
     return [v for v in model_description.modelVariables if v.causality == "output"]
 
 
+def csv_outputs_of(model_description):
+    """The outputs a default-scenario CSV has: all but the 16 wayside sensor slots `sensor[k].*`,
+    which a CSV has only for the sensors its scenario defines."""
+    outputs = outputs_of(model_description)
+    sensors = [v for v in outputs if v.name.startswith("sensor[")]
+    assert len(sensors) == 16 * 4
+    return [v for v in outputs if not v.name.startswith("sensor[")]
+
+
 def vr_of(model_description):
     return {v.name: v.valueReference for v in model_description.modelVariables}
 
@@ -109,7 +118,7 @@ def test_validate_fmu_reports_no_problems(fmu_path):
 
 def test_default_experiment_matches_the_native_run(fmu_path, model_description, native):
     experiment = model_description.defaultExperiment
-    names = [v.name for v in outputs_of(model_description)]
+    names = [v.name for v in csv_outputs_of(model_description)]
     assert names == list(native)[1:], "CSV header: time, then the outputs in output_variables() order"
     # fmpy would double the interval above 1000 steps; give it the experiment's step size.
     result = simulate_fmu(str(fmu_path), output_interval=float(experiment.stepSize), output=names)
@@ -134,7 +143,7 @@ def test_fmpy_default_communication_points_match_a_native_run_at_the_same_times(
     computes the points as start + n*interval; the native run uses the same times."""
     from conftest import native_csv
 
-    names = [v.name for v in outputs_of(model_description)]
+    names = [v.name for v in csv_outputs_of(model_description)]
     result = simulate_fmu(str(fmu_path), output=names)
     interval = result["time"][1] - result["time"][0]
     assert interval == pytest.approx(2e-4, rel=1e-12)
@@ -258,3 +267,30 @@ def test_moving_force_runs_the_exact_propagator_like_the_native_library(slave):
     worst = np.max(np.abs(auto - rk4)) / peak
     print(f"exact (auto) vs RK4 at 5e-6 s through the FMU: {worst:.3e} of the {peak * 1e3:.4f} mm peak")
     assert worst < 1e-4
+
+
+def test_a_wayside_sensor_sees_the_pad_force_rise_as_the_wheels_pass(slave):
+    """sensors.count = 1, sensor[1].position = 4.8 m (sleeper 8): its pad force, about 6 kN at rest with the
+    front wheel 1.1 m away (3.7 m at t = 0, 120 km/h), rises above 0.4 P_w (a pad right under a rolling wheel
+    carries about 26 kN = 0.39 P_w) as the front wheel passes it within the 60 ms (measured: peak 119.6 kN, a
+    flat striking beside it); an unused slot reports 0
+    and not covered."""
+    s = slave("sensor")
+    s.fmu.setupExperiment(startTime=0.0, stopTime=0.06)
+    s.fmu.enterInitializationMode()
+    s.fmu.setInteger([s.vr["sensors.count"]], [1])
+    s.fmu.setReal([s.vr["sensor[1].position"]], [4.8])
+    s.fmu.exitInitializationMode()
+    at_rest = s.real("sensor[1].railpad_force")
+    forces = []
+    for k in range(600):
+        s.fmu.doStep(currentCommunicationPoint=k * H, communicationStepSize=H)
+        forces.append(s.real("sensor[1].railpad_force"))
+        assert s.fmu.getBoolean([s.vr["sensor[1].covered"]]) == [True]
+        assert s.fmu.getBoolean([s.vr["sensor[2].covered"]]) == [False]
+        assert s.real("sensor[2].railpad_force") == 0.0
+    peak = max(forces)
+    print(f"sensor[1].railpad_force: {at_rest:.0f} N at rest, peak {peak:.0f} N")
+    assert 0.0 < at_rest < 0.2 * 66842.8875
+    assert peak > 0.4 * 66842.8875, "more than the pad's static share of the wheel load under the wheel"
+    assert peak > 3 * at_rest
