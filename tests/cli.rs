@@ -428,3 +428,39 @@ fn csv_numbers_are_shortest_round_trip_and_read_back_exactly() {
         }
     }
 }
+
+#[test]
+fn sensors_add_their_columns_and_only_theirs() {
+    let dir = fresh_dir("sensors");
+    let scenario = dir.join("sensors.toml");
+    std::fs::write(&scenario, "duration = 0.002\n[[sensors]]\nposition = 4.2\n[[sensors]]\nposition = 40.0\n").unwrap();
+    let o = simulate(&scenario, &dir.join("out"));
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = read_csv(&dir.join("out/sensors.csv"));
+    let expected: Vec<String> = std::iter::once("time".to_string())
+        .chain(output_variables().map(|v| v.name.to_string()))
+        .chain((1..=2).flat_map(|k| {
+            ["rail_displacement", "rail_acceleration", "railpad_force", "covered"].map(|f| format!("sensor[{k}].{f}"))
+        }))
+        .collect();
+    assert_eq!(csv.header, expected);
+    // Sensor 1 stands on the rail (0, 9 m), sensor 2 beyond it: 0 and not covered.
+    assert!(csv.column("sensor[1].covered").iter().all(|&c| c == 1.0));
+    assert!(csv.column("sensor[1].railpad_force").iter().all(|&f| f > 10e3));
+    for name in ["sensor[2].covered", "sensor[2].rail_displacement", "sensor[2].rail_acceleration", "sensor[2].railpad_force"] {
+        assert!(csv.column(name).iter().all(|&v| v == 0.0), "{name}");
+    }
+    // Without sensors: the columns of output_variables() only, as before.
+    let plain = dir.join("plain.toml");
+    std::fs::write(&plain, "duration = 0.001\n").unwrap();
+    assert!(simulate(&plain, &dir.join("plain")).status.success());
+    let csv = read_csv(&dir.join("plain/plain.csv"));
+    assert_eq!(csv.header[1..], output_variables().map(|v| v.name.to_string()).collect::<Vec<_>>()[..]);
+}
+
+#[test]
+fn seventeen_sensors_or_a_nan_position_fail_cleanly() {
+    let many: String = (0..17).map(|k| format!("[[sensors]]\nposition = {k}.0\n")).collect();
+    fails_cleanly("many-sensors", &format!("duration = 0.001\n{many}"), &["line 34", "invalid parameter sensors = 17 sensors", "at most 16"]);
+    fails_cleanly("nan-sensor", "duration = 0.001\n[[sensors]]\nposition = nan\n", &["line 3", "invalid parameter sensors[1].position = NaN", "finite"]);
+}
