@@ -246,6 +246,12 @@ fn describe() {
         println!("  {:<width$}  {:<4} {}", v.name, unit, v.description);
     }
     println!();
+    println!("Wayside sensor outputs, for each [[sensors]] position = X (k = 1..16; columns only for the defined sensors):");
+    for v in wheeltrack::outputs::sensor_output_variables(1) {
+        let unit = if v.boolean { "0/1" } else { v.unit };
+        println!("  {:<width$}  {:<4} {}", v.name.replace("[1]", "[k]"), unit, v.description);
+    }
+    println!();
     println!("Default parameters, as a scenario file (every key optional except duration):");
     println!();
     print!("{}", wheeltrack::scenario::default_parameters_toml());
