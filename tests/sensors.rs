@@ -72,9 +72,9 @@ fn acceleration_mismatch(mut p: Params, positions: &[f64], duration: f64, window
     p.sensors = sensors(positions);
     let history = run(p, duration, H);
     let (mut worst, mut at) = (0.0f64, 0.0);
-    for k in 0..positions.len() {
+    for (k, x) in positions.iter().enumerate() {
         let peak = history.iter().fold(0.0f64, |m, o| m.max(o.sensors[k].rail_acceleration.abs()));
-        eprintln!("sensor at {} m: acceleration peak {peak:.3} m/s2", positions[k]);
+        eprintln!("sensor at {x} m: acceleration peak {peak:.3} m/s2");
         assert!(peak > 0.0);
         for w in history.windows(3) {
             if w[1].time < window.0 || w[1].time > window.1 {
