@@ -100,8 +100,15 @@ fn the_rail_acceleration_is_the_second_derivative_of_the_displacement_half_car()
     let mut p = default_params();
     p.wheels = Default::default();
     assert_eq!(p.integration_method(), IntegrationMethod::ExponentialRk4);
-    let worst = acceleration_mismatch(p, &[4.8, 5.1], 0.05, (0.005, 0.049));
+    let worst = acceleration_mismatch(p.clone(), &[4.8, 5.1], 0.05, (0.005, 0.049));
     eprintln!("largest |finite difference - rail_acceleration| / peak: {worst:.2e}");
+    // Without the added stiffness and damping the mismatch is 1.0 (checked).
+    assert!(worst < 0.01, "{worst}");
+    // Classical RK4 (its first stage is the full right-hand side), at 1e-5 s.
+    p.solver.method = IntegrationMethod::Rk4;
+    p.solver.step = 1e-5;
+    let worst = acceleration_mismatch(p, &[4.8, 5.1], 0.05, (0.005, 0.049));
+    eprintln!("classical RK4: largest |finite difference - rail_acceleration| / peak: {worst:.2e}");
     assert!(worst < 0.01, "{worst}");
 }
 
