@@ -33,14 +33,16 @@ def main(fmu, out_csv, native_csv=None):
         if not np.array_equal(result["time"], native["time"]):
             sys.exit("FMU and native runs have different communication points")
         worst, where = 0.0, ""
-        for n in outputs:
+        # The native CSV has the columns of the scenario (no unused sensor slots).
+        compared = [n for n in outputs if n in native.dtype.names]
+        for n in compared:
             a = result[n].astype(float)
             b = native[n].astype(float)
             scale = max(np.max(np.abs(b)), 1e-300)
             d = float(np.max(np.abs(a - b)) / scale)
             if d > worst:
                 worst, where = d, n
-        print(f"  FMU vs native CLI at the same {len(a)} times: largest difference {worst:.3e} of the output's peak" + (f" ({where})" if where else " (identical)"))
+        print(f"  FMU vs native CLI, {len(compared)} outputs at the same {len(result['time'])} times: largest difference {worst:.3e} of the output's peak" + (f" ({where})" if where else " (identical)"))
 
 
 if __name__ == "__main__":
