@@ -12,9 +12,11 @@
 //! - German low / high disturbance (Zhai 2020, §2.5):
 //!   `S = A_v Ω_c² / ((Ω² + Ω_r²)(Ω² + Ω_c²))`, `Ω_c = 0.8246`,
 //!   `Ω_r = 0.0206 rad/m`, `A_v = 4.032e-7` (low), `1.080e-6` (high) m·rad.
-//! - ISO 3095 limit rail roughness (ISO 3095:2013, the TSI Noise reference
-//!   track), given as 1/3-octave levels in dB re 1 µm from 25 cm to
-//!   3.15 mm; its PSD is constant within each band with the band's power.
+//! - ISO 3095 limit rail roughness (ISO 3095:2013 6.2.5 and Figure 2, the
+//!   reference track of the vehicle noise type test; [`ISO_3095_LIMIT`] for
+//!   the sources), given as 1/3-octave levels in dB re 1 µm from the 40 cm
+//!   band to the 3.15 mm band; its PSD is constant within each band with
+//!   the band's power.
 //!
 //! Generation: the spectral representation with deterministic amplitudes
 //! and random phases (Shinozuka & Jan 1972): on `N = 2^p` points spaced
@@ -272,36 +274,48 @@ pub enum RailSpectrum {
     GermanLow,
     /// German track spectrum, high disturbance; long waves.
     GermanHigh,
-    /// The ISO 3095:2013 limit rail roughness; short waves (3.15 mm–25 cm).
+    /// The ISO 3095:2013 limit rail roughness; short waves (bands 3.15 mm–40 cm).
     Iso3095,
 }
 
 /// FRA `A_v`, cm²·rad/m, classes 1–6.
 const FRA_AV: [f64; 6] = [1.2107, 1.0181, 0.6816, 0.5376, 0.2095, 0.0339];
 
-/// ISO 3095:2013 limit rail roughness: (1/3-octave band index `n`, centre
-/// `10^(n/10)` m, level dB re 1 µm) from 25 cm (n = −6) to 3.15 mm (n = −25).
-pub const ISO_3095_LIMIT: [(i32, f64); 20] = [
-    (-6, 17.1),
-    (-7, 17.1),
-    (-8, 17.1),
-    (-9, 15.0),
-    (-10, 13.0),
-    (-11, 11.0),
-    (-12, 9.0),
-    (-13, 7.0),
-    (-14, 4.9),
-    (-15, 2.9),
-    (-16, 0.9),
-    (-17, -1.1),
-    (-18, -3.2),
-    (-19, -5.0),
-    (-20, -5.6),
-    (-21, -6.2),
-    (-22, -6.8),
-    (-23, -7.4),
-    (-24, -8.0),
-    (-25, -8.6),
+/// ISO 3095:2013 limit rail roughness (6.2.5, Figure 2, the reference track
+/// of the vehicle type test): (1/3-octave band index `n`, centre
+/// `10^(n/10)` m, level dB re 1 µm) from the 40 cm band (n = −4) to the
+/// 3.15 mm band (n = −25), the range Figure 2 covers. Checked against three
+/// transcriptions that agree band for band: the `phonometry` library's
+/// `REFERENCE_TRACK_ROUGHNESS_LIMIT_DB` (ISO 3095:2013 Figure 2, noted equal
+/// to the "2007 TSI limit" of EN 15610:2009 Annex B), and class E "EN ISO
+/// 3095:2013" of CNOSSOS-EU Table G-1 (Directive (EU) 2015/996 as amended by
+/// 2021/1226) in NoiseModelling's `RailwayCnossosEU_2020.json` and in a second
+/// transcription of that table; CNOSSOS extends the curve flat at 17.1 dB up
+/// to 2 m and by −0.6 dB a band down to 0.8 mm, outside the standard's range
+/// (not used here). docs/model.md §5.1.
+pub const ISO_3095_LIMIT: [(i32, f64); 22] = [
+    (-4, 17.1),
+    (-5, 15.0),
+    (-6, 13.0),
+    (-7, 11.0),
+    (-8, 9.0),
+    (-9, 7.0),
+    (-10, 4.9),
+    (-11, 2.9),
+    (-12, 0.9),
+    (-13, -1.1),
+    (-14, -3.2),
+    (-15, -5.0),
+    (-16, -5.6),
+    (-17, -6.2),
+    (-18, -6.8),
+    (-19, -7.4),
+    (-20, -8.0),
+    (-21, -8.6),
+    (-22, -9.2),
+    (-23, -9.8),
+    (-24, -10.4),
+    (-25, -11.0),
 ];
 
 impl RailSpectrum {
@@ -336,7 +350,7 @@ impl RailSpectrum {
     /// Wavelengths the spectrum is defined over, m.
     pub fn wavelength_range(self) -> (f64, f64) {
         match self {
-            RailSpectrum::Iso3095 => (band(-25).0, band(-6).2),
+            RailSpectrum::Iso3095 => (band(-25).0, band(-4).2),
             _ => (0.5, 300.0),
         }
     }

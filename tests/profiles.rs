@@ -209,7 +209,8 @@ fn generated_rail_irregularities_follow_their_spectra() {
     let cases = [
         Generation { spectrum: RailSpectrum::Fra, class: 4, min_wavelength: 1.0, max_wavelength: 30.0, start: 0.0, length: 3000.0, seed: 0, spacing: 0.0 },
         Generation { spectrum: RailSpectrum::GermanHigh, class: 0, min_wavelength: 2.0, max_wavelength: 50.0, start: 0.0, length: 5000.0, seed: 0, spacing: 0.0 },
-        Generation { spectrum: RailSpectrum::Iso3095, class: 0, min_wavelength: 0.01, max_wavelength: 0.25, start: 0.0, length: 60.0, seed: 0, spacing: 0.0 },
+        // The whole ISO 3095:2013 range: the 3.15 mm band's lower edge to the 40 cm band's upper edge.
+        Generation { spectrum: RailSpectrum::Iso3095, class: 0, min_wavelength: RailSpectrum::Iso3095.wavelength_range().0, max_wavelength: RailSpectrum::Iso3095.wavelength_range().1, start: 0.0, length: 60.0, seed: 0, spacing: 0.0 },
     ];
     for case in cases {
         case.validate("test").unwrap();
