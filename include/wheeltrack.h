@@ -13,7 +13,7 @@
 #include <stddef.h>
 
 // Number of FMI variables.
-#define WT_VARIABLE_COUNT 1653
+#define WT_VARIABLE_COUNT 1661
 
 // Stop time of the default experiment (the default scenario's duration), s.
 #define WT_DEFAULT_STOP_TIME 0.12
@@ -3585,6 +3585,30 @@ typedef int fmi2StatusKind;
 
 // `track.irregularity_file` (parameter String): rail irregularity along the track (docs/model.md 5.1): a CSV file with position_m and dip_m, dip_mm, height_m or height_mm, relative to the FMU's resources folder; every wheel meets it at its own track position and wheel[i].rail_irregularity adds to it; empty = none
 #define WT_VR_TRACK_IRREGULARITY_FILE 1152
+
+// `track.irregularity.spectrum` (parameter Integer): generate the rail irregularity along the track (docs/model.md 5.1) from a published spectrum with a seed: 0 none, 1 FRA class track.irregularity.class, 2 German low, 3 German high disturbance, 4 ISO 3095:2013 limit roughness; not with track.irregularity_file; every wheel meets it at its own track position and wheel[i].rail_irregularity adds to it
+#define WT_VR_TRACK_IRREGULARITY_SPECTRUM 1153
+
+// `track.irregularity.class` (parameter Integer): FRA track class of track.irregularity.spectrum = 1, in 1..=6 (6 the best track)
+#define WT_VR_TRACK_IRREGULARITY_CLASS 1154
+
+// `track.irregularity.seed` (parameter Integer): seed of the random phases of the generated rail, in 0..=2147483647 (the same seed gives the same rail bit for bit)
+#define WT_VR_TRACK_IRREGULARITY_SEED 1155
+
+// `track.irregularity.min_wavelength` (parameter Real, m): shortest wavelength generated, at least the spectrum's shortest (FRA and German 0.5 m, ISO 3095 the 3.15 mm band's lower edge 2.8e-3 m) and below track.irregularity.max_wavelength; 0 = the spectrum's default (1 m; ISO 3095 0.01 m)
+#define WT_VR_TRACK_IRREGULARITY_MIN_WAVELENGTH 1156
+
+// `track.irregularity.max_wavelength` (parameter Real, m): longest wavelength generated, at most the spectrum's longest (FRA and German 300 m, ISO 3095 the 40 cm band's upper edge 0.447 m); 0 = the spectrum's default (30 m; ISO 3095 0.25 m)
+#define WT_VR_TRACK_IRREGULARITY_MAX_WAVELENGTH 1157
+
+// `track.irregularity.start` (parameter Real, m): track coordinate where the generated rail starts, finite; outside it the rail is smooth
+#define WT_VR_TRACK_IRREGULARITY_START 1158
+
+// `track.irregularity.length` (parameter Real, m): least length of the generated rail, in [track.irregularity.max_wavelength, 1e5] (rounded up to 2^p samples, at most 2^24)
+#define WT_VR_TRACK_IRREGULARITY_LENGTH 1159
+
+// `track.irregularity.spacing` (parameter Real, m): sample spacing of the generated rail, in (0, min_wavelength/4]; 0 = min_wavelength/10
+#define WT_VR_TRACK_IRREGULARITY_SPACING 1160
 
 // `speed` (input Real, m/s): vehicle speed v, in [0, 150] m/s; may change at every communication point
 #define WT_VR_SPEED 10001

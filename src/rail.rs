@@ -180,6 +180,13 @@ impl RailProfile {
     }
 }
 
+/// FRA track class generated when `class` is not given.
+pub const DEFAULT_CLASS: u32 = 4;
+/// Seed of the phases when `seed` is not given.
+pub const DEFAULT_SEED: u64 = 1;
+/// Least length generated when `length` is not given, m.
+pub const DEFAULT_LENGTH: f64 = 200.0;
+
 /// `[track.irregularity]`: where the rail profile comes from, either a
 /// `file` or a generated `spectrum`; the loaded profile once
 /// [`Self::load`] has run (a scenario and the FMU do that).
@@ -217,12 +224,12 @@ impl IrregularitySpec {
         let (lo, hi) = spectrum.default_band();
         Some(Generation {
             spectrum,
-            class: self.class.unwrap_or(4),
+            class: self.class.unwrap_or(DEFAULT_CLASS),
             min_wavelength: self.min_wavelength.unwrap_or(lo),
             max_wavelength: self.max_wavelength.unwrap_or(hi),
             start: self.start.unwrap_or(0.0),
-            length: self.length.unwrap_or(200.0),
-            seed: self.seed.unwrap_or(1),
+            length: self.length.unwrap_or(DEFAULT_LENGTH),
+            seed: self.seed.unwrap_or(DEFAULT_SEED),
             spacing: self.spacing.unwrap_or(0.0),
         })
     }
@@ -319,6 +326,9 @@ pub const ISO_3095_LIMIT: [(i32, f64); 22] = [
 ];
 
 impl RailSpectrum {
+    /// Every spectrum, in the order of their FMI codes 1, 2, … (0 is none).
+    pub const ALL: [RailSpectrum; 4] = [RailSpectrum::Fra, RailSpectrum::GermanLow, RailSpectrum::GermanHigh, RailSpectrum::Iso3095];
+
     /// One-sided PSD `S(Ω)`, m²/(rad/m), at `omega` rad/m; `class` for FRA.
     pub fn psd(self, omega: f64, class: u32) -> f64 {
         let w2 = omega * omega;

@@ -47,6 +47,7 @@
 //! file = "rail.csv"            # position_m + dip_m|dip_mm|height_m|height_mm, relative to this file
 //! # or: spectrum = "fra" (class = 1..6) | "german_low" | "german_high" | "iso3095",
 //! #     seed = 1, min_wavelength, max_wavelength (m), start = 0, length = 200 (m), spacing (m)
+//! #     (the FMU: the parameters track.irregularity.spectrum, .class, .seed, …)
 //!
 //! [[variants]]                 # optional; each variant is one run
 //! label = "80 km/h"            # legend text; its slug names the CSV file

@@ -271,7 +271,7 @@ fn min_max_are_the_validation_ranges_and_the_enumerations_are_declared() {
     // TypeDefinitions: one SimpleType per enumeration, its items in order, and
     // the variables that use it are exactly the Integer codes of its range.
     let types: Vec<_> = all.iter().filter(|e| e.name == "SimpleType").map(|e| attr(e, "name").to_string()).collect();
-    assert_eq!(types, ["TrackKind", "VehicleModel", "ContactModel", "IntegrationMethod", "FlatType", "FlatShape"]);
+    assert_eq!(types, ["TrackKind", "VehicleModel", "ContactModel", "IntegrationMethod", "FlatType", "FlatShape", "RailSpectrum"]);
     let items: Vec<_> = all.iter().filter(|e| e.name == "Item").map(|e| (attr(e, "name").to_string(), attr(e, "value").parse::<i32>().unwrap())).collect();
     let expected: Vec<_> = ENUMERATIONS.iter().flat_map(|t| t.items.iter().map(|(n, v, _)| (n.to_string(), *v))).collect();
     assert_eq!(items, expected);
@@ -291,6 +291,7 @@ fn min_max_are_the_validation_ranges_and_the_enumerations_are_declared() {
             ("wheel[1].flat[1].type", "FlatType"),
             ("wheel[1].flat[1].shape", "FlatShape"),
             ("solver.method", "IntegrationMethod"),
+            ("track.irregularity.spectrum", "RailSpectrum"),
         ]
     );
     let root = &all[0];
@@ -315,7 +316,7 @@ fn activate_slot(fmu: &Fmu, name: &str) {
     if let Some(prefix) = name.strip_suffix(".order") {
         assert_eq!(fmu.set(&format!("{prefix}.amplitude"), 1e-5), fmi2Status::fmi2OK);
     }
-    if let Some(prefix) = name.strip_suffix(".depth").or_else(|| name.strip_suffix(".length")) {
+    if let Some(prefix) = name.strip_suffix(".depth").or_else(|| name.strip_suffix(".length")).filter(|p| p.starts_with("wheel[")) {
         assert_eq!(fmu.set_integer(&[fmi_support::vr(&format!("{prefix}.type"))], &[1]), fmi2Status::fmi2OK);
     }
 }
@@ -368,6 +369,7 @@ fn the_fmu_refuses_just_outside_the_declared_range_and_takes_just_inside() {
                 // Bounds checked together with other parameters may still
                 // refuse the limit: say which, so that this list stays short.
                 let known = (v.name == "body.external_force" && error.contains("press on the rail"))
+                    || (v.name.starts_with("track.irregularity.") && error.contains("while track.irregularity.spectrum = 0 (none)"))
                     || !error.contains(&format!("invalid parameter {} = ", v.name));
                 assert!(known, "{} = {inside} (at the declared bound {b}) is refused for itself: {error}", v.name);
             }

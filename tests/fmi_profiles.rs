@@ -164,3 +164,143 @@ fn a_serialized_state_keeps_the_profile_files() {
         fmi2FreeFMUstate(other.c, &mut restored);
     }
 }
+
+/// The `[track.irregularity]` generation keys as FMU parameters
+/// (`track.irregularity.spectrum` … `.spacing`): the FMU with them runs the
+/// CLI's scenario with the same keys bit for bit (every CSV row of
+/// `wheeltrack simulate` against fmi2GetReal after each step of the output
+/// step), for a short-wave and a long-wave spectrum.
+#[test]
+fn a_generated_rail_in_the_fmu_is_the_scenarios_bit_for_bit() {
+    let dir = resources("generated");
+    let default_toml = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/default.toml")).unwrap();
+    assert!(default_toml.contains("\nduration = 0.12\n"));
+    let cases: [(&str, &[(&str, i32)], &[(&str, f64)]); 2] = [
+        ("spectrum = \"iso3095\"\nseed = 42\nmin_wavelength = 0.02\nmax_wavelength = 0.4\nlength = 30\n", &[("spectrum", 4), ("seed", 42)], &[("min_wavelength", 0.02), ("max_wavelength", 0.4), ("length", 30.0)]),
+        // Seed 3: a dip under both wheels at t = 0 (a rail raised under a wheel
+        // there finds no static equilibrium today, in the CLI as in the FMU).
+        ("spectrum = \"fra\"\nclass = 6\nseed = 3\nstart = -5\nspacing = 0.05\n", &[("spectrum", 1), ("class", 6), ("seed", 3)], &[("start", -5.0), ("spacing", 0.05)]),
+    ];
+    for (k, (keys, integers, reals)) in cases.iter().enumerate() {
+        let scenario = dir.join(format!("generated{k}.toml"));
+        let text = default_toml.replace("\nduration = 0.12\n", "\nduration = 0.03\n") + "\n[track.irregularity]\n" + keys;
+        std::fs::write(&scenario, text).unwrap();
+        let out = dir.join(format!("out{k}"));
+        let _ = std::fs::remove_dir_all(&out);
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_wheeltrack")).arg("simulate").arg(&scenario).arg("--out").arg(&out).output().unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let csv = std::fs::read_to_string(out.join("default.csv")).unwrap();
+        let mut lines = csv.lines();
+        let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
+        let fmu = Fmu::with(Args { name: Some(&CString::new("generated").unwrap()), resources: None, ..Args::default() });
+        for (name, value) in *integers {
+            assert_eq!(fmu.set_integer(&[vr(&format!("track.irregularity.{name}"))], &[*value]), fmi2OK, "{name}: {}", fmu.log.text());
+        }
+        for (name, value) in *reals {
+            assert_eq!(fmu.set_real(&[vr(&format!("track.irregularity.{name}"))], &[*value]), fmi2OK, "{name}: {}", fmu.log.text());
+        }
+        assert_eq!(fmu.setup(0.0, None), fmi2OK);
+        assert_eq!(fmu.enter_init(), fmi2OK);
+        assert_eq!(fmu.exit_init(), fmi2OK, "{}", fmu.log.text());
+        // The same FMU on the smooth rail: the generated rail must change the run.
+        let smooth = Fmu::with(Args { name: Some(&CString::new("smooth").unwrap()), resources: None, ..Args::default() });
+        assert_eq!(smooth.setup(0.0, None), fmi2OK);
+        assert_eq!(smooth.enter_init(), fmi2OK);
+        assert_eq!(smooth.exit_init(), fmi2OK, "{}", smooth.log.text());
+        let columns = ["wheel[1].contact_force", "wheel[2].contact_force", "wheel[1].displacement", "rail.observed_displacement"];
+        let (h, mut compared, mut change) = (1e-4, 0, 0.0f64);
+        for (j, row) in rows.iter().enumerate() {
+            if j > 0 {
+                assert_eq!(fmu.do_step((j - 1) as f64 * h, h), fmi2OK, "{}", fmu.log.text());
+                assert_eq!(smooth.do_step((j - 1) as f64 * h, h), fmi2OK, "{}", smooth.log.text());
+            }
+            change = change.max((fmu.real("wheel[2].contact_force") - smooth.real("wheel[2].contact_force")).abs());
+            for name in columns {
+                let want = row[header.iter().position(|c| *c == name).unwrap_or_else(|| panic!("no column {name}"))];
+                let got = fmu.real(name);
+                assert_eq!(got.to_bits(), want.to_bits(), "{keys}: {name} at row {j}: FMU {got:e}, CLI {want:e}");
+                compared += 1;
+            }
+        }
+        println!(
+            "{}: {} rows, {compared} values equal bit for bit; the rear wheel's contact force differs from the smooth rail's by up to {change:.1} N",
+            keys.lines().next().unwrap(),
+            rows.len()
+        );
+        assert!(rows.len() > 250, "{} rows", rows.len());
+        assert!(change > 10.0, "the generated rail changes the run: {change} N");
+    }
+}
+
+/// Each generation parameter set without a spectrum, a spectrum with a rail
+/// file, and a band outside the spectrum's range: fmi2ExitInitializationMode
+/// fails and the log names the parameter and what is allowed; a code outside
+/// the enumeration is refused by fmi2SetInteger.
+#[test]
+fn bad_rail_generation_parameters_are_named() {
+    let dir = resources("generation-errors");
+    let fail_at_init = |label: &str, set: &dyn Fn(&Fmu), needles: &[&str]| {
+        let fmu = instance(&dir, label);
+        set(&fmu);
+        assert_eq!(fmu.setup(0.0, None), fmi2OK);
+        assert_eq!(fmu.enter_init(), fmi2OK);
+        assert_eq!(fmu.exit_init(), fmi2Error, "{label}");
+        let log = fmu.log.text();
+        println!("{label}: {log}");
+        for needle in needles {
+            assert!(log.contains(needle), "{label}: {needle:?} in {log}");
+        }
+    };
+    let int = |name: &'static str, v: i32| move |fmu: &Fmu| assert_eq!(fmu.set_integer(&[vr(name)], &[v]), fmi2OK);
+    let real = |name: &'static str, v: f64| move |fmu: &Fmu| assert_eq!(fmu.set_real(&[vr(name)], &[v]), fmi2OK);
+    fail_at_init("seed-alone", &int("track.irregularity.seed", 5), &["track.irregularity.seed = 5", "track.irregularity.spectrum = 0 (none)"]);
+    fail_at_init("length-alone", &real("track.irregularity.length", 50.0), &["track.irregularity.length = 50"]);
+    fail_at_init(
+        "both",
+        &|fmu: &Fmu| {
+            int("track.irregularity.spectrum", 4)(fmu);
+            assert_eq!(set_string(fmu, "track.irregularity_file", "rail.csv"), fmi2OK);
+        },
+        &["track.irregularity.spectrum = iso3095 with track.irregularity_file = \"rail.csv\"", "either a file or a spectrum"],
+    );
+    fail_at_init(
+        "too-long",
+        &|fmu: &Fmu| {
+            int("track.irregularity.spectrum", 4)(fmu);
+            real("track.irregularity.max_wavelength", 0.5)(fmu);
+        },
+        &["track.irregularity.max_wavelength = 0.5", "for iso3095"],
+    );
+    fail_at_init(
+        "short-record",
+        &|fmu: &Fmu| {
+            int("track.irregularity.spectrum", 2)(fmu);
+            real("track.irregularity.length", 10.0)(fmu);
+        },
+        &["track.irregularity.length = 10", "in [max_wavelength, 100 km]"],
+    );
+    // Setting a parameter back to its start value is no "set": the run is the smooth rail's.
+    let fmu = instance(&dir, "start-values");
+    int("track.irregularity.seed", 7)(&fmu);
+    int("track.irregularity.seed", 1)(&fmu);
+    real("track.irregularity.length", 200.0)(&fmu);
+    int("track.irregularity.spectrum", 0)(&fmu);
+    assert!(peak_after(&fmu, 0.002).is_finite(), "{}", fmu.log.text());
+    // Codes outside the enumeration or the class range: refused at once, naming the variable.
+    for (name, v, allowed) in [
+        ("track.irregularity.spectrum", 5, "4 (iso3095)"),
+        ("track.irregularity.class", 7, "1..=6"),
+        ("track.irregularity.seed", -1, "0..=2147483647"),
+    ] {
+        let fmu = instance(&dir, "codes");
+        assert_eq!(fmu.set_integer(&[vr(name)], &[v]), fmi2Error, "{name} = {v}");
+        let log = fmu.log.text();
+        assert!(log.contains(&format!("{name} = {v}")) && log.contains(allowed), "{log}");
+    }
+    // The enumeration's item names are the scenario's spectrum names.
+    let items = wheeltrack::fmi2::variables::RAIL_SPECTRUM.items;
+    let names: Vec<&str> = wheeltrack::rail::RailSpectrum::ALL.iter().map(|s| s.name()).collect();
+    assert_eq!(items.iter().skip(1).map(|i| i.0).collect::<Vec<_>>(), names);
+    assert_eq!(items.iter().map(|i| i.1).collect::<Vec<_>>(), [0, 1, 2, 3, 4]);
+}

@@ -2308,6 +2308,22 @@ pub const WT_VR_WHEEL31_PROFILE_MAX_ORDER: fmi2ValueReference = 1150;
 pub const WT_VR_WHEEL32_PROFILE_MAX_ORDER: fmi2ValueReference = 1151;
 /// `track.irregularity_file` (parameter String): rail irregularity along the track (docs/model.md 5.1): a CSV file with position_m and dip_m, dip_mm, height_m or height_mm, relative to the FMU's resources folder; every wheel meets it at its own track position and wheel[i].rail_irregularity adds to it; empty = none
 pub const WT_VR_TRACK_IRREGULARITY_FILE: fmi2ValueReference = 1152;
+/// `track.irregularity.spectrum` (parameter Integer): generate the rail irregularity along the track (docs/model.md 5.1) from a published spectrum with a seed: 0 none, 1 FRA class track.irregularity.class, 2 German low, 3 German high disturbance, 4 ISO 3095:2013 limit roughness; not with track.irregularity_file; every wheel meets it at its own track position and wheel[i].rail_irregularity adds to it
+pub const WT_VR_TRACK_IRREGULARITY_SPECTRUM: fmi2ValueReference = 1153;
+/// `track.irregularity.class` (parameter Integer): FRA track class of track.irregularity.spectrum = 1, in 1..=6 (6 the best track)
+pub const WT_VR_TRACK_IRREGULARITY_CLASS: fmi2ValueReference = 1154;
+/// `track.irregularity.seed` (parameter Integer): seed of the random phases of the generated rail, in 0..=2147483647 (the same seed gives the same rail bit for bit)
+pub const WT_VR_TRACK_IRREGULARITY_SEED: fmi2ValueReference = 1155;
+/// `track.irregularity.min_wavelength` (parameter Real, m): shortest wavelength generated, at least the spectrum's shortest (FRA and German 0.5 m, ISO 3095 the 3.15 mm band's lower edge 2.8e-3 m) and below track.irregularity.max_wavelength; 0 = the spectrum's default (1 m; ISO 3095 0.01 m)
+pub const WT_VR_TRACK_IRREGULARITY_MIN_WAVELENGTH: fmi2ValueReference = 1156;
+/// `track.irregularity.max_wavelength` (parameter Real, m): longest wavelength generated, at most the spectrum's longest (FRA and German 300 m, ISO 3095 the 40 cm band's upper edge 0.447 m); 0 = the spectrum's default (30 m; ISO 3095 0.25 m)
+pub const WT_VR_TRACK_IRREGULARITY_MAX_WAVELENGTH: fmi2ValueReference = 1157;
+/// `track.irregularity.start` (parameter Real, m): track coordinate where the generated rail starts, finite; outside it the rail is smooth
+pub const WT_VR_TRACK_IRREGULARITY_START: fmi2ValueReference = 1158;
+/// `track.irregularity.length` (parameter Real, m): least length of the generated rail, in [track.irregularity.max_wavelength, 1e5] (rounded up to 2^p samples, at most 2^24)
+pub const WT_VR_TRACK_IRREGULARITY_LENGTH: fmi2ValueReference = 1159;
+/// `track.irregularity.spacing` (parameter Real, m): sample spacing of the generated rail, in (0, min_wavelength/4]; 0 = min_wavelength/10
+pub const WT_VR_TRACK_IRREGULARITY_SPACING: fmi2ValueReference = 1160;
 /// `speed` (input Real, m/s): vehicle speed v, in [0, 150] m/s; may change at every communication point
 pub const WT_VR_SPEED: fmi2ValueReference = 10001;
 /// `wheel[1].rail_irregularity` (input Real, m): rail surface irregularity r under wheel 1, positive = a dip (downward), |r| < 0.05 m; the static equilibrium at initialization is solved for r = 0
@@ -3311,7 +3327,7 @@ pub const WT_VR_SENSOR16_RAILPAD_FORCE: fmi2ValueReference = 20466;
 /// `sensor[16].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
 pub const WT_VR_SENSOR16_COVERED: fmi2ValueReference = 20467;
 /// Number of FMI variables.
-pub const WT_VARIABLE_COUNT: usize = 1653;
+pub const WT_VARIABLE_COUNT: usize = 1661;
 /// Stop time of the default experiment (the default scenario's duration), s.
 pub const WT_DEFAULT_STOP_TIME: f64 = 0.12;
 /// Communication step of the default experiment (the default scenario's output step), s.

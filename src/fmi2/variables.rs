@@ -28,6 +28,7 @@ use crate::params::{
     VehicleModel, CARS, EXTERNAL_FORCE, HARMONIC_ORDER, MAX_FLATS, MAX_HARMONICS, MAX_MODES, MAX_WINDOW_SLEEPERS, NON_NEGATIVE,
     POISSON_RATIO, POSITIVE, RAIL_DAMPING_RATIO, RAIL_IRREGULARITY, SLEEPERS, SPEED, SPRINGS, STEP, TOLERANCE, WINDOW_MARGIN,
 };
+use crate::rail::{IrregularitySpec, RailSpectrum, DEFAULT_CLASS, DEFAULT_LENGTH, DEFAULT_SEED};
 use crate::scenario::Scenario;
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
@@ -357,7 +358,8 @@ pub static FLAT_SHAPE: EnumerationType = EnumerationType {
 };
 
 /// Every enumeration type, in `TypeDefinitions` order.
-pub static ENUMERATIONS: [&EnumerationType; 6] = [&TRACK_KIND, &VEHICLE_MODEL, &CONTACT_MODEL, &INTEGRATION_METHOD, &FLAT_TYPE, &FLAT_SHAPE];
+pub static ENUMERATIONS: [&EnumerationType; 7] =
+    [&TRACK_KIND, &VEHICLE_MODEL, &CONTACT_MODEL, &INTEGRATION_METHOD, &FLAT_TYPE, &FLAT_SHAPE, &RAIL_SPECTRUM];
 
 /// Harmonic slots of wheels 3 to 32 in the FMU (wheels 1 and 2, the half
 /// car's, have [`MAX_HARMONICS`]): every wheel's full 20 harmonics and 6
@@ -596,6 +598,7 @@ impl Config {
                 params.wheels[w].profile = Some(profile);
             }
         }
+        params.track.irregularity = generated_rail(self.params.track.irregularity.as_ref(), &self.rail_file)?;
         if !self.rail_file.is_empty() {
             let profile = crate::rail::RailProfile::read(&resolve(&self.rail_file))
                 .map_err(|e| format!("track.irregularity_file = {:?}: {e}", self.rail_file))?;
@@ -1158,8 +1161,170 @@ fn parameters() -> Vec<Proto> {
         enumeration: None,
         access: Access::Text(TextField::RailProfile),
     });
+    p.extend(rail_generation_parameters());
     p
 }
+
+// ---- Rail irregularity generated from a spectrum (issue 14) -------------
+// The generation keys of `[track.irregularity]` (src/rail.rs,
+// `IrregularitySpec`), one FMI parameter each, named as the scenario names
+// them. They live in `Config::params.track.irregularity`, each `None` while
+// it holds its start value (the scenario's default), so the FMU generates
+// exactly the profile the scenario file with the same keys generates.
+
+/// `track.irregularity.spectrum`.
+pub static RAIL_SPECTRUM: EnumerationType = EnumerationType {
+    name: "RailSpectrum",
+    description: "published spectrum a rail irregularity is generated from (0: none)",
+    items: &[
+        ("none", 0, "no generated rail (track.irregularity_file may give one)"),
+        ("fra", 1, "FRA track class 1-6 (track.irregularity.class), vertical profile; long waves"),
+        ("german_low", 2, "German track spectrum, low disturbance; long waves"),
+        ("german_high", 3, "German track spectrum, high disturbance; long waves"),
+        ("iso3095", 4, "ISO 3095:2013 limit rail roughness; short waves (bands 3.15 mm to 40 cm)"),
+    ],
+};
+
+fn rail_spec(c: &Config) -> Option<&IrregularitySpec> {
+    c.params.track.irregularity.as_ref()
+}
+
+/// Applies `set` to the generation keys; none left set (every parameter at
+/// its start value) is no spec at all, as in the start configuration.
+fn set_rail_spec(c: &mut Config, set: impl FnOnce(&mut IrregularitySpec)) {
+    let spec = c.params.track.irregularity.get_or_insert_with(IrregularitySpec::default);
+    set(spec);
+    if *spec == IrregularitySpec::default() {
+        c.params.track.irregularity = None;
+    }
+}
+
+/// `Some(x)` unless `x` is the start value `default`.
+fn unless_default<T: PartialEq>(x: T, default: T) -> Option<T> {
+    (x != default).then_some(x)
+}
+
+fn rail_generation_parameters() -> Vec<Proto> {
+    vec![
+        Proto {
+            enumeration: Some(&RAIL_SPECTRUM),
+            ..integer(
+                "track.irregularity.spectrum",
+                "generate the rail irregularity along the track (docs/model.md 5.1) from a published spectrum with a seed: 0 none, 1 FRA class track.irregularity.class, 2 German low, 3 German high disturbance, 4 ISO 3095:2013 limit roughness; not with track.irregularity_file; every wheel meets it at its own track position and wheel[i].rail_irregularity adds to it",
+                Some(RAIL_SPECTRUM.range()),
+                |c| rail_spec(c).and_then(|s| s.spectrum).map_or(0, |x| RailSpectrum::ALL.iter().position(|&y| y == x).map_or(0, |i| i as i32 + 1)),
+                |c, v| {
+                    let spectrum = match v {
+                        0 => None,
+                        _ => Some(*usize::try_from(v - 1).ok().and_then(|i| RailSpectrum::ALL.get(i))
+                            .ok_or("0 (none), 1 (fra), 2 (german_low), 3 (german_high) or 4 (iso3095)")?),
+                    };
+                    set_rail_spec(c, |s| s.spectrum = spectrum);
+                    Ok(())
+                },
+            )
+        },
+        integer(
+            "track.irregularity.class",
+            "FRA track class of track.irregularity.spectrum = 1, in 1..=6 (6 the best track)",
+            Some(Range::integers(1, 6)),
+            |c| rail_spec(c).and_then(|s| s.class).unwrap_or(DEFAULT_CLASS) as i32,
+            |c, v| {
+                let class = u32::try_from(v).ok().filter(|k| (1..=6).contains(k)).ok_or("an FRA track class 1..=6")?;
+                set_rail_spec(c, |s| s.class = unless_default(class, DEFAULT_CLASS));
+                Ok(())
+            },
+        ),
+        integer(
+            "track.irregularity.seed",
+            "seed of the random phases of the generated rail, in 0..=2147483647 (the same seed gives the same rail bit for bit)",
+            Some(NON_NEGATIVE),
+            |c| rail_spec(c).and_then(|s| s.seed).unwrap_or(DEFAULT_SEED).try_into().unwrap_or(i32::MAX),
+            |c, v| {
+                let seed = u64::try_from(v).map_err(|_| "an integer in 0..=2147483647")?;
+                set_rail_spec(c, |s| s.seed = unless_default(seed, DEFAULT_SEED));
+                Ok(())
+            },
+        ),
+        real(
+            "track.irregularity.min_wavelength",
+            "m",
+            "shortest wavelength generated, at least the spectrum's shortest (FRA and German 0.5 m, ISO 3095 the 3.15 mm band's lower edge 2.8e-3 m) and below track.irregularity.max_wavelength; 0 = the spectrum's default (1 m; ISO 3095 0.01 m)",
+            |c| rail_spec(c).and_then(|s| s.min_wavelength).unwrap_or(0.0),
+            |c, v| set_rail_spec(c, |s| s.min_wavelength = zero_is_none(v)),
+        )
+        .range(NON_NEGATIVE),
+        real(
+            "track.irregularity.max_wavelength",
+            "m",
+            "longest wavelength generated, at most the spectrum's longest (FRA and German 300 m, ISO 3095 the 40 cm band's upper edge 0.447 m); 0 = the spectrum's default (30 m; ISO 3095 0.25 m)",
+            |c| rail_spec(c).and_then(|s| s.max_wavelength).unwrap_or(0.0),
+            |c, v| set_rail_spec(c, |s| s.max_wavelength = zero_is_none(v)),
+        )
+        .range(NON_NEGATIVE),
+        real(
+            "track.irregularity.start",
+            "m",
+            "track coordinate where the generated rail starts, finite; outside it the rail is smooth",
+            |c| rail_spec(c).and_then(|s| s.start).unwrap_or(0.0),
+            |c, v| set_rail_spec(c, |s| s.start = unless_default(v, 0.0)),
+        ),
+        real(
+            "track.irregularity.length",
+            "m",
+            "least length of the generated rail, in [track.irregularity.max_wavelength, 1e5] (rounded up to 2^p samples, at most 2^24)",
+            |c| rail_spec(c).and_then(|s| s.length).unwrap_or(DEFAULT_LENGTH),
+            |c, v| set_rail_spec(c, |s| s.length = unless_default(v, DEFAULT_LENGTH)),
+        )
+        .range(POSITIVE),
+        real(
+            "track.irregularity.spacing",
+            "m",
+            "sample spacing of the generated rail, in (0, min_wavelength/4]; 0 = min_wavelength/10",
+            |c| rail_spec(c).and_then(|s| s.spacing).unwrap_or(0.0),
+            |c, v| set_rail_spec(c, |s| s.spacing = zero_is_none(v)),
+        )
+        .range(NON_NEGATIVE),
+    ]
+}
+
+/// The generated rail of `spec` (the `track.irregularity.*` parameters),
+/// or none when they all hold their start values: an error names a
+/// generation parameter set without a spectrum, or a spectrum together with
+/// `track.irregularity_file`.
+fn generated_rail(spec: Option<&IrregularitySpec>, rail_file: &str) -> Result<Option<IrregularitySpec>, String> {
+    let Some(spec) = spec else { return Ok(None) };
+    if spec.spectrum.is_none() {
+        let set = [
+            ("class", spec.class.map(f64::from)),
+            ("seed", spec.seed.map(|s| s as f64)),
+            ("min_wavelength", spec.min_wavelength),
+            ("max_wavelength", spec.max_wavelength),
+            ("start", spec.start),
+            ("length", spec.length),
+            ("spacing", spec.spacing),
+        ];
+        return match set.iter().find_map(|(key, v)| v.map(|v| (key, v))) {
+            Some((key, v)) => Err(invalid(
+                &format!("track.irregularity.{key}"),
+                v,
+                "its start value while track.irregularity.spectrum = 0 (none): set a spectrum 1..=4 to generate a rail",
+            )),
+            None => Ok(None),
+        };
+    }
+    if !rail_file.is_empty() {
+        return Err(invalid(
+            "track.irregularity.spectrum",
+            format!("{} with track.irregularity_file = {rail_file:?}", spec.spectrum.map_or("none", RailSpectrum::name)),
+            "0 (none) when a rail file is given: either a file or a spectrum",
+        ));
+    }
+    let mut spec = IrregularitySpec { profile: None, ..spec.clone() };
+    spec.load(None).map_err(|e| e.to_string())?;
+    Ok(Some(spec))
+}
+// ---- end of the rail generation block -----------------------------------
 
 /// The range of `sensors.count`.
 const SENSOR_COUNT: Range = Range::integers(0, MAX_SENSORS);
