@@ -527,3 +527,57 @@ fn a_variant_named_like_another_variants_impacts_file_fails_cleanly() {
     let text = "duration = 0.002\n[[variants]]\nlabel = \"a\"\n[[variants]]\nlabel = \"a impacts\"\n";
     fails_cleanly("impacts-collision", text, &["variants.label", "a-impacts", "impacts file"]);
 }
+
+/// The write end of a pipe whose read end is already closed: every write
+/// to it fails with EPIPE.
+fn pipe_without_reader() -> std::process::Stdio {
+    use std::os::fd::{FromRawFd, OwnedFd};
+    let mut fds = [0; 2];
+    // SAFETY: `fds` has room for the two descriptors pipe(2) writes.
+    assert_eq!(unsafe { libc::pipe(fds.as_mut_ptr()) }, 0);
+    // SAFETY: both descriptors were just created by pipe(2) and are owned here only.
+    let (reader, writer) = unsafe { (OwnedFd::from_raw_fd(fds[0]), OwnedFd::from_raw_fd(fds[1])) };
+    drop(reader);
+    writer.into()
+}
+
+/// `wheeltrack profile FILE | head -3`: a reader that goes away is no panic
+/// (print! panics on EPIPE): the command stops quietly with 141 (128 +
+/// SIGPIPE) and writes nothing to standard error; the figure is whole.
+#[test]
+fn profile_into_a_closed_pipe_exits_quietly() {
+    use std::process::Stdio;
+    let dir = fresh_dir("profile-pipe");
+    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("profiles/worn_wheel.csv");
+    for args in [&[][..], &["--harmonics", "40"][..]] {
+        let svg = dir.join("worn.svg");
+        let _ = std::fs::remove_file(&svg);
+        // Standard output a pipe whose read end is closed before the command starts.
+        let o = Command::new(BIN)
+            .arg("profile")
+            .arg(&file)
+            .args(args)
+            .arg("--svg")
+            .arg(&svg)
+            .stdout(pipe_without_reader())
+            .stderr(Stdio::piped())
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        println!("{args:?}: status {:?}, stderr {stderr:?}", o.status.code());
+        assert_eq!(o.status.code(), Some(141), "{stderr}");
+        assert!(stderr.is_empty(), "{stderr}");
+        if args.is_empty() {
+            assert!(std::fs::read_to_string(&svg).unwrap().trim_end().ends_with("</svg>"));
+        }
+    }
+    // Through a shell and head: three lines, nothing on standard error, and
+    // the status is 0 (all written before head left) or 141, never a panic's 101.
+    let o = Command::new("sh")
+        .arg("-c")
+        .arg(format!("'{BIN}' profile '{}' --svg '{}' | head -3; exit 0", file.display(), dir.join("head.svg").display()))
+        .output()
+        .unwrap();
+    assert_eq!(String::from_utf8_lossy(&o.stdout).lines().count(), 3);
+    assert!(o.stderr.is_empty(), "{}", String::from_utf8_lossy(&o.stderr));
+}

@@ -83,7 +83,10 @@ enum Command {
     /// `deviation_m`/`_mm`) amplitude and phase per order and the level in
     /// dB re 1 µm per 1/3-octave wavelength band; for a rail (`position_m`
     /// and `dip_m`/`_mm` or `height_m`/`_mm`) the band levels. Writes the
-    /// figure to --svg (default: FILE with the extension .svg).
+    /// figure to --svg (default: FILE with the extension .svg). When the
+    /// reader of standard output goes away (`| head -3`) it stops quietly
+    /// with exit status 141 (128 + SIGPIPE, as a shell reports a tool its
+    /// pipe ended); the figure is written whole before any text.
     Profile {
         /// The profile file (CSV).
         file: PathBuf,
@@ -112,10 +115,34 @@ enum Command {
     },
 }
 
+/// Exit status of `wheeltrack profile` when its standard output was closed
+/// by the reader: 128 + SIGPIPE.
+const READER_GONE_STATUS: u8 = 141;
+
+/// Whether everything printed reached standard output.
+#[derive(Debug, PartialEq)]
+enum Printed {
+    All,
+    /// The reader closed the pipe (EPIPE): not an error of ours.
+    ReaderGone,
+}
+
+/// Writes `text` to standard output; a closed pipe is [`Printed::ReaderGone`],
+/// not a panic as `print!` would make it.
+fn print_text(text: &str) -> wheeltrack::Result<Printed> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Ok(()) => Ok(Printed::All),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(Printed::ReaderGone),
+        Err(e) => Err(wheeltrack::Error::Io(format!("standard output: {e}"))),
+    }
+}
+
 /// `wheeltrack profile`: everything is computed before anything is
 /// written, and the figure is written whole (a temporary file renamed), so a
 /// bad file leaves no partial output.
-fn profile(file: &Path, radius: f64, orders: usize, harmonics: Option<usize>, svg: Option<PathBuf>) -> wheeltrack::Result<()> {
+fn profile(file: &Path, radius: f64, orders: usize, harmonics: Option<usize>, svg: Option<PathBuf>) -> wheeltrack::Result<Printed> {
     use wheeltrack::report::spectrum::{harmonics_toml, report_svg, report_text, MeasuredProfile};
     if !(radius.is_finite() && radius > 0.0) {
         return Err(wheeltrack::Error::invalid("--radius", radius, "> 0 m"));
@@ -126,8 +153,7 @@ fn profile(file: &Path, radius: f64, orders: usize, harmonics: Option<usize>, sv
         let MeasuredProfile::Wheel(_, spectrum) = &measured else {
             return Err(wheeltrack::Error::invalid("--harmonics", k, "a wheel profile (the file is a rail profile)"));
         };
-        print!("{}", harmonics_toml(spectrum, k, &source));
-        return Ok(());
+        return print_text(&harmonics_toml(spectrum, k, &source));
     }
     let text = report_text(&measured, &source, radius, orders);
     let figure = report_svg(&measured, &source, radius, orders)?;
@@ -137,10 +163,7 @@ fn profile(file: &Path, radius: f64, orders: usize, harmonics: Option<usize>, sv
         let _ = std::fs::remove_file(&temporary);
         wheeltrack::Error::Io(format!("{}: {e}", svg.display()))
     })?;
-    print!("{text}");
-    println!("
-wrote {}", svg.display());
-    Ok(())
+    print_text(&format!("{text}\nwrote {}\n", svg.display()))
 }
 
 fn library_next_to_exe() -> PathBuf {
@@ -178,7 +201,10 @@ fn main() -> ExitCode {
                 }
             };
         }
-        Command::Profile { file, radius, orders, harmonics, svg } => profile(&file, radius, orders, harmonics, svg),
+        Command::Profile { file, radius, orders, harmonics, svg } => match profile(&file, radius, orders, harmonics, svg) {
+            Ok(Printed::ReaderGone) => return ExitCode::from(READER_GONE_STATUS),
+            other => other.map(|_| ()),
+        },
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
