@@ -165,6 +165,9 @@ fn a_serialized_state_keeps_the_profile_files() {
     }
 }
 
+/// A `[track.irregularity]` text and the same keys as FMU Integer and Real parameters.
+type GenerationCase = (&'static str, &'static [(&'static str, i32)], &'static [(&'static str, f64)]);
+
 /// The `[track.irregularity]` generation keys as FMU parameters
 /// (`track.irregularity.spectrum` … `.spacing`): the FMU with them runs the
 /// CLI's scenario with the same keys bit for bit (every CSV row of
@@ -175,7 +178,7 @@ fn a_generated_rail_in_the_fmu_is_the_scenarios_bit_for_bit() {
     let dir = resources("generated");
     let default_toml = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/default.toml")).unwrap();
     assert!(default_toml.contains("\nduration = 0.12\n"));
-    let cases: [(&str, &[(&str, i32)], &[(&str, f64)]); 2] = [
+    let cases: [GenerationCase; 2] = [
         ("spectrum = \"iso3095\"\nseed = 42\nmin_wavelength = 0.02\nmax_wavelength = 0.4\nlength = 30\n", &[("spectrum", 4), ("seed", 42)], &[("min_wavelength", 0.02), ("max_wavelength", 0.4), ("length", 30.0)]),
         // Seed 3: a dip under both wheels at t = 0 (a rail raised under a wheel
         // there finds no static equilibrium today, in the CLI as in the FMU).
