@@ -191,8 +191,10 @@ fn every_parameter_out_of_range_is_named_at_exit_initialization_mode() {
         checked += 1;
     }
     // 39 scalars with a rule, the amplitude of harmonic slot 1 of all 32 wheels and of slot 20 of
-    // wheels 1 and 2 (the others have 4 slots), and the three ranged Real fields of two flats.
-    assert_eq!(checked, 39 + 32 + 2 + 3, "Real parameters with a range checked");
+    // wheels 1 and 2 (the others have 4 slots), the three ranged Real fields of two flats, and the
+    // five Real track.irregularity.* generation parameters (refused off their start value
+    // without a spectrum).
+    assert_eq!(checked, 39 + 32 + 2 + 3 + 5, "Real parameters with a range checked");
 }
 
 #[test]

@@ -1294,6 +1294,10 @@ fn rail_generation_parameters() -> Vec<Proto> {
 /// `track.irregularity_file`.
 fn generated_rail(spec: Option<&IrregularitySpec>, rail_file: &str) -> Result<Option<IrregularitySpec>, String> {
     let Some(spec) = spec else { return Ok(None) };
+    if spec.spectrum.is_none() && spec.file.is_some() {
+        // A file spec of `Config::from_params` (its profile loaded): kept as it came.
+        return Ok(Some(spec.clone()));
+    }
     if spec.spectrum.is_none() {
         let set = [
             ("class", spec.class.map(f64::from)),
