@@ -6,7 +6,7 @@ fn main() {
     let pw = Params::default().vehicle.static_wheel_load();
     for db in [0.025, 0.03, 0.04] {
         for nc in [81usize, 101, 121, 141, 161, 201] {
-            let c = ContactParams { springs: nc, bedding_half_length: db, ..Default::default() };
+            let c = ContactParams { springs: nc, bedding_half_length: Some(db), ..Default::default() };
             let patch = ContactPatch::new(&c, r);
             let g = c.hertz_constant_for(r);
             let (mut worst, mut at): (f64, f64) = (0.0, 0.0);

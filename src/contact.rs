@@ -78,13 +78,25 @@ pub struct ContactPatch {
 }
 
 impl ContactPatch {
-    /// The patch of a wheel of radius `radius` under the validated contact parameters.
+    /// The patch of a wheel of radius `radius` under the validated contact
+    /// parameters: `n_c` springs over `±δ_b` (the initial half-length of an
+    /// automatic bedding).
     pub fn new(p: &ContactParams, radius: f64) -> Self {
+        Self::extended(p, radius, 0)
+    }
+
+    /// The patch of [`Self::new`] with `extra` more springs on either side,
+    /// at the same spacing `2δ_b/(n_c − 1)` and the same stiffness
+    /// `2δ_b K_W/n_c` (model.md §5): the springs of the shorter patch keep
+    /// their offsets to the bit, so a patch grown where the added springs
+    /// carry nothing is the same bedding.
+    pub fn extended(p: &ContactParams, radius: f64, extra: usize) -> Self {
+        let half_length = p.initial_half_length(radius);
         let offsets: Vec<f64> = match p.model {
             ContactModel::Hertz => vec![0.0],
             ContactModel::Winkler => {
-                let n = p.springs;
-                let spacing = 2.0 * p.bedding_half_length / (n as f64 - 1.0);
+                let n = p.springs + 2 * extra;
+                let spacing = 2.0 * half_length / (p.springs as f64 - 1.0);
                 (0..n).map(|i| (i as f64 - (n as f64 - 1.0) / 2.0) * spacing).collect()
             }
         };
@@ -92,10 +104,15 @@ impl ContactPatch {
         let law = match p.model {
             ContactModel::Hertz => SpringLaw::Hertz { constant: p.hertz_constant_for(radius) },
             ContactModel::Winkler => SpringLaw::Linear {
-                stiffness: 2.0 * p.bedding_half_length * p.bedding_modulus_for(radius) / p.springs as f64,
+                stiffness: 2.0 * half_length * p.bedding_modulus_for(radius) / p.springs as f64,
             },
         };
         ContactPatch { offsets, circle, law, radius }
+    }
+
+    /// The largest offset `max |ξ_i|`, m: the half-length the springs span.
+    pub fn half_length(&self) -> f64 {
+        self.offsets.last().copied().unwrap_or(0.0)
     }
 
     /// A single point that carries a prescribed force (the moving-force model).

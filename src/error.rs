@@ -26,12 +26,16 @@ pub enum Error {
         /// Simulated time in s.
         t: f64,
     },
-    /// The Winkler bedding is too short: its outermost spring is in contact.
+    /// The Winkler bedding is too short: its outermost spring is in contact
+    /// (an explicit `contact.bedding_half_length`, or an automatic bedding
+    /// that reached the wheel radius).
     BeddingTooShort {
         /// Which wheel.
         wheel: usize,
-        /// Configured half-length in m.
+        /// The bedding's half-length in m: the one configured, or how far an automatic one grew.
         half_length: f64,
+        /// Whether the bedding was automatic (`contact.bedding_half_length` not given).
+        automatic: bool,
         /// Simulated time in s.
         t: f64,
     },
@@ -98,8 +102,11 @@ impl Error {
             Error::LeftTrack { what, position, rail_length, t } => format!(
                 "{what} left the track at t = {t:.6} s: position {position:.4} m is outside (0, {rail_length} m)"
             ),
-            Error::BeddingTooShort { wheel, half_length, t } => format!(
-                "contact.bedding_half_length = {half_length} m is too short for the contact zone of wheel[{wheel}] at t = {t:.6} s: its outermost spring is in contact; increase it"
+            Error::BeddingTooShort { wheel, half_length, automatic: false, t } => format!(
+                "contact.bedding_half_length = {half_length} m is too short for the contact zone of wheel[{wheel}] at t = {t:.6} s: its outermost spring is in contact; increase it, or leave it out for the automatic bedding"
+            ),
+            Error::BeddingTooShort { wheel, half_length, automatic: true, t } => format!(
+                "the automatic bedding (contact.bedding_half_length not given) of wheel[{wheel}] grew to {half_length} m, its last spring inside the wheel radius, and its outermost spring is still in contact at t = {t:.6} s: the wheel has sunk into the rail by about its radius"
             ),
             Error::NonFinite { t } => format!("the state became non-finite at t = {t:.6} s (reduce solver.step)"),
             Error::NoEquilibrium { reason } => format!("no static equilibrium: {reason}"),

@@ -588,6 +588,10 @@ pub enum ContactModel {
     Winkler,
 }
 
+/// The half-length an automatic bedding starts with, m (model.md §5): with
+/// the default 161 springs, a spacing of 0.5 mm.
+pub const DEFAULT_BEDDING_HALF_LENGTH: f64 = 0.04;
+
 /// Wheel–rail contact (model.md §5).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -598,8 +602,13 @@ pub struct ContactParams {
     pub hertz_constant: Option<f64>,
     /// Number of bedding springs `n_c`. Default 161 (V4 and the convergence study, README).
     pub springs: usize,
-    /// Bedding half-length `δ_b`, m. Default 0.04 (convergence study, README).
-    pub bedding_half_length: f64,
+    /// Bedding half-length `δ_b`, m, in `(0, R)`. Default `None` = automatic:
+    /// the bedding starts at [`DEFAULT_BEDDING_HALF_LENGTH`] (convergence
+    /// study, README) and grows at run time, at the same spring spacing and
+    /// stiffness, whenever the contact zone reaches its outermost spring
+    /// (model.md §5). Given explicitly, it is kept, and a contact zone that
+    /// reaches its outermost spring is the [`Error::BeddingTooShort`] error.
+    pub bedding_half_length: Option<f64>,
     /// Bedding modulus `K_W`, N/m². Default `None` = `3/(4·sqrt(2R)·G^(3/2))`,
     /// which makes the bedding agree with Hertz for a round wheel.
     pub bedding_modulus: Option<f64>,
@@ -611,7 +620,7 @@ impl Default for ContactParams {
             model: ContactModel::Winkler,
             hertz_constant: None,
             springs: 161,
-            bedding_half_length: 0.04,
+            bedding_half_length: None,
             bedding_modulus: None,
         }
     }
@@ -632,18 +641,34 @@ impl ContactParams {
         })
     }
 
+    /// The half-length the bedding starts with on a wheel of radius
+    /// `radius`, m: the one given, else [`DEFAULT_BEDDING_HALF_LENGTH`] (at
+    /// most `R/2`, for a wheel smaller than 8 cm). Its springs keep their
+    /// spacing `2δ_b/(n_c − 1)` and stiffness `2δ_b K_W/n_c` when an
+    /// automatic bedding grows.
+    pub fn initial_half_length(&self, radius: f64) -> f64 {
+        self.bedding_half_length.unwrap_or(DEFAULT_BEDDING_HALF_LENGTH.min(0.5 * radius))
+    }
+
+    /// Whether the bedding sizes itself (`bedding_half_length` not given).
+    pub fn automatic_bedding(&self) -> bool {
+        self.bedding_half_length.is_none()
+    }
+
     /// Checks every field against the wheel radius `radius`.
     pub fn validate(&self, radius: f64) -> Result<()> {
         if let Some(g) = self.hertz_constant {
             positive("contact.hertz_constant", g)?;
         }
         count("contact.springs", self.springs, SPRINGS)?;
-        if !(POSITIVE.contains(self.bedding_half_length) && self.bedding_half_length < radius) {
-            return Err(Error::invalid(
-                "contact.bedding_half_length",
-                self.bedding_half_length,
-                &format!("in (0, R = {radius} m)"),
-            ));
+        if let Some(half) = self.bedding_half_length {
+            if !(POSITIVE.contains(half) && half < radius) {
+                return Err(Error::invalid(
+                    "contact.bedding_half_length",
+                    half,
+                    &format!("in (0, R = {radius} m), or not given for the automatic bedding"),
+                ));
+            }
         }
         if let Some(k) = self.bedding_modulus {
             positive("contact.bedding_modulus", k)?;
@@ -1356,12 +1381,13 @@ impl Params {
         self.vehicle.wheel_offset(i)
     }
 
-    /// Half-length of the zone a wheel acts on: the bedding half-length for
-    /// the Winkler model, 0 for a point contact.
+    /// Half-length of the zone a wheel acts on at the start: the bedding's
+    /// (initial, [`ContactParams::initial_half_length`]) half-length for the
+    /// Winkler model, 0 for a point contact.
     pub fn contact_half_length(&self) -> f64 {
         match (self.vehicle.model, self.contact.model) {
             (VehicleModel::MovingForce, _) => 0.0,
-            (_, ContactModel::Winkler) => self.contact.bedding_half_length,
+            (_, ContactModel::Winkler) => self.contact.initial_half_length(self.vehicle.wheel_radius),
             _ => 0.0,
         }
     }

@@ -128,12 +128,20 @@ impl Simulation {
     /// Validates `params`, builds the system and puts it in static equilibrium at t = 0.
     pub fn new(params: Params) -> Result<Self> {
         params.validate()?;
-        let system = System::new(&params);
+        let mut system = System::new(&params);
         check_rail_modes(system.oscillators())?;
         system.check_on_track(0.0, 0.0)?;
-        let state = system.static_equilibrium(0.0)?;
+        let mut state = system.static_equilibrium(0.0)?;
         let mut ws = system.workspace();
-        let outputs = system.outputs(0.0, &state, &mut ws, params.observation_point, [Peak::default(); MAX_WHEELS]);
+        let mut outputs = system.outputs(0.0, &state, &mut ws, params.observation_point, [Peak::default(); MAX_WHEELS]);
+        // An automatic bedding too short for the wheel at rest (a deep flat
+        // under it) grows before the run starts (model.md §5).
+        while (0..system.wheel_count()).any(|c| ws.contact[c].edge_loaded) && system.grow_patch() {
+            system.check_on_track(0.0, 0.0)?;
+            state = system.static_equilibrium(0.0)?;
+            ws = system.workspace();
+            outputs = system.outputs(0.0, &state, &mut ws, params.observation_point, [Peak::default(); MAX_WHEELS]);
+        }
         let stepper = match params.integration_method() {
             IntegrationMethod::ExactLinear => {
                 let mut exact = ExactLinear::new(&system.track, params.vehicle.moving_force)?;
@@ -428,7 +436,20 @@ impl Simulation {
                 // for the inputs it was evaluated with.
                 let primed = self.primed_inputs.take() == Some(self.system.inputs);
                 control.integrator.prime(primed);
-                control.advance(&self.system, &mut self.state, &mut self.ws, &mut self.peak, &mut self.impacts, reached, n, h)
+                let mut left = n;
+                loop {
+                    let from = *reached;
+                    let stop = control.advance(&self.system, &mut self.state, &mut self.ws, &mut self.peak, &mut self.impacts, reached, left, h)?;
+                    // An automatic bedding whose outermost spring is loaded
+                    // grows, and the step goes on from where it stopped
+                    // with the longer patch (model.md §5).
+                    if stop.is_none() || !self.system.grow_patch() {
+                        return Ok(stop);
+                    }
+                    self.system.fit_workspace(&mut self.ws);
+                    control.integrator.prime(false);
+                    left -= ((*reached - from) / h).round() as u64;
+                }
             }
         }
     }
@@ -601,14 +622,20 @@ impl Simulation {
     }
 
     fn bedding_error(&self, wheel: usize, t: f64) -> Error {
-        Error::BeddingTooShort { wheel: wheel + 1, half_length: self.params.contact.bedding_half_length, t }
+        let automatic = self.system.automatic_bedding();
+        let half_length = self.params.contact.bedding_half_length.unwrap_or(self.system.bedding_half_length());
+        Error::BeddingTooShort { wheel: wheel + 1, half_length, automatic, t }
     }
 
-    fn check_bedding(&self) -> Result<()> {
-        for c in 0..self.system.wheel_count() {
-            if self.ws.contact[c].edge_loaded {
+    /// An edge-loaded bedding at the current state: an automatic one grows
+    /// (and the outputs are evaluated again), an explicit one is the error.
+    fn check_bedding(&mut self) -> Result<()> {
+        while let Some(c) = (0..self.system.wheel_count()).find(|&c| self.ws.contact[c].edge_loaded) {
+            if !self.system.grow_patch() {
                 return Err(self.bedding_error(c, self.time));
             }
+            self.system.fit_workspace(&mut self.ws);
+            self.refresh_outputs();
         }
         Ok(())
     }

@@ -163,6 +163,11 @@ pub struct ControlledStepper {
     count: usize,
     /// The split (`h/2^level`) the next piece starts with.
     level: u32,
+    /// Where [`Self::advance`] stopped inside a step at an edge-loaded
+    /// bedding: the piece's tick and split, so that the next call (after
+    /// the bedding grew) continues that step from there (`None`: from a
+    /// whole step).
+    stopped_inside: Option<(u64, u32)>,
     probe_state: Vec<f64>,
     /// The integrator's first stage, kept while the peak search uses it.
     first_stage: Vec<f64>,
@@ -181,6 +186,7 @@ impl ControlledStepper {
             newest: 0,
             count: 0,
             level: 0,
+            stopped_inside: None,
             probe_state: vec![0.0; len],
             first_stage: vec![0.0; len],
             statistics: StepStatistics::default(),
@@ -212,6 +218,7 @@ impl ControlledStepper {
     /// Continues from `history` (checked with [`StepHistory::check`]).
     pub fn set_history(&mut self, history: &StepHistory) {
         self.level = history.level.min(MAX_LEVEL);
+        self.stopped_inside = None;
         self.count = history.samples.len().min(2);
         self.newest = 1;
         for (slot, record) in (2 - self.count..2).zip(&history.samples) {
@@ -226,7 +233,8 @@ impl ControlledStepper {
     /// `n` steps `h` from time `reached`, each split as its error estimate
     /// asks, updating `peaks`, `impacts` and `reached` (to the last whole step). Stops
     /// at a wheel off the rail (an error) or at an edge-loaded bedding
-    /// (`Some((wheel, t))`).
+    /// (`Some((wheel, t))`, the state at `t`); called again after the
+    /// bedding grew, it continues from `t`, also inside a step.
     #[allow(clippy::too_many_arguments)]
     pub fn advance(
         &mut self,
@@ -248,12 +256,16 @@ impl ControlledStepper {
             system.check_on_track(state[distance], step_start)?;
             // The split the last piece needed carries over: a landing spans
             // several steps, and each attempt too long costs three stages.
-            let (mut tick, mut level) = (0u64, self.level);
+            let (mut tick, mut level) = match (i, self.stopped_inside.take()) {
+                (0, Some(inside)) => inside,
+                _ => (0u64, self.level),
+            };
             while tick < whole {
                 let t = step_start + h * (tick as f64 / whole as f64);
                 self.integrator.begin(system, state, ws);
                 if self.count == 0 || self.samples[self.newest].time != t {
                     if let Some(c) = (0..system.wheel_count()).find(|&c| ws.contact[c].edge_loaded) {
+                        self.stopped_inside = (tick > 0).then_some((tick, level));
                         return Ok(Some((c, t)));
                     }
                     let before = self.integrator.evaluations();

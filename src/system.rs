@@ -8,7 +8,7 @@
 use crate::contact::{ContactPatch, SpringLaw};
 use crate::error::{Error, Result};
 use crate::outputs::{BodyOutputs, BogieOutputs, Outputs, Peak, SensorOutputs, WheelOutputs, MAX_BODIES, MAX_BOGIES, MAX_SENSORS};
-use crate::params::{Params, TrackKind, VehicleModel, VehicleParams};
+use crate::params::{ContactModel, ContactParams, Params, TrackKind, VehicleModel, VehicleParams};
 use crate::solver::{OdeSystem, Oscillators, SplitOdeSystem};
 use crate::track::modal::{ModalTrack, PatchExpansion, PatchScratch, SpringSums, TrackAccelerations, TrackState, TrackWorkspace};
 use crate::track::statics::TrackStatics;
@@ -251,6 +251,12 @@ pub struct System {
     patch_powers: Vec<f64>,
     patch_treads: Vec<PatchTread>,
     evaluation: PatchEvaluation,
+    /// The evaluation asked for ([`Self::set_patch_evaluation`]), kept when the patch grows.
+    chosen_evaluation: PatchEvaluation,
+    /// The contact parameters, for growing an automatic bedding ([`Self::grow_patch`]).
+    contact: ContactParams,
+    /// Springs added on either side of the initial bedding so far.
+    patch_extension: usize,
     treads: Vec<WheelTread>,
     wheel_count: usize,
     radius: f64,
@@ -291,8 +297,7 @@ impl System {
         let radius = v.wheel_radius;
         let patch = if v.model != VehicleModel::MovingForce { ContactPatch::new(&params.contact, radius) } else { ContactPatch::point() };
         let treads: Vec<WheelTread> = params.wheels[..wheel_count].iter().map(|w| WheelTread::new(w, radius)).collect();
-        let half_length = patch.offsets.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-        let expansion = if half_length > 0.0 { PatchExpansion::new(&track, half_length) } else { None };
+        let expansion = Self::expansion_for(&track, &patch);
         let start_position = v.start_position(&params.track);
         let centre_offset = params.vehicle_centre_offset();
         let window = (params.track.kind == TrackKind::Moving).then(|| {
@@ -307,6 +312,9 @@ impl System {
             rail_profile: params.track.irregularity.as_ref().and_then(|spec| spec.profile.clone()),
             patch_treads: treads.iter().map(|t| PatchTread::new(t, &patch.offsets, radius)).collect(),
             evaluation: if expansion.is_some() { PatchEvaluation::Expanded } else { PatchEvaluation::Direct },
+            chosen_evaluation: PatchEvaluation::Expanded,
+            contact: params.contact.clone(),
+            patch_extension: 0,
             patch_normalised: expansion.as_ref().map(|e| e.normalised(&patch.offsets)).unwrap_or_default(),
             patch_powers: expansion.as_ref().map(|e| e.powers(&e.normalised(&patch.offsets))).unwrap_or_default(),
             expansion,
@@ -349,7 +357,70 @@ impl System {
     /// Chooses how the rail under the contact patches is evaluated; the
     /// expansion is used only where it was built (a patch of finite length).
     pub fn set_patch_evaluation(&mut self, evaluation: PatchEvaluation) {
+        self.chosen_evaluation = evaluation;
         self.evaluation = if self.expansion.is_some() { evaluation } else { PatchEvaluation::Direct };
+    }
+
+    /// The expansion of the rail under `patch` (`None` for a single point,
+    /// or when the patch is too long for it to pay: the direct evaluation).
+    fn expansion_for(track: &ModalTrack, patch: &ContactPatch) -> Option<PatchExpansion> {
+        let half_length = patch.offsets.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        if half_length > 0.0 {
+            PatchExpansion::new(track, half_length)
+        } else {
+            None
+        }
+    }
+
+    /// Whether the Winkler bedding sizes itself (`contact.bedding_half_length`
+    /// not given), so that [`Self::grow_patch`] may lengthen it.
+    pub fn automatic_bedding(&self) -> bool {
+        self.vehicle.is_some() && self.contact.model == ContactModel::Winkler && self.contact.automatic_bedding()
+    }
+
+    /// The half-length the bedding springs span now, m (0 for a point contact).
+    pub fn bedding_half_length(&self) -> f64 {
+        self.patch.half_length()
+    }
+
+    /// Lengthens an automatic bedding by half its half-length (rounded up to
+    /// whole springs, at the same spacing and stiffness, model.md §5) after
+    /// a contact zone reached its outermost spring; at most to the last
+    /// spring inside the wheel radius. Returns `false` (nothing changed)
+    /// for an explicit bedding or one that cannot grow any more. Every
+    /// workspace must then be refitted ([`Self::fit_workspace`]); the state
+    /// does not depend on the patch.
+    pub fn grow_patch(&mut self) -> bool {
+        if !self.automatic_bedding() || self.patch.len() < 2 {
+            return false;
+        }
+        let spacing = self.patch.offsets[1] - self.patch.offsets[0];
+        let half = self.patch.half_length();
+        // The most springs on either side whose offset stays inside R.
+        let inside = ((self.radius - half) / spacing).ceil() as usize - 1;
+        let extra = ((0.5 * half / spacing).ceil() as usize).max(1).min(inside);
+        if extra == 0 {
+            return false;
+        }
+        self.patch_extension += extra;
+        let patch = ContactPatch::extended(&self.contact, self.radius, self.patch_extension);
+        let expansion = Self::expansion_for(&self.track, &patch);
+        self.patch_treads = self.treads.iter().map(|t| PatchTread::new(t, &patch.offsets, self.radius)).collect();
+        self.patch_normalised = expansion.as_ref().map(|e| e.normalised(&patch.offsets)).unwrap_or_default();
+        self.patch_powers = expansion.as_ref().map(|e| e.powers(&e.normalised(&patch.offsets))).unwrap_or_default();
+        self.evaluation = if expansion.is_some() { self.chosen_evaluation } else { PatchEvaluation::Direct };
+        self.expansion = expansion;
+        self.patch = patch;
+        true
+    }
+
+    /// Resizes the parts of `ws` that depend on the patch after
+    /// [`Self::grow_patch`] (its caches of patch values are invalidated).
+    pub fn fit_workspace(&self, ws: &mut Workspace) {
+        ws.patch = (0..self.wheel_count).map(|_| self.expansion.as_ref().map(PatchExpansion::scratch)).collect();
+        ws.deficits = vec![vec![0.0; self.patch.len()]; self.wheel_count];
+        ws.deficits_at = vec![f64::NAN; self.wheel_count];
+        ws.rail = vec![0.0; self.patch.len()];
     }
 
     /// The state layout.

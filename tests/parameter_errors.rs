@@ -104,9 +104,9 @@ fn vehicle_parameters() {
 fn contact_parameters() {
     assert_invalid(half_car(|p| p.contact.springs = 0), "contact.springs", "0", "an integer in 3..=10000");
     assert_invalid(half_car(|p| p.contact.springs = 2), "contact.springs", "2", "3..=10000");
-    assert_invalid(half_car(|p| p.contact.bedding_half_length = 0.0), "contact.bedding_half_length", "0", "(0, R = 0.46 m)");
-    assert_invalid(half_car(|p| p.contact.bedding_half_length = 0.5), "contact.bedding_half_length", "0.5", "(0, R = 0.46 m)");
-    assert_invalid(half_car(|p| p.contact.bedding_half_length = f64::NAN), "contact.bedding_half_length", "NaN", "(0, R");
+    assert_invalid(half_car(|p| p.contact.bedding_half_length = Some(0.0)), "contact.bedding_half_length", "0", "(0, R = 0.46 m)");
+    assert_invalid(half_car(|p| p.contact.bedding_half_length = Some(0.5)), "contact.bedding_half_length", "0.5", "(0, R = 0.46 m)");
+    assert_invalid(half_car(|p| p.contact.bedding_half_length = Some(f64::NAN)), "contact.bedding_half_length", "NaN", "(0, R");
     assert_invalid(half_car(|p| p.contact.hertz_constant = Some(-1e-8)), "contact.hertz_constant", "-1e-8", "> 0");
     assert_invalid(half_car(|p| p.contact.bedding_modulus = Some(0.0)), "contact.bedding_modulus", "0", "> 0");
 }

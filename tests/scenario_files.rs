@@ -365,7 +365,7 @@ fn a_bedding_shorter_than_the_contact_zone_is_reported() {
     // bedding loads its outermost spring already at rest.
     let sc = Scenario::from_toml_str("duration = 0.01\n[contact]\nbedding_half_length = 0.003\n", "study.toml").unwrap();
     match Simulation::new(sc.params.clone()) {
-        Err(Error::BeddingTooShort { wheel: 1, half_length, t }) => {
+        Err(Error::BeddingTooShort { wheel: 1, half_length, automatic: false, t }) => {
             assert_eq!(half_length, 0.003);
             assert_eq!(t, 0.0);
         }

@@ -94,7 +94,7 @@ fn cases() -> Vec<Case> {
     let mut thin_rail = half_car.clone();
     thin_rail.track.second_moment *= 1e-4;
     list.push(case("half car, Winkler, rail 1e4 times thinner in bending", thin_rail.clone()));
-    thin_rail.contact.bedding_half_length = 0.3;
+    thin_rail.contact.bedding_half_length = Some(0.3);
     thin_rail.track.railpad_stiffness = 1e6;
     list.push(case("half car, Winkler, thin rail, soft pads, 0.3 m bedding", thin_rail));
     let mut longer = moving_force();

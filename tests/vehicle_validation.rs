@@ -230,7 +230,7 @@ fn convergence_longer_bedding_does_not_change_1mm_flat_peak() {
     let p = with_crf(Params::default(), 1e-3, 0.095);
     let mut longer = p.clone();
     // 1.5 times the half-length at the same spring spacing.
-    longer.contact.bedding_half_length = 1.5 * p.contact.bedding_half_length;
+    longer.contact.bedding_half_length = Some(1.5 * p.contact.initial_half_length(p.vehicle.wheel_radius));
     longer.contact.springs = (p.contact.springs - 1) * 3 / 2 + 1;
     let a = peak_force_of_flat(p);
     let b = peak_force_of_flat(longer);
@@ -241,7 +241,7 @@ fn convergence_longer_bedding_does_not_change_1mm_flat_peak() {
 #[test]
 fn too_short_bedding_is_an_error_naming_the_parameter() {
     let mut p = Params::default();
-    p.contact.bedding_half_length = 0.003; // the static contact zone is about ±8.9 mm
+    p.contact.bedding_half_length = Some(0.003); // the static contact zone is about ±8.9 mm
     let err = Simulation::new(p).unwrap_err();
     assert!(matches!(err, wheeltrack::Error::BeddingTooShort { wheel: 1, .. }), "{err:?}");
     assert!(err.to_string().contains("contact.bedding_half_length"), "{err}");

@@ -1002,7 +1002,14 @@ fn parameters() -> Vec<Proto> {
         )
         .range(NON_NEGATIVE),
         count_field!("contact.springs", "number of Winkler bedding springs n_c, in 3..=10000", contact.springs, SPRINGS),
-        real_field!("contact.bedding_half_length", "m", "Winkler bedding half-length delta_b, in (0, R); too short for the contact zone is an error", contact.bedding_half_length).range(POSITIVE),
+        real(
+            "contact.bedding_half_length",
+            "m",
+            "Winkler bedding half-length delta_b, in (0, R); 0 = automatic (starts at 0.04 and grows, same spring spacing and stiffness, where the contact zone reaches its outermost spring); an explicit one too short for the contact zone is an error",
+            |c| optional(c.params.contact.bedding_half_length),
+            |c, v| c.params.contact.bedding_half_length = zero_is_none(v),
+        )
+        .range(NON_NEGATIVE),
         real(
             "contact.bedding_modulus",
             "N/m2",

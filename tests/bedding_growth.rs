@@ -1,0 +1,193 @@
+//! Issue 12, "the bedding is never too short": an automatic Winkler bedding
+//! (`contact.bedding_half_length` not given) starts at the default ±40 mm
+//! and grows at run time, at the same spring spacing and stiffness, where a
+//! contact zone reaches its outermost spring (model.md §5). An explicit
+//! half-length is kept, and too short is the `BeddingTooShort` error.
+//! Run in release mode: `cargo test --release --test bedding_growth -- --nocapture`.
+
+mod common;
+
+use wheeltrack::params::{ContactParams, Flat, FlatShape, FlatType, Params, Speed, TrackKind, DEFAULT_BEDDING_HALF_LENGTH};
+use wheeltrack::scenario::Scenario;
+use wheeltrack::{Driver, Error, Simulation};
+
+/// Angle at which the test flats sit: they reach the rail after `R·0.3 ≈ 0.14 m`.
+const FLAT_ANGLE: f64 = 0.3;
+
+fn kmh(v: f64) -> Speed {
+    Speed(v / 3.6)
+}
+
+fn with_flat(kind: FlatType, depth: f64, speed_kmh: f64) -> Params {
+    let mut p = Params { speed: kmh(speed_kmh), ..Params::default() };
+    p.wheels[0].flats = vec![Flat { kind, depth, length: None, position: FLAT_ANGLE, shape: FlatShape::Paper }];
+    p
+}
+
+/// The automatic bedding's springs over an explicit half-length of
+/// `springs` springs: the same spacing and, through the bedding modulus,
+/// the same stiffness per spring as the default 161 over ±40 mm.
+fn explicit_like_automatic(p: &Params, springs: usize) -> Params {
+    let mut q = p.clone();
+    let base = ContactParams::default();
+    let radius = p.vehicle.wheel_radius;
+    let spacing = 2.0 * DEFAULT_BEDDING_HALF_LENGTH / (base.springs as f64 - 1.0);
+    let half = 0.5 * spacing * (springs as f64 - 1.0);
+    let stiffness = 2.0 * DEFAULT_BEDDING_HALF_LENGTH * base.bedding_modulus_for(radius) / base.springs as f64;
+    q.contact.springs = springs;
+    q.contact.bedding_half_length = Some(half);
+    q.contact.bedding_modulus = Some(stiffness * springs as f64 / (2.0 * half));
+    q
+}
+
+/// Runs over the flat and 0.3 m beyond: the peak force ratio of wheel 1 and
+/// the bedding half-length at the end.
+fn peak_and_bedding(p: Params) -> Result<(f64, f64), Error> {
+    let duration = (FLAT_ANGLE * p.vehicle.wheel_radius + 0.3) / p.speed.0;
+    let mut sim = Simulation::new(p)?;
+    let n = (duration / 1e-3).ceil() as usize;
+    for k in 1..=n {
+        sim.step_to(k as f64 * 1e-3)?;
+    }
+    Ok((sim.outputs().wheels[0].peak_force_ratio, sim.system().bedding_half_length()))
+}
+
+/// Springs of a bedding of half-length `half` at the default spacing (rounded up to whole springs).
+fn springs_for(half: f64) -> usize {
+    let spacing = 2.0 * DEFAULT_BEDDING_HALF_LENGTH / 160.0;
+    2 * (half / spacing).ceil() as usize + 1
+}
+
+#[test]
+fn a_3mm_flat_at_low_speed_runs_to_the_end_with_defaults_and_its_peak_converges() {
+    let mut grew = 0;
+    for kind in [FlatType::New, FlatType::PartiallyRounded, FlatType::CompletelyRounded] {
+        for speed in [20.0, 40.0, 60.0] {
+            let p = with_flat(kind, 3e-3, speed);
+            // Today's default length is too short there: explicitly, it is the error.
+            let mut explicit = p.clone();
+            explicit.contact.bedding_half_length = Some(DEFAULT_BEDDING_HALF_LENGTH);
+            let short = peak_and_bedding(explicit);
+            let (peak, grown) = peak_and_bedding(p.clone()).expect("the automatic bedding runs to the end");
+            // Twice the grown half-length, explicitly, at the same spacing and stiffness.
+            let (reference, _) = peak_and_bedding(explicit_like_automatic(&p, springs_for(2.0 * grown))).expect("the longer bedding runs");
+            let change = (peak / reference - 1.0).abs();
+            eprintln!(
+                "{kind:?} 3 mm at {speed} km/h: explicit 0.04 m {}; automatic grew to {grown:.4} m, peak ratio {peak:.5}; ±{:.4} m explicit {reference:.5} ({change:.1e})",
+                if short.is_err() { "fails" } else { "runs" },
+                2.0 * grown
+            );
+            // It grows exactly where the default length is too short.
+            assert_eq!(grown > DEFAULT_BEDDING_HALF_LENGTH, short.is_err(), "{kind:?} at {speed} km/h: {short:?}");
+            if let Err(e) = short {
+                assert!(matches!(e, Error::BeddingTooShort { automatic: false, .. }), "{kind:?} at {speed} km/h: {e:?}");
+                grew += 1;
+            }
+            assert!(change < 1e-3, "{kind:?} at {speed} km/h: peak {peak} against {reference} with the longer bedding");
+        }
+    }
+    assert!(grew >= 3, "only {grew} of the nine runs needed a longer bedding");
+}
+
+#[test]
+fn an_explicit_short_bedding_is_still_the_error_naming_the_parameter() {
+    let mut p = with_flat(FlatType::PartiallyRounded, 3e-3, 40.0);
+    p.contact.bedding_half_length = Some(DEFAULT_BEDDING_HALF_LENGTH);
+    let err = peak_and_bedding(p).unwrap_err();
+    assert!(matches!(err, Error::BeddingTooShort { wheel: 1, automatic: false, half_length, .. } if half_length == 0.04), "{err:?}");
+    let message = err.to_string();
+    assert!(message.contains("contact.bedding_half_length = 0.04 m is too short") && message.contains("wheel[1]"), "{message}");
+    // At rest: ±3 mm is shorter than the static contact zone (about ±8.9 mm).
+    let mut p = Params::default();
+    p.contact.bedding_half_length = Some(0.003);
+    assert!(matches!(Simulation::new(p), Err(Error::BeddingTooShort { wheel: 1, automatic: false, t, .. }) if t == 0.0));
+}
+
+#[test]
+fn a_flat_resting_under_the_wheel_grows_the_bedding_before_the_run() {
+    // A 3 mm new flat centred under the wheel at t = 0: the wheel rests on
+    // its edges, about ±52 mm apart, beyond the default ±40 mm.
+    let mut p = with_flat(FlatType::New, 3e-3, 20.0);
+    p.wheels[0].flats[0].position = 0.0;
+    let sim = Simulation::new(p.clone()).expect("the automatic bedding grows at rest");
+    assert!(sim.system().bedding_half_length() > 0.052, "{}", sim.system().bedding_half_length());
+    let load = sim.outputs().wheels[0].contact_force / p.vehicle.static_wheel_load();
+    assert!((load - 1.0).abs() < 1e-9, "static force ratio {load}");
+    p.contact.bedding_half_length = Some(DEFAULT_BEDDING_HALF_LENGTH);
+    assert!(matches!(Simulation::new(p), Err(Error::BeddingTooShort { t, .. }) if t == 0.0));
+}
+
+#[test]
+fn the_default_bedding_is_todays_and_no_shipped_scenario_grows_it() {
+    let p = Params::default();
+    assert_eq!(p.contact.bedding_half_length, None, "automatic by default");
+    let sim = Simulation::new(p).unwrap();
+    assert_eq!(sim.system().patch.len(), 161);
+    assert_eq!(sim.system().bedding_half_length(), 80.0 * (2.0 * 0.04 / 160.0));
+    for file in common::shipped_scenarios() {
+        let sc = Scenario::load(&file).unwrap();
+        for r in sc.runs() {
+            let duration = match r.params.track.kind {
+                TrackKind::Moving => r.duration.min(0.3),
+                TrackKind::Finite => r.duration,
+            };
+            let start = Simulation::new(r.params.clone()).unwrap().system().bedding_half_length();
+            let mut sim = Simulation::new(r.params.clone()).unwrap();
+            let n = (duration / sc.output_step).round() as usize;
+            for k in 1..=n {
+                sim.step_to(k as f64 * sc.output_step).unwrap();
+                assert_eq!(sim.system().bedding_half_length(), start, "{} / {}: grew at t = {}", sc.name, r.display_label(), sim.time());
+            }
+            let initial = r.params.contact.initial_half_length(r.params.vehicle.wheel_radius);
+            assert!(start == 0.0 || (start - initial).abs() < 1e-15, "{} starts at {start}", sc.name);
+        }
+    }
+}
+
+/// The grid of the brief: flats 0.1–3 mm of the three kinds at 20–200 km/h
+/// run to the end with the automatic bedding, and where it grew, the peak
+/// is that of a bedding twice as long within 1e-3.
+#[test]
+fn a_grid_of_flats_and_speeds_runs_with_the_automatic_bedding() {
+    let (mut grown_count, mut worst) = (0, 0.0f64);
+    for kind in [FlatType::New, FlatType::PartiallyRounded, FlatType::CompletelyRounded] {
+        for depth in [0.1e-3, 0.5e-3, 1e-3, 2e-3, 3e-3] {
+            for speed in [20.0, 40.0, 60.0, 80.0, 120.0, 200.0] {
+                let p = with_flat(kind, depth, speed);
+                let (peak, grown) = peak_and_bedding(p.clone()).unwrap_or_else(|e| panic!("{kind:?} {depth} m at {speed} km/h: {e}"));
+                if grown > DEFAULT_BEDDING_HALF_LENGTH {
+                    grown_count += 1;
+                    let (reference, _) = peak_and_bedding(explicit_like_automatic(&p, springs_for(2.0 * grown))).unwrap();
+                    let change = (peak / reference - 1.0).abs();
+                    worst = worst.max(change);
+                    eprintln!("{kind:?} {:.1} mm at {speed} km/h: grew to {grown:.4} m, peak {peak:.5} vs {reference:.5} ({change:.1e})", depth * 1e3);
+                    assert!(change < 1e-3, "{kind:?} {depth} m at {speed} km/h: {peak} vs {reference}");
+                }
+            }
+        }
+    }
+    eprintln!("{grown_count} of 90 grew; worst peak change against twice the length {worst:.1e}");
+    assert!(grown_count > 0);
+}
+
+/// The shipped harmonic and measured wheels (case 2's run-out up to 2 mm,
+/// case 5, case 7 and the measured worn wheel) at 20 and 40 km/h.
+#[test]
+fn the_shipped_harmonic_and_measured_wheels_run_at_low_speed() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/");
+    for name in ["case2_runout_amplitudes", "case5_harmonic_wheel", "case7_harmonic_plus_flats", "measured_worn_wheel"] {
+        let sc = Scenario::load(std::path::Path::new(&format!("{dir}{name}.toml"))).unwrap();
+        for r in sc.runs() {
+            for speed in [20.0, 40.0] {
+                let mut p = r.params.clone();
+                p.speed = kmh(speed);
+                let (peak, grown) = peak_and_bedding(p.clone()).unwrap_or_else(|e| panic!("{name} / {} at {speed} km/h: {e}", r.display_label()));
+                if grown > DEFAULT_BEDDING_HALF_LENGTH {
+                    let (reference, _) = peak_and_bedding(explicit_like_automatic(&p, springs_for(2.0 * grown))).unwrap();
+                    eprintln!("{name} / {} at {speed} km/h: grew to {grown:.4} m, peak {peak:.5} vs {reference:.5}", r.display_label());
+                    assert!((peak / reference - 1.0).abs() < 1e-3, "{name} / {}: {peak} vs {reference}", r.display_label());
+                }
+            }
+        }
+    }
+}
