@@ -181,7 +181,7 @@ fn the_table_does_not_depend_on_jobs_bit_for_bit() {
 #[test]
 fn a_failing_point_is_a_row_with_its_error_and_the_sweep_goes_on() {
     let dir = temp_dir("failing");
-    // A 3 mm CRF at 40 km/h overruns the default 0.04 m bedding: that point fails at run time.
+    // A 3 mm CRF at 40 km/h overruns an explicit 0.04 m bedding: that point fails at run time.
     let file = sweep_file(
         &dir,
         "failing",
@@ -190,6 +190,8 @@ name = "failing"
 [base]
 duration = 0.03
 speed_kmh = 40
+[base.contact]
+bedding_half_length = 0.04
 [[base.wheel1.flats]]
 type = "completely_rounded"
 depth = 1e-3

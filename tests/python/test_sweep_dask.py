@@ -21,6 +21,8 @@ name = "failing"
 [base]
 duration = 0.03
 speed_kmh = 40
+[base.contact]
+bedding_half_length = 0.04  # explicit: too short for the 3 mm point (the automatic bedding would grow)
 [[base.wheel1.flats]]
 type = "completely_rounded"
 depth = 1e-3
