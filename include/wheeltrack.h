@@ -352,7 +352,7 @@ typedef int fmi2StatusKind;
 // `contact.springs` (parameter Integer): number of Winkler bedding springs n_c, in 3..=10000
 #define WT_VR_CONTACT_SPRINGS 74
 
-// `contact.bedding_half_length` (parameter Real, m): Winkler bedding half-length delta_b, in (0, R); too short for the contact zone is an error
+// `contact.bedding_half_length` (parameter Real, m): Winkler bedding half-length delta_b, in (0, R); 0 = automatic (starts at 0.04 and grows, same spring spacing and stiffness, where the contact zone reaches its outermost spring); an explicit one too short for the contact zone is an error
 #define WT_VR_CONTACT_BEDDING_HALF_LENGTH 75
 
 // `contact.bedding_modulus` (parameter Real, N/m2): Winkler bedding modulus K_W (> 0); 0 = default 3/(4·sqrt(2R)·G^(3/2)), which agrees with Hertz for a round wheel

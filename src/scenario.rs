@@ -21,7 +21,8 @@
 //!
 //! [track]                      # any field of TrackParams (defaults: model.md §2)
 //! [vehicle]                    # any field of VehicleParams, e.g. model = "moving_force"
-//! [contact]                    # any field of ContactParams, e.g. model = "hertz"
+//! [contact]                    # any field of ContactParams, e.g. model = "hertz";
+//!                              #   bedding_half_length left out: the automatic bedding (model.md §5.2)
 //! [solver]                     # step = 1e-4, method = "auto" (or "exponential_rk4", "exact_linear", "rk4")
 //! [impacts]                    # threshold = 1.5: smallest passage peak F/P_w that is an impact (model.md §8.1)
 //!
@@ -510,7 +511,8 @@ pub fn default_parameters_toml() -> String {
     format!(
         "# speed in m/s (or speed_kmh); track.modes (3 per span, 3·(track.sleepers + 1)),\n\
          # vehicle.initial_position, contact.hertz_constant and contact.bedding_modulus\n\
-         # default to values derived from the others (model.md §2, §3, §5).\n\
+         # default to values derived from the others (model.md §2, §3, §5); contact.bedding_half_length\n\
+         # left out is the automatic bedding (starts at 0.04 m, grows where the contact zone needs it, §5.2).\n\
          # Wheel defects: [[wheel1.flats]], [[wheel1.harmonics]] (and wheel2 to wheel32 for whole cars and trains), see scenarios/.\n{body}"
     )
 }

@@ -152,7 +152,7 @@ pub const WT_VR_CONTACT_MODEL: fmi2ValueReference = 72;
 pub const WT_VR_CONTACT_HERTZ_CONSTANT: fmi2ValueReference = 73;
 /// `contact.springs` (parameter Integer): number of Winkler bedding springs n_c, in 3..=10000
 pub const WT_VR_CONTACT_SPRINGS: fmi2ValueReference = 74;
-/// `contact.bedding_half_length` (parameter Real, m): Winkler bedding half-length delta_b, in (0, R); too short for the contact zone is an error
+/// `contact.bedding_half_length` (parameter Real, m): Winkler bedding half-length delta_b, in (0, R); 0 = automatic (starts at 0.04 and grows, same spring spacing and stiffness, where the contact zone reaches its outermost spring); an explicit one too short for the contact zone is an error
 pub const WT_VR_CONTACT_BEDDING_HALF_LENGTH: fmi2ValueReference = 75;
 /// `contact.bedding_modulus` (parameter Real, N/m2): Winkler bedding modulus K_W (> 0); 0 = default 3/(4·sqrt(2R)·G^(3/2)), which agrees with Hertz for a round wheel
 pub const WT_VR_CONTACT_BEDDING_MODULUS: fmi2ValueReference = 76;
