@@ -6,10 +6,14 @@
 //! Run in release mode: `cargo test --release --test bedding_growth -- --nocapture`.
 
 mod common;
+mod fmi_support;
 
 use wheeltrack::params::{ContactParams, Flat, FlatShape, FlatType, Params, Speed, TrackKind, DEFAULT_BEDDING_HALF_LENGTH};
 use wheeltrack::scenario::Scenario;
-use wheeltrack::{Driver, Error, Simulation};
+use fmi_support::Fmu;
+use wheeltrack::fmi2::types::fmi2Status::{fmi2Error, fmi2OK};
+use wheeltrack::outputs::{sensor_output_variables, MAX_SENSORS};
+use wheeltrack::{output_variables, Driver, Error, Simulation};
 
 /// Angle at which the test flats sit: they reach the rail after `R·0.3 ≈ 0.14 m`.
 const FLAT_ANGLE: f64 = 0.3;
@@ -190,4 +194,44 @@ fn the_shipped_harmonic_and_measured_wheels_run_at_low_speed() {
             }
         }
     }
+}
+
+/// Through the FMU: the default scenario's three 3 mm flats at 40 km/h (the
+/// speed an input) run with `contact.bedding_half_length` = 0 (automatic,
+/// the start value) to the same outputs as the crate, and fail with 0.04.
+#[test]
+fn the_fmu_bedding_is_automatic_at_0_and_explicit_otherwise() {
+    let (h, steps, speed) = (1e-3, 200, 40.0 / 3.6);
+    let fmu = Fmu::new("automatic");
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.real("contact.bedding_half_length"), 0.0, "automatic is the start value");
+    assert_eq!(fmu.set("speed", speed), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2OK, "{}", fmu.log.text());
+    let mut p = Scenario::default_scenario().params;
+    p.speed = Speed(speed);
+    let mut sim = Simulation::new(p).unwrap();
+    for k in 0..steps {
+        assert_eq!(fmu.do_step(k as f64 * h, h), fmi2OK, "{}", fmu.log.text());
+        sim.step_to((k + 1) as f64 * h).unwrap();
+    }
+    assert!(sim.system().bedding_half_length() > DEFAULT_BEDDING_HALF_LENGTH, "the flats at 40 km/h need a longer bedding");
+    let o = sim.outputs();
+    let native: Vec<f64> = output_variables().chain(sensor_output_variables(MAX_SENSORS)).map(|v| (v.read)(&o)).collect();
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<u64>>();
+    assert_eq!(bits(&fmu.outputs()), bits(&native), "the FMU's outputs are the crate's, to the bit");
+
+    let fmu = Fmu::new("explicit");
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.set("speed", speed), fmi2OK);
+    assert_eq!(fmu.set("contact.bedding_half_length", 0.04), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2OK);
+    let status = (0..steps).map(|k| fmu.do_step(k as f64 * h, h)).find(|s| *s != fmi2OK);
+    assert_eq!(status, Some(fmi2Error));
+    assert!(fmu.log.text().contains("contact.bedding_half_length = 0.04 m is too short"), "{}", fmu.log.text());
+    // Negative is refused, naming the parameter.
+    let fmu = Fmu::new("negative");
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.set("contact.bedding_half_length", -0.01), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2Error);
+    assert!(fmu.log.text().contains("invalid parameter contact.bedding_half_length = -0.01: allowed in (0, R = 0.46 m)"), "{}", fmu.log.text());
 }
