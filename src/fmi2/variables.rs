@@ -850,6 +850,14 @@ macro_rules! real_field {
     };
 }
 
+/// A Real parameter of an `Option<f64>` field: 0 reads and writes `None`
+/// (the default the description names).
+macro_rules! optional_field {
+    ($name:literal, $unit:literal, $desc:literal, $($path:ident).+) => {
+        real($name, $unit, $desc, |c| optional(c.params.$($path).+), |c, v| c.params.$($path).+ = zero_is_none(v))
+    };
+}
+
 macro_rules! count_field {
     ($name:literal, $desc:literal, $($path:ident).+, $range:expr) => {
         integer($name, $desc, Some($range), |c| i32::try_from(c.params.$($path).+).unwrap_or(i32::MAX), |c, v| {
@@ -1002,12 +1010,11 @@ fn parameters() -> Vec<Proto> {
         )
         .range(NON_NEGATIVE),
         count_field!("contact.springs", "number of Winkler bedding springs n_c, in 3..=10000", contact.springs, SPRINGS),
-        real(
+        optional_field!(
             "contact.bedding_half_length",
             "m",
             "Winkler bedding half-length delta_b, in (0, R); 0 = automatic (starts at 0.04 and grows, same spring spacing and stiffness, where the contact zone reaches its outermost spring); an explicit one too short for the contact zone is an error",
-            |c| optional(c.params.contact.bedding_half_length),
-            |c, v| c.params.contact.bedding_half_length = zero_is_none(v),
+            contact.bedding_half_length
         )
         .range(NON_NEGATIVE),
         real(
