@@ -110,6 +110,33 @@ impl ContactPatch {
         ContactPatch { offsets, circle, law, radius }
     }
 
+    /// The distance between neighbouring springs, m (0 for a single point).
+    pub fn spacing(&self) -> f64 {
+        if self.offsets.len() < 2 {
+            0.0
+        } else {
+            self.offsets[1] - self.offsets[0]
+        }
+    }
+
+    /// A bound on the load, N, that springs beyond this patch (at the same
+    /// spacing and stiffness) could carry while its outermost spring carries
+    /// none, on a tread whose slope `|de/dψ|` is at most `slope` (m/rad),
+    /// rail slope neglected (model.md §5.2): the penetration can rise beyond
+    /// the edge `δ_b` only while the tread falls faster than the circle
+    /// rises, `ξ/R < slope/R`, by at most `x(Δ − x/2)/R` at `x = ξ − δ_b`,
+    /// `Δ = slope − δ_b`, which is positive up to `x = 2Δ`; summed over the
+    /// springs there, `(k/s)·(2/3)Δ³/R`. Zero where `slope ≤ δ_b`.
+    pub fn hidden_load_bound(&self, slope: f64) -> f64 {
+        let reach = slope - self.half_length();
+        match self.law {
+            SpringLaw::Linear { stiffness } if reach > 0.0 && self.len() > 1 => {
+                stiffness / self.spacing() * (2.0 / 3.0) * reach.powi(3) / self.radius
+            }
+            _ => 0.0,
+        }
+    }
+
     /// The largest offset `max |ξ_i|`, m: the half-length the springs span.
     pub fn half_length(&self) -> f64 {
         self.offsets.last().copied().unwrap_or(0.0)

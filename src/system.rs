@@ -224,6 +224,12 @@ impl Workspace {
     }
 }
 
+/// The load, relative to the static wheel load, that springs beyond an
+/// automatic bedding's initial `±δ_0` may carry unseen
+/// ([`ContactPatch::hidden_load_bound`]) before it starts longer: 1e-2 (the
+/// default scenario's 3 mm new flat has 3.1e-3, a 3 mm chord flat 2.8).
+pub const HIDDEN_LOAD_TOLERANCE: f64 = 1e-2;
+
 /// How the rail under a contact patch is evaluated.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum PatchEvaluation {
@@ -257,6 +263,8 @@ pub struct System {
     contact: ContactParams,
     /// Springs added on either side of the initial bedding so far.
     patch_extension: usize,
+    /// The steepest tread slope of the wheels, m/rad ([`WheelTread::steepest_slope`]).
+    tread_slope: f64,
     treads: Vec<WheelTread>,
     wheel_count: usize,
     radius: f64,
@@ -297,6 +305,15 @@ impl System {
         let radius = v.wheel_radius;
         let patch = if v.model != VehicleModel::MovingForce { ContactPatch::new(&params.contact, radius) } else { ContactPatch::point() };
         let treads: Vec<WheelTread> = params.wheels[..wheel_count].iter().map(|w| WheelTread::new(w, radius)).collect();
+        // An automatic bedding starts longer only where a tread falls away
+        // steeply enough to load springs beyond ±δ_0 unseen (model.md §5.2).
+        let tread_slope = treads.iter().map(WheelTread::steepest_slope).fold(0.0, f64::max);
+        let automatic = v.model != VehicleModel::MovingForce && params.contact.model == ContactModel::Winkler && params.contact.automatic_bedding();
+        let initial_extension = match automatic && patch.hidden_load_bound(tread_slope) > HIDDEN_LOAD_TOLERANCE * v.static_wheel_load() {
+            true => Self::springs_to_reach(&patch, tread_slope, radius),
+            false => 0,
+        };
+        let patch = if initial_extension > 0 { ContactPatch::extended(&params.contact, radius, initial_extension) } else { patch };
         let expansion = Self::expansion_for(&track, &patch);
         let start_position = v.start_position(&params.track);
         let centre_offset = params.vehicle_centre_offset();
@@ -314,7 +331,8 @@ impl System {
             evaluation: if expansion.is_some() { PatchEvaluation::Expanded } else { PatchEvaluation::Direct },
             chosen_evaluation: PatchEvaluation::Expanded,
             contact: params.contact.clone(),
-            patch_extension: 0,
+            patch_extension: initial_extension,
+            tread_slope,
             patch_normalised: expansion.as_ref().map(|e| e.normalised(&patch.offsets)).unwrap_or_default(),
             patch_powers: expansion.as_ref().map(|e| e.powers(&e.normalised(&patch.offsets))).unwrap_or_default(),
             expansion,
@@ -394,11 +412,10 @@ impl System {
         if !self.automatic_bedding() || self.patch.len() < 2 {
             return false;
         }
-        let spacing = self.patch.offsets[1] - self.patch.offsets[0];
-        let half = self.patch.half_length();
-        // The most springs on either side whose offset stays inside R.
-        let inside = ((self.radius - half) / spacing).ceil() as usize - 1;
-        let extra = ((0.5 * half / spacing).ceil() as usize).max(1).min(inside);
+        // Half as long again, and at least past the steepest tread slope.
+        let half_again = (0.5 * self.patch.half_length() / self.patch.spacing()).ceil() as usize;
+        let extra = half_again.max(Self::springs_to_reach(&self.patch, self.tread_slope, self.radius)).max(1);
+        let extra = extra.min(Self::springs_inside(&self.patch, self.radius));
         if extra == 0 {
             return false;
         }
@@ -412,6 +429,23 @@ impl System {
         self.expansion = expansion;
         self.patch = patch;
         true
+    }
+
+    /// The most springs that can be added on either side of `patch` with
+    /// every offset inside the wheel radius.
+    fn springs_inside(patch: &ContactPatch, radius: f64) -> usize {
+        ((radius - patch.half_length()) / patch.spacing()).ceil() as usize - 1
+    }
+
+    /// Springs to add on either side of `patch` so that it reaches past
+    /// `slope` (m, the steepest tread slope in m/rad), where no spring
+    /// beyond can be loaded unseen ([`ContactPatch::hidden_load_bound`]).
+    fn springs_to_reach(patch: &ContactPatch, slope: f64, radius: f64) -> usize {
+        let short = slope - patch.half_length();
+        match short > 0.0 {
+            true => ((short / patch.spacing()).ceil() as usize + 1).min(Self::springs_inside(patch, radius)),
+            false => 0,
+        }
     }
 
     /// Resizes the parts of `ws` that depend on the patch after

@@ -66,6 +66,21 @@ impl FlatProfile {
         self.radius * self.span
     }
 
+    /// The steepest slope of the flat's deficit, `max |de/dψ|`, m/rad: `πd/Φ_F`
+    /// at the ends of the paper shape and at the quarter points of the
+    /// raised cosine, `R·tan(Φ_F/2)` where the chord meets the circle.
+    pub fn steepest_slope(&self) -> f64 {
+        match self.shape {
+            FlatShape::Paper | FlatShape::RaisedCosine => self.depth * PI / self.span,
+            FlatShape::Chord => self.radius * (0.5 * self.span).tan(),
+        }
+    }
+
+    /// Whether the flat and `other` share part of the tread.
+    fn overlaps(&self, other: &FlatProfile) -> bool {
+        wrap_angle(self.centre - other.centre).abs() < 0.5 * (self.span + other.span)
+    }
+
     /// Radius deficit at wheel angle `psi`, m (zero outside the flat).
     pub fn deficit(&self, psi: f64) -> f64 {
         self.deficit_at(wrap_angle(psi - self.centre))
@@ -117,6 +132,19 @@ impl WheelTread {
     /// The flats of this wheel.
     pub fn flats(&self) -> &[FlatProfile] {
         &self.flats
+    }
+
+    /// A bound on the tread's slope `|de/dψ|`, m/rad (model.md §5.2): the
+    /// harmonics' `Σ |A| f` plus the steepest flat's slope added to those of
+    /// the flats it overlaps.
+    pub fn steepest_slope(&self) -> f64 {
+        let harmonics: f64 = self.harmonics.iter().map(|&(a, f, _)| a.abs() * f).sum();
+        let flats = self
+            .flats
+            .iter()
+            .map(|k| self.flats.iter().filter(|j| k.overlaps(j)).map(FlatProfile::steepest_slope).sum::<f64>())
+            .fold(0.0, f64::max);
+        harmonics + flats
     }
 
     /// Periodic part `PI(ψ) = Σ A sin(f ψ + χ)`, m.

@@ -174,6 +174,44 @@ fn a_grid_of_flats_and_speeds_runs_with_the_automatic_bedding() {
     assert!(grown_count > 0);
 }
 
+/// The chord and raised-cosine shapes: a chord falls away from the circle
+/// at its ends (slope `R·tan(Φ/2)`), so springs beyond ±40 mm could carry
+/// load while the outermost one carries none: there the automatic bedding
+/// starts past that slope (model.md §5.2: 44 mm for a 2 mm chord, 53.5 mm
+/// for 3 mm), and its peaks are those of a bedding twice as long. (Over this
+/// grid an explicit ±40 mm either fails or agrees too: the unseen load is a
+/// bound, not an error observed here.)
+#[test]
+fn steep_flat_shapes_start_the_automatic_bedding_longer() {
+    let mut worst = 0.0f64;
+    for shape in [FlatShape::Chord, FlatShape::RaisedCosine] {
+        for depth in [1e-3, 2e-3, 3e-3] {
+            for speed in [20.0, 40.0, 80.0, 120.0, 200.0] {
+                let mut p = with_flat(FlatType::New, depth, speed);
+                p.wheels[0].flats[0].shape = shape;
+                let start = Simulation::new(p.clone()).unwrap().system().bedding_half_length();
+                let (peak, grown) = peak_and_bedding(p.clone()).unwrap_or_else(|e| panic!("{shape:?} {depth} m at {speed} km/h: {e}"));
+                let (reference, _) = peak_and_bedding(explicit_like_automatic(&p, springs_for(2.0 * grown.max(0.06)))).unwrap();
+                let mut explicit = p.clone();
+                explicit.contact.bedding_half_length = Some(DEFAULT_BEDDING_HALF_LENGTH);
+                let short = peak_and_bedding(explicit).map(|(peak, _)| format!("{:.1e}", (peak / reference - 1.0).abs()));
+                let change = (peak / reference - 1.0).abs();
+                worst = worst.max(change);
+                eprintln!(
+                    "{shape:?} {:.0} mm at {speed} km/h: starts at {start:.4} m, ends at {grown:.4} m, peak {peak:.5} vs {reference:.5} ({change:.1e}); explicit 0.04 m: {short:?}",
+                    depth * 1e3
+                );
+                assert!(change < 1e-3, "{shape:?} {depth} m at {speed} km/h: {peak} vs {reference}");
+            }
+        }
+    }
+    // A 3 mm chord: its ends at ±52 mm.
+    let mut p = with_flat(FlatType::New, 3e-3, 120.0);
+    p.wheels[0].flats[0].shape = FlatShape::Chord;
+    assert!(Simulation::new(p).unwrap().system().bedding_half_length() > 0.0525);
+    eprintln!("worst peak change {worst:.1e}");
+}
+
 /// The shipped harmonic and measured wheels (case 2's run-out up to 2 mm,
 /// case 5, case 7 and the measured worn wheel) at 20 and 40 km/h.
 #[test]
