@@ -227,7 +227,7 @@ impl Workspace {
 /// The load, relative to the static wheel load, that springs beyond an
 /// automatic bedding's initial `±δ_0` may carry unseen
 /// ([`ContactPatch::hidden_load_bound`]) before it starts longer: 1e-2 (the
-/// default scenario's 3 mm new flat has 3.1e-3, a 3 mm chord flat 2.8).
+/// default scenario's 3 mm new flat has 3.1e-3, a 3 mm chord flat 3.0).
 pub const HIDDEN_LOAD_TOLERANCE: f64 = 1e-2;
 
 /// How the rail under a contact patch is evaluated.

@@ -110,7 +110,7 @@ fn an_explicit_short_bedding_is_still_the_error_naming_the_parameter() {
 #[test]
 fn a_flat_resting_under_the_wheel_grows_the_bedding_before_the_run() {
     // A 3 mm new flat centred under the wheel at t = 0: the wheel rests on
-    // its edges, about ±52 mm apart, beyond the default ±40 mm.
+    // its edges at about ±52 mm, beyond the default ±40 mm.
     let mut p = with_flat(FlatType::New, 3e-3, 20.0);
     p.wheels[0].flats[0].position = 0.0;
     let sim = Simulation::new(p.clone()).expect("the automatic bedding grows at rest");
