@@ -78,13 +78,25 @@ pub struct ContactPatch {
 }
 
 impl ContactPatch {
-    /// The patch of a wheel of radius `radius` under the validated contact parameters.
+    /// The patch of a wheel of radius `radius` under the validated contact
+    /// parameters: `n_c` springs over `±δ_b` (the initial half-length of an
+    /// automatic bedding).
     pub fn new(p: &ContactParams, radius: f64) -> Self {
+        Self::extended(p, radius, 0)
+    }
+
+    /// The patch of [`Self::new`] with `extra` more springs on either side,
+    /// at the same spacing `2δ_b/(n_c − 1)` and the same stiffness
+    /// `2δ_b K_W/n_c` (model.md §5): the springs of the shorter patch keep
+    /// their offsets to the bit, so a patch grown where the added springs
+    /// carry nothing is the same bedding.
+    pub fn extended(p: &ContactParams, radius: f64, extra: usize) -> Self {
+        let half_length = p.initial_half_length(radius);
         let offsets: Vec<f64> = match p.model {
             ContactModel::Hertz => vec![0.0],
             ContactModel::Winkler => {
-                let n = p.springs;
-                let spacing = 2.0 * p.bedding_half_length / (n as f64 - 1.0);
+                let n = p.springs + 2 * extra;
+                let spacing = 2.0 * half_length / (p.springs as f64 - 1.0);
                 (0..n).map(|i| (i as f64 - (n as f64 - 1.0) / 2.0) * spacing).collect()
             }
         };
@@ -92,10 +104,42 @@ impl ContactPatch {
         let law = match p.model {
             ContactModel::Hertz => SpringLaw::Hertz { constant: p.hertz_constant_for(radius) },
             ContactModel::Winkler => SpringLaw::Linear {
-                stiffness: 2.0 * p.bedding_half_length * p.bedding_modulus_for(radius) / p.springs as f64,
+                stiffness: 2.0 * half_length * p.bedding_modulus_for(radius) / p.springs as f64,
             },
         };
         ContactPatch { offsets, circle, law, radius }
+    }
+
+    /// The distance between neighbouring springs, m (0 for a single point).
+    pub fn spacing(&self) -> f64 {
+        if self.offsets.len() < 2 {
+            0.0
+        } else {
+            self.offsets[1] - self.offsets[0]
+        }
+    }
+
+    /// A bound on the load, N, that springs beyond this patch (at the same
+    /// spacing and stiffness) could carry while its outermost spring carries
+    /// none, on a tread whose slope `|de/dψ|` is at most `slope` (m/rad),
+    /// rail slope neglected (model.md §5.2): the penetration can rise beyond
+    /// the edge `δ_b` only while the tread falls faster than the circle
+    /// rises, `ξ/R < slope/R`, by at most `x(Δ − x/2)/R` at `x = ξ − δ_b`,
+    /// `Δ = slope − δ_b`, which is positive up to `x = 2Δ`; summed over the
+    /// springs there, `(k/s)·(2/3)Δ³/R`. Zero where `slope ≤ δ_b`.
+    pub fn hidden_load_bound(&self, slope: f64) -> f64 {
+        let reach = slope - self.half_length();
+        match self.law {
+            SpringLaw::Linear { stiffness } if reach > 0.0 && self.len() > 1 => {
+                stiffness / self.spacing() * (2.0 / 3.0) * reach.powi(3) / self.radius
+            }
+            _ => 0.0,
+        }
+    }
+
+    /// The largest offset `max |ξ_i|`, m: the half-length the springs span.
+    pub fn half_length(&self) -> f64 {
+        self.offsets.last().copied().unwrap_or(0.0)
     }
 
     /// A single point that carries a prescribed force (the moving-force model).

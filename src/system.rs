@@ -8,7 +8,7 @@
 use crate::contact::{ContactPatch, SpringLaw};
 use crate::error::{Error, Result};
 use crate::outputs::{BodyOutputs, BogieOutputs, Outputs, Peak, SensorOutputs, WheelOutputs, MAX_BODIES, MAX_BOGIES, MAX_SENSORS};
-use crate::params::{Params, TrackKind, VehicleModel, VehicleParams};
+use crate::params::{ContactModel, ContactParams, Params, TrackKind, VehicleModel, VehicleParams};
 use crate::solver::{OdeSystem, Oscillators, SplitOdeSystem};
 use crate::track::modal::{ModalTrack, PatchExpansion, PatchScratch, SpringSums, TrackAccelerations, TrackState, TrackWorkspace};
 use crate::track::statics::TrackStatics;
@@ -224,6 +224,12 @@ impl Workspace {
     }
 }
 
+/// The load, relative to the static wheel load, that springs beyond an
+/// automatic bedding's initial `±δ_0` may carry unseen
+/// ([`ContactPatch::hidden_load_bound`]) before it starts longer: 1e-2 (the
+/// default scenario's 3 mm new flat has 3.1e-3, a 3 mm chord flat 3.0).
+pub const HIDDEN_LOAD_TOLERANCE: f64 = 1e-2;
+
 /// How the rail under a contact patch is evaluated.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum PatchEvaluation {
@@ -251,6 +257,14 @@ pub struct System {
     patch_powers: Vec<f64>,
     patch_treads: Vec<PatchTread>,
     evaluation: PatchEvaluation,
+    /// The evaluation asked for ([`Self::set_patch_evaluation`]), kept when the patch grows.
+    chosen_evaluation: PatchEvaluation,
+    /// The contact parameters, for growing an automatic bedding ([`Self::grow_patch`]).
+    contact: ContactParams,
+    /// Springs added on either side of the initial bedding so far.
+    patch_extension: usize,
+    /// The steepest tread slope of the wheels, m/rad ([`WheelTread::steepest_slope`]).
+    tread_slope: f64,
     treads: Vec<WheelTread>,
     wheel_count: usize,
     radius: f64,
@@ -291,8 +305,16 @@ impl System {
         let radius = v.wheel_radius;
         let patch = if v.model != VehicleModel::MovingForce { ContactPatch::new(&params.contact, radius) } else { ContactPatch::point() };
         let treads: Vec<WheelTread> = params.wheels[..wheel_count].iter().map(|w| WheelTread::new(w, radius)).collect();
-        let half_length = patch.offsets.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-        let expansion = if half_length > 0.0 { PatchExpansion::new(&track, half_length) } else { None };
+        // An automatic bedding starts longer only where a tread falls away
+        // steeply enough to load springs beyond ±δ_0 unseen (model.md §5.2).
+        let tread_slope = treads.iter().map(WheelTread::steepest_slope).fold(0.0, f64::max);
+        let automatic = v.model != VehicleModel::MovingForce && params.contact.model == ContactModel::Winkler && params.contact.automatic_bedding();
+        let initial_extension = match automatic && patch.hidden_load_bound(tread_slope) > HIDDEN_LOAD_TOLERANCE * v.static_wheel_load() {
+            true => Self::springs_to_reach(&patch, tread_slope, radius),
+            false => 0,
+        };
+        let patch = if initial_extension > 0 { ContactPatch::extended(&params.contact, radius, initial_extension) } else { patch };
+        let expansion = Self::expansion_for(&track, &patch);
         let start_position = v.start_position(&params.track);
         let centre_offset = params.vehicle_centre_offset();
         let window = (params.track.kind == TrackKind::Moving).then(|| {
@@ -307,6 +329,10 @@ impl System {
             rail_profile: params.track.irregularity.as_ref().and_then(|spec| spec.profile.clone()),
             patch_treads: treads.iter().map(|t| PatchTread::new(t, &patch.offsets, radius)).collect(),
             evaluation: if expansion.is_some() { PatchEvaluation::Expanded } else { PatchEvaluation::Direct },
+            chosen_evaluation: PatchEvaluation::Expanded,
+            contact: params.contact.clone(),
+            patch_extension: initial_extension,
+            tread_slope,
             patch_normalised: expansion.as_ref().map(|e| e.normalised(&patch.offsets)).unwrap_or_default(),
             patch_powers: expansion.as_ref().map(|e| e.powers(&e.normalised(&patch.offsets))).unwrap_or_default(),
             expansion,
@@ -349,7 +375,86 @@ impl System {
     /// Chooses how the rail under the contact patches is evaluated; the
     /// expansion is used only where it was built (a patch of finite length).
     pub fn set_patch_evaluation(&mut self, evaluation: PatchEvaluation) {
+        self.chosen_evaluation = evaluation;
         self.evaluation = if self.expansion.is_some() { evaluation } else { PatchEvaluation::Direct };
+    }
+
+    /// The expansion of the rail under `patch` (`None` for a single point,
+    /// or when the patch is too long for it to pay: the direct evaluation).
+    fn expansion_for(track: &ModalTrack, patch: &ContactPatch) -> Option<PatchExpansion> {
+        let half_length = patch.offsets.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        if half_length > 0.0 {
+            PatchExpansion::new(track, half_length)
+        } else {
+            None
+        }
+    }
+
+    /// Whether the Winkler bedding sizes itself (`contact.bedding_half_length`
+    /// not given), so that [`Self::grow_patch`] may lengthen it.
+    pub fn automatic_bedding(&self) -> bool {
+        self.vehicle.is_some() && self.contact.model == ContactModel::Winkler && self.contact.automatic_bedding()
+    }
+
+    /// The half-length the bedding springs span now, m (0 for a point contact).
+    pub fn bedding_half_length(&self) -> f64 {
+        self.patch.half_length()
+    }
+
+    /// Lengthens an automatic bedding by half its half-length (rounded up to
+    /// whole springs, at the same spacing and stiffness, model.md §5) after
+    /// a contact zone reached its outermost spring; at most to the last
+    /// spring inside the wheel radius. Returns `false` (nothing changed)
+    /// for an explicit bedding or one that cannot grow any more. Every
+    /// workspace must then be refitted ([`Self::fit_workspace`]); the state
+    /// does not depend on the patch.
+    pub fn grow_patch(&mut self) -> bool {
+        if !self.automatic_bedding() || self.patch.len() < 2 {
+            return false;
+        }
+        // Half as long again, and at least past the steepest tread slope.
+        let half_again = (0.5 * self.patch.half_length() / self.patch.spacing()).ceil() as usize;
+        let extra = half_again.max(Self::springs_to_reach(&self.patch, self.tread_slope, self.radius)).max(1);
+        let extra = extra.min(Self::springs_inside(&self.patch, self.radius));
+        if extra == 0 {
+            return false;
+        }
+        self.patch_extension += extra;
+        let patch = ContactPatch::extended(&self.contact, self.radius, self.patch_extension);
+        let expansion = Self::expansion_for(&self.track, &patch);
+        self.patch_treads = self.treads.iter().map(|t| PatchTread::new(t, &patch.offsets, self.radius)).collect();
+        self.patch_normalised = expansion.as_ref().map(|e| e.normalised(&patch.offsets)).unwrap_or_default();
+        self.patch_powers = expansion.as_ref().map(|e| e.powers(&e.normalised(&patch.offsets))).unwrap_or_default();
+        self.evaluation = if expansion.is_some() { self.chosen_evaluation } else { PatchEvaluation::Direct };
+        self.expansion = expansion;
+        self.patch = patch;
+        true
+    }
+
+    /// The most springs that can be added on either side of `patch` with
+    /// every offset inside the wheel radius.
+    fn springs_inside(patch: &ContactPatch, radius: f64) -> usize {
+        ((radius - patch.half_length()) / patch.spacing()).ceil() as usize - 1
+    }
+
+    /// Springs to add on either side of `patch` so that it reaches past
+    /// `slope` (m, the steepest tread slope in m/rad), where no spring
+    /// beyond can be loaded unseen ([`ContactPatch::hidden_load_bound`]).
+    fn springs_to_reach(patch: &ContactPatch, slope: f64, radius: f64) -> usize {
+        let short = slope - patch.half_length();
+        match short > 0.0 {
+            true => ((short / patch.spacing()).ceil() as usize + 1).min(Self::springs_inside(patch, radius)),
+            false => 0,
+        }
+    }
+
+    /// Resizes the parts of `ws` that depend on the patch after
+    /// [`Self::grow_patch`] (its caches of patch values are invalidated).
+    pub fn fit_workspace(&self, ws: &mut Workspace) {
+        ws.patch = (0..self.wheel_count).map(|_| self.expansion.as_ref().map(PatchExpansion::scratch)).collect();
+        ws.deficits = vec![vec![0.0; self.patch.len()]; self.wheel_count];
+        ws.deficits_at = vec![f64::NAN; self.wheel_count];
+        ws.rail = vec![0.0; self.patch.len()];
     }
 
     /// The state layout.
