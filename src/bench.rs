@@ -204,9 +204,10 @@ pub fn run_all(scale: f64) -> Result<Vec<CaseResult>> {
 }
 
 /// R7: `scenarios/full_car.toml` (the full car, one 1 mm CRF on wheel 3,
-/// Winkler, 120 km/h on the moving track) for 2 s, and trains of 1, 2 and 4
-/// cars (round wheels) for 0.5 s, whose cost per simulated second and
-/// wheel shows how the cost grows with the number of wheels.
+/// Winkler, 120 km/h on the moving track) for 2 s, the same with one window
+/// for the whole car (`track.window_per = vehicle`), and trains of 1, 2, 4
+/// and 8 cars (round wheels) for 0.5 s, whose cost per simulated second
+/// shows how the cost grows with the number of wheels.
 fn r7(scale: f64) -> Result<Vec<CaseResult>> {
     let sc = Scenario::from_toml_str(crate::scenario::FULL_CAR_SCENARIO_TOML, "full_car.toml")?;
     let mut all = vec![run_modal(
@@ -216,15 +217,25 @@ fn r7(scale: f64) -> Result<Vec<CaseResult>> {
         2.0 * scale,
         sc.output_step,
     )?];
-    for cars in [1usize, 2, 4] {
+    let mut one = sc.params.clone();
+    one.track.window_per = crate::params::WindowPer::Vehicle;
+    all.push(run_modal(
+        "R7 one window",
+        format!("R7 with one window of {} sleepers for the whole car (track.window_per = vehicle)", one.window_sleepers().unwrap_or(0)),
+        one,
+        2.0 * scale,
+        sc.output_step,
+    )?);
+    for cars in [1usize, 2, 4, 8] {
         let mut p = sc.params.clone();
         p.wheels = Default::default();
         p.sensors.clear();
         p.vehicle.model = crate::params::VehicleModel::Train;
         p.vehicle.cars = cars;
+        let windows = p.window_groups().len();
         all.push(run_modal(
             &format!("R7 train {cars}"),
-            format!("train of {cars} full car(s), {} wheels, round, moving track of {} sleepers", 4 * cars, p.window_sleepers().unwrap_or(0)),
+            format!("train of {cars} full car(s), {} wheels, round, {windows} windows of {} sleepers", 4 * cars, p.window_sleepers().unwrap_or(0)),
             p,
             0.5 * scale,
             sc.output_step,
@@ -315,10 +326,22 @@ pub fn report(results: &[CaseResult]) -> String {
     if let (Some(m), Some(f)) = (find("R3 modal"), find("R3 FE")) {
         s += &format!("R3: FE / modal wall-time ratio = {:.1}\n", f.cost_per_simulated_second() / m.cost_per_simulated_second());
     }
-    if let (Some(one), Some(four)) = (find("R7 train 1"), find("R7 train 4")) {
+    if let (Some(r7), Some(one)) = (find("R7"), find("R7 one window")) {
+        s += &format!("R7: one window per bogie group / one window for the car: cost {:.2}\n", r7.cost_per_simulated_second() / one.cost_per_simulated_second());
+    }
+    let trains: Vec<&CaseResult> = [1, 2, 4, 8].iter().filter_map(|cars| find(&format!("R7 train {cars}"))).collect();
+    if let [one, two, four, eight] = trains[..] {
+        let cost = |r: &CaseResult| r.cost_per_simulated_second();
         s += &format!(
-            "R7: cost per simulated second of 16 wheels / 4 wheels = {:.2} (4 = linear in the wheels; the window grows with the train too)\n",
-            four.cost_per_simulated_second() / one.cost_per_simulated_second()
+            "R7 trains: wall s per simulated s, 1 / 2 / 4 / 8 cars = {:.3} / {:.3} / {:.3} / {:.3}; each car after the first adds {:.3} (2 cars), {:.3} (4), {:.3} (8): \
+             linear in the wheels (the first car's ends have no neighbours to share a window with)\n",
+            cost(one),
+            cost(two),
+            cost(four),
+            cost(eight),
+            cost(two) - cost(one),
+            (cost(four) - cost(two)) / 2.0,
+            (cost(eight) - cost(four)) / 4.0
         );
     }
     if let (Some(a), Some(b)) = (find("R4 m=14"), find("R4 m=119")) {

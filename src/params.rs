@@ -70,6 +70,10 @@ pub struct TrackParams {
     /// keep `track.window_margin` ([`Params::window_sleepers`]); a given
     /// number must keep it too.
     pub window_sleepers: Option<usize>,
+    /// `moving` only: what one window follows: `wheel_group` (default: one
+    /// window per group of wheels closer than `track.window_margin` to the
+    /// next, model.md §2.2) or `vehicle` (one window for all wheels).
+    pub window_per: WindowPer,
     /// Rust API only (not in scenario files or the FMU): accept fewer than
     /// [`MIN_MODES_PER_SPAN`] modes per span, for convergence studies that
     /// show the under-resolution (V3 runs `n = 15` on 14 sleepers). Default false.
@@ -201,6 +205,7 @@ impl Default for TrackParams {
             kind: TrackKind::Finite,
             window_margin: DEFAULT_WINDOW_MARGIN,
             window_sleepers: None,
+            window_per: WindowPer::WheelGroup,
             allow_under_resolved_modes: false,
             irregularity: None,
         }
@@ -309,6 +314,19 @@ pub enum TrackKind {
     Finite,
     /// A window of the track that follows the vehicle (FMI code 1).
     Moving,
+}
+
+/// What one window of the moving track follows (model.md §2.2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WindowPer {
+    /// One window per group of wheels closer than `track.window_margin` to
+    /// the next (FMI code 0): a bogie, or the two bogies at a joint of two
+    /// cars; the half car and the moving force are one group. The cost of a
+    /// wheel does not grow with the train.
+    WheelGroup,
+    /// One window for the whole vehicle (FMI code 1).
+    Vehicle,
 }
 
 /// Default `track.window_margin`, m: against a 72 m finite track
@@ -1122,10 +1140,11 @@ impl Params {
                     "track.window_sleepers",
                     given,
                     &format!(
-                        "at least {least} for track.window_margin = {} m: the window must hold the vehicle ({:.4} m from the first to the last contact zone end) \
+                        "at least {least} for track.window_margin = {} m: the window must hold {} ({:.4} m from the first to the last contact zone end) \
                          with the margin on both sides and one sleeper spacing to move by; leave track.window_sleepers out for that least number",
                         t.window_margin,
-                        self.vehicle_extent()
+                        if self.window_groups().len() > 1 { "each bogie's wheels (track.window_per = bogie)" } else { "the vehicle" },
+                        self.window_groups().iter().map(|g| self.group_extent(g)).fold(0.0, f64::max)
                     ),
                 ));
             }
@@ -1149,12 +1168,43 @@ impl Params {
         self.wheel_offset(self.vehicle.wheel_count() - 1) / 2.0
     }
 
+    /// The wheels each window of the track carries (model.md §2.2): on the
+    /// moving track with `track.window_per = wheel_group`, each run of
+    /// bogies less than `track.window_margin` from the next (one bogie's two
+    /// wheels, or the four at a joint of two cars; the half car is one
+    /// bogie); otherwise one window, every wheel. Each window keeps the margin beyond its outer wheels, so no
+    /// wheel ever stands inside another group's window (model.md §2.2).
+    pub fn window_groups(&self) -> Vec<std::ops::Range<usize>> {
+        let wheels = self.vehicle.wheel_count();
+        if !(self.track.kind == TrackKind::Moving && self.track.window_per == WindowPer::WheelGroup) {
+            return std::iter::once(0..wheels).collect();
+        }
+        // Bogies stay whole: the half car (and the moving force) is one group.
+        let bogie = if self.vehicle.model.is_full_car() { 2 } else { wheels };
+        let mut groups: Vec<std::ops::Range<usize>> = std::iter::once(0..bogie.min(wheels)).collect();
+        for first in (bogie..wheels).step_by(bogie) {
+            let gap = self.wheel_offset(first) - self.wheel_offset(first - 1);
+            let last = (first + bogie).min(wheels);
+            match gap < self.track.window_margin {
+                true => groups.last_mut().expect("one group at least").end = last,
+                false => groups.push(first..last),
+            }
+        }
+        groups
+    }
+
+    /// From the first to the last contact zone end of the wheels `group`, m.
+    fn group_extent(&self, group: &std::ops::Range<usize>) -> f64 {
+        self.wheel_offset(group.end - 1) - self.wheel_offset(group.start) + 2.0 * self.contact_half_length()
+    }
+
     /// Fewest window sleepers that keep `track.window_margin` on both sides
     /// of the vehicle wherever the window puts it: `L ≥ extent + 2·margin + l`
     /// (the vehicle centre moves over one spacing before the window moves on).
     fn least_window_sleepers(&self) -> usize {
         let l = self.track.sleeper_spacing;
-        let needed = (self.vehicle_extent() + 2.0 * self.track.window_margin + l) / l;
+        let extent = self.window_groups().iter().map(|g| self.group_extent(g)).fold(0.0, f64::max);
+        let needed = (extent + 2.0 * self.track.window_margin + l) / l;
         let spans = (needed * (1.0 - 1e-12)).ceil().max(2.0);
         if spans.is_finite() && spans < (usize::MAX / 4) as f64 { spans as usize - 1 } else { usize::MAX / 4 }
     }

@@ -85,9 +85,9 @@ pub struct Snapshot {
     pub passages: [Passage; MAX_WHEELS],
     /// Impacts found up to `time`.
     pub impacts_found: u64,
-    /// The moving track window's left end, a track sleeper index (0 on the
-    /// finite track): the track part of `state` is that window's.
-    pub window_origin: i64,
+    /// Each moving track window's left end, a track sleeper index (`[0]` on
+    /// the finite track): the track blocks of `state` are those windows'.
+    pub window_origins: Vec<i64>,
 }
 
 impl Snapshot {
@@ -380,8 +380,7 @@ impl Simulation {
         let mut remaining = n;
         while remaining > 0 {
             let s = self.state[self.system.layout().distance()];
-            let window = self.system.window().expect("the moving track has a window");
-            let ahead = window.next_shift_at() - self.system.vehicle_centre(s);
+            let ahead = self.system.distance_to_next_move(s);
             let travel = self.system.inputs.speed * h;
             let piece = match travel > 0.0 {
                 true => ((ahead / travel).ceil().max(1.0)).min(remaining as f64) as u64,
@@ -395,7 +394,7 @@ impl Simulation {
                 return Err(Error::NonFinite { t: *reached });
             }
             let moves = self.system.follow_vehicle(&mut self.state);
-            if moves > 0 {
+            if moves.any() {
                 // The integrator's first stage was of the state before the
                 // move; the peak search's samples follow the window.
                 self.primed_inputs = None;
@@ -500,7 +499,7 @@ impl Simulation {
             },
             passages: self.impacts.passages(),
             impacts_found: self.impacts.count(),
-            window_origin: self.system.window_origin(),
+            window_origins: self.system.window_origins(),
         }
     }
 
@@ -520,19 +519,29 @@ impl Simulation {
         }
         snap.history.check(snap.time, self.state.len())?;
         let distance = snap.state[self.system.layout().distance()];
-        let centre = self.system.vehicle_centre(distance);
-        let held = match self.system.window() {
-            Some(window) => window.holds(snap.window_origin, centre),
-            None => snap.window_origin == 0,
-        };
-        if !held {
+        let windows = self.system.windows();
+        if snap.window_origins.len() != windows.len().max(1) {
             return Err(Error::invalid(
-                "snapshot.window_origin",
-                snap.window_origin,
-                &format!("the moving track window that holds the vehicle centre at {centre} m (0 on the finite track)"),
+                "snapshot.window_origins",
+                format!("{} origins", snap.window_origins.len()),
+                &format!("one per window of this simulation: {}", windows.len().max(1)),
             ));
         }
-        // A window that holds the vehicle centre holds every wheel with its margins.
+        for (b, &origin) in snap.window_origins.iter().enumerate() {
+            let centre = self.system.group_centre(b, distance);
+            let held = match windows.get(b) {
+                Some(window) => window.holds(origin, centre),
+                None => origin == 0,
+            };
+            if !held {
+                return Err(Error::invalid(
+                    &format!("snapshot.window_origins[{}]", b + 1),
+                    origin,
+                    &format!("the moving track window that holds its wheels' centre at {centre} m (0 on the finite track)"),
+                ));
+            }
+        }
+        // A window that holds its wheels' centre holds them with their margins.
         let on_track = match self.system.window() {
             Some(_) => Ok(()),
             None => self.system.check_on_track(distance, snap.time),
@@ -569,8 +578,8 @@ impl Simulation {
     }
 
     fn apply(&mut self, snap: &Snapshot) {
-        // Checked by `check_snapshot`: the finite track has only origin 0.
-        let _ = self.system.set_rail_origin(snap.window_origin);
+        // Checked by `check_snapshot`: one origin per window, the finite track's 0.
+        let _ = self.system.set_window_origins(&snap.window_origins);
         self.time = snap.time;
         self.state.copy_from_slice(&snap.state);
         self.peak = snap.peak;

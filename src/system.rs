@@ -20,14 +20,21 @@ use nalgebra::{DMatrix, DVector};
 pub use crate::outputs::MAX_WHEELS;
 
 /// Where each block lives in the state vector.
+///
+/// The track part holds `blocks` copies of the same track (one per window
+/// of the moving track, model.md §2.2; one on the finite track), grouped by
+/// kind: the modes of every block, then their sleepers, then their
+/// ballast, so that the rail modes stay one contiguous block.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Layout {
-    /// Modes `n`.
+    /// Modes `n` of all blocks together.
     pub modes: usize,
-    /// Sleepers `m`.
+    /// Sleepers `m` of all blocks together.
     pub sleepers: usize,
     /// Vehicle DOFs (0 for the moving force, 5 for the half car, 10 per full car).
     pub vehicle: usize,
+    /// Track blocks (windows), at least 1.
+    pub blocks: usize,
 }
 
 impl Layout {
@@ -59,6 +66,29 @@ impl Layout {
     pub fn vehicle_start(&self) -> usize {
         self.modes + 2 * self.sleepers
     }
+    /// Modes of one track block.
+    pub fn block_modes(&self) -> usize {
+        self.modes / self.blocks
+    }
+    /// Sleepers of one track block.
+    pub fn block_sleepers(&self) -> usize {
+        self.sleepers / self.blocks
+    }
+    /// Block `b`'s modal coordinates within the positions.
+    pub fn modal_range(&self, b: usize) -> std::ops::Range<usize> {
+        let n = self.block_modes();
+        b * n..(b + 1) * n
+    }
+    /// Block `b`'s sleepers within the positions.
+    pub fn sleeper_range(&self, b: usize) -> std::ops::Range<usize> {
+        let m = self.block_sleepers();
+        self.sleeper_start() + b * m..self.sleeper_start() + (b + 1) * m
+    }
+    /// Block `b`'s ballast within the positions.
+    pub fn ballast_range(&self, b: usize) -> std::ops::Range<usize> {
+        let m = self.block_sleepers();
+        self.ballast_start() + b * m..self.ballast_start() + (b + 1) * m
+    }
 }
 
 /// Time-varying inputs (co-simulation inputs).
@@ -71,6 +101,23 @@ pub struct Inputs {
     /// External vertical force on the car body `F_ext`, N.
     pub external_force: f64,
 }
+
+/// By how many sleeper spacings each window moved ([`System::follow_vehicle`]).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct WindowMoves {
+    /// Moves of window `b` (at most [`MAX_WINDOWS`]).
+    pub by: [u32; MAX_WINDOWS],
+}
+
+impl WindowMoves {
+    /// Whether any window moved.
+    pub fn any(&self) -> bool {
+        self.by.iter().any(|&m| m > 0)
+    }
+}
+
+/// Most windows of the moving track: one per bogie of the longest train.
+pub const MAX_WINDOWS: usize = MAX_WHEELS / 2;
 
 /// What the last right-hand-side evaluation found at one wheel.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -235,6 +282,15 @@ pub enum PatchEvaluation {
     Expanded,
 }
 
+/// A point of the track on one block's rail: its mode shapes there and its
+/// nearest sleeper (for sensors: model.md §2.2 sums every block that holds it).
+#[derive(Debug, Clone)]
+struct TrackPoint {
+    block: usize,
+    shapes: Vec<f64>,
+    sleeper: usize,
+}
+
 /// The coupled system built from validated parameters.
 #[derive(Debug, Clone)]
 pub struct System {
@@ -266,16 +322,18 @@ pub struct System {
     pub inputs: Inputs,
     layout: Layout,
     oscillators: Oscillators,
-    /// The wayside sensors the track covers: for each sensor, its mode
-    /// shapes (`modes` values) and its nearest sleeper, or `None` outside
-    /// the modelled rail `(0, L)` ([`Self::locate_sensors`]).
-    sensors: Vec<Option<(Vec<f64>, usize)>>,
+    /// The wayside sensors the track covers: for each sensor, the blocks
+    /// whose rail holds it, each with its mode shapes there and its nearest
+    /// sleeper; empty where no window covers it ([`Self::locate_sensors`]).
+    sensors: Vec<Vec<TrackPoint>>,
     /// Each sensor's track position, m.
     sensor_positions: Vec<f64>,
-    /// The moving track's window (`None`: the finite track).
-    window: Option<TrackWindow>,
-    /// The vehicle centre's distance behind the front wheel, m.
-    centre_offset: f64,
+    /// The moving track's windows, one per track block (empty: the finite track).
+    windows: Vec<TrackWindow>,
+    /// Each wheel's track block.
+    wheel_block: Vec<usize>,
+    /// Each group's centre (midway between its outer wheels): its distance behind the front wheel, m.
+    group_centre_offsets: Vec<f64>,
     /// Rail irregularity along the track (docs/model.md §5.1), if any.
     rail_profile: Option<std::sync::Arc<crate::rail::RailProfile>>,
 }
@@ -294,16 +352,28 @@ impl System {
         let half_length = patch.offsets.iter().fold(0.0f64, |m, x| m.max(x.abs()));
         let expansion = if half_length > 0.0 { PatchExpansion::new(&track, half_length) } else { None };
         let start_position = v.start_position(&params.track);
-        let centre_offset = params.vehicle_centre_offset();
-        let window = (params.track.kind == TrackKind::Moving).then(|| {
-            let (margin, step) = (params.track.window_margin, params.solver.step);
-            TrackWindow::new(track.sleepers, track.spacing, track.modes, start_position - centre_offset, margin, step)
-        });
+        let groups = params.window_groups();
+        let group_centre_offsets: Vec<f64> = groups.iter().map(|g| (params.wheel_offset(g.start) + params.wheel_offset(g.end - 1)) / 2.0).collect();
+        let windows: Vec<TrackWindow> = match params.track.kind {
+            TrackKind::Moving => {
+                let (margin, step) = (params.track.window_margin, params.solver.step);
+                // All windows are the same track: one projection and absorber, copied.
+                let first = TrackWindow::new(track.sleepers, track.spacing, track.modes, start_position - group_centre_offsets[0], margin, step);
+                group_centre_offsets.iter().map(|&offset| first.placed_for(start_position - offset)).collect()
+            }
+            TrackKind::Finite => Vec::new(),
+        };
+        let blocks = groups.len();
+        let mut wheel_block = vec![0; wheel_count];
+        for (b, g) in groups.iter().enumerate() {
+            wheel_block[g.clone()].fill(b);
+        }
         let mut system = System {
-            sensors: vec![None; params.sensors.len()],
+            sensors: vec![Vec::new(); params.sensors.len()],
             sensor_positions: params.sensors.iter().map(|sensor| sensor.position).collect(),
-            window,
-            centre_offset,
+            windows,
+            wheel_block,
+            group_centre_offsets,
             rail_profile: params.track.irregularity.as_ref().and_then(|spec| spec.profile.clone()),
             patch_treads: treads.iter().map(|t| PatchTread::new(t, &patch.offsets, radius)).collect(),
             evaluation: if expansion.is_some() { PatchEvaluation::Expanded } else { PatchEvaluation::Direct },
@@ -313,17 +383,18 @@ impl System {
             treads,
             patch,
             layout: Layout {
-                modes: track.modes,
-                sleepers: track.sleepers,
+                modes: blocks * track.modes,
+                sleepers: blocks * track.sleepers,
                 vehicle: vehicle_dofs,
+                blocks,
             },
             oscillators: {
                 let (stiffness, damping) = track.mode_stiffness_and_damping();
                 Oscillators {
                     positions: 0,
-                    velocities: track.modes + 2 * track.sleepers + vehicle_dofs,
-                    stiffness: stiffness.iter().map(|k| k / track.modal_mass).collect(),
-                    damping: damping.iter().map(|c| c / track.modal_mass).collect(),
+                    velocities: blocks * (track.modes + 2 * track.sleepers) + vehicle_dofs,
+                    stiffness: stiffness.iter().map(|k| k / track.modal_mass).cycle().take(blocks * track.modes).collect(),
+                    damping: damping.iter().map(|c| c / track.modal_mass).cycle().take(blocks * track.modes).collect(),
                 }
             },
             track,
@@ -372,7 +443,7 @@ impl System {
         Workspace {
             track: self.track.workspace(),
             shapes: vec![0.0; self.track.modes],
-            modal_load: vec![0.0; self.track.modes],
+            modal_load: vec![0.0; self.layout.modes],
             load_at: f64::NAN,
             patch: (0..self.wheel_count).map(|_| self.expansion.as_ref().map(PatchExpansion::scratch)).collect(),
             point_shapes: vec![vec![0.0; self.track.modes]; self.wheel_count],
@@ -394,114 +465,181 @@ impl System {
         self.start_position - self.wheel_offsets[c] + s
     }
 
-    /// Contact point of wheel `c` after travelling `s` on the modelled rail
-    /// `[0, L]`, m: [`Self::wheel_position`] less the moving track window's origin.
+    /// Contact point of wheel `c` after travelling `s` on its own block's
+    /// rail `[0, L]`, m: [`Self::wheel_position`] less its window's origin.
     pub fn rail_position(&self, c: usize, s: f64) -> f64 {
-        self.wheel_position(c, s) - self.rail_origin()
+        self.wheel_position(c, s) - self.block_origin(self.wheel_block[c])
     }
 
-    /// Track coordinate of the modelled rail's left end, m: 0 on the finite
+    /// Track coordinate of block `b`'s rail's left end, m: 0 on the finite
     /// track, the window's origin on the moving track.
-    pub fn rail_origin(&self) -> f64 {
-        self.window.as_ref().map_or(0.0, TrackWindow::origin_position)
+    pub fn block_origin(&self, b: usize) -> f64 {
+        self.windows.get(b).map_or(0.0, TrackWindow::origin_position)
     }
 
-    /// The moving track's window, `None` on the finite track.
+    /// Track coordinate of the first block's rail's left end, m (see [`Self::block_origin`]).
+    pub fn rail_origin(&self) -> f64 {
+        self.block_origin(0)
+    }
+
+    /// The moving track's windows, one per track block; empty on the finite track.
+    pub fn windows(&self) -> &[TrackWindow] {
+        &self.windows
+    }
+
+    /// The moving track's first window, `None` on the finite track.
     pub fn window(&self) -> Option<&TrackWindow> {
-        self.window.as_ref()
+        self.windows.first()
+    }
+
+    /// The centre of block `b`'s wheels (midway between its outer ones)
+    /// after travelling `s`, track coordinate, m: what its window follows.
+    pub fn group_centre(&self, b: usize, s: f64) -> f64 {
+        self.start_position - self.group_centre_offsets[b] + s
     }
 
     /// The vehicle centre (midway between its outer wheels) after travelling `s`, track coordinate, m.
     pub fn vehicle_centre(&self, s: f64) -> f64 {
-        self.start_position - self.centre_offset + s
+        self.start_position - self.wheel_offsets[self.wheel_count - 1] / 2.0 + s
     }
 
-    /// Moves the moving track's window on while the vehicle centre has
-    /// passed its next shift point, carrying the state over
-    /// ([`TrackWindow::shift`]); returns by how many spacings it moved
-    /// (0 on the finite track).
-    pub fn follow_vehicle(&mut self, y: &mut [f64]) -> u32 {
-        let centre = self.vehicle_centre(y[self.layout.distance()]);
-        let Some(window) = &mut self.window else { return 0 };
-        let mut moves = 0;
-        while centre >= window.next_shift_at() {
-            window.shift(y, self.layout);
-            moves += 1;
+    /// How far the vehicle travels from `s` before a window moves on, m
+    /// (infinite on the finite track).
+    pub fn distance_to_next_move(&self, s: f64) -> f64 {
+        self.windows.iter().enumerate().map(|(b, w)| w.next_shift_at() - self.group_centre(b, s)).fold(f64::INFINITY, f64::min)
+    }
+
+    /// Moves each window of the moving track on while its wheels' centre
+    /// has passed its next shift point, carrying the state over
+    /// ([`TrackWindow::shift`]); returns by how many spacings each moved
+    /// (none on the finite track).
+    pub fn follow_vehicle(&mut self, y: &mut [f64]) -> WindowMoves {
+        let s = y[self.layout.distance()];
+        let mut moves = WindowMoves::default();
+        for b in 0..self.windows.len() {
+            let centre = self.group_centre(b, s);
+            while centre >= self.windows[b].next_shift_at() {
+                self.windows[b].shift(y, self.layout, b);
+                moves.by[b] += 1;
+            }
         }
-        if moves > 0 {
+        if moves.any() {
             self.locate_sensors();
         }
         moves
     }
 
-    /// Carries another state of the window `moves` spacings on, as
+    /// Carries another state of the windows on by `moves`, as
     /// [`Self::follow_vehicle`] did to the current one (the accuracy
     /// control's earlier samples, from which its peak search integrates).
-    pub fn carry_over(&mut self, y: &mut [f64], moves: u32) {
-        if let Some(window) = &mut self.window {
-            for _ in 0..moves {
-                window.carry_over(y, self.layout);
+    pub fn carry_over(&mut self, y: &mut [f64], moves: WindowMoves) {
+        for (b, window) in self.windows.iter_mut().enumerate() {
+            for _ in 0..moves.by[b] {
+                window.carry_over(y, self.layout, b);
             }
         }
     }
 
-    /// Puts the window where a snapshot's state was taken (`origin`, the
-    /// track sleeper index of its left end); the finite track has only 0.
-    pub fn set_rail_origin(&mut self, origin: i64) -> Result<()> {
-        match &mut self.window {
-            Some(window) => window.set_origin(origin),
-            None if origin == 0 => return Ok(()),
-            None => return Err(Error::invalid("snapshot.window_origin", origin, "0 on the finite track")),
+    /// Puts each window where a snapshot's state was taken (`origins`, the
+    /// track sleeper index of each window's left end); the finite track
+    /// has only `[0]`.
+    pub fn set_window_origins(&mut self, origins: &[i64]) -> Result<()> {
+        if self.windows.is_empty() {
+            return match origins {
+                [0] => Ok(()),
+                _ => Err(Error::invalid("snapshot.window_origins", format!("{origins:?}"), "[0] on the finite track")),
+            };
+        }
+        if origins.len() != self.windows.len() {
+            return Err(Error::invalid(
+                "snapshot.window_origins",
+                format!("{} origins", origins.len()),
+                &format!("one per window: {}", self.windows.len()),
+            ));
+        }
+        for (window, &origin) in self.windows.iter_mut().zip(origins) {
+            window.set_origin(origin);
         }
         self.locate_sensors();
         Ok(())
     }
 
-    /// The moving track's absorbing layer, once per step of `solver.step`
+    /// The moving track's absorbing layers, once per step of `solver.step`
     /// ([`TrackWindow::absorb`]): nothing on the finite track. `scratch`
     /// holds at least `n` values.
     pub fn absorb(&self, y: &mut [f64], scratch: &mut [f64]) {
-        if let Some(window) = &self.window {
-            let np = self.layout.positions();
-            window.absorb(&mut y[np..np + self.layout.modes], scratch);
+        let np = self.layout.positions();
+        for (b, window) in self.windows.iter().enumerate() {
+            let modal = self.layout.modal_range(b);
+            window.absorb(&mut y[np + modal.start..np + modal.end], scratch);
         }
     }
 
-    /// The window origin (track sleeper index) the moving track has, or 0.
-    pub fn window_origin(&self) -> i64 {
-        self.window.as_ref().map_or(0, TrackWindow::origin)
+    /// Each window's origin (track sleeper index); `[0]` on the finite track.
+    pub fn window_origins(&self) -> Vec<i64> {
+        match self.windows.is_empty() {
+            true => vec![0],
+            false => self.windows.iter().map(TrackWindow::origin).collect(),
+        }
     }
 
-    /// The modelled sleeper (0-based) nearest the track position `x`,
+    /// The first window's origin (track sleeper index), or 0 on the finite track.
+    pub fn window_origin(&self) -> i64 {
+        self.windows.first().map_or(0, TrackWindow::origin)
+    }
+
+    /// Block `b`'s sleeper (0-based) nearest the track position `x`,
     /// rounded in track coordinates so that the finite and the moving track
     /// (whatever its origin) pick the same track sleeper.
-    fn nearest_sleeper(&self, x: f64) -> usize {
-        let j = (x / self.track.spacing).round() as i64 - self.window_origin();
+    fn nearest_sleeper(&self, b: usize, x: f64) -> usize {
+        let origin = self.windows.get(b).map_or(0, TrackWindow::origin);
+        let j = (x / self.track.spacing).round() as i64 - origin;
         (j.clamp(1, self.track.sleepers as i64) - 1) as usize
     }
 
-    /// Each sensor's mode shapes and nearest sleeper on the modelled rail,
-    /// or `None` where the rail does not cover it: outside `(0, L)` on the
-    /// finite track, within [`TrackWindow::inset`] of the window's ends
-    /// (where its moves taper the track) on the moving one.
-    fn locate_sensors(&mut self) {
-        // Runs at every move of the window: the shapes' buffers are reused.
-        let origin = self.rail_origin();
-        let inset = self.window.as_ref().map_or(0.0, TrackWindow::inset);
-        for k in 0..self.sensors.len() {
-            let position = self.sensor_positions[k];
-            let x = position - origin;
-            if !(x > inset && x < self.track.length - inset) {
-                self.sensors[k] = None;
-                continue;
-            }
-            let j = self.nearest_sleeper(position);
-            let (shapes, sleeper) = self.sensors[k].get_or_insert_with(|| (vec![0.0; self.track.modes], j));
-            self.track.mode_shapes(x, shapes);
-            *sleeper = j;
-        }
+    /// Whether block `b`'s rail holds the track point `x` more than `inset` from its ends.
+    fn block_holds(&self, b: usize, x: f64, inset: f64) -> bool {
+        let u = x - self.block_origin(b);
+        u > inset && u < self.track.length - inset
     }
 
+    /// Distance from a window's ends within which it does not report the
+    /// track (0 on the finite track): [`TrackWindow::inset`].
+    fn inset(&self) -> f64 {
+        self.windows.first().map_or(0.0, TrackWindow::inset)
+    }
+
+    /// Whether the track covers the point `x` (track coordinate): some
+    /// block's rail holds it outside that window's [`TrackWindow::inset`]
+    /// (on the finite track: inside `(0, L)`).
+    fn covers(&self, x: f64) -> bool {
+        let inset = self.inset();
+        (0..self.layout.blocks).any(|b| self.block_holds(b, x, inset))
+    }
+
+    /// Each sensor's blocks, mode shapes and nearest sleepers, or none
+    /// where the track does not cover it ([`Self::covers`]): outside `(0, L)`
+    /// on the finite track, within [`TrackWindow::inset`] of every window's
+    /// ends (where its moves taper the track) on the moving one. A covered
+    /// sensor sums every block whose rail holds it.
+    fn locate_sensors(&mut self) {
+        // Runs at every move of a window: the shapes' buffers are reused.
+        for k in 0..self.sensors.len() {
+            let position = self.sensor_positions[k];
+            let mut places = std::mem::take(&mut self.sensors[k]);
+            let blocks: Vec<usize> = match self.covers(position) {
+                true => (0..self.layout.blocks).filter(|&b| self.block_holds(b, position, 0.0)).collect(),
+                false => Vec::new(),
+            };
+            places.resize_with(blocks.len(), || TrackPoint { block: 0, shapes: vec![0.0; self.track.modes], sleeper: 0 });
+            for (place, &b) in places.iter_mut().zip(&blocks) {
+                place.block = b;
+                place.sleeper = self.nearest_sleeper(b, position);
+                self.track.mode_shapes(position - self.block_origin(b), &mut place.shapes);
+            }
+            self.sensors[k] = places;
+        }
+    }
 
     /// Index of wheel `c`'s displacement `z_w` in the state vector.
     #[inline]
@@ -557,9 +695,10 @@ impl System {
         let lay = self.layout;
         let np = lay.positions();
         let s = y[lay.distance()];
-        let (modal_end, modal_stage) = (&y[np..np + lay.modes], &last_stage[np..np + lay.modes]);
         for (c, error) in errors.iter_mut().enumerate().take(self.wheel_count) {
             let x = self.rail_position(c, s);
+            let modal = lay.modal_range(self.wheel_block[c]);
+            let (modal_end, modal_stage) = (&y[np + modal.start..np + modal.end], &last_stage[np + modal.start..np + modal.end]);
             // The last stage stood where the step ends: its mode shapes at
             // the wheel are usually still in the workspace.
             let rail = match ws.mode_shapes_near(c, x) {
@@ -595,12 +734,13 @@ impl System {
     fn wheel_contact(&self, c: usize, y: &[f64], ws: &mut Workspace) {
         let lay = self.layout;
         let s = y[lay.distance()];
-        let modal = &y[..lay.modes];
+        let own = lay.modal_range(self.wheel_block[c]);
+        let modal = &y[own.clone()];
         let x_c = self.rail_position(c, s);
         let Some(_) = self.vehicle else {
             // Moving force: a prescribed load at one point.
             self.track.mode_shapes(x_c, &mut ws.shapes);
-            for (l, phi) in ws.modal_load.iter_mut().zip(&ws.shapes) {
+            for (l, phi) in ws.modal_load[own].iter_mut().zip(&ws.shapes) {
                 *l += self.moving_force * phi;
             }
             ws.contact[c] = WheelContact { force: self.moving_force, penetration: 0.0, edge_loaded: false, rail_displacement: f64::NAN };
@@ -686,7 +826,7 @@ impl System {
                         }
                     }
                 }
-                expansion.add_modal_load(scratch, &mut ws.modal_load);
+                expansion.add_modal_load(scratch, &mut ws.modal_load[own.clone()]);
             }
             _ => {
                 let point = self.patch.len() == 1;
@@ -705,7 +845,7 @@ impl System {
                     let f = self.patch.law.force(delta);
                     record(i, delta, f);
                     if f > 0.0 {
-                        for (l, phi) in ws.modal_load.iter_mut().zip(shapes.iter()) {
+                        for (l, phi) in ws.modal_load[own.clone()].iter_mut().zip(shapes.iter()) {
                             *l += f * phi;
                         }
                     }
@@ -728,7 +868,15 @@ impl System {
 
     /// Masses of the position DOFs, for weighing static residuals.
     fn masses(&self) -> Vec<f64> {
-        let mut m: Vec<f64> = self.track.masses().collect();
+        // Each block's modal masses, then every block's sleepers, then ballast.
+        let (n, blocks) = (self.track.modes, self.layout.blocks);
+        let one: Vec<f64> = self.track.masses().collect();
+        let mut m: Vec<f64> = Vec::with_capacity(self.layout.positions());
+        for part in [&one[..n], &one[n..n + self.track.sleepers], &one[n + self.track.sleepers..]] {
+            for _ in 0..blocks {
+                m.extend_from_slice(part);
+            }
+        }
         if let Some(vehicle) = &self.vehicle {
             vehicle.extend_masses(&mut m);
         }
@@ -857,7 +1005,7 @@ impl System {
         let lay = self.layout;
         let s = y[lay.distance()];
         let x_c = self.rail_position(c, s);
-        self.patch_rail(x_c, &y[..lay.modes], &mut st.patch, &mut st.shapes, &mut st.rail);
+        self.patch_rail(x_c, &y[lay.modal_range(self.wheel_block[c])], &mut st.patch, &mut st.shapes, &mut st.rail);
         let angle = self.wheel_angle(c, s);
         self.surface_deficits(c, s, angle, &mut ws.deficits[c]);
         ws.deficits_at[c] = angle;
@@ -921,19 +1069,18 @@ impl System {
     /// wheels settled.
     fn static_jacobian_product(&self, s: f64, u: &[f64], out: &mut [f64], st: &mut StaticScratch) {
         let lay = self.layout;
-        let (n, m) = (lay.modes, lay.sleepers);
-        // K u = −(masses × accelerations) without load and velocities.
-        let (acc_modal, rest) = st.acceleration.split_at_mut(n);
-        let (acc_sleepers, acc_ballast) = rest.split_at_mut(m);
+        // K u = −(masses × accelerations) without load and velocities, block by block.
         let zero = &st.zero;
-        self.track.accelerations_with(
-            TrackState { modal: &u[..n], sleepers: &u[n..n + m], ballast: &u[n + m..n + 2 * m] },
-            TrackState { modal: &zero[..n], sleepers: &zero[n..n + m], ballast: &zero[n + m..n + 2 * m] },
-            &zero[..n],
-            &mut st.track,
-            TrackAccelerations { modal: acc_modal, sleepers: acc_sleepers, ballast: acc_ballast },
-            true,
-        );
+        for b in 0..lay.blocks {
+            self.track.accelerations_with(
+                self.block_state(u, 0, b),
+                self.block_state(zero, 0, b),
+                &zero[..self.track.modes],
+                &mut st.track,
+                self.block_accelerations(&mut st.acceleration, b),
+                true,
+            );
+        }
         for ((o, a), mass) in out.iter_mut().zip(&st.acceleration).zip(&st.masses) {
             *o = -a * mass;
         }
@@ -948,7 +1095,8 @@ impl System {
                 continue;
             }
             let x_c = self.rail_position(c, s);
-            self.patch_rail(x_c, &u[..n], &mut st.patch, &mut st.shapes, &mut st.rail);
+            let own = lay.modal_range(self.wheel_block[c]);
+            self.patch_rail(x_c, &u[own.clone()], &mut st.patch, &mut st.shapes, &mut st.rail);
             let mean = st.stiffness[c].iter().zip(&st.rail).map(|(k, z)| k * z).sum::<f64>() / total;
             for (f, (k, z)) in st.forces.iter_mut().zip(st.stiffness[c].iter().zip(&st.rail)) {
                 *f = k * (z - mean);
@@ -958,13 +1106,13 @@ impl System {
                     // The moments were cleared by `expand` in `patch_rail`.
                     let points = self.patch_normalised.len();
                     expansion.add_force_moments(scratch, &self.patch_powers, points, 0..points, &st.forces);
-                    expansion.add_modal_load(scratch, &mut out[..n]);
+                    expansion.add_modal_load(scratch, &mut out[own.clone()]);
                 }
                 _ => {
                     for (&f, &xi) in st.forces.iter().zip(&self.patch.offsets) {
                         if f != 0.0 {
                             self.track.mode_shapes(x_c + xi, &mut st.shapes);
-                            for (o, phi) in out[..n].iter_mut().zip(&st.shapes) {
+                            for (o, phi) in out[own.clone()].iter_mut().zip(&st.shapes) {
                                 *o += f * phi;
                             }
                         }
@@ -979,7 +1127,6 @@ impl System {
     /// with `K⁻¹`.
     fn newton_step(&self, statics: &TrackStatics, s: f64, st: &mut StaticScratch, stats: &mut StaticStats) -> Vec<f64> {
         let lay = self.layout;
-        let (n, m) = (lay.modes, lay.sleepers);
         let len = lay.vehicle_start();
         let b = st.residual[..len].to_vec();
         let mut x = vec![0.0; len];
@@ -987,10 +1134,18 @@ impl System {
         if norm_b == 0.0 {
             return x;
         }
-        let precondition = |r: &[f64], z: &mut [f64], stats: &mut StaticStats| {
-            let forces = TrackState { modal: &r[..n], sleepers: &r[n..n + m], ballast: &r[n + m..len] };
-            stats.conjugate_gradient_iterations += statics.solve(&self.track, forces, z);
-            stats.track_solves += 1;
+        let mut solved = vec![0.0; self.track.modes + 2 * self.track.sleepers];
+        let mut precondition = |r: &[f64], z: &mut [f64], stats: &mut StaticStats| {
+            // K⁻¹ block by block: the blocks share no stiffness.
+            for block in 0..lay.blocks {
+                stats.conjugate_gradient_iterations += statics.solve(&self.track, self.block_state(r, 0, block), &mut solved);
+                stats.track_solves += 1;
+                let (q, rest) = solved.split_at(self.track.modes);
+                let (z_s, z_b) = rest.split_at(self.track.sleepers);
+                z[lay.modal_range(block)].copy_from_slice(q);
+                z[lay.sleeper_range(block)].copy_from_slice(z_s);
+                z[lay.ballast_range(block)].copy_from_slice(z_b);
+            }
         };
         let mut r = b;
         let (mut z, mut ap) = (vec![0.0; len], vec![0.0; len]);
@@ -1160,24 +1315,14 @@ impl System {
         derivative: Option<(&[f64], bool)>,
     ) -> Outputs {
         let lay = self.layout;
-        let np = lay.positions();
         let s = y[lay.distance()];
-        let modal = &y[..lay.modes];
-        let pos = self.track_state(y, 0);
-        let vel = self.track_state(y, np);
-        // The observation point on the modelled rail; the moving track's
-        // window may not cover it (then its outputs are 0, as a sensor's).
-        let observed = observation_point - self.rail_origin();
-        let inset = self.window.as_ref().map_or(0.0, TrackWindow::inset);
-        let covered = observed > inset && observed < self.track.length - inset;
-        let j = self.nearest_sleeper(observation_point);
         let load = self.static_wheel_load();
         let mut wheels = [WheelOutputs::default(); MAX_WHEELS];
         for (c, w) in wheels.iter_mut().enumerate().take(self.wheel_count) {
             let x = self.wheel_position(c, s);
             let contact = ws.contact[c];
             let rail = match contact.rail_displacement.is_nan() {
-                true => self.track.displacement_at(modal, self.rail_position(c, s)),
+                true => self.track.displacement_at(&y[lay.modal_range(self.wheel_block[c])], self.rail_position(c, s)),
                 false => contact.rail_displacement,
             };
             *w = WheelOutputs {
@@ -1217,23 +1362,19 @@ impl System {
                 *out = BodyOutputs { displacement: y[v0 + z], pitch: beta.map_or(0.0, |b| y[v0 + b]) };
             }
         }
+        // The observation point: 0 where the track does not cover it (as a sensor).
+        let (rail_observed, sleeper_observed, railpad_observed) = match self.covers(observation_point) {
+            true => self.observe(y, observation_point, ws),
+            false => (0.0, 0.0, 0.0),
+        };
         Outputs {
             time: t,
             distance: s,
             wheel_count: self.wheel_count,
             wheels,
-            rail_observed_displacement: match covered {
-                true => {
-                    if ws.observation_point != observed {
-                        self.track.mode_shapes(observed, &mut ws.observation_shapes);
-                        ws.observation_point = observed;
-                    }
-                    crate::track::modal::dot(&ws.observation_shapes, modal)
-                }
-                false => 0.0,
-            },
-            sleeper_observed_displacement: if covered { pos.sleepers[j] } else { 0.0 },
-            railpad_observed_force: if covered { self.track.railpad_force(pos, vel, j) } else { 0.0 },
+            rail_observed_displacement: rail_observed,
+            sleeper_observed_displacement: sleeper_observed,
+            railpad_observed_force: railpad_observed,
             bogies,
             bodies,
             sensor_count: self.sensors.len(),
@@ -1247,39 +1388,93 @@ impl System {
         let mut out = [SensorOutputs::default(); MAX_SENSORS];
         let lay = self.layout;
         let np = lay.positions();
-        let (q, qd) = (&y[..lay.modes], &y[np..np + lay.modes]);
-        let pos = self.track_state(y, 0);
-        let vel = self.track_state(y, np);
         let osc = &self.oscillators;
-        for (o, sensor) in out.iter_mut().zip(&self.sensors) {
-            let Some((shapes, j)) = sensor else { continue };
-            let acceleration = derivative.map_or(0.0, |(dy, full)| {
-                let qdd = &dy[np..np + lay.modes];
-                shapes
-                    .iter()
-                    .enumerate()
-                    .map(|(k, phi)| {
-                        let a = if full { qdd[k] } else { qdd[k] - osc.stiffness[k] * q[k] - osc.damping[k] * qd[k] };
-                        phi * a
-                    })
-                    .sum()
-            });
-            *o = SensorOutputs {
-                rail_displacement: crate::track::modal::dot(shapes, q),
-                rail_acceleration: acceleration,
-                railpad_force: self.track.railpad_force(pos, vel, *j),
-                covered: true,
-            };
+        for (o, places) in out.iter_mut().zip(&self.sensors) {
+            // Every block whose rail holds the sensor adds its share (model.md §2.2).
+            for (i, TrackPoint { block, shapes, sleeper }) in places.iter().enumerate() {
+                let modal = lay.modal_range(*block);
+                let (q, qd) = (&y[modal.clone()], &y[np + modal.start..np + modal.end]);
+                let (pos, vel) = (self.block_state(y, 0, *block), self.block_state(y, np, *block));
+                let acceleration = derivative.map_or(0.0, |(dy, full)| {
+                    let qdd = &dy[np + modal.start..np + modal.end];
+                    let (stiffness, damping) = (&osc.stiffness[modal.clone()], &osc.damping[modal.clone()]);
+                    shapes
+                        .iter()
+                        .enumerate()
+                        .map(|(k, phi)| {
+                            let a = if full { qdd[k] } else { qdd[k] - stiffness[k] * q[k] - damping[k] * qd[k] };
+                            phi * a
+                        })
+                        .sum()
+                });
+                let share = SensorOutputs {
+                    rail_displacement: crate::track::modal::dot(shapes, q),
+                    rail_acceleration: acceleration,
+                    railpad_force: self.track.railpad_force(pos, vel, *sleeper),
+                    covered: true,
+                };
+                if i == 0 {
+                    *o = share;
+                } else {
+                    o.rail_displacement += share.rail_displacement;
+                    o.rail_acceleration += share.rail_acceleration;
+                    o.railpad_force += share.railpad_force;
+                }
+            }
         }
         out
     }
 
-    fn track_state<'a>(&self, y: &'a [f64], offset: usize) -> TrackState<'a> {
+    /// The rail displacement, the nearest sleeper's displacement and its pad
+    /// force at the track point `x` (covered by the track): the sums over
+    /// every block whose rail holds it (model.md §2.2).
+    fn observe(&self, y: &[f64], x: f64, ws: &mut Workspace) -> (f64, f64, f64) {
+        let np = self.layout.positions();
+        let mut sums: Option<(f64, f64, f64)> = None;
+        for b in (0..self.layout.blocks).filter(|&b| self.block_holds(b, x, 0.0)) {
+            let (pos, vel) = (self.block_state(y, 0, b), self.block_state(y, np, b));
+            let (u, j) = (x - self.block_origin(b), self.nearest_sleeper(b, x));
+            let rail = match sums {
+                None => {
+                    // The blocks are the same track: shapes at `u` serve any of them.
+                    if ws.observation_point != u {
+                        self.track.mode_shapes(u, &mut ws.observation_shapes);
+                        ws.observation_point = u;
+                    }
+                    crate::track::modal::dot(&ws.observation_shapes, pos.modal)
+                }
+                Some(_) => self.track.displacement_at(pos.modal, u),
+            };
+            let share = (rail, pos.sleepers[j], self.track.railpad_force(pos, vel, j));
+            sums = Some(match sums {
+                None => share,
+                Some((r, z, f)) => (r + share.0, z + share.1, f + share.2),
+            });
+        }
+        sums.unwrap_or((0.0, 0.0, 0.0))
+    }
+
+    /// Block `b`'s track in `y` from `offset` (0: positions, `n_p`: velocities).
+    fn block_state<'a>(&self, y: &'a [f64], offset: usize, b: usize) -> TrackState<'a> {
         let lay = self.layout;
+        let (modal, sleepers, ballast) = (lay.modal_range(b), lay.sleeper_range(b), lay.ballast_range(b));
         TrackState {
-            modal: &y[offset..offset + lay.modes],
-            sleepers: &y[offset + lay.sleeper_start()..offset + lay.ballast_start()],
-            ballast: &y[offset + lay.ballast_start()..offset + lay.vehicle_start()],
+            modal: &y[offset + modal.start..offset + modal.end],
+            sleepers: &y[offset + sleepers.start..offset + sleepers.end],
+            ballast: &y[offset + ballast.start..offset + ballast.end],
+        }
+    }
+
+    /// Block `b`'s part of track accelerations `acc` (in position order, from 0).
+    fn block_accelerations<'a>(&self, acc: &'a mut [f64], b: usize) -> TrackAccelerations<'a> {
+        let lay = self.layout;
+        let m = lay.block_sleepers();
+        let (modal, rest) = acc.split_at_mut(lay.sleeper_start());
+        let (sleepers, ballast) = rest.split_at_mut(lay.sleepers);
+        TrackAccelerations {
+            modal: &mut modal[lay.modal_range(b)],
+            sleepers: &mut sleepers[b * m..(b + 1) * m],
+            ballast: &mut ballast[b * m..(b + 1) * m],
         }
     }
 }
@@ -1313,17 +1508,17 @@ impl System {
             }
         }
         let (_, acc) = dy.split_at_mut(np);
-        let (acc_modal, rest) = acc.split_at_mut(lay.modes);
-        let (acc_sleepers, rest) = rest.split_at_mut(lay.sleepers);
-        let (acc_ballast, rest) = rest.split_at_mut(lay.sleepers);
-        self.track.accelerations_with(
-            self.track_state(y, 0),
-            self.track_state(y, np),
-            &ws.modal_load,
-            &mut ws.track,
-            TrackAccelerations { modal: acc_modal, sleepers: acc_sleepers, ballast: acc_ballast },
-            rail_bending,
-        );
+        let (acc, rest) = acc.split_at_mut(lay.vehicle_start());
+        for b in 0..lay.blocks {
+            self.track.accelerations_with(
+                self.block_state(y, 0, b),
+                self.block_state(y, np, b),
+                &ws.modal_load[lay.modal_range(b)],
+                &mut ws.track,
+                self.block_accelerations(acc, b),
+                rail_bending,
+            );
+        }
         if let Some(vehicle) = &self.vehicle {
             let (v0, n) = (lay.vehicle_start(), lay.vehicle);
             let contact = &ws.contact;

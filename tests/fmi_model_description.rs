@@ -271,7 +271,7 @@ fn min_max_are_the_validation_ranges_and_the_enumerations_are_declared() {
     // TypeDefinitions: one SimpleType per enumeration, its items in order, and
     // the variables that use it are exactly the Integer codes of its range.
     let types: Vec<_> = all.iter().filter(|e| e.name == "SimpleType").map(|e| attr(e, "name").to_string()).collect();
-    assert_eq!(types, ["TrackKind", "VehicleModel", "ContactModel", "IntegrationMethod", "FlatType", "FlatShape"]);
+    assert_eq!(types, ["TrackKind", "WindowPer", "VehicleModel", "ContactModel", "IntegrationMethod", "FlatType", "FlatShape"]);
     let items: Vec<_> = all.iter().filter(|e| e.name == "Item").map(|e| (attr(e, "name").to_string(), attr(e, "value").parse::<i32>().unwrap())).collect();
     let expected: Vec<_> = ENUMERATIONS.iter().flat_map(|t| t.items.iter().map(|(n, v, _)| (n.to_string(), *v))).collect();
     assert_eq!(items, expected);
@@ -286,6 +286,7 @@ fn min_max_are_the_validation_ranges_and_the_enumerations_are_declared() {
         enumerated,
         [
             ("track.kind", "TrackKind"),
+            ("track.window_per", "WindowPer"),
             ("vehicle.model", "VehicleModel"),
             ("contact.model", "ContactModel"),
             ("wheel[1].flat[1].type", "FlatType"),

@@ -24,7 +24,7 @@
 
 use crate::outputs::{output_variables, sensor_output_variables, OutputVariable, Outputs, MAX_SENSORS, MAX_WHEELS};
 use crate::params::{
-    ContactModel, Flat, FlatShape, FlatType, Harmonic, IntegrationMethod, Params, Range, SensorParams, Speed, TrackKind,
+    ContactModel, Flat, FlatShape, FlatType, Harmonic, IntegrationMethod, Params, Range, SensorParams, Speed, TrackKind, WindowPer,
     VehicleModel, CARS, EXTERNAL_FORCE, HARMONIC_ORDER, MAX_FLATS, MAX_HARMONICS, MAX_MODES, MAX_WINDOW_SLEEPERS, NON_NEGATIVE,
     POISSON_RATIO, POSITIVE, RAIL_DAMPING_RATIO, RAIL_IRREGULARITY, SLEEPERS, SPEED, SPRINGS, STEP, TOLERANCE, WINDOW_MARGIN,
 };
@@ -314,6 +314,16 @@ pub static TRACK_KIND: EnumerationType = EnumerationType {
     ],
 };
 
+/// `track.window_per`.
+pub static WINDOW_PER: EnumerationType = EnumerationType {
+    name: "WindowPer",
+    description: "what one window of the moving track follows",
+    items: &[
+        ("wheel_group", 0, "one window per group of bogies closer than track.window_margin to the next (a bogie, or the two at a car joint)"),
+        ("vehicle", 1, "one window for all wheels"),
+    ],
+};
+
 /// `contact.model`.
 pub static CONTACT_MODEL: EnumerationType = EnumerationType {
     name: "ContactModel",
@@ -357,7 +367,7 @@ pub static FLAT_SHAPE: EnumerationType = EnumerationType {
 };
 
 /// Every enumeration type, in `TypeDefinitions` order.
-pub static ENUMERATIONS: [&EnumerationType; 6] = [&TRACK_KIND, &VEHICLE_MODEL, &CONTACT_MODEL, &INTEGRATION_METHOD, &FLAT_TYPE, &FLAT_SHAPE];
+pub static ENUMERATIONS: [&EnumerationType; 7] = [&TRACK_KIND, &WINDOW_PER, &VEHICLE_MODEL, &CONTACT_MODEL, &INTEGRATION_METHOD, &FLAT_TYPE, &FLAT_SHAPE];
 
 /// Harmonic slots of wheels 3 to 32 in the FMU (wheels 1 and 2, the half
 /// car's, have [`MAX_HARMONICS`]): every wheel's full 20 harmonics and 6
@@ -937,6 +947,14 @@ fn parameters() -> Vec<Proto> {
                 c.params.track.window_sleepers = Some(count_setter(v)?).filter(|&n| n != 0);
                 Ok(())
             },
+        ),
+        enum_field!(
+            "track.window_per",
+            "track.kind = 1: 0 one window per group of bogies closer than track.window_margin to the next (the default), 1 one window for all wheels",
+            track.window_per,
+            WINDOW_PER,
+            "0 (wheel_group) or 1 (vehicle)",
+            [0 => WindowPer::WheelGroup, 1 => WindowPer::Vehicle]
         ),
         enum_field!(
             "vehicle.model",

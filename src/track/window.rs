@@ -74,6 +74,14 @@ impl TrackWindow {
         }
     }
 
+    /// The same window (a copy of its projection and absorber) placed for
+    /// a vehicle centre at `centre` as [`Self::new`] places it.
+    pub fn placed_for(&self, centre: f64) -> Self {
+        let mut window = self.clone();
+        window.origin = ((centre - self.length / 2.0 + self.spacing / 2.0) / self.spacing).floor() as i64;
+        window
+    }
+
     /// Track sleeper index of the window's left end.
     pub fn origin(&self) -> i64 {
         self.origin
@@ -131,24 +139,26 @@ impl TrackWindow {
 
     /// Moves the window on by one sleeper spacing, carrying the track part
     /// of the state `y` (positions and velocities) over.
-    pub fn shift(&mut self, y: &mut [f64], layout: Layout) {
-        self.carry_over(y, layout);
+    pub fn shift(&mut self, y: &mut [f64], layout: Layout, block: usize) {
+        self.carry_over(y, layout, block);
         self.origin += 1;
     }
 
     /// Carries a state of the window over to the window one spacing on
     /// (without moving this one): for states kept beside the current one.
-    pub fn carry_over(&mut self, y: &mut [f64], layout: Layout) {
+    /// `block` is the window's block of the state ([`Layout::modal_range`]).
+    pub fn carry_over(&mut self, y: &mut [f64], layout: Layout, block: usize) {
         let np = layout.positions();
         let n = self.modes;
         for offset in [0, np] {
-            let q = &mut y[offset..offset + n];
+            let modal = layout.modal_range(block);
+            let q = &mut y[offset + modal.start..offset + modal.end];
             self.scratch.copy_from_slice(q);
             for (k, out) in q.iter_mut().enumerate() {
                 *out = crate::track::modal::dot(&self.projection[k * n..(k + 1) * n], &self.scratch);
             }
-            for start in [layout.sleeper_start(), layout.ballast_start()] {
-                let block = &mut y[offset + start..offset + start + layout.sleepers];
+            for range in [layout.sleeper_range(block), layout.ballast_range(block)] {
+                let block = &mut y[offset + range.start..offset + range.end];
                 block.copy_within(1.., 0);
                 if let Some(last) = block.last_mut() {
                     *last = 0.0;
@@ -452,13 +462,13 @@ mod tests {
                     / length
             })
             .collect();
-        let layout = Layout { modes: n, sleepers: m, vehicle: 0 };
+        let layout = Layout { modes: n, sleepers: m, vehicle: 0, blocks: 1 };
         let mut y = vec![0.0; layout.len()];
         y[..n].copy_from_slice(&q);
         let mut window = TrackWindow::new(m, spacing, n, length / 2.0, 9.0, 1e-4);
         assert!(window.holds(window.origin(), length / 2.0));
         assert!(!window.holds(window.origin() + 1, length / 2.0));
-        window.shift(&mut y, layout);
+        window.shift(&mut y, layout, 0);
         for x in [8.0, 9.4, 10.0, 11.3] {
             let w: f64 = (1..=n).map(|k| y[k - 1] * (k as f64 * std::f64::consts::PI * x / length).sin()).sum();
             assert!((w - bump(x + spacing)).abs() < 1e-6, "w({x}) = {w}, bump {}", bump(x + spacing));
