@@ -244,6 +244,9 @@ pub struct Workspace {
     /// (NaN: none yet): a function of the position only, shared by stages.
     deficits: Vec<Vec<f64>>,
     deficits_at: Vec<f64>,
+    /// The lowest of each wheel's `deficits` (tread and rail profile), or
+    /// the tread's bound without a rail profile.
+    lowest_deficit: Vec<f64>,
     rail: Vec<f64>,
     /// A state derivative for [`System::outputs`].
     derivative: Vec<f64>,
@@ -555,6 +558,7 @@ impl System {
             point_shapes_at: vec![f64::NAN; self.wheel_count],
             deficits: vec![vec![0.0; self.patch.len()]; self.wheel_count],
             deficits_at: vec![f64::NAN; self.wheel_count],
+            lowest_deficit: vec![0.0; self.wheel_count],
             rail: vec![0.0; self.patch.len()],
             derivative: vec![0.0; self.layout.len()],
             observation_shapes: vec![0.0; self.track.modes],
@@ -776,6 +780,19 @@ impl System {
         }
     }
 
+    /// Wheel `c`'s surface deficits under the patch at angle `angle` into
+    /// the workspace ([`Self::surface_deficits`]) with their lowest.
+    fn refresh_deficits(&self, c: usize, s: f64, angle: f64, ws: &mut Workspace) {
+        self.surface_deficits(c, s, angle, &mut ws.deficits[c]);
+        ws.deficits_at[c] = angle;
+        // A rail raised under the patch lowers the deficits below the
+        // tread's own bound: the scan for loaded springs needs the lowest.
+        ws.lowest_deficit[c] = match self.rail_profile {
+            Some(_) => ws.deficits[c].iter().copied().fold(f64::INFINITY, f64::min),
+            None => self.patch_treads[c].lowest_deficit(),
+        };
+    }
+
     /// Static load of one wheel with the current external force, N.
     pub fn static_wheel_load(&self) -> f64 {
         self.vehicle_params.static_wheel_load_with(self.inputs.external_force)
@@ -855,8 +872,7 @@ impl System {
         // Everything in the penetration but the rail: δ_i = base_i − z_r(x_c + ξ_i).
         let angle = self.wheel_angle(c, s);
         if angle.to_bits() != ws.deficits_at[c].to_bits() {
-            self.surface_deficits(c, s, angle, &mut ws.deficits[c]);
-            ws.deficits_at[c] = angle;
+            self.refresh_deficits(c, s, angle, ws);
         }
         let deficits = &ws.deficits[c];
         let approach = z_w - self.inputs.rail_irregularity[c];
@@ -873,9 +889,9 @@ impl System {
                 let reach = approach - PatchExpansion::centre_displacement(scratch) + PatchExpansion::variation_bound(scratch);
                 let candidate = |i: usize| reach - self.patch.circle[i] - deficits[i] > 0.0;
                 // No spring farther out than where the circle alone exceeds the
-                // reach (the deficits are no lower than the tread's bound) can
-                // be a candidate: scan inwards from there.
-                let outer = self.patch.within(reach - self.patch_treads[c].lowest_deficit());
+                // reach (less the lowest deficit) can be a candidate: scan
+                // inwards from there.
+                let outer = self.patch.within(reach - ws.lowest_deficit[c]);
                 let first = outer.clone().find(|&i| candidate(i));
                 let range = match first {
                     Some(first) => first..(first..outer.end).rev().find(|&i| candidate(i)).map_or(first + 1, |i| i + 1),
@@ -1112,8 +1128,7 @@ impl System {
         let x_c = self.rail_position(c, s);
         self.patch_rail(x_c, &y[lay.modal_range(self.wheel_block[c])], &mut st.patch, &mut st.shapes, &mut st.rail);
         let angle = self.wheel_angle(c, s);
-        self.surface_deficits(c, s, angle, &mut ws.deficits[c]);
-        ws.deficits_at[c] = angle;
+        self.refresh_deficits(c, s, angle, ws);
         let irregularity = self.inputs.rail_irregularity[c];
         let touch = &mut st.touch;
         for (((a, circle), deficit), rail) in touch.iter_mut().zip(&self.patch.circle).zip(&ws.deficits[c]).zip(&st.rail) {

@@ -387,3 +387,32 @@ fn the_moving_track_meets_the_same_rail() {
     assert!(swing > 1000.0, "{swing}");
     assert!(worst < 0.02 * swing, "{worst} vs {swing}");
 }
+
+/// A rail raised or lowered by the same amount everywhere moves the wheels
+/// with it and changes no force: the contact forces of a wheel with a 1 mm
+/// CRF on a rail raised (and on one lowered) by 1 mm equal those on the
+/// plain rail to rounding, and the static loads are the wheel loads. (A
+/// raised rail once dropped the bedding's springs: the scan for loaded
+/// springs took the tread's lowest deficit as that of tread and rail, so a
+/// rail raised more than the static penetration carried no wheel at all.)
+#[test]
+fn a_uniformly_raised_or_lowered_rail_changes_no_force() {
+    let dir = temp_dir("uniform");
+    let crf = "[[wheel1.flats]]\ntype = \"completely_rounded\"\ndepth = 1e-3\nlength = 0.095\nposition_deg = 30\n";
+    let plain = Scenario::from_toml_str(&format!("duration = 0.06\n[contact]\nmodel = \"winkler\"\n{crf}"), "plain.toml").unwrap();
+    let reference = force_history(&plain, 0.06);
+    let peak = reference.iter().map(|f| f[0]).fold(0.0, f64::max);
+    for offset in [-1e-3, -1e-4, 1e-3] {
+        let mut text = String::from("position_m,dip_m\n");
+        for j in 0..=200 {
+            text.push_str(&format!("{},{offset}\n", j as f64 * 0.1 - 5.0));
+        }
+        std::fs::write(dir.join("rail.csv"), text).unwrap();
+        std::fs::write(dir.join("s.toml"), format!("duration = 0.06\n[contact]\nmodel = \"winkler\"\n[track.irregularity]\nfile = \"rail.csv\"\n{crf}")).unwrap();
+        let shifted = Scenario::load(&dir.join("s.toml")).unwrap();
+        let history = force_history(&shifted, 0.06);
+        let worst = reference.iter().zip(&history).map(|(a, b)| (a[0] - b[0]).abs().max((a[1] - b[1]).abs())).fold(0.0, f64::max);
+        println!("rail moved by {:+.1e} m (dip): contact forces within {:.2e} of the peak {:.1} N", offset, worst / peak, peak);
+        assert!(worst <= 1e-9 * peak, "offset {offset}: forces differ by {worst} N");
+    }
+}
