@@ -33,6 +33,18 @@
 //! [`System::wheel_position`], and its place in the sleeper bay,
 //! `frac(x/l)` (sleepers at `x = j·l`: 0 or 1 over a sleeper, 0.5 mid-bay).
 //!
+//! **Statistics.** Per wheel, [`ImpactStatistics`]: the number of impacts
+//! and the smallest, mean and largest peak `F/P_w`, counted as the impacts
+//! are found. Read at a time `t` ([`ImpactDetector::statistics`],
+//! [`crate::simulation::Simulation::impact_statistics`]) they are those of
+//! the run as if it ended at `t`: the passages closed so far, then the
+//! passage in progress, counted if its peak so far (the state at `t`
+//! included) reaches the threshold — what the run would report were `t` its
+//! end. As the passage goes on its peak can only rise, so the count never
+//! falls; the smallest and mean peak can rise while an open passage's peak
+//! does. At the end of a run they are the run's figures: what the sweep
+//! table reports and the FMU outputs `wheel[i].impact_*` give.
+//!
 //! The moving force has no wheel and no impacts; nor has `exact_linear`,
 //! which runs only the moving force.
 
@@ -74,6 +86,91 @@ pub struct Impact {
     pub peak_force_ratio: f64,
     /// Time out of contact within the passage before the peak, s.
     pub loss_duration: f64,
+}
+
+/// What a wheel's impacts add up to: how many, and the smallest, mean and
+/// largest peak `F/P_w` — the sweep table's `impacts`, `impact_min`,
+/// `impact_mean`, `impact_max` and the FMU's `wheel[i].impact_*` outputs,
+/// all from this one type ([`crate::simulation::Simulation::impact_statistics`]).
+/// Impacts are added in the order found; the mean is `sum / count`.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct ImpactStatistics {
+    /// Impacts counted.
+    pub count: u64,
+    /// Smallest peak `F/P_w` (+∞ without impacts).
+    pub smallest: f64,
+    /// Sum of the peaks `F/P_w`, in the order added (0 without impacts).
+    pub sum: f64,
+    /// Largest peak `F/P_w` (−∞ without impacts).
+    pub largest: f64,
+}
+
+impl Default for ImpactStatistics {
+    fn default() -> Self {
+        ImpactStatistics { count: 0, smallest: f64::INFINITY, sum: 0.0, largest: f64::NEG_INFINITY }
+    }
+}
+
+impl ImpactStatistics {
+    /// Counts one impact of peak `ratio` (`F/P_w`).
+    pub fn add(&mut self, ratio: f64) {
+        self.count += 1;
+        self.smallest = self.smallest.min(ratio);
+        self.sum += ratio;
+        self.largest = self.largest.max(ratio);
+    }
+
+    /// The statistics of the peaks `ratios`, counted in order.
+    pub fn of(ratios: impl IntoIterator<Item = f64>) -> Self {
+        let mut s = ImpactStatistics::default();
+        for r in ratios {
+            s.add(r);
+        }
+        s
+    }
+
+    /// Smallest peak `F/P_w`; `None` without impacts.
+    pub fn min(&self) -> Option<f64> {
+        (self.count > 0).then_some(self.smallest)
+    }
+
+    /// Mean peak `F/P_w`; `None` without impacts.
+    pub fn mean(&self) -> Option<f64> {
+        (self.count > 0).then(|| self.sum / self.count as f64)
+    }
+
+    /// Largest peak `F/P_w`; `None` without impacts.
+    pub fn max(&self) -> Option<f64> {
+        (self.count > 0).then_some(self.largest)
+    }
+
+    /// Checks it against a snapshot; the error names the field under `name`.
+    pub fn check(&self, name: &str) -> Result<()> {
+        let field = |f: &str| format!("{name}.{f}");
+        if self.count == 0 {
+            if !(self.smallest == f64::INFINITY && self.sum == 0.0 && self.largest == f64::NEG_INFINITY) {
+                return Err(Error::invalid(
+                    name,
+                    format!("count 0, smallest {}, sum {}, largest {}", self.smallest, self.sum, self.largest),
+                    "without impacts: smallest inf, sum 0, largest -inf",
+                ));
+            }
+            return Ok(());
+        }
+        if !(self.smallest.is_finite() && self.smallest > 0.0) {
+            return Err(Error::invalid(&field("smallest"), self.smallest, "finite and > 0"));
+        }
+        if !(self.largest.is_finite() && self.largest >= self.smallest) {
+            return Err(Error::invalid(&field("largest"), self.largest, "finite and >= smallest"));
+        }
+        // The sum of `count` values in [smallest, largest], up to rounding.
+        let n = self.count as f64;
+        let slack = 1e-9 * self.largest * n;
+        if !(self.sum.is_finite() && self.sum >= self.smallest * n - slack && self.sum <= self.largest * n + slack) {
+            return Err(Error::invalid(&field("sum"), self.sum, "finite, in [count·smallest, count·largest]"));
+        }
+        Ok(())
+    }
 }
 
 /// The passage sectors of one wheel's revolution (see the module doc).
@@ -258,6 +355,8 @@ pub struct ImpactDetector {
     found: Vec<Impact>,
     /// Found so far in the run.
     count: u64,
+    /// Each wheel's impacts found so far (closed passages).
+    statistics: [ImpactStatistics; MAX_WHEELS],
 }
 
 impl ImpactDetector {
@@ -276,6 +375,7 @@ impl ImpactDetector {
             passages: [Passage::default(); MAX_WHEELS],
             found: Vec::with_capacity(RESERVED_IMPACTS),
             count: 0,
+            statistics: [ImpactStatistics::default(); MAX_WHEELS],
         }
     }
 
@@ -354,6 +454,7 @@ impl ImpactDetector {
     /// Records wheel `c`'s passage as an impact if its peak reaches the threshold.
     fn close(&mut self, system: &System, c: usize) {
         if let Some(impact) = self.impact_of(system, c, &self.passages[c], self.count) {
+            self.statistics[c].add(impact.peak_force_ratio);
             self.found.push(impact);
             self.count += 1;
         }
@@ -395,13 +496,22 @@ impl ImpactDetector {
     /// stepping has not sampled yet), by wheel; numbered on from [`Self::count`].
     pub fn open(&self, system: &System, t: f64, s: f64, forces: &[f64; MAX_WHEELS]) -> Vec<Impact> {
         let mut out = Vec::new();
+        self.each_open(system, t, s, forces, |impact| out.push(impact));
+        out
+    }
+
+    /// [`Self::open`] without a list: `found` is given each impact in turn.
+    fn each_open(&self, system: &System, t: f64, s: f64, forces: &[f64; MAX_WHEELS], mut found: impl FnMut(Impact)) {
+        let mut number = self.count;
         for (c, &force) in forces.iter().enumerate().take(self.wheels) {
             let mut p = self.passages[c];
             let sector = self.sectors[c].index(system.wheel_angle(c, s));
-            if p.started && p.sector != sector {
-                // The current state begins the next passage: the last one ends.
-                if let Some(impact) = self.impact_of(system, c, &p, self.count + out.len() as u64) {
-                    out.push(impact);
+            // The current state begins the next passage: the last one ends.
+            let ended = p.started && p.sector != sector;
+            if ended {
+                if let Some(impact) = self.impact_of(system, c, &p, number) {
+                    found(impact);
+                    number += 1;
                 }
                 p = Passage { started: true, sector, peak: Peak { force, time: t, distance: s }, loss: 0.0, ..p };
                 p.loss_at_peak = 0.0;
@@ -409,11 +519,25 @@ impl ImpactDetector {
                 p.peak = Peak { force, time: t, distance: s };
                 p.loss_at_peak = p.loss;
             }
-            if let Some(impact) = self.impact_of(system, c, &p, self.count + out.len() as u64) {
-                out.push(impact);
+            if let Some(impact) = self.impact_of(system, c, &p, number) {
+                found(impact);
+                number += 1;
             }
         }
-        out
+    }
+
+    /// Each wheel's impact statistics if the run ends at `(t, s)` with
+    /// contact forces `forces`: the impacts found so far, then those of the
+    /// passages in progress ([`Self::open`]), in that order. Allocates nothing.
+    pub fn statistics(&self, system: &System, t: f64, s: f64, forces: &[f64; MAX_WHEELS]) -> [ImpactStatistics; MAX_WHEELS] {
+        let mut statistics = self.statistics;
+        self.each_open(system, t, s, forces, |impact| statistics[impact.wheel - 1].add(impact.peak_force_ratio));
+        statistics
+    }
+
+    /// Each wheel's statistics of the impacts found so far (closed passages only), for a snapshot.
+    pub fn closed_statistics(&self) -> [ImpactStatistics; MAX_WHEELS] {
+        self.statistics
     }
 
     /// The passages in progress, for a snapshot.
@@ -421,12 +545,13 @@ impl ImpactDetector {
         self.passages
     }
 
-    /// Continues from a snapshot's passages and count. The impacts not yet
+    /// Continues from a snapshot's passages, count and statistics. The impacts not yet
     /// taken are kept: [`Self::forget_after`] drops those the snapshot's
     /// run has not found yet, once the restore has succeeded.
-    pub fn restore(&mut self, passages: &[Passage; MAX_WHEELS], count: u64) {
+    pub fn restore(&mut self, passages: &[Passage; MAX_WHEELS], count: u64, statistics: &[ImpactStatistics; MAX_WHEELS]) {
         self.passages = *passages;
         self.count = count;
+        self.statistics = *statistics;
     }
 
     /// Drops the impacts not yet taken that are numbered `count` or later
@@ -459,6 +584,23 @@ mod tests {
     fn flat(position_deg: f64, length: f64) -> FlatProfile {
         let f = Flat { kind: FlatType::CompletelyRounded, depth: 1e-3, length: Some(length), position: position_deg.to_radians(), shape: FlatShape::Paper };
         FlatProfile::new(&f, 0.46)
+    }
+
+    #[test]
+    fn statistics_count_in_order_and_a_snapshot_of_them_is_checked() {
+        let none = ImpactStatistics::default();
+        assert_eq!((none.count, none.min(), none.mean(), none.max()), (0, None, None, None));
+        assert!(none.check("s").is_ok());
+        let s = ImpactStatistics::of([2.0, 4.5, 1.75]);
+        assert_eq!((s.count, s.min(), s.max()), (3, Some(1.75), Some(4.5)));
+        assert_eq!(s.mean(), Some((2.0 + 4.5 + 1.75) / 3.0));
+        assert!(s.check("s").is_ok());
+        let e = ImpactStatistics { sum: 100.0, ..s }.check("snapshot.impact_statistics[1]").unwrap_err().to_string();
+        assert!(e.contains("snapshot.impact_statistics[1].sum"), "{e}");
+        let e = ImpactStatistics { count: 0, ..s }.check("snapshot.impact_statistics[2]").unwrap_err().to_string();
+        assert!(e.contains("snapshot.impact_statistics[2]") && e.contains("without impacts"), "{e}");
+        assert!(ImpactStatistics { largest: 1.0, ..s }.check("s").is_err());
+        assert!(ImpactStatistics { smallest: f64::NAN, ..s }.check("s").is_err());
     }
 
     #[test]

@@ -2,7 +2,7 @@
 //! build from parameters, advance to a time, read outputs.
 
 use crate::error::{Error, Result};
-use crate::impacts::{Impact, ImpactDetector, Passage};
+use crate::impacts::{Impact, ImpactDetector, ImpactStatistics, Passage};
 use crate::params::{IntegrationMethod, Params};
 use crate::solver::{Integrator, SplitOdeSystem};
 use crate::track::exact::ExactLinear;
@@ -85,6 +85,9 @@ pub struct Snapshot {
     pub passages: [Passage; MAX_WHEELS],
     /// Impacts found up to `time`.
     pub impacts_found: u64,
+    /// Each wheel's statistics of the impacts found up to `time` (closed
+    /// passages; their counts add up to `impacts_found`).
+    pub impact_statistics: [ImpactStatistics; MAX_WHEELS],
     /// The moving track window's left end, a track sleeper index (0 on the
     /// finite track): the track part of `state` is that window's.
     pub window_origin: i64,
@@ -115,6 +118,17 @@ impl Snapshot {
         }
         for (c, p) in self.passages.iter().enumerate() {
             p.check(&format!("snapshot.passages[{}]", c + 1), self.time)?;
+        }
+        for (c, s) in self.impact_statistics.iter().enumerate() {
+            s.check(&format!("snapshot.impact_statistics[{}]", c + 1))?;
+        }
+        let counted = self.impact_statistics.iter().try_fold(0u64, |n, s| n.checked_add(s.count));
+        if counted != Some(self.impacts_found) {
+            return Err(Error::invalid(
+                "snapshot.impact_statistics (counts)",
+                counted.map_or("more than 2^64".into(), |n| n.to_string()),
+                &format!("adding up to snapshot.impacts_found = {}", self.impacts_found),
+            ));
         }
         check_speed("snapshot.speed", self.speed)?;
         for (w, &r) in self.rail_irregularity.iter().enumerate() {
@@ -230,11 +244,33 @@ impl Simulation {
     /// wheel), as if the run ended at the current time: for the end of a
     /// run, after [`Self::take_impacts`]. Changes nothing.
     pub fn open_impacts(&self) -> Vec<Impact> {
+        self.impacts.open(&self.system, self.time, self.distance(), &self.contact_forces())
+    }
+
+    /// Each wheel's impact statistics as if the run ended at the current
+    /// time: the impacts taken or not, then those of the passages still in
+    /// progress ([`Self::open_impacts`]), counted in that order — so at the
+    /// end of a run, exactly the figures of the list of every impact
+    /// ([`crate::impacts`] module doc). Wheel `c` (0-based) is entry `c`;
+    /// entries past the vehicle's wheels, and every entry of the moving
+    /// force, are empty. Allocates nothing; the same figures as the sweep
+    /// table's and the FMU's `wheel[i].impact_*` outputs.
+    pub fn impact_statistics(&self) -> [ImpactStatistics; MAX_WHEELS] {
+        self.impacts.statistics(&self.system, self.time, self.distance(), &self.contact_forces())
+    }
+
+    /// The distance travelled `s` now, m.
+    fn distance(&self) -> f64 {
+        self.state[self.system.layout().distance()]
+    }
+
+    /// Each wheel's contact force now, N.
+    fn contact_forces(&self) -> [f64; MAX_WHEELS] {
         let mut forces = [0.0; MAX_WHEELS];
         for (f, w) in forces.iter_mut().zip(&self.outputs.wheels) {
             *f = w.contact_force;
         }
-        self.impacts.open(&self.system, self.time, self.state[self.system.layout().distance()], &forces)
+        forces
     }
 
     /// The impact detector (its passage sectors).
@@ -500,6 +536,7 @@ impl Simulation {
             },
             passages: self.impacts.passages(),
             impacts_found: self.impacts.count(),
+            impact_statistics: self.impacts.closed_statistics(),
             window_origin: self.system.window_origin(),
         }
     }
@@ -574,7 +611,7 @@ impl Simulation {
         self.time = snap.time;
         self.state.copy_from_slice(&snap.state);
         self.peak = snap.peak;
-        self.impacts.restore(&snap.passages, snap.impacts_found);
+        self.impacts.restore(&snap.passages, snap.impacts_found, &snap.impact_statistics);
         if let Stepper::RungeKutta(control) = &mut self.stepper {
             control.set_history(&snap.history);
         }

@@ -233,6 +233,13 @@ fn a_snapshot_restored_mid_run_reproduces_the_impacts_bit_for_bit() {
         let (restored, _) = continue_run(&mut fresh, duration);
         eprintln!("snapshot at {at} s: {} impacts before, {} after", before.len(), restored.len());
         assert_eq!(snap.impacts_found as usize, before.len());
+        // The statistics travel with the snapshot: both continuations end
+        // with the figures of the whole list (`reference`: the open passages at the end included).
+        for c in 0..2 {
+            let expected = wheeltrack::impacts::ImpactStatistics::of(reference.iter().filter(|i| i.wheel == c + 1).map(|i| i.peak_force_ratio));
+            assert_eq!(fresh.impact_statistics()[c], expected, "wheel {}", c + 1);
+            assert_eq!(sim.impact_statistics()[c], expected, "wheel {}", c + 1);
+        }
         let combined: Vec<Impact> = before.iter().chain(&restored).copied().collect();
         assert_eq!(combined.len(), reference.len());
         for (a, b) in combined.iter().zip(&reference).chain(again.iter().zip(&reference[before.len()..])) {
@@ -248,6 +255,18 @@ fn a_snapshot_restored_mid_run_reproduces_the_impacts_bit_for_bit() {
     let e = sim.restore(&snap).unwrap_err().to_string();
     eprintln!("{e}");
     assert!(e.contains("snapshot.passages[1].loss"), "{e}");
+    // So are the impact statistics, and their counts against impacts_found.
+    sim.step_to(0.1).unwrap();
+    let good = sim.snapshot();
+    assert!(good.impact_statistics[0].count >= 1);
+    let mut snap = good.clone();
+    snap.impact_statistics[0].largest = -1.0;
+    let e = sim.restore(&snap).unwrap_err().to_string();
+    assert!(e.contains("snapshot.impact_statistics[1].largest"), "{e}");
+    let mut snap = good.clone();
+    snap.impacts_found += 1;
+    let e = sim.restore(&snap).unwrap_err().to_string();
+    assert!(e.contains("snapshot.impact_statistics (counts)") && e.contains("impacts_found"), "{e}");
 }
 
 #[test]

@@ -172,7 +172,12 @@ fn the_table_does_not_depend_on_jobs_bit_for_bit() {
     let m = wheeltrack::sweep::run::run_point(&scenario, None).unwrap();
     let report = wheeltrack::report::simulate(&scenario, "point", &dir.join("simulate"), &mut |_| Ok(())).unwrap();
     assert_eq!(m[0].summary, report.runs[0].wheels[0]);
-    assert_eq!(m[0].impacts, report.runs[0].impacts.iter().filter(|i| i.wheel == 1).count());
+    // The impact statistics are those of the run's list of impacts (open passages at the end included), bit for bit.
+    for (c, metrics) in m.iter().enumerate() {
+        let listed = report.runs[0].impacts.iter().filter(|i| i.wheel == c + 1).map(|i| i.peak_force_ratio);
+        assert_eq!(metrics.impacts, wheeltrack::impacts::ImpactStatistics::of(listed), "wheel {}", c + 1);
+    }
+    assert!(m[0].impacts.count >= 1, "the 1 mm CRF at 100 km/h makes impacts");
     let cells: Vec<&str> = lines[5].split(',').collect();
     assert_eq!(cells[4].parse::<f64>().unwrap(), m[0].summary.peak_force_ratio);
     let _ = std::fs::remove_dir_all(&dir);

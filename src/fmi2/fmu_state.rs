@@ -20,8 +20,9 @@ use serde::{Deserialize, Serialize};
 
 /// First bytes of a serialized state.
 pub const MAGIC: [u8; 8] = *b"WHLTRKST";
-/// Version of the serialized layout; bump it when [`SavedState`] changes.
-pub const FORMAT_VERSION: u32 = 3;
+/// Version of the serialized layout; bump it when [`SavedState`] changes
+/// (4: each wheel's impact statistics in the simulation snapshot).
+pub const FORMAT_VERSION: u32 = 4;
 /// Marks a live in-memory state handle.
 pub const HANDLE_MAGIC: u64 = 0x5748_4c54_524b_5331; // "WHLTRKS1"
 

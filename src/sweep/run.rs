@@ -18,6 +18,7 @@
 
 use super::{value_text, Sweep};
 use crate::error::{Error, Result};
+use crate::impacts::ImpactStatistics;
 use crate::report::csv::{write_number, CsvWriter};
 use crate::report::summary::{WheelSummary, WheelTracker};
 use crate::scenario::Scenario;
@@ -47,14 +48,9 @@ pub const WHEEL_COLUMNS: [&str; 10] = [
 pub struct WheelMetrics {
     /// Peak, contact losses, rail displacement ([`WheelSummary`]).
     pub summary: WheelSummary,
-    /// Impacts of the run (model.md §8.1): count.
-    pub impacts: usize,
-    /// Smallest, mean and largest impact peak `F/P_w` (NaN without impacts).
-    pub impact_min: f64,
-    /// Mean impact peak.
-    pub impact_mean: f64,
-    /// Largest impact peak.
-    pub impact_max: f64,
+    /// Impacts of the run (model.md §8.1): count and the smallest, mean and
+    /// largest peak `F/P_w` ([`Simulation::impact_statistics`] at the end).
+    pub impacts: ImpactStatistics,
 }
 
 /// The outcome of one point: its wheels' metrics, or the error that stopped it.
@@ -76,23 +72,14 @@ pub fn run_point(scenario: &Scenario, history: Option<&Path>) -> Result<Vec<Whee
         None => None,
     };
     let mut trackers: Vec<WheelTracker> = (1..=wheels).map(WheelTracker::new).collect();
-    // (count, min, sum, max) of the impact peaks per wheel.
-    let mut impacts = vec![(0usize, f64::INFINITY, 0.0, f64::NEG_INFINITY); wheels];
-    let mut count = |list: Vec<crate::impacts::Impact>| {
-        for i in list {
-            if let Some(s) = impacts.get_mut(i.wheel - 1) {
-                let r = i.peak_force_ratio;
-                *s = (s.0 + 1, s.1.min(r), s.2 + r, s.3.max(r));
-            }
-        }
-    };
     let n = scenario.output_count(run.duration);
     for k in 0..=n {
         let t = k as f64 * scenario.output_step;
         if k > 0 {
             sim.step_to(t)?;
         }
-        count(sim.take_impacts());
+        // Counted by the simulation; the list itself is not needed here.
+        drop(sim.take_impacts());
         let o = sim.outputs();
         if let Some(w) = writer.as_mut() {
             w.write_row(t, &o).map_err(|e| Error::Io(e.to_string()))?;
@@ -101,24 +88,12 @@ pub fn run_point(scenario: &Scenario, history: Option<&Path>) -> Result<Vec<Whee
             tr.sample(t, &o);
         }
     }
-    count(sim.open_impacts());
+    // The run ends here: its passages still in progress count too.
+    let impacts = sim.impact_statistics();
     if let Some(w) = writer {
         w.finish().map_err(|e| Error::Io(e.to_string()))?;
     }
-    Ok(trackers
-        .into_iter()
-        .zip(impacts)
-        .map(|(tr, (n, lo, sum, hi))| {
-            let none = n == 0;
-            WheelMetrics {
-                summary: tr.finish(),
-                impacts: n,
-                impact_min: if none { f64::NAN } else { lo },
-                impact_mean: if none { f64::NAN } else { sum / n as f64 },
-                impact_max: if none { f64::NAN } else { hi },
-            }
-        })
-        .collect())
+    Ok(trackers.into_iter().zip(impacts).map(|(tr, impacts)| WheelMetrics { summary: tr.finish(), impacts }).collect())
 }
 
 /// The table's header: `point`, the axes, `status`, the metrics of wheels
@@ -160,10 +135,11 @@ pub fn row(sweep: &Sweep, point: usize, outcome: &PointOutcome) -> String {
                         let _ = write!(line, ",{}", s.contact_losses);
                         number(&mut line, s.loss_duration);
                         number(&mut line, s.peak_rail_displacement);
-                        let _ = write!(line, ",{}", m.impacts);
-                        number(&mut line, m.impact_min);
-                        number(&mut line, m.impact_mean);
-                        number(&mut line, m.impact_max);
+                        let _ = write!(line, ",{}", m.impacts.count);
+                        let none = f64::NAN;
+                        number(&mut line, m.impacts.min().unwrap_or(none));
+                        number(&mut line, m.impacts.mean().unwrap_or(none));
+                        number(&mut line, m.impacts.max().unwrap_or(none));
                     }
                     None => line.push_str(&",".repeat(WHEEL_COLUMNS.len())),
                 }
