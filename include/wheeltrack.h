@@ -13,7 +13,7 @@
 #include <stddef.h>
 
 // Number of FMI variables.
-#define WT_VARIABLE_COUNT 1653
+#define WT_VARIABLE_COUNT 1781
 
 // Stop time of the default experiment (the default scenario's duration), s.
 #define WT_DEFAULT_STOP_TIME 0.12
@@ -5088,6 +5088,390 @@ typedef int fmi2StatusKind;
 
 // `sensor[16].covered` (output Boolean): true while the modelled track covers the sensor (today: its position inside the rail (0, L))
 #define WT_VR_SENSOR16_COVERED 20467
+
+// `wheel[1].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL1_IMPACT_COUNT 30001
+
+// `wheel[1].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL1_IMPACT_MIN 30002
+
+// `wheel[1].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL1_IMPACT_MEAN 30003
+
+// `wheel[1].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL1_IMPACT_MAX 30004
+
+// `wheel[2].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL2_IMPACT_COUNT 30005
+
+// `wheel[2].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL2_IMPACT_MIN 30006
+
+// `wheel[2].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL2_IMPACT_MEAN 30007
+
+// `wheel[2].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL2_IMPACT_MAX 30008
+
+// `wheel[3].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL3_IMPACT_COUNT 30009
+
+// `wheel[3].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL3_IMPACT_MIN 30010
+
+// `wheel[3].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL3_IMPACT_MEAN 30011
+
+// `wheel[3].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL3_IMPACT_MAX 30012
+
+// `wheel[4].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL4_IMPACT_COUNT 30013
+
+// `wheel[4].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL4_IMPACT_MIN 30014
+
+// `wheel[4].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL4_IMPACT_MEAN 30015
+
+// `wheel[4].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL4_IMPACT_MAX 30016
+
+// `wheel[5].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL5_IMPACT_COUNT 30017
+
+// `wheel[5].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL5_IMPACT_MIN 30018
+
+// `wheel[5].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL5_IMPACT_MEAN 30019
+
+// `wheel[5].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL5_IMPACT_MAX 30020
+
+// `wheel[6].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL6_IMPACT_COUNT 30021
+
+// `wheel[6].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL6_IMPACT_MIN 30022
+
+// `wheel[6].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL6_IMPACT_MEAN 30023
+
+// `wheel[6].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL6_IMPACT_MAX 30024
+
+// `wheel[7].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL7_IMPACT_COUNT 30025
+
+// `wheel[7].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL7_IMPACT_MIN 30026
+
+// `wheel[7].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL7_IMPACT_MEAN 30027
+
+// `wheel[7].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL7_IMPACT_MAX 30028
+
+// `wheel[8].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL8_IMPACT_COUNT 30029
+
+// `wheel[8].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL8_IMPACT_MIN 30030
+
+// `wheel[8].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL8_IMPACT_MEAN 30031
+
+// `wheel[8].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL8_IMPACT_MAX 30032
+
+// `wheel[9].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL9_IMPACT_COUNT 30033
+
+// `wheel[9].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL9_IMPACT_MIN 30034
+
+// `wheel[9].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL9_IMPACT_MEAN 30035
+
+// `wheel[9].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL9_IMPACT_MAX 30036
+
+// `wheel[10].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL10_IMPACT_COUNT 30037
+
+// `wheel[10].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL10_IMPACT_MIN 30038
+
+// `wheel[10].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL10_IMPACT_MEAN 30039
+
+// `wheel[10].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL10_IMPACT_MAX 30040
+
+// `wheel[11].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL11_IMPACT_COUNT 30041
+
+// `wheel[11].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL11_IMPACT_MIN 30042
+
+// `wheel[11].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL11_IMPACT_MEAN 30043
+
+// `wheel[11].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL11_IMPACT_MAX 30044
+
+// `wheel[12].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL12_IMPACT_COUNT 30045
+
+// `wheel[12].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL12_IMPACT_MIN 30046
+
+// `wheel[12].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL12_IMPACT_MEAN 30047
+
+// `wheel[12].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL12_IMPACT_MAX 30048
+
+// `wheel[13].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL13_IMPACT_COUNT 30049
+
+// `wheel[13].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL13_IMPACT_MIN 30050
+
+// `wheel[13].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL13_IMPACT_MEAN 30051
+
+// `wheel[13].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL13_IMPACT_MAX 30052
+
+// `wheel[14].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL14_IMPACT_COUNT 30053
+
+// `wheel[14].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL14_IMPACT_MIN 30054
+
+// `wheel[14].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL14_IMPACT_MEAN 30055
+
+// `wheel[14].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL14_IMPACT_MAX 30056
+
+// `wheel[15].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL15_IMPACT_COUNT 30057
+
+// `wheel[15].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL15_IMPACT_MIN 30058
+
+// `wheel[15].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL15_IMPACT_MEAN 30059
+
+// `wheel[15].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL15_IMPACT_MAX 30060
+
+// `wheel[16].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL16_IMPACT_COUNT 30061
+
+// `wheel[16].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL16_IMPACT_MIN 30062
+
+// `wheel[16].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL16_IMPACT_MEAN 30063
+
+// `wheel[16].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL16_IMPACT_MAX 30064
+
+// `wheel[17].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL17_IMPACT_COUNT 30065
+
+// `wheel[17].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL17_IMPACT_MIN 30066
+
+// `wheel[17].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL17_IMPACT_MEAN 30067
+
+// `wheel[17].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL17_IMPACT_MAX 30068
+
+// `wheel[18].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL18_IMPACT_COUNT 30069
+
+// `wheel[18].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL18_IMPACT_MIN 30070
+
+// `wheel[18].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL18_IMPACT_MEAN 30071
+
+// `wheel[18].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL18_IMPACT_MAX 30072
+
+// `wheel[19].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL19_IMPACT_COUNT 30073
+
+// `wheel[19].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL19_IMPACT_MIN 30074
+
+// `wheel[19].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL19_IMPACT_MEAN 30075
+
+// `wheel[19].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL19_IMPACT_MAX 30076
+
+// `wheel[20].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL20_IMPACT_COUNT 30077
+
+// `wheel[20].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL20_IMPACT_MIN 30078
+
+// `wheel[20].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL20_IMPACT_MEAN 30079
+
+// `wheel[20].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL20_IMPACT_MAX 30080
+
+// `wheel[21].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL21_IMPACT_COUNT 30081
+
+// `wheel[21].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL21_IMPACT_MIN 30082
+
+// `wheel[21].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL21_IMPACT_MEAN 30083
+
+// `wheel[21].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL21_IMPACT_MAX 30084
+
+// `wheel[22].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL22_IMPACT_COUNT 30085
+
+// `wheel[22].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL22_IMPACT_MIN 30086
+
+// `wheel[22].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL22_IMPACT_MEAN 30087
+
+// `wheel[22].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL22_IMPACT_MAX 30088
+
+// `wheel[23].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL23_IMPACT_COUNT 30089
+
+// `wheel[23].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL23_IMPACT_MIN 30090
+
+// `wheel[23].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL23_IMPACT_MEAN 30091
+
+// `wheel[23].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL23_IMPACT_MAX 30092
+
+// `wheel[24].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL24_IMPACT_COUNT 30093
+
+// `wheel[24].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL24_IMPACT_MIN 30094
+
+// `wheel[24].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL24_IMPACT_MEAN 30095
+
+// `wheel[24].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL24_IMPACT_MAX 30096
+
+// `wheel[25].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL25_IMPACT_COUNT 30097
+
+// `wheel[25].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL25_IMPACT_MIN 30098
+
+// `wheel[25].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL25_IMPACT_MEAN 30099
+
+// `wheel[25].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL25_IMPACT_MAX 30100
+
+// `wheel[26].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL26_IMPACT_COUNT 30101
+
+// `wheel[26].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL26_IMPACT_MIN 30102
+
+// `wheel[26].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL26_IMPACT_MEAN 30103
+
+// `wheel[26].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL26_IMPACT_MAX 30104
+
+// `wheel[27].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL27_IMPACT_COUNT 30105
+
+// `wheel[27].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL27_IMPACT_MIN 30106
+
+// `wheel[27].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL27_IMPACT_MEAN 30107
+
+// `wheel[27].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL27_IMPACT_MAX 30108
+
+// `wheel[28].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL28_IMPACT_COUNT 30109
+
+// `wheel[28].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL28_IMPACT_MIN 30110
+
+// `wheel[28].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL28_IMPACT_MEAN 30111
+
+// `wheel[28].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL28_IMPACT_MAX 30112
+
+// `wheel[29].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL29_IMPACT_COUNT 30113
+
+// `wheel[29].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL29_IMPACT_MIN 30114
+
+// `wheel[29].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL29_IMPACT_MEAN 30115
+
+// `wheel[29].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL29_IMPACT_MAX 30116
+
+// `wheel[30].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL30_IMPACT_COUNT 30117
+
+// `wheel[30].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL30_IMPACT_MIN 30118
+
+// `wheel[30].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL30_IMPACT_MEAN 30119
+
+// `wheel[30].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL30_IMPACT_MAX 30120
+
+// `wheel[31].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL31_IMPACT_COUNT 30121
+
+// `wheel[31].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL31_IMPACT_MIN 30122
+
+// `wheel[31].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL31_IMPACT_MEAN 30123
+
+// `wheel[31].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL31_IMPACT_MAX 30124
+
+// `wheel[32].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+#define WT_VR_WHEEL32_IMPACT_COUNT 30125
+
+// `wheel[32].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL32_IMPACT_MIN 30126
+
+// `wheel[32].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL32_IMPACT_MEAN 30127
+
+// `wheel[32].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+#define WT_VR_WHEEL32_IMPACT_MAX 30128
 
 #ifdef __cplusplus
 extern "C" {

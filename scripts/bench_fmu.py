@@ -32,6 +32,7 @@ def run_once(md, unzipped, read_outputs):
     outputs = [v for v in md.modelVariables if v.causality == "output"]
     reals = [v.valueReference for v in outputs if v.type == "Real"]
     booleans = [v.valueReference for v in outputs if v.type == "Boolean"]
+    integers = [v.valueReference for v in outputs if v.type == "Integer"]
     steps = round(float(md.defaultExperiment.stopTime) / H)
     start = time.perf_counter()
     for k in range(steps):
@@ -39,6 +40,7 @@ def run_once(md, unzipped, read_outputs):
         if read_outputs:
             slave.getReal(reals)
             slave.getBoolean(booleans)
+            slave.getInteger(integers)
     wall = time.perf_counter() - start
     slave.terminate()
     slave.freeInstance()

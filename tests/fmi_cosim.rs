@@ -19,8 +19,13 @@ const H: f64 = 1e-4;
 
 fn native_outputs(sim: &Simulation) -> Vec<f64> {
     let o = sim.outputs();
-    // The FMU's outputs: the crate's, then all 16 sensor slots (unused: 0).
-    output_variables().chain(sensor_output_variables(MAX_SENSORS)).map(|v| (v.read)(&o)).collect()
+    // The FMU's outputs: the crate's, then all 16 sensor slots (unused: 0),
+    // then each wheel slot's impact statistics (count, min, mean, max; 0 without impacts).
+    let mut out: Vec<f64> = output_variables().chain(sensor_output_variables(MAX_SENSORS)).map(|v| (v.read)(&o)).collect();
+    for s in sim.impact_statistics() {
+        out.extend([s.count as f64, s.min().unwrap_or(0.0), s.mean().unwrap_or(0.0), s.max().unwrap_or(0.0)]);
+    }
+    out
 }
 
 fn default_params() -> Params {
@@ -295,4 +300,78 @@ fn fmu_sensors_report_what_the_native_sensors_report() {
     }
     assert_eq!(fmu.real("sensor[1].railpad_force"), sim.outputs().sensors[0].railpad_force);
     assert!(peak > 30e3, "{peak}");
+}
+
+/// Each wheel's `impact_count`, `impact_min`, `impact_mean` and `impact_max` of the half car.
+fn impact_outputs(fmu: &Fmu) -> Vec<f64> {
+    let mut out = Vec::new();
+    for w in 1..=2 {
+        let (status, count) = fmu.get_integer(&[vr(&format!("wheel[{w}].impact_count"))]);
+        assert_eq!(status, fmi2OK, "{}", fmu.log.text());
+        out.push(f64::from(count[0]));
+        for field in ["impact_min", "impact_mean", "impact_max"] {
+            out.push(fmu.real(&format!("wheel[{w}].{field}")));
+        }
+    }
+    out
+}
+
+#[test]
+fn impact_statistics_are_the_native_figures_and_travel_with_the_fmu_state() {
+    let scenario = Scenario::default_scenario();
+    let steps = (scenario.duration / H).round() as usize;
+    let fmu = Fmu::initialized("impacts", Some(scenario.duration));
+    let mut sim = Simulation::new(scenario.params.clone()).unwrap();
+    assert_eq!(impact_outputs(&fmu), vec![0.0; 8], "no impacts at t = 0: count 0 and the ratios 0 (FMI outputs cannot be NaN)");
+    let mut listed = Vec::new();
+    let mut saved = None;
+    for k in 0..steps {
+        assert_eq!(fmu.do_step(k as f64 * H, H), fmi2OK, "{}", fmu.log.text());
+        sim.step_to((k + 1) as f64 * H).unwrap();
+        listed.extend(sim.take_impacts());
+        assert_eq!(fmu.outputs(), native_outputs(&sim), "after step {}", k + 1);
+        let now = impact_outputs(&fmu);
+        if saved.is_none() && now[0] >= 1.0 {
+            saved = Some((k + 1, get_state(&fmu), now));
+        }
+    }
+    let end = impact_outputs(&fmu);
+    // At the end: the figures of the run's list of impacts (open passages included), bit for bit.
+    listed.extend(sim.open_impacts());
+    for w in 0..2 {
+        let s = wheeltrack::impacts::ImpactStatistics::of(listed.iter().filter(|i| i.wheel == w + 1).map(|i| i.peak_force_ratio));
+        assert_eq!(&end[4 * w..4 * w + 4], [s.count as f64, s.min().unwrap_or(0.0), s.mean().unwrap_or(0.0), s.max().unwrap_or(0.0)]);
+    }
+    let (k, state, at_state) = saved.expect("wheel 1 strikes within the default run");
+    println!("impact outputs (wheels 1, 2: count, min, mean, max) after step {k}: {at_state:?}; at the end: {end:?}");
+    assert!(end[0] > at_state[0] || end[4] > at_state[4], "impacts after the saved state (else the rollback shows nothing): {at_state:?} -> {end:?}");
+    // SAFETY: a live state of this FMU.
+    assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, state) }, fmi2OK);
+    assert_eq!(impact_outputs(&fmu), at_state, "rolled back");
+    let mut size = 0;
+    let mut blob = Vec::new();
+    // SAFETY: a live state, valid pointers and a buffer of `size` bytes.
+    unsafe {
+        assert_eq!(fmi2SerializedFMUstateSize(fmu.c, state, &mut size), fmi2OK);
+        blob.resize(size, 0u8);
+        assert_eq!(fmi2SerializeFMUstate(fmu.c, state, blob.as_mut_ptr().cast(), size), fmi2OK);
+    }
+    free_state(&fmu, state);
+    for j in k..steps {
+        assert_eq!(fmu.do_step(j as f64 * H, H), fmi2OK);
+    }
+    assert_eq!(impact_outputs(&fmu), end, "the same impacts again after the rollback");
+    let fresh = Fmu::new("impacts-fresh");
+    let mut restored: fmi2FMUstate = ptr::null_mut();
+    // SAFETY: a valid blob of `size` bytes and a valid out-pointer.
+    unsafe {
+        assert_eq!(fmi2DeSerializeFMUstate(fresh.c, blob.as_ptr().cast(), size, &mut restored), fmi2OK);
+        assert_eq!(fmi2SetFMUstate(fresh.c, restored), fmi2OK, "{}", fresh.log.text());
+    }
+    free_state(&fresh, restored);
+    assert_eq!(impact_outputs(&fresh), at_state, "serialized with the state");
+    for j in k..steps {
+        assert_eq!(fresh.do_step(j as f64 * H, H), fmi2OK);
+    }
+    assert_eq!(impact_outputs(&fresh), end, "the same impacts in a fresh instance");
 }

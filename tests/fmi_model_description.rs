@@ -179,12 +179,18 @@ fn outputs_are_exactly_the_crate_outputs_and_the_model_structure_lists_them() {
     let all = elements(&xml);
     let scalars: Vec<_> = all.iter().filter(|e| e.name == "ScalarVariable").collect();
     let output_names: Vec<_> = scalars.iter().filter(|e| attr(e, "causality") == "output").map(|e| attr(e, "name")).collect();
-    // Every crate output, then the outputs of all 16 sensor slots.
-    let crate_names: Vec<_> = wheeltrack::output_variables()
+    // Every crate output, then the outputs of all 16 sensor slots, then each
+    // wheel slot's impact statistics.
+    let mut crate_names: Vec<String> = wheeltrack::output_variables()
         .chain(wheeltrack::outputs::sensor_output_variables(wheeltrack::outputs::MAX_SENSORS))
-        .map(|o| o.name)
+        .map(|o| o.name.to_string())
         .collect();
+    for w in 1..=wheeltrack::outputs::MAX_WHEELS {
+        crate_names.extend(["impact_count", "impact_min", "impact_mean", "impact_max"].map(|f| format!("wheel[{w}].{f}")));
+    }
     assert_eq!(output_names, crate_names);
+    let counts: Vec<&Variable> = variables().iter().filter(|v| v.name.ends_with(".impact_count")).collect();
+    assert!(counts.iter().all(|v| v.kind == VarType::Integer && v.variability.name() == "discrete"), "a count is a discrete Integer");
     let in_contact: Vec<&Variable> = variables().iter().filter(|v| v.name.ends_with(".in_contact")).collect();
     assert_eq!(in_contact.len(), wheeltrack::outputs::MAX_WHEELS);
     assert!(in_contact.iter().all(|v| v.kind == VarType::Boolean));

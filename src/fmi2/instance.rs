@@ -17,7 +17,7 @@ use super::fmu_state::SavedState;
 use super::logger::{status_category, Logger, LOG_ALL, LOG_EVENTS};
 use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status, FmuType, StatusKind};
 use super::variables::{
-    by_value_reference, guid, read_output, Access, Causality, Config, InputField, SlotMap, Value, VarType, Variable,
+    by_value_reference, guid, read_impact_output, read_output, Access, Causality, Config, InputField, SlotMap, Value, VarType, Variable,
 };
 use crate::error::Error;
 use crate::outputs::{Outputs, MAX_WHEELS};
@@ -587,10 +587,15 @@ impl Instance {
     }
 
     fn outputs(&mut self) -> Outcome<Outputs> {
+        Ok(self.output_simulation()?.outputs())
+    }
+
+    /// The simulation whose outputs are read: built in initialization mode if need be.
+    fn output_simulation(&mut self) -> Outcome<&Simulation> {
         match self.mode {
-            Mode::InitializationMode => Ok(self.ensure_simulation()?.outputs()),
+            Mode::InitializationMode => Ok(self.ensure_simulation()?),
             _ => match &self.simulation {
-                Some(sim) => Ok(sim.outputs()),
+                Some(sim) => Ok(sim),
                 None => Err(Failure::error(
                     "no outputs: the simulation was never initialized (fmi2ExitInitializationMode did not succeed)",
                 )),
@@ -614,6 +619,7 @@ impl Instance {
     /// `fmi2GetReal`, `fmi2GetInteger`, `fmi2GetBoolean`: `write(i, value)` stores result `i`.
     pub fn get_values(&mut self, vrs: &[u32], kind: VarType, mut write: impl FnMut(usize, Value)) -> Outcome<fmi2Status> {
         let mut outputs = None;
+        let mut impacts = None;
         for (i, &vr) in vrs.iter().enumerate() {
             let v = Self::variable(vr, kind)?;
             let value = match v.access {
@@ -624,6 +630,15 @@ impl Instance {
                     match &outputs {
                         Some(o) => read_output(output, o),
                         None => return Err(Failure::fatal("outputs vanished")),
+                    }
+                }
+                Access::Impacts(wheel, field) => {
+                    if impacts.is_none() {
+                        impacts = Some(self.output_simulation()?.impact_statistics());
+                    }
+                    match &impacts {
+                        Some(statistics) => read_impact_output(field, &statistics[wheel]),
+                        None => return Err(Failure::fatal("impact statistics vanished")),
                     }
                 }
                 access => self.config.get(&access).ok_or_else(|| Failure::error(format!("{} cannot be read", v.name)))?,
@@ -778,8 +793,9 @@ impl Instance {
             Ok(()) => {
                 self.clock = next;
                 self.last_successful_time = end;
-                // The FMU has no impact outputs (FMI 2.0 has no lists): drop
-                // them, so that the list does not grow over a long run.
+                // The impacts themselves are no outputs (FMI 2.0 has no
+                // lists; their statistics are counted by the simulation):
+                // drop them, so that the list does not grow over a long run.
                 drop(sim.take_impacts());
                 let statistics = sim.step_statistics();
                 let status = if statistics.unresolved > unresolved {

@@ -22,6 +22,7 @@
 //! `wheel[i].flat[k].length` (length from the depth by the paper's eqs. 17–19).
 //! A harmonic slot with amplitude 0 and a flat slot of type 0 are unused.
 
+use crate::impacts::ImpactStatistics;
 use crate::outputs::{output_variables, sensor_output_variables, OutputVariable, Outputs, MAX_SENSORS, MAX_WHEELS};
 use crate::params::{
     ContactModel, Flat, FlatShape, FlatType, Harmonic, IntegrationMethod, Params, Range, SensorParams, Speed, TrackKind,
@@ -184,6 +185,8 @@ pub enum Access {
     Input(InputField),
     /// An output of [`crate::output_variables`].
     Output(&'static OutputVariable),
+    /// An impact statistic of wheel `w` (0-based), [`impact_outputs`].
+    Impacts(usize, ImpactField),
 }
 
 impl std::fmt::Debug for Access {
@@ -199,6 +202,7 @@ impl std::fmt::Debug for Access {
             Access::InitialAngle(w) => write!(f, "InitialAngle({w})"),
             Access::Input(i) => write!(f, "Input({i:?})"),
             Access::Output(o) => write!(f, "Output({})", o.name),
+            Access::Impacts(w, x) => write!(f, "Impacts({w}, {x:?})"),
         }
     }
 }
@@ -385,6 +389,9 @@ pub const FIRST_PARAMETER_VR: u32 = 1;
 pub const FIRST_INPUT_VR: u32 = 10001;
 /// First value reference of the outputs.
 pub const FIRST_OUTPUT_VR: u32 = 20001;
+/// First value reference of the impact statistics outputs `wheel[i].impact_*`
+/// ([`impact_outputs`]): a block of their own, after the other outputs.
+pub const FIRST_IMPACT_OUTPUT_VR: u32 = 30001;
 
 /// A harmonic slot of the configuration.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -691,7 +698,7 @@ impl Config {
                 InputField::RailIrregularity(w) => self.inputs.rail_irregularity[w],
                 InputField::ExternalForce => self.inputs.external_force,
             }),
-            Access::Output(_) | Access::Text(_) => return None,
+            Access::Output(_) | Access::Impacts(..) | Access::Text(_) => return None,
         })
     }
 
@@ -747,7 +754,7 @@ impl Config {
                 InputField::RailIrregularity(w) => self.inputs.rail_irregularity[w] = x,
                 InputField::ExternalForce => self.inputs.external_force = x,
             },
-            (Access::Output(_), _) => return Err(format!("{name} is an output and cannot be set")),
+            (Access::Output(_) | Access::Impacts(..), _) => return Err(format!("{name} is an output and cannot be set")),
             (Access::Text(field), Value::Text(t)) => self.set_text(field, t.to_string()),
             (Access::Text(_), _) => return Err(format!("{name} is a String: set it with fmi2SetString")),
             _ => return Err(format!("{name} has another type")),
@@ -1253,8 +1260,78 @@ fn build() -> Vec<Variable> {
             access: Access::Output(output),
         });
     }
+    let last_output = table.last().map_or(FIRST_OUTPUT_VR, |v| v.value_reference);
+    assert!(last_output < FIRST_IMPACT_OUTPUT_VR, "output value references run into the impact outputs'");
+    table.extend(impact_outputs());
     table
 }
+
+// ----- Impact statistics outputs (issue 13): `wheel[i].impact_count`,
+// `wheel[i].impact_min`, `wheel[i].impact_mean`, `wheel[i].impact_max`. -----
+
+/// Which statistic of a wheel's impacts an output gives ([`ImpactStatistics`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ImpactField {
+    /// `wheel[i].impact_count`.
+    Count,
+    /// `wheel[i].impact_min`.
+    Min,
+    /// `wheel[i].impact_mean`.
+    Mean,
+    /// `wheel[i].impact_max`.
+    Max,
+}
+
+/// The impact statistics outputs, wheel by wheel over the [`MAX_WHEELS`]
+/// wheel slots, from [`FIRST_IMPACT_OUTPUT_VR`] on. Read at a
+/// communication point `t` they are the statistics of the run as if it
+/// ended at `t` ([`crate::simulation::Simulation::impact_statistics`]: the
+/// impacts found so far, plus the passage in progress once its peak so far
+/// reaches the threshold), so read at the end of a run they are the run's
+/// figures, bit for bit those of `wheeltrack sweep`'s table. FMI outputs
+/// cannot be NaN: without impacts the count is 0 and the three ratios are 0
+/// (an impact's ratio is at least `impacts.threshold` > 0, so 0 means none).
+pub fn impact_outputs() -> Vec<Variable> {
+    let fields: [(ImpactField, &str, VarType, &str); 4] = [
+        (ImpactField::Count, "impact_count", VarType::Integer, "impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold*P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647"),
+        (ImpactField::Min, "impact_min", VarType::Real, "smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none"),
+        (ImpactField::Mean, "impact_mean", VarType::Real, "mean peak F/P_w of the impacts counted by impact_count; 0 while there are none"),
+        (ImpactField::Max, "impact_max", VarType::Real, "largest peak F/P_w of the impacts counted by impact_count; 0 while there are none"),
+    ];
+    let mut out = Vec::with_capacity(MAX_WHEELS * fields.len());
+    for w in 0..MAX_WHEELS {
+        for (field, name, kind, description) in fields {
+            let integer = kind == VarType::Integer;
+            out.push(Variable {
+                name: format!("wheel[{}].{name}", w + 1),
+                value_reference: FIRST_IMPACT_OUTPUT_VR + out.len() as u32,
+                kind,
+                causality: Causality::Output,
+                variability: if integer { Variability::Discrete } else { Variability::Continuous },
+                start: None,
+                unit: if integer { None } else { unit("1") },
+                description: description.to_string(),
+                range: None,
+                enumeration: None,
+                access: Access::Impacts(w, field),
+            });
+        }
+    }
+    out
+}
+
+/// The value of impact output `field` from a wheel's statistics (see [`impact_outputs`]).
+pub fn read_impact_output(field: ImpactField, statistics: &ImpactStatistics) -> Value {
+    let ratio = |x: Option<f64>| Value::Real(x.unwrap_or(0.0));
+    match field {
+        ImpactField::Count => Value::Integer(i32::try_from(statistics.count).unwrap_or(i32::MAX)),
+        ImpactField::Min => ratio(statistics.min()),
+        ImpactField::Mean => ratio(statistics.mean()),
+        ImpactField::Max => ratio(statistics.max()),
+    }
+}
+
+// ----- End of the impact statistics outputs. -----
 
 /// Every variable, parameters first, then inputs, then outputs, sorted by value reference.
 pub fn variables() -> &'static [Variable] {

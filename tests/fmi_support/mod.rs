@@ -252,7 +252,7 @@ impl Fmu {
         // SAFETY: a live instance.
         unsafe { fmi2DoStep(self.c, t, h, fmi2False) }
     }
-    /// Every output as f64 (Booleans as 0/1), in table order.
+    /// Every output as f64 (Booleans as 0/1, Integers exactly), in table order.
     pub fn outputs(&self) -> Vec<f64> {
         variables()
             .iter()
@@ -262,6 +262,11 @@ impl Fmu {
                     let (s, b) = self.get_boolean(&[v.value_reference]);
                     assert_eq!(s, fmi2Status::fmi2OK);
                     b[0] as f64
+                }
+                VarType::Integer => {
+                    let (s, i) = self.get_integer(&[v.value_reference]);
+                    assert_eq!(s, fmi2Status::fmi2OK, "{}", self.log.text());
+                    f64::from(i[0])
                 }
                 _ => {
                     let (s, x) = self.get_real(&[v.value_reference]);

@@ -36,11 +36,16 @@ def index_of(name, group):
     return int(name[len(group) + 1:name.index("]")])
 
 
+IMPACT_STATISTICS = (".impact_count", ".impact_min", ".impact_mean", ".impact_max")
+
+
 def csv_outputs_of(model_description):
     """The outputs a default-scenario CSV has: all but the 16 wayside sensor slots `sensor[k].*`,
-    which a CSV has only for the sensors its scenario defines, and but the wheels, bogies and
-    bodies the half car does not have (the FMU declares 32 wheels, 16 bogies, 8 bodies)."""
-    outputs = outputs_of(model_description)
+    which a CSV has only for the sensors its scenario defines, but the wheels, bogies and
+    bodies the half car does not have (the FMU declares 32 wheels, 16 bogies, 8 bodies), and
+    but the impact statistics `wheel[i].impact_*` (the native run reports its impacts in their
+    own file and the summary, not in the time history)."""
+    outputs = [v for v in outputs_of(model_description) if not v.name.endswith(IMPACT_STATISTICS)]
     sensors = [v for v in outputs if v.name.startswith("sensor[")]
     assert len(sensors) == 16 * 4
     limits = {"wheel": 2, "bogie": 1, "body": 1}
@@ -94,12 +99,16 @@ class Slave:
         return self.fmu.getReal([self.vr[name]])[0]
 
     def read(self):
-        """Every output, Booleans as 0/1, in the order of modelDescription.xml."""
+        """Every output, Booleans as 0/1, Integers as floats, in the order of modelDescription.xml."""
         reals = [v.valueReference for v in self.outputs if v.type == "Real"]
         bools = [v.valueReference for v in self.outputs if v.type == "Boolean"]
-        r = iter(self.fmu.getReal(reals))
-        b = iter(self.fmu.getBoolean(bools))
-        return np.array([next(r) if v.type == "Real" else float(next(b)) for v in self.outputs])
+        ints = [v.valueReference for v in self.outputs if v.type == "Integer"]
+        values = {
+            "Real": iter(self.fmu.getReal(reals)),
+            "Boolean": iter(float(x) for x in self.fmu.getBoolean(bools)),
+            "Integer": iter(float(x) for x in self.fmu.getInteger(ints)),
+        }
+        return np.array([next(values[v.type]) for v in self.outputs])
 
     def steps(self, first, last):
         rows = []
