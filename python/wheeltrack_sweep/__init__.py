@@ -12,9 +12,14 @@ FMU instance stepped every ``output_step`` as the native sweep steps its
 simulation; the metrics are computed exactly as ``report::summary::WheelTracker``
 does (same operations in the same order, so the same bits).
 
-What the FMU does not expose: impacts (FMI 2.0 has no lists). The impact
-columns (``wheel[i].impacts``, ``impact_min``, ``impact_mean``,
-``impact_max``) are left empty in this driver's table.
+The impact columns (``wheel[i].impacts``, ``impact_min``, ``impact_mean``,
+``impact_max``) are the FMU outputs ``wheel[i].impact_count``,
+``impact_min``, ``impact_mean`` and ``impact_max`` read at the end of each
+point's run, where they are the run's figures (the passages still in
+progress included, docs/model.md §8.1), computed by the same code as the
+native table's. The FMU gives 0 for the ratios of a wheel without impacts
+(FMI outputs cannot be NaN); the table leaves those cells empty, as the
+native one does. So the whole table is the native table, byte for byte.
 """
 
 from .driver import (  # noqa: F401

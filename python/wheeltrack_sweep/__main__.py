@@ -1,8 +1,8 @@
 """python -m wheeltrack_sweep FILE --out DIR [--scheduler ADDRESS] [--fmu PATH]
 
 Runs every point of the sweep file FILE through the FMU on Dask workers and
-writes DIR/<name>.csv, the table of ``wheeltrack sweep`` (impact columns
-empty: the FMU has no impact outputs). Without --scheduler a LocalCluster of
+writes DIR/<name>.csv, the table of ``wheeltrack sweep`` (byte for byte,
+impact columns included). Without --scheduler a LocalCluster of
 --workers processes is started and stopped. Exit status: 0 every point ran;
 100 + the number of failed points (at most 200) when some failed; 1 when the
 sweep could not run (bad file, unreachable scheduler): no table is written.

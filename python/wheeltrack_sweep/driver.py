@@ -33,8 +33,10 @@ WHEEL_COLUMNS = [
     "impact_max",
 ]
 
-# Columns the FMU cannot give (no impact outputs): left empty.
-FMU_MISSING = {"impacts", "impact_min", "impact_mean", "impact_max"}
+# The impact columns and the FMU outputs `wheel[i].<output>` they come from,
+# read once at the end of a point's run (docs/model.md §8.1: then they are
+# the run's figures, the passages still in progress included).
+IMPACT_OUTPUTS = {"impacts": "impact_count", "impact_min": "impact_min", "impact_mean": "impact_mean", "impact_max": "impact_max"}
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
 
@@ -181,6 +183,20 @@ def _fmu(digest, fmu_bytes):
     return cache[digest]
 
 
+class _Impacts:
+    """A wheel's impact statistics as the FMU gives them at the end of a run.
+    FMI outputs cannot be NaN, so the FMU gives 0 for the ratios of a wheel
+    without impacts; the native table leaves those cells empty, and so does
+    this driver (a count of 0 is written as 0)."""
+
+    def __init__(self, count, smallest, mean, largest):
+        self.count = int(count)
+        self.ratios = (smallest, mean, largest) if self.count > 0 else (None, None, None)
+
+    def cells(self):
+        return {"impacts": str(self.count), **{c: ("" if x is None else format_number(x)) for c, x in zip(("impact_min", "impact_mean", "impact_max"), self.ratios)}}
+
+
 class _Tracker:
     """report::summary::WheelTracker, operation for operation."""
 
@@ -232,7 +248,7 @@ def _zero_crossing(t0, p0, t1, p1):
 
 def run_point(point, fmu_bytes, digest):
     """Runs one point (a dict of --print-points) through the FMU; returns
-    (point index, list of wheel trackers or None, error message or None)."""
+    (point index, list of (wheel tracker, wheel impacts) or None, error message or None)."""
     fmu = _fmu(digest, fmu_bytes)
     s = fmu.slave
     fmu.messages.clear()
@@ -242,6 +258,8 @@ def run_point(point, fmu_bytes, digest):
     for w in range(1, wheels + 1):
         reals += [fmu.vr(f"wheel[{w}].{n}") for n in ("peak_force_ratio", "peak_time", "peak_position", "rail_displacement", "penetration")]
     bools = [fmu.vr(f"wheel[{w}].in_contact") for w in range(1, wheels + 1)]
+    impact_counts = [fmu.vr(f"wheel[{w}].impact_count") for w in range(1, wheels + 1)]
+    impact_ratios = [fmu.vr(f"wheel[{w}].{n}") for w in range(1, wheels + 1) for n in ("impact_min", "impact_mean", "impact_max")]
     trackers = [_Tracker() for _ in range(wheels)]
     instantiated = False
     try:
@@ -266,8 +284,12 @@ def run_point(point, fmu_bytes, digest):
             b = s.getBoolean(bools)
             for w, tr in enumerate(trackers):
                 tr.sample(t, *r[5 * w : 5 * w + 5], bool(b[w]))
+        # At the end of the run: its impacts, open passages included.
+        counts = s.getInteger(impact_counts)
+        ratios = s.getReal(impact_ratios)
+        impacts = [_Impacts(counts[w], *ratios[3 * w : 3 * w + 3]) for w in range(wheels)]
         s.terminate()
-        return point["point"], [tr.finish() for tr in trackers], None
+        return point["point"], [(tr.finish(), im) for tr, im in zip(trackers, impacts)], None
     except Exception as e:  # an FMI call that failed: the point's error, the sweep goes on
         errors = [m for m in fmu.messages if m]
         return point["point"], None, (errors[-1] if errors else str(e)) or type(e).__name__
@@ -295,17 +317,17 @@ def read_table(path):
     return pd.read_csv(path)
 
 
-def _row(point, wheels, trackers, error, columns=WHEEL_COLUMNS):
+def _row(point, wheels, metrics, error, columns=WHEEL_COLUMNS):
     cells = [str(point["point"])] + [csv_cell(a) for a in point["axes"]]
-    if trackers is None:
+    if metrics is None:
         cells += ["failed"] + [""] * (len(columns) * wheels) + [csv_cell(error)]
         return ",".join(cells)
     cells.append("ok")
     for w in range(wheels):
-        if w >= len(trackers):
+        if w >= len(metrics):
             cells += [""] * len(columns)
             continue
-        t = trackers[w]
+        t, impacts = metrics[w]
         values = {
             "peak_force_ratio": format_number(t.peak),
             "peak_time": format_number(t.peak_time),
@@ -313,8 +335,12 @@ def _row(point, wheels, trackers, error, columns=WHEEL_COLUMNS):
             "contact_losses": str(t.losses),
             "loss_duration": format_number(t.lost),
             "max_rail_displacement": format_number(t.rail),
+            **impacts.cells(),
         }
-        cells += [values.get(c, "") for c in columns]
+        unknown = [c for c in columns if c not in values]
+        if unknown:
+            raise SweepError(f"the native table has per-wheel columns this driver does not compute: {', '.join(unknown)} (update python/wheeltrack_sweep)")
+        cells += [values[c] for c in columns]
     cells.append("")
     return ",".join(cells)
 
@@ -362,20 +388,20 @@ def run_sweep(sweep_file, out, fmu="fmu/WheelTrack.fmu", scheduler=None, workers
         futures = client.map(run_point, points, fmu_bytes=fmu_future, digest=digest, pure=False)
         results = {}
         for future in as_completed(futures):
-            point, trackers, error = future.result()
-            results[point] = (trackers, error)
+            point, metrics, error = future.result()
+            results[point] = (metrics, error)
             future.release()
         failed, first = 0, []
         columns = wheel_columns(sweep["header"])
         with open(tmp, "w", newline="") as f:
             f.write(sweep["header"] + "\n")
             for p in points:
-                trackers, error = results.pop(p["point"])
-                if trackers is None:
+                metrics, error = results.pop(p["point"])
+                if metrics is None:
                     failed += 1
                     if len(first) < 5:
                         first.append((p["point"], error))
-                f.write(_row(p, sweep["wheels"], trackers, error, columns) + "\n")
+                f.write(_row(p, sweep["wheels"], metrics, error, columns) + "\n")
         os.replace(tmp, table)
     finally:
         tmp.unlink(missing_ok=True)

@@ -1,8 +1,9 @@
 """The Dask driver of sweeps (python/wheeltrack_sweep) against the native
 `wheeltrack sweep`: sweeps/speed_depth.toml (153 points) on a LocalCluster of
-2 workers that the test starts and stops gives the native table, every cell
-the same text (so the same float bits), except the impact columns the FMU
-cannot give (empty); a failing point is a row and the exit status counts it;
+2 workers that the test starts and stops gives the native table byte for
+byte, every cell the same text (so the same float bits), the impact columns
+included (from the FMU outputs wheel[i].impact_*; points with and without
+impacts both occur); a failing point is a row and the exit status counts it;
 an unreachable scheduler and a bad axis are one clear error and no table."""
 
 import subprocess
@@ -14,7 +15,7 @@ import pytest
 from conftest import ROOT
 
 from wheeltrack_sweep import SweepError, format_number, run_sweep
-from wheeltrack_sweep.driver import FMU_MISSING
+from wheeltrack_sweep.driver import IMPACT_OUTPUTS
 
 FAILING = """
 name = "failing"
@@ -54,20 +55,26 @@ def test_the_dask_table_is_the_native_table(built, fmu_path, tmp_path):
     finally:
         cluster.close()
     assert report["points"] == 153 and report["failed"] == 0
+    native_text = (native_out / "speed_depth.csv").read_text()
+    dask_text = (tmp_path / "dask" / "speed_depth.csv").read_text()
     native = read(native_out / "speed_depth.csv")
     dask = read(tmp_path / "dask" / "speed_depth.csv")
     assert list(dask.columns) == list(native.columns)
     assert len(dask) == len(native) == 153
-    missing = [c for c in native.columns if c.split(".")[-1] in FMU_MISSING]
-    assert len(missing) == 8
-    compared = [c for c in native.columns if c not in missing]
-    for column in compared:
+    for column in native.columns:
         different = (dask[column] != native[column]).sum()
-        assert different == 0, f"{column}: {different} rows differ, e.g. {list(zip(dask[column], native[column]))[:3]}"
-    assert (dask[missing] == "").all().all()
+        assert different == 0, f"{column}: {different} rows differ, e.g. {[(d, n) for d, n in zip(dask[column], native[column]) if d != n][:3]}"
+    assert dask_text == native_text, "byte for byte"
     assert (native["status"] == "ok").all()
-    # The native impacts are there: a 3 mm CRF at 200 km/h hits hard.
-    assert int(native["wheel[1].impacts"].iloc[-1]) >= 1
+    # The impact columns are compared where they hold something: a 3 mm CRF
+    # at 200 km/h hits hard, a 0.1 mm one at 40 km/h does not hit at all.
+    impact_columns = [c for c in native.columns if c.split(".")[-1] in IMPACT_OUTPUTS]
+    assert len(impact_columns) == 8
+    counts = native["wheel[1].impacts"].astype(int)
+    assert counts.iloc[-1] >= 1 and counts.iloc[0] == 0
+    assert (native["wheel[1].impact_max"] != "").sum() >= 20, "many points with impacts"
+    assert (native.loc[counts == 0, "wheel[1].impact_mean"] == "").all(), "no impacts: empty ratio cells"
+    assert (native.loc[counts > 0, "wheel[1].impact_mean"] != "").all()
 
 
 def test_a_failing_point_is_a_row_and_counted_in_the_exit_status(built, fmu_path, tmp_path):
