@@ -13,7 +13,7 @@
 //! their number and the smallest, mean and largest peak, then the list
 //! itself, indented, up to [`IMPACTS_LISTED`] rows per run and wheel.
 
-use crate::impacts::Impact;
+use crate::impacts::{Impact, ImpactStatistics};
 use crate::outputs::Outputs;
 use std::fmt::Write as _;
 
@@ -189,14 +189,16 @@ pub fn impact_table(runs: &[RunImpacts], threshold: f64, listed: usize) -> Strin
     for r in runs {
         for wheel in 1..=r.wheels {
             let pad = label_width - r.label.chars().count();
-            let ratios = r.impacts.iter().filter(|i| i.wheel == wheel).map(|i| i.peak_force_ratio);
-            let (count, min, sum, max) =
-                ratios.fold((0usize, f64::INFINITY, 0.0, f64::NEG_INFINITY), |(n, lo, s, hi), v| (n + 1, lo.min(v), s + v, hi.max(v)));
-            if count == 0 {
-                let _ = writeln!(out, "{}{:pad$}  {wheel:>5}  {:>7}  {:>8}  {:>9}  {:>8}", r.label, "", 0, "-", "-", "-");
-            } else {
-                let mean = sum / count as f64;
-                let _ = writeln!(out, "{}{:pad$}  {wheel:>5}  {count:>7}  {min:>8.4}  {mean:>9.4}  {max:>8.4}", r.label, "");
+            // The same statistics as the sweep table's and the FMU's `wheel[i].impact_*`.
+            let stats = ImpactStatistics::of(r.impacts.iter().filter(|i| i.wheel == wheel).map(|i| i.peak_force_ratio));
+            match (stats.min(), stats.mean(), stats.max()) {
+                (Some(min), Some(mean), Some(max)) => {
+                    let count = stats.count;
+                    let _ = writeln!(out, "{}{:pad$}  {wheel:>5}  {count:>7}  {min:>8.4}  {mean:>9.4}  {max:>8.4}", r.label, "");
+                }
+                _ => {
+                    let _ = writeln!(out, "{}{:pad$}  {wheel:>5}  {:>7}  {:>8}  {:>9}  {:>8}", r.label, "", 0, "-", "-", "-");
+                }
             }
         }
     }
