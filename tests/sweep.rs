@@ -327,3 +327,24 @@ fn an_interrupted_sweep_leaves_no_table() {
     assert!(left.is_empty(), "left {left:?}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn the_points_are_checked_in_parallel_and_the_error_is_the_first_failing_point_s() {
+    let dir = temp_dir("first-failure");
+    // 40 speeds x 2 durations: every point of 0.1 s from 190 km/h on runs off the 9 m rail (31 points fail).
+    let speeds: Vec<String> = (0..40).map(|k| (100 + 10 * k).to_string()).collect();
+    let file = dir.join("many.toml");
+    std::fs::write(
+        &file,
+        format!("{BASE}\n[[axes]]\nname = \"speed_kmh\"\nvalues = [{}]\n[[axes]]\nname = \"duration\"\nvalues = [0.02, 0.1]\n", speeds.join(", ")),
+    )
+    .unwrap();
+    let serial = Sweep::load_with_jobs(&file, 1).expect_err("refused").to_string();
+    eprintln!("{serial}");
+    assert!(serial.contains("point ") && serial.contains("duration = 0.1"), "{serial}");
+    for _ in 0..10 {
+        assert_eq!(Sweep::load_with_jobs(&file, 2).expect_err("refused").to_string(), serial);
+        assert_eq!(Sweep::load_with_jobs(&file, 3).expect_err("refused").to_string(), serial);
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

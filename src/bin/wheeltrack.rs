@@ -384,19 +384,20 @@ fn simulate(path: &Path, out: &Path) -> wheeltrack::Result<()> {
 /// `wheeltrack sweep`: see the command's help for the exit status.
 fn sweep(file: &Path, out: Option<&Path>, jobs: Option<usize>, keep_histories: bool, print_points: bool) -> wheeltrack::Result<ExitCode> {
     let started = Instant::now();
-    let sweep = wheeltrack::sweep::Sweep::load(file)?;
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let jobs = match jobs {
+        Some(0) => return Err(wheeltrack::Error::invalid("--jobs", 0, "at least 1 thread")),
+        Some(j) => j,
+        None => cores,
+    };
+    // Every point is checked before anything runs, on the sweep's threads.
+    let sweep = wheeltrack::sweep::Sweep::load_with_jobs(file, jobs)?;
     if print_points {
         print!("{}", wheeltrack::sweep::fmi::points_json(&sweep)?);
         return Ok(ExitCode::SUCCESS);
     }
     let Some(out) = out else {
         return Err(wheeltrack::Error::invalid("--out", "none", "an output directory"));
-    };
-    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let jobs = match jobs {
-        Some(0) => return Err(wheeltrack::Error::invalid("--jobs", 0, "at least 1 thread")),
-        Some(j) => j,
-        None => cores,
     };
     let points = sweep.len();
     let design = match sweep.design {

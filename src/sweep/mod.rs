@@ -42,7 +42,9 @@
 //! so every scenario parameter can be an axis and is checked exactly as in a
 //! scenario file. Every point is checked when the sweep is loaded: an
 //! unknown name, an empty axis or a value out of range is one error naming
-//! the axis, before anything runs.
+//! the axis, before anything runs. The points are checked in parallel (on
+//! rayon's current pool); the error is that of the first failing point in
+//! order, whatever the threads' timing.
 
 pub mod fmi;
 pub mod plot;
@@ -364,6 +366,16 @@ impl Sweep {
         Sweep::parse(&text, &source, &stem, path.parent().unwrap_or(Path::new(".")))
     }
 
+    /// [`Self::load`] checking the points on `jobs` threads (as
+    /// `wheeltrack sweep --jobs` runs them).
+    pub fn load_with_jobs(path: &Path, jobs: usize) -> Result<Self> {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(jobs.max(1))
+            .build()
+            .map_err(|e| Error::Io(format!("cannot start {jobs} threads: {e}")))?;
+        pool.install(|| Sweep::load(path))
+    }
+
     /// Parses and checks sweep text; `source` names it in errors, `stem` is
     /// the default name and `dir` the folder a `scenario` path is relative to.
     pub fn parse(text: &str, source: &str, stem: &str, dir: &Path) -> Result<Self> {
@@ -483,29 +495,34 @@ impl Sweep {
         let mut base_text = toml::Table::new();
         std::mem::swap(&mut base_text, &mut self.base);
         let base = base_text;
+        let this = &*self;
         let result = (|| {
-            if let Design::Grid = self.design {
-                for a in &self.axes {
-                    if let AxisSource::Values(values) = &a.source {
-                        for v in values {
-                            let mut t = base.clone();
-                            set_path(&mut t, &a.path, v.clone()).map_err(|m| err(format!("axis {}: {m}", a.name)))?;
-                            parse_point(&t).map_err(|m| err(format!("axis {} = {}: {m}", a.name, value_text(v))))?;
-                        }
-                    }
-                }
+            if let Design::Grid = this.design {
+                let values: Vec<(&Axis, &Value)> = this
+                    .axes
+                    .iter()
+                    .flat_map(|a| match &a.source {
+                        AxisSource::Values(values) => values.iter().map(|v| (a, v)).collect(),
+                        AxisSource::Law(_) => Vec::new(),
+                    })
+                    .collect();
+                in_order(values.len(), |k| {
+                    let (a, v) = values[k];
+                    let mut t = base.clone();
+                    set_path(&mut t, &a.path, v.clone()).map_err(|m| err(format!("axis {}: {m}", a.name)))?;
+                    parse_point(&t).map_err(|m| err(format!("axis {} = {}: {m}", a.name, value_text(v))))?;
+                    Ok(0)
+                })?;
             }
-            let mut wheels = 0;
-            for i in 0..self.len() {
-                let values = self.values(i);
+            in_order(this.len(), |i| {
+                let values = this.values(i);
                 let mut t = base.clone();
-                for (a, v) in self.axes.iter().zip(&values) {
+                for (a, v) in this.axes.iter().zip(&values) {
                     set_path(&mut t, &a.path, v.clone()).map_err(|m| err(format!("axis {}: {m}", a.name)))?;
                 }
-                let scenario = parse_point(&t).map_err(|m| err(format!("point {i} ({}): {m}", self.describe(&values))))?;
-                wheels = wheels.max(scenario.params.vehicle.wheel_count());
-            }
-            Ok::<usize, Error>(wheels)
+                let scenario = parse_point(&t).map_err(|m| err(format!("point {i} ({}): {m}", this.describe(&values))))?;
+                Ok(scenario.params.vehicle.wheel_count())
+            })
         })();
         self.base = base;
         self.wheels = result?;
@@ -602,6 +619,37 @@ impl Axis {
             AxisSource::Law(_) => None,
         }
     }
+}
+
+/// Runs `check(0)`, …, `check(n − 1)` in parallel on the current rayon
+/// pool (that of [`Sweep::load_with_jobs`], else rayon's global one): the
+/// largest value returned, or the error of the lowest index that fails —
+/// the error a loop in order stops at, whatever the threads' timing. Once
+/// an index has failed, higher ones are skipped.
+fn in_order(n: usize, check: impl Fn(usize) -> Result<usize> + Sync) -> Result<usize> {
+    use rayon::prelude::*;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    let first_failure = AtomicUsize::new(usize::MAX);
+    (0..n)
+        .into_par_iter()
+        .map(|i| {
+            if i > first_failure.load(Ordering::Relaxed) {
+                return Ok(0);
+            }
+            check(i).map_err(|e| {
+                first_failure.fetch_min(i, Ordering::Relaxed);
+                (i, e)
+            })
+        })
+        .reduce(
+            || Ok(0),
+            |a, b| match (a, b) {
+                (Err(x), Err(y)) => Err(if x.0 <= y.0 { x } else { y }),
+                (Err(x), Ok(_)) | (Ok(_), Err(x)) => Err(x),
+                (Ok(a), Ok(b)) => Ok(a.max(b)),
+            },
+        )
+        .map_err(|(_, e)| e)
 }
 
 /// A point's value tree through the scenario loader; one line of error.

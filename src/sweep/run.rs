@@ -193,8 +193,11 @@ pub struct Report {
     pub exceeding: usize,
 }
 
-/// Points per chunk and thread: rows of a chunk are held until it ends.
-const CHUNK_PER_JOB: usize = 32;
+/// Points per chunk and thread: rows of a chunk are held until it ends
+/// (a few hundred bytes each), and the threads wait for each other only at
+/// a chunk's end, so a chunk is large: `sweeps/speed_depth.toml`'s 153
+/// points are one chunk on 2 threads.
+const CHUNK_PER_JOB: usize = 256;
 
 /// Runs every point of `sweep` into `out` (created if missing). `progress`
 /// is called with the points done after each point (from the worker
@@ -239,8 +242,15 @@ pub fn run(
         for start in (0..n).step_by(chunk) {
             let end = (start + chunk).min(n);
             let outcomes: Vec<Result<PointOutcome>> = pool.install(|| {
+                // Every point its own task (`with_max_len(1)`): a thread that
+                // runs out of work takes single points from the other's
+                // share, so at the chunk's end no thread waits for more than
+                // the last point of another. (Rayon's default splits a range
+                // into as many pieces as there are threads and a few more,
+                // run whole: one thread could be left with many points.)
                 (start..end)
                     .into_par_iter()
+                    .with_max_len(1)
                     .map(|i| {
                         stop()?;
                         let scenario = sweep.scenario(i)?;
