@@ -1,35 +1,42 @@
 #!/usr/bin/env bash
-# The sweep benchmark (issue 13): wall time of `wheeltrack sweep
-# sweeps/speed_depth.toml` (153 points) with --jobs 1 and with --jobs N
-# (default 2), the fastest of R runs each (default 3), and their ratio, as a
-# Markdown table. The tables of both must be identical (checked here too).
+# The sweep benchmark (issue 13): `wheeltrack sweep sweeps/speed_depth.toml`
+# (153 points) with --jobs 1 and with --jobs N (default 2), R runs each
+# (default 5), the two alternating so that a change in the machine's load
+# falls on both. Printed per --jobs, as a Markdown table: the fastest and the
+# median wall time, and the CPU time (user + sys) of the fastest run; then
+# the ratio of the fastest wall times (the issue asks <= 0.6 on 2 cores) and
+# of the median ones. On a machine shared with other work the wall times
+# are inflated by whatever else runs (the CPU times much less so): compare
+# the CPU times to see that --jobs N does the same work, and read the wall
+# ratio from the quietest runs. The tables of both must be identical byte
+# for byte (checked here too).
 # Usage: scripts/bench_sweep.sh [N [R]]; called by scripts/bench.sh.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 jobs=${1:-2}
-repeats=${2:-3}
+repeats=${2:-5}
 bin=./target/release/wheeltrack
 [ -x "$bin" ] || cargo build --release --bin wheeltrack
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-fastest() {
-  local j=$1 best=""
-  for _ in $(seq "$repeats"); do
-    local start end t
-    start=$(date +%s.%N)
-    "$bin" sweep sweeps/speed_depth.toml --out "$dir/j$j" --jobs "$j" >/dev/null
-    end=$(date +%s.%N)
-    t=$(echo "$end - $start" | bc -l)
-    if [ -z "$best" ] || [ "$(echo "$t < $best" | bc -l)" = 1 ]; then best=$t; fi
-  done
-  printf '%.3f' "$best"
+TIMEFORMAT='%R %U %S'
+one() {
+  # "wall user sys" of one run with --jobs $1.
+  { time "$bin" sweep sweeps/speed_depth.toml --out "$dir/j$1" --jobs "$1" >/dev/null; } 2>&1
 }
-t1=$(fastest 1)
-tn=$(fastest "$jobs")
+for _ in $(seq "$repeats"); do
+  one 1 >>"$dir/t1"
+  one "$jobs" >>"$dir/tn"
+done
 cmp -s "$dir/j1/speed_depth.csv" "$dir/j$jobs/speed_depth.csv" || { echo "bench_sweep.sh: --jobs 1 and --jobs $jobs tables differ" >&2; exit 1; }
-ratio=$(echo "$tn / $t1" | bc -l)
-echo "| sweep | points | --jobs 1 (s) | --jobs $jobs (s) | ratio |"
-echo "|---|---:|---:|---:|---:|"
-printf '| sweeps/speed_depth.toml | 153 | %s | %s | %.2f |\n' "$t1" "$tn" "$ratio"
+# fastest wall, its user + sys, median wall
+stats() { sort -n "$1" | awk '{w[NR] = $1; c[NR] = $2 + $3} END {m = (NR % 2) ? w[(NR + 1) / 2] : (w[NR / 2] + w[NR / 2 + 1]) / 2; printf "%.3f %.3f %.3f\n", w[1], c[1], m}'; }
+read -r f1 c1 m1 < <(stats "$dir/t1")
+read -r fn cn mn < <(stats "$dir/tn")
+echo "| sweep | points | --jobs | fastest wall (s) | its CPU, user + sys (s) | median wall (s) |"
+echo "|---|---:|---:|---:|---:|---:|"
+printf '| sweeps/speed_depth.toml | 153 | 1 | %s | %s | %s |\n' "$f1" "$c1" "$m1"
+printf '| sweeps/speed_depth.toml | 153 | %s | %s | %s | %s |\n' "$jobs" "$fn" "$cn" "$mn"
 echo
-echo "Fastest of $repeats runs each on $(nproc) cores; the two tables are identical byte for byte."
+printf 'Ratio --jobs %s / --jobs 1: %.2f (fastest wall times), %.2f (median). ' "$jobs" "$(echo "$fn / $f1" | bc -l)" "$(echo "$mn / $m1" | bc -l)"
+echo "$repeats runs each, alternating, on $(nproc) cores (load average before: $(cut -d' ' -f1-3 /proc/loadavg)); the two tables are identical byte for byte."

@@ -632,6 +632,7 @@ fn in_order(n: usize, check: impl Fn(usize) -> Result<usize> + Sync) -> Result<u
     let first_failure = AtomicUsize::new(usize::MAX);
     (0..n)
         .into_par_iter()
+        .with_max_len(1)
         .map(|i| {
             if i > first_failure.load(Ordering::Relaxed) {
                 return Ok(0);
