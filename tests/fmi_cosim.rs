@@ -375,3 +375,34 @@ fn impact_statistics_are_the_native_figures_and_travel_with_the_fmu_state() {
     }
     assert_eq!(impact_outputs(&fresh), end, "the same impacts in a fresh instance");
 }
+
+#[test]
+fn the_impact_threshold_is_a_parameter_the_impact_outputs_count_with() {
+    let scenario = Scenario::default_scenario();
+    let steps = (scenario.duration / H).round() as usize;
+    let mut ends = Vec::new();
+    for threshold in [1.5, 4.5] {
+        let fmu = Fmu::new("threshold");
+        assert_eq!(fmu.set("impacts.threshold", threshold), fmi2OK);
+        assert_eq!(fmu.setup(0.0, Some(scenario.duration)), fmi2OK);
+        assert_eq!(fmu.enter_init(), fmi2OK);
+        assert_eq!(fmu.exit_init(), fmi2OK, "{}", fmu.log.text());
+        let mut params = scenario.params.clone();
+        params.impacts.threshold = threshold;
+        let mut sim = Simulation::new(params).unwrap();
+        run(&fmu, steps, H);
+        sim.step_to(steps as f64 * H).unwrap();
+        assert_eq!(fmu.outputs(), native_outputs(&sim), "threshold {threshold}");
+        ends.push(impact_outputs(&fmu));
+    }
+    println!("impact outputs at thresholds 1.5 and 4.5: {ends:?}");
+    assert!(ends[1][0] >= 1.0 && ends[1][0] < ends[0][0], "a higher threshold counts fewer impacts: {ends:?}");
+    // Checked with the other parameters when the initialization ends.
+    let bad = Fmu::new("bad-threshold");
+    assert_eq!(bad.set("impacts.threshold", 0.0), fmi2OK);
+    assert_eq!(bad.setup(0.0, None), fmi2OK);
+    assert_eq!(bad.enter_init(), fmi2OK);
+    assert_ne!(bad.exit_init(), fmi2OK);
+    let log = bad.log.text();
+    assert!(log.contains("impacts.threshold") && log.contains("> 0"), "{log}");
+}

@@ -239,12 +239,14 @@ fn print_points_gives_fmi_start_values() {
     let file = sweep_file(
         &dir,
         "points",
-        &format!("{BASE}\n[[axes]]\nname = \"speed_kmh\"\nvalues = [90]\n[[axes]]\nname = \"contact.model\"\nvalues = [\"hertz\"]\n"),
+        &format!("{BASE}\n[[axes]]\nname = \"speed_kmh\"\nvalues = [90]\n[[axes]]\nname = \"contact.model\"\nvalues = [\"hertz\"]\n[[axes]]\nname = \"impacts.threshold\"\nvalues = [2.5]\n"),
     );
     let o = run(&["sweep", file.to_str().unwrap(), "--print-points"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let json = String::from_utf8(o.stdout).unwrap();
-    assert!(json.contains("\"axes\":[\"90\",\"hertz\"]"), "{json}");
+    assert!(json.contains("\"axes\":[\"90\",\"hertz\",\"2.5\"]"), "{json}");
+    // The impact columns' threshold reaches the FMU too.
+    assert!(json.contains("\"impacts.threshold\":2.5"), "{json}");
     assert!(json.contains("\"speed\":25}"), "{json}");
     assert!(json.contains("\"contact.model\":0"), "{json}");
     assert!(json.contains("\"wheel[1].flat[1].type\":3"), "{json}");

@@ -2308,6 +2308,8 @@ pub const WT_VR_WHEEL31_PROFILE_MAX_ORDER: fmi2ValueReference = 1150;
 pub const WT_VR_WHEEL32_PROFILE_MAX_ORDER: fmi2ValueReference = 1151;
 /// `track.irregularity_file` (parameter String): rail irregularity along the track (docs/model.md 5.1): a CSV file with position_m and dip_m, dip_mm, height_m or height_mm, relative to the FMU's resources folder; every wheel meets it at its own track position and wheel[i].rail_irregularity adds to it; empty = none
 pub const WT_VR_TRACK_IRREGULARITY_FILE: fmi2ValueReference = 1152;
+/// `impacts.threshold` (parameter Real, 1): smallest passage peak F/P_w that counts as an impact in wheel[i].impact_count, impact_min, impact_mean and impact_max (docs/model.md 8.1), finite and > 0
+pub const WT_VR_IMPACTS_THRESHOLD: fmi2ValueReference = 1153;
 /// `speed` (input Real, m/s): vehicle speed v, in [0, 150] m/s; may change at every communication point
 pub const WT_VR_SPEED: fmi2ValueReference = 10001;
 /// `wheel[1].rail_irregularity` (input Real, m): rail surface irregularity r under wheel 1, positive = a dip (downward), |r| < 0.05 m; the static equilibrium at initialization is solved for r = 0
@@ -3567,7 +3569,7 @@ pub const WT_VR_WHEEL32_IMPACT_MEAN: fmi2ValueReference = 30127;
 /// `wheel[32].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
 pub const WT_VR_WHEEL32_IMPACT_MAX: fmi2ValueReference = 30128;
 /// Number of FMI variables.
-pub const WT_VARIABLE_COUNT: usize = 1781;
+pub const WT_VARIABLE_COUNT: usize = 1782;
 /// Stop time of the default experiment (the default scenario's duration), s.
 pub const WT_DEFAULT_STOP_TIME: f64 = 0.12;
 /// Communication step of the default experiment (the default scenario's output step), s.

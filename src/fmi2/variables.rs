@@ -26,7 +26,7 @@ use crate::impacts::ImpactStatistics;
 use crate::outputs::{output_variables, sensor_output_variables, OutputVariable, Outputs, MAX_SENSORS, MAX_WHEELS};
 use crate::params::{
     ContactModel, Flat, FlatShape, FlatType, Harmonic, IntegrationMethod, Params, Range, SensorParams, Speed, TrackKind,
-    VehicleModel, CARS, EXTERNAL_FORCE, HARMONIC_ORDER, MAX_FLATS, MAX_HARMONICS, MAX_MODES, MAX_WINDOW_SLEEPERS, NON_NEGATIVE,
+    VehicleModel, CARS, EXTERNAL_FORCE, HARMONIC_ORDER, IMPACT_THRESHOLD, MAX_FLATS, MAX_HARMONICS, MAX_MODES, MAX_WINDOW_SLEEPERS, NON_NEGATIVE,
     POISSON_RATIO, POSITIVE, RAIL_DAMPING_RATIO, RAIL_IRREGULARITY, SLEEPERS, SPEED, SPRINGS, STEP, TOLERANCE, WINDOW_MARGIN,
 };
 use crate::scenario::Scenario;
@@ -1165,6 +1165,16 @@ fn parameters() -> Vec<Proto> {
         enumeration: None,
         access: Access::Text(TextField::RailProfile),
     });
+    // ----- Impact statistics (issue 13): the threshold the outputs
+    // `wheel[i].impact_*` count with, so that a sweep point that sets it
+    // runs through the FMU as natively. -----
+    p.push(real_field!(
+        "impacts.threshold",
+        "1",
+        "smallest passage peak F/P_w that counts as an impact in wheel[i].impact_count, impact_min, impact_mean and impact_max (docs/model.md 8.1), finite and > 0",
+        impacts.threshold
+    )
+    .range(IMPACT_THRESHOLD));
     p
 }
 
