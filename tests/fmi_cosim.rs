@@ -49,6 +49,28 @@ fn free_state(fmu: &Fmu, mut state: fmi2FMUstate) {
     assert!(state.is_null());
 }
 
+/// `state` of `fmu` serialized.
+fn serialize_state(fmu: &Fmu, state: fmi2FMUstate) -> Vec<u8> {
+    let mut size = 0;
+    // SAFETY: a live state of this FMU and a valid out-pointer.
+    assert_eq!(unsafe { fmi2SerializedFMUstateSize(fmu.c, state, &mut size) }, fmi2OK);
+    let mut blob = vec![0u8; size];
+    // SAFETY: a buffer of `size` bytes.
+    assert_eq!(unsafe { fmi2SerializeFMUstate(fmu.c, state, blob.as_mut_ptr().cast(), size) }, fmi2OK);
+    blob
+}
+
+/// Deserializes `blob` into `fmu` and sets it as its state.
+fn set_serialized_state(fmu: &Fmu, blob: &[u8]) {
+    let mut restored: fmi2FMUstate = ptr::null_mut();
+    // SAFETY: a valid blob of `blob.len()` bytes and a valid out-pointer.
+    unsafe {
+        assert_eq!(fmi2DeSerializeFMUstate(fmu.c, blob.as_ptr().cast(), blob.len(), &mut restored), fmi2OK);
+        assert_eq!(fmi2SetFMUstate(fmu.c, restored), fmi2OK, "{}", fmu.log.text());
+    }
+    free_state(fmu, restored);
+}
+
 #[test]
 fn the_fmu_reproduces_the_native_simulation_bit_for_bit() {
     let fmu = Fmu::initialized("native", Some(0.15));
@@ -216,12 +238,7 @@ fn a_serialized_state_continues_in_a_fresh_instance_with_its_parameters() {
     assert_eq!(a.exit_init(), fmi2OK, "{}", a.log.text());
     run(&a, 120, H);
     let state = get_state(&a);
-    let mut size = 0;
-    // SAFETY: valid pointers.
-    assert_eq!(unsafe { fmi2SerializedFMUstateSize(a.c, state, &mut size) }, fmi2OK);
-    let mut blob = vec![0u8; size];
-    // SAFETY: a buffer of `size` bytes.
-    assert_eq!(unsafe { fmi2SerializeFMUstate(a.c, state, blob.as_mut_ptr().cast(), size) }, fmi2OK);
+    let blob = serialize_state(&a, state);
     free_state(&a, state);
     let tail_a: Vec<_> = (120..240).map(|k| {
         assert_eq!(a.do_step(k as f64 * H, H), fmi2OK);
@@ -229,13 +246,7 @@ fn a_serialized_state_continues_in_a_fresh_instance_with_its_parameters() {
     }).collect();
 
     let b = Fmu::new("b");
-    let mut restored: fmi2FMUstate = ptr::null_mut();
-    // SAFETY: a valid blob of `size` bytes and a valid out-pointer.
-    unsafe {
-        assert_eq!(fmi2DeSerializeFMUstate(b.c, blob.as_ptr().cast(), size, &mut restored), fmi2OK);
-        assert_eq!(fmi2SetFMUstate(b.c, restored), fmi2OK, "{}", b.log.text());
-    }
-    free_state(&b, restored);
+    set_serialized_state(&b, &blob);
     assert_eq!(b.real("track.railpad_stiffness"), 1.5e8, "parameters travel with the state");
     let tail_b: Vec<_> = (120..240).map(|k| {
         assert_eq!(b.do_step(k as f64 * H, H), fmi2OK, "{}", b.log.text());
@@ -348,27 +359,14 @@ fn impact_statistics_are_the_native_figures_and_travel_with_the_fmu_state() {
     // SAFETY: a live state of this FMU.
     assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, state) }, fmi2OK);
     assert_eq!(impact_outputs(&fmu), at_state, "rolled back");
-    let mut size = 0;
-    let mut blob = Vec::new();
-    // SAFETY: a live state, valid pointers and a buffer of `size` bytes.
-    unsafe {
-        assert_eq!(fmi2SerializedFMUstateSize(fmu.c, state, &mut size), fmi2OK);
-        blob.resize(size, 0u8);
-        assert_eq!(fmi2SerializeFMUstate(fmu.c, state, blob.as_mut_ptr().cast(), size), fmi2OK);
-    }
+    let blob = serialize_state(&fmu, state);
     free_state(&fmu, state);
     for j in k..steps {
         assert_eq!(fmu.do_step(j as f64 * H, H), fmi2OK);
     }
     assert_eq!(impact_outputs(&fmu), end, "the same impacts again after the rollback");
     let fresh = Fmu::new("impacts-fresh");
-    let mut restored: fmi2FMUstate = ptr::null_mut();
-    // SAFETY: a valid blob of `size` bytes and a valid out-pointer.
-    unsafe {
-        assert_eq!(fmi2DeSerializeFMUstate(fresh.c, blob.as_ptr().cast(), size, &mut restored), fmi2OK);
-        assert_eq!(fmi2SetFMUstate(fresh.c, restored), fmi2OK, "{}", fresh.log.text());
-    }
-    free_state(&fresh, restored);
+    set_serialized_state(&fresh, &blob);
     assert_eq!(impact_outputs(&fresh), at_state, "serialized with the state");
     for j in k..steps {
         assert_eq!(fresh.do_step(j as f64 * H, H), fmi2OK);
