@@ -190,9 +190,10 @@ fn every_parameter_out_of_range_is_named_at_exit_initialization_mode() {
         );
         checked += 1;
     }
-    // 39 scalars with a rule, the amplitude of harmonic slot 1 of all 32 wheels and of slot 20 of
-    // wheels 1 and 2 (the others have 4 slots), and the three ranged Real fields of two flats.
-    assert_eq!(checked, 39 + 32 + 2 + 3, "Real parameters with a range checked");
+    // 40 scalars with a rule (impacts.threshold the 40th), the amplitude of harmonic slot 1 of all
+    // 32 wheels and of slot 20 of wheels 1 and 2 (the others have 4 slots), and the three ranged
+    // Real fields of two flats.
+    assert_eq!(checked, 40 + 32 + 2 + 3, "Real parameters with a range checked");
 }
 
 #[test]
