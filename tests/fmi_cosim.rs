@@ -19,8 +19,13 @@ const H: f64 = 1e-4;
 
 fn native_outputs(sim: &Simulation) -> Vec<f64> {
     let o = sim.outputs();
-    // The FMU's outputs: the crate's, then all 16 sensor slots (unused: 0).
-    output_variables().chain(sensor_output_variables(MAX_SENSORS)).map(|v| (v.read)(&o)).collect()
+    // The FMU's outputs: the crate's, then all 16 sensor slots (unused: 0),
+    // then each wheel slot's impact statistics (count, min, mean, max; 0 without impacts).
+    let mut out: Vec<f64> = output_variables().chain(sensor_output_variables(MAX_SENSORS)).map(|v| (v.read)(&o)).collect();
+    for s in sim.impact_statistics() {
+        out.extend([s.count as f64, s.min().unwrap_or(0.0), s.mean().unwrap_or(0.0), s.max().unwrap_or(0.0)]);
+    }
+    out
 }
 
 fn default_params() -> Params {
@@ -42,6 +47,28 @@ fn free_state(fmu: &Fmu, mut state: fmi2FMUstate) {
     // SAFETY: a state from fmi2GetFMUstate / fmi2DeSerializeFMUstate, freed once.
     assert_eq!(unsafe { fmi2FreeFMUstate(fmu.c, &mut state) }, fmi2OK);
     assert!(state.is_null());
+}
+
+/// `state` of `fmu` serialized.
+fn serialize_state(fmu: &Fmu, state: fmi2FMUstate) -> Vec<u8> {
+    let mut size = 0;
+    // SAFETY: a live state of this FMU and a valid out-pointer.
+    assert_eq!(unsafe { fmi2SerializedFMUstateSize(fmu.c, state, &mut size) }, fmi2OK);
+    let mut blob = vec![0u8; size];
+    // SAFETY: a buffer of `size` bytes.
+    assert_eq!(unsafe { fmi2SerializeFMUstate(fmu.c, state, blob.as_mut_ptr().cast(), size) }, fmi2OK);
+    blob
+}
+
+/// Deserializes `blob` into `fmu` and sets it as its state.
+fn set_serialized_state(fmu: &Fmu, blob: &[u8]) {
+    let mut restored: fmi2FMUstate = ptr::null_mut();
+    // SAFETY: a valid blob of `blob.len()` bytes and a valid out-pointer.
+    unsafe {
+        assert_eq!(fmi2DeSerializeFMUstate(fmu.c, blob.as_ptr().cast(), blob.len(), &mut restored), fmi2OK);
+        assert_eq!(fmi2SetFMUstate(fmu.c, restored), fmi2OK, "{}", fmu.log.text());
+    }
+    free_state(fmu, restored);
 }
 
 #[test]
@@ -211,12 +238,7 @@ fn a_serialized_state_continues_in_a_fresh_instance_with_its_parameters() {
     assert_eq!(a.exit_init(), fmi2OK, "{}", a.log.text());
     run(&a, 120, H);
     let state = get_state(&a);
-    let mut size = 0;
-    // SAFETY: valid pointers.
-    assert_eq!(unsafe { fmi2SerializedFMUstateSize(a.c, state, &mut size) }, fmi2OK);
-    let mut blob = vec![0u8; size];
-    // SAFETY: a buffer of `size` bytes.
-    assert_eq!(unsafe { fmi2SerializeFMUstate(a.c, state, blob.as_mut_ptr().cast(), size) }, fmi2OK);
+    let blob = serialize_state(&a, state);
     free_state(&a, state);
     let tail_a: Vec<_> = (120..240).map(|k| {
         assert_eq!(a.do_step(k as f64 * H, H), fmi2OK);
@@ -224,13 +246,7 @@ fn a_serialized_state_continues_in_a_fresh_instance_with_its_parameters() {
     }).collect();
 
     let b = Fmu::new("b");
-    let mut restored: fmi2FMUstate = ptr::null_mut();
-    // SAFETY: a valid blob of `size` bytes and a valid out-pointer.
-    unsafe {
-        assert_eq!(fmi2DeSerializeFMUstate(b.c, blob.as_ptr().cast(), size, &mut restored), fmi2OK);
-        assert_eq!(fmi2SetFMUstate(b.c, restored), fmi2OK, "{}", b.log.text());
-    }
-    free_state(&b, restored);
+    set_serialized_state(&b, &blob);
     assert_eq!(b.real("track.railpad_stiffness"), 1.5e8, "parameters travel with the state");
     let tail_b: Vec<_> = (120..240).map(|k| {
         assert_eq!(b.do_step(k as f64 * H, H), fmi2OK, "{}", b.log.text());
@@ -295,4 +311,96 @@ fn fmu_sensors_report_what_the_native_sensors_report() {
     }
     assert_eq!(fmu.real("sensor[1].railpad_force"), sim.outputs().sensors[0].railpad_force);
     assert!(peak > 30e3, "{peak}");
+}
+
+/// Each wheel's `impact_count`, `impact_min`, `impact_mean` and `impact_max` of the half car.
+fn impact_outputs(fmu: &Fmu) -> Vec<f64> {
+    let mut out = Vec::new();
+    for w in 1..=2 {
+        let (status, count) = fmu.get_integer(&[vr(&format!("wheel[{w}].impact_count"))]);
+        assert_eq!(status, fmi2OK, "{}", fmu.log.text());
+        out.push(f64::from(count[0]));
+        for field in ["impact_min", "impact_mean", "impact_max"] {
+            out.push(fmu.real(&format!("wheel[{w}].{field}")));
+        }
+    }
+    out
+}
+
+#[test]
+fn impact_statistics_are_the_native_figures_and_travel_with_the_fmu_state() {
+    let scenario = Scenario::default_scenario();
+    let steps = (scenario.duration / H).round() as usize;
+    let fmu = Fmu::initialized("impacts", Some(scenario.duration));
+    let mut sim = Simulation::new(scenario.params.clone()).unwrap();
+    assert_eq!(impact_outputs(&fmu), vec![0.0; 8], "no impacts at t = 0: count 0 and the ratios 0 (FMI outputs cannot be NaN)");
+    let mut listed = Vec::new();
+    let mut saved = None;
+    for k in 0..steps {
+        assert_eq!(fmu.do_step(k as f64 * H, H), fmi2OK, "{}", fmu.log.text());
+        sim.step_to((k + 1) as f64 * H).unwrap();
+        listed.extend(sim.take_impacts());
+        assert_eq!(fmu.outputs(), native_outputs(&sim), "after step {}", k + 1);
+        let now = impact_outputs(&fmu);
+        if saved.is_none() && now[0] >= 1.0 {
+            saved = Some((k + 1, get_state(&fmu), now));
+        }
+    }
+    let end = impact_outputs(&fmu);
+    // At the end: the figures of the run's list of impacts (open passages included), bit for bit.
+    listed.extend(sim.open_impacts());
+    for w in 0..2 {
+        let s = wheeltrack::impacts::ImpactStatistics::of(listed.iter().filter(|i| i.wheel == w + 1).map(|i| i.peak_force_ratio));
+        assert_eq!(&end[4 * w..4 * w + 4], [s.count as f64, s.min().unwrap_or(0.0), s.mean().unwrap_or(0.0), s.max().unwrap_or(0.0)]);
+    }
+    let (k, state, at_state) = saved.expect("wheel 1 strikes within the default run");
+    println!("impact outputs (wheels 1, 2: count, min, mean, max) after step {k}: {at_state:?}; at the end: {end:?}");
+    assert!(end[0] > at_state[0] || end[4] > at_state[4], "impacts after the saved state (else the rollback shows nothing): {at_state:?} -> {end:?}");
+    // SAFETY: a live state of this FMU.
+    assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, state) }, fmi2OK);
+    assert_eq!(impact_outputs(&fmu), at_state, "rolled back");
+    let blob = serialize_state(&fmu, state);
+    free_state(&fmu, state);
+    for j in k..steps {
+        assert_eq!(fmu.do_step(j as f64 * H, H), fmi2OK);
+    }
+    assert_eq!(impact_outputs(&fmu), end, "the same impacts again after the rollback");
+    let fresh = Fmu::new("impacts-fresh");
+    set_serialized_state(&fresh, &blob);
+    assert_eq!(impact_outputs(&fresh), at_state, "serialized with the state");
+    for j in k..steps {
+        assert_eq!(fresh.do_step(j as f64 * H, H), fmi2OK);
+    }
+    assert_eq!(impact_outputs(&fresh), end, "the same impacts in a fresh instance");
+}
+
+#[test]
+fn the_impact_threshold_is_a_parameter_the_impact_outputs_count_with() {
+    let scenario = Scenario::default_scenario();
+    let steps = (scenario.duration / H).round() as usize;
+    let mut ends = Vec::new();
+    for threshold in [1.5, 4.5] {
+        let fmu = Fmu::new("threshold");
+        assert_eq!(fmu.set("impacts.threshold", threshold), fmi2OK);
+        assert_eq!(fmu.setup(0.0, Some(scenario.duration)), fmi2OK);
+        assert_eq!(fmu.enter_init(), fmi2OK);
+        assert_eq!(fmu.exit_init(), fmi2OK, "{}", fmu.log.text());
+        let mut params = scenario.params.clone();
+        params.impacts.threshold = threshold;
+        let mut sim = Simulation::new(params).unwrap();
+        run(&fmu, steps, H);
+        sim.step_to(steps as f64 * H).unwrap();
+        assert_eq!(fmu.outputs(), native_outputs(&sim), "threshold {threshold}");
+        ends.push(impact_outputs(&fmu));
+    }
+    println!("impact outputs at thresholds 1.5 and 4.5: {ends:?}");
+    assert!(ends[1][0] >= 1.0 && ends[1][0] < ends[0][0], "a higher threshold counts fewer impacts: {ends:?}");
+    // Checked with the other parameters when the initialization ends.
+    let bad = Fmu::new("bad-threshold");
+    assert_eq!(bad.set("impacts.threshold", 0.0), fmi2OK);
+    assert_eq!(bad.setup(0.0, None), fmi2OK);
+    assert_eq!(bad.enter_init(), fmi2OK);
+    assert_ne!(bad.exit_init(), fmi2OK);
+    let log = bad.log.text();
+    assert!(log.contains("impacts.threshold") && log.contains("> 0"), "{log}");
 }

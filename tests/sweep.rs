@@ -172,7 +172,12 @@ fn the_table_does_not_depend_on_jobs_bit_for_bit() {
     let m = wheeltrack::sweep::run::run_point(&scenario, None).unwrap();
     let report = wheeltrack::report::simulate(&scenario, "point", &dir.join("simulate"), &mut |_| Ok(())).unwrap();
     assert_eq!(m[0].summary, report.runs[0].wheels[0]);
-    assert_eq!(m[0].impacts, report.runs[0].impacts.iter().filter(|i| i.wheel == 1).count());
+    // The impact statistics are those of the run's list of impacts (open passages at the end included), bit for bit.
+    for (c, metrics) in m.iter().enumerate() {
+        let listed = report.runs[0].impacts.iter().filter(|i| i.wheel == c + 1).map(|i| i.peak_force_ratio);
+        assert_eq!(metrics.impacts, wheeltrack::impacts::ImpactStatistics::of(listed), "wheel {}", c + 1);
+    }
+    assert!(m[0].impacts.count >= 1, "the 1 mm CRF at 100 km/h makes impacts");
     let cells: Vec<&str> = lines[5].split(',').collect();
     assert_eq!(cells[4].parse::<f64>().unwrap(), m[0].summary.peak_force_ratio);
     let _ = std::fs::remove_dir_all(&dir);
@@ -236,12 +241,14 @@ fn print_points_gives_fmi_start_values() {
     let file = sweep_file(
         &dir,
         "points",
-        &format!("{BASE}\n[[axes]]\nname = \"speed_kmh\"\nvalues = [90]\n[[axes]]\nname = \"contact.model\"\nvalues = [\"hertz\"]\n"),
+        &format!("{BASE}\n[[axes]]\nname = \"speed_kmh\"\nvalues = [90]\n[[axes]]\nname = \"contact.model\"\nvalues = [\"hertz\"]\n[[axes]]\nname = \"impacts.threshold\"\nvalues = [2.5]\n"),
     );
     let o = run(&["sweep", file.to_str().unwrap(), "--print-points"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let json = String::from_utf8(o.stdout).unwrap();
-    assert!(json.contains("\"axes\":[\"90\",\"hertz\"]"), "{json}");
+    assert!(json.contains("\"axes\":[\"90\",\"hertz\",\"2.5\"]"), "{json}");
+    // The impact columns' threshold reaches the FMU too.
+    assert!(json.contains("\"impacts.threshold\":2.5"), "{json}");
     assert!(json.contains("\"speed\":25}"), "{json}");
     assert!(json.contains("\"contact.model\":0"), "{json}");
     assert!(json.contains("\"wheel[1].flat[1].type\":3"), "{json}");
@@ -322,5 +329,26 @@ fn an_interrupted_sweep_leaves_no_table() {
     assert!(stderr.contains("interrupted by SIGINT"), "{stderr}");
     let left: Vec<String> = std::fs::read_dir(&out).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
     assert!(left.is_empty(), "left {left:?}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn the_points_are_checked_in_parallel_and_the_error_is_the_first_failing_point_s() {
+    let dir = temp_dir("first-failure");
+    // 40 speeds x 2 durations: every point of 0.1 s from 190 km/h on runs off the 9 m rail (31 points fail).
+    let speeds: Vec<String> = (0..40).map(|k| (100 + 10 * k).to_string()).collect();
+    let file = dir.join("many.toml");
+    std::fs::write(
+        &file,
+        format!("{BASE}\n[[axes]]\nname = \"speed_kmh\"\nvalues = [{}]\n[[axes]]\nname = \"duration\"\nvalues = [0.02, 0.1]\n", speeds.join(", ")),
+    )
+    .unwrap();
+    let serial = Sweep::load_with_jobs(&file, 1).expect_err("refused").to_string();
+    eprintln!("{serial}");
+    assert!(serial.contains("point ") && serial.contains("duration = 0.1"), "{serial}");
+    for _ in 0..10 {
+        assert_eq!(Sweep::load_with_jobs(&file, 2).expect_err("refused").to_string(), serial);
+        assert_eq!(Sweep::load_with_jobs(&file, 3).expect_err("refused").to_string(), serial);
+    }
     let _ = std::fs::remove_dir_all(&dir);
 }
