@@ -352,3 +352,54 @@ fn the_points_are_checked_in_parallel_and_the_error_is_the_first_failing_point_s
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Profile files an axis or the base names are relative to the sweep file
+/// (or the base scenario), wherever the sweep runs from; the points the Dask
+/// driver reads refuse them by name rather than run a smooth rail.
+#[test]
+fn profile_files_are_relative_to_the_sweep_and_refused_by_print_points() {
+    let dir = temp_dir("files");
+    for (name, dip) in [("flat.csv", 0.0), ("wavy.csv", 2e-4)] {
+        let mut text = String::from("position_m,dip_m\n");
+        for j in 0..=400 {
+            let x = j as f64 * 0.02;
+            text.push_str(&format!("{x},{}\n", dip * (2.0 * std::f64::consts::PI * x / 0.5).sin()));
+        }
+        std::fs::write(dir.join(name), text).unwrap();
+    }
+    let file = sweep_file(
+        &dir,
+        "files",
+        &format!("name = \"files\"\n{BASE}\n[[axes]]\nname = \"track.irregularity.file\"\nvalues = [\"flat.csv\", \"wavy.csv\"]\n"),
+    );
+    // Run from another directory: the names still resolve against the sweep file.
+    let out = dir.join("out");
+    let o = Command::new(BIN).current_dir(std::env::temp_dir()).args(["sweep", file.to_str().unwrap(), "--out", out.to_str().unwrap()]).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let table = std::fs::read_to_string(out.join("files.csv")).unwrap();
+    let rows: Vec<Vec<&str>> = table.lines().skip(1).map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 2);
+    // The table keeps the names as written.
+    assert_eq!((rows[0][1], rows[0][2], rows[1][1], rows[1][2]), ("flat.csv", "ok", "wavy.csv", "ok"), "{table}");
+    let ratio = |row: usize| rows[row - 1][3].parse::<f64>().unwrap();
+    assert!((ratio(1) - ratio(2)).abs() > 1e-3, "the two rails give different peaks: {table}");
+    let o = Command::new(BIN).current_dir(std::env::temp_dir()).args(["sweep", file.to_str().unwrap(), "--print-points"]).output().unwrap();
+    assert!(!o.status.success());
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(e.contains("track.irregularity.file") && e.contains("wheeltrack sweep"), "{e}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A range of whole numbers runs over an integer parameter (the rail's seed).
+#[test]
+fn a_range_of_whole_numbers_sweeps_an_integer_parameter() {
+    let sweep = parse(&format!(
+        "{BASE}\n[base.track.irregularity]\nspectrum = \"iso3095\"\nlength = 20\n[[axes]]\nname = \"track.irregularity.seed\"\nrange = {{start = 1, stop = 4, count = 4}}\n"
+    ))
+    .unwrap();
+    let seeds: Vec<Option<u64>> = (0..4).map(|i| sweep.scenario(i).unwrap().params.track.irregularity.unwrap().seed).collect();
+    assert_eq!(seeds, [Some(1), Some(2), Some(3), Some(4)]);
+    // A fractional step stays real: an integer parameter refuses it by name.
+    let e = error(&format!("{BASE}\n[[axes]]\nname = \"vehicle.cars\"\nrange = {{start = 1, stop = 2, count = 3}}\n"));
+    assert!(e.contains("vehicle.cars"), "{e}");
+}

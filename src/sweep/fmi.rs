@@ -57,6 +57,27 @@ fn json_value(v: Value) -> String {
     }
 }
 
+/// Measured wheel profiles and rail files do not reach the FMU from here
+/// (its String parameters take a path the workers must read, and it has
+/// only `profile_max_order` of a profile's options): a point that has one
+/// is an error, not a run on a round wheel and a smooth rail.
+fn refuse_profile_files(sweep: &Sweep, point: usize, params: &crate::Params) -> Result<()> {
+    let wheel = params.wheels.iter().position(|w| w.profile.is_some());
+    let rail = params.track.irregularity.as_ref().is_some_and(|i| i.file.is_some());
+    let what = match (wheel, rail) {
+        (Some(w), _) => format!("wheel{}.profile.file", w + 1),
+        (None, true) => "track.irregularity.file".to_string(),
+        (None, false) => return Ok(()),
+    };
+    Err(crate::Error::Scenario {
+        file: sweep.source.clone(),
+        message: format!(
+            "point {point}: {what}: profile files do not reach the FMU through --print-points (the Dask driver would run a round wheel on a smooth rail); \
+             run this sweep with `wheeltrack sweep`, or generate the rail from a spectrum (track.irregularity.spectrum, seed)"
+        ),
+    })
+}
+
 /// The JSON document of every point of `sweep` (see the module docs).
 pub fn points_json(sweep: &Sweep) -> Result<String> {
     let defaults = Config::default_scenario();
@@ -75,6 +96,7 @@ pub fn points_json(sweep: &Sweep) -> Result<String> {
     for i in 0..sweep.len() {
         let scenario = sweep.scenario(i)?;
         let run = &scenario.runs()[0];
+        refuse_profile_files(sweep, i, &run.params)?;
         let config = Config::from_params(&run.params);
         let axes: Vec<String> = sweep.values(i).iter().map(|v| json_string(&value_text(v))).collect();
         let start: Vec<String> = settable

@@ -78,8 +78,11 @@ pub struct Sweep {
     pub design: Design,
     /// Peak force ratio of the exceedance share.
     pub threshold: f64,
-    /// The base scenario's value tree (its `name` replaced by the sweep's).
+    /// The base scenario's value tree (its `name` replaced by the sweep's;
+    /// its profile files absolute).
     base: toml::Table,
+    /// The folder the sweep file's relative names are relative to.
+    dir: std::path::PathBuf,
     /// Random sweeps: the drawn values, `values[point][axis]`.
     drawn: Vec<Vec<f64>>,
     /// Most wheels of any point.
@@ -341,18 +344,21 @@ impl RangeFile {
         if count > 1 && start == stop {
             return Err(format!("range: start = stop = {start} with count = {count} repeats one value"));
         }
-        Ok((0..count)
+        let numbers: Vec<f64> = (0..count)
             .map(|k| {
                 let f = if count == 1 { 0.0 } else { k as f64 / (count - 1) as f64 };
-                let x = match (k, scale) {
+                match (k, scale) {
                     (0, _) => start,
                     (k, _) if k + 1 == count => stop,
                     (_, Scale::Linear) => round_12(start + (stop - start) * f),
                     (_, Scale::Log) => round_12(start * (stop / start).powf(f)),
-                };
-                Value::Float(x)
+                }
             })
-            .collect())
+            .collect();
+        // Whole numbers stay integers, so that a range can run over an
+        // integer parameter (`track.irregularity.seed`, `vehicle.cars`).
+        let whole = numbers.iter().all(|x| x.fract() == 0.0 && x.abs() < 2f64.powi(53));
+        Ok(numbers.into_iter().map(|x| if whole { Value::Integer(x as i64) } else { Value::Float(x) }).collect())
     }
 }
 
@@ -391,7 +397,10 @@ impl Sweep {
                     .map_err(|e| err(format!("scenario = \"{p}\": cannot read {}: {e}", path.display())))?;
                 // The base alone must be a valid scenario.
                 Scenario::from_toml_str(&text, &path.display().to_string()).map_err(|e| err(format!("scenario = \"{p}\": {e}")))?;
-                toml::from_str(&text).map_err(|e| err(format!("scenario = \"{p}\": {e}")))?
+                let mut table = toml::from_str(&text).map_err(|e| err(format!("scenario = \"{p}\": {e}")))?;
+                // Its profile files are named relative to it.
+                absolute_files(&mut table, path.parent().unwrap_or(dir));
+                table
             }
         };
         let name = file.name.unwrap_or_else(|| stem.to_string());
@@ -477,7 +486,8 @@ impl Sweep {
                     .collect()
             }
         };
-        let mut sweep = Sweep { name, title: file.title.unwrap_or_default(), source: source.to_string(), axes, design, threshold, base, drawn, wheels: 0 };
+        let dir = dir.to_path_buf();
+        let mut sweep = Sweep { name, title: file.title.unwrap_or_default(), source: source.to_string(), axes, design, threshold, base, dir, drawn, wheels: 0 };
         if let Design::Grid = sweep.design {
             let points = sweep.axes.iter().try_fold(1usize, |n, a| n.checked_mul(a.len())).filter(|&n| n <= MAX_POINTS);
             if points.is_none() {
@@ -510,7 +520,7 @@ impl Sweep {
                     let (a, v) = values[k];
                     let mut t = base.clone();
                     set_path(&mut t, &a.path, v.clone()).map_err(|m| err(format!("axis {}: {m}", a.name)))?;
-                    parse_point(&t).map_err(|m| err(format!("axis {} = {}: {m}", a.name, value_text(v))))?;
+                    parse_point(t, &this.dir).map_err(|m| err(format!("axis {} = {}: {m}", a.name, value_text(v))))?;
                     Ok(0)
                 })?;
             }
@@ -520,7 +530,7 @@ impl Sweep {
                 for (a, v) in this.axes.iter().zip(&values) {
                     set_path(&mut t, &a.path, v.clone()).map_err(|m| err(format!("axis {}: {m}", a.name)))?;
                 }
-                let scenario = parse_point(&t).map_err(|m| err(format!("point {i} ({}): {m}", this.describe(&values))))?;
+                let scenario = parse_point(t, &this.dir).map_err(|m| err(format!("point {i} ({}): {m}", this.describe(&values))))?;
                 Ok(scenario.params.vehicle.wheel_count())
             })
         })();
@@ -587,7 +597,7 @@ impl Sweep {
         for (a, v) in self.axes.iter().zip(&values) {
             set_path(&mut t, &a.path, v.clone()).map_err(|m| Error::Scenario { file: self.source.clone(), message: format!("axis {}: {m}", a.name) })?;
         }
-        parse_point(&t).map_err(|m| Error::Scenario { file: self.source.clone(), message: format!("point {i}: {m}") })
+        parse_point(t, &self.dir).map_err(|m| Error::Scenario { file: self.source.clone(), message: format!("point {i}: {m}") })
     }
 }
 
@@ -653,9 +663,44 @@ fn in_order(n: usize, check: impl Fn(usize) -> Result<usize> + Sync) -> Result<u
         .map_err(|(_, e)| e)
 }
 
+/// Makes a relative file name (a string) absolute against `dir`.
+fn absolute_file(value: &mut Value, dir: &Path) {
+    if let Value::String(name) = value {
+        if Path::new(name.as_str()).is_relative() {
+            *name = dir.join(name.as_str()).display().to_string();
+        }
+    }
+}
+
+/// Makes the profile files a scenario table names (`track.irregularity.file`,
+/// `wheelN.profile.file`) absolute against `dir`, the folder they are
+/// relative to: a point is parsed apart from any file, where relative names
+/// would resolve against the working directory.
+fn absolute_files(table: &mut toml::Table, dir: &Path) {
+    if let Some(Value::Table(track)) = table.get_mut("track") {
+        if let Some(Value::Table(irregularity)) = track.get_mut("irregularity") {
+            if let Some(v) = irregularity.get_mut("file") {
+                absolute_file(v, dir);
+            }
+        }
+    }
+    for (key, value) in table.iter_mut() {
+        if let (true, Value::Table(wheel)) = (key.starts_with("wheel"), value) {
+            if let Some(Value::Table(profile)) = wheel.get_mut("profile") {
+                if let Some(v) = profile.get_mut("file") {
+                    absolute_file(v, dir);
+                }
+            }
+        }
+    }
+}
+
 /// A point's value tree through the scenario loader; one line of error.
-fn parse_point(table: &toml::Table) -> std::result::Result<Scenario, String> {
-    let text = toml::to_string(table).map_err(|e| format!("cannot write the point's scenario: {e}"))?;
+/// Files an axis names are relative to the sweep file's folder `dir` (the
+/// base's are absolute already).
+fn parse_point(mut table: toml::Table, dir: &Path) -> std::result::Result<Scenario, String> {
+    absolute_files(&mut table, dir);
+    let text = toml::to_string(&table).map_err(|e| format!("cannot write the point's scenario: {e}"))?;
     let scenario = Scenario::from_toml_str(&text, "point.toml").map_err(|e| match e {
         Error::Scenario { message, .. } => strip_line(&message),
         e => e.to_string(),
