@@ -10,6 +10,9 @@ use wheeltrack::outputs::Outputs;
 use wheeltrack::params::{ContactModel, Flat, FlatShape, FlatType, SensorParams, TrackKind, VehicleModel};
 use wheeltrack::{Driver, Params, Simulation};
 
+mod common;
+use common::travel::{outputs_over, relative_difference};
+
 /// Front wheel start, m: 31.5 m on the 72 m finite rail, so that the car
 /// (2.5 m long) rides between 29 and 40.5 m.
 const START: f64 = 31.5;
@@ -44,25 +47,6 @@ fn params(kind: TrackKind, speed_kmh: f64, flat: bool) -> Params {
     p
 }
 
-/// Outputs at every `solver.step` over the travel.
-fn run(p: Params) -> Vec<Outputs> {
-    let h = p.solver.step;
-    let n = (TRAVEL / p.speed.0 / h).round() as usize;
-    let mut sim = Simulation::new(p).unwrap();
-    (1..=n)
-        .map(|k| {
-            sim.step_to(k as f64 * h).unwrap();
-            sim.outputs()
-        })
-        .collect()
-}
-
-/// Largest difference of a signal over its peak.
-fn relative_difference(a: &[Outputs], b: &[Outputs], read: impl Fn(&Outputs) -> f64) -> f64 {
-    let peak = a.iter().map(|o| read(o).abs()).fold(0.0, f64::max);
-    let worst = a.iter().zip(b).map(|(x, y)| (read(x) - read(y)).abs()).fold(0.0, f64::max);
-    worst / peak
-}
 
 /// The largest differences, each over its own peak in the finite track's run.
 struct Comparison {
@@ -76,13 +60,13 @@ struct Comparison {
 }
 
 fn compare(speed_kmh: f64, flat: bool, margin: Option<f64>) -> Comparison {
-    let finite = run(params(TrackKind::Finite, speed_kmh, flat));
+    let finite = outputs_over(params(TrackKind::Finite, speed_kmh, flat), TRAVEL);
     let mut moving = params(TrackKind::Moving, speed_kmh, flat);
     if let Some(m) = margin {
         moving.track.window_margin = m;
     }
     let sleepers = moving.window_sleepers().unwrap();
-    let moving = run(moving);
+    let moving = outputs_over(moving, TRAVEL);
     let force = (0..2).map(|c| relative_difference(&finite, &moving, |o| o.wheels[c].contact_force)).fold(0.0, f64::max);
     let (mut sensor, mut acceleration, mut acceleration_absolute) = (0.0f64, 0.0f64, 0.0f64);
     for (k, &position) in SENSORS.iter().enumerate() {

@@ -12,6 +12,9 @@ use wheeltrack::outputs::Outputs;
 use wheeltrack::params::{ContactModel, Flat, FlatShape, FlatType, SensorParams, TrackKind, VehicleModel, WindowPer};
 use wheeltrack::{Driver, Params, Simulation};
 
+mod common;
+use common::travel::{outputs_over, relative_difference};
+
 fn full_car(per: WindowPer) -> Params {
     let mut p = Params::default();
     p.track.kind = TrackKind::Moving;
@@ -26,25 +29,6 @@ fn crf() -> Flat {
     Flat { kind: FlatType::CompletelyRounded, depth: 1e-3, length: Some(0.095), position: 30f64.to_radians(), shape: FlatShape::default() }
 }
 
-/// Outputs at every `solver.step` over `travel` metres.
-fn run(p: Params, travel: f64) -> Vec<Outputs> {
-    let h = p.solver.step;
-    let n = (travel / p.speed.0 / h).round() as usize;
-    let mut sim = Simulation::new(p).unwrap();
-    (1..=n)
-        .map(|k| {
-            sim.step_to(k as f64 * h).unwrap();
-            sim.outputs()
-        })
-        .collect()
-}
-
-/// Largest difference of `read` over the peak of the first run's `read`.
-fn relative_difference(a: &[Outputs], b: &[Outputs], read: impl Fn(&Outputs) -> f64) -> f64 {
-    let peak = a.iter().map(|o| read(o).abs()).fold(0.0, f64::max);
-    let worst = a.iter().zip(b).map(|(x, y)| (read(x) - read(y)).abs()).fold(0.0, f64::max);
-    worst / peak
-}
 
 #[test]
 fn windows_per_group_give_the_full_cars_contact_forces() {
@@ -56,7 +40,7 @@ fn windows_per_group_give_the_full_cars_contact_forces() {
     let (one, one_sleepers) = (vehicle.window_groups().len(), vehicle.window_sleepers().unwrap());
     assert_eq!((windows, one), (2, 1));
     // Three revolutions of the 0.46 m wheel.
-    let (a, b) = (run(vehicle, 9.0), run(bogie, 9.0));
+    let (a, b) = (outputs_over(vehicle, 9.0), outputs_over(bogie, 9.0));
     let peak = a.iter().map(|o| o.wheels[2].contact_force).fold(0.0, f64::max);
     let load = a[0].wheels[0].contact_force;
     let mut worst: f64 = 0.0;
@@ -91,7 +75,7 @@ fn windows_per_group_give_a_trains_sensor_signals() {
     let last = bogie.wheel_offset(7);
     let start = bogie.vehicle.start_position(&bogie.track);
     let travel = sensor + 1.0 + last - start;
-    let (a, b) = (run(vehicle, travel), run(bogie, travel));
+    let (a, b) = (outputs_over(vehicle, travel), outputs_over(bogie, travel));
     let covered: Vec<(&Outputs, &Outputs)> = a.iter().zip(&b).filter(|(x, y)| x.sensors[0].covered && y.sensors[0].covered).collect();
     let passing = |o: &Outputs| (0..8).any(|c| (o.wheels[c].position - sensor).abs() < 1.0);
     assert!(b.iter().filter(|o| passing(o)).all(|o| o.sensors[0].covered), "the windows cover the sensor while the wheels pass");

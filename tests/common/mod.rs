@@ -1,6 +1,8 @@
 //! Helpers shared by the integration tests (each test uses some of them).
 #![allow(dead_code)]
 
+pub mod travel;
+
 use wheeltrack::{output_variables, Driver, Simulation};
 
 /// Every output column (in `output_variables()` order) at every `sample`
