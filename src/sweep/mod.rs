@@ -739,6 +739,11 @@ mod tests {
         assert_eq!(v[8], Value::Float(3e-3));
         assert_eq!(value_text(&v[3]), "0.0011875");
         let l = RangeFile { start: 1.0, stop: 100.0, count: 3, scale: Scale::Log }.values().unwrap();
-        assert_eq!(l[1], Value::Float(10.0));
+        // Whole numbers are integers (for integer keys), written as before.
+        assert_eq!(l[1], Value::Integer(10));
+        assert_eq!(value_text(&l[1]), value_text(&Value::Float(10.0)));
+        let s = RangeFile { start: 1.0, stop: 2.0, count: 3, scale: Scale::Linear }.values().unwrap();
+        assert_eq!(s[1], Value::Float(1.5));
+        assert_eq!(s[0], Value::Float(1.0), "a range with a fraction stays real throughout");
     }
 }
