@@ -256,7 +256,8 @@ fn the_fmu_bedding_is_automatic_at_0_and_explicit_otherwise() {
     let o = sim.outputs();
     let native: Vec<f64> = output_variables().chain(sensor_output_variables(MAX_SENSORS)).map(|v| (v.read)(&o)).collect();
     let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<u64>>();
-    assert_eq!(bits(&fmu.outputs()), bits(&native), "the FMU's outputs are the crate's, to the bit");
+    // The FMU's outputs in table order: the crate's outputs and the sensors', then the impact statistics (tests/fmi_cosim.rs).
+    assert_eq!(bits(&fmu.outputs()[..native.len()]), bits(&native), "the FMU's outputs are the crate's, to the bit");
 
     let fmu = Fmu::new("explicit");
     assert_eq!(fmu.enter_init(), fmi2OK);
