@@ -91,6 +91,10 @@ pub struct Snapshot {
     /// Each moving track window's left end, a track sleeper index (`[0]` on
     /// the finite track): the track blocks of `state` are those windows'.
     pub window_origins: Vec<i64>,
+    /// Springs an automatic bedding had grown by on either side (model.md
+    /// §5.2; 0 for an explicit one), so that a restored run continues with
+    /// the bedding it had.
+    pub bedding_extension: usize,
 }
 
 impl Snapshot {
@@ -558,6 +562,7 @@ impl Simulation {
             impacts_found: self.impacts.count(),
             impact_statistics: self.impacts.closed_statistics(),
             window_origins: self.system.window_origins(),
+            bedding_extension: self.system.patch_extension(),
         }
     }
 
@@ -599,6 +604,18 @@ impl Simulation {
                 ));
             }
         }
+        let (extension, most) = (snap.bedding_extension, self.system.max_patch_extension());
+        let explicit = !self.system.automatic_bedding();
+        if (explicit && extension != self.system.patch_extension()) || (!explicit && extension > most) {
+            return Err(Error::invalid(
+                "snapshot.bedding_extension",
+                extension,
+                &match explicit {
+                    true => format!("{} for an explicit contact.bedding_half_length", self.system.patch_extension()),
+                    false => format!("at most {most} springs on either side (the automatic bedding inside the wheel radius)"),
+                },
+            ));
+        }
         // A window that holds its wheels' centre holds them with their margins.
         let on_track = match self.system.window() {
             Some(_) => Ok(()),
@@ -638,6 +655,10 @@ impl Simulation {
     fn apply(&mut self, snap: &Snapshot) {
         // Checked by `check_snapshot`: one origin per window, the finite track's 0.
         let _ = self.system.set_window_origins(&snap.window_origins);
+        if snap.bedding_extension != self.system.patch_extension() {
+            self.system.set_patch_extension(snap.bedding_extension);
+            self.system.fit_workspace(&mut self.ws);
+        }
         self.time = snap.time;
         self.state.copy_from_slice(&snap.state);
         self.peak = snap.peak;

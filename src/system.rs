@@ -493,7 +493,37 @@ impl System {
         if extra == 0 {
             return false;
         }
-        self.patch_extension += extra;
+        self.rebuild_patch(self.patch_extension + extra);
+        true
+    }
+
+    /// Springs an automatic bedding has grown by on either side (0: as built).
+    pub fn patch_extension(&self) -> usize {
+        self.patch_extension
+    }
+
+    /// The most springs an automatic bedding can grow by on either side
+    /// (0 for an explicit one).
+    pub fn max_patch_extension(&self) -> usize {
+        match self.automatic_bedding() && self.patch.len() >= 2 {
+            true => self.patch_extension + Self::springs_inside(&self.patch, self.radius),
+            false => 0,
+        }
+    }
+
+    /// Puts an automatic bedding back to `extension` springs on either side
+    /// of its start (a restored state's, [`Self::patch_extension`]; at most
+    /// [`Self::max_patch_extension`]). Every workspace must then be
+    /// refitted ([`Self::fit_workspace`]).
+    pub fn set_patch_extension(&mut self, extension: usize) {
+        if extension != self.patch_extension {
+            self.rebuild_patch(extension);
+        }
+    }
+
+    /// The bedding with `extension` springs added on either side of its start.
+    fn rebuild_patch(&mut self, extension: usize) {
+        self.patch_extension = extension;
         let patch = ContactPatch::extended(&self.contact, self.radius, self.patch_extension);
         let expansion = Self::expansion_for(&self.track, &patch);
         self.patch_treads = self.treads.iter().map(|t| PatchTread::new(t, &patch.offsets, self.radius)).collect();
@@ -502,7 +532,6 @@ impl System {
         self.evaluation = if expansion.is_some() { self.chosen_evaluation } else { PatchEvaluation::Direct };
         self.expansion = expansion;
         self.patch = patch;
-        true
     }
 
     /// The most springs that can be added on either side of `patch` with

@@ -274,3 +274,38 @@ fn the_fmu_bedding_is_automatic_at_0_and_explicit_otherwise() {
     assert_eq!(fmu.exit_init(), fmi2Error);
     assert!(fmu.log.text().contains("invalid parameter contact.bedding_half_length = -0.01: allowed in (0, R = 0.46 m)"), "{}", fmu.log.text());
 }
+
+/// A state saved before the bedding grew restores the shorter bedding, so
+/// the run from it repeats the original bit for bit (FMU rollback); a
+/// snapshot with more springs than fit inside the wheel is refused by name.
+#[test]
+fn a_restored_state_brings_its_bedding_back() {
+    let p = with_flat(FlatType::PartiallyRounded, 3e-3, 40.0);
+    let duration = (FLAT_ANGLE * p.vehicle.wheel_radius + 0.3) / p.speed.0;
+    let mut sim = Simulation::new(p).unwrap();
+    let start = sim.system().bedding_half_length();
+    let snap = sim.snapshot();
+    let steps = (duration / 1e-3).ceil() as usize;
+    let run = |sim: &mut Simulation| -> Vec<u64> {
+        (1..=steps)
+            .map(|k| {
+                sim.step_to(k as f64 * 1e-3).unwrap();
+                sim.outputs().wheels[0].contact_force.to_bits()
+            })
+            .collect()
+    };
+    let first = run(&mut sim);
+    let grown = sim.system().bedding_half_length();
+    assert!(grown > start, "the 3 mm PRF at 40 km/h grows the bedding ({start} m)");
+    let end = sim.snapshot();
+    sim.restore(&snap).unwrap();
+    assert_eq!(sim.system().bedding_half_length(), start, "the restored state's bedding");
+    assert_eq!(run(&mut sim), first, "the run from the restored state repeats the original");
+    sim.restore(&end).unwrap();
+    assert_eq!(sim.system().bedding_half_length(), grown);
+    let mut wrong = end.clone();
+    wrong.bedding_extension = 10_000;
+    let e = sim.restore(&wrong).unwrap_err().to_string();
+    assert!(e.contains("snapshot.bedding_extension"), "{e}");
+    assert_eq!(sim.system().bedding_half_length(), grown, "a refused snapshot changes nothing");
+}
