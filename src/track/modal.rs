@@ -492,14 +492,39 @@ fn spring_forces_terms<const N: usize>(c: &[f64], u: &[f64], values: &mut [f64],
         // SAFETY: `wide` is set only where the CPU reports AVX2.
         unsafe { spring_chunks_avx2(c, u, values, stiffness, &mut moments, &mut total, &mut deepest) };
     }
-    let chunks = u.chunks_exact(LANES).zip(values.chunks_exact_mut(LANES));
-    #[cfg(target_arch = "x86_64")]
-    let chunks = chunks.take(if wide { 0 } else { usize::MAX });
     #[cfg(not(target_arch = "x86_64"))]
-    let _ = wide;
-    for (x, v) in chunks {
-        let mut z = [c[N - 1]; LANES];
-        for &cp in c[..N - 1].iter().rev() {
+    let wide = false;
+    spring_pass(c, u, values, stiffness, &mut moments, moments_out, total, deepest, sums, wide);
+}
+
+/// The springs' pass of [`PatchExpansion::spring_forces`] for the
+/// coefficients `c` (`c.len()` terms; inlined into [`spring_forces_terms`]
+/// with a length known when compiled, so that it unrolls): the whole chunks
+/// of four springs unless `chunks_done` (the AVX2 kernel did them, leaving
+/// its lanes in `moments`, `total`, `deepest`), then the last springs one by
+/// one, and the lanes summed into `moments_out` and `sums`.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn spring_pass(
+    c: &[f64],
+    u: &[f64],
+    values: &mut [f64],
+    stiffness: f64,
+    moments: &mut [[f64; LANES]],
+    moments_out: &mut [f64],
+    mut total: [f64; LANES],
+    mut deepest: [f64; LANES],
+    sums: &mut SpringSums,
+    chunks_done: bool,
+) {
+    let terms = c.len();
+    let (top, lower) = (c[terms - 1], &c[..terms - 1]);
+    let count = u.len().min(values.len());
+    let (u, values) = (&u[..count], &mut values[..count]);
+    let chunks = u.chunks_exact(LANES).zip(values.chunks_exact_mut(LANES));
+    for (x, v) in chunks.take(if chunks_done { 0 } else { usize::MAX }) {
+        let mut z = [top; LANES];
+        for &cp in lower.iter().rev() {
             for l in 0..LANES {
                 z[l] = z[l] * x[l] + cp;
             }
@@ -522,19 +547,19 @@ fn spring_forces_terms<const N: usize>(c: &[f64], u: &[f64], values: &mut [f64],
     }
     let (mut total_tail, mut deepest_tail) = (0.0f64, f64::NEG_INFINITY);
     for i in count / LANES * LANES..count {
-        let z = c[..N - 1].iter().rev().fold(c[N - 1], |z, &cp| z * u[i] + cp);
+        let z = lower.iter().rev().fold(top, |z, &cp| z * u[i] + cp);
         let delta = values[i] - z;
         deepest_tail = deepest_tail.max(delta);
         let f = if delta > 0.0 { stiffness * delta } else { 0.0 };
         total_tail += f;
         values[i] = f;
         let mut term = f;
-        for m in moments_out[..N].iter_mut() {
+        for m in moments_out[..terms].iter_mut() {
             *m += term;
             term *= u[i];
         }
     }
-    for (mu, m) in moments_out[..N].iter_mut().zip(&moments) {
+    for (mu, m) in moments_out[..terms].iter_mut().zip(moments.iter()) {
         *mu += (m[0] + m[1]) + (m[2] + m[3]);
     }
     sums.total += (total[0] + total[1]) + (total[2] + total[3]) + total_tail;
@@ -1023,56 +1048,10 @@ impl PatchExpansion {
     #[inline(always)]
     fn spring_forces_any(&self, ws: &mut PatchScratch, u: &[f64], values: &mut [f64], stiffness: f64, sums: &mut SpringSums) {
         let order = ws.order;
-        let count = u.len().min(values.len());
-        let c = &ws.coefficients[..=order];
-        let top = c[order];
-        let lower = &c[..order];
-        let (mut total, mut deepest) = ([0.0f64; LANES], [f64::NEG_INFINITY; LANES]);
         let moments = &mut ws.moment_lanes[..=order];
         moments.fill([0.0; LANES]);
-        let (u, values) = (&u[..count], &mut values[..count]);
-        for (x, v) in u.chunks_exact(LANES).zip(values.chunks_exact_mut(LANES)) {
-            let mut z = [top; LANES];
-            for &cp in lower.iter().rev() {
-                for l in 0..LANES {
-                    z[l] = z[l] * x[l] + cp;
-                }
-            }
-            let mut term = [0.0f64; LANES];
-            for l in 0..LANES {
-                let delta = v[l] - z[l];
-                deepest[l] = deepest[l].max(delta);
-                let f = if delta > 0.0 { stiffness * delta } else { 0.0 };
-                total[l] += f;
-                v[l] = f;
-                term[l] = f;
-            }
-            for m in moments.iter_mut() {
-                for l in 0..LANES {
-                    m[l] += term[l];
-                    term[l] *= x[l];
-                }
-            }
-        }
-        let (mut total_tail, mut deepest_tail) = (0.0f64, f64::NEG_INFINITY);
-        for i in count / LANES * LANES..count {
-            let z = lower.iter().rev().fold(top, |z, &cp| z * u[i] + cp);
-            let delta = values[i] - z;
-            deepest_tail = deepest_tail.max(delta);
-            let f = if delta > 0.0 { stiffness * delta } else { 0.0 };
-            total_tail += f;
-            values[i] = f;
-            let mut term = f;
-            for m in ws.moments[..=order].iter_mut() {
-                *m += term;
-                term *= u[i];
-            }
-        }
-        for (mu, m) in ws.moments[..=order].iter_mut().zip(moments.iter()) {
-            *mu += (m[0] + m[1]) + (m[2] + m[3]);
-        }
-        sums.total += (total[0] + total[1]) + (total[2] + total[3]) + total_tail;
-        sums.deepest = sums.deepest.max(deepest.iter().fold(deepest_tail, |a, &b| a.max(b)));
+        let start = ([0.0f64; LANES], [f64::NEG_INFINITY; LANES]);
+        spring_pass(&ws.coefficients[..=order], u, values, stiffness, moments, &mut ws.moments[..=order], start.0, start.1, sums, false);
     }
 
     /// The powers `u_i^p`, `p = 0..P + ORDER_BLOCK` (the blocks of
