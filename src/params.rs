@@ -1183,16 +1183,6 @@ impl Params {
         self.modelled_track().validate_modes()
     }
 
-    /// Length from the last wheel's contact zone end to the first wheel's, m.
-    pub fn vehicle_extent(&self) -> f64 {
-        self.wheel_offset(self.vehicle.wheel_count() - 1) + 2.0 * self.contact_half_length()
-    }
-
-    /// The vehicle centre's distance behind the front wheel, m: half way to the last wheel.
-    pub fn vehicle_centre_offset(&self) -> f64 {
-        self.wheel_offset(self.vehicle.wheel_count() - 1) / 2.0
-    }
-
     /// The wheels each window of the track carries (model.md §2.2): on the
     /// moving track with `track.window_per = wheel_group`, each run of
     /// bogies less than `track.window_margin` from the next (one bogie's two

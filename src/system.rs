@@ -615,11 +615,6 @@ impl System {
         self.windows.get(b).map_or(0.0, TrackWindow::origin_position)
     }
 
-    /// Track coordinate of the first block's rail's left end, m (see [`Self::block_origin`]).
-    pub fn rail_origin(&self) -> f64 {
-        self.block_origin(0)
-    }
-
     /// The moving track's windows, one per track block; empty on the finite track.
     pub fn windows(&self) -> &[TrackWindow] {
         &self.windows
@@ -634,11 +629,6 @@ impl System {
     /// after travelling `s`, track coordinate, m: what its window follows.
     pub fn group_centre(&self, b: usize, s: f64) -> f64 {
         self.start_position - self.group_centre_offsets[b] + s
-    }
-
-    /// The vehicle centre (midway between its outer wheels) after travelling `s`, track coordinate, m.
-    pub fn vehicle_centre(&self, s: f64) -> f64 {
-        self.start_position - self.wheel_offsets[self.wheel_count - 1] / 2.0 + s
     }
 
     /// How far the vehicle travels from `s` before a window moves on, m
@@ -761,20 +751,24 @@ impl System {
     /// ends (where its moves taper the track) on the moving one. A covered
     /// sensor sums every block whose rail holds it.
     fn locate_sensors(&mut self) {
-        // Runs at every move of a window: the shapes' buffers are reused.
+        // Runs at every move of a window: the places' shape buffers are reused.
         for k in 0..self.sensors.len() {
             let position = self.sensor_positions[k];
             let mut places = std::mem::take(&mut self.sensors[k]);
-            let blocks: Vec<usize> = match self.covers(position) {
-                true => (0..self.layout.blocks).filter(|&b| self.block_holds(b, position, 0.0)).collect(),
-                false => Vec::new(),
-            };
-            places.resize_with(blocks.len(), || TrackPoint { block: 0, shapes: vec![0.0; self.track.modes], sleeper: 0 });
-            for (place, &b) in places.iter_mut().zip(&blocks) {
-                place.block = b;
-                place.sleeper = self.nearest_sleeper(b, position);
-                self.track.mode_shapes(position - self.block_origin(b), &mut place.shapes);
+            let mut used = 0;
+            if self.covers(position) {
+                for b in (0..self.layout.blocks).filter(|&b| self.block_holds(b, position, 0.0)) {
+                    if used == places.len() {
+                        places.push(TrackPoint { block: b, shapes: vec![0.0; self.track.modes], sleeper: 0 });
+                    }
+                    let place = &mut places[used];
+                    place.block = b;
+                    place.sleeper = self.nearest_sleeper(b, position);
+                    self.track.mode_shapes(position - self.block_origin(b), &mut place.shapes);
+                    used += 1;
+                }
             }
+            places.truncate(used);
             self.sensors[k] = places;
         }
     }
