@@ -19,20 +19,6 @@ import tomllib
 import zipfile
 from decimal import Decimal
 
-# The per-wheel metric columns, after `wheel[i].` (src/sweep/run.rs WHEEL_COLUMNS).
-WHEEL_COLUMNS = [
-    "peak_force_ratio",
-    "peak_time",
-    "peak_position",
-    "contact_losses",
-    "loss_duration",
-    "max_rail_displacement",
-    "impacts",
-    "impact_min",
-    "impact_mean",
-    "impact_max",
-]
-
 # The impact columns and the FMU outputs `wheel[i].<output>` they come from,
 # read once at the end of a point's run (docs/model.md §8.1: then they are
 # the run's figures, the passages still in progress included).
@@ -305,9 +291,13 @@ def run_point(point, fmu_bytes, digest):
 
 
 def wheel_columns(header):
-    """The per-wheel columns of the native table's header (after `wheel[1].`),
-    so that rows follow the CLI's header even if it gains columns."""
-    return [c.split(".", 1)[1] for c in header.split(",") if c.startswith("wheel[1].")] or WHEEL_COLUMNS
+    """The per-wheel columns of the native table's header (after `wheel[1].`,
+    as src/sweep/run.rs names them), so that rows follow the CLI's header:
+    the column list is written once, in Rust."""
+    columns = [c.split(".", 1)[1] for c in header.split(",") if c.startswith("wheel[1].")]
+    if not columns:
+        raise SweepError(f"the CLI's table header has no wheel[1] columns: {header!r}")
+    return columns
 
 
 def read_table(path):
@@ -317,7 +307,7 @@ def read_table(path):
     return pd.read_csv(path)
 
 
-def _row(point, wheels, metrics, error, columns=WHEEL_COLUMNS):
+def _row(point, wheels, metrics, error, columns):
     cells = [str(point["point"])] + [csv_cell(a) for a in point["axes"]]
     if metrics is None:
         cells += ["failed"] + [""] * (len(columns) * wheels) + [csv_cell(error)]
