@@ -23,14 +23,31 @@ const SENSORS: [f64; 2] = [36.0, 36.2];
 /// Travel: just over three revolutions of the 0.46 m wheel, m.
 const TRAVEL: f64 = 9.0;
 
+/// The finite track of the comparisons, sleepers.
+const REFERENCE: usize = 119;
+
 fn params(kind: TrackKind, speed_kmh: f64, flat: bool) -> Params {
+    params_on(kind, speed_kmh, flat, REFERENCE)
+}
+
+/// Track positions of the comparison on a finite track of `sleepers`
+/// (odd, at least [`REFERENCE`]): moved on by whole spacings so that the
+/// car is in its middle and meets the sleepers as on the 119.
+fn shift(sleepers: usize) -> f64 {
+    (sleepers - REFERENCE) as f64 / 2.0 * Params::default().track.sleeper_spacing
+}
+
+/// [`params`] for the comparison with a finite track of `sleepers`: the
+/// moving track's run starts at the same position as the finite one's.
+fn params_on(kind: TrackKind, speed_kmh: f64, flat: bool, sleepers: usize) -> Params {
     let mut p = Params::default();
+    let offset = shift(sleepers);
     p.vehicle.model = VehicleModel::HalfCar;
     p.contact.model = ContactModel::Winkler;
-    p.vehicle.initial_position = Some(START);
+    p.vehicle.initial_position = Some(START + offset);
     p.speed.0 = speed_kmh / 3.6;
-    p.sensors = SENSORS.iter().map(|&position| SensorParams { position }).collect();
-    p.observation_point = 36.0;
+    p.sensors = SENSORS.iter().map(|&position| SensorParams { position: position + offset }).collect();
+    p.observation_point = 36.0 + offset;
     if flat {
         p.wheels[0].flats.push(Flat {
             kind: FlatType::CompletelyRounded,
@@ -41,7 +58,7 @@ fn params(kind: TrackKind, speed_kmh: f64, flat: bool) -> Params {
         });
     }
     match kind {
-        TrackKind::Finite => p.track.sleepers = 119,
+        TrackKind::Finite => p.track.sleepers = sleepers,
         TrackKind::Moving => p.track.kind = TrackKind::Moving,
     }
     p
@@ -59,18 +76,28 @@ struct Comparison {
     acceleration_absolute: f64,
 }
 
-fn compare(speed_kmh: f64, flat: bool, margin: Option<f64>) -> Comparison {
-    let finite = outputs_over(params(TrackKind::Finite, speed_kmh, flat), TRAVEL);
-    let mut moving = params(TrackKind::Moving, speed_kmh, flat);
+/// The moving track (with `track.window_margin` = `margin` if given)
+/// against the finite track of `reference` sleepers, or (`against_finite`)
+/// the finite track of [`REFERENCE`] sleepers against that one.
+fn compare(speed_kmh: f64, flat: bool, margin: Option<f64>, reference: usize, against_finite: bool) -> Comparison {
+    let finite = outputs_over(params_on(TrackKind::Finite, speed_kmh, flat, reference), TRAVEL);
+    let mut moving = params_on(TrackKind::Moving, speed_kmh, flat, reference);
     if let Some(m) = margin {
         moving.track.window_margin = m;
     }
     let sleepers = moving.window_sleepers().unwrap();
+    // The other run's track positions are the reference's less this.
+    let mut offset = 0.0;
+    if against_finite {
+        moving = params_on(TrackKind::Finite, speed_kmh, flat, REFERENCE);
+        offset = shift(reference);
+    }
     let moving = outputs_over(moving, TRAVEL);
     let force = (0..2).map(|c| relative_difference(&finite, &moving, |o| o.wheels[c].contact_force)).fold(0.0, f64::max);
     let (mut sensor, mut acceleration, mut acceleration_absolute) = (0.0f64, 0.0f64, 0.0f64);
     for (k, &position) in SENSORS.iter().enumerate() {
         assert!(finite.iter().all(|o| o.sensors[k].covered), "the finite track covers sensor {}", k + 1);
+        let position = position + shift(reference) - offset;
         let passing = |o: &Outputs| o.wheels[..2].iter().any(|w| (w.position - position).abs() < 1.0);
         assert!(moving.iter().filter(|o| passing(o)).all(|o| o.sensors[k].covered), "the window covers sensor {} while the car passes", k + 1);
         // Compared where the window covers the sensor (elsewhere it reports 0).
@@ -87,8 +114,12 @@ fn compare(speed_kmh: f64, flat: bool, margin: Option<f64>) -> Comparison {
         acceleration_absolute = acceleration_absolute.max(absolute);
     }
     let peak = finite.iter().map(|o| o.wheels[0].peak_force_ratio).fold(0.0, f64::max);
+    let what = match against_finite {
+        true => format!("finite {REFERENCE} against {reference}"),
+        false => format!("window {sleepers} sleepers against finite {reference}"),
+    };
     println!(
-        "{speed_kmh:>5} km/h, {:<10} window {sleepers} sleepers: peak {peak:.4} P_w; contact force {force:.2e} of the peak; \
+        "{speed_kmh:>5} km/h, {:<10} {what}: peak {peak:.4} P_w; contact force {force:.2e} of the peak; \
          sensor displacement and pad force {sensor:.2e}; rail acceleration {acceleration:.2e} ({acceleration_absolute:.2} m/s^2)",
         if flat { "1 mm CRF," } else { "round," },
     );
@@ -99,13 +130,14 @@ fn compare(speed_kmh: f64, flat: bool, margin: Option<f64>) -> Comparison {
 fn the_moving_track_reproduces_a_long_finite_track() {
     for speed in [80.0, 120.0, 160.0] {
         for flat in [false, true] {
-            let c = compare(speed, flat, None);
+            let c = compare(speed, flat, None, REFERENCE, false);
             assert!(c.force < 5e-3, "contact force differs by {:.3e} of the peak", c.force);
             assert!(c.sensor < 1e-2, "sensor displacement or pad force differs by {:.3e} of its peak", c.sensor);
             // The rail acceleration is the one signal the window disturbs
-            // beyond 1 %: each move leaves a ringing of a few m/s² (model.md
-            // §2.1), 1.7–1.9 % of a flat's impact peak and more than the
-            // round wheel's whole signal (2–6 m/s²).
+            // beyond 1 %: the high-frequency waves of an impact come back
+            // from the window's absorbing ends (model.md §2.1; its moves add
+            // nothing measurable), 1.6–1.9 % of a flat's impact peak and more
+            // than the round wheel's whole signal (2–6 m/s²).
             match flat {
                 true => assert!(c.acceleration < 3e-2, "rail acceleration differs by {:.3e} of its peak", c.acceleration),
                 false => assert!(c.acceleration_absolute < 10.0, "rail acceleration differs by {:.2} m/s^2", c.acceleration_absolute),
@@ -121,8 +153,23 @@ fn the_moving_track_reproduces_a_long_finite_track() {
 fn window_error_against_margin() {
     let margin: f64 = std::env::var("MARGIN").ok().and_then(|m| m.parse().ok()).unwrap_or(6.0);
     for speed in [80.0, 120.0, 160.0] {
-        compare(speed, false, Some(margin));
-        compare(speed, true, Some(margin));
+        compare(speed, false, Some(margin), REFERENCE, false);
+        compare(speed, true, Some(margin), REFERENCE, false);
+    }
+}
+
+/// How good the 119-sleeper reference is: it and the moving track against
+/// finite tracks of 239 and 359 sleepers, the car in their middle (`cargo
+/// test --release --test moving_track -- --ignored --nocapture
+/// the_reference`; model.md §2.1).
+#[test]
+#[ignore]
+fn the_reference_against_longer_ones() {
+    for reference in [239, 359] {
+        for speed in [80.0, 120.0, 160.0] {
+            compare(speed, true, None, reference, true);
+            compare(speed, true, None, reference, false);
+        }
     }
 }
 
