@@ -31,8 +31,12 @@ pub struct CaseResult {
     pub rhs_evaluations: u64,
     /// Steps of the exact propagator (`exact_linear`; 0 otherwise).
     pub exact_steps: u64,
-    /// Peak resident memory during the case, bytes (0 where unknown).
+    /// Peak resident memory during the case, bytes (0 where unknown): of
+    /// the whole process, so it includes what earlier cases left allocated.
     pub peak_memory: u64,
+    /// The process's resident memory when the case started, bytes: what
+    /// the case itself needed is `peak_memory` less this.
+    pub memory_at_start: u64,
 }
 
 impl CaseResult {
@@ -48,18 +52,24 @@ impl CaseResult {
 }
 
 /// Resets the kernel's peak-RSS mark for this process (Linux), so the next
-/// reading covers only what follows.
-fn reset_peak_memory() {
+/// reading covers only what follows; returns the resident memory now, bytes.
+fn reset_peak_memory() -> u64 {
     let _ = std::fs::write("/proc/self/clear_refs", "5");
+    process_status("VmRSS:")
 }
 
 /// Peak resident set size since the last reset, bytes (0 if unknown).
 fn peak_memory() -> u64 {
+    process_status("VmHWM:")
+}
+
+/// A `kB` field of /proc/self/status, bytes (0 if unknown).
+fn process_status(field: &str) -> u64 {
     std::fs::read_to_string("/proc/self/status")
         .ok()
         .and_then(|s| {
             s.lines()
-                .find(|l| l.starts_with("VmHWM:"))
+                .find(|l| l.starts_with(field))
                 .and_then(|l| l.split_whitespace().nth(1))
                 .and_then(|kb| kb.parse::<u64>().ok())
         })
@@ -82,6 +92,7 @@ fn time_driver(case: &str, description: String, driver: &mut dyn Driver, duratio
         rhs_evaluations: rhs(driver),
         exact_steps: 0,
         peak_memory: peak_memory(),
+        memory_at_start: 0,
     })
 }
 
@@ -103,12 +114,13 @@ fn fastest(mut run: impl FnMut() -> Result<CaseResult>) -> Result<CaseResult> {
 
 fn run_modal(case: &str, description: String, params: Params, duration: f64, output_step: f64) -> Result<CaseResult> {
     fastest(|| {
-        reset_peak_memory();
+        let memory_at_start = reset_peak_memory();
         let mut sim = Simulation::new(params.clone())?;
         let (start_evals, start_steps) = (sim.rhs_evaluations(), sim.exact_steps());
         let mut r = time_driver(case, description.clone(), &mut sim, duration, output_step, |_| 0)?;
         r.rhs_evaluations = sim.rhs_evaluations() - start_evals;
         r.exact_steps = sim.exact_steps() - start_steps;
+        r.memory_at_start = memory_at_start;
         Ok(r)
     })
 }
@@ -131,9 +143,10 @@ fn r3(scale: f64) -> Result<Vec<CaseResult>> {
     let duration = 0.5 * scale;
     let modal = run_modal("R3 modal", "V2 moving force, modal n = 45".into(), params.clone(), duration, 1e-3)?;
     let fe = fastest(|| {
-        reset_peak_memory();
+        let memory_at_start = reset_peak_memory();
         let mut fe = FeSimulation::new(&params, 8, params.solver.step)?;
-        time_driver("R3 FE", "V2 moving force, FE n_elt = 8, Newmark, same step".into(), &mut fe, duration, 1e-3, |_| 0)
+        let r = time_driver("R3 FE", "V2 moving force, FE n_elt = 8, Newmark, same step".into(), &mut fe, duration, 1e-3, |_| 0)?;
+        Ok(CaseResult { memory_at_start, ..r })
     })?;
     Ok(vec![modal, fe])
 }
@@ -164,7 +177,7 @@ fn r6(scale: f64) -> Result<Vec<CaseResult>> {
     let late_start = 28.0 * scale;
     let first = run_modal("R6", "long run: R1's car and contact, 1 mm CRF, moving track, first 2 s".into(), sc.params.clone(), window, sc.output_step)?;
     let late = fastest(|| {
-        reset_peak_memory();
+        let memory_at_start = reset_peak_memory();
         let mut sim = Simulation::new(sc.params.clone())?;
         let steps = (late_start / sc.output_step).round() as u64;
         for k in 1..=steps {
@@ -185,6 +198,7 @@ fn r6(scale: f64) -> Result<Vec<CaseResult>> {
             rhs_evaluations: sim.rhs_evaluations() - before,
             exact_steps: 0,
             peak_memory: peak_memory(),
+            memory_at_start,
         })
     })?;
     Ok(vec![first, late])
@@ -352,10 +366,15 @@ pub fn report(results: &[CaseResult]) -> String {
     }
     if let (Some(r1), Some(r6), Some(late)) = (find("R1"), find("R6"), find("R6 late")) {
         s += &format!(
-            "R6: real-time factor R1 / R6 = {:.2}; cost per simulated second at 28-30 s / 0-2 s = {:.3}; peak memory 30 s run / 2 s run = {:.3}\n",
+            "R6: real-time factor R1 / R6 = {:.2}; cost per simulated second at 28-30 s / 0-2 s = {:.3}; \
+             peak memory 30 s run / 2 s run = {:.3} (of this process, which holds what the cases before left allocated; \
+             above its resident memory at each run's start: {} KiB for the 30 s run, {} KiB for the 2 s run; \
+             in processes of their own: tests/long_run_memory.rs)\n",
             r1.real_time_factor() / r6.real_time_factor(),
             late.cost_per_simulated_second() / r6.cost_per_simulated_second(),
-            late.peak_memory as f64 / r6.peak_memory.max(1) as f64
+            late.peak_memory as f64 / r6.peak_memory.max(1) as f64,
+            late.peak_memory.saturating_sub(late.memory_at_start) / 1024,
+            r6.peak_memory.saturating_sub(r6.memory_at_start) / 1024,
         );
     }
     s
