@@ -382,7 +382,7 @@ impl System {
         let windows: Vec<TrackWindow> = match params.track.kind {
             TrackKind::Moving => {
                 let (margin, step) = (params.track.window_margin, params.solver.step);
-                // All windows are the same track: one projection and absorber, copied.
+                // All windows are the same track: one projection and absorber, shared.
                 let first = TrackWindow::new(track.sleepers, track.spacing, track.modes, start_position - group_centre_offsets[0], margin, step);
                 group_centre_offsets.iter().map(|&offset| first.placed_for(start_position - offset)).collect()
             }

@@ -23,6 +23,8 @@
 //! either side of the vehicle this is small, and it is measured against a
 //! long finite track in tests/moving_track.rs.
 
+use std::sync::Arc;
+
 use crate::system::Layout;
 
 /// The window's place on the track and the projection that moves it.
@@ -34,8 +36,9 @@ pub struct TrackWindow {
     spacing: f64,
     length: f64,
     modes: usize,
-    /// `P`, row-major `n × n`: new modal coordinates from the old ones.
-    projection: Vec<f64>,
+    /// `P`, row-major `n × n`: new modal coordinates from the old ones
+    /// (the same for every window of a track: shared).
+    projection: Arc<[f64]>,
     /// The modal coordinates being projected.
     scratch: Vec<f64>,
     /// The taper at each sleeper of the moved window.
@@ -46,7 +49,7 @@ pub struct TrackWindow {
     /// where modes `k` and `j` of different parity are odd against each
     /// other, so `A_kj = 0` for odd `k + j`. Row-major, modes 1, 3, 5, …
     /// then modes 2, 4, 6, … (half the work, and small enough for the L1 cache).
-    absorber: [Vec<f64>; 2],
+    absorber: Arc<[Vec<f64>; 2]>,
     /// Width of each absorbing end zone, m.
     absorber_width: f64,
 }
@@ -66,15 +69,15 @@ impl TrackWindow {
             spacing,
             length,
             modes,
-            projection: shift_projection(sleepers, modes, spacing),
-            absorber: parity_blocks(&absorber_matrix(sleepers, modes, spacing, absorber_width, ABSORB_EVERY as f64 * step), modes),
+            projection: shift_projection(sleepers, modes, spacing).into(),
+            absorber: Arc::new(parity_blocks(&absorber_matrix(sleepers, modes, spacing, absorber_width, ABSORB_EVERY as f64 * step), modes)),
             absorber_width,
             support_taper: (1..=sleepers).map(|j| taper(j as f64 * spacing, sleepers as f64 * spacing, taper_width(spacing))).collect(),
             scratch: vec![0.0; modes],
         }
     }
 
-    /// The same window (a copy of its projection and absorber) placed for
+    /// The same window (sharing its projection and absorber) placed for
     /// a vehicle centre at `centre` as [`Self::new`] places it.
     pub fn placed_for(&self, centre: f64) -> Self {
         let mut window = self.clone();
