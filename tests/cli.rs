@@ -581,3 +581,48 @@ fn profile_into_a_closed_pipe_exits_quietly() {
     assert_eq!(String::from_utf8_lossy(&o.stdout).lines().count(), 3);
     assert!(o.stderr.is_empty(), "{}", String::from_utf8_lossy(&o.stderr));
 }
+
+/// Every command that prints, into a reader that has gone before it
+/// starts: the same quiet 141 as `profile` (each of these panicked on EPIPE
+/// before). `simulate` and `sweep` print their title first and so stop
+/// before they run: no files at all rather than a run nobody reads; a
+/// reader that goes later (`| head -1`) stops them after their files are
+/// whole.
+#[test]
+fn every_command_into_a_closed_pipe_exits_quietly() {
+    use std::process::Stdio;
+    let dir = fresh_dir("commands-pipe");
+    let scenario = dir.join("short.toml");
+    std::fs::write(&scenario, "name = \"short\"\nduration = 0.002\n").unwrap();
+    let sweep = dir.join("tiny.toml");
+    std::fs::write(&sweep, "name = \"tiny\"\n[base]\nduration = 0.002\n[[axes]]\nname = \"speed_kmh\"\nvalues = [60, 120]\n").unwrap();
+    let (run, points) = (dir.join("run"), dir.join("points"));
+    let (scenario, sweep) = (scenario.to_str().unwrap(), sweep.to_str().unwrap());
+    let commands: [&[&str]; 6] = [
+        &["describe"],
+        &["describe", "--fmi-variables"],
+        &["bench", "--scale", "0.01"],
+        &["simulate", scenario, "--out", run.to_str().unwrap()],
+        &["sweep", sweep, "--out", points.to_str().unwrap(), "--jobs", "1"],
+        &["sweep", sweep, "--print-points"],
+    ];
+    for args in commands {
+        let o = Command::new(BIN).args(args).stdout(pipe_without_reader()).stderr(Stdio::piped()).output().unwrap();
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        println!("{args:?}: status {:?}", o.status.code());
+        assert_eq!(o.status.code(), Some(141), "{args:?}: {stderr}");
+        assert!(stderr.is_empty(), "{args:?}: {stderr}");
+    }
+    assert!(!run.join("short.csv").exists() && !points.join("tiny.csv").exists(), "stopped before running");
+    // A reader that leaves after the first line: the run completes, its files whole.
+    let o = Command::new("sh")
+        .arg("-c")
+        .arg(format!("'{BIN}' simulate '{scenario}' --out '{}' | head -1; exit 0", run.display()))
+        .output()
+        .unwrap();
+    assert_eq!(String::from_utf8_lossy(&o.stdout).lines().count(), 1);
+    assert!(o.stderr.is_empty(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(run.join("short.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 21, "header and the rows at 0, 0.1, …, 2 ms");
+    assert!(std::fs::read_to_string(run.join("short.svg")).unwrap().trim_end().ends_with("</svg>"));
+}

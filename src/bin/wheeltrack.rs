@@ -115,34 +115,42 @@ enum Command {
     },
 }
 
-/// Exit status of `wheeltrack profile` when its standard output was closed
-/// by the reader: 128 + SIGPIPE.
-const READER_GONE_STATUS: u8 = 141;
+/// Exit status when the reader of standard output has gone (`| head`):
+/// 128 + SIGPIPE, as a shell reports a tool its pipe ended.
+const READER_GONE_STATUS: i32 = 141;
 
-/// Whether everything printed reached standard output.
-#[derive(Debug, PartialEq)]
-enum Printed {
-    All,
-    /// The reader closed the pipe (EPIPE): not an error of ours.
-    ReaderGone,
-}
-
-/// Writes `text` to standard output; a closed pipe is [`Printed::ReaderGone`],
-/// not a panic as `print!` would make it.
-fn print_text(text: &str) -> wheeltrack::Result<Printed> {
+/// `say_part!` for every command: a reader that has gone (EPIPE, `| head -3`)
+/// ends the program quietly with [`READER_GONE_STATUS`] instead of the
+/// panic `say_part!` would make. Every command writes its files whole before
+/// it prints about them, so nothing is left half written.
+fn emit(text: std::fmt::Arguments) {
     use std::io::Write;
     let mut out = std::io::stdout().lock();
-    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
-        Ok(()) => Ok(Printed::All),
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(Printed::ReaderGone),
-        Err(e) => Err(wheeltrack::Error::Io(format!("standard output: {e}"))),
+    match out.write_fmt(text).and_then(|()| out.flush()) {
+        Ok(()) => {}
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => std::process::exit(READER_GONE_STATUS),
+        Err(e) => {
+            eprintln!("error: standard output: {e}");
+            std::process::exit(1);
+        }
     }
+}
+
+/// `say_part!` through [`emit`].
+macro_rules! say_part {
+    ($($arg:tt)*) => { emit(format_args!($($arg)*)) };
+}
+
+/// `say!` through [`emit`].
+macro_rules! say {
+    () => { emit(format_args!("\n")) };
+    ($($arg:tt)*) => { emit(format_args!("{}\n", format_args!($($arg)*))) };
 }
 
 /// `wheeltrack profile`: everything is computed before anything is
 /// written, and the figure is written whole (a temporary file renamed), so a
 /// bad file leaves no partial output.
-fn profile(file: &Path, radius: f64, orders: usize, harmonics: Option<usize>, svg: Option<PathBuf>) -> wheeltrack::Result<Printed> {
+fn profile(file: &Path, radius: f64, orders: usize, harmonics: Option<usize>, svg: Option<PathBuf>) -> wheeltrack::Result<()> {
     use wheeltrack::report::spectrum::{harmonics_toml, report_svg, report_text, MeasuredProfile};
     if !(radius.is_finite() && radius > 0.0) {
         return Err(wheeltrack::Error::invalid("--radius", radius, "> 0 m"));
@@ -153,7 +161,8 @@ fn profile(file: &Path, radius: f64, orders: usize, harmonics: Option<usize>, sv
         let MeasuredProfile::Wheel(_, spectrum) = &measured else {
             return Err(wheeltrack::Error::invalid("--harmonics", k, "a wheel profile (the file is a rail profile)"));
         };
-        return print_text(&harmonics_toml(spectrum, k, &source));
+        say_part!("{}", harmonics_toml(spectrum, k, &source));
+        return Ok(());
     }
     let text = report_text(&measured, &source, radius, orders);
     let figure = report_svg(&measured, &source, radius, orders)?;
@@ -163,7 +172,8 @@ fn profile(file: &Path, radius: f64, orders: usize, harmonics: Option<usize>, sv
         let _ = std::fs::remove_file(&temporary);
         wheeltrack::Error::Io(format!("{}: {e}", svg.display()))
     })?;
-    print_text(&format!("{text}\nwrote {}\n", svg.display()))
+    say!("{text}\nwrote {}", svg.display());
+    Ok(())
 }
 
 fn library_next_to_exe() -> PathBuf {
@@ -177,12 +187,12 @@ fn main() -> ExitCode {
         Command::Fmu { out, library, resources } => {
             let library = library.unwrap_or_else(library_next_to_exe);
             wheeltrack::fmi2::package::write_fmu_with_resources(&out, &library, &resources)
-                .map(|()| println!("wrote {}", out.display()))
+                .map(|()| say!("wrote {}", out.display()))
         }
         Command::Simulate { scenario, out } => simulate(&scenario, &out),
         Command::Describe { fmi_variables } => {
             if fmi_variables {
-                print!("{}", wheeltrack::fmi2::package::variable_list_markdown());
+                say_part!("{}", wheeltrack::fmi2::package::variable_list_markdown());
             } else {
                 describe();
             }
@@ -201,10 +211,7 @@ fn main() -> ExitCode {
                 }
             };
         }
-        Command::Profile { file, radius, orders, harmonics, svg } => match profile(&file, radius, orders, harmonics, svg) {
-            Ok(Printed::ReaderGone) => return ExitCode::from(READER_GONE_STATUS),
-            other => other.map(|_| ()),
-        },
+        Command::Profile { file, radius, orders, harmonics, svg } => profile(&file, radius, orders, harmonics, svg),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -277,9 +284,9 @@ fn bench(scale: f64) -> wheeltrack::Result<()> {
         return Err(wheeltrack::Error::invalid("--scale", scale, "in (0, 10]"));
     }
     let results = wheeltrack::bench::run_all(scale)?;
-    print!("{}", wheeltrack::bench::report(&results));
+    say_part!("{}", wheeltrack::bench::report(&results));
     let start_up = wheeltrack::bench::start_up()?;
-    print!("\nStart-up (Simulation::new: validation, build, static equilibrium; fastest of {}):\n\n{}", wheeltrack::bench::REPEATS, wheeltrack::bench::start_up_report(&start_up));
+    say_part!("\nStart-up (Simulation::new: validation, build, static equilibrium; fastest of {}):\n\n{}", wheeltrack::bench::REPEATS, wheeltrack::bench::start_up_report(&start_up));
     Ok(())
 }
 
@@ -364,7 +371,7 @@ fn simulate(path: &Path, out: &Path) -> wheeltrack::Result<()> {
     let scenario = Scenario::load(path)?;
     let runs = scenario.runs();
     let title = if scenario.title.is_empty() { String::new() } else { format!(": {}", scenario.title) };
-    println!(
+    say!(
         "{}{title} ({} run{}, output every {} s)",
         scenario.name,
         runs.len(),
@@ -380,7 +387,7 @@ fn simulate(path: &Path, out: &Path) -> wheeltrack::Result<()> {
     progress.finish();
     let report = result?;
     for (run, r) in runs.iter().zip(&report.runs) {
-        println!(
+        say!(
             "  {:<w$}  {:.1} km/h, {} s, {} rows -> {}",
             r.label,
             run.params.speed.0 * 3.6,
@@ -391,11 +398,11 @@ fn simulate(path: &Path, out: &Path) -> wheeltrack::Result<()> {
         );
     }
     for r in &report.runs {
-        println!("  impacts ({}) -> {}", r.impacts.len(), r.impacts_csv.display());
+        say!("  impacts ({}) -> {}", r.impacts.len(), r.impacts_csv.display());
     }
-    println!("  figure -> {}", report.svg.display());
-    println!();
-    print!("{}", report.table());
+    say!("  figure -> {}", report.svg.display());
+    say!();
+    say_part!("{}", report.table());
     for r in &report.runs {
         if r.steps.unresolved > 0 {
             eprintln!(
@@ -419,7 +426,7 @@ fn sweep(file: &Path, out: Option<&Path>, jobs: Option<usize>, keep_histories: b
     // Every point is checked before anything runs, on the sweep's threads.
     let sweep = wheeltrack::sweep::Sweep::load_with_jobs(file, jobs)?;
     if print_points {
-        print!("{}", wheeltrack::sweep::fmi::points_json(&sweep)?);
+        say_part!("{}", wheeltrack::sweep::fmi::points_json(&sweep)?);
         return Ok(ExitCode::SUCCESS);
     }
     let Some(out) = out else {
@@ -436,7 +443,7 @@ fn sweep(file: &Path, out: Option<&Path>, jobs: Option<usize>, keep_histories: b
         }
     };
     let title = if sweep.title.is_empty() { String::new() } else { format!(": {}", sweep.title) };
-    println!("{}{title} ({design}: {points} point{}, {jobs} thread{})", sweep.name, if points == 1 { "" } else { "s" }, if jobs == 1 { "" } else { "s" });
+    say!("{}{title} ({design}: {points} point{}, {jobs} thread{})", sweep.name, if points == 1 { "" } else { "s" }, if jobs == 1 { "" } else { "s" });
     let bar = indicatif::ProgressBar::with_draw_target(Some(points as u64), indicatif::ProgressDrawTarget::hidden());
     if std::io::stdout().is_terminal() {
         if let Ok(style) = indicatif::ProgressStyle::with_template("{elapsed_precise} [{wide_bar}] {pos}/{len} points, eta {eta}") {
@@ -450,14 +457,14 @@ fn sweep(file: &Path, out: Option<&Path>, jobs: Option<usize>, keep_histories: b
     bar.finish_and_clear();
     let report = result?;
     let seconds = started.elapsed().as_secs_f64();
-    println!("  {} points in {seconds:.2} s -> {}", report.points, report.table.display());
-    println!("  figure -> {}", report.svg.display());
+    say!("  {} points in {seconds:.2} s -> {}", report.points, report.table.display());
+    say!("  figure -> {}", report.svg.display());
     if let Some(h) = &report.histories {
-        println!("  histories -> {}/", h.display());
+        say!("  histories -> {}/", h.display());
     }
     let ok = report.points - report.failed;
     if ok > 0 {
-        println!(
+        say!(
             "  largest peak F/P_w above {}: {} of {ok} points ({:.1} %)",
             sweep.threshold,
             report.exceeding,
@@ -478,22 +485,22 @@ fn sweep(file: &Path, out: Option<&Path>, jobs: Option<usize>, keep_histories: b
 }
 
 fn describe() {
-    println!("Output variables (CSV columns after `time`; wheel[2].* only for the half car):");
+    say!("Output variables (CSV columns after `time`; wheel[2].* only for the half car):");
     let width = wheeltrack::output_variables().map(|v| v.name.len()).max().unwrap_or(0);
     for v in wheeltrack::output_variables() {
         let unit = if v.boolean { "0/1" } else if v.unit.is_empty() { "-" } else { v.unit };
-        println!("  {:<width$}  {:<4} {}", v.name, unit, v.description);
+        say!("  {:<width$}  {:<4} {}", v.name, unit, v.description);
     }
-    println!();
-    println!("Wayside sensor outputs, for each [[sensors]] position = X (k = 1..16; columns only for the defined sensors):");
+    say!();
+    say!("Wayside sensor outputs, for each [[sensors]] position = X (k = 1..16; columns only for the defined sensors):");
     for v in wheeltrack::outputs::sensor_output_variables(1) {
         let unit = if v.boolean { "0/1" } else { v.unit };
-        println!("  {:<width$}  {:<4} {}", v.name.replace("[1]", "[k]"), unit, v.description);
+        say!("  {:<width$}  {:<4} {}", v.name.replace("[1]", "[k]"), unit, v.description);
     }
-    println!();
-    println!("Default parameters, as a scenario file (every key optional except duration):");
-    println!();
-    print!("{}", wheeltrack::scenario::default_parameters_toml());
+    say!();
+    say!("Default parameters, as a scenario file (every key optional except duration):");
+    say!();
+    say_part!("{}", wheeltrack::scenario::default_parameters_toml());
 }
 
 /// Elsewhere than Unix, no handler: an interruption ends the process.
