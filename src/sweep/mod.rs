@@ -164,12 +164,16 @@ impl Law {
     fn check(&self) -> std::result::Result<(), String> {
         let finite = |x: f64| x.is_finite();
         match *self {
-            Law::Uniform { low, high } if finite(low) && finite(high) && low < high => Ok(()),
-            Law::Uniform { low, high } => Err(format!("uniform law: low = {low} must be below high = {high}, both finite")),
-            Law::Normal { mean, std } if finite(mean) && finite(std) && std > 0.0 => Ok(()),
-            Law::Normal { mean, std } => Err(format!("normal law: mean = {mean} finite and std = {std} > 0")),
-            Law::LogNormal { median, sigma } if finite(median) && median > 0.0 && finite(sigma) && sigma > 0.0 => Ok(()),
-            Law::LogNormal { median, sigma } => Err(format!("log-normal law: median = {median} > 0 and sigma = {sigma} > 0")),
+            // Every draw finite: the quantiles reach 10 standard deviations
+            // at most (|z| < 8.3 for u in [1e-16, 1 - 1e-16]).
+            Law::Uniform { low, high } if finite(low) && finite(high) && low < high && finite(high - low) => Ok(()),
+            Law::Uniform { low, high } => Err(format!("uniform law: low = {low} must be below high = {high}, both finite and high - low too")),
+            Law::Normal { mean, std } if finite(mean) && finite(std) && std > 0.0 && finite(mean.abs() + 10.0 * std) => Ok(()),
+            Law::Normal { mean, std } => Err(format!("normal law: mean = {mean} finite and std = {std} > 0, |mean| + 10 std finite")),
+            Law::LogNormal { median, sigma } if finite(median) && median > 0.0 && finite(sigma) && sigma > 0.0 && finite(median * (10.0 * sigma).exp()) => {
+                Ok(())
+            }
+            Law::LogNormal { median, sigma } => Err(format!("log-normal law: median = {median} > 0 and sigma = {sigma} > 0, median·e^(10 sigma) finite")),
         }
     }
 }
@@ -341,8 +345,21 @@ impl RangeFile {
         if scale == Scale::Log && !(start > 0.0 && stop > 0.0) {
             return Err(format!("a log range needs start = {start} and stop = {stop} both > 0"));
         }
+        if count > MAX_POINTS {
+            return Err(format!("range.count = {count}: at most {MAX_POINTS} values"));
+        }
         if count > 1 && start == stop {
             return Err(format!("range: start = stop = {start} with count = {count} repeats one value"));
+        }
+        if count == 1 && start != stop {
+            return Err(format!("range.count = 1 takes one value, but start = {start} and stop = {stop} differ: give count >= 2 or stop = start"));
+        }
+        let span_is_finite = match scale {
+            Scale::Linear => (stop - start).is_finite(),
+            Scale::Log => (stop / start).is_finite() && (stop / start) > 0.0,
+        };
+        if !span_is_finite {
+            return Err(format!("range = {{start = {start}, stop = {stop}}}: too far apart for a number (stop - start, or stop / start for a log range, overflows)"));
         }
         let numbers: Vec<f64> = (0..count)
             .map(|k| {
