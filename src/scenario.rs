@@ -403,10 +403,16 @@ impl Scenario {
         if self.output_step > duration * (1.0 + 1e-12) {
             return Err(Error::invalid("output_step", self.output_step, &format!("<= duration = {duration} s")));
         }
-        if params.track.kind == TrackKind::Moving {
-            // The window follows the vehicle: no length limit.
-            return Ok(());
+        // The moving track's window follows the vehicle: no rail to stay on,
+        // only the limits on the steps below.
+        if params.track.kind == TrackKind::Finite {
+            Self::check_stays_on_the_rail(params, duration)?;
         }
+        self.check_steps(params, duration)
+    }
+
+    /// The front wheel stays on the finite track's rail for `duration`.
+    fn check_stays_on_the_rail(params: &Params, duration: f64) -> Result<()> {
         let v = params.speed.0;
         let length = params.track.rail_length();
         let start = params.vehicle.start_position(&params.track);
@@ -430,6 +436,12 @@ impl Scenario {
                 ),
             ));
         }
+        Ok(())
+    }
+
+    /// The run's steps: at most [`MAX_RUN_STEPS`] in all and
+    /// [`MAX_STEPS_PER_OUTPUT`] between output rows.
+    fn check_steps(&self, params: &Params, duration: f64) -> Result<()> {
         let h = params.solver.step;
         if duration / h > MAX_RUN_STEPS {
             return Err(Error::invalid(

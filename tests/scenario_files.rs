@@ -357,6 +357,19 @@ fn the_vehicle_must_stay_on_the_rail_for_the_whole_duration() {
     let mf = |t: f64| format!("duration = {t}\nspeed = 10\n[vehicle]\nmodel = \"moving_force\"\n");
     assert!(Scenario::from_toml_str(&mf(0.89), "study.toml").is_ok());
     assert!(rejected(&mf(0.91)).contains("duration"));
+    // The moving track has no rail to leave, but the same limits on steps
+    // (they were skipped there: 1e16 steps with no row between, so Ctrl-C
+    // was never looked at).
+    let moving = |duration: &str, step: &str| format!("duration = {duration}
+output_step = {step}
+[track]
+kind = \"moving\"
+");
+    assert!(Scenario::from_toml_str(&moving("1000", "1e-3"), "study.toml").is_ok(), "33 km at 120 km/h");
+    let m = rejected(&moving("1e12", "1e12"));
+    assert!(m.contains("invalid parameter duration = 1000000000000") && m.contains("1e16 steps"), "{m}");
+    let m = rejected(&moving("1e4", "1e3"));
+    assert!(m.contains("invalid parameter output_step = 1000") && m.contains("between output rows"), "{m}");
 }
 
 #[test]
