@@ -202,7 +202,7 @@ typedef int fmi2StatusKind;
 // `vehicle.model` (parameter Integer): load model: 0 moving constant force, 1 5-DOF half car, 2 10-DOF full car, 3 train of vehicle.cars full cars (2 and 3 need track.kind = 1, the moving track)
 #define WT_VR_VEHICLE_MODEL 24
 
-// `vehicle.moving_force` (parameter Real, N): moving constant load P (vehicle.model = 0), finite
+// `vehicle.moving_force` (parameter Real, N): moving constant load P (vehicle.model = 0), in (0, 1e7], downward
 #define WT_VR_VEHICLE_MOVING_FORCE 25
 
 // `vehicle.body_mass` (parameter Real, kg): car body mass over one bogie, one rail m_c (> 0)

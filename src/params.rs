@@ -160,6 +160,9 @@ pub const SPEED: Range = Range::closed(0.0, 150.0);
 pub const RAIL_IRREGULARITY: Range = Range::open(-0.05, 0.05);
 /// The external force on the body: `(-1e7, 1e7)` N.
 pub const EXTERNAL_FORCE: Range = Range::open(-1e7, 1e7);
+/// `vehicle.moving_force`: `(0, 1e7]` N, a downward load (its ratio
+/// `F/P` is every output's `peak_force_ratio`, so `P = 0` would be NaN).
+pub const MOVING_FORCE: Range = Range { min: Some(0.0), min_open: true, max: Some(1e7), max_open: false };
 /// `impacts.threshold`: `> 0` (and finite), a ratio to `P_w`.
 pub const IMPACT_THRESHOLD: Range = POSITIVE;
 
@@ -542,7 +545,10 @@ impl VehicleParams {
 
     /// Checks every field; the error names the first parameter out of range.
     pub fn validate(&self) -> Result<()> {
-        finite("vehicle.moving_force", self.moving_force)?;
+        match self.model {
+            VehicleModel::MovingForce => in_range("vehicle.moving_force", self.moving_force, MOVING_FORCE, "in (0, 1e7] N: a downward load")?,
+            _ => finite("vehicle.moving_force", self.moving_force)?,
+        }
         positive("vehicle.body_mass", self.body_mass)?;
         positive("vehicle.bogie_mass", self.bogie_mass)?;
         positive("vehicle.bogie_inertia", self.bogie_inertia)?;

@@ -91,7 +91,11 @@ fn vehicle_parameters() {
     assert_invalid(half_car(|p| p.vehicle.secondary_damping = -1.0), "vehicle.secondary_damping", "-1", ">= 0");
     assert_invalid(half_car(|p| p.vehicle.half_wheelbase = 0.0), "vehicle.half_wheelbase", "0", "> 0");
     assert_invalid(half_car(|p| p.vehicle.wheel_radius = -0.46), "wheel.radius", "-0.46", "> 0");
-    assert_invalid(moving_force(|p| p.vehicle.moving_force = f64::NAN), "vehicle.moving_force", "NaN", "finite");
+    assert_invalid(moving_force(|p| p.vehicle.moving_force = f64::NAN), "vehicle.moving_force", "NaN", "in (0, 1e7] N");
+    // P = 0 made every peak_force_ratio NaN; 1e308 N a rail displaced by 3.5e297 m.
+    assert_invalid(moving_force(|p| p.vehicle.moving_force = 0.0), "vehicle.moving_force", "0", "in (0, 1e7] N");
+    assert_invalid(moving_force(|p| p.vehicle.moving_force = 1e308), "vehicle.moving_force", "1e308", "in (0, 1e7] N");
+    assert_invalid(moving_force(|p| p.vehicle.moving_force = -1e5), "vehicle.moving_force", "-100000", "a downward load");
     assert_invalid(half_car(|p| p.vehicle.initial_position = Some(f64::NAN)), "vehicle.initial_position", "NaN", "finite");
     // The half car must start with every wheel and bedding point on the rail (0, 9 m).
     assert_invalid(half_car(|p| p.vehicle.initial_position = Some(2.0)), "vehicle.initial_position", "2", "inside the rail (0, 9 m)");

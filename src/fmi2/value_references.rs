@@ -52,7 +52,7 @@ pub const WT_VR_TRACK_WINDOW_SLEEPERS: fmi2ValueReference = 22;
 pub const WT_VR_TRACK_WINDOW_PER: fmi2ValueReference = 23;
 /// `vehicle.model` (parameter Integer): load model: 0 moving constant force, 1 5-DOF half car, 2 10-DOF full car, 3 train of vehicle.cars full cars (2 and 3 need track.kind = 1, the moving track)
 pub const WT_VR_VEHICLE_MODEL: fmi2ValueReference = 24;
-/// `vehicle.moving_force` (parameter Real, N): moving constant load P (vehicle.model = 0), finite
+/// `vehicle.moving_force` (parameter Real, N): moving constant load P (vehicle.model = 0), in (0, 1e7], downward
 pub const WT_VR_VEHICLE_MOVING_FORCE: fmi2ValueReference = 25;
 /// `vehicle.body_mass` (parameter Real, kg): car body mass over one bogie, one rail m_c (> 0)
 pub const WT_VR_VEHICLE_BODY_MASS: fmi2ValueReference = 26;

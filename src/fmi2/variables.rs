@@ -982,7 +982,7 @@ fn parameters() -> Vec<Proto> {
             "0 (moving force), 1 (half car), 2 (full car) or 3 (train)",
             [0 => VehicleModel::MovingForce, 1 => VehicleModel::HalfCar, 2 => VehicleModel::FullCar, 3 => VehicleModel::Train]
         ),
-        real_field!("vehicle.moving_force", "N", "moving constant load P (vehicle.model = 0), finite", vehicle.moving_force),
+        real_field!("vehicle.moving_force", "N", "moving constant load P (vehicle.model = 0), in (0, 1e7], downward", vehicle.moving_force),
         real_field!("vehicle.body_mass", "kg", "car body mass over one bogie, one rail m_c (> 0)", vehicle.body_mass).range(POSITIVE),
         real_field!("vehicle.bogie_mass", "kg", "bogie frame mass, one rail m_t (> 0)", vehicle.bogie_mass).range(POSITIVE),
         real_field!("vehicle.bogie_inertia", "kg.m2", "bogie pitch inertia, one rail J_t (> 0)", vehicle.bogie_inertia).range(POSITIVE),
