@@ -42,6 +42,19 @@ pub const MAX_GAP_RATIO: f64 = 4.0;
 /// Most samples a profile file may hold.
 pub const MAX_SAMPLES: usize = 4_000_000;
 
+/// Most samples a wheel profile may hold: one every 0.15 mm of a 0.92 m
+/// wheel's circumference. Its spectrum is a direct transform of `N²/2`
+/// terms (0.3 s at this size).
+pub const MAX_WHEEL_SAMPLES: usize = 20_000;
+
+/// Most points the spline through irregular wheel angles is resampled at
+/// (else `8N`): the transform of `M²/2` terms stays under a second.
+pub const MAX_RESAMPLED: usize = 32_768;
+
+/// Largest radius deficit (or deviation) of a wheel sample, m: as the
+/// scenario's harmonic amplitudes and flat depths.
+pub const MAX_DEFICIT: f64 = 0.05;
+
 /// Reference of the roughness levels: 1 µm.
 pub const ROUGHNESS_REFERENCE: f64 = 1e-6;
 
@@ -201,7 +214,13 @@ impl WheelSamples {
         if n < MIN_SAMPLES {
             return Err(file_error(&table.file, None, format!("{n} samples: at least {MIN_SAMPLES} are needed")));
         }
+        if n > MAX_WHEEL_SAMPLES {
+            return Err(file_error(&table.file, None, format!("{n} samples: a wheel profile holds at most {MAX_WHEEL_SAMPLES}")));
+        }
         let deficits: Vec<f64> = table.rows.iter().map(|(_, v)| v[value] * factor).collect();
+        if let Some(((line, _), d)) = table.rows.iter().zip(&deficits).find(|(_, d)| d.abs() >= MAX_DEFICIT) {
+            return Err(file_error(&table.file, Some(*line), format!("a radius deficit of {} m: allowed |deficit| < {MAX_DEFICIT} m", crate::error::compact_number(*d))));
+        }
         let step = 360.0 / n as f64;
         let Some(angle) = table.column("angle_deg") else {
             return Ok(WheelSamples {
@@ -218,8 +237,18 @@ impl WheelSamples {
             }
             if j > 0 {
                 let before = degrees[j - 1];
-                if a == before {
-                    return Err(file_error(&table.file, Some(line), format!("duplicate angle {a}° (also on line {})", table.rows[j - 1].0)));
+                // Closer than this the spline through them divides by ~0.
+                if a - before <= 1e-6 * step && a >= before {
+                    return Err(file_error(
+                        &table.file,
+                        Some(line),
+                        format!(
+                            "duplicate angle {}° (line {} has {}°; angles closer than 1e-6 of the mean spacing are duplicates)",
+                            crate::error::compact_number(a),
+                            table.rows[j - 1].0,
+                            crate::error::compact_number(before)
+                        ),
+                    ));
                 }
                 if a < before {
                     return Err(file_error(
@@ -277,7 +306,7 @@ impl WheelSamples {
             return self.deficits.clone();
         }
         let spline = PeriodicSpline::new(&self.angles, &self.deficits, 2.0 * PI);
-        let m = (8 * self.len()).max(360);
+        let m = (8 * self.len()).clamp(360, MAX_RESAMPLED);
         (0..m).map(|j| spline.value(2.0 * PI * j as f64 / m as f64)).collect()
     }
 
@@ -291,17 +320,23 @@ impl WheelSamples {
         // order of the spline's resampling.
         let top = if self.equally_spaced { self.len() / 2 } else { m / 2 };
         let mean = values.iter().sum::<f64>() / m as f64;
+        // sin and cos of 2πk/m once for every k: the transform below looks
+        // them up at the argument reduced exactly, (f·j) mod m.
+        let trig: Vec<(f64, f64)> = (0..m).map(|k| (2.0 * PI * k as f64 / m as f64).sin_cos()).collect();
         let mut orders = Vec::with_capacity(top);
         for f in 1..=top {
             // a_f cos fψ + b_f sin fψ, from the DFT; the Nyquist order of an
             // even N is a cosine of half weight.
             let (mut a, mut b) = (0.0, 0.0);
-            for (j, &e) in values.iter().enumerate() {
-                // Reduce the argument exactly: (f·j) mod m.
-                let k = (f as u64 * j as u64 % m as u64) as f64;
-                let (s, c) = (2.0 * PI * k / m as f64).sin_cos();
+            let mut k = 0;
+            for &e in &values {
+                let (s, c) = trig[k];
                 a += e * c;
                 b += e * s;
+                k += f;
+                if k >= m {
+                    k %= m;
+                }
             }
             let weight = if 2 * f == m { 1.0 } else { 2.0 } / m as f64;
             let (a, b) = (a * weight, if 2 * f == m { 0.0 } else { b * weight });

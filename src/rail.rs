@@ -49,6 +49,9 @@ pub struct RailProfile {
 /// Relative tolerance at which file positions count as equally spaced.
 const EQUAL_SPACING: f64 = 1e-6;
 
+/// Largest track position of a rail profile sample, m (10 000 km).
+pub const MAX_POSITION: f64 = 1e7;
+
 impl RailProfile {
     /// The profile of a parsed table: columns `position_m` and one of
     /// `dip_m`, `dip_mm` (`r`, positive downward as the model's) or
@@ -65,10 +68,14 @@ impl RailProfile {
             return Err(file_error(&table.file, None, format!("{n} samples: at least {MIN_SAMPLES} are needed")));
         }
         let x: Vec<f64> = table.rows.iter().map(|(_, v)| v[position]).collect();
+        if let Some(((line, _), p)) = table.rows.iter().zip(&x).find(|(_, p)| p.abs() > MAX_POSITION) {
+            return Err(file_error(&table.file, Some(*line), format!("position_m = {}: allowed |position| <= {MAX_POSITION} m", crate::error::compact_number(*p))));
+        }
         let mean_step = (x[n - 1] - x[0]) / (n - 1) as f64;
         for j in 1..n {
             let line = table.rows[j].0;
-            if x[j] == x[j - 1] {
+            // Closer than this the interpolation divides by ~0.
+            if x[j] >= x[j - 1] && x[j] - x[j - 1] <= 1e-9 * mean_step {
                 return Err(file_error(&table.file, Some(line), format!("duplicate position {} m (also on line {})", x[j], table.rows[j - 1].0)));
             }
             if x[j] < x[j - 1] {
@@ -93,7 +100,10 @@ impl RailProfile {
                 ));
             }
         }
-        let values = table.rows.iter().map(|(_, v)| v[value] * factor).collect();
+        let values: Vec<f64> = table.rows.iter().map(|(_, v)| v[value] * factor).collect();
+        if let Some(((line, _), d)) = table.rows.iter().zip(&values).find(|(_, d)| !crate::params::RAIL_IRREGULARITY.contains(**d)) {
+            return Err(file_error(&table.file, Some(*line), format!("a dip of {} m: allowed in (-0.05, 0.05) m", crate::error::compact_number(*d))));
+        }
         let uniform = (1..n).all(|j| ((x[j] - x[0]) - j as f64 * mean_step).abs() <= EQUAL_SPACING * mean_step);
         Ok(RailProfile {
             source: table.file.clone(),

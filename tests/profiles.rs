@@ -162,6 +162,12 @@ fn bad_wheel_files_name_file_line_and_reason() {
         ("text", with(1, "45,abc"), Some(3), "not a number"),
         ("ragged", with(1, "45"), Some(3), "header names 2 columns"),
         ("range", with(7, "360,0"), Some(9), "[0, 360)"),
+        // An angle a hair above its neighbour: the spline divided by ~0 and
+        // every order came out NaN (the profile was silently dropped).
+        ("nearduplicate", with(1, "1e-320,1e-5"), Some(3), "duplicate angle"),
+        ("deep", with(2, "90,0.06"), Some(4), "|deficit| < 0.05 m"),
+        ("huge", with(2, "90,1e308"), Some(4), "|deficit| < 0.05 m"),
+        ("many", eight(&(0..20_001).map(|j| format!("{},0\n", j as f64 * 360.0 / 20_001.0)).collect::<String>()), None, "at most 20000"),
     ];
     for (name, text, line, reason) in cases {
         let path = dir.join(format!("{name}.csv"));
@@ -194,6 +200,9 @@ fn bad_wheel_files_name_file_line_and_reason() {
         ("r-gap", rail(&(gap.join("\n") + "\n")), "gap of"),
         ("r-nan", rail("0,0\n0.1,NaN\n"), "non-finite"),
         ("r-few", rail("0,0\n0.1,0\n"), "at least 8"),
+        ("r-far", rail(&(0..8).map(|j| format!("{},0\n", -1e308 + j as f64 * 2.5e307)).collect::<String>()), "|position| <= 10000000 m"),
+        ("r-deep", rail(&(0..8).map(|j| format!("{},{}\n", j as f64 * 0.1, if j == 3 { 60.0 } else { 0.0 })).collect::<String>()), "allowed in (-0.05, 0.05) m"),
+        ("r-nearduplicate", rail("0,0\n0.1,0\n0.2,0\n0.3,0\n0.3000000000000001,0\n0.5,0\n0.6,0\n0.7,0\n"), "duplicate position"),
     ] {
         let path = dir.join(format!("{name}.csv"));
         std::fs::write(&path, &text).unwrap();
@@ -414,5 +423,17 @@ fn a_uniformly_raised_or_lowered_rail_changes_no_force() {
         let worst = reference.iter().zip(&history).map(|(a, b)| (a[0] - b[0]).abs().max((a[1] - b[1]).abs())).fold(0.0, f64::max);
         println!("rail moved by {:+.1e} m (dip): contact forces within {:.2e} of the peak {:.1} N", offset, worst / peak, peak);
         assert!(worst <= 1e-9 * peak, "offset {offset}: forces differ by {worst} N");
+    }
+}
+
+/// `--radius` beyond any wheel (1e308 m printed an infinite wavelength).
+#[test]
+fn the_profile_command_refuses_a_radius_beyond_any_wheel() {
+    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("profiles/worn_wheel.csv");
+    for radius in ["1e308", "0", "11"] {
+        let o = cli(&["profile", file.to_str().unwrap(), "--radius", radius, "--svg", "/dev/null"]);
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{radius}: {stderr}");
+        assert!(stderr.contains("--radius") && stderr.contains("in (0, 10] m"), "{radius}: {stderr}");
     }
 }

@@ -152,8 +152,8 @@ macro_rules! say {
 /// bad file leaves no partial output.
 fn profile(file: &Path, radius: f64, orders: usize, harmonics: Option<usize>, svg: Option<PathBuf>) -> wheeltrack::Result<()> {
     use wheeltrack::report::spectrum::{harmonics_toml, report_svg, report_text, MeasuredProfile};
-    if !(radius.is_finite() && radius > 0.0) {
-        return Err(wheeltrack::Error::invalid("--radius", radius, "> 0 m"));
+    if !(radius.is_finite() && radius > 0.0 && radius <= 10.0) {
+        return Err(wheeltrack::Error::invalid("--radius", radius, "in (0, 10] m"));
     }
     let source = file.display().to_string();
     let measured = MeasuredProfile::read(file)?;
