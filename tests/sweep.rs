@@ -106,6 +106,20 @@ fn bad_axes_are_one_error_naming_the_axis() {
         "samples = 200\n{BASE}\n[[axes]]\nname = \"wheel1.flats[0].depth\"\ndistribution = {{ law = \"normal\", mean = 1e-3, std = 1e-3 }}\n"
     ));
     assert!(e.contains("wheel1.flats[0].depth = -") && e.contains("wheel[1].flat[1].depth"), "{e}");
+    // Sizes and spans the numbers cannot hold: refused before anything is built
+    // (a count of 2^62 panicked allocating its values).
+    let e = error(&axis("name = \"speed_kmh\"\nrange = { start = 40, stop = 200, count = 4611686018427387904 }"));
+    assert!(e.contains("axis 1 (speed_kmh)") && e.contains("at most 10000000 values"), "{e}");
+    let e = error(&axis("name = \"speed_kmh\"\nrange = { start = 40, stop = 200, count = 1 }"));
+    assert!(e.contains("range.count = 1") && e.contains("differ"), "{e}");
+    let e = error(&axis("name = \"track.railpad_stiffness\"\nrange = { start = -1e308, stop = 1e308, count = 3 }"));
+    assert!(e.contains("too far apart"), "{e}");
+    let e = error(&axis("name = \"track.railpad_stiffness\"\nrange = { start = 1e-308, stop = 1e308, count = 3, scale = \"log\" }"));
+    assert!(e.contains("too far apart"), "{e}");
+    for law in ["{ law = \"uniform\", low = -1e308, high = 1e308 }", "{ law = \"normal\", mean = 1e308, std = 1e307 }", "{ law = \"log_normal\", median = 1e300, sigma = 10 }"] {
+        let e = error(&format!("samples = 10\n{BASE}\n[[axes]]\nname = \"speed_kmh\"\ndistribution = {law}\n"));
+        assert!(e.contains("axis 1 (speed_kmh)") && e.contains("finite"), "{law}: {e}");
+    }
 }
 
 #[test]
@@ -218,6 +232,15 @@ values = [1e-3, 3e-3, 5e-4]
     assert!(rows[2].starts_with("1,3e-3,failed,"), "{}", rows[2]);
     assert!(rows[2].contains("bedding_half_length"), "{}", rows[2]);
     assert!(rows[3].starts_with("2,5e-4,ok,"));
+    // With the histories: the failed point leaves none, the others whole.
+    let kept = dir.join("kept");
+    let o = run(&["sweep", file.to_str().unwrap(), "--out", kept.to_str().unwrap(), "--jobs", "2", "--keep-histories"]);
+    assert_eq!(o.status.code(), Some(101));
+    let histories = kept.join("failing-histories");
+    assert!(!histories.join("point-1.csv").exists(), "the failed point's partial history is removed");
+    for i in [0, 2] {
+        assert_eq!(std::fs::read_to_string(histories.join(format!("point-{i}.csv"))).unwrap().lines().count(), 1 + 301, "point {i}");
+    }
     let _ = std::fs::remove_dir_all(&dir);
 }
 

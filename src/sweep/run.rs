@@ -60,6 +60,16 @@ pub type PointOutcome = std::result::Result<Vec<WheelMetrics>, String>;
 /// `history`: also write the time history there (every output, as
 /// `wheeltrack simulate` does).
 pub fn run_point(scenario: &Scenario, history: Option<&Path>) -> Result<Vec<WheelMetrics>> {
+    let result = run_point_writing(scenario, history);
+    if let (Err(_), Some(path)) = (&result, history) {
+        // A failed point's history stops at its error: no partial file is
+        // left to pass for a whole one (the table's row has the error).
+        let _ = std::fs::remove_file(path);
+    }
+    result
+}
+
+fn run_point_writing(scenario: &Scenario, history: Option<&Path>) -> Result<Vec<WheelMetrics>> {
     let run = scenario.runs().into_iter().next().ok_or_else(|| Error::Io("a point without a run".into()))?;
     let mut sim = Simulation::new(run.params.clone())?;
     let wheels = sim.system().wheel_count();
