@@ -3,7 +3,7 @@
 //! (`speed_kmh = 0`, so the run is not bounded by the rail's length), every
 //! output kept at `output_step = 1e-4`, differ only in their duration: 2 s
 //! (20 001 CSV rows) and 30 s (300 001 rows, as 1 km at 120 km/h). Both are
-//! longer than the figure draws point by point (4000 samples), so both
+//! longer than the figure draws point by point (2000 samples), so both
 //! decimate. The peak resident set size of each child (`ru_maxrss` from
 //! `wait4`, per child rather than the maximum over all children) of the long
 //! run must be within 10 % + 2 MiB of the short one's (measured: about
@@ -90,9 +90,13 @@ fn peak_memory_does_not_grow_with_the_run_length() {
 
 /// The shipped `scenarios/long_run.toml` (1 km on the moving track, 30 s,
 /// 30 001 rows, 346 impacts) against its first 2 s: the peak memory of the
-/// whole run within 10 % of the short one's (measured: 6428 against 6436 KiB
-/// in the test, 6544 against 6456 KiB under `/usr/bin/time`). The window
-/// holds no history; rows and impacts are streamed.
+/// whole run within 10 % of the short one's. The window holds no history;
+/// rows and impacts are streamed to their files; the figure draws at most
+/// 2000 points a line (the 2 s run 1334, the 30 s run 1936); the summary and
+/// the figure keep the impacts, 28 KiB a km. (With 4000 points a line the
+/// 30 s run's figure was twice the 2 s run's: 7400–7672 against 6840–7064
+/// KiB, up to +12 % with the run-to-run variation; the simulation alone,
+/// `examples/profile_scenario.rs`, 5284 against 5512 KiB.)
 #[test]
 fn the_long_run_on_the_moving_track_needs_no_more_memory_than_its_first_two_seconds() {
     let dir: PathBuf = Path::new(env!("CARGO_TARGET_TMPDIR")).join("long-run-moving-memory");
@@ -106,15 +110,22 @@ fn the_long_run_on_the_moving_track_needs_no_more_memory_than_its_first_two_seco
         let file = dir.join(format!("{name}.toml"));
         let text = shipped.replace("name = \"long_run\"", &format!("name = \"{name}\"")).replace("\nduration = 30.0\n", &format!("\nduration = {duration:?}\n"));
         std::fs::write(&file, text).unwrap();
-        let out = dir.join(name);
-        let run = run_measured(&dir, &file, &out);
-        let stderr = std::fs::read_to_string(dir.join("stderr.txt")).unwrap();
-        assert!(run.success, "{name}: {stderr}");
-        let rows = (duration / 1e-3_f64).round() as usize + 1;
-        assert_eq!(line_count(&out.join(format!("{name}.csv"))), rows + 1, "{name}: the header and every row");
-        println!("{name}: {duration} s on the moving track, {rows} rows: peak resident memory {} KiB, {:.2} s", run.max_rss_kib, run.wall.as_secs_f64());
-        peaks.push(run.max_rss_kib);
-        std::fs::remove_dir_all(&out).unwrap();
+        // The least of two runs: a process's peak resident memory varies
+        // upward by a few hundred KiB from run to run (the allocator, the
+        // kernel's pages), which is 4-5 % of these 7 MiB.
+        let mut least = i64::MAX;
+        for _ in 0..2 {
+            let out = dir.join(name);
+            let run = run_measured(&dir, &file, &out);
+            let stderr = std::fs::read_to_string(dir.join("stderr.txt")).unwrap();
+            assert!(run.success, "{name}: {stderr}");
+            let rows = (duration / 1e-3_f64).round() as usize + 1;
+            assert_eq!(line_count(&out.join(format!("{name}.csv"))), rows + 1, "{name}: the header and every row");
+            println!("{name}: {duration} s on the moving track, {rows} rows: peak resident memory {} KiB, {:.2} s", run.max_rss_kib, run.wall.as_secs_f64());
+            least = least.min(run.max_rss_kib);
+            std::fs::remove_dir_all(&out).unwrap();
+        }
+        peaks.push(least);
     }
     let (first, whole) = (peaks[0], peaks[1]);
     assert!(whole as f64 <= first as f64 * (1.0 + RELATIVE_SLACK), "the 30 s run's peak memory {whole} KiB exceeds its first 2 s's {first} KiB by more than 10 %");

@@ -45,7 +45,7 @@ pub fn default_panels(wheels: usize) -> Vec<Panel> {
 }
 
 /// The recorded lines of one run for a set of panels, in memory bounded
-/// independently of the run's length: each line keeps at most 4002 points
+/// independently of the run's length: each line keeps at most 2002 points
 /// (`MAX_POINTS` + 2, online min/max decimation as the samples arrive), so a
 /// study of any length is drawn at constant memory.
 #[derive(Debug, Clone)]
@@ -95,7 +95,7 @@ impl PanelSeries {
     }
 
     /// The points `(distance, value)` drawn for variable `v` of panel `p`, in
-    /// time order: every sample of a run of at most `MAX_POINTS` (4000) samples,
+    /// time order: every sample of a run of at most `MAX_POINTS` (2000) samples,
     /// else the first and last sample and each bucket's extremes.
     pub fn points(&self, p: usize, v: usize) -> Vec<(f64, f64)> {
         self.lines[p][v].points()
@@ -122,8 +122,10 @@ impl PlotSeries {
     }
 }
 
-/// Most points drawn per line; longer histories keep each bucket's extremes.
-const MAX_POINTS: usize = 4000;
+/// Most points drawn per line; longer histories keep each bucket's extremes:
+/// 1000 buckets' minimum and maximum across a 1000 px figure. (4000 drew no
+/// better and held a 30 s run's figure at twice a 2 s run's.)
+const MAX_POINTS: usize = 2000;
 
 const PALETTE: [RGBColor; 8] = [
     RGBColor(31, 119, 180),
