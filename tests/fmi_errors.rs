@@ -475,6 +475,22 @@ fn logging_honours_logging_on_and_categories_with_a_fixed_format() {
 }
 
 #[test]
+fn enabling_named_debug_categories_keeps_errors_logged() {
+    let fmu = Fmu::initialized("events", None);
+    let names = [c"logEvents".as_ptr()];
+    // SAFETY: one valid category name.
+    assert_eq!(unsafe { fmi2SetDebugLogging(fmu.c, fmi2True, 1, names.as_ptr()) }, fmi2OK);
+    fmu.log.clear();
+    assert_eq!(fmu.get_real(&[777_777]).0, fmi2Error);
+    let messages = fmu.log.messages();
+    assert!(
+        messages.iter().any(|m| m.category == "logStatusError" && m.status == fmi2Error as i32),
+        "the status categories stay on: {}",
+        fmu.log.text()
+    );
+}
+
+#[test]
 fn no_warnings_in_normal_operation() {
     let fmu = Fmu::with(Args { logging_on: fmi2True, ..Args::default() });
     let all = [c"logAll".as_ptr()];

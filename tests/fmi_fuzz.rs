@@ -494,11 +494,7 @@ impl Fuzz {
             fmi2SetDebugLogging(c, on, n, list)
         });
         self.check(slot, F::SetDebugLogging, status, &[expected]);
-        if status == fmi2OK {
-            // loggingOn with a list enables exactly the listed categories; without one, all.
-            let listed = names.iter().any(|n| matches!(n.to_str(), Ok("logStatusError" | "logAll")));
-            self.slots[slot].errors_logged = names.is_empty() || listed;
-        }
+        // fmi2True never switches a status category off: errors_logged stays as it was.
     }
 
     fn setup_experiment(&mut self, slot: usize) {

@@ -11,8 +11,9 @@
 //! - The debug categories (`logEvents`, ..., `logAll`) are emitted only
 //!   while `loggingOn` is true and the category is enabled.
 //! - `fmi2SetDebugLogging(c, on, 0, NULL)` sets `loggingOn` and enables
-//!   every category; with `n > 0` and `on` true only the named categories
-//!   stay enabled; with `on` false the named ones are disabled.
+//!   every category; with `n > 0` and `on` true only the named debug
+//!   categories stay enabled (the status categories keep their switches);
+//!   with `on` false the named ones are disabled.
 //! - A NULL logger silences everything; nothing ever dereferences it.
 
 use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
@@ -156,7 +157,12 @@ impl Logger {
             }
         } else if on {
             self.logging_on = true;
-            self.enabled = [false; CATEGORIES.len()];
+            // Status categories stay as they were: only fmi2False switches them off.
+            for (enabled, c) in self.enabled.iter_mut().zip(CATEGORIES.iter()) {
+                if !c.status {
+                    *enabled = false;
+                }
+            }
             for i in indices {
                 self.enabled[i] = true;
             }
