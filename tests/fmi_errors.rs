@@ -383,6 +383,26 @@ fn status_queries() {
 }
 
 #[test]
+fn do_step_status_reports_a_failed_step() {
+    let fmu = Fmu::initialized("failed-step", None);
+    let status = |fmu: &Fmu| {
+        let mut s = fmi2OK;
+        // SAFETY: a valid out-pointer.
+        assert_eq!(unsafe { fmi2GetStatus(fmu.c, fmi2DoStepStatus, &mut s) }, fmi2OK);
+        s
+    };
+    assert_eq!(fmu.do_step(0.0, 1e-4), fmi2OK);
+    assert_eq!(status(&fmu), fmi2OK);
+    assert_eq!(fmu.do_step(5.0, 1e-4), fmi2Error);
+    assert_eq!(status(&fmu), fmi2Error);
+    assert_eq!(fmu.reset(), fmi2OK);
+    assert_eq!(fmu.setup(0.0, None), fmi2OK);
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2OK);
+    assert_eq!(status(&fmu), fmi2OK);
+}
+
+#[test]
 fn serialized_states_that_are_corrupted_truncated_or_foreign_are_refused() {
     let fmu = Fmu::initialized("blob", None);
     assert_eq!(fmu.do_step(0.0, 1e-4), fmi2OK);

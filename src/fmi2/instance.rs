@@ -740,6 +740,15 @@ impl Instance {
     /// past the stop time, and one that the FMU's time cannot resolve (at
     /// t = 1e300 a step of 1e-4 s would not advance the time at all).
     pub fn do_step(&mut self, current: f64, h: f64) -> Outcome<fmi2Status> {
+        let outcome = self.try_step(current, h);
+        // fmi2GetStatus(fmi2DoStepStatus) reports the failed step, not the one before.
+        if let Err(Failure { status: fmi2Status::fmi2Error, .. }) = outcome {
+            self.last_step_status = fmi2Status::fmi2Error;
+        }
+        outcome
+    }
+
+    fn try_step(&mut self, current: f64, h: f64) -> Outcome<fmi2Status> {
         if !(h.is_finite() && h > 0.0) {
             return Err(Failure::error(format!("communicationStepSize = {h} s: it must be > 0 and finite")));
         }
