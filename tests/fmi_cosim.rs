@@ -313,6 +313,34 @@ fn fmu_sensors_report_what_the_native_sensors_report() {
     assert!(peak > 30e3, "{peak}");
 }
 
+#[test]
+fn fmu_state_with_other_sensors_rebuilds_the_simulation() {
+    let fmu = Fmu::new("sensor-state");
+    assert_eq!(fmu.setup(0.0, None), fmi2OK);
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.set_integer(&[vr("sensors.count")], &[2]), fmi2OK);
+    assert_eq!(fmu.set("sensor[1].position", 4.2), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2OK);
+    run(&fmu, 50, H);
+    let (status, mut state) = fmu.get_state();
+    assert_eq!(status, fmi2OK);
+    let saved = fmu.outputs();
+    assert_eq!(fmu.get_boolean(&[vr("sensor[1].covered")]).1, [1]);
+    // The same model but for the sensors: no sensor runs.
+    assert_eq!(fmu.reset(), fmi2OK);
+    assert_eq!(fmu.setup(0.0, None), fmi2OK);
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.set_integer(&[vr("sensors.count")], &[0]), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2OK);
+    run(&fmu, 10, H);
+    assert_eq!(fmu.get_boolean(&[vr("sensor[1].covered")]).1, [0]);
+    assert_eq!(fmu.set_state(state), fmi2OK, "{}", fmu.log.text());
+    assert_eq!(fmu.get_integer(&[vr("sensors.count")]).1, [2]);
+    assert_eq!(fmu.get_boolean(&[vr("sensor[1].covered")]).1, [1], "the state's sensors run again");
+    assert_eq!(fmu.outputs(), saved);
+    assert_eq!(fmu.free_state(&mut state), fmi2OK);
+}
+
 /// Each wheel's `impact_count`, `impact_min`, `impact_mean` and `impact_max` of the half car.
 fn impact_outputs(fmu: &Fmu) -> Vec<f64> {
     let mut out = Vec::new();

@@ -746,6 +746,7 @@ fn a_deserialized_state_with_a_non_finite_or_inconsistent_field_is_refused_namin
         (|s| s.config.params.track.railpad_stiffness = f64::NAN, "field config: track.railpad_stiffness = NaN: allowed finite"),
         (|s| s.config.harmonics[0][3].order = -2, "config: invalid parameter wheel[1].harmonic[4].order = -2"),
         (|s| s.config.flats[1][0].kind = 9, "config: invalid parameter wheel[2].flat[1].type = 9"),
+        (|s| s.config.sensor_count = 17, "field config: sensors.count = 17: allowed an integer in 0..=16"),
         (|s| s.terminated = true, "field terminated = true: allowed only in StepFailed or Terminated (mode is StepComplete)"),
         (|s| s.simulation = None, "field simulation = none: allowed a simulation in mode StepComplete"),
         (|s| s.mode = wheeltrack::fmi2::instance::Mode::InitializationMode, "field clock = 0.0002 s (last_successful_time 0.0002 s): allowed experiment.start = 0 s in mode InitializationMode"),

@@ -14,6 +14,7 @@
 
 use super::instance::{Clock, Experiment, Mode};
 use super::variables::{guid, Config};
+use crate::outputs::MAX_SENSORS;
 use crate::simulation::Snapshot;
 use bincode::Options;
 use serde::{Deserialize, Serialize};
@@ -277,6 +278,13 @@ pub fn validate(state: &SavedState) -> Result<(), String> {
         if !matches!(v.access, Access::Output(_)) {
             scratch.set(v, value).map_err(|e| format!("config: {e}"))?;
         }
+    }
+    // The setter leaves sensors.count to initialization; a state past it (or
+    // holding a simulation) must have passed it.
+    let count = state.config.sensor_count;
+    let initialized = state.simulation.is_some() || !matches!(mode, Mode::Instantiated | Mode::InitializationMode);
+    if initialized && !usize::try_from(count).is_ok_and(|n| n <= MAX_SENSORS) {
+        return Err(field("config: sensors.count", count, &format!("an integer in 0..={MAX_SENSORS}")));
     }
     match &state.simulation {
         None if matches!(mode, Mode::StepComplete | Mode::StepFailed) => {

@@ -903,7 +903,9 @@ impl Instance {
             && self.config.flats == saved.config.flats
             && self.config.profile_files == saved.config.profile_files
             && self.config.rail_file == saved.config.rail_file
-            && self.config.profile_max_order == saved.config.profile_max_order;
+            && self.config.profile_max_order == saved.config.profile_max_order
+            && self.config.sensor_count == saved.config.sensor_count
+            && self.config.sensor_positions == saved.config.sensor_positions;
         let refused = |e| Failure::error(format!("the FMU state is refused: {}", super::fmu_state::snapshot_field(e)));
         match &saved.simulation {
             Some(snapshot) => match self.simulation.as_mut().filter(|_| same_model) {
