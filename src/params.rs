@@ -1077,6 +1077,23 @@ impl Params {
             crate::track::exact::ExactLinear::check(t.mode_count(), t.sleepers, t.rail_length(), self.solver.step)?;
         }
         let method = self.integration_method();
+        if method == IntegrationMethod::ExactLinear {
+            // A remainder shorter than solver.step runs exponential RK4 in
+            // pieces within its own bound: their number must stay bounded.
+            let limit = RK4_STABILITY_MARGIN / self.support_rate();
+            let max_substeps = crate::simulation::MAX_SUBSTEPS as f64;
+            let pieces = self.solver.step / limit;
+            if pieces.is_nan() || pieces > max_substeps {
+                return Err(Error::invalid(
+                    "solver.step",
+                    self.solver.step,
+                    &format!(
+                        "<= {:.3e} s with solver.method = exact_linear: a remainder shorter than solver.step runs exponential_rk4 in at most {max_substeps:e} pieces of {limit:.3e} s (h·λ <= {RK4_STABILITY_MARGIN} for the sleepers and ballast: lower the track's ballast, subgrade, shear and railpad damping and stiffness, or raise sleeper_mass and ballast_mass)",
+                        max_substeps * limit
+                    ),
+                ));
+            }
+        }
         let h_max = self.largest_stable_step();
         if self.solver.step > h_max {
             let name = method.name();

@@ -533,6 +533,14 @@ impl Simulation {
         let (duration, limit) = rest;
         if duration > 0.0 {
             let pieces = (duration / limit).ceil().max(1.0);
+            // Params::validate bounds this; never loop for ever on a bad limit.
+            if pieces.is_nan() || pieces > MAX_SUBSTEPS as f64 {
+                return Err(Error::invalid(
+                    "solver.step",
+                    format!("a remainder of {duration} s"),
+                    &format!("at most {MAX_SUBSTEPS} exponential_rk4 pieces of {limit:e} s (this one needs {pieces:e})"),
+                ));
+            }
             let (piece, start) = (duration / pieces, *reached);
             remainder.prime(false);
             for j in 0..pieces as u64 {

@@ -402,6 +402,23 @@ fn do_step_status_reports_a_failed_step() {
     assert_eq!(status(&fmu), fmi2OK);
 }
 
+/// exact_linear (the moving force) with a support rate so high that a
+/// remainder needed 1e13 exponential RK4 pieces: fmi2DoStep hung. Refused at
+/// initialization, naming solver.step.
+#[test]
+fn a_support_rate_too_high_for_exact_linear_remainders_is_refused_at_initialization() {
+    let fmu = Fmu::new("exact-remainder");
+    assert_eq!(fmu.setup(0.0, None), fmi2OK);
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.set_integer(&[vr("vehicle.model")], &[0]), fmi2OK);
+    for k in 1..=6 {
+        assert_eq!(fmu.set_integer(&[vr(&format!("wheel[1].flat[{k}].type"))], &[0]), fmi2OK);
+    }
+    assert_eq!(fmu.set("track.ballast_damping", 1e20), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2Error);
+    assert_logged(&fmu, &["solver.step", "exact_linear"]);
+}
+
 #[test]
 fn serialized_states_that_are_corrupted_truncated_or_foreign_are_refused() {
     let fmu = Fmu::initialized("blob", None);

@@ -281,3 +281,21 @@ fn leaving_the_rail_mid_step_keeps_time_and_state_together() {
     assert!((x - (8.95 + 10.0 * t)).abs() < 1e-9, "position {x} at {t}");
     assert!(x > 9.0 && x - 9.0 <= 10.0 * 1e-4 + 1e-12, "one step past the end: {x}");
 }
+
+/// A remainder shorter than solver.step runs exponential RK4 in pieces of
+/// 2.5/support_rate: a support rate so high that one remainder needs more
+/// than MAX_SUBSTEPS pieces is refused up front (it ran 1e13 pieces: a hang).
+#[test]
+fn a_support_rate_too_high_for_the_remainder_is_refused_naming_solver_step() {
+    for method in [IntegrationMethod::Auto, IntegrationMethod::ExactLinear] {
+        let mut p = with_method(moving_force(), method, SolverParams::default().step);
+        p.track.ballast_damping = 1e20;
+        let Err(error) = Simulation::new(p) else { panic!("{method:?}: accepted") };
+        let error = error.to_string();
+        assert!(error.contains("solver.step") && error.contains("exact_linear") && error.contains("ballast"), "{method:?}: {error}");
+    }
+    // The default track: a remainder runs.
+    let mut sim = Simulation::new(with_method(moving_force(), IntegrationMethod::ExactLinear, 1e-4)).unwrap();
+    sim.step_to(2.5e-4).unwrap();
+    assert!((sim.time() - 2.5e-4).abs() < 1e-15, "{}", sim.time());
+}
