@@ -419,6 +419,32 @@ fn a_support_rate_too_high_for_exact_linear_remainders_is_refused_at_initializat
     assert_logged(&fmu, &["solver.step", "exact_linear"]);
 }
 
+/// A garbage count (far beyond the arrays) fails on the first bad entry;
+/// reserving room for it aborted the process.
+#[test]
+fn a_huge_count_fails_on_its_first_entry_without_aborting() {
+    const HUGE: usize = 1 << 44;
+    let vrs = [777_777u32];
+    let nulls = [ptr::null::<std::ffi::c_char>(); 1];
+    let bad = [5 as fmi2Boolean];
+    type Call = Box<dyn Fn(fmi2Component) -> fmi2Status>;
+    let cases: Vec<(Call, &str)> = vec![
+        // SAFETY (every case): deliberately wrong counts; only entry 0 is read before the error.
+        (Box::new(move |c| unsafe { fmi2GetString(c, vrs.as_ptr(), HUGE, [ptr::null(); 1].as_mut_ptr()) }), "unknown value reference 777777"),
+        (Box::new(move |c| unsafe { fmi2SetString(c, vrs.as_ptr(), HUGE, nulls.as_ptr()) }), "value[0] is NULL"),
+        (Box::new(move |c| unsafe { fmi2SetBoolean(c, vrs.as_ptr(), HUGE, bad.as_ptr()) }), "value[0]"),
+        (Box::new(move |c| unsafe { fmi2SetDebugLogging(c, fmi2True, HUGE, nulls.as_ptr()) }), "categories[0] is NULL"),
+    ];
+    for (call, needle) in cases {
+        // Initialization mode: each of these functions may be called.
+        let fmu = Fmu::new("huge");
+        assert_eq!(fmu.setup(0.0, None), fmi2OK);
+        assert_eq!(fmu.enter_init(), fmi2OK);
+        assert_eq!(call(fmu.c), fmi2Error);
+        assert_logged(&fmu, &[needle]);
+    }
+}
+
 #[test]
 fn serialized_states_that_are_corrupted_truncated_or_foreign_are_refused() {
     let fmu = Fmu::initialized("blob", None);

@@ -26,7 +26,7 @@
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
 use super::fmu_state::{self, StateHandle, HANDLE_MAGIC};
-use super::instance::{Failure, Function, Instance, InstantiateArgs, Outcome};
+use super::instance::{capacity_for, Failure, Function, Instance, InstantiateArgs, Outcome};
 use super::logger::{Logger, LOG_STATUS_ERROR, LOG_STATUS_FATAL};
 use super::types::*;
 use super::variables::{guid, Value, VarType};
@@ -251,7 +251,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
         let on = boolean(loggingOn, "loggingOn").map_err(error)?;
         // SAFETY: `categories` is an array of nCategories strings (FMI contract), checked for NULL.
         let list = unsafe { in_slice(categories, nCategories, "categories") }?;
-        let mut names = Vec::with_capacity(list.len());
+        let mut names = Vec::with_capacity(capacity_for(list.len()));
         for (i, &p) in list.iter().enumerate() {
             // SAFETY: each entry is NULL or a NUL-terminated string (FMI contract).
             match unsafe { c_str(p, "a category name") }.map_err(error)? {
@@ -534,7 +534,7 @@ pub unsafe extern "C" fn fmi2SetBoolean(
         let vrs = unsafe { in_slice(vr, nvr, "vr") }?;
         // SAFETY: as above.
         let values = unsafe { in_slice(value, nvr, "value") }?;
-        let mut converted = Vec::with_capacity(values.len());
+        let mut converted = Vec::with_capacity(capacity_for(values.len()));
         for (i, &b) in values.iter().enumerate() {
             converted.push(Value::Boolean(boolean(b, &format!("value[{i}]")).map_err(error)?));
         }
@@ -555,7 +555,7 @@ pub unsafe extern "C" fn fmi2SetString(
         let vrs = unsafe { in_slice(vr, nvr, "vr") }?;
         // SAFETY: as above.
         let pointers = unsafe { in_slice(value, nvr, "value") }?;
-        let mut values = Vec::with_capacity(nvr);
+        let mut values = Vec::with_capacity(capacity_for(nvr));
         for (i, &p) in pointers.iter().enumerate() {
             // SAFETY: each a NUL-terminated string (FMI contract), checked for NULL.
             match unsafe { c_str(p, "value") } {

@@ -29,6 +29,12 @@ use std::path::PathBuf;
 /// communication points and recognising a repeated step size.
 pub const TIME_TOLERANCE: f64 = 1e-9;
 
+/// The capacity to reserve for `n` items counted by the importer: a garbage
+/// count fails on its first bad entry, never aborts on allocation.
+pub fn capacity_for(n: usize) -> usize {
+    n.min(1024)
+}
+
 /// The states of the FMI 2.0 Co-Simulation state machine that this FMU can be in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Mode {
@@ -651,7 +657,7 @@ impl Instance {
     /// `fmi2GetString`: the values, as C strings kept by the instance
     /// until its next `fmi2GetString`.
     pub fn get_strings(&mut self, vrs: &[u32]) -> Outcome<&[std::ffi::CString]> {
-        let mut strings = Vec::with_capacity(vrs.len());
+        let mut strings = Vec::with_capacity(capacity_for(vrs.len()));
         for &vr in vrs {
             let v = Self::variable(vr, VarType::String)?;
             let Access::Text(field) = v.access else { return Err(Failure::fatal(format!("{} has no text", v.name))) };
@@ -713,7 +719,7 @@ impl Instance {
     /// `fmi2SetString`: `values[i]` is value `i` (already read from C, UTF-8).
     /// Every value is checked before any is kept.
     pub fn set_strings(&mut self, vrs: &[u32], values: &[&str]) -> Outcome<fmi2Status> {
-        let mut fields = Vec::with_capacity(vrs.len());
+        let mut fields = Vec::with_capacity(capacity_for(vrs.len()));
         for &vr in vrs {
             let v = Self::variable(vr, VarType::String)?;
             let Access::Text(field) = v.access else { return Err(Failure::fatal(format!("{} has no text", v.name))) };
