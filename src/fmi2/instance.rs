@@ -267,10 +267,10 @@ impl Clock {
 
     /// The clock after one more step of size `h`.
     fn advanced(&self, h: f64) -> Clock {
-        if self.step > 0.0 && (h - self.step).abs() <= TIME_TOLERANCE * self.step {
-            Clock { count: self.count + 1, ..*self }
-        } else {
-            Clock { anchor: self.now(), step: h, count: 1 }
+        match self.count.checked_add(1) {
+            Some(count) if self.step > 0.0 && (h - self.step).abs() <= TIME_TOLERANCE * self.step => Clock { count, ..*self },
+            // A full count (a crafted state) re-anchors instead of wrapping.
+            _ => Clock { anchor: self.now(), step: h, count: 1 },
         }
     }
 }
@@ -974,6 +974,13 @@ mod tests {
         assert_eq!(clock.now(), 1500.0 * h);
         let c2 = clock.advanced(5e-5);
         assert_eq!((c2.anchor, c2.count), (clock.now(), 1));
+    }
+
+    #[test]
+    fn clock_with_a_full_count_re_anchors() {
+        let clock = Clock { anchor: 1.0, step: 1e-300, count: u64::MAX };
+        let next = clock.advanced(1e-300);
+        assert_eq!((next.anchor, next.step, next.count), (clock.now(), 1e-300, 1));
     }
 
     #[test]
