@@ -383,6 +383,69 @@ fn status_queries() {
 }
 
 #[test]
+fn do_step_status_reports_a_failed_step() {
+    let fmu = Fmu::initialized("failed-step", None);
+    let status = |fmu: &Fmu| {
+        let mut s = fmi2OK;
+        // SAFETY: a valid out-pointer.
+        assert_eq!(unsafe { fmi2GetStatus(fmu.c, fmi2DoStepStatus, &mut s) }, fmi2OK);
+        s
+    };
+    assert_eq!(fmu.do_step(0.0, 1e-4), fmi2OK);
+    assert_eq!(status(&fmu), fmi2OK);
+    assert_eq!(fmu.do_step(5.0, 1e-4), fmi2Error);
+    assert_eq!(status(&fmu), fmi2Error);
+    assert_eq!(fmu.reset(), fmi2OK);
+    assert_eq!(fmu.setup(0.0, None), fmi2OK);
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2OK);
+    assert_eq!(status(&fmu), fmi2OK);
+}
+
+/// exact_linear (the moving force) with a support rate so high that a
+/// remainder needed 1e13 exponential RK4 pieces: fmi2DoStep hung. Refused at
+/// initialization, naming solver.step.
+#[test]
+fn a_support_rate_too_high_for_exact_linear_remainders_is_refused_at_initialization() {
+    let fmu = Fmu::new("exact-remainder");
+    assert_eq!(fmu.setup(0.0, None), fmi2OK);
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.set_integer(&[vr("vehicle.model")], &[0]), fmi2OK);
+    for k in 1..=6 {
+        assert_eq!(fmu.set_integer(&[vr(&format!("wheel[1].flat[{k}].type"))], &[0]), fmi2OK);
+    }
+    assert_eq!(fmu.set("track.ballast_damping", 1e20), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2Error);
+    assert_logged(&fmu, &["solver.step", "exact_linear"]);
+}
+
+/// A garbage count (far beyond the arrays) fails on the first bad entry;
+/// reserving room for it aborted the process.
+#[test]
+fn a_huge_count_fails_on_its_first_entry_without_aborting() {
+    const HUGE: usize = 1 << 44;
+    let vrs = [777_777u32];
+    let nulls = [ptr::null::<std::ffi::c_char>(); 1];
+    let bad = [5 as fmi2Boolean];
+    type Call = Box<dyn Fn(fmi2Component) -> fmi2Status>;
+    let cases: Vec<(Call, &str)> = vec![
+        // SAFETY (every case): deliberately wrong counts; only entry 0 is read before the error.
+        (Box::new(move |c| unsafe { fmi2GetString(c, vrs.as_ptr(), HUGE, [ptr::null(); 1].as_mut_ptr()) }), "unknown value reference 777777"),
+        (Box::new(move |c| unsafe { fmi2SetString(c, vrs.as_ptr(), HUGE, nulls.as_ptr()) }), "value[0] is NULL"),
+        (Box::new(move |c| unsafe { fmi2SetBoolean(c, vrs.as_ptr(), HUGE, bad.as_ptr()) }), "value[0]"),
+        (Box::new(move |c| unsafe { fmi2SetDebugLogging(c, fmi2True, HUGE, nulls.as_ptr()) }), "categories[0] is NULL"),
+    ];
+    for (call, needle) in cases {
+        // Initialization mode: each of these functions may be called.
+        let fmu = Fmu::new("huge");
+        assert_eq!(fmu.setup(0.0, None), fmi2OK);
+        assert_eq!(fmu.enter_init(), fmi2OK);
+        assert_eq!(call(fmu.c), fmi2Error);
+        assert_logged(&fmu, &[needle]);
+    }
+}
+
+#[test]
 fn serialized_states_that_are_corrupted_truncated_or_foreign_are_refused() {
     let fmu = Fmu::initialized("blob", None);
     assert_eq!(fmu.do_step(0.0, 1e-4), fmi2OK);
@@ -472,6 +535,22 @@ fn logging_honours_logging_on_and_categories_with_a_fixed_format() {
     assert_eq!(unsafe { fmi2SetDebugLogging(silenced.c, fmi2False, 1, off.as_ptr()) }, fmi2OK);
     assert_eq!(silenced.get_real(&[777_777]).0, fmi2Error);
     assert!(silenced.log.messages().is_empty());
+}
+
+#[test]
+fn enabling_named_debug_categories_keeps_errors_logged() {
+    let fmu = Fmu::initialized("events", None);
+    let names = [c"logEvents".as_ptr()];
+    // SAFETY: one valid category name.
+    assert_eq!(unsafe { fmi2SetDebugLogging(fmu.c, fmi2True, 1, names.as_ptr()) }, fmi2OK);
+    fmu.log.clear();
+    assert_eq!(fmu.get_real(&[777_777]).0, fmi2Error);
+    let messages = fmu.log.messages();
+    assert!(
+        messages.iter().any(|m| m.category == "logStatusError" && m.status == fmi2Error as i32),
+        "the status categories stay on: {}",
+        fmu.log.text()
+    );
 }
 
 #[test]
@@ -710,6 +789,7 @@ fn a_deserialized_state_with_a_non_finite_or_inconsistent_field_is_refused_namin
         (|s| s.config.params.track.railpad_stiffness = f64::NAN, "field config: track.railpad_stiffness = NaN: allowed finite"),
         (|s| s.config.harmonics[0][3].order = -2, "config: invalid parameter wheel[1].harmonic[4].order = -2"),
         (|s| s.config.flats[1][0].kind = 9, "config: invalid parameter wheel[2].flat[1].type = 9"),
+        (|s| s.config.sensor_count = 17, "field config: sensors.count = 17: allowed an integer in 0..=16"),
         (|s| s.terminated = true, "field terminated = true: allowed only in StepFailed or Terminated (mode is StepComplete)"),
         (|s| s.simulation = None, "field simulation = none: allowed a simulation in mode StepComplete"),
         (|s| s.mode = wheeltrack::fmi2::instance::Mode::InitializationMode, "field clock = 0.0002 s (last_successful_time 0.0002 s): allowed experiment.start = 0 s in mode InitializationMode"),

@@ -29,6 +29,12 @@ use std::path::PathBuf;
 /// communication points and recognising a repeated step size.
 pub const TIME_TOLERANCE: f64 = 1e-9;
 
+/// The capacity to reserve for `n` items counted by the importer: a garbage
+/// count fails on its first bad entry, never aborts on allocation.
+pub fn capacity_for(n: usize) -> usize {
+    n.min(1024)
+}
+
 /// The states of the FMI 2.0 Co-Simulation state machine that this FMU can be in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Mode {
@@ -261,10 +267,10 @@ impl Clock {
 
     /// The clock after one more step of size `h`.
     fn advanced(&self, h: f64) -> Clock {
-        if self.step > 0.0 && (h - self.step).abs() <= TIME_TOLERANCE * self.step {
-            Clock { count: self.count + 1, ..*self }
-        } else {
-            Clock { anchor: self.now(), step: h, count: 1 }
+        match self.count.checked_add(1) {
+            Some(count) if self.step > 0.0 && (h - self.step).abs() <= TIME_TOLERANCE * self.step => Clock { count, ..*self },
+            // A full count (a crafted state) re-anchors instead of wrapping.
+            _ => Clock { anchor: self.now(), step: h, count: 1 },
         }
     }
 }
@@ -651,7 +657,7 @@ impl Instance {
     /// `fmi2GetString`: the values, as C strings kept by the instance
     /// until its next `fmi2GetString`.
     pub fn get_strings(&mut self, vrs: &[u32]) -> Outcome<&[std::ffi::CString]> {
-        let mut strings = Vec::with_capacity(vrs.len());
+        let mut strings = Vec::with_capacity(capacity_for(vrs.len()));
         for &vr in vrs {
             let v = Self::variable(vr, VarType::String)?;
             let Access::Text(field) = v.access else { return Err(Failure::fatal(format!("{} has no text", v.name))) };
@@ -713,7 +719,7 @@ impl Instance {
     /// `fmi2SetString`: `values[i]` is value `i` (already read from C, UTF-8).
     /// Every value is checked before any is kept.
     pub fn set_strings(&mut self, vrs: &[u32], values: &[&str]) -> Outcome<fmi2Status> {
-        let mut fields = Vec::with_capacity(vrs.len());
+        let mut fields = Vec::with_capacity(capacity_for(vrs.len()));
         for &vr in vrs {
             let v = Self::variable(vr, VarType::String)?;
             let Access::Text(field) = v.access else { return Err(Failure::fatal(format!("{} has no text", v.name))) };
@@ -740,6 +746,15 @@ impl Instance {
     /// past the stop time, and one that the FMU's time cannot resolve (at
     /// t = 1e300 a step of 1e-4 s would not advance the time at all).
     pub fn do_step(&mut self, current: f64, h: f64) -> Outcome<fmi2Status> {
+        let outcome = self.try_step(current, h);
+        // fmi2GetStatus(fmi2DoStepStatus) reports the failed step, not the one before.
+        if let Err(Failure { status: fmi2Status::fmi2Error, .. }) = outcome {
+            self.last_step_status = fmi2Status::fmi2Error;
+        }
+        outcome
+    }
+
+    fn try_step(&mut self, current: f64, h: f64) -> Outcome<fmi2Status> {
         if !(h.is_finite() && h > 0.0) {
             return Err(Failure::error(format!("communicationStepSize = {h} s: it must be > 0 and finite")));
         }
@@ -894,7 +909,9 @@ impl Instance {
             && self.config.flats == saved.config.flats
             && self.config.profile_files == saved.config.profile_files
             && self.config.rail_file == saved.config.rail_file
-            && self.config.profile_max_order == saved.config.profile_max_order;
+            && self.config.profile_max_order == saved.config.profile_max_order
+            && self.config.sensor_count == saved.config.sensor_count
+            && self.config.sensor_positions == saved.config.sensor_positions;
         let refused = |e| Failure::error(format!("the FMU state is refused: {}", super::fmu_state::snapshot_field(e)));
         match &saved.simulation {
             Some(snapshot) => match self.simulation.as_mut().filter(|_| same_model) {
@@ -957,6 +974,13 @@ mod tests {
         assert_eq!(clock.now(), 1500.0 * h);
         let c2 = clock.advanced(5e-5);
         assert_eq!((c2.anchor, c2.count), (clock.now(), 1));
+    }
+
+    #[test]
+    fn clock_with_a_full_count_re_anchors() {
+        let clock = Clock { anchor: 1.0, step: 1e-300, count: u64::MAX };
+        let next = clock.advanced(1e-300);
+        assert_eq!((next.anchor, next.step, next.count), (clock.now(), 1e-300, 1));
     }
 
     #[test]
