@@ -375,7 +375,6 @@ impl System {
             false => 0,
         };
         let patch = if initial_extension > 0 { ContactPatch::extended(&params.contact, radius, initial_extension) } else { patch };
-        let expansion = Self::expansion_for(&track, &patch);
         let start_position = v.start_position(&params.track);
         let groups = params.window_groups();
         let group_centre_offsets: Vec<f64> = groups.iter().map(|g| (params.wheel_offset(g.start) + params.wheel_offset(g.end - 1)) / 2.0).collect();
@@ -400,17 +399,18 @@ impl System {
             wheel_block,
             group_centre_offsets,
             rail_profile: params.track.irregularity.as_ref().and_then(|spec| spec.profile.clone()),
-            patch_treads: treads.iter().map(|t| PatchTread::new(t, &patch.offsets, radius)).collect(),
-            evaluation: if expansion.is_some() { PatchEvaluation::Expanded } else { PatchEvaluation::Direct },
+            // The patch and what derives from it: set by `install_patch` below.
+            patch_treads: Vec::new(),
+            evaluation: PatchEvaluation::Direct,
             chosen_evaluation: PatchEvaluation::Expanded,
             contact: params.contact.clone(),
             patch_extension: initial_extension,
             tread_slope,
-            patch_normalised: expansion.as_ref().map(|e| e.normalised(&patch.offsets)).unwrap_or_default(),
-            patch_powers: expansion.as_ref().map(|e| e.powers(&e.normalised(&patch.offsets))).unwrap_or_default(),
-            expansion,
+            patch_normalised: Vec::new(),
+            patch_powers: Vec::new(),
+            expansion: None,
             treads,
-            patch,
+            patch: ContactPatch::point(),
             layout: Layout {
                 modes: blocks * track.modes,
                 sleepers: blocks * track.sleepers,
@@ -442,6 +442,7 @@ impl System {
                 external_force: v.external_force,
             },
         };
+        system.install_patch(patch);
         system.locate_sensors();
         system
     }
@@ -524,11 +525,15 @@ impl System {
     /// The bedding with `extension` springs added on either side of its start.
     fn rebuild_patch(&mut self, extension: usize) {
         self.patch_extension = extension;
-        let patch = ContactPatch::extended(&self.contact, self.radius, self.patch_extension);
+        self.install_patch(ContactPatch::extended(&self.contact, self.radius, extension));
+    }
+
+    /// `patch` as the bedding, with its expansion, treads and tables.
+    fn install_patch(&mut self, patch: ContactPatch) {
         let expansion = Self::expansion_for(&self.track, &patch);
         self.patch_treads = self.treads.iter().map(|t| PatchTread::new(t, &patch.offsets, self.radius)).collect();
         self.patch_normalised = expansion.as_ref().map(|e| e.normalised(&patch.offsets)).unwrap_or_default();
-        self.patch_powers = expansion.as_ref().map(|e| e.powers(&e.normalised(&patch.offsets))).unwrap_or_default();
+        self.patch_powers = expansion.as_ref().map(|e| e.powers(&self.patch_normalised)).unwrap_or_default();
         self.evaluation = if expansion.is_some() { self.chosen_evaluation } else { PatchEvaluation::Direct };
         self.expansion = expansion;
         self.patch = patch;
@@ -577,24 +582,27 @@ impl System {
 
     /// A workspace sized for this system.
     pub fn workspace(&self) -> Workspace {
-        Workspace {
+        let mut ws = Workspace {
             track: self.track.workspace(),
             shapes: vec![0.0; self.track.modes],
             modal_load: vec![0.0; self.layout.modes],
             load_at: f64::NAN,
-            patch: (0..self.wheel_count).map(|_| self.expansion.as_ref().map(PatchExpansion::scratch)).collect(),
+            // The patch's parts: sized by `fit_workspace` below.
+            patch: Vec::new(),
             point_shapes: vec![vec![0.0; self.track.modes]; self.wheel_count],
             point_shapes_at: vec![f64::NAN; self.wheel_count],
-            deficits: vec![vec![0.0; self.patch.len()]; self.wheel_count],
-            deficits_at: vec![f64::NAN; self.wheel_count],
+            deficits: Vec::new(),
+            deficits_at: Vec::new(),
             lowest_deficit: vec![0.0; self.wheel_count],
-            rail: vec![0.0; self.patch.len()],
+            rail: Vec::new(),
             derivative: vec![0.0; self.layout.len()],
             observation_shapes: vec![0.0; self.track.modes],
             observation_point: f64::NAN,
             exhaustive: false,
             contact: vec![WheelContact::default(); self.wheel_count],
-        }
+        };
+        self.fit_workspace(&mut ws);
+        ws
     }
 
     /// Contact point of wheel `c` after travelling `s`, m, in track
