@@ -353,8 +353,6 @@ pub struct ImpactDetector {
     passages: [Passage; MAX_WHEELS],
     /// Found and not yet taken.
     found: Vec<Impact>,
-    /// Found so far in the run.
-    count: u64,
     /// Each wheel's impacts found so far (closed passages).
     statistics: [ImpactStatistics; MAX_WHEELS],
 }
@@ -374,7 +372,6 @@ impl ImpactDetector {
             sleeper_spacing,
             passages: [Passage::default(); MAX_WHEELS],
             found: Vec::with_capacity(RESERVED_IMPACTS),
-            count: 0,
             statistics: [ImpactStatistics::default(); MAX_WHEELS],
         }
     }
@@ -453,10 +450,9 @@ impl ImpactDetector {
 
     /// Records wheel `c`'s passage as an impact if its peak reaches the threshold.
     fn close(&mut self, system: &System, c: usize) {
-        if let Some(impact) = self.impact_of(system, c, &self.passages[c], self.count) {
+        if let Some(impact) = self.impact_of(system, c, &self.passages[c], self.count()) {
             self.statistics[c].add(impact.peak_force_ratio);
             self.found.push(impact);
-            self.count += 1;
         }
     }
 
@@ -486,9 +482,10 @@ impl ImpactDetector {
         self.found.drain(..).collect()
     }
 
-    /// Impacts found so far in the run (taken or not).
+    /// Impacts found so far in the run (taken or not): what the wheels'
+    /// statistics count.
     pub fn count(&self) -> u64 {
-        self.count
+        self.statistics.iter().map(|s| s.count).sum()
     }
 
     /// The impacts the passages in progress make if the run ends here, the
@@ -502,7 +499,7 @@ impl ImpactDetector {
 
     /// [`Self::open`] without a list: `found` is given each impact in turn.
     fn each_open(&self, system: &System, t: f64, s: f64, forces: &[f64; MAX_WHEELS], mut found: impl FnMut(Impact)) {
-        let mut number = self.count;
+        let mut number = self.count();
         for (c, &force) in forces.iter().enumerate().take(self.wheels) {
             let mut p = self.passages[c];
             let sector = self.sectors[c].index(system.wheel_angle(c, s));
@@ -545,12 +542,11 @@ impl ImpactDetector {
         self.passages
     }
 
-    /// Continues from a snapshot's passages, count and statistics. The impacts not yet
+    /// Continues from a snapshot's passages and statistics. The impacts not yet
     /// taken are kept: [`Self::forget_after`] drops those the snapshot's
     /// run has not found yet, once the restore has succeeded.
-    pub fn restore(&mut self, passages: &[Passage; MAX_WHEELS], count: u64, statistics: &[ImpactStatistics; MAX_WHEELS]) {
+    pub fn restore(&mut self, passages: &[Passage; MAX_WHEELS], statistics: &[ImpactStatistics; MAX_WHEELS]) {
         self.passages = *passages;
-        self.count = count;
         self.statistics = *statistics;
     }
 

@@ -670,7 +670,8 @@ impl Simulation {
         self.time = snap.time;
         self.state.copy_from_slice(&snap.state);
         self.peak = snap.peak;
-        self.impacts.restore(&snap.passages, snap.impacts_found, &snap.impact_statistics);
+        // Checked by `check_snapshot`: the statistics count `impacts_found`.
+        self.impacts.restore(&snap.passages, &snap.impact_statistics);
         if let Stepper::RungeKutta(control) = &mut self.stepper {
             control.set_history(&snap.history);
         }

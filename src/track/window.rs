@@ -63,9 +63,8 @@ impl TrackWindow {
     pub fn new(sleepers: usize, spacing: f64, modes: usize, centre: f64, margin: f64, step: f64) -> Self {
         let length = (sleepers as f64 + 1.0) * spacing;
         let absorber_width = ABSORBER_WIDTH.min(margin / 2.0);
-        let origin = ((centre - length / 2.0 + spacing / 2.0) / spacing).floor() as i64;
-        TrackWindow {
-            origin,
+        let mut window = TrackWindow {
+            origin: 0,
             spacing,
             length,
             modes,
@@ -74,15 +73,21 @@ impl TrackWindow {
             absorber_width,
             support_taper: (1..=sleepers).map(|j| taper(j as f64 * spacing, sleepers as f64 * spacing, taper_width(spacing))).collect(),
             scratch: vec![0.0; modes],
-        }
+        };
+        window.origin = window.origin_for(centre);
+        window
     }
 
     /// The same window (sharing its projection and absorber) placed for
     /// a vehicle centre at `centre` as [`Self::new`] places it.
     pub fn placed_for(&self, centre: f64) -> Self {
-        let mut window = self.clone();
-        window.origin = ((centre - self.length / 2.0 + self.spacing / 2.0) / self.spacing).floor() as i64;
-        window
+        TrackWindow { origin: self.origin_for(centre), ..self.clone() }
+    }
+
+    /// The origin that keeps a vehicle centre at `centre` within half a
+    /// spacing of the window's middle.
+    fn origin_for(&self, centre: f64) -> i64 {
+        ((centre - self.length / 2.0 + self.spacing / 2.0) / self.spacing).floor() as i64
     }
 
     /// Track sleeper index of the window's left end.
