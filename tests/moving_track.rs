@@ -76,23 +76,19 @@ struct Comparison {
     acceleration_absolute: f64,
 }
 
-/// The moving track (with `track.window_margin` = `margin` if given)
-/// against the finite track of `reference` sleepers, or (`against_finite`)
-/// the finite track of [`REFERENCE`] sleepers against that one.
-fn compare(speed_kmh: f64, flat: bool, margin: Option<f64>, reference: usize, against_finite: bool) -> Comparison {
-    let finite = outputs_over(params_on(TrackKind::Finite, speed_kmh, flat, reference), TRAVEL);
-    let mut moving = params_on(TrackKind::Moving, speed_kmh, flat, reference);
-    if let Some(m) = margin {
-        moving.track.window_margin = m;
-    }
-    let sleepers = moving.window_sleepers().unwrap();
+/// The run of `other` (the moving track, or a shorter finite track)
+/// against the finite track of `reference` sleepers; `other` meets the same
+/// sleepers at the same distances travelled.
+fn compare(speed_kmh: f64, flat: bool, reference: usize, other: Params) -> Comparison {
+    let reference_params = params_on(TrackKind::Finite, speed_kmh, flat, reference);
     // The other run's track positions are the reference's less this.
-    let mut offset = 0.0;
-    if against_finite {
-        moving = params_on(TrackKind::Finite, speed_kmh, flat, REFERENCE);
-        offset = shift(reference);
-    }
-    let moving = outputs_over(moving, TRAVEL);
+    let offset = reference_params.vehicle.initial_position.unwrap() - other.vehicle.initial_position.unwrap();
+    let what = match other.track.kind {
+        TrackKind::Moving => format!("window {} sleepers against finite {reference}", other.window_sleepers().unwrap()),
+        TrackKind::Finite => format!("finite {} against {reference}", other.track.sleepers),
+    };
+    let finite = outputs_over(reference_params, TRAVEL);
+    let moving = outputs_over(other, TRAVEL);
     let force = (0..2).map(|c| relative_difference(&finite, &moving, |o| o.wheels[c].contact_force)).fold(0.0, f64::max);
     let (mut sensor, mut acceleration, mut acceleration_absolute) = (0.0f64, 0.0f64, 0.0f64);
     for (k, &position) in SENSORS.iter().enumerate() {
@@ -114,10 +110,6 @@ fn compare(speed_kmh: f64, flat: bool, margin: Option<f64>, reference: usize, ag
         acceleration_absolute = acceleration_absolute.max(absolute);
     }
     let peak = finite.iter().map(|o| o.wheels[0].peak_force_ratio).fold(0.0, f64::max);
-    let what = match against_finite {
-        true => format!("finite {REFERENCE} against {reference}"),
-        false => format!("window {sleepers} sleepers against finite {reference}"),
-    };
     println!(
         "{speed_kmh:>5} km/h, {:<10} {what}: peak {peak:.4} P_w; contact force {force:.2e} of the peak; \
          sensor displacement and pad force {sensor:.2e}; rail acceleration {acceleration:.2e} ({acceleration_absolute:.2} m/s^2)",
@@ -130,7 +122,7 @@ fn compare(speed_kmh: f64, flat: bool, margin: Option<f64>, reference: usize, ag
 fn the_moving_track_reproduces_a_long_finite_track() {
     for speed in [80.0, 120.0, 160.0] {
         for flat in [false, true] {
-            let c = compare(speed, flat, None, REFERENCE, false);
+            let c = compare(speed, flat, REFERENCE, params(TrackKind::Moving, speed, flat));
             assert!(c.force < 5e-3, "contact force differs by {:.3e} of the peak", c.force);
             assert!(c.sensor < 1e-2, "sensor displacement or pad force differs by {:.3e} of its peak", c.sensor);
             // The rail acceleration is the one signal the window disturbs
@@ -153,8 +145,11 @@ fn the_moving_track_reproduces_a_long_finite_track() {
 fn window_error_against_margin() {
     let margin: f64 = std::env::var("MARGIN").ok().and_then(|m| m.parse().ok()).unwrap_or(6.0);
     for speed in [80.0, 120.0, 160.0] {
-        compare(speed, false, Some(margin), REFERENCE, false);
-        compare(speed, true, Some(margin), REFERENCE, false);
+        for flat in [false, true] {
+            let mut moving = params(TrackKind::Moving, speed, flat);
+            moving.track.window_margin = margin;
+            compare(speed, flat, REFERENCE, moving);
+        }
     }
 }
 
@@ -167,8 +162,8 @@ fn window_error_against_margin() {
 fn the_reference_against_longer_ones() {
     for reference in [239, 359] {
         for speed in [80.0, 120.0, 160.0] {
-            compare(speed, true, None, reference, true);
-            compare(speed, true, None, reference, false);
+            compare(speed, true, reference, params(TrackKind::Finite, speed, true));
+            compare(speed, true, reference, params_on(TrackKind::Moving, speed, true, reference));
         }
     }
 }
