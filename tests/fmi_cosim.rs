@@ -289,9 +289,7 @@ fn a_later_start_time_shifts_time_only() {
 
 #[test]
 fn fmu_sensors_report_what_the_native_sensors_report() {
-    let fmu = Fmu::new("sensors");
-    assert_eq!(fmu.setup(0.0, None), fmi2OK);
-    assert_eq!(fmu.enter_init(), fmi2OK);
+    let fmu = Fmu::initializing("sensors", None);
     assert_eq!(fmu.set_integer(&[vr("sensors.count")], &[2]), fmi2OK);
     assert_eq!(fmu.set("sensor[1].position", 4.2), fmi2OK);
     assert_eq!(fmu.set("sensor[2].position", -3.0), fmi2OK);
@@ -315,9 +313,7 @@ fn fmu_sensors_report_what_the_native_sensors_report() {
 
 #[test]
 fn fmu_state_with_other_sensors_rebuilds_the_simulation() {
-    let fmu = Fmu::new("sensor-state");
-    assert_eq!(fmu.setup(0.0, None), fmi2OK);
-    assert_eq!(fmu.enter_init(), fmi2OK);
+    let fmu = Fmu::initializing("sensor-state", None);
     assert_eq!(fmu.set_integer(&[vr("sensors.count")], &[2]), fmi2OK);
     assert_eq!(fmu.set("sensor[1].position", 4.2), fmi2OK);
     assert_eq!(fmu.exit_init(), fmi2OK);

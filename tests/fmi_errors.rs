@@ -407,9 +407,7 @@ fn do_step_status_reports_a_failed_step() {
 /// initialization, naming solver.step.
 #[test]
 fn a_support_rate_too_high_for_exact_linear_remainders_is_refused_at_initialization() {
-    let fmu = Fmu::new("exact-remainder");
-    assert_eq!(fmu.setup(0.0, None), fmi2OK);
-    assert_eq!(fmu.enter_init(), fmi2OK);
+    let fmu = Fmu::initializing("exact-remainder", None);
     assert_eq!(fmu.set_integer(&[vr("vehicle.model")], &[0]), fmi2OK);
     for k in 1..=6 {
         assert_eq!(fmu.set_integer(&[vr(&format!("wheel[1].flat[{k}].type"))], &[0]), fmi2OK);
@@ -437,9 +435,7 @@ fn a_huge_count_fails_on_its_first_entry_without_aborting() {
     ];
     for (call, needle) in cases {
         // Initialization mode: each of these functions may be called.
-        let fmu = Fmu::new("huge");
-        assert_eq!(fmu.setup(0.0, None), fmi2OK);
-        assert_eq!(fmu.enter_init(), fmi2OK);
+        let fmu = Fmu::initializing("huge", None);
         assert_eq!(call(fmu.c), fmi2Error);
         assert_logged(&fmu, &[needle]);
     }

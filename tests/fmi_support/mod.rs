@@ -180,11 +180,18 @@ impl Fmu {
         fmu
     }
 
-    /// Instantiated, set up for [0, stop], initialized with the start values.
-    pub fn initialized(name: &str, stop: Option<f64>) -> Fmu {
+    /// Instantiated, set up for [0, stop] and in initialization mode, for
+    /// parameters to be set.
+    pub fn initializing(name: &str, stop: Option<f64>) -> Fmu {
         let fmu = Fmu::new(name);
         assert_eq!(fmu.setup(0.0, stop), fmi2Status::fmi2OK);
         assert_eq!(fmu.enter_init(), fmi2Status::fmi2OK);
+        fmu
+    }
+
+    /// Instantiated, set up for [0, stop], initialized with the start values.
+    pub fn initialized(name: &str, stop: Option<f64>) -> Fmu {
+        let fmu = Fmu::initializing(name, stop);
         assert_eq!(fmu.exit_init(), fmi2Status::fmi2OK, "{}", fmu.log.text());
         fmu
     }
