@@ -126,10 +126,11 @@ fn the_moving_track_reproduces_a_long_finite_track() {
             assert!(c.force < 5e-3, "contact force differs by {:.3e} of the peak", c.force);
             assert!(c.sensor < 1e-2, "sensor displacement or pad force differs by {:.3e} of its peak", c.sensor);
             // The rail acceleration is the one signal the window disturbs
-            // beyond 1 %: the high-frequency waves of an impact come back
-            // from the window's absorbing ends (model.md §2.1; its moves add
-            // nothing measurable), 1.6–1.9 % of a flat's impact peak and more
-            // than the round wheel's whole signal (2–6 m/s²).
+            // beyond 1 % (model.md §2.1): mid-bay, the pinned-pinned standing
+            // waves that the window holds as one mode per band edge; over a
+            // sleeper, the shortest waves sent out by each move. 1.6–1.9 % of
+            // a flat's impact peak, and more than the round wheel's whole
+            // signal (2–6 m/s²).
             match flat {
                 true => assert!(c.acceleration < 3e-2, "rail acceleration differs by {:.3e} of its peak", c.acceleration),
                 false => assert!(c.acceleration_absolute < 10.0, "rail acceleration differs by {:.2} m/s^2", c.acceleration_absolute),
@@ -253,4 +254,53 @@ fn a_window_too_short_writes_nothing() {
     assert!(stderr.contains("track.window_sleepers") && stderr.contains("at least"), "{stderr}");
     assert!(!dir.exists(), "nothing written");
     std::fs::remove_file(&scenario).unwrap();
+}
+
+/// Where the rail acceleration error lies (model.md §2.1): the 1 mm CRF
+/// against the 359-sleeper track, each sensor on its own (over sleeper 60,
+/// and a third of a bay after it), with the rail undamped (the default) and
+/// with `track.rail_damping_ratio` = 0.01 in both runs, and over the sleeper
+/// the largest difference by the time since the window last moved (`cargo
+/// test --release --test moving_track -- --ignored --nocapture where_the`).
+#[test]
+#[ignore]
+fn where_the_acceleration_error_lies() {
+    const LONG: usize = 359;
+    for speed in [80.0, 120.0, 160.0] {
+        for damping in [0.0, 0.01] {
+            let runs = [TrackKind::Finite, TrackKind::Moving].map(|kind| {
+                let mut p = params_on(kind, speed, true, LONG);
+                p.track.rail_damping_ratio = damping;
+                p
+            });
+            let length = (runs[1].window_sleepers().unwrap() + 1) as f64 * runs[1].track.sleeper_spacing;
+            let [finite, moving] = runs.map(|p| outputs_over(p, TRAVEL));
+            let mut by_sensor = [0.0f64; 2];
+            // Milliseconds since the window last moved: it moves when the car's
+            // centre passes L_w/2 + l/2 beyond a sleeper.
+            let mut since_move = [0.0f64; 3];
+            for (k, worst) in by_sensor.iter_mut().enumerate() {
+                let read = |o: &Outputs| o.sensors[k].rail_acceleration;
+                let peak = finite.iter().map(|o| read(o).abs()).fold(0.0, f64::max);
+                for (f, m) in finite.iter().zip(&moving).filter(|(_, m)| m.sensors[k].covered) {
+                    let difference = (read(f) - read(m)).abs() / peak;
+                    *worst = worst.max(difference);
+                    let centre = (f.wheels[0].position + f.wheels[1].position) / 2.0;
+                    let ms = (centre - length / 2.0 - 0.3).rem_euclid(0.6) / (speed / 3.6) * 1e3;
+                    if k == 0 {
+                        let bin = &mut since_move[if ms < 1.0 { 0 } else if ms < 2.0 { 1 } else { 2 }];
+                        *bin = bin.max(difference);
+                    }
+                }
+            }
+            println!(
+                "{speed:>5} km/h, rail damping ratio {damping}: over the sleeper {:.2} % ({:.2} % within 1 ms of a move, {:.2} % 1-2 ms, {:.2} % later), a third of a bay on {:.2} %",
+                100.0 * by_sensor[0],
+                100.0 * since_move[0],
+                100.0 * since_move[1],
+                100.0 * since_move[2],
+                100.0 * by_sensor[1]
+            );
+        }
+    }
 }
