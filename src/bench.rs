@@ -204,6 +204,61 @@ fn r6(scale: f64) -> Result<Vec<CaseResult>> {
     Ok(vec![first, late])
 }
 
+/// Rounds of [`r1_r6_alternating`].
+pub const ALTERNATING_ROUNDS: usize = 9;
+
+/// R1 runs back to back in each round of [`r1_r6_alternating`]: about as
+/// much wall time as one R6 run, so that both see the same host.
+const R1_RUNS_PER_ROUND: usize = 20;
+
+/// R1 and R6 timed in alternation: per round, [`R1_RUNS_PER_ROUND`] R1 runs
+/// back to back (their stepping only, summed) and then one R6 run (its first
+/// 2 s). Returns each round's real-time factors `(R1, R6)`. The host's
+/// speed swings by up to 2× within minutes; the rows of [`run_all`], measured
+/// minutes apart and R1's from runs of 6 ms, carry that into their ratio,
+/// while a round's two figures are taken within a fraction of a second.
+pub fn r1_r6_alternating(scale: f64) -> Result<Vec<(f64, f64)>> {
+    let r1 = Scenario::default_scenario();
+    let r6 = Scenario::from_toml_str(LONG_RUN_TOML, "long_run.toml")?;
+    let stepping_wall = |params: &Params, duration: f64, output_step: f64| -> Result<f64> {
+        let mut sim = Simulation::new(params.clone())?;
+        Ok(time_driver("", String::new(), &mut sim, duration, output_step, |_| 0)?.wall)
+    };
+    (0..ALTERNATING_ROUNDS)
+        .map(|_| {
+            let mut r1_wall = 0.0;
+            for _ in 0..R1_RUNS_PER_ROUND {
+                r1_wall += stepping_wall(&r1.params, r1.duration * scale, r1.output_step)?;
+            }
+            let r6_duration = 2.0 * scale;
+            let r6_wall = stepping_wall(&r6.params, r6_duration, r6.output_step)?;
+            Ok((R1_RUNS_PER_ROUND as f64 * r1.duration * scale / r1_wall, r6_duration / r6_wall))
+        })
+        .collect()
+}
+
+/// The line of [`r1_r6_alternating`]'s rounds: the ratio R1 / R6 of their
+/// real-time factors, median and range over the rounds.
+pub fn alternating_report(rounds: &[(f64, f64)]) -> String {
+    let mut ratios: Vec<f64> = rounds.iter().map(|(r1, r6)| r1 / r6).collect();
+    ratios.sort_by(f64::total_cmp);
+    let median = |v: &[f64]| if v.is_empty() { f64::NAN } else { v[v.len() / 2] };
+    let mut r1: Vec<f64> = rounds.iter().map(|r| r.0).collect();
+    let mut r6: Vec<f64> = rounds.iter().map(|r| r.1).collect();
+    r1.sort_by(f64::total_cmp);
+    r6.sort_by(f64::total_cmp);
+    format!(
+        "R6 against R1 in alternation ({} rounds; each: {R1_RUNS_PER_ROUND} R1 runs back to back, then R6's first 2 s): \
+         real-time factor R1 / R6 median {:.2}, range {:.2}-{:.2} (R1 median {:.2}, R6 median {:.2})\n",
+        rounds.len(),
+        median(&ratios),
+        ratios.first().copied().unwrap_or(f64::NAN),
+        ratios.last().copied().unwrap_or(f64::NAN),
+        median(&r1),
+        median(&r6),
+    )
+}
+
 /// Runs every in-process case; `scale` shortens the simulated durations (1 = full).
 pub fn run_all(scale: f64) -> Result<Vec<CaseResult>> {
     // Warm up (page faults, clock ramp) so that R1, the first case, is not
