@@ -1,10 +1,11 @@
 //! The moving track (`track.kind = "moving"`, model.md §2.1) against a
-//! finite track long enough that its ends do not matter (119 sleepers,
-//! 72 m, the vehicle in its middle): the same contact force history within
-//! 0.5 % of the peak, for a round wheel and a 1 mm CRF at 80, 120 and
-//! 160 km/h over three revolutions, and the same wayside sensor rail
-//! displacement and pad force within 1 % of their peaks (the rail
-//! acceleration within 3 %: model.md §2.1).
+//! finite track long enough that its ends do not matter (239 sleepers,
+//! 144 m, the vehicle in its middle; the 119-sleeper track is not, for the
+//! rail acceleration: it differs from a 359-sleeper one by up to 1.2 % of its
+//! peak): the same contact force history within 0.5 % of the peak, for a
+//! round wheel and a 1 mm CRF at 80, 120 and 160 km/h over three
+//! revolutions, and the same wayside sensor rail displacement and pad force
+//! within 1 % of their peaks (the rail acceleration within 2 %: model.md §2.1).
 
 use wheeltrack::outputs::Outputs;
 use wheeltrack::params::{ContactModel, Flat, FlatShape, FlatType, SensorParams, TrackKind, VehicleModel};
@@ -13,8 +14,8 @@ use wheeltrack::{Driver, Params, Simulation};
 mod common;
 use common::travel::{outputs_over, relative_difference};
 
-/// Front wheel start, m: 31.5 m on the 72 m finite rail, so that the car
-/// (2.5 m long) rides between 29 and 40.5 m.
+/// Front wheel start, m: 31.5 m on the 72 m rail of [`LAYOUT`] sleepers,
+/// so that the car (2.5 m long) rides between 29 and 40.5 m.
 const START: f64 = 31.5;
 
 /// Sensors over sleeper 60 and a third of a bay after it.
@@ -23,18 +24,22 @@ const SENSORS: [f64; 2] = [36.0, 36.2];
 /// Travel: just over three revolutions of the 0.46 m wheel, m.
 const TRAVEL: f64 = 9.0;
 
+/// The track [`START`] and [`SENSORS`] are given on, sleepers; longer
+/// tracks move them on to keep the car in the middle.
+const LAYOUT: usize = 119;
+
 /// The finite track of the comparisons, sleepers.
-const REFERENCE: usize = 119;
+const REFERENCE: usize = 239;
 
 fn params(kind: TrackKind, speed_kmh: f64, flat: bool) -> Params {
     params_on(kind, speed_kmh, flat, REFERENCE)
 }
 
 /// Track positions of the comparison on a finite track of `sleepers`
-/// (odd, at least [`REFERENCE`]): moved on by whole spacings so that the
-/// car is in its middle and meets the sleepers as on the 119.
+/// (odd, at least [`LAYOUT`]): moved on by whole spacings so that the car
+/// is in its middle and meets the sleepers as on the 119.
 fn shift(sleepers: usize) -> f64 {
-    (sleepers - REFERENCE) as f64 / 2.0 * Params::default().track.sleeper_spacing
+    (sleepers - LAYOUT) as f64 / 2.0 * Params::default().track.sleeper_spacing
 }
 
 /// [`params`] for the comparison with a finite track of `sleepers`: the
@@ -128,11 +133,12 @@ fn the_moving_track_reproduces_a_long_finite_track() {
             // The rail acceleration is the one signal the window disturbs
             // beyond 1 % (model.md §2.1): mid-bay, the pinned-pinned standing
             // waves that the window holds as one mode per band edge; over a
-            // sleeper, the shortest waves sent out by each move. 1.6–1.9 % of
-            // a flat's impact peak, and more than the round wheel's whole
-            // signal (2–6 m/s²).
+            // sleeper, the shortest waves sent out by each move. 1.3–1.5 % of
+            // a flat's impact peak (2.1–2.35 % before the absorption grew with
+            // the wavenumber), and more than the round wheel's whole signal
+            // (2–6 m/s²).
             match flat {
-                true => assert!(c.acceleration < 3e-2, "rail acceleration differs by {:.3e} of its peak", c.acceleration),
+                true => assert!(c.acceleration < 2e-2, "rail acceleration differs by {:.3e} of its peak", c.acceleration),
                 false => assert!(c.acceleration_absolute < 10.0, "rail acceleration differs by {:.2} m/s^2", c.acceleration_absolute),
             }
         }
@@ -154,16 +160,18 @@ fn window_error_against_margin() {
     }
 }
 
-/// How good the 119-sleeper reference is: it and the moving track against
-/// finite tracks of 239 and 359 sleepers, the car in their middle (`cargo
-/// test --release --test moving_track -- --ignored --nocapture
-/// the_reference`; model.md §2.1).
+/// How good the references are: the 119- and 239-sleeper tracks and the
+/// moving track against finite tracks of 239 and 359 sleepers, the car in
+/// their middle (`cargo test --release --test moving_track -- --ignored
+/// --nocapture the_reference`; model.md §2.1).
 #[test]
 #[ignore]
 fn the_reference_against_longer_ones() {
     for reference in [239, 359] {
         for speed in [80.0, 120.0, 160.0] {
-            compare(speed, true, reference, params(TrackKind::Finite, speed, true));
+            for shorter in [LAYOUT, 239].into_iter().filter(|&m| m < reference) {
+                compare(speed, true, reference, params_on(TrackKind::Finite, speed, true, shorter));
+            }
             compare(speed, true, reference, params_on(TrackKind::Moving, speed, true, reference));
         }
     }

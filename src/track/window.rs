@@ -246,23 +246,36 @@ pub const ABSORB_EVERY: u64 = 4;
 /// 1 kHz (1.4 m).
 pub const ABSORBER_WIDTH: f64 = 3.0;
 
-/// Largest absorption rate of the rail velocity, at the window's ends, 1/s:
-/// a wave crossing the zone and back at the rail's group velocity (about
-/// 2.9 km/s at 1 kHz, slower below) loses most of its amplitude, while the
-/// rate rises slowly enough (quadratically from the zone's inner edge) to
-/// reflect little. Chosen by the window error of tests/moving_track.rs:
-/// 300–2000 1/s and widths of 2–6 m all roughly halve it; 1000 over 3 m is
-/// about the best.
+/// Largest absorption rate of the rail velocity, at the window's ends, for
+/// waves of wavenumber [`ABSORBER_WAVENUMBER`], 1/s (a wave crossing the zone
+/// and back at the rail's group velocity, about 2.9 km/s at 1 kHz, loses most
+/// of its amplitude, while the rate rises slowly enough, quadratically from
+/// the zone's inner edge, to reflect little). Chosen by the window error of
+/// tests/moving_track.rs (model.md §2.1).
 pub const ABSORBER_RATE: f64 = 1000.0;
 
-/// The absorbing layer: the rail velocity `v(ξ)` multiplied by
-/// `e^{−σ(ξ) h}` once a step `h`, with `σ = σ_max ((W − d)/W)²` within
-/// `W` of an end (`d` the distance to it) and 0 elsewhere, projected on the
-/// modes: `A_kj = (2/L) ∫_0^L (1 − e^{−σ(ξ) h}) sin(kπξ/L) sin(jπξ/L) dξ`
-/// (the same quadrature as [`shift_projection`]). Multiplying by a factor in
-/// `(0, 1]` and projecting never adds energy, at any `h`; the smooth profile
-/// couples only neighbouring wavenumbers, so it does not ring as a sudden
-/// taper does.
+/// The wavenumber at which the absorption rate is [`ABSORBER_RATE`], rad/m
+/// (1.3 kHz on the default rail): it grows as the wavenumber squared, so
+/// that the short waves, which cross the 3 m zones in a fraction of a
+/// millisecond (10 km/s at 12.8 kHz), are taken as well as the long ones,
+/// which a steep rate would reflect. Chosen with [`ABSORBER_RATE`]: 4 and 6
+/// rad/m, or a rate 0.7 or 1.5 times as high, leave the mid-bay rail
+/// acceleration error 0.1–0.4 % of its peak higher (model.md §2.1).
+pub const ABSORBER_WAVENUMBER: f64 = 5.0;
+
+/// The absorbing layer: between steps, over the time `t` of
+/// [`ABSORB_EVERY`] steps, the rail velocity follows
+/// `∂v/∂t = β_a^{−2} ∂/∂ξ (σ(ξ) ∂v/∂ξ)` in the zones within `W` of either
+/// end, `σ = σ_max ((W − d)/W)²` (`d` the distance to the end) and 0 between
+/// them, `β_a` = [`ABSORBER_WAVENUMBER`]: a wave of wavenumber `β` is damped
+/// at the rate `σ (β/β_a)²`. On the modes this is `q̇ ← e^{−tΣ} q̇`,
+/// `q̇ ← q̇ − A q̇` with `A = I − e^{−tΣ}` and the rate operator
+/// `Σ_kj = (β_k β_j/β_a²) (2/L) ∫ σ cos(β_k ξ) cos(β_j ξ) dξ` (Galerkin, by
+/// parts: the modes vanish at both ends). `Σ = CᵀC` with `C` the `p × n`
+/// matrix of the quadrature points in the zones (`p` of them), so
+/// `A = Cᵀ h(CCᵀ) C` with `h(x) = (1 − e^{−tx})/x`: a `p × p` eigenproblem,
+/// exact at any `t`. `Σ` is symmetric and positive semi-definite, so
+/// `e^{−tΣ}` is a contraction: the layer never adds energy.
 fn absorber_matrix(sleepers: usize, modes: usize, spacing: f64, width: f64, step: f64) -> Vec<f64> {
     let length = (sleepers as f64 + 1.0) * spacing;
     let (nodes, weights) = gauss_legendre(POINTS_PER_SPAN);
@@ -270,23 +283,25 @@ fn absorber_matrix(sleepers: usize, modes: usize, spacing: f64, width: f64, step
     // Only the spans that reach into a zone contribute.
     let zone_spans: Vec<usize> = (0..spans).filter(|&i| (i as f64) * spacing < width || ((i + 1) as f64) * spacing > length - width).collect();
     let points = zone_spans.len() * POINTS_PER_SPAN;
-    let mut weighted = nalgebra::DMatrix::<f64>::zeros(modes, points);
-    let mut shapes = nalgebra::DMatrix::<f64>::zeros(points, modes);
+    // C_ik = sqrt(w_i σ(ξ_i) 2/L) β_k/β_a cos(β_k ξ_i).
+    let mut c = nalgebra::DMatrix::<f64>::zeros(points, modes);
     for (z, &span) in zone_spans.iter().enumerate() {
         for (p, (&u, &w)) in nodes.iter().zip(&weights).enumerate() {
             let i = z * POINTS_PER_SPAN + p;
             let x = (span as f64 + (u + 1.0) / 2.0) * spacing;
             let d = x.min(length - x);
             let rate = if d < width { ABSORBER_RATE * ((width - d) / width).powi(2) } else { 0.0 };
-            let weight = w * spacing / 2.0 * -(-rate * step).exp_m1() * 2.0 / length;
+            let root = (w * spacing / 2.0 * rate * 2.0 / length).sqrt();
             for k in 0..modes {
-                let phi = ((k + 1) as f64 * std::f64::consts::PI * x / length).sin();
-                weighted[(k, i)] = weight * phi;
-                shapes[(i, k)] = phi;
+                let beta = (k + 1) as f64 * std::f64::consts::PI / length;
+                c[(i, k)] = root * beta / ABSORBER_WAVENUMBER * (beta * x).cos();
             }
         }
     }
-    let product = weighted * shapes;
+    let small = nalgebra::SymmetricEigen::new(&c * c.transpose());
+    let h = small.eigenvalues.map(|x| if x * step > 1e-12 { -(-x * step).exp_m1() / x } else { step });
+    let inner = &small.eigenvectors * nalgebra::DMatrix::from_diagonal(&h) * small.eigenvectors.transpose();
+    let product = c.transpose() * inner * &c;
     let mut a = vec![0.0; modes * modes];
     for k in 0..modes {
         for j in 0..modes {
@@ -377,14 +392,19 @@ mod tests {
         }
     }
 
-    /// The absorber leaves a rail bent only in the middle alone and takes
-    /// a share of one bent in an end zone, never more than the zone's rate allows.
+    /// The absorber leaves a rail bent only in the middle alone, takes a
+    /// share of one bent in an end zone, more of short waves than of long
+    /// ones, and never adds energy.
     #[test]
     fn the_absorber_acts_in_the_end_zones_only() {
         let (m, n, l, h) = (29usize, 90usize, 0.6, 1e-4);
         let length = (m as f64 + 1.0) * l;
-        let a = absorber_matrix(m, n, l, ABSORBER_WIDTH, ABSORB_EVERY as f64 * h);
-        let coefficients = |centre: f64| -> Vec<f64> {
+        let t = ABSORB_EVERY as f64 * h;
+        let a = absorber_matrix(m, n, l, ABSORBER_WIDTH, t);
+        // Modal coordinates of a wave packet of wavenumber `beta` about
+        // `centre` (0.7 m wide; cut at the top mode, its series reaches
+        // 6 m away at about 1e-8).
+        let packet = |centre: f64, beta: f64| -> Vec<f64> {
             let pieces = 20_000;
             let dx = length / pieces as f64;
             (1..=n)
@@ -392,7 +412,8 @@ mod tests {
                     (0..pieces)
                         .map(|i| {
                             let x = (i as f64 + 0.5) * dx;
-                            (-((x - centre) / 0.5).powi(2)).exp() * (k as f64 * std::f64::consts::PI * x / length).sin()
+                            let shape = (-((x - centre) / 0.7).powi(2)).exp() * (beta * (x - centre)).cos();
+                            shape * (k as f64 * std::f64::consts::PI * x / length).sin()
                         })
                         .sum::<f64>()
                         * dx
@@ -401,30 +422,42 @@ mod tests {
                 })
                 .collect()
         };
-        let absorbed = |q: &[f64]| -> f64 {
-            let aq: Vec<f64> = (0..n).map(|k| crate::track::modal::dot(&a[k * n..(k + 1) * n], q)).collect();
-            crate::track::modal::dot(&aq, &aq).sqrt() / crate::track::modal::dot(q, q).sqrt()
-        };
+        let norm = |q: &[f64]| crate::track::modal::dot(q, q).sqrt();
+        let times_a = |q: &[f64]| -> Vec<f64> { (0..n).map(|k| crate::track::modal::dot(&a[k * n..(k + 1) * n], q)).collect() };
+        let absorbed = |q: &[f64]| norm(&times_a(q)) / norm(q);
         let largest = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         for k in 0..n {
-            for j in (k + 1..n).step_by(2) {
-                assert!(a[k * n + j].abs() < 1e-12 * largest, "A[{k},{j}] of modes of different parity");
+            for j in k..n {
+                assert!((a[k * n + j] - a[j * n + k]).abs() < 1e-13, "A symmetric");
+                if (j - k) % 2 == 1 {
+                    assert!(a[k * n + j].abs() < 1e-12 * largest, "A[{k},{j}] of modes of different parity");
+                }
             }
         }
         // The parity blocks give the same product as the whole matrix.
         let window = TrackWindow::new(m, l, n, length / 2.0, 9.0, h);
-        let q = coefficients(1.0);
+        let q = packet(1.0, 4.0);
         let mut v = q.clone();
         window.absorb(&mut v, &mut vec![0.0; n]);
         for k in 0..n {
             let whole = q[k] - crate::track::modal::dot(&a[k * n..(k + 1) * n], &q);
             assert!((v[k] - whole).abs() <= 1e-12 * q.iter().fold(0.0f64, |m, x| m.max(x.abs())), "mode {}", k + 1);
         }
-        let middle = absorbed(&coefficients(length / 2.0));
-        let edge = absorbed(&coefficients(1.0));
-        let most = -(-ABSORBER_RATE * ABSORB_EVERY as f64 * h).exp_m1();
-        assert!(middle < 1e-8, "middle: {middle:e}");
-        assert!(edge > 0.1 * most && edge < most, "edge zone: {edge:e} of at most {most:e}");
+        let middle = absorbed(&packet(length / 2.0, 4.0));
+        assert!(middle < 1e-7, "middle: {middle:e}");
+        // Short waves (12 rad/m) are damped at (12/2)² = 36 times the rate of
+        // long ones (2 rad/m); the packets' spread in wavenumber and the zone's
+        // ramp leave some of that.
+        let (long, short) = (absorbed(&packet(1.0, 2.0)), absorbed(&packet(1.0, 12.0)));
+        let beta_top = n as f64 * std::f64::consts::PI / length;
+        let most = -(-ABSORBER_RATE * (beta_top / ABSORBER_WAVENUMBER).powi(2) * t).exp_m1();
+        assert!(long > 1e-3 && short > 5.0 * long && short < most, "absorbed: long {long:e}, short {short:e}, at most {most:e}");
+        // A contraction: the velocity left, (I − A) q, is never longer than q.
+        for seed in 0..20u64 {
+            let q: Vec<f64> = (0..n).map(|k| ((((k as u64 + 1) * 2654435761) ^ (seed * 40503)) % 1000) as f64 / 500.0 - 1.0).collect();
+            let left: Vec<f64> = q.iter().zip(times_a(&q)).map(|(x, y)| x - y).collect();
+            assert!(norm(&left) <= norm(&q) * (1.0 + 1e-14), "seed {seed}");
+        }
     }
 
     #[test]
