@@ -237,25 +237,29 @@ pub fn r1_r6_alternating(scale: f64) -> Result<Vec<(f64, f64)>> {
         .collect()
 }
 
-/// The line of [`r1_r6_alternating`]'s rounds: the ratio R1 / R6 of their
-/// real-time factors, median and range over the rounds.
-pub fn alternating_report(rounds: &[(f64, f64)]) -> String {
-    let mut ratios: Vec<f64> = rounds.iter().map(|(r1, r6)| r1 / r6).collect();
-    ratios.sort_by(f64::total_cmp);
-    let median = |v: &[f64]| if v.is_empty() { f64::NAN } else { v[v.len() / 2] };
-    let mut r1: Vec<f64> = rounds.iter().map(|r| r.0).collect();
-    let mut r6: Vec<f64> = rounds.iter().map(|r| r.1).collect();
-    r1.sort_by(f64::total_cmp);
-    r6.sort_by(f64::total_cmp);
+/// The line of [`r1_r6_alternating`]'s rounds (run at `scale`): the ratio
+/// R1 / R6 of their real-time factors, median and range over the rounds.
+pub fn alternating_report(rounds: &[(f64, f64)], scale: f64) -> String {
+    fn median(mut v: Vec<f64>) -> f64 {
+        v.sort_by(f64::total_cmp);
+        match v.len() {
+            0 => f64::NAN,
+            n if n % 2 == 1 => v[n / 2],
+            n => (v[n / 2 - 1] + v[n / 2]) / 2.0,
+        }
+    }
+    let ratios: Vec<f64> = rounds.iter().map(|(r1, r6)| r1 / r6).collect();
+    let (lowest, highest) = ratios.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &r| (lo.min(r), hi.max(r)));
     format!(
-        "R6 against R1 in alternation ({} rounds; each: {R1_RUNS_PER_ROUND} R1 runs back to back, then R6's first 2 s): \
+        "R6 against R1 in alternation ({} rounds; each: {R1_RUNS_PER_ROUND} R1 runs back to back, then R6's first {} s): \
          real-time factor R1 / R6 median {:.2}, range {:.2}-{:.2} (R1 median {:.2}, R6 median {:.2})\n",
         rounds.len(),
-        median(&ratios),
-        ratios.first().copied().unwrap_or(f64::NAN),
-        ratios.last().copied().unwrap_or(f64::NAN),
-        median(&r1),
-        median(&r6),
+        2.0 * scale,
+        median(ratios),
+        lowest,
+        highest,
+        median(rounds.iter().map(|r| r.0).collect()),
+        median(rounds.iter().map(|r| r.1).collect()),
     )
 }
 

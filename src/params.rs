@@ -332,10 +332,10 @@ pub enum WindowPer {
     Vehicle,
 }
 
-/// Default `track.window_margin`, m: against a 72 m finite track
-/// (tests/moving_track.rs) the contact force history stays within 0.30 % of
+/// Default `track.window_margin`, m: against a 144 m finite track
+/// (tests/moving_track.rs) the contact force history stays within 0.29 % of
 /// the peak with it, the sensors' rail displacement and pad force within
-/// 0.60 % (0.42 % and 1.2 % at 6 m, 0.18 % and 0.42 % at 9 m; model.md §2.1).
+/// 0.60 % (0.43 % and 0.82 % at 6 m, 0.20 % and 0.46 % at 9 m; model.md §2.1).
 pub const DEFAULT_WINDOW_MARGIN: f64 = 8.0;
 
 /// `track.window_margin`: `[0.6, 50]` m.

@@ -39,6 +39,7 @@ fn params(kind: TrackKind, speed_kmh: f64, flat: bool) -> Params {
 /// (odd, at least [`LAYOUT`]): moved on by whole spacings so that the car
 /// is in its middle and meets the sleepers as on the 119.
 fn shift(sleepers: usize) -> f64 {
+    assert!(sleepers >= LAYOUT && (sleepers - LAYOUT) % 2 == 0, "{sleepers} sleepers: odd, at least {LAYOUT}");
     (sleepers - LAYOUT) as f64 / 2.0 * Params::default().track.sleeper_spacing
 }
 
@@ -133,10 +134,10 @@ fn the_moving_track_reproduces_a_long_finite_track() {
             // The rail acceleration is the one signal the window disturbs
             // beyond 1 % (model.md §2.1): mid-bay, the pinned-pinned standing
             // waves that the window holds as one mode per band edge; over a
-            // sleeper, the shortest waves sent out by each move. 1.3–1.5 % of
-            // a flat's impact peak (2.1–2.35 % before the absorption grew with
-            // the wavenumber), and more than the round wheel's whole signal
-            // (2–6 m/s²).
+            // sleeper, the shortest waves sent out by each move. 1.30–1.52 %
+            // of a flat's impact peak (1.87–2.20 % before the absorption grew
+            // with the wavenumber), and more than the round wheel's whole
+            // signal (2–6 m/s²).
             match flat {
                 true => assert!(c.acceleration < 2e-2, "rail acceleration differs by {:.3e} of its peak", c.acceleration),
                 false => assert!(c.acceleration_absolute < 10.0, "rail acceleration differs by {:.2} m/s^2", c.acceleration_absolute),

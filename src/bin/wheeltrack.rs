@@ -285,7 +285,7 @@ fn bench(scale: f64) -> wheeltrack::Result<()> {
     }
     let results = wheeltrack::bench::run_all(scale)?;
     say_part!("{}", wheeltrack::bench::report(&results));
-    say_part!("{}", wheeltrack::bench::alternating_report(&wheeltrack::bench::r1_r6_alternating(scale)?));
+    say_part!("{}", wheeltrack::bench::alternating_report(&wheeltrack::bench::r1_r6_alternating(scale)?, scale));
     let start_up = wheeltrack::bench::start_up()?;
     say_part!("\nStart-up (Simulation::new: validation, build, static equilibrium; fastest of {}):\n\n{}", wheeltrack::bench::REPEATS, wheeltrack::bench::start_up_report(&start_up));
     Ok(())

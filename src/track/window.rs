@@ -235,10 +235,12 @@ fn shift_projection(sleepers: usize, modes: usize, spacing: f64) -> Vec<f64> {
 }
 
 /// The absorbing layer acts once every this many steps, with that many
-/// steps' absorption (a wave crosses 1.2 m of the 3 m zone meanwhile): a
-/// quarter of the cost of every step, the same errors to the figures of
-/// model.md §2.1 (its `n × n` product was 9 % of a long run's time every
-/// second step).
+/// steps' absorption: a quarter of the cost of every step (its `n × n`
+/// product was 9 % of a long run's time every second step). The layer's
+/// diffusivity was chosen at this interval: every step or every second step
+/// moves the errors of model.md §2.1 by up to 0.07 % of their peaks (the
+/// top modes cross a 3 m zone in 0.3 ms, less than four steps), every 8th
+/// step raises the rail acceleration's by 0.1–0.5 %.
 pub const ABSORB_EVERY: u64 = 4;
 
 /// Width of the absorbing zone at each end of the window, m (at most half
@@ -246,36 +248,31 @@ pub const ABSORB_EVERY: u64 = 4;
 /// 1 kHz (1.4 m).
 pub const ABSORBER_WIDTH: f64 = 3.0;
 
-/// Largest absorption rate of the rail velocity, at the window's ends, for
-/// waves of wavenumber [`ABSORBER_WAVENUMBER`], 1/s (a wave crossing the zone
-/// and back at the rail's group velocity, about 2.9 km/s at 1 kHz, loses most
-/// of its amplitude, while the rate rises slowly enough, quadratically from
-/// the zone's inner edge, to reflect little). Chosen by the window error of
-/// tests/moving_track.rs (model.md §2.1).
-pub const ABSORBER_RATE: f64 = 1000.0;
-
-/// The wavenumber at which the absorption rate is [`ABSORBER_RATE`], rad/m
-/// (1.3 kHz on the default rail): it grows as the wavenumber squared, so
-/// that the short waves, which cross the 3 m zones in a fraction of a
-/// millisecond (10 km/s at 12.8 kHz), are taken as well as the long ones,
-/// which a steep rate would reflect. Chosen with [`ABSORBER_RATE`]: 4 and 6
-/// rad/m, or a rate 0.7 or 1.5 times as high, leave the mid-bay rail
-/// acceleration error 0.1–0.4 % of its peak higher (model.md §2.1).
-pub const ABSORBER_WAVENUMBER: f64 = 5.0;
+/// Largest diffusivity of the absorbing layer, at the window's ends, m²/s:
+/// a wave of wavenumber `β` there is damped at the rate `D β²`, 1000 1/s at
+/// 5 rad/m (1.3 kHz on the default rail), 9900 1/s at the top mode of three
+/// per span (15.7 rad/m, 12.8 kHz): the short waves, which cross the 3 m
+/// zones in a fraction of a millisecond (10 km/s at 12.8 kHz), are taken as
+/// well as the long ones, which a steep rate would reflect. Chosen by the
+/// window error of tests/moving_track.rs (model.md §2.1): 0.7 or 1.5 times
+/// as much leaves the mid-bay rail acceleration error 0.1–0.4 % of its peak
+/// higher.
+pub const ABSORBER_DIFFUSIVITY: f64 = 40.0;
 
 /// The absorbing layer: between steps, over the time `t` of
 /// [`ABSORB_EVERY`] steps, the rail velocity follows
-/// `∂v/∂t = β_a^{−2} ∂/∂ξ (σ(ξ) ∂v/∂ξ)` in the zones within `W` of either
-/// end, `σ = σ_max ((W − d)/W)²` (`d` the distance to the end) and 0 between
-/// them, `β_a` = [`ABSORBER_WAVENUMBER`]: a wave of wavenumber `β` is damped
-/// at the rate `σ (β/β_a)²`. On the modes this is `q̇ ← e^{−tΣ} q̇`,
+/// `∂v/∂t = ∂/∂ξ (D(ξ) ∂v/∂ξ)` in the zones within `W` of either end,
+/// `D = D_max ((W − d)/W)²` (`d` the distance to the end, `D_max` =
+/// [`ABSORBER_DIFFUSIVITY`]) and 0 between them: a wave of wavenumber `β` is
+/// damped at `D β²`. On the modes this is `q̇ ← e^{−tΣ} q̇`, applied as
 /// `q̇ ← q̇ − A q̇` with `A = I − e^{−tΣ}` and the rate operator
-/// `Σ_kj = (β_k β_j/β_a²) (2/L) ∫ σ cos(β_k ξ) cos(β_j ξ) dξ` (Galerkin, by
-/// parts: the modes vanish at both ends). `Σ = CᵀC` with `C` the `p × n`
-/// matrix of the quadrature points in the zones (`p` of them), so
-/// `A = Cᵀ h(CCᵀ) C` with `h(x) = (1 − e^{−tx})/x`: a `p × p` eigenproblem,
-/// exact at any `t`. `Σ` is symmetric and positive semi-definite, so
-/// `e^{−tΣ}` is a contraction: the layer never adds energy.
+/// `Σ_kj = β_k β_j (2/L) ∫ D cos(β_k ξ) cos(β_j ξ) dξ` (Galerkin, by parts:
+/// the modes vanish at both ends). `Σ = CᵀC` with `C` the `p × n` matrix of
+/// the quadrature points in the zones, so `A` comes from the eigenvalues of
+/// the smaller of `CCᵀ` (`p × p`: `A = Cᵀ h(CCᵀ) C`, `h(x) = (1 − e^{−tx})/x`)
+/// and `CᵀC` (`n × n`: `A = V (1 − e^{−tΛ}) Vᵀ`), exact at any `t`. `Σ` is
+/// symmetric and positive semi-definite, so `e^{−tΣ}` is a contraction: the
+/// layer never adds energy.
 fn absorber_matrix(sleepers: usize, modes: usize, spacing: f64, width: f64, step: f64) -> Vec<f64> {
     let length = (sleepers as f64 + 1.0) * spacing;
     let (nodes, weights) = gauss_legendre(POINTS_PER_SPAN);
@@ -283,32 +280,52 @@ fn absorber_matrix(sleepers: usize, modes: usize, spacing: f64, width: f64, step
     // Only the spans that reach into a zone contribute.
     let zone_spans: Vec<usize> = (0..spans).filter(|&i| (i as f64) * spacing < width || ((i + 1) as f64) * spacing > length - width).collect();
     let points = zone_spans.len() * POINTS_PER_SPAN;
-    // C_ik = sqrt(w_i σ(ξ_i) 2/L) β_k/β_a cos(β_k ξ_i).
+    // C_ik = sqrt(w_i D(ξ_i) 2/L) β_k cos(β_k ξ_i).
     let mut c = nalgebra::DMatrix::<f64>::zeros(points, modes);
     for (z, &span) in zone_spans.iter().enumerate() {
         for (p, (&u, &w)) in nodes.iter().zip(&weights).enumerate() {
             let i = z * POINTS_PER_SPAN + p;
             let x = (span as f64 + (u + 1.0) / 2.0) * spacing;
             let d = x.min(length - x);
-            let rate = if d < width { ABSORBER_RATE * ((width - d) / width).powi(2) } else { 0.0 };
-            let root = (w * spacing / 2.0 * rate * 2.0 / length).sqrt();
+            let diffusivity = if d < width { ABSORBER_DIFFUSIVITY * ((width - d) / width).powi(2) } else { 0.0 };
+            let root = (w * spacing / 2.0 * diffusivity * 2.0 / length).sqrt();
             for k in 0..modes {
                 let beta = (k + 1) as f64 * std::f64::consts::PI / length;
-                c[(i, k)] = root * beta / ABSORBER_WAVENUMBER * (beta * x).cos();
+                c[(i, k)] = root * beta * (beta * x).cos();
             }
         }
     }
-    let small = nalgebra::SymmetricEigen::new(&c * c.transpose());
-    let h = small.eigenvalues.map(|x| if x * step > 1e-12 { -(-x * step).exp_m1() / x } else { step });
-    let inner = &small.eigenvectors * nalgebra::DMatrix::from_diagonal(&h) * small.eigenvectors.transpose();
-    let product = c.transpose() * inner * &c;
+    // Modes of different parity do not couple (the zones are symmetric about
+    // the middle, where cos(β_k ξ) is odd for odd k and even for even k):
+    // each parity on its own, so those entries are exactly 0.
     let mut a = vec![0.0; modes * modes];
-    for k in 0..modes {
-        for j in 0..modes {
-            a[k * modes + j] = product[(k, j)];
+    for parity in 0..2 {
+        let chosen: Vec<usize> = (parity..modes).step_by(2).collect();
+        let part = c.select_columns(&chosen);
+        // Small spacings put more points in the zones than there are modes.
+        let block = one_minus_exponential(&part, step, points < chosen.len());
+        for (r, &k) in chosen.iter().enumerate() {
+            for (q, &j) in chosen.iter().enumerate() {
+                a[k * modes + j] = block[(r, q)];
+            }
         }
     }
     a
+}
+
+/// `I − e^{−t CᵀC}` for a `p × n` matrix `C`, through the eigenvalues of
+/// `CCᵀ` (`through_points`: `Cᵀ h(CCᵀ) C`, `h(x) = (1 − e^{−tx})/x`) or of
+/// `CᵀC`; the same matrix either way, the cheaper when `p < n` or `p > n`.
+fn one_minus_exponential(c: &nalgebra::DMatrix<f64>, t: f64, through_points: bool) -> nalgebra::DMatrix<f64> {
+    if through_points {
+        let small = nalgebra::SymmetricEigen::new(c * c.transpose());
+        let h = small.eigenvalues.map(|x| if x * t > 1e-12 { -(-x * t).exp_m1() / x } else { t });
+        c.transpose() * (&small.eigenvectors * nalgebra::DMatrix::from_diagonal(&h) * small.eigenvectors.transpose()) * c
+    } else {
+        let whole = nalgebra::SymmetricEigen::new(c.transpose() * c);
+        let decay = whole.eigenvalues.map(|x| -(-x.max(0.0) * t).exp_m1());
+        &whole.eigenvectors * nalgebra::DMatrix::from_diagonal(&decay) * whole.eigenvectors.transpose()
+    }
 }
 
 /// The blocks of `a` (row-major `n × n`) between modes of one parity:
@@ -430,7 +447,7 @@ mod tests {
             for j in k..n {
                 assert!((a[k * n + j] - a[j * n + k]).abs() < 1e-13, "A symmetric");
                 if (j - k) % 2 == 1 {
-                    assert!(a[k * n + j].abs() < 1e-12 * largest, "A[{k},{j}] of modes of different parity");
+                    assert!(a[k * n + j].abs() < 1e-12 * largest, "A[{k},{j}] = {:e} of modes of different parity (largest {largest:e})", a[k * n + j]);
                 }
             }
         }
@@ -449,14 +466,27 @@ mod tests {
         // long ones (2 rad/m); the packets' spread in wavenumber and the zone's
         // ramp leave some of that.
         let (long, short) = (absorbed(&packet(1.0, 2.0)), absorbed(&packet(1.0, 12.0)));
-        let beta_top = n as f64 * std::f64::consts::PI / length;
-        let most = -(-ABSORBER_RATE * (beta_top / ABSORBER_WAVENUMBER).powi(2) * t).exp_m1();
-        assert!(long > 1e-3 && short > 5.0 * long && short < most, "absorbed: long {long:e}, short {short:e}, at most {most:e}");
-        // A contraction: the velocity left, (I − A) q, is never longer than q.
-        for seed in 0..20u64 {
-            let q: Vec<f64> = (0..n).map(|k| ((((k as u64 + 1) * 2654435761) ^ (seed * 40503)) % 1000) as f64 / 500.0 - 1.0).collect();
-            let left: Vec<f64> = q.iter().zip(times_a(&q)).map(|(x, y)| x - y).collect();
-            assert!(norm(&left) <= norm(&q) * (1.0 + 1e-14), "seed {seed}");
+        assert!(long > 1e-3 && short > 5.0 * long, "absorbed: long {long:e}, short {short:e}");
+        // The short packet about the diffusivity at its centre, 1 m from the
+        // end: 1 − e^{−t D β²} (its spread over the ramp and in wavenumber
+        // keeps it within some 15 %).
+        let local = -(-t * ABSORBER_DIFFUSIVITY * ((ABSORBER_WIDTH - 1.0) / ABSORBER_WIDTH).powi(2) * 144.0).exp_m1();
+        assert!((short / local - 1.0).abs() < 0.15, "short packet: {short} against about {local}");
+        // A contraction: A symmetric with eigenvalues in [0, 1].
+        let whole = nalgebra::DMatrix::from_row_slice(n, n, &a);
+        let eigenvalues = nalgebra::SymmetricEigen::new(whole).eigenvalues;
+        assert!(eigenvalues.iter().all(|&e| (-1e-12..=1.0 + 1e-12).contains(&e)), "eigenvalues of A: {eigenvalues}");
+    }
+
+    /// `I − e^{−tCᵀC}` is the same through either eigenproblem.
+    #[test]
+    fn both_ways_to_the_absorber_agree() {
+        for (p, n) in [(7usize, 12usize), (12, 7)] {
+            let c = nalgebra::DMatrix::<f64>::from_fn(p, n, |i, k| ((i * 31 + k * 17) % 13) as f64 / 6.0 - 1.0);
+            let t = 0.05;
+            let (a, b) = (one_minus_exponential(&c, t, true), one_minus_exponential(&c, t, false));
+            let largest = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            assert!(largest > 0.1 && (a - b).amax() < 1e-13 * largest.max(1.0), "p = {p}, n = {n}");
         }
     }
 
