@@ -427,6 +427,7 @@ impl Simulation {
     fn advance_following(&mut self, n: u64, h: f64, reached: &mut f64) -> Result<Option<(usize, f64)>> {
         let mut remaining = n;
         while remaining > 0 {
+            self.follow_vehicle();
             let s = self.state[self.system.layout().distance()];
             let ahead = self.system.distance_to_next_move(s);
             let travel = self.system.inputs.speed * h;
@@ -441,19 +442,26 @@ impl Simulation {
             if !self.state.iter().all(|v| v.is_finite()) {
                 return Err(Error::NonFinite { t: *reached });
             }
-            let moves = self.system.follow_vehicle(&mut self.state);
-            if moves.any() {
-                // The integrator's first stage was of the state before the
-                // move; the peak search's samples follow the window.
-                self.primed_inputs = None;
-                if let Stepper::RungeKutta(control) = &mut self.stepper {
-                    for state in control.sample_states_mut() {
-                        self.system.carry_over(state, moves);
-                    }
+        }
+        Ok(None)
+    }
+
+    /// Moves the windows on where the vehicle has passed their next move,
+    /// before the next step rather than after the last: the outputs at a
+    /// communication point are then of the state before the projection, so
+    /// that a move changes none of them (the trajectory is the same).
+    fn follow_vehicle(&mut self) {
+        let moves = self.system.follow_vehicle(&mut self.state);
+        if moves.any() {
+            // The integrator's first stage was of the state before the
+            // move; the peak search's samples follow the window.
+            self.primed_inputs = None;
+            if let Stepper::RungeKutta(control) = &mut self.stepper {
+                for state in control.sample_states_mut() {
+                    self.system.carry_over(state, moves);
                 }
             }
         }
-        Ok(None)
     }
 
     /// `n` substeps of `h` covering `dt` with the stepper (`exact_linear`:
