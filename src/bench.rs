@@ -201,8 +201,18 @@ fn r6(scale: f64) -> Result<Vec<CaseResult>> {
             memory_at_start,
         })
     })?;
-    Ok(vec![first, late])
+    // After the 30 s run, whose peak memory is compared with the 2 s run's:
+    // the wider window leaves more resident.
+    let mut wide = sc.params.clone();
+    wide.track.window_margin = WIDE_MARGIN;
+    let wide_description = format!("R6 with track.window_margin = {WIDE_MARGIN} m ({} sleepers: every sensor signal within 1 %)", wide.window_sleepers().unwrap_or(0));
+    let wide = run_modal("R6 wide", wide_description, wide, window, sc.output_step)?;
+    Ok(vec![first, late, wide])
 }
+
+/// The window margin of the "R6 wide" row, m: the first with every sensor
+/// signal within 1 % of its peak (tests/moving_track.rs, model.md §2.1).
+const WIDE_MARGIN: f64 = 16.0;
 
 /// Rounds of [`r1_r6_alternating`].
 pub const ALTERNATING_ROUNDS: usize = 9;
@@ -422,6 +432,9 @@ pub fn report(results: &[CaseResult]) -> String {
             "R4: cost per simulated second at m = 119 / m = 14 = {:.1}\n",
             b.cost_per_simulated_second() / a.cost_per_simulated_second()
         );
+    }
+    if let (Some(r6), Some(wide)) = (find("R6"), find("R6 wide")) {
+        s += &format!("R6 wide: cost per simulated second against R6 = {:.2}\n", wide.cost_per_simulated_second() / r6.cost_per_simulated_second());
     }
     if let (Some(r1), Some(r6), Some(late)) = (find("R1"), find("R6"), find("R6 late")) {
         s += &format!(

@@ -146,6 +146,20 @@ fn the_moving_track_reproduces_a_long_finite_track() {
     }
 }
 
+/// With `track.window_margin = 16` (58 sleepers, at about 1.9× the cost)
+/// every sensor signal, the rail acceleration too, is within 1 % of its peak
+/// (model.md §2.1).
+#[test]
+fn a_16_m_margin_keeps_every_sensor_signal_within_1_percent() {
+    for speed in [80.0, 120.0, 160.0] {
+        let mut moving = params(TrackKind::Moving, speed, true);
+        moving.track.window_margin = 16.0;
+        let c = compare(speed, true, REFERENCE, moving);
+        assert!(c.force < 2e-3 && c.sensor < 2e-3, "contact force {:.2e}, sensor displacement or pad force {:.2e}", c.force, c.sensor);
+        assert!(c.acceleration < 1e-2, "rail acceleration differs by {:.3e} of its peak", c.acceleration);
+    }
+}
+
 /// The window error against the margin (`MARGIN=8 cargo test --release
 /// --test moving_track -- --ignored --nocapture`).
 #[test]
