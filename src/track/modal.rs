@@ -1317,26 +1317,29 @@ pub fn sin_cos_series(x: f64, length: f64, sin: &mut [f64], cos: &mut [f64]) {
 /// Calls `each(k − 1, sin(kθ), cos(kθ))` for `k = 1..=count`, `θ = πx/L`.
 ///
 /// One sine and one cosine, then the angle-addition recurrence, whose
-/// rounding error grows only linearly with `k`.
+/// rounding error grows only linearly with `k`: four interleaved chains
+/// (k ≡ 1, 2, 3, 0 mod 4) stepping by 4θ, so that the rotations, each
+/// waiting on the one before, overlap four at a time.
 #[inline]
 fn for_each_mode(x: f64, length: f64, count: usize, mut each: impl FnMut(usize, f64, f64)) {
     let theta = std::f64::consts::PI * x / length;
     let (s1, c1) = theta.sin_cos();
-    // Two interleaved chains (odd and even k) stepping by 2θ, so that the
-    // recurrence's latency is halved.
-    let (s2, c2) = (2.0 * s1 * c1, c1 * c1 - s1 * s1);
-    let (mut sa, mut ca) = (s1, c1);
-    let (mut sb, mut cb) = (s2, c2);
+    let rotate = |(s, c): (f64, f64), (sd, cd): (f64, f64)| (s * cd + c * sd, c * cd - s * sd);
+    let one = (s1, c1);
+    let two = (2.0 * s1 * c1, c1 * c1 - s1 * s1);
+    let three = rotate(two, one);
+    let four = (2.0 * two.0 * two.1, two.1 * two.1 - two.0 * two.0);
+    let mut chains = [one, two, three, four];
     let mut k = 0;
-    while k + 1 < count {
-        each(k, sa, ca);
-        each(k + 1, sb, cb);
-        (sa, ca) = (sa * c2 + ca * s2, ca * c2 - sa * s2);
-        (sb, cb) = (sb * c2 + cb * s2, cb * c2 - sb * s2);
-        k += 2;
+    while k + 3 < count {
+        for (j, chain) in chains.iter_mut().enumerate() {
+            each(k + j, chain.0, chain.1);
+            *chain = rotate(*chain, four);
+        }
+        k += 4;
     }
-    if k < count {
-        each(k, sa, ca);
+    for (j, chain) in chains.iter().enumerate().take(count - k) {
+        each(k + j, chain.0, chain.1);
     }
 }
 
