@@ -327,3 +327,35 @@ fn where_the_acceleration_error_lies() {
         }
     }
 }
+
+/// A window move due at a communication point is made at the start of the
+/// next step (model.md §2.1): a snapshot taken with one pending restores to
+/// the same continuation, bit for bit, as the run that never stopped.
+#[test]
+fn a_snapshot_with_a_move_pending_continues_the_same() {
+    let h = 1e-4;
+    let p = params(TrackKind::Moving, 120.0, true);
+    let mut sim = Simulation::new(p.clone()).unwrap();
+    let pending = |sim: &Simulation| sim.system().distance_to_next_move(sim.state()[sim.system().layout().distance()]) <= 0.0;
+    let mut k = 0;
+    while !pending(&sim) {
+        k += 1;
+        sim.step_to(k as f64 * h).unwrap();
+    }
+    let origin = sim.system().window_origin();
+    let snap = sim.snapshot();
+    let mut continuous = Vec::new();
+    for j in 1..=200 {
+        sim.step_to((k + j) as f64 * h).unwrap();
+        continuous.push(sim.outputs());
+    }
+    assert!(sim.system().window_origin() > origin, "the window moved on");
+    let mut other = Simulation::new(p).unwrap();
+    other.restore(&snap).unwrap();
+    for (j, expected) in (1..=200).zip(&continuous) {
+        other.step_to((k + j) as f64 * h).unwrap();
+        let o = other.outputs();
+        assert_eq!(o.wheels[0].contact_force.to_bits(), expected.wheels[0].contact_force.to_bits(), "step {j}");
+        assert_eq!(o.sensors[0].rail_acceleration.to_bits(), expected.sensors[0].rail_acceleration.to_bits(), "step {j}");
+    }
+}
