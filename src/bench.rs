@@ -205,13 +205,14 @@ fn r6(scale: f64) -> Result<Vec<CaseResult>> {
     // the wider window leaves more resident.
     let mut wide = sc.params.clone();
     wide.track.window_margin = WIDE_MARGIN;
-    let wide_description = format!("R6 with track.window_margin = {WIDE_MARGIN} m ({} sleepers: every sensor signal within 1 %)", wide.window_sleepers().unwrap_or(0));
+    let wide_description = format!("R6 with track.window_margin = {WIDE_MARGIN} m ({} sleepers: the 1 mm CRF's sensor signals within 1 % of a 144 m track's)", wide.window_sleepers().unwrap_or(0));
     let wide = run_modal("R6 wide", wide_description, wide, window, sc.output_step)?;
     Ok(vec![first, late, wide])
 }
 
-/// The window margin of the "R6 wide" row, m: the first with every sensor
-/// signal within 1 % of its peak (tests/moving_track.rs, model.md §2.1).
+/// The window margin of the "R6 wide" row, m: the first with the 1 mm CRF's
+/// sensor signals, the rail acceleration too, within 1 % of their peaks on a
+/// 239-sleeper track (tests/moving_track.rs, model.md §2.1).
 const WIDE_MARGIN: f64 = 16.0;
 
 /// Rounds of [`r1_r6_alternating`].
@@ -221,15 +222,18 @@ pub const ALTERNATING_ROUNDS: usize = 9;
 /// much wall time as one R6 run, so that both see the same host.
 const R1_RUNS_PER_ROUND: usize = 20;
 
-/// R1 and R6 timed in alternation: per round, [`R1_RUNS_PER_ROUND`] R1 runs
-/// back to back (their stepping only, summed) and then one R6 run (its first
-/// 2 s). Returns each round's real-time factors `(R1, R6)`. The host's
+/// R1, R6 and "R6 wide" timed in alternation: per round, [`R1_RUNS_PER_ROUND`]
+/// R1 runs back to back (their stepping only, summed), then one R6 run (its
+/// first 2 s) and one of R6 with the [`WIDE_MARGIN`]. Returns each round's
+/// real-time factors `(R1, R6, R6 wide)`. The host's
 /// speed swings by up to 2× within minutes; the rows of [`run_all`], measured
 /// minutes apart and R1's from runs of 6 ms, carry that into their ratio,
 /// while a round's two figures are taken within a fraction of a second.
-pub fn r1_r6_alternating(scale: f64) -> Result<Vec<(f64, f64)>> {
+pub fn r1_r6_alternating(scale: f64) -> Result<Vec<(f64, f64, f64)>> {
     let r1 = Scenario::default_scenario();
     let r6 = Scenario::from_toml_str(LONG_RUN_TOML, "long_run.toml")?;
+    let mut wide = r6.params.clone();
+    wide.track.window_margin = WIDE_MARGIN;
     let stepping_wall = |params: &Params, duration: f64, output_step: f64| -> Result<f64> {
         let mut sim = Simulation::new(params.clone())?;
         Ok(time_driver("", String::new(), &mut sim, duration, output_step, |_| 0)?.wall)
@@ -242,14 +246,16 @@ pub fn r1_r6_alternating(scale: f64) -> Result<Vec<(f64, f64)>> {
             }
             let r6_duration = 2.0 * scale;
             let r6_wall = stepping_wall(&r6.params, r6_duration, r6.output_step)?;
-            Ok((R1_RUNS_PER_ROUND as f64 * r1.duration * scale / r1_wall, r6_duration / r6_wall))
+            let wide_wall = stepping_wall(&wide, r6_duration, r6.output_step)?;
+            Ok((R1_RUNS_PER_ROUND as f64 * r1.duration * scale / r1_wall, r6_duration / r6_wall, r6_duration / wide_wall))
         })
         .collect()
 }
 
-/// The line of [`r1_r6_alternating`]'s rounds (run at `scale`): the ratio
-/// R1 / R6 of their real-time factors, median and range over the rounds.
-pub fn alternating_report(rounds: &[(f64, f64)], scale: f64) -> String {
+/// The lines of [`r1_r6_alternating`]'s rounds (run at `scale`): the ratios
+/// R1 / R6 and R6 / R6 wide of their real-time factors, median and range
+/// over the rounds.
+pub fn alternating_report(rounds: &[(f64, f64, f64)], scale: f64) -> String {
     fn median(mut v: Vec<f64>) -> f64 {
         v.sort_by(f64::total_cmp);
         match v.len() {
@@ -258,11 +264,14 @@ pub fn alternating_report(rounds: &[(f64, f64)], scale: f64) -> String {
             n => (v[n / 2 - 1] + v[n / 2]) / 2.0,
         }
     }
-    let ratios: Vec<f64> = rounds.iter().map(|(r1, r6)| r1 / r6).collect();
-    let (lowest, highest) = ratios.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &r| (lo.min(r), hi.max(r)));
+    let range = |v: &[f64]| v.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &r| (lo.min(r), hi.max(r)));
+    let ratios: Vec<f64> = rounds.iter().map(|(r1, r6, _)| r1 / r6).collect();
+    let wide: Vec<f64> = rounds.iter().map(|(_, r6, w)| r6 / w).collect();
+    let ((lowest, highest), (wide_lowest, wide_highest)) = (range(&ratios), range(&wide));
     format!(
-        "R6 against R1 in alternation ({} rounds; each: {R1_RUNS_PER_ROUND} R1 runs back to back, then R6's first {} s): \
-         real-time factor R1 / R6 median {:.2}, range {:.2}-{:.2} (R1 median {:.2}, R6 median {:.2})\n",
+        "R6 against R1 in alternation ({} rounds; each: {R1_RUNS_PER_ROUND} R1 runs back to back, then R6's first {} s, then R6 wide's): \
+         real-time factor R1 / R6 median {:.2}, range {:.2}-{:.2} (R1 median {:.2}, R6 median {:.2}); \
+         cost of R6 wide / R6 median {:.2}, range {:.2}-{:.2}\n",
         rounds.len(),
         2.0 * scale,
         median(ratios),
@@ -270,6 +279,9 @@ pub fn alternating_report(rounds: &[(f64, f64)], scale: f64) -> String {
         highest,
         median(rounds.iter().map(|r| r.0).collect()),
         median(rounds.iter().map(|r| r.1).collect()),
+        median(wide),
+        wide_lowest,
+        wide_highest,
     )
 }
 
@@ -434,7 +446,10 @@ pub fn report(results: &[CaseResult]) -> String {
         );
     }
     if let (Some(r6), Some(wide)) = (find("R6"), find("R6 wide")) {
-        s += &format!("R6 wide: cost per simulated second against R6 = {:.2}\n", wide.cost_per_simulated_second() / r6.cost_per_simulated_second());
+        s += &format!(
+            "R6 wide: cost per simulated second against R6 = {:.2} (two rows timed apart; in alternation: the last line)\n",
+            wide.cost_per_simulated_second() / r6.cost_per_simulated_second()
+        );
     }
     if let (Some(r1), Some(r6), Some(late)) = (find("R1"), find("R6"), find("R6 late")) {
         s += &format!(

@@ -428,3 +428,33 @@ fn the_impact_threshold_is_a_parameter_the_impact_outputs_count_with() {
     let log = bad.log.text();
     assert!(log.contains("impacts.threshold") && log.contains("> 0"), "{log}");
 }
+
+/// On the moving track, a state taken after every step, a move due at it
+/// or not, is accepted and rolls back to the same run: at 80 km/h a step
+/// (2.2 mm) does not divide the spacing, so moves fall due between the
+/// communication points (model.md §2.1: they are made at the start of the
+/// next step). Before, such states were refused.
+#[test]
+fn moving_track_states_with_a_move_due_are_accepted() {
+    let fmu = Fmu::initializing("moving-state", None);
+    assert_eq!(fmu.set_integer(&[vr("track.kind")], &[1]), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2OK);
+    let reference = Fmu::initializing("moving-reference", None);
+    assert_eq!(reference.set_integer(&[vr("track.kind")], &[1]), fmi2OK);
+    assert_eq!(reference.exit_init(), fmi2OK);
+    let speed = 80.0 / 3.6;
+    for f in [&fmu, &reference] {
+        assert_eq!(f.set("speed", speed), fmi2OK);
+    }
+    // 0.1 s: 2.2 m, three moves.
+    for k in 0..1000 {
+        let t = k as f64 * H;
+        assert_eq!(fmu.do_step(t, H), fmi2OK, "{}", fmu.log.text());
+        let (status, mut state) = fmu.get_state();
+        assert_eq!(status, fmi2OK);
+        assert_eq!(fmu.set_state(state), fmi2OK, "after step {}: {}", k + 1, fmu.log.text());
+        assert_eq!(fmu.free_state(&mut state), fmi2OK);
+        assert_eq!(reference.do_step(t, H), fmi2OK);
+        assert_eq!(fmu.outputs(), reference.outputs(), "after step {}", k + 1);
+    }
+}

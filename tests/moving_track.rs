@@ -147,8 +147,8 @@ fn the_moving_track_reproduces_a_long_finite_track() {
 }
 
 /// With `track.window_margin = 16` (58 sleepers, at about 1.9× the cost)
-/// every sensor signal, the rail acceleration too, is within 1 % of its peak
-/// (model.md §2.1).
+/// the 1 mm CRF's sensor signals, the rail acceleration too, are within 1 %
+/// of their peaks on the 239-sleeper track (model.md §2.1).
 #[test]
 fn a_16_m_margin_keeps_every_sensor_signal_within_1_percent() {
     for speed in [80.0, 120.0, 160.0] {
@@ -329,33 +329,63 @@ fn where_the_acceleration_error_lies() {
 }
 
 /// A window move due at a communication point is made at the start of the
-/// next step (model.md §2.1): a snapshot taken with one pending restores to
-/// the same continuation, bit for bit, as the run that never stopped.
+/// next step (model.md §2.1): a snapshot taken with one due is accepted and
+/// restores to the same continuation, bit for bit, as the run that never
+/// stopped, and as a run whose communication steps stepped over that point.
+/// At 80 km/h a step (2.2 mm) does not divide the spacing, so the vehicle
+/// stands past the move point when it falls due.
 #[test]
 fn a_snapshot_with_a_move_pending_continues_the_same() {
     let h = 1e-4;
-    let p = params(TrackKind::Moving, 120.0, true);
+    let p = params(TrackKind::Moving, 80.0, true);
     let mut sim = Simulation::new(p.clone()).unwrap();
-    let pending = |sim: &Simulation| sim.system().distance_to_next_move(sim.state()[sim.system().layout().distance()]) <= 0.0;
+    let ahead = |sim: &Simulation| sim.system().distance_to_next_move(sim.state()[sim.system().layout().distance()]);
     let mut k = 0;
-    while !pending(&sim) {
+    while ahead(&sim) > 0.0 {
         k += 1;
+        assert!(k < 10_000, "no move fell due in 1 s");
         sim.step_to(k as f64 * h).unwrap();
     }
+    assert!(ahead(&sim) < 0.0, "the vehicle stands past the move point");
     let origin = sim.system().window_origin();
     let snap = sim.snapshot();
+    let steps = 200;
     let mut continuous = Vec::new();
-    for j in 1..=200 {
+    for j in 1..=steps {
         sim.step_to((k + j) as f64 * h).unwrap();
         continuous.push(sim.outputs());
     }
     assert!(sim.system().window_origin() > origin, "the window moved on");
-    let mut other = Simulation::new(p).unwrap();
-    other.restore(&snap).unwrap();
-    for (j, expected) in (1..=200).zip(&continuous) {
-        other.step_to((k + j) as f64 * h).unwrap();
-        let o = other.outputs();
+    let mut restored = Simulation::new(p.clone()).unwrap();
+    restored.restore(&snap).unwrap();
+    for (j, expected) in (1..=steps).zip(&continuous) {
+        restored.step_to((k + j) as f64 * h).unwrap();
+        let o = restored.outputs();
         assert_eq!(o.wheels[0].contact_force.to_bits(), expected.wheels[0].contact_force.to_bits(), "step {j}");
         assert_eq!(o.sensors[0].rail_acceleration.to_bits(), expected.sensors[0].rail_acceleration.to_bits(), "step {j}");
     }
+    // Communication steps of 3 solver steps from k − 1 on: the move is made
+    // inside one of them.
+    let mut coarse = Simulation::new(p).unwrap();
+    coarse.step_to((k - 1) as f64 * h).unwrap();
+    let mut j = 0;
+    while j + 3 <= steps + 1 {
+        j += 3;
+        coarse.step_to((k - 1 + j) as f64 * h).unwrap();
+    }
+    let expected = &continuous[j - 2];
+    assert_eq!(coarse.outputs().wheels[0].contact_force.to_bits(), expected.wheels[0].contact_force.to_bits(), "coarse steps");
+    assert_eq!(coarse.state(), restored_state_at(&snap, k - 1 + j, h).as_slice(), "coarse steps, the whole state");
+}
+
+/// The state of a run restored from `snap` and stepped to `k·h` one solver
+/// step at a time.
+fn restored_state_at(snap: &wheeltrack::Snapshot, k: usize, h: f64) -> Vec<f64> {
+    let mut sim = Simulation::new(params(TrackKind::Moving, 80.0, true)).unwrap();
+    sim.restore(snap).unwrap();
+    let from = (snap.time / h).round() as usize;
+    for i in from + 1..=k {
+        sim.step_to(i as f64 * h).unwrap();
+    }
+    sim.state().to_vec()
 }

@@ -1347,6 +1347,26 @@ fn for_each_mode(x: f64, length: f64, count: usize, mut each: impl FnMut(usize, 
 mod tests {
     use super::*;
 
+    /// The recurrence's sines and cosines are the direct ones, for every
+    /// count (the four chains' tail too), to a rounding error growing
+    /// linearly with k.
+    #[test]
+    fn the_mode_sines_and_cosines_are_the_direct_ones() {
+        let length = 18.0;
+        for count in (0..=9).chain([45, 96, 6003]) {
+            for x in [0.0, 0.37, 4.2, 9.0, 17.99, 18.0] {
+                let (mut sin, mut cos) = (vec![f64::NAN; count], vec![f64::NAN; count]);
+                sin_cos_series(x, length, &mut sin, &mut cos);
+                for k in 0..count {
+                    let angle = (k + 1) as f64 * std::f64::consts::PI * x / length;
+                    // Both sides round: the direct value by about an ulp of the angle.
+                    let bound = 1e-15 + 4e-16 * (k + 1) as f64 * (1.0 + std::f64::consts::PI * x / length);
+                    assert!((sin[k] - angle.sin()).abs() < bound && (cos[k] - angle.cos()).abs() < bound, "count {count}, x {x}, k {}: {} {}", k + 1, sin[k], cos[k]);
+                }
+            }
+        }
+    }
+
     /// The half-matrix DST-I product equals the dense product to rounding.
     #[test]
     fn sine_product_by_symmetry_equals_the_dense_product() {

@@ -138,11 +138,14 @@ impl TrackWindow {
 
     /// Whether a window with its left end at track sleeper `origin` holds
     /// the vehicle centre at `centre` where this one keeps it: within
-    /// `[L/2 − l/2, L/2 + l/2)` of the left end (up to rounding).
+    /// `[L/2 − l/2, L/2 + l/2)` of the left end (up to rounding), or up to
+    /// one spacing beyond, where the state is that of a window whose move
+    /// is due and is made at the start of the next step (model.md §2.1:
+    /// the outputs at a communication point come before the move).
     pub fn holds(&self, origin: i64, centre: f64) -> bool {
         let u = centre - origin as f64 * self.spacing;
         let slack = 1e-9 * self.spacing;
-        u >= self.length / 2.0 - self.spacing / 2.0 - slack && u < self.length / 2.0 + self.spacing / 2.0 + slack
+        u >= self.length / 2.0 - self.spacing / 2.0 - slack && u < self.length / 2.0 + 1.5 * self.spacing + slack
     }
 
     /// Moves the window on by one sleeper spacing, carrying the track part
@@ -539,6 +542,9 @@ mod tests {
         let mut window = TrackWindow::new(m, spacing, n, length / 2.0, 9.0, 1e-4);
         assert!(window.holds(window.origin(), length / 2.0));
         assert!(!window.holds(window.origin() + 1, length / 2.0));
+        // A move due at the next step: the window before it holds the centre.
+        assert!(window.holds(window.origin() - 1, length / 2.0));
+        assert!(!window.holds(window.origin() - 2, length / 2.0));
         window.shift(&mut y, layout, 0);
         for x in [8.0, 9.4, 10.0, 11.3] {
             let w: f64 = (1..=n).map(|k| y[k - 1] * (k as f64 * std::f64::consts::PI * x / length).sin()).sum();
