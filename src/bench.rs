@@ -203,8 +203,7 @@ fn r6(scale: f64) -> Result<Vec<CaseResult>> {
     })?;
     // After the 30 s run, whose peak memory is compared with the 2 s run's:
     // the wider window leaves more resident.
-    let mut wide = sc.params.clone();
-    wide.track.window_margin = WIDE_MARGIN;
+    let wide = wide_window(&sc.params);
     let wide_description = format!("R6 with track.window_margin = {WIDE_MARGIN} m ({} sleepers: the 1 mm CRF's sensor signals within 1 % of a 144 m track's)", wide.window_sleepers().unwrap_or(0));
     let wide = run_modal("R6 wide", wide_description, wide, window, sc.output_step)?;
     Ok(vec![first, late, wide])
@@ -214,6 +213,13 @@ fn r6(scale: f64) -> Result<Vec<CaseResult>> {
 /// sensor signals, the rail acceleration too, within 1 % of their peaks on a
 /// 239-sleeper track (tests/moving_track.rs, model.md §2.1).
 const WIDE_MARGIN: f64 = 16.0;
+
+/// `params` with the window margin of the "R6 wide" row.
+fn wide_window(params: &Params) -> Params {
+    let mut wide = params.clone();
+    wide.track.window_margin = WIDE_MARGIN;
+    wide
+}
 
 /// Rounds of [`r1_r6_alternating`].
 pub const ALTERNATING_ROUNDS: usize = 9;
@@ -227,13 +233,12 @@ const R1_RUNS_PER_ROUND: usize = 20;
 /// first 2 s) and one of R6 with the [`WIDE_MARGIN`]. Returns each round's
 /// real-time factors `(R1, R6, R6 wide)`. The host's
 /// speed swings by up to 2× within minutes; the rows of [`run_all`], measured
-/// minutes apart and R1's from runs of 6 ms, carry that into their ratio,
-/// while a round's two figures are taken within a fraction of a second.
+/// minutes apart and R1's from runs of 6 ms, carry that into their ratios,
+/// while a round's three figures are taken within a second.
 pub fn r1_r6_alternating(scale: f64) -> Result<Vec<(f64, f64, f64)>> {
     let r1 = Scenario::default_scenario();
     let r6 = Scenario::from_toml_str(LONG_RUN_TOML, "long_run.toml")?;
-    let mut wide = r6.params.clone();
-    wide.track.window_margin = WIDE_MARGIN;
+    let wide = wide_window(&r6.params);
     let stepping_wall = |params: &Params, duration: f64, output_step: f64| -> Result<f64> {
         let mut sim = Simulation::new(params.clone())?;
         Ok(time_driver("", String::new(), &mut sim, duration, output_step, |_| 0)?.wall)
@@ -443,12 +448,6 @@ pub fn report(results: &[CaseResult]) -> String {
         s += &format!(
             "R4: cost per simulated second at m = 119 / m = 14 = {:.1}\n",
             b.cost_per_simulated_second() / a.cost_per_simulated_second()
-        );
-    }
-    if let (Some(r6), Some(wide)) = (find("R6"), find("R6 wide")) {
-        s += &format!(
-            "R6 wide: cost per simulated second against R6 = {:.2} (two rows timed apart; in alternation: the last line)\n",
-            wide.cost_per_simulated_second() / r6.cost_per_simulated_second()
         );
     }
     if let (Some(r1), Some(r6), Some(late)) = (find("R1"), find("R6"), find("R6 late")) {

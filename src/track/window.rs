@@ -43,7 +43,7 @@ pub struct TrackWindow {
     scratch: Vec<f64>,
     /// The taper at each sleeper of the moved window.
     support_taper: Vec<f64>,
-    /// `A` of [`absorber_matrix`], one step's absorption of the rail
+    /// `A` of [`absorber_blocks`], one step's absorption of the rail
     /// velocities in the absorbing end zones, `q̇ ← q̇ − A q̇`, as its two
     /// parity blocks: the zones lie symmetrically about the window's middle,
     /// where modes `k` and `j` of different parity are odd against each
@@ -69,7 +69,7 @@ impl TrackWindow {
             length,
             modes,
             projection: shift_projection(sleepers, modes, spacing).into(),
-            absorber: Arc::new(parity_blocks(&absorber_matrix(sleepers, modes, spacing, absorber_width, ABSORB_EVERY as f64 * step), modes)),
+            absorber: Arc::new(absorber_blocks(sleepers, modes, spacing, absorber_width, ABSORB_EVERY as f64 * step)),
             absorber_width,
             support_taper: (1..=sleepers).map(|j| taper(j as f64 * spacing, sleepers as f64 * spacing, taper_width(spacing))).collect(),
             scratch: vec![0.0; modes],
@@ -275,15 +275,31 @@ pub const ABSORBER_DIFFUSIVITY: f64 = 40.0;
 /// the smaller of `CCᵀ` (`p × p`: `A = Cᵀ h(CCᵀ) C`, `h(x) = (1 − e^{−tx})/x`)
 /// and `CᵀC` (`n × n`: `A = V (1 − e^{−tΛ}) Vᵀ`), exact at any `t`. `Σ` is
 /// symmetric and positive semi-definite, so `e^{−tΣ}` is a contraction: the
-/// layer never adds energy.
-fn absorber_matrix(sleepers: usize, modes: usize, spacing: f64, width: f64, step: f64) -> Vec<f64> {
+/// layer never adds energy. Modes of different parity do not couple (the
+/// zones are symmetric about the middle, where `cos(β_k ξ)` is odd for odd
+/// `k` and even for even `k`): `A` is computed and returned as its two
+/// parity blocks, `[modes 1, 3, …; modes 2, 4, …]`, each row-major.
+fn absorber_blocks(sleepers: usize, modes: usize, spacing: f64, width: f64, step: f64) -> [Vec<f64>; 2] {
+    let c = absorber_points(sleepers, modes, spacing, width);
+    std::array::from_fn(|parity| {
+        let part = c.select_columns(&(parity..modes).step_by(2).collect::<Vec<_>>());
+        // Small spacings put more points in the zones than there are modes.
+        let block = one_minus_exponential(&part, step, part.nrows() < part.ncols());
+        // Row-major (nalgebra stores columns; the block is symmetric anyway).
+        block.transpose().as_slice().to_vec()
+    })
+}
+
+/// `C` of [`absorber_blocks`]: `C_ik = sqrt(w_i D(ξ_i) 2/L) β_k cos(β_k ξ_i)`
+/// over the quadrature points `ξ_i` (weights `w_i`) of the spans that reach
+/// into a zone.
+fn absorber_points(sleepers: usize, modes: usize, spacing: f64, width: f64) -> nalgebra::DMatrix<f64> {
     let length = (sleepers as f64 + 1.0) * spacing;
     let (nodes, weights) = gauss_legendre(POINTS_PER_SPAN);
     let spans = sleepers + 1;
     // Only the spans that reach into a zone contribute.
     let zone_spans: Vec<usize> = (0..spans).filter(|&i| (i as f64) * spacing < width || ((i + 1) as f64) * spacing > length - width).collect();
     let points = zone_spans.len() * POINTS_PER_SPAN;
-    // C_ik = sqrt(w_i D(ξ_i) 2/L) β_k cos(β_k ξ_i).
     let mut c = nalgebra::DMatrix::<f64>::zeros(points, modes);
     for (z, &span) in zone_spans.iter().enumerate() {
         for (p, (&u, &w)) in nodes.iter().zip(&weights).enumerate() {
@@ -298,22 +314,7 @@ fn absorber_matrix(sleepers: usize, modes: usize, spacing: f64, width: f64, step
             }
         }
     }
-    // Modes of different parity do not couple (the zones are symmetric about
-    // the middle, where cos(β_k ξ) is odd for odd k and even for even k):
-    // each parity on its own, so those entries are exactly 0.
-    let mut a = vec![0.0; modes * modes];
-    for parity in 0..2 {
-        let chosen: Vec<usize> = (parity..modes).step_by(2).collect();
-        let part = c.select_columns(&chosen);
-        // Small spacings put more points in the zones than there are modes.
-        let block = one_minus_exponential(&part, step, points < chosen.len());
-        for (r, &k) in chosen.iter().enumerate() {
-            for (q, &j) in chosen.iter().enumerate() {
-                a[k * modes + j] = block[(r, q)];
-            }
-        }
-    }
-    a
+    c
 }
 
 /// `I − e^{−t CᵀC}` for a `p × n` matrix `C`, through the eigenvalues of
@@ -329,15 +330,6 @@ fn one_minus_exponential(c: &nalgebra::DMatrix<f64>, t: f64, through_points: boo
         let decay = whole.eigenvalues.map(|x| -(-x.max(0.0) * t).exp_m1());
         &whole.eigenvectors * nalgebra::DMatrix::from_diagonal(&decay) * whole.eigenvectors.transpose()
     }
-}
-
-/// The blocks of `a` (row-major `n × n`) between modes of one parity:
-/// `[modes 1, 3, …; modes 2, 4, …]`, each row-major.
-fn parity_blocks(a: &[f64], n: usize) -> [Vec<f64>; 2] {
-    std::array::from_fn(|parity| {
-        let modes: Vec<usize> = (parity..n).step_by(2).collect();
-        modes.iter().flat_map(|&k| modes.iter().map(move |&j| a[k * n + j])).collect()
-    })
 }
 
 /// Length over which the moved rail is tapered at each end, m.
@@ -420,7 +412,20 @@ mod tests {
         let (m, n, l, h) = (29usize, 90usize, 0.6, 1e-4);
         let length = (m as f64 + 1.0) * l;
         let t = ABSORB_EVERY as f64 * h;
-        let a = absorber_matrix(m, n, l, ABSORBER_WIDTH, t);
+        // The whole A, from its parity blocks and from all modes at once:
+        // the modes of different parity do not couple (the all-modes
+        // eigenproblem's rounding is well under 1e-12 of the largest entry).
+        let blocks = absorber_blocks(m, n, l, ABSORBER_WIDTH, t);
+        let mut a = vec![0.0; n * n];
+        for (parity, block) in blocks.iter().enumerate() {
+            let size = (n - parity).div_ceil(2);
+            for r in 0..size {
+                for q in 0..size {
+                    a[(parity + 2 * r) * n + parity + 2 * q] = block[r * size + q];
+                }
+            }
+        }
+        let all_at_once = one_minus_exponential(&absorber_points(m, n, l, ABSORBER_WIDTH), t, true);
         // Modal coordinates of a wave packet of wavenumber `beta` about
         // `centre` (0.7 m wide; cut at the top mode, its series reaches
         // 6 m away at about 1e-8).
@@ -449,9 +454,8 @@ mod tests {
         for k in 0..n {
             for j in k..n {
                 assert!((a[k * n + j] - a[j * n + k]).abs() < 1e-13, "A symmetric");
-                if (j - k) % 2 == 1 {
-                    assert!(a[k * n + j].abs() < 1e-12 * largest, "A[{k},{j}] = {:e} of modes of different parity (largest {largest:e})", a[k * n + j]);
-                }
+                let whole = all_at_once[(k, j)];
+                assert!((a[k * n + j] - whole).abs() < 1e-12 * largest, "A[{k},{j}] = {:e} by parity, {whole:e} from all modes (largest {largest:e})", a[k * n + j]);
             }
         }
         // The parity blocks give the same product as the whole matrix.
