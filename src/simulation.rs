@@ -209,8 +209,9 @@ impl Simulation {
         self.refresh_outputs();
     }
 
-    /// Chooses how the rail pad coupling is evaluated: the default folded
-    /// sine transform, or the dense reference `Δ`.
+    /// Chooses how the rail pad coupling is evaluated: the default by the
+    /// supports' harmonics, or the dense reference `Δ` at the sleepers (the
+    /// state is the same either way).
     pub fn set_pad_coupling(&mut self, coupling: crate::track::modal::PadCoupling) {
         self.system.track.pad_coupling = coupling;
         self.refresh_outputs();

@@ -655,7 +655,7 @@ impl System {
         for b in 0..self.windows.len() {
             let centre = self.group_centre(b, s);
             while centre >= self.windows[b].next_shift_at() {
-                self.windows[b].shift(y, self.layout, b);
+                self.windows[b].shift(y, self.layout, &self.track, b);
                 moves.by[b] += 1;
             }
         }
@@ -671,7 +671,7 @@ impl System {
     pub fn carry_over(&mut self, y: &mut [f64], moves: WindowMoves) {
         for (b, window) in self.windows.iter_mut().enumerate() {
             for _ in 0..moves.by[b] {
-                window.carry_over(y, self.layout, b);
+                window.carry_over(y, self.layout, &self.track, b);
             }
         }
     }
@@ -1596,7 +1596,7 @@ impl System {
                 }
                 Some(_) => self.track.displacement_at(pos.modal, u),
             };
-            let share = (rail, pos.sleepers[j], self.track.railpad_force(pos, vel, j));
+            let share = (rail, self.track.sleeper_displacement(pos, j), self.track.railpad_force(pos, vel, j));
             sums = Some(match sums {
                 None => share,
                 Some((r, z, f)) => (r + share.0, z + share.1, f + share.2),

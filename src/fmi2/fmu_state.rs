@@ -22,9 +22,10 @@ use serde::{Deserialize, Serialize};
 /// First bytes of a serialized state.
 pub const MAGIC: [u8; 8] = *b"WHLTRKST";
 /// Version of the serialized layout; bump it when [`SavedState`] changes
-/// (5: each wheel's impact statistics and every window's origin in the
-/// simulation snapshot).
-pub const FORMAT_VERSION: u32 = 5;
+/// or what its numbers mean (5: each wheel's impact statistics and every
+/// window's origin in the simulation snapshot; 6: the sleepers and ballast
+/// in the state as their sine harmonics).
+pub const FORMAT_VERSION: u32 = 6;
 /// Marks a live in-memory state handle.
 pub const HANDLE_MAGIC: u64 = 0x5748_4c54_524b_5331; // "WHLTRKS1"
 

@@ -289,8 +289,6 @@ pub struct ExactLinear {
     mode_place: Vec<(usize, usize, usize)>,
     /// Where sleeper harmonic `r` (index `r − 1`) lives: (group, member).
     harmonic_place: Vec<(usize, usize)>,
-    /// `S_jr`, row-major `m × m` (symmetric).
-    sine: Vec<f64>,
     /// Shear stiffness and damping `(k_b, c_b)`, and the ballast mass `m_b`.
     shear: (f64, f64),
     ballast_mass: f64,
@@ -539,7 +537,6 @@ impl ExactLinear {
             groups,
             mode_place,
             harmonic_place,
-            sine,
             shear: (layers.shear_stiffness, layers.shear_damping),
             ballast_mass: layers.ballast_mass,
             step: f64::NAN,
@@ -684,9 +681,11 @@ impl ExactLinear {
         }
     }
 
-    /// Takes the track part of a physical state `y` (the layout of
-    /// [`crate::system::Layout`] without a vehicle) into harmonic coordinates:
-    /// `u = (2/(m+1)) S Z_s`, the same for the ballast and the velocities.
+    /// Takes the track part of a state `y` (the layout of
+    /// [`crate::system::Layout`] without a vehicle, its supports in the
+    /// orthonormal harmonics `Ŝ Z_s`, [`crate::track::modal::TrackState`])
+    /// into this propagator's: `u = (2/(m+1)) S Z_s = Ŝ Z_s/√h`, `h = (m+1)/2`,
+    /// the same for the ballast and the velocities.
     pub fn load_state(&mut self, y: &[f64]) {
         let (n, m) = (self.modes, self.sleepers);
         let np = n + 2 * m;
@@ -699,14 +698,13 @@ impl ExactLinear {
             group.z[at] = y[k];
             group.z[velocity] = y[np + k];
         }
-        let inverse = 2.0 / (m as f64 + 1.0);
+        let root_h = ((m as f64 + 1.0) / 2.0).sqrt();
         for (r, &(g, b)) in self.harmonic_place.iter().enumerate() {
             let group = &mut self.groups[g];
             let dofs = group.dofs;
-            let row = &self.sine[r * m..(r + 1) * m];
             for (slot, start) in [(dofs - 2, n), (dofs - 1, n + m), (2 * dofs - 2, np + n), (2 * dofs - 1, np + n + m)] {
                 let at = group.state_at(slot, b);
-                group.z[at] = inverse * crate::track::modal::dot(row, &y[start..start + m]);
+                group.z[at] = y[start + r] / root_h;
             }
         }
         // The end forces of this state drive the first step; keep z̃ = z − c G_1.
@@ -729,7 +727,7 @@ impl ExactLinear {
         g
     }
 
-    /// Writes the harmonic state back into the track part of `y`: `Z_s = S u`.
+    /// Writes the harmonic state back into the track part of `y`: `Ŝ Z_s = √h u`.
     pub fn store_state(&mut self, y: &mut [f64]) {
         let (n, m) = (self.modes, self.sleepers);
         let np = n + 2 * m;
@@ -738,19 +736,12 @@ impl ExactLinear {
             y[k] = group.true_state(i, b);
             y[np + k] = group.true_state(group.dofs + i, b);
         }
-        for start in [n, n + m, np + n, np + n + m] {
-            y[start..start + m].fill(0.0);
-        }
+        let root_h = ((m as f64 + 1.0) / 2.0).sqrt();
         for (r, &(g, b)) in self.harmonic_place.iter().enumerate() {
             let group = &self.groups[g];
             let dofs = group.dofs;
-            // S is symmetric: column r is row r.
-            let column = &self.sine[r * m..(r + 1) * m];
             for (slot, start) in [(dofs - 2, n), (dofs - 1, n + m), (2 * dofs - 2, np + n), (2 * dofs - 1, np + n + m)] {
-                let amplitude = group.true_state(slot, b);
-                for (yj, s) in y[start..start + m].iter_mut().zip(column) {
-                    *yj += s * amplitude;
-                }
+                y[start + r] = root_h * group.true_state(slot, b);
             }
         }
         self.stored.clear();

@@ -7,6 +7,11 @@
 //! neighbouring ballast blocks (`k_b`, `c_b`, the tridiagonal `K` of eq. 8).
 //! Because the modes are orthogonal, the modal mass `m_r·L/2` and modal
 //! stiffness `EI·(kπ/L)⁴·L/2` are diagonal (Appendix A).
+//!
+//! The sleepers and ballast are kept in the state as their sine harmonics
+//! `u = Ŝ Z_s`, `b = Ŝ Z_b` (`Ŝ` the orthonormal DST-I of the sleepers,
+//! model.md §2): each rail mode meets one harmonic, and a right-hand side
+//! costs `O(n + m)` ([`ModalTrack::accelerations_with`]).
 
 use crate::params::TrackParams;
 
@@ -38,6 +43,14 @@ pub struct ModalTrack {
     sine: Vec<f64>,
     /// Row length of `sine`: `⌈m/2⌉` rounded up to a multiple of [`BLOCK`].
     sine_stride: usize,
+    /// `√h`, `h = (m+1)/2`: `Ŝ = S/√h` is orthogonal and its own inverse.
+    harmonic_norm: f64,
+    /// `ŝ_{1,r} = Ŝ_{1r}`: the first sleeper in each harmonic.
+    end_harmonic: Vec<f64>,
+    /// `ŝ_{m,r} = Ŝ_{mr} = (−1)^{r+1} ŝ_{1,r}`: the last sleeper in each harmonic.
+    end_harmonic_signed: Vec<f64>,
+    /// `Λ_r = 2 − 2cos(rπ/(m+1))`: the fixed-end shear matrix on harmonic `r`.
+    shear_eigenvalue: Vec<f64>,
     /// The evaluation used by [`Self::accelerations_with`].
     pub pad_coupling: PadCoupling,
     layers: SupportLayers,
@@ -63,9 +76,10 @@ pub(crate) struct SupportLayers {
 pub struct TrackState<'a> {
     /// Modal coordinates `q_k` (or `q̇_k`).
     pub modal: &'a [f64],
-    /// Sleeper displacements `Z_s,j` (or velocities).
+    /// The sleeper displacements' harmonics `u = Ŝ Z_s` (or velocities):
+    /// [`ModalTrack::sleeper_displacement`] gives one sleeper's.
     pub sleepers: &'a [f64],
-    /// Ballast displacements `Z_b,j` (or velocities).
+    /// The ballast displacements' harmonics `b = Ŝ Z_b` (or velocities).
     pub ballast: &'a [f64],
 }
 
@@ -74,19 +88,23 @@ pub struct TrackState<'a> {
 pub struct TrackAccelerations<'a> {
     /// `q̈_k`.
     pub modal: &'a mut [f64],
-    /// `Z̈_s,j`.
+    /// `ü = Ŝ Z̈_s`.
     pub sleepers: &'a mut [f64],
-    /// `Z̈_b,j`.
+    /// `b̈ = Ŝ Z̈_b`.
     pub ballast: &'a mut [f64],
 }
 
 /// Scratch memory for [`ModalTrack::accelerations_with`], allocated once.
 #[derive(Debug, Clone)]
 pub struct TrackWorkspace {
-    /// Rail pad force at each sleeper, N (compression positive).
-    pub railpad_force: Vec<f64>,
-    /// Folded modal pad input `W_r`, then the folded pad load `(S F)_r`.
+    /// Rail pad forces, N (compression positive): their harmonics `F̃ = Ŝ F`
+    /// with [`PadCoupling::Folded`], at each sleeper with `Dense`.
+    railpad_force: Vec<f64>,
+    /// Folded modal pad input `W_r`, then the folded pad load `√h F̃_r`.
     folded: Vec<f64>,
+    /// The dense reference's supports at the sleepers: `Z_s`, `Ż_s`, `Z_b`,
+    /// `Ż_b` and their accelerations.
+    physical: [Vec<f64>; 6],
 }
 
 /// How the pad coupling `Δq` and `ΔᵀF` is evaluated.
@@ -95,8 +113,8 @@ pub enum PadCoupling {
     /// The dense `m × n` matrix `Δ`: the straightforward reference.
     Dense,
     /// The modes folded onto the `m` sine harmonics of the sleepers
-    /// (`Δ_jk = σ_k S_{j r_k}`, see [`ModalTrack`]), then the `m × m` DST-I
-    /// matrix `S`: `O(n + m²)` instead of `O(n m)`. The default.
+    /// (`Δ_jk = σ_k S_{j r_k}`, see [`ModalTrack`]), in which the supports'
+    /// state is kept: `O(n + m)` instead of `O(n m)`. The default.
     Folded,
 }
 
@@ -142,10 +160,16 @@ impl ModalTrack {
                 sine[(r - 1) * sine_stride + (j - 1)] = (jr as f64 * std::f64::consts::PI / (m as f64 + 1.0)).sin();
             }
         }
+        let harmonic_norm = ((m as f64 + 1.0) / 2.0).sqrt();
+        let angle = |r: usize| r as f64 * std::f64::consts::PI / (m as f64 + 1.0);
         ModalTrack {
             railpad_diagonal,
             sine,
             sine_stride,
+            harmonic_norm,
+            end_harmonic: (1..=m).map(|r| angle(r).sin() / harmonic_norm).collect(),
+            end_harmonic_signed: (1..=m).map(|r| angle(r).sin() / harmonic_norm * if r % 2 == 1 { 1.0 } else { -1.0 }).collect(),
+            shear_eigenvalue: (1..=m).map(|r| 2.0 - 2.0 * angle(r).cos()).collect(),
             pad_coupling: PadCoupling::Folded,
             modes: n,
             sleepers: m,
@@ -178,6 +202,40 @@ impl ModalTrack {
         add_sine_product(&self.sine, self.sine_stride, &x[..m], &mut out[..m]);
     }
 
+    /// `out = Ŝ x`: the supports' harmonics from their values at the sleepers,
+    /// and back (`Ŝ² = I`), `O(m²/2)`.
+    pub fn support_transform(&self, x: &[f64], out: &mut [f64]) {
+        let m = self.sleepers;
+        self.sine_product(x, out);
+        for o in &mut out[..m] {
+            *o /= self.harmonic_norm;
+        }
+    }
+
+    /// `(Ŝ x)_j`: one sleeper's value of the harmonics `x`, `O(m)`.
+    fn support_value(&self, harmonics: &[f64], j: usize) -> f64 {
+        let m = self.sleepers;
+        // S is symmetric and S_{r, m−1−j} = (−1)^r S_rj (0-based): column j
+        // from the stored half.
+        let (column, flipped) = if j < m.div_ceil(2) { (j, false) } else { (m - 1 - j, true) };
+        let mut sum = 0.0;
+        for (r, &x) in harmonics[..m].iter().enumerate() {
+            let s = self.sine[r * self.sine_stride + column];
+            sum += if flipped && r % 2 == 1 { -s * x } else { s * x };
+        }
+        sum / self.harmonic_norm
+    }
+
+    /// Displacement (or velocity) of sleeper `j` (0-based), m.
+    pub fn sleeper_displacement(&self, state: TrackState<'_>, j: usize) -> f64 {
+        self.support_value(state.sleepers, j)
+    }
+
+    /// Displacement (or velocity) of the ballast under sleeper `j` (0-based), m.
+    pub fn ballast_displacement(&self, state: TrackState<'_>, j: usize) -> f64 {
+        self.support_value(state.ballast, j)
+    }
+
     /// The support layers' stiffness, damping and masses.
     pub(crate) fn layers(&self) -> &SupportLayers {
         &self.layers
@@ -185,7 +243,8 @@ impl ModalTrack {
 
     /// A workspace sized for this track.
     pub fn workspace(&self) -> TrackWorkspace {
-        TrackWorkspace { railpad_force: vec![0.0; self.sleepers], folded: vec![0.0; self.sleepers] }
+        let m = self.sleepers;
+        TrackWorkspace { railpad_force: vec![0.0; m], folded: vec![0.0; m], physical: std::array::from_fn(|_| vec![0.0; m]) }
     }
 
     /// Natural circular frequencies of the unsupported pinned rail,
@@ -232,8 +291,8 @@ impl ModalTrack {
     /// Rail pad force at sleeper `j` (0-based), N, compression positive.
     pub fn railpad_force(&self, pos: TrackState<'_>, vel: TrackState<'_>, j: usize) -> f64 {
         let l = &self.layers;
-        l.railpad_stiffness * (self.displacement_at_sleeper(pos.modal, j) - pos.sleepers[j])
-            + l.railpad_damping * (self.displacement_at_sleeper(vel.modal, j) - vel.sleepers[j])
+        l.railpad_stiffness * (self.displacement_at_sleeper(pos.modal, j) - self.sleeper_displacement(pos, j))
+            + l.railpad_damping * (self.displacement_at_sleeper(vel.modal, j) - self.sleeper_displacement(vel, j))
     }
 
     /// `d_k = Σ_j Δ_jk²`: the diagonal of `ΔᵀΔ`, so that mode `k` alone on
@@ -271,48 +330,9 @@ impl ModalTrack {
         rail_bending: bool,
     ) {
         let n = self.modes;
-        let m = self.sleepers;
-        let l = &self.layers;
-        let (kt, ct) = (l.railpad_stiffness, l.railpad_damping);
-        match self.pad_coupling {
-            PadCoupling::Dense => {
-                for (j, f) in ws.railpad_force.iter_mut().enumerate() {
-                    let row = &self.delta[j * n..(j + 1) * n];
-                    let (z, v) = dot2(row, pos.modal, vel.modal);
-                    *f = kt * (z - pos.sleepers[j]) + ct * (v - vel.sleepers[j]);
-                }
-            }
-            PadCoupling::Folded => {
-                // F = k_t (Δq − Z_s) + c_t (Δq̇ − Ż_s) = S W − k_t Z_s − c_t Ż_s,
-                // W_r = Σ_{k: r_k = r} σ_k (k_t q_k + c_t q̇_k): modes in blocks of
-                // m+1, forward (+) in even blocks, backward (−) in odd ones.
-                let w = &mut ws.folded[..m];
-                w.fill(0.0);
-                for (b, start) in (0..n).step_by(m + 1).enumerate() {
-                    let len = m.min(n - start);
-                    let (q, v) = (&pos.modal[start..start + len], &vel.modal[start..start + len]);
-                    if b % 2 == 0 {
-                        for ((wr, &qk), &vk) in w.iter_mut().zip(q).zip(v) {
-                            *wr += kt * qk + ct * vk;
-                        }
-                    } else {
-                        for ((wr, &qk), &vk) in w.iter_mut().rev().zip(q).zip(v) {
-                            *wr -= kt * qk + ct * vk;
-                        }
-                    }
-                }
-                let (zs, vs) = (&pos.sleepers[..m], &vel.sleepers[..m]);
-                let f = &mut ws.railpad_force[..m];
-                for ((fj, &z), &v) in f.iter_mut().zip(zs).zip(vs) {
-                    *fj = -kt * z - ct * v;
-                }
-                add_sine_product(&self.sine, self.sine_stride, w, f);
-            }
-        }
-        // q̈ = (load − K q − C q̇ − Δᵀ F_pad) / (m_r L/2)
-        let inv_mass = 1.0 / self.modal_mass;
         let (q, v, load) = (&pos.modal[..n], &vel.modal[..n], &modal_load[..n]);
         let (stiffness, damping, d) = (&self.modal_stiffness[..n], &self.modal_damping[..n], &self.railpad_diagonal[..n]);
+        let (kt, ct) = (self.layers.railpad_stiffness, self.layers.railpad_damping);
         let acc_modal = &mut acc.modal[..n];
         if rail_bending {
             for (k, a) in acc_modal.iter_mut().enumerate() {
@@ -323,31 +343,100 @@ impl ModalTrack {
                 *a = load[k] + d[k] * (kt * q[k] + ct * v[k]);
             }
         }
+        let acc = TrackAccelerations { modal: acc_modal, sleepers: acc.sleepers, ballast: acc.ballast };
         match self.pad_coupling {
-            PadCoupling::Dense => {
-                for j in 0..m {
-                    let f = ws.railpad_force[j];
-                    let row = &self.delta[j * n..(j + 1) * n];
-                    for (a, d) in acc_modal.iter_mut().zip(row) {
-                        *a -= d * f;
-                    }
+            PadCoupling::Folded => self.add_support_accelerations_by_harmonics(pos, vel, ws, acc),
+            PadCoupling::Dense => self.add_support_accelerations_dense(pos, vel, ws, acc),
+        }
+    }
+
+    /// The pads' load on the modes and the supports' accelerations, with the
+    /// supports in their harmonics (`Z = Ŝ u`, module doc): every harmonic on
+    /// its own but for the shear's two free ends, `O(n + m)`.
+    fn add_support_accelerations_by_harmonics(&self, pos: TrackState<'_>, vel: TrackState<'_>, ws: &mut TrackWorkspace, acc: TrackAccelerations<'_>) {
+        let (n, m) = (self.modes, self.sleepers);
+        let l = &self.layers;
+        let (kt, ct) = (l.railpad_stiffness, l.railpad_damping);
+        // The pads' harmonics F̃ = √h W − k_t u − c_t u̇ (F = Ŝ F̃), with
+        // W_r = Σ_{k: r_k = r} σ_k (k_t q_k + c_t q̇_k): modes in blocks of
+        // m+1, forward (+) in even blocks, backward (−) in odd ones.
+        let w = &mut ws.folded[..m];
+        w.fill(0.0);
+        for (b, start) in (0..n).step_by(m + 1).enumerate() {
+            let len = m.min(n - start);
+            let (q, v) = (&pos.modal[start..start + len], &vel.modal[start..start + len]);
+            if b % 2 == 0 {
+                for ((wr, &qk), &vk) in w.iter_mut().zip(q).zip(v) {
+                    *wr += kt * qk + ct * vk;
                 }
-                for a in acc_modal.iter_mut() {
-                    *a *= inv_mass;
+            } else {
+                for ((wr, &qk), &vk) in w.iter_mut().rev().zip(q).zip(v) {
+                    *wr -= kt * qk + ct * vk;
                 }
-            }
-            PadCoupling::Folded => {
-                // (Δᵀ F)_k = σ_k (S F)_{r_k}, S symmetric.
-                let g = &mut ws.folded[..m];
-                g.fill(0.0);
-                add_sine_product(&self.sine, self.sine_stride, &ws.railpad_force[..m], g);
-                unfold_accelerations(acc_modal, g, inv_mass);
             }
         }
-        let (zs, vs) = (&pos.sleepers[..m], &vel.sleepers[..m]);
-        let (zb, vb) = (&pos.ballast[..m], &vel.ballast[..m]);
-        let pad = &ws.railpad_force[..m];
+        let root_h = self.harmonic_norm;
+        let (us, vs) = (&pos.sleepers[..m], &vel.sleepers[..m]);
+        let pad = &mut ws.railpad_force[..m];
+        for (((f, &wr), &u), &ud) in pad.iter_mut().zip(w.iter()).zip(us).zip(vs) {
+            *f = root_h * wr - kt * u - ct * ud;
+        }
+        // (Δᵀ F)_k = σ_k √h F̃_{r_k}.
+        for (g, &f) in w.iter_mut().zip(pad.iter()) {
+            *g = root_h * f;
+        }
+        unfold_accelerations(acc.modal, w, 1.0 / self.modal_mass);
+        let (ub, vb) = (&pos.ballast[..m], &vel.ballast[..m]);
         let (acc_s, acc_b) = (&mut acc.sleepers[..m], &mut acc.ballast[..m]);
+        let (inv_ms, inv_mb) = (1.0 / l.sleeper_mass, 1.0 / l.ballast_mass);
+        // The shear K = K_D − e_1e_1ᵀ − e_me_mᵀ is Λ − ŝ_1ŝ_1ᵀ − ŝ_mŝ_mᵀ on the
+        // harmonics: the free ends are the two sums g_e = ŝ_e·(k_b b + c_b ḃ).
+        let (first_end, last_end) = (&self.end_harmonic[..m], &self.end_harmonic_signed[..m]);
+        let (mut first, mut last) = (0.0, 0.0);
+        for (((&b, &bd), &s1), &sm) in ub.iter().zip(vb).zip(first_end).zip(last_end) {
+            let shear = l.shear_stiffness * b + l.shear_damping * bd;
+            first += s1 * shear;
+            last += sm * shear;
+        }
+        let support = us.iter().zip(vs).zip(ub.iter().zip(vb));
+        let ends = first_end.iter().zip(last_end).zip(&self.shear_eigenvalue[..m]);
+        for ((((a_s, a_b), &f), ((&u, &ud), (&b, &bd))), ((&s1, &sm), &eigenvalue)) in acc_s.iter_mut().zip(acc_b.iter_mut()).zip(pad.iter()).zip(support).zip(ends) {
+            let ballast_force = l.ballast_stiffness * (u - b) + l.ballast_damping * (ud - bd);
+            *a_s = (f - ballast_force) * inv_ms;
+            let shear = eigenvalue * (l.shear_stiffness * b + l.shear_damping * bd) - s1 * first - sm * last;
+            *a_b = (ballast_force - l.subgrade_stiffness * b - l.subgrade_damping * bd - shear) * inv_mb;
+        }
+    }
+
+    /// The straightforward reference of
+    /// [`Self::add_support_accelerations_by_harmonics`]: the supports taken
+    /// to the sleepers (`Z = Ŝ u`), every pad through the dense `Δ`, the
+    /// shear pair by pair, and the accelerations back to the harmonics.
+    fn add_support_accelerations_dense(&self, pos: TrackState<'_>, vel: TrackState<'_>, ws: &mut TrackWorkspace, acc: TrackAccelerations<'_>) {
+        let (n, m) = (self.modes, self.sleepers);
+        let l = &self.layers;
+        let (kt, ct) = (l.railpad_stiffness, l.railpad_damping);
+        let [zs, vs, zb, vb, acc_s, acc_b] = &mut ws.physical;
+        for (harmonics, physical) in [(pos.sleepers, &mut *zs), (vel.sleepers, &mut *vs), (pos.ballast, &mut *zb), (vel.ballast, &mut *vb)] {
+            self.support_transform(harmonics, physical);
+        }
+        for (j, f) in ws.railpad_force.iter_mut().enumerate() {
+            let row = &self.delta[j * n..(j + 1) * n];
+            let (z, v) = dot2(row, pos.modal, vel.modal);
+            *f = kt * (z - zs[j]) + ct * (v - vs[j]);
+        }
+        let inv_mass = 1.0 / self.modal_mass;
+        for j in 0..m {
+            let f = ws.railpad_force[j];
+            let row = &self.delta[j * n..(j + 1) * n];
+            for (a, d) in acc.modal.iter_mut().zip(row) {
+                *a -= d * f;
+            }
+        }
+        for a in acc.modal.iter_mut() {
+            *a *= inv_mass;
+        }
+        let pad = &ws.railpad_force[..m];
         let (inv_ms, inv_mb) = (1.0 / l.sleeper_mass, 1.0 / l.ballast_mass);
         for j in 0..m {
             let ballast_force = l.ballast_stiffness * (zs[j] - zb[j]) + l.ballast_damping * (vs[j] - vb[j]);
@@ -364,6 +453,8 @@ impl ModalTrack {
         for a in acc_b.iter_mut() {
             *a *= inv_mb;
         }
+        self.support_transform(acc_s, &mut acc.sleepers[..m]);
+        self.support_transform(acc_b, &mut acc.ballast[..m]);
     }
 
     /// Index of the sleeper (0-based) nearest to `x`.

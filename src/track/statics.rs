@@ -230,11 +230,15 @@ impl TrackStatics {
 
     /// Solves `K u = f` for the track displacements `u = [q | Z_s | Z_b]`
     /// (written to `out`, length `n + 2m`) under the forces `f` (modal
-    /// forces, N, and forces on the sleepers and ballast blocks, N). Returns
-    /// the number of conjugate-gradient iterations.
+    /// forces, N, and forces on the sleepers and ballast blocks, N), the
+    /// supports' in their harmonics as in the state ([`TrackState`]) and
+    /// so `out`'s. Returns the number of conjugate-gradient iterations.
     pub fn solve(&self, track: &ModalTrack, f: TrackState<'_>, out: &mut [f64]) -> usize {
         let (n, m) = (self.modes, self.sleepers);
-        let (f_q, f_s, f_b) = (&f.modal[..n], &f.sleepers[..m], &f.ballast[..m]);
+        let (mut f_s, mut f_b) = (vec![0.0; m], vec![0.0; m]);
+        track.support_transform(f.sleepers, &mut f_s);
+        track.support_transform(f.ballast, &mut f_b);
+        let (f_q, f_s, f_b) = (&f.modal[..n], f_s.as_slice(), f_b.as_slice());
         let mut scratch = [vec![0.0; m], vec![0.0; m], vec![0.0; m]];
         // The supports' own deflection h₀ = B⁻¹(f_b + f_s) + f_s/k_s.
         let mut own: Vec<f64> = f_b.iter().zip(f_s).map(|(a, c)| a + c).collect();
@@ -256,14 +260,17 @@ impl TrackStatics {
             *p -= o;
         }
         self.support_stiffness(pad, tmp);
-        let (z_s, z_b) = rest.split_at_mut(m);
+        let (mut z_s, mut z_b) = (vec![0.0; m], vec![0.0; m]);
         for ((zb, (a, c)), p) in z_b.iter_mut().zip(f_b.iter().zip(f_s)).zip(pad.iter()) {
             *zb = a + c + p;
         }
-        self.ground.solve(z_b);
+        self.ground.solve(&mut z_b);
         for (((zs, zb), p), s) in z_s.iter_mut().zip(z_b.iter()).zip(pad.iter()).zip(f_s) {
             *zs = zb + (p + s) * self.ballast_compliance;
         }
+        let (harmonic_s, harmonic_b) = rest.split_at_mut(m);
+        track.support_transform(&z_s, harmonic_s);
+        track.support_transform(&z_b, harmonic_b);
         iterations
     }
 

@@ -26,6 +26,7 @@
 use std::sync::Arc;
 
 use crate::system::Layout;
+use crate::track::modal::ModalTrack;
 
 /// The window's place on the track and the projection that moves it.
 #[derive(Debug, Clone)]
@@ -72,7 +73,7 @@ impl TrackWindow {
             absorber: Arc::new(absorber_blocks(sleepers, modes, spacing, absorber_width, ABSORB_EVERY as f64 * step)),
             absorber_width,
             support_taper: (1..=sleepers).map(|j| taper(j as f64 * spacing, sleepers as f64 * spacing, taper_width(spacing))).collect(),
-            scratch: vec![0.0; modes],
+            scratch: vec![0.0; modes.max(sleepers)],
         };
         window.origin = window.origin_for(centre);
         window
@@ -150,15 +151,15 @@ impl TrackWindow {
 
     /// Moves the window on by one sleeper spacing, carrying the track part
     /// of the state `y` (positions and velocities) over.
-    pub fn shift(&mut self, y: &mut [f64], layout: Layout, block: usize) {
-        self.carry_over(y, layout, block);
+    pub fn shift(&mut self, y: &mut [f64], layout: Layout, track: &ModalTrack, block: usize) {
+        self.carry_over(y, layout, track, block);
         self.origin += 1;
     }
 
     /// Carries a state of the window over to the window one spacing on
     /// (without moving this one): for states kept beside the current one.
     /// `block` is the window's block of the state ([`Layout::modal_range`]).
-    pub fn carry_over(&mut self, y: &mut [f64], layout: Layout, block: usize) {
+    pub fn carry_over(&mut self, y: &mut [f64], layout: Layout, track: &ModalTrack, block: usize) {
         let np = layout.positions();
         let n = self.modes;
         for offset in [0, np] {
@@ -169,16 +170,21 @@ impl TrackWindow {
                 *out = crate::track::modal::dot(&self.projection[k * n..(k + 1) * n], &self.scratch);
             }
             for range in [layout.sleeper_range(block), layout.ballast_range(block)] {
-                let block = &mut y[offset + range.start..offset + range.end];
-                block.copy_within(1.., 0);
-                if let Some(last) = block.last_mut() {
+                // The supports move at the sleepers, not in their harmonics.
+                let harmonics = &mut y[offset + range.start..offset + range.end];
+                let m = harmonics.len();
+                let at_sleepers = &mut self.scratch[..m];
+                track.support_transform(harmonics, at_sleepers);
+                at_sleepers.copy_within(1.., 0);
+                if let Some(last) = at_sleepers.last_mut() {
                     *last = 0.0;
                 }
                 // The supports are tapered with the rail above them, so that
                 // no pad or ballast spring is strained by the move.
-                for (j, value) in block.iter_mut().enumerate() {
+                for (j, value) in at_sleepers.iter_mut().enumerate() {
                     *value *= self.support_taper[j];
                 }
+                track.support_transform(at_sleepers, harmonics);
             }
         }
     }
@@ -378,6 +384,7 @@ fn gauss_legendre(n: usize) -> (Vec<f64>, Vec<f64>) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::track::modal::TrackState;
 
     /// `P` against the integral done by the midpoint rule.
     #[test]
@@ -517,7 +524,8 @@ mod tests {
     }
 
     /// A rail bent only far from the window's left end moves left by one
-    /// spacing with its shape: a smooth bump well inside the window.
+    /// spacing with its shape: a smooth bump well inside the window; and its
+    /// sleepers and ballast (kept in their harmonics) one sleeper each.
     #[test]
     fn a_bump_in_the_middle_moves_by_one_spacing() {
         let (m, n) = (29usize, 90usize);
@@ -543,16 +551,31 @@ mod tests {
         let layout = Layout { modes: n, sleepers: m, vehicle: 0, blocks: 1 };
         let mut y = vec![0.0; layout.len()];
         y[..n].copy_from_slice(&q);
+        let track = ModalTrack::new(&crate::params::TrackParams { sleepers: m, modes: Some(n), sleeper_spacing: spacing, ..Default::default() });
+        let support = |j: usize, part: usize| bump(j as f64 * spacing) * (1.0 + part as f64);
+        let np = layout.positions();
+        for (part, range) in [layout.sleeper_range(0), layout.ballast_range(0)].into_iter().enumerate() {
+            let at_sleepers: Vec<f64> = (1..=m).map(|j| support(j, part)).collect();
+            track.support_transform(&at_sleepers, &mut y[np + range.start..np + range.end]);
+        }
         let mut window = TrackWindow::new(m, spacing, n, length / 2.0, 9.0, 1e-4);
         assert!(window.holds(window.origin(), length / 2.0));
         assert!(!window.holds(window.origin() + 1, length / 2.0));
         // A move due at the next step: the window before it holds the centre.
         assert!(window.holds(window.origin() - 1, length / 2.0));
         assert!(!window.holds(window.origin() - 2, length / 2.0));
-        window.shift(&mut y, layout, 0);
+        window.shift(&mut y, layout, &track, 0);
         for x in [8.0, 9.4, 10.0, 11.3] {
             let w: f64 = (1..=n).map(|k| y[k - 1] * (k as f64 * std::f64::consts::PI * x / length).sin()).sum();
             assert!((w - bump(x + spacing)).abs() < 1e-6, "w({x}) = {w}, bump {}", bump(x + spacing));
+        }
+        // Velocities of sleeper and ballast j + 1 are those of j now (the
+        // bump is 1 inside the taper), the last at rest.
+        let velocities = TrackState { modal: &y[np..np + n], sleepers: &y[np + n..np + n + m], ballast: &y[np + n + m..np + n + 2 * m] };
+        for j in 0..m {
+            let expected = |part| if j + 1 < m { support(j + 2, part) } else { 0.0 };
+            let (sleeper, ballast) = (track.sleeper_displacement(velocities, j), track.ballast_displacement(velocities, j));
+            assert!((sleeper - expected(0)).abs() < 1e-12 && (ballast - expected(1)).abs() < 1e-12, "sleeper {j}: {sleeper} {ballast}");
         }
     }
 }
