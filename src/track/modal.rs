@@ -331,29 +331,30 @@ impl ModalTrack {
     ) {
         let n = self.modes;
         let (q, v, load) = (&pos.modal[..n], &vel.modal[..n], &modal_load[..n]);
-        let (stiffness, damping, d) = (&self.modal_stiffness[..n], &self.modal_damping[..n], &self.railpad_diagonal[..n]);
-        let (kt, ct) = (self.layers.railpad_stiffness, self.layers.railpad_damping);
+        let (stiffness, damping) = (&self.modal_stiffness[..n], &self.modal_damping[..n]);
         let acc_modal = &mut acc.modal[..n];
         if rail_bending {
             for (k, a) in acc_modal.iter_mut().enumerate() {
                 *a = load[k] - stiffness[k] * q[k] - damping[k] * v[k];
             }
         } else {
-            for (k, a) in acc_modal.iter_mut().enumerate() {
-                *a = load[k] + d[k] * (kt * q[k] + ct * v[k]);
-            }
+            // Without the pads' diagonal `d_k (k_t q_k + c_t q̇_k)`, which the
+            // pad coupling takes out again: added there, where it is formed.
+            acc_modal.copy_from_slice(load);
         }
         let acc = TrackAccelerations { modal: acc_modal, sleepers: acc.sleepers, ballast: acc.ballast };
         match self.pad_coupling {
-            PadCoupling::Folded => self.add_support_accelerations_by_harmonics(pos, vel, ws, acc),
-            PadCoupling::Dense => self.add_support_accelerations_dense(pos, vel, ws, acc),
+            PadCoupling::Folded => self.add_support_accelerations_by_harmonics(pos, vel, ws, acc, !rail_bending),
+            PadCoupling::Dense => self.add_support_accelerations_dense(pos, vel, ws, acc, !rail_bending),
         }
     }
 
     /// The pads' load on the modes and the supports' accelerations, with the
     /// supports in their harmonics (`Z = Ŝ u`, module doc): every harmonic on
-    /// its own but for the shear's two free ends, `O(n + m)`.
-    fn add_support_accelerations_by_harmonics(&self, pos: TrackState<'_>, vel: TrackState<'_>, ws: &mut TrackWorkspace, acc: TrackAccelerations<'_>) {
+    /// its own but for the shear's two free ends, `O(n + m)`. With
+    /// `pad_diagonal`, the pads' diagonal `d_k (k_t q_k + c_t q̇_k)` is added
+    /// back to the modes ([`Self::accelerations_with`] without `rail_bending`).
+    fn add_support_accelerations_by_harmonics(&self, pos: TrackState<'_>, vel: TrackState<'_>, ws: &mut TrackWorkspace, acc: TrackAccelerations<'_>, pad_diagonal: bool) {
         let (n, m) = (self.modes, self.sleepers);
         let l = &self.layers;
         let (kt, ct) = (l.railpad_stiffness, l.railpad_damping);
@@ -362,17 +363,24 @@ impl ModalTrack {
         // m+1, forward (+) in even blocks, backward (−) in odd ones.
         let w = &mut ws.folded[..m];
         w.fill(0.0);
+        let diagonal = &self.railpad_diagonal[..n];
         for (b, start) in (0..n).step_by(m + 1).enumerate() {
             let len = m.min(n - start);
             let (q, v) = (&pos.modal[start..start + len], &vel.modal[start..start + len]);
+            let (a, d) = (&mut acc.modal[start..start + len], &diagonal[start..start + len]);
+            let sign = if b % 2 == 0 { 1.0 } else { -1.0 };
+            let modes = q.iter().zip(v).zip(a.iter_mut().zip(d));
+            let fold = |wr: &mut f64, ((&qk, &vk), (ak, &dk)): ((&f64, &f64), (&mut f64, &f64))| {
+                let p = kt * qk + ct * vk;
+                *wr += sign * p;
+                if pad_diagonal {
+                    *ak += dk * p;
+                }
+            };
             if b % 2 == 0 {
-                for ((wr, &qk), &vk) in w.iter_mut().zip(q).zip(v) {
-                    *wr += kt * qk + ct * vk;
-                }
+                w.iter_mut().zip(modes).for_each(|(wr, mode)| fold(wr, mode));
             } else {
-                for ((wr, &qk), &vk) in w.iter_mut().rev().zip(q).zip(v) {
-                    *wr -= kt * qk + ct * vk;
-                }
+                w.iter_mut().rev().zip(modes).for_each(|(wr, mode)| fold(wr, mode));
             }
         }
         let root_h = self.harmonic_norm;
@@ -412,10 +420,15 @@ impl ModalTrack {
     /// [`Self::add_support_accelerations_by_harmonics`]: the supports taken
     /// to the sleepers (`Z = Ŝ u`), every pad through the dense `Δ`, the
     /// shear pair by pair, and the accelerations back to the harmonics.
-    fn add_support_accelerations_dense(&self, pos: TrackState<'_>, vel: TrackState<'_>, ws: &mut TrackWorkspace, acc: TrackAccelerations<'_>) {
+    fn add_support_accelerations_dense(&self, pos: TrackState<'_>, vel: TrackState<'_>, ws: &mut TrackWorkspace, acc: TrackAccelerations<'_>, pad_diagonal: bool) {
         let (n, m) = (self.modes, self.sleepers);
         let l = &self.layers;
         let (kt, ct) = (l.railpad_stiffness, l.railpad_damping);
+        if pad_diagonal {
+            for (((a, &d), &q), &v) in acc.modal.iter_mut().zip(&self.railpad_diagonal[..n]).zip(pos.modal).zip(vel.modal) {
+                *a += d * (kt * q + ct * v);
+            }
+        }
         let [zs, vs, zb, vb, acc_s, acc_b] = &mut ws.physical;
         for (harmonics, physical) in [(pos.sleepers, &mut *zs), (vel.sleepers, &mut *vs), (pos.ballast, &mut *zb), (vel.ballast, &mut *vb)] {
             self.support_transform(harmonics, physical);
