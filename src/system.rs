@@ -2,8 +2,10 @@
 //! first-order ODE, static equilibrium (model.md §6) and outputs (§8).
 //!
 //! State vector `y` (length `2·n_p + 1`):
-//! positions `[q (n) | Z_s (m) | Z_b (m) | vehicle (0, 5, or 10 per car)]`, then the
-//! velocities in the same order, then the distance travelled `s`.
+//! positions `[q (n) | u (m) | b (m) | vehicle (0, 5, or 10 per car)]`, then the
+//! velocities in the same order, then the distance travelled `s`; `u` and `b`
+//! are the sleepers' and ballast's sine harmonics `Ŝ Z_s`, `Ŝ Z_b` (model.md
+//! §2, [`crate::track::modal::TrackState`]).
 
 use crate::contact::{ContactPatch, SpringLaw};
 use crate::error::{Error, Result};
@@ -79,12 +81,12 @@ impl Layout {
         let n = self.block_modes();
         b * n..(b + 1) * n
     }
-    /// Block `b`'s sleepers within the positions.
+    /// Block `b`'s sleepers (their harmonics) within the positions.
     pub fn sleeper_range(&self, b: usize) -> std::ops::Range<usize> {
         let m = self.block_sleepers();
         self.sleeper_start() + b * m..self.sleeper_start() + (b + 1) * m
     }
-    /// Block `b`'s ballast within the positions.
+    /// Block `b`'s ballast (its harmonics) within the positions.
     pub fn ballast_range(&self, b: usize) -> std::ops::Range<usize> {
         let m = self.block_sleepers();
         self.ballast_start() + b * m..self.ballast_start() + (b + 1) * m
@@ -1141,7 +1143,24 @@ impl System {
         for ((r, a), mass) in st.residual.iter_mut().zip(&st.derivative[np..2 * np]).zip(&st.masses) {
             *r = a * mass;
         }
-        st.residual.iter().fold(0.0f64, |a, r| if r.is_nan() { f64::NAN } else { a.max(r.abs()) })
+        self.largest_residual(&st.residual)
+    }
+
+    /// The largest of the mass-weighted accelerations `residual` (positions
+    /// order), N, the supports' at the sleepers (the state holds their
+    /// harmonics, model.md §2, whose largest can be smaller); NaN if any is.
+    fn largest_residual(&self, residual: &[f64]) -> f64 {
+        let lay = self.layout;
+        let largest = |a: f64, r: &f64| if r.is_nan() || a.is_nan() { f64::NAN } else { a.max(r.abs()) };
+        let mut at_sleepers = vec![0.0; lay.block_sleepers()];
+        let mut result = residual[..lay.sleeper_start()].iter().chain(&residual[lay.vehicle_start()..]).fold(0.0, largest);
+        for b in 0..lay.blocks {
+            for range in [lay.sleeper_range(b), lay.ballast_range(b)] {
+                self.track.support_transform(&residual[range], &mut at_sleepers);
+                result = at_sleepers.iter().fold(result, largest);
+            }
+        }
+        result
     }
 
     /// Puts wheel `c` of `y` where its contact carries `load` on the rail
@@ -1368,7 +1387,7 @@ impl System {
         let scale = self.static_wheel_load().abs().max(1.0);
         let mut r = residual(&y, &mut ws, &mut dy);
         for _iteration in 0..60 {
-            if r.amax() <= 1e-10 * scale {
+            if self.largest_residual(r.as_slice()) <= 1e-10 * scale {
                 return Ok(y);
             }
             let mut jac = DMatrix::zeros(np, np);

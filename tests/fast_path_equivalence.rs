@@ -56,7 +56,8 @@ fn hertz_contact_is_evaluated_the_same_either_way() {
 }
 
 /// The rail pad coupling folded onto the sleeper harmonics (`Δ_jk = σ_k
-/// S_{j r_k}`, then the m × m DST-I matrix) against the dense `Δ`: the
+/// S_{j r_k}`, the supports in those harmonics) against the dense `Δ` at
+/// the sleepers: the
 /// right-hand side at a busy state agrees to 1e-12 of each block's scale,
 /// for several track sizes, including mode counts that are not a multiple
 /// of m + 1 and a multiple of 2(m + 1).

@@ -116,9 +116,11 @@ fn system_of(c: &Case) -> System {
     system
 }
 
-/// Largest mass-weighted acceleration (a force, N) of the positions at `y`.
+/// Largest mass-weighted acceleration (a force, N) of the positions at `y`,
+/// the sleepers' and ballast's at each sleeper (the state holds their harmonics).
 fn largest_residual_force(system: &System, y: &[f64]) -> f64 {
-    let np = system.layout().positions();
+    let lay = system.layout();
+    let np = lay.positions();
     let mut masses: Vec<f64> = system.track.masses().collect();
     if let Some(car) = &system.vehicle {
         car.extend_masses(&mut masses);
@@ -126,7 +128,12 @@ fn largest_residual_force(system: &System, y: &[f64]) -> f64 {
     let mut dy = vec![0.0; y.len()];
     let mut ws = system.workspace();
     system.rhs(y, &mut dy, &mut ws);
-    dy[np..2 * np].iter().zip(&masses).map(|(a, m)| (a * m).abs()).fold(0.0, f64::max)
+    let mut forces: Vec<f64> = dy[np..2 * np].iter().zip(&masses).map(|(a, m)| a * m).collect();
+    for range in [lay.sleeper_range(0), lay.ballast_range(0)] {
+        let harmonics = forces[range.clone()].to_vec();
+        system.track.support_transform(&harmonics, &mut forces[range]);
+    }
+    forces.iter().map(|f| f.abs()).fold(0.0, f64::max)
 }
 
 #[test]

@@ -1471,6 +1471,29 @@ mod tests {
         }
     }
 
+    /// The supports' transform is orthogonal and its own inverse, and one
+    /// sleeper's value (from the stored half of `S`, both halves and the
+    /// middle sleeper, odd and even `m`) is its row of it.
+    #[test]
+    fn one_sleepers_value_is_its_row_of_the_supports_transform() {
+        for m in 1usize..=40 {
+            let t = ModalTrack::new(&TrackParams { sleepers: m, ..Default::default() });
+            let harmonics: Vec<f64> = (0..m).map(|r| ((r * 7 + 3) as f64).sin()).collect();
+            let (mut at_sleepers, mut back) = (vec![0.0; m], vec![0.0; m]);
+            t.support_transform(&harmonics, &mut at_sleepers);
+            t.support_transform(&at_sleepers, &mut back);
+            let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+            assert!((norm(&at_sleepers) - norm(&harmonics)).abs() < 1e-13 * norm(&harmonics), "m = {m}: not orthogonal");
+            assert!(back.iter().zip(&harmonics).all(|(a, b)| (a - b).abs() < 1e-13), "m = {m}: Ŝ² ≠ I");
+            let h = (m as f64 + 1.0) / 2.0;
+            for (j, &transformed) in at_sleepers.iter().enumerate() {
+                let direct: f64 = harmonics.iter().enumerate().map(|(r, x)| (((j + 1) * (r + 1)) as f64 * std::f64::consts::PI / (m as f64 + 1.0)).sin() * x).sum::<f64>() / h.sqrt();
+                let one = t.support_value(&harmonics, j);
+                assert!((one - direct).abs() < 1e-13 && (one - transformed).abs() < 1e-13, "m = {m}, sleeper {j}: {one} against {direct}");
+            }
+        }
+    }
+
     /// The half-matrix DST-I product equals the dense product to rounding.
     #[test]
     fn sine_product_by_symmetry_equals_the_dense_product() {

@@ -29,7 +29,7 @@
 //! in `O(n)` by Sherman–Morrison. The free ends differ from that by a
 //! matrix of rank 2, so conjugate gradients preconditioned with it converge
 //! in three iterations in exact arithmetic, whatever the size. An iteration
-//! costs two products with `S` (`O(m²)`, like one right-hand side) and
+//! costs two products with `S` (`O(m²)`) and
 //! `O(n + m)`; nothing of size `n²` or `m²` is stored. The residual of the
 //! modal rows is formed without dividing by the (for long rails tiny)
 //! bending stiffness of the low modes, so the solve is accurate in the
@@ -230,9 +230,10 @@ impl TrackStatics {
 
     /// Solves `K u = f` for the track displacements `u = [q | Z_s | Z_b]`
     /// (written to `out`, length `n + 2m`) under the forces `f` (modal
-    /// forces, N, and forces on the sleepers and ballast blocks, N), the
-    /// supports' in their harmonics as in the state ([`TrackState`]) and
-    /// so `out`'s. Returns the number of conjugate-gradient iterations.
+    /// forces, N, and forces on the sleepers and ballast blocks, N). The
+    /// sleepers' and ballast's forces and displacements are their harmonics,
+    /// as in the state ([`TrackState`]). Returns the number of
+    /// conjugate-gradient iterations.
     pub fn solve(&self, track: &ModalTrack, f: TrackState<'_>, out: &mut [f64]) -> usize {
         let (n, m) = (self.modes, self.sleepers);
         let (mut f_s, mut f_b) = (vec![0.0; m], vec![0.0; m]);

@@ -165,9 +165,10 @@ impl TrackWindow {
         for offset in [0, np] {
             let modal = layout.modal_range(block);
             let q = &mut y[offset + modal.start..offset + modal.end];
-            self.scratch.copy_from_slice(q);
+            let old = &mut self.scratch[..n];
+            old.copy_from_slice(q);
             for (k, out) in q.iter_mut().enumerate() {
-                *out = crate::track::modal::dot(&self.projection[k * n..(k + 1) * n], &self.scratch);
+                *out = crate::track::modal::dot(&self.projection[k * n..(k + 1) * n], old);
             }
             for range in [layout.sleeper_range(block), layout.ballast_range(block)] {
                 // The supports move at the sleepers, not in their harmonics.
@@ -521,6 +522,28 @@ mod tests {
         assert_eq!(taper(1.2, 10.0, 1.2), 1.0);
         assert_eq!(taper(5.0, 10.0, 1.2), 1.0);
         assert!((taper(0.6, 10.0, 1.2) - 0.5).abs() < 1e-15);
+    }
+
+    /// A window with fewer rail modes than sleepers (allowed through the
+    /// Rust API's `allow_under_resolved_modes`) moves: the supports use
+    /// scratch beyond the modes.
+    #[test]
+    fn a_window_with_fewer_modes_than_sleepers_moves() {
+        let (m, n, spacing) = (31usize, 15usize, 0.6);
+        let length = (m as f64 + 1.0) * spacing;
+        let track = ModalTrack::new(&crate::params::TrackParams { sleepers: m, modes: Some(n), sleeper_spacing: spacing, ..Default::default() });
+        let layout = Layout { modes: n, sleepers: m, vehicle: 0, blocks: 1 };
+        let mut y = vec![0.0; layout.len()];
+        let range = layout.sleeper_range(0);
+        let at_sleepers: Vec<f64> = (1..=m).map(|j| if j == m / 2 { 1e-3 } else { 0.0 }).collect();
+        track.support_transform(&at_sleepers, &mut y[range.clone()]);
+        let mut window = TrackWindow::new(m, spacing, n, length / 2.0, 9.0, 1e-4);
+        window.shift(&mut y, layout, &track, 0);
+        let positions = TrackState { modal: &y[..n], sleepers: &y[range], ballast: &y[n + m..n + 2 * m] };
+        for j in 0..m {
+            let expected = if j + 2 == m / 2 { 1e-3 } else { 0.0 };
+            assert!((track.sleeper_displacement(positions, j) - expected).abs() < 1e-15, "sleeper {j}");
+        }
     }
 
     /// A rail bent only far from the window's left end moves left by one
