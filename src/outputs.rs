@@ -88,7 +88,7 @@ pub struct Peak {
 }
 
 /// All outputs at one time (model.md §8).
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
 pub struct Outputs {
     /// Simulated time, s.
     pub time: f64,

@@ -151,14 +151,14 @@ impl Simulation {
         system.check_on_track(0.0, 0.0)?;
         let mut state = system.static_equilibrium(0.0)?;
         let mut ws = system.workspace();
-        let mut outputs = system.outputs(0.0, &state, &mut ws, params.observation_point, [Peak::default(); MAX_WHEELS]);
+        let mut outputs = system.outputs(0.0, &state, &mut ws, params.observation_point, &[Peak::default(); MAX_WHEELS]);
         // An automatic bedding too short for the wheel at rest (a deep flat
         // under it) grows before the run starts (model.md §5).
         while (0..system.wheel_count()).any(|c| ws.contact[c].edge_loaded) && system.grow_patch() {
             system.check_on_track(0.0, 0.0)?;
             state = system.static_equilibrium(0.0)?;
             ws = system.workspace();
-            outputs = system.outputs(0.0, &state, &mut ws, params.observation_point, [Peak::default(); MAX_WHEELS]);
+            outputs = system.outputs(0.0, &state, &mut ws, params.observation_point, &[Peak::default(); MAX_WHEELS]);
         }
         let stepper = match params.integration_method() {
             IntegrationMethod::ExactLinear => {
@@ -694,15 +694,15 @@ impl Simulation {
     /// current state becomes the first stage of the next step.
     fn refresh_outputs(&mut self) {
         let observation = self.params.observation_point;
-        self.outputs = match &mut self.stepper {
+        match &mut self.stepper {
             Stepper::RungeKutta(control) => {
                 let integrator = &mut control.integrator;
                 let full = integrator.first_stage_is_full();
                 let first_stage = integrator.first_stage_mut();
-                self.system.outputs_and_derivative(self.time, &self.state, &mut self.ws, observation, self.peak, first_stage, full)
+                self.system.outputs_and_derivative(self.time, &self.state, &mut self.ws, observation, &self.peak, first_stage, full, &mut self.outputs)
             }
-            Stepper::Exact { .. } => self.system.outputs(self.time, &self.state, &mut self.ws, observation, self.peak),
-        };
+            Stepper::Exact { .. } => self.system.outputs_into(self.time, &self.state, &mut self.ws, observation, &self.peak, &mut self.outputs),
+        }
         self.primed_inputs = Some(self.system.inputs);
     }
 

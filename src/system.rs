@@ -9,7 +9,7 @@
 
 use crate::contact::{ContactPatch, SpringLaw};
 use crate::error::{Error, Result};
-use crate::outputs::{BodyOutputs, BogieOutputs, Outputs, Peak, SensorOutputs, WheelOutputs, MAX_BODIES, MAX_BOGIES, MAX_SENSORS};
+use crate::outputs::{BodyOutputs, BogieOutputs, Outputs, Peak, SensorOutputs, WheelOutputs, MAX_SENSORS};
 use crate::params::{ContactModel, ContactParams, Params, TrackKind, VehicleModel, VehicleParams};
 use crate::solver::{OdeSystem, Oscillators, SplitOdeSystem};
 use crate::track::modal::{ModalTrack, PatchExpansion, PatchScratch, SpringSums, TrackAccelerations, TrackState, TrackWorkspace};
@@ -1431,7 +1431,16 @@ impl System {
     }
 
     /// Outputs at state `y` (model.md §8); `peak` is each wheel's peak contact force so far.
-    pub fn outputs(&self, t: f64, y: &[f64], ws: &mut Workspace, observation_point: f64, peak: [Peak; MAX_WHEELS]) -> Outputs {
+    pub fn outputs(&self, t: f64, y: &[f64], ws: &mut Workspace, observation_point: f64, peak: &[Peak; MAX_WHEELS]) -> Outputs {
+        let mut out = Outputs::default();
+        self.outputs_into(t, y, ws, observation_point, peak, &mut out);
+        out
+    }
+
+    /// [`Self::outputs`] written into `out` (in place: the outputs of 32
+    /// wheels and 16 sensors are some 5 KB, and copies of them cost the
+    /// Hertz contact's run about 5 %).
+    pub fn outputs_into(&self, t: f64, y: &[f64], ws: &mut Workspace, observation_point: f64, peak: &[Peak; MAX_WHEELS], out: &mut Outputs) {
         if self.vehicle.is_none() {
             // The moving force's contact is the force itself: no evaluation needed.
             // Sensors need the rail's accelerations: one right-hand side.
@@ -1441,17 +1450,16 @@ impl System {
                 self.evaluate(y, &mut dy, ws, true);
             }
             ws.contact[0] = WheelContact { force: self.moving_force, penetration: 0.0, edge_loaded: false, rail_displacement: f64::NAN };
-            let out = self.outputs_of_contact(t, y, ws, observation_point, peak, sensed.then_some((&dy[..], true)));
+            self.outputs_of_contact(t, y, ws, observation_point, peak, sensed.then_some((&dy[..], true)), out);
             ws.derivative = dy;
-            return out;
+            return;
         }
         let mut dy = std::mem::take(&mut ws.derivative);
-        let out = self.outputs_and_derivative(t, y, ws, observation_point, peak, &mut dy, true);
+        self.outputs_and_derivative(t, y, ws, observation_point, peak, &mut dy, true, out);
         ws.derivative = dy;
-        out
     }
 
-    /// [`Self::outputs`], also writing the right-hand side at `y` into `dy`:
+    /// [`Self::outputs_into`], also writing the right-hand side at `y` into `dy`:
     /// `f(y)` with `rail_bending`, else the exponential method's `N(y)`, so
     /// that an integrator can start its next step from it.
     #[allow(clippy::too_many_arguments)]
@@ -1461,34 +1469,42 @@ impl System {
         y: &[f64],
         ws: &mut Workspace,
         observation_point: f64,
-        peak: [Peak; MAX_WHEELS],
+        peak: &[Peak; MAX_WHEELS],
         dy: &mut [f64],
         rail_bending: bool,
-    ) -> Outputs {
+        out: &mut Outputs,
+    ) {
         ws.exhaustive = true;
         self.evaluate(y, dy, ws, rail_bending);
         ws.exhaustive = false;
-        self.outputs_of_contact(t, y, ws, observation_point, peak, Some((&*dy, rail_bending)))
+        self.outputs_of_contact(t, y, ws, observation_point, peak, Some((&*dy, rail_bending)), out);
     }
 
     /// The outputs at state `y` given the contact results in `ws.contact`;
     /// `derivative` is the right-hand side at `y` (with `rail_bending`, or
     /// without: then the modes' own stiffness and damping are added back for
     /// the sensors' rail accelerations), `None` when no sensor needs it.
+    /// Written into `out`; the slots beyond this system's wheels, bogies,
+    /// bodies and sensors are 0.
+    #[allow(clippy::too_many_arguments)]
     fn outputs_of_contact(
         &self,
         t: f64,
         y: &[f64],
         ws: &mut Workspace,
         observation_point: f64,
-        peak: [Peak; MAX_WHEELS],
+        peak: &[Peak; MAX_WHEELS],
         derivative: Option<(&[f64], bool)>,
-    ) -> Outputs {
+        out: &mut Outputs,
+    ) {
         let lay = self.layout;
         let s = y[lay.distance()];
         let load = self.static_wheel_load();
-        let mut wheels = [WheelOutputs::default(); MAX_WHEELS];
-        for (c, w) in wheels.iter_mut().enumerate().take(self.wheel_count) {
+        if out.wheel_count != self.wheel_count || out.sensor_count != self.sensors.len() {
+            // Outputs of another system: every slot from 0.
+            *out = Outputs::default();
+        }
+        for (c, w) in out.wheels.iter_mut().enumerate().take(self.wheel_count) {
             let x = self.wheel_position(c, s);
             let contact = ws.contact[c];
             let rail = match contact.rail_displacement.is_nan() {
@@ -1519,17 +1535,15 @@ impl System {
                 w.peak_position = x;
             }
         }
-        let mut bogies = [BogieOutputs::default(); MAX_BOGIES];
-        let mut bodies = [BodyOutputs::default(); MAX_BODIES];
         if let Some(vehicle) = &self.vehicle {
             let v0 = lay.vehicle_start();
-            for (b, out) in bogies.iter_mut().enumerate().take(vehicle.bogies()) {
+            for (b, bogie) in out.bogies.iter_mut().enumerate().take(vehicle.bogies()) {
                 let (z, beta) = vehicle.bogie_dofs(b);
-                *out = BogieOutputs { displacement: y[v0 + z], pitch: y[v0 + beta] };
+                *bogie = BogieOutputs { displacement: y[v0 + z], pitch: y[v0 + beta] };
             }
-            for (c, out) in bodies.iter_mut().enumerate().take(vehicle.bodies()) {
+            for (c, body) in out.bodies.iter_mut().enumerate().take(vehicle.bodies()) {
                 let (z, beta) = vehicle.body_dofs(c);
-                *out = BodyOutputs { displacement: y[v0 + z], pitch: beta.map_or(0.0, |b| y[v0 + b]) };
+                *body = BodyOutputs { displacement: y[v0 + z], pitch: beta.map_or(0.0, |b| y[v0 + b]) };
             }
         }
         // The observation point: 0 where the track does not cover it (as a sensor).
@@ -1537,29 +1551,24 @@ impl System {
             true => self.observe(y, observation_point, ws),
             false => (0.0, 0.0, 0.0),
         };
-        Outputs {
-            time: t,
-            distance: s,
-            wheel_count: self.wheel_count,
-            wheels,
-            rail_observed_displacement: rail_observed,
-            sleeper_observed_displacement: sleeper_observed,
-            railpad_observed_force: railpad_observed,
-            bogies,
-            bodies,
-            sensor_count: self.sensors.len(),
-            sensors: self.sensor_outputs(y, derivative),
-        }
+        out.time = t;
+        out.distance = s;
+        out.wheel_count = self.wheel_count;
+        out.rail_observed_displacement = rail_observed;
+        out.sleeper_observed_displacement = sleeper_observed;
+        out.railpad_observed_force = railpad_observed;
+        out.sensor_count = self.sensors.len();
+        self.sensor_outputs(y, derivative, &mut out.sensors);
     }
 
     /// Each sensor's rail displacement `Σ φ_k(x_s) q_k`, rail acceleration
     /// `Σ φ_k(x_s) q̈_k` (the full modal accelerations) and nearest pad force.
-    fn sensor_outputs(&self, y: &[f64], derivative: Option<(&[f64], bool)>) -> [SensorOutputs; MAX_SENSORS] {
-        let mut out = [SensorOutputs::default(); MAX_SENSORS];
+    fn sensor_outputs(&self, y: &[f64], derivative: Option<(&[f64], bool)>, out: &mut [SensorOutputs; MAX_SENSORS]) {
         let lay = self.layout;
         let np = lay.positions();
         let osc = &self.oscillators;
         for (o, places) in out.iter_mut().zip(&self.sensors) {
+            *o = SensorOutputs::default(); // a sensor the track does not cover
             // Every block whose rail holds the sensor adds its share (model.md §2.2).
             for (i, TrackPoint { block, shapes, sleeper }) in places.iter().enumerate() {
                 let modal = lay.modal_range(*block);
@@ -1592,7 +1601,6 @@ impl System {
                 }
             }
         }
-        out
     }
 
     /// The rail displacement, the nearest sleeper's displacement and its pad

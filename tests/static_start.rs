@@ -181,7 +181,7 @@ fn every_wheel_starts_on_its_static_load() {
         let system = system_of(&c);
         let y = system.static_equilibrium(0.0).unwrap();
         let mut ws = system.workspace();
-        let o = system.outputs(0.0, &y, &mut ws, c.params.observation_point, [wheeltrack::outputs::Peak::default(); wheeltrack::outputs::MAX_WHEELS]);
+        let o = system.outputs(0.0, &y, &mut ws, c.params.observation_point, &[wheeltrack::outputs::Peak::default(); wheeltrack::outputs::MAX_WHEELS]);
         for w in &o.wheels[..system.wheel_count()] {
             let ratio = w.contact_force / system.static_wheel_load();
             assert!((ratio - 1.0).abs() < 1e-12, "{}: force ratio {ratio}", c.name);
