@@ -1422,11 +1422,12 @@ impl System {
                 lambda *= 0.5;
             }
         }
-        if r.amax() <= 1e-7 * scale {
+        let largest = self.largest_residual(r.as_slice());
+        if largest <= 1e-7 * scale {
             return Ok(y);
         }
         Err(Error::NoEquilibrium {
-            reason: format!("Newton iteration did not converge (largest residual force {:.3e} N)", r.amax()),
+            reason: format!("Newton iteration did not converge (largest residual force {largest:.3e} N)"),
         })
     }
 
@@ -1439,7 +1440,9 @@ impl System {
 
     /// [`Self::outputs`] written into `out` (in place: the outputs of 32
     /// wheels and 16 sensors are some 5 KB, and copies of them cost the
-    /// Hertz contact's run about 5 %).
+    /// Hertz contact's run about 4 %). The slots beyond this system's wheels,
+    /// bogies, bodies and sensors are left as they are: 0 in a default
+    /// `out` or one this system wrote.
     pub fn outputs_into(&self, t: f64, y: &[f64], ws: &mut Workspace, observation_point: f64, peak: &[Peak; MAX_WHEELS], out: &mut Outputs) {
         if self.vehicle.is_none() {
             // The moving force's contact is the force itself: no evaluation needed.

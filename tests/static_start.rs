@@ -117,23 +117,35 @@ fn system_of(c: &Case) -> System {
 }
 
 /// Largest mass-weighted acceleration (a force, N) of the positions at `y`,
-/// the sleepers' and ballast's at each sleeper (the state holds their harmonics).
+/// the sleepers' and ballast's at each sleeper (the state holds their
+/// harmonics), block by block; NaN if any is.
 fn largest_residual_force(system: &System, y: &[f64]) -> f64 {
     let lay = system.layout();
     let np = lay.positions();
-    let mut masses: Vec<f64> = system.track.masses().collect();
+    // Each block's modal masses, then every block's sleepers, then ballast (the state's order).
+    let (n, m) = (system.track.modes, system.track.sleepers);
+    let one: Vec<f64> = system.track.masses().collect();
+    let mut masses = Vec::with_capacity(np);
+    for part in [&one[..n], &one[n..n + m], &one[n + m..]] {
+        for _ in 0..lay.blocks {
+            masses.extend_from_slice(part);
+        }
+    }
     if let Some(car) = &system.vehicle {
         car.extend_masses(&mut masses);
     }
+    assert_eq!(masses.len(), np);
     let mut dy = vec![0.0; y.len()];
     let mut ws = system.workspace();
     system.rhs(y, &mut dy, &mut ws);
     let mut forces: Vec<f64> = dy[np..2 * np].iter().zip(&masses).map(|(a, m)| a * m).collect();
-    for range in [lay.sleeper_range(0), lay.ballast_range(0)] {
-        let harmonics = forces[range.clone()].to_vec();
-        system.track.support_transform(&harmonics, &mut forces[range]);
+    for b in 0..lay.blocks {
+        for range in [lay.sleeper_range(b), lay.ballast_range(b)] {
+            let harmonics = forces[range.clone()].to_vec();
+            system.track.support_transform(&harmonics, &mut forces[range]);
+        }
     }
-    forces.iter().map(|f| f.abs()).fold(0.0, f64::max)
+    forces.iter().fold(0.0, |a: f64, f| if f.is_nan() || a.is_nan() { f64::NAN } else { a.max(f.abs()) })
 }
 
 #[test]

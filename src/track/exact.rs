@@ -464,8 +464,7 @@ impl ExactLinear {
         let mut sine = vec![0.0; m * m];
         for j in 1..=m {
             for r in 1..=m {
-                let jr = (j * r) % period;
-                sine[(j - 1) * m + (r - 1)] = (jr as f64 * std::f64::consts::PI / (m as f64 + 1.0)).sin();
+                sine[(j - 1) * m + (r - 1)] = crate::track::modal::sleeper_sine(j * r, m);
             }
         }
         // Group the blocks by shape, in order of first appearance.

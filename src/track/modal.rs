@@ -139,10 +139,7 @@ impl ModalTrack {
         let mut delta = vec![0.0; m * n];
         for j in 1..=m {
             for k in 1..=n {
-                // Reduce j·k modulo 2(m+1) first so the sine argument stays small and exact.
-                let jk = (j * k) % (2 * (m + 1));
-                delta[(j - 1) * n + (k - 1)] =
-                    (jk as f64 * std::f64::consts::PI / (m as f64 + 1.0)).sin();
+                delta[(j - 1) * n + (k - 1)] = sleeper_sine(j * k, m);
             }
         }
         let railpad_diagonal =
@@ -150,14 +147,12 @@ impl ModalTrack {
         // sin(jkπ/(m+1)) has period 2(m+1) in k and is odd about k = m+1:
         // mode k aliases to harmonic r = k mod 2(m+1) (sign +) or
         // 2(m+1) − (k mod 2(m+1)) (sign −), and vanishes at r = 0, m+1.
-        let period = 2 * (m + 1);
         let half = m.div_ceil(2);
         let sine_stride = half.div_ceil(BLOCK) * BLOCK;
         let mut sine = vec![0.0; m * sine_stride];
         for r in 1..=m {
             for j in 1..=half {
-                let jr = (j * r) % period;
-                sine[(r - 1) * sine_stride + (j - 1)] = (jr as f64 * std::f64::consts::PI / (m as f64 + 1.0)).sin();
+                sine[(r - 1) * sine_stride + (j - 1)] = sleeper_sine(j * r, m);
             }
         }
         let harmonic_norm = ((m as f64 + 1.0) / 2.0).sqrt();
@@ -1313,6 +1308,18 @@ fn unfold_accelerations(acc: &mut [f64], g: &[f64], inv_mass: f64) {
             acc[start + m] *= inv_mass;
         }
     }
+}
+
+/// `sin(jkπ/(m+1))` for `jk = j·k`, reduced modulo `2(m+1)` first so that
+/// the argument stays small, and exactly 0 at the multiples of `π` (where
+/// the sine of the rounded argument is 1e-16): a mode that vanishes at every
+/// sleeper has no pad coupling at all.
+pub(crate) fn sleeper_sine(jk: usize, m: usize) -> f64 {
+    let reduced = jk % (2 * (m + 1));
+    if reduced % (m + 1) == 0 {
+        return 0.0;
+    }
+    (reduced as f64 * std::f64::consts::PI / (m as f64 + 1.0)).sin()
 }
 
 /// Width of the output blocks of [`add_sine_product`], kept in registers.
