@@ -697,7 +697,7 @@ impl ExactLinear {
             group.z[at] = y[k];
             group.z[velocity] = y[np + k];
         }
-        let root_h = ((m as f64 + 1.0) / 2.0).sqrt();
+        let root_h = crate::track::modal::harmonic_norm(m);
         for (r, &(g, b)) in self.harmonic_place.iter().enumerate() {
             let group = &mut self.groups[g];
             let dofs = group.dofs;
@@ -735,7 +735,7 @@ impl ExactLinear {
             y[k] = group.true_state(i, b);
             y[np + k] = group.true_state(group.dofs + i, b);
         }
-        let root_h = ((m as f64 + 1.0) / 2.0).sqrt();
+        let root_h = crate::track::modal::harmonic_norm(m);
         for (r, &(g, b)) in self.harmonic_place.iter().enumerate() {
             let group = &self.groups[g];
             let dofs = group.dofs;

@@ -155,16 +155,16 @@ impl ModalTrack {
                 sine[(r - 1) * sine_stride + (j - 1)] = sleeper_sine(j * r, m);
             }
         }
-        let harmonic_norm = ((m as f64 + 1.0) / 2.0).sqrt();
-        let angle = |r: usize| r as f64 * std::f64::consts::PI / (m as f64 + 1.0);
+        let harmonic_norm = harmonic_norm(m);
+        let end_harmonic: Vec<f64> = (1..=m).map(|r| sleeper_sine(r, m) / harmonic_norm).collect();
         ModalTrack {
             railpad_diagonal,
             sine,
             sine_stride,
             harmonic_norm,
-            end_harmonic: (1..=m).map(|r| angle(r).sin() / harmonic_norm).collect(),
-            end_harmonic_signed: (1..=m).map(|r| angle(r).sin() / harmonic_norm * if r % 2 == 1 { 1.0 } else { -1.0 }).collect(),
-            shear_eigenvalue: (1..=m).map(|r| 2.0 - 2.0 * angle(r).cos()).collect(),
+            end_harmonic_signed: end_harmonic.iter().enumerate().map(|(r, &s)| if r % 2 == 0 { s } else { -s }).collect(),
+            end_harmonic,
+            shear_eigenvalue: (1..=m).map(|r| 2.0 - 2.0 * (r as f64 * std::f64::consts::PI / (m as f64 + 1.0)).cos()).collect(),
             pad_coupling: PadCoupling::Folded,
             modes: n,
             sleepers: m,
@@ -1308,6 +1308,12 @@ fn unfold_accelerations(acc: &mut [f64], g: &[f64], inv_mass: f64) {
             acc[start + m] *= inv_mass;
         }
     }
+}
+
+/// `√h`, `h = (m+1)/2`: the supports' harmonics in the state are
+/// `Ŝ Z = S Z/√h` ([`ModalTrack::support_transform`]).
+pub(crate) fn harmonic_norm(m: usize) -> f64 {
+    ((m as f64 + 1.0) / 2.0).sqrt()
 }
 
 /// `sin(jkπ/(m+1))` for `jk = j·k`, reduced modulo `2(m+1)` first so that
