@@ -53,6 +53,8 @@ pub struct TrackWindow {
     absorber: Arc<[Vec<f64>; 2]>,
     /// Width of each absorbing end zone, m.
     absorber_width: f64,
+    /// A passage stretch (model.md §2.1): it stays where it was placed.
+    held: bool,
 }
 
 impl TrackWindow {
@@ -72,11 +74,41 @@ impl TrackWindow {
             projection: shift_projection(sleepers, modes, spacing).into(),
             absorber: Arc::new(absorber_blocks(sleepers, modes, spacing, absorber_width, ABSORB_EVERY as f64 * step)),
             absorber_width,
+            held: false,
             support_taper: (1..=sleepers).map(|j| taper(j as f64 * spacing, sleepers as f64 * spacing, taper_width(spacing))).collect(),
             scratch: vec![0.0; modes.max(sleepers)],
         };
         window.origin = window.origin_for(centre);
         window
+    }
+
+    /// A window that stays with its left end at track sleeper `origin`
+    /// (a sensor passage's stretch, model.md §2.1): the absorbing ends of
+    /// [`Self::new`], and no projection, as it never moves.
+    pub fn held(sleepers: usize, spacing: f64, modes: usize, origin: i64, margin: f64, step: f64) -> Self {
+        let absorber_width = ABSORBER_WIDTH.min(margin / 2.0);
+        TrackWindow {
+            origin,
+            spacing,
+            length: (sleepers as f64 + 1.0) * spacing,
+            modes,
+            projection: Arc::from(Vec::new()),
+            absorber: Arc::new(absorber_blocks(sleepers, modes, spacing, absorber_width, ABSORB_EVERY as f64 * step)),
+            absorber_width,
+            held: true,
+            support_taper: Vec::new(),
+            scratch: vec![0.0; modes.max(sleepers)],
+        }
+    }
+
+    /// Whether this window stays where it was placed ([`Self::held`]).
+    pub fn is_held(&self) -> bool {
+        self.held
+    }
+
+    /// Length of the window `L`, m.
+    pub fn length(&self) -> f64 {
+        self.length
     }
 
     /// The same window (sharing its projection and absorber) placed for
@@ -132,9 +164,19 @@ impl TrackWindow {
         }
     }
 
-    /// Track position the vehicle centre reaches when the window moves on.
+    /// Track position the vehicle centre reaches when the window moves on
+    /// (never, for a held one).
     pub fn next_shift_at(&self) -> f64 {
-        self.origin_position() + self.length / 2.0 + self.spacing / 2.0
+        match self.held {
+            true => f64::INFINITY,
+            false => self.origin_position() + self.length / 2.0 + self.spacing / 2.0,
+        }
+    }
+
+    /// The origin at which this window would hold a vehicle centre at
+    /// `centre` ([`Self::new`]'s placement).
+    pub fn origin_holding(&self, centre: f64) -> i64 {
+        self.origin_for(centre)
     }
 
     /// Whether a window with its left end at track sleeper `origin` holds
@@ -144,6 +186,9 @@ impl TrackWindow {
     /// is due and is made at the start of the next step (model.md §2.1:
     /// the outputs at a communication point come before the move).
     pub fn holds(&self, origin: i64, centre: f64) -> bool {
+        if self.held {
+            return origin == self.origin;
+        }
         let u = centre - origin as f64 * self.spacing;
         let slack = 1e-9 * self.spacing;
         u >= self.length / 2.0 - self.spacing / 2.0 - slack && u < self.length / 2.0 + 1.5 * self.spacing + slack
@@ -187,6 +232,76 @@ impl TrackWindow {
                 }
                 track.support_transform(at_sleepers, harmonics);
             }
+        }
+    }
+}
+
+/// Carries the track part of `from_y` (block 0 of `from_layout`, the
+/// window `from` on `from_track`) into block 0 of `to_y` (the window `to` on
+/// `to_track`), positions and velocities: the rule of a move (module doc)
+/// for any two windows of the same track construction whose sleepers are
+/// the same track's, at any origins and of any lengths. Where the two
+/// windows overlap, the rail and the supports are tapered over
+/// [`TAPER_SPANS`] spans at both ends of the overlap and projected on
+/// `to`'s modes; the rest of `to` is at rest. A window projected one
+/// spacing on, onto itself, is [`TrackWindow::shift`]. Allocates (it runs
+/// when a sensor passage begins or ends, model.md §2.1).
+#[allow(clippy::too_many_arguments)]
+pub fn project(
+    from: &TrackWindow,
+    from_track: &ModalTrack,
+    from_y: &[f64],
+    from_layout: Layout,
+    to: &TrackWindow,
+    to_track: &ModalTrack,
+    to_y: &mut [f64],
+    to_layout: Layout,
+) {
+    let l = from.spacing;
+    // The overlap, in whole spans: track sleeper indices of its ends.
+    let start = from.origin.max(to.origin);
+    let end = (from.origin + from_track.sleepers as i64 + 1).min(to.origin + to_track.sleepers as i64 + 1);
+    let spans = (end - start).max(0) as usize;
+    let extent = spans as f64 * l;
+    let (nodes, weights) = gauss_legendre(POINTS_PER_SPAN);
+    let (from_np, to_np) = (from_layout.positions(), to_layout.positions());
+    for (from_offset, to_offset) in [(0, 0), (from_np, to_np)] {
+        let q_from = &from_y[from_offset + from_layout.modal_range(0).start..][..from.modes];
+        let mut q_to = vec![0.0; to.modes];
+        let mut shapes = vec![0.0; to.modes];
+        for span in 0..spans {
+            for (&u, &w) in nodes.iter().zip(&weights) {
+                let local = (span as f64 + (u + 1.0) / 2.0) * l;
+                let x = start as f64 * l + local;
+                let weight = w * l / 2.0 * taper(local, extent, taper_width(l)) * 2.0 / to.length;
+                if weight == 0.0 {
+                    continue;
+                }
+                let rail = from_track.displacement_at(q_from, x - from.origin_position());
+                to_track.mode_shapes(x - to.origin_position(), &mut shapes);
+                for (out, phi) in q_to.iter_mut().zip(&shapes) {
+                    *out += weight * rail * phi;
+                }
+            }
+        }
+        to_y[to_offset + to_layout.modal_range(0).start..][..to.modes].copy_from_slice(&q_to);
+        let ranges = [
+            (from_layout.sleeper_range(0), to_layout.sleeper_range(0)),
+            (from_layout.ballast_range(0), to_layout.ballast_range(0)),
+        ];
+        for (from_range, to_range) in ranges {
+            let mut at_from = vec![0.0; from_track.sleepers];
+            from_track.support_transform(&from_y[from_offset + from_range.start..from_offset + from_range.end], &mut at_from);
+            let mut at_to = vec![0.0; to_track.sleepers];
+            for (i, value) in at_to.iter_mut().enumerate() {
+                // `to`'s sleeper i + 1 is the track's sleeper to.origin + i + 1.
+                let track_sleeper = to.origin + i as i64 + 1;
+                let j = track_sleeper - from.origin - 1;
+                if (0..from_track.sleepers as i64).contains(&j) && track_sleeper > start && track_sleeper < end {
+                    *value = at_from[j as usize] * taper((track_sleeper - start) as f64 * l, extent, taper_width(l));
+                }
+            }
+            to_track.support_transform(&at_to, &mut to_y[to_offset + to_range.start..to_offset + to_range.end]);
         }
     }
 }
@@ -409,6 +524,41 @@ mod tests {
                 / length;
             let got = p[(k - 1) * n + (j - 1)];
             assert!((got - integral).abs() < 1e-9, "P[{k},{j}] = {got}, integral {integral}");
+        }
+    }
+
+    /// [`project`] onto the same window one spacing on is the move, and a
+    /// held stretch that holds a window takes its rail as it is there.
+    #[test]
+    fn projecting_one_spacing_on_is_the_move() {
+        let mut p = crate::params::Params::default();
+        p.track.kind = crate::params::TrackKind::Moving;
+        p.vehicle.initial_position = Some(30.0);
+        let system = crate::system::System::new(&p);
+        let (layout, track) = (system.layout(), &system.track);
+        let window = system.window().unwrap().clone();
+        let mut y: Vec<f64> = (0..layout.len()).map(|i| ((i * 7919) % 1000) as f64 * 1e-6 - 5e-4).collect();
+        let mut moved = window.clone();
+        let mut shifted = y.clone();
+        moved.shift(&mut shifted, layout, track, 0);
+        let mut projected = y.clone();
+        project(&window, track, &y, layout, &moved, track, &mut projected, layout);
+        let worst = shifted.iter().zip(&projected).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        assert!(worst < 1e-12, "projection and move differ by {worst:e}");
+        // Into a held stretch of 61 sleepers that holds the window: the rail
+        // over the window's middle and its sleepers there are the same.
+        let mut q = p.clone();
+        q.track.window_sleepers = Some(61);
+        let stretch_system = crate::system::System::new(&q);
+        let stretch = TrackWindow::held(61, 0.6, stretch_system.track.modes, window.origin() - 15, 8.0, 1e-4);
+        let mut z = vec![0.0; stretch_system.layout().len()];
+        y[layout.modal_range(0)].iter_mut().enumerate().for_each(|(k, v)| *v = 1e-4 / (1.0 + k as f64).powi(3));
+        project(&window, track, &y, layout, &stretch, &stretch_system.track, &mut z, stretch_system.layout());
+        for x in [window.origin_position() + 5.0, window.origin_position() + 9.9, window.origin_position() + 14.0] {
+            let a = track.displacement_at(&y[layout.modal_range(0)], x - window.origin_position());
+            let b = stretch_system.track.displacement_at(&z[stretch_system.layout().modal_range(0)], x - stretch.origin_position());
+            // To the stretch's modal resolution (the same per metre as the window's).
+            assert!((a - b).abs() < 1e-4 * a.abs(), "rail at {x}: {a} in the window, {b} in the stretch");
         }
     }
 
