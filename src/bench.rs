@@ -176,10 +176,29 @@ fn r6(scale: f64) -> Result<Vec<CaseResult>> {
     let window = 2.0 * scale;
     let late_start = 28.0 * scale;
     let first = run_modal("R6", "long run: R1's car and contact, 1 mm CRF, moving track, first 2 s".into(), sc.params.clone(), window, sc.output_step)?;
-    let late = fastest(|| {
+    let late = run_after("R6 late", "the same run, seconds 28-30 (930 m on)", &sc, late_start, window)?;
+    let passage = run_after(
+        "R6 passage",
+        "the same run, seconds 8-10, on the stretch of the sensor passage at 310 m (model.md 2.1)",
+        &sc,
+        PASSAGE_FROM * scale,
+        window,
+    )?;
+    // After the 30 s run, whose peak memory is compared with the 2 s run's:
+    // the wider window leaves more resident.
+    let wide = wide_window(&sc.params);
+    let wide_description = format!("R6 with track.window_margin = {WIDE_MARGIN} m ({} sleepers: the 1 mm CRF's sensor signals within 1 % of a 144 m track's)", wide.window_sleepers().unwrap_or(0));
+    let wide = run_modal("R6 wide", wide_description, wide, window, sc.output_step)?;
+    Ok(vec![first, late, passage, wide])
+}
+
+/// `sc` run untimed for `untimed` seconds, then timed over `window`
+/// seconds (best of [`fastest`]'s runs).
+fn run_after(case: &str, description: &str, sc: &Scenario, untimed: f64, window: f64) -> Result<CaseResult> {
+    fastest(|| {
         let memory_at_start = reset_peak_memory();
         let mut sim = Simulation::new(sc.params.clone())?;
-        let steps = (late_start / sc.output_step).round() as u64;
+        let steps = (untimed / sc.output_step).round() as u64;
         for k in 1..=steps {
             sim.step_to(k as f64 * sc.output_step)?;
         }
@@ -191,8 +210,8 @@ fn r6(scale: f64) -> Result<Vec<CaseResult>> {
             std::hint::black_box(sim.outputs());
         }
         Ok(CaseResult {
-            case: "R6 late".into(),
-            description: "the same run, seconds 28-30 (930 m on)".into(),
+            case: case.into(),
+            description: description.into(),
             simulated: window,
             wall: start.elapsed().as_secs_f64(),
             rhs_evaluations: sim.rhs_evaluations() - before,
@@ -200,14 +219,12 @@ fn r6(scale: f64) -> Result<Vec<CaseResult>> {
             peak_memory: peak_memory(),
             memory_at_start,
         })
-    })?;
-    // After the 30 s run, whose peak memory is compared with the 2 s run's:
-    // the wider window leaves more resident.
-    let wide = wide_window(&sc.params);
-    let wide_description = format!("R6 with track.window_margin = {WIDE_MARGIN} m ({} sleepers: the 1 mm CRF's sensor signals within 1 % of a 144 m track's)", wide.window_sleepers().unwrap_or(0));
-    let wide = run_modal("R6 wide", wide_description, wide, window, sc.output_step)?;
-    Ok(vec![first, late, wide])
+    })
 }
+
+/// Where the "R6 passage" row starts, s: the long run's car rides the
+/// stretch of the passage of its first sensor (310 m) from 7.9 s to 10.2 s.
+const PASSAGE_FROM: f64 = 8.0;
 
 /// The window margin of the "R6 wide" row, m: the first with the 1 mm CRF's
 /// sensor signals, the rail acceleration too, within 1 % of their peaks on a
@@ -461,6 +478,12 @@ pub fn report(results: &[CaseResult]) -> String {
             late.peak_memory as f64 / r6.peak_memory.max(1) as f64,
             late.peak_memory.saturating_sub(late.memory_at_start) / 1024,
             r6.peak_memory.saturating_sub(r6.memory_at_start) / 1024,
+        );
+    }
+    if let (Some(r6), Some(passage)) = (find("R6"), find("R6 passage")) {
+        s += &format!(
+            "R6 passage: cost per simulated second on a sensor passage's stretch / off it (R6) = {:.2}\n",
+            passage.cost_per_simulated_second() / r6.cost_per_simulated_second()
         );
     }
     s

@@ -30,6 +30,7 @@ pub mod error;
 pub mod fmi2;
 pub mod impacts;
 pub mod outputs;
+pub mod passages;
 pub mod params;
 pub mod profile;
 pub mod rail;

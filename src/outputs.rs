@@ -266,7 +266,7 @@ macro_rules! sensor_outputs {
             OutputVariable { name: concat!("sensor[", $k, "].rail_displacement"), unit: "m", description: "rail displacement at the wayside sensor, downward positive (0 when not covered)", boolean: false, wheel: 0, read: |o| o.sensors[$idx].rail_displacement },
             OutputVariable { name: concat!("sensor[", $k, "].rail_acceleration"), unit: "m/s2", description: "rail vertical acceleration at the wayside sensor, downward positive (0 when not covered)", boolean: false, wheel: 0, read: |o| o.sensors[$idx].rail_acceleration },
             OutputVariable { name: concat!("sensor[", $k, "].railpad_force"), unit: "N", description: "rail pad force at the sleeper nearest the wayside sensor, compression positive (0 when not covered)", boolean: false, wheel: 0, read: |o| o.sensors[$idx].railpad_force },
-            OutputVariable { name: concat!("sensor[", $k, "].covered"), unit: "", description: "true while the modelled track covers the sensor (today: its position inside the rail (0, L))", boolean: true, wheel: 0, read: |o| if o.sensors[$idx].covered { 1.0 } else { 0.0 } },
+            OutputVariable { name: concat!("sensor[", $k, "].covered"), unit: "", description: "true while the modelled track covers the sensor (see sensor[k].position)", boolean: true, wheel: 0, read: |o| if o.sensors[$idx].covered { 1.0 } else { 0.0 } },
         ]
     };
 }

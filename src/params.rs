@@ -74,6 +74,15 @@ pub struct TrackParams {
     /// window per group of wheels closer than `track.window_margin` to the
     /// next, model.md §2.2) or `vehicle` (one window for all wheels).
     pub window_per: WindowPer,
+    /// `moving` only: sleepers of the stretch of track each sensor passage
+    /// runs on (model.md §2.1, "Sensor passages"): while the vehicle passes
+    /// a sensor it rides a stretch of this many sleepers centred on the
+    /// sensor, which stays where it is, instead of the window that follows
+    /// it. 0: no passages, the sensors are read from the window. Default
+    /// [`DEFAULT_PASSAGE_SLEEPERS`]; 0 or in [`PASSAGE_SLEEPERS`]. Used where
+    /// the vehicle rides one window at least [`PASSAGE_SLACK`] sleepers
+    /// shorter ([`Params::passage_sleepers`]).
+    pub passage_sleepers: usize,
     /// Rust API only (not in scenario files or the FMU): accept fewer than
     /// [`MIN_MODES_PER_SPAN`] modes per span, for convergence studies that
     /// show the under-resolution (V3 runs `n = 15` on 14 sleepers). Default false.
@@ -209,6 +218,7 @@ impl Default for TrackParams {
             window_margin: DEFAULT_WINDOW_MARGIN,
             window_sleepers: None,
             window_per: WindowPer::WheelGroup,
+            passage_sleepers: DEFAULT_PASSAGE_SLEEPERS,
             allow_under_resolved_modes: false,
             irregularity: None,
         }
@@ -270,6 +280,9 @@ impl TrackParams {
         in_range("track.window_margin", self.window_margin, WINDOW_MARGIN, "in [0.6, 50] m")?;
         if let Some(given) = self.window_sleepers {
             count("track.window_sleepers", given, WINDOW_SLEEPERS)?;
+        }
+        if self.passage_sleepers != 0 && !PASSAGE_SLEEPERS.contains(self.passage_sleepers as f64) {
+            return Err(Error::invalid("track.passage_sleepers", self.passage_sleepers, &format!("0 (no sensor passages) or an integer in 40..={MAX_WINDOW_SLEEPERS}")));
         }
         if let Some(spec) = &self.irregularity {
             spec.validate()?;
@@ -347,6 +360,19 @@ pub const WINDOW_MARGIN: Range = Range::closed(0.6, 50.0);
 /// by a quadrature of `16·m` points, `O(n² m)`: 0.5 s and 3 MB at 200
 /// sleepers with three modes per span, about 8 times that at 400.
 pub const MAX_WINDOW_SLEEPERS: usize = 400;
+
+/// Default `track.passage_sleepers`: 119 (72 m). On it the 1 mm CRF's sensor
+/// rail acceleration is within 0.4–0.7 % of its peak on a 239-sleeper
+/// finite track (the window's alone: 1.30–1.52 %); model.md §2.1.
+pub const DEFAULT_PASSAGE_SLEEPERS: usize = 159;
+
+/// `track.passage_sleepers` other than 0: `40..=MAX_WINDOW_SLEEPERS`.
+pub const PASSAGE_SLEEPERS: Range = Range::integers(40, MAX_WINDOW_SLEEPERS);
+
+/// Sensor passages run where the stretch has at least this many sleepers
+/// more than the window (the vehicle then travels at least that many
+/// spacings, 12 m, on it).
+pub const PASSAGE_SLACK: usize = 20;
 
 /// `track.window_sleepers` when given: `1..=MAX_WINDOW_SLEEPERS`.
 pub const WINDOW_SLEEPERS: Range = Range::integers(1, MAX_WINDOW_SLEEPERS);
@@ -1251,6 +1277,28 @@ impl Params {
     /// fewest that keep `track.window_margin`. `None` for the finite track.
     pub fn window_sleepers(&self) -> Option<usize> {
         (self.track.kind == TrackKind::Moving).then(|| self.track.window_sleepers.unwrap_or_else(|| self.least_window_sleepers()))
+    }
+
+    /// Sleepers of the stretch the sensor passages run on (model.md §2.1),
+    /// `None` where there are none: the finite track, no sensors,
+    /// `track.passage_sleepers = 0`, more than one window (model.md §2.2), or
+    /// a window less than [`PASSAGE_SLACK`] sleepers shorter than the stretch.
+    pub fn passage_sleepers(&self) -> Option<usize> {
+        let window = self.window_sleepers()?;
+        let stretch = self.track.passage_sleepers;
+        (!self.sensors.is_empty() && stretch != 0 && self.window_groups().len() == 1 && window + PASSAGE_SLACK <= stretch).then_some(stretch)
+    }
+
+    /// The parameters of the stretch the sensor passages run on: these,
+    /// with its sleepers for the window's.
+    pub fn passage_params(&self) -> Option<Params> {
+        let stretch = self.passage_sleepers()?;
+        let window = self.window_sleepers()?;
+        let mut p = self.clone();
+        p.track.window_sleepers = Some(stretch);
+        // Given modes keep their number per span.
+        p.track.modes = self.track.modes.map(|n| (n * (stretch + 1)).div_ceil(window + 1));
+        Some(p)
     }
 
     /// The track the modal model is built on: the finite track as given,

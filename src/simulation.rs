@@ -7,6 +7,7 @@ use crate::params::{IntegrationMethod, Params};
 use crate::solver::{Integrator, SplitOdeSystem};
 use crate::track::exact::ExactLinear;
 use crate::outputs::{Outputs, Peak, MAX_WHEELS};
+use crate::passages::PassagePlan;
 use crate::step_control::{ControlledStepper, StepHistory, StepStatistics};
 use crate::system::{System, Workspace};
 use serde::{Deserialize, Serialize};
@@ -48,6 +49,30 @@ pub struct Simulation {
     primed_inputs: Option<crate::system::Inputs>,
     ws: Workspace,
     outputs: Outputs,
+    /// The moving track's sensor passages, if it has any ([`crate::passages`]).
+    passages: Option<Passages>,
+}
+
+/// The sensor passages of a run on the moving track (model.md §2.1): where
+/// they lie, which one the vehicle rides, and the track it does not ride
+/// now (the stretch outside a passage, the window that follows the vehicle
+/// in one), ready to take over.
+#[derive(Debug, Clone)]
+struct Passages {
+    plan: PassagePlan,
+    /// The passage whose stretch the simulation's system is on.
+    active: Option<usize>,
+    parked: Box<Track>,
+}
+
+/// A track the simulation can run on: its system, stepper and workspace,
+/// and a state buffer of its layout.
+#[derive(Debug, Clone)]
+struct Track {
+    system: System,
+    stepper: Stepper,
+    ws: Workspace,
+    state: Vec<f64>,
 }
 
 /// How a [`Simulation`] advances its state.
@@ -95,6 +120,10 @@ pub struct Snapshot {
     /// §5.2; 0 for an explicit one), so that a restored run continues with
     /// the bedding it had.
     pub bedding_extension: usize,
+    /// The sensor passage whose stretch `state` is on (model.md §2.1), or
+    /// `None`: the track that follows the vehicle (or the finite track).
+    #[serde(default)]
+    pub passage: Option<usize>,
 }
 
 impl Snapshot {
@@ -146,7 +175,7 @@ impl Simulation {
     /// Validates `params`, builds the system and puts it in static equilibrium at t = 0.
     pub fn new(params: Params) -> Result<Self> {
         params.validate()?;
-        let mut system = System::new(&params);
+        let (mut system, parked) = Self::tracks(&params)?;
         check_rail_modes(system.oscillators())?;
         system.check_on_track(0.0, 0.0)?;
         let mut state = system.static_equilibrium(0.0)?;
@@ -160,22 +189,16 @@ impl Simulation {
             ws = system.workspace();
             outputs = system.outputs(0.0, &state, &mut ws, params.observation_point, &[Peak::default(); MAX_WHEELS]);
         }
-        let stepper = match params.integration_method() {
-            IntegrationMethod::ExactLinear => {
-                let mut exact = ExactLinear::new(&system.track, params.vehicle.moving_force)?;
-                // The coefficients of the regular step, ready before the first one.
-                exact.prepare(params.solver.step, system.inputs.speed)?;
-                let remainder = Integrator::new(IntegrationMethod::ExponentialRk4, state.len(), system.oscillators());
-                let mut etd = params.clone();
-                etd.solver.method = IntegrationMethod::ExponentialRk4;
-                let remainder_limit = etd.largest_stable_step();
-                Stepper::Exact { exact: Box::new(exact), remainder: Box::new(remainder), remainder_limit }
+        let stepper = Self::stepper_for(&params, &system, state.len())?;
+        let passages = match parked {
+            Some((plan, active, mut other)) => {
+                check_rail_modes(other.oscillators())?;
+                other.set_patch_extension(system.patch_extension());
+                let len = other.layout().len();
+                let parked = Track { stepper: Self::stepper_for(&params, &other, len)?, ws: other.workspace(), state: vec![0.0; len], system: other };
+                Some(Passages { plan, active, parked: Box::new(parked) })
             }
-            method => Stepper::RungeKutta(Box::new(ControlledStepper::new(
-                Integrator::new(method, state.len(), system.oscillators()),
-                state.len(),
-                params.solver.tolerance,
-            ))),
+            None => None,
         };
         let impacts = ImpactDetector::new(&system, params.impacts.threshold, params.track.sleeper_spacing);
         let mut sim = Simulation {
@@ -189,12 +212,54 @@ impl Simulation {
             peak: [Peak::default(); MAX_WHEELS],
             ws,
             outputs,
+            passages,
         };
         sim.check_bedding()?;
         for c in 0..sim.system.wheel_count() {
             sim.peak[c] = Peak { force: sim.outputs.wheels[c].contact_force, time: 0.0, distance: 0.0 };
         }
         Ok(sim)
+    }
+
+    /// The system the run starts on and, where the moving track has sensor
+    /// passages (model.md §2.1), their plan, the passage it starts in and
+    /// the other track: the window that follows the vehicle and the
+    /// stretch, each reading only its sensors.
+    #[allow(clippy::type_complexity)]
+    fn tracks(params: &Params) -> Result<(System, Option<(PassagePlan, Option<usize>, System)>)> {
+        let mut window = System::new(params);
+        let (Some(stretch_params), Some(window_sleepers)) = (params.passage_params(), params.window_sleepers()) else {
+            return Ok((window, None));
+        };
+        let stretch_sleepers = stretch_params.window_sleepers().unwrap_or(window_sleepers);
+        let positions: Vec<f64> = params.sensors.iter().map(|sensor| sensor.position).collect();
+        let plan = PassagePlan::new(&positions, stretch_sleepers, window_sleepers, params.track.sleeper_spacing);
+        let start = window.window().map_or(0, |w| w.origin_holding(window.group_centre(0, 0.0)));
+        let active = plan.passage_for(start, None);
+        let mut stretch = System::on_stretch(&stretch_params, plan.origin(active.unwrap_or(0)));
+        window.read_sensors(&plan.reads(None));
+        stretch.read_sensors(&plan.reads(active));
+        Ok(match active {
+            Some(_) => (stretch, Some((plan, active, window))),
+            None => (window, Some((plan, None, stretch))),
+        })
+    }
+
+    /// The stepper `params` ask for, for `system` with states of `len`.
+    fn stepper_for(params: &Params, system: &System, len: usize) -> Result<Stepper> {
+        Ok(match params.integration_method() {
+            IntegrationMethod::ExactLinear => {
+                let mut exact = ExactLinear::new(&system.track, params.vehicle.moving_force)?;
+                // The coefficients of the regular step, ready before the first one.
+                exact.prepare(params.solver.step, system.inputs.speed)?;
+                let remainder = Integrator::new(IntegrationMethod::ExponentialRk4, len, system.oscillators());
+                let mut etd = params.clone();
+                etd.solver.method = IntegrationMethod::ExponentialRk4;
+                let remainder_limit = etd.largest_stable_step();
+                Stepper::Exact { exact: Box::new(exact), remainder: Box::new(remainder), remainder_limit }
+            }
+            method => Stepper::RungeKutta(Box::new(ControlledStepper::new(Integrator::new(method, len, system.oscillators()), len, params.solver.tolerance))),
+        })
     }
 
     /// The parameters this simulation was built from.
@@ -206,6 +271,9 @@ impl Simulation {
     /// default expansion, or the direct reference evaluation.
     pub fn set_patch_evaluation(&mut self, evaluation: crate::system::PatchEvaluation) {
         self.system.set_patch_evaluation(evaluation);
+        if let Some(p) = &mut self.passages {
+            p.parked.system.set_patch_evaluation(evaluation);
+        }
         self.refresh_outputs();
     }
 
@@ -214,6 +282,9 @@ impl Simulation {
     /// state is the same either way).
     pub fn set_pad_coupling(&mut self, coupling: crate::track::modal::PadCoupling) {
         self.system.track.pad_coupling = coupling;
+        if let Some(p) = &mut self.passages {
+            p.parked.system.track.pad_coupling = coupling;
+        }
         self.refresh_outputs();
     }
 
@@ -230,10 +301,11 @@ impl Simulation {
     /// Right-hand-side evaluations so far (for `exact_linear`, those of the
     /// remainder steps only).
     pub fn rhs_evaluations(&self) -> u64 {
-        match &self.stepper {
+        let of = |stepper: &Stepper| match stepper {
             Stepper::RungeKutta(i) => i.integrator.evaluations(),
             Stepper::Exact { remainder, .. } => remainder.evaluations(),
-        }
+        };
+        of(&self.stepper) + self.passages.as_ref().map_or(0, |p| of(&p.parked.stepper))
     }
 
     /// Internal steps of the exact propagator so far (0 for the Runge–Kutta methods).
@@ -430,7 +502,7 @@ impl Simulation {
         while remaining > 0 {
             self.follow_vehicle();
             let s = self.state[self.system.layout().distance()];
-            let ahead = self.system.distance_to_next_move(s);
+            let ahead = self.system.distance_to_next_move(s).min(self.distance_to_passage_end(s));
             let travel = self.system.inputs.speed * h;
             let piece = match travel > 0.0 {
                 true => ((ahead / travel).ceil().max(1.0)).min(remaining as f64) as u64,
@@ -452,6 +524,7 @@ impl Simulation {
     /// communication point are then of the state before the projection, so
     /// that a move changes none of them (the trajectory is the same).
     fn follow_vehicle(&mut self) {
+        self.enter_or_leave_passage();
         let moves = self.system.follow_vehicle(&mut self.state);
         if moves.any() {
             // The integrator's first stage was of the state before the
@@ -463,6 +536,78 @@ impl Simulation {
                 }
             }
         }
+    }
+
+    /// Where the vehicle has reached a sensor passage, or the end of the one
+    /// it rides, the run goes on on the other track (model.md §2.1), the
+    /// state and the accuracy control's samples carried over.
+    fn enter_or_leave_passage(&mut self) {
+        let Some(passages) = &self.passages else { return };
+        let window_origin = self.window_origin_now();
+        let target = passages.plan.passage_for(window_origin, passages.active);
+        if target == passages.active {
+            return;
+        }
+        if passages.active.is_some() {
+            // From one stretch to the next through the window, which both hold.
+            self.switch_track(None, window_origin);
+        }
+        if target.is_some() {
+            self.switch_track(target, window_origin);
+        }
+    }
+
+    /// Where the window that follows the vehicle stands (or would, in a
+    /// passage) for the vehicle's position now.
+    fn window_origin_now(&self) -> i64 {
+        let s = self.state[self.system.layout().distance()];
+        let follower = self.follower();
+        follower.window().map_or(0, |w| w.origin_holding(follower.group_centre(0, s)))
+    }
+
+    /// How far the vehicle travels from `s` before the passage it rides
+    /// ends, m (infinite outside passages).
+    fn distance_to_passage_end(&self, s: f64) -> f64 {
+        match self.passages.as_ref() {
+            Some(Passages { active: Some(i), parked, plan }) => {
+                let follower = parked.system.window().map(|w| w.placed_at(plan.last_origin(*i)));
+                follower.map_or(f64::INFINITY, |w| w.next_shift_at() - parked.system.group_centre(0, s))
+            }
+            _ => f64::INFINITY,
+        }
+    }
+
+    /// Runs on from here on the parked track: the stretch of passage `target`,
+    /// or (`None`) the window that follows the vehicle at `window_origin`.
+    fn switch_track(&mut self, target: Option<usize>, window_origin: i64) {
+        let Some(mut passages) = self.passages.take() else { return };
+        let parked = &mut *passages.parked;
+        let origin = target.map_or(window_origin, |i| passages.plan.origin(i));
+        parked.system.place_window(origin);
+        parked.system.read_sensors(&passages.plan.reads(target));
+        if parked.system.patch_extension() != self.system.patch_extension() {
+            parked.system.set_patch_extension(self.system.patch_extension());
+            parked.system.fit_workspace(&mut parked.ws);
+        }
+        parked.system.inputs = self.system.inputs;
+        self.system.carry_state_to(&self.state, &parked.system, &mut parked.state);
+        if let (Stepper::RungeKutta(from), Stepper::RungeKutta(to)) = (&self.stepper, &mut parked.stepper) {
+            let mut history = from.history();
+            for sample in &mut history.samples {
+                let mut carried = vec![0.0; parked.state.len()];
+                self.system.carry_state_to(&sample.state, &parked.system, &mut carried);
+                sample.state = carried;
+            }
+            to.set_history(&history);
+        }
+        std::mem::swap(&mut self.system, &mut parked.system);
+        std::mem::swap(&mut self.state, &mut parked.state);
+        std::mem::swap(&mut self.stepper, &mut parked.stepper);
+        std::mem::swap(&mut self.ws, &mut parked.ws);
+        // The integrator's first stage was of the other track.
+        self.primed_inputs = None;
+        passages.active = target;
+        self.passages = Some(passages);
     }
 
     /// `n` substeps of `h` covering `dt` with the stepper (`exact_linear`:
@@ -580,6 +725,7 @@ impl Simulation {
             impact_statistics: self.impacts.closed_statistics(),
             window_origins: self.system.window_origins(),
             bedding_extension: self.system.patch_extension(),
+            passage: self.passages.as_ref().and_then(|p| p.active),
         }
     }
 
@@ -590,16 +736,18 @@ impl Simulation {
     /// setters accept. The error names the field.
     pub fn check_snapshot(&self, snap: &Snapshot) -> Result<()> {
         snap.check()?;
-        if snap.state.len() != self.state.len() {
+        let system = self.system_for(snap.passage)?;
+        let len = system.layout().len();
+        if snap.state.len() != len {
             return Err(Error::invalid(
                 "snapshot.state",
                 format!("{} values", snap.state.len()),
-                &format!("{} finite values from a simulation with the same parameters", self.state.len()),
+                &format!("{len} finite values from a simulation with the same parameters"),
             ));
         }
-        snap.history.check(snap.time, self.state.len())?;
-        let distance = snap.state[self.system.layout().distance()];
-        let windows = self.system.windows();
+        snap.history.check(snap.time, len)?;
+        let distance = snap.state[system.layout().distance()];
+        let windows = system.windows();
         if snap.window_origins.len() != windows.len().max(1) {
             return Err(Error::invalid(
                 "snapshot.window_origins",
@@ -608,35 +756,41 @@ impl Simulation {
             ));
         }
         for (b, &origin) in snap.window_origins.iter().enumerate() {
-            let centre = self.system.group_centre(b, distance);
-            let held = match windows.get(b) {
-                Some(window) => window.holds(origin, centre),
-                None => origin == 0,
+            let centre = system.group_centre(b, distance);
+            let held = match (windows.get(b), snap.passage, &self.passages) {
+                (Some(_), Some(i), Some(passages)) => {
+                    origin == passages.plan.origin(i) && passages.plan.holds(i, self.follower().window().map_or(0, |w| w.origin_holding(centre)))
+                }
+                (Some(window), _, _) => window.holds(origin, centre),
+                (None, _, _) => origin == 0,
             };
             if !held {
                 return Err(Error::invalid(
                     &format!("snapshot.window_origins[{}]", b + 1),
                     origin,
-                    &format!("the moving track window that holds its wheels' centre at {centre} m (0 on the finite track)"),
+                    &match snap.passage {
+                    Some(i) => format!("the origin of sensor passage {i}'s stretch, which holds the vehicle's window with its centre at {centre} m"),
+                    None => format!("the moving track window that holds its wheels' centre at {centre} m (0 on the finite track)"),
+                },
                 ));
             }
         }
-        let (extension, most) = (snap.bedding_extension, self.system.max_patch_extension());
-        let explicit = !self.system.automatic_bedding();
-        if (explicit && extension != self.system.patch_extension()) || (!explicit && extension > most) {
+        let (extension, most) = (snap.bedding_extension, system.max_patch_extension());
+        let explicit = !system.automatic_bedding();
+        if (explicit && extension != system.patch_extension()) || (!explicit && extension > most) {
             return Err(Error::invalid(
                 "snapshot.bedding_extension",
                 extension,
                 &match explicit {
-                    true => format!("{} for an explicit contact.bedding_half_length", self.system.patch_extension()),
+                    true => format!("{} for an explicit contact.bedding_half_length", system.patch_extension()),
                     false => format!("at most {most} springs on either side (the automatic bedding inside the wheel radius)"),
                 },
             ));
         }
         // A window that holds its wheels' centre holds them with their margins.
-        let on_track = match self.system.window() {
+        let on_track = match system.window() {
             Some(_) => Ok(()),
-            None => self.system.check_on_track(distance, snap.time),
+            None => system.check_on_track(distance, snap.time),
         };
         if let Err(e) = on_track {
             return Err(Error::invalid(
@@ -646,6 +800,29 @@ impl Simulation {
             ));
         }
         Ok(())
+    }
+
+    /// The system a snapshot's state is of: its sensor passage's stretch,
+    /// or the window that follows the vehicle (the finite track's, without
+    /// passages); the error names `snapshot.passage`.
+    fn system_for(&self, passage: Option<usize>) -> Result<&System> {
+        match (&self.passages, passage) {
+            (None, None) => Ok(&self.system),
+            (None, Some(i)) => Err(Error::invalid("snapshot.passage", i, "none: this simulation has no sensor passages")),
+            (Some(p), Some(i)) if i >= p.plan.len() => {
+                Err(Error::invalid("snapshot.passage", i, &format!("none or one of this simulation's {} sensor passages, 0..{}", p.plan.len(), p.plan.len())))
+            }
+            (Some(p), _) if p.active == passage => Ok(&self.system),
+            (Some(p), _) => Ok(&p.parked.system),
+        }
+    }
+
+    /// The system of the window that follows the vehicle, in a passage or not.
+    fn follower(&self) -> &System {
+        match &self.passages {
+            Some(Passages { active: Some(_), parked, .. }) => &parked.system,
+            _ => &self.system,
+        }
     }
 
     /// Restores a snapshot taken from a simulation with the same parameters.
@@ -670,6 +847,18 @@ impl Simulation {
     }
 
     fn apply(&mut self, snap: &Snapshot) {
+        if let Some(passages) = &mut self.passages {
+            // Checked by `check_snapshot`: a passage of this simulation.
+            if passages.active != snap.passage {
+                let parked = &mut *passages.parked;
+                std::mem::swap(&mut self.system, &mut parked.system);
+                std::mem::swap(&mut self.state, &mut parked.state);
+                std::mem::swap(&mut self.stepper, &mut parked.stepper);
+                std::mem::swap(&mut self.ws, &mut parked.ws);
+                passages.active = snap.passage;
+            }
+            self.system.read_sensors(&passages.plan.reads(snap.passage));
+        }
         // Checked by `check_snapshot`: one origin per window, the finite track's 0.
         let _ = self.system.set_window_origins(&snap.window_origins);
         if snap.bedding_extension != self.system.patch_extension() {

@@ -347,6 +347,9 @@ pub struct System {
     sensors: Vec<Vec<TrackPoint>>,
     /// Each sensor's track position, m.
     sensor_positions: Vec<f64>,
+    /// Which sensors this system reports (all, unless sensor passages give
+    /// them to their stretches: [`Self::read_sensors`]).
+    reads_sensor: Vec<bool>,
     /// The moving track's windows, one per track block (empty: the finite track).
     windows: Vec<TrackWindow>,
     /// Each wheel's track block.
@@ -360,6 +363,18 @@ pub struct System {
 impl System {
     /// Builds the system; `params` must have been validated.
     pub fn new(params: &Params) -> Self {
+        Self::build(params, None)
+    }
+
+    /// The system on the stretch of a sensor passage (model.md §2.1): that
+    /// of `params` (a moving track with one window, of the stretch's
+    /// sleepers: [`Params::passage_params`]) on a window held with its left
+    /// end at track sleeper `origin`.
+    pub fn on_stretch(params: &Params, origin: i64) -> Self {
+        Self::build(params, Some(origin))
+    }
+
+    fn build(params: &Params, held_at: Option<i64>) -> Self {
         let track = ModalTrack::new(&params.modelled_track());
         let v = &params.vehicle;
         let vehicle = Vehicle::new(v);
@@ -381,6 +396,10 @@ impl System {
         let groups = params.window_groups();
         let group_centre_offsets: Vec<f64> = groups.iter().map(|g| (params.wheel_offset(g.start) + params.wheel_offset(g.end - 1)) / 2.0).collect();
         let windows: Vec<TrackWindow> = match params.track.kind {
+            TrackKind::Moving if held_at.is_some() => {
+                let origin = held_at.unwrap_or_default();
+                vec![TrackWindow::held(track.sleepers, track.spacing, track.modes, origin, params.track.window_margin, params.solver.step)]
+            }
             TrackKind::Moving => {
                 let (margin, step) = (params.track.window_margin, params.solver.step);
                 // All windows are the same track: one projection and absorber, shared.
@@ -397,6 +416,7 @@ impl System {
         let mut system = System {
             sensors: vec![Vec::new(); params.sensors.len()],
             sensor_positions: params.sensors.iter().map(|sensor| sensor.position).collect(),
+            reads_sensor: vec![true; params.sensors.len()],
             windows,
             wheel_block,
             group_centre_offsets,
@@ -766,7 +786,7 @@ impl System {
             let position = self.sensor_positions[k];
             let mut places = std::mem::take(&mut self.sensors[k]);
             let mut used = 0;
-            if self.covers(position) {
+            if self.reads_sensor[k] && self.covers(position) {
                 for b in (0..self.layout.blocks).filter(|&b| self.block_holds(b, position, 0.0)) {
                     if used == places.len() {
                         places.push(TrackPoint { block: b, shapes: vec![0.0; self.track.modes], sleeper: 0 });
@@ -781,6 +801,42 @@ impl System {
             places.truncate(used);
             self.sensors[k] = places;
         }
+    }
+
+    /// Puts the moving track's one window with its left end at track
+    /// sleeper `origin`, without moving any state (a sensor passage's track
+    /// taking over, model.md §2.1).
+    pub fn place_window(&mut self, origin: i64) {
+        if let Some(window) = self.windows.first_mut() {
+            window.set_origin(origin);
+        }
+        self.locate_sensors();
+    }
+
+    /// Carries a state `y` of this system (a moving track with one window)
+    /// into `out`, a state of `to` (the same track and vehicle on another
+    /// window, [`crate::track::window::project`]): the track where the two
+    /// windows overlap, the vehicle and the distance travelled as they are
+    /// (model.md §2.1, sensor passages).
+    pub fn carry_state_to(&self, y: &[f64], to: &System, out: &mut [f64]) {
+        let (from_layout, to_layout) = (self.layout, to.layout);
+        let (Some(from_window), Some(to_window)) = (self.window(), to.window()) else {
+            unreachable!("sensor passages run on the moving track");
+        };
+        crate::track::window::project(from_window, &self.track, y, from_layout, to_window, &to.track, out, to_layout);
+        let n = from_layout.vehicle;
+        for (from, to) in [(from_layout.vehicle_start(), to_layout.vehicle_start()), (from_layout.positions() + from_layout.vehicle_start(), to_layout.positions() + to_layout.vehicle_start())] {
+            out[to..to + n].copy_from_slice(&y[from..from + n]);
+        }
+        out[to_layout.distance()] = y[from_layout.distance()];
+    }
+
+    /// Reports sensor `k` only where `which[k]` (model.md §2.1, sensor
+    /// passages: the window that follows the vehicle reports none, each
+    /// passage's stretch its own sensors).
+    pub fn read_sensors(&mut self, which: &[bool]) {
+        self.reads_sensor.copy_from_slice(which);
+        self.locate_sensors();
     }
 
     /// Index of wheel `c`'s displacement `z_w` in the state vector.

@@ -4,8 +4,10 @@
 //! rail acceleration: it differs from a 359-sleeper one by up to 1.2 % of its
 //! peak): the same contact force history within 0.5 % of the peak, for a
 //! round wheel and a 1 mm CRF at 80, 120 and 160 km/h over three
-//! revolutions, and the same wayside sensor rail displacement and pad force
-//! within 1 % of their peaks (the rail acceleration within 2 %: model.md §2.1).
+//! revolutions, and the same wayside sensor signals within 1 % of their
+//! peaks: read on the stretch of the sensors' passage (model.md §2.1), the
+//! flat's rail acceleration too; the round wheel's a third of a bay on is
+//! held in m/s² (its peak is not a converged figure, model.md §2.1).
 
 use wheeltrack::outputs::Outputs;
 use wheeltrack::params::{ContactModel, Flat, FlatShape, FlatType, SensorParams, TrackKind, VehicleModel};
@@ -80,6 +82,8 @@ struct Comparison {
     /// Rail acceleration of either sensor, over its peak, and in m/s².
     acceleration: f64,
     acceleration_absolute: f64,
+    /// Rail acceleration over the sleeper (the first sensor), over its peak.
+    acceleration_over_sleeper: f64,
 }
 
 /// The run of `other` (the moving track, or a shorter finite track)
@@ -90,13 +94,16 @@ fn compare(speed_kmh: f64, flat: bool, reference: usize, other: Params) -> Compa
     // The other run's track positions are the reference's less this.
     let offset = reference_params.vehicle.initial_position.unwrap() - other.vehicle.initial_position.unwrap();
     let what = match other.track.kind {
-        TrackKind::Moving => format!("window {} sleepers against finite {reference}", other.window_sleepers().unwrap()),
+        TrackKind::Moving => match other.passage_sleepers() {
+            Some(stretch) => format!("moving, passage stretch {stretch} sleepers, against finite {reference}"),
+            None => format!("window {} sleepers against finite {reference}", other.window_sleepers().unwrap()),
+        },
         TrackKind::Finite => format!("finite {} against {reference}", other.track.sleepers),
     };
     let finite = outputs_over(reference_params, TRAVEL);
     let moving = outputs_over(other, TRAVEL);
     let force = (0..2).map(|c| relative_difference(&finite, &moving, |o| o.wheels[c].contact_force)).fold(0.0, f64::max);
-    let (mut sensor, mut acceleration, mut acceleration_absolute) = (0.0f64, 0.0f64, 0.0f64);
+    let (mut sensor, mut acceleration, mut acceleration_absolute, mut acceleration_over_sleeper) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
     for (k, &position) in SENSORS.iter().enumerate() {
         assert!(finite.iter().all(|o| o.sensors[k].covered), "the finite track covers sensor {}", k + 1);
         let position = position + shift(reference) - offset;
@@ -112,16 +119,20 @@ fn compare(speed_kmh: f64, flat: bool, reference: usize, other: Params) -> Compa
         sensor = sensor.max(worst(&|o| o.sensors[k].rail_displacement).0);
         sensor = sensor.max(worst(&|o| o.sensors[k].railpad_force).0);
         let (relative, absolute) = worst(&|o| o.sensors[k].rail_acceleration);
+        if k == 0 {
+            acceleration_over_sleeper = relative;
+        }
         acceleration = acceleration.max(relative);
         acceleration_absolute = acceleration_absolute.max(absolute);
     }
     let peak = finite.iter().map(|o| o.wheels[0].peak_force_ratio).fold(0.0, f64::max);
     println!(
         "{speed_kmh:>5} km/h, {:<10} {what}: peak {peak:.4} P_w; contact force {force:.2e} of the peak; \
-         sensor displacement and pad force {sensor:.2e}; rail acceleration {acceleration:.2e} ({acceleration_absolute:.2} m/s^2)",
+         sensor displacement and pad force {sensor:.2e}; rail acceleration {acceleration:.2e} ({acceleration_absolute:.2} m/s^2), \
+         over the sleeper {acceleration_over_sleeper:.2e}",
         if flat { "1 mm CRF," } else { "round," },
     );
-    Comparison { force, sensor, acceleration, acceleration_absolute }
+    Comparison { force, sensor, acceleration, acceleration_absolute, acceleration_over_sleeper }
 }
 
 #[test]
@@ -129,30 +140,36 @@ fn the_moving_track_reproduces_a_long_finite_track() {
     for speed in [80.0, 120.0, 160.0] {
         for flat in [false, true] {
             let c = compare(speed, flat, REFERENCE, params(TrackKind::Moving, speed, flat));
-            assert!(c.force < 5e-3, "contact force differs by {:.3e} of the peak", c.force);
+            assert!(c.force < 1e-3, "contact force differs by {:.3e} of the peak", c.force);
             assert!(c.sensor < 1e-2, "sensor displacement or pad force differs by {:.3e} of its peak", c.sensor);
-            // The rail acceleration is the one signal the window disturbs
-            // beyond 1 % (model.md §2.1): mid-bay, the pinned-pinned standing
-            // waves that the window holds as one mode per band edge; over a
-            // sleeper, the shortest waves sent out by each move. 1.30–1.52 %
-            // of a flat's impact peak (1.87–2.20 % before the absorption grew
-            // with the wavenumber), and more than the round wheel's whole
-            // signal (2–6 m/s²).
+            // The sensors are read on the passage's stretch (model.md §2.1):
+            // the flat's rail acceleration within 0.25–0.66 % of its peak
+            // (1.30–1.52 % from the window alone). The round wheel's is
+            // within 1 % over the sleeper; a third of a bay on, its peak
+            // (2–3.5 m/s²) is not a converged figure of the model: finite
+            // tracks of 239 and 479 sleepers differ by 2.6–4 % of it, and
+            // with 6 modes per span instead of 3 it is 2.4 times as large
+            // (model.md §2.1). There the difference is held in m/s²:
+            // 0.14–0.26 (3.5–5.1 from the window alone).
             match flat {
-                true => assert!(c.acceleration < 2e-2, "rail acceleration differs by {:.3e} of its peak", c.acceleration),
-                false => assert!(c.acceleration_absolute < 10.0, "rail acceleration differs by {:.2} m/s^2", c.acceleration_absolute),
+                true => assert!(c.acceleration < 1e-2, "rail acceleration differs by {:.3e} of its peak", c.acceleration),
+                false => {
+                    assert!(c.acceleration_over_sleeper < 1e-2, "rail acceleration over the sleeper differs by {:.3e} of its peak", c.acceleration_over_sleeper);
+                    assert!(c.acceleration_absolute < 0.4, "rail acceleration differs by {:.2} m/s^2", c.acceleration_absolute);
+                }
             }
         }
     }
 }
 
-/// With `track.window_margin = 16` (58 sleepers, at about 1.9× the cost)
-/// the 1 mm CRF's sensor signals, the rail acceleration too, are within 1 %
-/// of their peaks on the 239-sleeper track (model.md §2.1).
+/// The window alone (no sensor passages): with `track.window_margin = 16`
+/// (58 sleepers, at about 1.8× the cost) the 1 mm CRF's sensor signals, the
+/// rail acceleration too, are within 1 % of their peaks on the 239-sleeper
+/// track (model.md §2.1).
 #[test]
 fn a_16_m_margin_keeps_every_sensor_signal_within_1_percent() {
     for speed in [80.0, 120.0, 160.0] {
-        let mut moving = params(TrackKind::Moving, speed, true);
+        let mut moving = without_passages(params(TrackKind::Moving, speed, true));
         moving.track.window_margin = 16.0;
         let c = compare(speed, true, REFERENCE, moving);
         assert!(c.force < 2e-3 && c.sensor < 2e-3, "contact force {:.2e}, sensor displacement or pad force {:.2e}", c.force, c.sensor);
@@ -168,7 +185,7 @@ fn window_error_against_margin() {
     let margin: f64 = std::env::var("MARGIN").ok().and_then(|m| m.parse().ok()).unwrap_or(6.0);
     for speed in [80.0, 120.0, 160.0] {
         for flat in [false, true] {
-            let mut moving = params(TrackKind::Moving, speed, flat);
+            let mut moving = without_passages(params(TrackKind::Moving, speed, flat));
             moving.track.window_margin = margin;
             compare(speed, flat, REFERENCE, moving);
         }
@@ -187,7 +204,7 @@ fn the_reference_against_longer_ones() {
             for shorter in [LAYOUT, 239].into_iter().filter(|&m| m < reference) {
                 compare(speed, true, reference, params_on(TrackKind::Finite, speed, true, shorter));
             }
-            compare(speed, true, reference, params_on(TrackKind::Moving, speed, true, reference));
+            compare(speed, true, reference, without_passages(params_on(TrackKind::Moving, speed, true, reference)));
         }
     }
 }
@@ -292,7 +309,7 @@ fn where_the_acceleration_error_lies() {
     for speed in [80.0, 120.0, 160.0] {
         for damping in [0.0, 0.01] {
             let runs = [TrackKind::Finite, TrackKind::Moving].map(|kind| {
-                let mut p = params_on(kind, speed, true, LONG);
+                let mut p = without_passages(params_on(kind, speed, true, LONG));
                 p.track.rail_damping_ratio = damping;
                 p
             });
@@ -337,7 +354,7 @@ fn where_the_acceleration_error_lies() {
 #[test]
 fn a_snapshot_with_a_move_pending_continues_the_same() {
     let h = 1e-4;
-    let p = params(TrackKind::Moving, 80.0, true);
+    let p = without_passages(params(TrackKind::Moving, 80.0, true));
     let mut sim = Simulation::new(p.clone()).unwrap();
     let ahead = |sim: &Simulation| sim.system().distance_to_next_move(sim.state()[sim.system().layout().distance()]);
     let mut k = 0;
@@ -378,14 +395,89 @@ fn a_snapshot_with_a_move_pending_continues_the_same() {
     assert_eq!(coarse.state(), restored_state_at(&snap, k - 1 + j, h).as_slice(), "coarse steps, the whole state");
 }
 
+/// The window alone reads the sensors (it moves while the car passes them).
+fn without_passages(mut p: Params) -> Params {
+    p.track.passage_sleepers = 0;
+    p
+}
+
 /// The state of a run restored from `snap` and stepped to `k·h` one solver
 /// step at a time.
 fn restored_state_at(snap: &wheeltrack::Snapshot, k: usize, h: f64) -> Vec<f64> {
-    let mut sim = Simulation::new(params(TrackKind::Moving, 80.0, true)).unwrap();
+    let mut sim = Simulation::new(without_passages(params(TrackKind::Moving, 80.0, true))).unwrap();
     sim.restore(snap).unwrap();
     let from = (snap.time / h).round() as usize;
     for i in from + 1..=k {
         sim.step_to(i as f64 * h).unwrap();
     }
     sim.state().to_vec()
+}
+
+/// A sensor passage entered and left on the way (model.md §2.1): the car
+/// starts 40 m before two sensors (over sleeper 180 and a third of a bay
+/// on) and runs 80 m on the moving track, from the window onto the
+/// passage's stretch and back, beside the same run on a finite track of 359
+/// sleepers (216 m; the car 68–148 m along it). The contact force stays
+/// within 0.5 % of its peak all the way, and while the passage covers the
+/// sensors (the car from 27 m before them to 27 m past) their signals,
+/// the rail acceleration too, are within 1 % of their peaks.
+#[test]
+fn a_sensor_passage_entered_on_the_way_reproduces_a_long_finite_track() {
+    let build = |kind: TrackKind| {
+        let mut p = Params::default();
+        p.vehicle.model = VehicleModel::HalfCar;
+        p.contact.model = ContactModel::Winkler;
+        p.vehicle.initial_position = Some(68.0);
+        p.speed.0 = 120.0 / 3.6;
+        p.sensors = [108.0, 108.2].iter().map(|&position| SensorParams { position }).collect();
+        p.wheels[0].flats.push(Flat { kind: FlatType::CompletelyRounded, depth: 1e-3, length: Some(0.095), position: 30f64.to_radians(), shape: FlatShape::default() });
+        match kind {
+            TrackKind::Finite => p.track.sleepers = 359,
+            TrackKind::Moving => p.track.kind = TrackKind::Moving,
+        }
+        Simulation::new(p).unwrap()
+    };
+    let (mut finite, mut moving) = (build(TrackKind::Finite), build(TrackKind::Moving));
+    let h: f64 = 1e-4;
+    let steps = (80.0 / (120.0 / 3.6) / h).round() as usize;
+    let mut force = [0.0f64; 2];
+    let mut force_peak = 0.0f64;
+    // Per sensor: largest differences and peaks of displacement, pad force, acceleration.
+    let mut worst = [[0.0f64; 3]; 2];
+    let mut peak = [[0.0f64; 3]; 2];
+    let (mut covered_from, mut covered_to) = (f64::INFINITY, f64::NEG_INFINITY);
+    for k in 1..=steps {
+        let t = k as f64 * h;
+        finite.step_to(t).unwrap();
+        moving.step_to(t).unwrap();
+        let (f, m) = (finite.outputs(), moving.outputs());
+        for (worst, (a, b)) in force.iter_mut().zip(f.wheels.iter().zip(&m.wheels)) {
+            *worst = worst.max((a.contact_force - b.contact_force).abs());
+            force_peak = force_peak.max(a.contact_force);
+        }
+        for s in 0..2 {
+            let read = |o: &Outputs| [o.sensors[s].rail_displacement, o.sensors[s].railpad_force, o.sensors[s].rail_acceleration];
+            let (a, b) = (read(&f), read(&m));
+            for i in 0..3 {
+                peak[s][i] = peak[s][i].max(a[i].abs());
+                if m.sensors[s].covered {
+                    worst[s][i] = worst[s][i].max((a[i] - b[i]).abs());
+                }
+            }
+            if m.sensors[s].covered {
+                let centre = (m.wheels[0].position + m.wheels[1].position) / 2.0;
+                covered_from = covered_from.min(centre);
+                covered_to = covered_to.max(centre);
+            }
+        }
+    }
+    let force = force.iter().fold(0.0f64, |a, &b| a.max(b)) / force_peak;
+    println!("passage entered on the way, 120 km/h, 1 mm CRF: contact force {force:.2e} of the peak; sensors covered with the car's centre at {covered_from:.2}..{covered_to:.2} m");
+    for s in 0..2 {
+        let relative: Vec<f64> = (0..3).map(|i| worst[s][i] / peak[s][i]).collect();
+        println!("  sensor {}: rail displacement {:.2e}, pad force {:.2e}, rail acceleration {:.2e} of their peaks", s + 1, relative[0], relative[1], relative[2]);
+        assert!(relative.iter().all(|&r| r < 1e-2), "sensor {}: {relative:?}", s + 1);
+    }
+    assert!(force < 5e-3, "contact force differs by {force:.2e} of the peak");
+    assert!(covered_from < 108.0 - 20.0 && covered_to > 108.2 + 20.0, "covered with the car at {covered_from}..{covered_to} m");
 }

@@ -24,8 +24,9 @@ pub const MAGIC: [u8; 8] = *b"WHLTRKST";
 /// Version of the serialized layout; bump it when [`SavedState`] changes
 /// or what its numbers mean (5: each wheel's impact statistics and every
 /// window's origin in the simulation snapshot; 6: the sleepers and ballast
-/// in the state as their sine harmonics).
-pub const FORMAT_VERSION: u32 = 6;
+/// in the state as their sine harmonics; 7: the sensor passage whose
+/// stretch the state is on).
+pub const FORMAT_VERSION: u32 = 7;
 /// Marks a live in-memory state handle.
 pub const HANDLE_MAGIC: u64 = 0x5748_4c54_524b_5331; // "WHLTRKS1"
 

@@ -974,6 +974,16 @@ fn parameters() -> Vec<Proto> {
             "0 (wheel_group) or 1 (vehicle)",
             [0 => WindowPer::WheelGroup, 1 => WindowPer::Vehicle]
         ),
+        integer(
+            "track.passage_sleepers",
+            "track.kind = 1: sleepers of the stretch each sensor passage runs on, centred on its sensors (model.md 2.1): 0 for none (the sensors read from the moving window), else in 40..=400; used where the vehicle rides one window at least 20 sleepers shorter (default 119)",
+            Some(Range::integers(0, MAX_WINDOW_SLEEPERS)),
+            |c| i32::try_from(c.params.track.passage_sleepers).unwrap_or(i32::MAX),
+            |c, v| {
+                c.params.track.passage_sleepers = count_setter(v)?;
+                Ok(())
+            },
+        ),
         enum_field!(
             "vehicle.model",
             "load model: 0 moving constant force, 1 5-DOF half car, 2 10-DOF full car, 3 train of vehicle.cars full cars (2 and 3 need track.kind = 1, the moving track)",
@@ -1156,7 +1166,7 @@ fn parameters() -> Vec<Proto> {
             kind: VarType::Real,
             unit: "m",
             description: format!(
-                "position of wayside sensor {} along the track, finite (used when sensors.count >= {}); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside the window less its two tapered end spans) it reports 0 and covered = false",
+                "position of wayside sensor {} along the track, finite (used when sensors.count >= {}); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false",
                 k + 1,
                 k + 1
             ),

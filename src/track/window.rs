@@ -117,6 +117,11 @@ impl TrackWindow {
         TrackWindow { origin: self.origin_for(centre), ..self.clone() }
     }
 
+    /// The same window with its left end at track sleeper `origin`.
+    pub fn placed_at(&self, origin: i64) -> Self {
+        TrackWindow { origin, ..self.clone() }
+    }
+
     /// The origin that keeps a vehicle centre at `centre` within half a
     /// spacing of the window's middle.
     fn origin_for(&self, centre: f64) -> i64 {

@@ -1,0 +1,136 @@
+//! Sensor passages on the moving track (model.md §2.1, "Sensor passages"):
+//! where along the track each passage's stretch lies, which sensors it
+//! reads, and when the vehicle rides it instead of the window that follows
+//! it.
+//!
+//! The window that follows the vehicle holds its wave field well enough for
+//! the contact force, but a wayside sensor's rail acceleration is carried
+//! in part by the slowly decaying pinned-pinned waves, which a window of
+//! 31 sleepers holds as one mode per band edge and drains at its absorbing
+//! ends, and each of its moves sends a packet of the shortest waves through
+//! it. So while the vehicle passes a sensor it rides a longer stretch of
+//! the same track (`track.passage_sleepers`, 119 by default) centred on the
+//! sensor, which does not move: the window's state is carried into it (by
+//! the rule of a move, [`crate::track::window::project`]) when the vehicle's
+//! window would first lie inside it, and back when the window would leave
+//! it.
+
+/// Sensors closer than this to the first of a group share its passage,
+/// as a share of the stretch's travel (its sleepers less the window's, in
+/// spacings): a quarter, 13 m for the default stretch and half car.
+const GROUP_SHARE: f64 = 0.25;
+
+/// Where the sensor passages of a run lie.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PassagePlan {
+    /// Each passage's stretch: the track sleeper index of its left end, in
+    /// order along the track.
+    origins: Vec<i64>,
+    /// The passage that reads each sensor.
+    sensor_passage: Vec<usize>,
+    /// Spacings the window's origin moves over while the vehicle rides a
+    /// stretch: the stretch's sleepers less the window's.
+    travel: i64,
+}
+
+impl PassagePlan {
+    /// The passages for sensors at `sensors` (track positions, m) on
+    /// stretches of `stretch` sleepers for a window of `window` sleepers at
+    /// `spacing`: sensors grouped along the track, each group's stretch
+    /// centred on the group.
+    pub fn new(sensors: &[f64], stretch: usize, window: usize, spacing: f64) -> Self {
+        let travel = stretch as i64 - window as i64;
+        let mut order: Vec<usize> = (0..sensors.len()).collect();
+        order.sort_by(|&a, &b| sensors[a].total_cmp(&sensors[b]));
+        let reach = GROUP_SHARE * travel as f64 * spacing;
+        let mut groups: Vec<Vec<usize>> = Vec::new();
+        for k in order {
+            match groups.last_mut() {
+                Some(group) if sensors[k] - sensors[group[0]] <= reach => group.push(k),
+                _ => groups.push(vec![k]),
+            }
+        }
+        let mut sensor_passage = vec![0; sensors.len()];
+        let origins = groups
+            .iter()
+            .enumerate()
+            .map(|(i, group)| {
+                group.iter().for_each(|&k| sensor_passage[k] = i);
+                let middle = (sensors[group[0]] + sensors[*group.last().expect("a group has a sensor")]) / 2.0;
+                (middle / spacing - (stretch as f64 + 1.0) / 2.0).round() as i64
+            })
+            .collect();
+        PassagePlan { origins, sensor_passage, travel }
+    }
+
+    /// Passage `i`'s stretch origin (track sleeper index of its left end).
+    pub fn origin(&self, i: usize) -> i64 {
+        self.origins[i]
+    }
+
+    /// Number of passages.
+    pub fn len(&self) -> usize {
+        self.origins.len()
+    }
+
+    /// Whether there are none.
+    pub fn is_empty(&self) -> bool {
+        self.origins.is_empty()
+    }
+
+    /// Whether passage `i` holds a window at `window_origin`: the window
+    /// would lie inside the stretch.
+    pub fn holds(&self, i: usize, window_origin: i64) -> bool {
+        (self.origins[i]..=self.origins[i] + self.travel).contains(&window_origin)
+    }
+
+    /// The passage the vehicle rides when its window would stand at
+    /// `window_origin`: `current` while it holds it, else the first that
+    /// does, else none.
+    pub fn passage_for(&self, window_origin: i64, current: Option<usize>) -> Option<usize> {
+        match current {
+            Some(i) if self.holds(i, window_origin) => Some(i),
+            _ => (0..self.len()).find(|&i| self.holds(i, window_origin)),
+        }
+    }
+
+    /// The last window origin passage `i` holds.
+    pub fn last_origin(&self, i: usize) -> i64 {
+        self.origins[i] + self.travel
+    }
+
+    /// Which sensors a track reads in `passage` (none outside passages).
+    pub fn reads(&self, passage: Option<usize>) -> Vec<bool> {
+        self.sensor_passage.iter().map(|&i| Some(i) == passage).collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn close_sensors_share_a_passage_centred_on_them() {
+        // 119-sleeper stretches, 31-sleeper window: 88 spacings of travel, groups of 13.2 m.
+        let plan = PassagePlan::new(&[610.0, 36.2, 36.0, 310.0, 320.0], 119, 31, 0.6);
+        assert_eq!(plan.len(), 3);
+        assert_eq!(plan.reads(Some(0)), vec![false, true, true, false, false]);
+        assert_eq!(plan.reads(Some(1)), vec![false, false, false, true, true]);
+        assert_eq!(plan.reads(None), vec![false; 5]);
+        // The middle of each stretch (origin + 60 sleepers) at its sensors' middle.
+        assert_eq!(plan.origin(0) + 60, (36.1f64 / 0.6).round() as i64);
+        assert_eq!(plan.origin(1) + 60, (315.0f64 / 0.6).round() as i64);
+        assert_eq!(plan.origin(2) + 60, (610.0f64 / 0.6).round() as i64);
+    }
+
+    #[test]
+    fn a_passage_holds_every_window_inside_its_stretch() {
+        let plan = PassagePlan::new(&[300.0], 119, 31, 0.6);
+        let o = plan.origin(0);
+        assert_eq!(plan.passage_for(o - 1, None), None);
+        assert_eq!(plan.passage_for(o, None), Some(0));
+        assert_eq!(plan.passage_for(o + 88, Some(0)), Some(0));
+        assert_eq!(plan.last_origin(0), o + 88);
+        assert_eq!(plan.passage_for(o + 89, Some(0)), None);
+    }
+}
