@@ -759,7 +759,10 @@ impl Simulation {
             let centre = system.group_centre(b, distance);
             let held = match (windows.get(b), snap.passage, &self.passages) {
                 (Some(_), Some(i), Some(passages)) => {
-                    origin == passages.plan.origin(i) && passages.plan.holds(i, self.follower().window().map_or(0, |w| w.origin_holding(centre)))
+                    // Or one spacing past it: the switch off the stretch is
+                    // due and is made at the start of the next step.
+                    let window_origin = self.follower().window().map_or(0, |w| w.origin_holding(centre));
+                    origin == passages.plan.origin(i) && (passages.plan.holds(i, window_origin) || passages.plan.holds(i, window_origin - 1))
                 }
                 (Some(window), _, _) => window.holds(origin, centre),
                 (None, _, _) => origin == 0,

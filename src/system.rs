@@ -821,7 +821,8 @@ impl System {
     pub fn carry_state_to(&self, y: &[f64], to: &System, out: &mut [f64]) {
         let (from_layout, to_layout) = (self.layout, to.layout);
         let (Some(from_window), Some(to_window)) = (self.window(), to.window()) else {
-            unreachable!("sensor passages run on the moving track");
+            // Sensor passages run on the moving track only (Params::passage_sleepers).
+            return;
         };
         crate::track::window::project(from_window, &self.track, y, from_layout, to_window, &to.track, out, to_layout);
         let n = from_layout.vehicle;

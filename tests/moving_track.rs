@@ -264,6 +264,11 @@ fn bad_moving_track_input_is_refused_naming_the_parameter() {
     let mut too_long = moving();
     too_long.track.window_sleepers = Some(401);
     assert_eq!(named(Simulation::new(too_long).unwrap_err()), "track.window_sleepers");
+    for stretch in [39, 401] {
+        let mut passage = moving();
+        passage.track.passage_sleepers = stretch;
+        assert_eq!(named(Simulation::new(passage).unwrap_err()), "track.passage_sleepers");
+    }
     let mut many = moving();
     many.sensors = (0..17).map(|k| SensorParams { position: k as f64 }).collect();
     assert_eq!(named(Simulation::new(many).unwrap_err()), "sensors");
@@ -480,4 +485,79 @@ fn a_sensor_passage_entered_on_the_way_reproduces_a_long_finite_track() {
     }
     assert!(force < 5e-3, "contact force differs by {force:.2e} of the peak");
     assert!(covered_from < 108.0 - 20.0 && covered_to > 108.2 + 20.0, "covered with the car at {covered_from}..{covered_to} m");
+}
+
+/// Snapshots around a sensor passage (model.md §2.1): taken on the stretch,
+/// and taken with the switch onto it or off it due at the next step, each
+/// restores, into a simulation on the other track, to the same
+/// continuation, bit for bit, as the run that never stopped.
+#[test]
+fn snapshots_around_a_sensor_passage_continue_the_same() {
+    let h = 1e-4;
+    let mut p = params(TrackKind::Moving, 120.0, true);
+    // The passage of the sensors at 36 m and 36.2 m (plus the 239-sleeper
+    // layout's shift) begins when the car has travelled some 20 m less.
+    p.vehicle.initial_position = Some(p.sensors[0].position - 60.0);
+    let mut sim = Simulation::new(p.clone()).unwrap();
+    assert!(!sim.outputs().sensors[0].covered, "the run starts before the passage");
+    let covered = |sim: &Simulation| sim.outputs().sensors[0].covered;
+    let mut k = 0;
+    let mut snaps = Vec::new();
+    // Before entering (the last step off the stretch), on it, and before leaving.
+    let mut was = covered(&sim);
+    while snaps.len() < 3 {
+        k += 1;
+        assert!(k < 60_000, "the passage did not begin and end in 6 s");
+        let before = sim.snapshot();
+        sim.step_to(k as f64 * h).unwrap();
+        let now = covered(&sim);
+        if now != was {
+            snaps.push((k - 1, before));
+            if now {
+                // A snapshot on the stretch, 0.2 s on.
+                for _ in 0..2000 {
+                    k += 1;
+                    sim.step_to(k as f64 * h).unwrap();
+                }
+                snaps.push((k, sim.snapshot()));
+            }
+        }
+        was = now;
+    }
+    assert_eq!(snaps[1].1.passage, Some(0), "the middle snapshot is on the passage's stretch");
+    assert_eq!((snaps[0].1.passage, snaps[2].1.passage), (None, Some(0)));
+    for (from, snap) in &snaps {
+        // The run that never stopped.
+        let mut reference = run_to(&p, *from, h);
+        let mut restored = Simulation::new(p.clone()).unwrap();
+        // Onto a simulation that stands elsewhere first: off the stretch
+        // for the one on it, and the other way round.
+        if snap.passage.is_none() {
+            restored.restore(&snaps[1].1).unwrap();
+        }
+        restored.restore(snap).unwrap();
+        for j in 1..=300 {
+            let t = (*from + j) as f64 * h;
+            reference.step_to(t).unwrap();
+            restored.step_to(t).unwrap();
+            let (a, b) = (reference.outputs(), restored.outputs());
+            assert_eq!(a.wheels[0].contact_force.to_bits(), b.wheels[0].contact_force.to_bits(), "from step {from}, step {j}");
+            assert_eq!(a.sensors[1].rail_acceleration.to_bits(), b.sensors[1].rail_acceleration.to_bits(), "from step {from}, step {j}");
+        }
+        assert_eq!(reference.state(), restored.state(), "from step {from}: the whole state");
+    }
+    // A passage this simulation does not have is refused, naming the field.
+    let mut bad = snaps[1].1.clone();
+    bad.passage = Some(1);
+    let e = Simulation::new(p).unwrap().restore(&bad).unwrap_err().to_string();
+    assert!(e.contains("snapshot.passage"), "{e}");
+}
+
+/// A run stepped from the start to step `k`, one solver step at a time.
+fn run_to(p: &Params, k: usize, h: f64) -> Simulation {
+    let mut sim = Simulation::new(p.clone()).unwrap();
+    for i in 1..=k {
+        sim.step_to(i as f64 * h).unwrap();
+    }
+    sim
 }
