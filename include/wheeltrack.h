@@ -199,3425 +199,3425 @@ typedef int fmi2StatusKind;
 // `track.window_per` (parameter Integer): track.kind = 1: 0 one window per group of bogies closer than track.window_margin to the next (the default), 1 one window for all wheels
 #define WT_VR_TRACK_WINDOW_PER 23
 
-// `track.passage_sleepers` (parameter Integer): track.kind = 1: sleepers of the stretch each sensor passage runs on, centred on its sensors (model.md 2.1): 0 for none (the sensors read from the moving window), else in 40..=400; used where the vehicle rides one window at least 20 sleepers shorter (default 119)
-#define WT_VR_TRACK_PASSAGE_SLEEPERS 24
-
 // `vehicle.model` (parameter Integer): load model: 0 moving constant force, 1 5-DOF half car, 2 10-DOF full car, 3 train of vehicle.cars full cars (2 and 3 need track.kind = 1, the moving track)
-#define WT_VR_VEHICLE_MODEL 25
+#define WT_VR_VEHICLE_MODEL 24
 
 // `vehicle.moving_force` (parameter Real, N): moving constant load P (vehicle.model = 0), in (0, 1e7], downward
-#define WT_VR_VEHICLE_MOVING_FORCE 26
+#define WT_VR_VEHICLE_MOVING_FORCE 25
 
 // `vehicle.body_mass` (parameter Real, kg): car body mass over one bogie, one rail m_c (> 0)
-#define WT_VR_VEHICLE_BODY_MASS 27
+#define WT_VR_VEHICLE_BODY_MASS 26
 
 // `vehicle.bogie_mass` (parameter Real, kg): bogie frame mass, one rail m_t (> 0)
-#define WT_VR_VEHICLE_BOGIE_MASS 28
+#define WT_VR_VEHICLE_BOGIE_MASS 27
 
 // `vehicle.bogie_inertia` (parameter Real, kg.m2): bogie pitch inertia, one rail J_t (> 0)
-#define WT_VR_VEHICLE_BOGIE_INERTIA 29
+#define WT_VR_VEHICLE_BOGIE_INERTIA 28
 
 // `vehicle.wheel_mass` (parameter Real, kg): wheel (half wheelset) mass m_w (> 0)
-#define WT_VR_VEHICLE_WHEEL_MASS 30
+#define WT_VR_VEHICLE_WHEEL_MASS 29
 
 // `vehicle.primary_stiffness` (parameter Real, N/m): primary suspension stiffness per axle box k_1 (> 0)
-#define WT_VR_VEHICLE_PRIMARY_STIFFNESS 31
+#define WT_VR_VEHICLE_PRIMARY_STIFFNESS 30
 
 // `vehicle.primary_damping` (parameter Real, N.s/m): primary suspension damping per axle box c_1 (>= 0)
-#define WT_VR_VEHICLE_PRIMARY_DAMPING 32
+#define WT_VR_VEHICLE_PRIMARY_DAMPING 31
 
 // `vehicle.secondary_stiffness` (parameter Real, N/m): secondary suspension stiffness per bogie side k_2 (> 0)
-#define WT_VR_VEHICLE_SECONDARY_STIFFNESS 33
+#define WT_VR_VEHICLE_SECONDARY_STIFFNESS 32
 
 // `vehicle.secondary_damping` (parameter Real, N.s/m): secondary suspension damping per bogie side c_2 (>= 0)
-#define WT_VR_VEHICLE_SECONDARY_DAMPING 34
+#define WT_VR_VEHICLE_SECONDARY_DAMPING 33
 
 // `vehicle.half_wheelbase` (parameter Real, m): half of the bogie wheelbase l_t (> 0)
-#define WT_VR_VEHICLE_HALF_WHEELBASE 35
+#define WT_VR_VEHICLE_HALF_WHEELBASE 34
 
 // `vehicle.body_inertia` (parameter Real, kg.m2): car body pitch inertia, one rail J_c (> 0; full car and train, whose body has the mass 2·m_c)
-#define WT_VR_VEHICLE_BODY_INERTIA 36
+#define WT_VR_VEHICLE_BODY_INERTIA 35
 
 // `vehicle.half_bogie_distance` (parameter Real, m): half the distance between the bogie centres l_c, finite and > vehicle.half_wheelbase (full car and train)
-#define WT_VR_VEHICLE_HALF_BOGIE_DISTANCE 37
+#define WT_VR_VEHICLE_HALF_BOGIE_DISTANCE 36
 
 // `vehicle.cars` (parameter Integer): number of full cars of a train (vehicle.model = 3), in 1..=8
-#define WT_VR_VEHICLE_CARS 38
+#define WT_VR_VEHICLE_CARS 37
 
 // `vehicle.car_spacing` (parameter Real, m): distance between neighbouring cars' centres (vehicle.model = 3), finite and > 2·l_c + 2·l_t
-#define WT_VR_VEHICLE_CAR_SPACING 39
+#define WT_VR_VEHICLE_CAR_SPACING 38
 
 // `wheel.radius` (parameter Real, m): nominal wheel radius R (> 0), every wheel
-#define WT_VR_WHEEL_RADIUS 40
+#define WT_VR_WHEEL_RADIUS 39
 
 // `vehicle.initial_position` (parameter Real, m): start position of the front wheel (or the moving force) along the rail; 0 = default: 0 for the moving force, else the last wheel at 2·l (2·l_t + 2·l for the half car); on the finite track every wheel and bedding point must lie inside the rail
-#define WT_VR_VEHICLE_INITIAL_POSITION 41
+#define WT_VR_VEHICLE_INITIAL_POSITION 40
 
 // `wheel[1].initial_angle` (parameter Real, rad): initial rotation angle of wheel 1 (the front wheel) theta_10, finite
-#define WT_VR_WHEEL1_INITIAL_ANGLE 42
+#define WT_VR_WHEEL1_INITIAL_ANGLE 41
 
 // `wheel[2].initial_angle` (parameter Real, rad): initial rotation angle of wheel 2 theta_20, finite
-#define WT_VR_WHEEL2_INITIAL_ANGLE 43
+#define WT_VR_WHEEL2_INITIAL_ANGLE 42
 
 // `wheel[3].initial_angle` (parameter Real, rad): initial rotation angle of wheel 3 theta_30, finite
-#define WT_VR_WHEEL3_INITIAL_ANGLE 44
+#define WT_VR_WHEEL3_INITIAL_ANGLE 43
 
 // `wheel[4].initial_angle` (parameter Real, rad): initial rotation angle of wheel 4 theta_40, finite
-#define WT_VR_WHEEL4_INITIAL_ANGLE 45
+#define WT_VR_WHEEL4_INITIAL_ANGLE 44
 
 // `wheel[5].initial_angle` (parameter Real, rad): initial rotation angle of wheel 5 theta_50, finite
-#define WT_VR_WHEEL5_INITIAL_ANGLE 46
+#define WT_VR_WHEEL5_INITIAL_ANGLE 45
 
 // `wheel[6].initial_angle` (parameter Real, rad): initial rotation angle of wheel 6 theta_60, finite
-#define WT_VR_WHEEL6_INITIAL_ANGLE 47
+#define WT_VR_WHEEL6_INITIAL_ANGLE 46
 
 // `wheel[7].initial_angle` (parameter Real, rad): initial rotation angle of wheel 7 theta_70, finite
-#define WT_VR_WHEEL7_INITIAL_ANGLE 48
+#define WT_VR_WHEEL7_INITIAL_ANGLE 47
 
 // `wheel[8].initial_angle` (parameter Real, rad): initial rotation angle of wheel 8 theta_80, finite
-#define WT_VR_WHEEL8_INITIAL_ANGLE 49
+#define WT_VR_WHEEL8_INITIAL_ANGLE 48
 
 // `wheel[9].initial_angle` (parameter Real, rad): initial rotation angle of wheel 9 theta_90, finite
-#define WT_VR_WHEEL9_INITIAL_ANGLE 50
+#define WT_VR_WHEEL9_INITIAL_ANGLE 49
 
 // `wheel[10].initial_angle` (parameter Real, rad): initial rotation angle of wheel 10 theta_100, finite
-#define WT_VR_WHEEL10_INITIAL_ANGLE 51
+#define WT_VR_WHEEL10_INITIAL_ANGLE 50
 
 // `wheel[11].initial_angle` (parameter Real, rad): initial rotation angle of wheel 11 theta_110, finite
-#define WT_VR_WHEEL11_INITIAL_ANGLE 52
+#define WT_VR_WHEEL11_INITIAL_ANGLE 51
 
 // `wheel[12].initial_angle` (parameter Real, rad): initial rotation angle of wheel 12 theta_120, finite
-#define WT_VR_WHEEL12_INITIAL_ANGLE 53
+#define WT_VR_WHEEL12_INITIAL_ANGLE 52
 
 // `wheel[13].initial_angle` (parameter Real, rad): initial rotation angle of wheel 13 theta_130, finite
-#define WT_VR_WHEEL13_INITIAL_ANGLE 54
+#define WT_VR_WHEEL13_INITIAL_ANGLE 53
 
 // `wheel[14].initial_angle` (parameter Real, rad): initial rotation angle of wheel 14 theta_140, finite
-#define WT_VR_WHEEL14_INITIAL_ANGLE 55
+#define WT_VR_WHEEL14_INITIAL_ANGLE 54
 
 // `wheel[15].initial_angle` (parameter Real, rad): initial rotation angle of wheel 15 theta_150, finite
-#define WT_VR_WHEEL15_INITIAL_ANGLE 56
+#define WT_VR_WHEEL15_INITIAL_ANGLE 55
 
 // `wheel[16].initial_angle` (parameter Real, rad): initial rotation angle of wheel 16 theta_160, finite
-#define WT_VR_WHEEL16_INITIAL_ANGLE 57
+#define WT_VR_WHEEL16_INITIAL_ANGLE 56
 
 // `wheel[17].initial_angle` (parameter Real, rad): initial rotation angle of wheel 17 theta_170, finite
-#define WT_VR_WHEEL17_INITIAL_ANGLE 58
+#define WT_VR_WHEEL17_INITIAL_ANGLE 57
 
 // `wheel[18].initial_angle` (parameter Real, rad): initial rotation angle of wheel 18 theta_180, finite
-#define WT_VR_WHEEL18_INITIAL_ANGLE 59
+#define WT_VR_WHEEL18_INITIAL_ANGLE 58
 
 // `wheel[19].initial_angle` (parameter Real, rad): initial rotation angle of wheel 19 theta_190, finite
-#define WT_VR_WHEEL19_INITIAL_ANGLE 60
+#define WT_VR_WHEEL19_INITIAL_ANGLE 59
 
 // `wheel[20].initial_angle` (parameter Real, rad): initial rotation angle of wheel 20 theta_200, finite
-#define WT_VR_WHEEL20_INITIAL_ANGLE 61
+#define WT_VR_WHEEL20_INITIAL_ANGLE 60
 
 // `wheel[21].initial_angle` (parameter Real, rad): initial rotation angle of wheel 21 theta_210, finite
-#define WT_VR_WHEEL21_INITIAL_ANGLE 62
+#define WT_VR_WHEEL21_INITIAL_ANGLE 61
 
 // `wheel[22].initial_angle` (parameter Real, rad): initial rotation angle of wheel 22 theta_220, finite
-#define WT_VR_WHEEL22_INITIAL_ANGLE 63
+#define WT_VR_WHEEL22_INITIAL_ANGLE 62
 
 // `wheel[23].initial_angle` (parameter Real, rad): initial rotation angle of wheel 23 theta_230, finite
-#define WT_VR_WHEEL23_INITIAL_ANGLE 64
+#define WT_VR_WHEEL23_INITIAL_ANGLE 63
 
 // `wheel[24].initial_angle` (parameter Real, rad): initial rotation angle of wheel 24 theta_240, finite
-#define WT_VR_WHEEL24_INITIAL_ANGLE 65
+#define WT_VR_WHEEL24_INITIAL_ANGLE 64
 
 // `wheel[25].initial_angle` (parameter Real, rad): initial rotation angle of wheel 25 theta_250, finite
-#define WT_VR_WHEEL25_INITIAL_ANGLE 66
+#define WT_VR_WHEEL25_INITIAL_ANGLE 65
 
 // `wheel[26].initial_angle` (parameter Real, rad): initial rotation angle of wheel 26 theta_260, finite
-#define WT_VR_WHEEL26_INITIAL_ANGLE 67
+#define WT_VR_WHEEL26_INITIAL_ANGLE 66
 
 // `wheel[27].initial_angle` (parameter Real, rad): initial rotation angle of wheel 27 theta_270, finite
-#define WT_VR_WHEEL27_INITIAL_ANGLE 68
+#define WT_VR_WHEEL27_INITIAL_ANGLE 67
 
 // `wheel[28].initial_angle` (parameter Real, rad): initial rotation angle of wheel 28 theta_280, finite
-#define WT_VR_WHEEL28_INITIAL_ANGLE 69
+#define WT_VR_WHEEL28_INITIAL_ANGLE 68
 
 // `wheel[29].initial_angle` (parameter Real, rad): initial rotation angle of wheel 29 theta_290, finite
-#define WT_VR_WHEEL29_INITIAL_ANGLE 70
+#define WT_VR_WHEEL29_INITIAL_ANGLE 69
 
 // `wheel[30].initial_angle` (parameter Real, rad): initial rotation angle of wheel 30 theta_300, finite
-#define WT_VR_WHEEL30_INITIAL_ANGLE 71
+#define WT_VR_WHEEL30_INITIAL_ANGLE 70
 
 // `wheel[31].initial_angle` (parameter Real, rad): initial rotation angle of wheel 31 theta_310, finite
-#define WT_VR_WHEEL31_INITIAL_ANGLE 72
+#define WT_VR_WHEEL31_INITIAL_ANGLE 71
 
 // `wheel[32].initial_angle` (parameter Real, rad): initial rotation angle of wheel 32 theta_320, finite
-#define WT_VR_WHEEL32_INITIAL_ANGLE 73
+#define WT_VR_WHEEL32_INITIAL_ANGLE 72
 
 // `contact.model` (parameter Integer): contact law: 0 Hertz point contact, 1 Winkler bedding (the paper's non-Hertzian model)
-#define WT_VR_CONTACT_MODEL 74
+#define WT_VR_CONTACT_MODEL 73
 
 // `contact.hertz_constant` (parameter Real, m/N^(2/3)): Hertz constant G (> 0); 0 = default 4.57e-8·R^(-0.149) (Zhai, conical tread)
-#define WT_VR_CONTACT_HERTZ_CONSTANT 75
+#define WT_VR_CONTACT_HERTZ_CONSTANT 74
 
 // `contact.springs` (parameter Integer): number of Winkler bedding springs n_c, in 3..=10000
-#define WT_VR_CONTACT_SPRINGS 76
+#define WT_VR_CONTACT_SPRINGS 75
 
 // `contact.bedding_half_length` (parameter Real, m): Winkler bedding half-length delta_b, in (0, R); 0 = automatic (starts at 0.04 and grows, same spring spacing and stiffness, where the contact zone reaches its outermost spring); an explicit one too short for the contact zone is an error
-#define WT_VR_CONTACT_BEDDING_HALF_LENGTH 77
+#define WT_VR_CONTACT_BEDDING_HALF_LENGTH 76
 
 // `contact.bedding_modulus` (parameter Real, N/m2): Winkler bedding modulus K_W (> 0); 0 = default 3/(4·sqrt(2R)·G^(3/2)), which agrees with Hertz for a round wheel
-#define WT_VR_CONTACT_BEDDING_MODULUS 78
+#define WT_VR_CONTACT_BEDDING_MODULUS 77
 
 // `wheel[1].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL1_HARMONIC1_AMPLITUDE 79
+#define WT_VR_WHEEL1_HARMONIC1_AMPLITUDE 78
 
 // `wheel[1].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 1, in 1..=100
-#define WT_VR_WHEEL1_HARMONIC1_ORDER 80
+#define WT_VR_WHEEL1_HARMONIC1_ORDER 79
 
 // `wheel[1].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 1, finite
-#define WT_VR_WHEEL1_HARMONIC1_PHASE 81
+#define WT_VR_WHEEL1_HARMONIC1_PHASE 80
 
 // `wheel[1].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL1_HARMONIC2_AMPLITUDE 82
+#define WT_VR_WHEEL1_HARMONIC2_AMPLITUDE 81
 
 // `wheel[1].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 1, in 1..=100
-#define WT_VR_WHEEL1_HARMONIC2_ORDER 83
+#define WT_VR_WHEEL1_HARMONIC2_ORDER 82
 
 // `wheel[1].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 1, finite
-#define WT_VR_WHEEL1_HARMONIC2_PHASE 84
+#define WT_VR_WHEEL1_HARMONIC2_PHASE 83
 
 // `wheel[1].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL1_HARMONIC3_AMPLITUDE 85
+#define WT_VR_WHEEL1_HARMONIC3_AMPLITUDE 84
 
 // `wheel[1].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 1, in 1..=100
-#define WT_VR_WHEEL1_HARMONIC3_ORDER 86
+#define WT_VR_WHEEL1_HARMONIC3_ORDER 85
 
 // `wheel[1].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 1, finite
-#define WT_VR_WHEEL1_HARMONIC3_PHASE 87
+#define WT_VR_WHEEL1_HARMONIC3_PHASE 86
 
 // `wheel[1].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL1_HARMONIC4_AMPLITUDE 88
+#define WT_VR_WHEEL1_HARMONIC4_AMPLITUDE 87
 
 // `wheel[1].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 1, in 1..=100
-#define WT_VR_WHEEL1_HARMONIC4_ORDER 89
+#define WT_VR_WHEEL1_HARMONIC4_ORDER 88
 
 // `wheel[1].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 1, finite
-#define WT_VR_WHEEL1_HARMONIC4_PHASE 90
+#define WT_VR_WHEEL1_HARMONIC4_PHASE 89
 
 // `wheel[1].harmonic[5].amplitude` (parameter Real, m): half amplitude A of harmonic 5 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL1_HARMONIC5_AMPLITUDE 91
+#define WT_VR_WHEEL1_HARMONIC5_AMPLITUDE 90
 
 // `wheel[1].harmonic[5].order` (parameter Integer): order f (waves per revolution) of harmonic 5 of wheel 1, in 1..=100
-#define WT_VR_WHEEL1_HARMONIC5_ORDER 92
+#define WT_VR_WHEEL1_HARMONIC5_ORDER 91
 
 // `wheel[1].harmonic[5].phase` (parameter Real, rad): phase chi of harmonic 5 of wheel 1, finite
-#define WT_VR_WHEEL1_HARMONIC5_PHASE 93
+#define WT_VR_WHEEL1_HARMONIC5_PHASE 92
 
 // `wheel[1].harmonic[6].amplitude` (parameter Real, m): half amplitude A of harmonic 6 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL1_HARMONIC6_AMPLITUDE 94
+#define WT_VR_WHEEL1_HARMONIC6_AMPLITUDE 93
 
 // `wheel[1].harmonic[6].order` (parameter Integer): order f (waves per revolution) of harmonic 6 of wheel 1, in 1..=100
-#define WT_VR_WHEEL1_HARMONIC6_ORDER 95
+#define WT_VR_WHEEL1_HARMONIC6_ORDER 94
 
 // `wheel[1].harmonic[6].phase` (parameter Real, rad): phase chi of harmonic 6 of wheel 1, finite
-#define WT_VR_WHEEL1_HARMONIC6_PHASE 96
+#define WT_VR_WHEEL1_HARMONIC6_PHASE 95
 
 // `wheel[1].harmonic[7].amplitude` (parameter Real, m): half amplitude A of harmonic 7 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL1_HARMONIC7_AMPLITUDE 97
+#define WT_VR_WHEEL1_HARMONIC7_AMPLITUDE 96
 
 // `wheel[1].harmonic[7].order` (parameter Integer): order f (waves per revolution) of harmonic 7 of wheel 1, in 1..=100
-#define WT_VR_WHEEL1_HARMONIC7_ORDER 98
+#define WT_VR_WHEEL1_HARMONIC7_ORDER 97
 
 // `wheel[1].harmonic[7].phase` (parameter Real, rad): phase chi of harmonic 7 of wheel 1, finite
-#define WT_VR_WHEEL1_HARMONIC7_PHASE 99
+#define WT_VR_WHEEL1_HARMONIC7_PHASE 98
 
 // `wheel[1].harmonic[8].amplitude` (parameter Real, m): half amplitude A of harmonic 8 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL1_HARMONIC8_AMPLITUDE 100
+#define WT_VR_WHEEL1_HARMONIC8_AMPLITUDE 99
 
 // `wheel[1].harmonic[8].order` (parameter Integer): order f (waves per revolution) of harmonic 8 of wheel 1, in 1..=100
-#define WT_VR_WHEEL1_HARMONIC8_ORDER 101
+#define WT_VR_WHEEL1_HARMONIC8_ORDER 100
 
 // `wheel[1].harmonic[8].phase` (parameter Real, rad): phase chi of harmonic 8 of wheel 1, finite
-#define WT_VR_WHEEL1_HARMONIC8_PHASE 102
+#define WT_VR_WHEEL1_HARMONIC8_PHASE 101
 
 // `wheel[1].harmonic[9].amplitude` (parameter Real, m): half amplitude A of harmonic 9 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL1_HARMONIC9_AMPLITUDE 103
+#define WT_VR_WHEEL1_HARMONIC9_AMPLITUDE 102
 
 // `wheel[1].harmonic[9].order` (parameter Integer): order f (waves per revolution) of harmonic 9 of wheel 1, in 1..=100
-#define WT_VR_WHEEL1_HARMONIC9_ORDER 104
+#define WT_VR_WHEEL1_HARMONIC9_ORDER 103
 
 // `wheel[1].harmonic[9].phase` (parameter Real, rad): phase chi of harmonic 9 of wheel 1, finite
-#define WT_VR_WHEEL1_HARMONIC9_PHASE 105
+#define WT_VR_WHEEL1_HARMONIC9_PHASE 104
 
 // `wheel[1].harmonic[10].amplitude` (parameter Real, m): half amplitude A of harmonic 10 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL1_HARMONIC10_AMPLITUDE 106
+#define WT_VR_WHEEL1_HARMONIC10_AMPLITUDE 105
 
 // `wheel[1].harmonic[10].order` (parameter Integer): order f (waves per revolution) of harmonic 10 of wheel 1, in 1..=100
-#define WT_VR_WHEEL1_HARMONIC10_ORDER 107
+#define WT_VR_WHEEL1_HARMONIC10_ORDER 106
 
 // `wheel[1].harmonic[10].phase` (parameter Real, rad): phase chi of harmonic 10 of wheel 1, finite
-#define WT_VR_WHEEL1_HARMONIC10_PHASE 108
+#define WT_VR_WHEEL1_HARMONIC10_PHASE 107
 
 // `wheel[1].harmonic[11].amplitude` (parameter Real, m): half amplitude A of harmonic 11 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL1_HARMONIC11_AMPLITUDE 109
+#define WT_VR_WHEEL1_HARMONIC11_AMPLITUDE 108
 
 // `wheel[1].harmonic[11].order` (parameter Integer): order f (waves per revolution) of harmonic 11 of wheel 1, in 1..=100
-#define WT_VR_WHEEL1_HARMONIC11_ORDER 110
+#define WT_VR_WHEEL1_HARMONIC11_ORDER 109
 
 // `wheel[1].harmonic[11].phase` (parameter Real, rad): phase chi of harmonic 11 of wheel 1, finite
-#define WT_VR_WHEEL1_HARMONIC11_PHASE 111
+#define WT_VR_WHEEL1_HARMONIC11_PHASE 110
 
 // `wheel[1].harmonic[12].amplitude` (parameter Real, m): half amplitude A of harmonic 12 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL1_HARMONIC12_AMPLITUDE 112
+#define WT_VR_WHEEL1_HARMONIC12_AMPLITUDE 111
 
 // `wheel[1].harmonic[12].order` (parameter Integer): order f (waves per revolution) of harmonic 12 of wheel 1, in 1..=100
-#define WT_VR_WHEEL1_HARMONIC12_ORDER 113
+#define WT_VR_WHEEL1_HARMONIC12_ORDER 112
 
 // `wheel[1].harmonic[12].phase` (parameter Real, rad): phase chi of harmonic 12 of wheel 1, finite
-#define WT_VR_WHEEL1_HARMONIC12_PHASE 114
+#define WT_VR_WHEEL1_HARMONIC12_PHASE 113
 
 // `wheel[1].harmonic[13].amplitude` (parameter Real, m): half amplitude A of harmonic 13 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL1_HARMONIC13_AMPLITUDE 115
+#define WT_VR_WHEEL1_HARMONIC13_AMPLITUDE 114
 
 // `wheel[1].harmonic[13].order` (parameter Integer): order f (waves per revolution) of harmonic 13 of wheel 1, in 1..=100
-#define WT_VR_WHEEL1_HARMONIC13_ORDER 116
+#define WT_VR_WHEEL1_HARMONIC13_ORDER 115
 
 // `wheel[1].harmonic[13].phase` (parameter Real, rad): phase chi of harmonic 13 of wheel 1, finite
-#define WT_VR_WHEEL1_HARMONIC13_PHASE 117
+#define WT_VR_WHEEL1_HARMONIC13_PHASE 116
 
 // `wheel[1].harmonic[14].amplitude` (parameter Real, m): half amplitude A of harmonic 14 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL1_HARMONIC14_AMPLITUDE 118
+#define WT_VR_WHEEL1_HARMONIC14_AMPLITUDE 117
 
 // `wheel[1].harmonic[14].order` (parameter Integer): order f (waves per revolution) of harmonic 14 of wheel 1, in 1..=100
-#define WT_VR_WHEEL1_HARMONIC14_ORDER 119
+#define WT_VR_WHEEL1_HARMONIC14_ORDER 118
 
 // `wheel[1].harmonic[14].phase` (parameter Real, rad): phase chi of harmonic 14 of wheel 1, finite
-#define WT_VR_WHEEL1_HARMONIC14_PHASE 120
+#define WT_VR_WHEEL1_HARMONIC14_PHASE 119
 
 // `wheel[1].harmonic[15].amplitude` (parameter Real, m): half amplitude A of harmonic 15 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL1_HARMONIC15_AMPLITUDE 121
+#define WT_VR_WHEEL1_HARMONIC15_AMPLITUDE 120
 
 // `wheel[1].harmonic[15].order` (parameter Integer): order f (waves per revolution) of harmonic 15 of wheel 1, in 1..=100
-#define WT_VR_WHEEL1_HARMONIC15_ORDER 122
+#define WT_VR_WHEEL1_HARMONIC15_ORDER 121
 
 // `wheel[1].harmonic[15].phase` (parameter Real, rad): phase chi of harmonic 15 of wheel 1, finite
-#define WT_VR_WHEEL1_HARMONIC15_PHASE 123
+#define WT_VR_WHEEL1_HARMONIC15_PHASE 122
 
 // `wheel[1].harmonic[16].amplitude` (parameter Real, m): half amplitude A of harmonic 16 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL1_HARMONIC16_AMPLITUDE 124
+#define WT_VR_WHEEL1_HARMONIC16_AMPLITUDE 123
 
 // `wheel[1].harmonic[16].order` (parameter Integer): order f (waves per revolution) of harmonic 16 of wheel 1, in 1..=100
-#define WT_VR_WHEEL1_HARMONIC16_ORDER 125
+#define WT_VR_WHEEL1_HARMONIC16_ORDER 124
 
 // `wheel[1].harmonic[16].phase` (parameter Real, rad): phase chi of harmonic 16 of wheel 1, finite
-#define WT_VR_WHEEL1_HARMONIC16_PHASE 126
+#define WT_VR_WHEEL1_HARMONIC16_PHASE 125
 
 // `wheel[1].harmonic[17].amplitude` (parameter Real, m): half amplitude A of harmonic 17 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL1_HARMONIC17_AMPLITUDE 127
+#define WT_VR_WHEEL1_HARMONIC17_AMPLITUDE 126
 
 // `wheel[1].harmonic[17].order` (parameter Integer): order f (waves per revolution) of harmonic 17 of wheel 1, in 1..=100
-#define WT_VR_WHEEL1_HARMONIC17_ORDER 128
+#define WT_VR_WHEEL1_HARMONIC17_ORDER 127
 
 // `wheel[1].harmonic[17].phase` (parameter Real, rad): phase chi of harmonic 17 of wheel 1, finite
-#define WT_VR_WHEEL1_HARMONIC17_PHASE 129
+#define WT_VR_WHEEL1_HARMONIC17_PHASE 128
 
 // `wheel[1].harmonic[18].amplitude` (parameter Real, m): half amplitude A of harmonic 18 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL1_HARMONIC18_AMPLITUDE 130
+#define WT_VR_WHEEL1_HARMONIC18_AMPLITUDE 129
 
 // `wheel[1].harmonic[18].order` (parameter Integer): order f (waves per revolution) of harmonic 18 of wheel 1, in 1..=100
-#define WT_VR_WHEEL1_HARMONIC18_ORDER 131
+#define WT_VR_WHEEL1_HARMONIC18_ORDER 130
 
 // `wheel[1].harmonic[18].phase` (parameter Real, rad): phase chi of harmonic 18 of wheel 1, finite
-#define WT_VR_WHEEL1_HARMONIC18_PHASE 132
+#define WT_VR_WHEEL1_HARMONIC18_PHASE 131
 
 // `wheel[1].harmonic[19].amplitude` (parameter Real, m): half amplitude A of harmonic 19 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL1_HARMONIC19_AMPLITUDE 133
+#define WT_VR_WHEEL1_HARMONIC19_AMPLITUDE 132
 
 // `wheel[1].harmonic[19].order` (parameter Integer): order f (waves per revolution) of harmonic 19 of wheel 1, in 1..=100
-#define WT_VR_WHEEL1_HARMONIC19_ORDER 134
+#define WT_VR_WHEEL1_HARMONIC19_ORDER 133
 
 // `wheel[1].harmonic[19].phase` (parameter Real, rad): phase chi of harmonic 19 of wheel 1, finite
-#define WT_VR_WHEEL1_HARMONIC19_PHASE 135
+#define WT_VR_WHEEL1_HARMONIC19_PHASE 134
 
 // `wheel[1].harmonic[20].amplitude` (parameter Real, m): half amplitude A of harmonic 20 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL1_HARMONIC20_AMPLITUDE 136
+#define WT_VR_WHEEL1_HARMONIC20_AMPLITUDE 135
 
 // `wheel[1].harmonic[20].order` (parameter Integer): order f (waves per revolution) of harmonic 20 of wheel 1, in 1..=100
-#define WT_VR_WHEEL1_HARMONIC20_ORDER 137
+#define WT_VR_WHEEL1_HARMONIC20_ORDER 136
 
 // `wheel[1].harmonic[20].phase` (parameter Real, rad): phase chi of harmonic 20 of wheel 1, finite
-#define WT_VR_WHEEL1_HARMONIC20_PHASE 138
+#define WT_VR_WHEEL1_HARMONIC20_PHASE 137
 
 // `wheel[1].flat[1].type` (parameter Integer): type of flat 1 of wheel 1: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL1_FLAT1_TYPE 139
+#define WT_VR_WHEEL1_FLAT1_TYPE 138
 
 // `wheel[1].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 1, in (0, R/4)
-#define WT_VR_WHEEL1_FLAT1_DEPTH 140
+#define WT_VR_WHEEL1_FLAT1_DEPTH 139
 
 // `wheel[1].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 1, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL1_FLAT1_LENGTH 141
+#define WT_VR_WHEEL1_FLAT1_LENGTH 140
 
 // `wheel[1].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 1 on the tread, finite
-#define WT_VR_WHEEL1_FLAT1_POSITION 142
+#define WT_VR_WHEEL1_FLAT1_POSITION 141
 
 // `wheel[1].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL1_FLAT1_SHAPE 143
+#define WT_VR_WHEEL1_FLAT1_SHAPE 142
 
 // `wheel[1].flat[2].type` (parameter Integer): type of flat 2 of wheel 1: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL1_FLAT2_TYPE 144
+#define WT_VR_WHEEL1_FLAT2_TYPE 143
 
 // `wheel[1].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 1, in (0, R/4)
-#define WT_VR_WHEEL1_FLAT2_DEPTH 145
+#define WT_VR_WHEEL1_FLAT2_DEPTH 144
 
 // `wheel[1].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 1, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL1_FLAT2_LENGTH 146
+#define WT_VR_WHEEL1_FLAT2_LENGTH 145
 
 // `wheel[1].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 1 on the tread, finite
-#define WT_VR_WHEEL1_FLAT2_POSITION 147
+#define WT_VR_WHEEL1_FLAT2_POSITION 146
 
 // `wheel[1].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL1_FLAT2_SHAPE 148
+#define WT_VR_WHEEL1_FLAT2_SHAPE 147
 
 // `wheel[1].flat[3].type` (parameter Integer): type of flat 3 of wheel 1: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL1_FLAT3_TYPE 149
+#define WT_VR_WHEEL1_FLAT3_TYPE 148
 
 // `wheel[1].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 1, in (0, R/4)
-#define WT_VR_WHEEL1_FLAT3_DEPTH 150
+#define WT_VR_WHEEL1_FLAT3_DEPTH 149
 
 // `wheel[1].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 1, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL1_FLAT3_LENGTH 151
+#define WT_VR_WHEEL1_FLAT3_LENGTH 150
 
 // `wheel[1].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 1 on the tread, finite
-#define WT_VR_WHEEL1_FLAT3_POSITION 152
+#define WT_VR_WHEEL1_FLAT3_POSITION 151
 
 // `wheel[1].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL1_FLAT3_SHAPE 153
+#define WT_VR_WHEEL1_FLAT3_SHAPE 152
 
 // `wheel[1].flat[4].type` (parameter Integer): type of flat 4 of wheel 1: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL1_FLAT4_TYPE 154
+#define WT_VR_WHEEL1_FLAT4_TYPE 153
 
 // `wheel[1].flat[4].depth` (parameter Real, m): depth d of flat 4 of wheel 1, in (0, R/4)
-#define WT_VR_WHEEL1_FLAT4_DEPTH 155
+#define WT_VR_WHEEL1_FLAT4_DEPTH 154
 
 // `wheel[1].flat[4].length` (parameter Real, m): length l_F of flat 4 of wheel 1, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL1_FLAT4_LENGTH 156
+#define WT_VR_WHEEL1_FLAT4_LENGTH 155
 
 // `wheel[1].flat[4].position` (parameter Real, rad): centre angle chi_F of flat 4 of wheel 1 on the tread, finite
-#define WT_VR_WHEEL1_FLAT4_POSITION 157
+#define WT_VR_WHEEL1_FLAT4_POSITION 156
 
 // `wheel[1].flat[4].shape` (parameter Integer): profile of flat 4 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL1_FLAT4_SHAPE 158
+#define WT_VR_WHEEL1_FLAT4_SHAPE 157
 
 // `wheel[1].flat[5].type` (parameter Integer): type of flat 5 of wheel 1: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL1_FLAT5_TYPE 159
+#define WT_VR_WHEEL1_FLAT5_TYPE 158
 
 // `wheel[1].flat[5].depth` (parameter Real, m): depth d of flat 5 of wheel 1, in (0, R/4)
-#define WT_VR_WHEEL1_FLAT5_DEPTH 160
+#define WT_VR_WHEEL1_FLAT5_DEPTH 159
 
 // `wheel[1].flat[5].length` (parameter Real, m): length l_F of flat 5 of wheel 1, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL1_FLAT5_LENGTH 161
+#define WT_VR_WHEEL1_FLAT5_LENGTH 160
 
 // `wheel[1].flat[5].position` (parameter Real, rad): centre angle chi_F of flat 5 of wheel 1 on the tread, finite
-#define WT_VR_WHEEL1_FLAT5_POSITION 162
+#define WT_VR_WHEEL1_FLAT5_POSITION 161
 
 // `wheel[1].flat[5].shape` (parameter Integer): profile of flat 5 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL1_FLAT5_SHAPE 163
+#define WT_VR_WHEEL1_FLAT5_SHAPE 162
 
 // `wheel[1].flat[6].type` (parameter Integer): type of flat 6 of wheel 1: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL1_FLAT6_TYPE 164
+#define WT_VR_WHEEL1_FLAT6_TYPE 163
 
 // `wheel[1].flat[6].depth` (parameter Real, m): depth d of flat 6 of wheel 1, in (0, R/4)
-#define WT_VR_WHEEL1_FLAT6_DEPTH 165
+#define WT_VR_WHEEL1_FLAT6_DEPTH 164
 
 // `wheel[1].flat[6].length` (parameter Real, m): length l_F of flat 6 of wheel 1, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL1_FLAT6_LENGTH 166
+#define WT_VR_WHEEL1_FLAT6_LENGTH 165
 
 // `wheel[1].flat[6].position` (parameter Real, rad): centre angle chi_F of flat 6 of wheel 1 on the tread, finite
-#define WT_VR_WHEEL1_FLAT6_POSITION 167
+#define WT_VR_WHEEL1_FLAT6_POSITION 166
 
 // `wheel[1].flat[6].shape` (parameter Integer): profile of flat 6 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL1_FLAT6_SHAPE 168
+#define WT_VR_WHEEL1_FLAT6_SHAPE 167
 
 // `wheel[2].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL2_HARMONIC1_AMPLITUDE 169
+#define WT_VR_WHEEL2_HARMONIC1_AMPLITUDE 168
 
 // `wheel[2].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 2, in 1..=100
-#define WT_VR_WHEEL2_HARMONIC1_ORDER 170
+#define WT_VR_WHEEL2_HARMONIC1_ORDER 169
 
 // `wheel[2].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 2, finite
-#define WT_VR_WHEEL2_HARMONIC1_PHASE 171
+#define WT_VR_WHEEL2_HARMONIC1_PHASE 170
 
 // `wheel[2].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL2_HARMONIC2_AMPLITUDE 172
+#define WT_VR_WHEEL2_HARMONIC2_AMPLITUDE 171
 
 // `wheel[2].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 2, in 1..=100
-#define WT_VR_WHEEL2_HARMONIC2_ORDER 173
+#define WT_VR_WHEEL2_HARMONIC2_ORDER 172
 
 // `wheel[2].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 2, finite
-#define WT_VR_WHEEL2_HARMONIC2_PHASE 174
+#define WT_VR_WHEEL2_HARMONIC2_PHASE 173
 
 // `wheel[2].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL2_HARMONIC3_AMPLITUDE 175
+#define WT_VR_WHEEL2_HARMONIC3_AMPLITUDE 174
 
 // `wheel[2].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 2, in 1..=100
-#define WT_VR_WHEEL2_HARMONIC3_ORDER 176
+#define WT_VR_WHEEL2_HARMONIC3_ORDER 175
 
 // `wheel[2].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 2, finite
-#define WT_VR_WHEEL2_HARMONIC3_PHASE 177
+#define WT_VR_WHEEL2_HARMONIC3_PHASE 176
 
 // `wheel[2].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL2_HARMONIC4_AMPLITUDE 178
+#define WT_VR_WHEEL2_HARMONIC4_AMPLITUDE 177
 
 // `wheel[2].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 2, in 1..=100
-#define WT_VR_WHEEL2_HARMONIC4_ORDER 179
+#define WT_VR_WHEEL2_HARMONIC4_ORDER 178
 
 // `wheel[2].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 2, finite
-#define WT_VR_WHEEL2_HARMONIC4_PHASE 180
+#define WT_VR_WHEEL2_HARMONIC4_PHASE 179
 
 // `wheel[2].harmonic[5].amplitude` (parameter Real, m): half amplitude A of harmonic 5 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL2_HARMONIC5_AMPLITUDE 181
+#define WT_VR_WHEEL2_HARMONIC5_AMPLITUDE 180
 
 // `wheel[2].harmonic[5].order` (parameter Integer): order f (waves per revolution) of harmonic 5 of wheel 2, in 1..=100
-#define WT_VR_WHEEL2_HARMONIC5_ORDER 182
+#define WT_VR_WHEEL2_HARMONIC5_ORDER 181
 
 // `wheel[2].harmonic[5].phase` (parameter Real, rad): phase chi of harmonic 5 of wheel 2, finite
-#define WT_VR_WHEEL2_HARMONIC5_PHASE 183
+#define WT_VR_WHEEL2_HARMONIC5_PHASE 182
 
 // `wheel[2].harmonic[6].amplitude` (parameter Real, m): half amplitude A of harmonic 6 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL2_HARMONIC6_AMPLITUDE 184
+#define WT_VR_WHEEL2_HARMONIC6_AMPLITUDE 183
 
 // `wheel[2].harmonic[6].order` (parameter Integer): order f (waves per revolution) of harmonic 6 of wheel 2, in 1..=100
-#define WT_VR_WHEEL2_HARMONIC6_ORDER 185
+#define WT_VR_WHEEL2_HARMONIC6_ORDER 184
 
 // `wheel[2].harmonic[6].phase` (parameter Real, rad): phase chi of harmonic 6 of wheel 2, finite
-#define WT_VR_WHEEL2_HARMONIC6_PHASE 186
+#define WT_VR_WHEEL2_HARMONIC6_PHASE 185
 
 // `wheel[2].harmonic[7].amplitude` (parameter Real, m): half amplitude A of harmonic 7 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL2_HARMONIC7_AMPLITUDE 187
+#define WT_VR_WHEEL2_HARMONIC7_AMPLITUDE 186
 
 // `wheel[2].harmonic[7].order` (parameter Integer): order f (waves per revolution) of harmonic 7 of wheel 2, in 1..=100
-#define WT_VR_WHEEL2_HARMONIC7_ORDER 188
+#define WT_VR_WHEEL2_HARMONIC7_ORDER 187
 
 // `wheel[2].harmonic[7].phase` (parameter Real, rad): phase chi of harmonic 7 of wheel 2, finite
-#define WT_VR_WHEEL2_HARMONIC7_PHASE 189
+#define WT_VR_WHEEL2_HARMONIC7_PHASE 188
 
 // `wheel[2].harmonic[8].amplitude` (parameter Real, m): half amplitude A of harmonic 8 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL2_HARMONIC8_AMPLITUDE 190
+#define WT_VR_WHEEL2_HARMONIC8_AMPLITUDE 189
 
 // `wheel[2].harmonic[8].order` (parameter Integer): order f (waves per revolution) of harmonic 8 of wheel 2, in 1..=100
-#define WT_VR_WHEEL2_HARMONIC8_ORDER 191
+#define WT_VR_WHEEL2_HARMONIC8_ORDER 190
 
 // `wheel[2].harmonic[8].phase` (parameter Real, rad): phase chi of harmonic 8 of wheel 2, finite
-#define WT_VR_WHEEL2_HARMONIC8_PHASE 192
+#define WT_VR_WHEEL2_HARMONIC8_PHASE 191
 
 // `wheel[2].harmonic[9].amplitude` (parameter Real, m): half amplitude A of harmonic 9 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL2_HARMONIC9_AMPLITUDE 193
+#define WT_VR_WHEEL2_HARMONIC9_AMPLITUDE 192
 
 // `wheel[2].harmonic[9].order` (parameter Integer): order f (waves per revolution) of harmonic 9 of wheel 2, in 1..=100
-#define WT_VR_WHEEL2_HARMONIC9_ORDER 194
+#define WT_VR_WHEEL2_HARMONIC9_ORDER 193
 
 // `wheel[2].harmonic[9].phase` (parameter Real, rad): phase chi of harmonic 9 of wheel 2, finite
-#define WT_VR_WHEEL2_HARMONIC9_PHASE 195
+#define WT_VR_WHEEL2_HARMONIC9_PHASE 194
 
 // `wheel[2].harmonic[10].amplitude` (parameter Real, m): half amplitude A of harmonic 10 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL2_HARMONIC10_AMPLITUDE 196
+#define WT_VR_WHEEL2_HARMONIC10_AMPLITUDE 195
 
 // `wheel[2].harmonic[10].order` (parameter Integer): order f (waves per revolution) of harmonic 10 of wheel 2, in 1..=100
-#define WT_VR_WHEEL2_HARMONIC10_ORDER 197
+#define WT_VR_WHEEL2_HARMONIC10_ORDER 196
 
 // `wheel[2].harmonic[10].phase` (parameter Real, rad): phase chi of harmonic 10 of wheel 2, finite
-#define WT_VR_WHEEL2_HARMONIC10_PHASE 198
+#define WT_VR_WHEEL2_HARMONIC10_PHASE 197
 
 // `wheel[2].harmonic[11].amplitude` (parameter Real, m): half amplitude A of harmonic 11 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL2_HARMONIC11_AMPLITUDE 199
+#define WT_VR_WHEEL2_HARMONIC11_AMPLITUDE 198
 
 // `wheel[2].harmonic[11].order` (parameter Integer): order f (waves per revolution) of harmonic 11 of wheel 2, in 1..=100
-#define WT_VR_WHEEL2_HARMONIC11_ORDER 200
+#define WT_VR_WHEEL2_HARMONIC11_ORDER 199
 
 // `wheel[2].harmonic[11].phase` (parameter Real, rad): phase chi of harmonic 11 of wheel 2, finite
-#define WT_VR_WHEEL2_HARMONIC11_PHASE 201
+#define WT_VR_WHEEL2_HARMONIC11_PHASE 200
 
 // `wheel[2].harmonic[12].amplitude` (parameter Real, m): half amplitude A of harmonic 12 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL2_HARMONIC12_AMPLITUDE 202
+#define WT_VR_WHEEL2_HARMONIC12_AMPLITUDE 201
 
 // `wheel[2].harmonic[12].order` (parameter Integer): order f (waves per revolution) of harmonic 12 of wheel 2, in 1..=100
-#define WT_VR_WHEEL2_HARMONIC12_ORDER 203
+#define WT_VR_WHEEL2_HARMONIC12_ORDER 202
 
 // `wheel[2].harmonic[12].phase` (parameter Real, rad): phase chi of harmonic 12 of wheel 2, finite
-#define WT_VR_WHEEL2_HARMONIC12_PHASE 204
+#define WT_VR_WHEEL2_HARMONIC12_PHASE 203
 
 // `wheel[2].harmonic[13].amplitude` (parameter Real, m): half amplitude A of harmonic 13 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL2_HARMONIC13_AMPLITUDE 205
+#define WT_VR_WHEEL2_HARMONIC13_AMPLITUDE 204
 
 // `wheel[2].harmonic[13].order` (parameter Integer): order f (waves per revolution) of harmonic 13 of wheel 2, in 1..=100
-#define WT_VR_WHEEL2_HARMONIC13_ORDER 206
+#define WT_VR_WHEEL2_HARMONIC13_ORDER 205
 
 // `wheel[2].harmonic[13].phase` (parameter Real, rad): phase chi of harmonic 13 of wheel 2, finite
-#define WT_VR_WHEEL2_HARMONIC13_PHASE 207
+#define WT_VR_WHEEL2_HARMONIC13_PHASE 206
 
 // `wheel[2].harmonic[14].amplitude` (parameter Real, m): half amplitude A of harmonic 14 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL2_HARMONIC14_AMPLITUDE 208
+#define WT_VR_WHEEL2_HARMONIC14_AMPLITUDE 207
 
 // `wheel[2].harmonic[14].order` (parameter Integer): order f (waves per revolution) of harmonic 14 of wheel 2, in 1..=100
-#define WT_VR_WHEEL2_HARMONIC14_ORDER 209
+#define WT_VR_WHEEL2_HARMONIC14_ORDER 208
 
 // `wheel[2].harmonic[14].phase` (parameter Real, rad): phase chi of harmonic 14 of wheel 2, finite
-#define WT_VR_WHEEL2_HARMONIC14_PHASE 210
+#define WT_VR_WHEEL2_HARMONIC14_PHASE 209
 
 // `wheel[2].harmonic[15].amplitude` (parameter Real, m): half amplitude A of harmonic 15 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL2_HARMONIC15_AMPLITUDE 211
+#define WT_VR_WHEEL2_HARMONIC15_AMPLITUDE 210
 
 // `wheel[2].harmonic[15].order` (parameter Integer): order f (waves per revolution) of harmonic 15 of wheel 2, in 1..=100
-#define WT_VR_WHEEL2_HARMONIC15_ORDER 212
+#define WT_VR_WHEEL2_HARMONIC15_ORDER 211
 
 // `wheel[2].harmonic[15].phase` (parameter Real, rad): phase chi of harmonic 15 of wheel 2, finite
-#define WT_VR_WHEEL2_HARMONIC15_PHASE 213
+#define WT_VR_WHEEL2_HARMONIC15_PHASE 212
 
 // `wheel[2].harmonic[16].amplitude` (parameter Real, m): half amplitude A of harmonic 16 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL2_HARMONIC16_AMPLITUDE 214
+#define WT_VR_WHEEL2_HARMONIC16_AMPLITUDE 213
 
 // `wheel[2].harmonic[16].order` (parameter Integer): order f (waves per revolution) of harmonic 16 of wheel 2, in 1..=100
-#define WT_VR_WHEEL2_HARMONIC16_ORDER 215
+#define WT_VR_WHEEL2_HARMONIC16_ORDER 214
 
 // `wheel[2].harmonic[16].phase` (parameter Real, rad): phase chi of harmonic 16 of wheel 2, finite
-#define WT_VR_WHEEL2_HARMONIC16_PHASE 216
+#define WT_VR_WHEEL2_HARMONIC16_PHASE 215
 
 // `wheel[2].harmonic[17].amplitude` (parameter Real, m): half amplitude A of harmonic 17 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL2_HARMONIC17_AMPLITUDE 217
+#define WT_VR_WHEEL2_HARMONIC17_AMPLITUDE 216
 
 // `wheel[2].harmonic[17].order` (parameter Integer): order f (waves per revolution) of harmonic 17 of wheel 2, in 1..=100
-#define WT_VR_WHEEL2_HARMONIC17_ORDER 218
+#define WT_VR_WHEEL2_HARMONIC17_ORDER 217
 
 // `wheel[2].harmonic[17].phase` (parameter Real, rad): phase chi of harmonic 17 of wheel 2, finite
-#define WT_VR_WHEEL2_HARMONIC17_PHASE 219
+#define WT_VR_WHEEL2_HARMONIC17_PHASE 218
 
 // `wheel[2].harmonic[18].amplitude` (parameter Real, m): half amplitude A of harmonic 18 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL2_HARMONIC18_AMPLITUDE 220
+#define WT_VR_WHEEL2_HARMONIC18_AMPLITUDE 219
 
 // `wheel[2].harmonic[18].order` (parameter Integer): order f (waves per revolution) of harmonic 18 of wheel 2, in 1..=100
-#define WT_VR_WHEEL2_HARMONIC18_ORDER 221
+#define WT_VR_WHEEL2_HARMONIC18_ORDER 220
 
 // `wheel[2].harmonic[18].phase` (parameter Real, rad): phase chi of harmonic 18 of wheel 2, finite
-#define WT_VR_WHEEL2_HARMONIC18_PHASE 222
+#define WT_VR_WHEEL2_HARMONIC18_PHASE 221
 
 // `wheel[2].harmonic[19].amplitude` (parameter Real, m): half amplitude A of harmonic 19 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL2_HARMONIC19_AMPLITUDE 223
+#define WT_VR_WHEEL2_HARMONIC19_AMPLITUDE 222
 
 // `wheel[2].harmonic[19].order` (parameter Integer): order f (waves per revolution) of harmonic 19 of wheel 2, in 1..=100
-#define WT_VR_WHEEL2_HARMONIC19_ORDER 224
+#define WT_VR_WHEEL2_HARMONIC19_ORDER 223
 
 // `wheel[2].harmonic[19].phase` (parameter Real, rad): phase chi of harmonic 19 of wheel 2, finite
-#define WT_VR_WHEEL2_HARMONIC19_PHASE 225
+#define WT_VR_WHEEL2_HARMONIC19_PHASE 224
 
 // `wheel[2].harmonic[20].amplitude` (parameter Real, m): half amplitude A of harmonic 20 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL2_HARMONIC20_AMPLITUDE 226
+#define WT_VR_WHEEL2_HARMONIC20_AMPLITUDE 225
 
 // `wheel[2].harmonic[20].order` (parameter Integer): order f (waves per revolution) of harmonic 20 of wheel 2, in 1..=100
-#define WT_VR_WHEEL2_HARMONIC20_ORDER 227
+#define WT_VR_WHEEL2_HARMONIC20_ORDER 226
 
 // `wheel[2].harmonic[20].phase` (parameter Real, rad): phase chi of harmonic 20 of wheel 2, finite
-#define WT_VR_WHEEL2_HARMONIC20_PHASE 228
+#define WT_VR_WHEEL2_HARMONIC20_PHASE 227
 
 // `wheel[2].flat[1].type` (parameter Integer): type of flat 1 of wheel 2: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL2_FLAT1_TYPE 229
+#define WT_VR_WHEEL2_FLAT1_TYPE 228
 
 // `wheel[2].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 2, in (0, R/4)
-#define WT_VR_WHEEL2_FLAT1_DEPTH 230
+#define WT_VR_WHEEL2_FLAT1_DEPTH 229
 
 // `wheel[2].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 2, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL2_FLAT1_LENGTH 231
+#define WT_VR_WHEEL2_FLAT1_LENGTH 230
 
 // `wheel[2].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 2 on the tread, finite
-#define WT_VR_WHEEL2_FLAT1_POSITION 232
+#define WT_VR_WHEEL2_FLAT1_POSITION 231
 
 // `wheel[2].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL2_FLAT1_SHAPE 233
+#define WT_VR_WHEEL2_FLAT1_SHAPE 232
 
 // `wheel[2].flat[2].type` (parameter Integer): type of flat 2 of wheel 2: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL2_FLAT2_TYPE 234
+#define WT_VR_WHEEL2_FLAT2_TYPE 233
 
 // `wheel[2].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 2, in (0, R/4)
-#define WT_VR_WHEEL2_FLAT2_DEPTH 235
+#define WT_VR_WHEEL2_FLAT2_DEPTH 234
 
 // `wheel[2].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 2, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL2_FLAT2_LENGTH 236
+#define WT_VR_WHEEL2_FLAT2_LENGTH 235
 
 // `wheel[2].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 2 on the tread, finite
-#define WT_VR_WHEEL2_FLAT2_POSITION 237
+#define WT_VR_WHEEL2_FLAT2_POSITION 236
 
 // `wheel[2].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL2_FLAT2_SHAPE 238
+#define WT_VR_WHEEL2_FLAT2_SHAPE 237
 
 // `wheel[2].flat[3].type` (parameter Integer): type of flat 3 of wheel 2: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL2_FLAT3_TYPE 239
+#define WT_VR_WHEEL2_FLAT3_TYPE 238
 
 // `wheel[2].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 2, in (0, R/4)
-#define WT_VR_WHEEL2_FLAT3_DEPTH 240
+#define WT_VR_WHEEL2_FLAT3_DEPTH 239
 
 // `wheel[2].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 2, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL2_FLAT3_LENGTH 241
+#define WT_VR_WHEEL2_FLAT3_LENGTH 240
 
 // `wheel[2].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 2 on the tread, finite
-#define WT_VR_WHEEL2_FLAT3_POSITION 242
+#define WT_VR_WHEEL2_FLAT3_POSITION 241
 
 // `wheel[2].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL2_FLAT3_SHAPE 243
+#define WT_VR_WHEEL2_FLAT3_SHAPE 242
 
 // `wheel[2].flat[4].type` (parameter Integer): type of flat 4 of wheel 2: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL2_FLAT4_TYPE 244
+#define WT_VR_WHEEL2_FLAT4_TYPE 243
 
 // `wheel[2].flat[4].depth` (parameter Real, m): depth d of flat 4 of wheel 2, in (0, R/4)
-#define WT_VR_WHEEL2_FLAT4_DEPTH 245
+#define WT_VR_WHEEL2_FLAT4_DEPTH 244
 
 // `wheel[2].flat[4].length` (parameter Real, m): length l_F of flat 4 of wheel 2, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL2_FLAT4_LENGTH 246
+#define WT_VR_WHEEL2_FLAT4_LENGTH 245
 
 // `wheel[2].flat[4].position` (parameter Real, rad): centre angle chi_F of flat 4 of wheel 2 on the tread, finite
-#define WT_VR_WHEEL2_FLAT4_POSITION 247
+#define WT_VR_WHEEL2_FLAT4_POSITION 246
 
 // `wheel[2].flat[4].shape` (parameter Integer): profile of flat 4 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL2_FLAT4_SHAPE 248
+#define WT_VR_WHEEL2_FLAT4_SHAPE 247
 
 // `wheel[2].flat[5].type` (parameter Integer): type of flat 5 of wheel 2: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL2_FLAT5_TYPE 249
+#define WT_VR_WHEEL2_FLAT5_TYPE 248
 
 // `wheel[2].flat[5].depth` (parameter Real, m): depth d of flat 5 of wheel 2, in (0, R/4)
-#define WT_VR_WHEEL2_FLAT5_DEPTH 250
+#define WT_VR_WHEEL2_FLAT5_DEPTH 249
 
 // `wheel[2].flat[5].length` (parameter Real, m): length l_F of flat 5 of wheel 2, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL2_FLAT5_LENGTH 251
+#define WT_VR_WHEEL2_FLAT5_LENGTH 250
 
 // `wheel[2].flat[5].position` (parameter Real, rad): centre angle chi_F of flat 5 of wheel 2 on the tread, finite
-#define WT_VR_WHEEL2_FLAT5_POSITION 252
+#define WT_VR_WHEEL2_FLAT5_POSITION 251
 
 // `wheel[2].flat[5].shape` (parameter Integer): profile of flat 5 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL2_FLAT5_SHAPE 253
+#define WT_VR_WHEEL2_FLAT5_SHAPE 252
 
 // `wheel[2].flat[6].type` (parameter Integer): type of flat 6 of wheel 2: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL2_FLAT6_TYPE 254
+#define WT_VR_WHEEL2_FLAT6_TYPE 253
 
 // `wheel[2].flat[6].depth` (parameter Real, m): depth d of flat 6 of wheel 2, in (0, R/4)
-#define WT_VR_WHEEL2_FLAT6_DEPTH 255
+#define WT_VR_WHEEL2_FLAT6_DEPTH 254
 
 // `wheel[2].flat[6].length` (parameter Real, m): length l_F of flat 6 of wheel 2, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL2_FLAT6_LENGTH 256
+#define WT_VR_WHEEL2_FLAT6_LENGTH 255
 
 // `wheel[2].flat[6].position` (parameter Real, rad): centre angle chi_F of flat 6 of wheel 2 on the tread, finite
-#define WT_VR_WHEEL2_FLAT6_POSITION 257
+#define WT_VR_WHEEL2_FLAT6_POSITION 256
 
 // `wheel[2].flat[6].shape` (parameter Integer): profile of flat 6 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL2_FLAT6_SHAPE 258
+#define WT_VR_WHEEL2_FLAT6_SHAPE 257
 
 // `wheel[3].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 3 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL3_HARMONIC1_AMPLITUDE 259
+#define WT_VR_WHEEL3_HARMONIC1_AMPLITUDE 258
 
 // `wheel[3].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 3, in 1..=100
-#define WT_VR_WHEEL3_HARMONIC1_ORDER 260
+#define WT_VR_WHEEL3_HARMONIC1_ORDER 259
 
 // `wheel[3].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 3, finite
-#define WT_VR_WHEEL3_HARMONIC1_PHASE 261
+#define WT_VR_WHEEL3_HARMONIC1_PHASE 260
 
 // `wheel[3].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 3 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL3_HARMONIC2_AMPLITUDE 262
+#define WT_VR_WHEEL3_HARMONIC2_AMPLITUDE 261
 
 // `wheel[3].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 3, in 1..=100
-#define WT_VR_WHEEL3_HARMONIC2_ORDER 263
+#define WT_VR_WHEEL3_HARMONIC2_ORDER 262
 
 // `wheel[3].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 3, finite
-#define WT_VR_WHEEL3_HARMONIC2_PHASE 264
+#define WT_VR_WHEEL3_HARMONIC2_PHASE 263
 
 // `wheel[3].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 3 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL3_HARMONIC3_AMPLITUDE 265
+#define WT_VR_WHEEL3_HARMONIC3_AMPLITUDE 264
 
 // `wheel[3].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 3, in 1..=100
-#define WT_VR_WHEEL3_HARMONIC3_ORDER 266
+#define WT_VR_WHEEL3_HARMONIC3_ORDER 265
 
 // `wheel[3].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 3, finite
-#define WT_VR_WHEEL3_HARMONIC3_PHASE 267
+#define WT_VR_WHEEL3_HARMONIC3_PHASE 266
 
 // `wheel[3].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 3 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL3_HARMONIC4_AMPLITUDE 268
+#define WT_VR_WHEEL3_HARMONIC4_AMPLITUDE 267
 
 // `wheel[3].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 3, in 1..=100
-#define WT_VR_WHEEL3_HARMONIC4_ORDER 269
+#define WT_VR_WHEEL3_HARMONIC4_ORDER 268
 
 // `wheel[3].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 3, finite
-#define WT_VR_WHEEL3_HARMONIC4_PHASE 270
+#define WT_VR_WHEEL3_HARMONIC4_PHASE 269
 
 // `wheel[3].flat[1].type` (parameter Integer): type of flat 1 of wheel 3: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL3_FLAT1_TYPE 271
+#define WT_VR_WHEEL3_FLAT1_TYPE 270
 
 // `wheel[3].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 3, in (0, R/4)
-#define WT_VR_WHEEL3_FLAT1_DEPTH 272
+#define WT_VR_WHEEL3_FLAT1_DEPTH 271
 
 // `wheel[3].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 3, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL3_FLAT1_LENGTH 273
+#define WT_VR_WHEEL3_FLAT1_LENGTH 272
 
 // `wheel[3].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 3 on the tread, finite
-#define WT_VR_WHEEL3_FLAT1_POSITION 274
+#define WT_VR_WHEEL3_FLAT1_POSITION 273
 
 // `wheel[3].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 3: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL3_FLAT1_SHAPE 275
+#define WT_VR_WHEEL3_FLAT1_SHAPE 274
 
 // `wheel[3].flat[2].type` (parameter Integer): type of flat 2 of wheel 3: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL3_FLAT2_TYPE 276
+#define WT_VR_WHEEL3_FLAT2_TYPE 275
 
 // `wheel[3].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 3, in (0, R/4)
-#define WT_VR_WHEEL3_FLAT2_DEPTH 277
+#define WT_VR_WHEEL3_FLAT2_DEPTH 276
 
 // `wheel[3].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 3, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL3_FLAT2_LENGTH 278
+#define WT_VR_WHEEL3_FLAT2_LENGTH 277
 
 // `wheel[3].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 3 on the tread, finite
-#define WT_VR_WHEEL3_FLAT2_POSITION 279
+#define WT_VR_WHEEL3_FLAT2_POSITION 278
 
 // `wheel[3].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 3: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL3_FLAT2_SHAPE 280
+#define WT_VR_WHEEL3_FLAT2_SHAPE 279
 
 // `wheel[3].flat[3].type` (parameter Integer): type of flat 3 of wheel 3: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL3_FLAT3_TYPE 281
+#define WT_VR_WHEEL3_FLAT3_TYPE 280
 
 // `wheel[3].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 3, in (0, R/4)
-#define WT_VR_WHEEL3_FLAT3_DEPTH 282
+#define WT_VR_WHEEL3_FLAT3_DEPTH 281
 
 // `wheel[3].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 3, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL3_FLAT3_LENGTH 283
+#define WT_VR_WHEEL3_FLAT3_LENGTH 282
 
 // `wheel[3].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 3 on the tread, finite
-#define WT_VR_WHEEL3_FLAT3_POSITION 284
+#define WT_VR_WHEEL3_FLAT3_POSITION 283
 
 // `wheel[3].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 3: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL3_FLAT3_SHAPE 285
+#define WT_VR_WHEEL3_FLAT3_SHAPE 284
 
 // `wheel[4].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 4 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL4_HARMONIC1_AMPLITUDE 286
+#define WT_VR_WHEEL4_HARMONIC1_AMPLITUDE 285
 
 // `wheel[4].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 4, in 1..=100
-#define WT_VR_WHEEL4_HARMONIC1_ORDER 287
+#define WT_VR_WHEEL4_HARMONIC1_ORDER 286
 
 // `wheel[4].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 4, finite
-#define WT_VR_WHEEL4_HARMONIC1_PHASE 288
+#define WT_VR_WHEEL4_HARMONIC1_PHASE 287
 
 // `wheel[4].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 4 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL4_HARMONIC2_AMPLITUDE 289
+#define WT_VR_WHEEL4_HARMONIC2_AMPLITUDE 288
 
 // `wheel[4].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 4, in 1..=100
-#define WT_VR_WHEEL4_HARMONIC2_ORDER 290
+#define WT_VR_WHEEL4_HARMONIC2_ORDER 289
 
 // `wheel[4].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 4, finite
-#define WT_VR_WHEEL4_HARMONIC2_PHASE 291
+#define WT_VR_WHEEL4_HARMONIC2_PHASE 290
 
 // `wheel[4].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 4 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL4_HARMONIC3_AMPLITUDE 292
+#define WT_VR_WHEEL4_HARMONIC3_AMPLITUDE 291
 
 // `wheel[4].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 4, in 1..=100
-#define WT_VR_WHEEL4_HARMONIC3_ORDER 293
+#define WT_VR_WHEEL4_HARMONIC3_ORDER 292
 
 // `wheel[4].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 4, finite
-#define WT_VR_WHEEL4_HARMONIC3_PHASE 294
+#define WT_VR_WHEEL4_HARMONIC3_PHASE 293
 
 // `wheel[4].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 4 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL4_HARMONIC4_AMPLITUDE 295
+#define WT_VR_WHEEL4_HARMONIC4_AMPLITUDE 294
 
 // `wheel[4].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 4, in 1..=100
-#define WT_VR_WHEEL4_HARMONIC4_ORDER 296
+#define WT_VR_WHEEL4_HARMONIC4_ORDER 295
 
 // `wheel[4].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 4, finite
-#define WT_VR_WHEEL4_HARMONIC4_PHASE 297
+#define WT_VR_WHEEL4_HARMONIC4_PHASE 296
 
 // `wheel[4].flat[1].type` (parameter Integer): type of flat 1 of wheel 4: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL4_FLAT1_TYPE 298
+#define WT_VR_WHEEL4_FLAT1_TYPE 297
 
 // `wheel[4].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 4, in (0, R/4)
-#define WT_VR_WHEEL4_FLAT1_DEPTH 299
+#define WT_VR_WHEEL4_FLAT1_DEPTH 298
 
 // `wheel[4].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 4, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL4_FLAT1_LENGTH 300
+#define WT_VR_WHEEL4_FLAT1_LENGTH 299
 
 // `wheel[4].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 4 on the tread, finite
-#define WT_VR_WHEEL4_FLAT1_POSITION 301
+#define WT_VR_WHEEL4_FLAT1_POSITION 300
 
 // `wheel[4].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 4: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL4_FLAT1_SHAPE 302
+#define WT_VR_WHEEL4_FLAT1_SHAPE 301
 
 // `wheel[4].flat[2].type` (parameter Integer): type of flat 2 of wheel 4: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL4_FLAT2_TYPE 303
+#define WT_VR_WHEEL4_FLAT2_TYPE 302
 
 // `wheel[4].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 4, in (0, R/4)
-#define WT_VR_WHEEL4_FLAT2_DEPTH 304
+#define WT_VR_WHEEL4_FLAT2_DEPTH 303
 
 // `wheel[4].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 4, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL4_FLAT2_LENGTH 305
+#define WT_VR_WHEEL4_FLAT2_LENGTH 304
 
 // `wheel[4].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 4 on the tread, finite
-#define WT_VR_WHEEL4_FLAT2_POSITION 306
+#define WT_VR_WHEEL4_FLAT2_POSITION 305
 
 // `wheel[4].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 4: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL4_FLAT2_SHAPE 307
+#define WT_VR_WHEEL4_FLAT2_SHAPE 306
 
 // `wheel[4].flat[3].type` (parameter Integer): type of flat 3 of wheel 4: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL4_FLAT3_TYPE 308
+#define WT_VR_WHEEL4_FLAT3_TYPE 307
 
 // `wheel[4].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 4, in (0, R/4)
-#define WT_VR_WHEEL4_FLAT3_DEPTH 309
+#define WT_VR_WHEEL4_FLAT3_DEPTH 308
 
 // `wheel[4].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 4, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL4_FLAT3_LENGTH 310
+#define WT_VR_WHEEL4_FLAT3_LENGTH 309
 
 // `wheel[4].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 4 on the tread, finite
-#define WT_VR_WHEEL4_FLAT3_POSITION 311
+#define WT_VR_WHEEL4_FLAT3_POSITION 310
 
 // `wheel[4].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 4: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL4_FLAT3_SHAPE 312
+#define WT_VR_WHEEL4_FLAT3_SHAPE 311
 
 // `wheel[5].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 5 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL5_HARMONIC1_AMPLITUDE 313
+#define WT_VR_WHEEL5_HARMONIC1_AMPLITUDE 312
 
 // `wheel[5].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 5, in 1..=100
-#define WT_VR_WHEEL5_HARMONIC1_ORDER 314
+#define WT_VR_WHEEL5_HARMONIC1_ORDER 313
 
 // `wheel[5].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 5, finite
-#define WT_VR_WHEEL5_HARMONIC1_PHASE 315
+#define WT_VR_WHEEL5_HARMONIC1_PHASE 314
 
 // `wheel[5].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 5 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL5_HARMONIC2_AMPLITUDE 316
+#define WT_VR_WHEEL5_HARMONIC2_AMPLITUDE 315
 
 // `wheel[5].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 5, in 1..=100
-#define WT_VR_WHEEL5_HARMONIC2_ORDER 317
+#define WT_VR_WHEEL5_HARMONIC2_ORDER 316
 
 // `wheel[5].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 5, finite
-#define WT_VR_WHEEL5_HARMONIC2_PHASE 318
+#define WT_VR_WHEEL5_HARMONIC2_PHASE 317
 
 // `wheel[5].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 5 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL5_HARMONIC3_AMPLITUDE 319
+#define WT_VR_WHEEL5_HARMONIC3_AMPLITUDE 318
 
 // `wheel[5].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 5, in 1..=100
-#define WT_VR_WHEEL5_HARMONIC3_ORDER 320
+#define WT_VR_WHEEL5_HARMONIC3_ORDER 319
 
 // `wheel[5].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 5, finite
-#define WT_VR_WHEEL5_HARMONIC3_PHASE 321
+#define WT_VR_WHEEL5_HARMONIC3_PHASE 320
 
 // `wheel[5].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 5 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL5_HARMONIC4_AMPLITUDE 322
+#define WT_VR_WHEEL5_HARMONIC4_AMPLITUDE 321
 
 // `wheel[5].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 5, in 1..=100
-#define WT_VR_WHEEL5_HARMONIC4_ORDER 323
+#define WT_VR_WHEEL5_HARMONIC4_ORDER 322
 
 // `wheel[5].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 5, finite
-#define WT_VR_WHEEL5_HARMONIC4_PHASE 324
+#define WT_VR_WHEEL5_HARMONIC4_PHASE 323
 
 // `wheel[5].flat[1].type` (parameter Integer): type of flat 1 of wheel 5: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL5_FLAT1_TYPE 325
+#define WT_VR_WHEEL5_FLAT1_TYPE 324
 
 // `wheel[5].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 5, in (0, R/4)
-#define WT_VR_WHEEL5_FLAT1_DEPTH 326
+#define WT_VR_WHEEL5_FLAT1_DEPTH 325
 
 // `wheel[5].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 5, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL5_FLAT1_LENGTH 327
+#define WT_VR_WHEEL5_FLAT1_LENGTH 326
 
 // `wheel[5].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 5 on the tread, finite
-#define WT_VR_WHEEL5_FLAT1_POSITION 328
+#define WT_VR_WHEEL5_FLAT1_POSITION 327
 
 // `wheel[5].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 5: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL5_FLAT1_SHAPE 329
+#define WT_VR_WHEEL5_FLAT1_SHAPE 328
 
 // `wheel[5].flat[2].type` (parameter Integer): type of flat 2 of wheel 5: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL5_FLAT2_TYPE 330
+#define WT_VR_WHEEL5_FLAT2_TYPE 329
 
 // `wheel[5].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 5, in (0, R/4)
-#define WT_VR_WHEEL5_FLAT2_DEPTH 331
+#define WT_VR_WHEEL5_FLAT2_DEPTH 330
 
 // `wheel[5].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 5, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL5_FLAT2_LENGTH 332
+#define WT_VR_WHEEL5_FLAT2_LENGTH 331
 
 // `wheel[5].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 5 on the tread, finite
-#define WT_VR_WHEEL5_FLAT2_POSITION 333
+#define WT_VR_WHEEL5_FLAT2_POSITION 332
 
 // `wheel[5].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 5: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL5_FLAT2_SHAPE 334
+#define WT_VR_WHEEL5_FLAT2_SHAPE 333
 
 // `wheel[5].flat[3].type` (parameter Integer): type of flat 3 of wheel 5: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL5_FLAT3_TYPE 335
+#define WT_VR_WHEEL5_FLAT3_TYPE 334
 
 // `wheel[5].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 5, in (0, R/4)
-#define WT_VR_WHEEL5_FLAT3_DEPTH 336
+#define WT_VR_WHEEL5_FLAT3_DEPTH 335
 
 // `wheel[5].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 5, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL5_FLAT3_LENGTH 337
+#define WT_VR_WHEEL5_FLAT3_LENGTH 336
 
 // `wheel[5].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 5 on the tread, finite
-#define WT_VR_WHEEL5_FLAT3_POSITION 338
+#define WT_VR_WHEEL5_FLAT3_POSITION 337
 
 // `wheel[5].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 5: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL5_FLAT3_SHAPE 339
+#define WT_VR_WHEEL5_FLAT3_SHAPE 338
 
 // `wheel[6].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 6 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL6_HARMONIC1_AMPLITUDE 340
+#define WT_VR_WHEEL6_HARMONIC1_AMPLITUDE 339
 
 // `wheel[6].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 6, in 1..=100
-#define WT_VR_WHEEL6_HARMONIC1_ORDER 341
+#define WT_VR_WHEEL6_HARMONIC1_ORDER 340
 
 // `wheel[6].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 6, finite
-#define WT_VR_WHEEL6_HARMONIC1_PHASE 342
+#define WT_VR_WHEEL6_HARMONIC1_PHASE 341
 
 // `wheel[6].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 6 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL6_HARMONIC2_AMPLITUDE 343
+#define WT_VR_WHEEL6_HARMONIC2_AMPLITUDE 342
 
 // `wheel[6].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 6, in 1..=100
-#define WT_VR_WHEEL6_HARMONIC2_ORDER 344
+#define WT_VR_WHEEL6_HARMONIC2_ORDER 343
 
 // `wheel[6].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 6, finite
-#define WT_VR_WHEEL6_HARMONIC2_PHASE 345
+#define WT_VR_WHEEL6_HARMONIC2_PHASE 344
 
 // `wheel[6].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 6 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL6_HARMONIC3_AMPLITUDE 346
+#define WT_VR_WHEEL6_HARMONIC3_AMPLITUDE 345
 
 // `wheel[6].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 6, in 1..=100
-#define WT_VR_WHEEL6_HARMONIC3_ORDER 347
+#define WT_VR_WHEEL6_HARMONIC3_ORDER 346
 
 // `wheel[6].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 6, finite
-#define WT_VR_WHEEL6_HARMONIC3_PHASE 348
+#define WT_VR_WHEEL6_HARMONIC3_PHASE 347
 
 // `wheel[6].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 6 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL6_HARMONIC4_AMPLITUDE 349
+#define WT_VR_WHEEL6_HARMONIC4_AMPLITUDE 348
 
 // `wheel[6].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 6, in 1..=100
-#define WT_VR_WHEEL6_HARMONIC4_ORDER 350
+#define WT_VR_WHEEL6_HARMONIC4_ORDER 349
 
 // `wheel[6].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 6, finite
-#define WT_VR_WHEEL6_HARMONIC4_PHASE 351
+#define WT_VR_WHEEL6_HARMONIC4_PHASE 350
 
 // `wheel[6].flat[1].type` (parameter Integer): type of flat 1 of wheel 6: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL6_FLAT1_TYPE 352
+#define WT_VR_WHEEL6_FLAT1_TYPE 351
 
 // `wheel[6].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 6, in (0, R/4)
-#define WT_VR_WHEEL6_FLAT1_DEPTH 353
+#define WT_VR_WHEEL6_FLAT1_DEPTH 352
 
 // `wheel[6].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 6, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL6_FLAT1_LENGTH 354
+#define WT_VR_WHEEL6_FLAT1_LENGTH 353
 
 // `wheel[6].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 6 on the tread, finite
-#define WT_VR_WHEEL6_FLAT1_POSITION 355
+#define WT_VR_WHEEL6_FLAT1_POSITION 354
 
 // `wheel[6].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 6: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL6_FLAT1_SHAPE 356
+#define WT_VR_WHEEL6_FLAT1_SHAPE 355
 
 // `wheel[6].flat[2].type` (parameter Integer): type of flat 2 of wheel 6: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL6_FLAT2_TYPE 357
+#define WT_VR_WHEEL6_FLAT2_TYPE 356
 
 // `wheel[6].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 6, in (0, R/4)
-#define WT_VR_WHEEL6_FLAT2_DEPTH 358
+#define WT_VR_WHEEL6_FLAT2_DEPTH 357
 
 // `wheel[6].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 6, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL6_FLAT2_LENGTH 359
+#define WT_VR_WHEEL6_FLAT2_LENGTH 358
 
 // `wheel[6].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 6 on the tread, finite
-#define WT_VR_WHEEL6_FLAT2_POSITION 360
+#define WT_VR_WHEEL6_FLAT2_POSITION 359
 
 // `wheel[6].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 6: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL6_FLAT2_SHAPE 361
+#define WT_VR_WHEEL6_FLAT2_SHAPE 360
 
 // `wheel[6].flat[3].type` (parameter Integer): type of flat 3 of wheel 6: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL6_FLAT3_TYPE 362
+#define WT_VR_WHEEL6_FLAT3_TYPE 361
 
 // `wheel[6].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 6, in (0, R/4)
-#define WT_VR_WHEEL6_FLAT3_DEPTH 363
+#define WT_VR_WHEEL6_FLAT3_DEPTH 362
 
 // `wheel[6].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 6, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL6_FLAT3_LENGTH 364
+#define WT_VR_WHEEL6_FLAT3_LENGTH 363
 
 // `wheel[6].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 6 on the tread, finite
-#define WT_VR_WHEEL6_FLAT3_POSITION 365
+#define WT_VR_WHEEL6_FLAT3_POSITION 364
 
 // `wheel[6].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 6: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL6_FLAT3_SHAPE 366
+#define WT_VR_WHEEL6_FLAT3_SHAPE 365
 
 // `wheel[7].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 7 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL7_HARMONIC1_AMPLITUDE 367
+#define WT_VR_WHEEL7_HARMONIC1_AMPLITUDE 366
 
 // `wheel[7].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 7, in 1..=100
-#define WT_VR_WHEEL7_HARMONIC1_ORDER 368
+#define WT_VR_WHEEL7_HARMONIC1_ORDER 367
 
 // `wheel[7].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 7, finite
-#define WT_VR_WHEEL7_HARMONIC1_PHASE 369
+#define WT_VR_WHEEL7_HARMONIC1_PHASE 368
 
 // `wheel[7].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 7 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL7_HARMONIC2_AMPLITUDE 370
+#define WT_VR_WHEEL7_HARMONIC2_AMPLITUDE 369
 
 // `wheel[7].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 7, in 1..=100
-#define WT_VR_WHEEL7_HARMONIC2_ORDER 371
+#define WT_VR_WHEEL7_HARMONIC2_ORDER 370
 
 // `wheel[7].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 7, finite
-#define WT_VR_WHEEL7_HARMONIC2_PHASE 372
+#define WT_VR_WHEEL7_HARMONIC2_PHASE 371
 
 // `wheel[7].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 7 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL7_HARMONIC3_AMPLITUDE 373
+#define WT_VR_WHEEL7_HARMONIC3_AMPLITUDE 372
 
 // `wheel[7].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 7, in 1..=100
-#define WT_VR_WHEEL7_HARMONIC3_ORDER 374
+#define WT_VR_WHEEL7_HARMONIC3_ORDER 373
 
 // `wheel[7].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 7, finite
-#define WT_VR_WHEEL7_HARMONIC3_PHASE 375
+#define WT_VR_WHEEL7_HARMONIC3_PHASE 374
 
 // `wheel[7].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 7 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL7_HARMONIC4_AMPLITUDE 376
+#define WT_VR_WHEEL7_HARMONIC4_AMPLITUDE 375
 
 // `wheel[7].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 7, in 1..=100
-#define WT_VR_WHEEL7_HARMONIC4_ORDER 377
+#define WT_VR_WHEEL7_HARMONIC4_ORDER 376
 
 // `wheel[7].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 7, finite
-#define WT_VR_WHEEL7_HARMONIC4_PHASE 378
+#define WT_VR_WHEEL7_HARMONIC4_PHASE 377
 
 // `wheel[7].flat[1].type` (parameter Integer): type of flat 1 of wheel 7: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL7_FLAT1_TYPE 379
+#define WT_VR_WHEEL7_FLAT1_TYPE 378
 
 // `wheel[7].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 7, in (0, R/4)
-#define WT_VR_WHEEL7_FLAT1_DEPTH 380
+#define WT_VR_WHEEL7_FLAT1_DEPTH 379
 
 // `wheel[7].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 7, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL7_FLAT1_LENGTH 381
+#define WT_VR_WHEEL7_FLAT1_LENGTH 380
 
 // `wheel[7].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 7 on the tread, finite
-#define WT_VR_WHEEL7_FLAT1_POSITION 382
+#define WT_VR_WHEEL7_FLAT1_POSITION 381
 
 // `wheel[7].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 7: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL7_FLAT1_SHAPE 383
+#define WT_VR_WHEEL7_FLAT1_SHAPE 382
 
 // `wheel[7].flat[2].type` (parameter Integer): type of flat 2 of wheel 7: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL7_FLAT2_TYPE 384
+#define WT_VR_WHEEL7_FLAT2_TYPE 383
 
 // `wheel[7].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 7, in (0, R/4)
-#define WT_VR_WHEEL7_FLAT2_DEPTH 385
+#define WT_VR_WHEEL7_FLAT2_DEPTH 384
 
 // `wheel[7].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 7, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL7_FLAT2_LENGTH 386
+#define WT_VR_WHEEL7_FLAT2_LENGTH 385
 
 // `wheel[7].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 7 on the tread, finite
-#define WT_VR_WHEEL7_FLAT2_POSITION 387
+#define WT_VR_WHEEL7_FLAT2_POSITION 386
 
 // `wheel[7].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 7: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL7_FLAT2_SHAPE 388
+#define WT_VR_WHEEL7_FLAT2_SHAPE 387
 
 // `wheel[7].flat[3].type` (parameter Integer): type of flat 3 of wheel 7: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL7_FLAT3_TYPE 389
+#define WT_VR_WHEEL7_FLAT3_TYPE 388
 
 // `wheel[7].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 7, in (0, R/4)
-#define WT_VR_WHEEL7_FLAT3_DEPTH 390
+#define WT_VR_WHEEL7_FLAT3_DEPTH 389
 
 // `wheel[7].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 7, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL7_FLAT3_LENGTH 391
+#define WT_VR_WHEEL7_FLAT3_LENGTH 390
 
 // `wheel[7].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 7 on the tread, finite
-#define WT_VR_WHEEL7_FLAT3_POSITION 392
+#define WT_VR_WHEEL7_FLAT3_POSITION 391
 
 // `wheel[7].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 7: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL7_FLAT3_SHAPE 393
+#define WT_VR_WHEEL7_FLAT3_SHAPE 392
 
 // `wheel[8].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 8 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL8_HARMONIC1_AMPLITUDE 394
+#define WT_VR_WHEEL8_HARMONIC1_AMPLITUDE 393
 
 // `wheel[8].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 8, in 1..=100
-#define WT_VR_WHEEL8_HARMONIC1_ORDER 395
+#define WT_VR_WHEEL8_HARMONIC1_ORDER 394
 
 // `wheel[8].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 8, finite
-#define WT_VR_WHEEL8_HARMONIC1_PHASE 396
+#define WT_VR_WHEEL8_HARMONIC1_PHASE 395
 
 // `wheel[8].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 8 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL8_HARMONIC2_AMPLITUDE 397
+#define WT_VR_WHEEL8_HARMONIC2_AMPLITUDE 396
 
 // `wheel[8].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 8, in 1..=100
-#define WT_VR_WHEEL8_HARMONIC2_ORDER 398
+#define WT_VR_WHEEL8_HARMONIC2_ORDER 397
 
 // `wheel[8].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 8, finite
-#define WT_VR_WHEEL8_HARMONIC2_PHASE 399
+#define WT_VR_WHEEL8_HARMONIC2_PHASE 398
 
 // `wheel[8].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 8 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL8_HARMONIC3_AMPLITUDE 400
+#define WT_VR_WHEEL8_HARMONIC3_AMPLITUDE 399
 
 // `wheel[8].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 8, in 1..=100
-#define WT_VR_WHEEL8_HARMONIC3_ORDER 401
+#define WT_VR_WHEEL8_HARMONIC3_ORDER 400
 
 // `wheel[8].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 8, finite
-#define WT_VR_WHEEL8_HARMONIC3_PHASE 402
+#define WT_VR_WHEEL8_HARMONIC3_PHASE 401
 
 // `wheel[8].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 8 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL8_HARMONIC4_AMPLITUDE 403
+#define WT_VR_WHEEL8_HARMONIC4_AMPLITUDE 402
 
 // `wheel[8].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 8, in 1..=100
-#define WT_VR_WHEEL8_HARMONIC4_ORDER 404
+#define WT_VR_WHEEL8_HARMONIC4_ORDER 403
 
 // `wheel[8].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 8, finite
-#define WT_VR_WHEEL8_HARMONIC4_PHASE 405
+#define WT_VR_WHEEL8_HARMONIC4_PHASE 404
 
 // `wheel[8].flat[1].type` (parameter Integer): type of flat 1 of wheel 8: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL8_FLAT1_TYPE 406
+#define WT_VR_WHEEL8_FLAT1_TYPE 405
 
 // `wheel[8].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 8, in (0, R/4)
-#define WT_VR_WHEEL8_FLAT1_DEPTH 407
+#define WT_VR_WHEEL8_FLAT1_DEPTH 406
 
 // `wheel[8].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 8, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL8_FLAT1_LENGTH 408
+#define WT_VR_WHEEL8_FLAT1_LENGTH 407
 
 // `wheel[8].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 8 on the tread, finite
-#define WT_VR_WHEEL8_FLAT1_POSITION 409
+#define WT_VR_WHEEL8_FLAT1_POSITION 408
 
 // `wheel[8].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 8: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL8_FLAT1_SHAPE 410
+#define WT_VR_WHEEL8_FLAT1_SHAPE 409
 
 // `wheel[8].flat[2].type` (parameter Integer): type of flat 2 of wheel 8: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL8_FLAT2_TYPE 411
+#define WT_VR_WHEEL8_FLAT2_TYPE 410
 
 // `wheel[8].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 8, in (0, R/4)
-#define WT_VR_WHEEL8_FLAT2_DEPTH 412
+#define WT_VR_WHEEL8_FLAT2_DEPTH 411
 
 // `wheel[8].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 8, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL8_FLAT2_LENGTH 413
+#define WT_VR_WHEEL8_FLAT2_LENGTH 412
 
 // `wheel[8].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 8 on the tread, finite
-#define WT_VR_WHEEL8_FLAT2_POSITION 414
+#define WT_VR_WHEEL8_FLAT2_POSITION 413
 
 // `wheel[8].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 8: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL8_FLAT2_SHAPE 415
+#define WT_VR_WHEEL8_FLAT2_SHAPE 414
 
 // `wheel[8].flat[3].type` (parameter Integer): type of flat 3 of wheel 8: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL8_FLAT3_TYPE 416
+#define WT_VR_WHEEL8_FLAT3_TYPE 415
 
 // `wheel[8].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 8, in (0, R/4)
-#define WT_VR_WHEEL8_FLAT3_DEPTH 417
+#define WT_VR_WHEEL8_FLAT3_DEPTH 416
 
 // `wheel[8].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 8, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL8_FLAT3_LENGTH 418
+#define WT_VR_WHEEL8_FLAT3_LENGTH 417
 
 // `wheel[8].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 8 on the tread, finite
-#define WT_VR_WHEEL8_FLAT3_POSITION 419
+#define WT_VR_WHEEL8_FLAT3_POSITION 418
 
 // `wheel[8].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 8: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL8_FLAT3_SHAPE 420
+#define WT_VR_WHEEL8_FLAT3_SHAPE 419
 
 // `wheel[9].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 9 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL9_HARMONIC1_AMPLITUDE 421
+#define WT_VR_WHEEL9_HARMONIC1_AMPLITUDE 420
 
 // `wheel[9].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 9, in 1..=100
-#define WT_VR_WHEEL9_HARMONIC1_ORDER 422
+#define WT_VR_WHEEL9_HARMONIC1_ORDER 421
 
 // `wheel[9].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 9, finite
-#define WT_VR_WHEEL9_HARMONIC1_PHASE 423
+#define WT_VR_WHEEL9_HARMONIC1_PHASE 422
 
 // `wheel[9].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 9 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL9_HARMONIC2_AMPLITUDE 424
+#define WT_VR_WHEEL9_HARMONIC2_AMPLITUDE 423
 
 // `wheel[9].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 9, in 1..=100
-#define WT_VR_WHEEL9_HARMONIC2_ORDER 425
+#define WT_VR_WHEEL9_HARMONIC2_ORDER 424
 
 // `wheel[9].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 9, finite
-#define WT_VR_WHEEL9_HARMONIC2_PHASE 426
+#define WT_VR_WHEEL9_HARMONIC2_PHASE 425
 
 // `wheel[9].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 9 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL9_HARMONIC3_AMPLITUDE 427
+#define WT_VR_WHEEL9_HARMONIC3_AMPLITUDE 426
 
 // `wheel[9].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 9, in 1..=100
-#define WT_VR_WHEEL9_HARMONIC3_ORDER 428
+#define WT_VR_WHEEL9_HARMONIC3_ORDER 427
 
 // `wheel[9].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 9, finite
-#define WT_VR_WHEEL9_HARMONIC3_PHASE 429
+#define WT_VR_WHEEL9_HARMONIC3_PHASE 428
 
 // `wheel[9].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 9 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL9_HARMONIC4_AMPLITUDE 430
+#define WT_VR_WHEEL9_HARMONIC4_AMPLITUDE 429
 
 // `wheel[9].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 9, in 1..=100
-#define WT_VR_WHEEL9_HARMONIC4_ORDER 431
+#define WT_VR_WHEEL9_HARMONIC4_ORDER 430
 
 // `wheel[9].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 9, finite
-#define WT_VR_WHEEL9_HARMONIC4_PHASE 432
+#define WT_VR_WHEEL9_HARMONIC4_PHASE 431
 
 // `wheel[9].flat[1].type` (parameter Integer): type of flat 1 of wheel 9: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL9_FLAT1_TYPE 433
+#define WT_VR_WHEEL9_FLAT1_TYPE 432
 
 // `wheel[9].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 9, in (0, R/4)
-#define WT_VR_WHEEL9_FLAT1_DEPTH 434
+#define WT_VR_WHEEL9_FLAT1_DEPTH 433
 
 // `wheel[9].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 9, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL9_FLAT1_LENGTH 435
+#define WT_VR_WHEEL9_FLAT1_LENGTH 434
 
 // `wheel[9].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 9 on the tread, finite
-#define WT_VR_WHEEL9_FLAT1_POSITION 436
+#define WT_VR_WHEEL9_FLAT1_POSITION 435
 
 // `wheel[9].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 9: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL9_FLAT1_SHAPE 437
+#define WT_VR_WHEEL9_FLAT1_SHAPE 436
 
 // `wheel[9].flat[2].type` (parameter Integer): type of flat 2 of wheel 9: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL9_FLAT2_TYPE 438
+#define WT_VR_WHEEL9_FLAT2_TYPE 437
 
 // `wheel[9].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 9, in (0, R/4)
-#define WT_VR_WHEEL9_FLAT2_DEPTH 439
+#define WT_VR_WHEEL9_FLAT2_DEPTH 438
 
 // `wheel[9].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 9, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL9_FLAT2_LENGTH 440
+#define WT_VR_WHEEL9_FLAT2_LENGTH 439
 
 // `wheel[9].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 9 on the tread, finite
-#define WT_VR_WHEEL9_FLAT2_POSITION 441
+#define WT_VR_WHEEL9_FLAT2_POSITION 440
 
 // `wheel[9].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 9: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL9_FLAT2_SHAPE 442
+#define WT_VR_WHEEL9_FLAT2_SHAPE 441
 
 // `wheel[9].flat[3].type` (parameter Integer): type of flat 3 of wheel 9: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL9_FLAT3_TYPE 443
+#define WT_VR_WHEEL9_FLAT3_TYPE 442
 
 // `wheel[9].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 9, in (0, R/4)
-#define WT_VR_WHEEL9_FLAT3_DEPTH 444
+#define WT_VR_WHEEL9_FLAT3_DEPTH 443
 
 // `wheel[9].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 9, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL9_FLAT3_LENGTH 445
+#define WT_VR_WHEEL9_FLAT3_LENGTH 444
 
 // `wheel[9].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 9 on the tread, finite
-#define WT_VR_WHEEL9_FLAT3_POSITION 446
+#define WT_VR_WHEEL9_FLAT3_POSITION 445
 
 // `wheel[9].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 9: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL9_FLAT3_SHAPE 447
+#define WT_VR_WHEEL9_FLAT3_SHAPE 446
 
 // `wheel[10].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 10 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL10_HARMONIC1_AMPLITUDE 448
+#define WT_VR_WHEEL10_HARMONIC1_AMPLITUDE 447
 
 // `wheel[10].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 10, in 1..=100
-#define WT_VR_WHEEL10_HARMONIC1_ORDER 449
+#define WT_VR_WHEEL10_HARMONIC1_ORDER 448
 
 // `wheel[10].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 10, finite
-#define WT_VR_WHEEL10_HARMONIC1_PHASE 450
+#define WT_VR_WHEEL10_HARMONIC1_PHASE 449
 
 // `wheel[10].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 10 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL10_HARMONIC2_AMPLITUDE 451
+#define WT_VR_WHEEL10_HARMONIC2_AMPLITUDE 450
 
 // `wheel[10].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 10, in 1..=100
-#define WT_VR_WHEEL10_HARMONIC2_ORDER 452
+#define WT_VR_WHEEL10_HARMONIC2_ORDER 451
 
 // `wheel[10].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 10, finite
-#define WT_VR_WHEEL10_HARMONIC2_PHASE 453
+#define WT_VR_WHEEL10_HARMONIC2_PHASE 452
 
 // `wheel[10].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 10 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL10_HARMONIC3_AMPLITUDE 454
+#define WT_VR_WHEEL10_HARMONIC3_AMPLITUDE 453
 
 // `wheel[10].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 10, in 1..=100
-#define WT_VR_WHEEL10_HARMONIC3_ORDER 455
+#define WT_VR_WHEEL10_HARMONIC3_ORDER 454
 
 // `wheel[10].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 10, finite
-#define WT_VR_WHEEL10_HARMONIC3_PHASE 456
+#define WT_VR_WHEEL10_HARMONIC3_PHASE 455
 
 // `wheel[10].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 10 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL10_HARMONIC4_AMPLITUDE 457
+#define WT_VR_WHEEL10_HARMONIC4_AMPLITUDE 456
 
 // `wheel[10].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 10, in 1..=100
-#define WT_VR_WHEEL10_HARMONIC4_ORDER 458
+#define WT_VR_WHEEL10_HARMONIC4_ORDER 457
 
 // `wheel[10].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 10, finite
-#define WT_VR_WHEEL10_HARMONIC4_PHASE 459
+#define WT_VR_WHEEL10_HARMONIC4_PHASE 458
 
 // `wheel[10].flat[1].type` (parameter Integer): type of flat 1 of wheel 10: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL10_FLAT1_TYPE 460
+#define WT_VR_WHEEL10_FLAT1_TYPE 459
 
 // `wheel[10].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 10, in (0, R/4)
-#define WT_VR_WHEEL10_FLAT1_DEPTH 461
+#define WT_VR_WHEEL10_FLAT1_DEPTH 460
 
 // `wheel[10].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 10, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL10_FLAT1_LENGTH 462
+#define WT_VR_WHEEL10_FLAT1_LENGTH 461
 
 // `wheel[10].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 10 on the tread, finite
-#define WT_VR_WHEEL10_FLAT1_POSITION 463
+#define WT_VR_WHEEL10_FLAT1_POSITION 462
 
 // `wheel[10].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 10: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL10_FLAT1_SHAPE 464
+#define WT_VR_WHEEL10_FLAT1_SHAPE 463
 
 // `wheel[10].flat[2].type` (parameter Integer): type of flat 2 of wheel 10: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL10_FLAT2_TYPE 465
+#define WT_VR_WHEEL10_FLAT2_TYPE 464
 
 // `wheel[10].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 10, in (0, R/4)
-#define WT_VR_WHEEL10_FLAT2_DEPTH 466
+#define WT_VR_WHEEL10_FLAT2_DEPTH 465
 
 // `wheel[10].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 10, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL10_FLAT2_LENGTH 467
+#define WT_VR_WHEEL10_FLAT2_LENGTH 466
 
 // `wheel[10].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 10 on the tread, finite
-#define WT_VR_WHEEL10_FLAT2_POSITION 468
+#define WT_VR_WHEEL10_FLAT2_POSITION 467
 
 // `wheel[10].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 10: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL10_FLAT2_SHAPE 469
+#define WT_VR_WHEEL10_FLAT2_SHAPE 468
 
 // `wheel[10].flat[3].type` (parameter Integer): type of flat 3 of wheel 10: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL10_FLAT3_TYPE 470
+#define WT_VR_WHEEL10_FLAT3_TYPE 469
 
 // `wheel[10].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 10, in (0, R/4)
-#define WT_VR_WHEEL10_FLAT3_DEPTH 471
+#define WT_VR_WHEEL10_FLAT3_DEPTH 470
 
 // `wheel[10].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 10, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL10_FLAT3_LENGTH 472
+#define WT_VR_WHEEL10_FLAT3_LENGTH 471
 
 // `wheel[10].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 10 on the tread, finite
-#define WT_VR_WHEEL10_FLAT3_POSITION 473
+#define WT_VR_WHEEL10_FLAT3_POSITION 472
 
 // `wheel[10].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 10: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL10_FLAT3_SHAPE 474
+#define WT_VR_WHEEL10_FLAT3_SHAPE 473
 
 // `wheel[11].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 11 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL11_HARMONIC1_AMPLITUDE 475
+#define WT_VR_WHEEL11_HARMONIC1_AMPLITUDE 474
 
 // `wheel[11].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 11, in 1..=100
-#define WT_VR_WHEEL11_HARMONIC1_ORDER 476
+#define WT_VR_WHEEL11_HARMONIC1_ORDER 475
 
 // `wheel[11].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 11, finite
-#define WT_VR_WHEEL11_HARMONIC1_PHASE 477
+#define WT_VR_WHEEL11_HARMONIC1_PHASE 476
 
 // `wheel[11].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 11 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL11_HARMONIC2_AMPLITUDE 478
+#define WT_VR_WHEEL11_HARMONIC2_AMPLITUDE 477
 
 // `wheel[11].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 11, in 1..=100
-#define WT_VR_WHEEL11_HARMONIC2_ORDER 479
+#define WT_VR_WHEEL11_HARMONIC2_ORDER 478
 
 // `wheel[11].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 11, finite
-#define WT_VR_WHEEL11_HARMONIC2_PHASE 480
+#define WT_VR_WHEEL11_HARMONIC2_PHASE 479
 
 // `wheel[11].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 11 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL11_HARMONIC3_AMPLITUDE 481
+#define WT_VR_WHEEL11_HARMONIC3_AMPLITUDE 480
 
 // `wheel[11].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 11, in 1..=100
-#define WT_VR_WHEEL11_HARMONIC3_ORDER 482
+#define WT_VR_WHEEL11_HARMONIC3_ORDER 481
 
 // `wheel[11].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 11, finite
-#define WT_VR_WHEEL11_HARMONIC3_PHASE 483
+#define WT_VR_WHEEL11_HARMONIC3_PHASE 482
 
 // `wheel[11].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 11 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL11_HARMONIC4_AMPLITUDE 484
+#define WT_VR_WHEEL11_HARMONIC4_AMPLITUDE 483
 
 // `wheel[11].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 11, in 1..=100
-#define WT_VR_WHEEL11_HARMONIC4_ORDER 485
+#define WT_VR_WHEEL11_HARMONIC4_ORDER 484
 
 // `wheel[11].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 11, finite
-#define WT_VR_WHEEL11_HARMONIC4_PHASE 486
+#define WT_VR_WHEEL11_HARMONIC4_PHASE 485
 
 // `wheel[11].flat[1].type` (parameter Integer): type of flat 1 of wheel 11: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL11_FLAT1_TYPE 487
+#define WT_VR_WHEEL11_FLAT1_TYPE 486
 
 // `wheel[11].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 11, in (0, R/4)
-#define WT_VR_WHEEL11_FLAT1_DEPTH 488
+#define WT_VR_WHEEL11_FLAT1_DEPTH 487
 
 // `wheel[11].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 11, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL11_FLAT1_LENGTH 489
+#define WT_VR_WHEEL11_FLAT1_LENGTH 488
 
 // `wheel[11].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 11 on the tread, finite
-#define WT_VR_WHEEL11_FLAT1_POSITION 490
+#define WT_VR_WHEEL11_FLAT1_POSITION 489
 
 // `wheel[11].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 11: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL11_FLAT1_SHAPE 491
+#define WT_VR_WHEEL11_FLAT1_SHAPE 490
 
 // `wheel[11].flat[2].type` (parameter Integer): type of flat 2 of wheel 11: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL11_FLAT2_TYPE 492
+#define WT_VR_WHEEL11_FLAT2_TYPE 491
 
 // `wheel[11].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 11, in (0, R/4)
-#define WT_VR_WHEEL11_FLAT2_DEPTH 493
+#define WT_VR_WHEEL11_FLAT2_DEPTH 492
 
 // `wheel[11].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 11, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL11_FLAT2_LENGTH 494
+#define WT_VR_WHEEL11_FLAT2_LENGTH 493
 
 // `wheel[11].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 11 on the tread, finite
-#define WT_VR_WHEEL11_FLAT2_POSITION 495
+#define WT_VR_WHEEL11_FLAT2_POSITION 494
 
 // `wheel[11].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 11: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL11_FLAT2_SHAPE 496
+#define WT_VR_WHEEL11_FLAT2_SHAPE 495
 
 // `wheel[11].flat[3].type` (parameter Integer): type of flat 3 of wheel 11: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL11_FLAT3_TYPE 497
+#define WT_VR_WHEEL11_FLAT3_TYPE 496
 
 // `wheel[11].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 11, in (0, R/4)
-#define WT_VR_WHEEL11_FLAT3_DEPTH 498
+#define WT_VR_WHEEL11_FLAT3_DEPTH 497
 
 // `wheel[11].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 11, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL11_FLAT3_LENGTH 499
+#define WT_VR_WHEEL11_FLAT3_LENGTH 498
 
 // `wheel[11].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 11 on the tread, finite
-#define WT_VR_WHEEL11_FLAT3_POSITION 500
+#define WT_VR_WHEEL11_FLAT3_POSITION 499
 
 // `wheel[11].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 11: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL11_FLAT3_SHAPE 501
+#define WT_VR_WHEEL11_FLAT3_SHAPE 500
 
 // `wheel[12].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 12 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL12_HARMONIC1_AMPLITUDE 502
+#define WT_VR_WHEEL12_HARMONIC1_AMPLITUDE 501
 
 // `wheel[12].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 12, in 1..=100
-#define WT_VR_WHEEL12_HARMONIC1_ORDER 503
+#define WT_VR_WHEEL12_HARMONIC1_ORDER 502
 
 // `wheel[12].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 12, finite
-#define WT_VR_WHEEL12_HARMONIC1_PHASE 504
+#define WT_VR_WHEEL12_HARMONIC1_PHASE 503
 
 // `wheel[12].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 12 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL12_HARMONIC2_AMPLITUDE 505
+#define WT_VR_WHEEL12_HARMONIC2_AMPLITUDE 504
 
 // `wheel[12].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 12, in 1..=100
-#define WT_VR_WHEEL12_HARMONIC2_ORDER 506
+#define WT_VR_WHEEL12_HARMONIC2_ORDER 505
 
 // `wheel[12].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 12, finite
-#define WT_VR_WHEEL12_HARMONIC2_PHASE 507
+#define WT_VR_WHEEL12_HARMONIC2_PHASE 506
 
 // `wheel[12].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 12 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL12_HARMONIC3_AMPLITUDE 508
+#define WT_VR_WHEEL12_HARMONIC3_AMPLITUDE 507
 
 // `wheel[12].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 12, in 1..=100
-#define WT_VR_WHEEL12_HARMONIC3_ORDER 509
+#define WT_VR_WHEEL12_HARMONIC3_ORDER 508
 
 // `wheel[12].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 12, finite
-#define WT_VR_WHEEL12_HARMONIC3_PHASE 510
+#define WT_VR_WHEEL12_HARMONIC3_PHASE 509
 
 // `wheel[12].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 12 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL12_HARMONIC4_AMPLITUDE 511
+#define WT_VR_WHEEL12_HARMONIC4_AMPLITUDE 510
 
 // `wheel[12].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 12, in 1..=100
-#define WT_VR_WHEEL12_HARMONIC4_ORDER 512
+#define WT_VR_WHEEL12_HARMONIC4_ORDER 511
 
 // `wheel[12].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 12, finite
-#define WT_VR_WHEEL12_HARMONIC4_PHASE 513
+#define WT_VR_WHEEL12_HARMONIC4_PHASE 512
 
 // `wheel[12].flat[1].type` (parameter Integer): type of flat 1 of wheel 12: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL12_FLAT1_TYPE 514
+#define WT_VR_WHEEL12_FLAT1_TYPE 513
 
 // `wheel[12].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 12, in (0, R/4)
-#define WT_VR_WHEEL12_FLAT1_DEPTH 515
+#define WT_VR_WHEEL12_FLAT1_DEPTH 514
 
 // `wheel[12].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 12, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL12_FLAT1_LENGTH 516
+#define WT_VR_WHEEL12_FLAT1_LENGTH 515
 
 // `wheel[12].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 12 on the tread, finite
-#define WT_VR_WHEEL12_FLAT1_POSITION 517
+#define WT_VR_WHEEL12_FLAT1_POSITION 516
 
 // `wheel[12].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 12: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL12_FLAT1_SHAPE 518
+#define WT_VR_WHEEL12_FLAT1_SHAPE 517
 
 // `wheel[12].flat[2].type` (parameter Integer): type of flat 2 of wheel 12: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL12_FLAT2_TYPE 519
+#define WT_VR_WHEEL12_FLAT2_TYPE 518
 
 // `wheel[12].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 12, in (0, R/4)
-#define WT_VR_WHEEL12_FLAT2_DEPTH 520
+#define WT_VR_WHEEL12_FLAT2_DEPTH 519
 
 // `wheel[12].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 12, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL12_FLAT2_LENGTH 521
+#define WT_VR_WHEEL12_FLAT2_LENGTH 520
 
 // `wheel[12].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 12 on the tread, finite
-#define WT_VR_WHEEL12_FLAT2_POSITION 522
+#define WT_VR_WHEEL12_FLAT2_POSITION 521
 
 // `wheel[12].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 12: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL12_FLAT2_SHAPE 523
+#define WT_VR_WHEEL12_FLAT2_SHAPE 522
 
 // `wheel[12].flat[3].type` (parameter Integer): type of flat 3 of wheel 12: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL12_FLAT3_TYPE 524
+#define WT_VR_WHEEL12_FLAT3_TYPE 523
 
 // `wheel[12].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 12, in (0, R/4)
-#define WT_VR_WHEEL12_FLAT3_DEPTH 525
+#define WT_VR_WHEEL12_FLAT3_DEPTH 524
 
 // `wheel[12].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 12, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL12_FLAT3_LENGTH 526
+#define WT_VR_WHEEL12_FLAT3_LENGTH 525
 
 // `wheel[12].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 12 on the tread, finite
-#define WT_VR_WHEEL12_FLAT3_POSITION 527
+#define WT_VR_WHEEL12_FLAT3_POSITION 526
 
 // `wheel[12].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 12: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL12_FLAT3_SHAPE 528
+#define WT_VR_WHEEL12_FLAT3_SHAPE 527
 
 // `wheel[13].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 13 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL13_HARMONIC1_AMPLITUDE 529
+#define WT_VR_WHEEL13_HARMONIC1_AMPLITUDE 528
 
 // `wheel[13].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 13, in 1..=100
-#define WT_VR_WHEEL13_HARMONIC1_ORDER 530
+#define WT_VR_WHEEL13_HARMONIC1_ORDER 529
 
 // `wheel[13].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 13, finite
-#define WT_VR_WHEEL13_HARMONIC1_PHASE 531
+#define WT_VR_WHEEL13_HARMONIC1_PHASE 530
 
 // `wheel[13].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 13 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL13_HARMONIC2_AMPLITUDE 532
+#define WT_VR_WHEEL13_HARMONIC2_AMPLITUDE 531
 
 // `wheel[13].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 13, in 1..=100
-#define WT_VR_WHEEL13_HARMONIC2_ORDER 533
+#define WT_VR_WHEEL13_HARMONIC2_ORDER 532
 
 // `wheel[13].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 13, finite
-#define WT_VR_WHEEL13_HARMONIC2_PHASE 534
+#define WT_VR_WHEEL13_HARMONIC2_PHASE 533
 
 // `wheel[13].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 13 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL13_HARMONIC3_AMPLITUDE 535
+#define WT_VR_WHEEL13_HARMONIC3_AMPLITUDE 534
 
 // `wheel[13].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 13, in 1..=100
-#define WT_VR_WHEEL13_HARMONIC3_ORDER 536
+#define WT_VR_WHEEL13_HARMONIC3_ORDER 535
 
 // `wheel[13].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 13, finite
-#define WT_VR_WHEEL13_HARMONIC3_PHASE 537
+#define WT_VR_WHEEL13_HARMONIC3_PHASE 536
 
 // `wheel[13].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 13 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL13_HARMONIC4_AMPLITUDE 538
+#define WT_VR_WHEEL13_HARMONIC4_AMPLITUDE 537
 
 // `wheel[13].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 13, in 1..=100
-#define WT_VR_WHEEL13_HARMONIC4_ORDER 539
+#define WT_VR_WHEEL13_HARMONIC4_ORDER 538
 
 // `wheel[13].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 13, finite
-#define WT_VR_WHEEL13_HARMONIC4_PHASE 540
+#define WT_VR_WHEEL13_HARMONIC4_PHASE 539
 
 // `wheel[13].flat[1].type` (parameter Integer): type of flat 1 of wheel 13: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL13_FLAT1_TYPE 541
+#define WT_VR_WHEEL13_FLAT1_TYPE 540
 
 // `wheel[13].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 13, in (0, R/4)
-#define WT_VR_WHEEL13_FLAT1_DEPTH 542
+#define WT_VR_WHEEL13_FLAT1_DEPTH 541
 
 // `wheel[13].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 13, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL13_FLAT1_LENGTH 543
+#define WT_VR_WHEEL13_FLAT1_LENGTH 542
 
 // `wheel[13].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 13 on the tread, finite
-#define WT_VR_WHEEL13_FLAT1_POSITION 544
+#define WT_VR_WHEEL13_FLAT1_POSITION 543
 
 // `wheel[13].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 13: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL13_FLAT1_SHAPE 545
+#define WT_VR_WHEEL13_FLAT1_SHAPE 544
 
 // `wheel[13].flat[2].type` (parameter Integer): type of flat 2 of wheel 13: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL13_FLAT2_TYPE 546
+#define WT_VR_WHEEL13_FLAT2_TYPE 545
 
 // `wheel[13].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 13, in (0, R/4)
-#define WT_VR_WHEEL13_FLAT2_DEPTH 547
+#define WT_VR_WHEEL13_FLAT2_DEPTH 546
 
 // `wheel[13].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 13, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL13_FLAT2_LENGTH 548
+#define WT_VR_WHEEL13_FLAT2_LENGTH 547
 
 // `wheel[13].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 13 on the tread, finite
-#define WT_VR_WHEEL13_FLAT2_POSITION 549
+#define WT_VR_WHEEL13_FLAT2_POSITION 548
 
 // `wheel[13].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 13: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL13_FLAT2_SHAPE 550
+#define WT_VR_WHEEL13_FLAT2_SHAPE 549
 
 // `wheel[13].flat[3].type` (parameter Integer): type of flat 3 of wheel 13: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL13_FLAT3_TYPE 551
+#define WT_VR_WHEEL13_FLAT3_TYPE 550
 
 // `wheel[13].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 13, in (0, R/4)
-#define WT_VR_WHEEL13_FLAT3_DEPTH 552
+#define WT_VR_WHEEL13_FLAT3_DEPTH 551
 
 // `wheel[13].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 13, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL13_FLAT3_LENGTH 553
+#define WT_VR_WHEEL13_FLAT3_LENGTH 552
 
 // `wheel[13].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 13 on the tread, finite
-#define WT_VR_WHEEL13_FLAT3_POSITION 554
+#define WT_VR_WHEEL13_FLAT3_POSITION 553
 
 // `wheel[13].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 13: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL13_FLAT3_SHAPE 555
+#define WT_VR_WHEEL13_FLAT3_SHAPE 554
 
 // `wheel[14].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 14 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL14_HARMONIC1_AMPLITUDE 556
+#define WT_VR_WHEEL14_HARMONIC1_AMPLITUDE 555
 
 // `wheel[14].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 14, in 1..=100
-#define WT_VR_WHEEL14_HARMONIC1_ORDER 557
+#define WT_VR_WHEEL14_HARMONIC1_ORDER 556
 
 // `wheel[14].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 14, finite
-#define WT_VR_WHEEL14_HARMONIC1_PHASE 558
+#define WT_VR_WHEEL14_HARMONIC1_PHASE 557
 
 // `wheel[14].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 14 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL14_HARMONIC2_AMPLITUDE 559
+#define WT_VR_WHEEL14_HARMONIC2_AMPLITUDE 558
 
 // `wheel[14].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 14, in 1..=100
-#define WT_VR_WHEEL14_HARMONIC2_ORDER 560
+#define WT_VR_WHEEL14_HARMONIC2_ORDER 559
 
 // `wheel[14].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 14, finite
-#define WT_VR_WHEEL14_HARMONIC2_PHASE 561
+#define WT_VR_WHEEL14_HARMONIC2_PHASE 560
 
 // `wheel[14].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 14 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL14_HARMONIC3_AMPLITUDE 562
+#define WT_VR_WHEEL14_HARMONIC3_AMPLITUDE 561
 
 // `wheel[14].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 14, in 1..=100
-#define WT_VR_WHEEL14_HARMONIC3_ORDER 563
+#define WT_VR_WHEEL14_HARMONIC3_ORDER 562
 
 // `wheel[14].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 14, finite
-#define WT_VR_WHEEL14_HARMONIC3_PHASE 564
+#define WT_VR_WHEEL14_HARMONIC3_PHASE 563
 
 // `wheel[14].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 14 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL14_HARMONIC4_AMPLITUDE 565
+#define WT_VR_WHEEL14_HARMONIC4_AMPLITUDE 564
 
 // `wheel[14].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 14, in 1..=100
-#define WT_VR_WHEEL14_HARMONIC4_ORDER 566
+#define WT_VR_WHEEL14_HARMONIC4_ORDER 565
 
 // `wheel[14].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 14, finite
-#define WT_VR_WHEEL14_HARMONIC4_PHASE 567
+#define WT_VR_WHEEL14_HARMONIC4_PHASE 566
 
 // `wheel[14].flat[1].type` (parameter Integer): type of flat 1 of wheel 14: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL14_FLAT1_TYPE 568
+#define WT_VR_WHEEL14_FLAT1_TYPE 567
 
 // `wheel[14].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 14, in (0, R/4)
-#define WT_VR_WHEEL14_FLAT1_DEPTH 569
+#define WT_VR_WHEEL14_FLAT1_DEPTH 568
 
 // `wheel[14].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 14, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL14_FLAT1_LENGTH 570
+#define WT_VR_WHEEL14_FLAT1_LENGTH 569
 
 // `wheel[14].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 14 on the tread, finite
-#define WT_VR_WHEEL14_FLAT1_POSITION 571
+#define WT_VR_WHEEL14_FLAT1_POSITION 570
 
 // `wheel[14].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 14: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL14_FLAT1_SHAPE 572
+#define WT_VR_WHEEL14_FLAT1_SHAPE 571
 
 // `wheel[14].flat[2].type` (parameter Integer): type of flat 2 of wheel 14: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL14_FLAT2_TYPE 573
+#define WT_VR_WHEEL14_FLAT2_TYPE 572
 
 // `wheel[14].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 14, in (0, R/4)
-#define WT_VR_WHEEL14_FLAT2_DEPTH 574
+#define WT_VR_WHEEL14_FLAT2_DEPTH 573
 
 // `wheel[14].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 14, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL14_FLAT2_LENGTH 575
+#define WT_VR_WHEEL14_FLAT2_LENGTH 574
 
 // `wheel[14].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 14 on the tread, finite
-#define WT_VR_WHEEL14_FLAT2_POSITION 576
+#define WT_VR_WHEEL14_FLAT2_POSITION 575
 
 // `wheel[14].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 14: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL14_FLAT2_SHAPE 577
+#define WT_VR_WHEEL14_FLAT2_SHAPE 576
 
 // `wheel[14].flat[3].type` (parameter Integer): type of flat 3 of wheel 14: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL14_FLAT3_TYPE 578
+#define WT_VR_WHEEL14_FLAT3_TYPE 577
 
 // `wheel[14].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 14, in (0, R/4)
-#define WT_VR_WHEEL14_FLAT3_DEPTH 579
+#define WT_VR_WHEEL14_FLAT3_DEPTH 578
 
 // `wheel[14].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 14, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL14_FLAT3_LENGTH 580
+#define WT_VR_WHEEL14_FLAT3_LENGTH 579
 
 // `wheel[14].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 14 on the tread, finite
-#define WT_VR_WHEEL14_FLAT3_POSITION 581
+#define WT_VR_WHEEL14_FLAT3_POSITION 580
 
 // `wheel[14].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 14: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL14_FLAT3_SHAPE 582
+#define WT_VR_WHEEL14_FLAT3_SHAPE 581
 
 // `wheel[15].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 15 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL15_HARMONIC1_AMPLITUDE 583
+#define WT_VR_WHEEL15_HARMONIC1_AMPLITUDE 582
 
 // `wheel[15].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 15, in 1..=100
-#define WT_VR_WHEEL15_HARMONIC1_ORDER 584
+#define WT_VR_WHEEL15_HARMONIC1_ORDER 583
 
 // `wheel[15].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 15, finite
-#define WT_VR_WHEEL15_HARMONIC1_PHASE 585
+#define WT_VR_WHEEL15_HARMONIC1_PHASE 584
 
 // `wheel[15].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 15 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL15_HARMONIC2_AMPLITUDE 586
+#define WT_VR_WHEEL15_HARMONIC2_AMPLITUDE 585
 
 // `wheel[15].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 15, in 1..=100
-#define WT_VR_WHEEL15_HARMONIC2_ORDER 587
+#define WT_VR_WHEEL15_HARMONIC2_ORDER 586
 
 // `wheel[15].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 15, finite
-#define WT_VR_WHEEL15_HARMONIC2_PHASE 588
+#define WT_VR_WHEEL15_HARMONIC2_PHASE 587
 
 // `wheel[15].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 15 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL15_HARMONIC3_AMPLITUDE 589
+#define WT_VR_WHEEL15_HARMONIC3_AMPLITUDE 588
 
 // `wheel[15].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 15, in 1..=100
-#define WT_VR_WHEEL15_HARMONIC3_ORDER 590
+#define WT_VR_WHEEL15_HARMONIC3_ORDER 589
 
 // `wheel[15].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 15, finite
-#define WT_VR_WHEEL15_HARMONIC3_PHASE 591
+#define WT_VR_WHEEL15_HARMONIC3_PHASE 590
 
 // `wheel[15].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 15 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL15_HARMONIC4_AMPLITUDE 592
+#define WT_VR_WHEEL15_HARMONIC4_AMPLITUDE 591
 
 // `wheel[15].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 15, in 1..=100
-#define WT_VR_WHEEL15_HARMONIC4_ORDER 593
+#define WT_VR_WHEEL15_HARMONIC4_ORDER 592
 
 // `wheel[15].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 15, finite
-#define WT_VR_WHEEL15_HARMONIC4_PHASE 594
+#define WT_VR_WHEEL15_HARMONIC4_PHASE 593
 
 // `wheel[15].flat[1].type` (parameter Integer): type of flat 1 of wheel 15: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL15_FLAT1_TYPE 595
+#define WT_VR_WHEEL15_FLAT1_TYPE 594
 
 // `wheel[15].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 15, in (0, R/4)
-#define WT_VR_WHEEL15_FLAT1_DEPTH 596
+#define WT_VR_WHEEL15_FLAT1_DEPTH 595
 
 // `wheel[15].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 15, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL15_FLAT1_LENGTH 597
+#define WT_VR_WHEEL15_FLAT1_LENGTH 596
 
 // `wheel[15].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 15 on the tread, finite
-#define WT_VR_WHEEL15_FLAT1_POSITION 598
+#define WT_VR_WHEEL15_FLAT1_POSITION 597
 
 // `wheel[15].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 15: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL15_FLAT1_SHAPE 599
+#define WT_VR_WHEEL15_FLAT1_SHAPE 598
 
 // `wheel[15].flat[2].type` (parameter Integer): type of flat 2 of wheel 15: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL15_FLAT2_TYPE 600
+#define WT_VR_WHEEL15_FLAT2_TYPE 599
 
 // `wheel[15].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 15, in (0, R/4)
-#define WT_VR_WHEEL15_FLAT2_DEPTH 601
+#define WT_VR_WHEEL15_FLAT2_DEPTH 600
 
 // `wheel[15].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 15, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL15_FLAT2_LENGTH 602
+#define WT_VR_WHEEL15_FLAT2_LENGTH 601
 
 // `wheel[15].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 15 on the tread, finite
-#define WT_VR_WHEEL15_FLAT2_POSITION 603
+#define WT_VR_WHEEL15_FLAT2_POSITION 602
 
 // `wheel[15].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 15: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL15_FLAT2_SHAPE 604
+#define WT_VR_WHEEL15_FLAT2_SHAPE 603
 
 // `wheel[15].flat[3].type` (parameter Integer): type of flat 3 of wheel 15: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL15_FLAT3_TYPE 605
+#define WT_VR_WHEEL15_FLAT3_TYPE 604
 
 // `wheel[15].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 15, in (0, R/4)
-#define WT_VR_WHEEL15_FLAT3_DEPTH 606
+#define WT_VR_WHEEL15_FLAT3_DEPTH 605
 
 // `wheel[15].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 15, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL15_FLAT3_LENGTH 607
+#define WT_VR_WHEEL15_FLAT3_LENGTH 606
 
 // `wheel[15].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 15 on the tread, finite
-#define WT_VR_WHEEL15_FLAT3_POSITION 608
+#define WT_VR_WHEEL15_FLAT3_POSITION 607
 
 // `wheel[15].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 15: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL15_FLAT3_SHAPE 609
+#define WT_VR_WHEEL15_FLAT3_SHAPE 608
 
 // `wheel[16].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 16 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL16_HARMONIC1_AMPLITUDE 610
+#define WT_VR_WHEEL16_HARMONIC1_AMPLITUDE 609
 
 // `wheel[16].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 16, in 1..=100
-#define WT_VR_WHEEL16_HARMONIC1_ORDER 611
+#define WT_VR_WHEEL16_HARMONIC1_ORDER 610
 
 // `wheel[16].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 16, finite
-#define WT_VR_WHEEL16_HARMONIC1_PHASE 612
+#define WT_VR_WHEEL16_HARMONIC1_PHASE 611
 
 // `wheel[16].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 16 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL16_HARMONIC2_AMPLITUDE 613
+#define WT_VR_WHEEL16_HARMONIC2_AMPLITUDE 612
 
 // `wheel[16].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 16, in 1..=100
-#define WT_VR_WHEEL16_HARMONIC2_ORDER 614
+#define WT_VR_WHEEL16_HARMONIC2_ORDER 613
 
 // `wheel[16].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 16, finite
-#define WT_VR_WHEEL16_HARMONIC2_PHASE 615
+#define WT_VR_WHEEL16_HARMONIC2_PHASE 614
 
 // `wheel[16].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 16 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL16_HARMONIC3_AMPLITUDE 616
+#define WT_VR_WHEEL16_HARMONIC3_AMPLITUDE 615
 
 // `wheel[16].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 16, in 1..=100
-#define WT_VR_WHEEL16_HARMONIC3_ORDER 617
+#define WT_VR_WHEEL16_HARMONIC3_ORDER 616
 
 // `wheel[16].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 16, finite
-#define WT_VR_WHEEL16_HARMONIC3_PHASE 618
+#define WT_VR_WHEEL16_HARMONIC3_PHASE 617
 
 // `wheel[16].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 16 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL16_HARMONIC4_AMPLITUDE 619
+#define WT_VR_WHEEL16_HARMONIC4_AMPLITUDE 618
 
 // `wheel[16].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 16, in 1..=100
-#define WT_VR_WHEEL16_HARMONIC4_ORDER 620
+#define WT_VR_WHEEL16_HARMONIC4_ORDER 619
 
 // `wheel[16].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 16, finite
-#define WT_VR_WHEEL16_HARMONIC4_PHASE 621
+#define WT_VR_WHEEL16_HARMONIC4_PHASE 620
 
 // `wheel[16].flat[1].type` (parameter Integer): type of flat 1 of wheel 16: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL16_FLAT1_TYPE 622
+#define WT_VR_WHEEL16_FLAT1_TYPE 621
 
 // `wheel[16].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 16, in (0, R/4)
-#define WT_VR_WHEEL16_FLAT1_DEPTH 623
+#define WT_VR_WHEEL16_FLAT1_DEPTH 622
 
 // `wheel[16].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 16, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL16_FLAT1_LENGTH 624
+#define WT_VR_WHEEL16_FLAT1_LENGTH 623
 
 // `wheel[16].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 16 on the tread, finite
-#define WT_VR_WHEEL16_FLAT1_POSITION 625
+#define WT_VR_WHEEL16_FLAT1_POSITION 624
 
 // `wheel[16].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 16: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL16_FLAT1_SHAPE 626
+#define WT_VR_WHEEL16_FLAT1_SHAPE 625
 
 // `wheel[16].flat[2].type` (parameter Integer): type of flat 2 of wheel 16: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL16_FLAT2_TYPE 627
+#define WT_VR_WHEEL16_FLAT2_TYPE 626
 
 // `wheel[16].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 16, in (0, R/4)
-#define WT_VR_WHEEL16_FLAT2_DEPTH 628
+#define WT_VR_WHEEL16_FLAT2_DEPTH 627
 
 // `wheel[16].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 16, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL16_FLAT2_LENGTH 629
+#define WT_VR_WHEEL16_FLAT2_LENGTH 628
 
 // `wheel[16].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 16 on the tread, finite
-#define WT_VR_WHEEL16_FLAT2_POSITION 630
+#define WT_VR_WHEEL16_FLAT2_POSITION 629
 
 // `wheel[16].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 16: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL16_FLAT2_SHAPE 631
+#define WT_VR_WHEEL16_FLAT2_SHAPE 630
 
 // `wheel[16].flat[3].type` (parameter Integer): type of flat 3 of wheel 16: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL16_FLAT3_TYPE 632
+#define WT_VR_WHEEL16_FLAT3_TYPE 631
 
 // `wheel[16].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 16, in (0, R/4)
-#define WT_VR_WHEEL16_FLAT3_DEPTH 633
+#define WT_VR_WHEEL16_FLAT3_DEPTH 632
 
 // `wheel[16].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 16, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL16_FLAT3_LENGTH 634
+#define WT_VR_WHEEL16_FLAT3_LENGTH 633
 
 // `wheel[16].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 16 on the tread, finite
-#define WT_VR_WHEEL16_FLAT3_POSITION 635
+#define WT_VR_WHEEL16_FLAT3_POSITION 634
 
 // `wheel[16].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 16: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL16_FLAT3_SHAPE 636
+#define WT_VR_WHEEL16_FLAT3_SHAPE 635
 
 // `wheel[17].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 17 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL17_HARMONIC1_AMPLITUDE 637
+#define WT_VR_WHEEL17_HARMONIC1_AMPLITUDE 636
 
 // `wheel[17].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 17, in 1..=100
-#define WT_VR_WHEEL17_HARMONIC1_ORDER 638
+#define WT_VR_WHEEL17_HARMONIC1_ORDER 637
 
 // `wheel[17].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 17, finite
-#define WT_VR_WHEEL17_HARMONIC1_PHASE 639
+#define WT_VR_WHEEL17_HARMONIC1_PHASE 638
 
 // `wheel[17].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 17 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL17_HARMONIC2_AMPLITUDE 640
+#define WT_VR_WHEEL17_HARMONIC2_AMPLITUDE 639
 
 // `wheel[17].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 17, in 1..=100
-#define WT_VR_WHEEL17_HARMONIC2_ORDER 641
+#define WT_VR_WHEEL17_HARMONIC2_ORDER 640
 
 // `wheel[17].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 17, finite
-#define WT_VR_WHEEL17_HARMONIC2_PHASE 642
+#define WT_VR_WHEEL17_HARMONIC2_PHASE 641
 
 // `wheel[17].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 17 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL17_HARMONIC3_AMPLITUDE 643
+#define WT_VR_WHEEL17_HARMONIC3_AMPLITUDE 642
 
 // `wheel[17].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 17, in 1..=100
-#define WT_VR_WHEEL17_HARMONIC3_ORDER 644
+#define WT_VR_WHEEL17_HARMONIC3_ORDER 643
 
 // `wheel[17].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 17, finite
-#define WT_VR_WHEEL17_HARMONIC3_PHASE 645
+#define WT_VR_WHEEL17_HARMONIC3_PHASE 644
 
 // `wheel[17].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 17 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL17_HARMONIC4_AMPLITUDE 646
+#define WT_VR_WHEEL17_HARMONIC4_AMPLITUDE 645
 
 // `wheel[17].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 17, in 1..=100
-#define WT_VR_WHEEL17_HARMONIC4_ORDER 647
+#define WT_VR_WHEEL17_HARMONIC4_ORDER 646
 
 // `wheel[17].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 17, finite
-#define WT_VR_WHEEL17_HARMONIC4_PHASE 648
+#define WT_VR_WHEEL17_HARMONIC4_PHASE 647
 
 // `wheel[17].flat[1].type` (parameter Integer): type of flat 1 of wheel 17: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL17_FLAT1_TYPE 649
+#define WT_VR_WHEEL17_FLAT1_TYPE 648
 
 // `wheel[17].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 17, in (0, R/4)
-#define WT_VR_WHEEL17_FLAT1_DEPTH 650
+#define WT_VR_WHEEL17_FLAT1_DEPTH 649
 
 // `wheel[17].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 17, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL17_FLAT1_LENGTH 651
+#define WT_VR_WHEEL17_FLAT1_LENGTH 650
 
 // `wheel[17].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 17 on the tread, finite
-#define WT_VR_WHEEL17_FLAT1_POSITION 652
+#define WT_VR_WHEEL17_FLAT1_POSITION 651
 
 // `wheel[17].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 17: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL17_FLAT1_SHAPE 653
+#define WT_VR_WHEEL17_FLAT1_SHAPE 652
 
 // `wheel[17].flat[2].type` (parameter Integer): type of flat 2 of wheel 17: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL17_FLAT2_TYPE 654
+#define WT_VR_WHEEL17_FLAT2_TYPE 653
 
 // `wheel[17].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 17, in (0, R/4)
-#define WT_VR_WHEEL17_FLAT2_DEPTH 655
+#define WT_VR_WHEEL17_FLAT2_DEPTH 654
 
 // `wheel[17].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 17, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL17_FLAT2_LENGTH 656
+#define WT_VR_WHEEL17_FLAT2_LENGTH 655
 
 // `wheel[17].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 17 on the tread, finite
-#define WT_VR_WHEEL17_FLAT2_POSITION 657
+#define WT_VR_WHEEL17_FLAT2_POSITION 656
 
 // `wheel[17].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 17: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL17_FLAT2_SHAPE 658
+#define WT_VR_WHEEL17_FLAT2_SHAPE 657
 
 // `wheel[17].flat[3].type` (parameter Integer): type of flat 3 of wheel 17: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL17_FLAT3_TYPE 659
+#define WT_VR_WHEEL17_FLAT3_TYPE 658
 
 // `wheel[17].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 17, in (0, R/4)
-#define WT_VR_WHEEL17_FLAT3_DEPTH 660
+#define WT_VR_WHEEL17_FLAT3_DEPTH 659
 
 // `wheel[17].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 17, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL17_FLAT3_LENGTH 661
+#define WT_VR_WHEEL17_FLAT3_LENGTH 660
 
 // `wheel[17].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 17 on the tread, finite
-#define WT_VR_WHEEL17_FLAT3_POSITION 662
+#define WT_VR_WHEEL17_FLAT3_POSITION 661
 
 // `wheel[17].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 17: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL17_FLAT3_SHAPE 663
+#define WT_VR_WHEEL17_FLAT3_SHAPE 662
 
 // `wheel[18].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 18 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL18_HARMONIC1_AMPLITUDE 664
+#define WT_VR_WHEEL18_HARMONIC1_AMPLITUDE 663
 
 // `wheel[18].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 18, in 1..=100
-#define WT_VR_WHEEL18_HARMONIC1_ORDER 665
+#define WT_VR_WHEEL18_HARMONIC1_ORDER 664
 
 // `wheel[18].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 18, finite
-#define WT_VR_WHEEL18_HARMONIC1_PHASE 666
+#define WT_VR_WHEEL18_HARMONIC1_PHASE 665
 
 // `wheel[18].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 18 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL18_HARMONIC2_AMPLITUDE 667
+#define WT_VR_WHEEL18_HARMONIC2_AMPLITUDE 666
 
 // `wheel[18].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 18, in 1..=100
-#define WT_VR_WHEEL18_HARMONIC2_ORDER 668
+#define WT_VR_WHEEL18_HARMONIC2_ORDER 667
 
 // `wheel[18].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 18, finite
-#define WT_VR_WHEEL18_HARMONIC2_PHASE 669
+#define WT_VR_WHEEL18_HARMONIC2_PHASE 668
 
 // `wheel[18].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 18 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL18_HARMONIC3_AMPLITUDE 670
+#define WT_VR_WHEEL18_HARMONIC3_AMPLITUDE 669
 
 // `wheel[18].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 18, in 1..=100
-#define WT_VR_WHEEL18_HARMONIC3_ORDER 671
+#define WT_VR_WHEEL18_HARMONIC3_ORDER 670
 
 // `wheel[18].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 18, finite
-#define WT_VR_WHEEL18_HARMONIC3_PHASE 672
+#define WT_VR_WHEEL18_HARMONIC3_PHASE 671
 
 // `wheel[18].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 18 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL18_HARMONIC4_AMPLITUDE 673
+#define WT_VR_WHEEL18_HARMONIC4_AMPLITUDE 672
 
 // `wheel[18].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 18, in 1..=100
-#define WT_VR_WHEEL18_HARMONIC4_ORDER 674
+#define WT_VR_WHEEL18_HARMONIC4_ORDER 673
 
 // `wheel[18].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 18, finite
-#define WT_VR_WHEEL18_HARMONIC4_PHASE 675
+#define WT_VR_WHEEL18_HARMONIC4_PHASE 674
 
 // `wheel[18].flat[1].type` (parameter Integer): type of flat 1 of wheel 18: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL18_FLAT1_TYPE 676
+#define WT_VR_WHEEL18_FLAT1_TYPE 675
 
 // `wheel[18].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 18, in (0, R/4)
-#define WT_VR_WHEEL18_FLAT1_DEPTH 677
+#define WT_VR_WHEEL18_FLAT1_DEPTH 676
 
 // `wheel[18].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 18, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL18_FLAT1_LENGTH 678
+#define WT_VR_WHEEL18_FLAT1_LENGTH 677
 
 // `wheel[18].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 18 on the tread, finite
-#define WT_VR_WHEEL18_FLAT1_POSITION 679
+#define WT_VR_WHEEL18_FLAT1_POSITION 678
 
 // `wheel[18].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 18: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL18_FLAT1_SHAPE 680
+#define WT_VR_WHEEL18_FLAT1_SHAPE 679
 
 // `wheel[18].flat[2].type` (parameter Integer): type of flat 2 of wheel 18: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL18_FLAT2_TYPE 681
+#define WT_VR_WHEEL18_FLAT2_TYPE 680
 
 // `wheel[18].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 18, in (0, R/4)
-#define WT_VR_WHEEL18_FLAT2_DEPTH 682
+#define WT_VR_WHEEL18_FLAT2_DEPTH 681
 
 // `wheel[18].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 18, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL18_FLAT2_LENGTH 683
+#define WT_VR_WHEEL18_FLAT2_LENGTH 682
 
 // `wheel[18].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 18 on the tread, finite
-#define WT_VR_WHEEL18_FLAT2_POSITION 684
+#define WT_VR_WHEEL18_FLAT2_POSITION 683
 
 // `wheel[18].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 18: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL18_FLAT2_SHAPE 685
+#define WT_VR_WHEEL18_FLAT2_SHAPE 684
 
 // `wheel[18].flat[3].type` (parameter Integer): type of flat 3 of wheel 18: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL18_FLAT3_TYPE 686
+#define WT_VR_WHEEL18_FLAT3_TYPE 685
 
 // `wheel[18].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 18, in (0, R/4)
-#define WT_VR_WHEEL18_FLAT3_DEPTH 687
+#define WT_VR_WHEEL18_FLAT3_DEPTH 686
 
 // `wheel[18].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 18, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL18_FLAT3_LENGTH 688
+#define WT_VR_WHEEL18_FLAT3_LENGTH 687
 
 // `wheel[18].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 18 on the tread, finite
-#define WT_VR_WHEEL18_FLAT3_POSITION 689
+#define WT_VR_WHEEL18_FLAT3_POSITION 688
 
 // `wheel[18].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 18: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL18_FLAT3_SHAPE 690
+#define WT_VR_WHEEL18_FLAT3_SHAPE 689
 
 // `wheel[19].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 19 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL19_HARMONIC1_AMPLITUDE 691
+#define WT_VR_WHEEL19_HARMONIC1_AMPLITUDE 690
 
 // `wheel[19].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 19, in 1..=100
-#define WT_VR_WHEEL19_HARMONIC1_ORDER 692
+#define WT_VR_WHEEL19_HARMONIC1_ORDER 691
 
 // `wheel[19].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 19, finite
-#define WT_VR_WHEEL19_HARMONIC1_PHASE 693
+#define WT_VR_WHEEL19_HARMONIC1_PHASE 692
 
 // `wheel[19].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 19 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL19_HARMONIC2_AMPLITUDE 694
+#define WT_VR_WHEEL19_HARMONIC2_AMPLITUDE 693
 
 // `wheel[19].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 19, in 1..=100
-#define WT_VR_WHEEL19_HARMONIC2_ORDER 695
+#define WT_VR_WHEEL19_HARMONIC2_ORDER 694
 
 // `wheel[19].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 19, finite
-#define WT_VR_WHEEL19_HARMONIC2_PHASE 696
+#define WT_VR_WHEEL19_HARMONIC2_PHASE 695
 
 // `wheel[19].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 19 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL19_HARMONIC3_AMPLITUDE 697
+#define WT_VR_WHEEL19_HARMONIC3_AMPLITUDE 696
 
 // `wheel[19].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 19, in 1..=100
-#define WT_VR_WHEEL19_HARMONIC3_ORDER 698
+#define WT_VR_WHEEL19_HARMONIC3_ORDER 697
 
 // `wheel[19].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 19, finite
-#define WT_VR_WHEEL19_HARMONIC3_PHASE 699
+#define WT_VR_WHEEL19_HARMONIC3_PHASE 698
 
 // `wheel[19].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 19 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL19_HARMONIC4_AMPLITUDE 700
+#define WT_VR_WHEEL19_HARMONIC4_AMPLITUDE 699
 
 // `wheel[19].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 19, in 1..=100
-#define WT_VR_WHEEL19_HARMONIC4_ORDER 701
+#define WT_VR_WHEEL19_HARMONIC4_ORDER 700
 
 // `wheel[19].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 19, finite
-#define WT_VR_WHEEL19_HARMONIC4_PHASE 702
+#define WT_VR_WHEEL19_HARMONIC4_PHASE 701
 
 // `wheel[19].flat[1].type` (parameter Integer): type of flat 1 of wheel 19: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL19_FLAT1_TYPE 703
+#define WT_VR_WHEEL19_FLAT1_TYPE 702
 
 // `wheel[19].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 19, in (0, R/4)
-#define WT_VR_WHEEL19_FLAT1_DEPTH 704
+#define WT_VR_WHEEL19_FLAT1_DEPTH 703
 
 // `wheel[19].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 19, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL19_FLAT1_LENGTH 705
+#define WT_VR_WHEEL19_FLAT1_LENGTH 704
 
 // `wheel[19].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 19 on the tread, finite
-#define WT_VR_WHEEL19_FLAT1_POSITION 706
+#define WT_VR_WHEEL19_FLAT1_POSITION 705
 
 // `wheel[19].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 19: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL19_FLAT1_SHAPE 707
+#define WT_VR_WHEEL19_FLAT1_SHAPE 706
 
 // `wheel[19].flat[2].type` (parameter Integer): type of flat 2 of wheel 19: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL19_FLAT2_TYPE 708
+#define WT_VR_WHEEL19_FLAT2_TYPE 707
 
 // `wheel[19].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 19, in (0, R/4)
-#define WT_VR_WHEEL19_FLAT2_DEPTH 709
+#define WT_VR_WHEEL19_FLAT2_DEPTH 708
 
 // `wheel[19].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 19, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL19_FLAT2_LENGTH 710
+#define WT_VR_WHEEL19_FLAT2_LENGTH 709
 
 // `wheel[19].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 19 on the tread, finite
-#define WT_VR_WHEEL19_FLAT2_POSITION 711
+#define WT_VR_WHEEL19_FLAT2_POSITION 710
 
 // `wheel[19].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 19: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL19_FLAT2_SHAPE 712
+#define WT_VR_WHEEL19_FLAT2_SHAPE 711
 
 // `wheel[19].flat[3].type` (parameter Integer): type of flat 3 of wheel 19: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL19_FLAT3_TYPE 713
+#define WT_VR_WHEEL19_FLAT3_TYPE 712
 
 // `wheel[19].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 19, in (0, R/4)
-#define WT_VR_WHEEL19_FLAT3_DEPTH 714
+#define WT_VR_WHEEL19_FLAT3_DEPTH 713
 
 // `wheel[19].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 19, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL19_FLAT3_LENGTH 715
+#define WT_VR_WHEEL19_FLAT3_LENGTH 714
 
 // `wheel[19].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 19 on the tread, finite
-#define WT_VR_WHEEL19_FLAT3_POSITION 716
+#define WT_VR_WHEEL19_FLAT3_POSITION 715
 
 // `wheel[19].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 19: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL19_FLAT3_SHAPE 717
+#define WT_VR_WHEEL19_FLAT3_SHAPE 716
 
 // `wheel[20].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 20 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL20_HARMONIC1_AMPLITUDE 718
+#define WT_VR_WHEEL20_HARMONIC1_AMPLITUDE 717
 
 // `wheel[20].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 20, in 1..=100
-#define WT_VR_WHEEL20_HARMONIC1_ORDER 719
+#define WT_VR_WHEEL20_HARMONIC1_ORDER 718
 
 // `wheel[20].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 20, finite
-#define WT_VR_WHEEL20_HARMONIC1_PHASE 720
+#define WT_VR_WHEEL20_HARMONIC1_PHASE 719
 
 // `wheel[20].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 20 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL20_HARMONIC2_AMPLITUDE 721
+#define WT_VR_WHEEL20_HARMONIC2_AMPLITUDE 720
 
 // `wheel[20].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 20, in 1..=100
-#define WT_VR_WHEEL20_HARMONIC2_ORDER 722
+#define WT_VR_WHEEL20_HARMONIC2_ORDER 721
 
 // `wheel[20].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 20, finite
-#define WT_VR_WHEEL20_HARMONIC2_PHASE 723
+#define WT_VR_WHEEL20_HARMONIC2_PHASE 722
 
 // `wheel[20].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 20 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL20_HARMONIC3_AMPLITUDE 724
+#define WT_VR_WHEEL20_HARMONIC3_AMPLITUDE 723
 
 // `wheel[20].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 20, in 1..=100
-#define WT_VR_WHEEL20_HARMONIC3_ORDER 725
+#define WT_VR_WHEEL20_HARMONIC3_ORDER 724
 
 // `wheel[20].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 20, finite
-#define WT_VR_WHEEL20_HARMONIC3_PHASE 726
+#define WT_VR_WHEEL20_HARMONIC3_PHASE 725
 
 // `wheel[20].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 20 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL20_HARMONIC4_AMPLITUDE 727
+#define WT_VR_WHEEL20_HARMONIC4_AMPLITUDE 726
 
 // `wheel[20].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 20, in 1..=100
-#define WT_VR_WHEEL20_HARMONIC4_ORDER 728
+#define WT_VR_WHEEL20_HARMONIC4_ORDER 727
 
 // `wheel[20].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 20, finite
-#define WT_VR_WHEEL20_HARMONIC4_PHASE 729
+#define WT_VR_WHEEL20_HARMONIC4_PHASE 728
 
 // `wheel[20].flat[1].type` (parameter Integer): type of flat 1 of wheel 20: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL20_FLAT1_TYPE 730
+#define WT_VR_WHEEL20_FLAT1_TYPE 729
 
 // `wheel[20].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 20, in (0, R/4)
-#define WT_VR_WHEEL20_FLAT1_DEPTH 731
+#define WT_VR_WHEEL20_FLAT1_DEPTH 730
 
 // `wheel[20].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 20, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL20_FLAT1_LENGTH 732
+#define WT_VR_WHEEL20_FLAT1_LENGTH 731
 
 // `wheel[20].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 20 on the tread, finite
-#define WT_VR_WHEEL20_FLAT1_POSITION 733
+#define WT_VR_WHEEL20_FLAT1_POSITION 732
 
 // `wheel[20].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 20: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL20_FLAT1_SHAPE 734
+#define WT_VR_WHEEL20_FLAT1_SHAPE 733
 
 // `wheel[20].flat[2].type` (parameter Integer): type of flat 2 of wheel 20: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL20_FLAT2_TYPE 735
+#define WT_VR_WHEEL20_FLAT2_TYPE 734
 
 // `wheel[20].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 20, in (0, R/4)
-#define WT_VR_WHEEL20_FLAT2_DEPTH 736
+#define WT_VR_WHEEL20_FLAT2_DEPTH 735
 
 // `wheel[20].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 20, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL20_FLAT2_LENGTH 737
+#define WT_VR_WHEEL20_FLAT2_LENGTH 736
 
 // `wheel[20].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 20 on the tread, finite
-#define WT_VR_WHEEL20_FLAT2_POSITION 738
+#define WT_VR_WHEEL20_FLAT2_POSITION 737
 
 // `wheel[20].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 20: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL20_FLAT2_SHAPE 739
+#define WT_VR_WHEEL20_FLAT2_SHAPE 738
 
 // `wheel[20].flat[3].type` (parameter Integer): type of flat 3 of wheel 20: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL20_FLAT3_TYPE 740
+#define WT_VR_WHEEL20_FLAT3_TYPE 739
 
 // `wheel[20].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 20, in (0, R/4)
-#define WT_VR_WHEEL20_FLAT3_DEPTH 741
+#define WT_VR_WHEEL20_FLAT3_DEPTH 740
 
 // `wheel[20].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 20, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL20_FLAT3_LENGTH 742
+#define WT_VR_WHEEL20_FLAT3_LENGTH 741
 
 // `wheel[20].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 20 on the tread, finite
-#define WT_VR_WHEEL20_FLAT3_POSITION 743
+#define WT_VR_WHEEL20_FLAT3_POSITION 742
 
 // `wheel[20].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 20: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL20_FLAT3_SHAPE 744
+#define WT_VR_WHEEL20_FLAT3_SHAPE 743
 
 // `wheel[21].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 21 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL21_HARMONIC1_AMPLITUDE 745
+#define WT_VR_WHEEL21_HARMONIC1_AMPLITUDE 744
 
 // `wheel[21].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 21, in 1..=100
-#define WT_VR_WHEEL21_HARMONIC1_ORDER 746
+#define WT_VR_WHEEL21_HARMONIC1_ORDER 745
 
 // `wheel[21].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 21, finite
-#define WT_VR_WHEEL21_HARMONIC1_PHASE 747
+#define WT_VR_WHEEL21_HARMONIC1_PHASE 746
 
 // `wheel[21].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 21 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL21_HARMONIC2_AMPLITUDE 748
+#define WT_VR_WHEEL21_HARMONIC2_AMPLITUDE 747
 
 // `wheel[21].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 21, in 1..=100
-#define WT_VR_WHEEL21_HARMONIC2_ORDER 749
+#define WT_VR_WHEEL21_HARMONIC2_ORDER 748
 
 // `wheel[21].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 21, finite
-#define WT_VR_WHEEL21_HARMONIC2_PHASE 750
+#define WT_VR_WHEEL21_HARMONIC2_PHASE 749
 
 // `wheel[21].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 21 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL21_HARMONIC3_AMPLITUDE 751
+#define WT_VR_WHEEL21_HARMONIC3_AMPLITUDE 750
 
 // `wheel[21].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 21, in 1..=100
-#define WT_VR_WHEEL21_HARMONIC3_ORDER 752
+#define WT_VR_WHEEL21_HARMONIC3_ORDER 751
 
 // `wheel[21].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 21, finite
-#define WT_VR_WHEEL21_HARMONIC3_PHASE 753
+#define WT_VR_WHEEL21_HARMONIC3_PHASE 752
 
 // `wheel[21].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 21 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL21_HARMONIC4_AMPLITUDE 754
+#define WT_VR_WHEEL21_HARMONIC4_AMPLITUDE 753
 
 // `wheel[21].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 21, in 1..=100
-#define WT_VR_WHEEL21_HARMONIC4_ORDER 755
+#define WT_VR_WHEEL21_HARMONIC4_ORDER 754
 
 // `wheel[21].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 21, finite
-#define WT_VR_WHEEL21_HARMONIC4_PHASE 756
+#define WT_VR_WHEEL21_HARMONIC4_PHASE 755
 
 // `wheel[21].flat[1].type` (parameter Integer): type of flat 1 of wheel 21: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL21_FLAT1_TYPE 757
+#define WT_VR_WHEEL21_FLAT1_TYPE 756
 
 // `wheel[21].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 21, in (0, R/4)
-#define WT_VR_WHEEL21_FLAT1_DEPTH 758
+#define WT_VR_WHEEL21_FLAT1_DEPTH 757
 
 // `wheel[21].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 21, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL21_FLAT1_LENGTH 759
+#define WT_VR_WHEEL21_FLAT1_LENGTH 758
 
 // `wheel[21].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 21 on the tread, finite
-#define WT_VR_WHEEL21_FLAT1_POSITION 760
+#define WT_VR_WHEEL21_FLAT1_POSITION 759
 
 // `wheel[21].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 21: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL21_FLAT1_SHAPE 761
+#define WT_VR_WHEEL21_FLAT1_SHAPE 760
 
 // `wheel[21].flat[2].type` (parameter Integer): type of flat 2 of wheel 21: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL21_FLAT2_TYPE 762
+#define WT_VR_WHEEL21_FLAT2_TYPE 761
 
 // `wheel[21].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 21, in (0, R/4)
-#define WT_VR_WHEEL21_FLAT2_DEPTH 763
+#define WT_VR_WHEEL21_FLAT2_DEPTH 762
 
 // `wheel[21].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 21, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL21_FLAT2_LENGTH 764
+#define WT_VR_WHEEL21_FLAT2_LENGTH 763
 
 // `wheel[21].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 21 on the tread, finite
-#define WT_VR_WHEEL21_FLAT2_POSITION 765
+#define WT_VR_WHEEL21_FLAT2_POSITION 764
 
 // `wheel[21].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 21: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL21_FLAT2_SHAPE 766
+#define WT_VR_WHEEL21_FLAT2_SHAPE 765
 
 // `wheel[21].flat[3].type` (parameter Integer): type of flat 3 of wheel 21: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL21_FLAT3_TYPE 767
+#define WT_VR_WHEEL21_FLAT3_TYPE 766
 
 // `wheel[21].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 21, in (0, R/4)
-#define WT_VR_WHEEL21_FLAT3_DEPTH 768
+#define WT_VR_WHEEL21_FLAT3_DEPTH 767
 
 // `wheel[21].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 21, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL21_FLAT3_LENGTH 769
+#define WT_VR_WHEEL21_FLAT3_LENGTH 768
 
 // `wheel[21].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 21 on the tread, finite
-#define WT_VR_WHEEL21_FLAT3_POSITION 770
+#define WT_VR_WHEEL21_FLAT3_POSITION 769
 
 // `wheel[21].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 21: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL21_FLAT3_SHAPE 771
+#define WT_VR_WHEEL21_FLAT3_SHAPE 770
 
 // `wheel[22].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 22 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL22_HARMONIC1_AMPLITUDE 772
+#define WT_VR_WHEEL22_HARMONIC1_AMPLITUDE 771
 
 // `wheel[22].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 22, in 1..=100
-#define WT_VR_WHEEL22_HARMONIC1_ORDER 773
+#define WT_VR_WHEEL22_HARMONIC1_ORDER 772
 
 // `wheel[22].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 22, finite
-#define WT_VR_WHEEL22_HARMONIC1_PHASE 774
+#define WT_VR_WHEEL22_HARMONIC1_PHASE 773
 
 // `wheel[22].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 22 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL22_HARMONIC2_AMPLITUDE 775
+#define WT_VR_WHEEL22_HARMONIC2_AMPLITUDE 774
 
 // `wheel[22].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 22, in 1..=100
-#define WT_VR_WHEEL22_HARMONIC2_ORDER 776
+#define WT_VR_WHEEL22_HARMONIC2_ORDER 775
 
 // `wheel[22].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 22, finite
-#define WT_VR_WHEEL22_HARMONIC2_PHASE 777
+#define WT_VR_WHEEL22_HARMONIC2_PHASE 776
 
 // `wheel[22].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 22 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL22_HARMONIC3_AMPLITUDE 778
+#define WT_VR_WHEEL22_HARMONIC3_AMPLITUDE 777
 
 // `wheel[22].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 22, in 1..=100
-#define WT_VR_WHEEL22_HARMONIC3_ORDER 779
+#define WT_VR_WHEEL22_HARMONIC3_ORDER 778
 
 // `wheel[22].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 22, finite
-#define WT_VR_WHEEL22_HARMONIC3_PHASE 780
+#define WT_VR_WHEEL22_HARMONIC3_PHASE 779
 
 // `wheel[22].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 22 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL22_HARMONIC4_AMPLITUDE 781
+#define WT_VR_WHEEL22_HARMONIC4_AMPLITUDE 780
 
 // `wheel[22].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 22, in 1..=100
-#define WT_VR_WHEEL22_HARMONIC4_ORDER 782
+#define WT_VR_WHEEL22_HARMONIC4_ORDER 781
 
 // `wheel[22].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 22, finite
-#define WT_VR_WHEEL22_HARMONIC4_PHASE 783
+#define WT_VR_WHEEL22_HARMONIC4_PHASE 782
 
 // `wheel[22].flat[1].type` (parameter Integer): type of flat 1 of wheel 22: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL22_FLAT1_TYPE 784
+#define WT_VR_WHEEL22_FLAT1_TYPE 783
 
 // `wheel[22].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 22, in (0, R/4)
-#define WT_VR_WHEEL22_FLAT1_DEPTH 785
+#define WT_VR_WHEEL22_FLAT1_DEPTH 784
 
 // `wheel[22].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 22, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL22_FLAT1_LENGTH 786
+#define WT_VR_WHEEL22_FLAT1_LENGTH 785
 
 // `wheel[22].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 22 on the tread, finite
-#define WT_VR_WHEEL22_FLAT1_POSITION 787
+#define WT_VR_WHEEL22_FLAT1_POSITION 786
 
 // `wheel[22].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 22: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL22_FLAT1_SHAPE 788
+#define WT_VR_WHEEL22_FLAT1_SHAPE 787
 
 // `wheel[22].flat[2].type` (parameter Integer): type of flat 2 of wheel 22: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL22_FLAT2_TYPE 789
+#define WT_VR_WHEEL22_FLAT2_TYPE 788
 
 // `wheel[22].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 22, in (0, R/4)
-#define WT_VR_WHEEL22_FLAT2_DEPTH 790
+#define WT_VR_WHEEL22_FLAT2_DEPTH 789
 
 // `wheel[22].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 22, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL22_FLAT2_LENGTH 791
+#define WT_VR_WHEEL22_FLAT2_LENGTH 790
 
 // `wheel[22].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 22 on the tread, finite
-#define WT_VR_WHEEL22_FLAT2_POSITION 792
+#define WT_VR_WHEEL22_FLAT2_POSITION 791
 
 // `wheel[22].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 22: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL22_FLAT2_SHAPE 793
+#define WT_VR_WHEEL22_FLAT2_SHAPE 792
 
 // `wheel[22].flat[3].type` (parameter Integer): type of flat 3 of wheel 22: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL22_FLAT3_TYPE 794
+#define WT_VR_WHEEL22_FLAT3_TYPE 793
 
 // `wheel[22].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 22, in (0, R/4)
-#define WT_VR_WHEEL22_FLAT3_DEPTH 795
+#define WT_VR_WHEEL22_FLAT3_DEPTH 794
 
 // `wheel[22].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 22, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL22_FLAT3_LENGTH 796
+#define WT_VR_WHEEL22_FLAT3_LENGTH 795
 
 // `wheel[22].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 22 on the tread, finite
-#define WT_VR_WHEEL22_FLAT3_POSITION 797
+#define WT_VR_WHEEL22_FLAT3_POSITION 796
 
 // `wheel[22].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 22: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL22_FLAT3_SHAPE 798
+#define WT_VR_WHEEL22_FLAT3_SHAPE 797
 
 // `wheel[23].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 23 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL23_HARMONIC1_AMPLITUDE 799
+#define WT_VR_WHEEL23_HARMONIC1_AMPLITUDE 798
 
 // `wheel[23].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 23, in 1..=100
-#define WT_VR_WHEEL23_HARMONIC1_ORDER 800
+#define WT_VR_WHEEL23_HARMONIC1_ORDER 799
 
 // `wheel[23].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 23, finite
-#define WT_VR_WHEEL23_HARMONIC1_PHASE 801
+#define WT_VR_WHEEL23_HARMONIC1_PHASE 800
 
 // `wheel[23].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 23 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL23_HARMONIC2_AMPLITUDE 802
+#define WT_VR_WHEEL23_HARMONIC2_AMPLITUDE 801
 
 // `wheel[23].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 23, in 1..=100
-#define WT_VR_WHEEL23_HARMONIC2_ORDER 803
+#define WT_VR_WHEEL23_HARMONIC2_ORDER 802
 
 // `wheel[23].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 23, finite
-#define WT_VR_WHEEL23_HARMONIC2_PHASE 804
+#define WT_VR_WHEEL23_HARMONIC2_PHASE 803
 
 // `wheel[23].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 23 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL23_HARMONIC3_AMPLITUDE 805
+#define WT_VR_WHEEL23_HARMONIC3_AMPLITUDE 804
 
 // `wheel[23].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 23, in 1..=100
-#define WT_VR_WHEEL23_HARMONIC3_ORDER 806
+#define WT_VR_WHEEL23_HARMONIC3_ORDER 805
 
 // `wheel[23].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 23, finite
-#define WT_VR_WHEEL23_HARMONIC3_PHASE 807
+#define WT_VR_WHEEL23_HARMONIC3_PHASE 806
 
 // `wheel[23].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 23 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL23_HARMONIC4_AMPLITUDE 808
+#define WT_VR_WHEEL23_HARMONIC4_AMPLITUDE 807
 
 // `wheel[23].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 23, in 1..=100
-#define WT_VR_WHEEL23_HARMONIC4_ORDER 809
+#define WT_VR_WHEEL23_HARMONIC4_ORDER 808
 
 // `wheel[23].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 23, finite
-#define WT_VR_WHEEL23_HARMONIC4_PHASE 810
+#define WT_VR_WHEEL23_HARMONIC4_PHASE 809
 
 // `wheel[23].flat[1].type` (parameter Integer): type of flat 1 of wheel 23: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL23_FLAT1_TYPE 811
+#define WT_VR_WHEEL23_FLAT1_TYPE 810
 
 // `wheel[23].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 23, in (0, R/4)
-#define WT_VR_WHEEL23_FLAT1_DEPTH 812
+#define WT_VR_WHEEL23_FLAT1_DEPTH 811
 
 // `wheel[23].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 23, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL23_FLAT1_LENGTH 813
+#define WT_VR_WHEEL23_FLAT1_LENGTH 812
 
 // `wheel[23].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 23 on the tread, finite
-#define WT_VR_WHEEL23_FLAT1_POSITION 814
+#define WT_VR_WHEEL23_FLAT1_POSITION 813
 
 // `wheel[23].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 23: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL23_FLAT1_SHAPE 815
+#define WT_VR_WHEEL23_FLAT1_SHAPE 814
 
 // `wheel[23].flat[2].type` (parameter Integer): type of flat 2 of wheel 23: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL23_FLAT2_TYPE 816
+#define WT_VR_WHEEL23_FLAT2_TYPE 815
 
 // `wheel[23].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 23, in (0, R/4)
-#define WT_VR_WHEEL23_FLAT2_DEPTH 817
+#define WT_VR_WHEEL23_FLAT2_DEPTH 816
 
 // `wheel[23].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 23, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL23_FLAT2_LENGTH 818
+#define WT_VR_WHEEL23_FLAT2_LENGTH 817
 
 // `wheel[23].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 23 on the tread, finite
-#define WT_VR_WHEEL23_FLAT2_POSITION 819
+#define WT_VR_WHEEL23_FLAT2_POSITION 818
 
 // `wheel[23].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 23: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL23_FLAT2_SHAPE 820
+#define WT_VR_WHEEL23_FLAT2_SHAPE 819
 
 // `wheel[23].flat[3].type` (parameter Integer): type of flat 3 of wheel 23: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL23_FLAT3_TYPE 821
+#define WT_VR_WHEEL23_FLAT3_TYPE 820
 
 // `wheel[23].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 23, in (0, R/4)
-#define WT_VR_WHEEL23_FLAT3_DEPTH 822
+#define WT_VR_WHEEL23_FLAT3_DEPTH 821
 
 // `wheel[23].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 23, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL23_FLAT3_LENGTH 823
+#define WT_VR_WHEEL23_FLAT3_LENGTH 822
 
 // `wheel[23].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 23 on the tread, finite
-#define WT_VR_WHEEL23_FLAT3_POSITION 824
+#define WT_VR_WHEEL23_FLAT3_POSITION 823
 
 // `wheel[23].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 23: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL23_FLAT3_SHAPE 825
+#define WT_VR_WHEEL23_FLAT3_SHAPE 824
 
 // `wheel[24].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 24 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL24_HARMONIC1_AMPLITUDE 826
+#define WT_VR_WHEEL24_HARMONIC1_AMPLITUDE 825
 
 // `wheel[24].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 24, in 1..=100
-#define WT_VR_WHEEL24_HARMONIC1_ORDER 827
+#define WT_VR_WHEEL24_HARMONIC1_ORDER 826
 
 // `wheel[24].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 24, finite
-#define WT_VR_WHEEL24_HARMONIC1_PHASE 828
+#define WT_VR_WHEEL24_HARMONIC1_PHASE 827
 
 // `wheel[24].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 24 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL24_HARMONIC2_AMPLITUDE 829
+#define WT_VR_WHEEL24_HARMONIC2_AMPLITUDE 828
 
 // `wheel[24].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 24, in 1..=100
-#define WT_VR_WHEEL24_HARMONIC2_ORDER 830
+#define WT_VR_WHEEL24_HARMONIC2_ORDER 829
 
 // `wheel[24].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 24, finite
-#define WT_VR_WHEEL24_HARMONIC2_PHASE 831
+#define WT_VR_WHEEL24_HARMONIC2_PHASE 830
 
 // `wheel[24].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 24 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL24_HARMONIC3_AMPLITUDE 832
+#define WT_VR_WHEEL24_HARMONIC3_AMPLITUDE 831
 
 // `wheel[24].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 24, in 1..=100
-#define WT_VR_WHEEL24_HARMONIC3_ORDER 833
+#define WT_VR_WHEEL24_HARMONIC3_ORDER 832
 
 // `wheel[24].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 24, finite
-#define WT_VR_WHEEL24_HARMONIC3_PHASE 834
+#define WT_VR_WHEEL24_HARMONIC3_PHASE 833
 
 // `wheel[24].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 24 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL24_HARMONIC4_AMPLITUDE 835
+#define WT_VR_WHEEL24_HARMONIC4_AMPLITUDE 834
 
 // `wheel[24].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 24, in 1..=100
-#define WT_VR_WHEEL24_HARMONIC4_ORDER 836
+#define WT_VR_WHEEL24_HARMONIC4_ORDER 835
 
 // `wheel[24].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 24, finite
-#define WT_VR_WHEEL24_HARMONIC4_PHASE 837
+#define WT_VR_WHEEL24_HARMONIC4_PHASE 836
 
 // `wheel[24].flat[1].type` (parameter Integer): type of flat 1 of wheel 24: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL24_FLAT1_TYPE 838
+#define WT_VR_WHEEL24_FLAT1_TYPE 837
 
 // `wheel[24].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 24, in (0, R/4)
-#define WT_VR_WHEEL24_FLAT1_DEPTH 839
+#define WT_VR_WHEEL24_FLAT1_DEPTH 838
 
 // `wheel[24].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 24, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL24_FLAT1_LENGTH 840
+#define WT_VR_WHEEL24_FLAT1_LENGTH 839
 
 // `wheel[24].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 24 on the tread, finite
-#define WT_VR_WHEEL24_FLAT1_POSITION 841
+#define WT_VR_WHEEL24_FLAT1_POSITION 840
 
 // `wheel[24].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 24: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL24_FLAT1_SHAPE 842
+#define WT_VR_WHEEL24_FLAT1_SHAPE 841
 
 // `wheel[24].flat[2].type` (parameter Integer): type of flat 2 of wheel 24: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL24_FLAT2_TYPE 843
+#define WT_VR_WHEEL24_FLAT2_TYPE 842
 
 // `wheel[24].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 24, in (0, R/4)
-#define WT_VR_WHEEL24_FLAT2_DEPTH 844
+#define WT_VR_WHEEL24_FLAT2_DEPTH 843
 
 // `wheel[24].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 24, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL24_FLAT2_LENGTH 845
+#define WT_VR_WHEEL24_FLAT2_LENGTH 844
 
 // `wheel[24].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 24 on the tread, finite
-#define WT_VR_WHEEL24_FLAT2_POSITION 846
+#define WT_VR_WHEEL24_FLAT2_POSITION 845
 
 // `wheel[24].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 24: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL24_FLAT2_SHAPE 847
+#define WT_VR_WHEEL24_FLAT2_SHAPE 846
 
 // `wheel[24].flat[3].type` (parameter Integer): type of flat 3 of wheel 24: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL24_FLAT3_TYPE 848
+#define WT_VR_WHEEL24_FLAT3_TYPE 847
 
 // `wheel[24].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 24, in (0, R/4)
-#define WT_VR_WHEEL24_FLAT3_DEPTH 849
+#define WT_VR_WHEEL24_FLAT3_DEPTH 848
 
 // `wheel[24].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 24, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL24_FLAT3_LENGTH 850
+#define WT_VR_WHEEL24_FLAT3_LENGTH 849
 
 // `wheel[24].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 24 on the tread, finite
-#define WT_VR_WHEEL24_FLAT3_POSITION 851
+#define WT_VR_WHEEL24_FLAT3_POSITION 850
 
 // `wheel[24].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 24: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL24_FLAT3_SHAPE 852
+#define WT_VR_WHEEL24_FLAT3_SHAPE 851
 
 // `wheel[25].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 25 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL25_HARMONIC1_AMPLITUDE 853
+#define WT_VR_WHEEL25_HARMONIC1_AMPLITUDE 852
 
 // `wheel[25].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 25, in 1..=100
-#define WT_VR_WHEEL25_HARMONIC1_ORDER 854
+#define WT_VR_WHEEL25_HARMONIC1_ORDER 853
 
 // `wheel[25].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 25, finite
-#define WT_VR_WHEEL25_HARMONIC1_PHASE 855
+#define WT_VR_WHEEL25_HARMONIC1_PHASE 854
 
 // `wheel[25].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 25 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL25_HARMONIC2_AMPLITUDE 856
+#define WT_VR_WHEEL25_HARMONIC2_AMPLITUDE 855
 
 // `wheel[25].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 25, in 1..=100
-#define WT_VR_WHEEL25_HARMONIC2_ORDER 857
+#define WT_VR_WHEEL25_HARMONIC2_ORDER 856
 
 // `wheel[25].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 25, finite
-#define WT_VR_WHEEL25_HARMONIC2_PHASE 858
+#define WT_VR_WHEEL25_HARMONIC2_PHASE 857
 
 // `wheel[25].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 25 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL25_HARMONIC3_AMPLITUDE 859
+#define WT_VR_WHEEL25_HARMONIC3_AMPLITUDE 858
 
 // `wheel[25].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 25, in 1..=100
-#define WT_VR_WHEEL25_HARMONIC3_ORDER 860
+#define WT_VR_WHEEL25_HARMONIC3_ORDER 859
 
 // `wheel[25].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 25, finite
-#define WT_VR_WHEEL25_HARMONIC3_PHASE 861
+#define WT_VR_WHEEL25_HARMONIC3_PHASE 860
 
 // `wheel[25].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 25 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL25_HARMONIC4_AMPLITUDE 862
+#define WT_VR_WHEEL25_HARMONIC4_AMPLITUDE 861
 
 // `wheel[25].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 25, in 1..=100
-#define WT_VR_WHEEL25_HARMONIC4_ORDER 863
+#define WT_VR_WHEEL25_HARMONIC4_ORDER 862
 
 // `wheel[25].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 25, finite
-#define WT_VR_WHEEL25_HARMONIC4_PHASE 864
+#define WT_VR_WHEEL25_HARMONIC4_PHASE 863
 
 // `wheel[25].flat[1].type` (parameter Integer): type of flat 1 of wheel 25: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL25_FLAT1_TYPE 865
+#define WT_VR_WHEEL25_FLAT1_TYPE 864
 
 // `wheel[25].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 25, in (0, R/4)
-#define WT_VR_WHEEL25_FLAT1_DEPTH 866
+#define WT_VR_WHEEL25_FLAT1_DEPTH 865
 
 // `wheel[25].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 25, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL25_FLAT1_LENGTH 867
+#define WT_VR_WHEEL25_FLAT1_LENGTH 866
 
 // `wheel[25].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 25 on the tread, finite
-#define WT_VR_WHEEL25_FLAT1_POSITION 868
+#define WT_VR_WHEEL25_FLAT1_POSITION 867
 
 // `wheel[25].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 25: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL25_FLAT1_SHAPE 869
+#define WT_VR_WHEEL25_FLAT1_SHAPE 868
 
 // `wheel[25].flat[2].type` (parameter Integer): type of flat 2 of wheel 25: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL25_FLAT2_TYPE 870
+#define WT_VR_WHEEL25_FLAT2_TYPE 869
 
 // `wheel[25].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 25, in (0, R/4)
-#define WT_VR_WHEEL25_FLAT2_DEPTH 871
+#define WT_VR_WHEEL25_FLAT2_DEPTH 870
 
 // `wheel[25].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 25, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL25_FLAT2_LENGTH 872
+#define WT_VR_WHEEL25_FLAT2_LENGTH 871
 
 // `wheel[25].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 25 on the tread, finite
-#define WT_VR_WHEEL25_FLAT2_POSITION 873
+#define WT_VR_WHEEL25_FLAT2_POSITION 872
 
 // `wheel[25].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 25: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL25_FLAT2_SHAPE 874
+#define WT_VR_WHEEL25_FLAT2_SHAPE 873
 
 // `wheel[25].flat[3].type` (parameter Integer): type of flat 3 of wheel 25: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL25_FLAT3_TYPE 875
+#define WT_VR_WHEEL25_FLAT3_TYPE 874
 
 // `wheel[25].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 25, in (0, R/4)
-#define WT_VR_WHEEL25_FLAT3_DEPTH 876
+#define WT_VR_WHEEL25_FLAT3_DEPTH 875
 
 // `wheel[25].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 25, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL25_FLAT3_LENGTH 877
+#define WT_VR_WHEEL25_FLAT3_LENGTH 876
 
 // `wheel[25].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 25 on the tread, finite
-#define WT_VR_WHEEL25_FLAT3_POSITION 878
+#define WT_VR_WHEEL25_FLAT3_POSITION 877
 
 // `wheel[25].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 25: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL25_FLAT3_SHAPE 879
+#define WT_VR_WHEEL25_FLAT3_SHAPE 878
 
 // `wheel[26].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 26 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL26_HARMONIC1_AMPLITUDE 880
+#define WT_VR_WHEEL26_HARMONIC1_AMPLITUDE 879
 
 // `wheel[26].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 26, in 1..=100
-#define WT_VR_WHEEL26_HARMONIC1_ORDER 881
+#define WT_VR_WHEEL26_HARMONIC1_ORDER 880
 
 // `wheel[26].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 26, finite
-#define WT_VR_WHEEL26_HARMONIC1_PHASE 882
+#define WT_VR_WHEEL26_HARMONIC1_PHASE 881
 
 // `wheel[26].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 26 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL26_HARMONIC2_AMPLITUDE 883
+#define WT_VR_WHEEL26_HARMONIC2_AMPLITUDE 882
 
 // `wheel[26].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 26, in 1..=100
-#define WT_VR_WHEEL26_HARMONIC2_ORDER 884
+#define WT_VR_WHEEL26_HARMONIC2_ORDER 883
 
 // `wheel[26].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 26, finite
-#define WT_VR_WHEEL26_HARMONIC2_PHASE 885
+#define WT_VR_WHEEL26_HARMONIC2_PHASE 884
 
 // `wheel[26].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 26 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL26_HARMONIC3_AMPLITUDE 886
+#define WT_VR_WHEEL26_HARMONIC3_AMPLITUDE 885
 
 // `wheel[26].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 26, in 1..=100
-#define WT_VR_WHEEL26_HARMONIC3_ORDER 887
+#define WT_VR_WHEEL26_HARMONIC3_ORDER 886
 
 // `wheel[26].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 26, finite
-#define WT_VR_WHEEL26_HARMONIC3_PHASE 888
+#define WT_VR_WHEEL26_HARMONIC3_PHASE 887
 
 // `wheel[26].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 26 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL26_HARMONIC4_AMPLITUDE 889
+#define WT_VR_WHEEL26_HARMONIC4_AMPLITUDE 888
 
 // `wheel[26].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 26, in 1..=100
-#define WT_VR_WHEEL26_HARMONIC4_ORDER 890
+#define WT_VR_WHEEL26_HARMONIC4_ORDER 889
 
 // `wheel[26].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 26, finite
-#define WT_VR_WHEEL26_HARMONIC4_PHASE 891
+#define WT_VR_WHEEL26_HARMONIC4_PHASE 890
 
 // `wheel[26].flat[1].type` (parameter Integer): type of flat 1 of wheel 26: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL26_FLAT1_TYPE 892
+#define WT_VR_WHEEL26_FLAT1_TYPE 891
 
 // `wheel[26].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 26, in (0, R/4)
-#define WT_VR_WHEEL26_FLAT1_DEPTH 893
+#define WT_VR_WHEEL26_FLAT1_DEPTH 892
 
 // `wheel[26].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 26, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL26_FLAT1_LENGTH 894
+#define WT_VR_WHEEL26_FLAT1_LENGTH 893
 
 // `wheel[26].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 26 on the tread, finite
-#define WT_VR_WHEEL26_FLAT1_POSITION 895
+#define WT_VR_WHEEL26_FLAT1_POSITION 894
 
 // `wheel[26].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 26: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL26_FLAT1_SHAPE 896
+#define WT_VR_WHEEL26_FLAT1_SHAPE 895
 
 // `wheel[26].flat[2].type` (parameter Integer): type of flat 2 of wheel 26: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL26_FLAT2_TYPE 897
+#define WT_VR_WHEEL26_FLAT2_TYPE 896
 
 // `wheel[26].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 26, in (0, R/4)
-#define WT_VR_WHEEL26_FLAT2_DEPTH 898
+#define WT_VR_WHEEL26_FLAT2_DEPTH 897
 
 // `wheel[26].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 26, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL26_FLAT2_LENGTH 899
+#define WT_VR_WHEEL26_FLAT2_LENGTH 898
 
 // `wheel[26].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 26 on the tread, finite
-#define WT_VR_WHEEL26_FLAT2_POSITION 900
+#define WT_VR_WHEEL26_FLAT2_POSITION 899
 
 // `wheel[26].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 26: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL26_FLAT2_SHAPE 901
+#define WT_VR_WHEEL26_FLAT2_SHAPE 900
 
 // `wheel[26].flat[3].type` (parameter Integer): type of flat 3 of wheel 26: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL26_FLAT3_TYPE 902
+#define WT_VR_WHEEL26_FLAT3_TYPE 901
 
 // `wheel[26].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 26, in (0, R/4)
-#define WT_VR_WHEEL26_FLAT3_DEPTH 903
+#define WT_VR_WHEEL26_FLAT3_DEPTH 902
 
 // `wheel[26].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 26, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL26_FLAT3_LENGTH 904
+#define WT_VR_WHEEL26_FLAT3_LENGTH 903
 
 // `wheel[26].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 26 on the tread, finite
-#define WT_VR_WHEEL26_FLAT3_POSITION 905
+#define WT_VR_WHEEL26_FLAT3_POSITION 904
 
 // `wheel[26].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 26: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL26_FLAT3_SHAPE 906
+#define WT_VR_WHEEL26_FLAT3_SHAPE 905
 
 // `wheel[27].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 27 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL27_HARMONIC1_AMPLITUDE 907
+#define WT_VR_WHEEL27_HARMONIC1_AMPLITUDE 906
 
 // `wheel[27].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 27, in 1..=100
-#define WT_VR_WHEEL27_HARMONIC1_ORDER 908
+#define WT_VR_WHEEL27_HARMONIC1_ORDER 907
 
 // `wheel[27].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 27, finite
-#define WT_VR_WHEEL27_HARMONIC1_PHASE 909
+#define WT_VR_WHEEL27_HARMONIC1_PHASE 908
 
 // `wheel[27].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 27 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL27_HARMONIC2_AMPLITUDE 910
+#define WT_VR_WHEEL27_HARMONIC2_AMPLITUDE 909
 
 // `wheel[27].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 27, in 1..=100
-#define WT_VR_WHEEL27_HARMONIC2_ORDER 911
+#define WT_VR_WHEEL27_HARMONIC2_ORDER 910
 
 // `wheel[27].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 27, finite
-#define WT_VR_WHEEL27_HARMONIC2_PHASE 912
+#define WT_VR_WHEEL27_HARMONIC2_PHASE 911
 
 // `wheel[27].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 27 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL27_HARMONIC3_AMPLITUDE 913
+#define WT_VR_WHEEL27_HARMONIC3_AMPLITUDE 912
 
 // `wheel[27].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 27, in 1..=100
-#define WT_VR_WHEEL27_HARMONIC3_ORDER 914
+#define WT_VR_WHEEL27_HARMONIC3_ORDER 913
 
 // `wheel[27].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 27, finite
-#define WT_VR_WHEEL27_HARMONIC3_PHASE 915
+#define WT_VR_WHEEL27_HARMONIC3_PHASE 914
 
 // `wheel[27].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 27 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL27_HARMONIC4_AMPLITUDE 916
+#define WT_VR_WHEEL27_HARMONIC4_AMPLITUDE 915
 
 // `wheel[27].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 27, in 1..=100
-#define WT_VR_WHEEL27_HARMONIC4_ORDER 917
+#define WT_VR_WHEEL27_HARMONIC4_ORDER 916
 
 // `wheel[27].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 27, finite
-#define WT_VR_WHEEL27_HARMONIC4_PHASE 918
+#define WT_VR_WHEEL27_HARMONIC4_PHASE 917
 
 // `wheel[27].flat[1].type` (parameter Integer): type of flat 1 of wheel 27: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL27_FLAT1_TYPE 919
+#define WT_VR_WHEEL27_FLAT1_TYPE 918
 
 // `wheel[27].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 27, in (0, R/4)
-#define WT_VR_WHEEL27_FLAT1_DEPTH 920
+#define WT_VR_WHEEL27_FLAT1_DEPTH 919
 
 // `wheel[27].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 27, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL27_FLAT1_LENGTH 921
+#define WT_VR_WHEEL27_FLAT1_LENGTH 920
 
 // `wheel[27].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 27 on the tread, finite
-#define WT_VR_WHEEL27_FLAT1_POSITION 922
+#define WT_VR_WHEEL27_FLAT1_POSITION 921
 
 // `wheel[27].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 27: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL27_FLAT1_SHAPE 923
+#define WT_VR_WHEEL27_FLAT1_SHAPE 922
 
 // `wheel[27].flat[2].type` (parameter Integer): type of flat 2 of wheel 27: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL27_FLAT2_TYPE 924
+#define WT_VR_WHEEL27_FLAT2_TYPE 923
 
 // `wheel[27].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 27, in (0, R/4)
-#define WT_VR_WHEEL27_FLAT2_DEPTH 925
+#define WT_VR_WHEEL27_FLAT2_DEPTH 924
 
 // `wheel[27].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 27, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL27_FLAT2_LENGTH 926
+#define WT_VR_WHEEL27_FLAT2_LENGTH 925
 
 // `wheel[27].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 27 on the tread, finite
-#define WT_VR_WHEEL27_FLAT2_POSITION 927
+#define WT_VR_WHEEL27_FLAT2_POSITION 926
 
 // `wheel[27].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 27: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL27_FLAT2_SHAPE 928
+#define WT_VR_WHEEL27_FLAT2_SHAPE 927
 
 // `wheel[27].flat[3].type` (parameter Integer): type of flat 3 of wheel 27: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL27_FLAT3_TYPE 929
+#define WT_VR_WHEEL27_FLAT3_TYPE 928
 
 // `wheel[27].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 27, in (0, R/4)
-#define WT_VR_WHEEL27_FLAT3_DEPTH 930
+#define WT_VR_WHEEL27_FLAT3_DEPTH 929
 
 // `wheel[27].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 27, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL27_FLAT3_LENGTH 931
+#define WT_VR_WHEEL27_FLAT3_LENGTH 930
 
 // `wheel[27].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 27 on the tread, finite
-#define WT_VR_WHEEL27_FLAT3_POSITION 932
+#define WT_VR_WHEEL27_FLAT3_POSITION 931
 
 // `wheel[27].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 27: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL27_FLAT3_SHAPE 933
+#define WT_VR_WHEEL27_FLAT3_SHAPE 932
 
 // `wheel[28].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 28 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL28_HARMONIC1_AMPLITUDE 934
+#define WT_VR_WHEEL28_HARMONIC1_AMPLITUDE 933
 
 // `wheel[28].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 28, in 1..=100
-#define WT_VR_WHEEL28_HARMONIC1_ORDER 935
+#define WT_VR_WHEEL28_HARMONIC1_ORDER 934
 
 // `wheel[28].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 28, finite
-#define WT_VR_WHEEL28_HARMONIC1_PHASE 936
+#define WT_VR_WHEEL28_HARMONIC1_PHASE 935
 
 // `wheel[28].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 28 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL28_HARMONIC2_AMPLITUDE 937
+#define WT_VR_WHEEL28_HARMONIC2_AMPLITUDE 936
 
 // `wheel[28].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 28, in 1..=100
-#define WT_VR_WHEEL28_HARMONIC2_ORDER 938
+#define WT_VR_WHEEL28_HARMONIC2_ORDER 937
 
 // `wheel[28].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 28, finite
-#define WT_VR_WHEEL28_HARMONIC2_PHASE 939
+#define WT_VR_WHEEL28_HARMONIC2_PHASE 938
 
 // `wheel[28].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 28 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL28_HARMONIC3_AMPLITUDE 940
+#define WT_VR_WHEEL28_HARMONIC3_AMPLITUDE 939
 
 // `wheel[28].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 28, in 1..=100
-#define WT_VR_WHEEL28_HARMONIC3_ORDER 941
+#define WT_VR_WHEEL28_HARMONIC3_ORDER 940
 
 // `wheel[28].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 28, finite
-#define WT_VR_WHEEL28_HARMONIC3_PHASE 942
+#define WT_VR_WHEEL28_HARMONIC3_PHASE 941
 
 // `wheel[28].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 28 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL28_HARMONIC4_AMPLITUDE 943
+#define WT_VR_WHEEL28_HARMONIC4_AMPLITUDE 942
 
 // `wheel[28].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 28, in 1..=100
-#define WT_VR_WHEEL28_HARMONIC4_ORDER 944
+#define WT_VR_WHEEL28_HARMONIC4_ORDER 943
 
 // `wheel[28].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 28, finite
-#define WT_VR_WHEEL28_HARMONIC4_PHASE 945
+#define WT_VR_WHEEL28_HARMONIC4_PHASE 944
 
 // `wheel[28].flat[1].type` (parameter Integer): type of flat 1 of wheel 28: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL28_FLAT1_TYPE 946
+#define WT_VR_WHEEL28_FLAT1_TYPE 945
 
 // `wheel[28].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 28, in (0, R/4)
-#define WT_VR_WHEEL28_FLAT1_DEPTH 947
+#define WT_VR_WHEEL28_FLAT1_DEPTH 946
 
 // `wheel[28].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 28, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL28_FLAT1_LENGTH 948
+#define WT_VR_WHEEL28_FLAT1_LENGTH 947
 
 // `wheel[28].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 28 on the tread, finite
-#define WT_VR_WHEEL28_FLAT1_POSITION 949
+#define WT_VR_WHEEL28_FLAT1_POSITION 948
 
 // `wheel[28].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 28: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL28_FLAT1_SHAPE 950
+#define WT_VR_WHEEL28_FLAT1_SHAPE 949
 
 // `wheel[28].flat[2].type` (parameter Integer): type of flat 2 of wheel 28: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL28_FLAT2_TYPE 951
+#define WT_VR_WHEEL28_FLAT2_TYPE 950
 
 // `wheel[28].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 28, in (0, R/4)
-#define WT_VR_WHEEL28_FLAT2_DEPTH 952
+#define WT_VR_WHEEL28_FLAT2_DEPTH 951
 
 // `wheel[28].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 28, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL28_FLAT2_LENGTH 953
+#define WT_VR_WHEEL28_FLAT2_LENGTH 952
 
 // `wheel[28].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 28 on the tread, finite
-#define WT_VR_WHEEL28_FLAT2_POSITION 954
+#define WT_VR_WHEEL28_FLAT2_POSITION 953
 
 // `wheel[28].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 28: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL28_FLAT2_SHAPE 955
+#define WT_VR_WHEEL28_FLAT2_SHAPE 954
 
 // `wheel[28].flat[3].type` (parameter Integer): type of flat 3 of wheel 28: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL28_FLAT3_TYPE 956
+#define WT_VR_WHEEL28_FLAT3_TYPE 955
 
 // `wheel[28].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 28, in (0, R/4)
-#define WT_VR_WHEEL28_FLAT3_DEPTH 957
+#define WT_VR_WHEEL28_FLAT3_DEPTH 956
 
 // `wheel[28].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 28, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL28_FLAT3_LENGTH 958
+#define WT_VR_WHEEL28_FLAT3_LENGTH 957
 
 // `wheel[28].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 28 on the tread, finite
-#define WT_VR_WHEEL28_FLAT3_POSITION 959
+#define WT_VR_WHEEL28_FLAT3_POSITION 958
 
 // `wheel[28].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 28: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL28_FLAT3_SHAPE 960
+#define WT_VR_WHEEL28_FLAT3_SHAPE 959
 
 // `wheel[29].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 29 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL29_HARMONIC1_AMPLITUDE 961
+#define WT_VR_WHEEL29_HARMONIC1_AMPLITUDE 960
 
 // `wheel[29].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 29, in 1..=100
-#define WT_VR_WHEEL29_HARMONIC1_ORDER 962
+#define WT_VR_WHEEL29_HARMONIC1_ORDER 961
 
 // `wheel[29].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 29, finite
-#define WT_VR_WHEEL29_HARMONIC1_PHASE 963
+#define WT_VR_WHEEL29_HARMONIC1_PHASE 962
 
 // `wheel[29].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 29 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL29_HARMONIC2_AMPLITUDE 964
+#define WT_VR_WHEEL29_HARMONIC2_AMPLITUDE 963
 
 // `wheel[29].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 29, in 1..=100
-#define WT_VR_WHEEL29_HARMONIC2_ORDER 965
+#define WT_VR_WHEEL29_HARMONIC2_ORDER 964
 
 // `wheel[29].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 29, finite
-#define WT_VR_WHEEL29_HARMONIC2_PHASE 966
+#define WT_VR_WHEEL29_HARMONIC2_PHASE 965
 
 // `wheel[29].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 29 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL29_HARMONIC3_AMPLITUDE 967
+#define WT_VR_WHEEL29_HARMONIC3_AMPLITUDE 966
 
 // `wheel[29].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 29, in 1..=100
-#define WT_VR_WHEEL29_HARMONIC3_ORDER 968
+#define WT_VR_WHEEL29_HARMONIC3_ORDER 967
 
 // `wheel[29].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 29, finite
-#define WT_VR_WHEEL29_HARMONIC3_PHASE 969
+#define WT_VR_WHEEL29_HARMONIC3_PHASE 968
 
 // `wheel[29].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 29 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL29_HARMONIC4_AMPLITUDE 970
+#define WT_VR_WHEEL29_HARMONIC4_AMPLITUDE 969
 
 // `wheel[29].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 29, in 1..=100
-#define WT_VR_WHEEL29_HARMONIC4_ORDER 971
+#define WT_VR_WHEEL29_HARMONIC4_ORDER 970
 
 // `wheel[29].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 29, finite
-#define WT_VR_WHEEL29_HARMONIC4_PHASE 972
+#define WT_VR_WHEEL29_HARMONIC4_PHASE 971
 
 // `wheel[29].flat[1].type` (parameter Integer): type of flat 1 of wheel 29: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL29_FLAT1_TYPE 973
+#define WT_VR_WHEEL29_FLAT1_TYPE 972
 
 // `wheel[29].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 29, in (0, R/4)
-#define WT_VR_WHEEL29_FLAT1_DEPTH 974
+#define WT_VR_WHEEL29_FLAT1_DEPTH 973
 
 // `wheel[29].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 29, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL29_FLAT1_LENGTH 975
+#define WT_VR_WHEEL29_FLAT1_LENGTH 974
 
 // `wheel[29].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 29 on the tread, finite
-#define WT_VR_WHEEL29_FLAT1_POSITION 976
+#define WT_VR_WHEEL29_FLAT1_POSITION 975
 
 // `wheel[29].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 29: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL29_FLAT1_SHAPE 977
+#define WT_VR_WHEEL29_FLAT1_SHAPE 976
 
 // `wheel[29].flat[2].type` (parameter Integer): type of flat 2 of wheel 29: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL29_FLAT2_TYPE 978
+#define WT_VR_WHEEL29_FLAT2_TYPE 977
 
 // `wheel[29].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 29, in (0, R/4)
-#define WT_VR_WHEEL29_FLAT2_DEPTH 979
+#define WT_VR_WHEEL29_FLAT2_DEPTH 978
 
 // `wheel[29].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 29, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL29_FLAT2_LENGTH 980
+#define WT_VR_WHEEL29_FLAT2_LENGTH 979
 
 // `wheel[29].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 29 on the tread, finite
-#define WT_VR_WHEEL29_FLAT2_POSITION 981
+#define WT_VR_WHEEL29_FLAT2_POSITION 980
 
 // `wheel[29].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 29: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL29_FLAT2_SHAPE 982
+#define WT_VR_WHEEL29_FLAT2_SHAPE 981
 
 // `wheel[29].flat[3].type` (parameter Integer): type of flat 3 of wheel 29: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL29_FLAT3_TYPE 983
+#define WT_VR_WHEEL29_FLAT3_TYPE 982
 
 // `wheel[29].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 29, in (0, R/4)
-#define WT_VR_WHEEL29_FLAT3_DEPTH 984
+#define WT_VR_WHEEL29_FLAT3_DEPTH 983
 
 // `wheel[29].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 29, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL29_FLAT3_LENGTH 985
+#define WT_VR_WHEEL29_FLAT3_LENGTH 984
 
 // `wheel[29].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 29 on the tread, finite
-#define WT_VR_WHEEL29_FLAT3_POSITION 986
+#define WT_VR_WHEEL29_FLAT3_POSITION 985
 
 // `wheel[29].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 29: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL29_FLAT3_SHAPE 987
+#define WT_VR_WHEEL29_FLAT3_SHAPE 986
 
 // `wheel[30].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 30 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL30_HARMONIC1_AMPLITUDE 988
+#define WT_VR_WHEEL30_HARMONIC1_AMPLITUDE 987
 
 // `wheel[30].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 30, in 1..=100
-#define WT_VR_WHEEL30_HARMONIC1_ORDER 989
+#define WT_VR_WHEEL30_HARMONIC1_ORDER 988
 
 // `wheel[30].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 30, finite
-#define WT_VR_WHEEL30_HARMONIC1_PHASE 990
+#define WT_VR_WHEEL30_HARMONIC1_PHASE 989
 
 // `wheel[30].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 30 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL30_HARMONIC2_AMPLITUDE 991
+#define WT_VR_WHEEL30_HARMONIC2_AMPLITUDE 990
 
 // `wheel[30].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 30, in 1..=100
-#define WT_VR_WHEEL30_HARMONIC2_ORDER 992
+#define WT_VR_WHEEL30_HARMONIC2_ORDER 991
 
 // `wheel[30].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 30, finite
-#define WT_VR_WHEEL30_HARMONIC2_PHASE 993
+#define WT_VR_WHEEL30_HARMONIC2_PHASE 992
 
 // `wheel[30].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 30 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL30_HARMONIC3_AMPLITUDE 994
+#define WT_VR_WHEEL30_HARMONIC3_AMPLITUDE 993
 
 // `wheel[30].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 30, in 1..=100
-#define WT_VR_WHEEL30_HARMONIC3_ORDER 995
+#define WT_VR_WHEEL30_HARMONIC3_ORDER 994
 
 // `wheel[30].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 30, finite
-#define WT_VR_WHEEL30_HARMONIC3_PHASE 996
+#define WT_VR_WHEEL30_HARMONIC3_PHASE 995
 
 // `wheel[30].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 30 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL30_HARMONIC4_AMPLITUDE 997
+#define WT_VR_WHEEL30_HARMONIC4_AMPLITUDE 996
 
 // `wheel[30].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 30, in 1..=100
-#define WT_VR_WHEEL30_HARMONIC4_ORDER 998
+#define WT_VR_WHEEL30_HARMONIC4_ORDER 997
 
 // `wheel[30].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 30, finite
-#define WT_VR_WHEEL30_HARMONIC4_PHASE 999
+#define WT_VR_WHEEL30_HARMONIC4_PHASE 998
 
 // `wheel[30].flat[1].type` (parameter Integer): type of flat 1 of wheel 30: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL30_FLAT1_TYPE 1000
+#define WT_VR_WHEEL30_FLAT1_TYPE 999
 
 // `wheel[30].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 30, in (0, R/4)
-#define WT_VR_WHEEL30_FLAT1_DEPTH 1001
+#define WT_VR_WHEEL30_FLAT1_DEPTH 1000
 
 // `wheel[30].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 30, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL30_FLAT1_LENGTH 1002
+#define WT_VR_WHEEL30_FLAT1_LENGTH 1001
 
 // `wheel[30].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 30 on the tread, finite
-#define WT_VR_WHEEL30_FLAT1_POSITION 1003
+#define WT_VR_WHEEL30_FLAT1_POSITION 1002
 
 // `wheel[30].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 30: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL30_FLAT1_SHAPE 1004
+#define WT_VR_WHEEL30_FLAT1_SHAPE 1003
 
 // `wheel[30].flat[2].type` (parameter Integer): type of flat 2 of wheel 30: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL30_FLAT2_TYPE 1005
+#define WT_VR_WHEEL30_FLAT2_TYPE 1004
 
 // `wheel[30].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 30, in (0, R/4)
-#define WT_VR_WHEEL30_FLAT2_DEPTH 1006
+#define WT_VR_WHEEL30_FLAT2_DEPTH 1005
 
 // `wheel[30].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 30, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL30_FLAT2_LENGTH 1007
+#define WT_VR_WHEEL30_FLAT2_LENGTH 1006
 
 // `wheel[30].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 30 on the tread, finite
-#define WT_VR_WHEEL30_FLAT2_POSITION 1008
+#define WT_VR_WHEEL30_FLAT2_POSITION 1007
 
 // `wheel[30].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 30: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL30_FLAT2_SHAPE 1009
+#define WT_VR_WHEEL30_FLAT2_SHAPE 1008
 
 // `wheel[30].flat[3].type` (parameter Integer): type of flat 3 of wheel 30: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL30_FLAT3_TYPE 1010
+#define WT_VR_WHEEL30_FLAT3_TYPE 1009
 
 // `wheel[30].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 30, in (0, R/4)
-#define WT_VR_WHEEL30_FLAT3_DEPTH 1011
+#define WT_VR_WHEEL30_FLAT3_DEPTH 1010
 
 // `wheel[30].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 30, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL30_FLAT3_LENGTH 1012
+#define WT_VR_WHEEL30_FLAT3_LENGTH 1011
 
 // `wheel[30].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 30 on the tread, finite
-#define WT_VR_WHEEL30_FLAT3_POSITION 1013
+#define WT_VR_WHEEL30_FLAT3_POSITION 1012
 
 // `wheel[30].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 30: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL30_FLAT3_SHAPE 1014
+#define WT_VR_WHEEL30_FLAT3_SHAPE 1013
 
 // `wheel[31].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 31 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL31_HARMONIC1_AMPLITUDE 1015
+#define WT_VR_WHEEL31_HARMONIC1_AMPLITUDE 1014
 
 // `wheel[31].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 31, in 1..=100
-#define WT_VR_WHEEL31_HARMONIC1_ORDER 1016
+#define WT_VR_WHEEL31_HARMONIC1_ORDER 1015
 
 // `wheel[31].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 31, finite
-#define WT_VR_WHEEL31_HARMONIC1_PHASE 1017
+#define WT_VR_WHEEL31_HARMONIC1_PHASE 1016
 
 // `wheel[31].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 31 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL31_HARMONIC2_AMPLITUDE 1018
+#define WT_VR_WHEEL31_HARMONIC2_AMPLITUDE 1017
 
 // `wheel[31].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 31, in 1..=100
-#define WT_VR_WHEEL31_HARMONIC2_ORDER 1019
+#define WT_VR_WHEEL31_HARMONIC2_ORDER 1018
 
 // `wheel[31].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 31, finite
-#define WT_VR_WHEEL31_HARMONIC2_PHASE 1020
+#define WT_VR_WHEEL31_HARMONIC2_PHASE 1019
 
 // `wheel[31].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 31 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL31_HARMONIC3_AMPLITUDE 1021
+#define WT_VR_WHEEL31_HARMONIC3_AMPLITUDE 1020
 
 // `wheel[31].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 31, in 1..=100
-#define WT_VR_WHEEL31_HARMONIC3_ORDER 1022
+#define WT_VR_WHEEL31_HARMONIC3_ORDER 1021
 
 // `wheel[31].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 31, finite
-#define WT_VR_WHEEL31_HARMONIC3_PHASE 1023
+#define WT_VR_WHEEL31_HARMONIC3_PHASE 1022
 
 // `wheel[31].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 31 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL31_HARMONIC4_AMPLITUDE 1024
+#define WT_VR_WHEEL31_HARMONIC4_AMPLITUDE 1023
 
 // `wheel[31].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 31, in 1..=100
-#define WT_VR_WHEEL31_HARMONIC4_ORDER 1025
+#define WT_VR_WHEEL31_HARMONIC4_ORDER 1024
 
 // `wheel[31].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 31, finite
-#define WT_VR_WHEEL31_HARMONIC4_PHASE 1026
+#define WT_VR_WHEEL31_HARMONIC4_PHASE 1025
 
 // `wheel[31].flat[1].type` (parameter Integer): type of flat 1 of wheel 31: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL31_FLAT1_TYPE 1027
+#define WT_VR_WHEEL31_FLAT1_TYPE 1026
 
 // `wheel[31].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 31, in (0, R/4)
-#define WT_VR_WHEEL31_FLAT1_DEPTH 1028
+#define WT_VR_WHEEL31_FLAT1_DEPTH 1027
 
 // `wheel[31].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 31, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL31_FLAT1_LENGTH 1029
+#define WT_VR_WHEEL31_FLAT1_LENGTH 1028
 
 // `wheel[31].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 31 on the tread, finite
-#define WT_VR_WHEEL31_FLAT1_POSITION 1030
+#define WT_VR_WHEEL31_FLAT1_POSITION 1029
 
 // `wheel[31].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 31: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL31_FLAT1_SHAPE 1031
+#define WT_VR_WHEEL31_FLAT1_SHAPE 1030
 
 // `wheel[31].flat[2].type` (parameter Integer): type of flat 2 of wheel 31: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL31_FLAT2_TYPE 1032
+#define WT_VR_WHEEL31_FLAT2_TYPE 1031
 
 // `wheel[31].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 31, in (0, R/4)
-#define WT_VR_WHEEL31_FLAT2_DEPTH 1033
+#define WT_VR_WHEEL31_FLAT2_DEPTH 1032
 
 // `wheel[31].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 31, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL31_FLAT2_LENGTH 1034
+#define WT_VR_WHEEL31_FLAT2_LENGTH 1033
 
 // `wheel[31].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 31 on the tread, finite
-#define WT_VR_WHEEL31_FLAT2_POSITION 1035
+#define WT_VR_WHEEL31_FLAT2_POSITION 1034
 
 // `wheel[31].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 31: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL31_FLAT2_SHAPE 1036
+#define WT_VR_WHEEL31_FLAT2_SHAPE 1035
 
 // `wheel[31].flat[3].type` (parameter Integer): type of flat 3 of wheel 31: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL31_FLAT3_TYPE 1037
+#define WT_VR_WHEEL31_FLAT3_TYPE 1036
 
 // `wheel[31].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 31, in (0, R/4)
-#define WT_VR_WHEEL31_FLAT3_DEPTH 1038
+#define WT_VR_WHEEL31_FLAT3_DEPTH 1037
 
 // `wheel[31].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 31, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL31_FLAT3_LENGTH 1039
+#define WT_VR_WHEEL31_FLAT3_LENGTH 1038
 
 // `wheel[31].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 31 on the tread, finite
-#define WT_VR_WHEEL31_FLAT3_POSITION 1040
+#define WT_VR_WHEEL31_FLAT3_POSITION 1039
 
 // `wheel[31].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 31: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL31_FLAT3_SHAPE 1041
+#define WT_VR_WHEEL31_FLAT3_SHAPE 1040
 
 // `wheel[32].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 32 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL32_HARMONIC1_AMPLITUDE 1042
+#define WT_VR_WHEEL32_HARMONIC1_AMPLITUDE 1041
 
 // `wheel[32].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 32, in 1..=100
-#define WT_VR_WHEEL32_HARMONIC1_ORDER 1043
+#define WT_VR_WHEEL32_HARMONIC1_ORDER 1042
 
 // `wheel[32].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 32, finite
-#define WT_VR_WHEEL32_HARMONIC1_PHASE 1044
+#define WT_VR_WHEEL32_HARMONIC1_PHASE 1043
 
 // `wheel[32].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 32 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL32_HARMONIC2_AMPLITUDE 1045
+#define WT_VR_WHEEL32_HARMONIC2_AMPLITUDE 1044
 
 // `wheel[32].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 32, in 1..=100
-#define WT_VR_WHEEL32_HARMONIC2_ORDER 1046
+#define WT_VR_WHEEL32_HARMONIC2_ORDER 1045
 
 // `wheel[32].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 32, finite
-#define WT_VR_WHEEL32_HARMONIC2_PHASE 1047
+#define WT_VR_WHEEL32_HARMONIC2_PHASE 1046
 
 // `wheel[32].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 32 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL32_HARMONIC3_AMPLITUDE 1048
+#define WT_VR_WHEEL32_HARMONIC3_AMPLITUDE 1047
 
 // `wheel[32].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 32, in 1..=100
-#define WT_VR_WHEEL32_HARMONIC3_ORDER 1049
+#define WT_VR_WHEEL32_HARMONIC3_ORDER 1048
 
 // `wheel[32].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 32, finite
-#define WT_VR_WHEEL32_HARMONIC3_PHASE 1050
+#define WT_VR_WHEEL32_HARMONIC3_PHASE 1049
 
 // `wheel[32].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 32 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
-#define WT_VR_WHEEL32_HARMONIC4_AMPLITUDE 1051
+#define WT_VR_WHEEL32_HARMONIC4_AMPLITUDE 1050
 
 // `wheel[32].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 32, in 1..=100
-#define WT_VR_WHEEL32_HARMONIC4_ORDER 1052
+#define WT_VR_WHEEL32_HARMONIC4_ORDER 1051
 
 // `wheel[32].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 32, finite
-#define WT_VR_WHEEL32_HARMONIC4_PHASE 1053
+#define WT_VR_WHEEL32_HARMONIC4_PHASE 1052
 
 // `wheel[32].flat[1].type` (parameter Integer): type of flat 1 of wheel 32: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL32_FLAT1_TYPE 1054
+#define WT_VR_WHEEL32_FLAT1_TYPE 1053
 
 // `wheel[32].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 32, in (0, R/4)
-#define WT_VR_WHEEL32_FLAT1_DEPTH 1055
+#define WT_VR_WHEEL32_FLAT1_DEPTH 1054
 
 // `wheel[32].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 32, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL32_FLAT1_LENGTH 1056
+#define WT_VR_WHEEL32_FLAT1_LENGTH 1055
 
 // `wheel[32].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 32 on the tread, finite
-#define WT_VR_WHEEL32_FLAT1_POSITION 1057
+#define WT_VR_WHEEL32_FLAT1_POSITION 1056
 
 // `wheel[32].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 32: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL32_FLAT1_SHAPE 1058
+#define WT_VR_WHEEL32_FLAT1_SHAPE 1057
 
 // `wheel[32].flat[2].type` (parameter Integer): type of flat 2 of wheel 32: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL32_FLAT2_TYPE 1059
+#define WT_VR_WHEEL32_FLAT2_TYPE 1058
 
 // `wheel[32].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 32, in (0, R/4)
-#define WT_VR_WHEEL32_FLAT2_DEPTH 1060
+#define WT_VR_WHEEL32_FLAT2_DEPTH 1059
 
 // `wheel[32].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 32, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL32_FLAT2_LENGTH 1061
+#define WT_VR_WHEEL32_FLAT2_LENGTH 1060
 
 // `wheel[32].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 32 on the tread, finite
-#define WT_VR_WHEEL32_FLAT2_POSITION 1062
+#define WT_VR_WHEEL32_FLAT2_POSITION 1061
 
 // `wheel[32].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 32: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL32_FLAT2_SHAPE 1063
+#define WT_VR_WHEEL32_FLAT2_SHAPE 1062
 
 // `wheel[32].flat[3].type` (parameter Integer): type of flat 3 of wheel 32: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
-#define WT_VR_WHEEL32_FLAT3_TYPE 1064
+#define WT_VR_WHEEL32_FLAT3_TYPE 1063
 
 // `wheel[32].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 32, in (0, R/4)
-#define WT_VR_WHEEL32_FLAT3_DEPTH 1065
+#define WT_VR_WHEEL32_FLAT3_DEPTH 1064
 
 // `wheel[32].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 32, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
-#define WT_VR_WHEEL32_FLAT3_LENGTH 1066
+#define WT_VR_WHEEL32_FLAT3_LENGTH 1065
 
 // `wheel[32].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 32 on the tread, finite
-#define WT_VR_WHEEL32_FLAT3_POSITION 1067
+#define WT_VR_WHEEL32_FLAT3_POSITION 1066
 
 // `wheel[32].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 32: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
-#define WT_VR_WHEEL32_FLAT3_SHAPE 1068
+#define WT_VR_WHEEL32_FLAT3_SHAPE 1067
 
 // `solver.step` (parameter Real, s): internal step h of solver.method, in [1e-7, 1e-3] and within the method's stability bound (checked at initialization); a communication step H runs ceil(H/h) equal substeps, at most 1e7 (a longer step is refused) (exact linear: whole steps h, then exponential RK4 for a remainder)
-#define WT_VR_SOLVER_STEP 1069
+#define WT_VR_SOLVER_STEP 1068
 
 // `solver.tolerance` (parameter Real, 1): largest accepted estimate of one step's contact force error relative to the static wheel load, in [1e-8, 1]; a step above it is split in halves down to solver.step/64 (not used by the exact linear method)
-#define WT_VR_SOLVER_TOLERANCE 1070
+#define WT_VR_SOLVER_TOLERANCE 1069
 
 // `solver.method` (parameter Integer): time integrator: 0 classical RK4 (the paper's method, the reference; h·omega_n <= 2.5 for the highest rail mode), 1 exponential RK4 (ETDRK4: the rail modes integrated exactly), 2 exact linear (moving force only: the whole track propagated exactly per step), 3 auto (the default: 2 for the moving force, 1 for the half car)
-#define WT_VR_SOLVER_METHOD 1071
+#define WT_VR_SOLVER_METHOD 1070
 
 // `observation_point` (parameter Real, m): observation point x_obs inside the rail (0, L) for rail.observed_displacement; the pad force and sleeper displacement are taken at the nearest sleeper
-#define WT_VR_OBSERVATION_POINT 1072
+#define WT_VR_OBSERVATION_POINT 1071
 
 // `sensors.count` (parameter Integer): number of active wayside sensors, in 0..=16: sensor[1] to sensor[sensors.count] report, the other slots output 0
-#define WT_VR_SENSORS_COUNT 1073
+#define WT_VR_SENSORS_COUNT 1072
 
 // `sensor[1].position` (parameter Real, m): position of wayside sensor 1 along the track, finite (used when sensors.count >= 1); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
-#define WT_VR_SENSOR1_POSITION 1074
+#define WT_VR_SENSOR1_POSITION 1073
 
 // `sensor[2].position` (parameter Real, m): position of wayside sensor 2 along the track, finite (used when sensors.count >= 2); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
-#define WT_VR_SENSOR2_POSITION 1075
+#define WT_VR_SENSOR2_POSITION 1074
 
 // `sensor[3].position` (parameter Real, m): position of wayside sensor 3 along the track, finite (used when sensors.count >= 3); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
-#define WT_VR_SENSOR3_POSITION 1076
+#define WT_VR_SENSOR3_POSITION 1075
 
 // `sensor[4].position` (parameter Real, m): position of wayside sensor 4 along the track, finite (used when sensors.count >= 4); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
-#define WT_VR_SENSOR4_POSITION 1077
+#define WT_VR_SENSOR4_POSITION 1076
 
 // `sensor[5].position` (parameter Real, m): position of wayside sensor 5 along the track, finite (used when sensors.count >= 5); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
-#define WT_VR_SENSOR5_POSITION 1078
+#define WT_VR_SENSOR5_POSITION 1077
 
 // `sensor[6].position` (parameter Real, m): position of wayside sensor 6 along the track, finite (used when sensors.count >= 6); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
-#define WT_VR_SENSOR6_POSITION 1079
+#define WT_VR_SENSOR6_POSITION 1078
 
 // `sensor[7].position` (parameter Real, m): position of wayside sensor 7 along the track, finite (used when sensors.count >= 7); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
-#define WT_VR_SENSOR7_POSITION 1080
+#define WT_VR_SENSOR7_POSITION 1079
 
 // `sensor[8].position` (parameter Real, m): position of wayside sensor 8 along the track, finite (used when sensors.count >= 8); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
-#define WT_VR_SENSOR8_POSITION 1081
+#define WT_VR_SENSOR8_POSITION 1080
 
 // `sensor[9].position` (parameter Real, m): position of wayside sensor 9 along the track, finite (used when sensors.count >= 9); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
-#define WT_VR_SENSOR9_POSITION 1082
+#define WT_VR_SENSOR9_POSITION 1081
 
 // `sensor[10].position` (parameter Real, m): position of wayside sensor 10 along the track, finite (used when sensors.count >= 10); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
-#define WT_VR_SENSOR10_POSITION 1083
+#define WT_VR_SENSOR10_POSITION 1082
 
 // `sensor[11].position` (parameter Real, m): position of wayside sensor 11 along the track, finite (used when sensors.count >= 11); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
-#define WT_VR_SENSOR11_POSITION 1084
+#define WT_VR_SENSOR11_POSITION 1083
 
 // `sensor[12].position` (parameter Real, m): position of wayside sensor 12 along the track, finite (used when sensors.count >= 12); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
-#define WT_VR_SENSOR12_POSITION 1085
+#define WT_VR_SENSOR12_POSITION 1084
 
 // `sensor[13].position` (parameter Real, m): position of wayside sensor 13 along the track, finite (used when sensors.count >= 13); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
-#define WT_VR_SENSOR13_POSITION 1086
+#define WT_VR_SENSOR13_POSITION 1085
 
 // `sensor[14].position` (parameter Real, m): position of wayside sensor 14 along the track, finite (used when sensors.count >= 14); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
-#define WT_VR_SENSOR14_POSITION 1087
+#define WT_VR_SENSOR14_POSITION 1086
 
 // `sensor[15].position` (parameter Real, m): position of wayside sensor 15 along the track, finite (used when sensors.count >= 15); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
-#define WT_VR_SENSOR15_POSITION 1088
+#define WT_VR_SENSOR15_POSITION 1087
 
 // `sensor[16].position` (parameter Real, m): position of wayside sensor 16 along the track, finite (used when sensors.count >= 16); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
-#define WT_VR_SENSOR16_POSITION 1089
+#define WT_VR_SENSOR16_POSITION 1088
 
 // `wheel[1].profile_file` (parameter String): measured profile of wheel 1 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL1_PROFILE_FILE 1090
+#define WT_VR_WHEEL1_PROFILE_FILE 1089
 
 // `wheel[2].profile_file` (parameter String): measured profile of wheel 2 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL2_PROFILE_FILE 1091
+#define WT_VR_WHEEL2_PROFILE_FILE 1090
 
 // `wheel[3].profile_file` (parameter String): measured profile of wheel 3 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL3_PROFILE_FILE 1092
+#define WT_VR_WHEEL3_PROFILE_FILE 1091
 
 // `wheel[4].profile_file` (parameter String): measured profile of wheel 4 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL4_PROFILE_FILE 1093
+#define WT_VR_WHEEL4_PROFILE_FILE 1092
 
 // `wheel[5].profile_file` (parameter String): measured profile of wheel 5 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL5_PROFILE_FILE 1094
+#define WT_VR_WHEEL5_PROFILE_FILE 1093
 
 // `wheel[6].profile_file` (parameter String): measured profile of wheel 6 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL6_PROFILE_FILE 1095
+#define WT_VR_WHEEL6_PROFILE_FILE 1094
 
 // `wheel[7].profile_file` (parameter String): measured profile of wheel 7 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL7_PROFILE_FILE 1096
+#define WT_VR_WHEEL7_PROFILE_FILE 1095
 
 // `wheel[8].profile_file` (parameter String): measured profile of wheel 8 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL8_PROFILE_FILE 1097
+#define WT_VR_WHEEL8_PROFILE_FILE 1096
 
 // `wheel[9].profile_file` (parameter String): measured profile of wheel 9 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL9_PROFILE_FILE 1098
+#define WT_VR_WHEEL9_PROFILE_FILE 1097
 
 // `wheel[10].profile_file` (parameter String): measured profile of wheel 10 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL10_PROFILE_FILE 1099
+#define WT_VR_WHEEL10_PROFILE_FILE 1098
 
 // `wheel[11].profile_file` (parameter String): measured profile of wheel 11 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL11_PROFILE_FILE 1100
+#define WT_VR_WHEEL11_PROFILE_FILE 1099
 
 // `wheel[12].profile_file` (parameter String): measured profile of wheel 12 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL12_PROFILE_FILE 1101
+#define WT_VR_WHEEL12_PROFILE_FILE 1100
 
 // `wheel[13].profile_file` (parameter String): measured profile of wheel 13 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL13_PROFILE_FILE 1102
+#define WT_VR_WHEEL13_PROFILE_FILE 1101
 
 // `wheel[14].profile_file` (parameter String): measured profile of wheel 14 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL14_PROFILE_FILE 1103
+#define WT_VR_WHEEL14_PROFILE_FILE 1102
 
 // `wheel[15].profile_file` (parameter String): measured profile of wheel 15 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL15_PROFILE_FILE 1104
+#define WT_VR_WHEEL15_PROFILE_FILE 1103
 
 // `wheel[16].profile_file` (parameter String): measured profile of wheel 16 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL16_PROFILE_FILE 1105
+#define WT_VR_WHEEL16_PROFILE_FILE 1104
 
 // `wheel[17].profile_file` (parameter String): measured profile of wheel 17 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL17_PROFILE_FILE 1106
+#define WT_VR_WHEEL17_PROFILE_FILE 1105
 
 // `wheel[18].profile_file` (parameter String): measured profile of wheel 18 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL18_PROFILE_FILE 1107
+#define WT_VR_WHEEL18_PROFILE_FILE 1106
 
 // `wheel[19].profile_file` (parameter String): measured profile of wheel 19 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL19_PROFILE_FILE 1108
+#define WT_VR_WHEEL19_PROFILE_FILE 1107
 
 // `wheel[20].profile_file` (parameter String): measured profile of wheel 20 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL20_PROFILE_FILE 1109
+#define WT_VR_WHEEL20_PROFILE_FILE 1108
 
 // `wheel[21].profile_file` (parameter String): measured profile of wheel 21 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL21_PROFILE_FILE 1110
+#define WT_VR_WHEEL21_PROFILE_FILE 1109
 
 // `wheel[22].profile_file` (parameter String): measured profile of wheel 22 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL22_PROFILE_FILE 1111
+#define WT_VR_WHEEL22_PROFILE_FILE 1110
 
 // `wheel[23].profile_file` (parameter String): measured profile of wheel 23 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL23_PROFILE_FILE 1112
+#define WT_VR_WHEEL23_PROFILE_FILE 1111
 
 // `wheel[24].profile_file` (parameter String): measured profile of wheel 24 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL24_PROFILE_FILE 1113
+#define WT_VR_WHEEL24_PROFILE_FILE 1112
 
 // `wheel[25].profile_file` (parameter String): measured profile of wheel 25 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL25_PROFILE_FILE 1114
+#define WT_VR_WHEEL25_PROFILE_FILE 1113
 
 // `wheel[26].profile_file` (parameter String): measured profile of wheel 26 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL26_PROFILE_FILE 1115
+#define WT_VR_WHEEL26_PROFILE_FILE 1114
 
 // `wheel[27].profile_file` (parameter String): measured profile of wheel 27 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL27_PROFILE_FILE 1116
+#define WT_VR_WHEEL27_PROFILE_FILE 1115
 
 // `wheel[28].profile_file` (parameter String): measured profile of wheel 28 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL28_PROFILE_FILE 1117
+#define WT_VR_WHEEL28_PROFILE_FILE 1116
 
 // `wheel[29].profile_file` (parameter String): measured profile of wheel 29 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL29_PROFILE_FILE 1118
+#define WT_VR_WHEEL29_PROFILE_FILE 1117
 
 // `wheel[30].profile_file` (parameter String): measured profile of wheel 30 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL30_PROFILE_FILE 1119
+#define WT_VR_WHEEL30_PROFILE_FILE 1118
 
 // `wheel[31].profile_file` (parameter String): measured profile of wheel 31 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL31_PROFILE_FILE 1120
+#define WT_VR_WHEEL31_PROFILE_FILE 1119
 
 // `wheel[32].profile_file` (parameter String): measured profile of wheel 32 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
-#define WT_VR_WHEEL32_PROFILE_FILE 1121
+#define WT_VR_WHEEL32_PROFILE_FILE 1120
 
 // `wheel[1].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[1].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL1_PROFILE_MAX_ORDER 1122
+#define WT_VR_WHEEL1_PROFILE_MAX_ORDER 1121
 
 // `wheel[2].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[2].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL2_PROFILE_MAX_ORDER 1123
+#define WT_VR_WHEEL2_PROFILE_MAX_ORDER 1122
 
 // `wheel[3].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[3].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL3_PROFILE_MAX_ORDER 1124
+#define WT_VR_WHEEL3_PROFILE_MAX_ORDER 1123
 
 // `wheel[4].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[4].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL4_PROFILE_MAX_ORDER 1125
+#define WT_VR_WHEEL4_PROFILE_MAX_ORDER 1124
 
 // `wheel[5].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[5].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL5_PROFILE_MAX_ORDER 1126
+#define WT_VR_WHEEL5_PROFILE_MAX_ORDER 1125
 
 // `wheel[6].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[6].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL6_PROFILE_MAX_ORDER 1127
+#define WT_VR_WHEEL6_PROFILE_MAX_ORDER 1126
 
 // `wheel[7].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[7].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL7_PROFILE_MAX_ORDER 1128
+#define WT_VR_WHEEL7_PROFILE_MAX_ORDER 1127
 
 // `wheel[8].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[8].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL8_PROFILE_MAX_ORDER 1129
+#define WT_VR_WHEEL8_PROFILE_MAX_ORDER 1128
 
 // `wheel[9].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[9].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL9_PROFILE_MAX_ORDER 1130
+#define WT_VR_WHEEL9_PROFILE_MAX_ORDER 1129
 
 // `wheel[10].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[10].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL10_PROFILE_MAX_ORDER 1131
+#define WT_VR_WHEEL10_PROFILE_MAX_ORDER 1130
 
 // `wheel[11].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[11].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL11_PROFILE_MAX_ORDER 1132
+#define WT_VR_WHEEL11_PROFILE_MAX_ORDER 1131
 
 // `wheel[12].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[12].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL12_PROFILE_MAX_ORDER 1133
+#define WT_VR_WHEEL12_PROFILE_MAX_ORDER 1132
 
 // `wheel[13].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[13].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL13_PROFILE_MAX_ORDER 1134
+#define WT_VR_WHEEL13_PROFILE_MAX_ORDER 1133
 
 // `wheel[14].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[14].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL14_PROFILE_MAX_ORDER 1135
+#define WT_VR_WHEEL14_PROFILE_MAX_ORDER 1134
 
 // `wheel[15].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[15].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL15_PROFILE_MAX_ORDER 1136
+#define WT_VR_WHEEL15_PROFILE_MAX_ORDER 1135
 
 // `wheel[16].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[16].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL16_PROFILE_MAX_ORDER 1137
+#define WT_VR_WHEEL16_PROFILE_MAX_ORDER 1136
 
 // `wheel[17].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[17].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL17_PROFILE_MAX_ORDER 1138
+#define WT_VR_WHEEL17_PROFILE_MAX_ORDER 1137
 
 // `wheel[18].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[18].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL18_PROFILE_MAX_ORDER 1139
+#define WT_VR_WHEEL18_PROFILE_MAX_ORDER 1138
 
 // `wheel[19].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[19].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL19_PROFILE_MAX_ORDER 1140
+#define WT_VR_WHEEL19_PROFILE_MAX_ORDER 1139
 
 // `wheel[20].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[20].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL20_PROFILE_MAX_ORDER 1141
+#define WT_VR_WHEEL20_PROFILE_MAX_ORDER 1140
 
 // `wheel[21].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[21].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL21_PROFILE_MAX_ORDER 1142
+#define WT_VR_WHEEL21_PROFILE_MAX_ORDER 1141
 
 // `wheel[22].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[22].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL22_PROFILE_MAX_ORDER 1143
+#define WT_VR_WHEEL22_PROFILE_MAX_ORDER 1142
 
 // `wheel[23].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[23].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL23_PROFILE_MAX_ORDER 1144
+#define WT_VR_WHEEL23_PROFILE_MAX_ORDER 1143
 
 // `wheel[24].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[24].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL24_PROFILE_MAX_ORDER 1145
+#define WT_VR_WHEEL24_PROFILE_MAX_ORDER 1144
 
 // `wheel[25].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[25].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL25_PROFILE_MAX_ORDER 1146
+#define WT_VR_WHEEL25_PROFILE_MAX_ORDER 1145
 
 // `wheel[26].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[26].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL26_PROFILE_MAX_ORDER 1147
+#define WT_VR_WHEEL26_PROFILE_MAX_ORDER 1146
 
 // `wheel[27].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[27].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL27_PROFILE_MAX_ORDER 1148
+#define WT_VR_WHEEL27_PROFILE_MAX_ORDER 1147
 
 // `wheel[28].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[28].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL28_PROFILE_MAX_ORDER 1149
+#define WT_VR_WHEEL28_PROFILE_MAX_ORDER 1148
 
 // `wheel[29].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[29].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL29_PROFILE_MAX_ORDER 1150
+#define WT_VR_WHEEL29_PROFILE_MAX_ORDER 1149
 
 // `wheel[30].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[30].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL30_PROFILE_MAX_ORDER 1151
+#define WT_VR_WHEEL30_PROFILE_MAX_ORDER 1150
 
 // `wheel[31].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[31].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL31_PROFILE_MAX_ORDER 1152
+#define WT_VR_WHEEL31_PROFILE_MAX_ORDER 1151
 
 // `wheel[32].profile_max_order` (parameter Integer): highest harmonic order kept of wheel[32].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples
-#define WT_VR_WHEEL32_PROFILE_MAX_ORDER 1153
+#define WT_VR_WHEEL32_PROFILE_MAX_ORDER 1152
 
 // `track.irregularity_file` (parameter String): rail irregularity along the track (docs/model.md 5.1): a CSV file with position_m and dip_m, dip_mm, height_m or height_mm, relative to the FMU's resources folder; every wheel meets it at its own track position and wheel[i].rail_irregularity adds to it; empty = none
-#define WT_VR_TRACK_IRREGULARITY_FILE 1154
+#define WT_VR_TRACK_IRREGULARITY_FILE 1153
 
 // `track.irregularity.spectrum` (parameter Integer): generate the rail irregularity along the track (docs/model.md 5.1) from a published spectrum with a seed: 0 none, 1 FRA class track.irregularity.class, 2 German low, 3 German high disturbance, 4 ISO 3095:2013 limit roughness; not with track.irregularity_file; every wheel meets it at its own track position and wheel[i].rail_irregularity adds to it
-#define WT_VR_TRACK_IRREGULARITY_SPECTRUM 1155
+#define WT_VR_TRACK_IRREGULARITY_SPECTRUM 1154
 
 // `track.irregularity.class` (parameter Integer): FRA track class of track.irregularity.spectrum = 1, in 1..=6 (6 the best track)
-#define WT_VR_TRACK_IRREGULARITY_CLASS 1156
+#define WT_VR_TRACK_IRREGULARITY_CLASS 1155
 
 // `track.irregularity.seed` (parameter Integer): seed of the random phases of the generated rail, in 0..=2147483647 (the same seed gives the same rail bit for bit)
-#define WT_VR_TRACK_IRREGULARITY_SEED 1157
+#define WT_VR_TRACK_IRREGULARITY_SEED 1156
 
 // `track.irregularity.min_wavelength` (parameter Real, m): shortest wavelength generated, at least the spectrum's shortest (FRA and German 0.5 m, ISO 3095 the 3.15 mm band's lower edge 2.8e-3 m) and below track.irregularity.max_wavelength; 0 = the spectrum's default (1 m; ISO 3095 0.01 m)
-#define WT_VR_TRACK_IRREGULARITY_MIN_WAVELENGTH 1158
+#define WT_VR_TRACK_IRREGULARITY_MIN_WAVELENGTH 1157
 
 // `track.irregularity.max_wavelength` (parameter Real, m): longest wavelength generated, at most the spectrum's longest (FRA and German 300 m, ISO 3095 the 40 cm band's upper edge 0.447 m); 0 = the spectrum's default (30 m; ISO 3095 0.25 m)
-#define WT_VR_TRACK_IRREGULARITY_MAX_WAVELENGTH 1159
+#define WT_VR_TRACK_IRREGULARITY_MAX_WAVELENGTH 1158
 
 // `track.irregularity.start` (parameter Real, m): track coordinate where the generated rail starts, finite; outside it the rail is smooth
-#define WT_VR_TRACK_IRREGULARITY_START 1160
+#define WT_VR_TRACK_IRREGULARITY_START 1159
 
 // `track.irregularity.length` (parameter Real, m): least length of the generated rail, in [track.irregularity.max_wavelength, 1e5] (rounded up to 2^p samples, at most 2^24)
-#define WT_VR_TRACK_IRREGULARITY_LENGTH 1161
+#define WT_VR_TRACK_IRREGULARITY_LENGTH 1160
 
 // `track.irregularity.spacing` (parameter Real, m): sample spacing of the generated rail, in (0, min_wavelength/4]; 0 = min_wavelength/10
-#define WT_VR_TRACK_IRREGULARITY_SPACING 1162
+#define WT_VR_TRACK_IRREGULARITY_SPACING 1161
 
 // `impacts.threshold` (parameter Real, 1): smallest passage peak F/P_w that counts as an impact in wheel[i].impact_count, impact_min, impact_mean and impact_max (docs/model.md 8.1), finite and > 0
-#define WT_VR_IMPACTS_THRESHOLD 1163
+#define WT_VR_IMPACTS_THRESHOLD 1162
+
+// `track.passage_sleepers` (parameter Integer): track.kind = 1: sleepers of the stretch each sensor passage runs on, centred on its sensors (model.md 2.1): 0 for none (the sensors read from the moving window), else in 40..=400; used where the vehicle rides one window at least 20 sleepers shorter (default 159)
+#define WT_VR_TRACK_PASSAGE_SLEEPERS 1163
 
 // `speed` (input Real, m/s): vehicle speed v, in [0, 150] m/s; may change at every communication point
 #define WT_VR_SPEED 10001

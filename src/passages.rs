@@ -9,11 +9,12 @@
 //! 31 sleepers holds as one mode per band edge and drains at its absorbing
 //! ends, and each of its moves sends a packet of the shortest waves through
 //! it. So while the vehicle passes a sensor it rides a longer stretch of
-//! the same track (`track.passage_sleepers`, 119 by default) centred on the
+//! the same track (`track.passage_sleepers`, 159 by default) centred on the
 //! sensor, which does not move: the window's state is carried into it (by
 //! the rule of a move, [`crate::track::window::project`]) when the vehicle's
 //! window would first lie inside it, and back when the window would leave
-//! it.
+//! it. Where two stretches hold the window, the vehicle rides the one whose
+//! middle is nearer its own.
 
 /// Sensors closer than this to the first of a group share its passage,
 /// as a share of the stretch's travel (its sleepers less the window's, in
@@ -23,6 +24,10 @@ const GROUP_SHARE: f64 = 0.25;
 /// Where the sensor passages of a run lie.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PassagePlan {
+    /// Half the difference of the stretch's and the window's sleepers: a
+    /// window at origin `o` has its middle as far from a stretch at `o_p`'s
+    /// as `o` is from `o_p + half_difference`.
+    half_difference: f64,
     /// Each passage's stretch: the track sleeper index of its left end, in
     /// order along the track.
     origins: Vec<i64>,
@@ -60,7 +65,7 @@ impl PassagePlan {
                 (middle / spacing - (stretch as f64 + 1.0) / 2.0).round() as i64
             })
             .collect();
-        PassagePlan { origins, sensor_passage, travel }
+        PassagePlan { origins, sensor_passage, travel, half_difference: travel as f64 / 2.0 }
     }
 
     /// Passage `i`'s stretch origin (track sleeper index of its left end).
@@ -81,22 +86,36 @@ impl PassagePlan {
     /// Whether passage `i` holds a window at `window_origin`: the window
     /// would lie inside the stretch.
     pub fn holds(&self, i: usize, window_origin: i64) -> bool {
-        (self.origins[i]..=self.origins[i] + self.travel).contains(&window_origin)
+        (self.origins[i]..=self.last_origin(i)).contains(&window_origin)
     }
 
     /// The passage the vehicle rides when its window would stand at
-    /// `window_origin`: `current` while it holds it, else the first that
-    /// does, else none.
-    pub fn passage_for(&self, window_origin: i64, current: Option<usize>) -> Option<usize> {
-        match current {
-            Some(i) if self.holds(i, window_origin) => Some(i),
-            _ => (0..self.len()).find(|&i| self.holds(i, window_origin)),
-        }
+    /// `window_origin`: of those that hold it, the one whose stretch's
+    /// middle is nearest the window's (the later at a tie), else none. The
+    /// window only moves on, so each passage is ridden once, from where it
+    /// or the previous one is left to where it or the next one takes over.
+    pub fn passage_for(&self, window_origin: i64) -> Option<usize> {
+        let distance = |i: usize| (window_origin as f64 - (self.origins[i] as f64 + self.half_difference)).abs();
+        (0..self.len()).filter(|&i| self.holds(i, window_origin)).min_by(|&a, &b| distance(a).total_cmp(&distance(b)).then(b.cmp(&a)))
     }
 
     /// The last window origin passage `i` holds.
     pub fn last_origin(&self, i: usize) -> i64 {
-        self.origins[i] + self.travel
+        self.origins[i].saturating_add(self.travel)
+    }
+
+    /// The first window origin from which the vehicle rides another track
+    /// than passage `i` ([`Self::passage_for`]), looking on from
+    /// `window_origin`, which it rides passage `i` at.
+    pub fn end_of(&self, i: usize, window_origin: i64) -> i64 {
+        let mut o = window_origin;
+        while o <= self.last_origin(i) && self.passage_for(o) == Some(i) {
+            match o.checked_add(1) {
+                Some(next) => o = next,
+                None => break,
+            }
+        }
+        o
     }
 
     /// Which sensors a track reads in `passage` (none outside passages).
@@ -127,10 +146,41 @@ mod tests {
     fn a_passage_holds_every_window_inside_its_stretch() {
         let plan = PassagePlan::new(&[300.0], 119, 31, 0.6);
         let o = plan.origin(0);
-        assert_eq!(plan.passage_for(o - 1, None), None);
-        assert_eq!(plan.passage_for(o, None), Some(0));
-        assert_eq!(plan.passage_for(o + 88, Some(0)), Some(0));
+        assert_eq!(plan.passage_for(o - 1), None);
+        assert_eq!(plan.passage_for(o), Some(0));
+        assert_eq!(plan.passage_for(o + 88), Some(0));
         assert_eq!(plan.last_origin(0), o + 88);
-        assert_eq!(plan.passage_for(o + 89, Some(0)), None);
+        assert_eq!(plan.passage_for(o + 89), None);
+        assert_eq!(plan.end_of(0, o), o + 89);
+    }
+
+    /// Two groups 25 m apart: each stretch holds the window past the other
+    /// sensor; the vehicle changes stretch midway, so each sensor is passed
+    /// on its own stretch.
+    #[test]
+    fn close_passages_hand_over_midway() {
+        let plan = PassagePlan::new(&[300.0, 325.0], 159, 31, 0.6);
+        assert_eq!(plan.len(), 2);
+        let (a, b) = (plan.origin(0), plan.origin(1));
+        assert!(plan.holds(0, b) && plan.holds(1, a + 60), "the stretches overlap");
+        // Window origins whose window middle is that of either stretch: a + 64 and b + 64.
+        let midway = (a + b) / 2 + 64;
+        assert_eq!(plan.passage_for(midway - 1), Some(0));
+        assert_eq!(plan.passage_for(midway + 1), Some(1));
+        assert_eq!(plan.end_of(0, a), plan.end_of(0, a + 10));
+        let handover = plan.end_of(0, a);
+        assert!((handover - midway).abs() <= 1 && plan.passage_for(handover) == Some(1));
+        // A window at origin b + 64 has its middle (9.6 m on) at the second stretch's, 325 m.
+        assert!(((b + 64) as f64 * 0.6 + 9.6 - 325.0).abs() < 0.6);
+    }
+
+    #[test]
+    fn far_sensors_do_not_overflow() {
+        let plan = PassagePlan::new(&[1e30, -1e30], 159, 31, 0.6);
+        assert_eq!(plan.len(), 2);
+        assert_eq!(plan.passage_for(i64::MAX), Some(1));
+        assert_eq!(plan.end_of(1, i64::MAX), i64::MAX);
+        assert_eq!(plan.passage_for(i64::MIN), Some(0));
+        assert_eq!(plan.passage_for(0), None);
     }
 }

@@ -231,11 +231,13 @@ impl Simulation {
         let (Some(stretch_params), Some(window_sleepers)) = (params.passage_params(), params.window_sleepers()) else {
             return Ok((window, None));
         };
+        // The stretch's modes (a given track.modes, kept per span) within their limits.
+        stretch_params.validate()?;
         let stretch_sleepers = stretch_params.window_sleepers().unwrap_or(window_sleepers);
         let positions: Vec<f64> = params.sensors.iter().map(|sensor| sensor.position).collect();
         let plan = PassagePlan::new(&positions, stretch_sleepers, window_sleepers, params.track.sleeper_spacing);
         let start = window.window().map_or(0, |w| w.origin_holding(window.group_centre(0, 0.0)));
-        let active = plan.passage_for(start, None);
+        let active = plan.passage_for(start);
         let mut stretch = System::on_stretch(&stretch_params, plan.origin(active.unwrap_or(0)));
         window.read_sensors(&plan.reads(None));
         stretch.read_sensors(&plan.reads(active));
@@ -365,9 +367,13 @@ impl Simulation {
 
     /// The accuracy control's counters (all zero for `exact_linear`).
     pub fn step_statistics(&self) -> StepStatistics {
-        match &self.stepper {
+        let of = |stepper: &Stepper| match stepper {
             Stepper::RungeKutta(control) => control.statistics,
             Stepper::Exact { .. } => StepStatistics::default(),
+        };
+        match &self.passages {
+            Some(p) => of(&self.stepper).merged(&of(&p.parked.stepper)),
+            None => of(&self.stepper),
         }
     }
 
@@ -544,17 +550,32 @@ impl Simulation {
     fn enter_or_leave_passage(&mut self) {
         let Some(passages) = &self.passages else { return };
         let window_origin = self.window_origin_now();
-        let target = passages.plan.passage_for(window_origin, passages.active);
-        if target == passages.active {
-            return;
+        let target = passages.plan.passage_for(window_origin);
+        match (passages.active, target) {
+            (from, to) if from == to => {}
+            (Some(_), Some(to)) => self.move_stretch(to),
+            (_, to) => self.switch_track(to, window_origin),
         }
-        if passages.active.is_some() {
-            // From one stretch to the next through the window, which both hold.
-            self.switch_track(None, window_origin);
+    }
+
+    /// From one passage's stretch straight onto the next one's, which
+    /// overlaps it where the vehicle is: the same track at another origin.
+    fn move_stretch(&mut self, to: usize) {
+        let Some(passages) = self.passages.as_mut() else { return };
+        let origin = passages.plan.origin(to);
+        let history = match &mut self.stepper {
+            Stepper::RungeKutta(control) => control.sample_states_mut().collect::<Vec<_>>(),
+            Stepper::Exact { .. } => Vec::new(),
+        };
+        for sample in history {
+            self.system.move_held_window(sample, origin);
         }
-        if target.is_some() {
-            self.switch_track(target, window_origin);
-        }
+        self.system.move_held_window(&mut self.state, origin);
+        self.system.place_window(origin);
+        self.system.read_sensors(&passages.plan.reads(Some(to)));
+        passages.active = Some(to);
+        // The integrator's first stage was of the other stretch.
+        self.primed_inputs = None;
     }
 
     /// Where the window that follows the vehicle stands (or would, in a
@@ -570,7 +591,9 @@ impl Simulation {
     fn distance_to_passage_end(&self, s: f64) -> f64 {
         match self.passages.as_ref() {
             Some(Passages { active: Some(i), parked, plan }) => {
-                let follower = parked.system.window().map(|w| w.placed_at(plan.last_origin(*i)));
+                let end = plan.end_of(*i, self.window_origin_now());
+                // The window that follows the vehicle reaches `end` where the one before it would move on.
+                let follower = parked.system.window().map(|w| w.placed_at(end.saturating_sub(1)));
                 follower.map_or(f64::INFINITY, |w| w.next_shift_at() - parked.system.group_centre(0, s))
             }
             _ => f64::INFINITY,
@@ -762,7 +785,7 @@ impl Simulation {
                     // Or one spacing past it: the switch off the stretch is
                     // due and is made at the start of the next step.
                     let window_origin = self.follower().window().map_or(0, |w| w.origin_holding(centre));
-                    origin == passages.plan.origin(i) && (passages.plan.holds(i, window_origin) || passages.plan.holds(i, window_origin - 1))
+                    origin == passages.plan.origin(i) && (passages.plan.holds(i, window_origin) || passages.plan.holds(i, window_origin.saturating_sub(1)))
                 }
                 (Some(window), _, _) => window.holds(origin, centre),
                 (None, _, _) => origin == 0,
@@ -815,7 +838,8 @@ impl Simulation {
             (Some(p), Some(i)) if i >= p.plan.len() => {
                 Err(Error::invalid("snapshot.passage", i, &format!("none or one of this simulation's {} sensor passages, 0..{}", p.plan.len(), p.plan.len())))
             }
-            (Some(p), _) if p.active == passage => Ok(&self.system),
+            // On a stretch now and in the snapshot (of any passage): the stretch is placed by its origin.
+            (Some(p), _) if p.active.is_some() == passage.is_some() => Ok(&self.system),
             (Some(p), _) => Ok(&p.parked.system),
         }
     }
@@ -852,14 +876,14 @@ impl Simulation {
     fn apply(&mut self, snap: &Snapshot) {
         if let Some(passages) = &mut self.passages {
             // Checked by `check_snapshot`: a passage of this simulation.
-            if passages.active != snap.passage {
+            if passages.active.is_some() != snap.passage.is_some() {
                 let parked = &mut *passages.parked;
                 std::mem::swap(&mut self.system, &mut parked.system);
                 std::mem::swap(&mut self.state, &mut parked.state);
                 std::mem::swap(&mut self.stepper, &mut parked.stepper);
                 std::mem::swap(&mut self.ws, &mut parked.ws);
-                passages.active = snap.passage;
             }
+            passages.active = snap.passage;
             self.system.read_sensors(&passages.plan.reads(snap.passage));
         }
         // Checked by `check_snapshot`: one origin per window, the finite track's 0.

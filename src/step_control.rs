@@ -83,6 +83,21 @@ pub struct StepStatistics {
     pub search_evaluations: u64,
 }
 
+impl StepStatistics {
+    /// The counters of two steppers together (a run on two tracks, model.md
+    /// §2.1 sensor passages): the counts added, the worst estimate the larger.
+    pub fn merged(&self, other: &StepStatistics) -> StepStatistics {
+        StepStatistics {
+            accepted: self.accepted + other.accepted,
+            rejected: self.rejected + other.rejected,
+            unresolved: self.unresolved + other.unresolved,
+            worst_unresolved: self.worst_unresolved.max(other.worst_unresolved),
+            peak_probes: self.peak_probes + other.peak_probes,
+            search_evaluations: self.search_evaluations + other.search_evaluations,
+        }
+    }
+}
+
 /// What a [`ControlledStepper`] carries from one step to the next, oldest
 /// sample first (at most two), pointer-free for FMU states.
 #[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]

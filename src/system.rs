@@ -832,6 +832,17 @@ impl System {
         out[to_layout.distance()] = y[from_layout.distance()];
     }
 
+    /// Carries a state `y` of this system's one window over to the same
+    /// window with its left end at track sleeper `origin` (from one sensor
+    /// passage's stretch to the next, model.md §2.1), in place; the vehicle
+    /// and the distance stay as they are. Does not move the window
+    /// ([`Self::place_window`]).
+    pub fn move_held_window(&self, y: &mut [f64], origin: i64) {
+        let Some(window) = self.window() else { return };
+        let from = y.to_vec();
+        crate::track::window::project(window, &self.track, &from, self.layout, &window.placed_at(origin), &self.track, y, self.layout);
+    }
+
     /// Reports sensor `k` only where `which[k]` (model.md §2.1, sensor
     /// passages: the window that follows the vehicle reports none, each
     /// passage's stretch its own sensors).

@@ -424,7 +424,7 @@ fn restored_state_at(snap: &wheeltrack::Snapshot, k: usize, h: f64) -> Vec<f64> 
 /// passage's stretch and back, beside the same run on a finite track of 359
 /// sleepers (216 m; the car 68–148 m along it). The contact force stays
 /// within 0.5 % of its peak all the way, and while the passage covers the
-/// sensors (the car from 27 m before them to 27 m past) their signals,
+/// sensors (the car from 38 m before them to 38 m past) their signals,
 /// the rail acceleration too, are within 1 % of their peaks.
 #[test]
 fn a_sensor_passage_entered_on_the_way_reproduces_a_long_finite_track() {
@@ -560,4 +560,56 @@ fn run_to(p: &Params, k: usize, h: f64) -> Simulation {
         sim.step_to(i as f64 * h).unwrap();
     }
     sim
+}
+
+/// Two sensors 25 m apart get a passage each; their stretches overlap, and
+/// the car goes from the first straight onto the second midway between
+/// them (model.md §2.1): each sensor is covered while the car passes it,
+/// and a snapshot taken on the first stretch restores, after the car has
+/// moved on to the second, to the run that never stopped.
+#[test]
+fn close_sensor_passages_hand_over_midway() {
+    let h = 1e-4;
+    let mut p = params(TrackKind::Moving, 120.0, true);
+    p.vehicle.initial_position = Some(250.0);
+    p.sensors = [300.0, 325.0].iter().map(|&position| SensorParams { position }).collect();
+    let mut sim = Simulation::new(p.clone()).unwrap();
+    let mut covered = [(f64::INFINITY, f64::NEG_INFINITY); 2];
+    let mut snap = None;
+    let steps = (125.0 / (120.0 / 3.6) / h) as usize;
+    for k in 1..=steps {
+        sim.step_to(k as f64 * h).unwrap();
+        let o = sim.outputs();
+        let centre = (o.wheels[0].position + o.wheels[1].position) / 2.0;
+        for (s, (from, to)) in covered.iter_mut().enumerate() {
+            if o.sensors[s].covered {
+                *from = from.min(centre);
+                *to = to.max(centre);
+            }
+            assert!(!(o.sensors[0].covered && o.sensors[1].covered), "one passage at a time, at {centre} m");
+        }
+        if k == 10_000 {
+            snap = Some((k, sim.snapshot()));
+        }
+    }
+    println!("sensor 1 covered with the car's centre at {:.2}..{:.2} m, sensor 2 at {:.2}..{:.2} m", covered[0].0, covered[0].1, covered[1].0, covered[1].1);
+    assert!(covered[0].0 < 300.0 - 30.0 && covered[1].1 > 325.0 + 30.0, "{covered:?}");
+    // Handed over midway, without a gap.
+    assert!((covered[0].1 - 312.5).abs() < 1.0 && (covered[1].0 - covered[0].1).abs() < 0.01, "{covered:?}");
+    let (k, snap) = snap.unwrap();
+    assert_eq!(snap.passage, Some(0));
+    // Restored after the run (off the stretches) and from the second stretch.
+    let mut on_second = run_to(&p, 20_000, h);
+    assert_eq!(on_second.snapshot().passage, Some(1));
+    for restored in [&mut sim, &mut on_second] {
+        let mut reference = run_to(&p, k, h);
+        restored.restore(&snap).unwrap();
+        for j in 1..=3000 {
+            let t = (k + j) as f64 * h;
+            reference.step_to(t).unwrap();
+            restored.step_to(t).unwrap();
+            assert_eq!(reference.outputs().sensors[0].rail_acceleration.to_bits(), restored.outputs().sensors[0].rail_acceleration.to_bits(), "step {j}");
+        }
+        assert_eq!(reference.state(), restored.state(), "the whole state");
+    }
 }

@@ -974,16 +974,6 @@ fn parameters() -> Vec<Proto> {
             "0 (wheel_group) or 1 (vehicle)",
             [0 => WindowPer::WheelGroup, 1 => WindowPer::Vehicle]
         ),
-        integer(
-            "track.passage_sleepers",
-            "track.kind = 1: sleepers of the stretch each sensor passage runs on, centred on its sensors (model.md 2.1): 0 for none (the sensors read from the moving window), else in 40..=400; used where the vehicle rides one window at least 20 sleepers shorter (default 119)",
-            Some(Range::integers(0, MAX_WINDOW_SLEEPERS)),
-            |c| i32::try_from(c.params.track.passage_sleepers).unwrap_or(i32::MAX),
-            |c, v| {
-                c.params.track.passage_sleepers = count_setter(v)?;
-                Ok(())
-            },
-        ),
         enum_field!(
             "vehicle.model",
             "load model: 0 moving constant force, 1 5-DOF half car, 2 10-DOF full car, 3 train of vehicle.cars full cars (2 and 3 need track.kind = 1, the moving track)",
@@ -1221,6 +1211,18 @@ fn parameters() -> Vec<Proto> {
         impacts.threshold
     )
     .range(IMPACT_THRESHOLD));
+    // ----- Sensor passages (issue 10, model.md 2.1), after every earlier
+    // parameter so that their value references stay. -----
+    p.push(integer(
+        "track.passage_sleepers",
+        "track.kind = 1: sleepers of the stretch each sensor passage runs on, centred on its sensors (model.md 2.1): 0 for none (the sensors read from the moving window), else in 40..=400; used where the vehicle rides one window at least 20 sleepers shorter (default 159)",
+        Some(Range::integers(0, MAX_WINDOW_SLEEPERS)),
+        |c| i32::try_from(c.params.track.passage_sleepers).unwrap_or(i32::MAX),
+        |c, v| {
+            c.params.track.passage_sleepers = count_setter(v)?;
+            Ok(())
+        },
+    ));
     p
 }
 
