@@ -370,10 +370,34 @@ def test_a_ten_second_run_on_the_moving_track_matches_the_native_run(slave, buil
     names = [n for n in native if n != "time"]
     reals = [n for n in names if not n.endswith(".covered")]
     rows = []
+    covered = []
+    saved = None
     for k in range(10_000):
         s.fmu.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
         rows.append(s.fmu.getReal([s.vr[n] for n in reals]))
+        covered.append(s.fmu.getBoolean([s.vr["sensor[1].covered"], s.vr["sensor[2].covered"]]))
+        if k == 3_500:
+            # On the passage of the sensor at 150 m (model.md 2.1): a state to come back to.
+            saved = (k, s.fmu.getFMUstate())
     fmu = np.array(rows)
+    covered = np.array(covered)
+    # Each sensor is read on its passage: from about 38 m before it to 38 m past the car's centre (1.25 m
+    # behind its front wheel, which starts at 3.7 m), at 120 km/h.
+    for j, x in enumerate([150.0, 300.0]):
+        on = np.flatnonzero(covered[:, j])
+        start, end = (on[0] + 1) * 1e-3, (on[-1] + 1) * 1e-3
+        print(f"sensor[{j + 1}] at {x} m covered from {start:.3f} s to {end:.3f} s")
+        assert on[-1] - on[0] + 1 == len(on), "one passage, without a gap"
+        assert abs((x - 38.4) - (2.45 + start * 120 / 3.6)) < 1.0
+        # The second passage is still on at the end of the run (333 m).
+        assert abs((x + 38.4) - (2.45 + end * 120 / 3.6)) < 1.0 or on[-1] == len(covered) - 1
+    # Back to the state on the passage: the same 200 steps again.
+    k0, state = saved
+    s.fmu.setFMUstate(state)
+    for k in range(k0 + 1, k0 + 201):
+        s.fmu.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
+        assert s.fmu.getReal([s.vr[n] for n in reals]) == list(rows[k]), f"step {k} after the rollback"
+    s.fmu.freeFMUstate(state)
     for j, n in enumerate(reals):
         assert np.array_equal(fmu[:, j], native[n][1:]), f"{n} differs from the native run"
     peak = fmu[:, reals.index("wheel[1].peak_contact_force")][-1]
