@@ -80,8 +80,8 @@ pub struct TrackParams {
     /// sensor, which stays where it is, instead of the window that follows
     /// it. 0: no passages, the sensors are read from the window. Default
     /// [`DEFAULT_PASSAGE_SLEEPERS`]; 0 or in [`PASSAGE_SLEEPERS`]. Used where
-    /// the vehicle rides one window at least [`PASSAGE_SLACK`] sleepers
-    /// shorter ([`Params::passage_sleepers`]).
+    /// it is at least twice one window for the whole vehicle
+    /// ([`Params::passage_sleepers`]).
     pub passage_sleepers: usize,
     /// Rust API only (not in scenario files or the FMU): accept fewer than
     /// [`MIN_MODES_PER_SPAN`] modes per span, for convergence studies that
@@ -369,11 +369,6 @@ pub const DEFAULT_PASSAGE_SLEEPERS: usize = 159;
 
 /// `track.passage_sleepers` other than 0: `40..=MAX_WINDOW_SLEEPERS`.
 pub const PASSAGE_SLEEPERS: Range = Range::integers(40, MAX_WINDOW_SLEEPERS);
-
-/// Sensor passages run where the stretch has at least this many sleepers
-/// more than the window (the vehicle then travels at least that many
-/// spacings, 12 m, on it).
-pub const PASSAGE_SLACK: usize = 20;
 
 /// `track.window_sleepers` when given: `1..=MAX_WINDOW_SLEEPERS`.
 pub const WINDOW_SLEEPERS: Range = Range::integers(1, MAX_WINDOW_SLEEPERS);
@@ -1282,12 +1277,28 @@ impl Params {
 
     /// Sleepers of the stretch the sensor passages run on (model.md §2.1),
     /// `None` where there are none: the finite track, no sensors,
-    /// `track.passage_sleepers = 0`, more than one window (model.md §2.2), or
-    /// a window less than [`PASSAGE_SLACK`] sleepers shorter than the stretch.
+    /// `track.passage_sleepers = 0`, or a stretch shorter than twice one
+    /// window for the whole vehicle ([`Self::vehicle_window_sleepers`]).
+    /// That window holds the vehicle and the margin on either side; twice it,
+    /// the vehicle on the stretch travels as far again, from its front wheel
+    /// a margin before the sensors to its last a margin past them.
     pub fn passage_sleepers(&self) -> Option<usize> {
-        let window = self.window_sleepers()?;
+        let window = self.vehicle_window_sleepers()?;
         let stretch = self.track.passage_sleepers;
-        (!self.sensors.is_empty() && stretch != 0 && self.window_groups().len() == 1 && window + PASSAGE_SLACK <= stretch).then_some(stretch)
+        (!self.sensors.is_empty() && stretch != 0 && 2 * window <= stretch).then_some(stretch)
+    }
+
+    /// Sleepers of one moving-track window for the whole vehicle (what a
+    /// passage's stretch must hold, model.md §2.1): `track.window_sleepers`
+    /// with `track.window_per = vehicle`, else the fewest that keep the
+    /// margin beyond the outer wheels. `None` for the finite track.
+    pub fn vehicle_window_sleepers(&self) -> Option<usize> {
+        let mut whole = self.clone();
+        whole.track.window_per = WindowPer::Vehicle;
+        if self.track.window_per != WindowPer::Vehicle {
+            whole.track.window_sleepers = None;
+        }
+        whole.window_sleepers()
     }
 
     /// The parameters of the stretch the sensor passages run on: these,
@@ -1296,6 +1307,8 @@ impl Params {
         let stretch = self.passage_sleepers()?;
         let window = self.window_sleepers()?;
         let mut p = self.clone();
+        // One stretch for the whole vehicle.
+        p.track.window_per = WindowPer::Vehicle;
         p.track.window_sleepers = Some(stretch);
         // Given modes keep their number per span.
         p.track.modes = self.track.modes.map(|n| (n * (stretch + 1)).div_ceil(window + 1));

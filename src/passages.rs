@@ -24,6 +24,9 @@ const GROUP_SHARE: f64 = 0.25;
 /// Where the sensor passages of a run lie.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PassagePlan {
+    /// Sleepers of one window for the whole vehicle, and their spacing, m.
+    window: usize,
+    spacing: f64,
     /// Half the difference of the stretch's and the window's sleepers: a
     /// window at origin `o` has its middle as far from a stretch at `o_p`'s
     /// as `o` is from `o_p + half_difference`.
@@ -65,7 +68,25 @@ impl PassagePlan {
                 (middle / spacing - (stretch as f64 + 1.0) / 2.0).round() as i64
             })
             .collect();
-        PassagePlan { origins, sensor_passage, travel, half_difference: travel as f64 / 2.0 }
+        PassagePlan { origins, sensor_passage, travel, half_difference: travel as f64 / 2.0, window, spacing }
+    }
+
+    /// The origin (track sleeper index of its left end) of a window of the
+    /// plan's sleepers for the whole vehicle that holds the vehicle's centre
+    /// (midway between its outer wheels) at `centre` within half a spacing
+    /// of its middle, as [`crate::track::window::TrackWindow`] places one:
+    /// what the passages are entered and left by, whatever windows the
+    /// vehicle rides between them.
+    pub fn window_origin(&self, centre: f64) -> i64 {
+        let length = (self.window as f64 + 1.0) * self.spacing;
+        ((centre - length / 2.0 + self.spacing / 2.0) / self.spacing).floor() as i64
+    }
+
+    /// Where the vehicle's centre is when [`Self::window_origin`] becomes
+    /// `origin`, m.
+    pub fn centre_at(&self, origin: i64) -> f64 {
+        let length = (self.window as f64 + 1.0) * self.spacing;
+        (origin as f64 - 0.5) * self.spacing + length / 2.0
     }
 
     /// Passage `i`'s stretch origin (track sleeper index of its left end).

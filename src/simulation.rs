@@ -228,7 +228,7 @@ impl Simulation {
     #[allow(clippy::type_complexity)]
     fn tracks(params: &Params) -> Result<(System, Option<(PassagePlan, Option<usize>, System)>)> {
         let mut window = System::new(params);
-        let (Some(stretch_params), Some(window_sleepers)) = (params.passage_params(), params.window_sleepers()) else {
+        let (Some(stretch_params), Some(window_sleepers)) = (params.passage_params(), params.vehicle_window_sleepers()) else {
             return Ok((window, None));
         };
         // The stretch's modes (a given track.modes, kept per span) within their limits.
@@ -236,9 +236,9 @@ impl Simulation {
         let stretch_sleepers = stretch_params.window_sleepers().unwrap_or(window_sleepers);
         let positions: Vec<f64> = params.sensors.iter().map(|sensor| sensor.position).collect();
         let plan = PassagePlan::new(&positions, stretch_sleepers, window_sleepers, params.track.sleeper_spacing);
-        let start = window.window().map_or(0, |w| w.origin_holding(window.group_centre(0, 0.0)));
-        let active = plan.passage_for(start);
-        let mut stretch = System::on_stretch(&stretch_params, plan.origin(active.unwrap_or(0)));
+        let mut stretch = System::on_stretch(&stretch_params, plan.origin(0));
+        let active = plan.passage_for(plan.window_origin(stretch.group_centre(0, 0.0)));
+        stretch.place_window(plan.origin(active.unwrap_or(0)));
         window.read_sensors(&plan.reads(None));
         stretch.read_sensors(&plan.reads(active));
         Ok(match active {
@@ -554,7 +554,7 @@ impl Simulation {
         match (passages.active, target) {
             (from, to) if from == to => {}
             (Some(_), Some(to)) => self.move_stretch(to),
-            (_, to) => self.switch_track(to, window_origin),
+            (_, to) => self.switch_track(to),
         }
     }
 
@@ -582,31 +582,40 @@ impl Simulation {
     /// passage) for the vehicle's position now.
     fn window_origin_now(&self) -> i64 {
         let s = self.state[self.system.layout().distance()];
-        let follower = self.follower();
-        follower.window().map_or(0, |w| w.origin_holding(follower.group_centre(0, s)))
+        self.passages.as_ref().map_or(0, |p| p.plan.window_origin(self.stretch().group_centre(0, s)))
+    }
+
+    /// The system on the passages' stretch (its one group is the whole
+    /// vehicle), in a passage or not; outside passages, the simulation's.
+    fn stretch(&self) -> &System {
+        match &self.passages {
+            Some(Passages { active: None, parked, .. }) => &parked.system,
+            _ => &self.system,
+        }
     }
 
     /// How far the vehicle travels from `s` before the passage it rides
     /// ends, m (infinite outside passages).
     fn distance_to_passage_end(&self, s: f64) -> f64 {
         match self.passages.as_ref() {
-            Some(Passages { active: Some(i), parked, plan }) => {
+            Some(Passages { active: Some(i), plan, .. }) => {
                 let end = plan.end_of(*i, self.window_origin_now());
-                // The window that follows the vehicle reaches `end` where the one before it would move on.
-                let follower = parked.system.window().map(|w| w.placed_at(end.saturating_sub(1)));
-                follower.map_or(f64::INFINITY, |w| w.next_shift_at() - parked.system.group_centre(0, s))
+                plan.centre_at(end) - self.system.group_centre(0, s)
             }
             _ => f64::INFINITY,
         }
     }
 
     /// Runs on from here on the parked track: the stretch of passage `target`,
-    /// or (`None`) the window that follows the vehicle at `window_origin`.
-    fn switch_track(&mut self, target: Option<usize>, window_origin: i64) {
+    /// or (`None`) the windows that follow the vehicle.
+    fn switch_track(&mut self, target: Option<usize>) {
         let Some(mut passages) = self.passages.take() else { return };
         let parked = &mut *passages.parked;
-        let origin = target.map_or(window_origin, |i| passages.plan.origin(i));
-        parked.system.place_window(origin);
+        match target {
+            Some(i) => parked.system.place_window(passages.plan.origin(i)),
+            // Each window where it would follow its group of bogies now.
+            None => parked.system.place_windows_for(self.state[self.system.layout().distance()]),
+        }
         parked.system.read_sensors(&passages.plan.reads(target));
         if parked.system.patch_extension() != self.system.patch_extension() {
             parked.system.set_patch_extension(self.system.patch_extension());
@@ -784,7 +793,7 @@ impl Simulation {
                 (Some(_), Some(i), Some(passages)) => {
                     // Or one spacing past it: the switch off the stretch is
                     // due and is made at the start of the next step.
-                    let window_origin = self.follower().window().map_or(0, |w| w.origin_holding(centre));
+                    let window_origin = passages.plan.window_origin(centre);
                     origin == passages.plan.origin(i) && (passages.plan.holds(i, window_origin) || passages.plan.holds(i, window_origin.saturating_sub(1)))
                 }
                 (Some(window), _, _) => window.holds(origin, centre),
@@ -841,14 +850,6 @@ impl Simulation {
             // On a stretch now and in the snapshot (of any passage): the stretch is placed by its origin.
             (Some(p), _) if p.active.is_some() == passage.is_some() => Ok(&self.system),
             (Some(p), _) => Ok(&p.parked.system),
-        }
-    }
-
-    /// The system of the window that follows the vehicle, in a passage or not.
-    fn follower(&self) -> &System {
-        match &self.passages {
-            Some(Passages { active: Some(_), parked, .. }) => &parked.system,
-            _ => &self.system,
         }
     }
 

@@ -136,6 +136,10 @@ pub struct WheelContact {
     pub rail_displacement: f64,
 }
 
+/// Spans over which one window's share of a rail carried by several rises
+/// to the next ([`System::carry_state_to`]).
+const SHARE_SPANS: usize = 2;
+
 /// Largest number of Newton iterations in [`System::static_equilibrium`].
 const MAX_STATIC_ITERATIONS: usize = 60;
 
@@ -813,23 +817,66 @@ impl System {
         self.locate_sensors();
     }
 
-    /// Carries a state `y` of this system (a moving track with one window)
-    /// into `out`, a state of `to` (the same track and vehicle on another
-    /// window, [`crate::track::window::project`]): the track where the two
-    /// windows overlap, the vehicle and the distance travelled as they are
-    /// (model.md §2.1, sensor passages).
+    /// Puts each moving-track window where it follows its group of bogies
+    /// after travelling `s` ([`TrackWindow::new`]'s placement), without moving
+    /// any state (the windows taking over after a sensor passage, model.md §2.1).
+    pub fn place_windows_for(&mut self, s: f64) {
+        for b in 0..self.windows.len() {
+            let origin = self.windows[b].origin_holding(self.group_centre(b, s));
+            self.windows[b].set_origin(origin);
+        }
+        self.locate_sensors();
+    }
+
+    /// Carries a state `y` of this system into `out`, a state of `to`: the
+    /// same track and vehicle on other windows of the moving track
+    /// (model.md §2.1, sensor passages), by the rule of a move
+    /// ([`crate::track::window::project`]) where the windows overlap. From
+    /// several windows (one per group of bogies, §2.2) onto one, their rails
+    /// and supports add up; from one onto several, each takes its share of
+    /// the one, split midway between neighbouring groups' centres. The
+    /// vehicle and the distance travelled are taken as they are.
     pub fn carry_state_to(&self, y: &[f64], to: &System, out: &mut [f64]) {
+        use crate::track::window::{project, Block};
+        let s = y[self.layout.distance()];
+        let from_block = |index: usize| Block { window: &self.windows[index], track: &self.track, layout: self.layout, index };
+        let to_block = |index: usize| Block { window: &to.windows[index], track: &to.track, layout: to.layout, index };
+        match (self.windows.len(), to.windows.len()) {
+            (0, _) | (_, 0) => return,
+            (1, _) => {
+                for b in 0..to.windows.len() {
+                    project(from_block(0), y, to_block(b), out, &|x| to.group_share(b, s, x), false);
+                }
+            }
+            (from_count, 1) => {
+                for b in 0..from_count {
+                    project(from_block(b), y, to_block(0), out, &|_| 1.0, b > 0);
+                }
+            }
+            // Several onto several does not arise: a passage's stretch is one window.
+            _ => return,
+        }
         let (from_layout, to_layout) = (self.layout, to.layout);
-        let (Some(from_window), Some(to_window)) = (self.window(), to.window()) else {
-            // Sensor passages run on the moving track only (Params::passage_sleepers).
-            return;
-        };
-        crate::track::window::project(from_window, &self.track, y, from_layout, to_window, &to.track, out, to_layout);
         let n = from_layout.vehicle;
         for (from, to) in [(from_layout.vehicle_start(), to_layout.vehicle_start()), (from_layout.positions() + from_layout.vehicle_start(), to_layout.positions() + to_layout.vehicle_start())] {
             out[to..to + n].copy_from_slice(&y[from..from + n]);
         }
         out[to_layout.distance()] = y[from_layout.distance()];
+    }
+
+    /// Window `b`'s share of a rail that all of this system's windows carry
+    /// together, at track position `x` after travelling `s`: 1 around its
+    /// group of bogies, 0 around the others, rising and falling smoothly over
+    /// [`SHARE_SPANS`] spans centred midway between its group's centre and
+    /// each neighbour's; the shares add up to 1 everywhere.
+    fn group_share(&self, b: usize, s: f64, x: f64) -> f64 {
+        let width = SHARE_SPANS as f64 * self.track.spacing;
+        // The part of the rail ahead of the boundary behind group `g` (groups front to back).
+        let ahead = |g: usize| match g + 1 < self.windows.len() {
+            true => crate::track::window::smooth_step((x - (self.group_centre(g, s) + self.group_centre(g + 1, s)) / 2.0) / width + 0.5),
+            false => 1.0,
+        };
+        ahead(b) - if b == 0 { 0.0 } else { ahead(b - 1) }
     }
 
     /// Carries a state `y` of this system's one window over to the same
@@ -838,9 +885,12 @@ impl System {
     /// and the distance stay as they are. Does not move the window
     /// ([`Self::place_window`]).
     pub fn move_held_window(&self, y: &mut [f64], origin: i64) {
+        use crate::track::window::{project, Block};
         let Some(window) = self.window() else { return };
         let from = y.to_vec();
-        crate::track::window::project(window, &self.track, &from, self.layout, &window.placed_at(origin), &self.track, y, self.layout);
+        let moved = window.placed_at(origin);
+        let block = |window| Block { window, track: &self.track, layout: self.layout, index: 0 };
+        project(block(window), &from, block(&moved), y, &|_| 1.0, false);
     }
 
     /// Reports sensor `k` only where `which[k]` (model.md §2.1, sensor

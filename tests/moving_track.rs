@@ -613,3 +613,71 @@ fn close_sensor_passages_hand_over_midway() {
         assert_eq!(reference.state(), restored.state(), "the whole state");
     }
 }
+
+/// A full car on one window per bogie (model.md §2.2) passes two sensors
+/// (0.2 m apart)
+/// on their passage's stretch, one window for the whole car (model.md
+/// §2.1): carried from the two windows onto it (their rails added) and back
+/// (each its share). Against the same car on one window of 359 sleepers
+/// (216 m) for 80 m from 40 m before the sensors: the contact forces within
+/// 0.5 % of their peak all the way, the sensor signals within 1 % of
+/// theirs while covered.
+#[test]
+fn a_full_car_on_bogie_windows_passes_sensors_on_one_stretch() {
+    let h: f64 = 1e-4;
+    let build = |reference: bool| {
+        let mut p = Params::default();
+        p.vehicle.model = VehicleModel::FullCar;
+        p.contact.model = ContactModel::Winkler;
+        p.track.kind = TrackKind::Moving;
+        // The car's centre (10.25 m behind the front wheel) 40 m before the sensors.
+        p.vehicle.initial_position = Some(100.0 - 40.0 + 10.25);
+        p.speed.0 = 120.0 / 3.6;
+        p.sensors = [100.0, 100.2].iter().map(|&position| SensorParams { position }).collect();
+        p.wheels[0].flats.push(Flat { kind: FlatType::CompletelyRounded, depth: 1e-3, length: Some(0.095), position: 30f64.to_radians(), shape: FlatShape::default() });
+        if reference {
+            p.track.window_per = wheeltrack::params::WindowPer::Vehicle;
+            p.track.window_sleepers = Some(359);
+            p.track.passage_sleepers = 0;
+        }
+        Simulation::new(p).unwrap()
+    };
+    let (mut reference, mut car) = (build(true), build(false));
+    assert_eq!(car.system().windows().len(), 2, "one window per bogie off the passage");
+    let steps = (80.0 / (120.0 / 3.6) / h).round() as usize;
+    let (mut force, mut force_peak) = (0.0f64, 0.0f64);
+    let mut worst = [[0.0f64; 3]; 2];
+    let mut peak = [[0.0f64; 3]; 2];
+    let mut covered_steps = 0;
+    for k in 1..=steps {
+        let t = k as f64 * h;
+        reference.step_to(t).unwrap();
+        car.step_to(t).unwrap();
+        let (a, b) = (reference.outputs(), car.outputs());
+        for (x, y) in a.wheels[..4].iter().zip(&b.wheels[..4]) {
+            force = force.max((x.contact_force - y.contact_force).abs());
+            force_peak = force_peak.max(x.contact_force);
+        }
+        for s in 0..2 {
+            let read = |o: &Outputs| [o.sensors[s].rail_displacement, o.sensors[s].railpad_force, o.sensors[s].rail_acceleration];
+            let (x, y) = (read(&a), read(&b));
+            for i in 0..3 {
+                peak[s][i] = peak[s][i].max(x[i].abs());
+                if b.sensors[s].covered {
+                    worst[s][i] = worst[s][i].max((x[i] - y[i]).abs());
+                }
+            }
+        }
+        covered_steps += usize::from(b.sensors[0].covered);
+    }
+    let force = force / force_peak;
+    println!("full car, 120 km/h, 1 mm CRF on wheel 1: contact force {force:.2e} of the peak; sensors covered {:.2} s", covered_steps as f64 * h);
+    for s in 0..2 {
+        let relative: Vec<f64> = (0..3).map(|i| worst[s][i] / peak[s][i]).collect();
+        println!("  sensor {}: rail displacement {:.2e}, pad force {:.2e}, rail acceleration {:.2e} of their peaks", s + 1, relative[0], relative[1], relative[2]);
+        assert!(relative.iter().all(|&r| r < 1e-2), "sensor {}: {relative:?}", s + 1);
+    }
+    assert!(force < 5e-3, "contact force differs by {force:.2e} of the peak");
+    // From 29.4 m before to 29.4 m past (the stretch's 98 spacings of travel).
+    assert!((covered_steps as f64 * h - 58.8 / (120.0 / 3.6)).abs() < 0.05, "covered {} s", covered_steps as f64 * h);
+}

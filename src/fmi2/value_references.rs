@@ -2328,7 +2328,7 @@ pub const WT_VR_TRACK_IRREGULARITY_LENGTH: fmi2ValueReference = 1160;
 pub const WT_VR_TRACK_IRREGULARITY_SPACING: fmi2ValueReference = 1161;
 /// `impacts.threshold` (parameter Real, 1): smallest passage peak F/P_w that counts as an impact in wheel[i].impact_count, impact_min, impact_mean and impact_max (docs/model.md 8.1), finite and > 0
 pub const WT_VR_IMPACTS_THRESHOLD: fmi2ValueReference = 1162;
-/// `track.passage_sleepers` (parameter Integer): track.kind = 1: sleepers of the stretch each sensor passage runs on, centred on its sensors (model.md 2.1): 0 for none (the sensors read from the moving window), else in 40..=400; used where the vehicle rides one window at least 20 sleepers shorter (default 159)
+/// `track.passage_sleepers` (parameter Integer): track.kind = 1: sleepers of the stretch each sensor passage runs on, centred on its sensors (model.md 2.1): 0 for none (the sensors read from the moving window), else in 40..=400; used where it is at least twice one window for the whole vehicle, 62 sleepers for the half car, 122 for the full car (default 159)
 pub const WT_VR_TRACK_PASSAGE_SLEEPERS: fmi2ValueReference = 1163;
 /// `speed` (input Real, m/s): vehicle speed v, in [0, 150] m/s; may change at every communication point
 pub const WT_VR_SPEED: fmi2ValueReference = 10001;

@@ -1215,7 +1215,7 @@ fn parameters() -> Vec<Proto> {
     // parameter so that their value references stay. -----
     p.push(integer(
         "track.passage_sleepers",
-        "track.kind = 1: sleepers of the stretch each sensor passage runs on, centred on its sensors (model.md 2.1): 0 for none (the sensors read from the moving window), else in 40..=400; used where the vehicle rides one window at least 20 sleepers shorter (default 159)",
+        "track.kind = 1: sleepers of the stretch each sensor passage runs on, centred on its sensors (model.md 2.1): 0 for none (the sensors read from the moving window), else in 40..=400; used where it is at least twice one window for the whole vehicle, 62 sleepers for the half car, 122 for the full car (default 159)",
         Some(Range::integers(0, MAX_WINDOW_SLEEPERS)),
         |c| i32::try_from(c.params.track.passage_sleepers).unwrap_or(i32::MAX),
         |c, v| {

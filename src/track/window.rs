@@ -241,74 +241,100 @@ impl TrackWindow {
     }
 }
 
-/// Carries the track part of `from_y` (block 0 of `from_layout`, the
-/// window `from` on `from_track`) into block 0 of `to_y` (the window `to` on
-/// `to_track`), positions and velocities: the rule of a move (module doc)
-/// for any two windows of the same track construction whose sleepers are
-/// the same track's, at any origins and of any lengths. Where the two
+/// One track block of a state: its window, the track it is a window of,
+/// the state's layout and the block's index in it.
+#[derive(Debug, Clone, Copy)]
+pub struct Block<'a> {
+    /// Where the block's track lies.
+    pub window: &'a TrackWindow,
+    /// The track (its modes and sleepers) the window is of.
+    pub track: &'a ModalTrack,
+    /// The state's layout.
+    pub layout: Layout,
+    /// The block's index in it.
+    pub index: usize,
+}
+
+/// Carries the track part of block `from` of the state `from_y` into block
+/// `to` of `to_y`, positions and velocities: the rule of a move (module
+/// doc) for any two windows of the same track construction whose sleepers
+/// are the same track's, at any origins and of any lengths. Where the two
 /// windows overlap, the rail and the supports are tapered over
-/// [`TAPER_SPANS`] spans at both ends of the overlap and projected on
-/// `to`'s modes; the rest of `to` is at rest. A window projected one
-/// spacing on, onto itself, is [`TrackWindow::shift`]. Allocates (it runs
-/// when a sensor passage begins or ends, model.md §2.1).
-#[allow(clippy::too_many_arguments)]
-pub fn project(
-    from: &TrackWindow,
-    from_track: &ModalTrack,
-    from_y: &[f64],
-    from_layout: Layout,
-    to: &TrackWindow,
-    to_track: &ModalTrack,
-    to_y: &mut [f64],
-    to_layout: Layout,
-) {
-    let l = from.spacing;
+/// [`TAPER_SPANS`] spans at both ends of the overlap, multiplied by
+/// `share(x)` (track coordinate `x`: a window's share of a rail that several
+/// carry, model.md §2.2; 1 otherwise) and projected on `to`'s modes; the
+/// rest of `to` is at rest. `add`: added to what `to_y` holds there (one
+/// track from several), else in its place. A window projected one spacing
+/// on, onto itself, is [`TrackWindow::shift`]. Allocates (it runs when a
+/// sensor passage begins or ends, model.md §2.1).
+pub fn project(from: Block<'_>, from_y: &[f64], to: Block<'_>, to_y: &mut [f64], share: &dyn Fn(f64) -> f64, add: bool) {
+    let l = from.window.spacing;
+    let (from_window, to_window) = (from.window, to.window);
     // The overlap, in whole spans: track sleeper indices of its ends.
-    let start = from.origin.max(to.origin);
-    let end = (from.origin + from_track.sleepers as i64 + 1).min(to.origin + to_track.sleepers as i64 + 1);
+    let start = from_window.origin.max(to_window.origin);
+    let end = (from_window.origin + from.track.sleepers as i64 + 1).min(to_window.origin + to.track.sleepers as i64 + 1);
     let spans = (end - start).max(0) as usize;
     let extent = spans as f64 * l;
     let (nodes, weights) = gauss_legendre(POINTS_PER_SPAN);
-    let (from_np, to_np) = (from_layout.positions(), to_layout.positions());
+    let (from_np, to_np) = (from.layout.positions(), to.layout.positions());
+    let (from_modes, to_modes) = (from.layout.modal_range(from.index), to.layout.modal_range(to.index));
     for (from_offset, to_offset) in [(0, 0), (from_np, to_np)] {
-        let q_from = &from_y[from_offset + from_layout.modal_range(0).start..][..from.modes];
-        let mut q_to = vec![0.0; to.modes];
-        let mut shapes = vec![0.0; to.modes];
+        let q_from = &from_y[from_offset + from_modes.start..from_offset + from_modes.end];
+        let mut q_to = vec![0.0; to_window.modes];
+        let mut shapes = vec![0.0; to_window.modes];
         for span in 0..spans {
             for (&u, &w) in nodes.iter().zip(&weights) {
                 let local = (span as f64 + (u + 1.0) / 2.0) * l;
                 let x = start as f64 * l + local;
-                let weight = w * l / 2.0 * taper(local, extent, taper_width(l)) * 2.0 / to.length;
+                let weight = w * l / 2.0 * taper(local, extent, taper_width(l)) * share(x) * 2.0 / to_window.length;
                 if weight == 0.0 {
                     continue;
                 }
-                let rail = from_track.displacement_at(q_from, x - from.origin_position());
-                to_track.mode_shapes(x - to.origin_position(), &mut shapes);
+                let rail = from.track.displacement_at(q_from, x - from_window.origin_position());
+                to.track.mode_shapes(x - to_window.origin_position(), &mut shapes);
                 for (out, phi) in q_to.iter_mut().zip(&shapes) {
                     *out += weight * rail * phi;
                 }
             }
         }
-        to_y[to_offset + to_layout.modal_range(0).start..][..to.modes].copy_from_slice(&q_to);
+        let target = &mut to_y[to_offset + to_modes.start..to_offset + to_modes.end];
+        for (t, q) in target.iter_mut().zip(&q_to) {
+            *t = if add { *t + q } else { *q };
+        }
         let ranges = [
-            (from_layout.sleeper_range(0), to_layout.sleeper_range(0)),
-            (from_layout.ballast_range(0), to_layout.ballast_range(0)),
+            (from.layout.sleeper_range(from.index), to.layout.sleeper_range(to.index)),
+            (from.layout.ballast_range(from.index), to.layout.ballast_range(to.index)),
         ];
         for (from_range, to_range) in ranges {
-            let mut at_from = vec![0.0; from_track.sleepers];
-            from_track.support_transform(&from_y[from_offset + from_range.start..from_offset + from_range.end], &mut at_from);
-            let mut at_to = vec![0.0; to_track.sleepers];
+            let mut at_from = vec![0.0; from.track.sleepers];
+            from.track.support_transform(&from_y[from_offset + from_range.start..from_offset + from_range.end], &mut at_from);
+            let mut at_to = vec![0.0; to.track.sleepers];
             for (i, value) in at_to.iter_mut().enumerate() {
                 // `to`'s sleeper i + 1 is the track's sleeper to.origin + i + 1.
-                let track_sleeper = to.origin + i as i64 + 1;
-                let j = track_sleeper - from.origin - 1;
-                if (0..from_track.sleepers as i64).contains(&j) && track_sleeper > start && track_sleeper < end {
-                    *value = at_from[j as usize] * taper((track_sleeper - start) as f64 * l, extent, taper_width(l));
+                let track_sleeper = to_window.origin + i as i64 + 1;
+                let j = track_sleeper - from_window.origin - 1;
+                if (0..from.track.sleepers as i64).contains(&j) && track_sleeper > start && track_sleeper < end {
+                    let x = track_sleeper as f64 * l;
+                    *value = at_from[j as usize] * taper((track_sleeper - start) as f64 * l, extent, taper_width(l)) * share(x);
                 }
             }
-            to_track.support_transform(&at_to, &mut to_y[to_offset + to_range.start..to_offset + to_range.end]);
+            let mut harmonics = vec![0.0; to.track.sleepers];
+            to.track.support_transform(&at_to, &mut harmonics);
+            let target = &mut to_y[to_offset + to_range.start..to_offset + to_range.end];
+            for (t, h) in target.iter_mut().zip(&harmonics) {
+                *t = if add { *t + h } else { *h };
+            }
         }
     }
+}
+
+/// A smooth step: 0 for `u ≤ 0`, 1 for `u ≥ 1`, between them
+/// `f(u)/(f(u) + f(1−u))`, `f(u) = e^{−1/u}` (all derivatives 0 at both ends).
+pub fn smooth_step(u: f64) -> f64 {
+    let f = |u: f64| if u <= 0.0 { 0.0 } else { (-1.0 / u).exp() };
+    let u = u.clamp(0.0, 1.0);
+    let (a, b) = (f(u), f(1.0 - u));
+    a / (a + b)
 }
 
 /// Gauss–Legendre points per span of the projection's quadrature: its
@@ -468,10 +494,7 @@ fn taper_width(spacing: f64) -> f64 {
 /// to 0 at `x = extent` through the smooth step `f(u)/(f(u) + f(1−u))`,
 /// `f(u) = e^{−1/u}`, whose derivatives all vanish at both ends.
 fn taper(x: f64, extent: f64, width: f64) -> f64 {
-    let u = (x.min(extent - x) / width).clamp(0.0, 1.0);
-    let f = |u: f64| if u <= 0.0 { 0.0 } else { (-1.0 / u).exp() };
-    let (a, b) = (f(u), f(1.0 - u));
-    a / (a + b)
+    smooth_step(x.min(extent - x) / width)
 }
 
 /// Nodes and weights of the `n`-point Gauss–Legendre rule on `[−1, 1]`
@@ -547,7 +570,8 @@ mod tests {
         let mut shifted = y.clone();
         moved.shift(&mut shifted, layout, track, 0);
         let mut projected = y.clone();
-        project(&window, track, &y, layout, &moved, track, &mut projected, layout);
+        let block = |window| Block { window, track, layout, index: 0 };
+        project(block(&window), &y, block(&moved), &mut projected, &|_| 1.0, false);
         let worst = shifted.iter().zip(&projected).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
         assert!(worst < 1e-12, "projection and move differ by {worst:e}");
         // Into a held stretch of 61 sleepers that holds the window: the rail
@@ -558,7 +582,8 @@ mod tests {
         let stretch = TrackWindow::held(61, 0.6, stretch_system.track.modes, window.origin() - 15, 8.0, 1e-4);
         let mut z = vec![0.0; stretch_system.layout().len()];
         y[layout.modal_range(0)].iter_mut().enumerate().for_each(|(k, v)| *v = 1e-4 / (1.0 + k as f64).powi(3));
-        project(&window, track, &y, layout, &stretch, &stretch_system.track, &mut z, stretch_system.layout());
+        let into = Block { window: &stretch, track: &stretch_system.track, layout: stretch_system.layout(), index: 0 };
+        project(block(&window), &y, into, &mut z, &|_| 1.0, false);
         for x in [window.origin_position() + 5.0, window.origin_position() + 9.9, window.origin_position() + 14.0] {
             let a = track.displacement_at(&y[layout.modal_range(0)], x - window.origin_position());
             let b = stretch_system.track.displacement_at(&z[stretch_system.layout().modal_range(0)], x - stretch.origin_position());
