@@ -442,49 +442,69 @@ fn a_sensor_passage_entered_on_the_way_reproduces_a_long_finite_track() {
         }
         Simulation::new(p).unwrap()
     };
-    let (mut finite, mut moving) = (build(TrackKind::Finite), build(TrackKind::Moving));
+    let run = side_by_side(build(TrackKind::Finite), build(TrackKind::Moving), 80.0, 2);
+    let (from, to) = run.covered;
+    println!("passage entered on the way, 120 km/h, 1 mm CRF: contact force {:.2e} of the peak; sensors covered with the car's centre at {from:.2}..{to:.2} m", run.force);
+    run.assert_sensors_within(1e-2);
+    assert!(run.force < 5e-3, "contact force differs by {:.2e} of the peak", run.force);
+    assert!(from < 108.0 - 20.0 && to > 108.2 + 20.0, "covered with the car at {from}..{to} m");
+}
+
+/// Two runs of the same vehicle past the same two sensors, stepped side by
+/// side at 1e-4 s.
+struct SideBySide {
+    /// Largest contact force difference of any wheel, over the largest force of the reference.
+    force: f64,
+    /// Per sensor, largest differences while the second run covers it, over
+    /// the reference's peaks: rail displacement, pad force, rail acceleration.
+    sensors: [[f64; 3]; 2],
+    /// The car's centre where the second run first and last covered a sensor, m.
+    covered: (f64, f64),
+}
+
+impl SideBySide {
+    fn assert_sensors_within(&self, bound: f64) {
+        for (s, relative) in self.sensors.iter().enumerate() {
+            println!("  sensor {}: rail displacement {:.2e}, pad force {:.2e}, rail acceleration {:.2e} of their peaks", s + 1, relative[0], relative[1], relative[2]);
+            assert!(relative.iter().all(|&r| r < bound), "sensor {}: {relative:?}", s + 1);
+        }
+    }
+}
+
+/// `reference` and `other` over `travel` metres at 120 km/h, with `wheels` wheels.
+fn side_by_side(mut reference: Simulation, mut other: Simulation, travel: f64, wheels: usize) -> SideBySide {
     let h: f64 = 1e-4;
-    let steps = (80.0 / (120.0 / 3.6) / h).round() as usize;
-    let mut force = [0.0f64; 2];
-    let mut force_peak = 0.0f64;
-    // Per sensor: largest differences and peaks of displacement, pad force, acceleration.
+    let steps = (travel / (120.0 / 3.6) / h).round() as usize;
+    let (mut force, mut force_peak) = (0.0f64, 0.0f64);
     let mut worst = [[0.0f64; 3]; 2];
     let mut peak = [[0.0f64; 3]; 2];
-    let (mut covered_from, mut covered_to) = (f64::INFINITY, f64::NEG_INFINITY);
+    let mut covered = (f64::INFINITY, f64::NEG_INFINITY);
     for k in 1..=steps {
         let t = k as f64 * h;
-        finite.step_to(t).unwrap();
-        moving.step_to(t).unwrap();
-        let (f, m) = (finite.outputs(), moving.outputs());
-        for (worst, (a, b)) in force.iter_mut().zip(f.wheels.iter().zip(&m.wheels)) {
-            *worst = worst.max((a.contact_force - b.contact_force).abs());
-            force_peak = force_peak.max(a.contact_force);
+        reference.step_to(t).unwrap();
+        other.step_to(t).unwrap();
+        let (a, b) = (reference.outputs(), other.outputs());
+        for (x, y) in a.wheels[..wheels].iter().zip(&b.wheels[..wheels]) {
+            force = force.max((x.contact_force - y.contact_force).abs());
+            force_peak = force_peak.max(x.contact_force);
         }
         for s in 0..2 {
             let read = |o: &Outputs| [o.sensors[s].rail_displacement, o.sensors[s].railpad_force, o.sensors[s].rail_acceleration];
-            let (a, b) = (read(&f), read(&m));
+            let (x, y) = (read(&a), read(&b));
             for i in 0..3 {
-                peak[s][i] = peak[s][i].max(a[i].abs());
-                if m.sensors[s].covered {
-                    worst[s][i] = worst[s][i].max((a[i] - b[i]).abs());
+                peak[s][i] = peak[s][i].max(x[i].abs());
+                if b.sensors[s].covered {
+                    worst[s][i] = worst[s][i].max((x[i] - y[i]).abs());
                 }
             }
-            if m.sensors[s].covered {
-                let centre = (m.wheels[0].position + m.wheels[1].position) / 2.0;
-                covered_from = covered_from.min(centre);
-                covered_to = covered_to.max(centre);
+            if b.sensors[s].covered {
+                let centre = (b.wheels[0].position + b.wheels[wheels - 1].position) / 2.0;
+                covered = (covered.0.min(centre), covered.1.max(centre));
             }
         }
     }
-    let force = force.iter().fold(0.0f64, |a, &b| a.max(b)) / force_peak;
-    println!("passage entered on the way, 120 km/h, 1 mm CRF: contact force {force:.2e} of the peak; sensors covered with the car's centre at {covered_from:.2}..{covered_to:.2} m");
-    for s in 0..2 {
-        let relative: Vec<f64> = (0..3).map(|i| worst[s][i] / peak[s][i]).collect();
-        println!("  sensor {}: rail displacement {:.2e}, pad force {:.2e}, rail acceleration {:.2e} of their peaks", s + 1, relative[0], relative[1], relative[2]);
-        assert!(relative.iter().all(|&r| r < 1e-2), "sensor {}: {relative:?}", s + 1);
-    }
-    assert!(force < 5e-3, "contact force differs by {force:.2e} of the peak");
-    assert!(covered_from < 108.0 - 20.0 && covered_to > 108.2 + 20.0, "covered with the car at {covered_from}..{covered_to} m");
+    let sensors = std::array::from_fn(|s| std::array::from_fn(|i| worst[s][i] / peak[s][i]));
+    SideBySide { force: force / force_peak, sensors, covered }
 }
 
 /// Snapshots around a sensor passage (model.md §2.1): taken on the stretch,
@@ -624,7 +644,6 @@ fn close_sensor_passages_hand_over_midway() {
 /// theirs while covered.
 #[test]
 fn a_full_car_on_bogie_windows_passes_sensors_on_one_stretch() {
-    let h: f64 = 1e-4;
     let build = |reference: bool| {
         let mut p = Params::default();
         p.vehicle.model = VehicleModel::FullCar;
@@ -642,42 +661,13 @@ fn a_full_car_on_bogie_windows_passes_sensors_on_one_stretch() {
         }
         Simulation::new(p).unwrap()
     };
-    let (mut reference, mut car) = (build(true), build(false));
+    let car = build(false);
     assert_eq!(car.system().windows().len(), 2, "one window per bogie off the passage");
-    let steps = (80.0 / (120.0 / 3.6) / h).round() as usize;
-    let (mut force, mut force_peak) = (0.0f64, 0.0f64);
-    let mut worst = [[0.0f64; 3]; 2];
-    let mut peak = [[0.0f64; 3]; 2];
-    let mut covered_steps = 0;
-    for k in 1..=steps {
-        let t = k as f64 * h;
-        reference.step_to(t).unwrap();
-        car.step_to(t).unwrap();
-        let (a, b) = (reference.outputs(), car.outputs());
-        for (x, y) in a.wheels[..4].iter().zip(&b.wheels[..4]) {
-            force = force.max((x.contact_force - y.contact_force).abs());
-            force_peak = force_peak.max(x.contact_force);
-        }
-        for s in 0..2 {
-            let read = |o: &Outputs| [o.sensors[s].rail_displacement, o.sensors[s].railpad_force, o.sensors[s].rail_acceleration];
-            let (x, y) = (read(&a), read(&b));
-            for i in 0..3 {
-                peak[s][i] = peak[s][i].max(x[i].abs());
-                if b.sensors[s].covered {
-                    worst[s][i] = worst[s][i].max((x[i] - y[i]).abs());
-                }
-            }
-        }
-        covered_steps += usize::from(b.sensors[0].covered);
-    }
-    let force = force / force_peak;
-    println!("full car, 120 km/h, 1 mm CRF on wheel 1: contact force {force:.2e} of the peak; sensors covered {:.2} s", covered_steps as f64 * h);
-    for s in 0..2 {
-        let relative: Vec<f64> = (0..3).map(|i| worst[s][i] / peak[s][i]).collect();
-        println!("  sensor {}: rail displacement {:.2e}, pad force {:.2e}, rail acceleration {:.2e} of their peaks", s + 1, relative[0], relative[1], relative[2]);
-        assert!(relative.iter().all(|&r| r < 1e-2), "sensor {}: {relative:?}", s + 1);
-    }
-    assert!(force < 5e-3, "contact force differs by {force:.2e} of the peak");
-    // From 29.4 m before to 29.4 m past (the stretch's 98 spacings of travel).
-    assert!((covered_steps as f64 * h - 58.8 / (120.0 / 3.6)).abs() < 0.05, "covered {} s", covered_steps as f64 * h);
+    let run = side_by_side(build(true), car, 80.0, 4);
+    let (from, to) = run.covered;
+    println!("full car, 120 km/h, 1 mm CRF on wheel 1: contact force {:.2e} of the peak; sensors covered with the car's centre at {from:.2}..{to:.2} m", run.force);
+    run.assert_sensors_within(1e-2);
+    assert!(run.force < 5e-3, "contact force differs by {:.2e} of the peak", run.force);
+    // From 29.4 m before the sensors to 29.4 m past (the stretch's 98 spacings of travel).
+    assert!((from - (100.1 - 29.4)).abs() < 0.7 && (to - (100.1 + 29.4)).abs() < 0.7, "covered with the car's centre at {from}..{to} m");
 }
