@@ -429,13 +429,7 @@ fn restored_state_at(snap: &wheeltrack::Snapshot, k: usize, h: f64) -> Vec<f64> 
 #[test]
 fn a_sensor_passage_entered_on_the_way_reproduces_a_long_finite_track() {
     let build = |kind: TrackKind| {
-        let mut p = Params::default();
-        p.vehicle.model = VehicleModel::HalfCar;
-        p.contact.model = ContactModel::Winkler;
-        p.vehicle.initial_position = Some(68.0);
-        p.speed.0 = 120.0 / 3.6;
-        p.sensors = [108.0, 108.2].iter().map(|&position| SensorParams { position }).collect();
-        p.wheels[0].flats.push(Flat { kind: FlatType::CompletelyRounded, depth: 1e-3, length: Some(0.095), position: 30f64.to_radians(), shape: FlatShape::default() });
+        let mut p = past_sensors(VehicleModel::HalfCar, 68.0, 108.0);
         match kind {
             TrackKind::Finite => p.track.sleepers = 359,
             TrackKind::Moving => p.track.kind = TrackKind::Moving,
@@ -448,6 +442,19 @@ fn a_sensor_passage_entered_on_the_way_reproduces_a_long_finite_track() {
     run.assert_sensors_within(1e-2);
     assert!(run.force < 5e-3, "contact force differs by {:.2e} of the peak", run.force);
     assert!(from < 108.0 - 20.0 && to > 108.2 + 20.0, "covered with the car at {from}..{to} m");
+}
+
+/// `model` at 120 km/h on the Winkler contact, its front wheel at `front`
+/// with a 1 mm CRF, past two sensors at `sensor` and 0.2 m on.
+fn past_sensors(model: VehicleModel, front: f64, sensor: f64) -> Params {
+    let mut p = Params::default();
+    p.vehicle.model = model;
+    p.contact.model = ContactModel::Winkler;
+    p.vehicle.initial_position = Some(front);
+    p.speed.0 = 120.0 / 3.6;
+    p.sensors = [sensor, sensor + 0.2].iter().map(|&position| SensorParams { position }).collect();
+    p.wheels[0].flats.push(Flat { kind: FlatType::CompletelyRounded, depth: 1e-3, length: Some(0.095), position: 30f64.to_radians(), shape: FlatShape::default() });
+    p
 }
 
 /// Two runs of the same vehicle past the same two sensors, stepped side by
@@ -645,15 +652,9 @@ fn close_sensor_passages_hand_over_midway() {
 #[test]
 fn a_full_car_on_bogie_windows_passes_sensors_on_one_stretch() {
     let build = |reference: bool| {
-        let mut p = Params::default();
-        p.vehicle.model = VehicleModel::FullCar;
-        p.contact.model = ContactModel::Winkler;
-        p.track.kind = TrackKind::Moving;
         // The car's centre (10.25 m behind the front wheel) 40 m before the sensors.
-        p.vehicle.initial_position = Some(100.0 - 40.0 + 10.25);
-        p.speed.0 = 120.0 / 3.6;
-        p.sensors = [100.0, 100.2].iter().map(|&position| SensorParams { position }).collect();
-        p.wheels[0].flats.push(Flat { kind: FlatType::CompletelyRounded, depth: 1e-3, length: Some(0.095), position: 30f64.to_radians(), shape: FlatShape::default() });
+        let mut p = past_sensors(VehicleModel::FullCar, 100.0 - 40.0 + 10.25, 100.0);
+        p.track.kind = TrackKind::Moving;
         if reference {
             p.track.window_per = wheeltrack::params::WindowPer::Vehicle;
             p.track.window_sleepers = Some(359);
