@@ -3346,52 +3346,52 @@ typedef int fmi2StatusKind;
 // `sensors.count` (parameter Integer): number of active wayside sensors, in 0..=16: sensor[1] to sensor[sensors.count] report, the other slots output 0
 #define WT_VR_SENSORS_COUNT 1072
 
-// `sensor[1].position` (parameter Real, m): position of wayside sensor 1 along the track, finite (used when sensors.count >= 1); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
+// `sensor[1].position` (parameter Real, m): position of wayside sensor 1 along the track, finite (used when sensors.count >= 1); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR1_POSITION 1073
 
-// `sensor[2].position` (parameter Real, m): position of wayside sensor 2 along the track, finite (used when sensors.count >= 2); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
+// `sensor[2].position` (parameter Real, m): position of wayside sensor 2 along the track, finite (used when sensors.count >= 2); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR2_POSITION 1074
 
-// `sensor[3].position` (parameter Real, m): position of wayside sensor 3 along the track, finite (used when sensors.count >= 3); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
+// `sensor[3].position` (parameter Real, m): position of wayside sensor 3 along the track, finite (used when sensors.count >= 3); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR3_POSITION 1075
 
-// `sensor[4].position` (parameter Real, m): position of wayside sensor 4 along the track, finite (used when sensors.count >= 4); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
+// `sensor[4].position` (parameter Real, m): position of wayside sensor 4 along the track, finite (used when sensors.count >= 4); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR4_POSITION 1076
 
-// `sensor[5].position` (parameter Real, m): position of wayside sensor 5 along the track, finite (used when sensors.count >= 5); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
+// `sensor[5].position` (parameter Real, m): position of wayside sensor 5 along the track, finite (used when sensors.count >= 5); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR5_POSITION 1077
 
-// `sensor[6].position` (parameter Real, m): position of wayside sensor 6 along the track, finite (used when sensors.count >= 6); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
+// `sensor[6].position` (parameter Real, m): position of wayside sensor 6 along the track, finite (used when sensors.count >= 6); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR6_POSITION 1078
 
-// `sensor[7].position` (parameter Real, m): position of wayside sensor 7 along the track, finite (used when sensors.count >= 7); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
+// `sensor[7].position` (parameter Real, m): position of wayside sensor 7 along the track, finite (used when sensors.count >= 7); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR7_POSITION 1079
 
-// `sensor[8].position` (parameter Real, m): position of wayside sensor 8 along the track, finite (used when sensors.count >= 8); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
+// `sensor[8].position` (parameter Real, m): position of wayside sensor 8 along the track, finite (used when sensors.count >= 8); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR8_POSITION 1080
 
-// `sensor[9].position` (parameter Real, m): position of wayside sensor 9 along the track, finite (used when sensors.count >= 9); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
+// `sensor[9].position` (parameter Real, m): position of wayside sensor 9 along the track, finite (used when sensors.count >= 9); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR9_POSITION 1081
 
-// `sensor[10].position` (parameter Real, m): position of wayside sensor 10 along the track, finite (used when sensors.count >= 10); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
+// `sensor[10].position` (parameter Real, m): position of wayside sensor 10 along the track, finite (used when sensors.count >= 10); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR10_POSITION 1082
 
-// `sensor[11].position` (parameter Real, m): position of wayside sensor 11 along the track, finite (used when sensors.count >= 11); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
+// `sensor[11].position` (parameter Real, m): position of wayside sensor 11 along the track, finite (used when sensors.count >= 11); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR11_POSITION 1083
 
-// `sensor[12].position` (parameter Real, m): position of wayside sensor 12 along the track, finite (used when sensors.count >= 12); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
+// `sensor[12].position` (parameter Real, m): position of wayside sensor 12 along the track, finite (used when sensors.count >= 12); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR12_POSITION 1084
 
-// `sensor[13].position` (parameter Real, m): position of wayside sensor 13 along the track, finite (used when sensors.count >= 13); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
+// `sensor[13].position` (parameter Real, m): position of wayside sensor 13 along the track, finite (used when sensors.count >= 13); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR13_POSITION 1085
 
-// `sensor[14].position` (parameter Real, m): position of wayside sensor 14 along the track, finite (used when sensors.count >= 14); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
+// `sensor[14].position` (parameter Real, m): position of wayside sensor 14 along the track, finite (used when sensors.count >= 14); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR14_POSITION 1086
 
-// `sensor[15].position` (parameter Real, m): position of wayside sensor 15 along the track, finite (used when sensors.count >= 15); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
+// `sensor[15].position` (parameter Real, m): position of wayside sensor 15 along the track, finite (used when sensors.count >= 15); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR15_POSITION 1087
 
-// `sensor[16].position` (parameter Real, m): position of wayside sensor 16 along the track, finite (used when sensors.count >= 16); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false
+// `sensor[16].position` (parameter Real, m): position of wayside sensor 16 along the track, finite (used when sensors.count >= 16); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR16_POSITION 1088
 
 // `wheel[1].profile_file` (parameter String): measured profile of wheel 1 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
@@ -3616,7 +3616,7 @@ typedef int fmi2StatusKind;
 // `impacts.threshold` (parameter Real, 1): smallest passage peak F/P_w that counts as an impact in wheel[i].impact_count, impact_min, impact_mean and impact_max (docs/model.md 8.1), finite and > 0
 #define WT_VR_IMPACTS_THRESHOLD 1162
 
-// `track.passage_sleepers` (parameter Integer): track.kind = 1: sleepers of the stretch each sensor passage runs on, centred on its sensors (model.md 2.1): 0 for none (the sensors read from the moving window), else in 40..=400; used where it is at least twice one window for the whole vehicle, 62 sleepers for the half car, 122 for the full car (default 159)
+// `track.passage_sleepers` (parameter Integer): track.kind = 1: sleepers of the stretch each sensor passage runs on, centred on its sensors (model.md 2.1): 0 for none (the sensors read from the moving window), else in 40..=400; used where it is at least twice one window for the whole vehicle (at the default margin 62 sleepers for the half car, 122 for the full car; default 159)
 #define WT_VR_TRACK_PASSAGE_SLEEPERS 1163
 
 // `speed` (input Real, m/s): vehicle speed v, in [0, 150] m/s; may change at every communication point

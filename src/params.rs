@@ -1289,16 +1289,25 @@ impl Params {
     }
 
     /// Sleepers of one moving-track window for the whole vehicle (what a
-    /// passage's stretch must hold, model.md §2.1): `track.window_sleepers`
-    /// with `track.window_per = vehicle`, else the fewest that keep the
-    /// margin beyond the outer wheels. `None` for the finite track.
+    /// passage's stretch must hold, model.md §2.1): with one window, that
+    /// window's ([`Self::window_sleepers`]); with one per group of bogies
+    /// (§2.2), the fewest that keep the margin beyond the outer wheels, or
+    /// more where the groups' windows, from the first group's centre to the
+    /// last's, reach farther. `None` for the finite track.
     pub fn vehicle_window_sleepers(&self) -> Option<usize> {
+        let window = self.window_sleepers()?;
+        let groups = self.window_groups();
+        let (Some(first), Some(last)) = (groups.first(), groups.last()) else { return Some(window) };
+        if groups.len() == 1 {
+            return Some(window);
+        }
         let mut whole = self.clone();
         whole.track.window_per = WindowPer::Vehicle;
-        if self.track.window_per != WindowPer::Vehicle {
-            whole.track.window_sleepers = None;
-        }
-        whole.window_sleepers()
+        whole.track.window_sleepers = None;
+        let least = whole.window_sleepers()?;
+        let centre = |g: &std::ops::Range<usize>| (self.wheel_offset(g.start) + self.wheel_offset(g.end - 1)) / 2.0;
+        let reach = ((centre(last) - centre(first)) / self.track.sleeper_spacing * (1.0 - 1e-12)).ceil().max(0.0) as usize;
+        Some(least.max(window + reach))
     }
 
     /// The parameters of the stretch the sensor passages run on: these,

@@ -18,7 +18,7 @@
 
 /// Sensors closer than this to the first of a group share its passage,
 /// as a share of the stretch's travel (its sleepers less the window's, in
-/// spacings): a quarter, 13 m for the default stretch and half car.
+/// spacings): a quarter, 19 m for the default stretch and half car.
 const GROUP_SHARE: f64 = 0.25;
 
 /// Where the sensor passages of a run lie.

@@ -508,10 +508,12 @@ impl Simulation {
         while remaining > 0 {
             self.follow_vehicle();
             let s = self.state[self.system.layout().distance()];
-            let ahead = self.system.distance_to_next_move(s).min(self.distance_to_passage_end(s));
+            let ahead = self.system.distance_to_next_move(s).min(self.distance_to_passage_change(s));
             let travel = self.system.inputs.speed * h;
             let piece = match travel > 0.0 {
-                true => ((ahead / travel).ceil().max(1.0)).min(remaining as f64) as u64,
+                // A move or passage due exactly at a step's end (up to
+                // rounding) is checked there, as single steps would.
+                true => ((ahead / travel - 1e-9).ceil().max(1.0)).min(remaining as f64) as u64,
                 false => remaining,
             };
             if let Some(found) = self.advance_steps(piece, h, piece as f64 * h, reached)? {
@@ -586,7 +588,8 @@ impl Simulation {
     }
 
     /// The system on the passages' stretch (its one group is the whole
-    /// vehicle), in a passage or not; outside passages, the simulation's.
+    /// vehicle), in a passage or not: the simulation's in a passage, the
+    /// parked one outside (the simulation's when there are no passages).
     fn stretch(&self) -> &System {
         match &self.passages {
             Some(Passages { active: None, parked, .. }) => &parked.system,
@@ -595,15 +598,18 @@ impl Simulation {
     }
 
     /// How far the vehicle travels from `s` before the passage it rides
-    /// ends, m (infinite outside passages).
-    fn distance_to_passage_end(&self, s: f64) -> f64 {
-        match self.passages.as_ref() {
-            Some(Passages { active: Some(i), plan, .. }) => {
-                let end = plan.end_of(*i, self.window_origin_now());
-                plan.centre_at(end) - self.system.group_centre(0, s)
-            }
-            _ => f64::INFINITY,
-        }
+    /// may end or one may begin, m (infinite without passages): to the end of
+    /// the passage it rides, else to where the window for the whole vehicle
+    /// that the passages go by would move on (the windows the vehicle rides
+    /// need not move there: with several, none may).
+    fn distance_to_passage_change(&self, s: f64) -> f64 {
+        let Some(passages) = self.passages.as_ref() else { return f64::INFINITY };
+        let origin = self.window_origin_now();
+        let next = match passages.active {
+            Some(i) => passages.plan.end_of(i, origin),
+            None => origin.saturating_add(1),
+        };
+        passages.plan.centre_at(next) - self.stretch().group_centre(0, s)
     }
 
     /// Runs on from here on the parked track: the stretch of passage `target`,

@@ -672,3 +672,60 @@ fn a_full_car_on_bogie_windows_passes_sensors_on_one_stretch() {
     // From 29.4 m before the sensors to 29.4 m past (the stretch's 98 spacings of travel).
     assert!((from - (100.1 - 29.4)).abs() < 0.7 && (to - (100.1 + 29.4)).abs() < 0.7, "covered with the car's centre at {from}..{to} m");
 }
+
+/// The passages go by one window for the whole vehicle: a given
+/// `track.window_sleepers` is that window for a vehicle on one window,
+/// whatever `track.window_per` says, and one longer than half the stretch
+/// has no passages.
+#[test]
+fn the_passages_go_by_the_window_the_vehicle_rides() {
+    let mut p = params(TrackKind::Moving, 120.0, true);
+    p.track.window_sleepers = Some(80);
+    assert_eq!(p.vehicle_window_sleepers(), Some(80));
+    let mut whole = p.clone();
+    whole.track.window_per = wheeltrack::params::WindowPer::Vehicle;
+    assert_eq!((p.passage_sleepers(), whole.passage_sleepers()), (None, None), "159 < 2 × 80");
+    p.track.passage_sleepers = 160;
+    assert_eq!(p.passage_sleepers(), Some(160));
+    p.track.window_sleepers = Some(200);
+    p.track.passage_sleepers = 400;
+    assert_eq!(p.passage_sleepers(), Some(400));
+    p.track.passage_sleepers = 399;
+    assert_eq!(p.passage_sleepers(), None);
+    // The full car: its bogies' windows of 61 sleepers, 18 m apart, need one of 91 for the car.
+    let mut car = past_sensors(VehicleModel::FullCar, 50.0, 100.0);
+    car.track.kind = TrackKind::Moving;
+    assert_eq!(car.vehicle_window_sleepers(), Some(61));
+    car.track.window_sleepers = Some(61);
+    assert_eq!(car.vehicle_window_sleepers(), Some(91));
+    assert_eq!(car.passage_sleepers(), None, "159 < 2 × 91");
+}
+
+/// A passage begins where the vehicle reaches it, not where a window moves
+/// next: a full car whose bogie windows move on at other places than the
+/// whole car's window (bogie centres 17.6 m apart, not a whole number of
+/// spacings) is on the passage a few steps after its start in one call
+/// as in steps of 1e-4 s.
+#[test]
+fn a_passage_begins_where_the_vehicle_reaches_it() {
+    let mut p = past_sensors(VehicleModel::FullCar, 100.0 - 30.0 + 9.8, 100.0);
+    p.track.kind = TrackKind::Moving;
+    p.vehicle.half_bogie_distance = 8.8;
+    let h = 1e-4;
+    let mut stepped = Simulation::new(p.clone()).unwrap();
+    let mut k = 0;
+    while !stepped.outputs().sensors[0].covered {
+        k += 1;
+        assert!(k < 1000, "no passage within 0.1 s");
+        stepped.step_to(k as f64 * h).unwrap();
+    }
+    for _ in 0..3 {
+        k += 1;
+        stepped.step_to(k as f64 * h).unwrap();
+    }
+    let mut whole = Simulation::new(p).unwrap();
+    whole.step_to(k as f64 * h).unwrap();
+    assert!(whole.outputs().sensors[0].covered, "one call to step {k} is on the passage");
+    let worst = whole.state().iter().zip(stepped.state()).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    assert!(worst < 1e-12, "one call and single steps differ by up to {worst:e}");
+}

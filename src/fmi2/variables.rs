@@ -1156,7 +1156,7 @@ fn parameters() -> Vec<Proto> {
             kind: VarType::Real,
             unit: "m",
             description: format!(
-                "position of wayside sensor {} along the track, finite (used when sensors.count >= {}); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or with track.passage_sleepers = 0 or several windows outside the window less its absorbing end zones) it reports 0 and covered = false",
+                "position of wayside sensor {} along the track, finite (used when sensors.count >= {}); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false",
                 k + 1,
                 k + 1
             ),
@@ -1215,7 +1215,7 @@ fn parameters() -> Vec<Proto> {
     // parameter so that their value references stay. -----
     p.push(integer(
         "track.passage_sleepers",
-        "track.kind = 1: sleepers of the stretch each sensor passage runs on, centred on its sensors (model.md 2.1): 0 for none (the sensors read from the moving window), else in 40..=400; used where it is at least twice one window for the whole vehicle, 62 sleepers for the half car, 122 for the full car (default 159)",
+        "track.kind = 1: sleepers of the stretch each sensor passage runs on, centred on its sensors (model.md 2.1): 0 for none (the sensors read from the moving window), else in 40..=400; used where it is at least twice one window for the whole vehicle (at the default margin 62 sleepers for the half car, 122 for the full car; default 159)",
         Some(Range::integers(0, MAX_WINDOW_SLEEPERS)),
         |c| i32::try_from(c.params.track.passage_sleepers).unwrap_or(i32::MAX),
         |c, v| {
