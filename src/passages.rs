@@ -110,6 +110,13 @@ impl PassagePlan {
         (self.origins[i]..=self.last_origin(i)).contains(&window_origin)
     }
 
+    /// Whether passage `i` holds a window at `window_origin`, or did one
+    /// spacing back: a state on its stretch whose switch off it is due, and
+    /// made at the start of the next step (a snapshot's).
+    pub fn holds_or_just_held(&self, i: usize, window_origin: i64) -> bool {
+        self.holds(i, window_origin) || self.holds(i, window_origin.saturating_sub(1))
+    }
+
     /// The passage the vehicle rides when its window would stand at
     /// `window_origin`: of those that hold it, the one whose stretch's
     /// middle is nearest the window's (the later at a tie), else none. The

@@ -638,14 +638,19 @@ impl Simulation {
             }
             to.set_history(&history);
         }
-        std::mem::swap(&mut self.system, &mut parked.system);
-        std::mem::swap(&mut self.state, &mut parked.state);
-        std::mem::swap(&mut self.stepper, &mut parked.stepper);
-        std::mem::swap(&mut self.ws, &mut parked.ws);
+        self.swap_tracks(parked);
         // The integrator's first stage was of the other track.
         self.primed_inputs = None;
         passages.active = target;
         self.passages = Some(passages);
+    }
+
+    /// Puts the parked track in use and parks the one in use, as they are.
+    fn swap_tracks(&mut self, parked: &mut Track) {
+        std::mem::swap(&mut self.system, &mut parked.system);
+        std::mem::swap(&mut self.state, &mut parked.state);
+        std::mem::swap(&mut self.stepper, &mut parked.stepper);
+        std::mem::swap(&mut self.ws, &mut parked.ws);
     }
 
     /// `n` substeps of `h` covering `dt` with the stepper (`exact_linear`:
@@ -797,10 +802,7 @@ impl Simulation {
             let centre = system.group_centre(b, distance);
             let held = match (windows.get(b), snap.passage, &self.passages) {
                 (Some(_), Some(i), Some(passages)) => {
-                    // Or one spacing past it: the switch off the stretch is
-                    // due and is made at the start of the next step.
-                    let window_origin = passages.plan.window_origin(centre);
-                    origin == passages.plan.origin(i) && (passages.plan.holds(i, window_origin) || passages.plan.holds(i, window_origin.saturating_sub(1)))
+                    origin == passages.plan.origin(i) && passages.plan.holds_or_just_held(i, passages.plan.window_origin(centre))
                 }
                 (Some(window), _, _) => window.holds(origin, centre),
                 (None, _, _) => origin == 0,
@@ -881,17 +883,14 @@ impl Simulation {
     }
 
     fn apply(&mut self, snap: &Snapshot) {
-        if let Some(passages) = &mut self.passages {
+        if let Some(mut passages) = self.passages.take() {
             // Checked by `check_snapshot`: a passage of this simulation.
             if passages.active.is_some() != snap.passage.is_some() {
-                let parked = &mut *passages.parked;
-                std::mem::swap(&mut self.system, &mut parked.system);
-                std::mem::swap(&mut self.state, &mut parked.state);
-                std::mem::swap(&mut self.stepper, &mut parked.stepper);
-                std::mem::swap(&mut self.ws, &mut parked.ws);
+                self.swap_tracks(&mut passages.parked);
             }
             passages.active = snap.passage;
             self.system.read_sensors(&passages.plan.reads(snap.passage));
+            self.passages = Some(passages);
         }
         // Checked by `check_snapshot`: one origin per window, the finite track's 0.
         let _ = self.system.set_window_origins(&snap.window_origins);

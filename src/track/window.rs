@@ -64,19 +64,11 @@ impl TrackWindow {
     /// track kept beside the vehicle (the absorbing zones take at most half
     /// of it) and `step` the integration step the absorption is applied at.
     pub fn new(sleepers: usize, spacing: f64, modes: usize, centre: f64, margin: f64, step: f64) -> Self {
-        let length = (sleepers as f64 + 1.0) * spacing;
-        let absorber_width = ABSORBER_WIDTH.min(margin / 2.0);
         let mut window = TrackWindow {
-            origin: 0,
-            spacing,
-            length,
-            modes,
             projection: shift_projection(sleepers, modes, spacing).into(),
-            absorber: Arc::new(absorber_blocks(sleepers, modes, spacing, absorber_width, ABSORB_EVERY as f64 * step)),
-            absorber_width,
-            held: false,
             support_taper: (1..=sleepers).map(|j| taper(j as f64 * spacing, sleepers as f64 * spacing, taper_width(spacing))).collect(),
-            scratch: vec![0.0; modes.max(sleepers)],
+            held: false,
+            ..Self::held(sleepers, spacing, modes, 0, margin, step)
         };
         window.origin = window.origin_for(centre);
         window
@@ -101,20 +93,10 @@ impl TrackWindow {
         }
     }
 
-    /// Whether this window stays where it was placed ([`Self::held`]).
-    pub fn is_held(&self) -> bool {
-        self.held
-    }
-
-    /// Length of the window `L`, m.
-    pub fn length(&self) -> f64 {
-        self.length
-    }
-
     /// The same window (sharing its projection and absorber) placed for
     /// a vehicle centre at `centre` as [`Self::new`] places it.
     pub fn placed_for(&self, centre: f64) -> Self {
-        TrackWindow { origin: self.origin_for(centre), ..self.clone() }
+        self.placed_at(self.origin_for(centre))
     }
 
     /// The same window with its left end at track sleeper `origin`.
