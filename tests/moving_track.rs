@@ -4,11 +4,13 @@
 //! round wheel and a 1 mm CRF at 80, 120 and 160 km/h over more than three
 //! revolutions, and the same wayside sensor signals within 1 % of their
 //! peaks, read on the stretch of the sensors' passage (model.md §2.1).
-//! A passage entered on the way is held against 959 sleepers; on the
+//! A passage entered on the way is held against 959 sleepers with the rail
+//! damped by a tenth of a percent, where every signal is within 1 %. On the
 //! paper's undamped rail the rail acceleration a third of a bay on is the
-//! one signal that no finite track pins down (its pinned-pinned waves never
-//! decay), and with the rail damped by a tenth of a percent it is within
-//! 1 % too. A run that starts on a passage is held against 239 sleepers.
+//! one signal that no finite track pins down: its pinned-pinned waves never
+//! decay, so a finite track's figure depends on its length and on where its
+//! run started (`the_undamped_rail_remembers_where_a_run_started`). A run
+//! that starts on a passage is held against 239 sleepers.
 
 use wheeltrack::outputs::Outputs;
 use wheeltrack::params::{ContactModel, Flat, FlatShape, FlatType, SensorParams, TrackKind, VehicleModel};
@@ -435,7 +437,7 @@ const DEPARTURE: f64 = 45.0;
 /// 959 and 1919 sleepers agree on every sensor signal within 0.05 % of its
 /// peak while the moving track covers it, while undamped they differ by up
 /// to 1.6 % a third of a bay on (`the_passage_reference_against_a_longer_one`;
-/// model.md §2.1).
+/// model.md §2.1), and forget where the run started.
 const LIGHTLY_DAMPED_RAIL: f64 = 0.001;
 
 /// The half car on the Winkler contact, a round front wheel or the 1 mm
@@ -510,11 +512,13 @@ fn a_sensor_passage_reproduces_a_long_finite_track() {
 /// acceleration is not (0.76–1.04 % of the CRF's peak, 1.6–2.2 % of the
 /// round wheel's), and the long tracks do not settle it: 959 and 1919
 /// sleepers differ there by up to 1.6 % of the round wheel's peak, the
-/// moving track is 0.5–1.6 % off the 1919. The undamped rail's
+/// moving track is 0.5–1.6 % off the 1919, and a start 20 m earlier moves
+/// the finite track's figure by 5.7 %
+/// (`the_undamped_rail_remembers_where_a_run_started`). The undamped rail's
 /// pinned-pinned waves, which no pad damps, never decay: a long track
-/// carries those the wheels sent ahead and left behind since the start of
-/// the run, which the moving track drops with the track beyond what it
-/// models (model.md §2.1). Held within 5 % here.
+/// carries those the wheels and the start sent ahead and left behind, which
+/// the moving track drops with the track beyond what it models (model.md
+/// §2.1). Held within 5 % here.
 #[test]
 fn a_sensor_passage_on_the_undamped_rail() {
     for speed in [80.0, 120.0, 160.0] {
@@ -544,6 +548,69 @@ fn the_passage_reference_against_a_longer_one() {
                 passage_comparison(speed, flat, rail_damping, 1919, Some(PASSAGE_REFERENCE), -moving.covered.0);
                 passage_comparison(speed, flat, rail_damping, 1919, Some(PASSAGE_REFERENCE), f64::INFINITY);
             }
+        }
+    }
+}
+
+/// Why the equivalence is held on a lightly damped rail: on the paper's
+/// undamped rail a finite track remembers where its run started. Two runs
+/// of the round wheel at 80 km/h on the 959-sleeper reference, one started
+/// 70 m and one 90 m before the sensors, compared where the car is at the
+/// same place (its centre from 38 m before the sensors to 38 m past, where
+/// a passage reads them): undamped, the rail acceleration a third of a bay
+/// on differs by more than 3 % of its peak (5.7 % measured; 7.3 % on 1919
+/// sleepers), the waves the start sent into the pinned-pinned band edges,
+/// which nothing damps and which arrive at the sensors at walking pace, after
+/// the car. So on that rail no reference pins this signal down to 1 %: not
+/// its length, nor where the run starts. With ζ_r = 0.001 every sensor
+/// signal of the two runs agrees within 0.01 % (measured 0.000 %).
+#[test]
+fn the_undamped_rail_remembers_where_a_run_started() {
+    let speed: f64 = 80.0;
+    let earlier = 20.0;
+    let h: f64 = 1e-4;
+    let lead = (earlier / (speed / 3.6) / h).round() as usize;
+    for rail_damping in [0.0, LIGHTLY_DAMPED_RAIL] {
+        let run_from = |approach: f64| {
+            let mut p = passage_params(TrackKind::Finite, speed, false, rail_damping, PASSAGE_REFERENCE);
+            p.vehicle.initial_position = Some(p.sensors[0].position - approach);
+            Simulation::new(p).unwrap()
+        };
+        let (mut later, mut sooner) = (run_from(70.0), run_from(70.0 + earlier));
+        for k in 1..=lead {
+            sooner.step_to(k as f64 * h).unwrap();
+        }
+        let sensor = later.params().sensors[0].position;
+        let steps = ((70.0 + 38.0) / (speed / 3.6) / h).round() as usize;
+        let mut worst = [[0.0f64; 3]; 2];
+        let mut peak = [[0.0f64; 3]; 2];
+        for k in 1..=steps {
+            later.step_to(k as f64 * h).unwrap();
+            sooner.step_to((k + lead) as f64 * h).unwrap();
+            let (a, b) = (later.outputs(), sooner.outputs());
+            assert!((a.wheels[0].position - b.wheels[0].position).abs() < 1e-9, "the two runs at the same place");
+            let centre = (a.wheels[0].position + a.wheels[1].position) / 2.0 - sensor;
+            for s in 0..2 {
+                let read = |o: &Outputs| [o.sensors[s].rail_displacement, o.sensors[s].railpad_force, o.sensors[s].rail_acceleration];
+                let (x, y) = (read(&a), read(&b));
+                for i in 0..3 {
+                    peak[s][i] = peak[s][i].max(x[i].abs());
+                    if centre >= -38.0 {
+                        worst[s][i] = worst[s][i].max((x[i] - y[i]).abs());
+                    }
+                }
+            }
+        }
+        let relative: [[f64; 3]; 2] = std::array::from_fn(|s| std::array::from_fn(|i| worst[s][i] / peak[s][i]));
+        println!(
+            "rail damping {rail_damping}: runs started 70 and 90 m before the sensors differ, of each peak, over the sleeper / \
+             a third of a bay on, by: rail displacement {:.2e} / {:.2e}, pad force {:.2e} / {:.2e}, rail acceleration {:.2e} / {:.2e}",
+            relative[0][0], relative[1][0], relative[0][1], relative[1][1], relative[0][2], relative[1][2],
+        );
+        if rail_damping == 0.0 {
+            assert!(relative[1][2] > 3e-2, "undamped, the start shows a third of a bay on: {:.2e} of the peak", relative[1][2]);
+        } else {
+            assert!(relative.iter().flatten().all(|&r| r < 1e-4), "lightly damped, the start is forgotten: {relative:?}");
         }
     }
 }
