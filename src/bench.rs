@@ -8,7 +8,7 @@
 //! start-up cases S1–S4 time `Simulation::new` (validation, build, static
 //! equilibrium) on the default and the largest tracks.
 
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::params::{ContactModel, Params, Speed};
 use crate::scenario::Scenario;
 use crate::simulation::{Driver, Simulation};
@@ -274,19 +274,164 @@ pub fn r1_r6_alternating(scale: f64) -> Result<Vec<(f64, f64, f64)>> {
         .collect()
 }
 
+/// The median of `v` (NaN when empty).
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    match v.len() {
+        0 => f64::NAN,
+        n if n % 2 == 1 => v[n / 2],
+        n => (v[n / 2 - 1] + v[n / 2]) / 2.0,
+    }
+}
+
+/// The least and the largest of `v`.
+fn range(v: &[f64]) -> (f64, f64) {
+    v.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &r| (lo.min(r), hi.max(r)))
+}
+
+/// The long run's seconds 0–2 and 28–30 timed in alternation: its state at
+/// 28 s is computed once (untimed) and kept as a snapshot; per round, a
+/// fresh run's first 2 s, then a run restored from the snapshot over
+/// seconds 28–30 (building and restoring untimed). Returns each round's
+/// cost per simulated second `(0–2 s, 28–30 s)`. As in
+/// [`r1_r6_alternating`], a round's two figures are taken within a fraction
+/// of a second, so the host's swings largely cancel in their ratio.
+pub fn r6_late_alternating(scale: f64) -> Result<Vec<(f64, f64)>> {
+    let sc = Scenario::from_toml_str(LONG_RUN_TOML, "long_run.toml")?;
+    let (window, late_start) = (2.0 * scale, 28.0 * scale);
+    let late_from = (late_start / sc.output_step).round() as u64;
+    let mut to_late = Simulation::new(sc.params.clone())?;
+    for k in 1..=late_from {
+        to_late.step_to(k as f64 * sc.output_step)?;
+    }
+    let at_late = to_late.snapshot();
+    let steps = (window / sc.output_step).round() as u64;
+    let timed = |sim: &mut Simulation, from: u64| -> Result<f64> {
+        let start = Instant::now();
+        for k in 1..=steps {
+            sim.step_to((from + k) as f64 * sc.output_step)?;
+            std::hint::black_box(sim.outputs());
+        }
+        Ok(start.elapsed().as_secs_f64() / window)
+    };
+    (0..ALTERNATING_ROUNDS)
+        .map(|_| {
+            let first = timed(&mut Simulation::new(sc.params.clone())?, 0)?;
+            let mut late = Simulation::new(sc.params.clone())?;
+            late.restore(&at_late)?;
+            Ok((first, timed(&mut late, late_from)?))
+        })
+        .collect()
+}
+
+/// The line of [`r6_late_alternating`]'s rounds (run at `scale`).
+pub fn late_report(rounds: &[(f64, f64)], scale: f64) -> String {
+    let ratios: Vec<f64> = rounds.iter().map(|(first, late)| late / first).collect();
+    let (lowest, highest) = range(&ratios);
+    format!(
+        "R6 late against R6 in alternation ({} rounds; each: the first {} s from the start, then seconds {}-{} from a snapshot at {} s): \
+         cost per simulated second at {}-{} s / 0-{} s median {:.3}, range {:.3}-{:.3}\n",
+        rounds.len(),
+        2.0 * scale,
+        28.0 * scale,
+        30.0 * scale,
+        28.0 * scale,
+        28.0 * scale,
+        30.0 * scale,
+        2.0 * scale,
+        median(ratios),
+        lowest,
+        highest,
+    )
+}
+
+/// What a child process of [`run_child`] reports.
+#[derive(Debug, Clone, Copy)]
+pub struct ChildRun {
+    /// Whether it exited with status 0.
+    pub success: bool,
+    /// Its own peak resident set size, KiB.
+    pub max_rss_kib: i64,
+    /// Wall time from spawn to exit.
+    pub wall: std::time::Duration,
+}
+
+/// Runs `program ARGS…` with stdin closed and stdout / stderr to the given
+/// files, and reaps it with `wait4` for its own resource usage (`ru_maxrss`
+/// of this child, not the maximum over all children, which `getrusage`
+/// would give).
+#[allow(unsafe_code)]
+pub fn run_child(program: &std::path::Path, args: &[&std::ffi::OsStr], stdout: std::fs::File, stderr: std::fs::File) -> std::io::Result<ChildRun> {
+    let start = Instant::now();
+    let child = std::process::Command::new(program).args(args).stdin(std::process::Stdio::null()).stdout(stdout).stderr(stderr).spawn()?;
+    let pid = child.id() as libc::pid_t;
+    let mut status: libc::c_int = 0;
+    // SAFETY: `usage` is zero-initialised plain data that wait4 fills in;
+    // `pid` is our own child, not yet reaped (the `Child` is never waited on).
+    let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
+    let reaped = unsafe { libc::wait4(pid, &mut status, 0, &mut usage) };
+    let wall = start.elapsed();
+    if reaped != pid {
+        return Err(std::io::Error::last_os_error());
+    }
+    drop(child);
+    // Linux reports ru_maxrss in KiB.
+    Ok(ChildRun { success: libc::WIFEXITED(status) && libc::WEXITSTATUS(status) == 0, max_rss_kib: usage.ru_maxrss, wall })
+}
+
+/// Runs of each duration in [`long_run_memory`]; the least peak is kept (a
+/// process's peak varies upward by a few hundred KiB from run to run).
+const MEMORY_RUNS: usize = 2;
+
+/// Peak resident memory, KiB, of `wheeltrack simulate` (the executable
+/// `wheeltrack`) on `scenarios/long_run.toml` for its first 2 s and for its
+/// 30 s (times `scale`), each in a process of its own, writing its CSV,
+/// impacts and figure to a temporary directory that is removed afterwards.
+pub fn long_run_memory(wheeltrack: &std::path::Path, scale: f64) -> Result<[i64; 2]> {
+    let dir = std::env::temp_dir().join(format!("wheeltrack-bench-memory-{}", std::process::id()));
+    let failed = |what: &str, e: &dyn std::fmt::Display| Error::Io(format!("{}: {what}: {e}", dir.display()));
+    std::fs::create_dir_all(&dir).map_err(|e| failed("creating the directory", &e))?;
+    let result = (|| {
+        let mut peaks = [0i64; 2];
+        for (peak, duration) in peaks.iter_mut().zip([2.0 * scale, 30.0 * scale]) {
+            let file = dir.join("long_run.toml");
+            std::fs::write(&file, LONG_RUN_TOML.replace("\nduration = 30.0\n", &format!("\nduration = {duration:?}\n"))).map_err(|e| failed("writing the scenario", &e))?;
+            let out = dir.join("out");
+            *peak = i64::MAX;
+            for _ in 0..MEMORY_RUNS {
+                let log = |name: &str| std::fs::File::create(dir.join(name)).map_err(|e| failed("creating a log", &e));
+                let args = ["simulate".as_ref(), file.as_os_str(), "--out".as_ref(), out.as_os_str()];
+                let run = run_child(wheeltrack, &args, log("stdout.txt")?, log("stderr.txt")?).map_err(|e| failed("running wheeltrack simulate", &e))?;
+                if !run.success {
+                    let stderr = std::fs::read_to_string(dir.join("stderr.txt")).unwrap_or_default();
+                    return Err(failed("wheeltrack simulate failed", &stderr.trim()));
+                }
+                *peak = (*peak).min(run.max_rss_kib);
+                let _ = std::fs::remove_dir_all(&out);
+            }
+        }
+        Ok(peaks)
+    })();
+    let _ = std::fs::remove_dir_all(&dir);
+    result
+}
+
+/// The line of [`long_run_memory`]'s figures (run at `scale`).
+pub fn memory_report(peaks: [i64; 2], scale: f64) -> String {
+    let [first, whole] = peaks;
+    format!(
+        "R6 memory: peak resident memory of `wheeltrack simulate scenarios/long_run.toml` over {} s / over its first {} s, \
+         each in a process of its own (least of {MEMORY_RUNS} runs) = {:.3} ({whole} KiB / {first} KiB)\n",
+        30.0 * scale,
+        2.0 * scale,
+        whole as f64 / first.max(1) as f64,
+    )
+}
+
 /// The lines of [`r1_r6_alternating`]'s rounds (run at `scale`): the ratios
 /// R1 / R6 and R6 / R6 wide of their real-time factors, median and range
 /// over the rounds.
 pub fn alternating_report(rounds: &[(f64, f64, f64)], scale: f64) -> String {
-    fn median(mut v: Vec<f64>) -> f64 {
-        v.sort_by(f64::total_cmp);
-        match v.len() {
-            0 => f64::NAN,
-            n if n % 2 == 1 => v[n / 2],
-            n => (v[n / 2 - 1] + v[n / 2]) / 2.0,
-        }
-    }
-    let range = |v: &[f64]| v.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &r| (lo.min(r), hi.max(r)));
     let ratios: Vec<f64> = rounds.iter().map(|(r1, r6, _)| r1 / r6).collect();
     let wide: Vec<f64> = rounds.iter().map(|(_, r6, w)| r6 / w).collect();
     let ((lowest, highest), (wide_lowest, wide_highest)) = (range(&ratios), range(&wide));
@@ -469,15 +614,10 @@ pub fn report(results: &[CaseResult]) -> String {
     }
     if let (Some(r1), Some(r6), Some(late)) = (find("R1"), find("R6"), find("R6 late")) {
         s += &format!(
-            "R6: real-time factor R1 / R6 = {:.2}; cost per simulated second at 28-30 s / 0-2 s = {:.3}; \
-             peak memory 30 s run / 2 s run = {:.3} (of this process, which holds what the cases before left allocated; \
-             above its resident memory at each run's start: {} KiB for the 30 s run, {} KiB for the 2 s run; \
-             in processes of their own: tests/long_run_memory.rs)\n",
+            "R6 (rows above, measured minutes apart; the alternating rounds below are the figures to go by): \
+             real-time factor R1 / R6 = {:.2}; cost per simulated second at 28-30 s / 0-2 s = {:.3}\n",
             r1.real_time_factor() / r6.real_time_factor(),
             late.cost_per_simulated_second() / r6.cost_per_simulated_second(),
-            late.peak_memory as f64 / r6.peak_memory.max(1) as f64,
-            late.peak_memory.saturating_sub(late.memory_at_start) / 1024,
-            r6.peak_memory.saturating_sub(r6.memory_at_start) / 1024,
         );
     }
     if let (Some(r6), Some(passage)) = (find("R6"), find("R6 passage")) {

@@ -286,6 +286,9 @@ fn bench(scale: f64) -> wheeltrack::Result<()> {
     let results = wheeltrack::bench::run_all(scale)?;
     say_part!("{}", wheeltrack::bench::report(&results));
     say_part!("{}", wheeltrack::bench::alternating_report(&wheeltrack::bench::r1_r6_alternating(scale)?, scale));
+    say_part!("{}", wheeltrack::bench::late_report(&wheeltrack::bench::r6_late_alternating(scale)?, scale));
+    let this = std::env::current_exe().map_err(|e| wheeltrack::Error::Io(format!("the path of this executable, for the memory runs: {e}")))?;
+    say_part!("{}", wheeltrack::bench::memory_report(wheeltrack::bench::long_run_memory(&this, scale)?, scale));
     let start_up = wheeltrack::bench::start_up()?;
     say_part!("\nStart-up (Simulation::new: validation, build, static equilibrium; fastest of {}):\n\n{}", wheeltrack::bench::REPEATS, wheeltrack::bench::start_up_report(&start_up));
     Ok(())
