@@ -7,10 +7,12 @@
 //! A passage entered on the way is held against 959 sleepers with the rail
 //! damped by a tenth of a percent, where every signal is within 1 %. On the
 //! paper's undamped rail the rail acceleration a third of a bay on is the
-//! one signal that no finite track pins down: its pinned-pinned waves never
-//! decay, so a finite track's figure depends on its length and on where its
-//! run started (`the_undamped_rail_remembers_where_a_run_started`). A run
-//! that starts on a passage is held against 239 sleepers.
+//! one signal that is not: its pinned-pinned waves never decay, so for a
+//! round wheel a finite track's figure depends on its length and on where
+//! its run started (`the_undamped_rail_remembers_where_a_run_started`), and
+//! for the CRF the moving track is up to 1.37 % off, with where the flat
+//! strikes (`where_the_flat_strikes`). A run that starts on a passage is
+//! held against 239 sleepers.
 
 use wheeltrack::outputs::Outputs;
 use wheeltrack::params::{ContactModel, Flat, FlatShape, FlatType, SensorParams, TrackKind, VehicleModel};
@@ -433,6 +435,18 @@ const PASSAGE_REFERENCE: usize = 959;
 const APPROACH: f64 = 50.0;
 const DEPARTURE: f64 = 45.0;
 
+/// Where a run past the sensors starts, before them, m, and where the
+/// front wheel's flat is on its tread at the start, degrees: together they
+/// set where along the track the flat strikes.
+#[derive(Clone, Copy)]
+struct Start {
+    approach: f64,
+    flat_angle_deg: f64,
+}
+
+/// The start of the passage comparisons: [`APPROACH`], the flat at 30°.
+const USUAL_START: Start = Start { approach: APPROACH, flat_angle_deg: 30.0 };
+
 /// A rail damping ratio of a tenth of a percent: with it, finite tracks of
 /// 959 and 1919 sleepers agree on every sensor signal within 0.05 % of its
 /// peak while the moving track covers it, while undamped they differ by up
@@ -442,13 +456,14 @@ const LIGHTLY_DAMPED_RAIL: f64 = 0.001;
 
 /// The half car on the Winkler contact, a round front wheel or the 1 mm
 /// CRF, past two sensors at the middle of a finite track of `sleepers` and
-/// 0.2 m on (the moving track: at the same places), from [`APPROACH`]
-/// before them.
-fn passage_params(kind: TrackKind, speed_kmh: f64, flat: bool, rail_damping: f64, sleepers: usize) -> Params {
+/// 0.2 m on (the moving track: at the same places), from `start`.
+fn passage_params(kind: TrackKind, speed_kmh: f64, flat: bool, rail_damping: f64, sleepers: usize, start: Start) -> Params {
     let middle = (sleepers + 1) as f64 * Params::default().track.sleeper_spacing / 2.0;
-    let mut p = past_sensors(VehicleModel::HalfCar, middle - APPROACH, middle);
+    let mut p = past_sensors(VehicleModel::HalfCar, middle - start.approach, middle);
     p.speed.0 = speed_kmh / 3.6;
-    if !flat {
+    if flat {
+        p.wheels[0].flats[0].position = start.flat_angle_deg.to_radians();
+    } else {
         p.wheels[0].flats.clear();
     }
     p.track.rail_damping_ratio = rail_damping;
@@ -465,20 +480,27 @@ fn passage_params(kind: TrackKind, speed_kmh: f64, flat: bool, rail_damping: f64
 /// printed; the sensors compared from the car's centre `from` before them
 /// on; `covered` from the first sensor.
 fn passage_comparison(speed_kmh: f64, flat: bool, rail_damping: f64, reference: usize, other: Option<usize>, from: f64) -> SideBySide {
-    let build = |kind: TrackKind, sleepers: usize| Simulation::new(passage_params(kind, speed_kmh, flat, rail_damping, sleepers)).unwrap();
+    passage_comparison_from(USUAL_START, speed_kmh, flat, rail_damping, reference, other, from)
+}
+
+/// [`passage_comparison`] from `start`.
+fn passage_comparison_from(start: Start, speed_kmh: f64, flat: bool, rail_damping: f64, reference: usize, other: Option<usize>, from: f64) -> SideBySide {
+    let build = |kind: TrackKind, sleepers: usize| Simulation::new(passage_params(kind, speed_kmh, flat, rail_damping, sleepers, start)).unwrap();
     let (compared, what) = match other {
         Some(sleepers) => (build(TrackKind::Finite, sleepers), format!("finite {sleepers}")),
         None => (build(TrackKind::Moving, reference), "moving".to_string()),
     };
     let sensor = compared.params().sensors[0].position;
-    let mut run = side_by_side(build(TrackKind::Finite, reference), compared, APPROACH + DEPARTURE, 2, sensor - from);
+    let mut run = side_by_side(build(TrackKind::Finite, reference), compared, start.approach + DEPARTURE, 2, sensor - from);
     run.covered = (run.covered.0 - sensor, run.covered.1 - sensor);
     let [over, mid] = run.sensors;
     println!(
-        "{speed_kmh:>5} km/h, {:<9} rail damping {rail_damping}, {what} against finite {reference}: contact force {:.2e}; \
+        "{speed_kmh:>5} km/h, {:<9} rail damping {rail_damping}, from {:.0} m (flat at {:.0}°), {what} against finite {reference}: contact force {:.2e}; \
          sensor over the sleeper / a third of a bay on: rail displacement {:.2e} / {:.2e}, pad force {:.2e} / {:.2e}, \
          rail acceleration {:.2e} / {:.2e} of their peaks ({:.3} / {:.3} m/s^2); covered with the car's centre {:.1}..{:.1} m from the sensors",
         if flat { "1 mm CRF," } else { "round," },
+        start.approach,
+        start.flat_angle_deg,
         run.force, over[0], mid[0], over[1], mid[1], over[2], mid[2], run.acceleration[0], run.acceleration[1],
         run.covered.0, run.covered.1,
     );
@@ -509,12 +531,13 @@ fn a_sensor_passage_reproduces_a_long_finite_track() {
 /// The same on the paper's undamped rail. The contact force, every sensor's
 /// rail displacement and pad force and the rail acceleration over the
 /// sleeper are within the same bounds; a third of a bay on, the rail
-/// acceleration is not (0.76–1.04 % of the CRF's peak, 1.6–2.2 % of the
-/// round wheel's), and the long tracks do not settle it: 959 and 1919
-/// sleepers differ there by up to 1.6 % of the round wheel's peak, the
-/// moving track is 0.5–1.6 % off the 1919, and a start 20 m earlier moves
-/// the finite track's figure by 5.7 %
-/// (`the_undamped_rail_remembers_where_a_run_started`). The undamped rail's
+/// acceleration is not (0.76–1.04 % of the CRF's peak, 0.27–1.37 % over
+/// other starts and flat angles, `where_the_flat_strikes`; 1.6–2.2 % of
+/// the round wheel's). For the round wheel the long tracks do not settle
+/// it: 959 and 1919 sleepers differ there by up to 1.6 % of its peak, and
+/// a start 20 m earlier moves the finite track's figure by 5.7 %
+/// (`the_undamped_rail_remembers_where_a_run_started`); for the CRF they
+/// agree within 0.45 %, and the difference is the moving track's own. The undamped rail's
 /// pinned-pinned waves, which no pad damps, never decay: a long track
 /// carries those the wheels and the start sent ahead and left behind, which
 /// the moving track drops with the track beyond what it models (model.md
@@ -529,6 +552,52 @@ fn a_sensor_passage_on_the_undamped_rail() {
             assert!(over.iter().chain(&mid[..2]).all(|&r| r < 1e-2), "over the sleeper {over:?}, a third of a bay on {mid:?}");
             assert!(mid[2] < 5e-2, "rail acceleration a third of a bay on differs by {:.2e} of its peak", mid[2]);
         }
+    }
+}
+
+/// Where the flat strikes: the comparisons of the two tests above for the
+/// CRF from four starts (50, 60, 70 and 90 m before the sensors) and three
+/// flat angles (30°, 150°, 270°), so that the impacts fall at other places
+/// along the track and relative to the sensors; 36 runs on each rail
+/// (`cargo test --release --test moving_track -- --ignored --nocapture
+/// where_the_flat_strikes`, the speeds in parallel). Lightly damped, every
+/// signal is within 1 % of its peak; undamped, every one but the rail
+/// acceleration a third of a bay on, which reaches 1.37 % of the CRF's
+/// peak (160 km/h from 60 m, the flat at 150°): the far field of impacts
+/// made on the window before the passage, which the undamped rail carries
+/// to the sensors and the moving track dropped (model.md §2.1). Held
+/// within 2 % there.
+#[test]
+#[ignore]
+fn where_the_flat_strikes() {
+    for rail_damping in [LIGHTLY_DAMPED_RAIL, 0.0] {
+        let worst: Vec<[f64; 2]> = std::thread::scope(|scope| {
+            let runs: Vec<_> = [80.0, 120.0, 160.0]
+                .map(|speed| {
+                    scope.spawn(move || {
+                        let mut worst = [0.0f64; 2];
+                        for approach in [50.0, 60.0, 70.0, 90.0] {
+                            for flat_angle_deg in [30.0, 150.0, 270.0] {
+                                let start = Start { approach, flat_angle_deg };
+                                let run = passage_comparison_from(start, speed, true, rail_damping, PASSAGE_REFERENCE, None, f64::INFINITY);
+                                let [over, mid] = run.sensors;
+                                assert!(run.force < 5e-3, "contact force differs by {:.2e} of the peak", run.force);
+                                assert!(over.iter().chain(&mid[..2]).all(|&r| r < 1e-2), "over the sleeper {over:?}, a third of a bay on {mid:?}");
+                                let bound = if rail_damping > 0.0 { 1e-2 } else { 2e-2 };
+                                assert!(mid[2] < bound, "rail acceleration a third of a bay on differs by {:.2e} of its peak", mid[2]);
+                                worst = [worst[0].max(over[2]), worst[1].max(mid[2])];
+                            }
+                        }
+                        worst
+                    })
+                })
+                .into_iter()
+                .collect();
+            runs.into_iter().map(|run| run.join().unwrap()).collect()
+        });
+        let over = worst.iter().map(|w| w[0]).fold(0.0, f64::max);
+        let mid = worst.iter().map(|w| w[1]).fold(0.0, f64::max);
+        println!("rail damping {rail_damping}: over 36 starts and speeds the rail acceleration differs by at most {over:.2e} of its peak over the sleeper, {mid:.2e} a third of a bay on");
     }
 }
 
@@ -572,7 +641,7 @@ fn the_undamped_rail_remembers_where_a_run_started() {
     let lead = (earlier / (speed / 3.6) / h).round() as usize;
     for rail_damping in [0.0, LIGHTLY_DAMPED_RAIL] {
         let run_from = |approach: f64| {
-            let mut p = passage_params(TrackKind::Finite, speed, false, rail_damping, PASSAGE_REFERENCE);
+            let mut p = passage_params(TrackKind::Finite, speed, false, rail_damping, PASSAGE_REFERENCE, USUAL_START);
             p.vehicle.initial_position = Some(p.sensors[0].position - approach);
             Simulation::new(p).unwrap()
         };
@@ -827,7 +896,7 @@ fn close_sensor_passages_hand_over_midway() {
 #[test]
 fn handed_over_sensor_passages_reproduce_a_long_finite_track() {
     let build = |kind: TrackKind| {
-        let mut p = passage_params(kind, 120.0, false, LIGHTLY_DAMPED_RAIL, PASSAGE_REFERENCE);
+        let mut p = passage_params(kind, 120.0, false, LIGHTLY_DAMPED_RAIL, PASSAGE_REFERENCE, USUAL_START);
         let first = p.sensors[0].position;
         p.sensors[1].position = first + 25.4;
         Simulation::new(p).unwrap()
