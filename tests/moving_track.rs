@@ -541,7 +541,7 @@ fn a_sensor_passage_reproduces_a_long_finite_track() {
 /// pinned-pinned waves, which no pad damps, never decay: a long track
 /// carries those the wheels and the start sent ahead and left behind, which
 /// the moving track drops with the track beyond what it models (model.md
-/// §2.1). Held within 5 % here.
+/// §2.1). Held within 2 % here for the CRF, 3 % for the round wheel.
 #[test]
 fn a_sensor_passage_on_the_undamped_rail() {
     for speed in [80.0, 120.0, 160.0] {
@@ -550,7 +550,8 @@ fn a_sensor_passage_on_the_undamped_rail() {
             let [over, mid] = run.sensors;
             assert!(run.force < 5e-3, "contact force differs by {:.2e} of the peak", run.force);
             assert!(over.iter().chain(&mid[..2]).all(|&r| r < 1e-2), "over the sleeper {over:?}, a third of a bay on {mid:?}");
-            assert!(mid[2] < 5e-2, "rail acceleration a third of a bay on differs by {:.2e} of its peak", mid[2]);
+            let bound = if flat { 2e-2 } else { 3e-2 };
+            assert!(mid[2] < bound, "rail acceleration a third of a bay on differs by {:.2e} of its peak", mid[2]);
         }
     }
 }
