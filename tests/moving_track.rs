@@ -631,19 +631,27 @@ fn the_passage_reference_against_a_longer_one() {
 /// on differs by more than 3 % of its peak (5.7 % measured; 7.3 % on 1919
 /// sleepers), the waves the start sent into the pinned-pinned band edges,
 /// which nothing damps and which arrive at the sensors at walking pace, after
-/// the car. So on that rail no reference pins this signal down to 1 %: not
-/// its length, nor where the run starts. With ζ_r = 0.001 every sensor
-/// signal of the two runs agrees within 0.01 % (measured 0.000 %).
+/// the car. So on that rail no reference pins the round wheel's signal
+/// down to 1 %: not its length, nor where the run starts. With ζ_r = 0.001
+/// every sensor signal of the two runs agrees within 0.01 % (measured
+/// 0.000 %). The CRF's is another matter: with its flat turned back by the
+/// extra 20 m, so that it strikes at the same places, the two undamped runs
+/// agree within 0.5 % on every signal (0.30 % measured, a third of a bay
+/// on): its impacts, not the start, set it, and the finite track is its
+/// reference (`where_the_flat_strikes`).
 #[test]
 fn the_undamped_rail_remembers_where_a_run_started() {
     let speed: f64 = 80.0;
     let earlier = 20.0;
     let h: f64 = 1e-4;
     let lead = (earlier / (speed / 3.6) / h).round() as usize;
-    for rail_damping in [0.0, LIGHTLY_DAMPED_RAIL] {
+    for (flat, rail_damping) in [(false, 0.0), (false, LIGHTLY_DAMPED_RAIL), (true, 0.0)] {
         let run_from = |approach: f64| {
-            let mut p = passage_params(TrackKind::Finite, speed, false, rail_damping, PASSAGE_REFERENCE, USUAL_START);
+            let mut p = passage_params(TrackKind::Finite, speed, flat, rail_damping, PASSAGE_REFERENCE, USUAL_START);
             p.vehicle.initial_position = Some(p.sensors[0].position - approach);
+            // Turned back by the extra distance, so that the flat strikes at the same places.
+            let radius = p.vehicle.wheel_radius;
+            p.vehicle.initial_angle.iter_mut().for_each(|angle| *angle -= (approach - 70.0) / radius);
             Simulation::new(p).unwrap()
         };
         let (mut later, mut sooner) = (run_from(70.0), run_from(70.0 + earlier));
@@ -673,11 +681,14 @@ fn the_undamped_rail_remembers_where_a_run_started() {
         }
         let relative: [[f64; 3]; 2] = std::array::from_fn(|s| std::array::from_fn(|i| worst[s][i] / peak[s][i]));
         println!(
-            "rail damping {rail_damping}: runs started 70 and 90 m before the sensors differ, of each peak, over the sleeper / \
+            "{}, rail damping {rail_damping}: runs started 70 and 90 m before the sensors differ, of each peak, over the sleeper / \
              a third of a bay on, by: rail displacement {:.2e} / {:.2e}, pad force {:.2e} / {:.2e}, rail acceleration {:.2e} / {:.2e}",
+            if flat { "1 mm CRF" } else { "round" },
             relative[0][0], relative[1][0], relative[0][1], relative[1][1], relative[0][2], relative[1][2],
         );
-        if rail_damping == 0.0 {
+        if flat {
+            assert!(relative.iter().flatten().all(|&r| r < 5e-3), "the CRF's impacts, not the start, set its signals: {relative:?}");
+        } else if rail_damping == 0.0 {
             assert!(relative[1][2] > 3e-2, "undamped, the start shows a third of a bay on: {:.2e} of the peak", relative[1][2]);
         } else {
             assert!(relative.iter().flatten().all(|&r| r < 1e-4), "lightly damped, the start is forgotten: {relative:?}");
