@@ -582,6 +582,7 @@ fn where_the_flat_strikes() {
                                 let start = Start { approach, flat_angle_deg };
                                 let run = passage_comparison_from(start, speed, true, rail_damping, PASSAGE_REFERENCE, None, f64::INFINITY);
                                 let [over, mid] = run.sensors;
+                                assert!(run.covered.0 < -30.0 && run.covered.1 > 30.0, "covered from {:?}", run.covered);
                                 assert!(run.force < 5e-3, "contact force differs by {:.2e} of the peak", run.force);
                                 assert!(over.iter().chain(&mid[..2]).all(|&r| r < 1e-2), "over the sleeper {over:?}, a third of a bay on {mid:?}");
                                 let bound = if rail_damping > 0.0 { 1e-2 } else { 2e-2 };
@@ -642,7 +643,7 @@ fn the_passage_reference_against_a_longer_one() {
 #[test]
 fn the_undamped_rail_remembers_where_a_run_started() {
     let speed: f64 = 80.0;
-    let earlier = 20.0;
+    let (later_start, earlier) = (70.0, 20.0);
     let h: f64 = 1e-4;
     let lead = (earlier / (speed / 3.6) / h).round() as usize;
     for (flat, rail_damping) in [(false, 0.0), (false, LIGHTLY_DAMPED_RAIL), (true, 0.0)] {
@@ -651,15 +652,15 @@ fn the_undamped_rail_remembers_where_a_run_started() {
             p.vehicle.initial_position = Some(p.sensors[0].position - approach);
             // Turned back by the extra distance, so that the flat strikes at the same places.
             let radius = p.vehicle.wheel_radius;
-            p.vehicle.initial_angle.iter_mut().for_each(|angle| *angle -= (approach - 70.0) / radius);
+            p.vehicle.initial_angle.iter_mut().for_each(|angle| *angle -= (approach - later_start) / radius);
             Simulation::new(p).unwrap()
         };
-        let (mut later, mut sooner) = (run_from(70.0), run_from(70.0 + earlier));
+        let (mut later, mut sooner) = (run_from(later_start), run_from(later_start + earlier));
         for k in 1..=lead {
             sooner.step_to(k as f64 * h).unwrap();
         }
         let sensor = later.params().sensors[0].position;
-        let steps = ((70.0 + 38.0) / (speed / 3.6) / h).round() as usize;
+        let steps = ((later_start + 38.0) / (speed / 3.6) / h).round() as usize;
         let mut worst = [[0.0f64; 3]; 2];
         let mut peak = [[0.0f64; 3]; 2];
         for k in 1..=steps {
