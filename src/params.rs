@@ -366,8 +366,8 @@ pub const MAX_WINDOW_SLEEPERS: usize = 400;
 /// of its peak on a 959-sleeper finite track with the rail damped by
 /// `ζ_r` = 0.001 (0.89 % over other starts and flat angles); undamped, all
 /// but the rail acceleration a third of a bay on (the CRF's 0.27–1.37 %, the
-/// moving track's own; the round wheel's 1.6–2.2 %, which no finite track
-/// pins down); the window's
+/// round wheel's 1.6–2.2 %, which no finite track pins down: it depends on
+/// where the run started); the window's
 /// alone: 1.30–1.52 % for the CRF. model.md §2.1.
 pub const DEFAULT_PASSAGE_SLEEPERS: usize = 159;
 

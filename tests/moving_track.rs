@@ -7,11 +7,12 @@
 //! A passage entered on the way is held against 959 sleepers with the rail
 //! damped by a tenth of a percent, where every signal is within 1 %. On the
 //! paper's undamped rail the rail acceleration a third of a bay on is the
-//! one signal that is not: its pinned-pinned waves never decay, so for a
-//! round wheel a finite track's figure depends on its length and on where
-//! its run started (`the_undamped_rail_remembers_where_a_run_started`), and
-//! for the CRF the moving track is up to 1.37 % off, with where the flat
-//! strikes (`where_the_flat_strikes`). A run that starts on a passage is
+//! one signal that is not (the CRF's up to 1.37 % off, with where the flat
+//! strikes: `where_the_flat_strikes`): its pinned-pinned waves never decay,
+//! so a finite track's figure depends on its length and on where its run
+//! started, for the CRF by up to 5.6 % as the wake of its earlier impacts
+//! reaches the sensors after the car
+//! (`the_undamped_rail_remembers_where_a_run_started`). A run that starts on a passage is
 //! held against 239 sleepers.
 
 use wheeltrack::outputs::Outputs;
@@ -533,11 +534,11 @@ fn a_sensor_passage_reproduces_a_long_finite_track() {
 /// sleeper are within the same bounds; a third of a bay on, the rail
 /// acceleration is not (0.76–1.04 % of the CRF's peak, 0.27–1.37 % over
 /// other starts and flat angles, `where_the_flat_strikes`; 1.6–2.2 % of
-/// the round wheel's). For the round wheel the long tracks do not settle
-/// it: 959 and 1919 sleepers differ there by up to 1.6 % of its peak, and
-/// a start 20 m earlier moves the finite track's figure by 5.7 %
-/// (`the_undamped_rail_remembers_where_a_run_started`); for the CRF they
-/// agree within 0.45 %, and the difference is the moving track's own. The undamped rail's
+/// the round wheel's). The long tracks do not settle it: 959 and 1919
+/// sleepers differ there by up to 1.6 % of the round wheel's peak, and a
+/// start further back moves the finite track's figure by 5.7 % (round
+/// wheel, 20 m) and 5.6 % (CRF, 40 m)
+/// (`the_undamped_rail_remembers_where_a_run_started`). The undamped rail's
 /// pinned-pinned waves, which no pad damps, never decay: a long track
 /// carries those the wheels and the start sent ahead and left behind, which
 /// the moving track drops with the track beyond what it models (model.md
@@ -564,10 +565,11 @@ fn a_sensor_passage_on_the_undamped_rail() {
 /// where_the_flat_strikes`, the speeds in parallel). Lightly damped, every
 /// signal is within 1 % of its peak; undamped, every one but the rail
 /// acceleration a third of a bay on, which reaches 1.37 % of the CRF's
-/// peak (160 km/h from 60 m, the flat at 150°): the far field of impacts
-/// made on the window before the passage, which the undamped rail carries
-/// to the sensors and the moving track dropped (model.md §2.1). Held
-/// within 2 % there.
+/// peak (160 km/h from 60 m, the flat at 150°): the waves of impacts made
+/// on the window before the passage, which the undamped rail carries to the
+/// sensors and the moving track dropped (model.md §2.1); how large they are
+/// depends on the whole run (`the_undamped_rail_remembers_where_a_run_started`).
+/// Held within 2 % there.
 #[test]
 #[ignore]
 fn where_the_flat_strikes() {
@@ -624,29 +626,31 @@ fn the_passage_reference_against_a_longer_one() {
 }
 
 /// Why the equivalence is held on a lightly damped rail: on the paper's
-/// undamped rail a finite track remembers where its run started. Two runs
-/// of the round wheel at 80 km/h on the 959-sleeper reference, one started
-/// 70 m and one 90 m before the sensors, compared where the car is at the
-/// same place (its centre from 38 m before the sensors to 38 m past, where
-/// a passage reads them): undamped, the rail acceleration a third of a bay
-/// on differs by more than 3 % of its peak (5.7 % measured; 7.3 % on 1919
-/// sleepers), the waves the start sent into the pinned-pinned band edges,
-/// which nothing damps and which arrive at the sensors at walking pace, after
-/// the car. So on that rail no reference pins the round wheel's signal
-/// down to 1 %: not its length, nor where the run starts. With ζ_r = 0.001
-/// every sensor signal of the two runs agrees within 0.01 % (measured
-/// 0.000 %). The CRF's is another matter: with its flat turned back by the
-/// extra 20 m, so that it strikes at the same places, the two undamped runs
-/// agree within 0.5 % on every signal (0.30 % measured, a third of a bay
-/// on): its impacts, not the start, set it, and the finite track is its
-/// reference (`where_the_flat_strikes`).
+/// undamped rail a finite track remembers where its run started. Pairs of
+/// runs at 80 km/h on the 959-sleeper reference, one started further
+/// before the sensors than the other (the flat turned back by the extra
+/// distance, so that it strikes at the same places), compared where the
+/// car is at the same place (its centre from 38 m before the sensors to
+/// 38 m past, where a passage reads them). Undamped, the rail acceleration
+/// a third of a bay on differs: the round wheel's, started 70 m and 90 m
+/// before, by more than 3 % of its peak (5.7 % measured; 7.3 % on 1919
+/// sleepers), the waves the start sent into the pinned-pinned band edges;
+/// the CRF's, started 120 m and 160 m before, by more than 2 % (measured
+/// 5.6 %; on 1919 sleepers about 3 %), from 10 m past the sensors on, where the
+/// waves of all its earlier impacts that travel just slower than the car
+/// reach the sensors after it: a wake that nothing damps and that grows
+/// with the run (behind the car 35 to 90 m/s² from 10 to 60 m past). So on
+/// that rail no reference pins this signal down to 1 %, for either wheel:
+/// not its length, nor where the run starts. With ζ_r = 0.001 every sensor
+/// signal of each pair agrees within 0.01 % (measured 0.000 %).
 #[test]
 fn the_undamped_rail_remembers_where_a_run_started() {
     let speed: f64 = 80.0;
-    let (later_start, earlier) = (70.0, 20.0);
     let h: f64 = 1e-4;
-    let lead = (earlier / (speed / 3.6) / h).round() as usize;
-    for (flat, rail_damping) in [(false, 0.0), (false, LIGHTLY_DAMPED_RAIL), (true, 0.0)] {
+    let round = (false, 70.0, 20.0);
+    let crf = (true, 120.0, 40.0);
+    for ((flat, later_start, earlier), rail_damping) in [(round, 0.0), (round, LIGHTLY_DAMPED_RAIL), (crf, 0.0), (crf, LIGHTLY_DAMPED_RAIL)] {
+        let lead = (earlier / (speed / 3.6) / h).round() as usize;
         let run_from = |approach: f64| {
             let mut p = passage_params(TrackKind::Finite, speed, flat, rail_damping, PASSAGE_REFERENCE, USUAL_START);
             p.vehicle.initial_position = Some(p.sensors[0].position - approach);
@@ -682,15 +686,15 @@ fn the_undamped_rail_remembers_where_a_run_started() {
         }
         let relative: [[f64; 3]; 2] = std::array::from_fn(|s| std::array::from_fn(|i| worst[s][i] / peak[s][i]));
         println!(
-            "{}, rail damping {rail_damping}: runs started 70 and 90 m before the sensors differ, of each peak, over the sleeper / \
+            "{}, rail damping {rail_damping}: runs started {later_start} and {} m before the sensors differ, of each peak, over the sleeper / \
              a third of a bay on, by: rail displacement {:.2e} / {:.2e}, pad force {:.2e} / {:.2e}, rail acceleration {:.2e} / {:.2e}",
             if flat { "1 mm CRF" } else { "round" },
+            later_start + earlier,
             relative[0][0], relative[1][0], relative[0][1], relative[1][1], relative[0][2], relative[1][2],
         );
-        if flat {
-            assert!(relative.iter().flatten().all(|&r| r < 5e-3), "the CRF's impacts, not the start, set its signals: {relative:?}");
-        } else if rail_damping == 0.0 {
-            assert!(relative[1][2] > 3e-2, "undamped, the start shows a third of a bay on: {:.2e} of the peak", relative[1][2]);
+        if rail_damping == 0.0 {
+            let bound = if flat { 2e-2 } else { 3e-2 };
+            assert!(relative[1][2] > bound, "undamped, the start shows a third of a bay on: {:.2e} of the peak", relative[1][2]);
         } else {
             assert!(relative.iter().flatten().all(|&r| r < 1e-4), "lightly damped, the start is forgotten: {relative:?}");
         }
