@@ -34,9 +34,6 @@ pub struct CaseResult {
     /// Peak resident memory during the case, bytes (0 where unknown): of
     /// the whole process, so it includes what earlier cases left allocated.
     pub peak_memory: u64,
-    /// The process's resident memory when the case started, bytes: what
-    /// the case itself needed is `peak_memory` less this.
-    pub memory_at_start: u64,
 }
 
 impl CaseResult {
@@ -52,10 +49,9 @@ impl CaseResult {
 }
 
 /// Resets the kernel's peak-RSS mark for this process (Linux), so the next
-/// reading covers only what follows; returns the resident memory now, bytes.
-fn reset_peak_memory() -> u64 {
+/// reading covers only what follows.
+fn reset_peak_memory() {
     let _ = std::fs::write("/proc/self/clear_refs", "5");
-    process_status("VmRSS:")
 }
 
 /// Peak resident set size since the last reset, bytes (0 if unknown).
@@ -76,13 +72,19 @@ fn process_status(field: &str) -> u64 {
         .map_or(0, |kb| kb * 1024)
 }
 
-fn time_driver(case: &str, description: String, driver: &mut dyn Driver, duration: f64, output_step: f64, rhs: impl Fn(&dyn Driver) -> u64) -> Result<CaseResult> {
-    let start = Instant::now();
-    let steps = (duration / output_step).round() as u64;
-    for k in 1..=steps {
-        driver.step_to(k as f64 * output_step)?;
+/// Steps `driver` over output steps `from + 1 ..= from + count` of
+/// `output_step`, reading its outputs at each, as an importer would.
+fn step_over(driver: &mut dyn Driver, output_step: f64, from: u64, count: u64) -> Result<()> {
+    for k in 1..=count {
+        driver.step_to((from + k) as f64 * output_step)?;
         std::hint::black_box(driver.outputs());
     }
+    Ok(())
+}
+
+fn time_driver(case: &str, description: String, driver: &mut dyn Driver, duration: f64, output_step: f64, rhs: impl Fn(&dyn Driver) -> u64) -> Result<CaseResult> {
+    let start = Instant::now();
+    step_over(driver, output_step, 0, (duration / output_step).round() as u64)?;
     let wall = start.elapsed().as_secs_f64();
     Ok(CaseResult {
         case: case.into(),
@@ -92,7 +94,6 @@ fn time_driver(case: &str, description: String, driver: &mut dyn Driver, duratio
         rhs_evaluations: rhs(driver),
         exact_steps: 0,
         peak_memory: peak_memory(),
-        memory_at_start: 0,
     })
 }
 
@@ -114,13 +115,12 @@ fn fastest(mut run: impl FnMut() -> Result<CaseResult>) -> Result<CaseResult> {
 
 fn run_modal(case: &str, description: String, params: Params, duration: f64, output_step: f64) -> Result<CaseResult> {
     fastest(|| {
-        let memory_at_start = reset_peak_memory();
+        reset_peak_memory();
         let mut sim = Simulation::new(params.clone())?;
         let (start_evals, start_steps) = (sim.rhs_evaluations(), sim.exact_steps());
         let mut r = time_driver(case, description.clone(), &mut sim, duration, output_step, |_| 0)?;
         r.rhs_evaluations = sim.rhs_evaluations() - start_evals;
         r.exact_steps = sim.exact_steps() - start_steps;
-        r.memory_at_start = memory_at_start;
         Ok(r)
     })
 }
@@ -143,10 +143,9 @@ fn r3(scale: f64) -> Result<Vec<CaseResult>> {
     let duration = 0.5 * scale;
     let modal = run_modal("R3 modal", "V2 moving force, modal n = 45".into(), params.clone(), duration, 1e-3)?;
     let fe = fastest(|| {
-        let memory_at_start = reset_peak_memory();
+        reset_peak_memory();
         let mut fe = FeSimulation::new(&params, 8, params.solver.step)?;
-        let r = time_driver("R3 FE", "V2 moving force, FE n_elt = 8, Newmark, same step".into(), &mut fe, duration, 1e-3, |_| 0)?;
-        Ok(CaseResult { memory_at_start, ..r })
+        time_driver("R3 FE", "V2 moving force, FE n_elt = 8, Newmark, same step".into(), &mut fe, duration, 1e-3, |_| 0)
     })?;
     Ok(vec![modal, fe])
 }
@@ -196,19 +195,13 @@ fn r6(scale: f64) -> Result<Vec<CaseResult>> {
 /// seconds (best of [`fastest`]'s runs).
 fn run_after(case: &str, description: &str, sc: &Scenario, untimed: f64, window: f64) -> Result<CaseResult> {
     fastest(|| {
-        let memory_at_start = reset_peak_memory();
+        reset_peak_memory();
         let mut sim = Simulation::new(sc.params.clone())?;
         let steps = (untimed / sc.output_step).round() as u64;
-        for k in 1..=steps {
-            sim.step_to(k as f64 * sc.output_step)?;
-        }
+        step_over(&mut sim, sc.output_step, 0, steps)?;
         let before = sim.rhs_evaluations();
         let start = Instant::now();
-        let more = (window / sc.output_step).round() as u64;
-        for k in 1..=more {
-            sim.step_to((steps + k) as f64 * sc.output_step)?;
-            std::hint::black_box(sim.outputs());
-        }
+        step_over(&mut sim, sc.output_step, steps, (window / sc.output_step).round() as u64)?;
         Ok(CaseResult {
             case: case.into(),
             description: description.into(),
@@ -217,7 +210,6 @@ fn run_after(case: &str, description: &str, sc: &Scenario, untimed: f64, window:
             rhs_evaluations: sim.rhs_evaluations() - before,
             exact_steps: 0,
             peak_memory: peak_memory(),
-            memory_at_start,
         })
     })
 }
@@ -301,17 +293,12 @@ pub fn r6_late_alternating(scale: f64) -> Result<Vec<(f64, f64)>> {
     let (window, late_start) = (2.0 * scale, 28.0 * scale);
     let late_from = (late_start / sc.output_step).round() as u64;
     let mut to_late = Simulation::new(sc.params.clone())?;
-    for k in 1..=late_from {
-        to_late.step_to(k as f64 * sc.output_step)?;
-    }
+    step_over(&mut to_late, sc.output_step, 0, late_from)?;
     let at_late = to_late.snapshot();
     let steps = (window / sc.output_step).round() as u64;
     let timed = |sim: &mut Simulation, from: u64| -> Result<f64> {
         let start = Instant::now();
-        for k in 1..=steps {
-            sim.step_to((from + k) as f64 * sc.output_step)?;
-            std::hint::black_box(sim.outputs());
-        }
+        step_over(sim, sc.output_step, from, steps)?;
         Ok(start.elapsed().as_secs_f64() / window)
     };
     (0..ALTERNATING_ROUNDS)
@@ -328,20 +315,11 @@ pub fn r6_late_alternating(scale: f64) -> Result<Vec<(f64, f64)>> {
 pub fn late_report(rounds: &[(f64, f64)], scale: f64) -> String {
     let ratios: Vec<f64> = rounds.iter().map(|(first, late)| late / first).collect();
     let (lowest, highest) = range(&ratios);
+    let (n, window, from, to) = (rounds.len(), 2.0 * scale, 28.0 * scale, 30.0 * scale);
     format!(
-        "R6 late against R6 in alternation ({} rounds; each: the first {} s from the start, then seconds {}-{} from a snapshot at {} s): \
-         cost per simulated second at {}-{} s / 0-{} s median {:.3}, range {:.3}-{:.3}\n",
-        rounds.len(),
-        2.0 * scale,
-        28.0 * scale,
-        30.0 * scale,
-        28.0 * scale,
-        28.0 * scale,
-        30.0 * scale,
-        2.0 * scale,
+        "R6 late against R6 in alternation ({n} rounds; each: the first {window} s from the start, then seconds {from}-{to} from a snapshot at {from} s): \
+         cost per simulated second at {from}-{to} s / 0-{window} s median {:.3}, range {lowest:.3}-{highest:.3}\n",
         median(ratios),
-        lowest,
-        highest,
     )
 }
 
