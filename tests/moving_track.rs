@@ -548,11 +548,7 @@ fn a_sensor_passage_on_the_undamped_rail() {
     for speed in [80.0, 120.0, 160.0] {
         for flat in [false, true] {
             let run = passage_comparison(speed, flat, 0.0, PASSAGE_REFERENCE, None, f64::INFINITY);
-            let [over, mid] = run.sensors;
-            assert!(run.force < 5e-3, "contact force differs by {:.2e} of the peak", run.force);
-            assert!(over.iter().chain(&mid[..2]).all(|&r| r < 1e-2), "over the sleeper {over:?}, a third of a bay on {mid:?}");
-            let bound = if flat { 2e-2 } else { 3e-2 };
-            assert!(mid[2] < bound, "rail acceleration a third of a bay on differs by {:.2e} of its peak", mid[2]);
+            run.assert_within(if flat { 2e-2 } else { 3e-2 });
         }
     }
 }
@@ -583,12 +579,9 @@ fn where_the_flat_strikes() {
                             for flat_angle_deg in [30.0, 150.0, 270.0] {
                                 let start = Start { approach, flat_angle_deg };
                                 let run = passage_comparison_from(start, speed, true, rail_damping, PASSAGE_REFERENCE, None, f64::INFINITY);
-                                let [over, mid] = run.sensors;
                                 assert!(run.covered.0 < -30.0 && run.covered.1 > 30.0, "covered from {:?}", run.covered);
-                                assert!(run.force < 5e-3, "contact force differs by {:.2e} of the peak", run.force);
-                                assert!(over.iter().chain(&mid[..2]).all(|&r| r < 1e-2), "over the sleeper {over:?}, a third of a bay on {mid:?}");
-                                let bound = if rail_damping > 0.0 { 1e-2 } else { 2e-2 };
-                                assert!(mid[2] < bound, "rail acceleration a third of a bay on differs by {:.2e} of its peak", mid[2]);
+                                run.assert_within(if rail_damping > 0.0 { 1e-2 } else { 2e-2 });
+                                let [over, mid] = run.sensors;
                                 worst = [worst[0].max(over[2]), worst[1].max(mid[2])];
                             }
                         }
@@ -729,6 +722,16 @@ struct SideBySide {
 }
 
 impl SideBySide {
+    /// The contact force within 0.5 % of its peak, every sensor signal within
+    /// 1 % of its peak but the rail acceleration a third of a bay on (the
+    /// second sensor), which is held within `mid_bay_acceleration`.
+    fn assert_within(&self, mid_bay_acceleration: f64) {
+        let [over, mid] = self.sensors;
+        assert!(self.force < 5e-3, "contact force differs by {:.2e} of the peak", self.force);
+        assert!(over.iter().chain(&mid[..2]).all(|&r| r < 1e-2), "over the sleeper {over:?}, a third of a bay on {mid:?}");
+        assert!(mid[2] < mid_bay_acceleration, "rail acceleration a third of a bay on differs by {:.2e} of its peak", mid[2]);
+    }
+
     fn assert_sensors_within(&self, bound: f64) {
         for (s, relative) in self.sensors.iter().enumerate() {
             println!("  sensor {}: rail displacement {:.2e}, pad force {:.2e}, rail acceleration {:.2e} of their peaks", s + 1, relative[0], relative[1], relative[2]);
