@@ -21,6 +21,9 @@ pub enum Error {
         what: String,
         /// Its position in m.
         position: f64,
+        /// How far its contact zone reaches on either side, m (the bedding's
+        /// half-length; 0 for a point).
+        reach: f64,
         /// Rail length in m.
         rail_length: f64,
         /// Simulated time in s.
@@ -99,8 +102,11 @@ impl Error {
             Error::InvalidParameter { name, value, allowed } => {
                 format!("invalid parameter {name} = {value}: allowed {allowed}")
             }
-            Error::LeftTrack { what, position, rail_length, t } => format!(
+            Error::LeftTrack { what, position, reach: 0.0, rail_length, t } => format!(
                 "{what} left the track at t = {t:.6} s: position {position:.4} m is outside (0, {rail_length} m)"
+            ),
+            Error::LeftTrack { what, position, reach, rail_length, t } => format!(
+                "{what} left the track at t = {t:.6} s: its contact zone, {position:.4} m ± the bedding's half-length {reach:.4} m, reaches outside the rail (0, {rail_length} m)"
             ),
             Error::BeddingTooShort { wheel, half_length, automatic: false, t } => format!(
                 "contact.bedding_half_length = {half_length} m is too short for the contact zone of wheel[{wheel}] at t = {t:.6} s: its outermost spring is in contact; increase it, or leave it out for the automatic bedding"

@@ -127,6 +127,29 @@ impl Range {
         Range::closed(lo as f64, hi as f64)
     }
 
+    /// The interval in words, with `unit` after the numbers (may be empty):
+    /// `> 0 and <= 1e12 N/m`, `in [0.05, 1.5] m`, `>= 0`.
+    pub fn describe(&self, unit: &str) -> String {
+        let n = crate::error::compact_number;
+        let unit = if unit.is_empty() { String::new() } else { format!(" {unit}") };
+        match (self.min, self.max) {
+            (Some(lo), Some(hi)) if self.min_open == self.max_open => {
+                let (a, b) = if self.min_open { ('(', ')') } else { ('[', ']') };
+                format!("in {a}{}, {}{b}{unit}", n(lo), n(hi))
+            }
+            (Some(lo), Some(hi)) => format!(
+                "{} {} and {} {}{unit}",
+                if self.min_open { ">" } else { ">=" },
+                n(lo),
+                if self.max_open { "<" } else { "<=" },
+                n(hi)
+            ),
+            (Some(lo), None) => format!("{} {}{unit} and finite", if self.min_open { ">" } else { ">=" }, n(lo)),
+            (None, Some(hi)) => format!("{} {}{unit} and finite", if self.max_open { "<" } else { "<=" }, n(hi)),
+            (None, None) => "finite".to_string(),
+        }
+    }
+
     /// Whether `v` is finite and inside.
     pub fn contains(&self, v: f64) -> bool {
         let low = match self.min {
@@ -142,6 +165,75 @@ impl Range {
         v.is_finite() && low && high
     }
 }
+
+/// `(0, hi]`: a physical quantity that must be positive, up to a finite limit.
+pub const fn positive_up_to(hi: f64) -> Range {
+    Range { min: Some(0.0), min_open: true, max: Some(hi), max_open: false }
+}
+
+// ---- The physical range of every parameter (issue 26) ---------------------
+// Finite at both ends, generous around what railway track and vehicles are
+// (the paper's values in the middle), so that every size and every cost
+// derived from a parameter is bounded before anything is built. Each is the
+// one source of the validation here and of the FMU's min/max.
+
+/// `track.youngs_modulus`: `(0, 1e13]` N/m² (steel 2.1e11).
+pub const YOUNGS_MODULUS: Range = positive_up_to(1e13);
+/// `track.second_moment`: `(0, 1e-2]` m⁴ (UIC60 3.05e-5).
+pub const SECOND_MOMENT: Range = positive_up_to(1e-2);
+/// `track.area`: `(0, 1]` m² (UIC60 7.7e-3).
+pub const AREA: Range = positive_up_to(1.0);
+/// `track.density`: `(0, 1e5]` kg/m³ (steel 7 700).
+pub const DENSITY: Range = positive_up_to(1e5);
+/// `track.sleeper_spacing`: `[0.05, 10]` m (0.6 m the paper's).
+pub const SLEEPER_SPACING: Range = Range::closed(0.05, 10.0);
+/// A spring of the track or the vehicle: `(0, 1e12]` N/m.
+pub const STIFFNESS: Range = positive_up_to(1e12);
+/// The ballast shear stiffness, which may vanish: `[0, 1e12]` N/m.
+pub const SHEAR_STIFFNESS: Range = Range::closed(0.0, 1e12);
+/// A damper of the track or the vehicle: `[0, 1e9]` N·s/m.
+pub const DAMPING: Range = Range::closed(0.0, 1e9);
+/// A mass of the track (half sleeper, ballast): `(0, 1e5]` kg.
+pub const TRACK_MASS: Range = positive_up_to(1e5);
+/// A mass of the vehicle (body, bogie, wheel): `(0, 1e6]` kg.
+pub const VEHICLE_MASS: Range = positive_up_to(1e6);
+/// A pitch inertia of the vehicle: `(0, 1e9]` kg·m².
+pub const INERTIA: Range = positive_up_to(1e9);
+/// `vehicle.half_wheelbase`: `(0, 10]` m.
+pub const HALF_WHEELBASE: Range = positive_up_to(10.0);
+/// `vehicle.half_bogie_distance`: `(0, 50]` m (and more than the half wheelbase).
+pub const HALF_BOGIE_DISTANCE: Range = positive_up_to(50.0);
+/// `vehicle.car_spacing`: `(0, 200]` m (and more than a car's wheel span).
+pub const CAR_SPACING: Range = positive_up_to(200.0);
+/// Largest wheel radius, m.
+pub const MAX_WHEEL_RADIUS: f64 = 1.5;
+/// `wheel.radius`: `[0.05, 1.5]` m, from a roller rig's scaled wheel to the
+/// largest locomotive wheel (0.46 m the paper's). The automatic bedding and
+/// a flat's length grow with it.
+pub const WHEEL_RADIUS: Range = Range::closed(0.05, MAX_WHEEL_RADIUS);
+/// Farthest position along the track, m: vehicle, sensors, observation point
+/// and rail irregularity samples (10 000 km).
+pub const MAX_POSITION: f64 = 1e7;
+/// A position along the track: `[-1e7, 1e7]` m.
+pub const POSITION: Range = Range::closed(-MAX_POSITION, MAX_POSITION);
+/// An angle on the wheel (initial angle, phase, a flat's centre): `[-1000, 1000]` rad.
+pub const ANGLE: Range = Range::closed(-1e3, 1e3);
+/// `contact.hertz_constant` when given: `(0, 1e-5]` m/N^(2/3) (Zhai's 5e-8 for R = 0.46 m).
+pub const HERTZ_CONSTANT: Range = positive_up_to(1e-5);
+/// `contact.bedding_modulus` when given: `(0, 1e15]` N/m² (7e10 for R = 0.46 m).
+pub const BEDDING_MODULUS: Range = positive_up_to(1e15);
+/// A harmonic's half amplitude as declared for every radius: `|A| < 0.1·R`.
+pub const HARMONIC_AMPLITUDE: Range = Range::open(-0.1 * MAX_WHEEL_RADIUS, 0.1 * MAX_WHEEL_RADIUS);
+/// A flat's depth as declared for every radius: `d < R/4`.
+pub const FLAT_DEPTH: Range = Range { min: Some(0.0), min_open: true, max: Some(0.25 * MAX_WHEEL_RADIUS), max_open: true };
+/// A flat's length as declared for every radius: `l_F < 2πR` (the FMU's 0:
+/// from the depth).
+pub const FLAT_LENGTH: Range = Range { min: Some(0.0), min_open: false, max: Some(2.0 * std::f64::consts::PI * MAX_WHEEL_RADIUS), max_open: true };
+
+/// Most springs an automatic bedding may reach on all wheels together
+/// (springs per wheel × wheels) when grown to the wheel radius: bounds its
+/// tables (about 100 bytes a spring and wheel) before any is built.
+pub const MAX_BEDDING_CELLS: usize = 2_000_000;
 
 /// `> 0` (and finite).
 pub const POSITIVE: Range = Range { min: Some(0.0), min_open: true, max: None, max_open: false };
@@ -172,8 +264,8 @@ pub const EXTERNAL_FORCE: Range = Range::open(-1e7, 1e7);
 /// `vehicle.moving_force`: `(0, 1e7]` N, a downward load (its ratio
 /// `F/P` is every output's `peak_force_ratio`, so `P = 0` would be NaN).
 pub const MOVING_FORCE: Range = Range { min: Some(0.0), min_open: true, max: Some(1e7), max_open: false };
-/// `impacts.threshold`: `> 0` (and finite), a ratio to `P_w`.
-pub const IMPACT_THRESHOLD: Range = POSITIVE;
+/// `impacts.threshold`: `(0, 1000]`, a ratio to `P_w`.
+pub const IMPACT_THRESHOLD: Range = positive_up_to(1e3);
 
 /// Assumed modes per span when `track.modes` is not given (paper §2).
 pub const DEFAULT_MODES_PER_SPAN: usize = 3;
@@ -254,27 +346,27 @@ impl TrackParams {
 
     /// Checks every field; the error names the first parameter out of range.
     pub fn validate(&self) -> Result<()> {
-        positive("track.youngs_modulus", self.youngs_modulus)?;
-        positive("track.second_moment", self.second_moment)?;
-        positive("track.area", self.area)?;
-        positive("track.density", self.density)?;
+        within("track.youngs_modulus", self.youngs_modulus, YOUNGS_MODULUS, "N/m²")?;
+        within("track.second_moment", self.second_moment, SECOND_MOMENT, "m⁴")?;
+        within("track.area", self.area, AREA, "m²")?;
+        within("track.density", self.density, DENSITY, "kg/m³")?;
         in_range("track.poisson_ratio", self.poisson_ratio, POISSON_RATIO, "in (-1, 0.5)")?;
-        positive("track.sleeper_spacing", self.sleeper_spacing)?;
+        within("track.sleeper_spacing", self.sleeper_spacing, SLEEPER_SPACING, "m")?;
         count("track.sleepers", self.sleepers, SLEEPERS)?;
         if self.kind == TrackKind::Finite {
             // The moving track's modes are checked on its window (`Params::validate`).
             self.validate_modes()?;
         }
-        positive("track.railpad_stiffness", self.railpad_stiffness)?;
-        non_negative("track.railpad_damping", self.railpad_damping)?;
-        positive("track.sleeper_mass", self.sleeper_mass)?;
-        positive("track.ballast_stiffness", self.ballast_stiffness)?;
-        non_negative("track.ballast_damping", self.ballast_damping)?;
-        positive("track.ballast_mass", self.ballast_mass)?;
-        positive("track.subgrade_stiffness", self.subgrade_stiffness)?;
-        non_negative("track.subgrade_damping", self.subgrade_damping)?;
-        non_negative("track.shear_stiffness", self.shear_stiffness)?;
-        non_negative("track.shear_damping", self.shear_damping)?;
+        within("track.railpad_stiffness", self.railpad_stiffness, STIFFNESS, "N/m")?;
+        within("track.railpad_damping", self.railpad_damping, DAMPING, "N·s/m")?;
+        within("track.sleeper_mass", self.sleeper_mass, TRACK_MASS, "kg")?;
+        within("track.ballast_stiffness", self.ballast_stiffness, STIFFNESS, "N/m")?;
+        within("track.ballast_damping", self.ballast_damping, DAMPING, "N·s/m")?;
+        within("track.ballast_mass", self.ballast_mass, TRACK_MASS, "kg")?;
+        within("track.subgrade_stiffness", self.subgrade_stiffness, STIFFNESS, "N/m")?;
+        within("track.subgrade_damping", self.subgrade_damping, DAMPING, "N·s/m")?;
+        within("track.shear_stiffness", self.shear_stiffness, SHEAR_STIFFNESS, "N/m")?;
+        within("track.shear_damping", self.shear_damping, DAMPING, "N·s/m")?;
         in_range("track.rail_damping_ratio", self.rail_damping_ratio, RAIL_DAMPING_RATIO, "in [0, 1)")?;
         // Checked whatever the kind, so that a bad value never waits for `moving`.
         in_range("track.window_margin", self.window_margin, WINDOW_MARGIN, "in [0.6, 50] m")?;
@@ -571,27 +663,25 @@ impl VehicleParams {
 
     /// Checks every field; the error names the first parameter out of range.
     pub fn validate(&self) -> Result<()> {
-        match self.model {
-            VehicleModel::MovingForce => in_range("vehicle.moving_force", self.moving_force, MOVING_FORCE, "in (0, 1e7] N: a downward load")?,
-            _ => finite("vehicle.moving_force", self.moving_force)?,
-        }
-        positive("vehicle.body_mass", self.body_mass)?;
-        positive("vehicle.bogie_mass", self.bogie_mass)?;
-        positive("vehicle.bogie_inertia", self.bogie_inertia)?;
-        positive("vehicle.wheel_mass", self.wheel_mass)?;
-        positive("vehicle.primary_stiffness", self.primary_stiffness)?;
-        non_negative("vehicle.primary_damping", self.primary_damping)?;
-        positive("vehicle.secondary_stiffness", self.secondary_stiffness)?;
-        non_negative("vehicle.secondary_damping", self.secondary_damping)?;
-        positive("vehicle.half_wheelbase", self.half_wheelbase)?;
-        positive("wheel.radius", self.wheel_radius)?;
+        // Checked whatever the model, as every other vehicle parameter.
+        in_range("vehicle.moving_force", self.moving_force, MOVING_FORCE, "in (0, 1e7] N: a downward load")?;
+        within("vehicle.body_mass", self.body_mass, VEHICLE_MASS, "kg")?;
+        within("vehicle.bogie_mass", self.bogie_mass, VEHICLE_MASS, "kg")?;
+        within("vehicle.bogie_inertia", self.bogie_inertia, INERTIA, "kg·m²")?;
+        within("vehicle.wheel_mass", self.wheel_mass, VEHICLE_MASS, "kg")?;
+        within("vehicle.primary_stiffness", self.primary_stiffness, STIFFNESS, "N/m")?;
+        within("vehicle.primary_damping", self.primary_damping, DAMPING, "N·s/m")?;
+        within("vehicle.secondary_stiffness", self.secondary_stiffness, STIFFNESS, "N/m")?;
+        within("vehicle.secondary_damping", self.secondary_damping, DAMPING, "N·s/m")?;
+        within("vehicle.half_wheelbase", self.half_wheelbase, HALF_WHEELBASE, "m")?;
+        within("wheel.radius", self.wheel_radius, WHEEL_RADIUS, "m")?;
         if let Some(x) = self.initial_position {
-            finite("vehicle.initial_position", x)?;
+            within("vehicle.initial_position", x, POSITION, "m")?;
         }
         for (i, &angle) in self.initial_angle.iter().enumerate() {
-            finite(&format!("wheel[{}].initial_angle", i + 1), angle)?;
+            within(&format!("wheel[{}].initial_angle", i + 1), angle, ANGLE, "rad")?;
         }
-        finite("body.external_force", self.external_force)?;
+        within("body.external_force", self.external_force, EXTERNAL_FORCE, "N")?;
         if self.model != VehicleModel::MovingForce && self.static_wheel_load() <= 0.0 {
             let allowed = match self.model {
                 VehicleModel::HalfCar => "greater than -(m_c + m_t + 2 m_w)·g, so that the wheels press on the rail",
@@ -602,24 +692,24 @@ impl VehicleParams {
         // The full car's and train's parameters are checked whatever the
         // model, as every other vehicle parameter.
         {
-            positive("vehicle.body_inertia", self.body_inertia)?;
-            if !(self.half_bogie_distance.is_finite() && self.half_bogie_distance > self.half_wheelbase) {
+            within("vehicle.body_inertia", self.body_inertia, INERTIA, "kg·m²")?;
+            if !(HALF_BOGIE_DISTANCE.contains(self.half_bogie_distance) && self.half_bogie_distance > self.half_wheelbase) {
                 return Err(Error::invalid(
                     "vehicle.half_bogie_distance",
                     self.half_bogie_distance,
-                    &format!("> vehicle.half_wheelbase = {} m (the bogies must not overlap) and finite", self.half_wheelbase),
+                    &format!("> vehicle.half_wheelbase = {} m (the bogies must not overlap) and <= 50 m", self.half_wheelbase),
                 ));
             }
         }
         {
             count("vehicle.cars", self.cars, CARS)?;
             let span = 2.0 * self.half_bogie_distance + 2.0 * self.half_wheelbase;
-            if !(self.car_spacing.is_finite() && self.car_spacing > span) {
+            if !(CAR_SPACING.contains(self.car_spacing) && self.car_spacing > span) {
                 return Err(Error::invalid(
                     "vehicle.car_spacing",
                     self.car_spacing,
                     &format!(
-                        "> the car's wheel span 2·l_c + 2·l_t = {span} m (the distance between neighbouring cars' centres; a car must not overlap the next) and finite"
+                        "> the car's wheel span 2·l_c + 2·l_t = {span} m (the distance between neighbouring cars' centres; a car must not overlap the next) and <= 200 m"
                     ),
                 ));
             }
@@ -705,10 +795,45 @@ impl ContactParams {
         self.bedding_half_length.is_none()
     }
 
+    /// The springs an automatic bedding holds on one wheel of radius
+    /// `radius` once grown as far as it can, to the last spring inside the
+    /// wheel radius at its spacing `2δ_b/(n_c − 1)` (model.md §5.2); `n_c`
+    /// for an explicit bedding, 1 for Hertz.
+    pub fn largest_bedding_springs(&self, radius: f64) -> f64 {
+        match self.model {
+            ContactModel::Hertz => 1.0,
+            ContactModel::Winkler if !self.automatic_bedding() => self.springs as f64,
+            ContactModel::Winkler => {
+                let half = self.initial_half_length(radius);
+                let spacing = 2.0 * half / (self.springs as f64 - 1.0);
+                self.springs as f64 + 2.0 * ((radius - half) / spacing).ceil()
+            }
+        }
+    }
+
+    /// Checks that the bedding of `wheels` wheels of radius `radius`, grown
+    /// as far as it can, stays within [`MAX_BEDDING_CELLS`].
+    pub fn check_bedding_size(&self, radius: f64, wheels: usize) -> Result<()> {
+        let springs = self.largest_bedding_springs(radius);
+        let cells = springs * wheels as f64;
+        if cells.is_finite() && cells <= MAX_BEDDING_CELLS as f64 {
+            return Ok(());
+        }
+        Err(Error::invalid(
+            "contact.springs",
+            self.springs,
+            &format!(
+                "at most {MAX_BEDDING_CELLS} bedding springs on all {wheels} wheels together: the automatic bedding keeps its spacing 2·δ_b/(n_c − 1) = {:.3e} m as it grows, up to wheel.radius = {radius} m, i.e. {springs:.0} springs a wheel; \
+                 lower contact.springs, or give contact.bedding_half_length",
+                2.0 * self.initial_half_length(radius) / (self.springs as f64 - 1.0)
+            ),
+        ))
+    }
+
     /// Checks every field against the wheel radius `radius`.
     pub fn validate(&self, radius: f64) -> Result<()> {
         if let Some(g) = self.hertz_constant {
-            positive("contact.hertz_constant", g)?;
+            within("contact.hertz_constant", g, HERTZ_CONSTANT, "m/N^(2/3)")?;
         }
         count("contact.springs", self.springs, SPRINGS)?;
         if let Some(half) = self.bedding_half_length {
@@ -721,7 +846,7 @@ impl ContactParams {
             }
         }
         if let Some(k) = self.bedding_modulus {
-            positive("contact.bedding_modulus", k)?;
+            within("contact.bedding_modulus", k, BEDDING_MODULUS, "N/m²")?;
         }
         Ok(())
     }
@@ -829,7 +954,7 @@ impl WheelDefects {
             if !HARMONIC_ORDER.contains(f64::from(h.order)) {
                 return Err(Error::invalid(&format!("{p}.order"), h.order, "an integer in 1..=100"));
             }
-            finite(&format!("{p}.phase"), h.phase)?;
+            within(&format!("{p}.phase"), h.phase, ANGLE, "rad")?;
         }
         if self.flats.len() > MAX_FLATS {
             return Err(Error::invalid(
@@ -853,7 +978,7 @@ impl WheelDefects {
                     ));
                 }
             }
-            finite(&format!("{p}.position"), f.position)?;
+            within(&format!("{p}.position"), f.position, ANGLE, "rad")?;
         }
         if let Some(profile) = &self.profile {
             let largest: f64 = profile.harmonics.iter().map(|h| h.amplitude.abs()).sum();
@@ -1071,6 +1196,9 @@ impl Params {
         self.vehicle.validate()?;
         let radius = self.vehicle.wheel_radius;
         self.contact.validate(radius)?;
+        if self.vehicle.model != VehicleModel::MovingForce {
+            self.contact.check_bedding_size(radius, self.vehicle.wheel_count())?;
+        }
         for (i, w) in self.wheels.iter().enumerate() {
             w.validate(i + 1, radius)?;
         }
@@ -1151,12 +1279,8 @@ impl Params {
         }
         if self.track.kind == TrackKind::Moving {
             // Any track position: the window reports what it covers.
-            if !self.observation_point.is_finite() {
-                return Err(Error::invalid("observation_point", self.observation_point, "a finite position along the track, m"));
-            }
-            if !self.vehicle.start_position(&self.track).is_finite() {
-                return Err(Error::invalid("vehicle.initial_position", self.vehicle.start_position(&self.track), "a finite position along the track, m"));
-            }
+            within("observation_point", self.observation_point, POSITION, "m (a position along the track)")?;
+            within("vehicle.initial_position", self.vehicle.start_position(&self.track), POSITION, "m (a position along the track)")?;
             return self.check_sensors();
         }
         let length = self.track.rail_length();
@@ -1194,8 +1318,8 @@ impl Params {
         if self.sensors.len() > MAX_SENSORS {
             return Err(Error::invalid("sensors", format!("{} sensors", self.sensors.len()), &format!("at most {MAX_SENSORS} sensors")));
         }
-        if let Some((k, s)) = self.sensors.iter().enumerate().find(|(_, s)| !s.position.is_finite()) {
-            return Err(Error::invalid(&format!("sensors[{}].position", k + 1), s.position, "a finite position along the track, m"));
+        for (k, s) in self.sensors.iter().enumerate() {
+            within(&format!("sensors[{}].position", k + 1), s.position, POSITION, "m (a position along the track)")?;
         }
         Ok(())
     }
@@ -1545,29 +1669,8 @@ fn flat_type_name(kind: &FlatType) -> &'static str {
     }
 }
 
-fn finite(name: &str, v: f64) -> Result<()> {
-    if v.is_finite() {
-        Ok(())
-    } else {
-        Err(Error::invalid(name, v, "a finite number"))
-    }
-}
 
-fn positive(name: &str, v: f64) -> Result<()> {
-    if POSITIVE.contains(v) {
-        Ok(())
-    } else {
-        Err(Error::invalid(name, v, "> 0 and finite"))
-    }
-}
 
-fn non_negative(name: &str, v: f64) -> Result<()> {
-    if NON_NEGATIVE.contains(v) {
-        Ok(())
-    } else {
-        Err(Error::invalid(name, v, ">= 0 and finite"))
-    }
-}
 
 fn count(name: &str, v: usize, range: Range) -> Result<()> {
     if range.contains(v as f64) {
@@ -1576,6 +1679,11 @@ fn count(name: &str, v: usize, range: Range) -> Result<()> {
         let (lo, hi) = (range.min.unwrap_or(0.0), range.max.unwrap_or(f64::INFINITY));
         Err(Error::invalid(name, v, &format!("an integer in {lo}..={hi}")))
     }
+}
+
+/// `v` inside `range`, else the error naming `name` and the range in `unit`.
+fn within(name: &str, v: f64, range: Range, unit: &str) -> Result<()> {
+    in_range(name, v, range, &range.describe(unit))
 }
 
 fn in_range(name: &str, v: f64, range: Range, allowed: &str) -> Result<()> {

@@ -197,6 +197,12 @@ pub const DEFAULT_SEED: u64 = 1;
 /// Least length generated when `length` is not given, m.
 pub const DEFAULT_LENGTH: f64 = 200.0;
 
+/// The longest wavelength any spectrum here generates (FRA, German), m.
+pub const LONGEST_WAVELENGTH: f64 = 300.0;
+
+/// Longest generated rail, m (100 km).
+pub const MAX_GENERATED_LENGTH: f64 = 100_000.0;
+
 /// `[track.irregularity]`: where the rail profile comes from, either a
 /// `file` or a generated `spectrum`; the loaded profile once
 /// [`Self::load`] has run (a scenario and the FMU do that).
@@ -371,7 +377,7 @@ impl RailSpectrum {
     pub fn wavelength_range(self) -> (f64, f64) {
         match self {
             RailSpectrum::Iso3095 => (band(-25).0, band(-4).2),
-            _ => (0.5, 300.0),
+            _ => (0.5, LONGEST_WAVELENGTH),
         }
     }
 
@@ -426,7 +432,7 @@ impl Generation {
         if self.max_wavelength > hi || !self.max_wavelength.is_finite() {
             return bad("max_wavelength", self.max_wavelength, format!("in (min_wavelength, {hi}] m for {}", self.spectrum.name()));
         }
-        if !(self.length.is_finite() && self.length >= self.max_wavelength && self.length <= 100_000.0) {
+        if !(self.length.is_finite() && self.length >= self.max_wavelength && self.length <= MAX_GENERATED_LENGTH) {
             return bad("length", self.length, "in [max_wavelength, 100 km]".into());
         }
         if !self.start.is_finite() {

@@ -21,6 +21,16 @@ use serde::{Deserialize, Serialize};
 /// refused before any work, naming the interval, `solver.step` and this cap.
 pub const MAX_SUBSTEPS: u64 = 10_000_000;
 
+/// Most work one FMI communication step may take, in the multiply-adds of
+/// [`Simulation::work_per_substep`]: 1e9, which measured 0.4–3 s on one
+/// core (0.4–3 ns a unit over the half car, the moving force, 2000
+/// sleepers, the 400-sleeper window and an 8-car train; the default half
+/// car 0.6 ns, so about 8.8 s of simulated time at its step of 1e-4 s). A
+/// longer communication step is refused before any work, naming the
+/// largest one this model allows, so that an importer can rely on every
+/// `fmi2DoStep` returning within seconds (issue 26).
+pub const MAX_STEP_WORK: f64 = 1e9;
+
 /// What every track model offers its users: advance in time and report the
 /// outputs of model.md §8. Implemented by the modal [`Simulation`] and by the
 /// finite element reference [`crate::track::fe::FeSimulation`].
@@ -445,6 +455,39 @@ impl Simulation {
             let n = ratio.ceil().max(1.0);
             (n as u64, dt / n)
         }
+    }
+
+    /// An estimate of the work of one substep of `solver.step`, in
+    /// multiply-adds: four right-hand side evaluations
+    /// ([`System::work_per_evaluation`]), on the costlier of the track the
+    /// vehicle rides now and a sensor passage's stretch. Steps split by the
+    /// accuracy control (at impacts) are not counted.
+    pub fn work_per_substep(&self) -> f64 {
+        let parked = self.passages.as_ref().map_or(0.0, |p| p.parked.system.work_per_evaluation());
+        4.0 * self.system.work_per_evaluation().max(parked)
+    }
+
+    /// Refuses an interval `dt` whose estimated work (substeps of
+    /// `solver.step` × [`Self::work_per_substep`]) exceeds [`MAX_STEP_WORK`],
+    /// before any work; the message names the largest interval allowed.
+    pub fn check_work(&self, dt: f64) -> Result<()> {
+        let h = self.params.solver.step;
+        let substeps = (dt / h).ceil();
+        let per_substep = self.work_per_substep();
+        let work = substeps * per_substep;
+        if work.is_finite() && work <= MAX_STEP_WORK {
+            return Ok(());
+        }
+        let largest = (MAX_STEP_WORK / per_substep).floor() * h;
+        Err(Error::invalid(
+            "interval dt",
+            format!("{dt} s"),
+            &format!(
+                "at most {} s for this model in one call: {substeps:e} substeps of solver.step = {h} s at about {per_substep:.3e} multiply-adds each \
+                 ({work:.3e} in all) exceed the {MAX_STEP_WORK:e} one call may do (about a second of computing); advance in shorter intervals",
+                crate::error::compact_number(largest)
+            ),
+        ))
     }
 
     /// Refuses an interval `dt` that needs more than [`MAX_SUBSTEPS`]

@@ -497,6 +497,19 @@ impl System {
         self.vehicle.is_some() && self.contact.model == ContactModel::Winkler && self.contact.automatic_bedding()
     }
 
+    /// An estimate of the work of one right-hand side evaluation, in
+    /// multiply-adds: the state, the supports of each window (`m²`: their
+    /// sine transforms), and each wheel's modes and bedding springs (each
+    /// spring's tread, rail and force terms, about eight). It bounds the
+    /// work of a communication step before it starts
+    /// ([`crate::simulation::Simulation::work_per_substep`]).
+    pub fn work_per_evaluation(&self) -> f64 {
+        let blocks = self.windows.len().max(1) as f64;
+        let (m, n) = (self.track.sleepers as f64, self.track.modes as f64);
+        let wheels = self.wheel_count as f64;
+        self.layout.len() as f64 + blocks * m * m / 8.0 + wheels * (n + 8.0 * self.patch.len() as f64)
+    }
+
     /// The half-length the bedding springs span now, m (0 for a point contact).
     pub fn bedding_half_length(&self) -> f64 {
         self.patch.half_length()
@@ -996,7 +1009,8 @@ impl System {
             };
             if !inside {
                 let what = if self.vehicle.is_some() { format!("wheel[{}]", c + 1) } else { "the moving force".into() };
-                return Err(Error::LeftTrack { what, position: x, rail_length: self.track.length, t });
+                let reach = if self.vehicle.is_some() { half } else { 0.0 };
+                return Err(Error::LeftTrack { what, position: x, reach, rail_length: self.track.length, t });
             }
         }
         Ok(())

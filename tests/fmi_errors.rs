@@ -412,7 +412,9 @@ fn a_support_rate_too_high_for_exact_linear_remainders_is_refused_at_initializat
     for k in 1..=6 {
         assert_eq!(fmu.set_integer(&[vr(&format!("wheel[1].flat[{k}].type"))], &[0]), fmi2OK);
     }
-    assert_eq!(fmu.set("track.ballast_damping", 1e20), fmi2OK);
+    // Within the declared ranges (damping <= 1e9 N·s/m): a light ballast.
+    assert_eq!(fmu.set("track.ballast_damping", 1e9), fmi2OK);
+    assert_eq!(fmu.set("track.ballast_mass", 1e-3), fmi2OK);
     assert_eq!(fmu.exit_init(), fmi2Error);
     assert_logged(&fmu, &["solver.step", "exact_linear"]);
 }
@@ -855,16 +857,14 @@ fn set_fmu_state_refuses_a_state_that_does_not_fit_the_model_and_changes_nothing
 
 /// Found by tests/fmi_fuzz.rs (a mutated state): track.youngs_modulus =
 /// 1.7e308 passed validation and the first fmi2DoStep never returned.
-/// Now fmi2ExitInitializationMode refuses it at once.
+/// Now fmi2ExitInitializationMode refuses it, by its physical range (issue 26).
 #[test]
 fn a_track_whose_rail_modes_overflow_is_refused_at_initialization_not_hung_in_do_step() {
     let fmu = Fmu::new("stiff");
     assert_eq!(fmu.enter_init(), fmi2OK);
     assert_eq!(fmu.set("track.youngs_modulus", 1.7e308), fmi2OK);
-    let started = std::time::Instant::now();
     assert_eq!(fmu.exit_init(), fmi2Error);
-    assert!(started.elapsed().as_secs_f64() < 1.0);
-    assert_logged(&fmu, &["fmi2ExitInitializationMode: invalid parameter track (rail mode", "track.youngs_modulus"]);
+    assert_logged(&fmu, &["fmi2ExitInitializationMode: invalid parameter track.youngs_modulus = 1.7e308: allowed > 0 and <= 10000000000000 N/m²"]);
 }
 
 #[test]

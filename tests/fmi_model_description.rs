@@ -273,7 +273,15 @@ fn min_max_are_the_validation_ranges_and_the_enumerations_are_declared() {
     assert_eq!(declared("solver.step"), (Some(wheeltrack::params::MIN_STEP), Some(wheeltrack::params::MAX_STEP)));
     assert_eq!(declared("speed"), (Some(0.0), Some(150.0)));
     assert_eq!(declared("track.sleepers"), (Some(1.0), Some(wheeltrack::params::MAX_SLEEPERS as f64)));
-    assert_eq!(declared("track.sleeper_mass"), (Some(0.0), None));
+    // Every parameter has a finite physical range (issue 26).
+    assert_eq!(declared("track.sleeper_mass"), (Some(0.0), Some(1e5)));
+    assert_eq!(declared("wheel.radius"), (Some(0.05), Some(1.5)));
+    assert_eq!(declared("observation_point"), (Some(-1e7), Some(1e7)));
+    for (v, min, max) in declared_ranges(&all) {
+        if matches!(v.kind, VarType::Real | VarType::Integer) && v.causality == wheeltrack::fmi2::variables::Causality::Parameter {
+            assert!(min.is_some_and(f64::is_finite) && max.is_some_and(f64::is_finite), "{} has a finite min and max: {min:?} {max:?}", v.name);
+        }
+    }
     // TypeDefinitions: one SimpleType per enumeration, its items in order, and
     // the variables that use it are exactly the Integer codes of its range.
     let types: Vec<_> = all.iter().filter(|e| e.name == "SimpleType").map(|e| attr(e, "name").to_string()).collect();
@@ -376,6 +384,11 @@ fn the_fmu_refuses_just_outside_the_declared_range_and_takes_just_inside() {
                 // Bounds checked together with other parameters may still
                 // refuse the limit: say which, so that this list stays short.
                 let known = (v.name == "body.external_force" && error.contains("press on the rail"))
+                    || (v.name == "vehicle.half_bogie_distance" && error.contains("the bogies must not overlap"))
+                    || (v.name == "vehicle.car_spacing" && error.contains("must not overlap the next"))
+                    || (matches!(v.name.as_str(), "vehicle.initial_position" | "observation_point") && (error.contains("inside the rail (0, 9 m)") || error.contains("inside the rail (0, L = 9 m)")))
+                    // declared for the largest wheel, checked against this one's radius
+                    || (error.contains("R = 0.46 m") || error.contains("R/4 = ") || error.contains("2πR = ") || error.contains("0.1·R = "))
                     || (v.name.starts_with("track.irregularity.") && error.contains("while track.irregularity.spectrum = 0 (none)"))
                     || !error.contains(&format!("invalid parameter {} = ", v.name));
                 assert!(known, "{} = {inside} (at the declared bound {b}) is refused for itself: {error}", v.name);

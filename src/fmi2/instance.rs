@@ -572,6 +572,10 @@ impl Instance {
     fn build_simulation(config: &Config, resources: Option<&std::path::Path>) -> Outcome<Simulation> {
         let (mut params, map) = config.to_params().map_err(Failure::error)?;
         config.load_profiles(&mut params, resources).map_err(Failure::error)?;
+        // The parameters in use first, with their own messages; then every
+        // slot, used or not, against the min/max the XML declares.
+        params.validate().map_err(|e| Failure::error(Self::rename(e, &map)))?;
+        config.check_declared_ranges().map_err(Failure::error)?;
         let mut sim = Simulation::new(params).map_err(|e| Failure::error(Self::rename(e, &map)))?;
         let inputs = config.inputs;
         for w in 0..MAX_WHEELS {
@@ -741,8 +745,9 @@ impl Instance {
 
     /// `fmi2DoStep`. Everything that could make the call not finish, or
     /// finish with a wrong time, is refused before any work: a step that is
-    /// not finite and > 0, one of more than [`MAX_SUBSTEPS`] substeps (at
-    /// speed 0 nothing else bounds it), a wrong communication point, a step
+    /// not finite and > 0, one of more than [`MAX_SUBSTEPS`] substeps or of
+    /// more work than [`crate::simulation::MAX_STEP_WORK`] (at speed 0
+    /// nothing else bounds it), a wrong communication point, a step
     /// past the stop time, and one that the FMU's time cannot resolve (at
     /// t = 1e300 a step of 1e-4 s would not advance the time at all).
     pub fn do_step(&mut self, current: f64, h: f64) -> Outcome<fmi2Status> {
@@ -767,6 +772,15 @@ impl Instance {
             return Err(Failure::error(format!(
                 "communicationStepSize = {h:?} s needs {substeps:e} substeps of solver.step = h = {solver_step} s, but one fmi2DoStep takes at most {MAX_SUBSTEPS} (communicationStepSize <= {} s); nothing was done: use shorter communication steps",
                 MAX_SUBSTEPS as f64 * solver_step
+            )));
+        }
+        if let Some(Err(e)) = self.simulation.as_ref().map(|sim| sim.check_work(h)) {
+            let why = match e {
+                Error::InvalidParameter { allowed, .. } => allowed,
+                other => other.to_string(),
+            };
+            return Err(Failure::error(format!(
+                "communicationStepSize = {h:?} s is more than one fmi2DoStep takes: {why}; nothing was done: use shorter communication steps"
             )));
         }
         let now = self.clock.now();

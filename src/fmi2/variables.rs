@@ -26,8 +26,11 @@ use crate::impacts::ImpactStatistics;
 use crate::outputs::{output_variables, sensor_output_variables, OutputVariable, Outputs, MAX_SENSORS, MAX_WHEELS};
 use crate::params::{
     ContactModel, Flat, FlatShape, FlatType, Harmonic, IntegrationMethod, Params, Range, SensorParams, Speed, TrackKind, WindowPer,
-    VehicleModel, CARS, EXTERNAL_FORCE, HARMONIC_ORDER, IMPACT_THRESHOLD, MAX_FLATS, MAX_HARMONICS, MAX_MODES, MAX_WINDOW_SLEEPERS, NON_NEGATIVE,
-    POISSON_RATIO, POSITIVE, RAIL_DAMPING_RATIO, RAIL_IRREGULARITY, SLEEPERS, SPEED, SPRINGS, STEP, TOLERANCE, WINDOW_MARGIN,
+    VehicleModel, ANGLE, AREA, BEDDING_MODULUS, CARS, CAR_SPACING, DAMPING, DENSITY, EXTERNAL_FORCE, FLAT_DEPTH, FLAT_LENGTH, HALF_BOGIE_DISTANCE,
+    HALF_WHEELBASE, HARMONIC_AMPLITUDE, HARMONIC_ORDER, HERTZ_CONSTANT, IMPACT_THRESHOLD, INERTIA, MAX_FLATS, MAX_HARMONICS, MAX_MODES,
+    MAX_WHEEL_RADIUS, MAX_WINDOW_SLEEPERS, MOVING_FORCE, POISSON_RATIO, POSITION, RAIL_DAMPING_RATIO, RAIL_IRREGULARITY, SECOND_MOMENT,
+    SHEAR_STIFFNESS, SLEEPERS, SLEEPER_SPACING, SPEED, SPRINGS, STEP, STIFFNESS, TOLERANCE, TRACK_MASS, VEHICLE_MASS, WHEEL_RADIUS,
+    WINDOW_MARGIN, YOUNGS_MODULUS,
 };
 use crate::rail::{IrregularitySpec, RailSpectrum, DEFAULT_CLASS, DEFAULT_LENGTH, DEFAULT_SEED};
 use crate::scenario::Scenario;
@@ -680,6 +683,32 @@ impl Config {
         Ok((params, map))
     }
 
+    /// Every parameter, used or not (a harmonic slot of amplitude 0, a flat
+    /// slot of type 0), inside the `min`/`max` that `modelDescription.xml`
+    /// declares for it (inclusive, as FMI 2.0 bounds are), so that no value
+    /// the XML forbids is run or carried through an FMU state. An open
+    /// end's limit itself (a used flat's depth 0) is the validation's.
+    pub fn check_declared_ranges(&self) -> Result<(), String> {
+        for v in variables().iter().filter(|v| v.causality == Causality::Parameter) {
+            let Some(range) = v.range else { continue };
+            let x = match self.get(&v.access) {
+                Some(Value::Real(x)) => x,
+                Some(Value::Integer(i)) => f64::from(i),
+                _ => continue,
+            };
+            if range.min.is_some_and(|lo| !(x >= lo)) || range.max.is_some_and(|hi| !(x <= hi)) {
+                let bound = |b: Option<f64>| b.map_or_else(|| "none".to_string(), crate::error::compact_number);
+                return Err(format!(
+                    "{}, its declared min = {} and max = {} (every slot, used or not)",
+                    invalid(&v.name, crate::error::compact_number(x), &range.describe(v.unit.unwrap_or(""))),
+                    bound(range.min),
+                    bound(range.max)
+                ));
+            }
+        }
+        Ok(())
+    }
+
     /// Reads variable `v` (not an output).
     pub fn get(&self, access: &Access) -> Option<Value> {
         Some(match *access {
@@ -913,12 +942,12 @@ macro_rules! enum_field {
 
 fn parameters() -> Vec<Proto> {
     let mut p = vec![
-        real_field!("track.youngs_modulus", "N/m2", "Young's modulus of the rail E (> 0)", track.youngs_modulus).range(POSITIVE),
-        real_field!("track.second_moment", "m4", "second moment of area of the rail I (> 0)", track.second_moment).range(POSITIVE),
-        real_field!("track.area", "m2", "cross-section area of the rail S (> 0)", track.area).range(POSITIVE),
-        real_field!("track.density", "kg/m3", "rail density rho (> 0)", track.density).range(POSITIVE),
+        real_field!("track.youngs_modulus", "N/m2", "Young's modulus of the rail E (> 0)", track.youngs_modulus).range(YOUNGS_MODULUS),
+        real_field!("track.second_moment", "m4", "second moment of area of the rail I (> 0)", track.second_moment).range(SECOND_MOMENT),
+        real_field!("track.area", "m2", "cross-section area of the rail S (> 0)", track.area).range(AREA),
+        real_field!("track.density", "kg/m3", "rail density rho (> 0)", track.density).range(DENSITY),
         real_field!("track.poisson_ratio", "1", "Poisson's ratio of the rail nu, in (-1, 0.5) (unused by the Euler-Bernoulli rail)", track.poisson_ratio).range(POISSON_RATIO),
-        real_field!("track.sleeper_spacing", "m", "sleeper spacing l (> 0); the rail has track.sleepers + 1 spans", track.sleeper_spacing).range(POSITIVE),
+        real_field!("track.sleeper_spacing", "m", "sleeper spacing l (> 0); the rail has track.sleepers + 1 spans", track.sleeper_spacing).range(SLEEPER_SPACING),
         count_field!("track.sleepers", "number of sleepers m, in 1..=2000", track.sleepers, SLEEPERS),
         integer(
             "track.modes",
@@ -930,16 +959,16 @@ fn parameters() -> Vec<Proto> {
                 Ok(())
             },
         ),
-        real_field!("track.railpad_stiffness", "N/m", "rail pad stiffness k_t (> 0)", track.railpad_stiffness).range(POSITIVE),
-        real_field!("track.railpad_damping", "N.s/m", "rail pad damping c_t (>= 0)", track.railpad_damping).range(NON_NEGATIVE),
-        real_field!("track.sleeper_mass", "kg", "half sleeper mass m_s (> 0)", track.sleeper_mass).range(POSITIVE),
-        real_field!("track.ballast_stiffness", "N/m", "ballast stiffness k_s (> 0)", track.ballast_stiffness).range(POSITIVE),
-        real_field!("track.ballast_damping", "N.s/m", "ballast damping c_s (>= 0)", track.ballast_damping).range(NON_NEGATIVE),
-        real_field!("track.ballast_mass", "kg", "ballast mass under one sleeper m_b (> 0)", track.ballast_mass).range(POSITIVE),
-        real_field!("track.subgrade_stiffness", "N/m", "subgrade stiffness k_g (> 0)", track.subgrade_stiffness).range(POSITIVE),
-        real_field!("track.subgrade_damping", "N.s/m", "subgrade damping c_g (>= 0)", track.subgrade_damping).range(NON_NEGATIVE),
-        real_field!("track.shear_stiffness", "N/m", "ballast shear stiffness k_b (>= 0)", track.shear_stiffness).range(NON_NEGATIVE),
-        real_field!("track.shear_damping", "N.s/m", "ballast shear damping c_b (>= 0)", track.shear_damping).range(NON_NEGATIVE),
+        real_field!("track.railpad_stiffness", "N/m", "rail pad stiffness k_t (> 0)", track.railpad_stiffness).range(STIFFNESS),
+        real_field!("track.railpad_damping", "N.s/m", "rail pad damping c_t (>= 0)", track.railpad_damping).range(DAMPING),
+        real_field!("track.sleeper_mass", "kg", "half sleeper mass m_s (> 0)", track.sleeper_mass).range(TRACK_MASS),
+        real_field!("track.ballast_stiffness", "N/m", "ballast stiffness k_s (> 0)", track.ballast_stiffness).range(STIFFNESS),
+        real_field!("track.ballast_damping", "N.s/m", "ballast damping c_s (>= 0)", track.ballast_damping).range(DAMPING),
+        real_field!("track.ballast_mass", "kg", "ballast mass under one sleeper m_b (> 0)", track.ballast_mass).range(TRACK_MASS),
+        real_field!("track.subgrade_stiffness", "N/m", "subgrade stiffness k_g (> 0)", track.subgrade_stiffness).range(STIFFNESS),
+        real_field!("track.subgrade_damping", "N.s/m", "subgrade damping c_g (>= 0)", track.subgrade_damping).range(DAMPING),
+        real_field!("track.shear_stiffness", "N/m", "ballast shear stiffness k_b (>= 0)", track.shear_stiffness).range(SHEAR_STIFFNESS),
+        real_field!("track.shear_damping", "N.s/m", "ballast shear damping c_b (>= 0)", track.shear_damping).range(DAMPING),
         real_field!("track.rail_damping_ratio", "1", "modal damping ratio of the rail zeta_r, in [0, 1)", track.rail_damping_ratio).range(RAIL_DAMPING_RATIO),
         enum_field!(
             "track.kind",
@@ -982,28 +1011,29 @@ fn parameters() -> Vec<Proto> {
             "0 (moving force), 1 (half car), 2 (full car) or 3 (train)",
             [0 => VehicleModel::MovingForce, 1 => VehicleModel::HalfCar, 2 => VehicleModel::FullCar, 3 => VehicleModel::Train]
         ),
-        real_field!("vehicle.moving_force", "N", "moving constant load P (vehicle.model = 0), in (0, 1e7], downward", vehicle.moving_force),
-        real_field!("vehicle.body_mass", "kg", "car body mass over one bogie, one rail m_c (> 0)", vehicle.body_mass).range(POSITIVE),
-        real_field!("vehicle.bogie_mass", "kg", "bogie frame mass, one rail m_t (> 0)", vehicle.bogie_mass).range(POSITIVE),
-        real_field!("vehicle.bogie_inertia", "kg.m2", "bogie pitch inertia, one rail J_t (> 0)", vehicle.bogie_inertia).range(POSITIVE),
-        real_field!("vehicle.wheel_mass", "kg", "wheel (half wheelset) mass m_w (> 0)", vehicle.wheel_mass).range(POSITIVE),
-        real_field!("vehicle.primary_stiffness", "N/m", "primary suspension stiffness per axle box k_1 (> 0)", vehicle.primary_stiffness).range(POSITIVE),
-        real_field!("vehicle.primary_damping", "N.s/m", "primary suspension damping per axle box c_1 (>= 0)", vehicle.primary_damping).range(NON_NEGATIVE),
-        real_field!("vehicle.secondary_stiffness", "N/m", "secondary suspension stiffness per bogie side k_2 (> 0)", vehicle.secondary_stiffness).range(POSITIVE),
-        real_field!("vehicle.secondary_damping", "N.s/m", "secondary suspension damping per bogie side c_2 (>= 0)", vehicle.secondary_damping).range(NON_NEGATIVE),
-        real_field!("vehicle.half_wheelbase", "m", "half of the bogie wheelbase l_t (> 0)", vehicle.half_wheelbase).range(POSITIVE),
-        real_field!("vehicle.body_inertia", "kg.m2", "car body pitch inertia, one rail J_c (> 0; full car and train, whose body has the mass 2*m_c)", vehicle.body_inertia).range(POSITIVE),
-        real_field!("vehicle.half_bogie_distance", "m", "half the distance between the bogie centres l_c, finite and > vehicle.half_wheelbase (full car and train)", vehicle.half_bogie_distance),
+        real_field!("vehicle.moving_force", "N", "moving constant load P (vehicle.model = 0), in (0, 1e7], downward", vehicle.moving_force).range(MOVING_FORCE),
+        real_field!("vehicle.body_mass", "kg", "car body mass over one bogie, one rail m_c (> 0)", vehicle.body_mass).range(VEHICLE_MASS),
+        real_field!("vehicle.bogie_mass", "kg", "bogie frame mass, one rail m_t (> 0)", vehicle.bogie_mass).range(VEHICLE_MASS),
+        real_field!("vehicle.bogie_inertia", "kg.m2", "bogie pitch inertia, one rail J_t (> 0)", vehicle.bogie_inertia).range(INERTIA),
+        real_field!("vehicle.wheel_mass", "kg", "wheel (half wheelset) mass m_w (> 0)", vehicle.wheel_mass).range(VEHICLE_MASS),
+        real_field!("vehicle.primary_stiffness", "N/m", "primary suspension stiffness per axle box k_1 (> 0)", vehicle.primary_stiffness).range(STIFFNESS),
+        real_field!("vehicle.primary_damping", "N.s/m", "primary suspension damping per axle box c_1 (>= 0)", vehicle.primary_damping).range(DAMPING),
+        real_field!("vehicle.secondary_stiffness", "N/m", "secondary suspension stiffness per bogie side k_2 (> 0)", vehicle.secondary_stiffness).range(STIFFNESS),
+        real_field!("vehicle.secondary_damping", "N.s/m", "secondary suspension damping per bogie side c_2 (>= 0)", vehicle.secondary_damping).range(DAMPING),
+        real_field!("vehicle.half_wheelbase", "m", "half of the bogie wheelbase l_t (> 0)", vehicle.half_wheelbase).range(HALF_WHEELBASE),
+        real_field!("vehicle.body_inertia", "kg.m2", "car body pitch inertia, one rail J_c (> 0; full car and train, whose body has the mass 2*m_c)", vehicle.body_inertia).range(INERTIA),
+        real_field!("vehicle.half_bogie_distance", "m", "half the distance between the bogie centres l_c, finite and > vehicle.half_wheelbase (full car and train)", vehicle.half_bogie_distance).range(HALF_BOGIE_DISTANCE),
         count_field!("vehicle.cars", "number of full cars of a train (vehicle.model = 3), in 1..=8", vehicle.cars, CARS),
-        real_field!("vehicle.car_spacing", "m", "distance between neighbouring cars' centres (vehicle.model = 3), finite and > 2*l_c + 2*l_t", vehicle.car_spacing),
-        real_field!("wheel.radius", "m", "nominal wheel radius R (> 0), every wheel", vehicle.wheel_radius).range(POSITIVE),
+        real_field!("vehicle.car_spacing", "m", "distance between neighbouring cars' centres (vehicle.model = 3), finite and > 2*l_c + 2*l_t", vehicle.car_spacing).range(CAR_SPACING),
+        real_field!("wheel.radius", "m", "nominal wheel radius R (> 0), every wheel", vehicle.wheel_radius).range(WHEEL_RADIUS),
         real(
             "vehicle.initial_position",
             "m",
             "start position of the front wheel (or the moving force) along the rail; 0 = default: 0 for the moving force, else the last wheel at 2*l (2*l_t + 2*l for the half car); on the finite track every wheel and bedding point must lie inside the rail",
             |c| optional(c.params.vehicle.initial_position),
             |c, v| c.params.vehicle.initial_position = zero_is_none(v),
-        ),
+        )
+        .range(POSITION),
     ];
     for w in 0..MAX_WHEELS {
         let which = match w {
@@ -1014,8 +1044,8 @@ fn parameters() -> Vec<Proto> {
             name: format!("wheel[{}].initial_angle", w + 1),
             kind: VarType::Real,
             unit: "rad",
-            description: format!("initial rotation angle of wheel {}{which} theta_{}0, finite", w + 1, w + 1),
-            range: None,
+            description: format!("initial rotation angle of wheel {}{which} theta_{}0, in [-1000, 1000]", w + 1, w + 1),
+            range: Some(ANGLE),
             enumeration: None,
             access: Access::InitialAngle(w),
         });
@@ -1036,7 +1066,7 @@ fn parameters() -> Vec<Proto> {
             |c| optional(c.params.contact.hertz_constant),
             |c, v| c.params.contact.hertz_constant = zero_is_none(v),
         )
-        .range(NON_NEGATIVE),
+        .range(Range::closed(0.0, HERTZ_CONSTANT.max.unwrap_or(0.0))),
         count_field!("contact.springs", "number of Winkler bedding springs n_c, in 3..=10000", contact.springs, SPRINGS),
         optional_field!(
             "contact.bedding_half_length",
@@ -1044,7 +1074,7 @@ fn parameters() -> Vec<Proto> {
             "Winkler bedding half-length delta_b, in (0, R); 0 = automatic (starts at 0.04 and grows, same spring spacing and stiffness, where the contact zone reaches its outermost spring); an explicit one too short for the contact zone is an error",
             contact.bedding_half_length
         )
-        .range(NON_NEGATIVE),
+        .range(Range { min: Some(0.0), min_open: false, max: Some(MAX_WHEEL_RADIUS), max_open: true }),
         real(
             "contact.bedding_modulus",
             "N/m2",
@@ -1052,7 +1082,7 @@ fn parameters() -> Vec<Proto> {
             |c| optional(c.params.contact.bedding_modulus),
             |c, v| c.params.contact.bedding_modulus = zero_is_none(v),
         )
-        .range(NON_NEGATIVE),
+        .range(Range::closed(0.0, BEDDING_MODULUS.max.unwrap_or(0.0))),
     ]);
     for w in 0..MAX_WHEELS {
         for j in 0..harmonic_slots(w) {
@@ -1063,7 +1093,7 @@ fn parameters() -> Vec<Proto> {
                 kind: VarType::Real,
                 unit: "m",
                 description: format!("half amplitude A of {of} (radius deficit A*sin(f*psi + chi)), |A| < 0.1*R; 0 = unused"),
-                range: None,
+                range: Some(HARMONIC_AMPLITUDE),
                 enumeration: None,
                 access: Access::Harmonic(w, j, HarmonicField::Amplitude),
             });
@@ -1080,8 +1110,8 @@ fn parameters() -> Vec<Proto> {
                 name: format!("{p0}.phase"),
                 kind: VarType::Real,
                 unit: "rad",
-                description: format!("phase chi of {of}, finite"),
-                range: None,
+                description: format!("phase chi of {of}, in [-1000, 1000]"),
+                range: Some(ANGLE),
                 enumeration: None,
                 access: Access::Harmonic(w, j, HarmonicField::Phase),
             });
@@ -1099,9 +1129,9 @@ fn parameters() -> Vec<Proto> {
                 access: Access::Flat(w, k, f),
             };
             p.push(Proto { enumeration: Some(&FLAT_TYPE), ..field("type", VarType::Integer, "", format!("type of {of}: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF"), Some(FLAT_TYPE.range()), FlatField::Type) });
-            p.push(field("depth", VarType::Real, "m", format!("depth d of {of}, in (0, R/4)"), Some(POSITIVE), FlatField::Depth));
-            p.push(field("length", VarType::Real, "m", format!("length l_F of {of}, in (0, 2*pi*R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4*sqrt(Rd), PRF their mean)"), Some(NON_NEGATIVE), FlatField::Length));
-            p.push(field("position", VarType::Real, "rad", format!("centre angle chi_F of {of} on the tread, finite"), None, FlatField::Position));
+            p.push(field("depth", VarType::Real, "m", format!("depth d of {of}, in (0, R/4)"), Some(FLAT_DEPTH), FlatField::Depth));
+            p.push(field("length", VarType::Real, "m", format!("length l_F of {of}, in (0, 2*pi*R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4*sqrt(Rd), PRF their mean)"), Some(FLAT_LENGTH), FlatField::Length));
+            p.push(field("position", VarType::Real, "rad", format!("centre angle chi_F of {of} on the tread, in [-1000, 1000]"), Some(ANGLE), FlatField::Position));
             p.push(Proto { enumeration: Some(&FLAT_SHAPE), ..field("shape", VarType::Integer, "", format!("profile of {of}: 0 paper (d*cos(u*pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine"), Some(FLAT_SHAPE.range()), FlatField::Shape) });
         }
     }
@@ -1138,7 +1168,7 @@ fn parameters() -> Vec<Proto> {
         "observation point x_obs inside the rail (0, L) for rail.observed_displacement; the pad force and sleeper displacement are taken at the nearest sleeper",
         observation_point
     )
-    .range(POSITIVE));
+    .range(POSITION));
     p.push(integer(
         "sensors.count",
         "number of active wayside sensors, in 0..=16: sensor[1] to sensor[sensors.count] report, the other slots output 0",
@@ -1156,11 +1186,11 @@ fn parameters() -> Vec<Proto> {
             kind: VarType::Real,
             unit: "m",
             description: format!(
-                "position of wayside sensor {} along the track, finite (used when sensors.count >= {}); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false",
+                "position of wayside sensor {} along the track, in [-1e7, 1e7] (used when sensors.count >= {}); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false",
                 k + 1,
                 k + 1
             ),
-            range: None,
+            range: Some(POSITION),
             enumeration: None,
             access: Access::SensorPosition(k),
         });
@@ -1186,7 +1216,7 @@ fn parameters() -> Vec<Proto> {
             kind: VarType::Integer,
             unit: "",
             description: format!("highest harmonic order kept of wheel[{}].profile_file (a low-pass; each order costs two multiply-adds per patch point); 0 = all, N/2 of its N samples", w + 1),
-            range: Some(Range { min: Some(0.0), min_open: false, max: None, max_open: false }),
+            range: Some(Range::integers(0, crate::profile::MAX_WHEEL_SAMPLES / 2)),
             enumeration: None,
             access: Access::ProfileMaxOrder(w),
         });
@@ -1299,7 +1329,7 @@ fn rail_generation_parameters() -> Vec<Proto> {
         integer(
             "track.irregularity.seed",
             "seed of the random phases of the generated rail, in 0..=2147483647 (the same seed gives the same rail bit for bit)",
-            Some(NON_NEGATIVE),
+            Some(Range::integers(0, i32::MAX as usize)),
             |c| rail_spec(c).and_then(|s| s.seed).unwrap_or(DEFAULT_SEED).try_into().unwrap_or(i32::MAX),
             |c, v| {
                 let seed = u64::try_from(v).map_err(|_| "an integer in 0..=2147483647")?;
@@ -1314,7 +1344,7 @@ fn rail_generation_parameters() -> Vec<Proto> {
             |c| rail_spec(c).and_then(|s| s.min_wavelength).unwrap_or(0.0),
             |c, v| set_rail_spec(c, |s| s.min_wavelength = zero_is_none(v)),
         )
-        .range(NON_NEGATIVE),
+        .range(Range::closed(0.0, crate::rail::LONGEST_WAVELENGTH)),
         real(
             "track.irregularity.max_wavelength",
             "m",
@@ -1322,14 +1352,15 @@ fn rail_generation_parameters() -> Vec<Proto> {
             |c| rail_spec(c).and_then(|s| s.max_wavelength).unwrap_or(0.0),
             |c, v| set_rail_spec(c, |s| s.max_wavelength = zero_is_none(v)),
         )
-        .range(NON_NEGATIVE),
+        .range(Range::closed(0.0, crate::rail::LONGEST_WAVELENGTH)),
         real(
             "track.irregularity.start",
             "m",
-            "track coordinate where the generated rail starts, finite; outside it the rail is smooth",
+            "track coordinate where the generated rail starts, in [-1e7, 1e7]; outside it the rail is smooth",
             |c| rail_spec(c).and_then(|s| s.start).unwrap_or(0.0),
             |c, v| set_rail_spec(c, |s| s.start = unless_default(v, 0.0)),
-        ),
+        )
+        .range(POSITION),
         real(
             "track.irregularity.length",
             "m",
@@ -1337,7 +1368,7 @@ fn rail_generation_parameters() -> Vec<Proto> {
             |c| rail_spec(c).and_then(|s| s.length).unwrap_or(DEFAULT_LENGTH),
             |c, v| set_rail_spec(c, |s| s.length = unless_default(v, DEFAULT_LENGTH)),
         )
-        .range(POSITIVE),
+        .range(crate::params::positive_up_to(crate::rail::MAX_GENERATED_LENGTH)),
         real(
             "track.irregularity.spacing",
             "m",
@@ -1345,7 +1376,7 @@ fn rail_generation_parameters() -> Vec<Proto> {
             |c| rail_spec(c).and_then(|s| s.spacing).unwrap_or(0.0),
             |c, v| set_rail_spec(c, |s| s.spacing = zero_is_none(v)),
         )
-        .range(NON_NEGATIVE),
+        .range(Range::closed(0.0, 0.25 * crate::rail::LONGEST_WAVELENGTH)),
     ]
 }
 

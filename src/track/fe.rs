@@ -636,7 +636,7 @@ impl FeSimulation {
         if (0.0..=self.track.length()).contains(&x) {
             Ok(())
         } else {
-            Err(Error::LeftTrack { what: "the moving force".into(), position: x, rail_length: self.track.length(), t })
+            Err(Error::LeftTrack { what: "the moving force".into(), position: x, reach: 0.0, rail_length: self.track.length(), t })
         }
     }
 
