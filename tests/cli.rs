@@ -472,7 +472,7 @@ fn sensors_add_their_columns_and_only_theirs() {
 fn seventeen_sensors_or_a_nan_position_fail_cleanly() {
     let many: String = (0..17).map(|k| format!("[[sensors]]\nposition = {k}.0\n")).collect();
     fails_cleanly("many-sensors", &format!("duration = 0.001\n{many}"), &["line 34", "invalid parameter sensors = 17 sensors", "at most 16"]);
-    fails_cleanly("nan-sensor", "duration = 0.001\n[[sensors]]\nposition = nan\n", &["line 3", "invalid parameter sensors[1].position = NaN", "finite"]);
+    fails_cleanly("nan-sensor", "duration = 0.001\n[[sensors]]\nposition = nan\n", &["line 3", "invalid parameter sensors[1].position = NaN", "in [-10000000, 10000000] m"]);
 }
 
 #[test]

@@ -720,6 +720,16 @@ impl Fuzz {
             2 => f64::NEG_INFINITY,
             3 => self.rng.pick(&[f64::MAX, -f64::MAX, 1e300, -1e30, 1e-300, 0.0, -1.0]),
             4 if v.name == "solver.step" => self.rng.pick(&[1e-300, 1e-9, 5e-5, 2e-4, 2e-3]),
+            // Issue 26: a huge radius sized the automatic bedding from R and aborted the host.
+            4 | 5 if v.name == "wheel.radius" => self.rng.pick(&[1e7, 3e5, 1e5, 1e3, 2.0, 1.5, 0.05, 0.0499]),
+            // Issue 26: the declared ends and just past them.
+            5 => match v.range {
+                Some(r) => {
+                    let (lo, hi) = (r.min.unwrap_or(-1e300), r.max.unwrap_or(1e300));
+                    self.rng.pick(&[lo, hi, lo.next_down(), hi.next_up()])
+                }
+                None => start,
+            },
             _ if start == 0.0 => (self.rng.unit() - 0.5) * 2e-3,
             _ => start * (0.5 + 1.5 * self.rng.unit()),
         }

@@ -171,7 +171,7 @@ fn scenario_files_refuse_bad_sensors_with_the_line() {
     assert!(m.contains("line 34: invalid parameter sensors = 17 sensors") && m.contains("at most 16"), "{m}");
     let text = "duration = 0.01\n[[sensors]]\nposition = 4.8\n[[sensors]]\nposition = nan\n";
     let m = Scenario::from_toml_str(text, "study.toml").unwrap_err().to_string();
-    assert!(m.contains("line 5: invalid parameter sensors[2].position = NaN") && m.contains("finite"), "{m}");
+    assert!(m.contains("line 5: invalid parameter sensors[2].position = NaN") && m.contains("in [-10000000, 10000000] m"), "{m}");
     let s = Scenario::from_toml_str("duration = 0.01\n[[sensors]]\nposition = 4.8\n[[sensors]]\nposition = 40\n", "study.toml").unwrap();
     assert_eq!(s.params.sensors, sensors(&[4.8, 40.0]));
 }

@@ -44,6 +44,10 @@ enum Command {
         /// Output directory (created if missing).
         #[arg(long)]
         out: PathBuf,
+        /// No progress lines (printed every few seconds when standard output
+        /// is not a terminal: CI logs, notebooks, pipes).
+        #[arg(long)]
+        quiet: bool,
     },
     /// Run a parameter sweep (sweeps/*.toml): every point of its grid or
     /// random sample in parallel, one row per point in OUT/<name>.csv and the
@@ -70,6 +74,10 @@ enum Command {
         /// Print the points as FMU start values (JSON, for python -m wheeltrack_sweep) and exit.
         #[arg(long, hide = true)]
         print_points: bool,
+        /// No progress lines (printed every few seconds when standard output
+        /// is not a terminal: CI logs, notebooks, pipes).
+        #[arg(long)]
+        quiet: bool,
     },
     /// List the output variables (name, unit, description) and print the
     /// default parameters as a scenario file.
@@ -189,7 +197,7 @@ fn main() -> ExitCode {
             wheeltrack::fmi2::package::write_fmu_with_resources(&out, &library, &resources)
                 .map(|()| say!("wrote {}", out.display()))
         }
-        Command::Simulate { scenario, out } => simulate(&scenario, &out),
+        Command::Simulate { scenario, out, quiet } => simulate(&scenario, &out, quiet),
         Command::Describe { fmi_variables } => {
             if fmi_variables {
                 say_part!("{}", wheeltrack::fmi2::package::variable_list_markdown());
@@ -199,8 +207,8 @@ fn main() -> ExitCode {
             Ok(())
         }
         Command::Bench { scale } => bench(scale),
-        Command::Sweep { sweep: file, out, jobs, keep_histories, print_points } => {
-            return match sweep(&file, out.as_deref(), jobs, keep_histories, print_points) {
+        Command::Sweep { sweep: file, out, jobs, keep_histories, print_points, quiet } => {
+            return match sweep(&file, out.as_deref(), jobs, keep_histories, print_points, quiet) {
                 Ok(code) => code,
                 Err(e) => {
                     eprintln!("error: {e}");
@@ -303,6 +311,8 @@ fn bench(scale: f64) -> wheeltrack::Result<()> {
 struct Progress {
     start: Instant,
     terminal: bool,
+    /// Off a terminal: a line every few seconds instead of the bar.
+    lines: ProgressLines,
     bar: Option<indicatif::ProgressBar>,
     /// Whether the bar is drawn yet.
     visible: bool,
@@ -314,13 +324,17 @@ struct Progress {
 const MESSAGE_INTERVAL: Duration = Duration::from_millis(100);
 
 impl Progress {
-    fn new() -> Self {
+    fn new(lines: ProgressLines) -> Self {
         let now = Instant::now();
-        Progress { start: now, terminal: std::io::stdout().is_terminal(), bar: None, visible: false, shown: now }
+        Progress { start: now, terminal: std::io::stdout().is_terminal(), lines, bar: None, visible: false, shown: now }
     }
 
     fn update(&mut self, at: &wheeltrack::report::StudyProgress) {
         if !self.terminal {
+            self.lines.tick(|| {
+                let percent = 100.0 * at.rows_done as f64 / at.rows_total.max(1) as f64;
+                format!("{} of {} rows ({percent:.0} %), {}", at.rows_done, at.rows_total, distance_message(at))
+            });
             return;
         }
         let bar = self.bar.get_or_insert_with(|| {
@@ -352,6 +366,37 @@ impl Progress {
     }
 }
 
+/// Progress as a line on standard error every [`PROGRESS_LINE_INTERVAL`]
+/// when standard output is not a terminal (CI logs and notebooks show no
+/// bar), unless `--quiet`.
+struct ProgressLines {
+    enabled: bool,
+    start: Instant,
+    last: std::sync::Mutex<Instant>,
+}
+
+/// How often a progress line is printed off a terminal.
+const PROGRESS_LINE_INTERVAL: Duration = Duration::from_secs(5);
+
+impl ProgressLines {
+    fn new(quiet: bool) -> Self {
+        let now = Instant::now();
+        ProgressLines { enabled: !quiet && !std::io::stdout().is_terminal(), start: now, last: std::sync::Mutex::new(now) }
+    }
+
+    /// Prints `text()` if a line is due (callable from worker threads).
+    fn tick(&self, text: impl FnOnce() -> String) {
+        if !self.enabled {
+            return;
+        }
+        let Ok(mut last) = self.last.lock() else { return };
+        if last.elapsed() >= PROGRESS_LINE_INTERVAL {
+            *last = Instant::now();
+            eprintln!("progress: {:.0} s: {}", self.start.elapsed().as_secs_f64(), text());
+        }
+    }
+}
+
 /// The run under way (when there are several) and its distance travelled.
 fn distance_message(at: &wheeltrack::report::StudyProgress) -> String {
     let distance = distance_text(at.distance);
@@ -371,7 +416,7 @@ fn distance_text(metres: f64) -> String {
     }
 }
 
-fn simulate(path: &Path, out: &Path) -> wheeltrack::Result<()> {
+fn simulate(path: &Path, out: &Path, quiet: bool) -> wheeltrack::Result<()> {
     let scenario = Scenario::load(path)?;
     let runs = scenario.runs();
     let title = if scenario.title.is_empty() { String::new() } else { format!(": {}", scenario.title) };
@@ -382,7 +427,7 @@ fn simulate(path: &Path, out: &Path) -> wheeltrack::Result<()> {
         if runs.len() == 1 { "" } else { "s" },
         scenario.output_step
     );
-    let mut progress = Progress::new();
+    let mut progress = Progress::new(ProgressLines::new(quiet));
     stop::install();
     let result = wheeltrack::report::simulate(&scenario, &path.display().to_string(), out, &mut |at| {
         progress.update(at);
@@ -419,7 +464,7 @@ fn simulate(path: &Path, out: &Path) -> wheeltrack::Result<()> {
 }
 
 /// `wheeltrack sweep`: see the command's help for the exit status.
-fn sweep(file: &Path, out: Option<&Path>, jobs: Option<usize>, keep_histories: bool, print_points: bool) -> wheeltrack::Result<ExitCode> {
+fn sweep(file: &Path, out: Option<&Path>, jobs: Option<usize>, keep_histories: bool, print_points: bool, quiet: bool) -> wheeltrack::Result<ExitCode> {
     let started = Instant::now();
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     let jobs = match jobs {
@@ -457,7 +502,12 @@ fn sweep(file: &Path, out: Option<&Path>, jobs: Option<usize>, keep_histories: b
     }
     stop::install();
     let options = wheeltrack::sweep::run::Options { jobs, keep_histories };
-    let result = wheeltrack::sweep::run::run(&sweep, out, &options, &|done| bar.set_position(done as u64), &stop::check);
+    let lines = ProgressLines::new(quiet);
+    let on_point = |done: usize| {
+        bar.set_position(done as u64);
+        lines.tick(|| format!("{done}/{points} points ({:.0} %)", 100.0 * done as f64 / points.max(1) as f64));
+    };
+    let result = wheeltrack::sweep::run::run(&sweep, out, &options, &on_point, &stop::check);
     bar.finish_and_clear();
     let report = result?;
     let seconds = started.elapsed().as_secs_f64();

@@ -288,6 +288,10 @@ pub fn validate(state: &SavedState) -> Result<(), String> {
     if initialized && !usize::try_from(count).is_ok_and(|n| n <= MAX_SENSORS) {
         return Err(field("config: sensors.count", count, &format!("an integer in 0..={MAX_SENSORS}")));
     }
+    // Past initialization every slot, used or not, passed its declared min/max.
+    if initialized {
+        state.config.check_declared_ranges().map_err(|e| format!("config: {e}"))?;
+    }
     match &state.simulation {
         None if matches!(mode, Mode::StepComplete | Mode::StepFailed) => {
             Err(field("simulation", "none", &format!("a simulation in mode {}", mode.name())))

@@ -524,6 +524,15 @@ impl Sweep {
         let base = base_text;
         let this = &*self;
         let result = (|| {
+            // Out of reach is refused at once, before every point is checked.
+            let first = if this.len() > 0 { this.values(0) } else { Vec::new() };
+            let mut t = base.clone();
+            for (a, v) in this.axes.iter().zip(&first) {
+                set_path(&mut t, &a.path, v.clone()).map_err(|m| err(format!("axis {}: {m}", a.name)))?;
+            }
+            if let Ok(scenario) = parse_point(t, &this.dir) {
+                run::check_expected_work(&scenario, this.len()).map_err(|e| err(e.to_string()))?;
+            }
             if let Design::Grid = this.design {
                 let values: Vec<(&Axis, &Value)> = this
                     .axes
