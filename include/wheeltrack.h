@@ -13,7 +13,7 @@
 #include <stddef.h>
 
 // Number of FMI variables.
-#define WT_VARIABLE_COUNT 1792
+#define WT_VARIABLE_COUNT 2002
 
 // Stop time of the default experiment (the default scenario's duration), s.
 #define WT_DEFAULT_STOP_TIME 0.12
@@ -187,7 +187,7 @@ typedef int fmi2StatusKind;
 // `track.rail_damping_ratio` (parameter Real, 1): modal damping ratio of the rail zeta_r, in [0, 1)
 #define WT_VR_TRACK_RAIL_DAMPING_RATIO 19
 
-// `track.kind` (parameter Integer): track: 0 the finite pinned rail of track.sleepers, 1 a moving window of the same track that follows the vehicle (no length limit)
+// `track.kind` (parameter Integer): track: 0 the finite pinned rail of track.sleepers, 1 a moving window of the same track that follows the vehicle (no length limit); the same value as the Integer track.kind_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_TRACK_KIND 20
 
 // `track.window_margin` (parameter Real, m): track.kind = 1: least track kept between every wheel's contact zone and each end of the moving window, in [0.6, 50]
@@ -196,10 +196,10 @@ typedef int fmi2StatusKind;
 // `track.window_sleepers` (parameter Integer): track.kind = 1: sleepers in the moving window: 0 (the default) for the fewest that keep track.window_margin; else at most 400 and at least that number
 #define WT_VR_TRACK_WINDOW_SLEEPERS 22
 
-// `track.window_per` (parameter Integer): track.kind = 1: 0 one window per group of bogies closer than track.window_margin to the next (the default), 1 one window for all wheels
+// `track.window_per` (parameter Integer): track.kind = 1: 0 one window per group of bogies closer than track.window_margin to the next (the default), 1 one window for all wheels; the same value as the Integer track.window_per_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_TRACK_WINDOW_PER 23
 
-// `vehicle.model` (parameter Integer): load model: 0 moving constant force, 1 5-DOF half car, 2 10-DOF full car, 3 train of vehicle.cars full cars (2 and 3 need track.kind = 1, the moving track)
+// `vehicle.model` (parameter Integer): load model: 0 moving constant force, 1 5-DOF half car, 2 10-DOF full car, 3 train of vehicle.cars full cars (2 and 3 need track.kind = 1, the moving track); the same value as the Integer vehicle.model_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_VEHICLE_MODEL 24
 
 // `vehicle.moving_force` (parameter Real, N): moving constant load P (vehicle.model = 0), in (0, 1e7], downward
@@ -250,103 +250,103 @@ typedef int fmi2StatusKind;
 // `vehicle.initial_position` (parameter Real, m): start position of the front wheel (or the moving force) along the rail; 0 = default: 0 for the moving force, else the last wheel at 2·l (2·l_t + 2·l for the half car); on the finite track every wheel and bedding point must lie inside the rail
 #define WT_VR_VEHICLE_INITIAL_POSITION 40
 
-// `wheel[1].initial_angle` (parameter Real, rad): initial rotation angle of wheel 1 (the front wheel) theta_10, finite
+// `wheel[1].initial_angle` (parameter Real, rad): initial rotation angle of wheel 1 (the front wheel) theta_10, in [-1000, 1000]
 #define WT_VR_WHEEL1_INITIAL_ANGLE 41
 
-// `wheel[2].initial_angle` (parameter Real, rad): initial rotation angle of wheel 2 theta_20, finite
+// `wheel[2].initial_angle` (parameter Real, rad): initial rotation angle of wheel 2 theta_20, in [-1000, 1000]
 #define WT_VR_WHEEL2_INITIAL_ANGLE 42
 
-// `wheel[3].initial_angle` (parameter Real, rad): initial rotation angle of wheel 3 theta_30, finite
+// `wheel[3].initial_angle` (parameter Real, rad): initial rotation angle of wheel 3 theta_30, in [-1000, 1000]
 #define WT_VR_WHEEL3_INITIAL_ANGLE 43
 
-// `wheel[4].initial_angle` (parameter Real, rad): initial rotation angle of wheel 4 theta_40, finite
+// `wheel[4].initial_angle` (parameter Real, rad): initial rotation angle of wheel 4 theta_40, in [-1000, 1000]
 #define WT_VR_WHEEL4_INITIAL_ANGLE 44
 
-// `wheel[5].initial_angle` (parameter Real, rad): initial rotation angle of wheel 5 theta_50, finite
+// `wheel[5].initial_angle` (parameter Real, rad): initial rotation angle of wheel 5 theta_50, in [-1000, 1000]
 #define WT_VR_WHEEL5_INITIAL_ANGLE 45
 
-// `wheel[6].initial_angle` (parameter Real, rad): initial rotation angle of wheel 6 theta_60, finite
+// `wheel[6].initial_angle` (parameter Real, rad): initial rotation angle of wheel 6 theta_60, in [-1000, 1000]
 #define WT_VR_WHEEL6_INITIAL_ANGLE 46
 
-// `wheel[7].initial_angle` (parameter Real, rad): initial rotation angle of wheel 7 theta_70, finite
+// `wheel[7].initial_angle` (parameter Real, rad): initial rotation angle of wheel 7 theta_70, in [-1000, 1000]
 #define WT_VR_WHEEL7_INITIAL_ANGLE 47
 
-// `wheel[8].initial_angle` (parameter Real, rad): initial rotation angle of wheel 8 theta_80, finite
+// `wheel[8].initial_angle` (parameter Real, rad): initial rotation angle of wheel 8 theta_80, in [-1000, 1000]
 #define WT_VR_WHEEL8_INITIAL_ANGLE 48
 
-// `wheel[9].initial_angle` (parameter Real, rad): initial rotation angle of wheel 9 theta_90, finite
+// `wheel[9].initial_angle` (parameter Real, rad): initial rotation angle of wheel 9 theta_90, in [-1000, 1000]
 #define WT_VR_WHEEL9_INITIAL_ANGLE 49
 
-// `wheel[10].initial_angle` (parameter Real, rad): initial rotation angle of wheel 10 theta_100, finite
+// `wheel[10].initial_angle` (parameter Real, rad): initial rotation angle of wheel 10 theta_100, in [-1000, 1000]
 #define WT_VR_WHEEL10_INITIAL_ANGLE 50
 
-// `wheel[11].initial_angle` (parameter Real, rad): initial rotation angle of wheel 11 theta_110, finite
+// `wheel[11].initial_angle` (parameter Real, rad): initial rotation angle of wheel 11 theta_110, in [-1000, 1000]
 #define WT_VR_WHEEL11_INITIAL_ANGLE 51
 
-// `wheel[12].initial_angle` (parameter Real, rad): initial rotation angle of wheel 12 theta_120, finite
+// `wheel[12].initial_angle` (parameter Real, rad): initial rotation angle of wheel 12 theta_120, in [-1000, 1000]
 #define WT_VR_WHEEL12_INITIAL_ANGLE 52
 
-// `wheel[13].initial_angle` (parameter Real, rad): initial rotation angle of wheel 13 theta_130, finite
+// `wheel[13].initial_angle` (parameter Real, rad): initial rotation angle of wheel 13 theta_130, in [-1000, 1000]
 #define WT_VR_WHEEL13_INITIAL_ANGLE 53
 
-// `wheel[14].initial_angle` (parameter Real, rad): initial rotation angle of wheel 14 theta_140, finite
+// `wheel[14].initial_angle` (parameter Real, rad): initial rotation angle of wheel 14 theta_140, in [-1000, 1000]
 #define WT_VR_WHEEL14_INITIAL_ANGLE 54
 
-// `wheel[15].initial_angle` (parameter Real, rad): initial rotation angle of wheel 15 theta_150, finite
+// `wheel[15].initial_angle` (parameter Real, rad): initial rotation angle of wheel 15 theta_150, in [-1000, 1000]
 #define WT_VR_WHEEL15_INITIAL_ANGLE 55
 
-// `wheel[16].initial_angle` (parameter Real, rad): initial rotation angle of wheel 16 theta_160, finite
+// `wheel[16].initial_angle` (parameter Real, rad): initial rotation angle of wheel 16 theta_160, in [-1000, 1000]
 #define WT_VR_WHEEL16_INITIAL_ANGLE 56
 
-// `wheel[17].initial_angle` (parameter Real, rad): initial rotation angle of wheel 17 theta_170, finite
+// `wheel[17].initial_angle` (parameter Real, rad): initial rotation angle of wheel 17 theta_170, in [-1000, 1000]
 #define WT_VR_WHEEL17_INITIAL_ANGLE 57
 
-// `wheel[18].initial_angle` (parameter Real, rad): initial rotation angle of wheel 18 theta_180, finite
+// `wheel[18].initial_angle` (parameter Real, rad): initial rotation angle of wheel 18 theta_180, in [-1000, 1000]
 #define WT_VR_WHEEL18_INITIAL_ANGLE 58
 
-// `wheel[19].initial_angle` (parameter Real, rad): initial rotation angle of wheel 19 theta_190, finite
+// `wheel[19].initial_angle` (parameter Real, rad): initial rotation angle of wheel 19 theta_190, in [-1000, 1000]
 #define WT_VR_WHEEL19_INITIAL_ANGLE 59
 
-// `wheel[20].initial_angle` (parameter Real, rad): initial rotation angle of wheel 20 theta_200, finite
+// `wheel[20].initial_angle` (parameter Real, rad): initial rotation angle of wheel 20 theta_200, in [-1000, 1000]
 #define WT_VR_WHEEL20_INITIAL_ANGLE 60
 
-// `wheel[21].initial_angle` (parameter Real, rad): initial rotation angle of wheel 21 theta_210, finite
+// `wheel[21].initial_angle` (parameter Real, rad): initial rotation angle of wheel 21 theta_210, in [-1000, 1000]
 #define WT_VR_WHEEL21_INITIAL_ANGLE 61
 
-// `wheel[22].initial_angle` (parameter Real, rad): initial rotation angle of wheel 22 theta_220, finite
+// `wheel[22].initial_angle` (parameter Real, rad): initial rotation angle of wheel 22 theta_220, in [-1000, 1000]
 #define WT_VR_WHEEL22_INITIAL_ANGLE 62
 
-// `wheel[23].initial_angle` (parameter Real, rad): initial rotation angle of wheel 23 theta_230, finite
+// `wheel[23].initial_angle` (parameter Real, rad): initial rotation angle of wheel 23 theta_230, in [-1000, 1000]
 #define WT_VR_WHEEL23_INITIAL_ANGLE 63
 
-// `wheel[24].initial_angle` (parameter Real, rad): initial rotation angle of wheel 24 theta_240, finite
+// `wheel[24].initial_angle` (parameter Real, rad): initial rotation angle of wheel 24 theta_240, in [-1000, 1000]
 #define WT_VR_WHEEL24_INITIAL_ANGLE 64
 
-// `wheel[25].initial_angle` (parameter Real, rad): initial rotation angle of wheel 25 theta_250, finite
+// `wheel[25].initial_angle` (parameter Real, rad): initial rotation angle of wheel 25 theta_250, in [-1000, 1000]
 #define WT_VR_WHEEL25_INITIAL_ANGLE 65
 
-// `wheel[26].initial_angle` (parameter Real, rad): initial rotation angle of wheel 26 theta_260, finite
+// `wheel[26].initial_angle` (parameter Real, rad): initial rotation angle of wheel 26 theta_260, in [-1000, 1000]
 #define WT_VR_WHEEL26_INITIAL_ANGLE 66
 
-// `wheel[27].initial_angle` (parameter Real, rad): initial rotation angle of wheel 27 theta_270, finite
+// `wheel[27].initial_angle` (parameter Real, rad): initial rotation angle of wheel 27 theta_270, in [-1000, 1000]
 #define WT_VR_WHEEL27_INITIAL_ANGLE 67
 
-// `wheel[28].initial_angle` (parameter Real, rad): initial rotation angle of wheel 28 theta_280, finite
+// `wheel[28].initial_angle` (parameter Real, rad): initial rotation angle of wheel 28 theta_280, in [-1000, 1000]
 #define WT_VR_WHEEL28_INITIAL_ANGLE 68
 
-// `wheel[29].initial_angle` (parameter Real, rad): initial rotation angle of wheel 29 theta_290, finite
+// `wheel[29].initial_angle` (parameter Real, rad): initial rotation angle of wheel 29 theta_290, in [-1000, 1000]
 #define WT_VR_WHEEL29_INITIAL_ANGLE 69
 
-// `wheel[30].initial_angle` (parameter Real, rad): initial rotation angle of wheel 30 theta_300, finite
+// `wheel[30].initial_angle` (parameter Real, rad): initial rotation angle of wheel 30 theta_300, in [-1000, 1000]
 #define WT_VR_WHEEL30_INITIAL_ANGLE 70
 
-// `wheel[31].initial_angle` (parameter Real, rad): initial rotation angle of wheel 31 theta_310, finite
+// `wheel[31].initial_angle` (parameter Real, rad): initial rotation angle of wheel 31 theta_310, in [-1000, 1000]
 #define WT_VR_WHEEL31_INITIAL_ANGLE 71
 
-// `wheel[32].initial_angle` (parameter Real, rad): initial rotation angle of wheel 32 theta_320, finite
+// `wheel[32].initial_angle` (parameter Real, rad): initial rotation angle of wheel 32 theta_320, in [-1000, 1000]
 #define WT_VR_WHEEL32_INITIAL_ANGLE 72
 
-// `contact.model` (parameter Integer): contact law: 0 Hertz point contact, 1 Winkler bedding (the paper's non-Hertzian model)
+// `contact.model` (parameter Integer): contact law: 0 Hertz point contact, 1 Winkler bedding (the paper's non-Hertzian model); the same value as the Integer contact.model_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_CONTACT_MODEL 73
 
 // `contact.hertz_constant` (parameter Real, m/N^(2/3)): Hertz constant G (> 0); 0 = default 4.57e-8·R^(-0.149) (Zhai, conical tread)
@@ -367,7 +367,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC1_ORDER 79
 
-// `wheel[1].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 1, finite
+// `wheel[1].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC1_PHASE 80
 
 // `wheel[1].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -376,7 +376,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC2_ORDER 82
 
-// `wheel[1].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 1, finite
+// `wheel[1].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC2_PHASE 83
 
 // `wheel[1].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -385,7 +385,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC3_ORDER 85
 
-// `wheel[1].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 1, finite
+// `wheel[1].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC3_PHASE 86
 
 // `wheel[1].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -394,7 +394,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC4_ORDER 88
 
-// `wheel[1].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 1, finite
+// `wheel[1].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC4_PHASE 89
 
 // `wheel[1].harmonic[5].amplitude` (parameter Real, m): half amplitude A of harmonic 5 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -403,7 +403,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[5].order` (parameter Integer): order f (waves per revolution) of harmonic 5 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC5_ORDER 91
 
-// `wheel[1].harmonic[5].phase` (parameter Real, rad): phase chi of harmonic 5 of wheel 1, finite
+// `wheel[1].harmonic[5].phase` (parameter Real, rad): phase chi of harmonic 5 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC5_PHASE 92
 
 // `wheel[1].harmonic[6].amplitude` (parameter Real, m): half amplitude A of harmonic 6 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -412,7 +412,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[6].order` (parameter Integer): order f (waves per revolution) of harmonic 6 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC6_ORDER 94
 
-// `wheel[1].harmonic[6].phase` (parameter Real, rad): phase chi of harmonic 6 of wheel 1, finite
+// `wheel[1].harmonic[6].phase` (parameter Real, rad): phase chi of harmonic 6 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC6_PHASE 95
 
 // `wheel[1].harmonic[7].amplitude` (parameter Real, m): half amplitude A of harmonic 7 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -421,7 +421,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[7].order` (parameter Integer): order f (waves per revolution) of harmonic 7 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC7_ORDER 97
 
-// `wheel[1].harmonic[7].phase` (parameter Real, rad): phase chi of harmonic 7 of wheel 1, finite
+// `wheel[1].harmonic[7].phase` (parameter Real, rad): phase chi of harmonic 7 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC7_PHASE 98
 
 // `wheel[1].harmonic[8].amplitude` (parameter Real, m): half amplitude A of harmonic 8 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -430,7 +430,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[8].order` (parameter Integer): order f (waves per revolution) of harmonic 8 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC8_ORDER 100
 
-// `wheel[1].harmonic[8].phase` (parameter Real, rad): phase chi of harmonic 8 of wheel 1, finite
+// `wheel[1].harmonic[8].phase` (parameter Real, rad): phase chi of harmonic 8 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC8_PHASE 101
 
 // `wheel[1].harmonic[9].amplitude` (parameter Real, m): half amplitude A of harmonic 9 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -439,7 +439,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[9].order` (parameter Integer): order f (waves per revolution) of harmonic 9 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC9_ORDER 103
 
-// `wheel[1].harmonic[9].phase` (parameter Real, rad): phase chi of harmonic 9 of wheel 1, finite
+// `wheel[1].harmonic[9].phase` (parameter Real, rad): phase chi of harmonic 9 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC9_PHASE 104
 
 // `wheel[1].harmonic[10].amplitude` (parameter Real, m): half amplitude A of harmonic 10 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -448,7 +448,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[10].order` (parameter Integer): order f (waves per revolution) of harmonic 10 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC10_ORDER 106
 
-// `wheel[1].harmonic[10].phase` (parameter Real, rad): phase chi of harmonic 10 of wheel 1, finite
+// `wheel[1].harmonic[10].phase` (parameter Real, rad): phase chi of harmonic 10 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC10_PHASE 107
 
 // `wheel[1].harmonic[11].amplitude` (parameter Real, m): half amplitude A of harmonic 11 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -457,7 +457,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[11].order` (parameter Integer): order f (waves per revolution) of harmonic 11 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC11_ORDER 109
 
-// `wheel[1].harmonic[11].phase` (parameter Real, rad): phase chi of harmonic 11 of wheel 1, finite
+// `wheel[1].harmonic[11].phase` (parameter Real, rad): phase chi of harmonic 11 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC11_PHASE 110
 
 // `wheel[1].harmonic[12].amplitude` (parameter Real, m): half amplitude A of harmonic 12 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -466,7 +466,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[12].order` (parameter Integer): order f (waves per revolution) of harmonic 12 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC12_ORDER 112
 
-// `wheel[1].harmonic[12].phase` (parameter Real, rad): phase chi of harmonic 12 of wheel 1, finite
+// `wheel[1].harmonic[12].phase` (parameter Real, rad): phase chi of harmonic 12 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC12_PHASE 113
 
 // `wheel[1].harmonic[13].amplitude` (parameter Real, m): half amplitude A of harmonic 13 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -475,7 +475,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[13].order` (parameter Integer): order f (waves per revolution) of harmonic 13 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC13_ORDER 115
 
-// `wheel[1].harmonic[13].phase` (parameter Real, rad): phase chi of harmonic 13 of wheel 1, finite
+// `wheel[1].harmonic[13].phase` (parameter Real, rad): phase chi of harmonic 13 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC13_PHASE 116
 
 // `wheel[1].harmonic[14].amplitude` (parameter Real, m): half amplitude A of harmonic 14 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -484,7 +484,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[14].order` (parameter Integer): order f (waves per revolution) of harmonic 14 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC14_ORDER 118
 
-// `wheel[1].harmonic[14].phase` (parameter Real, rad): phase chi of harmonic 14 of wheel 1, finite
+// `wheel[1].harmonic[14].phase` (parameter Real, rad): phase chi of harmonic 14 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC14_PHASE 119
 
 // `wheel[1].harmonic[15].amplitude` (parameter Real, m): half amplitude A of harmonic 15 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -493,7 +493,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[15].order` (parameter Integer): order f (waves per revolution) of harmonic 15 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC15_ORDER 121
 
-// `wheel[1].harmonic[15].phase` (parameter Real, rad): phase chi of harmonic 15 of wheel 1, finite
+// `wheel[1].harmonic[15].phase` (parameter Real, rad): phase chi of harmonic 15 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC15_PHASE 122
 
 // `wheel[1].harmonic[16].amplitude` (parameter Real, m): half amplitude A of harmonic 16 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -502,7 +502,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[16].order` (parameter Integer): order f (waves per revolution) of harmonic 16 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC16_ORDER 124
 
-// `wheel[1].harmonic[16].phase` (parameter Real, rad): phase chi of harmonic 16 of wheel 1, finite
+// `wheel[1].harmonic[16].phase` (parameter Real, rad): phase chi of harmonic 16 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC16_PHASE 125
 
 // `wheel[1].harmonic[17].amplitude` (parameter Real, m): half amplitude A of harmonic 17 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -511,7 +511,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[17].order` (parameter Integer): order f (waves per revolution) of harmonic 17 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC17_ORDER 127
 
-// `wheel[1].harmonic[17].phase` (parameter Real, rad): phase chi of harmonic 17 of wheel 1, finite
+// `wheel[1].harmonic[17].phase` (parameter Real, rad): phase chi of harmonic 17 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC17_PHASE 128
 
 // `wheel[1].harmonic[18].amplitude` (parameter Real, m): half amplitude A of harmonic 18 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -520,7 +520,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[18].order` (parameter Integer): order f (waves per revolution) of harmonic 18 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC18_ORDER 130
 
-// `wheel[1].harmonic[18].phase` (parameter Real, rad): phase chi of harmonic 18 of wheel 1, finite
+// `wheel[1].harmonic[18].phase` (parameter Real, rad): phase chi of harmonic 18 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC18_PHASE 131
 
 // `wheel[1].harmonic[19].amplitude` (parameter Real, m): half amplitude A of harmonic 19 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -529,7 +529,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[19].order` (parameter Integer): order f (waves per revolution) of harmonic 19 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC19_ORDER 133
 
-// `wheel[1].harmonic[19].phase` (parameter Real, rad): phase chi of harmonic 19 of wheel 1, finite
+// `wheel[1].harmonic[19].phase` (parameter Real, rad): phase chi of harmonic 19 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC19_PHASE 134
 
 // `wheel[1].harmonic[20].amplitude` (parameter Real, m): half amplitude A of harmonic 20 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -538,10 +538,10 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[20].order` (parameter Integer): order f (waves per revolution) of harmonic 20 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC20_ORDER 136
 
-// `wheel[1].harmonic[20].phase` (parameter Real, rad): phase chi of harmonic 20 of wheel 1, finite
+// `wheel[1].harmonic[20].phase` (parameter Real, rad): phase chi of harmonic 20 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC20_PHASE 137
 
-// `wheel[1].flat[1].type` (parameter Integer): type of flat 1 of wheel 1: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[1].flat[1].type` (parameter Integer): type of flat 1 of wheel 1: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[1].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL1_FLAT1_TYPE 138
 
 // `wheel[1].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 1, in (0, R/4)
@@ -550,13 +550,13 @@ typedef int fmi2StatusKind;
 // `wheel[1].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 1, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL1_FLAT1_LENGTH 140
 
-// `wheel[1].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 1 on the tread, finite
+// `wheel[1].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 1 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL1_FLAT1_POSITION 141
 
-// `wheel[1].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[1].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[1].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL1_FLAT1_SHAPE 142
 
-// `wheel[1].flat[2].type` (parameter Integer): type of flat 2 of wheel 1: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[1].flat[2].type` (parameter Integer): type of flat 2 of wheel 1: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[1].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL1_FLAT2_TYPE 143
 
 // `wheel[1].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 1, in (0, R/4)
@@ -565,13 +565,13 @@ typedef int fmi2StatusKind;
 // `wheel[1].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 1, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL1_FLAT2_LENGTH 145
 
-// `wheel[1].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 1 on the tread, finite
+// `wheel[1].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 1 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL1_FLAT2_POSITION 146
 
-// `wheel[1].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[1].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[1].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL1_FLAT2_SHAPE 147
 
-// `wheel[1].flat[3].type` (parameter Integer): type of flat 3 of wheel 1: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[1].flat[3].type` (parameter Integer): type of flat 3 of wheel 1: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[1].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL1_FLAT3_TYPE 148
 
 // `wheel[1].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 1, in (0, R/4)
@@ -580,13 +580,13 @@ typedef int fmi2StatusKind;
 // `wheel[1].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 1, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL1_FLAT3_LENGTH 150
 
-// `wheel[1].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 1 on the tread, finite
+// `wheel[1].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 1 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL1_FLAT3_POSITION 151
 
-// `wheel[1].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[1].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[1].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL1_FLAT3_SHAPE 152
 
-// `wheel[1].flat[4].type` (parameter Integer): type of flat 4 of wheel 1: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[1].flat[4].type` (parameter Integer): type of flat 4 of wheel 1: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[1].flat[4].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL1_FLAT4_TYPE 153
 
 // `wheel[1].flat[4].depth` (parameter Real, m): depth d of flat 4 of wheel 1, in (0, R/4)
@@ -595,13 +595,13 @@ typedef int fmi2StatusKind;
 // `wheel[1].flat[4].length` (parameter Real, m): length l_F of flat 4 of wheel 1, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL1_FLAT4_LENGTH 155
 
-// `wheel[1].flat[4].position` (parameter Real, rad): centre angle chi_F of flat 4 of wheel 1 on the tread, finite
+// `wheel[1].flat[4].position` (parameter Real, rad): centre angle chi_F of flat 4 of wheel 1 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL1_FLAT4_POSITION 156
 
-// `wheel[1].flat[4].shape` (parameter Integer): profile of flat 4 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[1].flat[4].shape` (parameter Integer): profile of flat 4 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[1].flat[4].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL1_FLAT4_SHAPE 157
 
-// `wheel[1].flat[5].type` (parameter Integer): type of flat 5 of wheel 1: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[1].flat[5].type` (parameter Integer): type of flat 5 of wheel 1: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[1].flat[5].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL1_FLAT5_TYPE 158
 
 // `wheel[1].flat[5].depth` (parameter Real, m): depth d of flat 5 of wheel 1, in (0, R/4)
@@ -610,13 +610,13 @@ typedef int fmi2StatusKind;
 // `wheel[1].flat[5].length` (parameter Real, m): length l_F of flat 5 of wheel 1, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL1_FLAT5_LENGTH 160
 
-// `wheel[1].flat[5].position` (parameter Real, rad): centre angle chi_F of flat 5 of wheel 1 on the tread, finite
+// `wheel[1].flat[5].position` (parameter Real, rad): centre angle chi_F of flat 5 of wheel 1 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL1_FLAT5_POSITION 161
 
-// `wheel[1].flat[5].shape` (parameter Integer): profile of flat 5 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[1].flat[5].shape` (parameter Integer): profile of flat 5 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[1].flat[5].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL1_FLAT5_SHAPE 162
 
-// `wheel[1].flat[6].type` (parameter Integer): type of flat 6 of wheel 1: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[1].flat[6].type` (parameter Integer): type of flat 6 of wheel 1: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[1].flat[6].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL1_FLAT6_TYPE 163
 
 // `wheel[1].flat[6].depth` (parameter Real, m): depth d of flat 6 of wheel 1, in (0, R/4)
@@ -625,10 +625,10 @@ typedef int fmi2StatusKind;
 // `wheel[1].flat[6].length` (parameter Real, m): length l_F of flat 6 of wheel 1, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL1_FLAT6_LENGTH 165
 
-// `wheel[1].flat[6].position` (parameter Real, rad): centre angle chi_F of flat 6 of wheel 1 on the tread, finite
+// `wheel[1].flat[6].position` (parameter Real, rad): centre angle chi_F of flat 6 of wheel 1 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL1_FLAT6_POSITION 166
 
-// `wheel[1].flat[6].shape` (parameter Integer): profile of flat 6 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[1].flat[6].shape` (parameter Integer): profile of flat 6 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[1].flat[6].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL1_FLAT6_SHAPE 167
 
 // `wheel[2].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -637,7 +637,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC1_ORDER 169
 
-// `wheel[2].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 2, finite
+// `wheel[2].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC1_PHASE 170
 
 // `wheel[2].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -646,7 +646,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC2_ORDER 172
 
-// `wheel[2].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 2, finite
+// `wheel[2].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC2_PHASE 173
 
 // `wheel[2].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -655,7 +655,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC3_ORDER 175
 
-// `wheel[2].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 2, finite
+// `wheel[2].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC3_PHASE 176
 
 // `wheel[2].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -664,7 +664,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC4_ORDER 178
 
-// `wheel[2].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 2, finite
+// `wheel[2].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC4_PHASE 179
 
 // `wheel[2].harmonic[5].amplitude` (parameter Real, m): half amplitude A of harmonic 5 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -673,7 +673,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[5].order` (parameter Integer): order f (waves per revolution) of harmonic 5 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC5_ORDER 181
 
-// `wheel[2].harmonic[5].phase` (parameter Real, rad): phase chi of harmonic 5 of wheel 2, finite
+// `wheel[2].harmonic[5].phase` (parameter Real, rad): phase chi of harmonic 5 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC5_PHASE 182
 
 // `wheel[2].harmonic[6].amplitude` (parameter Real, m): half amplitude A of harmonic 6 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -682,7 +682,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[6].order` (parameter Integer): order f (waves per revolution) of harmonic 6 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC6_ORDER 184
 
-// `wheel[2].harmonic[6].phase` (parameter Real, rad): phase chi of harmonic 6 of wheel 2, finite
+// `wheel[2].harmonic[6].phase` (parameter Real, rad): phase chi of harmonic 6 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC6_PHASE 185
 
 // `wheel[2].harmonic[7].amplitude` (parameter Real, m): half amplitude A of harmonic 7 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -691,7 +691,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[7].order` (parameter Integer): order f (waves per revolution) of harmonic 7 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC7_ORDER 187
 
-// `wheel[2].harmonic[7].phase` (parameter Real, rad): phase chi of harmonic 7 of wheel 2, finite
+// `wheel[2].harmonic[7].phase` (parameter Real, rad): phase chi of harmonic 7 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC7_PHASE 188
 
 // `wheel[2].harmonic[8].amplitude` (parameter Real, m): half amplitude A of harmonic 8 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -700,7 +700,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[8].order` (parameter Integer): order f (waves per revolution) of harmonic 8 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC8_ORDER 190
 
-// `wheel[2].harmonic[8].phase` (parameter Real, rad): phase chi of harmonic 8 of wheel 2, finite
+// `wheel[2].harmonic[8].phase` (parameter Real, rad): phase chi of harmonic 8 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC8_PHASE 191
 
 // `wheel[2].harmonic[9].amplitude` (parameter Real, m): half amplitude A of harmonic 9 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -709,7 +709,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[9].order` (parameter Integer): order f (waves per revolution) of harmonic 9 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC9_ORDER 193
 
-// `wheel[2].harmonic[9].phase` (parameter Real, rad): phase chi of harmonic 9 of wheel 2, finite
+// `wheel[2].harmonic[9].phase` (parameter Real, rad): phase chi of harmonic 9 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC9_PHASE 194
 
 // `wheel[2].harmonic[10].amplitude` (parameter Real, m): half amplitude A of harmonic 10 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -718,7 +718,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[10].order` (parameter Integer): order f (waves per revolution) of harmonic 10 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC10_ORDER 196
 
-// `wheel[2].harmonic[10].phase` (parameter Real, rad): phase chi of harmonic 10 of wheel 2, finite
+// `wheel[2].harmonic[10].phase` (parameter Real, rad): phase chi of harmonic 10 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC10_PHASE 197
 
 // `wheel[2].harmonic[11].amplitude` (parameter Real, m): half amplitude A of harmonic 11 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -727,7 +727,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[11].order` (parameter Integer): order f (waves per revolution) of harmonic 11 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC11_ORDER 199
 
-// `wheel[2].harmonic[11].phase` (parameter Real, rad): phase chi of harmonic 11 of wheel 2, finite
+// `wheel[2].harmonic[11].phase` (parameter Real, rad): phase chi of harmonic 11 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC11_PHASE 200
 
 // `wheel[2].harmonic[12].amplitude` (parameter Real, m): half amplitude A of harmonic 12 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -736,7 +736,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[12].order` (parameter Integer): order f (waves per revolution) of harmonic 12 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC12_ORDER 202
 
-// `wheel[2].harmonic[12].phase` (parameter Real, rad): phase chi of harmonic 12 of wheel 2, finite
+// `wheel[2].harmonic[12].phase` (parameter Real, rad): phase chi of harmonic 12 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC12_PHASE 203
 
 // `wheel[2].harmonic[13].amplitude` (parameter Real, m): half amplitude A of harmonic 13 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -745,7 +745,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[13].order` (parameter Integer): order f (waves per revolution) of harmonic 13 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC13_ORDER 205
 
-// `wheel[2].harmonic[13].phase` (parameter Real, rad): phase chi of harmonic 13 of wheel 2, finite
+// `wheel[2].harmonic[13].phase` (parameter Real, rad): phase chi of harmonic 13 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC13_PHASE 206
 
 // `wheel[2].harmonic[14].amplitude` (parameter Real, m): half amplitude A of harmonic 14 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -754,7 +754,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[14].order` (parameter Integer): order f (waves per revolution) of harmonic 14 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC14_ORDER 208
 
-// `wheel[2].harmonic[14].phase` (parameter Real, rad): phase chi of harmonic 14 of wheel 2, finite
+// `wheel[2].harmonic[14].phase` (parameter Real, rad): phase chi of harmonic 14 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC14_PHASE 209
 
 // `wheel[2].harmonic[15].amplitude` (parameter Real, m): half amplitude A of harmonic 15 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -763,7 +763,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[15].order` (parameter Integer): order f (waves per revolution) of harmonic 15 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC15_ORDER 211
 
-// `wheel[2].harmonic[15].phase` (parameter Real, rad): phase chi of harmonic 15 of wheel 2, finite
+// `wheel[2].harmonic[15].phase` (parameter Real, rad): phase chi of harmonic 15 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC15_PHASE 212
 
 // `wheel[2].harmonic[16].amplitude` (parameter Real, m): half amplitude A of harmonic 16 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -772,7 +772,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[16].order` (parameter Integer): order f (waves per revolution) of harmonic 16 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC16_ORDER 214
 
-// `wheel[2].harmonic[16].phase` (parameter Real, rad): phase chi of harmonic 16 of wheel 2, finite
+// `wheel[2].harmonic[16].phase` (parameter Real, rad): phase chi of harmonic 16 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC16_PHASE 215
 
 // `wheel[2].harmonic[17].amplitude` (parameter Real, m): half amplitude A of harmonic 17 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -781,7 +781,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[17].order` (parameter Integer): order f (waves per revolution) of harmonic 17 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC17_ORDER 217
 
-// `wheel[2].harmonic[17].phase` (parameter Real, rad): phase chi of harmonic 17 of wheel 2, finite
+// `wheel[2].harmonic[17].phase` (parameter Real, rad): phase chi of harmonic 17 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC17_PHASE 218
 
 // `wheel[2].harmonic[18].amplitude` (parameter Real, m): half amplitude A of harmonic 18 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -790,7 +790,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[18].order` (parameter Integer): order f (waves per revolution) of harmonic 18 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC18_ORDER 220
 
-// `wheel[2].harmonic[18].phase` (parameter Real, rad): phase chi of harmonic 18 of wheel 2, finite
+// `wheel[2].harmonic[18].phase` (parameter Real, rad): phase chi of harmonic 18 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC18_PHASE 221
 
 // `wheel[2].harmonic[19].amplitude` (parameter Real, m): half amplitude A of harmonic 19 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -799,7 +799,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[19].order` (parameter Integer): order f (waves per revolution) of harmonic 19 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC19_ORDER 223
 
-// `wheel[2].harmonic[19].phase` (parameter Real, rad): phase chi of harmonic 19 of wheel 2, finite
+// `wheel[2].harmonic[19].phase` (parameter Real, rad): phase chi of harmonic 19 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC19_PHASE 224
 
 // `wheel[2].harmonic[20].amplitude` (parameter Real, m): half amplitude A of harmonic 20 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -808,10 +808,10 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[20].order` (parameter Integer): order f (waves per revolution) of harmonic 20 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC20_ORDER 226
 
-// `wheel[2].harmonic[20].phase` (parameter Real, rad): phase chi of harmonic 20 of wheel 2, finite
+// `wheel[2].harmonic[20].phase` (parameter Real, rad): phase chi of harmonic 20 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC20_PHASE 227
 
-// `wheel[2].flat[1].type` (parameter Integer): type of flat 1 of wheel 2: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[2].flat[1].type` (parameter Integer): type of flat 1 of wheel 2: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[2].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL2_FLAT1_TYPE 228
 
 // `wheel[2].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 2, in (0, R/4)
@@ -820,13 +820,13 @@ typedef int fmi2StatusKind;
 // `wheel[2].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 2, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL2_FLAT1_LENGTH 230
 
-// `wheel[2].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 2 on the tread, finite
+// `wheel[2].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 2 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL2_FLAT1_POSITION 231
 
-// `wheel[2].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[2].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[2].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL2_FLAT1_SHAPE 232
 
-// `wheel[2].flat[2].type` (parameter Integer): type of flat 2 of wheel 2: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[2].flat[2].type` (parameter Integer): type of flat 2 of wheel 2: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[2].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL2_FLAT2_TYPE 233
 
 // `wheel[2].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 2, in (0, R/4)
@@ -835,13 +835,13 @@ typedef int fmi2StatusKind;
 // `wheel[2].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 2, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL2_FLAT2_LENGTH 235
 
-// `wheel[2].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 2 on the tread, finite
+// `wheel[2].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 2 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL2_FLAT2_POSITION 236
 
-// `wheel[2].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[2].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[2].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL2_FLAT2_SHAPE 237
 
-// `wheel[2].flat[3].type` (parameter Integer): type of flat 3 of wheel 2: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[2].flat[3].type` (parameter Integer): type of flat 3 of wheel 2: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[2].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL2_FLAT3_TYPE 238
 
 // `wheel[2].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 2, in (0, R/4)
@@ -850,13 +850,13 @@ typedef int fmi2StatusKind;
 // `wheel[2].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 2, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL2_FLAT3_LENGTH 240
 
-// `wheel[2].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 2 on the tread, finite
+// `wheel[2].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 2 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL2_FLAT3_POSITION 241
 
-// `wheel[2].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[2].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[2].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL2_FLAT3_SHAPE 242
 
-// `wheel[2].flat[4].type` (parameter Integer): type of flat 4 of wheel 2: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[2].flat[4].type` (parameter Integer): type of flat 4 of wheel 2: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[2].flat[4].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL2_FLAT4_TYPE 243
 
 // `wheel[2].flat[4].depth` (parameter Real, m): depth d of flat 4 of wheel 2, in (0, R/4)
@@ -865,13 +865,13 @@ typedef int fmi2StatusKind;
 // `wheel[2].flat[4].length` (parameter Real, m): length l_F of flat 4 of wheel 2, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL2_FLAT4_LENGTH 245
 
-// `wheel[2].flat[4].position` (parameter Real, rad): centre angle chi_F of flat 4 of wheel 2 on the tread, finite
+// `wheel[2].flat[4].position` (parameter Real, rad): centre angle chi_F of flat 4 of wheel 2 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL2_FLAT4_POSITION 246
 
-// `wheel[2].flat[4].shape` (parameter Integer): profile of flat 4 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[2].flat[4].shape` (parameter Integer): profile of flat 4 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[2].flat[4].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL2_FLAT4_SHAPE 247
 
-// `wheel[2].flat[5].type` (parameter Integer): type of flat 5 of wheel 2: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[2].flat[5].type` (parameter Integer): type of flat 5 of wheel 2: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[2].flat[5].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL2_FLAT5_TYPE 248
 
 // `wheel[2].flat[5].depth` (parameter Real, m): depth d of flat 5 of wheel 2, in (0, R/4)
@@ -880,13 +880,13 @@ typedef int fmi2StatusKind;
 // `wheel[2].flat[5].length` (parameter Real, m): length l_F of flat 5 of wheel 2, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL2_FLAT5_LENGTH 250
 
-// `wheel[2].flat[5].position` (parameter Real, rad): centre angle chi_F of flat 5 of wheel 2 on the tread, finite
+// `wheel[2].flat[5].position` (parameter Real, rad): centre angle chi_F of flat 5 of wheel 2 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL2_FLAT5_POSITION 251
 
-// `wheel[2].flat[5].shape` (parameter Integer): profile of flat 5 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[2].flat[5].shape` (parameter Integer): profile of flat 5 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[2].flat[5].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL2_FLAT5_SHAPE 252
 
-// `wheel[2].flat[6].type` (parameter Integer): type of flat 6 of wheel 2: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[2].flat[6].type` (parameter Integer): type of flat 6 of wheel 2: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[2].flat[6].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL2_FLAT6_TYPE 253
 
 // `wheel[2].flat[6].depth` (parameter Real, m): depth d of flat 6 of wheel 2, in (0, R/4)
@@ -895,10 +895,10 @@ typedef int fmi2StatusKind;
 // `wheel[2].flat[6].length` (parameter Real, m): length l_F of flat 6 of wheel 2, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL2_FLAT6_LENGTH 255
 
-// `wheel[2].flat[6].position` (parameter Real, rad): centre angle chi_F of flat 6 of wheel 2 on the tread, finite
+// `wheel[2].flat[6].position` (parameter Real, rad): centre angle chi_F of flat 6 of wheel 2 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL2_FLAT6_POSITION 256
 
-// `wheel[2].flat[6].shape` (parameter Integer): profile of flat 6 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[2].flat[6].shape` (parameter Integer): profile of flat 6 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[2].flat[6].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL2_FLAT6_SHAPE 257
 
 // `wheel[3].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 3 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -907,7 +907,7 @@ typedef int fmi2StatusKind;
 // `wheel[3].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 3, in 1..=100
 #define WT_VR_WHEEL3_HARMONIC1_ORDER 259
 
-// `wheel[3].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 3, finite
+// `wheel[3].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 3, in [-1000, 1000]
 #define WT_VR_WHEEL3_HARMONIC1_PHASE 260
 
 // `wheel[3].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 3 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -916,7 +916,7 @@ typedef int fmi2StatusKind;
 // `wheel[3].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 3, in 1..=100
 #define WT_VR_WHEEL3_HARMONIC2_ORDER 262
 
-// `wheel[3].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 3, finite
+// `wheel[3].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 3, in [-1000, 1000]
 #define WT_VR_WHEEL3_HARMONIC2_PHASE 263
 
 // `wheel[3].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 3 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -925,7 +925,7 @@ typedef int fmi2StatusKind;
 // `wheel[3].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 3, in 1..=100
 #define WT_VR_WHEEL3_HARMONIC3_ORDER 265
 
-// `wheel[3].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 3, finite
+// `wheel[3].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 3, in [-1000, 1000]
 #define WT_VR_WHEEL3_HARMONIC3_PHASE 266
 
 // `wheel[3].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 3 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -934,10 +934,10 @@ typedef int fmi2StatusKind;
 // `wheel[3].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 3, in 1..=100
 #define WT_VR_WHEEL3_HARMONIC4_ORDER 268
 
-// `wheel[3].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 3, finite
+// `wheel[3].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 3, in [-1000, 1000]
 #define WT_VR_WHEEL3_HARMONIC4_PHASE 269
 
-// `wheel[3].flat[1].type` (parameter Integer): type of flat 1 of wheel 3: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[3].flat[1].type` (parameter Integer): type of flat 1 of wheel 3: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[3].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL3_FLAT1_TYPE 270
 
 // `wheel[3].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 3, in (0, R/4)
@@ -946,13 +946,13 @@ typedef int fmi2StatusKind;
 // `wheel[3].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 3, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL3_FLAT1_LENGTH 272
 
-// `wheel[3].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 3 on the tread, finite
+// `wheel[3].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 3 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL3_FLAT1_POSITION 273
 
-// `wheel[3].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 3: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[3].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 3: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[3].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL3_FLAT1_SHAPE 274
 
-// `wheel[3].flat[2].type` (parameter Integer): type of flat 2 of wheel 3: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[3].flat[2].type` (parameter Integer): type of flat 2 of wheel 3: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[3].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL3_FLAT2_TYPE 275
 
 // `wheel[3].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 3, in (0, R/4)
@@ -961,13 +961,13 @@ typedef int fmi2StatusKind;
 // `wheel[3].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 3, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL3_FLAT2_LENGTH 277
 
-// `wheel[3].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 3 on the tread, finite
+// `wheel[3].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 3 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL3_FLAT2_POSITION 278
 
-// `wheel[3].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 3: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[3].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 3: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[3].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL3_FLAT2_SHAPE 279
 
-// `wheel[3].flat[3].type` (parameter Integer): type of flat 3 of wheel 3: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[3].flat[3].type` (parameter Integer): type of flat 3 of wheel 3: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[3].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL3_FLAT3_TYPE 280
 
 // `wheel[3].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 3, in (0, R/4)
@@ -976,10 +976,10 @@ typedef int fmi2StatusKind;
 // `wheel[3].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 3, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL3_FLAT3_LENGTH 282
 
-// `wheel[3].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 3 on the tread, finite
+// `wheel[3].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 3 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL3_FLAT3_POSITION 283
 
-// `wheel[3].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 3: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[3].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 3: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[3].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL3_FLAT3_SHAPE 284
 
 // `wheel[4].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 4 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -988,7 +988,7 @@ typedef int fmi2StatusKind;
 // `wheel[4].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 4, in 1..=100
 #define WT_VR_WHEEL4_HARMONIC1_ORDER 286
 
-// `wheel[4].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 4, finite
+// `wheel[4].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 4, in [-1000, 1000]
 #define WT_VR_WHEEL4_HARMONIC1_PHASE 287
 
 // `wheel[4].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 4 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -997,7 +997,7 @@ typedef int fmi2StatusKind;
 // `wheel[4].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 4, in 1..=100
 #define WT_VR_WHEEL4_HARMONIC2_ORDER 289
 
-// `wheel[4].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 4, finite
+// `wheel[4].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 4, in [-1000, 1000]
 #define WT_VR_WHEEL4_HARMONIC2_PHASE 290
 
 // `wheel[4].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 4 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1006,7 +1006,7 @@ typedef int fmi2StatusKind;
 // `wheel[4].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 4, in 1..=100
 #define WT_VR_WHEEL4_HARMONIC3_ORDER 292
 
-// `wheel[4].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 4, finite
+// `wheel[4].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 4, in [-1000, 1000]
 #define WT_VR_WHEEL4_HARMONIC3_PHASE 293
 
 // `wheel[4].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 4 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1015,10 +1015,10 @@ typedef int fmi2StatusKind;
 // `wheel[4].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 4, in 1..=100
 #define WT_VR_WHEEL4_HARMONIC4_ORDER 295
 
-// `wheel[4].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 4, finite
+// `wheel[4].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 4, in [-1000, 1000]
 #define WT_VR_WHEEL4_HARMONIC4_PHASE 296
 
-// `wheel[4].flat[1].type` (parameter Integer): type of flat 1 of wheel 4: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[4].flat[1].type` (parameter Integer): type of flat 1 of wheel 4: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[4].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL4_FLAT1_TYPE 297
 
 // `wheel[4].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 4, in (0, R/4)
@@ -1027,13 +1027,13 @@ typedef int fmi2StatusKind;
 // `wheel[4].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 4, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL4_FLAT1_LENGTH 299
 
-// `wheel[4].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 4 on the tread, finite
+// `wheel[4].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 4 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL4_FLAT1_POSITION 300
 
-// `wheel[4].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 4: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[4].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 4: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[4].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL4_FLAT1_SHAPE 301
 
-// `wheel[4].flat[2].type` (parameter Integer): type of flat 2 of wheel 4: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[4].flat[2].type` (parameter Integer): type of flat 2 of wheel 4: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[4].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL4_FLAT2_TYPE 302
 
 // `wheel[4].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 4, in (0, R/4)
@@ -1042,13 +1042,13 @@ typedef int fmi2StatusKind;
 // `wheel[4].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 4, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL4_FLAT2_LENGTH 304
 
-// `wheel[4].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 4 on the tread, finite
+// `wheel[4].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 4 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL4_FLAT2_POSITION 305
 
-// `wheel[4].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 4: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[4].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 4: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[4].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL4_FLAT2_SHAPE 306
 
-// `wheel[4].flat[3].type` (parameter Integer): type of flat 3 of wheel 4: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[4].flat[3].type` (parameter Integer): type of flat 3 of wheel 4: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[4].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL4_FLAT3_TYPE 307
 
 // `wheel[4].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 4, in (0, R/4)
@@ -1057,10 +1057,10 @@ typedef int fmi2StatusKind;
 // `wheel[4].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 4, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL4_FLAT3_LENGTH 309
 
-// `wheel[4].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 4 on the tread, finite
+// `wheel[4].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 4 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL4_FLAT3_POSITION 310
 
-// `wheel[4].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 4: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[4].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 4: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[4].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL4_FLAT3_SHAPE 311
 
 // `wheel[5].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 5 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1069,7 +1069,7 @@ typedef int fmi2StatusKind;
 // `wheel[5].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 5, in 1..=100
 #define WT_VR_WHEEL5_HARMONIC1_ORDER 313
 
-// `wheel[5].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 5, finite
+// `wheel[5].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 5, in [-1000, 1000]
 #define WT_VR_WHEEL5_HARMONIC1_PHASE 314
 
 // `wheel[5].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 5 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1078,7 +1078,7 @@ typedef int fmi2StatusKind;
 // `wheel[5].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 5, in 1..=100
 #define WT_VR_WHEEL5_HARMONIC2_ORDER 316
 
-// `wheel[5].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 5, finite
+// `wheel[5].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 5, in [-1000, 1000]
 #define WT_VR_WHEEL5_HARMONIC2_PHASE 317
 
 // `wheel[5].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 5 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1087,7 +1087,7 @@ typedef int fmi2StatusKind;
 // `wheel[5].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 5, in 1..=100
 #define WT_VR_WHEEL5_HARMONIC3_ORDER 319
 
-// `wheel[5].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 5, finite
+// `wheel[5].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 5, in [-1000, 1000]
 #define WT_VR_WHEEL5_HARMONIC3_PHASE 320
 
 // `wheel[5].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 5 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1096,10 +1096,10 @@ typedef int fmi2StatusKind;
 // `wheel[5].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 5, in 1..=100
 #define WT_VR_WHEEL5_HARMONIC4_ORDER 322
 
-// `wheel[5].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 5, finite
+// `wheel[5].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 5, in [-1000, 1000]
 #define WT_VR_WHEEL5_HARMONIC4_PHASE 323
 
-// `wheel[5].flat[1].type` (parameter Integer): type of flat 1 of wheel 5: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[5].flat[1].type` (parameter Integer): type of flat 1 of wheel 5: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[5].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL5_FLAT1_TYPE 324
 
 // `wheel[5].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 5, in (0, R/4)
@@ -1108,13 +1108,13 @@ typedef int fmi2StatusKind;
 // `wheel[5].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 5, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL5_FLAT1_LENGTH 326
 
-// `wheel[5].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 5 on the tread, finite
+// `wheel[5].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 5 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL5_FLAT1_POSITION 327
 
-// `wheel[5].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 5: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[5].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 5: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[5].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL5_FLAT1_SHAPE 328
 
-// `wheel[5].flat[2].type` (parameter Integer): type of flat 2 of wheel 5: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[5].flat[2].type` (parameter Integer): type of flat 2 of wheel 5: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[5].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL5_FLAT2_TYPE 329
 
 // `wheel[5].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 5, in (0, R/4)
@@ -1123,13 +1123,13 @@ typedef int fmi2StatusKind;
 // `wheel[5].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 5, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL5_FLAT2_LENGTH 331
 
-// `wheel[5].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 5 on the tread, finite
+// `wheel[5].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 5 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL5_FLAT2_POSITION 332
 
-// `wheel[5].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 5: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[5].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 5: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[5].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL5_FLAT2_SHAPE 333
 
-// `wheel[5].flat[3].type` (parameter Integer): type of flat 3 of wheel 5: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[5].flat[3].type` (parameter Integer): type of flat 3 of wheel 5: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[5].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL5_FLAT3_TYPE 334
 
 // `wheel[5].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 5, in (0, R/4)
@@ -1138,10 +1138,10 @@ typedef int fmi2StatusKind;
 // `wheel[5].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 5, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL5_FLAT3_LENGTH 336
 
-// `wheel[5].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 5 on the tread, finite
+// `wheel[5].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 5 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL5_FLAT3_POSITION 337
 
-// `wheel[5].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 5: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[5].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 5: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[5].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL5_FLAT3_SHAPE 338
 
 // `wheel[6].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 6 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1150,7 +1150,7 @@ typedef int fmi2StatusKind;
 // `wheel[6].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 6, in 1..=100
 #define WT_VR_WHEEL6_HARMONIC1_ORDER 340
 
-// `wheel[6].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 6, finite
+// `wheel[6].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 6, in [-1000, 1000]
 #define WT_VR_WHEEL6_HARMONIC1_PHASE 341
 
 // `wheel[6].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 6 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1159,7 +1159,7 @@ typedef int fmi2StatusKind;
 // `wheel[6].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 6, in 1..=100
 #define WT_VR_WHEEL6_HARMONIC2_ORDER 343
 
-// `wheel[6].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 6, finite
+// `wheel[6].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 6, in [-1000, 1000]
 #define WT_VR_WHEEL6_HARMONIC2_PHASE 344
 
 // `wheel[6].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 6 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1168,7 +1168,7 @@ typedef int fmi2StatusKind;
 // `wheel[6].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 6, in 1..=100
 #define WT_VR_WHEEL6_HARMONIC3_ORDER 346
 
-// `wheel[6].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 6, finite
+// `wheel[6].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 6, in [-1000, 1000]
 #define WT_VR_WHEEL6_HARMONIC3_PHASE 347
 
 // `wheel[6].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 6 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1177,10 +1177,10 @@ typedef int fmi2StatusKind;
 // `wheel[6].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 6, in 1..=100
 #define WT_VR_WHEEL6_HARMONIC4_ORDER 349
 
-// `wheel[6].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 6, finite
+// `wheel[6].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 6, in [-1000, 1000]
 #define WT_VR_WHEEL6_HARMONIC4_PHASE 350
 
-// `wheel[6].flat[1].type` (parameter Integer): type of flat 1 of wheel 6: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[6].flat[1].type` (parameter Integer): type of flat 1 of wheel 6: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[6].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL6_FLAT1_TYPE 351
 
 // `wheel[6].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 6, in (0, R/4)
@@ -1189,13 +1189,13 @@ typedef int fmi2StatusKind;
 // `wheel[6].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 6, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL6_FLAT1_LENGTH 353
 
-// `wheel[6].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 6 on the tread, finite
+// `wheel[6].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 6 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL6_FLAT1_POSITION 354
 
-// `wheel[6].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 6: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[6].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 6: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[6].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL6_FLAT1_SHAPE 355
 
-// `wheel[6].flat[2].type` (parameter Integer): type of flat 2 of wheel 6: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[6].flat[2].type` (parameter Integer): type of flat 2 of wheel 6: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[6].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL6_FLAT2_TYPE 356
 
 // `wheel[6].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 6, in (0, R/4)
@@ -1204,13 +1204,13 @@ typedef int fmi2StatusKind;
 // `wheel[6].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 6, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL6_FLAT2_LENGTH 358
 
-// `wheel[6].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 6 on the tread, finite
+// `wheel[6].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 6 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL6_FLAT2_POSITION 359
 
-// `wheel[6].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 6: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[6].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 6: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[6].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL6_FLAT2_SHAPE 360
 
-// `wheel[6].flat[3].type` (parameter Integer): type of flat 3 of wheel 6: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[6].flat[3].type` (parameter Integer): type of flat 3 of wheel 6: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[6].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL6_FLAT3_TYPE 361
 
 // `wheel[6].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 6, in (0, R/4)
@@ -1219,10 +1219,10 @@ typedef int fmi2StatusKind;
 // `wheel[6].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 6, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL6_FLAT3_LENGTH 363
 
-// `wheel[6].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 6 on the tread, finite
+// `wheel[6].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 6 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL6_FLAT3_POSITION 364
 
-// `wheel[6].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 6: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[6].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 6: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[6].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL6_FLAT3_SHAPE 365
 
 // `wheel[7].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 7 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1231,7 +1231,7 @@ typedef int fmi2StatusKind;
 // `wheel[7].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 7, in 1..=100
 #define WT_VR_WHEEL7_HARMONIC1_ORDER 367
 
-// `wheel[7].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 7, finite
+// `wheel[7].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 7, in [-1000, 1000]
 #define WT_VR_WHEEL7_HARMONIC1_PHASE 368
 
 // `wheel[7].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 7 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1240,7 +1240,7 @@ typedef int fmi2StatusKind;
 // `wheel[7].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 7, in 1..=100
 #define WT_VR_WHEEL7_HARMONIC2_ORDER 370
 
-// `wheel[7].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 7, finite
+// `wheel[7].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 7, in [-1000, 1000]
 #define WT_VR_WHEEL7_HARMONIC2_PHASE 371
 
 // `wheel[7].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 7 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1249,7 +1249,7 @@ typedef int fmi2StatusKind;
 // `wheel[7].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 7, in 1..=100
 #define WT_VR_WHEEL7_HARMONIC3_ORDER 373
 
-// `wheel[7].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 7, finite
+// `wheel[7].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 7, in [-1000, 1000]
 #define WT_VR_WHEEL7_HARMONIC3_PHASE 374
 
 // `wheel[7].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 7 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1258,10 +1258,10 @@ typedef int fmi2StatusKind;
 // `wheel[7].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 7, in 1..=100
 #define WT_VR_WHEEL7_HARMONIC4_ORDER 376
 
-// `wheel[7].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 7, finite
+// `wheel[7].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 7, in [-1000, 1000]
 #define WT_VR_WHEEL7_HARMONIC4_PHASE 377
 
-// `wheel[7].flat[1].type` (parameter Integer): type of flat 1 of wheel 7: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[7].flat[1].type` (parameter Integer): type of flat 1 of wheel 7: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[7].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL7_FLAT1_TYPE 378
 
 // `wheel[7].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 7, in (0, R/4)
@@ -1270,13 +1270,13 @@ typedef int fmi2StatusKind;
 // `wheel[7].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 7, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL7_FLAT1_LENGTH 380
 
-// `wheel[7].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 7 on the tread, finite
+// `wheel[7].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 7 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL7_FLAT1_POSITION 381
 
-// `wheel[7].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 7: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[7].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 7: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[7].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL7_FLAT1_SHAPE 382
 
-// `wheel[7].flat[2].type` (parameter Integer): type of flat 2 of wheel 7: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[7].flat[2].type` (parameter Integer): type of flat 2 of wheel 7: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[7].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL7_FLAT2_TYPE 383
 
 // `wheel[7].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 7, in (0, R/4)
@@ -1285,13 +1285,13 @@ typedef int fmi2StatusKind;
 // `wheel[7].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 7, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL7_FLAT2_LENGTH 385
 
-// `wheel[7].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 7 on the tread, finite
+// `wheel[7].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 7 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL7_FLAT2_POSITION 386
 
-// `wheel[7].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 7: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[7].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 7: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[7].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL7_FLAT2_SHAPE 387
 
-// `wheel[7].flat[3].type` (parameter Integer): type of flat 3 of wheel 7: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[7].flat[3].type` (parameter Integer): type of flat 3 of wheel 7: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[7].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL7_FLAT3_TYPE 388
 
 // `wheel[7].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 7, in (0, R/4)
@@ -1300,10 +1300,10 @@ typedef int fmi2StatusKind;
 // `wheel[7].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 7, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL7_FLAT3_LENGTH 390
 
-// `wheel[7].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 7 on the tread, finite
+// `wheel[7].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 7 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL7_FLAT3_POSITION 391
 
-// `wheel[7].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 7: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[7].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 7: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[7].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL7_FLAT3_SHAPE 392
 
 // `wheel[8].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 8 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1312,7 +1312,7 @@ typedef int fmi2StatusKind;
 // `wheel[8].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 8, in 1..=100
 #define WT_VR_WHEEL8_HARMONIC1_ORDER 394
 
-// `wheel[8].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 8, finite
+// `wheel[8].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 8, in [-1000, 1000]
 #define WT_VR_WHEEL8_HARMONIC1_PHASE 395
 
 // `wheel[8].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 8 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1321,7 +1321,7 @@ typedef int fmi2StatusKind;
 // `wheel[8].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 8, in 1..=100
 #define WT_VR_WHEEL8_HARMONIC2_ORDER 397
 
-// `wheel[8].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 8, finite
+// `wheel[8].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 8, in [-1000, 1000]
 #define WT_VR_WHEEL8_HARMONIC2_PHASE 398
 
 // `wheel[8].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 8 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1330,7 +1330,7 @@ typedef int fmi2StatusKind;
 // `wheel[8].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 8, in 1..=100
 #define WT_VR_WHEEL8_HARMONIC3_ORDER 400
 
-// `wheel[8].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 8, finite
+// `wheel[8].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 8, in [-1000, 1000]
 #define WT_VR_WHEEL8_HARMONIC3_PHASE 401
 
 // `wheel[8].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 8 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1339,10 +1339,10 @@ typedef int fmi2StatusKind;
 // `wheel[8].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 8, in 1..=100
 #define WT_VR_WHEEL8_HARMONIC4_ORDER 403
 
-// `wheel[8].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 8, finite
+// `wheel[8].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 8, in [-1000, 1000]
 #define WT_VR_WHEEL8_HARMONIC4_PHASE 404
 
-// `wheel[8].flat[1].type` (parameter Integer): type of flat 1 of wheel 8: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[8].flat[1].type` (parameter Integer): type of flat 1 of wheel 8: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[8].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL8_FLAT1_TYPE 405
 
 // `wheel[8].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 8, in (0, R/4)
@@ -1351,13 +1351,13 @@ typedef int fmi2StatusKind;
 // `wheel[8].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 8, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL8_FLAT1_LENGTH 407
 
-// `wheel[8].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 8 on the tread, finite
+// `wheel[8].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 8 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL8_FLAT1_POSITION 408
 
-// `wheel[8].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 8: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[8].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 8: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[8].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL8_FLAT1_SHAPE 409
 
-// `wheel[8].flat[2].type` (parameter Integer): type of flat 2 of wheel 8: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[8].flat[2].type` (parameter Integer): type of flat 2 of wheel 8: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[8].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL8_FLAT2_TYPE 410
 
 // `wheel[8].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 8, in (0, R/4)
@@ -1366,13 +1366,13 @@ typedef int fmi2StatusKind;
 // `wheel[8].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 8, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL8_FLAT2_LENGTH 412
 
-// `wheel[8].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 8 on the tread, finite
+// `wheel[8].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 8 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL8_FLAT2_POSITION 413
 
-// `wheel[8].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 8: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[8].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 8: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[8].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL8_FLAT2_SHAPE 414
 
-// `wheel[8].flat[3].type` (parameter Integer): type of flat 3 of wheel 8: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[8].flat[3].type` (parameter Integer): type of flat 3 of wheel 8: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[8].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL8_FLAT3_TYPE 415
 
 // `wheel[8].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 8, in (0, R/4)
@@ -1381,10 +1381,10 @@ typedef int fmi2StatusKind;
 // `wheel[8].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 8, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL8_FLAT3_LENGTH 417
 
-// `wheel[8].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 8 on the tread, finite
+// `wheel[8].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 8 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL8_FLAT3_POSITION 418
 
-// `wheel[8].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 8: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[8].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 8: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[8].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL8_FLAT3_SHAPE 419
 
 // `wheel[9].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 9 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1393,7 +1393,7 @@ typedef int fmi2StatusKind;
 // `wheel[9].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 9, in 1..=100
 #define WT_VR_WHEEL9_HARMONIC1_ORDER 421
 
-// `wheel[9].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 9, finite
+// `wheel[9].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 9, in [-1000, 1000]
 #define WT_VR_WHEEL9_HARMONIC1_PHASE 422
 
 // `wheel[9].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 9 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1402,7 +1402,7 @@ typedef int fmi2StatusKind;
 // `wheel[9].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 9, in 1..=100
 #define WT_VR_WHEEL9_HARMONIC2_ORDER 424
 
-// `wheel[9].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 9, finite
+// `wheel[9].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 9, in [-1000, 1000]
 #define WT_VR_WHEEL9_HARMONIC2_PHASE 425
 
 // `wheel[9].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 9 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1411,7 +1411,7 @@ typedef int fmi2StatusKind;
 // `wheel[9].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 9, in 1..=100
 #define WT_VR_WHEEL9_HARMONIC3_ORDER 427
 
-// `wheel[9].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 9, finite
+// `wheel[9].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 9, in [-1000, 1000]
 #define WT_VR_WHEEL9_HARMONIC3_PHASE 428
 
 // `wheel[9].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 9 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1420,10 +1420,10 @@ typedef int fmi2StatusKind;
 // `wheel[9].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 9, in 1..=100
 #define WT_VR_WHEEL9_HARMONIC4_ORDER 430
 
-// `wheel[9].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 9, finite
+// `wheel[9].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 9, in [-1000, 1000]
 #define WT_VR_WHEEL9_HARMONIC4_PHASE 431
 
-// `wheel[9].flat[1].type` (parameter Integer): type of flat 1 of wheel 9: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[9].flat[1].type` (parameter Integer): type of flat 1 of wheel 9: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[9].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL9_FLAT1_TYPE 432
 
 // `wheel[9].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 9, in (0, R/4)
@@ -1432,13 +1432,13 @@ typedef int fmi2StatusKind;
 // `wheel[9].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 9, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL9_FLAT1_LENGTH 434
 
-// `wheel[9].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 9 on the tread, finite
+// `wheel[9].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 9 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL9_FLAT1_POSITION 435
 
-// `wheel[9].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 9: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[9].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 9: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[9].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL9_FLAT1_SHAPE 436
 
-// `wheel[9].flat[2].type` (parameter Integer): type of flat 2 of wheel 9: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[9].flat[2].type` (parameter Integer): type of flat 2 of wheel 9: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[9].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL9_FLAT2_TYPE 437
 
 // `wheel[9].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 9, in (0, R/4)
@@ -1447,13 +1447,13 @@ typedef int fmi2StatusKind;
 // `wheel[9].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 9, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL9_FLAT2_LENGTH 439
 
-// `wheel[9].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 9 on the tread, finite
+// `wheel[9].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 9 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL9_FLAT2_POSITION 440
 
-// `wheel[9].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 9: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[9].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 9: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[9].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL9_FLAT2_SHAPE 441
 
-// `wheel[9].flat[3].type` (parameter Integer): type of flat 3 of wheel 9: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[9].flat[3].type` (parameter Integer): type of flat 3 of wheel 9: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[9].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL9_FLAT3_TYPE 442
 
 // `wheel[9].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 9, in (0, R/4)
@@ -1462,10 +1462,10 @@ typedef int fmi2StatusKind;
 // `wheel[9].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 9, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL9_FLAT3_LENGTH 444
 
-// `wheel[9].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 9 on the tread, finite
+// `wheel[9].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 9 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL9_FLAT3_POSITION 445
 
-// `wheel[9].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 9: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[9].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 9: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[9].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL9_FLAT3_SHAPE 446
 
 // `wheel[10].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 10 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1474,7 +1474,7 @@ typedef int fmi2StatusKind;
 // `wheel[10].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 10, in 1..=100
 #define WT_VR_WHEEL10_HARMONIC1_ORDER 448
 
-// `wheel[10].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 10, finite
+// `wheel[10].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 10, in [-1000, 1000]
 #define WT_VR_WHEEL10_HARMONIC1_PHASE 449
 
 // `wheel[10].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 10 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1483,7 +1483,7 @@ typedef int fmi2StatusKind;
 // `wheel[10].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 10, in 1..=100
 #define WT_VR_WHEEL10_HARMONIC2_ORDER 451
 
-// `wheel[10].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 10, finite
+// `wheel[10].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 10, in [-1000, 1000]
 #define WT_VR_WHEEL10_HARMONIC2_PHASE 452
 
 // `wheel[10].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 10 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1492,7 +1492,7 @@ typedef int fmi2StatusKind;
 // `wheel[10].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 10, in 1..=100
 #define WT_VR_WHEEL10_HARMONIC3_ORDER 454
 
-// `wheel[10].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 10, finite
+// `wheel[10].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 10, in [-1000, 1000]
 #define WT_VR_WHEEL10_HARMONIC3_PHASE 455
 
 // `wheel[10].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 10 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1501,10 +1501,10 @@ typedef int fmi2StatusKind;
 // `wheel[10].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 10, in 1..=100
 #define WT_VR_WHEEL10_HARMONIC4_ORDER 457
 
-// `wheel[10].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 10, finite
+// `wheel[10].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 10, in [-1000, 1000]
 #define WT_VR_WHEEL10_HARMONIC4_PHASE 458
 
-// `wheel[10].flat[1].type` (parameter Integer): type of flat 1 of wheel 10: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[10].flat[1].type` (parameter Integer): type of flat 1 of wheel 10: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[10].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL10_FLAT1_TYPE 459
 
 // `wheel[10].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 10, in (0, R/4)
@@ -1513,13 +1513,13 @@ typedef int fmi2StatusKind;
 // `wheel[10].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 10, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL10_FLAT1_LENGTH 461
 
-// `wheel[10].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 10 on the tread, finite
+// `wheel[10].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 10 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL10_FLAT1_POSITION 462
 
-// `wheel[10].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 10: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[10].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 10: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[10].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL10_FLAT1_SHAPE 463
 
-// `wheel[10].flat[2].type` (parameter Integer): type of flat 2 of wheel 10: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[10].flat[2].type` (parameter Integer): type of flat 2 of wheel 10: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[10].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL10_FLAT2_TYPE 464
 
 // `wheel[10].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 10, in (0, R/4)
@@ -1528,13 +1528,13 @@ typedef int fmi2StatusKind;
 // `wheel[10].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 10, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL10_FLAT2_LENGTH 466
 
-// `wheel[10].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 10 on the tread, finite
+// `wheel[10].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 10 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL10_FLAT2_POSITION 467
 
-// `wheel[10].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 10: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[10].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 10: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[10].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL10_FLAT2_SHAPE 468
 
-// `wheel[10].flat[3].type` (parameter Integer): type of flat 3 of wheel 10: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[10].flat[3].type` (parameter Integer): type of flat 3 of wheel 10: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[10].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL10_FLAT3_TYPE 469
 
 // `wheel[10].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 10, in (0, R/4)
@@ -1543,10 +1543,10 @@ typedef int fmi2StatusKind;
 // `wheel[10].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 10, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL10_FLAT3_LENGTH 471
 
-// `wheel[10].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 10 on the tread, finite
+// `wheel[10].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 10 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL10_FLAT3_POSITION 472
 
-// `wheel[10].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 10: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[10].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 10: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[10].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL10_FLAT3_SHAPE 473
 
 // `wheel[11].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 11 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1555,7 +1555,7 @@ typedef int fmi2StatusKind;
 // `wheel[11].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 11, in 1..=100
 #define WT_VR_WHEEL11_HARMONIC1_ORDER 475
 
-// `wheel[11].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 11, finite
+// `wheel[11].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 11, in [-1000, 1000]
 #define WT_VR_WHEEL11_HARMONIC1_PHASE 476
 
 // `wheel[11].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 11 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1564,7 +1564,7 @@ typedef int fmi2StatusKind;
 // `wheel[11].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 11, in 1..=100
 #define WT_VR_WHEEL11_HARMONIC2_ORDER 478
 
-// `wheel[11].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 11, finite
+// `wheel[11].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 11, in [-1000, 1000]
 #define WT_VR_WHEEL11_HARMONIC2_PHASE 479
 
 // `wheel[11].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 11 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1573,7 +1573,7 @@ typedef int fmi2StatusKind;
 // `wheel[11].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 11, in 1..=100
 #define WT_VR_WHEEL11_HARMONIC3_ORDER 481
 
-// `wheel[11].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 11, finite
+// `wheel[11].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 11, in [-1000, 1000]
 #define WT_VR_WHEEL11_HARMONIC3_PHASE 482
 
 // `wheel[11].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 11 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1582,10 +1582,10 @@ typedef int fmi2StatusKind;
 // `wheel[11].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 11, in 1..=100
 #define WT_VR_WHEEL11_HARMONIC4_ORDER 484
 
-// `wheel[11].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 11, finite
+// `wheel[11].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 11, in [-1000, 1000]
 #define WT_VR_WHEEL11_HARMONIC4_PHASE 485
 
-// `wheel[11].flat[1].type` (parameter Integer): type of flat 1 of wheel 11: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[11].flat[1].type` (parameter Integer): type of flat 1 of wheel 11: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[11].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL11_FLAT1_TYPE 486
 
 // `wheel[11].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 11, in (0, R/4)
@@ -1594,13 +1594,13 @@ typedef int fmi2StatusKind;
 // `wheel[11].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 11, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL11_FLAT1_LENGTH 488
 
-// `wheel[11].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 11 on the tread, finite
+// `wheel[11].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 11 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL11_FLAT1_POSITION 489
 
-// `wheel[11].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 11: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[11].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 11: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[11].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL11_FLAT1_SHAPE 490
 
-// `wheel[11].flat[2].type` (parameter Integer): type of flat 2 of wheel 11: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[11].flat[2].type` (parameter Integer): type of flat 2 of wheel 11: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[11].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL11_FLAT2_TYPE 491
 
 // `wheel[11].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 11, in (0, R/4)
@@ -1609,13 +1609,13 @@ typedef int fmi2StatusKind;
 // `wheel[11].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 11, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL11_FLAT2_LENGTH 493
 
-// `wheel[11].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 11 on the tread, finite
+// `wheel[11].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 11 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL11_FLAT2_POSITION 494
 
-// `wheel[11].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 11: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[11].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 11: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[11].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL11_FLAT2_SHAPE 495
 
-// `wheel[11].flat[3].type` (parameter Integer): type of flat 3 of wheel 11: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[11].flat[3].type` (parameter Integer): type of flat 3 of wheel 11: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[11].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL11_FLAT3_TYPE 496
 
 // `wheel[11].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 11, in (0, R/4)
@@ -1624,10 +1624,10 @@ typedef int fmi2StatusKind;
 // `wheel[11].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 11, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL11_FLAT3_LENGTH 498
 
-// `wheel[11].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 11 on the tread, finite
+// `wheel[11].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 11 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL11_FLAT3_POSITION 499
 
-// `wheel[11].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 11: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[11].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 11: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[11].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL11_FLAT3_SHAPE 500
 
 // `wheel[12].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 12 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1636,7 +1636,7 @@ typedef int fmi2StatusKind;
 // `wheel[12].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 12, in 1..=100
 #define WT_VR_WHEEL12_HARMONIC1_ORDER 502
 
-// `wheel[12].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 12, finite
+// `wheel[12].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 12, in [-1000, 1000]
 #define WT_VR_WHEEL12_HARMONIC1_PHASE 503
 
 // `wheel[12].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 12 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1645,7 +1645,7 @@ typedef int fmi2StatusKind;
 // `wheel[12].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 12, in 1..=100
 #define WT_VR_WHEEL12_HARMONIC2_ORDER 505
 
-// `wheel[12].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 12, finite
+// `wheel[12].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 12, in [-1000, 1000]
 #define WT_VR_WHEEL12_HARMONIC2_PHASE 506
 
 // `wheel[12].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 12 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1654,7 +1654,7 @@ typedef int fmi2StatusKind;
 // `wheel[12].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 12, in 1..=100
 #define WT_VR_WHEEL12_HARMONIC3_ORDER 508
 
-// `wheel[12].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 12, finite
+// `wheel[12].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 12, in [-1000, 1000]
 #define WT_VR_WHEEL12_HARMONIC3_PHASE 509
 
 // `wheel[12].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 12 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1663,10 +1663,10 @@ typedef int fmi2StatusKind;
 // `wheel[12].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 12, in 1..=100
 #define WT_VR_WHEEL12_HARMONIC4_ORDER 511
 
-// `wheel[12].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 12, finite
+// `wheel[12].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 12, in [-1000, 1000]
 #define WT_VR_WHEEL12_HARMONIC4_PHASE 512
 
-// `wheel[12].flat[1].type` (parameter Integer): type of flat 1 of wheel 12: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[12].flat[1].type` (parameter Integer): type of flat 1 of wheel 12: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[12].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL12_FLAT1_TYPE 513
 
 // `wheel[12].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 12, in (0, R/4)
@@ -1675,13 +1675,13 @@ typedef int fmi2StatusKind;
 // `wheel[12].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 12, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL12_FLAT1_LENGTH 515
 
-// `wheel[12].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 12 on the tread, finite
+// `wheel[12].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 12 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL12_FLAT1_POSITION 516
 
-// `wheel[12].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 12: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[12].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 12: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[12].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL12_FLAT1_SHAPE 517
 
-// `wheel[12].flat[2].type` (parameter Integer): type of flat 2 of wheel 12: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[12].flat[2].type` (parameter Integer): type of flat 2 of wheel 12: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[12].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL12_FLAT2_TYPE 518
 
 // `wheel[12].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 12, in (0, R/4)
@@ -1690,13 +1690,13 @@ typedef int fmi2StatusKind;
 // `wheel[12].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 12, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL12_FLAT2_LENGTH 520
 
-// `wheel[12].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 12 on the tread, finite
+// `wheel[12].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 12 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL12_FLAT2_POSITION 521
 
-// `wheel[12].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 12: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[12].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 12: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[12].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL12_FLAT2_SHAPE 522
 
-// `wheel[12].flat[3].type` (parameter Integer): type of flat 3 of wheel 12: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[12].flat[3].type` (parameter Integer): type of flat 3 of wheel 12: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[12].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL12_FLAT3_TYPE 523
 
 // `wheel[12].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 12, in (0, R/4)
@@ -1705,10 +1705,10 @@ typedef int fmi2StatusKind;
 // `wheel[12].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 12, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL12_FLAT3_LENGTH 525
 
-// `wheel[12].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 12 on the tread, finite
+// `wheel[12].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 12 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL12_FLAT3_POSITION 526
 
-// `wheel[12].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 12: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[12].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 12: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[12].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL12_FLAT3_SHAPE 527
 
 // `wheel[13].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 13 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1717,7 +1717,7 @@ typedef int fmi2StatusKind;
 // `wheel[13].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 13, in 1..=100
 #define WT_VR_WHEEL13_HARMONIC1_ORDER 529
 
-// `wheel[13].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 13, finite
+// `wheel[13].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 13, in [-1000, 1000]
 #define WT_VR_WHEEL13_HARMONIC1_PHASE 530
 
 // `wheel[13].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 13 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1726,7 +1726,7 @@ typedef int fmi2StatusKind;
 // `wheel[13].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 13, in 1..=100
 #define WT_VR_WHEEL13_HARMONIC2_ORDER 532
 
-// `wheel[13].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 13, finite
+// `wheel[13].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 13, in [-1000, 1000]
 #define WT_VR_WHEEL13_HARMONIC2_PHASE 533
 
 // `wheel[13].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 13 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1735,7 +1735,7 @@ typedef int fmi2StatusKind;
 // `wheel[13].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 13, in 1..=100
 #define WT_VR_WHEEL13_HARMONIC3_ORDER 535
 
-// `wheel[13].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 13, finite
+// `wheel[13].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 13, in [-1000, 1000]
 #define WT_VR_WHEEL13_HARMONIC3_PHASE 536
 
 // `wheel[13].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 13 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1744,10 +1744,10 @@ typedef int fmi2StatusKind;
 // `wheel[13].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 13, in 1..=100
 #define WT_VR_WHEEL13_HARMONIC4_ORDER 538
 
-// `wheel[13].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 13, finite
+// `wheel[13].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 13, in [-1000, 1000]
 #define WT_VR_WHEEL13_HARMONIC4_PHASE 539
 
-// `wheel[13].flat[1].type` (parameter Integer): type of flat 1 of wheel 13: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[13].flat[1].type` (parameter Integer): type of flat 1 of wheel 13: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[13].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL13_FLAT1_TYPE 540
 
 // `wheel[13].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 13, in (0, R/4)
@@ -1756,13 +1756,13 @@ typedef int fmi2StatusKind;
 // `wheel[13].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 13, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL13_FLAT1_LENGTH 542
 
-// `wheel[13].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 13 on the tread, finite
+// `wheel[13].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 13 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL13_FLAT1_POSITION 543
 
-// `wheel[13].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 13: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[13].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 13: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[13].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL13_FLAT1_SHAPE 544
 
-// `wheel[13].flat[2].type` (parameter Integer): type of flat 2 of wheel 13: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[13].flat[2].type` (parameter Integer): type of flat 2 of wheel 13: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[13].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL13_FLAT2_TYPE 545
 
 // `wheel[13].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 13, in (0, R/4)
@@ -1771,13 +1771,13 @@ typedef int fmi2StatusKind;
 // `wheel[13].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 13, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL13_FLAT2_LENGTH 547
 
-// `wheel[13].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 13 on the tread, finite
+// `wheel[13].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 13 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL13_FLAT2_POSITION 548
 
-// `wheel[13].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 13: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[13].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 13: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[13].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL13_FLAT2_SHAPE 549
 
-// `wheel[13].flat[3].type` (parameter Integer): type of flat 3 of wheel 13: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[13].flat[3].type` (parameter Integer): type of flat 3 of wheel 13: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[13].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL13_FLAT3_TYPE 550
 
 // `wheel[13].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 13, in (0, R/4)
@@ -1786,10 +1786,10 @@ typedef int fmi2StatusKind;
 // `wheel[13].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 13, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL13_FLAT3_LENGTH 552
 
-// `wheel[13].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 13 on the tread, finite
+// `wheel[13].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 13 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL13_FLAT3_POSITION 553
 
-// `wheel[13].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 13: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[13].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 13: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[13].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL13_FLAT3_SHAPE 554
 
 // `wheel[14].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 14 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1798,7 +1798,7 @@ typedef int fmi2StatusKind;
 // `wheel[14].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 14, in 1..=100
 #define WT_VR_WHEEL14_HARMONIC1_ORDER 556
 
-// `wheel[14].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 14, finite
+// `wheel[14].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 14, in [-1000, 1000]
 #define WT_VR_WHEEL14_HARMONIC1_PHASE 557
 
 // `wheel[14].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 14 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1807,7 +1807,7 @@ typedef int fmi2StatusKind;
 // `wheel[14].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 14, in 1..=100
 #define WT_VR_WHEEL14_HARMONIC2_ORDER 559
 
-// `wheel[14].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 14, finite
+// `wheel[14].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 14, in [-1000, 1000]
 #define WT_VR_WHEEL14_HARMONIC2_PHASE 560
 
 // `wheel[14].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 14 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1816,7 +1816,7 @@ typedef int fmi2StatusKind;
 // `wheel[14].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 14, in 1..=100
 #define WT_VR_WHEEL14_HARMONIC3_ORDER 562
 
-// `wheel[14].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 14, finite
+// `wheel[14].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 14, in [-1000, 1000]
 #define WT_VR_WHEEL14_HARMONIC3_PHASE 563
 
 // `wheel[14].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 14 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1825,10 +1825,10 @@ typedef int fmi2StatusKind;
 // `wheel[14].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 14, in 1..=100
 #define WT_VR_WHEEL14_HARMONIC4_ORDER 565
 
-// `wheel[14].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 14, finite
+// `wheel[14].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 14, in [-1000, 1000]
 #define WT_VR_WHEEL14_HARMONIC4_PHASE 566
 
-// `wheel[14].flat[1].type` (parameter Integer): type of flat 1 of wheel 14: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[14].flat[1].type` (parameter Integer): type of flat 1 of wheel 14: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[14].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL14_FLAT1_TYPE 567
 
 // `wheel[14].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 14, in (0, R/4)
@@ -1837,13 +1837,13 @@ typedef int fmi2StatusKind;
 // `wheel[14].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 14, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL14_FLAT1_LENGTH 569
 
-// `wheel[14].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 14 on the tread, finite
+// `wheel[14].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 14 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL14_FLAT1_POSITION 570
 
-// `wheel[14].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 14: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[14].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 14: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[14].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL14_FLAT1_SHAPE 571
 
-// `wheel[14].flat[2].type` (parameter Integer): type of flat 2 of wheel 14: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[14].flat[2].type` (parameter Integer): type of flat 2 of wheel 14: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[14].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL14_FLAT2_TYPE 572
 
 // `wheel[14].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 14, in (0, R/4)
@@ -1852,13 +1852,13 @@ typedef int fmi2StatusKind;
 // `wheel[14].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 14, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL14_FLAT2_LENGTH 574
 
-// `wheel[14].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 14 on the tread, finite
+// `wheel[14].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 14 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL14_FLAT2_POSITION 575
 
-// `wheel[14].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 14: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[14].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 14: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[14].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL14_FLAT2_SHAPE 576
 
-// `wheel[14].flat[3].type` (parameter Integer): type of flat 3 of wheel 14: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[14].flat[3].type` (parameter Integer): type of flat 3 of wheel 14: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[14].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL14_FLAT3_TYPE 577
 
 // `wheel[14].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 14, in (0, R/4)
@@ -1867,10 +1867,10 @@ typedef int fmi2StatusKind;
 // `wheel[14].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 14, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL14_FLAT3_LENGTH 579
 
-// `wheel[14].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 14 on the tread, finite
+// `wheel[14].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 14 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL14_FLAT3_POSITION 580
 
-// `wheel[14].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 14: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[14].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 14: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[14].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL14_FLAT3_SHAPE 581
 
 // `wheel[15].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 15 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1879,7 +1879,7 @@ typedef int fmi2StatusKind;
 // `wheel[15].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 15, in 1..=100
 #define WT_VR_WHEEL15_HARMONIC1_ORDER 583
 
-// `wheel[15].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 15, finite
+// `wheel[15].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 15, in [-1000, 1000]
 #define WT_VR_WHEEL15_HARMONIC1_PHASE 584
 
 // `wheel[15].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 15 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1888,7 +1888,7 @@ typedef int fmi2StatusKind;
 // `wheel[15].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 15, in 1..=100
 #define WT_VR_WHEEL15_HARMONIC2_ORDER 586
 
-// `wheel[15].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 15, finite
+// `wheel[15].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 15, in [-1000, 1000]
 #define WT_VR_WHEEL15_HARMONIC2_PHASE 587
 
 // `wheel[15].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 15 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1897,7 +1897,7 @@ typedef int fmi2StatusKind;
 // `wheel[15].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 15, in 1..=100
 #define WT_VR_WHEEL15_HARMONIC3_ORDER 589
 
-// `wheel[15].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 15, finite
+// `wheel[15].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 15, in [-1000, 1000]
 #define WT_VR_WHEEL15_HARMONIC3_PHASE 590
 
 // `wheel[15].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 15 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1906,10 +1906,10 @@ typedef int fmi2StatusKind;
 // `wheel[15].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 15, in 1..=100
 #define WT_VR_WHEEL15_HARMONIC4_ORDER 592
 
-// `wheel[15].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 15, finite
+// `wheel[15].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 15, in [-1000, 1000]
 #define WT_VR_WHEEL15_HARMONIC4_PHASE 593
 
-// `wheel[15].flat[1].type` (parameter Integer): type of flat 1 of wheel 15: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[15].flat[1].type` (parameter Integer): type of flat 1 of wheel 15: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[15].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL15_FLAT1_TYPE 594
 
 // `wheel[15].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 15, in (0, R/4)
@@ -1918,13 +1918,13 @@ typedef int fmi2StatusKind;
 // `wheel[15].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 15, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL15_FLAT1_LENGTH 596
 
-// `wheel[15].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 15 on the tread, finite
+// `wheel[15].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 15 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL15_FLAT1_POSITION 597
 
-// `wheel[15].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 15: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[15].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 15: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[15].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL15_FLAT1_SHAPE 598
 
-// `wheel[15].flat[2].type` (parameter Integer): type of flat 2 of wheel 15: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[15].flat[2].type` (parameter Integer): type of flat 2 of wheel 15: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[15].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL15_FLAT2_TYPE 599
 
 // `wheel[15].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 15, in (0, R/4)
@@ -1933,13 +1933,13 @@ typedef int fmi2StatusKind;
 // `wheel[15].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 15, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL15_FLAT2_LENGTH 601
 
-// `wheel[15].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 15 on the tread, finite
+// `wheel[15].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 15 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL15_FLAT2_POSITION 602
 
-// `wheel[15].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 15: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[15].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 15: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[15].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL15_FLAT2_SHAPE 603
 
-// `wheel[15].flat[3].type` (parameter Integer): type of flat 3 of wheel 15: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[15].flat[3].type` (parameter Integer): type of flat 3 of wheel 15: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[15].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL15_FLAT3_TYPE 604
 
 // `wheel[15].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 15, in (0, R/4)
@@ -1948,10 +1948,10 @@ typedef int fmi2StatusKind;
 // `wheel[15].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 15, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL15_FLAT3_LENGTH 606
 
-// `wheel[15].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 15 on the tread, finite
+// `wheel[15].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 15 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL15_FLAT3_POSITION 607
 
-// `wheel[15].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 15: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[15].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 15: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[15].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL15_FLAT3_SHAPE 608
 
 // `wheel[16].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 16 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1960,7 +1960,7 @@ typedef int fmi2StatusKind;
 // `wheel[16].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 16, in 1..=100
 #define WT_VR_WHEEL16_HARMONIC1_ORDER 610
 
-// `wheel[16].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 16, finite
+// `wheel[16].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 16, in [-1000, 1000]
 #define WT_VR_WHEEL16_HARMONIC1_PHASE 611
 
 // `wheel[16].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 16 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1969,7 +1969,7 @@ typedef int fmi2StatusKind;
 // `wheel[16].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 16, in 1..=100
 #define WT_VR_WHEEL16_HARMONIC2_ORDER 613
 
-// `wheel[16].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 16, finite
+// `wheel[16].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 16, in [-1000, 1000]
 #define WT_VR_WHEEL16_HARMONIC2_PHASE 614
 
 // `wheel[16].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 16 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1978,7 +1978,7 @@ typedef int fmi2StatusKind;
 // `wheel[16].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 16, in 1..=100
 #define WT_VR_WHEEL16_HARMONIC3_ORDER 616
 
-// `wheel[16].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 16, finite
+// `wheel[16].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 16, in [-1000, 1000]
 #define WT_VR_WHEEL16_HARMONIC3_PHASE 617
 
 // `wheel[16].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 16 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1987,10 +1987,10 @@ typedef int fmi2StatusKind;
 // `wheel[16].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 16, in 1..=100
 #define WT_VR_WHEEL16_HARMONIC4_ORDER 619
 
-// `wheel[16].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 16, finite
+// `wheel[16].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 16, in [-1000, 1000]
 #define WT_VR_WHEEL16_HARMONIC4_PHASE 620
 
-// `wheel[16].flat[1].type` (parameter Integer): type of flat 1 of wheel 16: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[16].flat[1].type` (parameter Integer): type of flat 1 of wheel 16: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[16].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL16_FLAT1_TYPE 621
 
 // `wheel[16].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 16, in (0, R/4)
@@ -1999,13 +1999,13 @@ typedef int fmi2StatusKind;
 // `wheel[16].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 16, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL16_FLAT1_LENGTH 623
 
-// `wheel[16].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 16 on the tread, finite
+// `wheel[16].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 16 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL16_FLAT1_POSITION 624
 
-// `wheel[16].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 16: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[16].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 16: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[16].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL16_FLAT1_SHAPE 625
 
-// `wheel[16].flat[2].type` (parameter Integer): type of flat 2 of wheel 16: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[16].flat[2].type` (parameter Integer): type of flat 2 of wheel 16: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[16].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL16_FLAT2_TYPE 626
 
 // `wheel[16].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 16, in (0, R/4)
@@ -2014,13 +2014,13 @@ typedef int fmi2StatusKind;
 // `wheel[16].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 16, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL16_FLAT2_LENGTH 628
 
-// `wheel[16].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 16 on the tread, finite
+// `wheel[16].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 16 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL16_FLAT2_POSITION 629
 
-// `wheel[16].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 16: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[16].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 16: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[16].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL16_FLAT2_SHAPE 630
 
-// `wheel[16].flat[3].type` (parameter Integer): type of flat 3 of wheel 16: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[16].flat[3].type` (parameter Integer): type of flat 3 of wheel 16: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[16].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL16_FLAT3_TYPE 631
 
 // `wheel[16].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 16, in (0, R/4)
@@ -2029,10 +2029,10 @@ typedef int fmi2StatusKind;
 // `wheel[16].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 16, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL16_FLAT3_LENGTH 633
 
-// `wheel[16].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 16 on the tread, finite
+// `wheel[16].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 16 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL16_FLAT3_POSITION 634
 
-// `wheel[16].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 16: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[16].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 16: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[16].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL16_FLAT3_SHAPE 635
 
 // `wheel[17].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 17 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2041,7 +2041,7 @@ typedef int fmi2StatusKind;
 // `wheel[17].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 17, in 1..=100
 #define WT_VR_WHEEL17_HARMONIC1_ORDER 637
 
-// `wheel[17].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 17, finite
+// `wheel[17].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 17, in [-1000, 1000]
 #define WT_VR_WHEEL17_HARMONIC1_PHASE 638
 
 // `wheel[17].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 17 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2050,7 +2050,7 @@ typedef int fmi2StatusKind;
 // `wheel[17].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 17, in 1..=100
 #define WT_VR_WHEEL17_HARMONIC2_ORDER 640
 
-// `wheel[17].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 17, finite
+// `wheel[17].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 17, in [-1000, 1000]
 #define WT_VR_WHEEL17_HARMONIC2_PHASE 641
 
 // `wheel[17].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 17 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2059,7 +2059,7 @@ typedef int fmi2StatusKind;
 // `wheel[17].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 17, in 1..=100
 #define WT_VR_WHEEL17_HARMONIC3_ORDER 643
 
-// `wheel[17].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 17, finite
+// `wheel[17].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 17, in [-1000, 1000]
 #define WT_VR_WHEEL17_HARMONIC3_PHASE 644
 
 // `wheel[17].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 17 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2068,10 +2068,10 @@ typedef int fmi2StatusKind;
 // `wheel[17].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 17, in 1..=100
 #define WT_VR_WHEEL17_HARMONIC4_ORDER 646
 
-// `wheel[17].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 17, finite
+// `wheel[17].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 17, in [-1000, 1000]
 #define WT_VR_WHEEL17_HARMONIC4_PHASE 647
 
-// `wheel[17].flat[1].type` (parameter Integer): type of flat 1 of wheel 17: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[17].flat[1].type` (parameter Integer): type of flat 1 of wheel 17: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[17].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL17_FLAT1_TYPE 648
 
 // `wheel[17].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 17, in (0, R/4)
@@ -2080,13 +2080,13 @@ typedef int fmi2StatusKind;
 // `wheel[17].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 17, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL17_FLAT1_LENGTH 650
 
-// `wheel[17].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 17 on the tread, finite
+// `wheel[17].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 17 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL17_FLAT1_POSITION 651
 
-// `wheel[17].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 17: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[17].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 17: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[17].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL17_FLAT1_SHAPE 652
 
-// `wheel[17].flat[2].type` (parameter Integer): type of flat 2 of wheel 17: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[17].flat[2].type` (parameter Integer): type of flat 2 of wheel 17: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[17].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL17_FLAT2_TYPE 653
 
 // `wheel[17].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 17, in (0, R/4)
@@ -2095,13 +2095,13 @@ typedef int fmi2StatusKind;
 // `wheel[17].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 17, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL17_FLAT2_LENGTH 655
 
-// `wheel[17].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 17 on the tread, finite
+// `wheel[17].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 17 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL17_FLAT2_POSITION 656
 
-// `wheel[17].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 17: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[17].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 17: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[17].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL17_FLAT2_SHAPE 657
 
-// `wheel[17].flat[3].type` (parameter Integer): type of flat 3 of wheel 17: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[17].flat[3].type` (parameter Integer): type of flat 3 of wheel 17: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[17].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL17_FLAT3_TYPE 658
 
 // `wheel[17].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 17, in (0, R/4)
@@ -2110,10 +2110,10 @@ typedef int fmi2StatusKind;
 // `wheel[17].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 17, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL17_FLAT3_LENGTH 660
 
-// `wheel[17].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 17 on the tread, finite
+// `wheel[17].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 17 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL17_FLAT3_POSITION 661
 
-// `wheel[17].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 17: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[17].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 17: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[17].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL17_FLAT3_SHAPE 662
 
 // `wheel[18].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 18 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2122,7 +2122,7 @@ typedef int fmi2StatusKind;
 // `wheel[18].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 18, in 1..=100
 #define WT_VR_WHEEL18_HARMONIC1_ORDER 664
 
-// `wheel[18].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 18, finite
+// `wheel[18].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 18, in [-1000, 1000]
 #define WT_VR_WHEEL18_HARMONIC1_PHASE 665
 
 // `wheel[18].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 18 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2131,7 +2131,7 @@ typedef int fmi2StatusKind;
 // `wheel[18].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 18, in 1..=100
 #define WT_VR_WHEEL18_HARMONIC2_ORDER 667
 
-// `wheel[18].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 18, finite
+// `wheel[18].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 18, in [-1000, 1000]
 #define WT_VR_WHEEL18_HARMONIC2_PHASE 668
 
 // `wheel[18].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 18 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2140,7 +2140,7 @@ typedef int fmi2StatusKind;
 // `wheel[18].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 18, in 1..=100
 #define WT_VR_WHEEL18_HARMONIC3_ORDER 670
 
-// `wheel[18].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 18, finite
+// `wheel[18].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 18, in [-1000, 1000]
 #define WT_VR_WHEEL18_HARMONIC3_PHASE 671
 
 // `wheel[18].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 18 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2149,10 +2149,10 @@ typedef int fmi2StatusKind;
 // `wheel[18].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 18, in 1..=100
 #define WT_VR_WHEEL18_HARMONIC4_ORDER 673
 
-// `wheel[18].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 18, finite
+// `wheel[18].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 18, in [-1000, 1000]
 #define WT_VR_WHEEL18_HARMONIC4_PHASE 674
 
-// `wheel[18].flat[1].type` (parameter Integer): type of flat 1 of wheel 18: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[18].flat[1].type` (parameter Integer): type of flat 1 of wheel 18: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[18].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL18_FLAT1_TYPE 675
 
 // `wheel[18].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 18, in (0, R/4)
@@ -2161,13 +2161,13 @@ typedef int fmi2StatusKind;
 // `wheel[18].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 18, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL18_FLAT1_LENGTH 677
 
-// `wheel[18].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 18 on the tread, finite
+// `wheel[18].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 18 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL18_FLAT1_POSITION 678
 
-// `wheel[18].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 18: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[18].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 18: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[18].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL18_FLAT1_SHAPE 679
 
-// `wheel[18].flat[2].type` (parameter Integer): type of flat 2 of wheel 18: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[18].flat[2].type` (parameter Integer): type of flat 2 of wheel 18: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[18].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL18_FLAT2_TYPE 680
 
 // `wheel[18].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 18, in (0, R/4)
@@ -2176,13 +2176,13 @@ typedef int fmi2StatusKind;
 // `wheel[18].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 18, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL18_FLAT2_LENGTH 682
 
-// `wheel[18].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 18 on the tread, finite
+// `wheel[18].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 18 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL18_FLAT2_POSITION 683
 
-// `wheel[18].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 18: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[18].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 18: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[18].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL18_FLAT2_SHAPE 684
 
-// `wheel[18].flat[3].type` (parameter Integer): type of flat 3 of wheel 18: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[18].flat[3].type` (parameter Integer): type of flat 3 of wheel 18: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[18].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL18_FLAT3_TYPE 685
 
 // `wheel[18].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 18, in (0, R/4)
@@ -2191,10 +2191,10 @@ typedef int fmi2StatusKind;
 // `wheel[18].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 18, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL18_FLAT3_LENGTH 687
 
-// `wheel[18].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 18 on the tread, finite
+// `wheel[18].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 18 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL18_FLAT3_POSITION 688
 
-// `wheel[18].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 18: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[18].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 18: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[18].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL18_FLAT3_SHAPE 689
 
 // `wheel[19].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 19 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2203,7 +2203,7 @@ typedef int fmi2StatusKind;
 // `wheel[19].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 19, in 1..=100
 #define WT_VR_WHEEL19_HARMONIC1_ORDER 691
 
-// `wheel[19].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 19, finite
+// `wheel[19].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 19, in [-1000, 1000]
 #define WT_VR_WHEEL19_HARMONIC1_PHASE 692
 
 // `wheel[19].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 19 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2212,7 +2212,7 @@ typedef int fmi2StatusKind;
 // `wheel[19].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 19, in 1..=100
 #define WT_VR_WHEEL19_HARMONIC2_ORDER 694
 
-// `wheel[19].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 19, finite
+// `wheel[19].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 19, in [-1000, 1000]
 #define WT_VR_WHEEL19_HARMONIC2_PHASE 695
 
 // `wheel[19].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 19 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2221,7 +2221,7 @@ typedef int fmi2StatusKind;
 // `wheel[19].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 19, in 1..=100
 #define WT_VR_WHEEL19_HARMONIC3_ORDER 697
 
-// `wheel[19].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 19, finite
+// `wheel[19].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 19, in [-1000, 1000]
 #define WT_VR_WHEEL19_HARMONIC3_PHASE 698
 
 // `wheel[19].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 19 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2230,10 +2230,10 @@ typedef int fmi2StatusKind;
 // `wheel[19].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 19, in 1..=100
 #define WT_VR_WHEEL19_HARMONIC4_ORDER 700
 
-// `wheel[19].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 19, finite
+// `wheel[19].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 19, in [-1000, 1000]
 #define WT_VR_WHEEL19_HARMONIC4_PHASE 701
 
-// `wheel[19].flat[1].type` (parameter Integer): type of flat 1 of wheel 19: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[19].flat[1].type` (parameter Integer): type of flat 1 of wheel 19: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[19].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL19_FLAT1_TYPE 702
 
 // `wheel[19].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 19, in (0, R/4)
@@ -2242,13 +2242,13 @@ typedef int fmi2StatusKind;
 // `wheel[19].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 19, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL19_FLAT1_LENGTH 704
 
-// `wheel[19].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 19 on the tread, finite
+// `wheel[19].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 19 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL19_FLAT1_POSITION 705
 
-// `wheel[19].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 19: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[19].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 19: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[19].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL19_FLAT1_SHAPE 706
 
-// `wheel[19].flat[2].type` (parameter Integer): type of flat 2 of wheel 19: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[19].flat[2].type` (parameter Integer): type of flat 2 of wheel 19: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[19].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL19_FLAT2_TYPE 707
 
 // `wheel[19].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 19, in (0, R/4)
@@ -2257,13 +2257,13 @@ typedef int fmi2StatusKind;
 // `wheel[19].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 19, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL19_FLAT2_LENGTH 709
 
-// `wheel[19].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 19 on the tread, finite
+// `wheel[19].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 19 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL19_FLAT2_POSITION 710
 
-// `wheel[19].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 19: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[19].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 19: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[19].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL19_FLAT2_SHAPE 711
 
-// `wheel[19].flat[3].type` (parameter Integer): type of flat 3 of wheel 19: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[19].flat[3].type` (parameter Integer): type of flat 3 of wheel 19: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[19].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL19_FLAT3_TYPE 712
 
 // `wheel[19].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 19, in (0, R/4)
@@ -2272,10 +2272,10 @@ typedef int fmi2StatusKind;
 // `wheel[19].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 19, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL19_FLAT3_LENGTH 714
 
-// `wheel[19].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 19 on the tread, finite
+// `wheel[19].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 19 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL19_FLAT3_POSITION 715
 
-// `wheel[19].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 19: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[19].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 19: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[19].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL19_FLAT3_SHAPE 716
 
 // `wheel[20].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 20 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2284,7 +2284,7 @@ typedef int fmi2StatusKind;
 // `wheel[20].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 20, in 1..=100
 #define WT_VR_WHEEL20_HARMONIC1_ORDER 718
 
-// `wheel[20].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 20, finite
+// `wheel[20].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 20, in [-1000, 1000]
 #define WT_VR_WHEEL20_HARMONIC1_PHASE 719
 
 // `wheel[20].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 20 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2293,7 +2293,7 @@ typedef int fmi2StatusKind;
 // `wheel[20].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 20, in 1..=100
 #define WT_VR_WHEEL20_HARMONIC2_ORDER 721
 
-// `wheel[20].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 20, finite
+// `wheel[20].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 20, in [-1000, 1000]
 #define WT_VR_WHEEL20_HARMONIC2_PHASE 722
 
 // `wheel[20].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 20 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2302,7 +2302,7 @@ typedef int fmi2StatusKind;
 // `wheel[20].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 20, in 1..=100
 #define WT_VR_WHEEL20_HARMONIC3_ORDER 724
 
-// `wheel[20].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 20, finite
+// `wheel[20].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 20, in [-1000, 1000]
 #define WT_VR_WHEEL20_HARMONIC3_PHASE 725
 
 // `wheel[20].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 20 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2311,10 +2311,10 @@ typedef int fmi2StatusKind;
 // `wheel[20].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 20, in 1..=100
 #define WT_VR_WHEEL20_HARMONIC4_ORDER 727
 
-// `wheel[20].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 20, finite
+// `wheel[20].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 20, in [-1000, 1000]
 #define WT_VR_WHEEL20_HARMONIC4_PHASE 728
 
-// `wheel[20].flat[1].type` (parameter Integer): type of flat 1 of wheel 20: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[20].flat[1].type` (parameter Integer): type of flat 1 of wheel 20: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[20].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL20_FLAT1_TYPE 729
 
 // `wheel[20].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 20, in (0, R/4)
@@ -2323,13 +2323,13 @@ typedef int fmi2StatusKind;
 // `wheel[20].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 20, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL20_FLAT1_LENGTH 731
 
-// `wheel[20].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 20 on the tread, finite
+// `wheel[20].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 20 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL20_FLAT1_POSITION 732
 
-// `wheel[20].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 20: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[20].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 20: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[20].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL20_FLAT1_SHAPE 733
 
-// `wheel[20].flat[2].type` (parameter Integer): type of flat 2 of wheel 20: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[20].flat[2].type` (parameter Integer): type of flat 2 of wheel 20: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[20].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL20_FLAT2_TYPE 734
 
 // `wheel[20].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 20, in (0, R/4)
@@ -2338,13 +2338,13 @@ typedef int fmi2StatusKind;
 // `wheel[20].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 20, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL20_FLAT2_LENGTH 736
 
-// `wheel[20].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 20 on the tread, finite
+// `wheel[20].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 20 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL20_FLAT2_POSITION 737
 
-// `wheel[20].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 20: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[20].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 20: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[20].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL20_FLAT2_SHAPE 738
 
-// `wheel[20].flat[3].type` (parameter Integer): type of flat 3 of wheel 20: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[20].flat[3].type` (parameter Integer): type of flat 3 of wheel 20: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[20].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL20_FLAT3_TYPE 739
 
 // `wheel[20].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 20, in (0, R/4)
@@ -2353,10 +2353,10 @@ typedef int fmi2StatusKind;
 // `wheel[20].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 20, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL20_FLAT3_LENGTH 741
 
-// `wheel[20].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 20 on the tread, finite
+// `wheel[20].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 20 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL20_FLAT3_POSITION 742
 
-// `wheel[20].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 20: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[20].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 20: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[20].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL20_FLAT3_SHAPE 743
 
 // `wheel[21].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 21 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2365,7 +2365,7 @@ typedef int fmi2StatusKind;
 // `wheel[21].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 21, in 1..=100
 #define WT_VR_WHEEL21_HARMONIC1_ORDER 745
 
-// `wheel[21].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 21, finite
+// `wheel[21].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 21, in [-1000, 1000]
 #define WT_VR_WHEEL21_HARMONIC1_PHASE 746
 
 // `wheel[21].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 21 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2374,7 +2374,7 @@ typedef int fmi2StatusKind;
 // `wheel[21].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 21, in 1..=100
 #define WT_VR_WHEEL21_HARMONIC2_ORDER 748
 
-// `wheel[21].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 21, finite
+// `wheel[21].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 21, in [-1000, 1000]
 #define WT_VR_WHEEL21_HARMONIC2_PHASE 749
 
 // `wheel[21].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 21 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2383,7 +2383,7 @@ typedef int fmi2StatusKind;
 // `wheel[21].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 21, in 1..=100
 #define WT_VR_WHEEL21_HARMONIC3_ORDER 751
 
-// `wheel[21].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 21, finite
+// `wheel[21].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 21, in [-1000, 1000]
 #define WT_VR_WHEEL21_HARMONIC3_PHASE 752
 
 // `wheel[21].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 21 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2392,10 +2392,10 @@ typedef int fmi2StatusKind;
 // `wheel[21].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 21, in 1..=100
 #define WT_VR_WHEEL21_HARMONIC4_ORDER 754
 
-// `wheel[21].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 21, finite
+// `wheel[21].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 21, in [-1000, 1000]
 #define WT_VR_WHEEL21_HARMONIC4_PHASE 755
 
-// `wheel[21].flat[1].type` (parameter Integer): type of flat 1 of wheel 21: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[21].flat[1].type` (parameter Integer): type of flat 1 of wheel 21: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[21].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL21_FLAT1_TYPE 756
 
 // `wheel[21].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 21, in (0, R/4)
@@ -2404,13 +2404,13 @@ typedef int fmi2StatusKind;
 // `wheel[21].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 21, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL21_FLAT1_LENGTH 758
 
-// `wheel[21].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 21 on the tread, finite
+// `wheel[21].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 21 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL21_FLAT1_POSITION 759
 
-// `wheel[21].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 21: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[21].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 21: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[21].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL21_FLAT1_SHAPE 760
 
-// `wheel[21].flat[2].type` (parameter Integer): type of flat 2 of wheel 21: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[21].flat[2].type` (parameter Integer): type of flat 2 of wheel 21: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[21].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL21_FLAT2_TYPE 761
 
 // `wheel[21].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 21, in (0, R/4)
@@ -2419,13 +2419,13 @@ typedef int fmi2StatusKind;
 // `wheel[21].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 21, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL21_FLAT2_LENGTH 763
 
-// `wheel[21].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 21 on the tread, finite
+// `wheel[21].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 21 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL21_FLAT2_POSITION 764
 
-// `wheel[21].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 21: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[21].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 21: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[21].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL21_FLAT2_SHAPE 765
 
-// `wheel[21].flat[3].type` (parameter Integer): type of flat 3 of wheel 21: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[21].flat[3].type` (parameter Integer): type of flat 3 of wheel 21: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[21].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL21_FLAT3_TYPE 766
 
 // `wheel[21].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 21, in (0, R/4)
@@ -2434,10 +2434,10 @@ typedef int fmi2StatusKind;
 // `wheel[21].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 21, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL21_FLAT3_LENGTH 768
 
-// `wheel[21].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 21 on the tread, finite
+// `wheel[21].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 21 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL21_FLAT3_POSITION 769
 
-// `wheel[21].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 21: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[21].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 21: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[21].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL21_FLAT3_SHAPE 770
 
 // `wheel[22].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 22 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2446,7 +2446,7 @@ typedef int fmi2StatusKind;
 // `wheel[22].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 22, in 1..=100
 #define WT_VR_WHEEL22_HARMONIC1_ORDER 772
 
-// `wheel[22].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 22, finite
+// `wheel[22].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 22, in [-1000, 1000]
 #define WT_VR_WHEEL22_HARMONIC1_PHASE 773
 
 // `wheel[22].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 22 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2455,7 +2455,7 @@ typedef int fmi2StatusKind;
 // `wheel[22].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 22, in 1..=100
 #define WT_VR_WHEEL22_HARMONIC2_ORDER 775
 
-// `wheel[22].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 22, finite
+// `wheel[22].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 22, in [-1000, 1000]
 #define WT_VR_WHEEL22_HARMONIC2_PHASE 776
 
 // `wheel[22].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 22 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2464,7 +2464,7 @@ typedef int fmi2StatusKind;
 // `wheel[22].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 22, in 1..=100
 #define WT_VR_WHEEL22_HARMONIC3_ORDER 778
 
-// `wheel[22].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 22, finite
+// `wheel[22].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 22, in [-1000, 1000]
 #define WT_VR_WHEEL22_HARMONIC3_PHASE 779
 
 // `wheel[22].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 22 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2473,10 +2473,10 @@ typedef int fmi2StatusKind;
 // `wheel[22].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 22, in 1..=100
 #define WT_VR_WHEEL22_HARMONIC4_ORDER 781
 
-// `wheel[22].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 22, finite
+// `wheel[22].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 22, in [-1000, 1000]
 #define WT_VR_WHEEL22_HARMONIC4_PHASE 782
 
-// `wheel[22].flat[1].type` (parameter Integer): type of flat 1 of wheel 22: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[22].flat[1].type` (parameter Integer): type of flat 1 of wheel 22: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[22].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL22_FLAT1_TYPE 783
 
 // `wheel[22].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 22, in (0, R/4)
@@ -2485,13 +2485,13 @@ typedef int fmi2StatusKind;
 // `wheel[22].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 22, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL22_FLAT1_LENGTH 785
 
-// `wheel[22].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 22 on the tread, finite
+// `wheel[22].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 22 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL22_FLAT1_POSITION 786
 
-// `wheel[22].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 22: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[22].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 22: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[22].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL22_FLAT1_SHAPE 787
 
-// `wheel[22].flat[2].type` (parameter Integer): type of flat 2 of wheel 22: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[22].flat[2].type` (parameter Integer): type of flat 2 of wheel 22: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[22].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL22_FLAT2_TYPE 788
 
 // `wheel[22].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 22, in (0, R/4)
@@ -2500,13 +2500,13 @@ typedef int fmi2StatusKind;
 // `wheel[22].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 22, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL22_FLAT2_LENGTH 790
 
-// `wheel[22].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 22 on the tread, finite
+// `wheel[22].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 22 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL22_FLAT2_POSITION 791
 
-// `wheel[22].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 22: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[22].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 22: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[22].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL22_FLAT2_SHAPE 792
 
-// `wheel[22].flat[3].type` (parameter Integer): type of flat 3 of wheel 22: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[22].flat[3].type` (parameter Integer): type of flat 3 of wheel 22: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[22].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL22_FLAT3_TYPE 793
 
 // `wheel[22].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 22, in (0, R/4)
@@ -2515,10 +2515,10 @@ typedef int fmi2StatusKind;
 // `wheel[22].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 22, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL22_FLAT3_LENGTH 795
 
-// `wheel[22].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 22 on the tread, finite
+// `wheel[22].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 22 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL22_FLAT3_POSITION 796
 
-// `wheel[22].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 22: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[22].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 22: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[22].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL22_FLAT3_SHAPE 797
 
 // `wheel[23].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 23 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2527,7 +2527,7 @@ typedef int fmi2StatusKind;
 // `wheel[23].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 23, in 1..=100
 #define WT_VR_WHEEL23_HARMONIC1_ORDER 799
 
-// `wheel[23].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 23, finite
+// `wheel[23].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 23, in [-1000, 1000]
 #define WT_VR_WHEEL23_HARMONIC1_PHASE 800
 
 // `wheel[23].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 23 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2536,7 +2536,7 @@ typedef int fmi2StatusKind;
 // `wheel[23].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 23, in 1..=100
 #define WT_VR_WHEEL23_HARMONIC2_ORDER 802
 
-// `wheel[23].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 23, finite
+// `wheel[23].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 23, in [-1000, 1000]
 #define WT_VR_WHEEL23_HARMONIC2_PHASE 803
 
 // `wheel[23].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 23 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2545,7 +2545,7 @@ typedef int fmi2StatusKind;
 // `wheel[23].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 23, in 1..=100
 #define WT_VR_WHEEL23_HARMONIC3_ORDER 805
 
-// `wheel[23].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 23, finite
+// `wheel[23].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 23, in [-1000, 1000]
 #define WT_VR_WHEEL23_HARMONIC3_PHASE 806
 
 // `wheel[23].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 23 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2554,10 +2554,10 @@ typedef int fmi2StatusKind;
 // `wheel[23].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 23, in 1..=100
 #define WT_VR_WHEEL23_HARMONIC4_ORDER 808
 
-// `wheel[23].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 23, finite
+// `wheel[23].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 23, in [-1000, 1000]
 #define WT_VR_WHEEL23_HARMONIC4_PHASE 809
 
-// `wheel[23].flat[1].type` (parameter Integer): type of flat 1 of wheel 23: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[23].flat[1].type` (parameter Integer): type of flat 1 of wheel 23: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[23].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL23_FLAT1_TYPE 810
 
 // `wheel[23].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 23, in (0, R/4)
@@ -2566,13 +2566,13 @@ typedef int fmi2StatusKind;
 // `wheel[23].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 23, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL23_FLAT1_LENGTH 812
 
-// `wheel[23].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 23 on the tread, finite
+// `wheel[23].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 23 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL23_FLAT1_POSITION 813
 
-// `wheel[23].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 23: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[23].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 23: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[23].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL23_FLAT1_SHAPE 814
 
-// `wheel[23].flat[2].type` (parameter Integer): type of flat 2 of wheel 23: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[23].flat[2].type` (parameter Integer): type of flat 2 of wheel 23: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[23].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL23_FLAT2_TYPE 815
 
 // `wheel[23].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 23, in (0, R/4)
@@ -2581,13 +2581,13 @@ typedef int fmi2StatusKind;
 // `wheel[23].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 23, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL23_FLAT2_LENGTH 817
 
-// `wheel[23].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 23 on the tread, finite
+// `wheel[23].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 23 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL23_FLAT2_POSITION 818
 
-// `wheel[23].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 23: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[23].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 23: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[23].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL23_FLAT2_SHAPE 819
 
-// `wheel[23].flat[3].type` (parameter Integer): type of flat 3 of wheel 23: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[23].flat[3].type` (parameter Integer): type of flat 3 of wheel 23: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[23].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL23_FLAT3_TYPE 820
 
 // `wheel[23].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 23, in (0, R/4)
@@ -2596,10 +2596,10 @@ typedef int fmi2StatusKind;
 // `wheel[23].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 23, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL23_FLAT3_LENGTH 822
 
-// `wheel[23].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 23 on the tread, finite
+// `wheel[23].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 23 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL23_FLAT3_POSITION 823
 
-// `wheel[23].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 23: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[23].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 23: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[23].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL23_FLAT3_SHAPE 824
 
 // `wheel[24].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 24 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2608,7 +2608,7 @@ typedef int fmi2StatusKind;
 // `wheel[24].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 24, in 1..=100
 #define WT_VR_WHEEL24_HARMONIC1_ORDER 826
 
-// `wheel[24].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 24, finite
+// `wheel[24].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 24, in [-1000, 1000]
 #define WT_VR_WHEEL24_HARMONIC1_PHASE 827
 
 // `wheel[24].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 24 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2617,7 +2617,7 @@ typedef int fmi2StatusKind;
 // `wheel[24].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 24, in 1..=100
 #define WT_VR_WHEEL24_HARMONIC2_ORDER 829
 
-// `wheel[24].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 24, finite
+// `wheel[24].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 24, in [-1000, 1000]
 #define WT_VR_WHEEL24_HARMONIC2_PHASE 830
 
 // `wheel[24].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 24 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2626,7 +2626,7 @@ typedef int fmi2StatusKind;
 // `wheel[24].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 24, in 1..=100
 #define WT_VR_WHEEL24_HARMONIC3_ORDER 832
 
-// `wheel[24].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 24, finite
+// `wheel[24].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 24, in [-1000, 1000]
 #define WT_VR_WHEEL24_HARMONIC3_PHASE 833
 
 // `wheel[24].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 24 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2635,10 +2635,10 @@ typedef int fmi2StatusKind;
 // `wheel[24].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 24, in 1..=100
 #define WT_VR_WHEEL24_HARMONIC4_ORDER 835
 
-// `wheel[24].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 24, finite
+// `wheel[24].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 24, in [-1000, 1000]
 #define WT_VR_WHEEL24_HARMONIC4_PHASE 836
 
-// `wheel[24].flat[1].type` (parameter Integer): type of flat 1 of wheel 24: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[24].flat[1].type` (parameter Integer): type of flat 1 of wheel 24: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[24].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL24_FLAT1_TYPE 837
 
 // `wheel[24].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 24, in (0, R/4)
@@ -2647,13 +2647,13 @@ typedef int fmi2StatusKind;
 // `wheel[24].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 24, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL24_FLAT1_LENGTH 839
 
-// `wheel[24].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 24 on the tread, finite
+// `wheel[24].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 24 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL24_FLAT1_POSITION 840
 
-// `wheel[24].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 24: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[24].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 24: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[24].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL24_FLAT1_SHAPE 841
 
-// `wheel[24].flat[2].type` (parameter Integer): type of flat 2 of wheel 24: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[24].flat[2].type` (parameter Integer): type of flat 2 of wheel 24: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[24].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL24_FLAT2_TYPE 842
 
 // `wheel[24].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 24, in (0, R/4)
@@ -2662,13 +2662,13 @@ typedef int fmi2StatusKind;
 // `wheel[24].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 24, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL24_FLAT2_LENGTH 844
 
-// `wheel[24].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 24 on the tread, finite
+// `wheel[24].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 24 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL24_FLAT2_POSITION 845
 
-// `wheel[24].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 24: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[24].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 24: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[24].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL24_FLAT2_SHAPE 846
 
-// `wheel[24].flat[3].type` (parameter Integer): type of flat 3 of wheel 24: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[24].flat[3].type` (parameter Integer): type of flat 3 of wheel 24: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[24].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL24_FLAT3_TYPE 847
 
 // `wheel[24].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 24, in (0, R/4)
@@ -2677,10 +2677,10 @@ typedef int fmi2StatusKind;
 // `wheel[24].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 24, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL24_FLAT3_LENGTH 849
 
-// `wheel[24].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 24 on the tread, finite
+// `wheel[24].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 24 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL24_FLAT3_POSITION 850
 
-// `wheel[24].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 24: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[24].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 24: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[24].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL24_FLAT3_SHAPE 851
 
 // `wheel[25].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 25 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2689,7 +2689,7 @@ typedef int fmi2StatusKind;
 // `wheel[25].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 25, in 1..=100
 #define WT_VR_WHEEL25_HARMONIC1_ORDER 853
 
-// `wheel[25].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 25, finite
+// `wheel[25].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 25, in [-1000, 1000]
 #define WT_VR_WHEEL25_HARMONIC1_PHASE 854
 
 // `wheel[25].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 25 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2698,7 +2698,7 @@ typedef int fmi2StatusKind;
 // `wheel[25].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 25, in 1..=100
 #define WT_VR_WHEEL25_HARMONIC2_ORDER 856
 
-// `wheel[25].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 25, finite
+// `wheel[25].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 25, in [-1000, 1000]
 #define WT_VR_WHEEL25_HARMONIC2_PHASE 857
 
 // `wheel[25].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 25 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2707,7 +2707,7 @@ typedef int fmi2StatusKind;
 // `wheel[25].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 25, in 1..=100
 #define WT_VR_WHEEL25_HARMONIC3_ORDER 859
 
-// `wheel[25].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 25, finite
+// `wheel[25].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 25, in [-1000, 1000]
 #define WT_VR_WHEEL25_HARMONIC3_PHASE 860
 
 // `wheel[25].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 25 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2716,10 +2716,10 @@ typedef int fmi2StatusKind;
 // `wheel[25].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 25, in 1..=100
 #define WT_VR_WHEEL25_HARMONIC4_ORDER 862
 
-// `wheel[25].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 25, finite
+// `wheel[25].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 25, in [-1000, 1000]
 #define WT_VR_WHEEL25_HARMONIC4_PHASE 863
 
-// `wheel[25].flat[1].type` (parameter Integer): type of flat 1 of wheel 25: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[25].flat[1].type` (parameter Integer): type of flat 1 of wheel 25: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[25].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL25_FLAT1_TYPE 864
 
 // `wheel[25].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 25, in (0, R/4)
@@ -2728,13 +2728,13 @@ typedef int fmi2StatusKind;
 // `wheel[25].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 25, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL25_FLAT1_LENGTH 866
 
-// `wheel[25].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 25 on the tread, finite
+// `wheel[25].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 25 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL25_FLAT1_POSITION 867
 
-// `wheel[25].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 25: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[25].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 25: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[25].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL25_FLAT1_SHAPE 868
 
-// `wheel[25].flat[2].type` (parameter Integer): type of flat 2 of wheel 25: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[25].flat[2].type` (parameter Integer): type of flat 2 of wheel 25: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[25].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL25_FLAT2_TYPE 869
 
 // `wheel[25].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 25, in (0, R/4)
@@ -2743,13 +2743,13 @@ typedef int fmi2StatusKind;
 // `wheel[25].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 25, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL25_FLAT2_LENGTH 871
 
-// `wheel[25].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 25 on the tread, finite
+// `wheel[25].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 25 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL25_FLAT2_POSITION 872
 
-// `wheel[25].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 25: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[25].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 25: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[25].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL25_FLAT2_SHAPE 873
 
-// `wheel[25].flat[3].type` (parameter Integer): type of flat 3 of wheel 25: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[25].flat[3].type` (parameter Integer): type of flat 3 of wheel 25: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[25].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL25_FLAT3_TYPE 874
 
 // `wheel[25].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 25, in (0, R/4)
@@ -2758,10 +2758,10 @@ typedef int fmi2StatusKind;
 // `wheel[25].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 25, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL25_FLAT3_LENGTH 876
 
-// `wheel[25].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 25 on the tread, finite
+// `wheel[25].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 25 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL25_FLAT3_POSITION 877
 
-// `wheel[25].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 25: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[25].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 25: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[25].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL25_FLAT3_SHAPE 878
 
 // `wheel[26].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 26 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2770,7 +2770,7 @@ typedef int fmi2StatusKind;
 // `wheel[26].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 26, in 1..=100
 #define WT_VR_WHEEL26_HARMONIC1_ORDER 880
 
-// `wheel[26].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 26, finite
+// `wheel[26].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 26, in [-1000, 1000]
 #define WT_VR_WHEEL26_HARMONIC1_PHASE 881
 
 // `wheel[26].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 26 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2779,7 +2779,7 @@ typedef int fmi2StatusKind;
 // `wheel[26].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 26, in 1..=100
 #define WT_VR_WHEEL26_HARMONIC2_ORDER 883
 
-// `wheel[26].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 26, finite
+// `wheel[26].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 26, in [-1000, 1000]
 #define WT_VR_WHEEL26_HARMONIC2_PHASE 884
 
 // `wheel[26].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 26 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2788,7 +2788,7 @@ typedef int fmi2StatusKind;
 // `wheel[26].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 26, in 1..=100
 #define WT_VR_WHEEL26_HARMONIC3_ORDER 886
 
-// `wheel[26].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 26, finite
+// `wheel[26].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 26, in [-1000, 1000]
 #define WT_VR_WHEEL26_HARMONIC3_PHASE 887
 
 // `wheel[26].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 26 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2797,10 +2797,10 @@ typedef int fmi2StatusKind;
 // `wheel[26].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 26, in 1..=100
 #define WT_VR_WHEEL26_HARMONIC4_ORDER 889
 
-// `wheel[26].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 26, finite
+// `wheel[26].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 26, in [-1000, 1000]
 #define WT_VR_WHEEL26_HARMONIC4_PHASE 890
 
-// `wheel[26].flat[1].type` (parameter Integer): type of flat 1 of wheel 26: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[26].flat[1].type` (parameter Integer): type of flat 1 of wheel 26: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[26].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL26_FLAT1_TYPE 891
 
 // `wheel[26].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 26, in (0, R/4)
@@ -2809,13 +2809,13 @@ typedef int fmi2StatusKind;
 // `wheel[26].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 26, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL26_FLAT1_LENGTH 893
 
-// `wheel[26].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 26 on the tread, finite
+// `wheel[26].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 26 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL26_FLAT1_POSITION 894
 
-// `wheel[26].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 26: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[26].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 26: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[26].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL26_FLAT1_SHAPE 895
 
-// `wheel[26].flat[2].type` (parameter Integer): type of flat 2 of wheel 26: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[26].flat[2].type` (parameter Integer): type of flat 2 of wheel 26: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[26].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL26_FLAT2_TYPE 896
 
 // `wheel[26].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 26, in (0, R/4)
@@ -2824,13 +2824,13 @@ typedef int fmi2StatusKind;
 // `wheel[26].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 26, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL26_FLAT2_LENGTH 898
 
-// `wheel[26].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 26 on the tread, finite
+// `wheel[26].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 26 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL26_FLAT2_POSITION 899
 
-// `wheel[26].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 26: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[26].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 26: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[26].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL26_FLAT2_SHAPE 900
 
-// `wheel[26].flat[3].type` (parameter Integer): type of flat 3 of wheel 26: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[26].flat[3].type` (parameter Integer): type of flat 3 of wheel 26: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[26].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL26_FLAT3_TYPE 901
 
 // `wheel[26].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 26, in (0, R/4)
@@ -2839,10 +2839,10 @@ typedef int fmi2StatusKind;
 // `wheel[26].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 26, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL26_FLAT3_LENGTH 903
 
-// `wheel[26].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 26 on the tread, finite
+// `wheel[26].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 26 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL26_FLAT3_POSITION 904
 
-// `wheel[26].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 26: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[26].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 26: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[26].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL26_FLAT3_SHAPE 905
 
 // `wheel[27].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 27 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2851,7 +2851,7 @@ typedef int fmi2StatusKind;
 // `wheel[27].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 27, in 1..=100
 #define WT_VR_WHEEL27_HARMONIC1_ORDER 907
 
-// `wheel[27].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 27, finite
+// `wheel[27].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 27, in [-1000, 1000]
 #define WT_VR_WHEEL27_HARMONIC1_PHASE 908
 
 // `wheel[27].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 27 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2860,7 +2860,7 @@ typedef int fmi2StatusKind;
 // `wheel[27].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 27, in 1..=100
 #define WT_VR_WHEEL27_HARMONIC2_ORDER 910
 
-// `wheel[27].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 27, finite
+// `wheel[27].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 27, in [-1000, 1000]
 #define WT_VR_WHEEL27_HARMONIC2_PHASE 911
 
 // `wheel[27].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 27 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2869,7 +2869,7 @@ typedef int fmi2StatusKind;
 // `wheel[27].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 27, in 1..=100
 #define WT_VR_WHEEL27_HARMONIC3_ORDER 913
 
-// `wheel[27].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 27, finite
+// `wheel[27].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 27, in [-1000, 1000]
 #define WT_VR_WHEEL27_HARMONIC3_PHASE 914
 
 // `wheel[27].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 27 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2878,10 +2878,10 @@ typedef int fmi2StatusKind;
 // `wheel[27].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 27, in 1..=100
 #define WT_VR_WHEEL27_HARMONIC4_ORDER 916
 
-// `wheel[27].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 27, finite
+// `wheel[27].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 27, in [-1000, 1000]
 #define WT_VR_WHEEL27_HARMONIC4_PHASE 917
 
-// `wheel[27].flat[1].type` (parameter Integer): type of flat 1 of wheel 27: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[27].flat[1].type` (parameter Integer): type of flat 1 of wheel 27: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[27].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL27_FLAT1_TYPE 918
 
 // `wheel[27].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 27, in (0, R/4)
@@ -2890,13 +2890,13 @@ typedef int fmi2StatusKind;
 // `wheel[27].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 27, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL27_FLAT1_LENGTH 920
 
-// `wheel[27].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 27 on the tread, finite
+// `wheel[27].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 27 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL27_FLAT1_POSITION 921
 
-// `wheel[27].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 27: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[27].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 27: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[27].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL27_FLAT1_SHAPE 922
 
-// `wheel[27].flat[2].type` (parameter Integer): type of flat 2 of wheel 27: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[27].flat[2].type` (parameter Integer): type of flat 2 of wheel 27: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[27].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL27_FLAT2_TYPE 923
 
 // `wheel[27].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 27, in (0, R/4)
@@ -2905,13 +2905,13 @@ typedef int fmi2StatusKind;
 // `wheel[27].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 27, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL27_FLAT2_LENGTH 925
 
-// `wheel[27].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 27 on the tread, finite
+// `wheel[27].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 27 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL27_FLAT2_POSITION 926
 
-// `wheel[27].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 27: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[27].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 27: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[27].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL27_FLAT2_SHAPE 927
 
-// `wheel[27].flat[3].type` (parameter Integer): type of flat 3 of wheel 27: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[27].flat[3].type` (parameter Integer): type of flat 3 of wheel 27: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[27].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL27_FLAT3_TYPE 928
 
 // `wheel[27].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 27, in (0, R/4)
@@ -2920,10 +2920,10 @@ typedef int fmi2StatusKind;
 // `wheel[27].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 27, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL27_FLAT3_LENGTH 930
 
-// `wheel[27].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 27 on the tread, finite
+// `wheel[27].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 27 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL27_FLAT3_POSITION 931
 
-// `wheel[27].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 27: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[27].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 27: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[27].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL27_FLAT3_SHAPE 932
 
 // `wheel[28].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 28 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2932,7 +2932,7 @@ typedef int fmi2StatusKind;
 // `wheel[28].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 28, in 1..=100
 #define WT_VR_WHEEL28_HARMONIC1_ORDER 934
 
-// `wheel[28].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 28, finite
+// `wheel[28].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 28, in [-1000, 1000]
 #define WT_VR_WHEEL28_HARMONIC1_PHASE 935
 
 // `wheel[28].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 28 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2941,7 +2941,7 @@ typedef int fmi2StatusKind;
 // `wheel[28].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 28, in 1..=100
 #define WT_VR_WHEEL28_HARMONIC2_ORDER 937
 
-// `wheel[28].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 28, finite
+// `wheel[28].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 28, in [-1000, 1000]
 #define WT_VR_WHEEL28_HARMONIC2_PHASE 938
 
 // `wheel[28].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 28 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2950,7 +2950,7 @@ typedef int fmi2StatusKind;
 // `wheel[28].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 28, in 1..=100
 #define WT_VR_WHEEL28_HARMONIC3_ORDER 940
 
-// `wheel[28].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 28, finite
+// `wheel[28].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 28, in [-1000, 1000]
 #define WT_VR_WHEEL28_HARMONIC3_PHASE 941
 
 // `wheel[28].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 28 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2959,10 +2959,10 @@ typedef int fmi2StatusKind;
 // `wheel[28].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 28, in 1..=100
 #define WT_VR_WHEEL28_HARMONIC4_ORDER 943
 
-// `wheel[28].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 28, finite
+// `wheel[28].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 28, in [-1000, 1000]
 #define WT_VR_WHEEL28_HARMONIC4_PHASE 944
 
-// `wheel[28].flat[1].type` (parameter Integer): type of flat 1 of wheel 28: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[28].flat[1].type` (parameter Integer): type of flat 1 of wheel 28: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[28].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL28_FLAT1_TYPE 945
 
 // `wheel[28].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 28, in (0, R/4)
@@ -2971,13 +2971,13 @@ typedef int fmi2StatusKind;
 // `wheel[28].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 28, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL28_FLAT1_LENGTH 947
 
-// `wheel[28].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 28 on the tread, finite
+// `wheel[28].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 28 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL28_FLAT1_POSITION 948
 
-// `wheel[28].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 28: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[28].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 28: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[28].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL28_FLAT1_SHAPE 949
 
-// `wheel[28].flat[2].type` (parameter Integer): type of flat 2 of wheel 28: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[28].flat[2].type` (parameter Integer): type of flat 2 of wheel 28: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[28].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL28_FLAT2_TYPE 950
 
 // `wheel[28].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 28, in (0, R/4)
@@ -2986,13 +2986,13 @@ typedef int fmi2StatusKind;
 // `wheel[28].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 28, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL28_FLAT2_LENGTH 952
 
-// `wheel[28].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 28 on the tread, finite
+// `wheel[28].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 28 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL28_FLAT2_POSITION 953
 
-// `wheel[28].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 28: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[28].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 28: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[28].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL28_FLAT2_SHAPE 954
 
-// `wheel[28].flat[3].type` (parameter Integer): type of flat 3 of wheel 28: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[28].flat[3].type` (parameter Integer): type of flat 3 of wheel 28: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[28].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL28_FLAT3_TYPE 955
 
 // `wheel[28].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 28, in (0, R/4)
@@ -3001,10 +3001,10 @@ typedef int fmi2StatusKind;
 // `wheel[28].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 28, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL28_FLAT3_LENGTH 957
 
-// `wheel[28].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 28 on the tread, finite
+// `wheel[28].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 28 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL28_FLAT3_POSITION 958
 
-// `wheel[28].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 28: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[28].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 28: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[28].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL28_FLAT3_SHAPE 959
 
 // `wheel[29].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 29 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -3013,7 +3013,7 @@ typedef int fmi2StatusKind;
 // `wheel[29].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 29, in 1..=100
 #define WT_VR_WHEEL29_HARMONIC1_ORDER 961
 
-// `wheel[29].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 29, finite
+// `wheel[29].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 29, in [-1000, 1000]
 #define WT_VR_WHEEL29_HARMONIC1_PHASE 962
 
 // `wheel[29].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 29 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -3022,7 +3022,7 @@ typedef int fmi2StatusKind;
 // `wheel[29].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 29, in 1..=100
 #define WT_VR_WHEEL29_HARMONIC2_ORDER 964
 
-// `wheel[29].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 29, finite
+// `wheel[29].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 29, in [-1000, 1000]
 #define WT_VR_WHEEL29_HARMONIC2_PHASE 965
 
 // `wheel[29].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 29 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -3031,7 +3031,7 @@ typedef int fmi2StatusKind;
 // `wheel[29].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 29, in 1..=100
 #define WT_VR_WHEEL29_HARMONIC3_ORDER 967
 
-// `wheel[29].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 29, finite
+// `wheel[29].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 29, in [-1000, 1000]
 #define WT_VR_WHEEL29_HARMONIC3_PHASE 968
 
 // `wheel[29].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 29 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -3040,10 +3040,10 @@ typedef int fmi2StatusKind;
 // `wheel[29].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 29, in 1..=100
 #define WT_VR_WHEEL29_HARMONIC4_ORDER 970
 
-// `wheel[29].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 29, finite
+// `wheel[29].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 29, in [-1000, 1000]
 #define WT_VR_WHEEL29_HARMONIC4_PHASE 971
 
-// `wheel[29].flat[1].type` (parameter Integer): type of flat 1 of wheel 29: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[29].flat[1].type` (parameter Integer): type of flat 1 of wheel 29: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[29].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL29_FLAT1_TYPE 972
 
 // `wheel[29].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 29, in (0, R/4)
@@ -3052,13 +3052,13 @@ typedef int fmi2StatusKind;
 // `wheel[29].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 29, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL29_FLAT1_LENGTH 974
 
-// `wheel[29].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 29 on the tread, finite
+// `wheel[29].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 29 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL29_FLAT1_POSITION 975
 
-// `wheel[29].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 29: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[29].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 29: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[29].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL29_FLAT1_SHAPE 976
 
-// `wheel[29].flat[2].type` (parameter Integer): type of flat 2 of wheel 29: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[29].flat[2].type` (parameter Integer): type of flat 2 of wheel 29: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[29].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL29_FLAT2_TYPE 977
 
 // `wheel[29].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 29, in (0, R/4)
@@ -3067,13 +3067,13 @@ typedef int fmi2StatusKind;
 // `wheel[29].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 29, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL29_FLAT2_LENGTH 979
 
-// `wheel[29].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 29 on the tread, finite
+// `wheel[29].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 29 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL29_FLAT2_POSITION 980
 
-// `wheel[29].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 29: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[29].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 29: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[29].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL29_FLAT2_SHAPE 981
 
-// `wheel[29].flat[3].type` (parameter Integer): type of flat 3 of wheel 29: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[29].flat[3].type` (parameter Integer): type of flat 3 of wheel 29: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[29].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL29_FLAT3_TYPE 982
 
 // `wheel[29].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 29, in (0, R/4)
@@ -3082,10 +3082,10 @@ typedef int fmi2StatusKind;
 // `wheel[29].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 29, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL29_FLAT3_LENGTH 984
 
-// `wheel[29].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 29 on the tread, finite
+// `wheel[29].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 29 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL29_FLAT3_POSITION 985
 
-// `wheel[29].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 29: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[29].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 29: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[29].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL29_FLAT3_SHAPE 986
 
 // `wheel[30].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 30 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -3094,7 +3094,7 @@ typedef int fmi2StatusKind;
 // `wheel[30].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 30, in 1..=100
 #define WT_VR_WHEEL30_HARMONIC1_ORDER 988
 
-// `wheel[30].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 30, finite
+// `wheel[30].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 30, in [-1000, 1000]
 #define WT_VR_WHEEL30_HARMONIC1_PHASE 989
 
 // `wheel[30].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 30 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -3103,7 +3103,7 @@ typedef int fmi2StatusKind;
 // `wheel[30].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 30, in 1..=100
 #define WT_VR_WHEEL30_HARMONIC2_ORDER 991
 
-// `wheel[30].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 30, finite
+// `wheel[30].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 30, in [-1000, 1000]
 #define WT_VR_WHEEL30_HARMONIC2_PHASE 992
 
 // `wheel[30].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 30 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -3112,7 +3112,7 @@ typedef int fmi2StatusKind;
 // `wheel[30].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 30, in 1..=100
 #define WT_VR_WHEEL30_HARMONIC3_ORDER 994
 
-// `wheel[30].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 30, finite
+// `wheel[30].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 30, in [-1000, 1000]
 #define WT_VR_WHEEL30_HARMONIC3_PHASE 995
 
 // `wheel[30].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 30 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -3121,10 +3121,10 @@ typedef int fmi2StatusKind;
 // `wheel[30].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 30, in 1..=100
 #define WT_VR_WHEEL30_HARMONIC4_ORDER 997
 
-// `wheel[30].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 30, finite
+// `wheel[30].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 30, in [-1000, 1000]
 #define WT_VR_WHEEL30_HARMONIC4_PHASE 998
 
-// `wheel[30].flat[1].type` (parameter Integer): type of flat 1 of wheel 30: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[30].flat[1].type` (parameter Integer): type of flat 1 of wheel 30: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[30].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL30_FLAT1_TYPE 999
 
 // `wheel[30].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 30, in (0, R/4)
@@ -3133,13 +3133,13 @@ typedef int fmi2StatusKind;
 // `wheel[30].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 30, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL30_FLAT1_LENGTH 1001
 
-// `wheel[30].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 30 on the tread, finite
+// `wheel[30].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 30 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL30_FLAT1_POSITION 1002
 
-// `wheel[30].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 30: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[30].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 30: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[30].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL30_FLAT1_SHAPE 1003
 
-// `wheel[30].flat[2].type` (parameter Integer): type of flat 2 of wheel 30: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[30].flat[2].type` (parameter Integer): type of flat 2 of wheel 30: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[30].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL30_FLAT2_TYPE 1004
 
 // `wheel[30].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 30, in (0, R/4)
@@ -3148,13 +3148,13 @@ typedef int fmi2StatusKind;
 // `wheel[30].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 30, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL30_FLAT2_LENGTH 1006
 
-// `wheel[30].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 30 on the tread, finite
+// `wheel[30].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 30 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL30_FLAT2_POSITION 1007
 
-// `wheel[30].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 30: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[30].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 30: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[30].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL30_FLAT2_SHAPE 1008
 
-// `wheel[30].flat[3].type` (parameter Integer): type of flat 3 of wheel 30: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[30].flat[3].type` (parameter Integer): type of flat 3 of wheel 30: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[30].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL30_FLAT3_TYPE 1009
 
 // `wheel[30].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 30, in (0, R/4)
@@ -3163,10 +3163,10 @@ typedef int fmi2StatusKind;
 // `wheel[30].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 30, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL30_FLAT3_LENGTH 1011
 
-// `wheel[30].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 30 on the tread, finite
+// `wheel[30].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 30 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL30_FLAT3_POSITION 1012
 
-// `wheel[30].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 30: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[30].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 30: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[30].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL30_FLAT3_SHAPE 1013
 
 // `wheel[31].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 31 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -3175,7 +3175,7 @@ typedef int fmi2StatusKind;
 // `wheel[31].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 31, in 1..=100
 #define WT_VR_WHEEL31_HARMONIC1_ORDER 1015
 
-// `wheel[31].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 31, finite
+// `wheel[31].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 31, in [-1000, 1000]
 #define WT_VR_WHEEL31_HARMONIC1_PHASE 1016
 
 // `wheel[31].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 31 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -3184,7 +3184,7 @@ typedef int fmi2StatusKind;
 // `wheel[31].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 31, in 1..=100
 #define WT_VR_WHEEL31_HARMONIC2_ORDER 1018
 
-// `wheel[31].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 31, finite
+// `wheel[31].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 31, in [-1000, 1000]
 #define WT_VR_WHEEL31_HARMONIC2_PHASE 1019
 
 // `wheel[31].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 31 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -3193,7 +3193,7 @@ typedef int fmi2StatusKind;
 // `wheel[31].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 31, in 1..=100
 #define WT_VR_WHEEL31_HARMONIC3_ORDER 1021
 
-// `wheel[31].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 31, finite
+// `wheel[31].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 31, in [-1000, 1000]
 #define WT_VR_WHEEL31_HARMONIC3_PHASE 1022
 
 // `wheel[31].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 31 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -3202,10 +3202,10 @@ typedef int fmi2StatusKind;
 // `wheel[31].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 31, in 1..=100
 #define WT_VR_WHEEL31_HARMONIC4_ORDER 1024
 
-// `wheel[31].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 31, finite
+// `wheel[31].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 31, in [-1000, 1000]
 #define WT_VR_WHEEL31_HARMONIC4_PHASE 1025
 
-// `wheel[31].flat[1].type` (parameter Integer): type of flat 1 of wheel 31: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[31].flat[1].type` (parameter Integer): type of flat 1 of wheel 31: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[31].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL31_FLAT1_TYPE 1026
 
 // `wheel[31].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 31, in (0, R/4)
@@ -3214,13 +3214,13 @@ typedef int fmi2StatusKind;
 // `wheel[31].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 31, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL31_FLAT1_LENGTH 1028
 
-// `wheel[31].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 31 on the tread, finite
+// `wheel[31].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 31 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL31_FLAT1_POSITION 1029
 
-// `wheel[31].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 31: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[31].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 31: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[31].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL31_FLAT1_SHAPE 1030
 
-// `wheel[31].flat[2].type` (parameter Integer): type of flat 2 of wheel 31: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[31].flat[2].type` (parameter Integer): type of flat 2 of wheel 31: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[31].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL31_FLAT2_TYPE 1031
 
 // `wheel[31].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 31, in (0, R/4)
@@ -3229,13 +3229,13 @@ typedef int fmi2StatusKind;
 // `wheel[31].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 31, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL31_FLAT2_LENGTH 1033
 
-// `wheel[31].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 31 on the tread, finite
+// `wheel[31].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 31 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL31_FLAT2_POSITION 1034
 
-// `wheel[31].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 31: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[31].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 31: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[31].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL31_FLAT2_SHAPE 1035
 
-// `wheel[31].flat[3].type` (parameter Integer): type of flat 3 of wheel 31: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[31].flat[3].type` (parameter Integer): type of flat 3 of wheel 31: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[31].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL31_FLAT3_TYPE 1036
 
 // `wheel[31].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 31, in (0, R/4)
@@ -3244,10 +3244,10 @@ typedef int fmi2StatusKind;
 // `wheel[31].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 31, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL31_FLAT3_LENGTH 1038
 
-// `wheel[31].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 31 on the tread, finite
+// `wheel[31].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 31 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL31_FLAT3_POSITION 1039
 
-// `wheel[31].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 31: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[31].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 31: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[31].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL31_FLAT3_SHAPE 1040
 
 // `wheel[32].harmonic[1].amplitude` (parameter Real, m): half amplitude A of harmonic 1 of wheel 32 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -3256,7 +3256,7 @@ typedef int fmi2StatusKind;
 // `wheel[32].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 32, in 1..=100
 #define WT_VR_WHEEL32_HARMONIC1_ORDER 1042
 
-// `wheel[32].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 32, finite
+// `wheel[32].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 32, in [-1000, 1000]
 #define WT_VR_WHEEL32_HARMONIC1_PHASE 1043
 
 // `wheel[32].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 32 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -3265,7 +3265,7 @@ typedef int fmi2StatusKind;
 // `wheel[32].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 32, in 1..=100
 #define WT_VR_WHEEL32_HARMONIC2_ORDER 1045
 
-// `wheel[32].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 32, finite
+// `wheel[32].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 32, in [-1000, 1000]
 #define WT_VR_WHEEL32_HARMONIC2_PHASE 1046
 
 // `wheel[32].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 32 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -3274,7 +3274,7 @@ typedef int fmi2StatusKind;
 // `wheel[32].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 32, in 1..=100
 #define WT_VR_WHEEL32_HARMONIC3_ORDER 1048
 
-// `wheel[32].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 32, finite
+// `wheel[32].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 32, in [-1000, 1000]
 #define WT_VR_WHEEL32_HARMONIC3_PHASE 1049
 
 // `wheel[32].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 32 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -3283,10 +3283,10 @@ typedef int fmi2StatusKind;
 // `wheel[32].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 32, in 1..=100
 #define WT_VR_WHEEL32_HARMONIC4_ORDER 1051
 
-// `wheel[32].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 32, finite
+// `wheel[32].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 32, in [-1000, 1000]
 #define WT_VR_WHEEL32_HARMONIC4_PHASE 1052
 
-// `wheel[32].flat[1].type` (parameter Integer): type of flat 1 of wheel 32: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[32].flat[1].type` (parameter Integer): type of flat 1 of wheel 32: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[32].flat[1].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL32_FLAT1_TYPE 1053
 
 // `wheel[32].flat[1].depth` (parameter Real, m): depth d of flat 1 of wheel 32, in (0, R/4)
@@ -3295,13 +3295,13 @@ typedef int fmi2StatusKind;
 // `wheel[32].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 32, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL32_FLAT1_LENGTH 1055
 
-// `wheel[32].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 32 on the tread, finite
+// `wheel[32].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 32 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL32_FLAT1_POSITION 1056
 
-// `wheel[32].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 32: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[32].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 32: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[32].flat[1].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL32_FLAT1_SHAPE 1057
 
-// `wheel[32].flat[2].type` (parameter Integer): type of flat 2 of wheel 32: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[32].flat[2].type` (parameter Integer): type of flat 2 of wheel 32: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[32].flat[2].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL32_FLAT2_TYPE 1058
 
 // `wheel[32].flat[2].depth` (parameter Real, m): depth d of flat 2 of wheel 32, in (0, R/4)
@@ -3310,13 +3310,13 @@ typedef int fmi2StatusKind;
 // `wheel[32].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 32, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL32_FLAT2_LENGTH 1060
 
-// `wheel[32].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 32 on the tread, finite
+// `wheel[32].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 32 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL32_FLAT2_POSITION 1061
 
-// `wheel[32].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 32: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[32].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 32: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[32].flat[2].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL32_FLAT2_SHAPE 1062
 
-// `wheel[32].flat[3].type` (parameter Integer): type of flat 3 of wheel 32: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
+// `wheel[32].flat[3].type` (parameter Integer): type of flat 3 of wheel 32: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the same value as the Integer wheel[32].flat[3].type_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL32_FLAT3_TYPE 1063
 
 // `wheel[32].flat[3].depth` (parameter Real, m): depth d of flat 3 of wheel 32, in (0, R/4)
@@ -3325,10 +3325,10 @@ typedef int fmi2StatusKind;
 // `wheel[32].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 32, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL32_FLAT3_LENGTH 1065
 
-// `wheel[32].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 32 on the tread, finite
+// `wheel[32].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 32 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL32_FLAT3_POSITION 1066
 
-// `wheel[32].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 32: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
+// `wheel[32].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 32: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the same value as the Integer wheel[32].flat[3].shape_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_WHEEL32_FLAT3_SHAPE 1067
 
 // `solver.step` (parameter Real, s): internal step h of solver.method, in [1e-7, 1e-3] and within the method's stability bound (checked at initialization); a communication step H runs ceil(H/h) equal substeps, at most 1e7 (a longer step is refused) (exact linear: whole steps h, then exponential RK4 for a remainder)
@@ -3337,7 +3337,7 @@ typedef int fmi2StatusKind;
 // `solver.tolerance` (parameter Real, 1): largest accepted estimate of one step's contact force error relative to the static wheel load, in [1e-8, 1]; a step above it is split in halves down to solver.step/64 (not used by the exact linear method)
 #define WT_VR_SOLVER_TOLERANCE 1069
 
-// `solver.method` (parameter Integer): time integrator: 0 classical RK4 (the paper's method, the reference; h·omega_n <= 2.5 for the highest rail mode), 1 exponential RK4 (ETDRK4: the rail modes integrated exactly), 2 exact linear (moving force only: the whole track propagated exactly per step), 3 auto (the default: 2 for the moving force, 1 for the half car)
+// `solver.method` (parameter Integer): time integrator: 0 classical RK4 (the paper's method, the reference; h·omega_n <= 2.5 for the highest rail mode), 1 exponential RK4 (ETDRK4: the rail modes integrated exactly), 2 exact linear (moving force only: the whole track propagated exactly per step), 3 auto (the default: 2 for the moving force, 1 for the half car); the same value as the Integer solver.method_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_SOLVER_METHOD 1070
 
 // `observation_point` (parameter Real, m): observation point x_obs inside the rail (0, L) for rail.observed_displacement; the pad force and sleeper displacement are taken at the nearest sleeper
@@ -3346,52 +3346,52 @@ typedef int fmi2StatusKind;
 // `sensors.count` (parameter Integer): number of active wayside sensors, in 0..=16: sensor[1] to sensor[sensors.count] report, the other slots output 0
 #define WT_VR_SENSORS_COUNT 1072
 
-// `sensor[1].position` (parameter Real, m): position of wayside sensor 1 along the track, finite (used when sensors.count >= 1); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[1].position` (parameter Real, m): position of wayside sensor 1 along the track, in [-1e7, 1e7] (used when sensors.count >= 1); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR1_POSITION 1073
 
-// `sensor[2].position` (parameter Real, m): position of wayside sensor 2 along the track, finite (used when sensors.count >= 2); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[2].position` (parameter Real, m): position of wayside sensor 2 along the track, in [-1e7, 1e7] (used when sensors.count >= 2); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR2_POSITION 1074
 
-// `sensor[3].position` (parameter Real, m): position of wayside sensor 3 along the track, finite (used when sensors.count >= 3); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[3].position` (parameter Real, m): position of wayside sensor 3 along the track, in [-1e7, 1e7] (used when sensors.count >= 3); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR3_POSITION 1075
 
-// `sensor[4].position` (parameter Real, m): position of wayside sensor 4 along the track, finite (used when sensors.count >= 4); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[4].position` (parameter Real, m): position of wayside sensor 4 along the track, in [-1e7, 1e7] (used when sensors.count >= 4); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR4_POSITION 1076
 
-// `sensor[5].position` (parameter Real, m): position of wayside sensor 5 along the track, finite (used when sensors.count >= 5); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[5].position` (parameter Real, m): position of wayside sensor 5 along the track, in [-1e7, 1e7] (used when sensors.count >= 5); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR5_POSITION 1077
 
-// `sensor[6].position` (parameter Real, m): position of wayside sensor 6 along the track, finite (used when sensors.count >= 6); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[6].position` (parameter Real, m): position of wayside sensor 6 along the track, in [-1e7, 1e7] (used when sensors.count >= 6); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR6_POSITION 1078
 
-// `sensor[7].position` (parameter Real, m): position of wayside sensor 7 along the track, finite (used when sensors.count >= 7); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[7].position` (parameter Real, m): position of wayside sensor 7 along the track, in [-1e7, 1e7] (used when sensors.count >= 7); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR7_POSITION 1079
 
-// `sensor[8].position` (parameter Real, m): position of wayside sensor 8 along the track, finite (used when sensors.count >= 8); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[8].position` (parameter Real, m): position of wayside sensor 8 along the track, in [-1e7, 1e7] (used when sensors.count >= 8); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR8_POSITION 1080
 
-// `sensor[9].position` (parameter Real, m): position of wayside sensor 9 along the track, finite (used when sensors.count >= 9); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[9].position` (parameter Real, m): position of wayside sensor 9 along the track, in [-1e7, 1e7] (used when sensors.count >= 9); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR9_POSITION 1081
 
-// `sensor[10].position` (parameter Real, m): position of wayside sensor 10 along the track, finite (used when sensors.count >= 10); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[10].position` (parameter Real, m): position of wayside sensor 10 along the track, in [-1e7, 1e7] (used when sensors.count >= 10); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR10_POSITION 1082
 
-// `sensor[11].position` (parameter Real, m): position of wayside sensor 11 along the track, finite (used when sensors.count >= 11); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[11].position` (parameter Real, m): position of wayside sensor 11 along the track, in [-1e7, 1e7] (used when sensors.count >= 11); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR11_POSITION 1083
 
-// `sensor[12].position` (parameter Real, m): position of wayside sensor 12 along the track, finite (used when sensors.count >= 12); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[12].position` (parameter Real, m): position of wayside sensor 12 along the track, in [-1e7, 1e7] (used when sensors.count >= 12); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR12_POSITION 1084
 
-// `sensor[13].position` (parameter Real, m): position of wayside sensor 13 along the track, finite (used when sensors.count >= 13); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[13].position` (parameter Real, m): position of wayside sensor 13 along the track, in [-1e7, 1e7] (used when sensors.count >= 13); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR13_POSITION 1085
 
-// `sensor[14].position` (parameter Real, m): position of wayside sensor 14 along the track, finite (used when sensors.count >= 14); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[14].position` (parameter Real, m): position of wayside sensor 14 along the track, in [-1e7, 1e7] (used when sensors.count >= 14); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR14_POSITION 1086
 
-// `sensor[15].position` (parameter Real, m): position of wayside sensor 15 along the track, finite (used when sensors.count >= 15); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[15].position` (parameter Real, m): position of wayside sensor 15 along the track, in [-1e7, 1e7] (used when sensors.count >= 15); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR15_POSITION 1087
 
-// `sensor[16].position` (parameter Real, m): position of wayside sensor 16 along the track, finite (used when sensors.count >= 16); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[16].position` (parameter Real, m): position of wayside sensor 16 along the track, in [-1e7, 1e7] (used when sensors.count >= 16); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR16_POSITION 1088
 
 // `wheel[1].profile_file` (parameter String): measured profile of wheel 1 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
@@ -3589,7 +3589,7 @@ typedef int fmi2StatusKind;
 // `track.irregularity_file` (parameter String): rail irregularity along the track (docs/model.md 5.1): a CSV file with position_m and dip_m, dip_mm, height_m or height_mm, relative to the FMU's resources folder; every wheel meets it at its own track position and wheel[i].rail_irregularity adds to it; empty = none
 #define WT_VR_TRACK_IRREGULARITY_FILE 1153
 
-// `track.irregularity.spectrum` (parameter Integer): generate the rail irregularity along the track (docs/model.md 5.1) from a published spectrum with a seed: 0 none, 1 FRA class track.irregularity.class, 2 German low, 3 German high disturbance, 4 ISO 3095:2013 limit roughness; not with track.irregularity_file; every wheel meets it at its own track position and wheel[i].rail_irregularity adds to it
+// `track.irregularity.spectrum` (parameter Integer): generate the rail irregularity along the track (docs/model.md 5.1) from a published spectrum with a seed: 0 none, 1 FRA class track.irregularity.class, 2 German low, 3 German high disturbance, 4 ISO 3095:2013 limit roughness; not with track.irregularity_file; every wheel meets it at its own track position and wheel[i].rail_irregularity adds to it; the same value as the Integer track.irregularity.spectrum_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_TRACK_IRREGULARITY_SPECTRUM 1154
 
 // `track.irregularity.class` (parameter Integer): FRA track class of track.irregularity.spectrum = 1, in 1..=6 (6 the best track)
@@ -3604,7 +3604,7 @@ typedef int fmi2StatusKind;
 // `track.irregularity.max_wavelength` (parameter Real, m): longest wavelength generated, at most the spectrum's longest (FRA and German 300 m, ISO 3095 the 40 cm band's upper edge 0.447 m); 0 = the spectrum's default (30 m; ISO 3095 0.25 m)
 #define WT_VR_TRACK_IRREGULARITY_MAX_WAVELENGTH 1158
 
-// `track.irregularity.start` (parameter Real, m): track coordinate where the generated rail starts, finite; outside it the rail is smooth
+// `track.irregularity.start` (parameter Real, m): track coordinate where the generated rail starts, in [-1e7, 1e7]; outside it the rail is smooth
 #define WT_VR_TRACK_IRREGULARITY_START 1159
 
 // `track.irregularity.length` (parameter Real, m): least length of the generated rail, in [track.irregularity.max_wavelength, 1e5] (rounded up to 2^p samples, at most 2^24)
@@ -3618,6 +3618,636 @@ typedef int fmi2StatusKind;
 
 // `track.passage_sleepers` (parameter Integer): track.kind = 1: sleepers of the stretch each sensor passage runs on, centred on its sensors (model.md 2.1): 0 for none (the sensors read from the moving window), else in 40..=400; used where it is at least twice one window for the whole vehicle (at the default margin 62 sleepers for the half car, 122 for the full car; default 159)
 #define WT_VR_TRACK_PASSAGE_SLEEPERS 1163
+
+// `track.kind_code` (parameter Integer): track: 0 the finite pinned rail of track.sleepers, 1 a moving window of the same track that follows the vehicle (no length limit); the Integer twin of the Enumeration track.kind (codes 0 finite, 1 moving) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_TRACK_KIND_CODE 1164
+
+// `track.window_per_code` (parameter Integer): track.kind = 1: 0 one window per group of bogies closer than track.window_margin to the next (the default), 1 one window for all wheels; the Integer twin of the Enumeration track.window_per (codes 0 wheel_group, 1 vehicle) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_TRACK_WINDOW_PER_CODE 1165
+
+// `vehicle.model_code` (parameter Integer): load model: 0 moving constant force, 1 5-DOF half car, 2 10-DOF full car, 3 train of vehicle.cars full cars (2 and 3 need track.kind = 1, the moving track); the Integer twin of the Enumeration vehicle.model (codes 0 moving_force, 1 half_car, 2 full_car, 3 train) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_VEHICLE_MODEL_CODE 1166
+
+// `contact.model_code` (parameter Integer): contact law: 0 Hertz point contact, 1 Winkler bedding (the paper's non-Hertzian model); the Integer twin of the Enumeration contact.model (codes 0 hertz, 1 winkler) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_CONTACT_MODEL_CODE 1167
+
+// `wheel[1].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 1: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[1].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL1_FLAT1_TYPE_CODE 1168
+
+// `wheel[1].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[1].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL1_FLAT1_SHAPE_CODE 1169
+
+// `wheel[1].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 1: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[1].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL1_FLAT2_TYPE_CODE 1170
+
+// `wheel[1].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[1].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL1_FLAT2_SHAPE_CODE 1171
+
+// `wheel[1].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 1: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[1].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL1_FLAT3_TYPE_CODE 1172
+
+// `wheel[1].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[1].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL1_FLAT3_SHAPE_CODE 1173
+
+// `wheel[1].flat[4].type_code` (parameter Integer): type of flat 4 of wheel 1: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[1].flat[4].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL1_FLAT4_TYPE_CODE 1174
+
+// `wheel[1].flat[4].shape_code` (parameter Integer): profile of flat 4 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[1].flat[4].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL1_FLAT4_SHAPE_CODE 1175
+
+// `wheel[1].flat[5].type_code` (parameter Integer): type of flat 5 of wheel 1: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[1].flat[5].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL1_FLAT5_TYPE_CODE 1176
+
+// `wheel[1].flat[5].shape_code` (parameter Integer): profile of flat 5 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[1].flat[5].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL1_FLAT5_SHAPE_CODE 1177
+
+// `wheel[1].flat[6].type_code` (parameter Integer): type of flat 6 of wheel 1: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[1].flat[6].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL1_FLAT6_TYPE_CODE 1178
+
+// `wheel[1].flat[6].shape_code` (parameter Integer): profile of flat 6 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[1].flat[6].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL1_FLAT6_SHAPE_CODE 1179
+
+// `wheel[2].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 2: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[2].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL2_FLAT1_TYPE_CODE 1180
+
+// `wheel[2].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[2].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL2_FLAT1_SHAPE_CODE 1181
+
+// `wheel[2].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 2: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[2].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL2_FLAT2_TYPE_CODE 1182
+
+// `wheel[2].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[2].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL2_FLAT2_SHAPE_CODE 1183
+
+// `wheel[2].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 2: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[2].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL2_FLAT3_TYPE_CODE 1184
+
+// `wheel[2].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[2].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL2_FLAT3_SHAPE_CODE 1185
+
+// `wheel[2].flat[4].type_code` (parameter Integer): type of flat 4 of wheel 2: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[2].flat[4].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL2_FLAT4_TYPE_CODE 1186
+
+// `wheel[2].flat[4].shape_code` (parameter Integer): profile of flat 4 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[2].flat[4].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL2_FLAT4_SHAPE_CODE 1187
+
+// `wheel[2].flat[5].type_code` (parameter Integer): type of flat 5 of wheel 2: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[2].flat[5].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL2_FLAT5_TYPE_CODE 1188
+
+// `wheel[2].flat[5].shape_code` (parameter Integer): profile of flat 5 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[2].flat[5].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL2_FLAT5_SHAPE_CODE 1189
+
+// `wheel[2].flat[6].type_code` (parameter Integer): type of flat 6 of wheel 2: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[2].flat[6].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL2_FLAT6_TYPE_CODE 1190
+
+// `wheel[2].flat[6].shape_code` (parameter Integer): profile of flat 6 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[2].flat[6].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL2_FLAT6_SHAPE_CODE 1191
+
+// `wheel[3].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 3: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[3].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL3_FLAT1_TYPE_CODE 1192
+
+// `wheel[3].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 3: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[3].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL3_FLAT1_SHAPE_CODE 1193
+
+// `wheel[3].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 3: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[3].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL3_FLAT2_TYPE_CODE 1194
+
+// `wheel[3].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 3: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[3].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL3_FLAT2_SHAPE_CODE 1195
+
+// `wheel[3].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 3: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[3].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL3_FLAT3_TYPE_CODE 1196
+
+// `wheel[3].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 3: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[3].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL3_FLAT3_SHAPE_CODE 1197
+
+// `wheel[4].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 4: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[4].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL4_FLAT1_TYPE_CODE 1198
+
+// `wheel[4].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 4: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[4].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL4_FLAT1_SHAPE_CODE 1199
+
+// `wheel[4].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 4: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[4].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL4_FLAT2_TYPE_CODE 1200
+
+// `wheel[4].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 4: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[4].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL4_FLAT2_SHAPE_CODE 1201
+
+// `wheel[4].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 4: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[4].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL4_FLAT3_TYPE_CODE 1202
+
+// `wheel[4].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 4: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[4].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL4_FLAT3_SHAPE_CODE 1203
+
+// `wheel[5].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 5: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[5].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL5_FLAT1_TYPE_CODE 1204
+
+// `wheel[5].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 5: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[5].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL5_FLAT1_SHAPE_CODE 1205
+
+// `wheel[5].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 5: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[5].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL5_FLAT2_TYPE_CODE 1206
+
+// `wheel[5].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 5: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[5].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL5_FLAT2_SHAPE_CODE 1207
+
+// `wheel[5].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 5: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[5].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL5_FLAT3_TYPE_CODE 1208
+
+// `wheel[5].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 5: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[5].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL5_FLAT3_SHAPE_CODE 1209
+
+// `wheel[6].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 6: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[6].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL6_FLAT1_TYPE_CODE 1210
+
+// `wheel[6].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 6: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[6].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL6_FLAT1_SHAPE_CODE 1211
+
+// `wheel[6].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 6: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[6].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL6_FLAT2_TYPE_CODE 1212
+
+// `wheel[6].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 6: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[6].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL6_FLAT2_SHAPE_CODE 1213
+
+// `wheel[6].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 6: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[6].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL6_FLAT3_TYPE_CODE 1214
+
+// `wheel[6].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 6: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[6].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL6_FLAT3_SHAPE_CODE 1215
+
+// `wheel[7].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 7: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[7].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL7_FLAT1_TYPE_CODE 1216
+
+// `wheel[7].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 7: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[7].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL7_FLAT1_SHAPE_CODE 1217
+
+// `wheel[7].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 7: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[7].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL7_FLAT2_TYPE_CODE 1218
+
+// `wheel[7].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 7: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[7].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL7_FLAT2_SHAPE_CODE 1219
+
+// `wheel[7].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 7: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[7].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL7_FLAT3_TYPE_CODE 1220
+
+// `wheel[7].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 7: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[7].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL7_FLAT3_SHAPE_CODE 1221
+
+// `wheel[8].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 8: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[8].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL8_FLAT1_TYPE_CODE 1222
+
+// `wheel[8].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 8: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[8].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL8_FLAT1_SHAPE_CODE 1223
+
+// `wheel[8].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 8: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[8].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL8_FLAT2_TYPE_CODE 1224
+
+// `wheel[8].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 8: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[8].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL8_FLAT2_SHAPE_CODE 1225
+
+// `wheel[8].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 8: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[8].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL8_FLAT3_TYPE_CODE 1226
+
+// `wheel[8].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 8: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[8].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL8_FLAT3_SHAPE_CODE 1227
+
+// `wheel[9].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 9: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[9].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL9_FLAT1_TYPE_CODE 1228
+
+// `wheel[9].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 9: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[9].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL9_FLAT1_SHAPE_CODE 1229
+
+// `wheel[9].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 9: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[9].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL9_FLAT2_TYPE_CODE 1230
+
+// `wheel[9].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 9: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[9].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL9_FLAT2_SHAPE_CODE 1231
+
+// `wheel[9].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 9: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[9].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL9_FLAT3_TYPE_CODE 1232
+
+// `wheel[9].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 9: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[9].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL9_FLAT3_SHAPE_CODE 1233
+
+// `wheel[10].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 10: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[10].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL10_FLAT1_TYPE_CODE 1234
+
+// `wheel[10].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 10: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[10].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL10_FLAT1_SHAPE_CODE 1235
+
+// `wheel[10].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 10: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[10].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL10_FLAT2_TYPE_CODE 1236
+
+// `wheel[10].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 10: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[10].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL10_FLAT2_SHAPE_CODE 1237
+
+// `wheel[10].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 10: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[10].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL10_FLAT3_TYPE_CODE 1238
+
+// `wheel[10].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 10: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[10].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL10_FLAT3_SHAPE_CODE 1239
+
+// `wheel[11].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 11: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[11].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL11_FLAT1_TYPE_CODE 1240
+
+// `wheel[11].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 11: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[11].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL11_FLAT1_SHAPE_CODE 1241
+
+// `wheel[11].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 11: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[11].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL11_FLAT2_TYPE_CODE 1242
+
+// `wheel[11].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 11: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[11].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL11_FLAT2_SHAPE_CODE 1243
+
+// `wheel[11].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 11: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[11].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL11_FLAT3_TYPE_CODE 1244
+
+// `wheel[11].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 11: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[11].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL11_FLAT3_SHAPE_CODE 1245
+
+// `wheel[12].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 12: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[12].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL12_FLAT1_TYPE_CODE 1246
+
+// `wheel[12].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 12: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[12].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL12_FLAT1_SHAPE_CODE 1247
+
+// `wheel[12].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 12: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[12].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL12_FLAT2_TYPE_CODE 1248
+
+// `wheel[12].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 12: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[12].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL12_FLAT2_SHAPE_CODE 1249
+
+// `wheel[12].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 12: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[12].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL12_FLAT3_TYPE_CODE 1250
+
+// `wheel[12].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 12: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[12].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL12_FLAT3_SHAPE_CODE 1251
+
+// `wheel[13].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 13: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[13].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL13_FLAT1_TYPE_CODE 1252
+
+// `wheel[13].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 13: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[13].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL13_FLAT1_SHAPE_CODE 1253
+
+// `wheel[13].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 13: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[13].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL13_FLAT2_TYPE_CODE 1254
+
+// `wheel[13].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 13: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[13].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL13_FLAT2_SHAPE_CODE 1255
+
+// `wheel[13].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 13: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[13].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL13_FLAT3_TYPE_CODE 1256
+
+// `wheel[13].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 13: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[13].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL13_FLAT3_SHAPE_CODE 1257
+
+// `wheel[14].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 14: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[14].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL14_FLAT1_TYPE_CODE 1258
+
+// `wheel[14].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 14: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[14].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL14_FLAT1_SHAPE_CODE 1259
+
+// `wheel[14].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 14: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[14].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL14_FLAT2_TYPE_CODE 1260
+
+// `wheel[14].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 14: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[14].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL14_FLAT2_SHAPE_CODE 1261
+
+// `wheel[14].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 14: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[14].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL14_FLAT3_TYPE_CODE 1262
+
+// `wheel[14].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 14: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[14].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL14_FLAT3_SHAPE_CODE 1263
+
+// `wheel[15].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 15: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[15].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL15_FLAT1_TYPE_CODE 1264
+
+// `wheel[15].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 15: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[15].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL15_FLAT1_SHAPE_CODE 1265
+
+// `wheel[15].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 15: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[15].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL15_FLAT2_TYPE_CODE 1266
+
+// `wheel[15].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 15: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[15].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL15_FLAT2_SHAPE_CODE 1267
+
+// `wheel[15].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 15: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[15].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL15_FLAT3_TYPE_CODE 1268
+
+// `wheel[15].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 15: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[15].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL15_FLAT3_SHAPE_CODE 1269
+
+// `wheel[16].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 16: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[16].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL16_FLAT1_TYPE_CODE 1270
+
+// `wheel[16].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 16: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[16].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL16_FLAT1_SHAPE_CODE 1271
+
+// `wheel[16].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 16: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[16].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL16_FLAT2_TYPE_CODE 1272
+
+// `wheel[16].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 16: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[16].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL16_FLAT2_SHAPE_CODE 1273
+
+// `wheel[16].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 16: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[16].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL16_FLAT3_TYPE_CODE 1274
+
+// `wheel[16].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 16: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[16].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL16_FLAT3_SHAPE_CODE 1275
+
+// `wheel[17].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 17: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[17].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL17_FLAT1_TYPE_CODE 1276
+
+// `wheel[17].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 17: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[17].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL17_FLAT1_SHAPE_CODE 1277
+
+// `wheel[17].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 17: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[17].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL17_FLAT2_TYPE_CODE 1278
+
+// `wheel[17].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 17: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[17].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL17_FLAT2_SHAPE_CODE 1279
+
+// `wheel[17].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 17: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[17].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL17_FLAT3_TYPE_CODE 1280
+
+// `wheel[17].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 17: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[17].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL17_FLAT3_SHAPE_CODE 1281
+
+// `wheel[18].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 18: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[18].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL18_FLAT1_TYPE_CODE 1282
+
+// `wheel[18].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 18: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[18].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL18_FLAT1_SHAPE_CODE 1283
+
+// `wheel[18].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 18: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[18].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL18_FLAT2_TYPE_CODE 1284
+
+// `wheel[18].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 18: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[18].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL18_FLAT2_SHAPE_CODE 1285
+
+// `wheel[18].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 18: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[18].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL18_FLAT3_TYPE_CODE 1286
+
+// `wheel[18].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 18: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[18].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL18_FLAT3_SHAPE_CODE 1287
+
+// `wheel[19].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 19: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[19].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL19_FLAT1_TYPE_CODE 1288
+
+// `wheel[19].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 19: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[19].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL19_FLAT1_SHAPE_CODE 1289
+
+// `wheel[19].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 19: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[19].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL19_FLAT2_TYPE_CODE 1290
+
+// `wheel[19].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 19: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[19].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL19_FLAT2_SHAPE_CODE 1291
+
+// `wheel[19].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 19: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[19].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL19_FLAT3_TYPE_CODE 1292
+
+// `wheel[19].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 19: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[19].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL19_FLAT3_SHAPE_CODE 1293
+
+// `wheel[20].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 20: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[20].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL20_FLAT1_TYPE_CODE 1294
+
+// `wheel[20].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 20: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[20].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL20_FLAT1_SHAPE_CODE 1295
+
+// `wheel[20].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 20: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[20].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL20_FLAT2_TYPE_CODE 1296
+
+// `wheel[20].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 20: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[20].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL20_FLAT2_SHAPE_CODE 1297
+
+// `wheel[20].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 20: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[20].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL20_FLAT3_TYPE_CODE 1298
+
+// `wheel[20].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 20: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[20].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL20_FLAT3_SHAPE_CODE 1299
+
+// `wheel[21].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 21: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[21].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL21_FLAT1_TYPE_CODE 1300
+
+// `wheel[21].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 21: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[21].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL21_FLAT1_SHAPE_CODE 1301
+
+// `wheel[21].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 21: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[21].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL21_FLAT2_TYPE_CODE 1302
+
+// `wheel[21].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 21: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[21].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL21_FLAT2_SHAPE_CODE 1303
+
+// `wheel[21].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 21: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[21].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL21_FLAT3_TYPE_CODE 1304
+
+// `wheel[21].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 21: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[21].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL21_FLAT3_SHAPE_CODE 1305
+
+// `wheel[22].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 22: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[22].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL22_FLAT1_TYPE_CODE 1306
+
+// `wheel[22].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 22: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[22].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL22_FLAT1_SHAPE_CODE 1307
+
+// `wheel[22].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 22: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[22].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL22_FLAT2_TYPE_CODE 1308
+
+// `wheel[22].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 22: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[22].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL22_FLAT2_SHAPE_CODE 1309
+
+// `wheel[22].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 22: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[22].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL22_FLAT3_TYPE_CODE 1310
+
+// `wheel[22].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 22: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[22].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL22_FLAT3_SHAPE_CODE 1311
+
+// `wheel[23].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 23: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[23].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL23_FLAT1_TYPE_CODE 1312
+
+// `wheel[23].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 23: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[23].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL23_FLAT1_SHAPE_CODE 1313
+
+// `wheel[23].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 23: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[23].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL23_FLAT2_TYPE_CODE 1314
+
+// `wheel[23].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 23: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[23].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL23_FLAT2_SHAPE_CODE 1315
+
+// `wheel[23].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 23: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[23].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL23_FLAT3_TYPE_CODE 1316
+
+// `wheel[23].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 23: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[23].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL23_FLAT3_SHAPE_CODE 1317
+
+// `wheel[24].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 24: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[24].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL24_FLAT1_TYPE_CODE 1318
+
+// `wheel[24].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 24: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[24].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL24_FLAT1_SHAPE_CODE 1319
+
+// `wheel[24].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 24: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[24].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL24_FLAT2_TYPE_CODE 1320
+
+// `wheel[24].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 24: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[24].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL24_FLAT2_SHAPE_CODE 1321
+
+// `wheel[24].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 24: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[24].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL24_FLAT3_TYPE_CODE 1322
+
+// `wheel[24].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 24: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[24].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL24_FLAT3_SHAPE_CODE 1323
+
+// `wheel[25].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 25: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[25].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL25_FLAT1_TYPE_CODE 1324
+
+// `wheel[25].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 25: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[25].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL25_FLAT1_SHAPE_CODE 1325
+
+// `wheel[25].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 25: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[25].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL25_FLAT2_TYPE_CODE 1326
+
+// `wheel[25].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 25: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[25].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL25_FLAT2_SHAPE_CODE 1327
+
+// `wheel[25].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 25: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[25].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL25_FLAT3_TYPE_CODE 1328
+
+// `wheel[25].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 25: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[25].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL25_FLAT3_SHAPE_CODE 1329
+
+// `wheel[26].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 26: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[26].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL26_FLAT1_TYPE_CODE 1330
+
+// `wheel[26].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 26: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[26].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL26_FLAT1_SHAPE_CODE 1331
+
+// `wheel[26].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 26: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[26].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL26_FLAT2_TYPE_CODE 1332
+
+// `wheel[26].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 26: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[26].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL26_FLAT2_SHAPE_CODE 1333
+
+// `wheel[26].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 26: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[26].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL26_FLAT3_TYPE_CODE 1334
+
+// `wheel[26].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 26: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[26].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL26_FLAT3_SHAPE_CODE 1335
+
+// `wheel[27].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 27: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[27].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL27_FLAT1_TYPE_CODE 1336
+
+// `wheel[27].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 27: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[27].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL27_FLAT1_SHAPE_CODE 1337
+
+// `wheel[27].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 27: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[27].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL27_FLAT2_TYPE_CODE 1338
+
+// `wheel[27].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 27: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[27].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL27_FLAT2_SHAPE_CODE 1339
+
+// `wheel[27].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 27: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[27].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL27_FLAT3_TYPE_CODE 1340
+
+// `wheel[27].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 27: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[27].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL27_FLAT3_SHAPE_CODE 1341
+
+// `wheel[28].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 28: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[28].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL28_FLAT1_TYPE_CODE 1342
+
+// `wheel[28].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 28: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[28].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL28_FLAT1_SHAPE_CODE 1343
+
+// `wheel[28].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 28: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[28].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL28_FLAT2_TYPE_CODE 1344
+
+// `wheel[28].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 28: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[28].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL28_FLAT2_SHAPE_CODE 1345
+
+// `wheel[28].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 28: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[28].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL28_FLAT3_TYPE_CODE 1346
+
+// `wheel[28].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 28: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[28].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL28_FLAT3_SHAPE_CODE 1347
+
+// `wheel[29].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 29: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[29].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL29_FLAT1_TYPE_CODE 1348
+
+// `wheel[29].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 29: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[29].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL29_FLAT1_SHAPE_CODE 1349
+
+// `wheel[29].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 29: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[29].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL29_FLAT2_TYPE_CODE 1350
+
+// `wheel[29].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 29: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[29].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL29_FLAT2_SHAPE_CODE 1351
+
+// `wheel[29].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 29: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[29].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL29_FLAT3_TYPE_CODE 1352
+
+// `wheel[29].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 29: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[29].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL29_FLAT3_SHAPE_CODE 1353
+
+// `wheel[30].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 30: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[30].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL30_FLAT1_TYPE_CODE 1354
+
+// `wheel[30].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 30: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[30].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL30_FLAT1_SHAPE_CODE 1355
+
+// `wheel[30].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 30: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[30].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL30_FLAT2_TYPE_CODE 1356
+
+// `wheel[30].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 30: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[30].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL30_FLAT2_SHAPE_CODE 1357
+
+// `wheel[30].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 30: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[30].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL30_FLAT3_TYPE_CODE 1358
+
+// `wheel[30].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 30: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[30].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL30_FLAT3_SHAPE_CODE 1359
+
+// `wheel[31].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 31: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[31].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL31_FLAT1_TYPE_CODE 1360
+
+// `wheel[31].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 31: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[31].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL31_FLAT1_SHAPE_CODE 1361
+
+// `wheel[31].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 31: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[31].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL31_FLAT2_TYPE_CODE 1362
+
+// `wheel[31].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 31: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[31].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL31_FLAT2_SHAPE_CODE 1363
+
+// `wheel[31].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 31: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[31].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL31_FLAT3_TYPE_CODE 1364
+
+// `wheel[31].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 31: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[31].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL31_FLAT3_SHAPE_CODE 1365
+
+// `wheel[32].flat[1].type_code` (parameter Integer): type of flat 1 of wheel 32: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[32].flat[1].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL32_FLAT1_TYPE_CODE 1366
+
+// `wheel[32].flat[1].shape_code` (parameter Integer): profile of flat 1 of wheel 32: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[32].flat[1].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL32_FLAT1_SHAPE_CODE 1367
+
+// `wheel[32].flat[2].type_code` (parameter Integer): type of flat 2 of wheel 32: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[32].flat[2].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL32_FLAT2_TYPE_CODE 1368
+
+// `wheel[32].flat[2].shape_code` (parameter Integer): profile of flat 2 of wheel 32: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[32].flat[2].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL32_FLAT2_SHAPE_CODE 1369
+
+// `wheel[32].flat[3].type_code` (parameter Integer): type of flat 3 of wheel 32: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF; the Integer twin of the Enumeration wheel[32].flat[3].type (codes 0 none, 1 new, 2 partially_rounded, 3 completely_rounded) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL32_FLAT3_TYPE_CODE 1370
+
+// `wheel[32].flat[3].shape_code` (parameter Integer): profile of flat 3 of wheel 32: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine; the Integer twin of the Enumeration wheel[32].flat[3].shape (codes 0 paper, 1 chord, 2 raised_cosine) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_WHEEL32_FLAT3_SHAPE_CODE 1371
+
+// `solver.method_code` (parameter Integer): time integrator: 0 classical RK4 (the paper's method, the reference; h·omega_n <= 2.5 for the highest rail mode), 1 exponential RK4 (ETDRK4: the rail modes integrated exactly), 2 exact linear (moving force only: the whole track propagated exactly per step), 3 auto (the default: 2 for the moving force, 1 for the half car); the Integer twin of the Enumeration solver.method (codes 0 rk4, 1 exponential_rk4, 2 exact_linear, 3 auto) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_SOLVER_METHOD_CODE 1372
+
+// `track.irregularity.spectrum_code` (parameter Integer): generate the rail irregularity along the track (docs/model.md 5.1) from a published spectrum with a seed: 0 none, 1 FRA class track.irregularity.class, 2 German low, 3 German high disturbance, 4 ISO 3095:2013 limit roughness; not with track.irregularity_file; every wheel meets it at its own track position and wheel[i].rail_irregularity adds to it; the Integer twin of the Enumeration track.irregularity.spectrum (codes 0 none, 1 fra, 2 german_low, 3 german_high, 4 iso3095) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_TRACK_IRREGULARITY_SPECTRUM_CODE 1373
 
 // `speed` (input Real, m/s): vehicle speed v, in [0, 150] m/s; may change at every communication point
 #define WT_VR_SPEED 10001

@@ -404,3 +404,69 @@ fn the_fmu_refuses_just_outside_the_declared_range_and_takes_just_inside() {
         }
     }
 }
+
+/// Issue 28: every Enumeration parameter has an Integer twin `<name>_code`
+/// for masters that see no Enumeration variables (libcosim): declared as
+/// `<Integer>` with the enumeration's codes as min/max and the same start,
+/// after every other parameter (so no earlier value reference moved), and
+/// a second name of the same value: setting either sets it, getting either
+/// returns it. Both descriptions say so.
+#[test]
+fn every_enumeration_parameter_has_an_integer_twin_of_the_same_value() {
+    use wheeltrack::fmi2::variables::{by_name, TWIN_SUFFIX};
+    let xml = model_description().unwrap();
+    let all = elements(&xml);
+    let typed: BTreeMap<String, &Element> = all
+        .iter()
+        .enumerate()
+        .filter(|(_, e)| e.name == "ScalarVariable")
+        .map(|(i, e)| (attr(e, "name").to_string(), &all[i + 1]))
+        .collect();
+    let enumerated: Vec<&Variable> = variables().iter().filter(|v| v.enumeration.is_some()).collect();
+    assert_eq!(enumerated.len(), 210, "the 210 Enumeration variables libcosim skips");
+    let parameters: Vec<&Variable> = variables().iter().filter(|v| v.causality == Causality::Parameter).collect();
+    let (others, twins): (Vec<&Variable>, Vec<&Variable>) =
+        parameters.iter().partition(|v| !(v.name.ends_with(TWIN_SUFFIX) && by_name(v.name.strip_suffix(TWIN_SUFFIX).unwrap()).is_some_and(|e| e.enumeration.is_some())));
+    assert_eq!(twins.len(), enumerated.len());
+    // The parameters before the twins keep value references 1..=N (the
+    // passage sleepers, the last before issue 28, at 1163), the twins follow.
+    assert!(others.iter().enumerate().all(|(i, v)| v.value_reference == 1 + i as u32));
+    assert_eq!(others.last().unwrap().name, "track.passage_sleepers");
+    assert_eq!(others.last().unwrap().value_reference, 1163);
+    assert!(twins.iter().enumerate().all(|(i, v)| v.value_reference == 1164 + i as u32));
+    for e in &enumerated {
+        let t = by_name(&format!("{}{TWIN_SUFFIX}", e.name)).unwrap_or_else(|| panic!("{} has no twin", e.name));
+        let items = e.enumeration.unwrap().items;
+        assert_eq!((t.kind, t.enumeration.is_none(), t.causality, t.variability), (VarType::Integer, true, Causality::Parameter, e.variability), "{}", t.name);
+        assert_eq!(t.range, Some(e.enumeration.unwrap().range()), "{}", t.name);
+        assert_eq!(t.start, e.start, "{}", t.name);
+        assert_eq!(typed[&t.name].name, "Integer", "{} is declared as <Integer>", t.name);
+        assert!(!typed[&t.name].attributes.contains_key("declaredType"), "{}", t.name);
+        assert_eq!(typed[&t.name].attributes["min"], items[0].1.to_string());
+        assert_eq!(typed[&t.name].attributes["max"], items[items.len() - 1].1.to_string());
+        assert_eq!(typed[&e.name].name, "Enumeration", "{} stays an Enumeration for fmpy", e.name);
+        let one_value = "setting either sets it";
+        assert!(e.description.contains(&t.name) && e.description.contains(one_value), "{}: {}", e.name, e.description);
+        assert!(t.description.contains(&format!("Enumeration {} ", e.name)) && t.description.contains(one_value), "{}: {}", t.name, t.description);
+        for (item, value, _) in items {
+            assert!(t.description.contains(&format!("{value} {item}")), "{} names code {value} {item}", t.name);
+        }
+    }
+    // One value: each code set through either name reads back through both,
+    // on the scalar switches, wheel 1's first flat and a slot of wheel 3.
+    let fmu = Fmu::initializing("twins", None);
+    for e in enumerated.iter().filter(|v| !v.name.starts_with("wheel[") || v.name.starts_with("wheel[1].flat[1].") || v.name.starts_with("wheel[3].flat[2].")) {
+        let t = by_name(&format!("{}{TWIN_SUFFIX}", e.name)).unwrap();
+        for (item, value, _) in e.enumeration.unwrap().items {
+            for (set, other) in [(*e, t), (t, *e)] {
+                assert_eq!(fmu.set_integer(&[set.value_reference], &[*value]), fmi2Status::fmi2OK, "{} = {value} ({item})", set.name);
+                assert_eq!(fmu.get_integer(&[other.value_reference, set.value_reference]), (fmi2Status::fmi2OK, vec![*value, *value]), "{} after {} = {value}", other.name, set.name);
+            }
+        }
+        // Outside the codes: refused through the twin, naming the twin.
+        let last = e.enumeration.unwrap().items.last().unwrap().1;
+        let bad = Fmu::initializing("twin-range", None);
+        assert_eq!(bad.set_integer(&[t.value_reference], &[last + 1]), fmi2Status::fmi2Error, "{}", t.name);
+        assert!(bad.last_error().contains(&t.name), "{}", bad.last_error());
+    }
+}

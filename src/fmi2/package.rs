@@ -355,4 +355,5 @@ fn generic_description(text: &str) -> String {
         .replace("harmonic 1 ", "harmonic j ")
         .replace("flat 1 ", "flat k ")
         .replace("under wheel 1", "under wheel i")
+        .replace("wheel[1].flat[1].", "wheel[i].flat[k].")
 }

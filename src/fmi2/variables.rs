@@ -1253,7 +1253,46 @@ fn parameters() -> Vec<Proto> {
             Ok(())
         },
     ));
+    // ----- Integer twins of the Enumeration parameters (issue 28), last so
+    // that adding them kept every other value reference. -----
+    let twins: Vec<Proto> = p.iter_mut().filter_map(integer_twin).collect();
+    p.extend(twins);
     p
+}
+
+/// The suffix of an Enumeration parameter's Integer twin ([`integer_twin`]).
+pub const TWIN_SUFFIX: &str = "_code";
+
+/// For an Enumeration parameter: its Integer twin `<name>_code`, for masters
+/// that see only Real, Integer, Boolean and String variables (libcosim warns
+/// "FMI 2.0 Enumeration variable type not supported" and skips them). The
+/// twin has the same access, so it is a second name of the same value:
+/// setting either sets it, getting either returns it; its range is the
+/// enumeration's codes. Both descriptions say so (the Enumeration's is
+/// extended here).
+fn integer_twin(proto: &mut Proto) -> Option<Proto> {
+    let enumeration = proto.enumeration?;
+    let twin = format!("{}{TWIN_SUFFIX}", proto.name);
+    let codes: Vec<String> = enumeration.items.iter().map(|(name, value, _)| format!("{value} {name}")).collect();
+    let description = format!(
+        "{}; the Integer twin of the Enumeration {} (codes {}) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it",
+        proto.description,
+        proto.name,
+        codes.join(", ")
+    );
+    proto.description = format!(
+        "{}; the same value as the Integer {twin} (for masters without Enumeration variables): setting either sets it, getting either returns it",
+        proto.description
+    );
+    Some(Proto {
+        name: twin,
+        kind: VarType::Integer,
+        unit: "",
+        description,
+        range: Some(enumeration.range()),
+        enumeration: None,
+        access: proto.access,
+    })
 }
 
 // ---- Rail irregularity generated from a spectrum (issue 14) -------------
