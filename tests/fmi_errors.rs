@@ -95,7 +95,7 @@ fn an_error_moves_the_instance_to_terminated_and_reset_recovers() {
     let fmu = Fmu::initialized("terminated", None);
     assert_eq!(fmu.get_real(&[42424]).0, fmi2Error);
     assert_eq!(fmu.do_step(0.0, 1e-4), fmi2Error);
-    assert_logged(&fmu, &["fmi2DoStep is not allowed in state Terminated (allowed in: StepComplete)"]);
+    assert_logged(&fmu, &["fmi2DoStep is refused: the instance is in the error state since fmi2GetReal failed: unknown value reference 42424; restore a state (fmi2SetFMUstate) or call fmi2Reset"]);
     // Outputs can still be read for diagnosis.
     assert!(fmu.real("wheel[1].contact_force") > 0.0);
     assert_eq!(fmu.reset(), fmi2OK);
@@ -919,4 +919,114 @@ fn a_wheel_beyond_the_vehicle_and_a_full_car_on_the_finite_track_are_named() {
     let ratio = fmu.real("wheel[4].force_ratio");
     println!("wheel[4].force_ratio = {ratio}, wheel[1] {}", fmu.real("wheel[1].force_ratio"));
     assert!((ratio - 1.0).abs() < 1e-2, "wheel[4].force_ratio = {ratio}");
+}
+
+/// After an fmi2Error the calls the error state refuses say which call
+/// failed and why, not "not allowed in state Terminated" (which the user
+/// never asked for with fmi2Terminate); the first error stays the cause
+/// however many calls are refused after it; fmi2SetFMUstate and fmi2Reset
+/// leave the error state, and after fmi2Terminate the old message stands.
+/// Which calls are allowed is the same in both ways into Terminated.
+#[test]
+fn after_an_error_refused_calls_name_the_call_that_failed_and_why() {
+    let fmu = Fmu::initialized("error-state", None);
+    let (status, saved) = fmu.get_state();
+    assert_eq!(status, fmi2OK);
+    assert_eq!(fmu.set_real(&[WT_VR_SPEED], &[-1.0]), fmi2Error);
+    let cause = fmu.last_error();
+    assert!(cause.starts_with("fmi2SetReal: ") && cause.contains("speed"), "{cause}");
+    let reason = cause.strip_prefix("fmi2SetReal: ").unwrap();
+    let refused = |function: &str| {
+        format!("{function} is refused: the instance is in the error state since fmi2SetReal failed: {reason}; restore a state (fmi2SetFMUstate) or call fmi2Reset")
+    };
+    assert_eq!(fmu.do_step(0.0, 1e-4), fmi2Error);
+    assert_eq!(fmu.last_error(), refused("fmi2DoStep"));
+    assert_eq!(fmu.set_real(&[WT_VR_SPEED], &[10.0]), fmi2Error);
+    assert_eq!(fmu.last_error(), refused("fmi2SetReal"), "the first error stays the cause");
+    assert_eq!(fmu.terminate(), fmi2Error);
+    assert_eq!(fmu.last_error(), refused("fmi2Terminate"));
+    assert!(!fmu.log.text().contains("not allowed in state Terminated"), "{}", fmu.log.text());
+    // Restoring a state leaves the error state.
+    assert_eq!(fmu.set_state(saved), fmi2OK, "{}", fmu.log.text());
+    assert_eq!(fmu.do_step(0.0, 1e-4), fmi2OK, "{}", fmu.log.text());
+    let mut saved = saved;
+    assert_eq!(fmu.free_state(&mut saved), fmi2OK);
+    // A new error after the restore is the new cause.
+    assert_eq!(fmu.do_step(5.0, 1e-4), fmi2Error);
+    let cause = fmu.last_error();
+    let reason = cause.strip_prefix("fmi2DoStep: ").unwrap_or_else(|| panic!("{cause}"));
+    assert_eq!(fmu.get_integer(&[WT_VR_TRACK_SLEEPERS]).0, fmi2OK, "getters stay allowed in the error state");
+    assert_eq!(fmu.set_integer(&[WT_VR_TRACK_SLEEPERS], &[20]), fmi2Error);
+    assert_eq!(
+        fmu.last_error(),
+        format!("fmi2SetInteger is refused: the instance is in the error state since fmi2DoStep failed: {reason}; restore a state (fmi2SetFMUstate) or call fmi2Reset")
+    );
+    // fmi2Reset leaves it too; after fmi2Terminate the message is the state's.
+    assert_eq!(fmu.reset(), fmi2OK);
+    assert_eq!(fmu.setup(0.0, None), fmi2OK);
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2OK);
+    assert_eq!(fmu.terminate(), fmi2OK);
+    assert_eq!(fmu.do_step(0.0, 1e-4), fmi2Error);
+    assert_eq!(fmu.last_error(), "fmi2DoStep is not allowed in state Terminated (allowed in: StepComplete)");
+    assert_eq!(fmu.do_step(0.0, 1e-4), fmi2Error);
+    assert_eq!(fmu.last_error(), "fmi2DoStep is not allowed in state Terminated (allowed in: StepComplete)", "a refused call after fmi2Terminate is no new cause");
+
+    // The same calls are allowed and refused whichever way Terminated was reached.
+    type Call = fn(&Fmu) -> fmi2Status;
+    let calls: [(&str, Call); 9] = [
+        ("fmi2DoStep", |f| f.do_step(0.0, 1e-4)),
+        ("fmi2SetReal", |f| f.set_real(&[WT_VR_SPEED], &[10.0])),
+        ("fmi2SetInteger", |f| f.set_integer(&[WT_VR_TRACK_SLEEPERS], &[14])),
+        ("fmi2GetReal", |f| f.get_real(&[WT_VR_SPEED]).0),
+        ("fmi2GetInteger", |f| f.get_integer(&[WT_VR_TRACK_SLEEPERS]).0),
+        ("fmi2Terminate", |f| f.terminate()),
+        ("fmi2EnterInitializationMode", |f| f.enter_init()),
+        ("fmi2ExitInitializationMode", |f| f.exit_init()),
+        ("fmi2SetupExperiment", |f| f.setup(0.0, None)),
+    ];
+    for (name, call) in calls {
+        let by_error = Fmu::initialized("by-error", None);
+        assert_eq!(by_error.get_real(&[42424]).0, fmi2Error);
+        let by_terminate = Fmu::initialized("by-terminate", None);
+        assert_eq!(by_terminate.terminate(), fmi2OK);
+        let (a, b) = (call(&by_error), call(&by_terminate));
+        assert_eq!(a, b, "{name}: the same status after an error and after fmi2Terminate");
+        if a == fmi2Error {
+            assert!(by_error.last_error().contains("in the error state since fmi2GetReal failed: unknown value reference 42424"), "{name}: {}", by_error.last_error());
+            assert!(by_terminate.last_error().contains("is not allowed in state Terminated"), "{name}: {}", by_terminate.last_error());
+        }
+    }
+}
+
+/// fmi2ExitInitializationMode names the integrator that runs, not the one
+/// the parameter asked for: `auto` gives exact_linear for the moving force on
+/// the finite track and exponential_rk4 for the half car; rk4 is rk4.
+#[test]
+fn exit_initialization_logs_the_integrator_that_runs() {
+    for (model, method, expected) in [
+        (0, None, "integrator exact_linear (solver.method = auto)"),
+        (1, None, "integrator exponential_rk4 (solver.method = auto)"),
+        (1, Some(0), "integrator rk4 (solver.method = rk4)"),
+        (0, Some(1), "integrator exponential_rk4 (solver.method = exponential_rk4)"),
+    ] {
+        let fmu = Fmu::with(Args { logging_on: fmi2True, ..Args::default() });
+        assert_eq!(fmu.setup(0.0, None), fmi2OK);
+        assert_eq!(fmu.enter_init(), fmi2OK);
+        assert_eq!(fmu.set_integer(&[WT_VR_VEHICLE_MODEL], &[model]), fmi2OK);
+        if model == 0 {
+            // the moving force has no wheel: the default scenario's three flats go
+            let flats = [WT_VR_WHEEL1_FLAT1_TYPE, WT_VR_WHEEL1_FLAT2_TYPE, WT_VR_WHEEL1_FLAT3_TYPE];
+            assert_eq!(fmu.set_integer(&flats, &[0; 3]), fmi2OK);
+        }
+        if let Some(method) = method {
+            assert_eq!(fmu.set_integer(&[WT_VR_SOLVER_METHOD], &[method]), fmi2OK);
+            // within RK4's stability bound (3.08e-5 s on the default track)
+            assert_eq!(fmu.set_real(&[WT_VR_SOLVER_STEP], &[2e-5]), fmi2OK);
+        }
+        assert_eq!(fmu.exit_init(), fmi2OK, "{}", fmu.log.text());
+        let line = fmu.log.messages().into_iter().find(|m| m.text.starts_with("fmi2ExitInitializationMode: static equilibrium found")).unwrap();
+        assert!(line.text.contains(expected), "vehicle.model {model}, solver.method {method:?}: {}", line.text);
+        assert!(!line.text.contains("RK4 step"), "{}", line.text);
+    }
 }

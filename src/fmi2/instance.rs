@@ -5,7 +5,8 @@
 //! States and the functions allowed in each follow the FMI 2.0 standard
 //! (§4.2.4) and the Reference-FMUs: one allowed-state mask per function,
 //! checked on entry. `fmi2Error` moves the instance to `Terminated` (from
-//! where `fmi2SetFMUstate`, `fmi2Reset` and `fmi2FreeInstance` remain);
+//! where `fmi2SetFMUstate`, `fmi2Reset` and `fmi2FreeInstance` remain; the
+//! calls refused there name the function that failed and why);
 //! `fmi2Fatal` (a caught defect) leaves it unusable.
 //!
 //! Time is kept as `anchor + count·H`: while the importer repeats the same
@@ -328,6 +329,11 @@ pub struct Instance {
     resources: Option<PathBuf>,
     /// The values of the last `fmi2GetString`, alive until the next call.
     strings: Vec<std::ffi::CString>,
+    /// While the instance is in the error state (`Terminated` through an
+    /// `fmi2Error`, not through `fmi2Terminate`): the function that failed
+    /// and why, for the message of every call the state refuses. Not part
+    /// of an FMU state: `fmi2SetFMUstate` and `fmi2Reset` clear it.
+    error_cause: Option<(Function, String)>,
 }
 
 /// Arguments of `fmi2Instantiate`, already read from C.
@@ -404,6 +410,7 @@ impl Instance {
             last_step_status: fmi2Status::fmi2OK,
             resources,
             strings: Vec::new(),
+            error_cause: None,
         };
         let location = match (args.resource_location, &instance.resources) {
             (None, _) => "no resource location".to_string(),
@@ -450,6 +457,12 @@ impl Instance {
                 "{} called after an earlier fmi2Fatal: this instance is unusable, only fmi2FreeInstance is allowed",
                 function.name()
             )))
+        } else if let (Mode::Terminated, Some((failed, reason))) = (self.mode, &self.error_cause) {
+            Err(Failure::error(format!(
+                "{} is refused: the instance is in the error state since {} failed: {reason}; restore a state (fmi2SetFMUstate) or call fmi2Reset",
+                function.name(),
+                failed.name()
+            )))
         } else {
             Err(Failure::error(format!(
                 "{} is not allowed in state {} (allowed in: {})",
@@ -469,7 +482,16 @@ impl Instance {
         };
         self.logger.log(failure.status, status_category(failure.status), &message);
         match failure.status {
-            fmi2Status::fmi2Error if self.mode != Mode::Fatal => self.mode = Mode::Terminated,
+            fmi2Status::fmi2Error if self.mode != Mode::Fatal => {
+                // The first error is the cause; a call refused afterwards
+                // (or after fmi2Terminate) keeps the message it had.
+                if self.mode != Mode::Terminated {
+                    let prefix = format!("{}: ", function.name());
+                    let reason = message.strip_prefix(&prefix).unwrap_or(&message).to_string();
+                    self.error_cause = Some((function, reason));
+                }
+                self.mode = Mode::Terminated;
+            }
             fmi2Status::fmi2Fatal => self.mode = Mode::Fatal,
             _ => {}
         }
@@ -530,8 +552,10 @@ impl Instance {
         if let Some(sim) = &self.simulation {
             let o = sim.outputs();
             self.event(&format!(
-                "fmi2ExitInitializationMode: static equilibrium found, wheel[1].contact_force = {:.6e} N, RK4 step {} s",
+                "fmi2ExitInitializationMode: static equilibrium found, wheel[1].contact_force = {:.6e} N, integrator {} (solver.method = {}), step {} s",
                 o.wheels[0].contact_force,
+                sim.integration_method().name(),
+                self.config.params.solver.method.name(),
                 sim.step_size()
             ));
         }
@@ -548,6 +572,7 @@ impl Instance {
     /// `fmi2Reset`: back to the instantiated state with the start values.
     pub fn reset(&mut self) -> Outcome<fmi2Status> {
         self.mode = Mode::Instantiated;
+        self.error_cause = None;
         self.config = Config::default_scenario();
         self.experiment = Experiment::default();
         self.clock = Clock::at(0.0);
@@ -941,6 +966,7 @@ impl Instance {
         }
         self.config = saved.config.clone();
         self.mode = saved.mode;
+        self.error_cause = None;
         self.experiment = saved.experiment;
         self.clock = saved.clock;
         self.last_successful_time = saved.last_successful_time;
