@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Creates .venv with the pinned Python test and FMU tools (fmpy, pytest) if it
+# Creates .venv with the pinned Python test and FMU tools (fmpy, pytest, libcosimpy) if it
 # is missing or stale, and the sweep driver python/ (wheeltrack_sweep, editable:
 # its dependencies are the pinned ones). Sourced by the main-job and test scripts.
 set -euo pipefail
