@@ -24,6 +24,10 @@
 //! huge or random values) are refused with fmi2Error, naming the field where
 //! one was changed, or restore to finite outputs and a working fmi2DoStep.
 
+// f64::next_up/next_down are Rust 1.86; the library's MSRV (1.85) does not
+// bind the tests, which run on the pinned toolchain.
+#![allow(clippy::incompatible_msrv)]
+
 mod fmi_support;
 #[path = "common/rng.rs"]
 mod rng;

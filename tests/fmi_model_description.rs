@@ -2,6 +2,10 @@
 //! start values are the shipped default scenario; its min/max are the ranges
 //! the FMU refuses values outside of, and its enumerations the codes it takes.
 
+// f64::next_up/next_down are Rust 1.86; the library's MSRV (1.85) does not
+// bind the tests, which run on the pinned toolchain.
+#![allow(clippy::incompatible_msrv)]
+
 mod fmi_support;
 
 use quick_xml::events::Event;

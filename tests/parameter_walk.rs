@@ -8,6 +8,10 @@
 //! 1 GiB and which must exit normally (an abort of the host would end it by
 //! a signal). The CLI gets the same for `wheel.radius = 1e7`.
 
+// f64::next_up/next_down are Rust 1.86; the library's MSRV (1.85) does not
+// bind the tests, which run on the pinned toolchain.
+#![allow(clippy::incompatible_msrv)]
+
 mod fmi_support;
 
 use fmi_support::Fmu;
