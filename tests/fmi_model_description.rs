@@ -318,6 +318,47 @@ fn min_max_are_the_validation_ranges_and_the_enumerations_are_declared() {
     assert!(attr(root, "description").contains("exponential RK4"));
 }
 
+/// Issue 28: the model description's `description` is built from the
+/// enumerations, so it names every vehicle model, track kind, contact law
+/// and integrator with its description; `auto` says what it runs for every
+/// vehicle model and track kind; and the item texts match the model.
+#[test]
+fn the_description_names_every_vehicle_model_track_kind_and_integrator() {
+    use wheeltrack::fmi2::variables::{defect_slots, CONTACT_MODEL, INTEGRATION_METHOD, TRACK_KIND, VEHICLE_MODEL};
+    let xml = model_description().unwrap();
+    let all = elements(&xml);
+    let description = attr(&all[0], "description");
+    for t in [&VEHICLE_MODEL, &TRACK_KIND, &CONTACT_MODEL, &INTEGRATION_METHOD] {
+        for (name, value, text) in t.items {
+            assert!(description.contains(&format!("{value} {name} = {text}")), "the description names {} {name}: {description}", t.name);
+        }
+    }
+    assert!(description.contains(&defect_slots()) && description.contains("_code"), "{description}");
+    for stale in ["5-DOF half car or moving force", "for the half car, classical"] {
+        assert!(!description.contains(stale), "{description}");
+    }
+    let auto = INTEGRATION_METHOD.items.iter().find(|i| i.0 == "auto").unwrap().2;
+    for (name, _, _) in VEHICLE_MODEL.items.iter().chain(TRACK_KIND.items) {
+        let words = name.replace('_', " ");
+        assert!(auto.contains(&words), "auto says what it runs for {words}: {auto}");
+    }
+    // What auto says is what Params::integration_method gives.
+    use wheeltrack::params::{IntegrationMethod, TrackKind, VehicleModel};
+    for (model, kind, runs) in [
+        (VehicleModel::MovingForce, TrackKind::Finite, "exact_linear"),
+        (VehicleModel::MovingForce, TrackKind::Moving, "exponential_rk4"),
+        (VehicleModel::HalfCar, TrackKind::Finite, "exponential_rk4"),
+        (VehicleModel::FullCar, TrackKind::Moving, "exponential_rk4"),
+        (VehicleModel::Train, TrackKind::Moving, "exponential_rk4"),
+    ] {
+        let mut p = wheeltrack::Params::default();
+        p.vehicle.model = model;
+        p.track.kind = kind;
+        p.solver.method = IntegrationMethod::Auto;
+        assert_eq!(p.integration_method().name(), runs, "{model:?} on {kind:?}");
+    }
+}
+
 /// Whether the FMU, with `set` applied to the start values, refuses them
 /// (at the setter or at `fmi2ExitInitializationMode`); the error text if so.
 fn refused(set: impl Fn(&Fmu) -> fmi2Status) -> Option<String> {

@@ -125,6 +125,7 @@ fn the_fmu_holds_the_description_the_library_and_the_documentation() {
         assert!(html.contains(&row), "the documentation lists {}", v.name);
     }
     assert!(html.contains("src=\"default_force_ratio.svg\""));
+    the_documentation_says_what_the_model_is(&html);
     let svg = String::from_utf8(entry(&mut archive, "documentation/default_force_ratio.svg")).unwrap();
     assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
     // The study figure of the CLI: both wheels' force ratio and the rail under the front wheel.
@@ -182,4 +183,33 @@ fn resources_are_packed_into_the_resources_folder() {
     let err = wheeltrack::fmi2::package::write_fmu_with_resources(&missing, &library(), &[dir.join("nowhere.csv")]).unwrap_err();
     assert!(err.to_string().contains("nowhere.csv"), "{err}");
     assert!(!missing.exists() && leftovers(&dir).is_empty());
+}
+
+/// Issue 28: the documentation's model text comes from the enumerations, so
+/// it names every vehicle model and track kind with its description, the
+/// codes of every Enumeration with its Integer twins, what `auto` runs, and
+/// the defect slots per wheel; the demonstrator's old wording is gone.
+fn the_documentation_says_what_the_model_is(html: &str) {
+    use wheeltrack::fmi2::variables::{defect_slots, ENUMERATIONS, INTEGRATION_METHOD, TRACK_KIND, VEHICLE_MODEL};
+    let escaped = |t: &str| t.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;");
+    for t in [&VEHICLE_MODEL, &TRACK_KIND] {
+        for (name, value, description) in t.items {
+            let item = format!("<code>{name}</code> ({value}): {}", escaped(description));
+            assert!(html.contains(&item), "the documentation names {} {name}: {item}", t.name);
+        }
+    }
+    for t in ENUMERATIONS {
+        for (name, value, _) in t.items {
+            assert!(html.contains(&format!("{value} <code>{name}</code>")), "the documentation gives {} code {value} {name}", t.name);
+        }
+    }
+    for twin in ["vehicle.model_code", "track.kind_code", "solver.method_code", "wheel[i].flat[k].type_code", "track.irregularity.spectrum_code"] {
+        assert!(html.contains(&format!("<code>{twin}</code>")), "the documentation names the twin {twin}");
+    }
+    let auto = INTEGRATION_METHOD.items.iter().find(|i| i.0 == "auto").unwrap().2;
+    assert!(html.contains(&escaped(auto)), "the documentation says what auto runs");
+    assert!(html.contains(&escaped(&defect_slots())));
+    for stale in ["finite length", "a constant moving force or a 5-DOF half car", "0 moving force, 1 half car;", "up to 20 harmonics"] {
+        assert!(!html.contains(stale), "the documentation still says {stale:?}");
+    }
 }

@@ -124,3 +124,23 @@ fn the_readme_study_tables_are_what_the_program_prints() {
         "README study tables are stale: paste the summaries of ./scripts/run-all-scenarios.sh"
     );
 }
+
+/// Issue 28: each parameter table row of a switch (an FMI Enumeration)
+/// names every item of its enumeration, so the table cannot keep only the
+/// paper's demonstrator (moving force and half car) again.
+#[test]
+fn the_readme_rows_of_the_switches_name_every_item() {
+    let text = readme();
+    let parameters = &text[..text.find("## The FMU").expect("FMU section")];
+    let rows: Vec<&str> = parameters.lines().filter(|l| l.starts_with("| `")).collect();
+    let mut checked = 0;
+    for v in wheeltrack::fmi2::variables::variables().iter().filter(|v| v.enumeration.is_some()) {
+        let Some(row) = rows.iter().find(|r| r.starts_with(&format!("| `{}` |", v.name))) else { continue };
+        let meaning = row.split('|').nth(3).unwrap();
+        for (item, _, _) in v.enumeration.unwrap().items {
+            assert!(meaning.contains(&format!("`{item}`")), "README's {} row lacks `{item}`: {row}", v.name);
+        }
+        checked += 1;
+    }
+    assert!(checked >= 3, "{checked} rows checked (vehicle.model, contact.model, solver.method)");
+}

@@ -6,7 +6,7 @@
 //! 1-based index in `ModelVariables`).
 
 use super::logger::CATEGORIES;
-use super::variables::{format_real, format_value, guid, variables, Causality, VarType, Variable, ENUMERATIONS, UNITS};
+use super::variables::{format_real, format_value, guid, model_summary, variables, Causality, VarType, Variable, ENUMERATIONS, UNITS};
 use crate::error::{Error, Result};
 use crate::scenario::Scenario;
 use quick_xml::events::{BytesDecl, Event};
@@ -62,15 +62,16 @@ fn write() -> io::Result<String> {
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     let version = env!("CARGO_PKG_VERSION");
     let generation = format!("wheeltrack {version}");
+    let description = format!(
+        "{}. min/max are inclusive as FMI 2.0 has them; where a variable's description says > 0 or a range with an open end, the FMU also refuses the limit itself",
+        model_summary()
+    );
     w.create_element("fmiModelDescription")
         .with_attributes([
             ("fmiVersion", "2.0"),
             ("modelName", MODEL_NAME),
             ("guid", guid()),
-            (
-                "description",
-                "Vertical dynamics of a railway wheel-rail-track system with out-of-round wheels: modal rail on discrete supports, 5-DOF half car or moving force, Hertz or Winkler contact; exact linear integration for the moving force, exponential RK4 with contact-force step control for the half car, classical RK4 as the reference. min/max are inclusive as FMI 2.0 has them; where a variable's description says > 0 or a range with an open end, the FMU also refuses the limit itself",
-            ),
+            ("description", description.as_str()),
             ("version", version),
             ("generationTool", generation.as_str()),
             ("variableNamingConvention", "structured"),

@@ -23,7 +23,10 @@
 //! directory. The stripped copy is the one whose GUID is checked.
 
 use super::model_description::model_description;
-use super::variables::{format_value, guid, variables, Causality, Variable};
+use super::variables::{
+    defect_slots, format_value, guid, variables, Causality, EnumerationType, Variable, ENUMERATIONS, INTEGRATION_METHOD, TRACK_KIND,
+    TWIN_SUFFIX, VEHICLE_MODEL,
+};
 use crate::error::{Error, Result};
 use crate::report::plot::{render_svg, PlotSeries};
 use crate::scenario::Scenario;
@@ -238,8 +241,50 @@ pub fn variable_table_html() -> String {
     s
 }
 
+/// The items of `t` in words: `<code>name</code> (code): description`,
+/// the last after "or".
+fn items_html(t: &EnumerationType) -> String {
+    let items: Vec<String> =
+        t.items.iter().map(|(name, value, description)| format!("<code>{name}</code> ({value}): {}", escape(description))).collect();
+    match items.split_last() {
+        Some((last, [])) => last.clone(),
+        Some((last, rest)) => format!("{}, or {last}", rest.join(", ")),
+        None => String::new(),
+    }
+}
+
+/// Every enumeration with the variables it types (by index pattern, with
+/// their Integer twins) and its codes: `0 <code>finite</code>, 1 <code>moving</code>`.
+pub fn enumeration_codes_html() -> String {
+    let mut s = String::from(
+        "Every switch is an FMI Enumeration (fmpy and most importers show its item names; it is set and read with fmi2SetInteger/fmi2GetInteger), and each Enumeration parameter has an Integer twin <code>&lt;name&gt;_code</code> that holds the same value (setting either sets it, getting either returns it), for masters that do not support Enumeration variables, such as libcosim. The codes:",
+    );
+    let mut parts = Vec::new();
+    for t in ENUMERATIONS {
+        let mut names: Vec<String> = Vec::new();
+        for v in variables().iter().filter(|v| v.enumeration.is_some_and(|e| std::ptr::eq(e, t))) {
+            let pattern = index_pattern(&v.name);
+            if !names.contains(&pattern) {
+                names.push(pattern);
+            }
+        }
+        let variables: Vec<String> = names.iter().map(|n| format!("<code>{}</code> / <code>{}{TWIN_SUFFIX}</code>", escape(n), escape(n))).collect();
+        let codes: Vec<String> = t.items.iter().map(|(name, value, _)| format!("{value} <code>{name}</code>")).collect();
+        parts.push(format!(" {} ({}) {}", variables.join(", "), t.name, codes.join(", ")));
+    }
+    s.push_str(&parts.join(";"));
+    s.push('.');
+    s
+}
+
 fn documentation(caption: &str, scenario_text: &str) -> String {
+    let auto = INTEGRATION_METHOD.items.iter().find(|i| i.0 == "auto").map_or("", |i| i.2);
     INDEX_TEMPLATE
+        .replace("{{TRACK_KINDS}}", &items_html(&TRACK_KIND))
+        .replace("{{VEHICLE_MODELS}}", &items_html(&VEHICLE_MODEL))
+        .replace("{{DEFECT_SLOTS}}", &escape(&defect_slots()))
+        .replace("{{AUTO_METHOD}}", &escape(auto))
+        .replace("{{ENUMERATION_CODES}}", &enumeration_codes_html())
         .replace("{{VERSION}}", env!("CARGO_PKG_VERSION"))
         .replace("{{GUID}}", guid())
         .replace("{{SCENARIO}}", &escape(scenario_text))

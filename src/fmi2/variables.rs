@@ -305,10 +305,10 @@ pub static VEHICLE_MODEL: EnumerationType = EnumerationType {
     name: "VehicleModel",
     description: "load model running over the track",
     items: &[
-        ("moving_force", 0, "a constant moving force P"),
-        ("half_car", 1, "the 5-DOF half car with two wheels"),
-        ("full_car", 2, "the 10-DOF full car with four wheels"),
-        ("train", 3, "vehicle.cars full cars coupled only through the track"),
+        ("moving_force", 0, "a constant moving force P (no wheel)"),
+        ("half_car", 1, "the paper's 5-DOF half car with two wheels (body bounce, bogie bounce and pitch)"),
+        ("full_car", 2, "the 10-DOF full car with four wheels (body bounce and pitch, two bogies), on the moving track only"),
+        ("train", 3, "vehicle.cars full cars of four wheels each, coupled only through the track, on the moving track only"),
     ],
 };
 
@@ -317,7 +317,7 @@ pub static TRACK_KIND: EnumerationType = EnumerationType {
     name: "TrackKind",
     description: "track the vehicle runs on",
     items: &[
-        ("finite", 0, "the paper's pinned rail of track.sleepers sleepers"),
+        ("finite", 0, "the paper's pinned rail of track.sleepers sleepers, which every wheel must stay on"),
         ("moving", 1, "a window of the same track that follows the vehicle (runs of any length)"),
     ],
 };
@@ -346,8 +346,8 @@ pub static INTEGRATION_METHOD: EnumerationType = EnumerationType {
     items: &[
         ("rk4", 0, "classical RK4 (the paper's method, the reference)"),
         ("exponential_rk4", 1, "exponential RK4 (ETDRK4: the rail modes integrated exactly)"),
-        ("exact_linear", 2, "exact linear (moving force only: the whole track propagated exactly per step)"),
-        ("auto", 3, "exact_linear for the moving force, exponential_rk4 for the half car"),
+        ("exact_linear", 2, "exact linear (the moving force on the finite track only: the whole track propagated exactly per step)"),
+        ("auto", 3, "exact_linear for the moving force on the finite track where track.modes and solver.step allow it, otherwise exponential_rk4 (the moving force on the moving track, the half car, the full car and the train)"),
     ],
 };
 
@@ -377,6 +377,32 @@ pub static FLAT_SHAPE: EnumerationType = EnumerationType {
 /// Every enumeration type, in `TypeDefinitions` order.
 pub static ENUMERATIONS: [&EnumerationType; 8] =
     [&TRACK_KIND, &WINDOW_PER, &VEHICLE_MODEL, &CONTACT_MODEL, &INTEGRATION_METHOD, &FLAT_TYPE, &FLAT_SHAPE, &RAIL_SPECTRUM];
+
+/// What the model is, built from the enumerations and the slot counts so
+/// that it names every option the FMU has: the `description` of
+/// `modelDescription.xml` (the FMU documentation lists the same items).
+pub fn model_summary() -> String {
+    let items = |t: &EnumerationType| t.items.iter().map(|(n, v, d)| format!("{v} {n} = {d}")).collect::<Vec<_>>().join("; ");
+    format!(
+        "Vertical dynamics of a railway wheel-rail-track system with out-of-round wheels on a modal rail over discrete supports. Vehicle (vehicle.model): {}. Track (track.kind): {}. Contact (contact.model): {}. Integrator (solver.method): {}. Wheel defects: {}. Every Enumeration parameter also has an Integer twin <name>_code holding the same value, for masters without Enumeration variables",
+        items(&VEHICLE_MODEL),
+        items(&TRACK_KIND),
+        items(&CONTACT_MODEL),
+        items(&INTEGRATION_METHOD),
+        defect_slots()
+    )
+}
+
+/// The defect slots per wheel as the FMU has them, in words.
+pub fn defect_slots() -> String {
+    format!(
+        "wheels 1 and 2 have {} harmonic and {} flat slots each, wheels 3 to {MAX_WHEELS} {} and {}; a measured profile file per wheel adds to them",
+        harmonic_slots(0),
+        flat_slots(0),
+        harmonic_slots(2),
+        flat_slots(2)
+    )
+}
 
 /// Harmonic slots of wheels 3 to 32 in the FMU (wheels 1 and 2, the half
 /// car's, have [`MAX_HARMONICS`]): every wheel's full 20 harmonics and 6
@@ -1154,7 +1180,7 @@ fn parameters() -> Vec<Proto> {
     .range(TOLERANCE));
     p.push(enum_field!(
         "solver.method",
-        "time integrator: 0 classical RK4 (the paper's method, the reference; h*omega_n <= 2.5 for the highest rail mode), 1 exponential RK4 (ETDRK4: the rail modes integrated exactly), 2 exact linear (moving force only: the whole track propagated exactly per step), 3 auto (the default: 2 for the moving force, 1 for the half car)",
+        "time integrator: 0 classical RK4 (the paper's method, the reference; h*omega_n <= 2.5 for the highest rail mode), 1 exponential RK4 (ETDRK4: the rail modes integrated exactly), 2 exact linear (the moving force on the finite track only: the whole track propagated exactly per step), 3 auto (the default: 2 for the moving force on the finite track, else 1; fmi2ExitInitializationMode logs the one that runs)",
         solver.method,
         INTEGRATION_METHOD,
         "0 (RK4), 1 (exponential RK4), 2 (exact linear) or 3 (auto)",
