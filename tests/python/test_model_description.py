@@ -2,6 +2,8 @@
 the FMU checks (min/max), the Integer codes as Enumeration types with their
 item names, and the units with their SI base units."""
 
+import math
+
 from fmpy import simulate_fmu
 from fmpy.validation import validate_fmu
 
@@ -26,12 +28,14 @@ def test_min_max_are_the_checked_ranges(model_description):
     assert bounds(v["track.sleepers"]) == (1.0, 2000.0)
     assert bounds(v["contact.springs"]) == (3.0, 10000.0)
     assert bounds(v["track.poisson_ratio"]) == (-1.0, 0.5)
-    assert bounds(v["track.sleeper_mass"]) == (0.0, None)  # > 0: the limit itself is refused
+    assert bounds(v["track.sleeper_mass"]) == (0.0, 1e5)  # > 0: the limit itself is refused
     assert bounds(v["wheel[1].harmonic[1].order"]) == (1.0, 100.0)
     assert bounds(v["wheel[1].rail_irregularity"]) == (-0.05, 0.05)
-    # no fixed range (finite only, or bounds that depend on R): no min/max
-    assert bounds(v["vehicle.moving_force"]) == (None, None)
-    assert bounds(v["wheel[1].harmonic[1].amplitude"]) == (None, None)
+    # every parameter has a finite physical range (issue 26); one that depends on R is declared
+    # for the largest wheel (|A| < 0.1*R, R <= 1.5 m) and checked against the wheel's own radius
+    assert bounds(v["vehicle.moving_force"]) == (0.0, 1e7)
+    lo, hi = bounds(v["wheel[1].harmonic[1].amplitude"])
+    assert math.isclose(lo, -0.15) and math.isclose(hi, 0.15)
     for x in model_description.modelVariables:
         if x.start is not None and x.type in ("Real", "Integer", "Enumeration"):
             lo, hi = bounds(x)
