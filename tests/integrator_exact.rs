@@ -289,7 +289,9 @@ fn leaving_the_rail_mid_step_keeps_time_and_state_together() {
 fn a_support_rate_too_high_for_the_remainder_is_refused_naming_solver_step() {
     for method in [IntegrationMethod::Auto, IntegrationMethod::ExactLinear] {
         let mut p = with_method(moving_force(), method, SolverParams::default().step);
-        p.track.ballast_damping = 1e20;
+        // Within the declared ranges (damping <= 1e9 N·s/m): a light ballast.
+        p.track.ballast_damping = 1e9;
+        p.track.ballast_mass = 1e-3;
         let Err(error) = Simulation::new(p) else { panic!("{method:?}: accepted") };
         let error = error.to_string();
         assert!(error.contains("solver.step") && error.contains("exact_linear") && error.contains("ballast"), "{method:?}: {error}");

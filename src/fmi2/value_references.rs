@@ -84,69 +84,69 @@ pub const WT_VR_VEHICLE_CAR_SPACING: fmi2ValueReference = 38;
 pub const WT_VR_WHEEL_RADIUS: fmi2ValueReference = 39;
 /// `vehicle.initial_position` (parameter Real, m): start position of the front wheel (or the moving force) along the rail; 0 = default: 0 for the moving force, else the last wheel at 2·l (2·l_t + 2·l for the half car); on the finite track every wheel and bedding point must lie inside the rail
 pub const WT_VR_VEHICLE_INITIAL_POSITION: fmi2ValueReference = 40;
-/// `wheel[1].initial_angle` (parameter Real, rad): initial rotation angle of wheel 1 (the front wheel) theta_10, finite
+/// `wheel[1].initial_angle` (parameter Real, rad): initial rotation angle of wheel 1 (the front wheel) theta_10, in [-1000, 1000]
 pub const WT_VR_WHEEL1_INITIAL_ANGLE: fmi2ValueReference = 41;
-/// `wheel[2].initial_angle` (parameter Real, rad): initial rotation angle of wheel 2 theta_20, finite
+/// `wheel[2].initial_angle` (parameter Real, rad): initial rotation angle of wheel 2 theta_20, in [-1000, 1000]
 pub const WT_VR_WHEEL2_INITIAL_ANGLE: fmi2ValueReference = 42;
-/// `wheel[3].initial_angle` (parameter Real, rad): initial rotation angle of wheel 3 theta_30, finite
+/// `wheel[3].initial_angle` (parameter Real, rad): initial rotation angle of wheel 3 theta_30, in [-1000, 1000]
 pub const WT_VR_WHEEL3_INITIAL_ANGLE: fmi2ValueReference = 43;
-/// `wheel[4].initial_angle` (parameter Real, rad): initial rotation angle of wheel 4 theta_40, finite
+/// `wheel[4].initial_angle` (parameter Real, rad): initial rotation angle of wheel 4 theta_40, in [-1000, 1000]
 pub const WT_VR_WHEEL4_INITIAL_ANGLE: fmi2ValueReference = 44;
-/// `wheel[5].initial_angle` (parameter Real, rad): initial rotation angle of wheel 5 theta_50, finite
+/// `wheel[5].initial_angle` (parameter Real, rad): initial rotation angle of wheel 5 theta_50, in [-1000, 1000]
 pub const WT_VR_WHEEL5_INITIAL_ANGLE: fmi2ValueReference = 45;
-/// `wheel[6].initial_angle` (parameter Real, rad): initial rotation angle of wheel 6 theta_60, finite
+/// `wheel[6].initial_angle` (parameter Real, rad): initial rotation angle of wheel 6 theta_60, in [-1000, 1000]
 pub const WT_VR_WHEEL6_INITIAL_ANGLE: fmi2ValueReference = 46;
-/// `wheel[7].initial_angle` (parameter Real, rad): initial rotation angle of wheel 7 theta_70, finite
+/// `wheel[7].initial_angle` (parameter Real, rad): initial rotation angle of wheel 7 theta_70, in [-1000, 1000]
 pub const WT_VR_WHEEL7_INITIAL_ANGLE: fmi2ValueReference = 47;
-/// `wheel[8].initial_angle` (parameter Real, rad): initial rotation angle of wheel 8 theta_80, finite
+/// `wheel[8].initial_angle` (parameter Real, rad): initial rotation angle of wheel 8 theta_80, in [-1000, 1000]
 pub const WT_VR_WHEEL8_INITIAL_ANGLE: fmi2ValueReference = 48;
-/// `wheel[9].initial_angle` (parameter Real, rad): initial rotation angle of wheel 9 theta_90, finite
+/// `wheel[9].initial_angle` (parameter Real, rad): initial rotation angle of wheel 9 theta_90, in [-1000, 1000]
 pub const WT_VR_WHEEL9_INITIAL_ANGLE: fmi2ValueReference = 49;
-/// `wheel[10].initial_angle` (parameter Real, rad): initial rotation angle of wheel 10 theta_100, finite
+/// `wheel[10].initial_angle` (parameter Real, rad): initial rotation angle of wheel 10 theta_100, in [-1000, 1000]
 pub const WT_VR_WHEEL10_INITIAL_ANGLE: fmi2ValueReference = 50;
-/// `wheel[11].initial_angle` (parameter Real, rad): initial rotation angle of wheel 11 theta_110, finite
+/// `wheel[11].initial_angle` (parameter Real, rad): initial rotation angle of wheel 11 theta_110, in [-1000, 1000]
 pub const WT_VR_WHEEL11_INITIAL_ANGLE: fmi2ValueReference = 51;
-/// `wheel[12].initial_angle` (parameter Real, rad): initial rotation angle of wheel 12 theta_120, finite
+/// `wheel[12].initial_angle` (parameter Real, rad): initial rotation angle of wheel 12 theta_120, in [-1000, 1000]
 pub const WT_VR_WHEEL12_INITIAL_ANGLE: fmi2ValueReference = 52;
-/// `wheel[13].initial_angle` (parameter Real, rad): initial rotation angle of wheel 13 theta_130, finite
+/// `wheel[13].initial_angle` (parameter Real, rad): initial rotation angle of wheel 13 theta_130, in [-1000, 1000]
 pub const WT_VR_WHEEL13_INITIAL_ANGLE: fmi2ValueReference = 53;
-/// `wheel[14].initial_angle` (parameter Real, rad): initial rotation angle of wheel 14 theta_140, finite
+/// `wheel[14].initial_angle` (parameter Real, rad): initial rotation angle of wheel 14 theta_140, in [-1000, 1000]
 pub const WT_VR_WHEEL14_INITIAL_ANGLE: fmi2ValueReference = 54;
-/// `wheel[15].initial_angle` (parameter Real, rad): initial rotation angle of wheel 15 theta_150, finite
+/// `wheel[15].initial_angle` (parameter Real, rad): initial rotation angle of wheel 15 theta_150, in [-1000, 1000]
 pub const WT_VR_WHEEL15_INITIAL_ANGLE: fmi2ValueReference = 55;
-/// `wheel[16].initial_angle` (parameter Real, rad): initial rotation angle of wheel 16 theta_160, finite
+/// `wheel[16].initial_angle` (parameter Real, rad): initial rotation angle of wheel 16 theta_160, in [-1000, 1000]
 pub const WT_VR_WHEEL16_INITIAL_ANGLE: fmi2ValueReference = 56;
-/// `wheel[17].initial_angle` (parameter Real, rad): initial rotation angle of wheel 17 theta_170, finite
+/// `wheel[17].initial_angle` (parameter Real, rad): initial rotation angle of wheel 17 theta_170, in [-1000, 1000]
 pub const WT_VR_WHEEL17_INITIAL_ANGLE: fmi2ValueReference = 57;
-/// `wheel[18].initial_angle` (parameter Real, rad): initial rotation angle of wheel 18 theta_180, finite
+/// `wheel[18].initial_angle` (parameter Real, rad): initial rotation angle of wheel 18 theta_180, in [-1000, 1000]
 pub const WT_VR_WHEEL18_INITIAL_ANGLE: fmi2ValueReference = 58;
-/// `wheel[19].initial_angle` (parameter Real, rad): initial rotation angle of wheel 19 theta_190, finite
+/// `wheel[19].initial_angle` (parameter Real, rad): initial rotation angle of wheel 19 theta_190, in [-1000, 1000]
 pub const WT_VR_WHEEL19_INITIAL_ANGLE: fmi2ValueReference = 59;
-/// `wheel[20].initial_angle` (parameter Real, rad): initial rotation angle of wheel 20 theta_200, finite
+/// `wheel[20].initial_angle` (parameter Real, rad): initial rotation angle of wheel 20 theta_200, in [-1000, 1000]
 pub const WT_VR_WHEEL20_INITIAL_ANGLE: fmi2ValueReference = 60;
-/// `wheel[21].initial_angle` (parameter Real, rad): initial rotation angle of wheel 21 theta_210, finite
+/// `wheel[21].initial_angle` (parameter Real, rad): initial rotation angle of wheel 21 theta_210, in [-1000, 1000]
 pub const WT_VR_WHEEL21_INITIAL_ANGLE: fmi2ValueReference = 61;
-/// `wheel[22].initial_angle` (parameter Real, rad): initial rotation angle of wheel 22 theta_220, finite
+/// `wheel[22].initial_angle` (parameter Real, rad): initial rotation angle of wheel 22 theta_220, in [-1000, 1000]
 pub const WT_VR_WHEEL22_INITIAL_ANGLE: fmi2ValueReference = 62;
-/// `wheel[23].initial_angle` (parameter Real, rad): initial rotation angle of wheel 23 theta_230, finite
+/// `wheel[23].initial_angle` (parameter Real, rad): initial rotation angle of wheel 23 theta_230, in [-1000, 1000]
 pub const WT_VR_WHEEL23_INITIAL_ANGLE: fmi2ValueReference = 63;
-/// `wheel[24].initial_angle` (parameter Real, rad): initial rotation angle of wheel 24 theta_240, finite
+/// `wheel[24].initial_angle` (parameter Real, rad): initial rotation angle of wheel 24 theta_240, in [-1000, 1000]
 pub const WT_VR_WHEEL24_INITIAL_ANGLE: fmi2ValueReference = 64;
-/// `wheel[25].initial_angle` (parameter Real, rad): initial rotation angle of wheel 25 theta_250, finite
+/// `wheel[25].initial_angle` (parameter Real, rad): initial rotation angle of wheel 25 theta_250, in [-1000, 1000]
 pub const WT_VR_WHEEL25_INITIAL_ANGLE: fmi2ValueReference = 65;
-/// `wheel[26].initial_angle` (parameter Real, rad): initial rotation angle of wheel 26 theta_260, finite
+/// `wheel[26].initial_angle` (parameter Real, rad): initial rotation angle of wheel 26 theta_260, in [-1000, 1000]
 pub const WT_VR_WHEEL26_INITIAL_ANGLE: fmi2ValueReference = 66;
-/// `wheel[27].initial_angle` (parameter Real, rad): initial rotation angle of wheel 27 theta_270, finite
+/// `wheel[27].initial_angle` (parameter Real, rad): initial rotation angle of wheel 27 theta_270, in [-1000, 1000]
 pub const WT_VR_WHEEL27_INITIAL_ANGLE: fmi2ValueReference = 67;
-/// `wheel[28].initial_angle` (parameter Real, rad): initial rotation angle of wheel 28 theta_280, finite
+/// `wheel[28].initial_angle` (parameter Real, rad): initial rotation angle of wheel 28 theta_280, in [-1000, 1000]
 pub const WT_VR_WHEEL28_INITIAL_ANGLE: fmi2ValueReference = 68;
-/// `wheel[29].initial_angle` (parameter Real, rad): initial rotation angle of wheel 29 theta_290, finite
+/// `wheel[29].initial_angle` (parameter Real, rad): initial rotation angle of wheel 29 theta_290, in [-1000, 1000]
 pub const WT_VR_WHEEL29_INITIAL_ANGLE: fmi2ValueReference = 69;
-/// `wheel[30].initial_angle` (parameter Real, rad): initial rotation angle of wheel 30 theta_300, finite
+/// `wheel[30].initial_angle` (parameter Real, rad): initial rotation angle of wheel 30 theta_300, in [-1000, 1000]
 pub const WT_VR_WHEEL30_INITIAL_ANGLE: fmi2ValueReference = 70;
-/// `wheel[31].initial_angle` (parameter Real, rad): initial rotation angle of wheel 31 theta_310, finite
+/// `wheel[31].initial_angle` (parameter Real, rad): initial rotation angle of wheel 31 theta_310, in [-1000, 1000]
 pub const WT_VR_WHEEL31_INITIAL_ANGLE: fmi2ValueReference = 71;
-/// `wheel[32].initial_angle` (parameter Real, rad): initial rotation angle of wheel 32 theta_320, finite
+/// `wheel[32].initial_angle` (parameter Real, rad): initial rotation angle of wheel 32 theta_320, in [-1000, 1000]
 pub const WT_VR_WHEEL32_INITIAL_ANGLE: fmi2ValueReference = 72;
 /// `contact.model` (parameter Integer): contact law: 0 Hertz point contact, 1 Winkler bedding (the paper's non-Hertzian model)
 pub const WT_VR_CONTACT_MODEL: fmi2ValueReference = 73;
@@ -162,121 +162,121 @@ pub const WT_VR_CONTACT_BEDDING_MODULUS: fmi2ValueReference = 77;
 pub const WT_VR_WHEEL1_HARMONIC1_AMPLITUDE: fmi2ValueReference = 78;
 /// `wheel[1].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 1, in 1..=100
 pub const WT_VR_WHEEL1_HARMONIC1_ORDER: fmi2ValueReference = 79;
-/// `wheel[1].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 1, finite
+/// `wheel[1].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 1, in [-1000, 1000]
 pub const WT_VR_WHEEL1_HARMONIC1_PHASE: fmi2ValueReference = 80;
 /// `wheel[1].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL1_HARMONIC2_AMPLITUDE: fmi2ValueReference = 81;
 /// `wheel[1].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 1, in 1..=100
 pub const WT_VR_WHEEL1_HARMONIC2_ORDER: fmi2ValueReference = 82;
-/// `wheel[1].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 1, finite
+/// `wheel[1].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 1, in [-1000, 1000]
 pub const WT_VR_WHEEL1_HARMONIC2_PHASE: fmi2ValueReference = 83;
 /// `wheel[1].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL1_HARMONIC3_AMPLITUDE: fmi2ValueReference = 84;
 /// `wheel[1].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 1, in 1..=100
 pub const WT_VR_WHEEL1_HARMONIC3_ORDER: fmi2ValueReference = 85;
-/// `wheel[1].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 1, finite
+/// `wheel[1].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 1, in [-1000, 1000]
 pub const WT_VR_WHEEL1_HARMONIC3_PHASE: fmi2ValueReference = 86;
 /// `wheel[1].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL1_HARMONIC4_AMPLITUDE: fmi2ValueReference = 87;
 /// `wheel[1].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 1, in 1..=100
 pub const WT_VR_WHEEL1_HARMONIC4_ORDER: fmi2ValueReference = 88;
-/// `wheel[1].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 1, finite
+/// `wheel[1].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 1, in [-1000, 1000]
 pub const WT_VR_WHEEL1_HARMONIC4_PHASE: fmi2ValueReference = 89;
 /// `wheel[1].harmonic[5].amplitude` (parameter Real, m): half amplitude A of harmonic 5 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL1_HARMONIC5_AMPLITUDE: fmi2ValueReference = 90;
 /// `wheel[1].harmonic[5].order` (parameter Integer): order f (waves per revolution) of harmonic 5 of wheel 1, in 1..=100
 pub const WT_VR_WHEEL1_HARMONIC5_ORDER: fmi2ValueReference = 91;
-/// `wheel[1].harmonic[5].phase` (parameter Real, rad): phase chi of harmonic 5 of wheel 1, finite
+/// `wheel[1].harmonic[5].phase` (parameter Real, rad): phase chi of harmonic 5 of wheel 1, in [-1000, 1000]
 pub const WT_VR_WHEEL1_HARMONIC5_PHASE: fmi2ValueReference = 92;
 /// `wheel[1].harmonic[6].amplitude` (parameter Real, m): half amplitude A of harmonic 6 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL1_HARMONIC6_AMPLITUDE: fmi2ValueReference = 93;
 /// `wheel[1].harmonic[6].order` (parameter Integer): order f (waves per revolution) of harmonic 6 of wheel 1, in 1..=100
 pub const WT_VR_WHEEL1_HARMONIC6_ORDER: fmi2ValueReference = 94;
-/// `wheel[1].harmonic[6].phase` (parameter Real, rad): phase chi of harmonic 6 of wheel 1, finite
+/// `wheel[1].harmonic[6].phase` (parameter Real, rad): phase chi of harmonic 6 of wheel 1, in [-1000, 1000]
 pub const WT_VR_WHEEL1_HARMONIC6_PHASE: fmi2ValueReference = 95;
 /// `wheel[1].harmonic[7].amplitude` (parameter Real, m): half amplitude A of harmonic 7 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL1_HARMONIC7_AMPLITUDE: fmi2ValueReference = 96;
 /// `wheel[1].harmonic[7].order` (parameter Integer): order f (waves per revolution) of harmonic 7 of wheel 1, in 1..=100
 pub const WT_VR_WHEEL1_HARMONIC7_ORDER: fmi2ValueReference = 97;
-/// `wheel[1].harmonic[7].phase` (parameter Real, rad): phase chi of harmonic 7 of wheel 1, finite
+/// `wheel[1].harmonic[7].phase` (parameter Real, rad): phase chi of harmonic 7 of wheel 1, in [-1000, 1000]
 pub const WT_VR_WHEEL1_HARMONIC7_PHASE: fmi2ValueReference = 98;
 /// `wheel[1].harmonic[8].amplitude` (parameter Real, m): half amplitude A of harmonic 8 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL1_HARMONIC8_AMPLITUDE: fmi2ValueReference = 99;
 /// `wheel[1].harmonic[8].order` (parameter Integer): order f (waves per revolution) of harmonic 8 of wheel 1, in 1..=100
 pub const WT_VR_WHEEL1_HARMONIC8_ORDER: fmi2ValueReference = 100;
-/// `wheel[1].harmonic[8].phase` (parameter Real, rad): phase chi of harmonic 8 of wheel 1, finite
+/// `wheel[1].harmonic[8].phase` (parameter Real, rad): phase chi of harmonic 8 of wheel 1, in [-1000, 1000]
 pub const WT_VR_WHEEL1_HARMONIC8_PHASE: fmi2ValueReference = 101;
 /// `wheel[1].harmonic[9].amplitude` (parameter Real, m): half amplitude A of harmonic 9 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL1_HARMONIC9_AMPLITUDE: fmi2ValueReference = 102;
 /// `wheel[1].harmonic[9].order` (parameter Integer): order f (waves per revolution) of harmonic 9 of wheel 1, in 1..=100
 pub const WT_VR_WHEEL1_HARMONIC9_ORDER: fmi2ValueReference = 103;
-/// `wheel[1].harmonic[9].phase` (parameter Real, rad): phase chi of harmonic 9 of wheel 1, finite
+/// `wheel[1].harmonic[9].phase` (parameter Real, rad): phase chi of harmonic 9 of wheel 1, in [-1000, 1000]
 pub const WT_VR_WHEEL1_HARMONIC9_PHASE: fmi2ValueReference = 104;
 /// `wheel[1].harmonic[10].amplitude` (parameter Real, m): half amplitude A of harmonic 10 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL1_HARMONIC10_AMPLITUDE: fmi2ValueReference = 105;
 /// `wheel[1].harmonic[10].order` (parameter Integer): order f (waves per revolution) of harmonic 10 of wheel 1, in 1..=100
 pub const WT_VR_WHEEL1_HARMONIC10_ORDER: fmi2ValueReference = 106;
-/// `wheel[1].harmonic[10].phase` (parameter Real, rad): phase chi of harmonic 10 of wheel 1, finite
+/// `wheel[1].harmonic[10].phase` (parameter Real, rad): phase chi of harmonic 10 of wheel 1, in [-1000, 1000]
 pub const WT_VR_WHEEL1_HARMONIC10_PHASE: fmi2ValueReference = 107;
 /// `wheel[1].harmonic[11].amplitude` (parameter Real, m): half amplitude A of harmonic 11 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL1_HARMONIC11_AMPLITUDE: fmi2ValueReference = 108;
 /// `wheel[1].harmonic[11].order` (parameter Integer): order f (waves per revolution) of harmonic 11 of wheel 1, in 1..=100
 pub const WT_VR_WHEEL1_HARMONIC11_ORDER: fmi2ValueReference = 109;
-/// `wheel[1].harmonic[11].phase` (parameter Real, rad): phase chi of harmonic 11 of wheel 1, finite
+/// `wheel[1].harmonic[11].phase` (parameter Real, rad): phase chi of harmonic 11 of wheel 1, in [-1000, 1000]
 pub const WT_VR_WHEEL1_HARMONIC11_PHASE: fmi2ValueReference = 110;
 /// `wheel[1].harmonic[12].amplitude` (parameter Real, m): half amplitude A of harmonic 12 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL1_HARMONIC12_AMPLITUDE: fmi2ValueReference = 111;
 /// `wheel[1].harmonic[12].order` (parameter Integer): order f (waves per revolution) of harmonic 12 of wheel 1, in 1..=100
 pub const WT_VR_WHEEL1_HARMONIC12_ORDER: fmi2ValueReference = 112;
-/// `wheel[1].harmonic[12].phase` (parameter Real, rad): phase chi of harmonic 12 of wheel 1, finite
+/// `wheel[1].harmonic[12].phase` (parameter Real, rad): phase chi of harmonic 12 of wheel 1, in [-1000, 1000]
 pub const WT_VR_WHEEL1_HARMONIC12_PHASE: fmi2ValueReference = 113;
 /// `wheel[1].harmonic[13].amplitude` (parameter Real, m): half amplitude A of harmonic 13 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL1_HARMONIC13_AMPLITUDE: fmi2ValueReference = 114;
 /// `wheel[1].harmonic[13].order` (parameter Integer): order f (waves per revolution) of harmonic 13 of wheel 1, in 1..=100
 pub const WT_VR_WHEEL1_HARMONIC13_ORDER: fmi2ValueReference = 115;
-/// `wheel[1].harmonic[13].phase` (parameter Real, rad): phase chi of harmonic 13 of wheel 1, finite
+/// `wheel[1].harmonic[13].phase` (parameter Real, rad): phase chi of harmonic 13 of wheel 1, in [-1000, 1000]
 pub const WT_VR_WHEEL1_HARMONIC13_PHASE: fmi2ValueReference = 116;
 /// `wheel[1].harmonic[14].amplitude` (parameter Real, m): half amplitude A of harmonic 14 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL1_HARMONIC14_AMPLITUDE: fmi2ValueReference = 117;
 /// `wheel[1].harmonic[14].order` (parameter Integer): order f (waves per revolution) of harmonic 14 of wheel 1, in 1..=100
 pub const WT_VR_WHEEL1_HARMONIC14_ORDER: fmi2ValueReference = 118;
-/// `wheel[1].harmonic[14].phase` (parameter Real, rad): phase chi of harmonic 14 of wheel 1, finite
+/// `wheel[1].harmonic[14].phase` (parameter Real, rad): phase chi of harmonic 14 of wheel 1, in [-1000, 1000]
 pub const WT_VR_WHEEL1_HARMONIC14_PHASE: fmi2ValueReference = 119;
 /// `wheel[1].harmonic[15].amplitude` (parameter Real, m): half amplitude A of harmonic 15 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL1_HARMONIC15_AMPLITUDE: fmi2ValueReference = 120;
 /// `wheel[1].harmonic[15].order` (parameter Integer): order f (waves per revolution) of harmonic 15 of wheel 1, in 1..=100
 pub const WT_VR_WHEEL1_HARMONIC15_ORDER: fmi2ValueReference = 121;
-/// `wheel[1].harmonic[15].phase` (parameter Real, rad): phase chi of harmonic 15 of wheel 1, finite
+/// `wheel[1].harmonic[15].phase` (parameter Real, rad): phase chi of harmonic 15 of wheel 1, in [-1000, 1000]
 pub const WT_VR_WHEEL1_HARMONIC15_PHASE: fmi2ValueReference = 122;
 /// `wheel[1].harmonic[16].amplitude` (parameter Real, m): half amplitude A of harmonic 16 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL1_HARMONIC16_AMPLITUDE: fmi2ValueReference = 123;
 /// `wheel[1].harmonic[16].order` (parameter Integer): order f (waves per revolution) of harmonic 16 of wheel 1, in 1..=100
 pub const WT_VR_WHEEL1_HARMONIC16_ORDER: fmi2ValueReference = 124;
-/// `wheel[1].harmonic[16].phase` (parameter Real, rad): phase chi of harmonic 16 of wheel 1, finite
+/// `wheel[1].harmonic[16].phase` (parameter Real, rad): phase chi of harmonic 16 of wheel 1, in [-1000, 1000]
 pub const WT_VR_WHEEL1_HARMONIC16_PHASE: fmi2ValueReference = 125;
 /// `wheel[1].harmonic[17].amplitude` (parameter Real, m): half amplitude A of harmonic 17 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL1_HARMONIC17_AMPLITUDE: fmi2ValueReference = 126;
 /// `wheel[1].harmonic[17].order` (parameter Integer): order f (waves per revolution) of harmonic 17 of wheel 1, in 1..=100
 pub const WT_VR_WHEEL1_HARMONIC17_ORDER: fmi2ValueReference = 127;
-/// `wheel[1].harmonic[17].phase` (parameter Real, rad): phase chi of harmonic 17 of wheel 1, finite
+/// `wheel[1].harmonic[17].phase` (parameter Real, rad): phase chi of harmonic 17 of wheel 1, in [-1000, 1000]
 pub const WT_VR_WHEEL1_HARMONIC17_PHASE: fmi2ValueReference = 128;
 /// `wheel[1].harmonic[18].amplitude` (parameter Real, m): half amplitude A of harmonic 18 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL1_HARMONIC18_AMPLITUDE: fmi2ValueReference = 129;
 /// `wheel[1].harmonic[18].order` (parameter Integer): order f (waves per revolution) of harmonic 18 of wheel 1, in 1..=100
 pub const WT_VR_WHEEL1_HARMONIC18_ORDER: fmi2ValueReference = 130;
-/// `wheel[1].harmonic[18].phase` (parameter Real, rad): phase chi of harmonic 18 of wheel 1, finite
+/// `wheel[1].harmonic[18].phase` (parameter Real, rad): phase chi of harmonic 18 of wheel 1, in [-1000, 1000]
 pub const WT_VR_WHEEL1_HARMONIC18_PHASE: fmi2ValueReference = 131;
 /// `wheel[1].harmonic[19].amplitude` (parameter Real, m): half amplitude A of harmonic 19 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL1_HARMONIC19_AMPLITUDE: fmi2ValueReference = 132;
 /// `wheel[1].harmonic[19].order` (parameter Integer): order f (waves per revolution) of harmonic 19 of wheel 1, in 1..=100
 pub const WT_VR_WHEEL1_HARMONIC19_ORDER: fmi2ValueReference = 133;
-/// `wheel[1].harmonic[19].phase` (parameter Real, rad): phase chi of harmonic 19 of wheel 1, finite
+/// `wheel[1].harmonic[19].phase` (parameter Real, rad): phase chi of harmonic 19 of wheel 1, in [-1000, 1000]
 pub const WT_VR_WHEEL1_HARMONIC19_PHASE: fmi2ValueReference = 134;
 /// `wheel[1].harmonic[20].amplitude` (parameter Real, m): half amplitude A of harmonic 20 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL1_HARMONIC20_AMPLITUDE: fmi2ValueReference = 135;
 /// `wheel[1].harmonic[20].order` (parameter Integer): order f (waves per revolution) of harmonic 20 of wheel 1, in 1..=100
 pub const WT_VR_WHEEL1_HARMONIC20_ORDER: fmi2ValueReference = 136;
-/// `wheel[1].harmonic[20].phase` (parameter Real, rad): phase chi of harmonic 20 of wheel 1, finite
+/// `wheel[1].harmonic[20].phase` (parameter Real, rad): phase chi of harmonic 20 of wheel 1, in [-1000, 1000]
 pub const WT_VR_WHEEL1_HARMONIC20_PHASE: fmi2ValueReference = 137;
 /// `wheel[1].flat[1].type` (parameter Integer): type of flat 1 of wheel 1: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL1_FLAT1_TYPE: fmi2ValueReference = 138;
@@ -284,7 +284,7 @@ pub const WT_VR_WHEEL1_FLAT1_TYPE: fmi2ValueReference = 138;
 pub const WT_VR_WHEEL1_FLAT1_DEPTH: fmi2ValueReference = 139;
 /// `wheel[1].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 1, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL1_FLAT1_LENGTH: fmi2ValueReference = 140;
-/// `wheel[1].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 1 on the tread, finite
+/// `wheel[1].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 1 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL1_FLAT1_POSITION: fmi2ValueReference = 141;
 /// `wheel[1].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL1_FLAT1_SHAPE: fmi2ValueReference = 142;
@@ -294,7 +294,7 @@ pub const WT_VR_WHEEL1_FLAT2_TYPE: fmi2ValueReference = 143;
 pub const WT_VR_WHEEL1_FLAT2_DEPTH: fmi2ValueReference = 144;
 /// `wheel[1].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 1, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL1_FLAT2_LENGTH: fmi2ValueReference = 145;
-/// `wheel[1].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 1 on the tread, finite
+/// `wheel[1].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 1 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL1_FLAT2_POSITION: fmi2ValueReference = 146;
 /// `wheel[1].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL1_FLAT2_SHAPE: fmi2ValueReference = 147;
@@ -304,7 +304,7 @@ pub const WT_VR_WHEEL1_FLAT3_TYPE: fmi2ValueReference = 148;
 pub const WT_VR_WHEEL1_FLAT3_DEPTH: fmi2ValueReference = 149;
 /// `wheel[1].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 1, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL1_FLAT3_LENGTH: fmi2ValueReference = 150;
-/// `wheel[1].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 1 on the tread, finite
+/// `wheel[1].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 1 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL1_FLAT3_POSITION: fmi2ValueReference = 151;
 /// `wheel[1].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL1_FLAT3_SHAPE: fmi2ValueReference = 152;
@@ -314,7 +314,7 @@ pub const WT_VR_WHEEL1_FLAT4_TYPE: fmi2ValueReference = 153;
 pub const WT_VR_WHEEL1_FLAT4_DEPTH: fmi2ValueReference = 154;
 /// `wheel[1].flat[4].length` (parameter Real, m): length l_F of flat 4 of wheel 1, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL1_FLAT4_LENGTH: fmi2ValueReference = 155;
-/// `wheel[1].flat[4].position` (parameter Real, rad): centre angle chi_F of flat 4 of wheel 1 on the tread, finite
+/// `wheel[1].flat[4].position` (parameter Real, rad): centre angle chi_F of flat 4 of wheel 1 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL1_FLAT4_POSITION: fmi2ValueReference = 156;
 /// `wheel[1].flat[4].shape` (parameter Integer): profile of flat 4 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL1_FLAT4_SHAPE: fmi2ValueReference = 157;
@@ -324,7 +324,7 @@ pub const WT_VR_WHEEL1_FLAT5_TYPE: fmi2ValueReference = 158;
 pub const WT_VR_WHEEL1_FLAT5_DEPTH: fmi2ValueReference = 159;
 /// `wheel[1].flat[5].length` (parameter Real, m): length l_F of flat 5 of wheel 1, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL1_FLAT5_LENGTH: fmi2ValueReference = 160;
-/// `wheel[1].flat[5].position` (parameter Real, rad): centre angle chi_F of flat 5 of wheel 1 on the tread, finite
+/// `wheel[1].flat[5].position` (parameter Real, rad): centre angle chi_F of flat 5 of wheel 1 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL1_FLAT5_POSITION: fmi2ValueReference = 161;
 /// `wheel[1].flat[5].shape` (parameter Integer): profile of flat 5 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL1_FLAT5_SHAPE: fmi2ValueReference = 162;
@@ -334,7 +334,7 @@ pub const WT_VR_WHEEL1_FLAT6_TYPE: fmi2ValueReference = 163;
 pub const WT_VR_WHEEL1_FLAT6_DEPTH: fmi2ValueReference = 164;
 /// `wheel[1].flat[6].length` (parameter Real, m): length l_F of flat 6 of wheel 1, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL1_FLAT6_LENGTH: fmi2ValueReference = 165;
-/// `wheel[1].flat[6].position` (parameter Real, rad): centre angle chi_F of flat 6 of wheel 1 on the tread, finite
+/// `wheel[1].flat[6].position` (parameter Real, rad): centre angle chi_F of flat 6 of wheel 1 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL1_FLAT6_POSITION: fmi2ValueReference = 166;
 /// `wheel[1].flat[6].shape` (parameter Integer): profile of flat 6 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL1_FLAT6_SHAPE: fmi2ValueReference = 167;
@@ -342,121 +342,121 @@ pub const WT_VR_WHEEL1_FLAT6_SHAPE: fmi2ValueReference = 167;
 pub const WT_VR_WHEEL2_HARMONIC1_AMPLITUDE: fmi2ValueReference = 168;
 /// `wheel[2].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 2, in 1..=100
 pub const WT_VR_WHEEL2_HARMONIC1_ORDER: fmi2ValueReference = 169;
-/// `wheel[2].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 2, finite
+/// `wheel[2].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 2, in [-1000, 1000]
 pub const WT_VR_WHEEL2_HARMONIC1_PHASE: fmi2ValueReference = 170;
 /// `wheel[2].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL2_HARMONIC2_AMPLITUDE: fmi2ValueReference = 171;
 /// `wheel[2].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 2, in 1..=100
 pub const WT_VR_WHEEL2_HARMONIC2_ORDER: fmi2ValueReference = 172;
-/// `wheel[2].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 2, finite
+/// `wheel[2].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 2, in [-1000, 1000]
 pub const WT_VR_WHEEL2_HARMONIC2_PHASE: fmi2ValueReference = 173;
 /// `wheel[2].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL2_HARMONIC3_AMPLITUDE: fmi2ValueReference = 174;
 /// `wheel[2].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 2, in 1..=100
 pub const WT_VR_WHEEL2_HARMONIC3_ORDER: fmi2ValueReference = 175;
-/// `wheel[2].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 2, finite
+/// `wheel[2].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 2, in [-1000, 1000]
 pub const WT_VR_WHEEL2_HARMONIC3_PHASE: fmi2ValueReference = 176;
 /// `wheel[2].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL2_HARMONIC4_AMPLITUDE: fmi2ValueReference = 177;
 /// `wheel[2].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 2, in 1..=100
 pub const WT_VR_WHEEL2_HARMONIC4_ORDER: fmi2ValueReference = 178;
-/// `wheel[2].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 2, finite
+/// `wheel[2].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 2, in [-1000, 1000]
 pub const WT_VR_WHEEL2_HARMONIC4_PHASE: fmi2ValueReference = 179;
 /// `wheel[2].harmonic[5].amplitude` (parameter Real, m): half amplitude A of harmonic 5 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL2_HARMONIC5_AMPLITUDE: fmi2ValueReference = 180;
 /// `wheel[2].harmonic[5].order` (parameter Integer): order f (waves per revolution) of harmonic 5 of wheel 2, in 1..=100
 pub const WT_VR_WHEEL2_HARMONIC5_ORDER: fmi2ValueReference = 181;
-/// `wheel[2].harmonic[5].phase` (parameter Real, rad): phase chi of harmonic 5 of wheel 2, finite
+/// `wheel[2].harmonic[5].phase` (parameter Real, rad): phase chi of harmonic 5 of wheel 2, in [-1000, 1000]
 pub const WT_VR_WHEEL2_HARMONIC5_PHASE: fmi2ValueReference = 182;
 /// `wheel[2].harmonic[6].amplitude` (parameter Real, m): half amplitude A of harmonic 6 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL2_HARMONIC6_AMPLITUDE: fmi2ValueReference = 183;
 /// `wheel[2].harmonic[6].order` (parameter Integer): order f (waves per revolution) of harmonic 6 of wheel 2, in 1..=100
 pub const WT_VR_WHEEL2_HARMONIC6_ORDER: fmi2ValueReference = 184;
-/// `wheel[2].harmonic[6].phase` (parameter Real, rad): phase chi of harmonic 6 of wheel 2, finite
+/// `wheel[2].harmonic[6].phase` (parameter Real, rad): phase chi of harmonic 6 of wheel 2, in [-1000, 1000]
 pub const WT_VR_WHEEL2_HARMONIC6_PHASE: fmi2ValueReference = 185;
 /// `wheel[2].harmonic[7].amplitude` (parameter Real, m): half amplitude A of harmonic 7 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL2_HARMONIC7_AMPLITUDE: fmi2ValueReference = 186;
 /// `wheel[2].harmonic[7].order` (parameter Integer): order f (waves per revolution) of harmonic 7 of wheel 2, in 1..=100
 pub const WT_VR_WHEEL2_HARMONIC7_ORDER: fmi2ValueReference = 187;
-/// `wheel[2].harmonic[7].phase` (parameter Real, rad): phase chi of harmonic 7 of wheel 2, finite
+/// `wheel[2].harmonic[7].phase` (parameter Real, rad): phase chi of harmonic 7 of wheel 2, in [-1000, 1000]
 pub const WT_VR_WHEEL2_HARMONIC7_PHASE: fmi2ValueReference = 188;
 /// `wheel[2].harmonic[8].amplitude` (parameter Real, m): half amplitude A of harmonic 8 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL2_HARMONIC8_AMPLITUDE: fmi2ValueReference = 189;
 /// `wheel[2].harmonic[8].order` (parameter Integer): order f (waves per revolution) of harmonic 8 of wheel 2, in 1..=100
 pub const WT_VR_WHEEL2_HARMONIC8_ORDER: fmi2ValueReference = 190;
-/// `wheel[2].harmonic[8].phase` (parameter Real, rad): phase chi of harmonic 8 of wheel 2, finite
+/// `wheel[2].harmonic[8].phase` (parameter Real, rad): phase chi of harmonic 8 of wheel 2, in [-1000, 1000]
 pub const WT_VR_WHEEL2_HARMONIC8_PHASE: fmi2ValueReference = 191;
 /// `wheel[2].harmonic[9].amplitude` (parameter Real, m): half amplitude A of harmonic 9 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL2_HARMONIC9_AMPLITUDE: fmi2ValueReference = 192;
 /// `wheel[2].harmonic[9].order` (parameter Integer): order f (waves per revolution) of harmonic 9 of wheel 2, in 1..=100
 pub const WT_VR_WHEEL2_HARMONIC9_ORDER: fmi2ValueReference = 193;
-/// `wheel[2].harmonic[9].phase` (parameter Real, rad): phase chi of harmonic 9 of wheel 2, finite
+/// `wheel[2].harmonic[9].phase` (parameter Real, rad): phase chi of harmonic 9 of wheel 2, in [-1000, 1000]
 pub const WT_VR_WHEEL2_HARMONIC9_PHASE: fmi2ValueReference = 194;
 /// `wheel[2].harmonic[10].amplitude` (parameter Real, m): half amplitude A of harmonic 10 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL2_HARMONIC10_AMPLITUDE: fmi2ValueReference = 195;
 /// `wheel[2].harmonic[10].order` (parameter Integer): order f (waves per revolution) of harmonic 10 of wheel 2, in 1..=100
 pub const WT_VR_WHEEL2_HARMONIC10_ORDER: fmi2ValueReference = 196;
-/// `wheel[2].harmonic[10].phase` (parameter Real, rad): phase chi of harmonic 10 of wheel 2, finite
+/// `wheel[2].harmonic[10].phase` (parameter Real, rad): phase chi of harmonic 10 of wheel 2, in [-1000, 1000]
 pub const WT_VR_WHEEL2_HARMONIC10_PHASE: fmi2ValueReference = 197;
 /// `wheel[2].harmonic[11].amplitude` (parameter Real, m): half amplitude A of harmonic 11 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL2_HARMONIC11_AMPLITUDE: fmi2ValueReference = 198;
 /// `wheel[2].harmonic[11].order` (parameter Integer): order f (waves per revolution) of harmonic 11 of wheel 2, in 1..=100
 pub const WT_VR_WHEEL2_HARMONIC11_ORDER: fmi2ValueReference = 199;
-/// `wheel[2].harmonic[11].phase` (parameter Real, rad): phase chi of harmonic 11 of wheel 2, finite
+/// `wheel[2].harmonic[11].phase` (parameter Real, rad): phase chi of harmonic 11 of wheel 2, in [-1000, 1000]
 pub const WT_VR_WHEEL2_HARMONIC11_PHASE: fmi2ValueReference = 200;
 /// `wheel[2].harmonic[12].amplitude` (parameter Real, m): half amplitude A of harmonic 12 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL2_HARMONIC12_AMPLITUDE: fmi2ValueReference = 201;
 /// `wheel[2].harmonic[12].order` (parameter Integer): order f (waves per revolution) of harmonic 12 of wheel 2, in 1..=100
 pub const WT_VR_WHEEL2_HARMONIC12_ORDER: fmi2ValueReference = 202;
-/// `wheel[2].harmonic[12].phase` (parameter Real, rad): phase chi of harmonic 12 of wheel 2, finite
+/// `wheel[2].harmonic[12].phase` (parameter Real, rad): phase chi of harmonic 12 of wheel 2, in [-1000, 1000]
 pub const WT_VR_WHEEL2_HARMONIC12_PHASE: fmi2ValueReference = 203;
 /// `wheel[2].harmonic[13].amplitude` (parameter Real, m): half amplitude A of harmonic 13 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL2_HARMONIC13_AMPLITUDE: fmi2ValueReference = 204;
 /// `wheel[2].harmonic[13].order` (parameter Integer): order f (waves per revolution) of harmonic 13 of wheel 2, in 1..=100
 pub const WT_VR_WHEEL2_HARMONIC13_ORDER: fmi2ValueReference = 205;
-/// `wheel[2].harmonic[13].phase` (parameter Real, rad): phase chi of harmonic 13 of wheel 2, finite
+/// `wheel[2].harmonic[13].phase` (parameter Real, rad): phase chi of harmonic 13 of wheel 2, in [-1000, 1000]
 pub const WT_VR_WHEEL2_HARMONIC13_PHASE: fmi2ValueReference = 206;
 /// `wheel[2].harmonic[14].amplitude` (parameter Real, m): half amplitude A of harmonic 14 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL2_HARMONIC14_AMPLITUDE: fmi2ValueReference = 207;
 /// `wheel[2].harmonic[14].order` (parameter Integer): order f (waves per revolution) of harmonic 14 of wheel 2, in 1..=100
 pub const WT_VR_WHEEL2_HARMONIC14_ORDER: fmi2ValueReference = 208;
-/// `wheel[2].harmonic[14].phase` (parameter Real, rad): phase chi of harmonic 14 of wheel 2, finite
+/// `wheel[2].harmonic[14].phase` (parameter Real, rad): phase chi of harmonic 14 of wheel 2, in [-1000, 1000]
 pub const WT_VR_WHEEL2_HARMONIC14_PHASE: fmi2ValueReference = 209;
 /// `wheel[2].harmonic[15].amplitude` (parameter Real, m): half amplitude A of harmonic 15 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL2_HARMONIC15_AMPLITUDE: fmi2ValueReference = 210;
 /// `wheel[2].harmonic[15].order` (parameter Integer): order f (waves per revolution) of harmonic 15 of wheel 2, in 1..=100
 pub const WT_VR_WHEEL2_HARMONIC15_ORDER: fmi2ValueReference = 211;
-/// `wheel[2].harmonic[15].phase` (parameter Real, rad): phase chi of harmonic 15 of wheel 2, finite
+/// `wheel[2].harmonic[15].phase` (parameter Real, rad): phase chi of harmonic 15 of wheel 2, in [-1000, 1000]
 pub const WT_VR_WHEEL2_HARMONIC15_PHASE: fmi2ValueReference = 212;
 /// `wheel[2].harmonic[16].amplitude` (parameter Real, m): half amplitude A of harmonic 16 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL2_HARMONIC16_AMPLITUDE: fmi2ValueReference = 213;
 /// `wheel[2].harmonic[16].order` (parameter Integer): order f (waves per revolution) of harmonic 16 of wheel 2, in 1..=100
 pub const WT_VR_WHEEL2_HARMONIC16_ORDER: fmi2ValueReference = 214;
-/// `wheel[2].harmonic[16].phase` (parameter Real, rad): phase chi of harmonic 16 of wheel 2, finite
+/// `wheel[2].harmonic[16].phase` (parameter Real, rad): phase chi of harmonic 16 of wheel 2, in [-1000, 1000]
 pub const WT_VR_WHEEL2_HARMONIC16_PHASE: fmi2ValueReference = 215;
 /// `wheel[2].harmonic[17].amplitude` (parameter Real, m): half amplitude A of harmonic 17 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL2_HARMONIC17_AMPLITUDE: fmi2ValueReference = 216;
 /// `wheel[2].harmonic[17].order` (parameter Integer): order f (waves per revolution) of harmonic 17 of wheel 2, in 1..=100
 pub const WT_VR_WHEEL2_HARMONIC17_ORDER: fmi2ValueReference = 217;
-/// `wheel[2].harmonic[17].phase` (parameter Real, rad): phase chi of harmonic 17 of wheel 2, finite
+/// `wheel[2].harmonic[17].phase` (parameter Real, rad): phase chi of harmonic 17 of wheel 2, in [-1000, 1000]
 pub const WT_VR_WHEEL2_HARMONIC17_PHASE: fmi2ValueReference = 218;
 /// `wheel[2].harmonic[18].amplitude` (parameter Real, m): half amplitude A of harmonic 18 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL2_HARMONIC18_AMPLITUDE: fmi2ValueReference = 219;
 /// `wheel[2].harmonic[18].order` (parameter Integer): order f (waves per revolution) of harmonic 18 of wheel 2, in 1..=100
 pub const WT_VR_WHEEL2_HARMONIC18_ORDER: fmi2ValueReference = 220;
-/// `wheel[2].harmonic[18].phase` (parameter Real, rad): phase chi of harmonic 18 of wheel 2, finite
+/// `wheel[2].harmonic[18].phase` (parameter Real, rad): phase chi of harmonic 18 of wheel 2, in [-1000, 1000]
 pub const WT_VR_WHEEL2_HARMONIC18_PHASE: fmi2ValueReference = 221;
 /// `wheel[2].harmonic[19].amplitude` (parameter Real, m): half amplitude A of harmonic 19 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL2_HARMONIC19_AMPLITUDE: fmi2ValueReference = 222;
 /// `wheel[2].harmonic[19].order` (parameter Integer): order f (waves per revolution) of harmonic 19 of wheel 2, in 1..=100
 pub const WT_VR_WHEEL2_HARMONIC19_ORDER: fmi2ValueReference = 223;
-/// `wheel[2].harmonic[19].phase` (parameter Real, rad): phase chi of harmonic 19 of wheel 2, finite
+/// `wheel[2].harmonic[19].phase` (parameter Real, rad): phase chi of harmonic 19 of wheel 2, in [-1000, 1000]
 pub const WT_VR_WHEEL2_HARMONIC19_PHASE: fmi2ValueReference = 224;
 /// `wheel[2].harmonic[20].amplitude` (parameter Real, m): half amplitude A of harmonic 20 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL2_HARMONIC20_AMPLITUDE: fmi2ValueReference = 225;
 /// `wheel[2].harmonic[20].order` (parameter Integer): order f (waves per revolution) of harmonic 20 of wheel 2, in 1..=100
 pub const WT_VR_WHEEL2_HARMONIC20_ORDER: fmi2ValueReference = 226;
-/// `wheel[2].harmonic[20].phase` (parameter Real, rad): phase chi of harmonic 20 of wheel 2, finite
+/// `wheel[2].harmonic[20].phase` (parameter Real, rad): phase chi of harmonic 20 of wheel 2, in [-1000, 1000]
 pub const WT_VR_WHEEL2_HARMONIC20_PHASE: fmi2ValueReference = 227;
 /// `wheel[2].flat[1].type` (parameter Integer): type of flat 1 of wheel 2: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL2_FLAT1_TYPE: fmi2ValueReference = 228;
@@ -464,7 +464,7 @@ pub const WT_VR_WHEEL2_FLAT1_TYPE: fmi2ValueReference = 228;
 pub const WT_VR_WHEEL2_FLAT1_DEPTH: fmi2ValueReference = 229;
 /// `wheel[2].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 2, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL2_FLAT1_LENGTH: fmi2ValueReference = 230;
-/// `wheel[2].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 2 on the tread, finite
+/// `wheel[2].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 2 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL2_FLAT1_POSITION: fmi2ValueReference = 231;
 /// `wheel[2].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL2_FLAT1_SHAPE: fmi2ValueReference = 232;
@@ -474,7 +474,7 @@ pub const WT_VR_WHEEL2_FLAT2_TYPE: fmi2ValueReference = 233;
 pub const WT_VR_WHEEL2_FLAT2_DEPTH: fmi2ValueReference = 234;
 /// `wheel[2].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 2, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL2_FLAT2_LENGTH: fmi2ValueReference = 235;
-/// `wheel[2].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 2 on the tread, finite
+/// `wheel[2].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 2 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL2_FLAT2_POSITION: fmi2ValueReference = 236;
 /// `wheel[2].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL2_FLAT2_SHAPE: fmi2ValueReference = 237;
@@ -484,7 +484,7 @@ pub const WT_VR_WHEEL2_FLAT3_TYPE: fmi2ValueReference = 238;
 pub const WT_VR_WHEEL2_FLAT3_DEPTH: fmi2ValueReference = 239;
 /// `wheel[2].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 2, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL2_FLAT3_LENGTH: fmi2ValueReference = 240;
-/// `wheel[2].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 2 on the tread, finite
+/// `wheel[2].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 2 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL2_FLAT3_POSITION: fmi2ValueReference = 241;
 /// `wheel[2].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL2_FLAT3_SHAPE: fmi2ValueReference = 242;
@@ -494,7 +494,7 @@ pub const WT_VR_WHEEL2_FLAT4_TYPE: fmi2ValueReference = 243;
 pub const WT_VR_WHEEL2_FLAT4_DEPTH: fmi2ValueReference = 244;
 /// `wheel[2].flat[4].length` (parameter Real, m): length l_F of flat 4 of wheel 2, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL2_FLAT4_LENGTH: fmi2ValueReference = 245;
-/// `wheel[2].flat[4].position` (parameter Real, rad): centre angle chi_F of flat 4 of wheel 2 on the tread, finite
+/// `wheel[2].flat[4].position` (parameter Real, rad): centre angle chi_F of flat 4 of wheel 2 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL2_FLAT4_POSITION: fmi2ValueReference = 246;
 /// `wheel[2].flat[4].shape` (parameter Integer): profile of flat 4 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL2_FLAT4_SHAPE: fmi2ValueReference = 247;
@@ -504,7 +504,7 @@ pub const WT_VR_WHEEL2_FLAT5_TYPE: fmi2ValueReference = 248;
 pub const WT_VR_WHEEL2_FLAT5_DEPTH: fmi2ValueReference = 249;
 /// `wheel[2].flat[5].length` (parameter Real, m): length l_F of flat 5 of wheel 2, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL2_FLAT5_LENGTH: fmi2ValueReference = 250;
-/// `wheel[2].flat[5].position` (parameter Real, rad): centre angle chi_F of flat 5 of wheel 2 on the tread, finite
+/// `wheel[2].flat[5].position` (parameter Real, rad): centre angle chi_F of flat 5 of wheel 2 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL2_FLAT5_POSITION: fmi2ValueReference = 251;
 /// `wheel[2].flat[5].shape` (parameter Integer): profile of flat 5 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL2_FLAT5_SHAPE: fmi2ValueReference = 252;
@@ -514,7 +514,7 @@ pub const WT_VR_WHEEL2_FLAT6_TYPE: fmi2ValueReference = 253;
 pub const WT_VR_WHEEL2_FLAT6_DEPTH: fmi2ValueReference = 254;
 /// `wheel[2].flat[6].length` (parameter Real, m): length l_F of flat 6 of wheel 2, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL2_FLAT6_LENGTH: fmi2ValueReference = 255;
-/// `wheel[2].flat[6].position` (parameter Real, rad): centre angle chi_F of flat 6 of wheel 2 on the tread, finite
+/// `wheel[2].flat[6].position` (parameter Real, rad): centre angle chi_F of flat 6 of wheel 2 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL2_FLAT6_POSITION: fmi2ValueReference = 256;
 /// `wheel[2].flat[6].shape` (parameter Integer): profile of flat 6 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL2_FLAT6_SHAPE: fmi2ValueReference = 257;
@@ -522,25 +522,25 @@ pub const WT_VR_WHEEL2_FLAT6_SHAPE: fmi2ValueReference = 257;
 pub const WT_VR_WHEEL3_HARMONIC1_AMPLITUDE: fmi2ValueReference = 258;
 /// `wheel[3].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 3, in 1..=100
 pub const WT_VR_WHEEL3_HARMONIC1_ORDER: fmi2ValueReference = 259;
-/// `wheel[3].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 3, finite
+/// `wheel[3].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 3, in [-1000, 1000]
 pub const WT_VR_WHEEL3_HARMONIC1_PHASE: fmi2ValueReference = 260;
 /// `wheel[3].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 3 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL3_HARMONIC2_AMPLITUDE: fmi2ValueReference = 261;
 /// `wheel[3].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 3, in 1..=100
 pub const WT_VR_WHEEL3_HARMONIC2_ORDER: fmi2ValueReference = 262;
-/// `wheel[3].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 3, finite
+/// `wheel[3].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 3, in [-1000, 1000]
 pub const WT_VR_WHEEL3_HARMONIC2_PHASE: fmi2ValueReference = 263;
 /// `wheel[3].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 3 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL3_HARMONIC3_AMPLITUDE: fmi2ValueReference = 264;
 /// `wheel[3].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 3, in 1..=100
 pub const WT_VR_WHEEL3_HARMONIC3_ORDER: fmi2ValueReference = 265;
-/// `wheel[3].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 3, finite
+/// `wheel[3].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 3, in [-1000, 1000]
 pub const WT_VR_WHEEL3_HARMONIC3_PHASE: fmi2ValueReference = 266;
 /// `wheel[3].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 3 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL3_HARMONIC4_AMPLITUDE: fmi2ValueReference = 267;
 /// `wheel[3].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 3, in 1..=100
 pub const WT_VR_WHEEL3_HARMONIC4_ORDER: fmi2ValueReference = 268;
-/// `wheel[3].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 3, finite
+/// `wheel[3].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 3, in [-1000, 1000]
 pub const WT_VR_WHEEL3_HARMONIC4_PHASE: fmi2ValueReference = 269;
 /// `wheel[3].flat[1].type` (parameter Integer): type of flat 1 of wheel 3: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL3_FLAT1_TYPE: fmi2ValueReference = 270;
@@ -548,7 +548,7 @@ pub const WT_VR_WHEEL3_FLAT1_TYPE: fmi2ValueReference = 270;
 pub const WT_VR_WHEEL3_FLAT1_DEPTH: fmi2ValueReference = 271;
 /// `wheel[3].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 3, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL3_FLAT1_LENGTH: fmi2ValueReference = 272;
-/// `wheel[3].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 3 on the tread, finite
+/// `wheel[3].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 3 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL3_FLAT1_POSITION: fmi2ValueReference = 273;
 /// `wheel[3].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 3: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL3_FLAT1_SHAPE: fmi2ValueReference = 274;
@@ -558,7 +558,7 @@ pub const WT_VR_WHEEL3_FLAT2_TYPE: fmi2ValueReference = 275;
 pub const WT_VR_WHEEL3_FLAT2_DEPTH: fmi2ValueReference = 276;
 /// `wheel[3].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 3, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL3_FLAT2_LENGTH: fmi2ValueReference = 277;
-/// `wheel[3].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 3 on the tread, finite
+/// `wheel[3].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 3 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL3_FLAT2_POSITION: fmi2ValueReference = 278;
 /// `wheel[3].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 3: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL3_FLAT2_SHAPE: fmi2ValueReference = 279;
@@ -568,7 +568,7 @@ pub const WT_VR_WHEEL3_FLAT3_TYPE: fmi2ValueReference = 280;
 pub const WT_VR_WHEEL3_FLAT3_DEPTH: fmi2ValueReference = 281;
 /// `wheel[3].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 3, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL3_FLAT3_LENGTH: fmi2ValueReference = 282;
-/// `wheel[3].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 3 on the tread, finite
+/// `wheel[3].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 3 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL3_FLAT3_POSITION: fmi2ValueReference = 283;
 /// `wheel[3].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 3: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL3_FLAT3_SHAPE: fmi2ValueReference = 284;
@@ -576,25 +576,25 @@ pub const WT_VR_WHEEL3_FLAT3_SHAPE: fmi2ValueReference = 284;
 pub const WT_VR_WHEEL4_HARMONIC1_AMPLITUDE: fmi2ValueReference = 285;
 /// `wheel[4].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 4, in 1..=100
 pub const WT_VR_WHEEL4_HARMONIC1_ORDER: fmi2ValueReference = 286;
-/// `wheel[4].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 4, finite
+/// `wheel[4].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 4, in [-1000, 1000]
 pub const WT_VR_WHEEL4_HARMONIC1_PHASE: fmi2ValueReference = 287;
 /// `wheel[4].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 4 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL4_HARMONIC2_AMPLITUDE: fmi2ValueReference = 288;
 /// `wheel[4].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 4, in 1..=100
 pub const WT_VR_WHEEL4_HARMONIC2_ORDER: fmi2ValueReference = 289;
-/// `wheel[4].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 4, finite
+/// `wheel[4].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 4, in [-1000, 1000]
 pub const WT_VR_WHEEL4_HARMONIC2_PHASE: fmi2ValueReference = 290;
 /// `wheel[4].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 4 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL4_HARMONIC3_AMPLITUDE: fmi2ValueReference = 291;
 /// `wheel[4].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 4, in 1..=100
 pub const WT_VR_WHEEL4_HARMONIC3_ORDER: fmi2ValueReference = 292;
-/// `wheel[4].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 4, finite
+/// `wheel[4].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 4, in [-1000, 1000]
 pub const WT_VR_WHEEL4_HARMONIC3_PHASE: fmi2ValueReference = 293;
 /// `wheel[4].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 4 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL4_HARMONIC4_AMPLITUDE: fmi2ValueReference = 294;
 /// `wheel[4].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 4, in 1..=100
 pub const WT_VR_WHEEL4_HARMONIC4_ORDER: fmi2ValueReference = 295;
-/// `wheel[4].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 4, finite
+/// `wheel[4].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 4, in [-1000, 1000]
 pub const WT_VR_WHEEL4_HARMONIC4_PHASE: fmi2ValueReference = 296;
 /// `wheel[4].flat[1].type` (parameter Integer): type of flat 1 of wheel 4: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL4_FLAT1_TYPE: fmi2ValueReference = 297;
@@ -602,7 +602,7 @@ pub const WT_VR_WHEEL4_FLAT1_TYPE: fmi2ValueReference = 297;
 pub const WT_VR_WHEEL4_FLAT1_DEPTH: fmi2ValueReference = 298;
 /// `wheel[4].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 4, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL4_FLAT1_LENGTH: fmi2ValueReference = 299;
-/// `wheel[4].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 4 on the tread, finite
+/// `wheel[4].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 4 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL4_FLAT1_POSITION: fmi2ValueReference = 300;
 /// `wheel[4].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 4: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL4_FLAT1_SHAPE: fmi2ValueReference = 301;
@@ -612,7 +612,7 @@ pub const WT_VR_WHEEL4_FLAT2_TYPE: fmi2ValueReference = 302;
 pub const WT_VR_WHEEL4_FLAT2_DEPTH: fmi2ValueReference = 303;
 /// `wheel[4].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 4, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL4_FLAT2_LENGTH: fmi2ValueReference = 304;
-/// `wheel[4].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 4 on the tread, finite
+/// `wheel[4].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 4 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL4_FLAT2_POSITION: fmi2ValueReference = 305;
 /// `wheel[4].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 4: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL4_FLAT2_SHAPE: fmi2ValueReference = 306;
@@ -622,7 +622,7 @@ pub const WT_VR_WHEEL4_FLAT3_TYPE: fmi2ValueReference = 307;
 pub const WT_VR_WHEEL4_FLAT3_DEPTH: fmi2ValueReference = 308;
 /// `wheel[4].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 4, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL4_FLAT3_LENGTH: fmi2ValueReference = 309;
-/// `wheel[4].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 4 on the tread, finite
+/// `wheel[4].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 4 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL4_FLAT3_POSITION: fmi2ValueReference = 310;
 /// `wheel[4].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 4: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL4_FLAT3_SHAPE: fmi2ValueReference = 311;
@@ -630,25 +630,25 @@ pub const WT_VR_WHEEL4_FLAT3_SHAPE: fmi2ValueReference = 311;
 pub const WT_VR_WHEEL5_HARMONIC1_AMPLITUDE: fmi2ValueReference = 312;
 /// `wheel[5].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 5, in 1..=100
 pub const WT_VR_WHEEL5_HARMONIC1_ORDER: fmi2ValueReference = 313;
-/// `wheel[5].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 5, finite
+/// `wheel[5].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 5, in [-1000, 1000]
 pub const WT_VR_WHEEL5_HARMONIC1_PHASE: fmi2ValueReference = 314;
 /// `wheel[5].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 5 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL5_HARMONIC2_AMPLITUDE: fmi2ValueReference = 315;
 /// `wheel[5].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 5, in 1..=100
 pub const WT_VR_WHEEL5_HARMONIC2_ORDER: fmi2ValueReference = 316;
-/// `wheel[5].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 5, finite
+/// `wheel[5].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 5, in [-1000, 1000]
 pub const WT_VR_WHEEL5_HARMONIC2_PHASE: fmi2ValueReference = 317;
 /// `wheel[5].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 5 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL5_HARMONIC3_AMPLITUDE: fmi2ValueReference = 318;
 /// `wheel[5].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 5, in 1..=100
 pub const WT_VR_WHEEL5_HARMONIC3_ORDER: fmi2ValueReference = 319;
-/// `wheel[5].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 5, finite
+/// `wheel[5].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 5, in [-1000, 1000]
 pub const WT_VR_WHEEL5_HARMONIC3_PHASE: fmi2ValueReference = 320;
 /// `wheel[5].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 5 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL5_HARMONIC4_AMPLITUDE: fmi2ValueReference = 321;
 /// `wheel[5].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 5, in 1..=100
 pub const WT_VR_WHEEL5_HARMONIC4_ORDER: fmi2ValueReference = 322;
-/// `wheel[5].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 5, finite
+/// `wheel[5].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 5, in [-1000, 1000]
 pub const WT_VR_WHEEL5_HARMONIC4_PHASE: fmi2ValueReference = 323;
 /// `wheel[5].flat[1].type` (parameter Integer): type of flat 1 of wheel 5: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL5_FLAT1_TYPE: fmi2ValueReference = 324;
@@ -656,7 +656,7 @@ pub const WT_VR_WHEEL5_FLAT1_TYPE: fmi2ValueReference = 324;
 pub const WT_VR_WHEEL5_FLAT1_DEPTH: fmi2ValueReference = 325;
 /// `wheel[5].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 5, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL5_FLAT1_LENGTH: fmi2ValueReference = 326;
-/// `wheel[5].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 5 on the tread, finite
+/// `wheel[5].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 5 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL5_FLAT1_POSITION: fmi2ValueReference = 327;
 /// `wheel[5].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 5: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL5_FLAT1_SHAPE: fmi2ValueReference = 328;
@@ -666,7 +666,7 @@ pub const WT_VR_WHEEL5_FLAT2_TYPE: fmi2ValueReference = 329;
 pub const WT_VR_WHEEL5_FLAT2_DEPTH: fmi2ValueReference = 330;
 /// `wheel[5].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 5, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL5_FLAT2_LENGTH: fmi2ValueReference = 331;
-/// `wheel[5].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 5 on the tread, finite
+/// `wheel[5].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 5 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL5_FLAT2_POSITION: fmi2ValueReference = 332;
 /// `wheel[5].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 5: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL5_FLAT2_SHAPE: fmi2ValueReference = 333;
@@ -676,7 +676,7 @@ pub const WT_VR_WHEEL5_FLAT3_TYPE: fmi2ValueReference = 334;
 pub const WT_VR_WHEEL5_FLAT3_DEPTH: fmi2ValueReference = 335;
 /// `wheel[5].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 5, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL5_FLAT3_LENGTH: fmi2ValueReference = 336;
-/// `wheel[5].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 5 on the tread, finite
+/// `wheel[5].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 5 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL5_FLAT3_POSITION: fmi2ValueReference = 337;
 /// `wheel[5].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 5: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL5_FLAT3_SHAPE: fmi2ValueReference = 338;
@@ -684,25 +684,25 @@ pub const WT_VR_WHEEL5_FLAT3_SHAPE: fmi2ValueReference = 338;
 pub const WT_VR_WHEEL6_HARMONIC1_AMPLITUDE: fmi2ValueReference = 339;
 /// `wheel[6].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 6, in 1..=100
 pub const WT_VR_WHEEL6_HARMONIC1_ORDER: fmi2ValueReference = 340;
-/// `wheel[6].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 6, finite
+/// `wheel[6].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 6, in [-1000, 1000]
 pub const WT_VR_WHEEL6_HARMONIC1_PHASE: fmi2ValueReference = 341;
 /// `wheel[6].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 6 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL6_HARMONIC2_AMPLITUDE: fmi2ValueReference = 342;
 /// `wheel[6].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 6, in 1..=100
 pub const WT_VR_WHEEL6_HARMONIC2_ORDER: fmi2ValueReference = 343;
-/// `wheel[6].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 6, finite
+/// `wheel[6].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 6, in [-1000, 1000]
 pub const WT_VR_WHEEL6_HARMONIC2_PHASE: fmi2ValueReference = 344;
 /// `wheel[6].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 6 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL6_HARMONIC3_AMPLITUDE: fmi2ValueReference = 345;
 /// `wheel[6].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 6, in 1..=100
 pub const WT_VR_WHEEL6_HARMONIC3_ORDER: fmi2ValueReference = 346;
-/// `wheel[6].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 6, finite
+/// `wheel[6].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 6, in [-1000, 1000]
 pub const WT_VR_WHEEL6_HARMONIC3_PHASE: fmi2ValueReference = 347;
 /// `wheel[6].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 6 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL6_HARMONIC4_AMPLITUDE: fmi2ValueReference = 348;
 /// `wheel[6].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 6, in 1..=100
 pub const WT_VR_WHEEL6_HARMONIC4_ORDER: fmi2ValueReference = 349;
-/// `wheel[6].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 6, finite
+/// `wheel[6].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 6, in [-1000, 1000]
 pub const WT_VR_WHEEL6_HARMONIC4_PHASE: fmi2ValueReference = 350;
 /// `wheel[6].flat[1].type` (parameter Integer): type of flat 1 of wheel 6: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL6_FLAT1_TYPE: fmi2ValueReference = 351;
@@ -710,7 +710,7 @@ pub const WT_VR_WHEEL6_FLAT1_TYPE: fmi2ValueReference = 351;
 pub const WT_VR_WHEEL6_FLAT1_DEPTH: fmi2ValueReference = 352;
 /// `wheel[6].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 6, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL6_FLAT1_LENGTH: fmi2ValueReference = 353;
-/// `wheel[6].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 6 on the tread, finite
+/// `wheel[6].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 6 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL6_FLAT1_POSITION: fmi2ValueReference = 354;
 /// `wheel[6].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 6: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL6_FLAT1_SHAPE: fmi2ValueReference = 355;
@@ -720,7 +720,7 @@ pub const WT_VR_WHEEL6_FLAT2_TYPE: fmi2ValueReference = 356;
 pub const WT_VR_WHEEL6_FLAT2_DEPTH: fmi2ValueReference = 357;
 /// `wheel[6].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 6, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL6_FLAT2_LENGTH: fmi2ValueReference = 358;
-/// `wheel[6].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 6 on the tread, finite
+/// `wheel[6].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 6 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL6_FLAT2_POSITION: fmi2ValueReference = 359;
 /// `wheel[6].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 6: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL6_FLAT2_SHAPE: fmi2ValueReference = 360;
@@ -730,7 +730,7 @@ pub const WT_VR_WHEEL6_FLAT3_TYPE: fmi2ValueReference = 361;
 pub const WT_VR_WHEEL6_FLAT3_DEPTH: fmi2ValueReference = 362;
 /// `wheel[6].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 6, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL6_FLAT3_LENGTH: fmi2ValueReference = 363;
-/// `wheel[6].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 6 on the tread, finite
+/// `wheel[6].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 6 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL6_FLAT3_POSITION: fmi2ValueReference = 364;
 /// `wheel[6].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 6: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL6_FLAT3_SHAPE: fmi2ValueReference = 365;
@@ -738,25 +738,25 @@ pub const WT_VR_WHEEL6_FLAT3_SHAPE: fmi2ValueReference = 365;
 pub const WT_VR_WHEEL7_HARMONIC1_AMPLITUDE: fmi2ValueReference = 366;
 /// `wheel[7].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 7, in 1..=100
 pub const WT_VR_WHEEL7_HARMONIC1_ORDER: fmi2ValueReference = 367;
-/// `wheel[7].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 7, finite
+/// `wheel[7].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 7, in [-1000, 1000]
 pub const WT_VR_WHEEL7_HARMONIC1_PHASE: fmi2ValueReference = 368;
 /// `wheel[7].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 7 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL7_HARMONIC2_AMPLITUDE: fmi2ValueReference = 369;
 /// `wheel[7].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 7, in 1..=100
 pub const WT_VR_WHEEL7_HARMONIC2_ORDER: fmi2ValueReference = 370;
-/// `wheel[7].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 7, finite
+/// `wheel[7].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 7, in [-1000, 1000]
 pub const WT_VR_WHEEL7_HARMONIC2_PHASE: fmi2ValueReference = 371;
 /// `wheel[7].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 7 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL7_HARMONIC3_AMPLITUDE: fmi2ValueReference = 372;
 /// `wheel[7].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 7, in 1..=100
 pub const WT_VR_WHEEL7_HARMONIC3_ORDER: fmi2ValueReference = 373;
-/// `wheel[7].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 7, finite
+/// `wheel[7].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 7, in [-1000, 1000]
 pub const WT_VR_WHEEL7_HARMONIC3_PHASE: fmi2ValueReference = 374;
 /// `wheel[7].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 7 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL7_HARMONIC4_AMPLITUDE: fmi2ValueReference = 375;
 /// `wheel[7].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 7, in 1..=100
 pub const WT_VR_WHEEL7_HARMONIC4_ORDER: fmi2ValueReference = 376;
-/// `wheel[7].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 7, finite
+/// `wheel[7].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 7, in [-1000, 1000]
 pub const WT_VR_WHEEL7_HARMONIC4_PHASE: fmi2ValueReference = 377;
 /// `wheel[7].flat[1].type` (parameter Integer): type of flat 1 of wheel 7: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL7_FLAT1_TYPE: fmi2ValueReference = 378;
@@ -764,7 +764,7 @@ pub const WT_VR_WHEEL7_FLAT1_TYPE: fmi2ValueReference = 378;
 pub const WT_VR_WHEEL7_FLAT1_DEPTH: fmi2ValueReference = 379;
 /// `wheel[7].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 7, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL7_FLAT1_LENGTH: fmi2ValueReference = 380;
-/// `wheel[7].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 7 on the tread, finite
+/// `wheel[7].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 7 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL7_FLAT1_POSITION: fmi2ValueReference = 381;
 /// `wheel[7].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 7: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL7_FLAT1_SHAPE: fmi2ValueReference = 382;
@@ -774,7 +774,7 @@ pub const WT_VR_WHEEL7_FLAT2_TYPE: fmi2ValueReference = 383;
 pub const WT_VR_WHEEL7_FLAT2_DEPTH: fmi2ValueReference = 384;
 /// `wheel[7].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 7, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL7_FLAT2_LENGTH: fmi2ValueReference = 385;
-/// `wheel[7].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 7 on the tread, finite
+/// `wheel[7].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 7 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL7_FLAT2_POSITION: fmi2ValueReference = 386;
 /// `wheel[7].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 7: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL7_FLAT2_SHAPE: fmi2ValueReference = 387;
@@ -784,7 +784,7 @@ pub const WT_VR_WHEEL7_FLAT3_TYPE: fmi2ValueReference = 388;
 pub const WT_VR_WHEEL7_FLAT3_DEPTH: fmi2ValueReference = 389;
 /// `wheel[7].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 7, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL7_FLAT3_LENGTH: fmi2ValueReference = 390;
-/// `wheel[7].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 7 on the tread, finite
+/// `wheel[7].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 7 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL7_FLAT3_POSITION: fmi2ValueReference = 391;
 /// `wheel[7].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 7: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL7_FLAT3_SHAPE: fmi2ValueReference = 392;
@@ -792,25 +792,25 @@ pub const WT_VR_WHEEL7_FLAT3_SHAPE: fmi2ValueReference = 392;
 pub const WT_VR_WHEEL8_HARMONIC1_AMPLITUDE: fmi2ValueReference = 393;
 /// `wheel[8].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 8, in 1..=100
 pub const WT_VR_WHEEL8_HARMONIC1_ORDER: fmi2ValueReference = 394;
-/// `wheel[8].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 8, finite
+/// `wheel[8].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 8, in [-1000, 1000]
 pub const WT_VR_WHEEL8_HARMONIC1_PHASE: fmi2ValueReference = 395;
 /// `wheel[8].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 8 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL8_HARMONIC2_AMPLITUDE: fmi2ValueReference = 396;
 /// `wheel[8].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 8, in 1..=100
 pub const WT_VR_WHEEL8_HARMONIC2_ORDER: fmi2ValueReference = 397;
-/// `wheel[8].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 8, finite
+/// `wheel[8].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 8, in [-1000, 1000]
 pub const WT_VR_WHEEL8_HARMONIC2_PHASE: fmi2ValueReference = 398;
 /// `wheel[8].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 8 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL8_HARMONIC3_AMPLITUDE: fmi2ValueReference = 399;
 /// `wheel[8].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 8, in 1..=100
 pub const WT_VR_WHEEL8_HARMONIC3_ORDER: fmi2ValueReference = 400;
-/// `wheel[8].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 8, finite
+/// `wheel[8].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 8, in [-1000, 1000]
 pub const WT_VR_WHEEL8_HARMONIC3_PHASE: fmi2ValueReference = 401;
 /// `wheel[8].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 8 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL8_HARMONIC4_AMPLITUDE: fmi2ValueReference = 402;
 /// `wheel[8].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 8, in 1..=100
 pub const WT_VR_WHEEL8_HARMONIC4_ORDER: fmi2ValueReference = 403;
-/// `wheel[8].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 8, finite
+/// `wheel[8].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 8, in [-1000, 1000]
 pub const WT_VR_WHEEL8_HARMONIC4_PHASE: fmi2ValueReference = 404;
 /// `wheel[8].flat[1].type` (parameter Integer): type of flat 1 of wheel 8: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL8_FLAT1_TYPE: fmi2ValueReference = 405;
@@ -818,7 +818,7 @@ pub const WT_VR_WHEEL8_FLAT1_TYPE: fmi2ValueReference = 405;
 pub const WT_VR_WHEEL8_FLAT1_DEPTH: fmi2ValueReference = 406;
 /// `wheel[8].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 8, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL8_FLAT1_LENGTH: fmi2ValueReference = 407;
-/// `wheel[8].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 8 on the tread, finite
+/// `wheel[8].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 8 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL8_FLAT1_POSITION: fmi2ValueReference = 408;
 /// `wheel[8].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 8: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL8_FLAT1_SHAPE: fmi2ValueReference = 409;
@@ -828,7 +828,7 @@ pub const WT_VR_WHEEL8_FLAT2_TYPE: fmi2ValueReference = 410;
 pub const WT_VR_WHEEL8_FLAT2_DEPTH: fmi2ValueReference = 411;
 /// `wheel[8].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 8, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL8_FLAT2_LENGTH: fmi2ValueReference = 412;
-/// `wheel[8].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 8 on the tread, finite
+/// `wheel[8].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 8 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL8_FLAT2_POSITION: fmi2ValueReference = 413;
 /// `wheel[8].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 8: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL8_FLAT2_SHAPE: fmi2ValueReference = 414;
@@ -838,7 +838,7 @@ pub const WT_VR_WHEEL8_FLAT3_TYPE: fmi2ValueReference = 415;
 pub const WT_VR_WHEEL8_FLAT3_DEPTH: fmi2ValueReference = 416;
 /// `wheel[8].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 8, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL8_FLAT3_LENGTH: fmi2ValueReference = 417;
-/// `wheel[8].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 8 on the tread, finite
+/// `wheel[8].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 8 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL8_FLAT3_POSITION: fmi2ValueReference = 418;
 /// `wheel[8].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 8: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL8_FLAT3_SHAPE: fmi2ValueReference = 419;
@@ -846,25 +846,25 @@ pub const WT_VR_WHEEL8_FLAT3_SHAPE: fmi2ValueReference = 419;
 pub const WT_VR_WHEEL9_HARMONIC1_AMPLITUDE: fmi2ValueReference = 420;
 /// `wheel[9].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 9, in 1..=100
 pub const WT_VR_WHEEL9_HARMONIC1_ORDER: fmi2ValueReference = 421;
-/// `wheel[9].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 9, finite
+/// `wheel[9].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 9, in [-1000, 1000]
 pub const WT_VR_WHEEL9_HARMONIC1_PHASE: fmi2ValueReference = 422;
 /// `wheel[9].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 9 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL9_HARMONIC2_AMPLITUDE: fmi2ValueReference = 423;
 /// `wheel[9].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 9, in 1..=100
 pub const WT_VR_WHEEL9_HARMONIC2_ORDER: fmi2ValueReference = 424;
-/// `wheel[9].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 9, finite
+/// `wheel[9].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 9, in [-1000, 1000]
 pub const WT_VR_WHEEL9_HARMONIC2_PHASE: fmi2ValueReference = 425;
 /// `wheel[9].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 9 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL9_HARMONIC3_AMPLITUDE: fmi2ValueReference = 426;
 /// `wheel[9].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 9, in 1..=100
 pub const WT_VR_WHEEL9_HARMONIC3_ORDER: fmi2ValueReference = 427;
-/// `wheel[9].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 9, finite
+/// `wheel[9].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 9, in [-1000, 1000]
 pub const WT_VR_WHEEL9_HARMONIC3_PHASE: fmi2ValueReference = 428;
 /// `wheel[9].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 9 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL9_HARMONIC4_AMPLITUDE: fmi2ValueReference = 429;
 /// `wheel[9].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 9, in 1..=100
 pub const WT_VR_WHEEL9_HARMONIC4_ORDER: fmi2ValueReference = 430;
-/// `wheel[9].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 9, finite
+/// `wheel[9].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 9, in [-1000, 1000]
 pub const WT_VR_WHEEL9_HARMONIC4_PHASE: fmi2ValueReference = 431;
 /// `wheel[9].flat[1].type` (parameter Integer): type of flat 1 of wheel 9: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL9_FLAT1_TYPE: fmi2ValueReference = 432;
@@ -872,7 +872,7 @@ pub const WT_VR_WHEEL9_FLAT1_TYPE: fmi2ValueReference = 432;
 pub const WT_VR_WHEEL9_FLAT1_DEPTH: fmi2ValueReference = 433;
 /// `wheel[9].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 9, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL9_FLAT1_LENGTH: fmi2ValueReference = 434;
-/// `wheel[9].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 9 on the tread, finite
+/// `wheel[9].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 9 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL9_FLAT1_POSITION: fmi2ValueReference = 435;
 /// `wheel[9].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 9: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL9_FLAT1_SHAPE: fmi2ValueReference = 436;
@@ -882,7 +882,7 @@ pub const WT_VR_WHEEL9_FLAT2_TYPE: fmi2ValueReference = 437;
 pub const WT_VR_WHEEL9_FLAT2_DEPTH: fmi2ValueReference = 438;
 /// `wheel[9].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 9, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL9_FLAT2_LENGTH: fmi2ValueReference = 439;
-/// `wheel[9].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 9 on the tread, finite
+/// `wheel[9].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 9 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL9_FLAT2_POSITION: fmi2ValueReference = 440;
 /// `wheel[9].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 9: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL9_FLAT2_SHAPE: fmi2ValueReference = 441;
@@ -892,7 +892,7 @@ pub const WT_VR_WHEEL9_FLAT3_TYPE: fmi2ValueReference = 442;
 pub const WT_VR_WHEEL9_FLAT3_DEPTH: fmi2ValueReference = 443;
 /// `wheel[9].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 9, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL9_FLAT3_LENGTH: fmi2ValueReference = 444;
-/// `wheel[9].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 9 on the tread, finite
+/// `wheel[9].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 9 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL9_FLAT3_POSITION: fmi2ValueReference = 445;
 /// `wheel[9].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 9: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL9_FLAT3_SHAPE: fmi2ValueReference = 446;
@@ -900,25 +900,25 @@ pub const WT_VR_WHEEL9_FLAT3_SHAPE: fmi2ValueReference = 446;
 pub const WT_VR_WHEEL10_HARMONIC1_AMPLITUDE: fmi2ValueReference = 447;
 /// `wheel[10].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 10, in 1..=100
 pub const WT_VR_WHEEL10_HARMONIC1_ORDER: fmi2ValueReference = 448;
-/// `wheel[10].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 10, finite
+/// `wheel[10].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 10, in [-1000, 1000]
 pub const WT_VR_WHEEL10_HARMONIC1_PHASE: fmi2ValueReference = 449;
 /// `wheel[10].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 10 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL10_HARMONIC2_AMPLITUDE: fmi2ValueReference = 450;
 /// `wheel[10].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 10, in 1..=100
 pub const WT_VR_WHEEL10_HARMONIC2_ORDER: fmi2ValueReference = 451;
-/// `wheel[10].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 10, finite
+/// `wheel[10].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 10, in [-1000, 1000]
 pub const WT_VR_WHEEL10_HARMONIC2_PHASE: fmi2ValueReference = 452;
 /// `wheel[10].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 10 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL10_HARMONIC3_AMPLITUDE: fmi2ValueReference = 453;
 /// `wheel[10].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 10, in 1..=100
 pub const WT_VR_WHEEL10_HARMONIC3_ORDER: fmi2ValueReference = 454;
-/// `wheel[10].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 10, finite
+/// `wheel[10].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 10, in [-1000, 1000]
 pub const WT_VR_WHEEL10_HARMONIC3_PHASE: fmi2ValueReference = 455;
 /// `wheel[10].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 10 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL10_HARMONIC4_AMPLITUDE: fmi2ValueReference = 456;
 /// `wheel[10].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 10, in 1..=100
 pub const WT_VR_WHEEL10_HARMONIC4_ORDER: fmi2ValueReference = 457;
-/// `wheel[10].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 10, finite
+/// `wheel[10].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 10, in [-1000, 1000]
 pub const WT_VR_WHEEL10_HARMONIC4_PHASE: fmi2ValueReference = 458;
 /// `wheel[10].flat[1].type` (parameter Integer): type of flat 1 of wheel 10: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL10_FLAT1_TYPE: fmi2ValueReference = 459;
@@ -926,7 +926,7 @@ pub const WT_VR_WHEEL10_FLAT1_TYPE: fmi2ValueReference = 459;
 pub const WT_VR_WHEEL10_FLAT1_DEPTH: fmi2ValueReference = 460;
 /// `wheel[10].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 10, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL10_FLAT1_LENGTH: fmi2ValueReference = 461;
-/// `wheel[10].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 10 on the tread, finite
+/// `wheel[10].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 10 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL10_FLAT1_POSITION: fmi2ValueReference = 462;
 /// `wheel[10].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 10: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL10_FLAT1_SHAPE: fmi2ValueReference = 463;
@@ -936,7 +936,7 @@ pub const WT_VR_WHEEL10_FLAT2_TYPE: fmi2ValueReference = 464;
 pub const WT_VR_WHEEL10_FLAT2_DEPTH: fmi2ValueReference = 465;
 /// `wheel[10].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 10, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL10_FLAT2_LENGTH: fmi2ValueReference = 466;
-/// `wheel[10].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 10 on the tread, finite
+/// `wheel[10].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 10 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL10_FLAT2_POSITION: fmi2ValueReference = 467;
 /// `wheel[10].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 10: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL10_FLAT2_SHAPE: fmi2ValueReference = 468;
@@ -946,7 +946,7 @@ pub const WT_VR_WHEEL10_FLAT3_TYPE: fmi2ValueReference = 469;
 pub const WT_VR_WHEEL10_FLAT3_DEPTH: fmi2ValueReference = 470;
 /// `wheel[10].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 10, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL10_FLAT3_LENGTH: fmi2ValueReference = 471;
-/// `wheel[10].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 10 on the tread, finite
+/// `wheel[10].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 10 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL10_FLAT3_POSITION: fmi2ValueReference = 472;
 /// `wheel[10].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 10: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL10_FLAT3_SHAPE: fmi2ValueReference = 473;
@@ -954,25 +954,25 @@ pub const WT_VR_WHEEL10_FLAT3_SHAPE: fmi2ValueReference = 473;
 pub const WT_VR_WHEEL11_HARMONIC1_AMPLITUDE: fmi2ValueReference = 474;
 /// `wheel[11].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 11, in 1..=100
 pub const WT_VR_WHEEL11_HARMONIC1_ORDER: fmi2ValueReference = 475;
-/// `wheel[11].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 11, finite
+/// `wheel[11].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 11, in [-1000, 1000]
 pub const WT_VR_WHEEL11_HARMONIC1_PHASE: fmi2ValueReference = 476;
 /// `wheel[11].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 11 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL11_HARMONIC2_AMPLITUDE: fmi2ValueReference = 477;
 /// `wheel[11].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 11, in 1..=100
 pub const WT_VR_WHEEL11_HARMONIC2_ORDER: fmi2ValueReference = 478;
-/// `wheel[11].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 11, finite
+/// `wheel[11].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 11, in [-1000, 1000]
 pub const WT_VR_WHEEL11_HARMONIC2_PHASE: fmi2ValueReference = 479;
 /// `wheel[11].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 11 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL11_HARMONIC3_AMPLITUDE: fmi2ValueReference = 480;
 /// `wheel[11].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 11, in 1..=100
 pub const WT_VR_WHEEL11_HARMONIC3_ORDER: fmi2ValueReference = 481;
-/// `wheel[11].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 11, finite
+/// `wheel[11].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 11, in [-1000, 1000]
 pub const WT_VR_WHEEL11_HARMONIC3_PHASE: fmi2ValueReference = 482;
 /// `wheel[11].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 11 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL11_HARMONIC4_AMPLITUDE: fmi2ValueReference = 483;
 /// `wheel[11].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 11, in 1..=100
 pub const WT_VR_WHEEL11_HARMONIC4_ORDER: fmi2ValueReference = 484;
-/// `wheel[11].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 11, finite
+/// `wheel[11].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 11, in [-1000, 1000]
 pub const WT_VR_WHEEL11_HARMONIC4_PHASE: fmi2ValueReference = 485;
 /// `wheel[11].flat[1].type` (parameter Integer): type of flat 1 of wheel 11: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL11_FLAT1_TYPE: fmi2ValueReference = 486;
@@ -980,7 +980,7 @@ pub const WT_VR_WHEEL11_FLAT1_TYPE: fmi2ValueReference = 486;
 pub const WT_VR_WHEEL11_FLAT1_DEPTH: fmi2ValueReference = 487;
 /// `wheel[11].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 11, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL11_FLAT1_LENGTH: fmi2ValueReference = 488;
-/// `wheel[11].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 11 on the tread, finite
+/// `wheel[11].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 11 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL11_FLAT1_POSITION: fmi2ValueReference = 489;
 /// `wheel[11].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 11: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL11_FLAT1_SHAPE: fmi2ValueReference = 490;
@@ -990,7 +990,7 @@ pub const WT_VR_WHEEL11_FLAT2_TYPE: fmi2ValueReference = 491;
 pub const WT_VR_WHEEL11_FLAT2_DEPTH: fmi2ValueReference = 492;
 /// `wheel[11].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 11, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL11_FLAT2_LENGTH: fmi2ValueReference = 493;
-/// `wheel[11].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 11 on the tread, finite
+/// `wheel[11].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 11 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL11_FLAT2_POSITION: fmi2ValueReference = 494;
 /// `wheel[11].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 11: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL11_FLAT2_SHAPE: fmi2ValueReference = 495;
@@ -1000,7 +1000,7 @@ pub const WT_VR_WHEEL11_FLAT3_TYPE: fmi2ValueReference = 496;
 pub const WT_VR_WHEEL11_FLAT3_DEPTH: fmi2ValueReference = 497;
 /// `wheel[11].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 11, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL11_FLAT3_LENGTH: fmi2ValueReference = 498;
-/// `wheel[11].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 11 on the tread, finite
+/// `wheel[11].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 11 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL11_FLAT3_POSITION: fmi2ValueReference = 499;
 /// `wheel[11].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 11: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL11_FLAT3_SHAPE: fmi2ValueReference = 500;
@@ -1008,25 +1008,25 @@ pub const WT_VR_WHEEL11_FLAT3_SHAPE: fmi2ValueReference = 500;
 pub const WT_VR_WHEEL12_HARMONIC1_AMPLITUDE: fmi2ValueReference = 501;
 /// `wheel[12].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 12, in 1..=100
 pub const WT_VR_WHEEL12_HARMONIC1_ORDER: fmi2ValueReference = 502;
-/// `wheel[12].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 12, finite
+/// `wheel[12].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 12, in [-1000, 1000]
 pub const WT_VR_WHEEL12_HARMONIC1_PHASE: fmi2ValueReference = 503;
 /// `wheel[12].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 12 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL12_HARMONIC2_AMPLITUDE: fmi2ValueReference = 504;
 /// `wheel[12].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 12, in 1..=100
 pub const WT_VR_WHEEL12_HARMONIC2_ORDER: fmi2ValueReference = 505;
-/// `wheel[12].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 12, finite
+/// `wheel[12].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 12, in [-1000, 1000]
 pub const WT_VR_WHEEL12_HARMONIC2_PHASE: fmi2ValueReference = 506;
 /// `wheel[12].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 12 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL12_HARMONIC3_AMPLITUDE: fmi2ValueReference = 507;
 /// `wheel[12].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 12, in 1..=100
 pub const WT_VR_WHEEL12_HARMONIC3_ORDER: fmi2ValueReference = 508;
-/// `wheel[12].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 12, finite
+/// `wheel[12].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 12, in [-1000, 1000]
 pub const WT_VR_WHEEL12_HARMONIC3_PHASE: fmi2ValueReference = 509;
 /// `wheel[12].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 12 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL12_HARMONIC4_AMPLITUDE: fmi2ValueReference = 510;
 /// `wheel[12].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 12, in 1..=100
 pub const WT_VR_WHEEL12_HARMONIC4_ORDER: fmi2ValueReference = 511;
-/// `wheel[12].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 12, finite
+/// `wheel[12].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 12, in [-1000, 1000]
 pub const WT_VR_WHEEL12_HARMONIC4_PHASE: fmi2ValueReference = 512;
 /// `wheel[12].flat[1].type` (parameter Integer): type of flat 1 of wheel 12: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL12_FLAT1_TYPE: fmi2ValueReference = 513;
@@ -1034,7 +1034,7 @@ pub const WT_VR_WHEEL12_FLAT1_TYPE: fmi2ValueReference = 513;
 pub const WT_VR_WHEEL12_FLAT1_DEPTH: fmi2ValueReference = 514;
 /// `wheel[12].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 12, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL12_FLAT1_LENGTH: fmi2ValueReference = 515;
-/// `wheel[12].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 12 on the tread, finite
+/// `wheel[12].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 12 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL12_FLAT1_POSITION: fmi2ValueReference = 516;
 /// `wheel[12].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 12: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL12_FLAT1_SHAPE: fmi2ValueReference = 517;
@@ -1044,7 +1044,7 @@ pub const WT_VR_WHEEL12_FLAT2_TYPE: fmi2ValueReference = 518;
 pub const WT_VR_WHEEL12_FLAT2_DEPTH: fmi2ValueReference = 519;
 /// `wheel[12].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 12, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL12_FLAT2_LENGTH: fmi2ValueReference = 520;
-/// `wheel[12].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 12 on the tread, finite
+/// `wheel[12].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 12 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL12_FLAT2_POSITION: fmi2ValueReference = 521;
 /// `wheel[12].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 12: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL12_FLAT2_SHAPE: fmi2ValueReference = 522;
@@ -1054,7 +1054,7 @@ pub const WT_VR_WHEEL12_FLAT3_TYPE: fmi2ValueReference = 523;
 pub const WT_VR_WHEEL12_FLAT3_DEPTH: fmi2ValueReference = 524;
 /// `wheel[12].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 12, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL12_FLAT3_LENGTH: fmi2ValueReference = 525;
-/// `wheel[12].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 12 on the tread, finite
+/// `wheel[12].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 12 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL12_FLAT3_POSITION: fmi2ValueReference = 526;
 /// `wheel[12].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 12: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL12_FLAT3_SHAPE: fmi2ValueReference = 527;
@@ -1062,25 +1062,25 @@ pub const WT_VR_WHEEL12_FLAT3_SHAPE: fmi2ValueReference = 527;
 pub const WT_VR_WHEEL13_HARMONIC1_AMPLITUDE: fmi2ValueReference = 528;
 /// `wheel[13].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 13, in 1..=100
 pub const WT_VR_WHEEL13_HARMONIC1_ORDER: fmi2ValueReference = 529;
-/// `wheel[13].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 13, finite
+/// `wheel[13].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 13, in [-1000, 1000]
 pub const WT_VR_WHEEL13_HARMONIC1_PHASE: fmi2ValueReference = 530;
 /// `wheel[13].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 13 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL13_HARMONIC2_AMPLITUDE: fmi2ValueReference = 531;
 /// `wheel[13].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 13, in 1..=100
 pub const WT_VR_WHEEL13_HARMONIC2_ORDER: fmi2ValueReference = 532;
-/// `wheel[13].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 13, finite
+/// `wheel[13].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 13, in [-1000, 1000]
 pub const WT_VR_WHEEL13_HARMONIC2_PHASE: fmi2ValueReference = 533;
 /// `wheel[13].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 13 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL13_HARMONIC3_AMPLITUDE: fmi2ValueReference = 534;
 /// `wheel[13].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 13, in 1..=100
 pub const WT_VR_WHEEL13_HARMONIC3_ORDER: fmi2ValueReference = 535;
-/// `wheel[13].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 13, finite
+/// `wheel[13].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 13, in [-1000, 1000]
 pub const WT_VR_WHEEL13_HARMONIC3_PHASE: fmi2ValueReference = 536;
 /// `wheel[13].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 13 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL13_HARMONIC4_AMPLITUDE: fmi2ValueReference = 537;
 /// `wheel[13].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 13, in 1..=100
 pub const WT_VR_WHEEL13_HARMONIC4_ORDER: fmi2ValueReference = 538;
-/// `wheel[13].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 13, finite
+/// `wheel[13].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 13, in [-1000, 1000]
 pub const WT_VR_WHEEL13_HARMONIC4_PHASE: fmi2ValueReference = 539;
 /// `wheel[13].flat[1].type` (parameter Integer): type of flat 1 of wheel 13: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL13_FLAT1_TYPE: fmi2ValueReference = 540;
@@ -1088,7 +1088,7 @@ pub const WT_VR_WHEEL13_FLAT1_TYPE: fmi2ValueReference = 540;
 pub const WT_VR_WHEEL13_FLAT1_DEPTH: fmi2ValueReference = 541;
 /// `wheel[13].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 13, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL13_FLAT1_LENGTH: fmi2ValueReference = 542;
-/// `wheel[13].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 13 on the tread, finite
+/// `wheel[13].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 13 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL13_FLAT1_POSITION: fmi2ValueReference = 543;
 /// `wheel[13].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 13: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL13_FLAT1_SHAPE: fmi2ValueReference = 544;
@@ -1098,7 +1098,7 @@ pub const WT_VR_WHEEL13_FLAT2_TYPE: fmi2ValueReference = 545;
 pub const WT_VR_WHEEL13_FLAT2_DEPTH: fmi2ValueReference = 546;
 /// `wheel[13].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 13, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL13_FLAT2_LENGTH: fmi2ValueReference = 547;
-/// `wheel[13].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 13 on the tread, finite
+/// `wheel[13].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 13 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL13_FLAT2_POSITION: fmi2ValueReference = 548;
 /// `wheel[13].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 13: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL13_FLAT2_SHAPE: fmi2ValueReference = 549;
@@ -1108,7 +1108,7 @@ pub const WT_VR_WHEEL13_FLAT3_TYPE: fmi2ValueReference = 550;
 pub const WT_VR_WHEEL13_FLAT3_DEPTH: fmi2ValueReference = 551;
 /// `wheel[13].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 13, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL13_FLAT3_LENGTH: fmi2ValueReference = 552;
-/// `wheel[13].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 13 on the tread, finite
+/// `wheel[13].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 13 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL13_FLAT3_POSITION: fmi2ValueReference = 553;
 /// `wheel[13].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 13: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL13_FLAT3_SHAPE: fmi2ValueReference = 554;
@@ -1116,25 +1116,25 @@ pub const WT_VR_WHEEL13_FLAT3_SHAPE: fmi2ValueReference = 554;
 pub const WT_VR_WHEEL14_HARMONIC1_AMPLITUDE: fmi2ValueReference = 555;
 /// `wheel[14].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 14, in 1..=100
 pub const WT_VR_WHEEL14_HARMONIC1_ORDER: fmi2ValueReference = 556;
-/// `wheel[14].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 14, finite
+/// `wheel[14].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 14, in [-1000, 1000]
 pub const WT_VR_WHEEL14_HARMONIC1_PHASE: fmi2ValueReference = 557;
 /// `wheel[14].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 14 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL14_HARMONIC2_AMPLITUDE: fmi2ValueReference = 558;
 /// `wheel[14].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 14, in 1..=100
 pub const WT_VR_WHEEL14_HARMONIC2_ORDER: fmi2ValueReference = 559;
-/// `wheel[14].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 14, finite
+/// `wheel[14].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 14, in [-1000, 1000]
 pub const WT_VR_WHEEL14_HARMONIC2_PHASE: fmi2ValueReference = 560;
 /// `wheel[14].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 14 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL14_HARMONIC3_AMPLITUDE: fmi2ValueReference = 561;
 /// `wheel[14].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 14, in 1..=100
 pub const WT_VR_WHEEL14_HARMONIC3_ORDER: fmi2ValueReference = 562;
-/// `wheel[14].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 14, finite
+/// `wheel[14].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 14, in [-1000, 1000]
 pub const WT_VR_WHEEL14_HARMONIC3_PHASE: fmi2ValueReference = 563;
 /// `wheel[14].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 14 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL14_HARMONIC4_AMPLITUDE: fmi2ValueReference = 564;
 /// `wheel[14].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 14, in 1..=100
 pub const WT_VR_WHEEL14_HARMONIC4_ORDER: fmi2ValueReference = 565;
-/// `wheel[14].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 14, finite
+/// `wheel[14].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 14, in [-1000, 1000]
 pub const WT_VR_WHEEL14_HARMONIC4_PHASE: fmi2ValueReference = 566;
 /// `wheel[14].flat[1].type` (parameter Integer): type of flat 1 of wheel 14: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL14_FLAT1_TYPE: fmi2ValueReference = 567;
@@ -1142,7 +1142,7 @@ pub const WT_VR_WHEEL14_FLAT1_TYPE: fmi2ValueReference = 567;
 pub const WT_VR_WHEEL14_FLAT1_DEPTH: fmi2ValueReference = 568;
 /// `wheel[14].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 14, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL14_FLAT1_LENGTH: fmi2ValueReference = 569;
-/// `wheel[14].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 14 on the tread, finite
+/// `wheel[14].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 14 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL14_FLAT1_POSITION: fmi2ValueReference = 570;
 /// `wheel[14].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 14: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL14_FLAT1_SHAPE: fmi2ValueReference = 571;
@@ -1152,7 +1152,7 @@ pub const WT_VR_WHEEL14_FLAT2_TYPE: fmi2ValueReference = 572;
 pub const WT_VR_WHEEL14_FLAT2_DEPTH: fmi2ValueReference = 573;
 /// `wheel[14].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 14, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL14_FLAT2_LENGTH: fmi2ValueReference = 574;
-/// `wheel[14].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 14 on the tread, finite
+/// `wheel[14].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 14 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL14_FLAT2_POSITION: fmi2ValueReference = 575;
 /// `wheel[14].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 14: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL14_FLAT2_SHAPE: fmi2ValueReference = 576;
@@ -1162,7 +1162,7 @@ pub const WT_VR_WHEEL14_FLAT3_TYPE: fmi2ValueReference = 577;
 pub const WT_VR_WHEEL14_FLAT3_DEPTH: fmi2ValueReference = 578;
 /// `wheel[14].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 14, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL14_FLAT3_LENGTH: fmi2ValueReference = 579;
-/// `wheel[14].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 14 on the tread, finite
+/// `wheel[14].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 14 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL14_FLAT3_POSITION: fmi2ValueReference = 580;
 /// `wheel[14].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 14: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL14_FLAT3_SHAPE: fmi2ValueReference = 581;
@@ -1170,25 +1170,25 @@ pub const WT_VR_WHEEL14_FLAT3_SHAPE: fmi2ValueReference = 581;
 pub const WT_VR_WHEEL15_HARMONIC1_AMPLITUDE: fmi2ValueReference = 582;
 /// `wheel[15].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 15, in 1..=100
 pub const WT_VR_WHEEL15_HARMONIC1_ORDER: fmi2ValueReference = 583;
-/// `wheel[15].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 15, finite
+/// `wheel[15].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 15, in [-1000, 1000]
 pub const WT_VR_WHEEL15_HARMONIC1_PHASE: fmi2ValueReference = 584;
 /// `wheel[15].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 15 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL15_HARMONIC2_AMPLITUDE: fmi2ValueReference = 585;
 /// `wheel[15].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 15, in 1..=100
 pub const WT_VR_WHEEL15_HARMONIC2_ORDER: fmi2ValueReference = 586;
-/// `wheel[15].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 15, finite
+/// `wheel[15].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 15, in [-1000, 1000]
 pub const WT_VR_WHEEL15_HARMONIC2_PHASE: fmi2ValueReference = 587;
 /// `wheel[15].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 15 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL15_HARMONIC3_AMPLITUDE: fmi2ValueReference = 588;
 /// `wheel[15].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 15, in 1..=100
 pub const WT_VR_WHEEL15_HARMONIC3_ORDER: fmi2ValueReference = 589;
-/// `wheel[15].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 15, finite
+/// `wheel[15].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 15, in [-1000, 1000]
 pub const WT_VR_WHEEL15_HARMONIC3_PHASE: fmi2ValueReference = 590;
 /// `wheel[15].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 15 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL15_HARMONIC4_AMPLITUDE: fmi2ValueReference = 591;
 /// `wheel[15].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 15, in 1..=100
 pub const WT_VR_WHEEL15_HARMONIC4_ORDER: fmi2ValueReference = 592;
-/// `wheel[15].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 15, finite
+/// `wheel[15].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 15, in [-1000, 1000]
 pub const WT_VR_WHEEL15_HARMONIC4_PHASE: fmi2ValueReference = 593;
 /// `wheel[15].flat[1].type` (parameter Integer): type of flat 1 of wheel 15: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL15_FLAT1_TYPE: fmi2ValueReference = 594;
@@ -1196,7 +1196,7 @@ pub const WT_VR_WHEEL15_FLAT1_TYPE: fmi2ValueReference = 594;
 pub const WT_VR_WHEEL15_FLAT1_DEPTH: fmi2ValueReference = 595;
 /// `wheel[15].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 15, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL15_FLAT1_LENGTH: fmi2ValueReference = 596;
-/// `wheel[15].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 15 on the tread, finite
+/// `wheel[15].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 15 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL15_FLAT1_POSITION: fmi2ValueReference = 597;
 /// `wheel[15].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 15: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL15_FLAT1_SHAPE: fmi2ValueReference = 598;
@@ -1206,7 +1206,7 @@ pub const WT_VR_WHEEL15_FLAT2_TYPE: fmi2ValueReference = 599;
 pub const WT_VR_WHEEL15_FLAT2_DEPTH: fmi2ValueReference = 600;
 /// `wheel[15].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 15, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL15_FLAT2_LENGTH: fmi2ValueReference = 601;
-/// `wheel[15].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 15 on the tread, finite
+/// `wheel[15].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 15 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL15_FLAT2_POSITION: fmi2ValueReference = 602;
 /// `wheel[15].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 15: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL15_FLAT2_SHAPE: fmi2ValueReference = 603;
@@ -1216,7 +1216,7 @@ pub const WT_VR_WHEEL15_FLAT3_TYPE: fmi2ValueReference = 604;
 pub const WT_VR_WHEEL15_FLAT3_DEPTH: fmi2ValueReference = 605;
 /// `wheel[15].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 15, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL15_FLAT3_LENGTH: fmi2ValueReference = 606;
-/// `wheel[15].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 15 on the tread, finite
+/// `wheel[15].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 15 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL15_FLAT3_POSITION: fmi2ValueReference = 607;
 /// `wheel[15].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 15: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL15_FLAT3_SHAPE: fmi2ValueReference = 608;
@@ -1224,25 +1224,25 @@ pub const WT_VR_WHEEL15_FLAT3_SHAPE: fmi2ValueReference = 608;
 pub const WT_VR_WHEEL16_HARMONIC1_AMPLITUDE: fmi2ValueReference = 609;
 /// `wheel[16].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 16, in 1..=100
 pub const WT_VR_WHEEL16_HARMONIC1_ORDER: fmi2ValueReference = 610;
-/// `wheel[16].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 16, finite
+/// `wheel[16].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 16, in [-1000, 1000]
 pub const WT_VR_WHEEL16_HARMONIC1_PHASE: fmi2ValueReference = 611;
 /// `wheel[16].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 16 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL16_HARMONIC2_AMPLITUDE: fmi2ValueReference = 612;
 /// `wheel[16].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 16, in 1..=100
 pub const WT_VR_WHEEL16_HARMONIC2_ORDER: fmi2ValueReference = 613;
-/// `wheel[16].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 16, finite
+/// `wheel[16].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 16, in [-1000, 1000]
 pub const WT_VR_WHEEL16_HARMONIC2_PHASE: fmi2ValueReference = 614;
 /// `wheel[16].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 16 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL16_HARMONIC3_AMPLITUDE: fmi2ValueReference = 615;
 /// `wheel[16].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 16, in 1..=100
 pub const WT_VR_WHEEL16_HARMONIC3_ORDER: fmi2ValueReference = 616;
-/// `wheel[16].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 16, finite
+/// `wheel[16].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 16, in [-1000, 1000]
 pub const WT_VR_WHEEL16_HARMONIC3_PHASE: fmi2ValueReference = 617;
 /// `wheel[16].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 16 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL16_HARMONIC4_AMPLITUDE: fmi2ValueReference = 618;
 /// `wheel[16].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 16, in 1..=100
 pub const WT_VR_WHEEL16_HARMONIC4_ORDER: fmi2ValueReference = 619;
-/// `wheel[16].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 16, finite
+/// `wheel[16].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 16, in [-1000, 1000]
 pub const WT_VR_WHEEL16_HARMONIC4_PHASE: fmi2ValueReference = 620;
 /// `wheel[16].flat[1].type` (parameter Integer): type of flat 1 of wheel 16: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL16_FLAT1_TYPE: fmi2ValueReference = 621;
@@ -1250,7 +1250,7 @@ pub const WT_VR_WHEEL16_FLAT1_TYPE: fmi2ValueReference = 621;
 pub const WT_VR_WHEEL16_FLAT1_DEPTH: fmi2ValueReference = 622;
 /// `wheel[16].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 16, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL16_FLAT1_LENGTH: fmi2ValueReference = 623;
-/// `wheel[16].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 16 on the tread, finite
+/// `wheel[16].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 16 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL16_FLAT1_POSITION: fmi2ValueReference = 624;
 /// `wheel[16].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 16: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL16_FLAT1_SHAPE: fmi2ValueReference = 625;
@@ -1260,7 +1260,7 @@ pub const WT_VR_WHEEL16_FLAT2_TYPE: fmi2ValueReference = 626;
 pub const WT_VR_WHEEL16_FLAT2_DEPTH: fmi2ValueReference = 627;
 /// `wheel[16].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 16, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL16_FLAT2_LENGTH: fmi2ValueReference = 628;
-/// `wheel[16].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 16 on the tread, finite
+/// `wheel[16].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 16 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL16_FLAT2_POSITION: fmi2ValueReference = 629;
 /// `wheel[16].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 16: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL16_FLAT2_SHAPE: fmi2ValueReference = 630;
@@ -1270,7 +1270,7 @@ pub const WT_VR_WHEEL16_FLAT3_TYPE: fmi2ValueReference = 631;
 pub const WT_VR_WHEEL16_FLAT3_DEPTH: fmi2ValueReference = 632;
 /// `wheel[16].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 16, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL16_FLAT3_LENGTH: fmi2ValueReference = 633;
-/// `wheel[16].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 16 on the tread, finite
+/// `wheel[16].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 16 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL16_FLAT3_POSITION: fmi2ValueReference = 634;
 /// `wheel[16].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 16: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL16_FLAT3_SHAPE: fmi2ValueReference = 635;
@@ -1278,25 +1278,25 @@ pub const WT_VR_WHEEL16_FLAT3_SHAPE: fmi2ValueReference = 635;
 pub const WT_VR_WHEEL17_HARMONIC1_AMPLITUDE: fmi2ValueReference = 636;
 /// `wheel[17].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 17, in 1..=100
 pub const WT_VR_WHEEL17_HARMONIC1_ORDER: fmi2ValueReference = 637;
-/// `wheel[17].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 17, finite
+/// `wheel[17].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 17, in [-1000, 1000]
 pub const WT_VR_WHEEL17_HARMONIC1_PHASE: fmi2ValueReference = 638;
 /// `wheel[17].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 17 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL17_HARMONIC2_AMPLITUDE: fmi2ValueReference = 639;
 /// `wheel[17].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 17, in 1..=100
 pub const WT_VR_WHEEL17_HARMONIC2_ORDER: fmi2ValueReference = 640;
-/// `wheel[17].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 17, finite
+/// `wheel[17].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 17, in [-1000, 1000]
 pub const WT_VR_WHEEL17_HARMONIC2_PHASE: fmi2ValueReference = 641;
 /// `wheel[17].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 17 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL17_HARMONIC3_AMPLITUDE: fmi2ValueReference = 642;
 /// `wheel[17].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 17, in 1..=100
 pub const WT_VR_WHEEL17_HARMONIC3_ORDER: fmi2ValueReference = 643;
-/// `wheel[17].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 17, finite
+/// `wheel[17].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 17, in [-1000, 1000]
 pub const WT_VR_WHEEL17_HARMONIC3_PHASE: fmi2ValueReference = 644;
 /// `wheel[17].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 17 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL17_HARMONIC4_AMPLITUDE: fmi2ValueReference = 645;
 /// `wheel[17].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 17, in 1..=100
 pub const WT_VR_WHEEL17_HARMONIC4_ORDER: fmi2ValueReference = 646;
-/// `wheel[17].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 17, finite
+/// `wheel[17].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 17, in [-1000, 1000]
 pub const WT_VR_WHEEL17_HARMONIC4_PHASE: fmi2ValueReference = 647;
 /// `wheel[17].flat[1].type` (parameter Integer): type of flat 1 of wheel 17: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL17_FLAT1_TYPE: fmi2ValueReference = 648;
@@ -1304,7 +1304,7 @@ pub const WT_VR_WHEEL17_FLAT1_TYPE: fmi2ValueReference = 648;
 pub const WT_VR_WHEEL17_FLAT1_DEPTH: fmi2ValueReference = 649;
 /// `wheel[17].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 17, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL17_FLAT1_LENGTH: fmi2ValueReference = 650;
-/// `wheel[17].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 17 on the tread, finite
+/// `wheel[17].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 17 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL17_FLAT1_POSITION: fmi2ValueReference = 651;
 /// `wheel[17].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 17: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL17_FLAT1_SHAPE: fmi2ValueReference = 652;
@@ -1314,7 +1314,7 @@ pub const WT_VR_WHEEL17_FLAT2_TYPE: fmi2ValueReference = 653;
 pub const WT_VR_WHEEL17_FLAT2_DEPTH: fmi2ValueReference = 654;
 /// `wheel[17].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 17, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL17_FLAT2_LENGTH: fmi2ValueReference = 655;
-/// `wheel[17].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 17 on the tread, finite
+/// `wheel[17].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 17 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL17_FLAT2_POSITION: fmi2ValueReference = 656;
 /// `wheel[17].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 17: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL17_FLAT2_SHAPE: fmi2ValueReference = 657;
@@ -1324,7 +1324,7 @@ pub const WT_VR_WHEEL17_FLAT3_TYPE: fmi2ValueReference = 658;
 pub const WT_VR_WHEEL17_FLAT3_DEPTH: fmi2ValueReference = 659;
 /// `wheel[17].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 17, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL17_FLAT3_LENGTH: fmi2ValueReference = 660;
-/// `wheel[17].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 17 on the tread, finite
+/// `wheel[17].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 17 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL17_FLAT3_POSITION: fmi2ValueReference = 661;
 /// `wheel[17].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 17: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL17_FLAT3_SHAPE: fmi2ValueReference = 662;
@@ -1332,25 +1332,25 @@ pub const WT_VR_WHEEL17_FLAT3_SHAPE: fmi2ValueReference = 662;
 pub const WT_VR_WHEEL18_HARMONIC1_AMPLITUDE: fmi2ValueReference = 663;
 /// `wheel[18].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 18, in 1..=100
 pub const WT_VR_WHEEL18_HARMONIC1_ORDER: fmi2ValueReference = 664;
-/// `wheel[18].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 18, finite
+/// `wheel[18].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 18, in [-1000, 1000]
 pub const WT_VR_WHEEL18_HARMONIC1_PHASE: fmi2ValueReference = 665;
 /// `wheel[18].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 18 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL18_HARMONIC2_AMPLITUDE: fmi2ValueReference = 666;
 /// `wheel[18].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 18, in 1..=100
 pub const WT_VR_WHEEL18_HARMONIC2_ORDER: fmi2ValueReference = 667;
-/// `wheel[18].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 18, finite
+/// `wheel[18].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 18, in [-1000, 1000]
 pub const WT_VR_WHEEL18_HARMONIC2_PHASE: fmi2ValueReference = 668;
 /// `wheel[18].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 18 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL18_HARMONIC3_AMPLITUDE: fmi2ValueReference = 669;
 /// `wheel[18].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 18, in 1..=100
 pub const WT_VR_WHEEL18_HARMONIC3_ORDER: fmi2ValueReference = 670;
-/// `wheel[18].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 18, finite
+/// `wheel[18].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 18, in [-1000, 1000]
 pub const WT_VR_WHEEL18_HARMONIC3_PHASE: fmi2ValueReference = 671;
 /// `wheel[18].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 18 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL18_HARMONIC4_AMPLITUDE: fmi2ValueReference = 672;
 /// `wheel[18].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 18, in 1..=100
 pub const WT_VR_WHEEL18_HARMONIC4_ORDER: fmi2ValueReference = 673;
-/// `wheel[18].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 18, finite
+/// `wheel[18].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 18, in [-1000, 1000]
 pub const WT_VR_WHEEL18_HARMONIC4_PHASE: fmi2ValueReference = 674;
 /// `wheel[18].flat[1].type` (parameter Integer): type of flat 1 of wheel 18: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL18_FLAT1_TYPE: fmi2ValueReference = 675;
@@ -1358,7 +1358,7 @@ pub const WT_VR_WHEEL18_FLAT1_TYPE: fmi2ValueReference = 675;
 pub const WT_VR_WHEEL18_FLAT1_DEPTH: fmi2ValueReference = 676;
 /// `wheel[18].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 18, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL18_FLAT1_LENGTH: fmi2ValueReference = 677;
-/// `wheel[18].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 18 on the tread, finite
+/// `wheel[18].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 18 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL18_FLAT1_POSITION: fmi2ValueReference = 678;
 /// `wheel[18].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 18: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL18_FLAT1_SHAPE: fmi2ValueReference = 679;
@@ -1368,7 +1368,7 @@ pub const WT_VR_WHEEL18_FLAT2_TYPE: fmi2ValueReference = 680;
 pub const WT_VR_WHEEL18_FLAT2_DEPTH: fmi2ValueReference = 681;
 /// `wheel[18].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 18, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL18_FLAT2_LENGTH: fmi2ValueReference = 682;
-/// `wheel[18].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 18 on the tread, finite
+/// `wheel[18].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 18 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL18_FLAT2_POSITION: fmi2ValueReference = 683;
 /// `wheel[18].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 18: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL18_FLAT2_SHAPE: fmi2ValueReference = 684;
@@ -1378,7 +1378,7 @@ pub const WT_VR_WHEEL18_FLAT3_TYPE: fmi2ValueReference = 685;
 pub const WT_VR_WHEEL18_FLAT3_DEPTH: fmi2ValueReference = 686;
 /// `wheel[18].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 18, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL18_FLAT3_LENGTH: fmi2ValueReference = 687;
-/// `wheel[18].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 18 on the tread, finite
+/// `wheel[18].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 18 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL18_FLAT3_POSITION: fmi2ValueReference = 688;
 /// `wheel[18].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 18: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL18_FLAT3_SHAPE: fmi2ValueReference = 689;
@@ -1386,25 +1386,25 @@ pub const WT_VR_WHEEL18_FLAT3_SHAPE: fmi2ValueReference = 689;
 pub const WT_VR_WHEEL19_HARMONIC1_AMPLITUDE: fmi2ValueReference = 690;
 /// `wheel[19].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 19, in 1..=100
 pub const WT_VR_WHEEL19_HARMONIC1_ORDER: fmi2ValueReference = 691;
-/// `wheel[19].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 19, finite
+/// `wheel[19].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 19, in [-1000, 1000]
 pub const WT_VR_WHEEL19_HARMONIC1_PHASE: fmi2ValueReference = 692;
 /// `wheel[19].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 19 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL19_HARMONIC2_AMPLITUDE: fmi2ValueReference = 693;
 /// `wheel[19].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 19, in 1..=100
 pub const WT_VR_WHEEL19_HARMONIC2_ORDER: fmi2ValueReference = 694;
-/// `wheel[19].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 19, finite
+/// `wheel[19].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 19, in [-1000, 1000]
 pub const WT_VR_WHEEL19_HARMONIC2_PHASE: fmi2ValueReference = 695;
 /// `wheel[19].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 19 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL19_HARMONIC3_AMPLITUDE: fmi2ValueReference = 696;
 /// `wheel[19].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 19, in 1..=100
 pub const WT_VR_WHEEL19_HARMONIC3_ORDER: fmi2ValueReference = 697;
-/// `wheel[19].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 19, finite
+/// `wheel[19].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 19, in [-1000, 1000]
 pub const WT_VR_WHEEL19_HARMONIC3_PHASE: fmi2ValueReference = 698;
 /// `wheel[19].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 19 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL19_HARMONIC4_AMPLITUDE: fmi2ValueReference = 699;
 /// `wheel[19].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 19, in 1..=100
 pub const WT_VR_WHEEL19_HARMONIC4_ORDER: fmi2ValueReference = 700;
-/// `wheel[19].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 19, finite
+/// `wheel[19].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 19, in [-1000, 1000]
 pub const WT_VR_WHEEL19_HARMONIC4_PHASE: fmi2ValueReference = 701;
 /// `wheel[19].flat[1].type` (parameter Integer): type of flat 1 of wheel 19: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL19_FLAT1_TYPE: fmi2ValueReference = 702;
@@ -1412,7 +1412,7 @@ pub const WT_VR_WHEEL19_FLAT1_TYPE: fmi2ValueReference = 702;
 pub const WT_VR_WHEEL19_FLAT1_DEPTH: fmi2ValueReference = 703;
 /// `wheel[19].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 19, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL19_FLAT1_LENGTH: fmi2ValueReference = 704;
-/// `wheel[19].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 19 on the tread, finite
+/// `wheel[19].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 19 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL19_FLAT1_POSITION: fmi2ValueReference = 705;
 /// `wheel[19].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 19: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL19_FLAT1_SHAPE: fmi2ValueReference = 706;
@@ -1422,7 +1422,7 @@ pub const WT_VR_WHEEL19_FLAT2_TYPE: fmi2ValueReference = 707;
 pub const WT_VR_WHEEL19_FLAT2_DEPTH: fmi2ValueReference = 708;
 /// `wheel[19].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 19, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL19_FLAT2_LENGTH: fmi2ValueReference = 709;
-/// `wheel[19].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 19 on the tread, finite
+/// `wheel[19].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 19 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL19_FLAT2_POSITION: fmi2ValueReference = 710;
 /// `wheel[19].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 19: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL19_FLAT2_SHAPE: fmi2ValueReference = 711;
@@ -1432,7 +1432,7 @@ pub const WT_VR_WHEEL19_FLAT3_TYPE: fmi2ValueReference = 712;
 pub const WT_VR_WHEEL19_FLAT3_DEPTH: fmi2ValueReference = 713;
 /// `wheel[19].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 19, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL19_FLAT3_LENGTH: fmi2ValueReference = 714;
-/// `wheel[19].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 19 on the tread, finite
+/// `wheel[19].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 19 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL19_FLAT3_POSITION: fmi2ValueReference = 715;
 /// `wheel[19].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 19: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL19_FLAT3_SHAPE: fmi2ValueReference = 716;
@@ -1440,25 +1440,25 @@ pub const WT_VR_WHEEL19_FLAT3_SHAPE: fmi2ValueReference = 716;
 pub const WT_VR_WHEEL20_HARMONIC1_AMPLITUDE: fmi2ValueReference = 717;
 /// `wheel[20].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 20, in 1..=100
 pub const WT_VR_WHEEL20_HARMONIC1_ORDER: fmi2ValueReference = 718;
-/// `wheel[20].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 20, finite
+/// `wheel[20].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 20, in [-1000, 1000]
 pub const WT_VR_WHEEL20_HARMONIC1_PHASE: fmi2ValueReference = 719;
 /// `wheel[20].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 20 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL20_HARMONIC2_AMPLITUDE: fmi2ValueReference = 720;
 /// `wheel[20].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 20, in 1..=100
 pub const WT_VR_WHEEL20_HARMONIC2_ORDER: fmi2ValueReference = 721;
-/// `wheel[20].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 20, finite
+/// `wheel[20].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 20, in [-1000, 1000]
 pub const WT_VR_WHEEL20_HARMONIC2_PHASE: fmi2ValueReference = 722;
 /// `wheel[20].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 20 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL20_HARMONIC3_AMPLITUDE: fmi2ValueReference = 723;
 /// `wheel[20].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 20, in 1..=100
 pub const WT_VR_WHEEL20_HARMONIC3_ORDER: fmi2ValueReference = 724;
-/// `wheel[20].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 20, finite
+/// `wheel[20].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 20, in [-1000, 1000]
 pub const WT_VR_WHEEL20_HARMONIC3_PHASE: fmi2ValueReference = 725;
 /// `wheel[20].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 20 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL20_HARMONIC4_AMPLITUDE: fmi2ValueReference = 726;
 /// `wheel[20].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 20, in 1..=100
 pub const WT_VR_WHEEL20_HARMONIC4_ORDER: fmi2ValueReference = 727;
-/// `wheel[20].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 20, finite
+/// `wheel[20].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 20, in [-1000, 1000]
 pub const WT_VR_WHEEL20_HARMONIC4_PHASE: fmi2ValueReference = 728;
 /// `wheel[20].flat[1].type` (parameter Integer): type of flat 1 of wheel 20: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL20_FLAT1_TYPE: fmi2ValueReference = 729;
@@ -1466,7 +1466,7 @@ pub const WT_VR_WHEEL20_FLAT1_TYPE: fmi2ValueReference = 729;
 pub const WT_VR_WHEEL20_FLAT1_DEPTH: fmi2ValueReference = 730;
 /// `wheel[20].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 20, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL20_FLAT1_LENGTH: fmi2ValueReference = 731;
-/// `wheel[20].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 20 on the tread, finite
+/// `wheel[20].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 20 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL20_FLAT1_POSITION: fmi2ValueReference = 732;
 /// `wheel[20].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 20: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL20_FLAT1_SHAPE: fmi2ValueReference = 733;
@@ -1476,7 +1476,7 @@ pub const WT_VR_WHEEL20_FLAT2_TYPE: fmi2ValueReference = 734;
 pub const WT_VR_WHEEL20_FLAT2_DEPTH: fmi2ValueReference = 735;
 /// `wheel[20].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 20, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL20_FLAT2_LENGTH: fmi2ValueReference = 736;
-/// `wheel[20].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 20 on the tread, finite
+/// `wheel[20].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 20 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL20_FLAT2_POSITION: fmi2ValueReference = 737;
 /// `wheel[20].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 20: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL20_FLAT2_SHAPE: fmi2ValueReference = 738;
@@ -1486,7 +1486,7 @@ pub const WT_VR_WHEEL20_FLAT3_TYPE: fmi2ValueReference = 739;
 pub const WT_VR_WHEEL20_FLAT3_DEPTH: fmi2ValueReference = 740;
 /// `wheel[20].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 20, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL20_FLAT3_LENGTH: fmi2ValueReference = 741;
-/// `wheel[20].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 20 on the tread, finite
+/// `wheel[20].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 20 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL20_FLAT3_POSITION: fmi2ValueReference = 742;
 /// `wheel[20].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 20: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL20_FLAT3_SHAPE: fmi2ValueReference = 743;
@@ -1494,25 +1494,25 @@ pub const WT_VR_WHEEL20_FLAT3_SHAPE: fmi2ValueReference = 743;
 pub const WT_VR_WHEEL21_HARMONIC1_AMPLITUDE: fmi2ValueReference = 744;
 /// `wheel[21].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 21, in 1..=100
 pub const WT_VR_WHEEL21_HARMONIC1_ORDER: fmi2ValueReference = 745;
-/// `wheel[21].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 21, finite
+/// `wheel[21].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 21, in [-1000, 1000]
 pub const WT_VR_WHEEL21_HARMONIC1_PHASE: fmi2ValueReference = 746;
 /// `wheel[21].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 21 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL21_HARMONIC2_AMPLITUDE: fmi2ValueReference = 747;
 /// `wheel[21].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 21, in 1..=100
 pub const WT_VR_WHEEL21_HARMONIC2_ORDER: fmi2ValueReference = 748;
-/// `wheel[21].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 21, finite
+/// `wheel[21].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 21, in [-1000, 1000]
 pub const WT_VR_WHEEL21_HARMONIC2_PHASE: fmi2ValueReference = 749;
 /// `wheel[21].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 21 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL21_HARMONIC3_AMPLITUDE: fmi2ValueReference = 750;
 /// `wheel[21].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 21, in 1..=100
 pub const WT_VR_WHEEL21_HARMONIC3_ORDER: fmi2ValueReference = 751;
-/// `wheel[21].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 21, finite
+/// `wheel[21].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 21, in [-1000, 1000]
 pub const WT_VR_WHEEL21_HARMONIC3_PHASE: fmi2ValueReference = 752;
 /// `wheel[21].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 21 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL21_HARMONIC4_AMPLITUDE: fmi2ValueReference = 753;
 /// `wheel[21].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 21, in 1..=100
 pub const WT_VR_WHEEL21_HARMONIC4_ORDER: fmi2ValueReference = 754;
-/// `wheel[21].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 21, finite
+/// `wheel[21].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 21, in [-1000, 1000]
 pub const WT_VR_WHEEL21_HARMONIC4_PHASE: fmi2ValueReference = 755;
 /// `wheel[21].flat[1].type` (parameter Integer): type of flat 1 of wheel 21: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL21_FLAT1_TYPE: fmi2ValueReference = 756;
@@ -1520,7 +1520,7 @@ pub const WT_VR_WHEEL21_FLAT1_TYPE: fmi2ValueReference = 756;
 pub const WT_VR_WHEEL21_FLAT1_DEPTH: fmi2ValueReference = 757;
 /// `wheel[21].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 21, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL21_FLAT1_LENGTH: fmi2ValueReference = 758;
-/// `wheel[21].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 21 on the tread, finite
+/// `wheel[21].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 21 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL21_FLAT1_POSITION: fmi2ValueReference = 759;
 /// `wheel[21].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 21: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL21_FLAT1_SHAPE: fmi2ValueReference = 760;
@@ -1530,7 +1530,7 @@ pub const WT_VR_WHEEL21_FLAT2_TYPE: fmi2ValueReference = 761;
 pub const WT_VR_WHEEL21_FLAT2_DEPTH: fmi2ValueReference = 762;
 /// `wheel[21].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 21, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL21_FLAT2_LENGTH: fmi2ValueReference = 763;
-/// `wheel[21].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 21 on the tread, finite
+/// `wheel[21].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 21 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL21_FLAT2_POSITION: fmi2ValueReference = 764;
 /// `wheel[21].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 21: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL21_FLAT2_SHAPE: fmi2ValueReference = 765;
@@ -1540,7 +1540,7 @@ pub const WT_VR_WHEEL21_FLAT3_TYPE: fmi2ValueReference = 766;
 pub const WT_VR_WHEEL21_FLAT3_DEPTH: fmi2ValueReference = 767;
 /// `wheel[21].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 21, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL21_FLAT3_LENGTH: fmi2ValueReference = 768;
-/// `wheel[21].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 21 on the tread, finite
+/// `wheel[21].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 21 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL21_FLAT3_POSITION: fmi2ValueReference = 769;
 /// `wheel[21].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 21: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL21_FLAT3_SHAPE: fmi2ValueReference = 770;
@@ -1548,25 +1548,25 @@ pub const WT_VR_WHEEL21_FLAT3_SHAPE: fmi2ValueReference = 770;
 pub const WT_VR_WHEEL22_HARMONIC1_AMPLITUDE: fmi2ValueReference = 771;
 /// `wheel[22].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 22, in 1..=100
 pub const WT_VR_WHEEL22_HARMONIC1_ORDER: fmi2ValueReference = 772;
-/// `wheel[22].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 22, finite
+/// `wheel[22].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 22, in [-1000, 1000]
 pub const WT_VR_WHEEL22_HARMONIC1_PHASE: fmi2ValueReference = 773;
 /// `wheel[22].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 22 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL22_HARMONIC2_AMPLITUDE: fmi2ValueReference = 774;
 /// `wheel[22].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 22, in 1..=100
 pub const WT_VR_WHEEL22_HARMONIC2_ORDER: fmi2ValueReference = 775;
-/// `wheel[22].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 22, finite
+/// `wheel[22].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 22, in [-1000, 1000]
 pub const WT_VR_WHEEL22_HARMONIC2_PHASE: fmi2ValueReference = 776;
 /// `wheel[22].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 22 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL22_HARMONIC3_AMPLITUDE: fmi2ValueReference = 777;
 /// `wheel[22].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 22, in 1..=100
 pub const WT_VR_WHEEL22_HARMONIC3_ORDER: fmi2ValueReference = 778;
-/// `wheel[22].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 22, finite
+/// `wheel[22].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 22, in [-1000, 1000]
 pub const WT_VR_WHEEL22_HARMONIC3_PHASE: fmi2ValueReference = 779;
 /// `wheel[22].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 22 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL22_HARMONIC4_AMPLITUDE: fmi2ValueReference = 780;
 /// `wheel[22].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 22, in 1..=100
 pub const WT_VR_WHEEL22_HARMONIC4_ORDER: fmi2ValueReference = 781;
-/// `wheel[22].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 22, finite
+/// `wheel[22].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 22, in [-1000, 1000]
 pub const WT_VR_WHEEL22_HARMONIC4_PHASE: fmi2ValueReference = 782;
 /// `wheel[22].flat[1].type` (parameter Integer): type of flat 1 of wheel 22: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL22_FLAT1_TYPE: fmi2ValueReference = 783;
@@ -1574,7 +1574,7 @@ pub const WT_VR_WHEEL22_FLAT1_TYPE: fmi2ValueReference = 783;
 pub const WT_VR_WHEEL22_FLAT1_DEPTH: fmi2ValueReference = 784;
 /// `wheel[22].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 22, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL22_FLAT1_LENGTH: fmi2ValueReference = 785;
-/// `wheel[22].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 22 on the tread, finite
+/// `wheel[22].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 22 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL22_FLAT1_POSITION: fmi2ValueReference = 786;
 /// `wheel[22].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 22: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL22_FLAT1_SHAPE: fmi2ValueReference = 787;
@@ -1584,7 +1584,7 @@ pub const WT_VR_WHEEL22_FLAT2_TYPE: fmi2ValueReference = 788;
 pub const WT_VR_WHEEL22_FLAT2_DEPTH: fmi2ValueReference = 789;
 /// `wheel[22].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 22, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL22_FLAT2_LENGTH: fmi2ValueReference = 790;
-/// `wheel[22].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 22 on the tread, finite
+/// `wheel[22].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 22 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL22_FLAT2_POSITION: fmi2ValueReference = 791;
 /// `wheel[22].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 22: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL22_FLAT2_SHAPE: fmi2ValueReference = 792;
@@ -1594,7 +1594,7 @@ pub const WT_VR_WHEEL22_FLAT3_TYPE: fmi2ValueReference = 793;
 pub const WT_VR_WHEEL22_FLAT3_DEPTH: fmi2ValueReference = 794;
 /// `wheel[22].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 22, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL22_FLAT3_LENGTH: fmi2ValueReference = 795;
-/// `wheel[22].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 22 on the tread, finite
+/// `wheel[22].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 22 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL22_FLAT3_POSITION: fmi2ValueReference = 796;
 /// `wheel[22].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 22: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL22_FLAT3_SHAPE: fmi2ValueReference = 797;
@@ -1602,25 +1602,25 @@ pub const WT_VR_WHEEL22_FLAT3_SHAPE: fmi2ValueReference = 797;
 pub const WT_VR_WHEEL23_HARMONIC1_AMPLITUDE: fmi2ValueReference = 798;
 /// `wheel[23].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 23, in 1..=100
 pub const WT_VR_WHEEL23_HARMONIC1_ORDER: fmi2ValueReference = 799;
-/// `wheel[23].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 23, finite
+/// `wheel[23].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 23, in [-1000, 1000]
 pub const WT_VR_WHEEL23_HARMONIC1_PHASE: fmi2ValueReference = 800;
 /// `wheel[23].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 23 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL23_HARMONIC2_AMPLITUDE: fmi2ValueReference = 801;
 /// `wheel[23].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 23, in 1..=100
 pub const WT_VR_WHEEL23_HARMONIC2_ORDER: fmi2ValueReference = 802;
-/// `wheel[23].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 23, finite
+/// `wheel[23].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 23, in [-1000, 1000]
 pub const WT_VR_WHEEL23_HARMONIC2_PHASE: fmi2ValueReference = 803;
 /// `wheel[23].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 23 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL23_HARMONIC3_AMPLITUDE: fmi2ValueReference = 804;
 /// `wheel[23].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 23, in 1..=100
 pub const WT_VR_WHEEL23_HARMONIC3_ORDER: fmi2ValueReference = 805;
-/// `wheel[23].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 23, finite
+/// `wheel[23].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 23, in [-1000, 1000]
 pub const WT_VR_WHEEL23_HARMONIC3_PHASE: fmi2ValueReference = 806;
 /// `wheel[23].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 23 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL23_HARMONIC4_AMPLITUDE: fmi2ValueReference = 807;
 /// `wheel[23].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 23, in 1..=100
 pub const WT_VR_WHEEL23_HARMONIC4_ORDER: fmi2ValueReference = 808;
-/// `wheel[23].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 23, finite
+/// `wheel[23].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 23, in [-1000, 1000]
 pub const WT_VR_WHEEL23_HARMONIC4_PHASE: fmi2ValueReference = 809;
 /// `wheel[23].flat[1].type` (parameter Integer): type of flat 1 of wheel 23: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL23_FLAT1_TYPE: fmi2ValueReference = 810;
@@ -1628,7 +1628,7 @@ pub const WT_VR_WHEEL23_FLAT1_TYPE: fmi2ValueReference = 810;
 pub const WT_VR_WHEEL23_FLAT1_DEPTH: fmi2ValueReference = 811;
 /// `wheel[23].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 23, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL23_FLAT1_LENGTH: fmi2ValueReference = 812;
-/// `wheel[23].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 23 on the tread, finite
+/// `wheel[23].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 23 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL23_FLAT1_POSITION: fmi2ValueReference = 813;
 /// `wheel[23].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 23: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL23_FLAT1_SHAPE: fmi2ValueReference = 814;
@@ -1638,7 +1638,7 @@ pub const WT_VR_WHEEL23_FLAT2_TYPE: fmi2ValueReference = 815;
 pub const WT_VR_WHEEL23_FLAT2_DEPTH: fmi2ValueReference = 816;
 /// `wheel[23].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 23, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL23_FLAT2_LENGTH: fmi2ValueReference = 817;
-/// `wheel[23].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 23 on the tread, finite
+/// `wheel[23].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 23 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL23_FLAT2_POSITION: fmi2ValueReference = 818;
 /// `wheel[23].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 23: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL23_FLAT2_SHAPE: fmi2ValueReference = 819;
@@ -1648,7 +1648,7 @@ pub const WT_VR_WHEEL23_FLAT3_TYPE: fmi2ValueReference = 820;
 pub const WT_VR_WHEEL23_FLAT3_DEPTH: fmi2ValueReference = 821;
 /// `wheel[23].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 23, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL23_FLAT3_LENGTH: fmi2ValueReference = 822;
-/// `wheel[23].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 23 on the tread, finite
+/// `wheel[23].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 23 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL23_FLAT3_POSITION: fmi2ValueReference = 823;
 /// `wheel[23].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 23: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL23_FLAT3_SHAPE: fmi2ValueReference = 824;
@@ -1656,25 +1656,25 @@ pub const WT_VR_WHEEL23_FLAT3_SHAPE: fmi2ValueReference = 824;
 pub const WT_VR_WHEEL24_HARMONIC1_AMPLITUDE: fmi2ValueReference = 825;
 /// `wheel[24].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 24, in 1..=100
 pub const WT_VR_WHEEL24_HARMONIC1_ORDER: fmi2ValueReference = 826;
-/// `wheel[24].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 24, finite
+/// `wheel[24].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 24, in [-1000, 1000]
 pub const WT_VR_WHEEL24_HARMONIC1_PHASE: fmi2ValueReference = 827;
 /// `wheel[24].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 24 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL24_HARMONIC2_AMPLITUDE: fmi2ValueReference = 828;
 /// `wheel[24].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 24, in 1..=100
 pub const WT_VR_WHEEL24_HARMONIC2_ORDER: fmi2ValueReference = 829;
-/// `wheel[24].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 24, finite
+/// `wheel[24].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 24, in [-1000, 1000]
 pub const WT_VR_WHEEL24_HARMONIC2_PHASE: fmi2ValueReference = 830;
 /// `wheel[24].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 24 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL24_HARMONIC3_AMPLITUDE: fmi2ValueReference = 831;
 /// `wheel[24].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 24, in 1..=100
 pub const WT_VR_WHEEL24_HARMONIC3_ORDER: fmi2ValueReference = 832;
-/// `wheel[24].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 24, finite
+/// `wheel[24].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 24, in [-1000, 1000]
 pub const WT_VR_WHEEL24_HARMONIC3_PHASE: fmi2ValueReference = 833;
 /// `wheel[24].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 24 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL24_HARMONIC4_AMPLITUDE: fmi2ValueReference = 834;
 /// `wheel[24].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 24, in 1..=100
 pub const WT_VR_WHEEL24_HARMONIC4_ORDER: fmi2ValueReference = 835;
-/// `wheel[24].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 24, finite
+/// `wheel[24].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 24, in [-1000, 1000]
 pub const WT_VR_WHEEL24_HARMONIC4_PHASE: fmi2ValueReference = 836;
 /// `wheel[24].flat[1].type` (parameter Integer): type of flat 1 of wheel 24: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL24_FLAT1_TYPE: fmi2ValueReference = 837;
@@ -1682,7 +1682,7 @@ pub const WT_VR_WHEEL24_FLAT1_TYPE: fmi2ValueReference = 837;
 pub const WT_VR_WHEEL24_FLAT1_DEPTH: fmi2ValueReference = 838;
 /// `wheel[24].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 24, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL24_FLAT1_LENGTH: fmi2ValueReference = 839;
-/// `wheel[24].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 24 on the tread, finite
+/// `wheel[24].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 24 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL24_FLAT1_POSITION: fmi2ValueReference = 840;
 /// `wheel[24].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 24: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL24_FLAT1_SHAPE: fmi2ValueReference = 841;
@@ -1692,7 +1692,7 @@ pub const WT_VR_WHEEL24_FLAT2_TYPE: fmi2ValueReference = 842;
 pub const WT_VR_WHEEL24_FLAT2_DEPTH: fmi2ValueReference = 843;
 /// `wheel[24].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 24, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL24_FLAT2_LENGTH: fmi2ValueReference = 844;
-/// `wheel[24].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 24 on the tread, finite
+/// `wheel[24].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 24 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL24_FLAT2_POSITION: fmi2ValueReference = 845;
 /// `wheel[24].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 24: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL24_FLAT2_SHAPE: fmi2ValueReference = 846;
@@ -1702,7 +1702,7 @@ pub const WT_VR_WHEEL24_FLAT3_TYPE: fmi2ValueReference = 847;
 pub const WT_VR_WHEEL24_FLAT3_DEPTH: fmi2ValueReference = 848;
 /// `wheel[24].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 24, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL24_FLAT3_LENGTH: fmi2ValueReference = 849;
-/// `wheel[24].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 24 on the tread, finite
+/// `wheel[24].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 24 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL24_FLAT3_POSITION: fmi2ValueReference = 850;
 /// `wheel[24].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 24: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL24_FLAT3_SHAPE: fmi2ValueReference = 851;
@@ -1710,25 +1710,25 @@ pub const WT_VR_WHEEL24_FLAT3_SHAPE: fmi2ValueReference = 851;
 pub const WT_VR_WHEEL25_HARMONIC1_AMPLITUDE: fmi2ValueReference = 852;
 /// `wheel[25].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 25, in 1..=100
 pub const WT_VR_WHEEL25_HARMONIC1_ORDER: fmi2ValueReference = 853;
-/// `wheel[25].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 25, finite
+/// `wheel[25].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 25, in [-1000, 1000]
 pub const WT_VR_WHEEL25_HARMONIC1_PHASE: fmi2ValueReference = 854;
 /// `wheel[25].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 25 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL25_HARMONIC2_AMPLITUDE: fmi2ValueReference = 855;
 /// `wheel[25].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 25, in 1..=100
 pub const WT_VR_WHEEL25_HARMONIC2_ORDER: fmi2ValueReference = 856;
-/// `wheel[25].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 25, finite
+/// `wheel[25].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 25, in [-1000, 1000]
 pub const WT_VR_WHEEL25_HARMONIC2_PHASE: fmi2ValueReference = 857;
 /// `wheel[25].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 25 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL25_HARMONIC3_AMPLITUDE: fmi2ValueReference = 858;
 /// `wheel[25].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 25, in 1..=100
 pub const WT_VR_WHEEL25_HARMONIC3_ORDER: fmi2ValueReference = 859;
-/// `wheel[25].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 25, finite
+/// `wheel[25].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 25, in [-1000, 1000]
 pub const WT_VR_WHEEL25_HARMONIC3_PHASE: fmi2ValueReference = 860;
 /// `wheel[25].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 25 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL25_HARMONIC4_AMPLITUDE: fmi2ValueReference = 861;
 /// `wheel[25].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 25, in 1..=100
 pub const WT_VR_WHEEL25_HARMONIC4_ORDER: fmi2ValueReference = 862;
-/// `wheel[25].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 25, finite
+/// `wheel[25].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 25, in [-1000, 1000]
 pub const WT_VR_WHEEL25_HARMONIC4_PHASE: fmi2ValueReference = 863;
 /// `wheel[25].flat[1].type` (parameter Integer): type of flat 1 of wheel 25: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL25_FLAT1_TYPE: fmi2ValueReference = 864;
@@ -1736,7 +1736,7 @@ pub const WT_VR_WHEEL25_FLAT1_TYPE: fmi2ValueReference = 864;
 pub const WT_VR_WHEEL25_FLAT1_DEPTH: fmi2ValueReference = 865;
 /// `wheel[25].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 25, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL25_FLAT1_LENGTH: fmi2ValueReference = 866;
-/// `wheel[25].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 25 on the tread, finite
+/// `wheel[25].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 25 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL25_FLAT1_POSITION: fmi2ValueReference = 867;
 /// `wheel[25].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 25: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL25_FLAT1_SHAPE: fmi2ValueReference = 868;
@@ -1746,7 +1746,7 @@ pub const WT_VR_WHEEL25_FLAT2_TYPE: fmi2ValueReference = 869;
 pub const WT_VR_WHEEL25_FLAT2_DEPTH: fmi2ValueReference = 870;
 /// `wheel[25].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 25, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL25_FLAT2_LENGTH: fmi2ValueReference = 871;
-/// `wheel[25].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 25 on the tread, finite
+/// `wheel[25].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 25 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL25_FLAT2_POSITION: fmi2ValueReference = 872;
 /// `wheel[25].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 25: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL25_FLAT2_SHAPE: fmi2ValueReference = 873;
@@ -1756,7 +1756,7 @@ pub const WT_VR_WHEEL25_FLAT3_TYPE: fmi2ValueReference = 874;
 pub const WT_VR_WHEEL25_FLAT3_DEPTH: fmi2ValueReference = 875;
 /// `wheel[25].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 25, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL25_FLAT3_LENGTH: fmi2ValueReference = 876;
-/// `wheel[25].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 25 on the tread, finite
+/// `wheel[25].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 25 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL25_FLAT3_POSITION: fmi2ValueReference = 877;
 /// `wheel[25].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 25: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL25_FLAT3_SHAPE: fmi2ValueReference = 878;
@@ -1764,25 +1764,25 @@ pub const WT_VR_WHEEL25_FLAT3_SHAPE: fmi2ValueReference = 878;
 pub const WT_VR_WHEEL26_HARMONIC1_AMPLITUDE: fmi2ValueReference = 879;
 /// `wheel[26].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 26, in 1..=100
 pub const WT_VR_WHEEL26_HARMONIC1_ORDER: fmi2ValueReference = 880;
-/// `wheel[26].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 26, finite
+/// `wheel[26].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 26, in [-1000, 1000]
 pub const WT_VR_WHEEL26_HARMONIC1_PHASE: fmi2ValueReference = 881;
 /// `wheel[26].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 26 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL26_HARMONIC2_AMPLITUDE: fmi2ValueReference = 882;
 /// `wheel[26].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 26, in 1..=100
 pub const WT_VR_WHEEL26_HARMONIC2_ORDER: fmi2ValueReference = 883;
-/// `wheel[26].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 26, finite
+/// `wheel[26].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 26, in [-1000, 1000]
 pub const WT_VR_WHEEL26_HARMONIC2_PHASE: fmi2ValueReference = 884;
 /// `wheel[26].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 26 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL26_HARMONIC3_AMPLITUDE: fmi2ValueReference = 885;
 /// `wheel[26].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 26, in 1..=100
 pub const WT_VR_WHEEL26_HARMONIC3_ORDER: fmi2ValueReference = 886;
-/// `wheel[26].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 26, finite
+/// `wheel[26].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 26, in [-1000, 1000]
 pub const WT_VR_WHEEL26_HARMONIC3_PHASE: fmi2ValueReference = 887;
 /// `wheel[26].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 26 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL26_HARMONIC4_AMPLITUDE: fmi2ValueReference = 888;
 /// `wheel[26].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 26, in 1..=100
 pub const WT_VR_WHEEL26_HARMONIC4_ORDER: fmi2ValueReference = 889;
-/// `wheel[26].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 26, finite
+/// `wheel[26].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 26, in [-1000, 1000]
 pub const WT_VR_WHEEL26_HARMONIC4_PHASE: fmi2ValueReference = 890;
 /// `wheel[26].flat[1].type` (parameter Integer): type of flat 1 of wheel 26: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL26_FLAT1_TYPE: fmi2ValueReference = 891;
@@ -1790,7 +1790,7 @@ pub const WT_VR_WHEEL26_FLAT1_TYPE: fmi2ValueReference = 891;
 pub const WT_VR_WHEEL26_FLAT1_DEPTH: fmi2ValueReference = 892;
 /// `wheel[26].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 26, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL26_FLAT1_LENGTH: fmi2ValueReference = 893;
-/// `wheel[26].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 26 on the tread, finite
+/// `wheel[26].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 26 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL26_FLAT1_POSITION: fmi2ValueReference = 894;
 /// `wheel[26].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 26: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL26_FLAT1_SHAPE: fmi2ValueReference = 895;
@@ -1800,7 +1800,7 @@ pub const WT_VR_WHEEL26_FLAT2_TYPE: fmi2ValueReference = 896;
 pub const WT_VR_WHEEL26_FLAT2_DEPTH: fmi2ValueReference = 897;
 /// `wheel[26].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 26, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL26_FLAT2_LENGTH: fmi2ValueReference = 898;
-/// `wheel[26].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 26 on the tread, finite
+/// `wheel[26].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 26 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL26_FLAT2_POSITION: fmi2ValueReference = 899;
 /// `wheel[26].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 26: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL26_FLAT2_SHAPE: fmi2ValueReference = 900;
@@ -1810,7 +1810,7 @@ pub const WT_VR_WHEEL26_FLAT3_TYPE: fmi2ValueReference = 901;
 pub const WT_VR_WHEEL26_FLAT3_DEPTH: fmi2ValueReference = 902;
 /// `wheel[26].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 26, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL26_FLAT3_LENGTH: fmi2ValueReference = 903;
-/// `wheel[26].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 26 on the tread, finite
+/// `wheel[26].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 26 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL26_FLAT3_POSITION: fmi2ValueReference = 904;
 /// `wheel[26].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 26: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL26_FLAT3_SHAPE: fmi2ValueReference = 905;
@@ -1818,25 +1818,25 @@ pub const WT_VR_WHEEL26_FLAT3_SHAPE: fmi2ValueReference = 905;
 pub const WT_VR_WHEEL27_HARMONIC1_AMPLITUDE: fmi2ValueReference = 906;
 /// `wheel[27].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 27, in 1..=100
 pub const WT_VR_WHEEL27_HARMONIC1_ORDER: fmi2ValueReference = 907;
-/// `wheel[27].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 27, finite
+/// `wheel[27].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 27, in [-1000, 1000]
 pub const WT_VR_WHEEL27_HARMONIC1_PHASE: fmi2ValueReference = 908;
 /// `wheel[27].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 27 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL27_HARMONIC2_AMPLITUDE: fmi2ValueReference = 909;
 /// `wheel[27].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 27, in 1..=100
 pub const WT_VR_WHEEL27_HARMONIC2_ORDER: fmi2ValueReference = 910;
-/// `wheel[27].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 27, finite
+/// `wheel[27].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 27, in [-1000, 1000]
 pub const WT_VR_WHEEL27_HARMONIC2_PHASE: fmi2ValueReference = 911;
 /// `wheel[27].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 27 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL27_HARMONIC3_AMPLITUDE: fmi2ValueReference = 912;
 /// `wheel[27].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 27, in 1..=100
 pub const WT_VR_WHEEL27_HARMONIC3_ORDER: fmi2ValueReference = 913;
-/// `wheel[27].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 27, finite
+/// `wheel[27].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 27, in [-1000, 1000]
 pub const WT_VR_WHEEL27_HARMONIC3_PHASE: fmi2ValueReference = 914;
 /// `wheel[27].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 27 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL27_HARMONIC4_AMPLITUDE: fmi2ValueReference = 915;
 /// `wheel[27].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 27, in 1..=100
 pub const WT_VR_WHEEL27_HARMONIC4_ORDER: fmi2ValueReference = 916;
-/// `wheel[27].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 27, finite
+/// `wheel[27].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 27, in [-1000, 1000]
 pub const WT_VR_WHEEL27_HARMONIC4_PHASE: fmi2ValueReference = 917;
 /// `wheel[27].flat[1].type` (parameter Integer): type of flat 1 of wheel 27: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL27_FLAT1_TYPE: fmi2ValueReference = 918;
@@ -1844,7 +1844,7 @@ pub const WT_VR_WHEEL27_FLAT1_TYPE: fmi2ValueReference = 918;
 pub const WT_VR_WHEEL27_FLAT1_DEPTH: fmi2ValueReference = 919;
 /// `wheel[27].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 27, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL27_FLAT1_LENGTH: fmi2ValueReference = 920;
-/// `wheel[27].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 27 on the tread, finite
+/// `wheel[27].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 27 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL27_FLAT1_POSITION: fmi2ValueReference = 921;
 /// `wheel[27].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 27: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL27_FLAT1_SHAPE: fmi2ValueReference = 922;
@@ -1854,7 +1854,7 @@ pub const WT_VR_WHEEL27_FLAT2_TYPE: fmi2ValueReference = 923;
 pub const WT_VR_WHEEL27_FLAT2_DEPTH: fmi2ValueReference = 924;
 /// `wheel[27].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 27, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL27_FLAT2_LENGTH: fmi2ValueReference = 925;
-/// `wheel[27].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 27 on the tread, finite
+/// `wheel[27].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 27 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL27_FLAT2_POSITION: fmi2ValueReference = 926;
 /// `wheel[27].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 27: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL27_FLAT2_SHAPE: fmi2ValueReference = 927;
@@ -1864,7 +1864,7 @@ pub const WT_VR_WHEEL27_FLAT3_TYPE: fmi2ValueReference = 928;
 pub const WT_VR_WHEEL27_FLAT3_DEPTH: fmi2ValueReference = 929;
 /// `wheel[27].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 27, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL27_FLAT3_LENGTH: fmi2ValueReference = 930;
-/// `wheel[27].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 27 on the tread, finite
+/// `wheel[27].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 27 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL27_FLAT3_POSITION: fmi2ValueReference = 931;
 /// `wheel[27].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 27: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL27_FLAT3_SHAPE: fmi2ValueReference = 932;
@@ -1872,25 +1872,25 @@ pub const WT_VR_WHEEL27_FLAT3_SHAPE: fmi2ValueReference = 932;
 pub const WT_VR_WHEEL28_HARMONIC1_AMPLITUDE: fmi2ValueReference = 933;
 /// `wheel[28].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 28, in 1..=100
 pub const WT_VR_WHEEL28_HARMONIC1_ORDER: fmi2ValueReference = 934;
-/// `wheel[28].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 28, finite
+/// `wheel[28].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 28, in [-1000, 1000]
 pub const WT_VR_WHEEL28_HARMONIC1_PHASE: fmi2ValueReference = 935;
 /// `wheel[28].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 28 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL28_HARMONIC2_AMPLITUDE: fmi2ValueReference = 936;
 /// `wheel[28].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 28, in 1..=100
 pub const WT_VR_WHEEL28_HARMONIC2_ORDER: fmi2ValueReference = 937;
-/// `wheel[28].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 28, finite
+/// `wheel[28].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 28, in [-1000, 1000]
 pub const WT_VR_WHEEL28_HARMONIC2_PHASE: fmi2ValueReference = 938;
 /// `wheel[28].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 28 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL28_HARMONIC3_AMPLITUDE: fmi2ValueReference = 939;
 /// `wheel[28].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 28, in 1..=100
 pub const WT_VR_WHEEL28_HARMONIC3_ORDER: fmi2ValueReference = 940;
-/// `wheel[28].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 28, finite
+/// `wheel[28].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 28, in [-1000, 1000]
 pub const WT_VR_WHEEL28_HARMONIC3_PHASE: fmi2ValueReference = 941;
 /// `wheel[28].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 28 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL28_HARMONIC4_AMPLITUDE: fmi2ValueReference = 942;
 /// `wheel[28].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 28, in 1..=100
 pub const WT_VR_WHEEL28_HARMONIC4_ORDER: fmi2ValueReference = 943;
-/// `wheel[28].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 28, finite
+/// `wheel[28].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 28, in [-1000, 1000]
 pub const WT_VR_WHEEL28_HARMONIC4_PHASE: fmi2ValueReference = 944;
 /// `wheel[28].flat[1].type` (parameter Integer): type of flat 1 of wheel 28: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL28_FLAT1_TYPE: fmi2ValueReference = 945;
@@ -1898,7 +1898,7 @@ pub const WT_VR_WHEEL28_FLAT1_TYPE: fmi2ValueReference = 945;
 pub const WT_VR_WHEEL28_FLAT1_DEPTH: fmi2ValueReference = 946;
 /// `wheel[28].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 28, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL28_FLAT1_LENGTH: fmi2ValueReference = 947;
-/// `wheel[28].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 28 on the tread, finite
+/// `wheel[28].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 28 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL28_FLAT1_POSITION: fmi2ValueReference = 948;
 /// `wheel[28].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 28: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL28_FLAT1_SHAPE: fmi2ValueReference = 949;
@@ -1908,7 +1908,7 @@ pub const WT_VR_WHEEL28_FLAT2_TYPE: fmi2ValueReference = 950;
 pub const WT_VR_WHEEL28_FLAT2_DEPTH: fmi2ValueReference = 951;
 /// `wheel[28].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 28, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL28_FLAT2_LENGTH: fmi2ValueReference = 952;
-/// `wheel[28].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 28 on the tread, finite
+/// `wheel[28].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 28 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL28_FLAT2_POSITION: fmi2ValueReference = 953;
 /// `wheel[28].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 28: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL28_FLAT2_SHAPE: fmi2ValueReference = 954;
@@ -1918,7 +1918,7 @@ pub const WT_VR_WHEEL28_FLAT3_TYPE: fmi2ValueReference = 955;
 pub const WT_VR_WHEEL28_FLAT3_DEPTH: fmi2ValueReference = 956;
 /// `wheel[28].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 28, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL28_FLAT3_LENGTH: fmi2ValueReference = 957;
-/// `wheel[28].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 28 on the tread, finite
+/// `wheel[28].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 28 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL28_FLAT3_POSITION: fmi2ValueReference = 958;
 /// `wheel[28].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 28: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL28_FLAT3_SHAPE: fmi2ValueReference = 959;
@@ -1926,25 +1926,25 @@ pub const WT_VR_WHEEL28_FLAT3_SHAPE: fmi2ValueReference = 959;
 pub const WT_VR_WHEEL29_HARMONIC1_AMPLITUDE: fmi2ValueReference = 960;
 /// `wheel[29].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 29, in 1..=100
 pub const WT_VR_WHEEL29_HARMONIC1_ORDER: fmi2ValueReference = 961;
-/// `wheel[29].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 29, finite
+/// `wheel[29].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 29, in [-1000, 1000]
 pub const WT_VR_WHEEL29_HARMONIC1_PHASE: fmi2ValueReference = 962;
 /// `wheel[29].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 29 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL29_HARMONIC2_AMPLITUDE: fmi2ValueReference = 963;
 /// `wheel[29].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 29, in 1..=100
 pub const WT_VR_WHEEL29_HARMONIC2_ORDER: fmi2ValueReference = 964;
-/// `wheel[29].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 29, finite
+/// `wheel[29].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 29, in [-1000, 1000]
 pub const WT_VR_WHEEL29_HARMONIC2_PHASE: fmi2ValueReference = 965;
 /// `wheel[29].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 29 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL29_HARMONIC3_AMPLITUDE: fmi2ValueReference = 966;
 /// `wheel[29].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 29, in 1..=100
 pub const WT_VR_WHEEL29_HARMONIC3_ORDER: fmi2ValueReference = 967;
-/// `wheel[29].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 29, finite
+/// `wheel[29].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 29, in [-1000, 1000]
 pub const WT_VR_WHEEL29_HARMONIC3_PHASE: fmi2ValueReference = 968;
 /// `wheel[29].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 29 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL29_HARMONIC4_AMPLITUDE: fmi2ValueReference = 969;
 /// `wheel[29].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 29, in 1..=100
 pub const WT_VR_WHEEL29_HARMONIC4_ORDER: fmi2ValueReference = 970;
-/// `wheel[29].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 29, finite
+/// `wheel[29].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 29, in [-1000, 1000]
 pub const WT_VR_WHEEL29_HARMONIC4_PHASE: fmi2ValueReference = 971;
 /// `wheel[29].flat[1].type` (parameter Integer): type of flat 1 of wheel 29: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL29_FLAT1_TYPE: fmi2ValueReference = 972;
@@ -1952,7 +1952,7 @@ pub const WT_VR_WHEEL29_FLAT1_TYPE: fmi2ValueReference = 972;
 pub const WT_VR_WHEEL29_FLAT1_DEPTH: fmi2ValueReference = 973;
 /// `wheel[29].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 29, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL29_FLAT1_LENGTH: fmi2ValueReference = 974;
-/// `wheel[29].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 29 on the tread, finite
+/// `wheel[29].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 29 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL29_FLAT1_POSITION: fmi2ValueReference = 975;
 /// `wheel[29].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 29: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL29_FLAT1_SHAPE: fmi2ValueReference = 976;
@@ -1962,7 +1962,7 @@ pub const WT_VR_WHEEL29_FLAT2_TYPE: fmi2ValueReference = 977;
 pub const WT_VR_WHEEL29_FLAT2_DEPTH: fmi2ValueReference = 978;
 /// `wheel[29].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 29, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL29_FLAT2_LENGTH: fmi2ValueReference = 979;
-/// `wheel[29].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 29 on the tread, finite
+/// `wheel[29].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 29 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL29_FLAT2_POSITION: fmi2ValueReference = 980;
 /// `wheel[29].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 29: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL29_FLAT2_SHAPE: fmi2ValueReference = 981;
@@ -1972,7 +1972,7 @@ pub const WT_VR_WHEEL29_FLAT3_TYPE: fmi2ValueReference = 982;
 pub const WT_VR_WHEEL29_FLAT3_DEPTH: fmi2ValueReference = 983;
 /// `wheel[29].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 29, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL29_FLAT3_LENGTH: fmi2ValueReference = 984;
-/// `wheel[29].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 29 on the tread, finite
+/// `wheel[29].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 29 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL29_FLAT3_POSITION: fmi2ValueReference = 985;
 /// `wheel[29].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 29: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL29_FLAT3_SHAPE: fmi2ValueReference = 986;
@@ -1980,25 +1980,25 @@ pub const WT_VR_WHEEL29_FLAT3_SHAPE: fmi2ValueReference = 986;
 pub const WT_VR_WHEEL30_HARMONIC1_AMPLITUDE: fmi2ValueReference = 987;
 /// `wheel[30].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 30, in 1..=100
 pub const WT_VR_WHEEL30_HARMONIC1_ORDER: fmi2ValueReference = 988;
-/// `wheel[30].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 30, finite
+/// `wheel[30].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 30, in [-1000, 1000]
 pub const WT_VR_WHEEL30_HARMONIC1_PHASE: fmi2ValueReference = 989;
 /// `wheel[30].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 30 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL30_HARMONIC2_AMPLITUDE: fmi2ValueReference = 990;
 /// `wheel[30].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 30, in 1..=100
 pub const WT_VR_WHEEL30_HARMONIC2_ORDER: fmi2ValueReference = 991;
-/// `wheel[30].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 30, finite
+/// `wheel[30].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 30, in [-1000, 1000]
 pub const WT_VR_WHEEL30_HARMONIC2_PHASE: fmi2ValueReference = 992;
 /// `wheel[30].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 30 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL30_HARMONIC3_AMPLITUDE: fmi2ValueReference = 993;
 /// `wheel[30].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 30, in 1..=100
 pub const WT_VR_WHEEL30_HARMONIC3_ORDER: fmi2ValueReference = 994;
-/// `wheel[30].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 30, finite
+/// `wheel[30].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 30, in [-1000, 1000]
 pub const WT_VR_WHEEL30_HARMONIC3_PHASE: fmi2ValueReference = 995;
 /// `wheel[30].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 30 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL30_HARMONIC4_AMPLITUDE: fmi2ValueReference = 996;
 /// `wheel[30].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 30, in 1..=100
 pub const WT_VR_WHEEL30_HARMONIC4_ORDER: fmi2ValueReference = 997;
-/// `wheel[30].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 30, finite
+/// `wheel[30].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 30, in [-1000, 1000]
 pub const WT_VR_WHEEL30_HARMONIC4_PHASE: fmi2ValueReference = 998;
 /// `wheel[30].flat[1].type` (parameter Integer): type of flat 1 of wheel 30: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL30_FLAT1_TYPE: fmi2ValueReference = 999;
@@ -2006,7 +2006,7 @@ pub const WT_VR_WHEEL30_FLAT1_TYPE: fmi2ValueReference = 999;
 pub const WT_VR_WHEEL30_FLAT1_DEPTH: fmi2ValueReference = 1000;
 /// `wheel[30].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 30, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL30_FLAT1_LENGTH: fmi2ValueReference = 1001;
-/// `wheel[30].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 30 on the tread, finite
+/// `wheel[30].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 30 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL30_FLAT1_POSITION: fmi2ValueReference = 1002;
 /// `wheel[30].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 30: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL30_FLAT1_SHAPE: fmi2ValueReference = 1003;
@@ -2016,7 +2016,7 @@ pub const WT_VR_WHEEL30_FLAT2_TYPE: fmi2ValueReference = 1004;
 pub const WT_VR_WHEEL30_FLAT2_DEPTH: fmi2ValueReference = 1005;
 /// `wheel[30].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 30, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL30_FLAT2_LENGTH: fmi2ValueReference = 1006;
-/// `wheel[30].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 30 on the tread, finite
+/// `wheel[30].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 30 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL30_FLAT2_POSITION: fmi2ValueReference = 1007;
 /// `wheel[30].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 30: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL30_FLAT2_SHAPE: fmi2ValueReference = 1008;
@@ -2026,7 +2026,7 @@ pub const WT_VR_WHEEL30_FLAT3_TYPE: fmi2ValueReference = 1009;
 pub const WT_VR_WHEEL30_FLAT3_DEPTH: fmi2ValueReference = 1010;
 /// `wheel[30].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 30, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL30_FLAT3_LENGTH: fmi2ValueReference = 1011;
-/// `wheel[30].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 30 on the tread, finite
+/// `wheel[30].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 30 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL30_FLAT3_POSITION: fmi2ValueReference = 1012;
 /// `wheel[30].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 30: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL30_FLAT3_SHAPE: fmi2ValueReference = 1013;
@@ -2034,25 +2034,25 @@ pub const WT_VR_WHEEL30_FLAT3_SHAPE: fmi2ValueReference = 1013;
 pub const WT_VR_WHEEL31_HARMONIC1_AMPLITUDE: fmi2ValueReference = 1014;
 /// `wheel[31].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 31, in 1..=100
 pub const WT_VR_WHEEL31_HARMONIC1_ORDER: fmi2ValueReference = 1015;
-/// `wheel[31].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 31, finite
+/// `wheel[31].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 31, in [-1000, 1000]
 pub const WT_VR_WHEEL31_HARMONIC1_PHASE: fmi2ValueReference = 1016;
 /// `wheel[31].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 31 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL31_HARMONIC2_AMPLITUDE: fmi2ValueReference = 1017;
 /// `wheel[31].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 31, in 1..=100
 pub const WT_VR_WHEEL31_HARMONIC2_ORDER: fmi2ValueReference = 1018;
-/// `wheel[31].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 31, finite
+/// `wheel[31].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 31, in [-1000, 1000]
 pub const WT_VR_WHEEL31_HARMONIC2_PHASE: fmi2ValueReference = 1019;
 /// `wheel[31].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 31 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL31_HARMONIC3_AMPLITUDE: fmi2ValueReference = 1020;
 /// `wheel[31].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 31, in 1..=100
 pub const WT_VR_WHEEL31_HARMONIC3_ORDER: fmi2ValueReference = 1021;
-/// `wheel[31].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 31, finite
+/// `wheel[31].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 31, in [-1000, 1000]
 pub const WT_VR_WHEEL31_HARMONIC3_PHASE: fmi2ValueReference = 1022;
 /// `wheel[31].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 31 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL31_HARMONIC4_AMPLITUDE: fmi2ValueReference = 1023;
 /// `wheel[31].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 31, in 1..=100
 pub const WT_VR_WHEEL31_HARMONIC4_ORDER: fmi2ValueReference = 1024;
-/// `wheel[31].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 31, finite
+/// `wheel[31].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 31, in [-1000, 1000]
 pub const WT_VR_WHEEL31_HARMONIC4_PHASE: fmi2ValueReference = 1025;
 /// `wheel[31].flat[1].type` (parameter Integer): type of flat 1 of wheel 31: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL31_FLAT1_TYPE: fmi2ValueReference = 1026;
@@ -2060,7 +2060,7 @@ pub const WT_VR_WHEEL31_FLAT1_TYPE: fmi2ValueReference = 1026;
 pub const WT_VR_WHEEL31_FLAT1_DEPTH: fmi2ValueReference = 1027;
 /// `wheel[31].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 31, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL31_FLAT1_LENGTH: fmi2ValueReference = 1028;
-/// `wheel[31].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 31 on the tread, finite
+/// `wheel[31].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 31 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL31_FLAT1_POSITION: fmi2ValueReference = 1029;
 /// `wheel[31].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 31: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL31_FLAT1_SHAPE: fmi2ValueReference = 1030;
@@ -2070,7 +2070,7 @@ pub const WT_VR_WHEEL31_FLAT2_TYPE: fmi2ValueReference = 1031;
 pub const WT_VR_WHEEL31_FLAT2_DEPTH: fmi2ValueReference = 1032;
 /// `wheel[31].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 31, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL31_FLAT2_LENGTH: fmi2ValueReference = 1033;
-/// `wheel[31].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 31 on the tread, finite
+/// `wheel[31].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 31 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL31_FLAT2_POSITION: fmi2ValueReference = 1034;
 /// `wheel[31].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 31: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL31_FLAT2_SHAPE: fmi2ValueReference = 1035;
@@ -2080,7 +2080,7 @@ pub const WT_VR_WHEEL31_FLAT3_TYPE: fmi2ValueReference = 1036;
 pub const WT_VR_WHEEL31_FLAT3_DEPTH: fmi2ValueReference = 1037;
 /// `wheel[31].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 31, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL31_FLAT3_LENGTH: fmi2ValueReference = 1038;
-/// `wheel[31].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 31 on the tread, finite
+/// `wheel[31].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 31 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL31_FLAT3_POSITION: fmi2ValueReference = 1039;
 /// `wheel[31].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 31: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL31_FLAT3_SHAPE: fmi2ValueReference = 1040;
@@ -2088,25 +2088,25 @@ pub const WT_VR_WHEEL31_FLAT3_SHAPE: fmi2ValueReference = 1040;
 pub const WT_VR_WHEEL32_HARMONIC1_AMPLITUDE: fmi2ValueReference = 1041;
 /// `wheel[32].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 32, in 1..=100
 pub const WT_VR_WHEEL32_HARMONIC1_ORDER: fmi2ValueReference = 1042;
-/// `wheel[32].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 32, finite
+/// `wheel[32].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 32, in [-1000, 1000]
 pub const WT_VR_WHEEL32_HARMONIC1_PHASE: fmi2ValueReference = 1043;
 /// `wheel[32].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 32 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL32_HARMONIC2_AMPLITUDE: fmi2ValueReference = 1044;
 /// `wheel[32].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 32, in 1..=100
 pub const WT_VR_WHEEL32_HARMONIC2_ORDER: fmi2ValueReference = 1045;
-/// `wheel[32].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 32, finite
+/// `wheel[32].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 32, in [-1000, 1000]
 pub const WT_VR_WHEEL32_HARMONIC2_PHASE: fmi2ValueReference = 1046;
 /// `wheel[32].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 32 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL32_HARMONIC3_AMPLITUDE: fmi2ValueReference = 1047;
 /// `wheel[32].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 32, in 1..=100
 pub const WT_VR_WHEEL32_HARMONIC3_ORDER: fmi2ValueReference = 1048;
-/// `wheel[32].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 32, finite
+/// `wheel[32].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 32, in [-1000, 1000]
 pub const WT_VR_WHEEL32_HARMONIC3_PHASE: fmi2ValueReference = 1049;
 /// `wheel[32].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 32 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
 pub const WT_VR_WHEEL32_HARMONIC4_AMPLITUDE: fmi2ValueReference = 1050;
 /// `wheel[32].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 32, in 1..=100
 pub const WT_VR_WHEEL32_HARMONIC4_ORDER: fmi2ValueReference = 1051;
-/// `wheel[32].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 32, finite
+/// `wheel[32].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 32, in [-1000, 1000]
 pub const WT_VR_WHEEL32_HARMONIC4_PHASE: fmi2ValueReference = 1052;
 /// `wheel[32].flat[1].type` (parameter Integer): type of flat 1 of wheel 32: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
 pub const WT_VR_WHEEL32_FLAT1_TYPE: fmi2ValueReference = 1053;
@@ -2114,7 +2114,7 @@ pub const WT_VR_WHEEL32_FLAT1_TYPE: fmi2ValueReference = 1053;
 pub const WT_VR_WHEEL32_FLAT1_DEPTH: fmi2ValueReference = 1054;
 /// `wheel[32].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 32, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL32_FLAT1_LENGTH: fmi2ValueReference = 1055;
-/// `wheel[32].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 32 on the tread, finite
+/// `wheel[32].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 32 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL32_FLAT1_POSITION: fmi2ValueReference = 1056;
 /// `wheel[32].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 32: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL32_FLAT1_SHAPE: fmi2ValueReference = 1057;
@@ -2124,7 +2124,7 @@ pub const WT_VR_WHEEL32_FLAT2_TYPE: fmi2ValueReference = 1058;
 pub const WT_VR_WHEEL32_FLAT2_DEPTH: fmi2ValueReference = 1059;
 /// `wheel[32].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 32, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL32_FLAT2_LENGTH: fmi2ValueReference = 1060;
-/// `wheel[32].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 32 on the tread, finite
+/// `wheel[32].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 32 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL32_FLAT2_POSITION: fmi2ValueReference = 1061;
 /// `wheel[32].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 32: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL32_FLAT2_SHAPE: fmi2ValueReference = 1062;
@@ -2134,7 +2134,7 @@ pub const WT_VR_WHEEL32_FLAT3_TYPE: fmi2ValueReference = 1063;
 pub const WT_VR_WHEEL32_FLAT3_DEPTH: fmi2ValueReference = 1064;
 /// `wheel[32].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 32, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 pub const WT_VR_WHEEL32_FLAT3_LENGTH: fmi2ValueReference = 1065;
-/// `wheel[32].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 32 on the tread, finite
+/// `wheel[32].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 32 on the tread, in [-1000, 1000]
 pub const WT_VR_WHEEL32_FLAT3_POSITION: fmi2ValueReference = 1066;
 /// `wheel[32].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 32: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
 pub const WT_VR_WHEEL32_FLAT3_SHAPE: fmi2ValueReference = 1067;
@@ -2148,37 +2148,37 @@ pub const WT_VR_SOLVER_METHOD: fmi2ValueReference = 1070;
 pub const WT_VR_OBSERVATION_POINT: fmi2ValueReference = 1071;
 /// `sensors.count` (parameter Integer): number of active wayside sensors, in 0..=16: sensor[1] to sensor[sensors.count] report, the other slots output 0
 pub const WT_VR_SENSORS_COUNT: fmi2ValueReference = 1072;
-/// `sensor[1].position` (parameter Real, m): position of wayside sensor 1 along the track, finite (used when sensors.count >= 1); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+/// `sensor[1].position` (parameter Real, m): position of wayside sensor 1 along the track, in [-1e7, 1e7] (used when sensors.count >= 1); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 pub const WT_VR_SENSOR1_POSITION: fmi2ValueReference = 1073;
-/// `sensor[2].position` (parameter Real, m): position of wayside sensor 2 along the track, finite (used when sensors.count >= 2); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+/// `sensor[2].position` (parameter Real, m): position of wayside sensor 2 along the track, in [-1e7, 1e7] (used when sensors.count >= 2); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 pub const WT_VR_SENSOR2_POSITION: fmi2ValueReference = 1074;
-/// `sensor[3].position` (parameter Real, m): position of wayside sensor 3 along the track, finite (used when sensors.count >= 3); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+/// `sensor[3].position` (parameter Real, m): position of wayside sensor 3 along the track, in [-1e7, 1e7] (used when sensors.count >= 3); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 pub const WT_VR_SENSOR3_POSITION: fmi2ValueReference = 1075;
-/// `sensor[4].position` (parameter Real, m): position of wayside sensor 4 along the track, finite (used when sensors.count >= 4); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+/// `sensor[4].position` (parameter Real, m): position of wayside sensor 4 along the track, in [-1e7, 1e7] (used when sensors.count >= 4); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 pub const WT_VR_SENSOR4_POSITION: fmi2ValueReference = 1076;
-/// `sensor[5].position` (parameter Real, m): position of wayside sensor 5 along the track, finite (used when sensors.count >= 5); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+/// `sensor[5].position` (parameter Real, m): position of wayside sensor 5 along the track, in [-1e7, 1e7] (used when sensors.count >= 5); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 pub const WT_VR_SENSOR5_POSITION: fmi2ValueReference = 1077;
-/// `sensor[6].position` (parameter Real, m): position of wayside sensor 6 along the track, finite (used when sensors.count >= 6); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+/// `sensor[6].position` (parameter Real, m): position of wayside sensor 6 along the track, in [-1e7, 1e7] (used when sensors.count >= 6); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 pub const WT_VR_SENSOR6_POSITION: fmi2ValueReference = 1078;
-/// `sensor[7].position` (parameter Real, m): position of wayside sensor 7 along the track, finite (used when sensors.count >= 7); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+/// `sensor[7].position` (parameter Real, m): position of wayside sensor 7 along the track, in [-1e7, 1e7] (used when sensors.count >= 7); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 pub const WT_VR_SENSOR7_POSITION: fmi2ValueReference = 1079;
-/// `sensor[8].position` (parameter Real, m): position of wayside sensor 8 along the track, finite (used when sensors.count >= 8); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+/// `sensor[8].position` (parameter Real, m): position of wayside sensor 8 along the track, in [-1e7, 1e7] (used when sensors.count >= 8); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 pub const WT_VR_SENSOR8_POSITION: fmi2ValueReference = 1080;
-/// `sensor[9].position` (parameter Real, m): position of wayside sensor 9 along the track, finite (used when sensors.count >= 9); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+/// `sensor[9].position` (parameter Real, m): position of wayside sensor 9 along the track, in [-1e7, 1e7] (used when sensors.count >= 9); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 pub const WT_VR_SENSOR9_POSITION: fmi2ValueReference = 1081;
-/// `sensor[10].position` (parameter Real, m): position of wayside sensor 10 along the track, finite (used when sensors.count >= 10); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+/// `sensor[10].position` (parameter Real, m): position of wayside sensor 10 along the track, in [-1e7, 1e7] (used when sensors.count >= 10); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 pub const WT_VR_SENSOR10_POSITION: fmi2ValueReference = 1082;
-/// `sensor[11].position` (parameter Real, m): position of wayside sensor 11 along the track, finite (used when sensors.count >= 11); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+/// `sensor[11].position` (parameter Real, m): position of wayside sensor 11 along the track, in [-1e7, 1e7] (used when sensors.count >= 11); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 pub const WT_VR_SENSOR11_POSITION: fmi2ValueReference = 1083;
-/// `sensor[12].position` (parameter Real, m): position of wayside sensor 12 along the track, finite (used when sensors.count >= 12); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+/// `sensor[12].position` (parameter Real, m): position of wayside sensor 12 along the track, in [-1e7, 1e7] (used when sensors.count >= 12); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 pub const WT_VR_SENSOR12_POSITION: fmi2ValueReference = 1084;
-/// `sensor[13].position` (parameter Real, m): position of wayside sensor 13 along the track, finite (used when sensors.count >= 13); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+/// `sensor[13].position` (parameter Real, m): position of wayside sensor 13 along the track, in [-1e7, 1e7] (used when sensors.count >= 13); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 pub const WT_VR_SENSOR13_POSITION: fmi2ValueReference = 1085;
-/// `sensor[14].position` (parameter Real, m): position of wayside sensor 14 along the track, finite (used when sensors.count >= 14); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+/// `sensor[14].position` (parameter Real, m): position of wayside sensor 14 along the track, in [-1e7, 1e7] (used when sensors.count >= 14); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 pub const WT_VR_SENSOR14_POSITION: fmi2ValueReference = 1086;
-/// `sensor[15].position` (parameter Real, m): position of wayside sensor 15 along the track, finite (used when sensors.count >= 15); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+/// `sensor[15].position` (parameter Real, m): position of wayside sensor 15 along the track, in [-1e7, 1e7] (used when sensors.count >= 15); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 pub const WT_VR_SENSOR15_POSITION: fmi2ValueReference = 1087;
-/// `sensor[16].position` (parameter Real, m): position of wayside sensor 16 along the track, finite (used when sensors.count >= 16); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+/// `sensor[16].position` (parameter Real, m): position of wayside sensor 16 along the track, in [-1e7, 1e7] (used when sensors.count >= 16); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 pub const WT_VR_SENSOR16_POSITION: fmi2ValueReference = 1088;
 /// `wheel[1].profile_file` (parameter String): measured profile of wheel 1 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
 pub const WT_VR_WHEEL1_PROFILE_FILE: fmi2ValueReference = 1089;
@@ -2320,7 +2320,7 @@ pub const WT_VR_TRACK_IRREGULARITY_SEED: fmi2ValueReference = 1156;
 pub const WT_VR_TRACK_IRREGULARITY_MIN_WAVELENGTH: fmi2ValueReference = 1157;
 /// `track.irregularity.max_wavelength` (parameter Real, m): longest wavelength generated, at most the spectrum's longest (FRA and German 300 m, ISO 3095 the 40 cm band's upper edge 0.447 m); 0 = the spectrum's default (30 m; ISO 3095 0.25 m)
 pub const WT_VR_TRACK_IRREGULARITY_MAX_WAVELENGTH: fmi2ValueReference = 1158;
-/// `track.irregularity.start` (parameter Real, m): track coordinate where the generated rail starts, finite; outside it the rail is smooth
+/// `track.irregularity.start` (parameter Real, m): track coordinate where the generated rail starts, in [-1e7, 1e7]; outside it the rail is smooth
 pub const WT_VR_TRACK_IRREGULARITY_START: fmi2ValueReference = 1159;
 /// `track.irregularity.length` (parameter Real, m): least length of the generated rail, in [track.irregularity.max_wavelength, 1e5] (rounded up to 2^p samples, at most 2^24)
 pub const WT_VR_TRACK_IRREGULARITY_LENGTH: fmi2ValueReference = 1160;
