@@ -113,15 +113,78 @@ impl Error {
             Error::TimeBackwards { requested, current } => {
                 format!("cannot advance to t = {requested} s: the simulation is already at {current} s")
             }
-            Error::Scenario { file, message } => format!("{file}: {message}"),
-            Error::ProfileFile { file, line: Some(line), reason } => format!("{file}: line {line}: {reason}"),
-            Error::ProfileFile { file, line: None, reason } => format!("{file}: {reason}"),
+            Error::Scenario { file, message } => format!("{}: {message}", clip_to(file, ECHO_PATH_CHARS)),
+            Error::ProfileFile { file, line: Some(line), reason } => format!("{}: line {line}: {reason}", clip_to(file, ECHO_PATH_CHARS)),
+            Error::ProfileFile { file, line: None, reason } => format!("{}: {reason}", clip_to(file, ECHO_PATH_CHARS)),
             Error::Interrupted { signal } => {
                 format!("interrupted by {signal}: the runs were stopped and their partial output removed")
             }
             Error::Io(m) => format!("I/O error: {m}"),
         }
     }
+}
+
+/// Most characters of user text an error message echoes ([`clip`]): a
+/// value, key, column name or line is shown, not reproduced; a 10 MB field
+/// must not become a 10 MB error line.
+pub const ECHO_CHARS: usize = 80;
+
+/// Most characters of a file name an error shows: more than [`ECHO_CHARS`],
+/// since a real path is often longer, but a name typed into a scenario
+/// (`file = "…"`) may be megabytes.
+pub const ECHO_PATH_CHARS: usize = 240;
+
+/// `text` as an error echoes it: at most [`ECHO_CHARS`] characters, cut on a
+/// character boundary and marked with "…" where cut.
+pub fn clip(text: &str) -> String {
+    clip_to(text, ECHO_CHARS)
+}
+
+/// `text` cut to at most `max` characters (then "…" appended).
+pub fn clip_to(text: &str, max: usize) -> String {
+    match text.char_indices().nth(max) {
+        Some((cut, _)) => format!("{}…", &text[..cut]),
+        None => text.to_string(),
+    }
+}
+
+/// `message` with every quoted part (between `"` and `"`, `\"` inside kept,
+/// or between backticks) longer than [`ECHO_CHARS`] clipped: the messages of
+/// serde and toml quote the user's value or key in full
+/// (`invalid type: string "…", expected f64`, ``unknown field `…` ``) around
+/// the words that explain it, which stay.
+pub fn clip_quoted(message: &str) -> String {
+    let mut out = String::with_capacity(message.len().min(4 * ECHO_CHARS));
+    let mut rest = message;
+    while let Some(open) = rest.find(['"', '`']) {
+        let quote = rest.as_bytes()[open];
+        out.push_str(&rest[..=open]);
+        let inner = &rest[open + 1..];
+        // The closing quote: the next one not escaped by a backslash.
+        let mut close = None;
+        let mut escaped = false;
+        for (i, b) in inner.bytes().enumerate() {
+            match b {
+                b'\\' if quote == b'"' && !escaped => escaped = true,
+                b if b == quote && !escaped => {
+                    close = Some(i);
+                    break;
+                }
+                _ => escaped = false,
+            }
+        }
+        let end = close.unwrap_or(inner.len());
+        out.push_str(&clip(&inner[..end]));
+        match close {
+            Some(c) => {
+                out.push(quote as char);
+                rest = &inner[c + 1..];
+            }
+            None => rest = "",
+        }
+    }
+    out.push_str(rest);
+    out
 }
 
 /// `x` as error messages print numbers: plain (shortest round trip) from
@@ -200,7 +263,7 @@ impl fmt::Display for Error {
     /// names and I/O messages as they are.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Error::Scenario { file, message } => write!(f, "{file}: {}", compact_numbers(message)),
+            Error::Scenario { file, message } => write!(f, "{}: {}", clip_to(file, ECHO_PATH_CHARS), compact_numbers(message)),
             Error::Io(m) => write!(f, "I/O error: {m}"),
             Error::ProfileFile { .. } => f.write_str(&self.text()),
             other => f.write_str(&compact_numbers(&other.text())),
@@ -222,6 +285,23 @@ pub type Result<T> = std::result::Result<T, Error>;
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn echoed_text_is_clipped_on_a_character_boundary() {
+        assert_eq!(clip("angle_deg"), "angle_deg");
+        let long = "é".repeat(ECHO_CHARS + 1);
+        assert_eq!(clip(&long), format!("{}…", "é".repeat(ECHO_CHARS)));
+        assert_eq!(clip(&"x".repeat(ECHO_CHARS)), "x".repeat(ECHO_CHARS), "exactly the limit: kept whole");
+        let value = "a".repeat(10_000);
+        let m = clip_quoted(&format!("invalid type: string \"{value}\", expected f64"));
+        assert_eq!(m, format!("invalid type: string \"{}…\", expected f64", "a".repeat(ECHO_CHARS)));
+        let m = clip_quoted(&format!("unknown field `{value}`, expected one of `name`, `title`"));
+        assert_eq!(m, format!("unknown field `{}…`, expected one of `name`, `title`", "a".repeat(ECHO_CHARS)));
+        // An escaped quote does not end the quoted part; an unclosed one is clipped to the end.
+        let m = clip_quoted(&format!("string \"x\\\"{value}\", expected"));
+        assert_eq!(m.chars().count(), "string \"".len() + ECHO_CHARS + 1 + "\", expected".len(), "{m}");
+        assert_eq!(clip_quoted(&format!("oops `{value}")), format!("oops `{}…", "a".repeat(ECHO_CHARS)));
+    }
 
     #[test]
     fn numbers_print_compactly() {
