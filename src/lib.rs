@@ -42,6 +42,7 @@ pub mod step_control;
 pub mod sweep;
 pub mod system;
 pub mod track;
+pub mod toml_tables;
 pub mod vehicle;
 pub mod wheel;
 

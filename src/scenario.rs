@@ -76,7 +76,7 @@
 //! A scenario with variants runs each variant (not the base case); one
 //! without variants runs the base case.
 
-use crate::error::{Error, Result};
+use crate::error::{clip, clip_quoted, Error, Result};
 use crate::params::{
     ContactParams, Flat, FlatShape, FlatType, Harmonic, ImpactParams, Params, SensorParams, SolverParams, Speed,
     TrackKind, TrackParams, VehicleModel, VehicleParams, WheelDefects,
@@ -214,7 +214,7 @@ impl Scenario {
 
     fn parse(text: &str, file: &str, stem: &str) -> Result<Self> {
         let scenario_error = |message: String| Error::Scenario { file: file.to_string(), message };
-        let raw: ScenarioFile = toml::from_str(text).map_err(|e| scenario_error(describe_toml_error(text, &e)))?;
+        let raw: ScenarioFile = crate::toml_tables::from_str(text).map_err(|e| scenario_error(describe_toml_error(text, &e)))?;
         // Profile files are named relative to the scenario file.
         let base = Path::new(file).parent().filter(|p| !p.as_os_str().is_empty());
         let scenario = raw.resolve(stem, base).map_err(scenario_error)?;
@@ -649,8 +649,9 @@ fn locate_key(text: &str, name: &str) -> Option<usize> {
 }
 
 /// One line: `line L, column C (in [table]): message`.
-fn describe_toml_error(text: &str, e: &toml::de::Error) -> String {
-    let mut message = e.message().trim().replace('\n', " ");
+pub(crate) fn describe_toml_error(text: &str, e: &toml::de::Error) -> String {
+    // toml and serde quote the offending value or key whole: clipped.
+    let mut message = clip_quoted(e.message().trim()).replace('\n', " ");
     let Some(span) = e.span() else {
         return if message.is_empty() { "not a valid TOML file".to_string() } else { message };
     };
@@ -676,7 +677,7 @@ fn describe_toml_error(text: &str, e: &toml::de::Error) -> String {
     } else {
         text.lines().take(line - 1).filter(|l| l.trim_start().starts_with('[')).last().map(|l| {
             let header = l.trim();
-            header.split('#').next().unwrap_or(header).trim().to_string()
+            clip(header.split('#').next().unwrap_or(header).trim())
         })
     };
     match table {

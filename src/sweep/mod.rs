@@ -403,7 +403,8 @@ impl Sweep {
     /// the default name and `dir` the folder a `scenario` path is relative to.
     pub fn parse(text: &str, source: &str, stem: &str, dir: &Path) -> Result<Self> {
         let err = |message: String| Error::Scenario { file: source.to_string(), message };
-        let file: SweepFile = toml::from_str(text).map_err(|e| err(e.to_string().trim().replace('\n', " ")))?;
+        let file: SweepFile =
+            crate::toml_tables::from_str(text).map_err(|e| err(crate::scenario::describe_toml_error(text, &e)))?;
         let mut base = match (&file.scenario, file.base) {
             (Some(_), Some(_)) => return Err(err("give either scenario = \"PATH\" or a [base] table, not both".into())),
             (None, None) => return Err(err("no base scenario: give scenario = \"PATH\" (relative to this file) or a [base] table".into())),
