@@ -29,6 +29,7 @@ pub mod error;
 #[allow(unsafe_code)]
 pub mod fmi2;
 pub mod impacts;
+pub mod input_file;
 pub mod outputs;
 pub mod passages;
 pub mod params;
@@ -41,8 +42,8 @@ pub mod solver;
 pub mod step_control;
 pub mod sweep;
 pub mod system;
-pub mod track;
 pub mod toml_tables;
+pub mod track;
 pub mod vehicle;
 pub mod wheel;
 

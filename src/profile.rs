@@ -134,7 +134,7 @@ impl Table {
     /// Reads and parses the profile file at `path`.
     pub fn read(path: &std::path::Path) -> Result<Table> {
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| file_error(&file, None, format!("cannot read: {e}")))?;
+        let text = crate::input_file::read_text(path).map_err(|reason| file_error(&file, None, reason))?;
         Table::parse(&text, &file)
     }
 

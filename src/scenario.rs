@@ -199,8 +199,7 @@ impl Scenario {
     /// Reads and validates a scenario file.
     pub fn load(path: &Path) -> Result<Self> {
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| Error::Scenario { file: file.clone(), message: format!("cannot read: {e}") })?;
+        let text = crate::input_file::read_text(path).map_err(|message| Error::Scenario { file: file.clone(), message })?;
         let stem = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
         Scenario::parse(&text, &file, &stem)
     }

@@ -51,7 +51,7 @@ pub mod plot;
 pub mod run;
 pub mod sample;
 
-use crate::error::{Error, Result};
+use crate::error::{clip, Error, Result};
 use crate::scenario::Scenario;
 use serde::Deserialize;
 use std::path::Path;
@@ -383,8 +383,7 @@ impl Sweep {
     /// Reads a sweep file and checks every point (see the module docs).
     pub fn load(path: &Path) -> Result<Self> {
         let source = path.display().to_string();
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| Error::Scenario { file: source.clone(), message: format!("cannot read: {e}") })?;
+        let text = crate::input_file::read_text(path).map_err(|message| Error::Scenario { file: source.clone(), message })?;
         let stem = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
         Sweep::parse(&text, &source, &stem, path.parent().unwrap_or(Path::new(".")))
     }
@@ -411,8 +410,8 @@ impl Sweep {
             (None, Some(table)) => table,
             (Some(p), None) => {
                 let path = dir.join(p);
-                let text = std::fs::read_to_string(&path)
-                    .map_err(|e| err(format!("scenario = \"{p}\": cannot read {}: {e}", path.display())))?;
+                let text = crate::input_file::read_text(&path)
+                    .map_err(|e| err(format!("scenario = \"{}\": {}: {e}", clip(p), path.display())))?;
                 // The base alone must be a valid scenario.
                 Scenario::from_toml_str(&text, &path.display().to_string()).map_err(|e| err(format!("scenario = \"{p}\": {e}")))?;
                 let mut table = toml::from_str(&text).map_err(|e| err(format!("scenario = \"{p}\": {e}")))?;
