@@ -357,7 +357,8 @@ pub fn select_outputs_with_sensors(patterns: &[String], wheel_count: usize, sens
     if let Some(p) = patterns.iter().find(|p| !available.iter().any(|v| glob_match(p, v.name))) {
         let names: Vec<&str> = available.iter().map(|v| v.name).collect();
         return Err(format!(
-            "the pattern {p:?} matches no output (`*` any characters, `?` one, everything else literal); the outputs are: {}",
+            "the pattern {:?} matches no output (`*` any characters, `?` one, everything else literal); the outputs are: {}",
+            crate::error::clip(p),
             names.join(", ")
         ));
     }

@@ -28,7 +28,7 @@
 //! `deviation_mm` (`r − R`, what measuring devices write; the deficit is its
 //! negative). Angles must increase strictly within `[0°, 360°)`.
 
-use crate::error::{Error, Result};
+use crate::error::{clip, Error, Result};
 use crate::params::Harmonic;
 use std::f64::consts::PI;
 
@@ -112,9 +112,9 @@ impl Table {
                     for (f, name) in fields.iter().zip(names) {
                         let v: f64 = f
                             .parse()
-                            .map_err(|_| file_error(file, Some(line), format!("{name} = {f:?} is not a number")))?;
+                            .map_err(|_| file_error(file, Some(line), format!("{} = {:?} is not a number", clip(name), clip(f))))?;
                         if !v.is_finite() {
-                            return Err(file_error(file, Some(line), format!("{name} = {f}: a non-finite sample")));
+                            return Err(file_error(file, Some(line), format!("{} = {}: a non-finite sample", clip(name), clip(f))));
                         }
                         values.push(v);
                     }
@@ -153,7 +153,7 @@ impl Table {
             [] => Err(file_error(
                 &self.file,
                 Some(self.header_line),
-                format!("no value column: the header {:?} names none of {}", self.columns, names.join(", ")),
+                format!("no value column: the header {} names none of {}", clip(&format!("{:?}", self.columns)), names.join(", ")),
             )),
             _ => Err(file_error(&self.file, Some(self.header_line), format!("more than one value column of {}", names.join(", ")))),
         }
@@ -166,7 +166,7 @@ impl Table {
                 return Err(file_error(
                     &self.file,
                     Some(self.header_line),
-                    format!("unknown column {c:?}: allowed {}", known.join(", ")),
+                    format!("unknown column {:?}: allowed {}", clip(c), known.join(", ")),
                 ));
             }
         }

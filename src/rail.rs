@@ -253,7 +253,7 @@ impl IrregularitySpec {
             (Some(f), None) => {
                 let generation_keys = [self.class.is_some(), self.seed.is_some(), self.min_wavelength.is_some(), self.max_wavelength.is_some(), self.start.is_some(), self.length.is_some(), self.spacing.is_some()];
                 if generation_keys.iter().any(|&k| k) {
-                    return Err(crate::Error::invalid(NAME, format!("file {f:?} with generation keys"), "class, seed, *_wavelength, start, length and spacing only with a spectrum"));
+                    return Err(crate::Error::invalid(NAME, format!("file {:?} with generation keys", crate::error::clip(f)), "class, seed, *_wavelength, start, length and spacing only with a spectrum"));
                 }
                 Ok(())
             }

@@ -106,6 +106,11 @@ pub const MAX_STEPS_PER_OUTPUT: f64 = 1e6;
 /// Approximate CSV bytes per output value (shortest round-trip digits and a comma; at most 24).
 const CSV_BYTES_PER_VALUE: f64 = 19.0;
 
+/// Most characters of a scenario's `name` and of a variant label's
+/// file-name form: `<name>-<label>-impacts.csv` stays within the 255 bytes
+/// a file name may have.
+pub const MAX_NAME_CHARS: usize = 100;
+
 /// The shipped default scenario file, embedded.
 pub const DEFAULT_SCENARIO_TOML: &str = include_str!("../scenarios/default.toml");
 
@@ -264,11 +269,12 @@ impl Scenario {
         if self.name.is_empty()
             || !self.name.chars().all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.'))
             || self.name.starts_with('.')
+            || self.name.len() > MAX_NAME_CHARS
         {
             return Err(Error::invalid(
                 "name",
-                format!("{:?}", self.name),
-                "a non-empty file name of letters, digits, '_', '-' and '.' (not starting with '.')",
+                format!("{:?}", clip(&self.name)),
+                &format!("a non-empty file name of at most {MAX_NAME_CHARS} letters, digits, '_', '-' and '.' (not starting with '.')"),
             ));
         }
         if !(self.output_step.is_finite() && self.output_step > 0.0) {
@@ -278,7 +284,7 @@ impl Scenario {
         for run in self.runs() {
             let in_variant = |e: Error| match (&run.label, e) {
                 (Some(label), Error::InvalidParameter { name, value, allowed }) => {
-                    Error::InvalidParameter { name: format!("{name} (variant \"{label}\")"), value, allowed }
+                    Error::InvalidParameter { name: format!("{name} (variant \"{}\")", clip(label)), value, allowed }
                 }
                 (_, e) => e,
             };
@@ -286,15 +292,22 @@ impl Scenario {
                 if s.is_empty() {
                     return Err(Error::invalid(
                         "variants.label",
-                        format!("{:?}", run.display_label()),
+                        format!("{:?}", clip(run.display_label())),
                         "a label with at least one letter or digit",
+                    ));
+                }
+                if s.len() > MAX_NAME_CHARS {
+                    return Err(Error::invalid(
+                        "variants.label",
+                        format!("{:?}", clip(run.display_label())),
+                        &format!("a label whose file-name form has at most {MAX_NAME_CHARS} characters (this one's has {})", s.len()),
                     ));
                 }
                 if slugs.contains(s) {
                     return Err(Error::invalid(
                         "variants.label",
-                        format!("{:?}", run.display_label()),
-                        &format!("labels that differ in their letters and digits (file-name form \"{s}\" is used twice)"),
+                        format!("{:?}", clip(run.display_label())),
+                        &format!("labels that differ in their letters and digits (file-name form \"{}\" is used twice)", clip(s)),
                     ));
                 }
                 slugs.push(s.clone());
@@ -305,6 +318,7 @@ impl Scenario {
         }
         // `<name>-<slug>-impacts.csv` is a run's impacts file.
         if let Some(s) = slugs.iter().find(|s| s.strip_suffix("-impacts").is_some_and(|base| slugs.iter().any(|o| o == base))) {
+            let s = clip(s);
             return Err(Error::invalid(
                 "variants.label",
                 format!("the file-name form \"{s}\""),
@@ -331,7 +345,7 @@ impl Scenario {
             return Ok(crate::report::csv::columns_with_sensors(wheel_count, sensors));
         }
         crate::outputs::select_outputs_with_sensors(&self.output.variables, wheel_count, sensors)
-            .map_err(|allowed| Error::invalid("output.variables", format!("{:?}", self.output.variables), &allowed))
+            .map_err(|allowed| Error::invalid("output.variables", clip(&format!("{:?}", self.output.variables)), &allowed))
     }
 
     /// The figure's panels for a vehicle with `wheel_count` wheels.
@@ -349,7 +363,7 @@ impl Scenario {
                     return Err(Error::invalid(&key("variables"), "[]", "at least one pattern"));
                 }
                 let variables = crate::outputs::select_outputs_with_sensors(&p.variables, wheel_count, self.params.sensors.len())
-                    .map_err(|allowed| Error::invalid(&key("variables"), format!("{:?}", p.variables), &allowed))?;
+                    .map_err(|allowed| Error::invalid(&key("variables"), clip(&format!("{:?}", p.variables)), &allowed))?;
                 let scale = p.scale.unwrap_or(1.0);
                 if !(scale.is_finite() && scale != 0.0) {
                     return Err(Error::invalid(&key("scale"), scale, "a finite, non-zero factor"));
@@ -959,7 +973,7 @@ impl ScenarioFile {
         }
         let mut variants = Vec::with_capacity(self.variants.len());
         for (k, v) in self.variants.iter().enumerate() {
-            let what = format!("variants[{}] (\"{}\")", k + 1, v.label);
+            let what = format!("variants[{}] (\"{}\")", k + 1, clip(&v.label));
             let mut p = params.clone();
             if let Some(s) = speed(v.speed, v.speed_kmh, &format!("{what}: "))? {
                 p.speed = s;

@@ -186,7 +186,7 @@ struct Segment {
 }
 
 fn parse_name(name: &str) -> std::result::Result<Vec<Segment>, String> {
-    let bad = || format!("\"{name}\" is not a dotted scenario key (e.g. speed_kmh, track.railpad_stiffness, wheel1.flats[0].depth)");
+    let bad = || format!("\"{}\" is not a dotted scenario key (e.g. speed_kmh, track.railpad_stiffness, wheel1.flats[0].depth)", clip(name));
     if name.is_empty() {
         return Err(bad());
     }
@@ -413,16 +413,16 @@ impl Sweep {
                 let text = crate::input_file::read_text(&path)
                     .map_err(|e| err(format!("scenario = \"{}\": {}: {e}", clip(p), path.display())))?;
                 // The base alone must be a valid scenario.
-                Scenario::from_toml_str(&text, &path.display().to_string()).map_err(|e| err(format!("scenario = \"{p}\": {e}")))?;
-                let mut table = toml::from_str(&text).map_err(|e| err(format!("scenario = \"{p}\": {e}")))?;
+                Scenario::from_toml_str(&text, &path.display().to_string()).map_err(|e| err(format!("scenario = \"{}\": {e}", clip(p))))?;
+                let mut table = toml::from_str(&text).map_err(|e| err(format!("scenario = \"{}\": {e}", clip(p))))?;
                 // Its profile files are named relative to it.
                 absolute_files(&mut table, path.parent().unwrap_or(dir));
                 table
             }
         };
         let name = file.name.unwrap_or_else(|| stem.to_string());
-        if name.is_empty() || name.starts_with('.') || !name.chars().all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.')) {
-            return Err(err(format!("name = {name:?}: allowed a file name of letters, digits, '_', '-' and '.' (not starting with '.')")));
+        if name.is_empty() || name.len() > crate::scenario::MAX_NAME_CHARS || name.starts_with('.') || !name.chars().all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.')) {
+            return Err(err(format!("name = {:?}: allowed a file name of at most {} letters, digits, '_', '-' and '.' (not starting with '.')", clip(&name), crate::scenario::MAX_NAME_CHARS)));
         }
         if base.contains_key("variants") {
             return Err(err("the base scenario has [[variants]]: a sweep's points are made by its axes, remove the variants".into()));
@@ -441,7 +441,7 @@ impl Sweep {
         }
         let mut axes = Vec::with_capacity(file.axes.len());
         for (k, a) in file.axes.iter().enumerate() {
-            let axis_err = |m: String| err(format!("axis {} ({}): {m}", k + 1, a.name));
+            let axis_err = |m: String| err(format!("axis {} ({}): {m}", k + 1, clip(&a.name)));
             let path = parse_name(&a.name).map_err(axis_err)?;
             if ["name", "variants"].contains(&path[0].key.as_str()) {
                 return Err(axis_err(format!("{} is not a parameter", path[0].key)));
@@ -536,8 +536,8 @@ impl Sweep {
                 in_order(values.len(), |k| {
                     let (a, v) = values[k];
                     let mut t = base.clone();
-                    set_path(&mut t, &a.path, v.clone()).map_err(|m| err(format!("axis {}: {m}", a.name)))?;
-                    parse_point(t, &this.dir).map_err(|m| err(format!("axis {} = {}: {m}", a.name, value_text(v))))?;
+                    set_path(&mut t, &a.path, v.clone()).map_err(|m| err(format!("axis {}: {m}", clip(&a.name))))?;
+                    parse_point(t, &this.dir).map_err(|m| err(format!("axis {} = {}: {m}", clip(&a.name), clip(&value_text(v)))))?;
                     Ok(0)
                 })?;
             }
@@ -545,7 +545,7 @@ impl Sweep {
                 let values = this.values(i);
                 let mut t = base.clone();
                 for (a, v) in this.axes.iter().zip(&values) {
-                    set_path(&mut t, &a.path, v.clone()).map_err(|m| err(format!("axis {}: {m}", a.name)))?;
+                    set_path(&mut t, &a.path, v.clone()).map_err(|m| err(format!("axis {}: {m}", clip(&a.name))))?;
                 }
                 let scenario = parse_point(t, &this.dir).map_err(|m| err(format!("point {i} ({}): {m}", this.describe(&values))))?;
                 Ok(scenario.params.vehicle.wheel_count())
@@ -602,9 +602,9 @@ impl Sweep {
         }
     }
 
-    /// `name = value, …` of a point's values.
+    /// `name = value, …` of a point's values (for messages: each clipped).
     pub fn describe(&self, values: &[Value]) -> String {
-        self.axes.iter().zip(values).map(|(a, v)| format!("{} = {}", a.name, value_text(v))).collect::<Vec<_>>().join(", ")
+        self.axes.iter().zip(values).map(|(a, v)| format!("{} = {}", clip(&a.name), clip(&value_text(v)))).collect::<Vec<_>>().join(", ")
     }
 
     /// The scenario of point `i` (checked when the sweep was loaded).
@@ -612,7 +612,7 @@ impl Sweep {
         let values = self.values(i);
         let mut t = self.base.clone();
         for (a, v) in self.axes.iter().zip(&values) {
-            set_path(&mut t, &a.path, v.clone()).map_err(|m| Error::Scenario { file: self.source.clone(), message: format!("axis {}: {m}", a.name) })?;
+            set_path(&mut t, &a.path, v.clone()).map_err(|m| Error::Scenario { file: self.source.clone(), message: format!("axis {}: {m}", clip(&a.name)) })?;
         }
         parse_point(t, &self.dir).map_err(|m| Error::Scenario { file: self.source.clone(), message: format!("point {i}: {m}") })
     }
