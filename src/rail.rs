@@ -220,7 +220,8 @@ pub struct IrregularitySpec {
     pub start: Option<f64>,
     /// Least length generated, m. Default 200.
     pub length: Option<f64>,
-    /// Sample spacing, m. Default `min_wavelength/10`.
+    /// Sample spacing, m, in `(0, min_wavelength/4]`; 0 or left out:
+    /// `min_wavelength/10`. Negative and NaN are refused.
     pub spacing: Option<f64>,
     /// The loaded profile.
     #[serde(skip)]
@@ -411,7 +412,7 @@ pub struct Generation {
     pub length: f64,
     /// Seed of the phases.
     pub seed: u64,
-    /// Sample spacing, m; 0: `min_wavelength / 10`.
+    /// Sample spacing, m; 0: `min_wavelength / 10` (negative, NaN: refused by [`Self::validate`]).
     pub spacing: f64,
 }
 
@@ -420,6 +421,11 @@ impl Generation {
     pub fn validate(&self, name: &str) -> Result<()> {
         let (lo, hi) = self.spectrum.wavelength_range();
         let bad = |key: &str, v: f64, allowed: String| Err(crate::Error::invalid(&format!("{name}.{key}"), v, &allowed));
+        // Named before min_wavelength: a negative or NaN maximum would
+        // otherwise be reported as a minimum not below it.
+        if !(self.max_wavelength.is_finite() && self.max_wavelength > 0.0) {
+            return bad("max_wavelength", self.max_wavelength, format!("in (min_wavelength, {hi}] m for {}", self.spectrum.name()));
+        }
         if !(self.min_wavelength >= lo && self.min_wavelength < self.max_wavelength) {
             return bad("min_wavelength", self.min_wavelength, format!("in [{lo}, max_wavelength) m for {}", self.spectrum.name()));
         }
@@ -435,9 +441,15 @@ impl Generation {
         if self.spectrum == RailSpectrum::Fra && !(1..=6).contains(&self.class) {
             return bad("class", self.class as f64, "an FRA track class 1..=6".into());
         }
+        // 0 (or left out) is the default min_wavelength/10; a negative or
+        // NaN spacing is a mistake, not a request for the default.
+        const SPACING: &str = "in (0, min_wavelength/4] m, or 0 for min_wavelength/10";
+        if !(self.spacing.is_finite() && self.spacing >= 0.0) {
+            return bad("spacing", self.spacing, SPACING.into());
+        }
         let step = self.step();
         if !(step > 0.0 && step <= 0.25 * self.min_wavelength) {
-            return bad("spacing", self.spacing, "in (0, min_wavelength/4] m (0: min_wavelength/10)".into());
+            return bad("spacing", self.spacing, SPACING.into());
         }
         if (self.length / step).log2() > 24.0 {
             return bad("length", self.length, format!("at most 2^24 samples of {step} m"));
