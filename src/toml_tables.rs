@@ -5,8 +5,8 @@
 //! solver's step, `track = [1.0, 2.0]` Young's modulus to 1 Pa, and
 //! `contact = []` would pass, all past `deny_unknown_fields`. [`from_str`]
 //! deserializes through `Strict`, a wrapper of toml's deserializer that
-//! refuses a sequence wherever a struct (or a struct variant) is expected
-//! and names the key: `solver: expected a table, found an array`. The
+//! refuses a sequence wherever a struct (or a struct variant, or a map) is
+//! expected and names the key: `solver: expected a table, found an array`. The
 //! error is toml's own, raised inside the value, so it carries the value's
 //! span (and the scenario loader's message its line). Everything else is
 //! passed through unchanged, so every struct of every file format is
@@ -99,7 +99,7 @@ impl<'de, D: Deserializer<'de>> Deserializer<'de> for Strict<D> {
         deserialize_str(); deserialize_string(); deserialize_bytes(); deserialize_byte_buf();
         deserialize_option(); deserialize_unit(); deserialize_unit_struct(name: &'static str);
         deserialize_newtype_struct(name: &'static str); deserialize_seq(); deserialize_tuple(len: usize);
-        deserialize_tuple_struct(name: &'static str, len: usize); deserialize_map(); deserialize_identifier();
+        deserialize_tuple_struct(name: &'static str, len: usize); deserialize_identifier();
         deserialize_ignored_any();
         deserialize_enum(name: &'static str, variants: &'static [&'static str]);
     }
@@ -111,6 +111,12 @@ impl<'de, D: Deserializer<'de>> Deserializer<'de> for Strict<D> {
         visitor: V,
     ) -> Result<V::Value, D::Error> {
         self.inner.deserialize_struct(name, fields, Self::visit(self.path, self.key, visitor, true))
+    }
+
+    /// A map (`toml::Table`, a sweep's `[base]`) refuses an array anyway;
+    /// refused here, the message names the key as a struct's does.
+    fn deserialize_map<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, D::Error> {
+        self.inner.deserialize_map(Self::visit(self.path, self.key, visitor, true))
     }
 
     fn is_human_readable(&self) -> bool {
@@ -340,7 +346,7 @@ mod tests {
         assert_eq!(ok.table.unwrap()["x"].as_array().map(Vec::len), Some(2));
         // The derived struct itself would take them by position.
         assert!(toml::from_str::<Outer>("inner = [0.5, 3]").is_ok());
-        for (text, key) in [("inner = [0.5, 3]", "inner"), ("inner = []", "inner"), ("[[inner]]\nstep = 1.0", "inner"), ("list = [[1.0]]", "list[1]"), ("list = [{}, []]", "list[2]")] {
+        for (text, key) in [("inner = [0.5, 3]", "inner"), ("inner = []", "inner"), ("[[inner]]\nstep = 1.0", "inner"), ("list = [[1.0]]", "list[1]"), ("list = [{}, []]", "list[2]"), ("table = [1]", "table")] {
             let e = from_str::<Outer>(text).unwrap_err();
             assert_eq!(e.message(), format!("{key}: expected a table, found an array"), "{text}");
             assert!(e.span().is_some(), "{text}: the error has a place");

@@ -312,7 +312,23 @@ struct AxisFile {
     name: String,
     values: Option<Vec<Value>>,
     range: Option<RangeFile>,
+    #[serde(default, deserialize_with = "law_table")]
     distribution: Option<Law>,
+}
+
+/// `distribution = {law = "…", …}`, a table only: serde's internally
+/// tagged `Law` is read through `deserialize_any`, where it also takes an
+/// array by position (`["uniform", 80, 100]`), out of `toml_tables`' sight.
+fn law_table<'de, D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Option<Law>, D::Error> {
+    match Value::deserialize(d)? {
+        table @ Value::Table(_) => Law::deserialize(table).map(Some).map_err(|e| serde::de::Error::custom(e.message())),
+        other => Err(serde::de::Error::custom(format!("distribution: expected a table, found {} {}", article(other.type_str()), other.type_str()))),
+    }
+}
+
+/// "a" or "an" before a TOML type's name.
+fn article(type_name: &str) -> &'static str {
+    if type_name.starts_with(['a', 'e', 'i', 'o', 'u']) { "an" } else { "a" }
 }
 
 #[derive(Deserialize)]
