@@ -663,8 +663,9 @@ fn locate_key(text: &str, name: &str) -> Option<usize> {
 
 /// One line: `line L, column C (in [table]): message`.
 pub(crate) fn describe_toml_error(text: &str, e: &toml::de::Error) -> String {
-    // toml and serde quote the offending value or key whole: clipped.
-    let mut message = clip_quoted(e.message().trim()).replace('\n', " ");
+    // toml and serde quote the offending value or key whole: clipped, after
+    // a long number in it is compacted (serde writes 1e300 in 301 digits).
+    let mut message = clip_quoted(&crate::error::compact_numbers(e.message().trim())).replace('\n', " ");
     let Some(span) = e.span() else {
         return if message.is_empty() { "not a valid TOML file".to_string() } else { message };
     };
