@@ -457,3 +457,131 @@ fn runs_that_cannot_finish_are_refused() {
     assert!(m.contains("line 3: invalid parameter output_step = 1000: allowed <= 100 s: at most 1e6 steps"), "{m}");
     Scenario::from_toml_str("duration = 1e4\nspeed = 0\noutput_step = 100\n", "still.toml").unwrap();
 }
+
+/// Issue 26: serde's derived structs took an array by position
+/// (`solver = [5e-5]` set the step, `track = [1.0, 2.0]` E = 1 Pa), past
+/// the unknown-key check. Every table key, nested ones and those of a
+/// variant, now refuses an array, naming the key and its line.
+#[test]
+fn an_array_where_a_table_belongs_is_refused_naming_the_key() {
+    for (line, key) in [
+        ("solver = [5e-5]", "solver"),
+        ("impacts = [2.5]", "impacts"),
+        ("contact = []", "contact"),
+        ("track = []", "track"),
+        ("track = [1.0, 2.0]", "track"),
+        ("vehicle = [\"moving_force\"]", "vehicle"),
+        ("wheel1 = []", "wheel1"),
+        ("output = [[\"time\"]]", "output"),
+        ("plot = [[]]", "plot"),
+        ("sensors = [[40.0]]", "sensors[1]"),
+        ("track = { irregularity = [\"fra\"] }", "track.irregularity"),
+        ("wheel2 = { profile = [\"w.csv\"] }", "wheel2.profile"),
+        ("wheel1 = { flats = [[\"new\", 1e-3, 0.1, 1.0]] }", "wheel1.flats[1]"),
+        ("wheel1 = { harmonics = [{ amplitude = 1e-5, order = 1 }, [1e-5, 2]] }", "wheel1.harmonics[2]"),
+        ("plot = { panels = [[[\"wheel[*].force_ratio\"]]] }", "plot.panels[1]"),
+    ] {
+        let m = rejected(&format!("duration = 0.1\n{line}\n"));
+        assert!(m.starts_with("study.toml: line 2, column "), "{line}: {m}");
+        assert!(m.ends_with(&format!(": {key}: expected a table, found an array")), "{line}: {m}");
+    }
+    // An array of tables where one table belongs, and inside [[variants]].
+    let m = rejected("duration = 0.1\n[[solver]]\nstep = 5e-5\n");
+    assert!(m.starts_with("study.toml: line 2, column 1: solver: expected a table, found an array"), "{m}");
+    let m = rejected("duration = 0.1\n[[variants]]\nlabel = \"a\"\nwheel1 = [[]]\n");
+    assert!(m.contains("line 4, column ") && m.ends_with("variants[1].wheel1: expected a table, found an array"), "{m}");
+    let m = rejected("duration = 0.1\n[[variants]]\nlabel = \"a\"\n[[variants.wheel1]]\n");
+    assert!(m.ends_with("variants[1].wheel1: expected a table, found an array"), "{m}");
+    // Written as tables, the same values are read as before.
+    let s = Scenario::from_toml_str("duration = 0.1\nsolver = { step = 5e-5 }\nimpacts = { threshold = 2.5 }\n", "study.toml").unwrap();
+    assert_eq!((s.params.solver.step, s.params.impacts.threshold), (5e-5, 2.5));
+}
+
+/// Issue 26: any spacing <= 0, NaN included, silently became the default
+/// min_wavelength/10. Now only 0 does (documented); negative and NaN are
+/// refused, and so are negative or NaN wavelengths and lengths, by name.
+#[test]
+fn negative_or_nan_irregularity_keys_are_refused() {
+    let rail = |extra: &str| format!("duration = 0.01\n[track.irregularity]\nspectrum = \"fra\"\n{extra}\n");
+    for spacing in ["-5", "nan", "-nan", "-1.8e308", "-inf", "inf", "-1e-300"] {
+        let m = rejected(&rail(&format!("spacing = {spacing}")));
+        assert!(m.contains("invalid parameter track.irregularity.spacing = "), "{spacing}: {m}");
+        assert!(m.contains("allowed in (0, min_wavelength/4] m, or 0 for min_wavelength/10"), "{spacing}: {m}");
+    }
+    for (key, value) in [("min_wavelength", "nan"), ("min_wavelength", "-1"), ("max_wavelength", "nan"), ("max_wavelength", "-3"), ("length", "nan"), ("length", "-200"), ("start", "nan")] {
+        let m = rejected(&rail(&format!("{key} = {value}")));
+        assert!(m.contains(&format!("invalid parameter track.irregularity.{key} = ")), "{key} = {value}: {m}");
+    }
+    // 0 is the default: the same rail as the spacing left out.
+    let profile = |text: &str| Scenario::from_toml_str(text, "study.toml").unwrap().params.track.irregularity.unwrap().profile.unwrap();
+    let (zero, default) = (profile(&rail("spacing = 0")), profile(&rail("")));
+    assert_eq!(zero.spacing, 0.1, "min_wavelength/10 of the default 1 m");
+    assert_eq!(zero, default);
+}
+
+/// Issue 26: a 10 MB value, key or table name is echoed clipped to 80
+/// characters and "…", a file name to 240 (it was echoed whole: a 10 MB
+/// error line).
+#[test]
+fn huge_values_and_keys_are_echoed_clipped() {
+    let huge = "a".repeat(10_000_000);
+    for (text, reason) in [
+        (format!("duration = \"{huge}\"\n"), "expected f64"),
+        (format!("duration = 0.1\n{huge} = 1\n"), "unknown field"),
+        (format!("duration = 0.1\n[{huge}]\n"), "unknown field"),
+        (format!("duration = 0.1\n[track]\n{huge} = 1\n"), "unknown field"),
+        (format!("duration = 0.1\nname = \"{huge}\"\n"), "at most 100 letters"),
+        (format!("duration = 0.1\n[[variants]]\nlabel = \"{huge}\"\n"), "at most 100 characters"),
+        (format!("duration = 0.1\n[output]\nvariables = [\"{huge}\"]\n"), "matches no output"),
+        (format!("duration = 0.1\n[wheel1.profile]\nfile = \"{huge}\"\n"), "cannot read"),
+    ] {
+        let m = rejected(&text);
+        let head: String = text.chars().take(40).collect();
+        let kept = if reason == "cannot read" { 240 } else { 80 };
+        let clipped = format!("{}…", "a".repeat(kept));
+        assert!(m.contains(&clipped) && !m.contains(&"a".repeat(kept + 1)), "{head}…: {}", m.chars().take(300).collect::<String>());
+        assert!(m.contains(reason), "{head}…: {m}");
+        assert!(m.len() < 1200, "{head}…: {} bytes: {m}", m.len());
+    }
+    // Where no list of allowed keys follows, the whole line stays short.
+    let m = rejected(&format!("duration = \"{huge}\"\n"));
+    assert!(m.len() < 300, "{} bytes: {m}", m.len());
+    // A long title is a title: accepted.
+    assert!(Scenario::from_toml_str(&format!("duration = 0.01\ntitle = \"{huge}\"\n"), "study.toml").is_ok());
+}
+
+/// Issue 26: a scenario saved with a UTF-8 byte-order mark reads the same
+/// as without; what is not a regular file, or is over 64 MiB, is refused
+/// before it is read (a FIFO would block at open, /dev/zero fill memory).
+#[test]
+fn scenario_files_are_read_only_if_regular_and_within_64_mib() {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("scenario-files-input-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    for path in [scenarios_dir().join("default.toml"), scenarios_dir().join("train.toml")] {
+        let bom = dir.join(path.file_name().unwrap());
+        std::fs::write(&bom, [b"\xEF\xBB\xBF".as_slice(), &std::fs::read(&path).unwrap()].concat()).unwrap();
+        let (with, without) = (Scenario::load(&bom).unwrap(), Scenario::load(&path).unwrap());
+        assert_eq!(with, without, "{}", path.display());
+    }
+    let refused = |path: &Path| match Scenario::load(path) {
+        Ok(_) => panic!("{} accepted", path.display()),
+        Err(e) => e.to_string(),
+    };
+    let m = refused(Path::new("/dev/zero"));
+    assert_eq!(m, "/dev/zero: cannot read: not a regular file but a character device");
+    let m = refused(&dir);
+    assert!(m.ends_with("cannot read: not a regular file but a directory"), "{m}");
+    let fifo = dir.join("fifo.toml");
+    let status = std::process::Command::new("mkfifo").arg(&fifo).status().unwrap();
+    assert!(status.success(), "mkfifo");
+    // Opening a FIFO for reading blocks until a writer comes: refused
+    // from its metadata, this returns (a hang would be this test's timeout).
+    let m = refused(&fifo);
+    assert!(m.ends_with("cannot read: not a regular file but a FIFO (named pipe)"), "{m}");
+    let sparse = dir.join("sparse.toml");
+    std::fs::File::create(&sparse).unwrap().set_len(65 * 1024 * 1024).unwrap();
+    let m = refused(&sparse);
+    assert!(m.ends_with("cannot read: 68157440 bytes, larger than the 64 MiB (67108864 bytes) an input file may have"), "{m}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
