@@ -626,3 +626,63 @@ fn every_command_into_a_closed_pipe_exits_quietly() {
     assert_eq!(csv.lines().count(), 1 + 21, "header and the rows at 0, 0.1, …, 2 ms");
     assert!(std::fs::read_to_string(run.join("short.svg")).unwrap().trim_end().ends_with("</svg>"));
 }
+
+/// `wheeltrack ARGS…` as a child, killed if it has not exited within 20 s
+/// (a FIFO blocked at open, /dev/zero read for ever): its exit status,
+/// `None` when it had to be killed, and its stderr.
+fn run_bounded(dir: &Path, args: &[&std::ffi::OsStr]) -> (Option<std::process::ExitStatus>, String) {
+    let stderr_path = dir.join("stderr.txt");
+    let mut child = Command::new(BIN)
+        .args(args)
+        .stdin(std::process::Stdio::null())
+        .stdout(std::process::Stdio::null())
+        .stderr(std::fs::File::create(&stderr_path).unwrap())
+        .spawn()
+        .unwrap();
+    let started = std::time::Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            break Some(status);
+        }
+        if started.elapsed() > std::time::Duration::from_secs(20) {
+            child.kill().unwrap();
+            child.wait().unwrap();
+            break None;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    };
+    (status, std::fs::read_to_string(&stderr_path).unwrap())
+}
+
+/// Issue 26: `wheeltrack simulate /dev/zero` grew to 4.2 GB in 3 s, and a
+/// FIFO as the scenario blocked for ever; a profile `file = "/dev/zero"`
+/// too. Each is refused at once, with one line saying why.
+#[test]
+fn inputs_that_are_not_regular_files_are_refused_at_once() {
+    let dir = fresh_dir("not-regular");
+    let fifo = dir.join("scenario.toml");
+    assert!(Command::new("mkfifo").arg(&fifo).status().unwrap().success(), "mkfifo");
+    let profile = dir.join("profile.toml");
+    std::fs::write(&profile, "duration = 0.01\n[wheel1.profile]\nfile = \"/dev/zero\"\n").unwrap();
+    let out = dir.join("out");
+    for (input, needle) in [
+        (Path::new("/dev/zero"), "/dev/zero: cannot read: not a regular file but a character device"),
+        (fifo.as_path(), "scenario.toml: cannot read: not a regular file but a FIFO (named pipe)"),
+        (profile.as_path(), "wheel1.profile: /dev/zero: cannot read: not a regular file but a character device"),
+    ] {
+        let (status, stderr) = run_bounded(&dir, &["simulate".as_ref(), input.as_os_str(), "--out".as_ref(), out.as_os_str()]);
+        let status = status.unwrap_or_else(|| panic!("{}: still running after 20 s", input.display()));
+        assert!(!status.success(), "{}: {status}", input.display());
+        assert_eq!(stderr.lines().count(), 1, "{stderr}");
+        assert!(stderr.starts_with("error: ") && stderr.trim_end().ends_with(needle), "{stderr}");
+    }
+    // Also a sweep file, and a sweep whose base scenario is a FIFO.
+    let sweep = dir.join("sweep.toml");
+    std::fs::write(&sweep, "scenario = \"scenario.toml\"\n[[axes]]\nname = \"speed_kmh\"\nvalues = [80]\n").unwrap();
+    for (input, needle) in [(Path::new("/dev/zero"), "not a regular file but a character device"), (sweep.as_path(), "not a regular file but a FIFO (named pipe)")] {
+        let (status, stderr) = run_bounded(&dir, &["sweep".as_ref(), input.as_os_str(), "--out".as_ref(), out.as_os_str()]);
+        let status = status.unwrap_or_else(|| panic!("sweep {}: still running after 20 s", input.display()));
+        assert!(!status.success() && stderr.contains(needle), "{status}: {stderr}");
+    }
+    assert!(!out.exists() || entries(&out).is_empty(), "nothing written");
+}

@@ -437,3 +437,47 @@ fn the_profile_command_refuses_a_radius_beyond_any_wheel() {
         assert!(stderr.contains("--radius") && stderr.contains("in (0, 10] m"), "{radius}: {stderr}");
     }
 }
+
+/// Issue 26: a profile saved with a UTF-8 byte-order mark (a spreadsheet's
+/// "CSV UTF-8") reads the same as without; its first column was named
+/// "\u{feff}angle_deg" and unknown. A 10 MB header field or value is
+/// echoed clipped, in an error line under 300 bytes; `file = "/dev/zero"`
+/// and a file over 64 MiB are refused before they are read.
+#[test]
+fn profile_files_with_a_bom_huge_fields_or_no_end() {
+    let dir = temp_dir("input");
+    let plain = sampled_wheel_file(&dir, 64);
+    let bom = dir.join("bom.csv");
+    std::fs::write(&bom, [b"\xEF\xBB\xBF".as_slice(), &std::fs::read(&plain).unwrap()].concat()).unwrap();
+    assert_eq!(WheelSamples::read(&bom).unwrap(), WheelSamples::read(&plain).unwrap());
+    let rail = dir.join("rail.csv");
+    let rows: String = (0..16).map(|j| format!("{},{}\n", j as f64 * 0.1, 1e-4 * j as f64)).collect();
+    std::fs::write(&rail, format!("\u{feff}position_m,dip_m\n{rows}")).unwrap();
+    assert_eq!(wheeltrack::rail::RailProfile::read(&rail).unwrap().values.len(), 16);
+
+    let huge = "x".repeat(10_000_000);
+    for (name, text, reason) in [
+        ("header", format!("angle_deg,{huge}\n0,0\n"), "unknown column"),
+        ("value", format!("angle_deg,deficit_m\n0,{huge}\n"), "is not a number"),
+        ("digits", format!("angle_deg,deficit_m\n0,1{}\n", "0".repeat(10_000_000)), "non-finite"),
+    ] {
+        let path = dir.join(format!("{name}.csv"));
+        std::fs::write(&path, text).unwrap();
+        let e = WheelSamples::read(&path).unwrap_err().to_string();
+        assert!(e.contains(reason) && e.len() < 300, "{name}: {} bytes: {}", e.len(), e.chars().take(300).collect::<String>());
+        assert!(e.contains(&format!("{}…", &huge[..80])) || name == "digits", "{name}: {e}");
+    }
+
+    let refused = |file: &str| {
+        let scenario = dir.join("wheel.toml");
+        std::fs::write(&scenario, format!("duration = 0.01\n[wheel1.profile]\nfile = \"{file}\"\n")).unwrap();
+        Scenario::load(&scenario).unwrap_err().to_string()
+    };
+    let e = refused("/dev/zero");
+    assert!(e.ends_with("wheel1.profile: /dev/zero: cannot read: not a regular file but a character device"), "{e}");
+    let sparse = dir.join("sparse.csv");
+    std::fs::File::create(&sparse).unwrap().set_len(64 * 1024 * 1024 + 1).unwrap();
+    let e = refused("sparse.csv");
+    assert!(e.ends_with("cannot read: 67108865 bytes, larger than the 64 MiB (67108864 bytes) an input file may have"), "{e}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
