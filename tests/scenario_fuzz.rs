@@ -1,11 +1,15 @@
 //! Mutated scenario files (issue 9, "keep it so"): the shipped scenarios with
 //! bytes flipped, lines deleted or duplicated, numbers replaced by extreme
 //! values (NaN, inf, huge, tiny, negative, huge integers), values of the
-//! wrong type, unknown keys and extra tables, parsed and validated through
+//! wrong type, unknown keys and extra tables, arrays where tables belong,
+//! table headers turned into arrays of tables (and back), 100 kB values,
+//! keys and table names, a UTF-8 byte-order mark, parsed and validated through
 //! the library, and every accepted one run for a few milliseconds. Asserted
 //! for each: no panic; every error is one line with a non-empty reason after
 //! its location that names something, with no number printed in full
-//! (at most 25 digits in a row); every accepted scenario gives finite outputs.
+//! (at most 25 digits in a row), no huge field echoed whole and no line over
+//! 8 kB; a file with a BOM loads as the file without; every accepted scenario
+//! gives finite outputs.
 //!
 //! Seeded and deterministic: 1 500 mutations by default (part of
 //! `cargo test --release`); `WHEELTRACK_FUZZ_SCENARIOS=N` runs N, and
@@ -59,13 +63,41 @@ const INSERTIONS: &[&str] = &[
     "x = \"\u{1}\"",
     "[",
     "= 1",
+    // Arrays where tables belong (issue 26): refused wherever they land.
+    "solver = [5e-5]",
+    "impacts = [2.5]",
+    "contact = []",
+    "track = []",
+    "track = [1.0, 2.0]",
+    "vehicle = [\"moving_force\"]",
+    "sensors = [[40.0]]",
+    "output = [[\"time\"]]",
+    "wheel1 = { profile = [\"w.csv\"] }",
+    "plot = { panels = [[\"*\"]] }",
+    "[[solver]]\nstep = 1e-4",
+    "[track.irregularity]\nspectrum = \"fra\"\nspacing = -5",
+    "[track.irregularity]\nspectrum = \"fra\"\nspacing = nan",
 ];
+
+/// Characters of the huge fields the fuzz writes: none of the shipped
+/// scenarios holds a run of them, so a longer run than [`ECHO_CHARS`] in a
+/// message is a huge field echoed whole.
+const HUGE: char = 'Z';
+
+/// Most characters of user text an error echoes (`wheeltrack::error::ECHO_CHARS`).
+const ECHO_CHARS: usize = wheeltrack::error::ECHO_CHARS;
+
+/// A field of `HUGE` characters, 100 kB: a value, a key, a table name.
+fn huge_insertions() -> Vec<String> {
+    let z = HUGE.to_string().repeat(100_000);
+    vec![format!("title = \"{z}\""), format!("{z} = 1"), format!("[{z}]"), format!("name = \"{z}\""), format!("[[variants]]\nlabel = \"{z}\"")]
+}
 
 /// One mutation of `text`.
 fn mutate(rng: &mut Rng, text: &[u8]) -> Vec<u8> {
     let mut bytes = text.to_vec();
     let lines = |b: &[u8]| -> Vec<Vec<u8>> { b.split(|&c| c == b'\n').map(<[u8]>::to_vec).collect() };
-    match rng.below(7) {
+    match rng.below(10) {
         0 => {
             // Flip a byte to anything, including NUL, CR and invalid UTF-8.
             if !bytes.is_empty() {
@@ -102,6 +134,33 @@ fn mutate(rng: &mut Rng, text: &[u8]) -> Vec<u8> {
             }
             bytes = l.join(&b'\n');
         }
+        7 => {
+            // A table header made an array of tables (`[solver]` →
+            // `[[solver]]`: an array where a table belongs), or the reverse.
+            let mut l = lines(&bytes);
+            let headers: Vec<usize> = (0..l.len()).filter(|&i| l[i].starts_with(b"[")).collect();
+            if !headers.is_empty() {
+                let i = *rng.pick_ref(&headers);
+                l[i] = match l[i].strip_prefix(b"[[").and_then(|h| h.strip_suffix(b"]]")) {
+                    Some(inner) => [b"[", inner, b"]"].concat(),
+                    None => [b"[", l[i].as_slice(), b"]"].concat(),
+                };
+            }
+            bytes = l.join(&b'\n');
+        }
+        8 => {
+            // A huge field somewhere, or a huge value for a key.
+            let mut l = lines(&bytes);
+            let i = rng.below(l.len() + 1);
+            l.insert(i, rng.pick_ref(&huge_insertions()).as_bytes().to_vec());
+            bytes = l.join(&b'\n');
+        }
+        9 => {
+            // A UTF-8 byte-order mark: read through the file loader, which drops it.
+            if !bytes.starts_with(BOM) {
+                bytes = [BOM, bytes.as_slice()].concat();
+            }
+        }
         _ => {
             // Insert a line (or a table) somewhere.
             let mut l = lines(&bytes);
@@ -111,6 +170,13 @@ fn mutate(rng: &mut Rng, text: &[u8]) -> Vec<u8> {
         }
     }
     bytes
+}
+
+const BOM: &[u8] = b"\xEF\xBB\xBF";
+
+/// The longest run of `c` in `text`.
+fn longest_run(text: &str, c: char) -> usize {
+    text.split(|d: char| d != c).map(|r| r.chars().count()).max().unwrap_or(0)
 }
 
 /// The longest run of digits in `text`.
@@ -141,6 +207,10 @@ fn message_problem(e: &Error) -> Option<String> {
         Some(format!("no reason: {m:?}"))
     } else if longest_digit_run(&m) > 25 {
         Some(format!("a number printed in full: {m:?}"))
+    } else if longest_run(&m, HUGE) > ECHO_CHARS {
+        Some(format!("a huge field echoed whole: {:?}…", m.chars().take(300).collect::<String>()))
+    } else if m.len() > 8000 {
+        Some(format!("{} bytes: {:?}…", m.len(), m.chars().take(300).collect::<String>()))
     } else {
         None
     }
@@ -154,13 +224,25 @@ struct Tally {
     runs: usize,
     run_errors: usize,
     invalid_utf8: usize,
+    with_bom: usize,
     problems: Vec<String>,
 }
 
 /// Parses, validates and (if accepted) runs one mutated file.
 fn check(bytes: &[u8], scratch: &Path, tally: &mut Tally) {
     let parsed = match std::str::from_utf8(bytes) {
-        Ok(text) => Scenario::from_toml_str(text, "mutated.toml"),
+        Ok(text) if !bytes.starts_with(BOM) => Scenario::from_toml_str(text, "mutated.toml"),
+        Ok(_) => {
+            // A BOM: the loader drops it; the rest reads as it would alone.
+            std::fs::write(scratch, bytes).unwrap();
+            let loaded = Scenario::load(scratch);
+            let alone = Scenario::from_toml_str(std::str::from_utf8(&bytes[BOM.len()..]).unwrap(), &scratch.display().to_string());
+            if loaded.as_ref().ok() != alone.as_ref().ok() || loaded.is_ok() != alone.is_ok() {
+                tally.problems.push(format!("with a BOM {:?}, without {:?}", loaded.as_ref().err(), alone.as_ref().err()));
+            }
+            tally.with_bom += 1;
+            loaded
+        }
         Err(_) => {
             tally.invalid_utf8 += 1;
             std::fs::write(scratch, bytes).unwrap();
@@ -245,6 +327,34 @@ fn mutated_scenario_files_never_panic_and_always_explain() {
         tally.invalid_utf8,
         tally.problems.len()
     );
+    eprintln!("  {} with a byte-order mark", tally.with_bom
+    );
     assert!(tally.problems.is_empty(), "{} problems, the first:\n{}", tally.problems.len(), tally.problems[..tally.problems.len().min(3)].join("\n"));
     assert!(tally.accepted > count / 20 && tally.rejected > count / 4, "the mutations reach both sides: {tally:?}");
+}
+
+/// Issue 26: every table of every shipped scenario, its header made an
+/// array of tables (`[solver]` → `[[solver]]`), is refused naming the key:
+/// serde's derived structs took arrays by position.
+#[test]
+fn every_table_given_as_an_array_is_refused() {
+    let mut checked = 0;
+    for file in common::shipped_scenarios() {
+        let text = std::fs::read_to_string(&file).unwrap();
+        let lines: Vec<&str> = text.lines().collect();
+        for (i, line) in lines.iter().enumerate() {
+            let Some(header) = line.trim().strip_prefix('[').and_then(|h| h.strip_suffix(']')).filter(|h| !h.starts_with('[')) else { continue };
+            let mut mutated = lines.clone();
+            let array = format!("[[{header}]]");
+            mutated[i] = &array;
+            let m = match Scenario::from_toml_str(&mutated.join("\n"), "mutated.toml") {
+                Ok(_) => panic!("{}: {array} accepted", file.display()),
+                Err(e) => e.to_string(),
+            };
+            let key = header.rsplit('.').next().unwrap();
+            assert!(m.contains(&format!("{key}: expected a table, found an array")), "{}: {array}: {m}", file.display());
+            checked += 1;
+        }
+    }
+    assert!(checked >= 20, "{checked} tables");
 }
