@@ -283,6 +283,18 @@ fn bad_rail_generation_parameters_are_named() {
         },
         &["track.irregularity.length = 10", "in [max_wavelength, 100 km]"],
     );
+    // Issue 26: a negative spacing was taken for the default (0 = min_wavelength/10);
+    // fmi2SetReal itself refuses -inf.
+    for spacing in [-5.0, -f64::MAX] {
+        fail_at_init(
+            "bad-spacing",
+            &|fmu: &Fmu| {
+                int("track.irregularity.spectrum", 1)(fmu);
+                real("track.irregularity.spacing", spacing)(fmu);
+            },
+            &["track.irregularity.spacing = ", "or 0 for min_wavelength/10"],
+        );
+    }
     // Setting a parameter back to its start value is no "set": the run is the smooth rail's.
     let fmu = instance(&dir, "start-values");
     int("track.irregularity.seed", 7)(&fmu);
