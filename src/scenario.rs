@@ -4,9 +4,16 @@
 //!
 //! # File format
 //!
-//! Every table rejects unknown keys; a parse error names the file, the key
-//! and its line. Units are SI, except where a key says otherwise
-//! (`speed_kmh`, `position_deg`, `phase_deg`).
+//! Every table rejects unknown keys, and a table given as an array
+//! (`solver = [5e-5]`, `[[solver]]`) is an error, not read by position; a
+//! parse error names the file, the key and its line. Values a message
+//! echoes are cut to 80 characters. The file (like every profile file it
+//! names) is read only if it is a regular file of at most 64 MiB
+//! ([`crate::input_file`]: a FIFO or device is refused before it is
+//! opened); a leading UTF-8 byte-order mark is ignored. `name` and a
+//! label's file-name form are at most 100 characters. Units are SI,
+//! except where a key says otherwise (`speed_kmh`, `position_deg`,
+//! `phase_deg`).
 //!
 //! ```toml
 //! name = "my_study"            # output file stem; default: the file's stem
@@ -47,7 +54,8 @@
 //! [track.irregularity]         # rail irregularity along the track (model.md §5.1)
 //! file = "rail.csv"            # position_m + dip_m|dip_mm|height_m|height_mm, relative to this file
 //! # or: spectrum = "fra" (class = 1..6) | "german_low" | "german_high" | "iso3095",
-//! #     seed = 1, min_wavelength, max_wavelength (m), start = 0, length = 200 (m), spacing (m)
+//! #     seed = 1, min_wavelength, max_wavelength (m), start = 0, length = 200 (m),
+//! #     spacing (m; 0 or left out: min_wavelength/10; negative or NaN: an error)
 //! #     (the FMU: the parameters track.irregularity.spectrum, .class, .seed, …)
 //!
 //! [[variants]]                 # optional; each variant is one run
