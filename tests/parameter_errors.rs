@@ -58,18 +58,18 @@ fn track_parameters() {
     assert_invalid(half_car(|p| p.track.sleepers = 0), "track.sleepers", "0", "an integer in 1..=2000");
     assert_invalid(half_car(|p| p.track.modes = Some(0)), "track.modes", "0", "an integer in 1..=6003");
     assert_invalid(half_car(|p| p.track.modes = Some(100_000)), "track.modes", "100000", "1..=6003");
-    assert_invalid(half_car(|p| p.track.railpad_damping = -1.0), "track.railpad_damping", "-1", ">= 0");
-    assert_invalid(half_car(|p| p.track.ballast_damping = -5.88e4), "track.ballast_damping", "-58800", ">= 0");
-    assert_invalid(half_car(|p| p.track.subgrade_damping = -1.0), "track.subgrade_damping", "-1", ">= 0");
-    assert_invalid(half_car(|p| p.track.shear_damping = -8e4), "track.shear_damping", "-80000", ">= 0");
-    assert_invalid(half_car(|p| p.track.shear_stiffness = -1.0), "track.shear_stiffness", "-1", ">= 0");
+    assert_invalid(half_car(|p| p.track.railpad_damping = -1.0), "track.railpad_damping", "-1", "in [0, 1000000000] N·s/m");
+    assert_invalid(half_car(|p| p.track.ballast_damping = -5.88e4), "track.ballast_damping", "-58800", "in [0, 1000000000] N·s/m");
+    assert_invalid(half_car(|p| p.track.subgrade_damping = -1.0), "track.subgrade_damping", "-1", "in [0, 1000000000] N·s/m");
+    assert_invalid(half_car(|p| p.track.shear_damping = -8e4), "track.shear_damping", "-80000", "in [0, 1000000000] N·s/m");
+    assert_invalid(half_car(|p| p.track.shear_stiffness = -1.0), "track.shear_stiffness", "-1", "in [0, 1000000000000] N/m");
     assert_invalid(half_car(|p| p.track.sleeper_mass = 0.0), "track.sleeper_mass", "0", "> 0");
     assert_invalid(half_car(|p| p.track.ballast_mass = -683.0), "track.ballast_mass", "-683", "> 0");
     assert_invalid(half_car(|p| p.track.railpad_stiffness = 0.0), "track.railpad_stiffness", "0", "> 0");
     assert_invalid(half_car(|p| p.track.ballast_stiffness = -2.4e8), "track.ballast_stiffness", "-240000000", "> 0");
     assert_invalid(half_car(|p| p.track.subgrade_stiffness = 0.0), "track.subgrade_stiffness", "0", "> 0");
     assert_invalid(half_car(|p| p.track.youngs_modulus = 0.0), "track.youngs_modulus", "0", "> 0");
-    assert_invalid(half_car(|p| p.track.second_moment = f64::INFINITY), "track.second_moment", "inf", "finite");
+    assert_invalid(half_car(|p| p.track.second_moment = f64::INFINITY), "track.second_moment", "inf", "> 0 and <= 0.01 m⁴");
     assert_invalid(half_car(|p| p.track.area = -0.007686), "track.area", "-0.007686", "> 0");
     assert_invalid(half_car(|p| p.track.density = f64::NAN), "track.density", "NaN", "> 0");
     assert_invalid(half_car(|p| p.track.sleeper_spacing = 0.0), "track.sleeper_spacing", "0", "> 0");
@@ -86,21 +86,21 @@ fn vehicle_parameters() {
     assert_invalid(half_car(|p| p.vehicle.bogie_inertia = f64::NAN), "vehicle.bogie_inertia", "NaN", "> 0");
     assert_invalid(half_car(|p| p.vehicle.wheel_mass = 0.0), "vehicle.wheel_mass", "0", "> 0");
     assert_invalid(half_car(|p| p.vehicle.primary_stiffness = 0.0), "vehicle.primary_stiffness", "0", "> 0");
-    assert_invalid(half_car(|p| p.vehicle.primary_damping = -2e4), "vehicle.primary_damping", "-20000", ">= 0");
+    assert_invalid(half_car(|p| p.vehicle.primary_damping = -2e4), "vehicle.primary_damping", "-20000", "in [0, 1000000000] N·s/m");
     assert_invalid(half_car(|p| p.vehicle.secondary_stiffness = -1.0), "vehicle.secondary_stiffness", "-1", "> 0");
-    assert_invalid(half_car(|p| p.vehicle.secondary_damping = -1.0), "vehicle.secondary_damping", "-1", ">= 0");
+    assert_invalid(half_car(|p| p.vehicle.secondary_damping = -1.0), "vehicle.secondary_damping", "-1", "in [0, 1000000000] N·s/m");
     assert_invalid(half_car(|p| p.vehicle.half_wheelbase = 0.0), "vehicle.half_wheelbase", "0", "> 0");
-    assert_invalid(half_car(|p| p.vehicle.wheel_radius = -0.46), "wheel.radius", "-0.46", "> 0");
+    assert_invalid(half_car(|p| p.vehicle.wheel_radius = -0.46), "wheel.radius", "-0.46", "in [0.05, 1.5] m");
     assert_invalid(moving_force(|p| p.vehicle.moving_force = f64::NAN), "vehicle.moving_force", "NaN", "in (0, 1e7] N");
     // P = 0 made every peak_force_ratio NaN; 1e308 N a rail displaced by 3.5e297 m.
     assert_invalid(moving_force(|p| p.vehicle.moving_force = 0.0), "vehicle.moving_force", "0", "in (0, 1e7] N");
     assert_invalid(moving_force(|p| p.vehicle.moving_force = 1e308), "vehicle.moving_force", "1e308", "in (0, 1e7] N");
     assert_invalid(moving_force(|p| p.vehicle.moving_force = -1e5), "vehicle.moving_force", "-100000", "a downward load");
-    assert_invalid(half_car(|p| p.vehicle.initial_position = Some(f64::NAN)), "vehicle.initial_position", "NaN", "finite");
+    assert_invalid(half_car(|p| p.vehicle.initial_position = Some(f64::NAN)), "vehicle.initial_position", "NaN", "in [-10000000, 10000000] m");
     // The half car must start with every wheel and bedding point on the rail (0, 9 m).
     assert_invalid(half_car(|p| p.vehicle.initial_position = Some(2.0)), "vehicle.initial_position", "2", "inside the rail (0, 9 m)");
     assert_invalid(moving_force(|p| p.vehicle.initial_position = Some(-0.1)), "vehicle.initial_position", "-0.1", "inside the rail");
-    assert_invalid(half_car(|p| p.vehicle.initial_angle[1] = f64::INFINITY), "wheel[2].initial_angle", "inf", "finite");
+    assert_invalid(half_car(|p| p.vehicle.initial_angle[1] = f64::INFINITY), "wheel[2].initial_angle", "inf", "in [-1000, 1000] rad");
     assert_invalid(half_car(|p| p.vehicle.external_force = -2e5), "body.external_force", "-200000", "greater than");
 }
 
@@ -154,7 +154,7 @@ fn wheel_defect_parameters() {
         half_car(|p| p.wheels[0].harmonics = vec![harmonic(1e-4, 2, f64::NAN)]),
         "wheel[1].harmonic[1].phase",
         "NaN",
-        "finite",
+        "in [-1000, 1000] rad",
     );
     assert_invalid(
         half_car(|p| p.wheels[0].harmonics = vec![harmonic(1e-5, 1, 0.0); 21]),
@@ -182,7 +182,7 @@ fn wheel_defect_parameters() {
         half_car(|p| p.wheels[0].flats = vec![flat(1e-3, None, f64::INFINITY)]),
         "wheel[1].flat[1].position",
         "inf",
-        "finite",
+        "in [-1000, 1000] rad",
     );
     assert_invalid(
         half_car(|p| p.wheels[0].flats = vec![flat(1e-3, None, 0.0); 7]),
@@ -387,6 +387,11 @@ fn rail_parameters_whose_mode_rates_overflow_are_refused_instead_of_hanging() {
             };
             assert!(started.elapsed().as_secs_f64() < 1.0, "case {i} took {:?}", started.elapsed());
             let message = err.to_string();
+            if matches!(i, 0 | 3) {
+                // Now outside their physical ranges (issue 26): refused by name.
+                assert!(message.contains("allowed > 0 and <= "), "case {i}: {message}");
+                continue;
+            }
             assert!(message.contains("track (rail mode") && message.contains("track.youngs_modulus, track.second_moment, track.density"), "case {i}: {message}");
         }
     }

@@ -473,7 +473,9 @@ fn sweep(file: &Path, out: Option<&Path>, jobs: Option<usize>, keep_histories: b
         None => cores,
     };
     // Every point is checked before anything runs, on the sweep's threads.
-    let sweep = wheeltrack::sweep::Sweep::load_with_jobs(file, jobs)?;
+    let checking = ProgressLines::new(quiet || print_points);
+    let on_checked = move |checked: usize, points: usize| checking.tick(|| format!("checked {checked}/{points} points before running them"));
+    let sweep = wheeltrack::sweep::Sweep::load_with_jobs_reporting(file, jobs, &on_checked)?;
     if print_points {
         say_part!("{}", wheeltrack::sweep::fmi::points_json(&sweep)?);
         return Ok(ExitCode::SUCCESS);

@@ -57,6 +57,9 @@ use serde::Deserialize;
 use std::path::Path;
 use toml::Value;
 
+/// Called with `(points checked, points)` while a sweep's points are checked.
+pub type Progress = dyn Fn(usize, usize) + Sync;
+
 /// Default peak force ratio of the exceedance share.
 pub const DEFAULT_THRESHOLD: f64 = 3.0;
 
@@ -398,25 +401,41 @@ impl RangeFile {
 impl Sweep {
     /// Reads a sweep file and checks every point (see the module docs).
     pub fn load(path: &Path) -> Result<Self> {
+        Sweep::load_checking(path, &|_, _| {})
+    }
+
+    /// [`Self::load`], calling `progress(checked, points)` after each point checked.
+    fn load_checking(path: &Path, progress: &Progress) -> Result<Self> {
         let source = path.display().to_string();
         let text = crate::input_file::read_text(path).map_err(|message| Error::Scenario { file: source.clone(), message })?;
         let stem = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
-        Sweep::parse(&text, &source, &stem, path.parent().unwrap_or(Path::new(".")))
+        Sweep::parse_checking(&text, &source, &stem, path.parent().unwrap_or(Path::new(".")), progress)
     }
 
     /// [`Self::load`] checking the points on `jobs` threads (as
     /// `wheeltrack sweep --jobs` runs them).
     pub fn load_with_jobs(path: &Path, jobs: usize) -> Result<Self> {
+        Sweep::load_with_jobs_reporting(path, jobs, &|_, _| {})
+    }
+
+    /// [`Self::load_with_jobs`], calling `progress(checked, points)` after
+    /// each point checked (from the worker threads): checking a large
+    /// sweep takes a while before the first point runs.
+    pub fn load_with_jobs_reporting(path: &Path, jobs: usize, progress: &Progress) -> Result<Self> {
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(jobs.max(1))
             .build()
             .map_err(|e| Error::Io(format!("cannot start {jobs} threads: {e}")))?;
-        pool.install(|| Sweep::load(path))
+        pool.install(|| Sweep::load_checking(path, progress))
     }
 
     /// Parses and checks sweep text; `source` names it in errors, `stem` is
     /// the default name and `dir` the folder a `scenario` path is relative to.
     pub fn parse(text: &str, source: &str, stem: &str, dir: &Path) -> Result<Self> {
+        Sweep::parse_checking(text, source, stem, dir, &|_, _| {})
+    }
+
+    fn parse_checking(text: &str, source: &str, stem: &str, dir: &Path, progress: &Progress) -> Result<Self> {
         let err = |message: String| Error::Scenario { file: source.to_string(), message };
         let file: SweepFile =
             crate::toml_tables::from_str(text).map_err(|e| err(crate::scenario::describe_toml_error(text, &e)))?;
@@ -527,13 +546,13 @@ impl Sweep {
                 return Err(err(format!("the grid has more than {MAX_POINTS} points")));
             }
         }
-        sweep.check()?;
+        sweep.check(progress)?;
         Ok(sweep)
     }
 
     /// Checks every value of every axis on the base alone (the error names
     /// the axis), then every point, and finds the largest wheel count.
-    fn check(&mut self) -> Result<()> {
+    fn check(&mut self, progress: &Progress) -> Result<()> {
         let err = |message: String| Error::Scenario { file: self.source.clone(), message };
         let mut base_text = toml::Table::new();
         std::mem::swap(&mut base_text, &mut self.base);
@@ -566,6 +585,7 @@ impl Sweep {
                     Ok(0)
                 })?;
             }
+            let checked = std::sync::atomic::AtomicUsize::new(0);
             in_order(this.len(), |i| {
                 let values = this.values(i);
                 let mut t = base.clone();
@@ -573,6 +593,7 @@ impl Sweep {
                     set_path(&mut t, &a.path, v.clone()).map_err(|m| err(format!("axis {}: {m}", clip(&a.name))))?;
                 }
                 let scenario = parse_point(t, &this.dir).map_err(|m| err(format!("point {i} ({}): {m}", this.describe(&values))))?;
+                progress(checked.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1, this.len());
                 Ok(scenario.params.vehicle.wheel_count())
             })
         })();
