@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Regenerates the measured part of BENCHMARKS.md: builds, packages the FMU,
+# Regenerates the measured part of BENCHMARKS.md: builds, packages the FMU
+# (the shipped one: its library built for glibc 2.17, scripts/build-lib-glibc217.sh),
 # runs `wheeltrack bench` (R1-R4, in one process) and scripts/bench_fmu.py
 # (R5, the FMU under fmpy) and scripts/bench_sweep.sh (a sweep on 1 and 2
 # threads), and writes the figures with the machine they ran
@@ -7,7 +8,8 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 cargo build --release
-./target/release/wheeltrack fmu --out fmu/WheelTrack.fmu >/dev/null
+./scripts/build-lib-glibc217.sh
+./target/release/wheeltrack fmu --library target/x86_64-unknown-linux-gnu/release/libwheeltrack.so --out fmu/WheelTrack.fmu >/dev/null
 ./scripts/setup-python.sh
 table=$(./target/release/wheeltrack bench)
 r1_wall=$(printf '%s\n' "$table" | awk -F'|' '$2 ~ /^ R1 $/ {gsub(/ /, "", $5); print $5}')

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the C library of wheeltrack under a prefix:
 #
-#   PREFIX/lib/libwheeltrack.so.X.Y.Z            the release cdylib (SONAME libwheeltrack.so.X, set in build.rs)
+#   PREFIX/lib/libwheeltrack.so.X.Y.Z            the release cdylib built for glibc >= 2.17 (SONAME
+#                                                libwheeltrack.so.X, set in build.rs)
 #   PREFIX/lib/libwheeltrack.so.X -> .so.X.Y.Z   what programs load (their DT_NEEDED)
 #   PREFIX/lib/libwheeltrack.so   -> .so.X       what the linker finds with -lwheeltrack
 #   PREFIX/include/wheeltrack.h                  the cbindgen header
@@ -11,7 +12,8 @@
 #                                                imported target wheeltrack::wheeltrack
 #
 # Usage: scripts/install-c.sh --prefix DIR [--no-build]
-#   --no-build  install target/release/libwheeltrack.so as it is (default: cargo build --release --lib first)
+#   --no-build  install target/x86_64-unknown-linux-gnu/release/libwheeltrack.so as it is
+#               (default: build it first with scripts/build-lib-glibc217.sh, cargo-zigbuild)
 #   DESTDIR     staged install (files go to $DESTDIR$PREFIX, the files name $PREFIX), as with make install
 #
 # A plain script rather than cargo-c (`cargo cinstall`), the usual tool for
@@ -44,14 +46,14 @@ major=${version%%.*}
 [ -n "$version" ] || { echo "install-c.sh: no version in Cargo.toml" >&2; exit 1; }
 
 if [ "$build" = 1 ]; then
-  (cd "$root" && cargo build --release --lib)
+  "$root/scripts/build-lib-glibc217.sh"
 fi
-lib="$root/target/release/libwheeltrack.so"
-[ -f "$lib" ] || { echo "install-c.sh: $lib missing (cargo build --release --lib)" >&2; exit 1; }
+lib="$root/target/x86_64-unknown-linux-gnu/release/libwheeltrack.so"
+[ -f "$lib" ] || { echo "install-c.sh: $lib missing (scripts/build-lib-glibc217.sh)" >&2; exit 1; }
 if command -v readelf >/dev/null; then
   soname=$(readelf -d "$lib" | sed -n 's/.*Library soname: \[\(.*\)\].*/\1/p')
   [ "$soname" = "libwheeltrack.so.$major" ] || {
-    echo "install-c.sh: $lib has SONAME '$soname', expected libwheeltrack.so.$major (rebuild: cargo build --release --lib)" >&2; exit 1; }
+    echo "install-c.sh: $lib has SONAME '$soname', expected libwheeltrack.so.$major (rebuild: scripts/build-lib-glibc217.sh)" >&2; exit 1; }
 fi
 
 libdir="$prefix/lib" includedir="$prefix/include"

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The main job: builds the library and the CLI, packages fmu/WheelTrack.fmu,
+# The main job: builds the library and the CLI, packages fmu/WheelTrack.fmu
+# with the library built for glibc 2.17 and later (scripts/build-lib-glibc217.sh),
 # runs the shipped default scenario natively (CSV, SVG plot, summary table)
 # and simulates the same scenario through the FMU with fmpy.
 set -euo pipefail
@@ -8,7 +9,8 @@ out=${1:-out}
 
 echo "== build (release)"
 cargo build --release
-./target/release/wheeltrack fmu --out fmu/WheelTrack.fmu
+./scripts/build-lib-glibc217.sh
+./target/release/wheeltrack fmu --library target/x86_64-unknown-linux-gnu/release/libwheeltrack.so --out fmu/WheelTrack.fmu
 
 echo "== native run of scenarios/default.toml -> $out/"
 ./target/release/wheeltrack simulate scenarios/default.toml --out "$out"

@@ -9,9 +9,10 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 echo "== Python tools (.venv)"
 ./scripts/setup-python.sh
 
-echo "== build (release): the library, the CLI and the FMU"
+echo "== build (release): the library, the CLI and the FMU (its library built for glibc 2.17)"
 cargo build --release --all-targets
-./target/release/wheeltrack fmu --out fmu/WheelTrack.fmu
+./scripts/build-lib-glibc217.sh
+./target/release/wheeltrack fmu --library target/x86_64-unknown-linux-gnu/release/libwheeltrack.so --out fmu/WheelTrack.fmu
 
 echo "== clippy"
 cargo clippy --release --all-targets -- -D warnings

@@ -1,5 +1,6 @@
 """Shared fixtures: build the release library, the CLI and the native reference once per session,
-package the FMU with `wheeltrack fmu`, and give the tests its path and the native CSV."""
+package the FMU with `wheeltrack fmu` and the glibc-2.17 library, and give the tests its path and the
+native CSV."""
 
 import os
 import pathlib
@@ -10,6 +11,7 @@ import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 RELEASE = ROOT / "target" / "release"
+GLIBC217_LIBRARY = ROOT / "target" / "x86_64-unknown-linux-gnu" / "release" / "libwheeltrack.so"
 
 
 def run(*args, **kwargs):
@@ -25,10 +27,17 @@ def built():
 
 
 @pytest.fixture(scope="session")
-def fmu_path(built, tmp_path_factory):
-    """WheelTrack.fmu packaged by the CLI (as scripts/build_fmu.sh does)."""
+def glibc217_library():
+    """The library built for glibc 2.17 and later (scripts/build-lib-glibc217.sh), the one that ships."""
+    run(ROOT / "scripts" / "build-lib-glibc217.sh")
+    return GLIBC217_LIBRARY
+
+
+@pytest.fixture(scope="session")
+def fmu_path(built, glibc217_library, tmp_path_factory):
+    """WheelTrack.fmu packaged by the CLI with the glibc-2.17 library (as scripts/build_fmu.sh does)."""
     out = tmp_path_factory.mktemp("fmu") / "WheelTrack.fmu"
-    run(built / "wheeltrack", "fmu", "--out", out)
+    run(built / "wheeltrack", "fmu", "--library", glibc217_library, "--out", out)
     return out
 
 
