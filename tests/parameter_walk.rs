@@ -136,3 +136,58 @@ fn a_do_step_of_1000_s_at_speed_0_is_refused_before_any_work() {
     assert!(sim.check_work(largest).is_ok() && sim.check_work(largest + 1e-4).is_err());
     assert_eq!(fmu.real("wheel[1].position"), 3.7, "nothing moved");
 }
+
+/// A sweep of the allowed maximum of 1e7 points of the default scenario
+/// wrote nothing for minutes (every point was checked first): its expected
+/// work, 1.4e14 multiply-adds, is now refused at once, and one tenth of it
+/// is accepted.
+#[test]
+fn a_sweep_whose_expected_work_is_out_of_reach_is_refused_at_once() {
+    use wheeltrack::sweep::run::{check_expected_work, expected_work, MAX_SWEEP_WORK};
+    let scenario = wheeltrack::scenario::Scenario::default_scenario();
+    let per_point = expected_work(&scenario, 1).unwrap();
+    // 1200 substeps of about 1.1e4 multiply-adds, and the check of the point.
+    assert!((1.0e7..2.0e7).contains(&per_point), "{per_point:e} per point");
+    assert!(check_expected_work(&scenario, 1_000_000).is_ok());
+    let refused = check_expected_work(&scenario, 10_000_000).unwrap_err().to_string();
+    assert!(refused.contains("invalid parameter sweep = 10000000 points") && refused.contains(&format!("at most {MAX_SWEEP_WORK:e}")), "{refused}");
+    // Through the CLI: one line, exit status 1, nothing written.
+    let dir = std::env::temp_dir().join(format!("wheeltrack-walk-sweep-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("huge.toml");
+    let base = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/default.toml");
+    std::fs::write(
+        &file,
+        format!("scenario = {base:?}\n[[axes]]\nname = \"speed_kmh\"\nrange = {{ start = 40, stop = 200, count = 10000 }}\n[[axes]]\nname = \"impacts.threshold\"\nrange = {{ start = 1.5, stop = 3, count = 1000 }}\n"),
+    )
+    .unwrap();
+    let out = dir.join("out");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_wheeltrack")).arg("sweep").arg(&file).arg("--out").arg(&out).output().unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{stderr}");
+    assert!(stderr.lines().count() == 1 && stderr.contains("10000000 points") && stderr.contains("expected work"), "{stderr}");
+    assert!(!out.exists(), "nothing written");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// `fmi2SetReal(wheel.radius, 1e7)` then `fmi2ExitInitializationMode`
+/// aborted the importer (a 28.7 GB bedding); now one logged line names the
+/// parameter and its range, and the instance can be reset and run.
+#[test]
+fn the_fmu_refuses_a_huge_wheel_radius_in_one_line() {
+    for radius in [1e7, 1e5, 1e3] {
+        let fmu = Fmu::initializing("radius", None);
+        assert_eq!(fmu.set("wheel.radius", radius), fmi2OK);
+        assert_eq!(fmu.exit_init(), fmi2Error);
+        let text = fmu.log.text();
+        let lines: Vec<&str> = text.lines().filter(|l| l.contains("fmi2ExitInitializationMode")).collect();
+        assert_eq!(lines.len(), 1, "{text}");
+        let expected = format!("invalid parameter wheel.radius = {}: allowed in [0.05, 1.5] m", wheeltrack::error::compact_number(radius));
+        assert!(lines[0].contains(&expected) && lines[0].len() < 300, "{text}");
+        assert_eq!(fmu.reset(), fmi2OK);
+        assert_eq!(fmu.setup(0.0, None), fmi2OK);
+        assert_eq!(fmu.enter_init(), fmi2OK);
+        assert_eq!(fmu.exit_init(), fmi2OK);
+        assert_eq!(fmu.do_step(0.0, 1e-4), fmi2OK);
+    }
+}
