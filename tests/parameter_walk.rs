@@ -86,7 +86,7 @@ fn every_parameter_at_its_extremes_is_refused_or_runs_in_bounded_memory() {
     let run = wheeltrack::bench::run_child(&me, &args, log("stdout.txt"), log("stderr.txt")).unwrap();
     let (stdout, stderr) = (tail(&dir.join("stdout.txt")), tail(&dir.join("stderr.txt")));
     std::fs::remove_dir_all(&dir).ok();
-    println!("walk: peak {} KiB, {:.1} s; {}", run.max_rss_kib, run.wall.as_secs_f64(), stdout.lines().find(|l| l.starts_with("walked")).unwrap_or(""));
+    println!("walk: peak {} KiB, {:.1} s; {}", run.max_rss_kib, run.wall.as_secs_f64(), stdout.lines().find(|l| l.contains("walked")).unwrap_or(""));
     assert!(run.success, "the walk ended abnormally; its last lines:\n{stdout}\n{stderr}");
     assert!(stdout.contains("walked"), "the walk ran:\n{stdout}");
     assert!(run.max_rss_kib < MEMORY_LIMIT_KIB, "peak {} KiB >= 1 GiB; last lines:\n{stderr}", run.max_rss_kib);
