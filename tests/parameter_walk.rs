@@ -23,7 +23,7 @@ fn values(v: &Variable) -> Vec<f64> {
     let range = v.range.expect("every Real and Integer parameter declares its range");
     let (lo, hi) = (range.min.expect("a min"), range.max.expect("a max"));
     match v.kind {
-        VarType::Real => vec![lo, hi, lo.next_down(), hi.next_up(), 0.0, 1e300, -1e300, f64::NAN],
+        VarType::Real => vec![lo, hi, fmi_support::next_float(lo, false), fmi_support::next_float(hi, true), 0.0, 1e300, -1e300, f64::NAN],
         _ => vec![lo, hi, lo - 1.0, hi + 1.0, 0.0, f64::from(i32::MIN), f64::from(i32::MAX)],
     }
 }

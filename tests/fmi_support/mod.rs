@@ -343,3 +343,18 @@ pub fn run(fmu: &Fmu, steps: usize, h: f64) -> Vec<Vec<f64>> {
         })
         .collect()
 }
+
+/// The next float past `x` upward or downward (`f64::next_up`/`next_down`
+/// need Rust 1.86, above this crate's MSRV).
+#[allow(dead_code)]
+pub fn next_float(x: f64, upward: bool) -> f64 {
+    if x.is_nan() || (x.is_infinite() && (x > 0.0) == upward) {
+        return x;
+    }
+    if x == 0.0 {
+        let tiny = f64::from_bits(1);
+        return if upward { tiny } else { -tiny };
+    }
+    let bits = x.to_bits();
+    f64::from_bits(if (x > 0.0) == upward { bits + 1 } else { bits - 1 })
+}
