@@ -223,7 +223,7 @@ pub const HERTZ_CONSTANT: Range = positive_up_to(1e-5);
 /// `contact.bedding_modulus` when given: `(0, 1e15]` N/m² (7e10 for R = 0.46 m).
 pub const BEDDING_MODULUS: Range = positive_up_to(1e15);
 /// A harmonic's half amplitude as declared for every radius: `|A| < 0.1·R`.
-pub const HARMONIC_AMPLITUDE: Range = Range::open(-0.1 * MAX_WHEEL_RADIUS, 0.1 * MAX_WHEEL_RADIUS);
+pub const HARMONIC_AMPLITUDE: Range = Range::open(-0.15, 0.15); // 0.1·MAX_WHEEL_RADIUS, written out
 /// A flat's depth as declared for every radius: `d < R/4`.
 pub const FLAT_DEPTH: Range = Range { min: Some(0.0), min_open: true, max: Some(0.25 * MAX_WHEEL_RADIUS), max_open: true };
 /// A flat's length as declared for every radius: `l_F < 2πR` (the FMU's 0:

@@ -4,9 +4,16 @@
 //!
 //! # File format
 //!
-//! Every table rejects unknown keys; a parse error names the file, the key
-//! and its line. Units are SI, except where a key says otherwise
-//! (`speed_kmh`, `position_deg`, `phase_deg`).
+//! Every table rejects unknown keys, and a table given as an array
+//! (`solver = [5e-5]`, `[[solver]]`) is an error, not read by position; a
+//! parse error names the file, the key and its line. Values a message
+//! echoes are cut to 80 characters. The file (like every profile file it
+//! names) is read only if it is a regular file of at most 64 MiB
+//! ([`crate::input_file`]: a FIFO or device is refused before it is
+//! opened); a leading UTF-8 byte-order mark is ignored. `name` and a
+//! label's file-name form are at most 100 characters. Units are SI,
+//! except where a key says otherwise (`speed_kmh`, `position_deg`,
+//! `phase_deg`).
 //!
 //! ```toml
 //! name = "my_study"            # output file stem; default: the file's stem
@@ -47,7 +54,8 @@
 //! [track.irregularity]         # rail irregularity along the track (model.md §5.1)
 //! file = "rail.csv"            # position_m + dip_m|dip_mm|height_m|height_mm, relative to this file
 //! # or: spectrum = "fra" (class = 1..6) | "german_low" | "german_high" | "iso3095",
-//! #     seed = 1, min_wavelength, max_wavelength (m), start = 0, length = 200 (m), spacing (m)
+//! #     seed = 1, min_wavelength, max_wavelength (m), start = 0, length = 200 (m),
+//! #     spacing (m; 0 or left out: min_wavelength/10; negative or NaN: an error)
 //! #     (the FMU: the parameters track.irregularity.spectrum, .class, .seed, …)
 //!
 //! [[variants]]                 # optional; each variant is one run
@@ -76,7 +84,7 @@
 //! A scenario with variants runs each variant (not the base case); one
 //! without variants runs the base case.
 
-use crate::error::{Error, Result};
+use crate::error::{clip, clip_quoted, Error, Result};
 use crate::params::{
     ContactParams, Flat, FlatShape, FlatType, Harmonic, ImpactParams, Params, SensorParams, SolverParams, Speed,
     TrackKind, TrackParams, VehicleModel, VehicleParams, WheelDefects,
@@ -105,6 +113,11 @@ pub const MAX_STEPS_PER_OUTPUT: f64 = 1e6;
 
 /// Approximate CSV bytes per output value (shortest round-trip digits and a comma; at most 24).
 const CSV_BYTES_PER_VALUE: f64 = 19.0;
+
+/// Most characters of a scenario's `name` and of a variant label's
+/// file-name form: `<name>-<label>-impacts.csv` stays within the 255 bytes
+/// a file name may have.
+pub const MAX_NAME_CHARS: usize = 100;
 
 /// The shipped default scenario file, embedded.
 pub const DEFAULT_SCENARIO_TOML: &str = include_str!("../scenarios/default.toml");
@@ -199,8 +212,7 @@ impl Scenario {
     /// Reads and validates a scenario file.
     pub fn load(path: &Path) -> Result<Self> {
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| Error::Scenario { file: file.clone(), message: format!("cannot read: {e}") })?;
+        let text = crate::input_file::read_text(path).map_err(|message| Error::Scenario { file: file.clone(), message })?;
         let stem = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
         Scenario::parse(&text, &file, &stem)
     }
@@ -214,7 +226,7 @@ impl Scenario {
 
     fn parse(text: &str, file: &str, stem: &str) -> Result<Self> {
         let scenario_error = |message: String| Error::Scenario { file: file.to_string(), message };
-        let raw: ScenarioFile = toml::from_str(text).map_err(|e| scenario_error(describe_toml_error(text, &e)))?;
+        let raw: ScenarioFile = crate::toml_tables::from_str(text).map_err(|e| scenario_error(describe_toml_error(text, &e)))?;
         // Profile files are named relative to the scenario file.
         let base = Path::new(file).parent().filter(|p| !p.as_os_str().is_empty());
         let scenario = raw.resolve(stem, base).map_err(scenario_error)?;
@@ -265,11 +277,12 @@ impl Scenario {
         if self.name.is_empty()
             || !self.name.chars().all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.'))
             || self.name.starts_with('.')
+            || self.name.len() > MAX_NAME_CHARS
         {
             return Err(Error::invalid(
                 "name",
-                format!("{:?}", self.name),
-                "a non-empty file name of letters, digits, '_', '-' and '.' (not starting with '.')",
+                format!("{:?}", clip(&self.name)),
+                &format!("a non-empty file name of at most {MAX_NAME_CHARS} letters, digits, '_', '-' and '.' (not starting with '.')"),
             ));
         }
         if !(self.output_step.is_finite() && self.output_step > 0.0) {
@@ -279,7 +292,7 @@ impl Scenario {
         for run in self.runs() {
             let in_variant = |e: Error| match (&run.label, e) {
                 (Some(label), Error::InvalidParameter { name, value, allowed }) => {
-                    Error::InvalidParameter { name: format!("{name} (variant \"{label}\")"), value, allowed }
+                    Error::InvalidParameter { name: format!("{name} (variant \"{}\")", clip(label)), value, allowed }
                 }
                 (_, e) => e,
             };
@@ -287,15 +300,22 @@ impl Scenario {
                 if s.is_empty() {
                     return Err(Error::invalid(
                         "variants.label",
-                        format!("{:?}", run.display_label()),
+                        format!("{:?}", clip(run.display_label())),
                         "a label with at least one letter or digit",
+                    ));
+                }
+                if s.len() > MAX_NAME_CHARS {
+                    return Err(Error::invalid(
+                        "variants.label",
+                        format!("{:?}", clip(run.display_label())),
+                        &format!("a label whose file-name form has at most {MAX_NAME_CHARS} characters (this one's has {})", s.len()),
                     ));
                 }
                 if slugs.contains(s) {
                     return Err(Error::invalid(
                         "variants.label",
-                        format!("{:?}", run.display_label()),
-                        &format!("labels that differ in their letters and digits (file-name form \"{s}\" is used twice)"),
+                        format!("{:?}", clip(run.display_label())),
+                        &format!("labels that differ in their letters and digits (file-name form \"{}\" is used twice)", clip(s)),
                     ));
                 }
                 slugs.push(s.clone());
@@ -306,6 +326,7 @@ impl Scenario {
         }
         // `<name>-<slug>-impacts.csv` is a run's impacts file.
         if let Some(s) = slugs.iter().find(|s| s.strip_suffix("-impacts").is_some_and(|base| slugs.iter().any(|o| o == base))) {
+            let s = clip(s);
             return Err(Error::invalid(
                 "variants.label",
                 format!("the file-name form \"{s}\""),
@@ -332,7 +353,7 @@ impl Scenario {
             return Ok(crate::report::csv::columns_with_sensors(wheel_count, sensors));
         }
         crate::outputs::select_outputs_with_sensors(&self.output.variables, wheel_count, sensors)
-            .map_err(|allowed| Error::invalid("output.variables", format!("{:?}", self.output.variables), &allowed))
+            .map_err(|allowed| Error::invalid("output.variables", clip(&format!("{:?}", self.output.variables)), &allowed))
     }
 
     /// The figure's panels for a vehicle with `wheel_count` wheels.
@@ -350,7 +371,7 @@ impl Scenario {
                     return Err(Error::invalid(&key("variables"), "[]", "at least one pattern"));
                 }
                 let variables = crate::outputs::select_outputs_with_sensors(&p.variables, wheel_count, self.params.sensors.len())
-                    .map_err(|allowed| Error::invalid(&key("variables"), format!("{:?}", p.variables), &allowed))?;
+                    .map_err(|allowed| Error::invalid(&key("variables"), clip(&format!("{:?}", p.variables)), &allowed))?;
                 let scale = p.scale.unwrap_or(1.0);
                 if !(scale.is_finite() && scale != 0.0) {
                     return Err(Error::invalid(&key("scale"), scale, "a finite, non-zero factor"));
@@ -649,8 +670,10 @@ fn locate_key(text: &str, name: &str) -> Option<usize> {
 }
 
 /// One line: `line L, column C (in [table]): message`.
-fn describe_toml_error(text: &str, e: &toml::de::Error) -> String {
-    let mut message = e.message().trim().replace('\n', " ");
+pub(crate) fn describe_toml_error(text: &str, e: &toml::de::Error) -> String {
+    // toml and serde quote the offending value or key whole: clipped, after
+    // a long number in it is compacted (serde writes 1e300 in 301 digits).
+    let mut message = clip_quoted(&crate::error::compact_numbers(e.message().trim())).replace('\n', " ");
     let Some(span) = e.span() else {
         return if message.is_empty() { "not a valid TOML file".to_string() } else { message };
     };
@@ -676,7 +699,7 @@ fn describe_toml_error(text: &str, e: &toml::de::Error) -> String {
     } else {
         text.lines().take(line - 1).filter(|l| l.trim_start().starts_with('[')).last().map(|l| {
             let header = l.trim();
-            header.split('#').next().unwrap_or(header).trim().to_string()
+            clip(header.split('#').next().unwrap_or(header).trim())
         })
     };
     match table {
@@ -959,7 +982,7 @@ impl ScenarioFile {
         }
         let mut variants = Vec::with_capacity(self.variants.len());
         for (k, v) in self.variants.iter().enumerate() {
-            let what = format!("variants[{}] (\"{}\")", k + 1, v.label);
+            let what = format!("variants[{}] (\"{}\")", k + 1, clip(&v.label));
             let mut p = params.clone();
             if let Some(s) = speed(v.speed, v.speed_kmh, &format!("{what}: "))? {
                 p.speed = s;

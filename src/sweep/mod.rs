@@ -51,11 +51,14 @@ pub mod plot;
 pub mod run;
 pub mod sample;
 
-use crate::error::{Error, Result};
+use crate::error::{clip, Error, Result};
 use crate::scenario::Scenario;
 use serde::Deserialize;
 use std::path::Path;
 use toml::Value;
+
+/// Called with `(points checked, points)` while a sweep's points are checked.
+pub type Progress = dyn Fn(usize, usize) + Sync;
 
 /// Default peak force ratio of the exceedance share.
 pub const DEFAULT_THRESHOLD: f64 = 3.0;
@@ -186,7 +189,7 @@ struct Segment {
 }
 
 fn parse_name(name: &str) -> std::result::Result<Vec<Segment>, String> {
-    let bad = || format!("\"{name}\" is not a dotted scenario key (e.g. speed_kmh, track.railpad_stiffness, wheel1.flats[0].depth)");
+    let bad = || format!("\"{}\" is not a dotted scenario key (e.g. speed_kmh, track.railpad_stiffness, wheel1.flats[0].depth)", clip(name));
     if name.is_empty() {
         return Err(bad());
     }
@@ -312,7 +315,23 @@ struct AxisFile {
     name: String,
     values: Option<Vec<Value>>,
     range: Option<RangeFile>,
+    #[serde(default, deserialize_with = "law_table")]
     distribution: Option<Law>,
+}
+
+/// `distribution = {law = "…", …}`, a table only: serde's internally
+/// tagged `Law` is read through `deserialize_any`, where it also takes an
+/// array by position (`["uniform", 80, 100]`), out of `toml_tables`' sight.
+fn law_table<'de, D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Option<Law>, D::Error> {
+    match Value::deserialize(d)? {
+        table @ Value::Table(_) => Law::deserialize(table).map(Some).map_err(|e| serde::de::Error::custom(e.message())),
+        other => Err(serde::de::Error::custom(format!("distribution: expected a table, found {} {}", article(other.type_str()), other.type_str()))),
+    }
+}
+
+/// "a" or "an" before a TOML type's name.
+fn article(type_name: &str) -> &'static str {
+    if type_name.starts_with(['a', 'e', 'i', 'o', 'u']) { "an" } else { "a" }
 }
 
 #[derive(Deserialize)]
@@ -382,47 +401,63 @@ impl RangeFile {
 impl Sweep {
     /// Reads a sweep file and checks every point (see the module docs).
     pub fn load(path: &Path) -> Result<Self> {
+        Sweep::load_checking(path, &|_, _| {})
+    }
+
+    /// [`Self::load`], calling `progress(checked, points)` after each point checked.
+    fn load_checking(path: &Path, progress: &Progress) -> Result<Self> {
         let source = path.display().to_string();
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| Error::Scenario { file: source.clone(), message: format!("cannot read: {e}") })?;
+        let text = crate::input_file::read_text(path).map_err(|message| Error::Scenario { file: source.clone(), message })?;
         let stem = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
-        Sweep::parse(&text, &source, &stem, path.parent().unwrap_or(Path::new(".")))
+        Sweep::parse_checking(&text, &source, &stem, path.parent().unwrap_or(Path::new(".")), progress)
     }
 
     /// [`Self::load`] checking the points on `jobs` threads (as
     /// `wheeltrack sweep --jobs` runs them).
     pub fn load_with_jobs(path: &Path, jobs: usize) -> Result<Self> {
+        Sweep::load_with_jobs_reporting(path, jobs, &|_, _| {})
+    }
+
+    /// [`Self::load_with_jobs`], calling `progress(checked, points)` after
+    /// each point checked (from the worker threads): checking a large
+    /// sweep takes a while before the first point runs.
+    pub fn load_with_jobs_reporting(path: &Path, jobs: usize, progress: &Progress) -> Result<Self> {
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(jobs.max(1))
             .build()
             .map_err(|e| Error::Io(format!("cannot start {jobs} threads: {e}")))?;
-        pool.install(|| Sweep::load(path))
+        pool.install(|| Sweep::load_checking(path, progress))
     }
 
     /// Parses and checks sweep text; `source` names it in errors, `stem` is
     /// the default name and `dir` the folder a `scenario` path is relative to.
     pub fn parse(text: &str, source: &str, stem: &str, dir: &Path) -> Result<Self> {
+        Sweep::parse_checking(text, source, stem, dir, &|_, _| {})
+    }
+
+    fn parse_checking(text: &str, source: &str, stem: &str, dir: &Path, progress: &Progress) -> Result<Self> {
         let err = |message: String| Error::Scenario { file: source.to_string(), message };
-        let file: SweepFile = toml::from_str(text).map_err(|e| err(e.to_string().trim().replace('\n', " ")))?;
+        let file: SweepFile =
+            crate::toml_tables::from_str(text).map_err(|e| err(crate::scenario::describe_toml_error(text, &e)))?;
         let mut base = match (&file.scenario, file.base) {
             (Some(_), Some(_)) => return Err(err("give either scenario = \"PATH\" or a [base] table, not both".into())),
             (None, None) => return Err(err("no base scenario: give scenario = \"PATH\" (relative to this file) or a [base] table".into())),
             (None, Some(table)) => table,
             (Some(p), None) => {
                 let path = dir.join(p);
-                let text = std::fs::read_to_string(&path)
-                    .map_err(|e| err(format!("scenario = \"{p}\": cannot read {}: {e}", path.display())))?;
+                let text = crate::input_file::read_text(&path)
+                    .map_err(|e| err(format!("scenario = \"{}\": {}: {e}", clip(p), path.display())))?;
                 // The base alone must be a valid scenario.
-                Scenario::from_toml_str(&text, &path.display().to_string()).map_err(|e| err(format!("scenario = \"{p}\": {e}")))?;
-                let mut table = toml::from_str(&text).map_err(|e| err(format!("scenario = \"{p}\": {e}")))?;
+                Scenario::from_toml_str(&text, &path.display().to_string()).map_err(|e| err(format!("scenario = \"{}\": {e}", clip(p))))?;
+                let mut table = toml::from_str(&text).map_err(|e| err(format!("scenario = \"{}\": {e}", clip(p))))?;
                 // Its profile files are named relative to it.
                 absolute_files(&mut table, path.parent().unwrap_or(dir));
                 table
             }
         };
         let name = file.name.unwrap_or_else(|| stem.to_string());
-        if name.is_empty() || name.starts_with('.') || !name.chars().all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.')) {
-            return Err(err(format!("name = {name:?}: allowed a file name of letters, digits, '_', '-' and '.' (not starting with '.')")));
+        if name.is_empty() || name.len() > crate::scenario::MAX_NAME_CHARS || name.starts_with('.') || !name.chars().all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.')) {
+            return Err(err(format!("name = {:?}: allowed a file name of at most {} letters, digits, '_', '-' and '.' (not starting with '.')", clip(&name), crate::scenario::MAX_NAME_CHARS)));
         }
         if base.contains_key("variants") {
             return Err(err("the base scenario has [[variants]]: a sweep's points are made by its axes, remove the variants".into()));
@@ -441,7 +476,7 @@ impl Sweep {
         }
         let mut axes = Vec::with_capacity(file.axes.len());
         for (k, a) in file.axes.iter().enumerate() {
-            let axis_err = |m: String| err(format!("axis {} ({}): {m}", k + 1, a.name));
+            let axis_err = |m: String| err(format!("axis {} ({}): {m}", k + 1, clip(&a.name)));
             let path = parse_name(&a.name).map_err(axis_err)?;
             if ["name", "variants"].contains(&path[0].key.as_str()) {
                 return Err(axis_err(format!("{} is not a parameter", path[0].key)));
@@ -511,13 +546,13 @@ impl Sweep {
                 return Err(err(format!("the grid has more than {MAX_POINTS} points")));
             }
         }
-        sweep.check()?;
+        sweep.check(progress)?;
         Ok(sweep)
     }
 
     /// Checks every value of every axis on the base alone (the error names
     /// the axis), then every point, and finds the largest wheel count.
-    fn check(&mut self) -> Result<()> {
+    fn check(&mut self, progress: &Progress) -> Result<()> {
         let err = |message: String| Error::Scenario { file: self.source.clone(), message };
         let mut base_text = toml::Table::new();
         std::mem::swap(&mut base_text, &mut self.base);
@@ -545,18 +580,20 @@ impl Sweep {
                 in_order(values.len(), |k| {
                     let (a, v) = values[k];
                     let mut t = base.clone();
-                    set_path(&mut t, &a.path, v.clone()).map_err(|m| err(format!("axis {}: {m}", a.name)))?;
-                    parse_point(t, &this.dir).map_err(|m| err(format!("axis {} = {}: {m}", a.name, value_text(v))))?;
+                    set_path(&mut t, &a.path, v.clone()).map_err(|m| err(format!("axis {}: {m}", clip(&a.name))))?;
+                    parse_point(t, &this.dir).map_err(|m| err(format!("axis {} = {}: {m}", clip(&a.name), clip(&value_text(v)))))?;
                     Ok(0)
                 })?;
             }
+            let checked = std::sync::atomic::AtomicUsize::new(0);
             in_order(this.len(), |i| {
                 let values = this.values(i);
                 let mut t = base.clone();
                 for (a, v) in this.axes.iter().zip(&values) {
-                    set_path(&mut t, &a.path, v.clone()).map_err(|m| err(format!("axis {}: {m}", a.name)))?;
+                    set_path(&mut t, &a.path, v.clone()).map_err(|m| err(format!("axis {}: {m}", clip(&a.name))))?;
                 }
                 let scenario = parse_point(t, &this.dir).map_err(|m| err(format!("point {i} ({}): {m}", this.describe(&values))))?;
+                progress(checked.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1, this.len());
                 Ok(scenario.params.vehicle.wheel_count())
             })
         })();
@@ -611,9 +648,9 @@ impl Sweep {
         }
     }
 
-    /// `name = value, …` of a point's values.
+    /// `name = value, …` of a point's values (for messages: each clipped).
     pub fn describe(&self, values: &[Value]) -> String {
-        self.axes.iter().zip(values).map(|(a, v)| format!("{} = {}", a.name, value_text(v))).collect::<Vec<_>>().join(", ")
+        self.axes.iter().zip(values).map(|(a, v)| format!("{} = {}", clip(&a.name), clip(&value_text(v)))).collect::<Vec<_>>().join(", ")
     }
 
     /// The scenario of point `i` (checked when the sweep was loaded).
@@ -621,7 +658,7 @@ impl Sweep {
         let values = self.values(i);
         let mut t = self.base.clone();
         for (a, v) in self.axes.iter().zip(&values) {
-            set_path(&mut t, &a.path, v.clone()).map_err(|m| Error::Scenario { file: self.source.clone(), message: format!("axis {}: {m}", a.name) })?;
+            set_path(&mut t, &a.path, v.clone()).map_err(|m| Error::Scenario { file: self.source.clone(), message: format!("axis {}: {m}", clip(&a.name)) })?;
         }
         parse_point(t, &self.dir).map_err(|m| Error::Scenario { file: self.source.clone(), message: format!("point {i}: {m}") })
     }
