@@ -34,7 +34,8 @@ pub struct BodyOutputs {
 pub struct WheelOutputs {
     /// `wheel[i].contact_force`: total contact force `F_c`, N.
     pub contact_force: f64,
-    /// `wheel[i].force_ratio`: `F_c / P_w`, –.
+    /// `wheel[i].force_ratio`: `F_c / P_w`, –; `P_w` is the static wheel
+    /// load with the external force at initialization ([`crate::system::System::static_wheel_load`]).
     pub force_ratio: f64,
     /// `wheel[i].penetration`: largest penetration over the patch, m.
     pub penetration: f64,
@@ -50,7 +51,7 @@ pub struct WheelOutputs {
     /// maximum of the integrated solution, located inside the steps
     /// ([`crate::step_control`]), not of the output samples.
     pub peak_contact_force: f64,
-    /// `wheel[i].peak_force_ratio`: that peak over the static wheel load, –.
+    /// `wheel[i].peak_force_ratio`: that peak over the same `P_w` as `force_ratio`, –.
     pub peak_force_ratio: f64,
     /// `wheel[i].peak_time`: when the peak occurred, s.
     pub peak_time: f64,
@@ -156,14 +157,14 @@ macro_rules! wheel_outputs {
     ($i:literal, $idx:literal) => {
         [
             OutputVariable { name: concat!("wheel[", $i, "].contact_force"), unit: "N", description: "total wheel-rail contact force F_c, compression positive", boolean: false, wheel: $i, read: |o| o.wheels[$idx].contact_force },
-            OutputVariable { name: concat!("wheel[", $i, "].force_ratio"), unit: "1", description: "dimensionless contact force F_c / P_w (P_w: static wheel load)", boolean: false, wheel: $i, read: |o| o.wheels[$idx].force_ratio },
+            OutputVariable { name: concat!("wheel[", $i, "].force_ratio"), unit: "1", description: "dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)", boolean: false, wheel: $i, read: |o| o.wheels[$idx].force_ratio },
             OutputVariable { name: concat!("wheel[", $i, "].in_contact"), unit: "", description: "true while the wheel carries load (false: loss of contact)", boolean: true, wheel: $i, read: |o| if o.wheels[$idx].in_contact { 1.0 } else { 0.0 } },
             OutputVariable { name: concat!("wheel[", $i, "].penetration"), unit: "m", description: "largest wheel-rail penetration over the contact patch (negative when separated)", boolean: false, wheel: $i, read: |o| o.wheels[$idx].penetration },
             OutputVariable { name: concat!("wheel[", $i, "].displacement"), unit: "m", description: "wheel centre displacement z_w, downward positive", boolean: false, wheel: $i, read: |o| o.wheels[$idx].displacement },
             OutputVariable { name: concat!("wheel[", $i, "].position"), unit: "m", description: "position of the contact point along the rail x_c", boolean: false, wheel: $i, read: |o| o.wheels[$idx].position },
             OutputVariable { name: concat!("wheel[", $i, "].rail_displacement"), unit: "m", description: "rail displacement under the wheel, downward positive", boolean: false, wheel: $i, read: |o| o.wheels[$idx].rail_displacement },
             OutputVariable { name: concat!("wheel[", $i, "].peak_contact_force"), unit: "N", description: "largest contact force so far, located inside the integration steps", boolean: false, wheel: $i, read: |o| o.wheels[$idx].peak_contact_force },
-            OutputVariable { name: concat!("wheel[", $i, "].peak_force_ratio"), unit: "1", description: "largest contact force so far over the static wheel load", boolean: false, wheel: $i, read: |o| o.wheels[$idx].peak_force_ratio },
+            OutputVariable { name: concat!("wheel[", $i, "].peak_force_ratio"), unit: "1", description: "largest contact force so far over P_w (the static wheel load with body.external_force at initialization)", boolean: false, wheel: $i, read: |o| o.wheels[$idx].peak_force_ratio },
             OutputVariable { name: concat!("wheel[", $i, "].peak_time"), unit: "s", description: "time of the largest contact force so far", boolean: false, wheel: $i, read: |o| o.wheels[$idx].peak_time },
             OutputVariable { name: concat!("wheel[", $i, "].peak_position"), unit: "m", description: "position of the contact point along the rail at the largest contact force so far", boolean: false, wheel: $i, read: |o| o.wheels[$idx].peak_position },
         ]

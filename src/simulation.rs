@@ -3,7 +3,7 @@
 
 use crate::error::{Error, Result};
 use crate::impacts::{Impact, ImpactDetector, ImpactStatistics, Passage};
-use crate::params::{IntegrationMethod, Params};
+use crate::params::{IntegrationMethod, Params, VehicleModel};
 use crate::solver::{Integrator, SplitOdeSystem};
 use crate::track::exact::ExactLinear;
 use crate::outputs::{Outputs, Peak, SensorOutputs, MAX_WHEELS};
@@ -114,6 +114,10 @@ pub struct Snapshot {
     pub rail_irregularity: [f64; MAX_WHEELS],
     /// External force on the body, N.
     pub external_force: f64,
+    /// The external force at initialization, N: the one the static wheel
+    /// load `P_w` of every ratio output is defined with ([`System::static_wheel_load`]),
+    /// carried so that a restored run divides by the same `P_w`.
+    pub initial_external_force: f64,
     /// The accuracy control's samples and split (empty for `exact_linear`).
     pub history: StepHistory,
     /// Each wheel's passage in progress ([`crate::impacts`]).
@@ -177,7 +181,8 @@ impl Snapshot {
         for (w, &r) in self.rail_irregularity.iter().enumerate() {
             check_rail_irregularity(&format!("snapshot.rail_irregularity[{}]", w + 1), r)?;
         }
-        check_external_force("snapshot.external_force", self.external_force)
+        check_external_force("snapshot.external_force", self.external_force)?;
+        check_external_force("snapshot.initial_external_force", self.initial_external_force)
     }
 }
 
@@ -809,6 +814,7 @@ impl Simulation {
             speed: i.speed,
             rail_irregularity: i.rail_irregularity,
             external_force: i.external_force,
+            initial_external_force: self.system.initial_external_force(),
             history: match &self.stepper {
                 Stepper::RungeKutta(control) => control.history(),
                 Stepper::Exact { .. } => StepHistory::default(),
@@ -829,6 +835,14 @@ impl Simulation {
     /// setters accept. The error names the field.
     pub fn check_snapshot(&self, snap: &Snapshot) -> Result<()> {
         snap.check()?;
+        let vehicle = &self.params.vehicle;
+        if vehicle.model != VehicleModel::MovingForce && !(vehicle.static_wheel_load_with(snap.initial_external_force) > 0.0) {
+            return Err(Error::invalid(
+                "snapshot.initial_external_force",
+                snap.initial_external_force,
+                "an external force with which the static wheel load P_w presses the wheels on the rail (P_w > 0)",
+            ));
+        }
         let system = self.system_for(snap.passage)?;
         let len = system.layout().len();
         if snap.state.len() != len {
@@ -959,6 +973,10 @@ impl Simulation {
         self.system.inputs.speed = snap.speed;
         self.system.inputs.rail_irregularity = snap.rail_irregularity;
         self.system.inputs.external_force = snap.external_force;
+        self.system.set_initial_external_force(snap.initial_external_force);
+        if let Some(passages) = &mut self.passages {
+            passages.parked.system.set_initial_external_force(snap.initial_external_force);
+        }
         self.refresh_outputs();
     }
 

@@ -957,8 +957,27 @@ impl System {
         };
     }
 
-    /// Static load of one wheel with the current external force, N.
+    /// The static wheel load `P_w` of model.md §3 with the external force
+    /// as it was at initialization, N: the load every ratio output divides
+    /// by. Fixed for the run, so that a ratio recorded at one time keeps its
+    /// meaning whatever `body.external_force` does later (issue 27).
     pub fn static_wheel_load(&self) -> f64 {
+        self.vehicle_params.static_wheel_load()
+    }
+
+    /// The external force `P_w` is defined with ([`Self::static_wheel_load`]), N.
+    pub fn initial_external_force(&self) -> f64 {
+        self.vehicle_params.external_force
+    }
+
+    /// Sets the external force `P_w` is defined with (a restored snapshot's).
+    pub(crate) fn set_initial_external_force(&mut self, f: f64) {
+        self.vehicle_params.external_force = f;
+    }
+
+    /// Static load of one wheel with the current external force, N: what
+    /// the static equilibrium balances (not the ratios' `P_w`).
+    fn current_static_load(&self) -> f64 {
         self.vehicle_params.static_wheel_load_with(self.inputs.external_force)
     }
 
@@ -1202,7 +1221,7 @@ impl System {
         let mut y = vec![0.0; lay.len()];
         y[lay.distance()] = s;
         let mut stats = StaticStats::default();
-        let load = self.static_wheel_load();
+        let load = self.current_static_load();
         if self.vehicle.is_some() && !(load > 0.0 && load.is_finite()) {
             return Err(Error::NoEquilibrium {
                 reason: format!("the static wheel load {load:.6e} N does not press the wheels on the rail"),
@@ -1498,7 +1517,7 @@ impl System {
         let mut dy = vec![0.0; lay.len()];
         if let Some(vehicle) = &self.vehicle {
             // Start from the approach of a round wheel on an undeflected rail.
-            let load = self.static_wheel_load();
+            let load = self.current_static_load();
             let approach = match self.patch.law {
                 crate::contact::SpringLaw::Hertz { constant } => constant * load.powf(2.0 / 3.0),
                 crate::contact::SpringLaw::Linear { .. } => {
@@ -1516,7 +1535,7 @@ impl System {
             self.rhs(y, dy, ws);
             DVector::from_iterator(np, (0..np).map(|i| dy[np + i] * masses[i]))
         };
-        let scale = self.static_wheel_load().abs().max(1.0);
+        let scale = self.current_static_load().abs().max(1.0);
         let mut r = residual(&y, &mut ws, &mut dy);
         for _iteration in 0..60 {
             if self.largest_residual(r.as_slice()) <= 1e-10 * scale {

@@ -25,8 +25,9 @@ pub const MAGIC: [u8; 8] = *b"WHLTRKST";
 /// or what its numbers mean (5: each wheel's impact statistics and every
 /// window's origin in the simulation snapshot; 6: the sleepers and ballast
 /// in the state as their sine harmonics; 7: the sensor passage whose
-/// stretch the state is on).
-pub const FORMAT_VERSION: u32 = 7;
+/// stretch the state is on; 8: the external force at initialization, which
+/// the ratios' static wheel load is defined with).
+pub const FORMAT_VERSION: u32 = 8;
 /// Marks a live in-memory state handle.
 pub const HANDLE_MAGIC: u64 = 0x5748_4c54_524b_5331; // "WHLTRKS1"
 

@@ -2326,7 +2326,7 @@ pub const WT_VR_TRACK_IRREGULARITY_START: fmi2ValueReference = 1159;
 pub const WT_VR_TRACK_IRREGULARITY_LENGTH: fmi2ValueReference = 1160;
 /// `track.irregularity.spacing` (parameter Real, m): sample spacing of the generated rail, in (0, min_wavelength/4]; 0 = min_wavelength/10
 pub const WT_VR_TRACK_IRREGULARITY_SPACING: fmi2ValueReference = 1161;
-/// `impacts.threshold` (parameter Real, 1): smallest passage peak F/P_w that counts as an impact in wheel[i].impact_count, impact_min, impact_mean and impact_max (docs/model.md 8.1), finite and > 0
+/// `impacts.threshold` (parameter Real, 1): smallest passage peak F/P_w (P_w with body.external_force at initialization) that counts as an impact in wheel[i].impact_count, impact_min, impact_mean and impact_max (docs/model.md 8.1), finite and > 0
 pub const WT_VR_IMPACTS_THRESHOLD: fmi2ValueReference = 1162;
 /// `track.passage_sleepers` (parameter Integer): track.kind = 1: sleepers of the stretch each sensor passage runs on, centred on its sensors (model.md 2.1): 0 for none (the sensors read from the moving window), else in 40..=400; used where it is at least twice one window for the whole vehicle (at the default margin 62 sleepers for the half car, 122 for the full car; default 159)
 pub const WT_VR_TRACK_PASSAGE_SLEEPERS: fmi2ValueReference = 1163;
@@ -2396,11 +2396,11 @@ pub const WT_VR_WHEEL30_RAIL_IRREGULARITY: fmi2ValueReference = 10031;
 pub const WT_VR_WHEEL31_RAIL_IRREGULARITY: fmi2ValueReference = 10032;
 /// `wheel[32].rail_irregularity` (input Real, m): rail surface irregularity r under wheel 32, positive = a dip (downward), |r| < 0.05 m; the static equilibrium at initialization is solved for r = 0
 pub const WT_VR_WHEEL32_RAIL_IRREGULARITY: fmi2ValueReference = 10033;
-/// `body.external_force` (input Real, N): external vertical force on the car body F_ext, positive down, |F| < 1e7 N; its value at initialization enters the static equilibrium
+/// `body.external_force` (input Real, N): external vertical force on the car body F_ext, positive down, |F| < 1e7 N; its value at initialization enters the static equilibrium and the static wheel load P_w every ratio output divides by (later changes leave P_w as it was)
 pub const WT_VR_BODY_EXTERNAL_FORCE: fmi2ValueReference = 10034;
 /// `wheel[1].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL1_CONTACT_FORCE: fmi2ValueReference = 20001;
-/// `wheel[1].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[1].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL1_FORCE_RATIO: fmi2ValueReference = 20002;
 /// `wheel[1].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL1_IN_CONTACT: fmi2ValueReference = 20003;
@@ -2414,7 +2414,7 @@ pub const WT_VR_WHEEL1_POSITION: fmi2ValueReference = 20006;
 pub const WT_VR_WHEEL1_RAIL_DISPLACEMENT: fmi2ValueReference = 20007;
 /// `wheel[1].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL1_PEAK_CONTACT_FORCE: fmi2ValueReference = 20008;
-/// `wheel[1].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[1].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL1_PEAK_FORCE_RATIO: fmi2ValueReference = 20009;
 /// `wheel[1].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL1_PEAK_TIME: fmi2ValueReference = 20010;
@@ -2422,7 +2422,7 @@ pub const WT_VR_WHEEL1_PEAK_TIME: fmi2ValueReference = 20010;
 pub const WT_VR_WHEEL1_PEAK_POSITION: fmi2ValueReference = 20011;
 /// `wheel[2].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL2_CONTACT_FORCE: fmi2ValueReference = 20012;
-/// `wheel[2].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[2].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL2_FORCE_RATIO: fmi2ValueReference = 20013;
 /// `wheel[2].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL2_IN_CONTACT: fmi2ValueReference = 20014;
@@ -2436,7 +2436,7 @@ pub const WT_VR_WHEEL2_POSITION: fmi2ValueReference = 20017;
 pub const WT_VR_WHEEL2_RAIL_DISPLACEMENT: fmi2ValueReference = 20018;
 /// `wheel[2].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL2_PEAK_CONTACT_FORCE: fmi2ValueReference = 20019;
-/// `wheel[2].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[2].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL2_PEAK_FORCE_RATIO: fmi2ValueReference = 20020;
 /// `wheel[2].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL2_PEAK_TIME: fmi2ValueReference = 20021;
@@ -2444,7 +2444,7 @@ pub const WT_VR_WHEEL2_PEAK_TIME: fmi2ValueReference = 20021;
 pub const WT_VR_WHEEL2_PEAK_POSITION: fmi2ValueReference = 20022;
 /// `wheel[3].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL3_CONTACT_FORCE: fmi2ValueReference = 20023;
-/// `wheel[3].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[3].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL3_FORCE_RATIO: fmi2ValueReference = 20024;
 /// `wheel[3].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL3_IN_CONTACT: fmi2ValueReference = 20025;
@@ -2458,7 +2458,7 @@ pub const WT_VR_WHEEL3_POSITION: fmi2ValueReference = 20028;
 pub const WT_VR_WHEEL3_RAIL_DISPLACEMENT: fmi2ValueReference = 20029;
 /// `wheel[3].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL3_PEAK_CONTACT_FORCE: fmi2ValueReference = 20030;
-/// `wheel[3].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[3].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL3_PEAK_FORCE_RATIO: fmi2ValueReference = 20031;
 /// `wheel[3].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL3_PEAK_TIME: fmi2ValueReference = 20032;
@@ -2466,7 +2466,7 @@ pub const WT_VR_WHEEL3_PEAK_TIME: fmi2ValueReference = 20032;
 pub const WT_VR_WHEEL3_PEAK_POSITION: fmi2ValueReference = 20033;
 /// `wheel[4].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL4_CONTACT_FORCE: fmi2ValueReference = 20034;
-/// `wheel[4].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[4].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL4_FORCE_RATIO: fmi2ValueReference = 20035;
 /// `wheel[4].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL4_IN_CONTACT: fmi2ValueReference = 20036;
@@ -2480,7 +2480,7 @@ pub const WT_VR_WHEEL4_POSITION: fmi2ValueReference = 20039;
 pub const WT_VR_WHEEL4_RAIL_DISPLACEMENT: fmi2ValueReference = 20040;
 /// `wheel[4].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL4_PEAK_CONTACT_FORCE: fmi2ValueReference = 20041;
-/// `wheel[4].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[4].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL4_PEAK_FORCE_RATIO: fmi2ValueReference = 20042;
 /// `wheel[4].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL4_PEAK_TIME: fmi2ValueReference = 20043;
@@ -2488,7 +2488,7 @@ pub const WT_VR_WHEEL4_PEAK_TIME: fmi2ValueReference = 20043;
 pub const WT_VR_WHEEL4_PEAK_POSITION: fmi2ValueReference = 20044;
 /// `wheel[5].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL5_CONTACT_FORCE: fmi2ValueReference = 20045;
-/// `wheel[5].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[5].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL5_FORCE_RATIO: fmi2ValueReference = 20046;
 /// `wheel[5].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL5_IN_CONTACT: fmi2ValueReference = 20047;
@@ -2502,7 +2502,7 @@ pub const WT_VR_WHEEL5_POSITION: fmi2ValueReference = 20050;
 pub const WT_VR_WHEEL5_RAIL_DISPLACEMENT: fmi2ValueReference = 20051;
 /// `wheel[5].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL5_PEAK_CONTACT_FORCE: fmi2ValueReference = 20052;
-/// `wheel[5].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[5].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL5_PEAK_FORCE_RATIO: fmi2ValueReference = 20053;
 /// `wheel[5].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL5_PEAK_TIME: fmi2ValueReference = 20054;
@@ -2510,7 +2510,7 @@ pub const WT_VR_WHEEL5_PEAK_TIME: fmi2ValueReference = 20054;
 pub const WT_VR_WHEEL5_PEAK_POSITION: fmi2ValueReference = 20055;
 /// `wheel[6].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL6_CONTACT_FORCE: fmi2ValueReference = 20056;
-/// `wheel[6].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[6].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL6_FORCE_RATIO: fmi2ValueReference = 20057;
 /// `wheel[6].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL6_IN_CONTACT: fmi2ValueReference = 20058;
@@ -2524,7 +2524,7 @@ pub const WT_VR_WHEEL6_POSITION: fmi2ValueReference = 20061;
 pub const WT_VR_WHEEL6_RAIL_DISPLACEMENT: fmi2ValueReference = 20062;
 /// `wheel[6].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL6_PEAK_CONTACT_FORCE: fmi2ValueReference = 20063;
-/// `wheel[6].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[6].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL6_PEAK_FORCE_RATIO: fmi2ValueReference = 20064;
 /// `wheel[6].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL6_PEAK_TIME: fmi2ValueReference = 20065;
@@ -2532,7 +2532,7 @@ pub const WT_VR_WHEEL6_PEAK_TIME: fmi2ValueReference = 20065;
 pub const WT_VR_WHEEL6_PEAK_POSITION: fmi2ValueReference = 20066;
 /// `wheel[7].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL7_CONTACT_FORCE: fmi2ValueReference = 20067;
-/// `wheel[7].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[7].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL7_FORCE_RATIO: fmi2ValueReference = 20068;
 /// `wheel[7].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL7_IN_CONTACT: fmi2ValueReference = 20069;
@@ -2546,7 +2546,7 @@ pub const WT_VR_WHEEL7_POSITION: fmi2ValueReference = 20072;
 pub const WT_VR_WHEEL7_RAIL_DISPLACEMENT: fmi2ValueReference = 20073;
 /// `wheel[7].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL7_PEAK_CONTACT_FORCE: fmi2ValueReference = 20074;
-/// `wheel[7].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[7].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL7_PEAK_FORCE_RATIO: fmi2ValueReference = 20075;
 /// `wheel[7].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL7_PEAK_TIME: fmi2ValueReference = 20076;
@@ -2554,7 +2554,7 @@ pub const WT_VR_WHEEL7_PEAK_TIME: fmi2ValueReference = 20076;
 pub const WT_VR_WHEEL7_PEAK_POSITION: fmi2ValueReference = 20077;
 /// `wheel[8].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL8_CONTACT_FORCE: fmi2ValueReference = 20078;
-/// `wheel[8].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[8].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL8_FORCE_RATIO: fmi2ValueReference = 20079;
 /// `wheel[8].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL8_IN_CONTACT: fmi2ValueReference = 20080;
@@ -2568,7 +2568,7 @@ pub const WT_VR_WHEEL8_POSITION: fmi2ValueReference = 20083;
 pub const WT_VR_WHEEL8_RAIL_DISPLACEMENT: fmi2ValueReference = 20084;
 /// `wheel[8].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL8_PEAK_CONTACT_FORCE: fmi2ValueReference = 20085;
-/// `wheel[8].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[8].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL8_PEAK_FORCE_RATIO: fmi2ValueReference = 20086;
 /// `wheel[8].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL8_PEAK_TIME: fmi2ValueReference = 20087;
@@ -2576,7 +2576,7 @@ pub const WT_VR_WHEEL8_PEAK_TIME: fmi2ValueReference = 20087;
 pub const WT_VR_WHEEL8_PEAK_POSITION: fmi2ValueReference = 20088;
 /// `wheel[9].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL9_CONTACT_FORCE: fmi2ValueReference = 20089;
-/// `wheel[9].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[9].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL9_FORCE_RATIO: fmi2ValueReference = 20090;
 /// `wheel[9].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL9_IN_CONTACT: fmi2ValueReference = 20091;
@@ -2590,7 +2590,7 @@ pub const WT_VR_WHEEL9_POSITION: fmi2ValueReference = 20094;
 pub const WT_VR_WHEEL9_RAIL_DISPLACEMENT: fmi2ValueReference = 20095;
 /// `wheel[9].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL9_PEAK_CONTACT_FORCE: fmi2ValueReference = 20096;
-/// `wheel[9].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[9].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL9_PEAK_FORCE_RATIO: fmi2ValueReference = 20097;
 /// `wheel[9].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL9_PEAK_TIME: fmi2ValueReference = 20098;
@@ -2598,7 +2598,7 @@ pub const WT_VR_WHEEL9_PEAK_TIME: fmi2ValueReference = 20098;
 pub const WT_VR_WHEEL9_PEAK_POSITION: fmi2ValueReference = 20099;
 /// `wheel[10].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL10_CONTACT_FORCE: fmi2ValueReference = 20100;
-/// `wheel[10].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[10].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL10_FORCE_RATIO: fmi2ValueReference = 20101;
 /// `wheel[10].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL10_IN_CONTACT: fmi2ValueReference = 20102;
@@ -2612,7 +2612,7 @@ pub const WT_VR_WHEEL10_POSITION: fmi2ValueReference = 20105;
 pub const WT_VR_WHEEL10_RAIL_DISPLACEMENT: fmi2ValueReference = 20106;
 /// `wheel[10].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL10_PEAK_CONTACT_FORCE: fmi2ValueReference = 20107;
-/// `wheel[10].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[10].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL10_PEAK_FORCE_RATIO: fmi2ValueReference = 20108;
 /// `wheel[10].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL10_PEAK_TIME: fmi2ValueReference = 20109;
@@ -2620,7 +2620,7 @@ pub const WT_VR_WHEEL10_PEAK_TIME: fmi2ValueReference = 20109;
 pub const WT_VR_WHEEL10_PEAK_POSITION: fmi2ValueReference = 20110;
 /// `wheel[11].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL11_CONTACT_FORCE: fmi2ValueReference = 20111;
-/// `wheel[11].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[11].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL11_FORCE_RATIO: fmi2ValueReference = 20112;
 /// `wheel[11].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL11_IN_CONTACT: fmi2ValueReference = 20113;
@@ -2634,7 +2634,7 @@ pub const WT_VR_WHEEL11_POSITION: fmi2ValueReference = 20116;
 pub const WT_VR_WHEEL11_RAIL_DISPLACEMENT: fmi2ValueReference = 20117;
 /// `wheel[11].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL11_PEAK_CONTACT_FORCE: fmi2ValueReference = 20118;
-/// `wheel[11].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[11].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL11_PEAK_FORCE_RATIO: fmi2ValueReference = 20119;
 /// `wheel[11].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL11_PEAK_TIME: fmi2ValueReference = 20120;
@@ -2642,7 +2642,7 @@ pub const WT_VR_WHEEL11_PEAK_TIME: fmi2ValueReference = 20120;
 pub const WT_VR_WHEEL11_PEAK_POSITION: fmi2ValueReference = 20121;
 /// `wheel[12].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL12_CONTACT_FORCE: fmi2ValueReference = 20122;
-/// `wheel[12].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[12].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL12_FORCE_RATIO: fmi2ValueReference = 20123;
 /// `wheel[12].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL12_IN_CONTACT: fmi2ValueReference = 20124;
@@ -2656,7 +2656,7 @@ pub const WT_VR_WHEEL12_POSITION: fmi2ValueReference = 20127;
 pub const WT_VR_WHEEL12_RAIL_DISPLACEMENT: fmi2ValueReference = 20128;
 /// `wheel[12].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL12_PEAK_CONTACT_FORCE: fmi2ValueReference = 20129;
-/// `wheel[12].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[12].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL12_PEAK_FORCE_RATIO: fmi2ValueReference = 20130;
 /// `wheel[12].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL12_PEAK_TIME: fmi2ValueReference = 20131;
@@ -2664,7 +2664,7 @@ pub const WT_VR_WHEEL12_PEAK_TIME: fmi2ValueReference = 20131;
 pub const WT_VR_WHEEL12_PEAK_POSITION: fmi2ValueReference = 20132;
 /// `wheel[13].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL13_CONTACT_FORCE: fmi2ValueReference = 20133;
-/// `wheel[13].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[13].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL13_FORCE_RATIO: fmi2ValueReference = 20134;
 /// `wheel[13].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL13_IN_CONTACT: fmi2ValueReference = 20135;
@@ -2678,7 +2678,7 @@ pub const WT_VR_WHEEL13_POSITION: fmi2ValueReference = 20138;
 pub const WT_VR_WHEEL13_RAIL_DISPLACEMENT: fmi2ValueReference = 20139;
 /// `wheel[13].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL13_PEAK_CONTACT_FORCE: fmi2ValueReference = 20140;
-/// `wheel[13].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[13].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL13_PEAK_FORCE_RATIO: fmi2ValueReference = 20141;
 /// `wheel[13].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL13_PEAK_TIME: fmi2ValueReference = 20142;
@@ -2686,7 +2686,7 @@ pub const WT_VR_WHEEL13_PEAK_TIME: fmi2ValueReference = 20142;
 pub const WT_VR_WHEEL13_PEAK_POSITION: fmi2ValueReference = 20143;
 /// `wheel[14].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL14_CONTACT_FORCE: fmi2ValueReference = 20144;
-/// `wheel[14].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[14].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL14_FORCE_RATIO: fmi2ValueReference = 20145;
 /// `wheel[14].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL14_IN_CONTACT: fmi2ValueReference = 20146;
@@ -2700,7 +2700,7 @@ pub const WT_VR_WHEEL14_POSITION: fmi2ValueReference = 20149;
 pub const WT_VR_WHEEL14_RAIL_DISPLACEMENT: fmi2ValueReference = 20150;
 /// `wheel[14].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL14_PEAK_CONTACT_FORCE: fmi2ValueReference = 20151;
-/// `wheel[14].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[14].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL14_PEAK_FORCE_RATIO: fmi2ValueReference = 20152;
 /// `wheel[14].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL14_PEAK_TIME: fmi2ValueReference = 20153;
@@ -2708,7 +2708,7 @@ pub const WT_VR_WHEEL14_PEAK_TIME: fmi2ValueReference = 20153;
 pub const WT_VR_WHEEL14_PEAK_POSITION: fmi2ValueReference = 20154;
 /// `wheel[15].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL15_CONTACT_FORCE: fmi2ValueReference = 20155;
-/// `wheel[15].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[15].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL15_FORCE_RATIO: fmi2ValueReference = 20156;
 /// `wheel[15].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL15_IN_CONTACT: fmi2ValueReference = 20157;
@@ -2722,7 +2722,7 @@ pub const WT_VR_WHEEL15_POSITION: fmi2ValueReference = 20160;
 pub const WT_VR_WHEEL15_RAIL_DISPLACEMENT: fmi2ValueReference = 20161;
 /// `wheel[15].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL15_PEAK_CONTACT_FORCE: fmi2ValueReference = 20162;
-/// `wheel[15].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[15].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL15_PEAK_FORCE_RATIO: fmi2ValueReference = 20163;
 /// `wheel[15].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL15_PEAK_TIME: fmi2ValueReference = 20164;
@@ -2730,7 +2730,7 @@ pub const WT_VR_WHEEL15_PEAK_TIME: fmi2ValueReference = 20164;
 pub const WT_VR_WHEEL15_PEAK_POSITION: fmi2ValueReference = 20165;
 /// `wheel[16].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL16_CONTACT_FORCE: fmi2ValueReference = 20166;
-/// `wheel[16].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[16].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL16_FORCE_RATIO: fmi2ValueReference = 20167;
 /// `wheel[16].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL16_IN_CONTACT: fmi2ValueReference = 20168;
@@ -2744,7 +2744,7 @@ pub const WT_VR_WHEEL16_POSITION: fmi2ValueReference = 20171;
 pub const WT_VR_WHEEL16_RAIL_DISPLACEMENT: fmi2ValueReference = 20172;
 /// `wheel[16].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL16_PEAK_CONTACT_FORCE: fmi2ValueReference = 20173;
-/// `wheel[16].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[16].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL16_PEAK_FORCE_RATIO: fmi2ValueReference = 20174;
 /// `wheel[16].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL16_PEAK_TIME: fmi2ValueReference = 20175;
@@ -2752,7 +2752,7 @@ pub const WT_VR_WHEEL16_PEAK_TIME: fmi2ValueReference = 20175;
 pub const WT_VR_WHEEL16_PEAK_POSITION: fmi2ValueReference = 20176;
 /// `wheel[17].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL17_CONTACT_FORCE: fmi2ValueReference = 20177;
-/// `wheel[17].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[17].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL17_FORCE_RATIO: fmi2ValueReference = 20178;
 /// `wheel[17].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL17_IN_CONTACT: fmi2ValueReference = 20179;
@@ -2766,7 +2766,7 @@ pub const WT_VR_WHEEL17_POSITION: fmi2ValueReference = 20182;
 pub const WT_VR_WHEEL17_RAIL_DISPLACEMENT: fmi2ValueReference = 20183;
 /// `wheel[17].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL17_PEAK_CONTACT_FORCE: fmi2ValueReference = 20184;
-/// `wheel[17].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[17].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL17_PEAK_FORCE_RATIO: fmi2ValueReference = 20185;
 /// `wheel[17].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL17_PEAK_TIME: fmi2ValueReference = 20186;
@@ -2774,7 +2774,7 @@ pub const WT_VR_WHEEL17_PEAK_TIME: fmi2ValueReference = 20186;
 pub const WT_VR_WHEEL17_PEAK_POSITION: fmi2ValueReference = 20187;
 /// `wheel[18].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL18_CONTACT_FORCE: fmi2ValueReference = 20188;
-/// `wheel[18].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[18].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL18_FORCE_RATIO: fmi2ValueReference = 20189;
 /// `wheel[18].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL18_IN_CONTACT: fmi2ValueReference = 20190;
@@ -2788,7 +2788,7 @@ pub const WT_VR_WHEEL18_POSITION: fmi2ValueReference = 20193;
 pub const WT_VR_WHEEL18_RAIL_DISPLACEMENT: fmi2ValueReference = 20194;
 /// `wheel[18].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL18_PEAK_CONTACT_FORCE: fmi2ValueReference = 20195;
-/// `wheel[18].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[18].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL18_PEAK_FORCE_RATIO: fmi2ValueReference = 20196;
 /// `wheel[18].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL18_PEAK_TIME: fmi2ValueReference = 20197;
@@ -2796,7 +2796,7 @@ pub const WT_VR_WHEEL18_PEAK_TIME: fmi2ValueReference = 20197;
 pub const WT_VR_WHEEL18_PEAK_POSITION: fmi2ValueReference = 20198;
 /// `wheel[19].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL19_CONTACT_FORCE: fmi2ValueReference = 20199;
-/// `wheel[19].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[19].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL19_FORCE_RATIO: fmi2ValueReference = 20200;
 /// `wheel[19].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL19_IN_CONTACT: fmi2ValueReference = 20201;
@@ -2810,7 +2810,7 @@ pub const WT_VR_WHEEL19_POSITION: fmi2ValueReference = 20204;
 pub const WT_VR_WHEEL19_RAIL_DISPLACEMENT: fmi2ValueReference = 20205;
 /// `wheel[19].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL19_PEAK_CONTACT_FORCE: fmi2ValueReference = 20206;
-/// `wheel[19].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[19].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL19_PEAK_FORCE_RATIO: fmi2ValueReference = 20207;
 /// `wheel[19].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL19_PEAK_TIME: fmi2ValueReference = 20208;
@@ -2818,7 +2818,7 @@ pub const WT_VR_WHEEL19_PEAK_TIME: fmi2ValueReference = 20208;
 pub const WT_VR_WHEEL19_PEAK_POSITION: fmi2ValueReference = 20209;
 /// `wheel[20].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL20_CONTACT_FORCE: fmi2ValueReference = 20210;
-/// `wheel[20].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[20].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL20_FORCE_RATIO: fmi2ValueReference = 20211;
 /// `wheel[20].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL20_IN_CONTACT: fmi2ValueReference = 20212;
@@ -2832,7 +2832,7 @@ pub const WT_VR_WHEEL20_POSITION: fmi2ValueReference = 20215;
 pub const WT_VR_WHEEL20_RAIL_DISPLACEMENT: fmi2ValueReference = 20216;
 /// `wheel[20].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL20_PEAK_CONTACT_FORCE: fmi2ValueReference = 20217;
-/// `wheel[20].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[20].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL20_PEAK_FORCE_RATIO: fmi2ValueReference = 20218;
 /// `wheel[20].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL20_PEAK_TIME: fmi2ValueReference = 20219;
@@ -2840,7 +2840,7 @@ pub const WT_VR_WHEEL20_PEAK_TIME: fmi2ValueReference = 20219;
 pub const WT_VR_WHEEL20_PEAK_POSITION: fmi2ValueReference = 20220;
 /// `wheel[21].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL21_CONTACT_FORCE: fmi2ValueReference = 20221;
-/// `wheel[21].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[21].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL21_FORCE_RATIO: fmi2ValueReference = 20222;
 /// `wheel[21].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL21_IN_CONTACT: fmi2ValueReference = 20223;
@@ -2854,7 +2854,7 @@ pub const WT_VR_WHEEL21_POSITION: fmi2ValueReference = 20226;
 pub const WT_VR_WHEEL21_RAIL_DISPLACEMENT: fmi2ValueReference = 20227;
 /// `wheel[21].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL21_PEAK_CONTACT_FORCE: fmi2ValueReference = 20228;
-/// `wheel[21].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[21].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL21_PEAK_FORCE_RATIO: fmi2ValueReference = 20229;
 /// `wheel[21].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL21_PEAK_TIME: fmi2ValueReference = 20230;
@@ -2862,7 +2862,7 @@ pub const WT_VR_WHEEL21_PEAK_TIME: fmi2ValueReference = 20230;
 pub const WT_VR_WHEEL21_PEAK_POSITION: fmi2ValueReference = 20231;
 /// `wheel[22].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL22_CONTACT_FORCE: fmi2ValueReference = 20232;
-/// `wheel[22].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[22].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL22_FORCE_RATIO: fmi2ValueReference = 20233;
 /// `wheel[22].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL22_IN_CONTACT: fmi2ValueReference = 20234;
@@ -2876,7 +2876,7 @@ pub const WT_VR_WHEEL22_POSITION: fmi2ValueReference = 20237;
 pub const WT_VR_WHEEL22_RAIL_DISPLACEMENT: fmi2ValueReference = 20238;
 /// `wheel[22].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL22_PEAK_CONTACT_FORCE: fmi2ValueReference = 20239;
-/// `wheel[22].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[22].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL22_PEAK_FORCE_RATIO: fmi2ValueReference = 20240;
 /// `wheel[22].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL22_PEAK_TIME: fmi2ValueReference = 20241;
@@ -2884,7 +2884,7 @@ pub const WT_VR_WHEEL22_PEAK_TIME: fmi2ValueReference = 20241;
 pub const WT_VR_WHEEL22_PEAK_POSITION: fmi2ValueReference = 20242;
 /// `wheel[23].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL23_CONTACT_FORCE: fmi2ValueReference = 20243;
-/// `wheel[23].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[23].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL23_FORCE_RATIO: fmi2ValueReference = 20244;
 /// `wheel[23].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL23_IN_CONTACT: fmi2ValueReference = 20245;
@@ -2898,7 +2898,7 @@ pub const WT_VR_WHEEL23_POSITION: fmi2ValueReference = 20248;
 pub const WT_VR_WHEEL23_RAIL_DISPLACEMENT: fmi2ValueReference = 20249;
 /// `wheel[23].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL23_PEAK_CONTACT_FORCE: fmi2ValueReference = 20250;
-/// `wheel[23].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[23].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL23_PEAK_FORCE_RATIO: fmi2ValueReference = 20251;
 /// `wheel[23].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL23_PEAK_TIME: fmi2ValueReference = 20252;
@@ -2906,7 +2906,7 @@ pub const WT_VR_WHEEL23_PEAK_TIME: fmi2ValueReference = 20252;
 pub const WT_VR_WHEEL23_PEAK_POSITION: fmi2ValueReference = 20253;
 /// `wheel[24].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL24_CONTACT_FORCE: fmi2ValueReference = 20254;
-/// `wheel[24].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[24].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL24_FORCE_RATIO: fmi2ValueReference = 20255;
 /// `wheel[24].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL24_IN_CONTACT: fmi2ValueReference = 20256;
@@ -2920,7 +2920,7 @@ pub const WT_VR_WHEEL24_POSITION: fmi2ValueReference = 20259;
 pub const WT_VR_WHEEL24_RAIL_DISPLACEMENT: fmi2ValueReference = 20260;
 /// `wheel[24].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL24_PEAK_CONTACT_FORCE: fmi2ValueReference = 20261;
-/// `wheel[24].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[24].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL24_PEAK_FORCE_RATIO: fmi2ValueReference = 20262;
 /// `wheel[24].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL24_PEAK_TIME: fmi2ValueReference = 20263;
@@ -2928,7 +2928,7 @@ pub const WT_VR_WHEEL24_PEAK_TIME: fmi2ValueReference = 20263;
 pub const WT_VR_WHEEL24_PEAK_POSITION: fmi2ValueReference = 20264;
 /// `wheel[25].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL25_CONTACT_FORCE: fmi2ValueReference = 20265;
-/// `wheel[25].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[25].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL25_FORCE_RATIO: fmi2ValueReference = 20266;
 /// `wheel[25].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL25_IN_CONTACT: fmi2ValueReference = 20267;
@@ -2942,7 +2942,7 @@ pub const WT_VR_WHEEL25_POSITION: fmi2ValueReference = 20270;
 pub const WT_VR_WHEEL25_RAIL_DISPLACEMENT: fmi2ValueReference = 20271;
 /// `wheel[25].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL25_PEAK_CONTACT_FORCE: fmi2ValueReference = 20272;
-/// `wheel[25].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[25].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL25_PEAK_FORCE_RATIO: fmi2ValueReference = 20273;
 /// `wheel[25].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL25_PEAK_TIME: fmi2ValueReference = 20274;
@@ -2950,7 +2950,7 @@ pub const WT_VR_WHEEL25_PEAK_TIME: fmi2ValueReference = 20274;
 pub const WT_VR_WHEEL25_PEAK_POSITION: fmi2ValueReference = 20275;
 /// `wheel[26].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL26_CONTACT_FORCE: fmi2ValueReference = 20276;
-/// `wheel[26].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[26].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL26_FORCE_RATIO: fmi2ValueReference = 20277;
 /// `wheel[26].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL26_IN_CONTACT: fmi2ValueReference = 20278;
@@ -2964,7 +2964,7 @@ pub const WT_VR_WHEEL26_POSITION: fmi2ValueReference = 20281;
 pub const WT_VR_WHEEL26_RAIL_DISPLACEMENT: fmi2ValueReference = 20282;
 /// `wheel[26].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL26_PEAK_CONTACT_FORCE: fmi2ValueReference = 20283;
-/// `wheel[26].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[26].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL26_PEAK_FORCE_RATIO: fmi2ValueReference = 20284;
 /// `wheel[26].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL26_PEAK_TIME: fmi2ValueReference = 20285;
@@ -2972,7 +2972,7 @@ pub const WT_VR_WHEEL26_PEAK_TIME: fmi2ValueReference = 20285;
 pub const WT_VR_WHEEL26_PEAK_POSITION: fmi2ValueReference = 20286;
 /// `wheel[27].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL27_CONTACT_FORCE: fmi2ValueReference = 20287;
-/// `wheel[27].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[27].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL27_FORCE_RATIO: fmi2ValueReference = 20288;
 /// `wheel[27].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL27_IN_CONTACT: fmi2ValueReference = 20289;
@@ -2986,7 +2986,7 @@ pub const WT_VR_WHEEL27_POSITION: fmi2ValueReference = 20292;
 pub const WT_VR_WHEEL27_RAIL_DISPLACEMENT: fmi2ValueReference = 20293;
 /// `wheel[27].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL27_PEAK_CONTACT_FORCE: fmi2ValueReference = 20294;
-/// `wheel[27].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[27].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL27_PEAK_FORCE_RATIO: fmi2ValueReference = 20295;
 /// `wheel[27].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL27_PEAK_TIME: fmi2ValueReference = 20296;
@@ -2994,7 +2994,7 @@ pub const WT_VR_WHEEL27_PEAK_TIME: fmi2ValueReference = 20296;
 pub const WT_VR_WHEEL27_PEAK_POSITION: fmi2ValueReference = 20297;
 /// `wheel[28].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL28_CONTACT_FORCE: fmi2ValueReference = 20298;
-/// `wheel[28].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[28].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL28_FORCE_RATIO: fmi2ValueReference = 20299;
 /// `wheel[28].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL28_IN_CONTACT: fmi2ValueReference = 20300;
@@ -3008,7 +3008,7 @@ pub const WT_VR_WHEEL28_POSITION: fmi2ValueReference = 20303;
 pub const WT_VR_WHEEL28_RAIL_DISPLACEMENT: fmi2ValueReference = 20304;
 /// `wheel[28].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL28_PEAK_CONTACT_FORCE: fmi2ValueReference = 20305;
-/// `wheel[28].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[28].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL28_PEAK_FORCE_RATIO: fmi2ValueReference = 20306;
 /// `wheel[28].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL28_PEAK_TIME: fmi2ValueReference = 20307;
@@ -3016,7 +3016,7 @@ pub const WT_VR_WHEEL28_PEAK_TIME: fmi2ValueReference = 20307;
 pub const WT_VR_WHEEL28_PEAK_POSITION: fmi2ValueReference = 20308;
 /// `wheel[29].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL29_CONTACT_FORCE: fmi2ValueReference = 20309;
-/// `wheel[29].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[29].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL29_FORCE_RATIO: fmi2ValueReference = 20310;
 /// `wheel[29].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL29_IN_CONTACT: fmi2ValueReference = 20311;
@@ -3030,7 +3030,7 @@ pub const WT_VR_WHEEL29_POSITION: fmi2ValueReference = 20314;
 pub const WT_VR_WHEEL29_RAIL_DISPLACEMENT: fmi2ValueReference = 20315;
 /// `wheel[29].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL29_PEAK_CONTACT_FORCE: fmi2ValueReference = 20316;
-/// `wheel[29].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[29].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL29_PEAK_FORCE_RATIO: fmi2ValueReference = 20317;
 /// `wheel[29].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL29_PEAK_TIME: fmi2ValueReference = 20318;
@@ -3038,7 +3038,7 @@ pub const WT_VR_WHEEL29_PEAK_TIME: fmi2ValueReference = 20318;
 pub const WT_VR_WHEEL29_PEAK_POSITION: fmi2ValueReference = 20319;
 /// `wheel[30].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL30_CONTACT_FORCE: fmi2ValueReference = 20320;
-/// `wheel[30].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[30].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL30_FORCE_RATIO: fmi2ValueReference = 20321;
 /// `wheel[30].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL30_IN_CONTACT: fmi2ValueReference = 20322;
@@ -3052,7 +3052,7 @@ pub const WT_VR_WHEEL30_POSITION: fmi2ValueReference = 20325;
 pub const WT_VR_WHEEL30_RAIL_DISPLACEMENT: fmi2ValueReference = 20326;
 /// `wheel[30].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL30_PEAK_CONTACT_FORCE: fmi2ValueReference = 20327;
-/// `wheel[30].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[30].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL30_PEAK_FORCE_RATIO: fmi2ValueReference = 20328;
 /// `wheel[30].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL30_PEAK_TIME: fmi2ValueReference = 20329;
@@ -3060,7 +3060,7 @@ pub const WT_VR_WHEEL30_PEAK_TIME: fmi2ValueReference = 20329;
 pub const WT_VR_WHEEL30_PEAK_POSITION: fmi2ValueReference = 20330;
 /// `wheel[31].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL31_CONTACT_FORCE: fmi2ValueReference = 20331;
-/// `wheel[31].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[31].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL31_FORCE_RATIO: fmi2ValueReference = 20332;
 /// `wheel[31].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL31_IN_CONTACT: fmi2ValueReference = 20333;
@@ -3074,7 +3074,7 @@ pub const WT_VR_WHEEL31_POSITION: fmi2ValueReference = 20336;
 pub const WT_VR_WHEEL31_RAIL_DISPLACEMENT: fmi2ValueReference = 20337;
 /// `wheel[31].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL31_PEAK_CONTACT_FORCE: fmi2ValueReference = 20338;
-/// `wheel[31].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[31].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL31_PEAK_FORCE_RATIO: fmi2ValueReference = 20339;
 /// `wheel[31].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL31_PEAK_TIME: fmi2ValueReference = 20340;
@@ -3082,7 +3082,7 @@ pub const WT_VR_WHEEL31_PEAK_TIME: fmi2ValueReference = 20340;
 pub const WT_VR_WHEEL31_PEAK_POSITION: fmi2ValueReference = 20341;
 /// `wheel[32].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 pub const WT_VR_WHEEL32_CONTACT_FORCE: fmi2ValueReference = 20342;
-/// `wheel[32].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+/// `wheel[32].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 pub const WT_VR_WHEEL32_FORCE_RATIO: fmi2ValueReference = 20343;
 /// `wheel[32].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
 pub const WT_VR_WHEEL32_IN_CONTACT: fmi2ValueReference = 20344;
@@ -3096,7 +3096,7 @@ pub const WT_VR_WHEEL32_POSITION: fmi2ValueReference = 20347;
 pub const WT_VR_WHEEL32_RAIL_DISPLACEMENT: fmi2ValueReference = 20348;
 /// `wheel[32].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 pub const WT_VR_WHEEL32_PEAK_CONTACT_FORCE: fmi2ValueReference = 20349;
-/// `wheel[32].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+/// `wheel[32].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 pub const WT_VR_WHEEL32_PEAK_FORCE_RATIO: fmi2ValueReference = 20350;
 /// `wheel[32].peak_time` (output Real, s): time of the largest contact force so far
 pub const WT_VR_WHEEL32_PEAK_TIME: fmi2ValueReference = 20351;
@@ -3332,261 +3332,261 @@ pub const WT_VR_SENSOR16_RAIL_ACCELERATION: fmi2ValueReference = 20465;
 pub const WT_VR_SENSOR16_RAILPAD_FORCE: fmi2ValueReference = 20466;
 /// `sensor[16].covered` (output Boolean): true while the modelled track covers the sensor (see sensor[k].position)
 pub const WT_VR_SENSOR16_COVERED: fmi2ValueReference = 20467;
-/// `wheel[1].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[1].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL1_IMPACT_COUNT: fmi2ValueReference = 30001;
-/// `wheel[1].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[1].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL1_IMPACT_MIN: fmi2ValueReference = 30002;
-/// `wheel[1].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[1].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL1_IMPACT_MEAN: fmi2ValueReference = 30003;
-/// `wheel[1].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[1].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL1_IMPACT_MAX: fmi2ValueReference = 30004;
-/// `wheel[2].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[2].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL2_IMPACT_COUNT: fmi2ValueReference = 30005;
-/// `wheel[2].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[2].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL2_IMPACT_MIN: fmi2ValueReference = 30006;
-/// `wheel[2].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[2].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL2_IMPACT_MEAN: fmi2ValueReference = 30007;
-/// `wheel[2].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[2].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL2_IMPACT_MAX: fmi2ValueReference = 30008;
-/// `wheel[3].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[3].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL3_IMPACT_COUNT: fmi2ValueReference = 30009;
-/// `wheel[3].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[3].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL3_IMPACT_MIN: fmi2ValueReference = 30010;
-/// `wheel[3].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[3].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL3_IMPACT_MEAN: fmi2ValueReference = 30011;
-/// `wheel[3].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[3].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL3_IMPACT_MAX: fmi2ValueReference = 30012;
-/// `wheel[4].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[4].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL4_IMPACT_COUNT: fmi2ValueReference = 30013;
-/// `wheel[4].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[4].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL4_IMPACT_MIN: fmi2ValueReference = 30014;
-/// `wheel[4].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[4].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL4_IMPACT_MEAN: fmi2ValueReference = 30015;
-/// `wheel[4].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[4].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL4_IMPACT_MAX: fmi2ValueReference = 30016;
-/// `wheel[5].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[5].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL5_IMPACT_COUNT: fmi2ValueReference = 30017;
-/// `wheel[5].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[5].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL5_IMPACT_MIN: fmi2ValueReference = 30018;
-/// `wheel[5].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[5].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL5_IMPACT_MEAN: fmi2ValueReference = 30019;
-/// `wheel[5].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[5].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL5_IMPACT_MAX: fmi2ValueReference = 30020;
-/// `wheel[6].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[6].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL6_IMPACT_COUNT: fmi2ValueReference = 30021;
-/// `wheel[6].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[6].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL6_IMPACT_MIN: fmi2ValueReference = 30022;
-/// `wheel[6].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[6].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL6_IMPACT_MEAN: fmi2ValueReference = 30023;
-/// `wheel[6].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[6].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL6_IMPACT_MAX: fmi2ValueReference = 30024;
-/// `wheel[7].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[7].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL7_IMPACT_COUNT: fmi2ValueReference = 30025;
-/// `wheel[7].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[7].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL7_IMPACT_MIN: fmi2ValueReference = 30026;
-/// `wheel[7].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[7].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL7_IMPACT_MEAN: fmi2ValueReference = 30027;
-/// `wheel[7].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[7].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL7_IMPACT_MAX: fmi2ValueReference = 30028;
-/// `wheel[8].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[8].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL8_IMPACT_COUNT: fmi2ValueReference = 30029;
-/// `wheel[8].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[8].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL8_IMPACT_MIN: fmi2ValueReference = 30030;
-/// `wheel[8].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[8].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL8_IMPACT_MEAN: fmi2ValueReference = 30031;
-/// `wheel[8].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[8].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL8_IMPACT_MAX: fmi2ValueReference = 30032;
-/// `wheel[9].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[9].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL9_IMPACT_COUNT: fmi2ValueReference = 30033;
-/// `wheel[9].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[9].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL9_IMPACT_MIN: fmi2ValueReference = 30034;
-/// `wheel[9].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[9].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL9_IMPACT_MEAN: fmi2ValueReference = 30035;
-/// `wheel[9].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[9].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL9_IMPACT_MAX: fmi2ValueReference = 30036;
-/// `wheel[10].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[10].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL10_IMPACT_COUNT: fmi2ValueReference = 30037;
-/// `wheel[10].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[10].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL10_IMPACT_MIN: fmi2ValueReference = 30038;
-/// `wheel[10].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[10].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL10_IMPACT_MEAN: fmi2ValueReference = 30039;
-/// `wheel[10].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[10].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL10_IMPACT_MAX: fmi2ValueReference = 30040;
-/// `wheel[11].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[11].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL11_IMPACT_COUNT: fmi2ValueReference = 30041;
-/// `wheel[11].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[11].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL11_IMPACT_MIN: fmi2ValueReference = 30042;
-/// `wheel[11].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[11].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL11_IMPACT_MEAN: fmi2ValueReference = 30043;
-/// `wheel[11].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[11].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL11_IMPACT_MAX: fmi2ValueReference = 30044;
-/// `wheel[12].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[12].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL12_IMPACT_COUNT: fmi2ValueReference = 30045;
-/// `wheel[12].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[12].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL12_IMPACT_MIN: fmi2ValueReference = 30046;
-/// `wheel[12].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[12].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL12_IMPACT_MEAN: fmi2ValueReference = 30047;
-/// `wheel[12].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[12].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL12_IMPACT_MAX: fmi2ValueReference = 30048;
-/// `wheel[13].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[13].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL13_IMPACT_COUNT: fmi2ValueReference = 30049;
-/// `wheel[13].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[13].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL13_IMPACT_MIN: fmi2ValueReference = 30050;
-/// `wheel[13].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[13].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL13_IMPACT_MEAN: fmi2ValueReference = 30051;
-/// `wheel[13].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[13].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL13_IMPACT_MAX: fmi2ValueReference = 30052;
-/// `wheel[14].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[14].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL14_IMPACT_COUNT: fmi2ValueReference = 30053;
-/// `wheel[14].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[14].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL14_IMPACT_MIN: fmi2ValueReference = 30054;
-/// `wheel[14].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[14].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL14_IMPACT_MEAN: fmi2ValueReference = 30055;
-/// `wheel[14].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[14].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL14_IMPACT_MAX: fmi2ValueReference = 30056;
-/// `wheel[15].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[15].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL15_IMPACT_COUNT: fmi2ValueReference = 30057;
-/// `wheel[15].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[15].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL15_IMPACT_MIN: fmi2ValueReference = 30058;
-/// `wheel[15].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[15].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL15_IMPACT_MEAN: fmi2ValueReference = 30059;
-/// `wheel[15].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[15].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL15_IMPACT_MAX: fmi2ValueReference = 30060;
-/// `wheel[16].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[16].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL16_IMPACT_COUNT: fmi2ValueReference = 30061;
-/// `wheel[16].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[16].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL16_IMPACT_MIN: fmi2ValueReference = 30062;
-/// `wheel[16].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[16].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL16_IMPACT_MEAN: fmi2ValueReference = 30063;
-/// `wheel[16].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[16].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL16_IMPACT_MAX: fmi2ValueReference = 30064;
-/// `wheel[17].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[17].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL17_IMPACT_COUNT: fmi2ValueReference = 30065;
-/// `wheel[17].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[17].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL17_IMPACT_MIN: fmi2ValueReference = 30066;
-/// `wheel[17].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[17].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL17_IMPACT_MEAN: fmi2ValueReference = 30067;
-/// `wheel[17].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[17].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL17_IMPACT_MAX: fmi2ValueReference = 30068;
-/// `wheel[18].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[18].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL18_IMPACT_COUNT: fmi2ValueReference = 30069;
-/// `wheel[18].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[18].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL18_IMPACT_MIN: fmi2ValueReference = 30070;
-/// `wheel[18].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[18].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL18_IMPACT_MEAN: fmi2ValueReference = 30071;
-/// `wheel[18].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[18].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL18_IMPACT_MAX: fmi2ValueReference = 30072;
-/// `wheel[19].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[19].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL19_IMPACT_COUNT: fmi2ValueReference = 30073;
-/// `wheel[19].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[19].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL19_IMPACT_MIN: fmi2ValueReference = 30074;
-/// `wheel[19].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[19].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL19_IMPACT_MEAN: fmi2ValueReference = 30075;
-/// `wheel[19].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[19].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL19_IMPACT_MAX: fmi2ValueReference = 30076;
-/// `wheel[20].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[20].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL20_IMPACT_COUNT: fmi2ValueReference = 30077;
-/// `wheel[20].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[20].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL20_IMPACT_MIN: fmi2ValueReference = 30078;
-/// `wheel[20].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[20].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL20_IMPACT_MEAN: fmi2ValueReference = 30079;
-/// `wheel[20].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[20].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL20_IMPACT_MAX: fmi2ValueReference = 30080;
-/// `wheel[21].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[21].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL21_IMPACT_COUNT: fmi2ValueReference = 30081;
-/// `wheel[21].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[21].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL21_IMPACT_MIN: fmi2ValueReference = 30082;
-/// `wheel[21].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[21].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL21_IMPACT_MEAN: fmi2ValueReference = 30083;
-/// `wheel[21].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[21].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL21_IMPACT_MAX: fmi2ValueReference = 30084;
-/// `wheel[22].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[22].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL22_IMPACT_COUNT: fmi2ValueReference = 30085;
-/// `wheel[22].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[22].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL22_IMPACT_MIN: fmi2ValueReference = 30086;
-/// `wheel[22].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[22].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL22_IMPACT_MEAN: fmi2ValueReference = 30087;
-/// `wheel[22].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[22].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL22_IMPACT_MAX: fmi2ValueReference = 30088;
-/// `wheel[23].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[23].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL23_IMPACT_COUNT: fmi2ValueReference = 30089;
-/// `wheel[23].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[23].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL23_IMPACT_MIN: fmi2ValueReference = 30090;
-/// `wheel[23].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[23].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL23_IMPACT_MEAN: fmi2ValueReference = 30091;
-/// `wheel[23].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[23].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL23_IMPACT_MAX: fmi2ValueReference = 30092;
-/// `wheel[24].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[24].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL24_IMPACT_COUNT: fmi2ValueReference = 30093;
-/// `wheel[24].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[24].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL24_IMPACT_MIN: fmi2ValueReference = 30094;
-/// `wheel[24].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[24].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL24_IMPACT_MEAN: fmi2ValueReference = 30095;
-/// `wheel[24].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[24].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL24_IMPACT_MAX: fmi2ValueReference = 30096;
-/// `wheel[25].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[25].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL25_IMPACT_COUNT: fmi2ValueReference = 30097;
-/// `wheel[25].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[25].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL25_IMPACT_MIN: fmi2ValueReference = 30098;
-/// `wheel[25].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[25].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL25_IMPACT_MEAN: fmi2ValueReference = 30099;
-/// `wheel[25].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[25].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL25_IMPACT_MAX: fmi2ValueReference = 30100;
-/// `wheel[26].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[26].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL26_IMPACT_COUNT: fmi2ValueReference = 30101;
-/// `wheel[26].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[26].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL26_IMPACT_MIN: fmi2ValueReference = 30102;
-/// `wheel[26].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[26].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL26_IMPACT_MEAN: fmi2ValueReference = 30103;
-/// `wheel[26].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[26].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL26_IMPACT_MAX: fmi2ValueReference = 30104;
-/// `wheel[27].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[27].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL27_IMPACT_COUNT: fmi2ValueReference = 30105;
-/// `wheel[27].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[27].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL27_IMPACT_MIN: fmi2ValueReference = 30106;
-/// `wheel[27].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[27].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL27_IMPACT_MEAN: fmi2ValueReference = 30107;
-/// `wheel[27].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[27].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL27_IMPACT_MAX: fmi2ValueReference = 30108;
-/// `wheel[28].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[28].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL28_IMPACT_COUNT: fmi2ValueReference = 30109;
-/// `wheel[28].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[28].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL28_IMPACT_MIN: fmi2ValueReference = 30110;
-/// `wheel[28].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[28].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL28_IMPACT_MEAN: fmi2ValueReference = 30111;
-/// `wheel[28].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[28].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL28_IMPACT_MAX: fmi2ValueReference = 30112;
-/// `wheel[29].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[29].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL29_IMPACT_COUNT: fmi2ValueReference = 30113;
-/// `wheel[29].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[29].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL29_IMPACT_MIN: fmi2ValueReference = 30114;
-/// `wheel[29].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[29].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL29_IMPACT_MEAN: fmi2ValueReference = 30115;
-/// `wheel[29].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[29].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL29_IMPACT_MAX: fmi2ValueReference = 30116;
-/// `wheel[30].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[30].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL30_IMPACT_COUNT: fmi2ValueReference = 30117;
-/// `wheel[30].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[30].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL30_IMPACT_MIN: fmi2ValueReference = 30118;
-/// `wheel[30].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[30].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL30_IMPACT_MEAN: fmi2ValueReference = 30119;
-/// `wheel[30].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[30].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL30_IMPACT_MAX: fmi2ValueReference = 30120;
-/// `wheel[31].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[31].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL31_IMPACT_COUNT: fmi2ValueReference = 30121;
-/// `wheel[31].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[31].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL31_IMPACT_MIN: fmi2ValueReference = 30122;
-/// `wheel[31].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[31].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL31_IMPACT_MEAN: fmi2ValueReference = 30123;
-/// `wheel[31].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[31].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL31_IMPACT_MAX: fmi2ValueReference = 30124;
-/// `wheel[32].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+/// `wheel[32].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL32_IMPACT_COUNT: fmi2ValueReference = 30125;
-/// `wheel[32].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[32].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL32_IMPACT_MIN: fmi2ValueReference = 30126;
-/// `wheel[32].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[32].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL32_IMPACT_MEAN: fmi2ValueReference = 30127;
-/// `wheel[32].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+/// `wheel[32].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL32_IMPACT_MAX: fmi2ValueReference = 30128;
 /// Number of FMI variables.
 pub const WT_VARIABLE_COUNT: usize = 1792;

@@ -1237,7 +1237,7 @@ fn parameters() -> Vec<Proto> {
     p.push(real_field!(
         "impacts.threshold",
         "1",
-        "smallest passage peak F/P_w that counts as an impact in wheel[i].impact_count, impact_min, impact_mean and impact_max (docs/model.md 8.1), finite and > 0",
+        "smallest passage peak F/P_w (P_w with body.external_force at initialization) that counts as an impact in wheel[i].impact_count, impact_min, impact_mean and impact_max (docs/model.md 8.1), finite and > 0",
         impacts.threshold
     )
     .range(IMPACT_THRESHOLD));
@@ -1448,7 +1448,7 @@ fn inputs() -> Vec<(String, &'static str, String, InputField, Range)> {
     v.push((
         "body.external_force".to_string(),
         "N",
-        "external vertical force on the car body F_ext, positive down, |F| < 1e7 N; its value at initialization enters the static equilibrium".to_string(),
+        "external vertical force on the car body F_ext, positive down, |F| < 1e7 N; its value at initialization enters the static equilibrium and the static wheel load P_w every ratio output divides by (later changes leave P_w as it was)".to_string(),
         InputField::ExternalForce,
         EXTERNAL_FORCE,
     ));
@@ -1547,10 +1547,10 @@ pub enum ImpactField {
 /// (an impact's ratio is at least `impacts.threshold` > 0, so 0 means none).
 pub fn impact_outputs() -> Vec<Variable> {
     let fields: [(ImpactField, &str, VarType, &str); 4] = [
-        (ImpactField::Count, "impact_count", VarType::Integer, "impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold*P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647"),
-        (ImpactField::Min, "impact_min", VarType::Real, "smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none"),
-        (ImpactField::Mean, "impact_mean", VarType::Real, "mean peak F/P_w of the impacts counted by impact_count; 0 while there are none"),
-        (ImpactField::Max, "impact_max", VarType::Real, "largest peak F/P_w of the impacts counted by impact_count; 0 while there are none"),
+        (ImpactField::Count, "impact_count", VarType::Integer, "impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold*P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647"),
+        (ImpactField::Min, "impact_min", VarType::Real, "smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none"),
+        (ImpactField::Mean, "impact_mean", VarType::Real, "mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none"),
+        (ImpactField::Max, "impact_max", VarType::Real, "largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none"),
     ];
     let mut out = Vec::with_capacity(MAX_WHEELS * fields.len());
     for w in 0..MAX_WHEELS {
