@@ -1204,18 +1204,6 @@ impl Params {
         }
         self.check_moving_force_has_no_defects()?;
         self.check_defects_on_wheels()?;
-        if self.vehicle.model.is_full_car() && self.track.kind != TrackKind::Moving {
-            let length = self.track.rail_length();
-            return Err(Error::invalid(
-                "track.kind",
-                "finite",
-                &format!(
-                    "moving for vehicle.model = {}: the vehicle spans {:.3} m from its first to its last wheel and does not fit on the finite {length} m rail",
-                    if self.vehicle.model == VehicleModel::Train { "train" } else { "full_car" },
-                    self.wheel_offset(self.vehicle.wheel_count() - 1)
-                ),
-            ));
-        }
         self.check_window()?;
         self.solver.validate()?;
         self.impacts.validate()?;
@@ -1301,7 +1289,21 @@ impl Params {
         } else {
             lo > 0.0 && hi < length
         };
+        // Cars and trains too (issue 27): a long finite rail is the
+        // window-free reference of the moving track, wherever every wheel fits.
         if !start_inside {
+            let span = self.wheel_offset(self.vehicle.wheel_count() - 1) + 2.0 * half;
+            if span >= length {
+                // No start fits: say so rather than blame the position.
+                return Err(Error::invalid(
+                    "track.sleepers",
+                    self.track.sleepers,
+                    &format!(
+                        "enough for the vehicle on the finite rail: its wheels and bedding span {span:.4} m, longer than the {length} m rail \
+                         (raise track.sleepers or use track.kind = moving)"
+                    ),
+                ));
+            }
             return Err(Error::invalid(
                 "vehicle.initial_position",
                 x0,

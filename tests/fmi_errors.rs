@@ -893,9 +893,10 @@ fn sensors_beyond_16_and_a_position_that_is_not_finite_are_named_at_exit_initial
 }
 
 /// Issue 11: a defect on a wheel the vehicle does not have, and a whole car
-/// on the finite track, are refused at initialization naming the variable.
+/// on a finite track too short for it, are refused at initialization naming
+/// the variable; a finite track it fits on takes it (issue 27).
 #[test]
-fn a_wheel_beyond_the_vehicle_and_a_full_car_on_the_finite_track_are_named() {
+fn a_wheel_beyond_the_vehicle_and_a_full_car_on_a_short_finite_track_are_named() {
     let fmu = Fmu::new("wheel5");
     assert_eq!(fmu.enter_init(), fmi2OK);
     assert_eq!(fmu.set_integer(&[vr("wheel[5].flat[1].type")], &[3]), fmi2OK);
@@ -904,12 +905,22 @@ fn a_wheel_beyond_the_vehicle_and_a_full_car_on_the_finite_track_are_named() {
     let error = fmu.last_error();
     assert!(error.contains("invalid parameter wheel[5].flat[1].type") && error.contains("has 2 wheels"), "{error}");
 
+    // The default finite rail is shorter than the car: named, with what fits.
     let fmu = Fmu::new("full-car-finite");
     assert_eq!(fmu.enter_init(), fmi2OK);
     assert_eq!(fmu.set_integer(&[vr("vehicle.model")], &[2]), fmi2OK);
     assert_eq!(fmu.exit_init(), fmi2Error);
     let error = fmu.last_error();
-    assert!(error.contains("invalid parameter track.kind") && error.contains("full_car"), "{error}");
+    assert!(error.contains("invalid parameter track.sleepers") && error.contains("track.kind = moving"), "{error}");
+
+    // A finite rail the car fits on takes it (issue 27).
+    let fmu = Fmu::new("full-car-long-finite");
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    assert_eq!(fmu.set_integer(&[vr("vehicle.model"), vr("track.sleepers")], &[2, 239]), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2OK, "{}", fmu.last_error());
+    assert_eq!(fmu.do_step(0.0, 1e-3), fmi2OK);
+    let ratio = fmu.real("wheel[4].force_ratio");
+    assert!((ratio - 1.0).abs() < 1e-2, "wheel[4].force_ratio = {ratio} on the finite track");
 
     let fmu = Fmu::new("full-car-moving");
     assert_eq!(fmu.enter_init(), fmi2OK);

@@ -1,7 +1,8 @@
 //! The full car and the train (model.md §3.2, §3.3; issue "Whole vehicles
 //! and trains"): static loads, rest, the half car as the special case
 //! `J_c = M_c·l_c²`, a flat on either bogie, a train passing a wayside
-//! sensor, and the errors for input that does not fit. Figures print under
+//! sensor, the full car on a long finite track against the moving track,
+//! and the errors for input that does not fit. Figures print under
 //! `--nocapture`.
 
 use wheeltrack::outputs::Outputs;
@@ -240,10 +241,24 @@ fn input_that_does_not_fit_the_vehicle_is_refused_by_name() {
     let e = error_of(p);
     assert!(e.contains("wheel[5].flat[1].type") && e.contains("4 wheels"), "{e}");
 
+    // The default finite rail (9 m) is shorter than the car (20.5 m): no
+    // start fits, and the error says what would.
     let mut p = full_car();
     p.track.kind = TrackKind::Finite;
     let e = error_of(p);
-    assert!(e.contains("track.kind") && e.contains("moving") && e.contains("full_car"), "{e}");
+    assert!(e.contains("track.sleepers") && e.contains("20.5") && e.contains("track.kind = moving"), "{e}");
+    // A rail long enough takes it, and a train, each started with its last
+    // wheel two spans in (issue 27); a start that leaves a wheel off it is refused.
+    let mut p = full_car();
+    p.track.kind = TrackKind::Finite;
+    p.track.sleepers = 239;
+    assert!(p.validate().is_ok(), "{:?}", p.validate());
+    p.vehicle.model = VehicleModel::Train;
+    p.vehicle.cars = 2;
+    assert!(p.validate().is_ok(), "{:?}", p.validate());
+    p.vehicle.initial_position = Some(30.0);
+    let e = error_of(p);
+    assert!(e.contains("vehicle.initial_position") && e.contains("inside the rail"), "{e}");
 
     let mut p = full_car();
     p.vehicle.half_bogie_distance = 1.0;
@@ -254,6 +269,53 @@ fn input_that_does_not_fit_the_vehicle_is_refused_by_name() {
     let e = sim.set_rail_irregularity(4, 1e-4).unwrap_err().to_string();
     assert!(e.contains("wheel[5].rail_irregularity") && e.contains("4 wheels"), "{e}");
     println!("errors name the parameter, e.g.: {e}");
+}
+
+/// Issue 27: the full car on a finite track of 239 sleepers (144 m), the
+/// window-free reference, runs, and the moving track (`track.window_margin
+/// = 16`) gives its contact forces: a 1 mm CRF on wheel 1, 120 km/h for
+/// 0.3 s (10 m, three and a half revolutions), the car started in the
+/// rail's middle (front wheel at 82.5 m) so that every wheel stays over 50 m
+/// from its ends; both runs meet the same sleepers at the same times.
+/// Largest difference of any wheel's contact force, sampled at every
+/// `solver.step`, over the run's peak (4.25 P_w): measured 2.0e-4, wheel 1
+/// (bound 5e-3; each wheel over its own peak at most 4.2e-4).
+#[test]
+fn a_full_car_on_a_long_finite_track_agrees_with_the_moving_track() {
+    let mut moving = full_car();
+    moving.track.window_margin = 16.0;
+    moving.wheels[0].flats = vec![crf()];
+    moving.vehicle.initial_position = Some(82.5);
+    let mut finite = moving.clone();
+    finite.track.kind = TrackKind::Finite;
+    finite.track.sleepers = 239;
+    finite.observation_point = 72.0;
+    let rail = finite.track.rail_length();
+    let duration = 0.3;
+    let travel = moving.speed.0 * duration;
+    let rear = 82.5 - finite.wheel_offset(3);
+    println!("finite rail {rail} m; the car from {rear:.2} to {:.2} m at the start, {:.2} to {:.2} m at the end", 82.5, rear + travel, 82.5 + travel);
+    assert!(rear > 3.0 && 82.5 + travel < rail - 3.0, "the car keeps off the rail's ends");
+    let (a, b) = (run(finite, duration), run(moving, duration));
+    let peak = a.iter().flat_map(|o| o.wheels[..4].iter().map(|w| w.contact_force)).fold(0.0, f64::max);
+    let load = full_car().vehicle.static_wheel_load();
+    let mut worst: f64 = 0.0;
+    for c in 0..4 {
+        let own = a.iter().map(|o| o.wheels[c].contact_force).fold(0.0, f64::max);
+        let difference = a.iter().zip(&b).map(|(x, y)| (x.wheels[c].contact_force - y.wheels[c].contact_force).abs()).fold(0.0, f64::max);
+        println!(
+            "wheel {}: peak {:.4} P_w on the finite track, {:.4} P_w on the moving one; largest difference {:.3e} of the run's peak ({:.3e} of its own)",
+            c + 1,
+            a.last().unwrap().wheels[c].peak_contact_force / load,
+            b.last().unwrap().wheels[c].peak_contact_force / load,
+            difference / peak,
+            difference / own
+        );
+        worst = worst.max(difference / peak);
+    }
+    println!("full car, finite 239 sleepers against the moving track (margin 16 m): contact forces within {worst:.3e} of the peak {:.4} P_w", peak / load);
+    assert!(peak > 2.0 * load, "the flat strikes: peak {:.3} P_w", peak / load);
+    assert!(worst < 5e-3, "contact forces {worst:.3e} of the peak apart");
 }
 
 #[test]

@@ -1005,7 +1005,7 @@ fn parameters() -> Vec<Proto> {
         ),
         enum_field!(
             "vehicle.model",
-            "load model: 0 moving constant force, 1 5-DOF half car, 2 10-DOF full car, 3 train of vehicle.cars full cars (2 and 3 need track.kind = 1, the moving track)",
+            "load model: 0 moving constant force, 1 5-DOF half car, 2 10-DOF full car, 3 train of vehicle.cars full cars (on the finite track, track.kind = 0, every wheel must fit on the rail: a car spans 20.5 m)",
             vehicle.model,
             VEHICLE_MODEL,
             "0 (moving force), 1 (half car), 2 (full car) or 3 (train)",
