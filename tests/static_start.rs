@@ -105,12 +105,15 @@ fn cases() -> Vec<Case> {
 }
 
 fn system_of(c: &Case) -> System {
-    c.params.validate().expect("valid parameters");
-    let mut system = System::new(&c.params);
-    system.inputs.rail_irregularity[..2].copy_from_slice(&c.rail_irregularity);
+    // The external force as at initialization, as `Simulation::new` and the
+    // FMU build it: the static wheel load P_w of the ratios is defined with it.
+    let mut params = c.params.clone();
     if let Some(f) = c.external_force {
-        system.inputs.external_force = f;
+        params.vehicle.external_force = f;
     }
+    params.validate().expect("valid parameters");
+    let mut system = System::new(&params);
+    system.inputs.rail_irregularity[..2].copy_from_slice(&c.rail_irregularity);
     system.set_patch_evaluation(c.evaluation);
     system.track.pad_coupling = c.coupling;
     system
