@@ -72,8 +72,8 @@ fn track_parameters() {
     assert_invalid(half_car(|p| p.track.second_moment = f64::INFINITY), "track.second_moment", "inf", "> 0 and <= 0.01 m⁴");
     assert_invalid(half_car(|p| p.track.area = -0.007686), "track.area", "-0.007686", "> 0");
     assert_invalid(half_car(|p| p.track.density = f64::NAN), "track.density", "NaN", "> 0");
-    assert_invalid(half_car(|p| p.track.sleeper_spacing = 0.0), "track.sleeper_spacing", "0", "> 0");
-    assert_invalid(half_car(|p| p.track.sleeper_spacing = -0.6), "track.sleeper_spacing", "-0.6", "> 0");
+    assert_invalid(half_car(|p| p.track.sleeper_spacing = 0.0), "track.sleeper_spacing", "0", "in [0.05, 10] m");
+    assert_invalid(half_car(|p| p.track.sleeper_spacing = -0.6), "track.sleeper_spacing", "-0.6", "in [0.05, 10] m");
     assert_invalid(half_car(|p| p.track.poisson_ratio = 0.5), "track.poisson_ratio", "0.5", "(-1, 0.5)");
     assert_invalid(half_car(|p| p.track.rail_damping_ratio = 1.0), "track.rail_damping_ratio", "1", "[0, 1)");
     assert_invalid(half_car(|p| p.track.rail_damping_ratio = -0.01), "track.rail_damping_ratio", "-0.01", "[0, 1)");
