@@ -726,7 +726,7 @@ impl Fuzz {
             5 => match v.range {
                 Some(r) => {
                     let (lo, hi) = (r.min.unwrap_or(-1e300), r.max.unwrap_or(1e300));
-                    self.rng.pick(&[lo, hi, lo.next_down(), hi.next_up()])
+                    self.rng.pick(&[lo, hi, fmi_support::next_down(lo), fmi_support::next_up(hi)])
                 }
                 None => start,
             },

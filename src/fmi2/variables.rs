@@ -696,7 +696,8 @@ impl Config {
                 Some(Value::Integer(i)) => f64::from(i),
                 _ => continue,
             };
-            if range.min.is_some_and(|lo| !(x >= lo)) || range.max.is_some_and(|hi| !(x <= hi)) {
+            // A NaN lies in no range.
+            if range.min.is_some_and(|lo| !(lo..).contains(&x)) || range.max.is_some_and(|hi| !(..=hi).contains(&x)) {
                 let bound = |b: Option<f64>| b.map_or_else(|| "none".to_string(), crate::error::compact_number);
                 return Err(format!(
                     "{}, its declared min = {} and max = {} (every slot, used or not)",

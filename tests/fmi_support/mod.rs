@@ -343,3 +343,23 @@ pub fn run(fmu: &Fmu, steps: usize, h: f64) -> Vec<Vec<f64>> {
         })
         .collect()
 }
+
+/// The next representable value above `x`, as `f64::next_up` (Rust 1.86;
+/// the crate's MSRV is 1.85).
+pub fn next_up(x: f64) -> f64 {
+    if x.is_nan() || x == f64::INFINITY {
+        return x;
+    }
+    let bits = x.to_bits();
+    let magnitude = bits & !(1u64 << 63);
+    f64::from_bits(match (magnitude, bits == magnitude) {
+        (0, _) => 1,
+        (_, true) => bits + 1,
+        (_, false) => bits - 1,
+    })
+}
+
+/// The next representable value below `x`, as `f64::next_down`.
+pub fn next_down(x: f64) -> f64 {
+    -next_up(-x)
+}
