@@ -836,7 +836,9 @@ impl Simulation {
     pub fn check_snapshot(&self, snap: &Snapshot) -> Result<()> {
         snap.check()?;
         let vehicle = &self.params.vehicle;
-        if vehicle.model != VehicleModel::MovingForce && !(vehicle.static_wheel_load_with(snap.initial_external_force) > 0.0) {
+        // Not `> 0` (a NaN load included) is refused.
+        let presses = vehicle.static_wheel_load_with(snap.initial_external_force).partial_cmp(&0.0) == Some(std::cmp::Ordering::Greater);
+        if vehicle.model != VehicleModel::MovingForce && !presses {
             return Err(Error::invalid(
                 "snapshot.initial_external_force",
                 snap.initial_external_force,
