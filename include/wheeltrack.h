@@ -199,7 +199,7 @@ typedef int fmi2StatusKind;
 // `track.window_per` (parameter Integer): track.kind = 1: 0 one window per group of bogies closer than track.window_margin to the next (the default), 1 one window for all wheels; the same value as the Integer track.window_per_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_TRACK_WINDOW_PER 23
 
-// `vehicle.model` (parameter Integer): load model: 0 moving constant force, 1 5-DOF half car, 2 10-DOF full car, 3 train of vehicle.cars full cars (2 and 3 need track.kind = 1, the moving track); the same value as the Integer vehicle.model_code (for masters without Enumeration variables): setting either sets it, getting either returns it
+// `vehicle.model` (parameter Integer): load model: 0 moving constant force, 1 5-DOF half car, 2 10-DOF full car, 3 train of vehicle.cars full cars (on the finite track, track.kind = 0, every wheel must fit on the rail: a car spans 20.5 m); the same value as the Integer vehicle.model_code (for masters without Enumeration variables): setting either sets it, getting either returns it
 #define WT_VR_VEHICLE_MODEL 24
 
 // `vehicle.moving_force` (parameter Real, N): moving constant load P (vehicle.model = 0), in (0, 1e7], downward
@@ -3613,7 +3613,7 @@ typedef int fmi2StatusKind;
 // `track.irregularity.spacing` (parameter Real, m): sample spacing of the generated rail, in (0, min_wavelength/4]; 0 = min_wavelength/10
 #define WT_VR_TRACK_IRREGULARITY_SPACING 1161
 
-// `impacts.threshold` (parameter Real, 1): smallest passage peak F/P_w that counts as an impact in wheel[i].impact_count, impact_min, impact_mean and impact_max (docs/model.md 8.1), finite and > 0
+// `impacts.threshold` (parameter Real, 1): smallest passage peak F/P_w (P_w with body.external_force at initialization) that counts as an impact in wheel[i].impact_count, impact_min, impact_mean and impact_max (docs/model.md 8.1), finite and > 0
 #define WT_VR_IMPACTS_THRESHOLD 1162
 
 // `track.passage_sleepers` (parameter Integer): track.kind = 1: sleepers of the stretch each sensor passage runs on, centred on its sensors (model.md 2.1): 0 for none (the sensors read from the moving window), else in 40..=400; used where it is at least twice one window for the whole vehicle (at the default margin 62 sleepers for the half car, 122 for the full car; default 159)
@@ -3625,7 +3625,7 @@ typedef int fmi2StatusKind;
 // `track.window_per_code` (parameter Integer): track.kind = 1: 0 one window per group of bogies closer than track.window_margin to the next (the default), 1 one window for all wheels; the Integer twin of the Enumeration track.window_per (codes 0 wheel_group, 1 vehicle) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
 #define WT_VR_TRACK_WINDOW_PER_CODE 1165
 
-// `vehicle.model_code` (parameter Integer): load model: 0 moving constant force, 1 5-DOF half car, 2 10-DOF full car, 3 train of vehicle.cars full cars (2 and 3 need track.kind = 1, the moving track); the Integer twin of the Enumeration vehicle.model (codes 0 moving_force, 1 half_car, 2 full_car, 3 train) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+// `vehicle.model_code` (parameter Integer): load model: 0 moving constant force, 1 5-DOF half car, 2 10-DOF full car, 3 train of vehicle.cars full cars (on the finite track, track.kind = 0, every wheel must fit on the rail: a car spans 20.5 m); the Integer twin of the Enumeration vehicle.model (codes 0 moving_force, 1 half_car, 2 full_car, 3 train) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
 #define WT_VR_VEHICLE_MODEL_CODE 1166
 
 // `contact.model_code` (parameter Integer): contact law: 0 Hertz point contact, 1 Winkler bedding (the paper's non-Hertzian model); the Integer twin of the Enumeration contact.model (codes 0 hertz, 1 winkler) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
@@ -4348,13 +4348,13 @@ typedef int fmi2StatusKind;
 // `wheel[32].rail_irregularity` (input Real, m): rail surface irregularity r under wheel 32, positive = a dip (downward), |r| < 0.05 m; the static equilibrium at initialization is solved for r = 0
 #define WT_VR_WHEEL32_RAIL_IRREGULARITY 10033
 
-// `body.external_force` (input Real, N): external vertical force on the car body F_ext, positive down, |F| < 1e7 N; its value at initialization enters the static equilibrium
+// `body.external_force` (input Real, N): external vertical force on the car body F_ext, positive down, |F| < 1e7 N; its value at initialization enters the static equilibrium and the static wheel load P_w every ratio output divides by (later changes leave P_w as it was)
 #define WT_VR_BODY_EXTERNAL_FORCE 10034
 
 // `wheel[1].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL1_CONTACT_FORCE 20001
 
-// `wheel[1].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[1].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL1_FORCE_RATIO 20002
 
 // `wheel[1].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -4375,7 +4375,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL1_PEAK_CONTACT_FORCE 20008
 
-// `wheel[1].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[1].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL1_PEAK_FORCE_RATIO 20009
 
 // `wheel[1].peak_time` (output Real, s): time of the largest contact force so far
@@ -4387,7 +4387,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL2_CONTACT_FORCE 20012
 
-// `wheel[2].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[2].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL2_FORCE_RATIO 20013
 
 // `wheel[2].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -4408,7 +4408,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL2_PEAK_CONTACT_FORCE 20019
 
-// `wheel[2].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[2].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL2_PEAK_FORCE_RATIO 20020
 
 // `wheel[2].peak_time` (output Real, s): time of the largest contact force so far
@@ -4420,7 +4420,7 @@ typedef int fmi2StatusKind;
 // `wheel[3].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL3_CONTACT_FORCE 20023
 
-// `wheel[3].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[3].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL3_FORCE_RATIO 20024
 
 // `wheel[3].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -4441,7 +4441,7 @@ typedef int fmi2StatusKind;
 // `wheel[3].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL3_PEAK_CONTACT_FORCE 20030
 
-// `wheel[3].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[3].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL3_PEAK_FORCE_RATIO 20031
 
 // `wheel[3].peak_time` (output Real, s): time of the largest contact force so far
@@ -4453,7 +4453,7 @@ typedef int fmi2StatusKind;
 // `wheel[4].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL4_CONTACT_FORCE 20034
 
-// `wheel[4].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[4].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL4_FORCE_RATIO 20035
 
 // `wheel[4].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -4474,7 +4474,7 @@ typedef int fmi2StatusKind;
 // `wheel[4].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL4_PEAK_CONTACT_FORCE 20041
 
-// `wheel[4].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[4].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL4_PEAK_FORCE_RATIO 20042
 
 // `wheel[4].peak_time` (output Real, s): time of the largest contact force so far
@@ -4486,7 +4486,7 @@ typedef int fmi2StatusKind;
 // `wheel[5].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL5_CONTACT_FORCE 20045
 
-// `wheel[5].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[5].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL5_FORCE_RATIO 20046
 
 // `wheel[5].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -4507,7 +4507,7 @@ typedef int fmi2StatusKind;
 // `wheel[5].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL5_PEAK_CONTACT_FORCE 20052
 
-// `wheel[5].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[5].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL5_PEAK_FORCE_RATIO 20053
 
 // `wheel[5].peak_time` (output Real, s): time of the largest contact force so far
@@ -4519,7 +4519,7 @@ typedef int fmi2StatusKind;
 // `wheel[6].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL6_CONTACT_FORCE 20056
 
-// `wheel[6].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[6].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL6_FORCE_RATIO 20057
 
 // `wheel[6].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -4540,7 +4540,7 @@ typedef int fmi2StatusKind;
 // `wheel[6].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL6_PEAK_CONTACT_FORCE 20063
 
-// `wheel[6].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[6].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL6_PEAK_FORCE_RATIO 20064
 
 // `wheel[6].peak_time` (output Real, s): time of the largest contact force so far
@@ -4552,7 +4552,7 @@ typedef int fmi2StatusKind;
 // `wheel[7].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL7_CONTACT_FORCE 20067
 
-// `wheel[7].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[7].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL7_FORCE_RATIO 20068
 
 // `wheel[7].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -4573,7 +4573,7 @@ typedef int fmi2StatusKind;
 // `wheel[7].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL7_PEAK_CONTACT_FORCE 20074
 
-// `wheel[7].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[7].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL7_PEAK_FORCE_RATIO 20075
 
 // `wheel[7].peak_time` (output Real, s): time of the largest contact force so far
@@ -4585,7 +4585,7 @@ typedef int fmi2StatusKind;
 // `wheel[8].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL8_CONTACT_FORCE 20078
 
-// `wheel[8].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[8].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL8_FORCE_RATIO 20079
 
 // `wheel[8].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -4606,7 +4606,7 @@ typedef int fmi2StatusKind;
 // `wheel[8].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL8_PEAK_CONTACT_FORCE 20085
 
-// `wheel[8].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[8].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL8_PEAK_FORCE_RATIO 20086
 
 // `wheel[8].peak_time` (output Real, s): time of the largest contact force so far
@@ -4618,7 +4618,7 @@ typedef int fmi2StatusKind;
 // `wheel[9].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL9_CONTACT_FORCE 20089
 
-// `wheel[9].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[9].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL9_FORCE_RATIO 20090
 
 // `wheel[9].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -4639,7 +4639,7 @@ typedef int fmi2StatusKind;
 // `wheel[9].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL9_PEAK_CONTACT_FORCE 20096
 
-// `wheel[9].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[9].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL9_PEAK_FORCE_RATIO 20097
 
 // `wheel[9].peak_time` (output Real, s): time of the largest contact force so far
@@ -4651,7 +4651,7 @@ typedef int fmi2StatusKind;
 // `wheel[10].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL10_CONTACT_FORCE 20100
 
-// `wheel[10].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[10].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL10_FORCE_RATIO 20101
 
 // `wheel[10].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -4672,7 +4672,7 @@ typedef int fmi2StatusKind;
 // `wheel[10].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL10_PEAK_CONTACT_FORCE 20107
 
-// `wheel[10].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[10].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL10_PEAK_FORCE_RATIO 20108
 
 // `wheel[10].peak_time` (output Real, s): time of the largest contact force so far
@@ -4684,7 +4684,7 @@ typedef int fmi2StatusKind;
 // `wheel[11].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL11_CONTACT_FORCE 20111
 
-// `wheel[11].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[11].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL11_FORCE_RATIO 20112
 
 // `wheel[11].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -4705,7 +4705,7 @@ typedef int fmi2StatusKind;
 // `wheel[11].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL11_PEAK_CONTACT_FORCE 20118
 
-// `wheel[11].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[11].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL11_PEAK_FORCE_RATIO 20119
 
 // `wheel[11].peak_time` (output Real, s): time of the largest contact force so far
@@ -4717,7 +4717,7 @@ typedef int fmi2StatusKind;
 // `wheel[12].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL12_CONTACT_FORCE 20122
 
-// `wheel[12].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[12].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL12_FORCE_RATIO 20123
 
 // `wheel[12].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -4738,7 +4738,7 @@ typedef int fmi2StatusKind;
 // `wheel[12].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL12_PEAK_CONTACT_FORCE 20129
 
-// `wheel[12].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[12].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL12_PEAK_FORCE_RATIO 20130
 
 // `wheel[12].peak_time` (output Real, s): time of the largest contact force so far
@@ -4750,7 +4750,7 @@ typedef int fmi2StatusKind;
 // `wheel[13].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL13_CONTACT_FORCE 20133
 
-// `wheel[13].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[13].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL13_FORCE_RATIO 20134
 
 // `wheel[13].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -4771,7 +4771,7 @@ typedef int fmi2StatusKind;
 // `wheel[13].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL13_PEAK_CONTACT_FORCE 20140
 
-// `wheel[13].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[13].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL13_PEAK_FORCE_RATIO 20141
 
 // `wheel[13].peak_time` (output Real, s): time of the largest contact force so far
@@ -4783,7 +4783,7 @@ typedef int fmi2StatusKind;
 // `wheel[14].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL14_CONTACT_FORCE 20144
 
-// `wheel[14].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[14].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL14_FORCE_RATIO 20145
 
 // `wheel[14].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -4804,7 +4804,7 @@ typedef int fmi2StatusKind;
 // `wheel[14].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL14_PEAK_CONTACT_FORCE 20151
 
-// `wheel[14].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[14].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL14_PEAK_FORCE_RATIO 20152
 
 // `wheel[14].peak_time` (output Real, s): time of the largest contact force so far
@@ -4816,7 +4816,7 @@ typedef int fmi2StatusKind;
 // `wheel[15].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL15_CONTACT_FORCE 20155
 
-// `wheel[15].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[15].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL15_FORCE_RATIO 20156
 
 // `wheel[15].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -4837,7 +4837,7 @@ typedef int fmi2StatusKind;
 // `wheel[15].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL15_PEAK_CONTACT_FORCE 20162
 
-// `wheel[15].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[15].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL15_PEAK_FORCE_RATIO 20163
 
 // `wheel[15].peak_time` (output Real, s): time of the largest contact force so far
@@ -4849,7 +4849,7 @@ typedef int fmi2StatusKind;
 // `wheel[16].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL16_CONTACT_FORCE 20166
 
-// `wheel[16].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[16].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL16_FORCE_RATIO 20167
 
 // `wheel[16].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -4870,7 +4870,7 @@ typedef int fmi2StatusKind;
 // `wheel[16].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL16_PEAK_CONTACT_FORCE 20173
 
-// `wheel[16].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[16].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL16_PEAK_FORCE_RATIO 20174
 
 // `wheel[16].peak_time` (output Real, s): time of the largest contact force so far
@@ -4882,7 +4882,7 @@ typedef int fmi2StatusKind;
 // `wheel[17].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL17_CONTACT_FORCE 20177
 
-// `wheel[17].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[17].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL17_FORCE_RATIO 20178
 
 // `wheel[17].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -4903,7 +4903,7 @@ typedef int fmi2StatusKind;
 // `wheel[17].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL17_PEAK_CONTACT_FORCE 20184
 
-// `wheel[17].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[17].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL17_PEAK_FORCE_RATIO 20185
 
 // `wheel[17].peak_time` (output Real, s): time of the largest contact force so far
@@ -4915,7 +4915,7 @@ typedef int fmi2StatusKind;
 // `wheel[18].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL18_CONTACT_FORCE 20188
 
-// `wheel[18].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[18].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL18_FORCE_RATIO 20189
 
 // `wheel[18].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -4936,7 +4936,7 @@ typedef int fmi2StatusKind;
 // `wheel[18].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL18_PEAK_CONTACT_FORCE 20195
 
-// `wheel[18].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[18].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL18_PEAK_FORCE_RATIO 20196
 
 // `wheel[18].peak_time` (output Real, s): time of the largest contact force so far
@@ -4948,7 +4948,7 @@ typedef int fmi2StatusKind;
 // `wheel[19].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL19_CONTACT_FORCE 20199
 
-// `wheel[19].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[19].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL19_FORCE_RATIO 20200
 
 // `wheel[19].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -4969,7 +4969,7 @@ typedef int fmi2StatusKind;
 // `wheel[19].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL19_PEAK_CONTACT_FORCE 20206
 
-// `wheel[19].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[19].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL19_PEAK_FORCE_RATIO 20207
 
 // `wheel[19].peak_time` (output Real, s): time of the largest contact force so far
@@ -4981,7 +4981,7 @@ typedef int fmi2StatusKind;
 // `wheel[20].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL20_CONTACT_FORCE 20210
 
-// `wheel[20].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[20].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL20_FORCE_RATIO 20211
 
 // `wheel[20].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -5002,7 +5002,7 @@ typedef int fmi2StatusKind;
 // `wheel[20].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL20_PEAK_CONTACT_FORCE 20217
 
-// `wheel[20].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[20].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL20_PEAK_FORCE_RATIO 20218
 
 // `wheel[20].peak_time` (output Real, s): time of the largest contact force so far
@@ -5014,7 +5014,7 @@ typedef int fmi2StatusKind;
 // `wheel[21].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL21_CONTACT_FORCE 20221
 
-// `wheel[21].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[21].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL21_FORCE_RATIO 20222
 
 // `wheel[21].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -5035,7 +5035,7 @@ typedef int fmi2StatusKind;
 // `wheel[21].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL21_PEAK_CONTACT_FORCE 20228
 
-// `wheel[21].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[21].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL21_PEAK_FORCE_RATIO 20229
 
 // `wheel[21].peak_time` (output Real, s): time of the largest contact force so far
@@ -5047,7 +5047,7 @@ typedef int fmi2StatusKind;
 // `wheel[22].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL22_CONTACT_FORCE 20232
 
-// `wheel[22].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[22].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL22_FORCE_RATIO 20233
 
 // `wheel[22].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -5068,7 +5068,7 @@ typedef int fmi2StatusKind;
 // `wheel[22].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL22_PEAK_CONTACT_FORCE 20239
 
-// `wheel[22].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[22].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL22_PEAK_FORCE_RATIO 20240
 
 // `wheel[22].peak_time` (output Real, s): time of the largest contact force so far
@@ -5080,7 +5080,7 @@ typedef int fmi2StatusKind;
 // `wheel[23].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL23_CONTACT_FORCE 20243
 
-// `wheel[23].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[23].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL23_FORCE_RATIO 20244
 
 // `wheel[23].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -5101,7 +5101,7 @@ typedef int fmi2StatusKind;
 // `wheel[23].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL23_PEAK_CONTACT_FORCE 20250
 
-// `wheel[23].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[23].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL23_PEAK_FORCE_RATIO 20251
 
 // `wheel[23].peak_time` (output Real, s): time of the largest contact force so far
@@ -5113,7 +5113,7 @@ typedef int fmi2StatusKind;
 // `wheel[24].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL24_CONTACT_FORCE 20254
 
-// `wheel[24].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[24].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL24_FORCE_RATIO 20255
 
 // `wheel[24].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -5134,7 +5134,7 @@ typedef int fmi2StatusKind;
 // `wheel[24].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL24_PEAK_CONTACT_FORCE 20261
 
-// `wheel[24].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[24].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL24_PEAK_FORCE_RATIO 20262
 
 // `wheel[24].peak_time` (output Real, s): time of the largest contact force so far
@@ -5146,7 +5146,7 @@ typedef int fmi2StatusKind;
 // `wheel[25].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL25_CONTACT_FORCE 20265
 
-// `wheel[25].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[25].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL25_FORCE_RATIO 20266
 
 // `wheel[25].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -5167,7 +5167,7 @@ typedef int fmi2StatusKind;
 // `wheel[25].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL25_PEAK_CONTACT_FORCE 20272
 
-// `wheel[25].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[25].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL25_PEAK_FORCE_RATIO 20273
 
 // `wheel[25].peak_time` (output Real, s): time of the largest contact force so far
@@ -5179,7 +5179,7 @@ typedef int fmi2StatusKind;
 // `wheel[26].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL26_CONTACT_FORCE 20276
 
-// `wheel[26].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[26].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL26_FORCE_RATIO 20277
 
 // `wheel[26].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -5200,7 +5200,7 @@ typedef int fmi2StatusKind;
 // `wheel[26].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL26_PEAK_CONTACT_FORCE 20283
 
-// `wheel[26].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[26].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL26_PEAK_FORCE_RATIO 20284
 
 // `wheel[26].peak_time` (output Real, s): time of the largest contact force so far
@@ -5212,7 +5212,7 @@ typedef int fmi2StatusKind;
 // `wheel[27].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL27_CONTACT_FORCE 20287
 
-// `wheel[27].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[27].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL27_FORCE_RATIO 20288
 
 // `wheel[27].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -5233,7 +5233,7 @@ typedef int fmi2StatusKind;
 // `wheel[27].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL27_PEAK_CONTACT_FORCE 20294
 
-// `wheel[27].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[27].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL27_PEAK_FORCE_RATIO 20295
 
 // `wheel[27].peak_time` (output Real, s): time of the largest contact force so far
@@ -5245,7 +5245,7 @@ typedef int fmi2StatusKind;
 // `wheel[28].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL28_CONTACT_FORCE 20298
 
-// `wheel[28].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[28].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL28_FORCE_RATIO 20299
 
 // `wheel[28].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -5266,7 +5266,7 @@ typedef int fmi2StatusKind;
 // `wheel[28].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL28_PEAK_CONTACT_FORCE 20305
 
-// `wheel[28].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[28].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL28_PEAK_FORCE_RATIO 20306
 
 // `wheel[28].peak_time` (output Real, s): time of the largest contact force so far
@@ -5278,7 +5278,7 @@ typedef int fmi2StatusKind;
 // `wheel[29].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL29_CONTACT_FORCE 20309
 
-// `wheel[29].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[29].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL29_FORCE_RATIO 20310
 
 // `wheel[29].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -5299,7 +5299,7 @@ typedef int fmi2StatusKind;
 // `wheel[29].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL29_PEAK_CONTACT_FORCE 20316
 
-// `wheel[29].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[29].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL29_PEAK_FORCE_RATIO 20317
 
 // `wheel[29].peak_time` (output Real, s): time of the largest contact force so far
@@ -5311,7 +5311,7 @@ typedef int fmi2StatusKind;
 // `wheel[30].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL30_CONTACT_FORCE 20320
 
-// `wheel[30].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[30].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL30_FORCE_RATIO 20321
 
 // `wheel[30].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -5332,7 +5332,7 @@ typedef int fmi2StatusKind;
 // `wheel[30].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL30_PEAK_CONTACT_FORCE 20327
 
-// `wheel[30].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[30].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL30_PEAK_FORCE_RATIO 20328
 
 // `wheel[30].peak_time` (output Real, s): time of the largest contact force so far
@@ -5344,7 +5344,7 @@ typedef int fmi2StatusKind;
 // `wheel[31].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL31_CONTACT_FORCE 20331
 
-// `wheel[31].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[31].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL31_FORCE_RATIO 20332
 
 // `wheel[31].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -5365,7 +5365,7 @@ typedef int fmi2StatusKind;
 // `wheel[31].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL31_PEAK_CONTACT_FORCE 20338
 
-// `wheel[31].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[31].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL31_PEAK_FORCE_RATIO 20339
 
 // `wheel[31].peak_time` (output Real, s): time of the largest contact force so far
@@ -5377,7 +5377,7 @@ typedef int fmi2StatusKind;
 // `wheel[32].contact_force` (output Real, N): total wheel-rail contact force F_c, compression positive
 #define WT_VR_WHEEL32_CONTACT_FORCE 20342
 
-// `wheel[32].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load)
+// `wheel[32].force_ratio` (output Real, 1): dimensionless contact force F_c / P_w (P_w: static wheel load with body.external_force at initialization, fixed for the run)
 #define WT_VR_WHEEL32_FORCE_RATIO 20343
 
 // `wheel[32].in_contact` (output Boolean): true while the wheel carries load (false: loss of contact)
@@ -5398,7 +5398,7 @@ typedef int fmi2StatusKind;
 // `wheel[32].peak_contact_force` (output Real, N): largest contact force so far, located inside the integration steps
 #define WT_VR_WHEEL32_PEAK_CONTACT_FORCE 20349
 
-// `wheel[32].peak_force_ratio` (output Real, 1): largest contact force so far over the static wheel load
+// `wheel[32].peak_force_ratio` (output Real, 1): largest contact force so far over P_w (the static wheel load with body.external_force at initialization)
 #define WT_VR_WHEEL32_PEAK_FORCE_RATIO 20350
 
 // `wheel[32].peak_time` (output Real, s): time of the largest contact force so far
@@ -5752,388 +5752,388 @@ typedef int fmi2StatusKind;
 // `sensor[16].covered` (output Boolean): true while the modelled track covers the sensor (see sensor[k].position)
 #define WT_VR_SENSOR16_COVERED 20467
 
-// `wheel[1].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[1].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL1_IMPACT_COUNT 30001
 
-// `wheel[1].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[1].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL1_IMPACT_MIN 30002
 
-// `wheel[1].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[1].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL1_IMPACT_MEAN 30003
 
-// `wheel[1].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[1].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL1_IMPACT_MAX 30004
 
-// `wheel[2].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[2].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL2_IMPACT_COUNT 30005
 
-// `wheel[2].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[2].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL2_IMPACT_MIN 30006
 
-// `wheel[2].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[2].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL2_IMPACT_MEAN 30007
 
-// `wheel[2].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[2].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL2_IMPACT_MAX 30008
 
-// `wheel[3].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[3].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL3_IMPACT_COUNT 30009
 
-// `wheel[3].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[3].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL3_IMPACT_MIN 30010
 
-// `wheel[3].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[3].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL3_IMPACT_MEAN 30011
 
-// `wheel[3].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[3].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL3_IMPACT_MAX 30012
 
-// `wheel[4].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[4].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL4_IMPACT_COUNT 30013
 
-// `wheel[4].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[4].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL4_IMPACT_MIN 30014
 
-// `wheel[4].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[4].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL4_IMPACT_MEAN 30015
 
-// `wheel[4].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[4].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL4_IMPACT_MAX 30016
 
-// `wheel[5].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[5].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL5_IMPACT_COUNT 30017
 
-// `wheel[5].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[5].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL5_IMPACT_MIN 30018
 
-// `wheel[5].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[5].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL5_IMPACT_MEAN 30019
 
-// `wheel[5].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[5].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL5_IMPACT_MAX 30020
 
-// `wheel[6].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[6].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL6_IMPACT_COUNT 30021
 
-// `wheel[6].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[6].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL6_IMPACT_MIN 30022
 
-// `wheel[6].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[6].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL6_IMPACT_MEAN 30023
 
-// `wheel[6].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[6].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL6_IMPACT_MAX 30024
 
-// `wheel[7].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[7].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL7_IMPACT_COUNT 30025
 
-// `wheel[7].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[7].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL7_IMPACT_MIN 30026
 
-// `wheel[7].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[7].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL7_IMPACT_MEAN 30027
 
-// `wheel[7].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[7].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL7_IMPACT_MAX 30028
 
-// `wheel[8].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[8].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL8_IMPACT_COUNT 30029
 
-// `wheel[8].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[8].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL8_IMPACT_MIN 30030
 
-// `wheel[8].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[8].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL8_IMPACT_MEAN 30031
 
-// `wheel[8].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[8].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL8_IMPACT_MAX 30032
 
-// `wheel[9].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[9].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL9_IMPACT_COUNT 30033
 
-// `wheel[9].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[9].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL9_IMPACT_MIN 30034
 
-// `wheel[9].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[9].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL9_IMPACT_MEAN 30035
 
-// `wheel[9].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[9].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL9_IMPACT_MAX 30036
 
-// `wheel[10].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[10].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL10_IMPACT_COUNT 30037
 
-// `wheel[10].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[10].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL10_IMPACT_MIN 30038
 
-// `wheel[10].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[10].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL10_IMPACT_MEAN 30039
 
-// `wheel[10].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[10].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL10_IMPACT_MAX 30040
 
-// `wheel[11].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[11].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL11_IMPACT_COUNT 30041
 
-// `wheel[11].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[11].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL11_IMPACT_MIN 30042
 
-// `wheel[11].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[11].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL11_IMPACT_MEAN 30043
 
-// `wheel[11].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[11].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL11_IMPACT_MAX 30044
 
-// `wheel[12].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[12].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL12_IMPACT_COUNT 30045
 
-// `wheel[12].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[12].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL12_IMPACT_MIN 30046
 
-// `wheel[12].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[12].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL12_IMPACT_MEAN 30047
 
-// `wheel[12].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[12].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL12_IMPACT_MAX 30048
 
-// `wheel[13].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[13].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL13_IMPACT_COUNT 30049
 
-// `wheel[13].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[13].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL13_IMPACT_MIN 30050
 
-// `wheel[13].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[13].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL13_IMPACT_MEAN 30051
 
-// `wheel[13].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[13].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL13_IMPACT_MAX 30052
 
-// `wheel[14].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[14].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL14_IMPACT_COUNT 30053
 
-// `wheel[14].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[14].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL14_IMPACT_MIN 30054
 
-// `wheel[14].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[14].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL14_IMPACT_MEAN 30055
 
-// `wheel[14].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[14].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL14_IMPACT_MAX 30056
 
-// `wheel[15].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[15].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL15_IMPACT_COUNT 30057
 
-// `wheel[15].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[15].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL15_IMPACT_MIN 30058
 
-// `wheel[15].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[15].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL15_IMPACT_MEAN 30059
 
-// `wheel[15].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[15].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL15_IMPACT_MAX 30060
 
-// `wheel[16].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[16].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL16_IMPACT_COUNT 30061
 
-// `wheel[16].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[16].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL16_IMPACT_MIN 30062
 
-// `wheel[16].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[16].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL16_IMPACT_MEAN 30063
 
-// `wheel[16].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[16].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL16_IMPACT_MAX 30064
 
-// `wheel[17].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[17].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL17_IMPACT_COUNT 30065
 
-// `wheel[17].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[17].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL17_IMPACT_MIN 30066
 
-// `wheel[17].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[17].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL17_IMPACT_MEAN 30067
 
-// `wheel[17].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[17].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL17_IMPACT_MAX 30068
 
-// `wheel[18].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[18].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL18_IMPACT_COUNT 30069
 
-// `wheel[18].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[18].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL18_IMPACT_MIN 30070
 
-// `wheel[18].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[18].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL18_IMPACT_MEAN 30071
 
-// `wheel[18].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[18].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL18_IMPACT_MAX 30072
 
-// `wheel[19].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[19].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL19_IMPACT_COUNT 30073
 
-// `wheel[19].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[19].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL19_IMPACT_MIN 30074
 
-// `wheel[19].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[19].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL19_IMPACT_MEAN 30075
 
-// `wheel[19].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[19].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL19_IMPACT_MAX 30076
 
-// `wheel[20].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[20].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL20_IMPACT_COUNT 30077
 
-// `wheel[20].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[20].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL20_IMPACT_MIN 30078
 
-// `wheel[20].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[20].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL20_IMPACT_MEAN 30079
 
-// `wheel[20].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[20].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL20_IMPACT_MAX 30080
 
-// `wheel[21].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[21].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL21_IMPACT_COUNT 30081
 
-// `wheel[21].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[21].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL21_IMPACT_MIN 30082
 
-// `wheel[21].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[21].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL21_IMPACT_MEAN 30083
 
-// `wheel[21].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[21].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL21_IMPACT_MAX 30084
 
-// `wheel[22].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[22].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL22_IMPACT_COUNT 30085
 
-// `wheel[22].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[22].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL22_IMPACT_MIN 30086
 
-// `wheel[22].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[22].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL22_IMPACT_MEAN 30087
 
-// `wheel[22].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[22].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL22_IMPACT_MAX 30088
 
-// `wheel[23].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[23].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL23_IMPACT_COUNT 30089
 
-// `wheel[23].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[23].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL23_IMPACT_MIN 30090
 
-// `wheel[23].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[23].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL23_IMPACT_MEAN 30091
 
-// `wheel[23].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[23].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL23_IMPACT_MAX 30092
 
-// `wheel[24].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[24].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL24_IMPACT_COUNT 30093
 
-// `wheel[24].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[24].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL24_IMPACT_MIN 30094
 
-// `wheel[24].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[24].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL24_IMPACT_MEAN 30095
 
-// `wheel[24].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[24].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL24_IMPACT_MAX 30096
 
-// `wheel[25].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[25].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL25_IMPACT_COUNT 30097
 
-// `wheel[25].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[25].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL25_IMPACT_MIN 30098
 
-// `wheel[25].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[25].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL25_IMPACT_MEAN 30099
 
-// `wheel[25].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[25].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL25_IMPACT_MAX 30100
 
-// `wheel[26].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[26].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL26_IMPACT_COUNT 30101
 
-// `wheel[26].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[26].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL26_IMPACT_MIN 30102
 
-// `wheel[26].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[26].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL26_IMPACT_MEAN 30103
 
-// `wheel[26].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[26].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL26_IMPACT_MAX 30104
 
-// `wheel[27].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[27].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL27_IMPACT_COUNT 30105
 
-// `wheel[27].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[27].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL27_IMPACT_MIN 30106
 
-// `wheel[27].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[27].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL27_IMPACT_MEAN 30107
 
-// `wheel[27].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[27].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL27_IMPACT_MAX 30108
 
-// `wheel[28].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[28].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL28_IMPACT_COUNT 30109
 
-// `wheel[28].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[28].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL28_IMPACT_MIN 30110
 
-// `wheel[28].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[28].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL28_IMPACT_MEAN 30111
 
-// `wheel[28].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[28].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL28_IMPACT_MAX 30112
 
-// `wheel[29].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[29].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL29_IMPACT_COUNT 30113
 
-// `wheel[29].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[29].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL29_IMPACT_MIN 30114
 
-// `wheel[29].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[29].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL29_IMPACT_MEAN 30115
 
-// `wheel[29].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[29].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL29_IMPACT_MAX 30116
 
-// `wheel[30].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[30].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL30_IMPACT_COUNT 30117
 
-// `wheel[30].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[30].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL30_IMPACT_MIN 30118
 
-// `wheel[30].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[30].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL30_IMPACT_MEAN 30119
 
-// `wheel[30].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[30].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL30_IMPACT_MAX 30120
 
-// `wheel[31].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[31].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL31_IMPACT_COUNT 30121
 
-// `wheel[31].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[31].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL31_IMPACT_MIN 30122
 
-// `wheel[31].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[31].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL31_IMPACT_MEAN 30123
 
-// `wheel[31].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[31].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL31_IMPACT_MAX 30124
 
-// `wheel[32].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
+// `wheel[32].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL32_IMPACT_COUNT 30125
 
-// `wheel[32].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[32].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL32_IMPACT_MIN 30126
 
-// `wheel[32].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[32].impact_mean` (output Real, 1): mean peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL32_IMPACT_MEAN 30127
 
-// `wheel[32].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
+// `wheel[32].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 #define WT_VR_WHEEL32_IMPACT_MAX 30128
 
 #ifdef __cplusplus

@@ -2,10 +2,6 @@
 //! start values are the shipped default scenario; its min/max are the ranges
 //! the FMU refuses values outside of, and its enumerations the codes it takes.
 
-// f64::next_up/next_down are Rust 1.86; the library's MSRV (1.85) does not
-// bind the tests, which run on the pinned toolchain.
-#![allow(clippy::incompatible_msrv)]
-
 mod fmi_support;
 
 use quick_xml::events::Event;
@@ -401,7 +397,7 @@ fn the_fmu_refuses_just_outside_the_declared_range_and_takes_just_inside() {
             let Some(b) = bound else { continue };
             let (outside, inside) = match v.kind {
                 VarType::Real => {
-                    let step = |x: f64, dir: f64| if dir > 0.0 { x.next_up() } else { x.next_down() };
+                    let step = |x: f64, dir: f64| fmi_support::next_float(x, dir > 0.0);
                     let outside = if open { b } else { step(b, outward) };
                     let inside = if open {
                         // a small step in from the limit (the next float from 0 is a denormal no physics accepts)
