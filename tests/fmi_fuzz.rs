@@ -28,7 +28,7 @@ mod fmi_support;
 #[path = "common/rng.rs"]
 mod rng;
 
-use fmi_support::{Args, Fmu};
+use fmi_support::{next_down, next_up, Args, Fmu};
 use rng::Rng;
 use std::collections::BTreeMap;
 use std::ffi::CString;
@@ -726,7 +726,7 @@ impl Fuzz {
             5 => match v.range {
                 Some(r) => {
                     let (lo, hi) = (r.min.unwrap_or(-1e300), r.max.unwrap_or(1e300));
-                    self.rng.pick(&[lo, hi, lo.next_down(), hi.next_up()])
+                    self.rng.pick(&[lo, hi, next_down(lo), next_up(hi)])
                 }
                 None => start,
             },

@@ -8,7 +8,7 @@ use quick_xml::events::Event;
 use quick_xml::Reader;
 use std::collections::{BTreeMap, HashSet};
 use wheeltrack::fmi2::model_description::model_description;
-use fmi_support::Fmu;
+use fmi_support::{next_down, next_up, Fmu};
 use wheeltrack::fmi2::types::fmi2Status;
 use wheeltrack::fmi2::variables::{
     constant_name, guid, variables, Causality, Config, Value, VarType, Variable, ENUMERATIONS,
@@ -356,7 +356,7 @@ fn the_fmu_refuses_just_outside_the_declared_range_and_takes_just_inside() {
             let Some(b) = bound else { continue };
             let (outside, inside) = match v.kind {
                 VarType::Real => {
-                    let step = |x: f64, dir: f64| if dir > 0.0 { x.next_up() } else { x.next_down() };
+                    let step = |x: f64, dir: f64| if dir > 0.0 { next_up(x) } else { next_down(x) };
                     let outside = if open { b } else { step(b, outward) };
                     let inside = if open {
                         // a small step in from the limit (the next float from 0 is a denormal no physics accepts)

@@ -10,7 +10,7 @@
 
 mod fmi_support;
 
-use fmi_support::Fmu;
+use fmi_support::{next_down, next_up, Fmu};
 use std::path::Path;
 use wheeltrack::fmi2::types::fmi2Status::{self, fmi2Discard, fmi2Error, fmi2OK, fmi2Warning};
 use wheeltrack::fmi2::variables::{variables, Causality, VarType, Variable};
@@ -23,7 +23,7 @@ fn values(v: &Variable) -> Vec<f64> {
     let range = v.range.expect("every Real and Integer parameter declares its range");
     let (lo, hi) = (range.min.expect("a min"), range.max.expect("a max"));
     match v.kind {
-        VarType::Real => vec![lo, hi, lo.next_down(), hi.next_up(), 0.0, 1e300, -1e300, f64::NAN],
+        VarType::Real => vec![lo, hi, next_down(lo), next_up(hi), 0.0, 1e300, -1e300, f64::NAN],
         _ => vec![lo, hi, lo - 1.0, hi + 1.0, 0.0, f64::from(i32::MIN), f64::from(i32::MAX)],
     }
 }

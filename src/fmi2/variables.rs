@@ -696,7 +696,10 @@ impl Config {
                 Some(Value::Integer(i)) => f64::from(i),
                 _ => continue,
             };
-            if range.min.is_some_and(|lo| !(x >= lo)) || range.max.is_some_and(|hi| !(x <= hi)) {
+            // Negated so that NaN is outside every range.
+            #[allow(clippy::neg_cmp_op_on_partial_ord)]
+            let outside = range.min.is_some_and(|lo| !(x >= lo)) || range.max.is_some_and(|hi| !(x <= hi));
+            if outside {
                 let bound = |b: Option<f64>| b.map_or_else(|| "none".to_string(), crate::error::compact_number);
                 return Err(format!(
                     "{}, its declared min = {} and max = {} (every slot, used or not)",

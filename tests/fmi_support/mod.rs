@@ -343,3 +343,17 @@ pub fn run(fmu: &Fmu, steps: usize, h: f64) -> Vec<Vec<f64>> {
         })
         .collect()
 }
+
+/// `f64::next_up` (Rust 1.86; the crate's MSRV is 1.85) of a finite `x`.
+pub fn next_up(x: f64) -> f64 {
+    match x {
+        0.0 => f64::from_bits(1),
+        _ if x > 0.0 => f64::from_bits(x.to_bits() + 1),
+        _ => f64::from_bits(x.to_bits() - 1),
+    }
+}
+
+/// `f64::next_down` of a finite `x`.
+pub fn next_down(x: f64) -> f64 {
+    -next_up(-x)
+}
