@@ -13,7 +13,7 @@
 #include <stddef.h>
 
 // Number of FMI variables.
-#define WT_VARIABLE_COUNT 1792
+#define WT_VARIABLE_COUNT 1848
 
 // Stop time of the default experiment (the default scenario's duration), s.
 #define WT_DEFAULT_STOP_TIME 0.12
@@ -5121,6 +5121,174 @@ typedef int fmi2StatusKind;
 
 // `sensor[16].covered` (output Boolean): true while the modelled track covers the sensor (see sensor[k].position)
 #define WT_VR_SENSOR16_COVERED 20467
+
+// `wheel[1].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL1_ACCELERATION 20468
+
+// `wheel[2].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL2_ACCELERATION 20469
+
+// `wheel[3].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL3_ACCELERATION 20470
+
+// `wheel[4].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL4_ACCELERATION 20471
+
+// `wheel[5].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL5_ACCELERATION 20472
+
+// `wheel[6].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL6_ACCELERATION 20473
+
+// `wheel[7].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL7_ACCELERATION 20474
+
+// `wheel[8].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL8_ACCELERATION 20475
+
+// `wheel[9].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL9_ACCELERATION 20476
+
+// `wheel[10].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL10_ACCELERATION 20477
+
+// `wheel[11].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL11_ACCELERATION 20478
+
+// `wheel[12].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL12_ACCELERATION 20479
+
+// `wheel[13].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL13_ACCELERATION 20480
+
+// `wheel[14].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL14_ACCELERATION 20481
+
+// `wheel[15].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL15_ACCELERATION 20482
+
+// `wheel[16].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL16_ACCELERATION 20483
+
+// `wheel[17].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL17_ACCELERATION 20484
+
+// `wheel[18].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL18_ACCELERATION 20485
+
+// `wheel[19].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL19_ACCELERATION 20486
+
+// `wheel[20].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL20_ACCELERATION 20487
+
+// `wheel[21].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL21_ACCELERATION 20488
+
+// `wheel[22].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL22_ACCELERATION 20489
+
+// `wheel[23].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL23_ACCELERATION 20490
+
+// `wheel[24].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL24_ACCELERATION 20491
+
+// `wheel[25].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL25_ACCELERATION 20492
+
+// `wheel[26].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL26_ACCELERATION 20493
+
+// `wheel[27].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL27_ACCELERATION 20494
+
+// `wheel[28].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL28_ACCELERATION 20495
+
+// `wheel[29].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL29_ACCELERATION 20496
+
+// `wheel[30].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL30_ACCELERATION 20497
+
+// `wheel[31].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL31_ACCELERATION 20498
+
+// `wheel[32].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+#define WT_VR_WHEEL32_ACCELERATION 20499
+
+// `bogie[1].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+#define WT_VR_BOGIE1_ACCELERATION 20500
+
+// `bogie[2].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+#define WT_VR_BOGIE2_ACCELERATION 20501
+
+// `bogie[3].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+#define WT_VR_BOGIE3_ACCELERATION 20502
+
+// `bogie[4].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+#define WT_VR_BOGIE4_ACCELERATION 20503
+
+// `bogie[5].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+#define WT_VR_BOGIE5_ACCELERATION 20504
+
+// `bogie[6].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+#define WT_VR_BOGIE6_ACCELERATION 20505
+
+// `bogie[7].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+#define WT_VR_BOGIE7_ACCELERATION 20506
+
+// `bogie[8].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+#define WT_VR_BOGIE8_ACCELERATION 20507
+
+// `bogie[9].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+#define WT_VR_BOGIE9_ACCELERATION 20508
+
+// `bogie[10].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+#define WT_VR_BOGIE10_ACCELERATION 20509
+
+// `bogie[11].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+#define WT_VR_BOGIE11_ACCELERATION 20510
+
+// `bogie[12].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+#define WT_VR_BOGIE12_ACCELERATION 20511
+
+// `bogie[13].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+#define WT_VR_BOGIE13_ACCELERATION 20512
+
+// `bogie[14].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+#define WT_VR_BOGIE14_ACCELERATION 20513
+
+// `bogie[15].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+#define WT_VR_BOGIE15_ACCELERATION 20514
+
+// `bogie[16].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+#define WT_VR_BOGIE16_ACCELERATION 20515
+
+// `body[1].acceleration` (output Real, m/s2): car body bounce acceleration, downward positive, from the equations of motion at the output time
+#define WT_VR_BODY1_ACCELERATION 20516
+
+// `body[2].acceleration` (output Real, m/s2): car body bounce acceleration, downward positive, from the equations of motion at the output time
+#define WT_VR_BODY2_ACCELERATION 20517
+
+// `body[3].acceleration` (output Real, m/s2): car body bounce acceleration, downward positive, from the equations of motion at the output time
+#define WT_VR_BODY3_ACCELERATION 20518
+
+// `body[4].acceleration` (output Real, m/s2): car body bounce acceleration, downward positive, from the equations of motion at the output time
+#define WT_VR_BODY4_ACCELERATION 20519
+
+// `body[5].acceleration` (output Real, m/s2): car body bounce acceleration, downward positive, from the equations of motion at the output time
+#define WT_VR_BODY5_ACCELERATION 20520
+
+// `body[6].acceleration` (output Real, m/s2): car body bounce acceleration, downward positive, from the equations of motion at the output time
+#define WT_VR_BODY6_ACCELERATION 20521
+
+// `body[7].acceleration` (output Real, m/s2): car body bounce acceleration, downward positive, from the equations of motion at the output time
+#define WT_VR_BODY7_ACCELERATION 20522
+
+// `body[8].acceleration` (output Real, m/s2): car body bounce acceleration, downward positive, from the equations of motion at the output time
+#define WT_VR_BODY8_ACCELERATION 20523
 
 // `wheel[1].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL1_IMPACT_COUNT 30001

@@ -18,6 +18,9 @@ pub struct BogieOutputs {
     pub displacement: f64,
     /// `bogie[b].pitch`: bogie pitch `β_t`, rad, positive when the front end goes down.
     pub pitch: f64,
+    /// `bogie[b].acceleration`: bogie bounce acceleration `z̈_t`, m/s²,
+    /// downward, from the equations of motion at the output time.
+    pub acceleration: f64,
 }
 
 /// Outputs of one car body, `body[c].*`.
@@ -27,6 +30,9 @@ pub struct BodyOutputs {
     pub displacement: f64,
     /// `body[c].pitch`: car body pitch `β_c`, rad (0 for the half car, whose body does not pitch).
     pub pitch: f64,
+    /// `body[c].acceleration`: car body bounce acceleration `z̈_c`, m/s²,
+    /// downward, from the equations of motion at the output time.
+    pub acceleration: f64,
 }
 
 /// Outputs of one wheel (model.md §8), named as the FMI variables `wheel[i].*`.
@@ -56,6 +62,11 @@ pub struct WheelOutputs {
     pub peak_time: f64,
     /// `wheel[i].peak_position`: where the wheel stood on the rail at the peak, m.
     pub peak_position: f64,
+    /// `wheel[i].acceleration`: wheel centre (axle box) acceleration `z̈_w`,
+    /// m/s², downward, from the equations of motion at the output time (not
+    /// differenced). The moving force: the rail's acceleration at the force,
+    /// `Σ φ_k(x_P) q̈_k`.
+    pub acceleration: f64,
 }
 
 pub use crate::params::MAX_SENSORS;
@@ -126,8 +137,7 @@ impl Outputs {
         if !self.distance.is_finite() {
             return Some("distance");
         }
-        output_variables()
-            .chain(sensor_output_variables(self.sensor_count))
+        all_output_variables(MAX_WHEELS, self.sensor_count)
             .find(|v| !(v.read)(self).is_finite())
             .map(|v| v.name)
     }
@@ -262,6 +272,108 @@ const TRACK: [OutputVariable; 3] = [
     OutputVariable { name: "railpad.observed_force", unit: "N", description: "rail pad force at the sleeper nearest x_obs, compression positive", boolean: false, wheel: 0, read: |o| o.railpad_observed_force },
 ];
 
+macro_rules! wheel_acceleration {
+    ($i:literal, $idx:literal) => {
+        OutputVariable { name: concat!("wheel[", $i, "].acceleration"), unit: "m/s2", description: "wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)", boolean: false, wheel: $i, read: |o| o.wheels[$idx].acceleration }
+    };
+}
+
+macro_rules! bogie_acceleration {
+    ($b:literal, $idx:literal, $wheel:literal) => {
+        OutputVariable { name: concat!("bogie[", $b, "].acceleration"), unit: "m/s2", description: "bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time", boolean: false, wheel: $wheel, read: |o| o.bogies[$idx].acceleration }
+    };
+}
+
+macro_rules! body_acceleration {
+    ($c:literal, $idx:literal, $wheel:literal) => {
+        OutputVariable { name: concat!("body[", $c, "].acceleration"), unit: "m/s2", description: "car body bounce acceleration, downward positive, from the equations of motion at the output time", boolean: false, wheel: $wheel, read: |o| o.bodies[$idx].acceleration }
+    };
+}
+
+/// The accelerations (issue 27): added after the other outputs and the
+/// sensors' (CSV columns and FMI value references), so that none of theirs
+/// moves: every wheel's, then every bogie's, then every body's.
+static ACCELERATIONS: [OutputVariable; MAX_WHEELS + MAX_BOGIES + MAX_BODIES] = [
+    wheel_acceleration!(1, 0),
+    wheel_acceleration!(2, 1),
+    wheel_acceleration!(3, 2),
+    wheel_acceleration!(4, 3),
+    wheel_acceleration!(5, 4),
+    wheel_acceleration!(6, 5),
+    wheel_acceleration!(7, 6),
+    wheel_acceleration!(8, 7),
+    wheel_acceleration!(9, 8),
+    wheel_acceleration!(10, 9),
+    wheel_acceleration!(11, 10),
+    wheel_acceleration!(12, 11),
+    wheel_acceleration!(13, 12),
+    wheel_acceleration!(14, 13),
+    wheel_acceleration!(15, 14),
+    wheel_acceleration!(16, 15),
+    wheel_acceleration!(17, 16),
+    wheel_acceleration!(18, 17),
+    wheel_acceleration!(19, 18),
+    wheel_acceleration!(20, 19),
+    wheel_acceleration!(21, 20),
+    wheel_acceleration!(22, 21),
+    wheel_acceleration!(23, 22),
+    wheel_acceleration!(24, 23),
+    wheel_acceleration!(25, 24),
+    wheel_acceleration!(26, 25),
+    wheel_acceleration!(27, 26),
+    wheel_acceleration!(28, 27),
+    wheel_acceleration!(29, 28),
+    wheel_acceleration!(30, 29),
+    wheel_acceleration!(31, 30),
+    wheel_acceleration!(32, 31),
+    bogie_acceleration!(1, 0, 1),
+    bogie_acceleration!(2, 1, 3),
+    bogie_acceleration!(3, 2, 5),
+    bogie_acceleration!(4, 3, 7),
+    bogie_acceleration!(5, 4, 9),
+    bogie_acceleration!(6, 5, 11),
+    bogie_acceleration!(7, 6, 13),
+    bogie_acceleration!(8, 7, 15),
+    bogie_acceleration!(9, 8, 17),
+    bogie_acceleration!(10, 9, 19),
+    bogie_acceleration!(11, 10, 21),
+    bogie_acceleration!(12, 11, 23),
+    bogie_acceleration!(13, 12, 25),
+    bogie_acceleration!(14, 13, 27),
+    bogie_acceleration!(15, 14, 29),
+    bogie_acceleration!(16, 15, 31),
+    body_acceleration!(1, 0, 1),
+    body_acceleration!(2, 1, 5),
+    body_acceleration!(3, 2, 9),
+    body_acceleration!(4, 3, 13),
+    body_acceleration!(5, 4, 17),
+    body_acceleration!(6, 5, 21),
+    body_acceleration!(7, 6, 25),
+    body_acceleration!(8, 7, 29),
+];
+
+/// The acceleration outputs `wheel[i].acceleration`, `bogie[b].acceleration`
+/// and `body[c].acceleration` of every slot (filter by
+/// [`OutputVariable::wheel`] for a vehicle's). They are not among
+/// [`output_variables`]: added later, they come after the sensors' outputs
+/// in CSV files and in the FMU's value references ([`all_output_variables`]),
+/// so that every earlier column and value reference stays where it was.
+pub fn acceleration_output_variables() -> impl Iterator<Item = &'static OutputVariable> {
+    ACCELERATIONS.iter()
+}
+
+/// Every output of a vehicle with `wheel_count` wheels and of the first
+/// `sensor_count` sensors, in CSV column order: [`output_variables`], then
+/// the sensors' ([`sensor_output_variables`]), then the accelerations
+/// ([`acceleration_output_variables`]).
+pub fn all_output_variables(wheel_count: usize, sensor_count: usize) -> impl Iterator<Item = &'static OutputVariable> {
+    let vehicle = move |v: &&'static OutputVariable| v.wheel <= wheel_count;
+    output_variables()
+        .filter(vehicle)
+        .chain(sensor_output_variables(sensor_count))
+        .chain(acceleration_output_variables().filter(vehicle))
+}
+
 macro_rules! sensor_outputs {
     ($k:literal, $idx:literal) => {
         [
@@ -303,15 +415,17 @@ pub fn sensor_output_variables(count: usize) -> impl Iterator<Item = &'static Ou
     SENSORS[..count.min(MAX_SENSORS)].iter().flatten()
 }
 
-/// Every output: wheel 1 first, then the other wheels in order, then the
-/// track's, the bogies' and the car bodies'.
+/// Every output but the sensors' and the accelerations: wheel 1 first,
+/// then the other wheels in order, then the track's, the bogies' and the car
+/// bodies' ([`all_output_variables`]: with the sensors' and the
+/// accelerations, in CSV column order).
 pub fn output_variables() -> impl Iterator<Item = &'static OutputVariable> {
     WHEELS.iter().flatten().chain(TRACK.iter()).chain(BOGIES.iter().flatten()).chain(BODIES.iter().flatten())
 }
 
-/// The output with this name.
+/// The output with this name (a sensor's too).
 pub fn output_variable(name: &str) -> Option<&'static OutputVariable> {
-    output_variables().find(|v| v.name == name)
+    all_output_variables(MAX_WHEELS, MAX_SENSORS).find(|v| v.name == name)
 }
 
 /// Whether `name` matches the glob `pattern`: `*` stands for any run of
@@ -352,8 +466,7 @@ pub fn select_outputs(patterns: &[String], wheel_count: usize) -> Result<Vec<&'s
 /// [`select_outputs`] among the outputs of the vehicle and of the first
 /// `sensor_count` sensors (after them).
 pub fn select_outputs_with_sensors(patterns: &[String], wheel_count: usize, sensor_count: usize) -> Result<Vec<&'static OutputVariable>, String> {
-    let available: Vec<&'static OutputVariable> =
-        output_variables().filter(|v| v.wheel <= wheel_count).chain(sensor_output_variables(sensor_count)).collect();
+    let available: Vec<&'static OutputVariable> = all_output_variables(wheel_count, sensor_count).collect();
     if let Some(p) = patterns.iter().find(|p| !available.iter().any(|v| glob_match(p, v.name))) {
         let names: Vec<&str> = available.iter().map(|v| v.name).collect();
         return Err(format!(
@@ -391,6 +504,15 @@ mod tests {
         let train = names(16);
         assert!(train.contains(&"bogie[8].displacement") && train.contains(&"body[4].pitch") && !train.contains(&"body[5].pitch"));
         assert_eq!(output_variables().count(), MAX_WHEELS * WHEEL_OUTPUTS + 3 + 2 * MAX_BOGIES + 2 * MAX_BODIES);
+        // The accelerations: last, each slot's with the wheel of its displacement.
+        let last: Vec<&str> = all_output_variables(2, 1).map(|v| v.name).collect();
+        assert_eq!(last[last.len() - 4..], ["wheel[1].acceleration", "wheel[2].acceleration", "bogie[1].acceleration", "body[1].acceleration"]);
+        assert_eq!(last[last.len() - 5], "sensor[1].covered");
+        for a in acceleration_output_variables() {
+            let displacement = a.name.replace(".acceleration", ".displacement");
+            assert_eq!(output_variables().find(|v| v.name == displacement).map(|v| v.wheel), Some(a.wheel), "{}", a.name);
+        }
+        assert_eq!(acceleration_output_variables().count(), MAX_WHEELS + MAX_BOGIES + MAX_BODIES);
     }
 
     #[test]

@@ -1579,13 +1579,12 @@ impl System {
         if self.vehicle.is_none() {
             // The moving force's contact is the force itself: no evaluation needed.
             // Sensors need the rail's accelerations: one right-hand side.
+            // The sensors and the force's `wheel[1].acceleration` need the
+            // rail's accelerations: one right-hand side.
             let mut dy = std::mem::take(&mut ws.derivative);
-            let sensed = !self.sensors.is_empty();
-            if sensed {
-                self.evaluate(y, &mut dy, ws, true);
-            }
+            self.evaluate(y, &mut dy, ws, true);
             ws.contact[0] = WheelContact { force: self.moving_force, penetration: 0.0, edge_loaded: false, rail_displacement: f64::NAN };
-            self.outputs_of_contact(t, y, ws, observation_point, peak, sensed.then_some((&dy[..], true)), out);
+            self.outputs_of_contact(t, y, ws, observation_point, peak, Some((&dy[..], true)), out);
             ws.derivative = dy;
             return;
         }
@@ -1615,10 +1614,28 @@ impl System {
         self.outputs_of_contact(t, y, ws, observation_point, peak, Some((&*dy, rail_bending)), out);
     }
 
+    /// The rail's vertical acceleration `Σ φ_k q̈_k` at track point `x` of
+    /// block `b` from the right-hand side `dy` at `y` (with the rail's
+    /// bending when `full`, else the modes' own stiffness and damping are
+    /// added back, as for the sensors); `shapes` is scratch for the mode
+    /// shapes.
+    fn rail_acceleration_at(&self, y: &[f64], (dy, full): (&[f64], bool), b: usize, x: f64, shapes: &mut [f64]) -> f64 {
+        let np = self.layout.positions();
+        let modal = self.layout.modal_range(b);
+        let (q, qd, qdd) = (&y[modal.clone()], &y[np + modal.start..np + modal.end], &dy[np + modal.start..np + modal.end]);
+        let (stiffness, damping) = (&self.oscillators.stiffness[modal.clone()], &self.oscillators.damping[modal]);
+        self.track.mode_shapes(x, shapes);
+        (0..qdd.len())
+            .map(|k| shapes[k] * if full { qdd[k] } else { qdd[k] - stiffness[k] * q[k] - damping[k] * qd[k] })
+            .sum()
+    }
+
     /// The outputs at state `y` given the contact results in `ws.contact`;
     /// `derivative` is the right-hand side at `y` (with `rail_bending`, or
     /// without: then the modes' own stiffness and damping are added back for
-    /// the sensors' rail accelerations), `None` when no sensor needs it.
+    /// the sensors' rail accelerations), `None` when no output needs it
+    /// (then the accelerations are 0). The vehicle's accelerations are its
+    /// velocity rates in `derivative`: its equations of motion at `y`.
     /// Written into `out`; the slots beyond this system's wheels, bogies,
     /// bodies and sensors are 0.
     #[allow(clippy::too_many_arguments)]
@@ -1661,6 +1678,11 @@ impl System {
                 peak_force_ratio: peak[c].force / load,
                 peak_time: peak[c].time,
                 peak_position: self.wheel_position(c, peak[c].distance),
+                acceleration: match (derivative, self.vehicle.is_some()) {
+                    (None, _) => 0.0,
+                    (Some((dy, _)), true) => dy[lay.positions() + self.wheel_index(c)],
+                    (Some(d), false) => self.rail_acceleration_at(y, d, self.wheel_block[c], self.rail_position(c, s), &mut ws.shapes),
+                },
             };
             if contact.force > peak[c].force {
                 // The current state is a sample the stepping has not seen yet.
@@ -1672,13 +1694,16 @@ impl System {
         }
         if let Some(vehicle) = &self.vehicle {
             let v0 = lay.vehicle_start();
+            // Accelerations: the velocity part of the right-hand side.
+            let a0 = lay.positions() + v0;
+            let acceleration = |i: usize| derivative.map_or(0.0, |(dy, _)| dy[a0 + i]);
             for (b, bogie) in out.bogies.iter_mut().enumerate().take(vehicle.bogies()) {
                 let (z, beta) = vehicle.bogie_dofs(b);
-                *bogie = BogieOutputs { displacement: y[v0 + z], pitch: y[v0 + beta] };
+                *bogie = BogieOutputs { displacement: y[v0 + z], pitch: y[v0 + beta], acceleration: acceleration(z) };
             }
             for (c, body) in out.bodies.iter_mut().enumerate().take(vehicle.bodies()) {
                 let (z, beta) = vehicle.body_dofs(c);
-                *body = BodyOutputs { displacement: y[v0 + z], pitch: beta.map_or(0.0, |b| y[v0 + b]) };
+                *body = BodyOutputs { displacement: y[v0 + z], pitch: beta.map_or(0.0, |b| y[v0 + b]), acceleration: acceleration(z) };
             }
         }
         // The observation point: 0 where the track does not cover it (as a sensor).

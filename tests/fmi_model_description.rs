@@ -179,10 +179,11 @@ fn outputs_are_exactly_the_crate_outputs_and_the_model_structure_lists_them() {
     let all = elements(&xml);
     let scalars: Vec<_> = all.iter().filter(|e| e.name == "ScalarVariable").collect();
     let output_names: Vec<_> = scalars.iter().filter(|e| attr(e, "causality") == "output").map(|e| attr(e, "name")).collect();
-    // Every crate output, then the outputs of all 16 sensor slots, then each
-    // wheel slot's impact statistics.
+    // Every crate output, then the outputs of all 16 sensor slots, then the
+    // accelerations of every slot, then each wheel slot's impact statistics.
     let mut crate_names: Vec<String> = wheeltrack::output_variables()
         .chain(wheeltrack::outputs::sensor_output_variables(wheeltrack::outputs::MAX_SENSORS))
+        .chain(wheeltrack::outputs::acceleration_output_variables())
         .map(|o| o.name.to_string())
         .collect();
     for w in 1..=wheeltrack::outputs::MAX_WHEELS {

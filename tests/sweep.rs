@@ -178,7 +178,7 @@ fn the_table_does_not_depend_on_jobs_bit_for_bit() {
     let lines: Vec<&str> = tables[0].lines().collect();
     assert_eq!(lines.len(), 10);
     assert!(lines[0].starts_with("point,speed_kmh,wheel1.flats[0].depth,status,wheel[1].peak_force_ratio,"), "{}", lines[0]);
-    assert!(lines[0].ends_with("wheel[2].impact_max,error"));
+    assert!(lines[0].ends_with("wheel[2].impact_max,wheel[2].peak_acceleration,error"), "{}", lines[0]);
     assert!(lines[1].starts_with("0,80,5e-4,ok,"), "{}", lines[1]);
     // Each point's metrics are those of the same scenario run by `wheeltrack simulate`.
     let sweep = Sweep::load(&file).unwrap();
@@ -194,6 +194,12 @@ fn the_table_does_not_depend_on_jobs_bit_for_bit() {
     assert!(m[0].impacts.count >= 1, "the 1 mm CRF at 100 km/h makes impacts");
     let cells: Vec<&str> = lines[5].split(',').collect();
     assert_eq!(cells[4].parse::<f64>().unwrap(), m[0].summary.peak_force_ratio);
+    // The peak axle-box acceleration, last of the wheel's columns: the largest
+    // |wheel[1].acceleration| of the output samples.
+    let column = lines[0].split(',').position(|c| c == "wheel[1].peak_acceleration").unwrap();
+    assert_eq!(column, 4 + wheeltrack::sweep::run::WHEEL_COLUMNS.len() - 1);
+    assert_eq!(cells[column].parse::<f64>().unwrap(), m[0].summary.peak_acceleration);
+    assert!(m[0].summary.peak_acceleration > 10.0, "the impacts shake the axle box: {}", m[0].summary.peak_acceleration);
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -193,13 +193,15 @@ class _Tracker:
         self.losses = 0
         self.lost = 0.0
         self.rail = float("-inf")
+        self.acceleration = 0.0
         self.previous = None
         self.loss_start = None
 
-    def sample(self, t, ratio, peak_time, peak_position, rail, penetration, contact):
+    def sample(self, t, ratio, peak_time, peak_position, rail, penetration, acceleration, contact):
         if ratio > self.peak:
             self.peak, self.peak_time, self.peak_position = ratio, peak_time, peak_position
         self.rail = max(self.rail, rail)
+        self.acceleration = max(self.acceleration, abs(acceleration))
         if self.previous is None:
             if not contact:
                 self.losses += 1
@@ -242,7 +244,7 @@ def run_point(point, fmu_bytes, digest):
     h = point["output_step"]
     reals = []
     for w in range(1, wheels + 1):
-        reals += [fmu.vr(f"wheel[{w}].{n}") for n in ("peak_force_ratio", "peak_time", "peak_position", "rail_displacement", "penetration")]
+        reals += [fmu.vr(f"wheel[{w}].{n}") for n in ("peak_force_ratio", "peak_time", "peak_position", "rail_displacement", "penetration", "acceleration")]
     bools = [fmu.vr(f"wheel[{w}].in_contact") for w in range(1, wheels + 1)]
     impact_counts = [fmu.vr(f"wheel[{w}].impact_count") for w in range(1, wheels + 1)]
     impact_ratios = [fmu.vr(f"wheel[{w}].{n}") for w in range(1, wheels + 1) for n in ("impact_min", "impact_mean", "impact_max")]
@@ -269,7 +271,7 @@ def run_point(point, fmu_bytes, digest):
             r = s.getReal(reals)
             b = s.getBoolean(bools)
             for w, tr in enumerate(trackers):
-                tr.sample(t, *r[5 * w : 5 * w + 5], bool(b[w]))
+                tr.sample(t, *r[6 * w : 6 * w + 6], bool(b[w]))
         # At the end of the run: its impacts, open passages included.
         counts = s.getInteger(impact_counts)
         ratios = s.getReal(impact_ratios)
@@ -325,6 +327,7 @@ def _row(point, wheels, metrics, error, columns):
             "contact_losses": str(t.losses),
             "loss_duration": format_number(t.lost),
             "max_rail_displacement": format_number(t.rail),
+            "peak_acceleration": format_number(t.acceleration),
             **impacts.cells(),
         }
         unknown = [c for c in columns if c not in values]

@@ -554,6 +554,11 @@ fn describe() {
         say!("  {:<width$}  {:<4} {}", v.name.replace("[1]", "[k]"), unit, v.description);
     }
     say!();
+    say!("Accelerations (the last CSV columns, after the sensors'; the vehicle's wheels, bogies and bodies):");
+    for v in wheeltrack::outputs::acceleration_output_variables() {
+        say!("  {:<width$}  {:<4} {}", v.name, v.unit, v.description);
+    }
+    say!();
     say!("Default parameters, as a scenario file (every key optional except duration):");
     say!();
     say_part!("{}", wheeltrack::scenario::default_parameters_toml());

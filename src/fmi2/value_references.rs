@@ -3332,6 +3332,118 @@ pub const WT_VR_SENSOR16_RAIL_ACCELERATION: fmi2ValueReference = 20465;
 pub const WT_VR_SENSOR16_RAILPAD_FORCE: fmi2ValueReference = 20466;
 /// `sensor[16].covered` (output Boolean): true while the modelled track covers the sensor (see sensor[k].position)
 pub const WT_VR_SENSOR16_COVERED: fmi2ValueReference = 20467;
+/// `wheel[1].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL1_ACCELERATION: fmi2ValueReference = 20468;
+/// `wheel[2].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL2_ACCELERATION: fmi2ValueReference = 20469;
+/// `wheel[3].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL3_ACCELERATION: fmi2ValueReference = 20470;
+/// `wheel[4].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL4_ACCELERATION: fmi2ValueReference = 20471;
+/// `wheel[5].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL5_ACCELERATION: fmi2ValueReference = 20472;
+/// `wheel[6].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL6_ACCELERATION: fmi2ValueReference = 20473;
+/// `wheel[7].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL7_ACCELERATION: fmi2ValueReference = 20474;
+/// `wheel[8].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL8_ACCELERATION: fmi2ValueReference = 20475;
+/// `wheel[9].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL9_ACCELERATION: fmi2ValueReference = 20476;
+/// `wheel[10].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL10_ACCELERATION: fmi2ValueReference = 20477;
+/// `wheel[11].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL11_ACCELERATION: fmi2ValueReference = 20478;
+/// `wheel[12].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL12_ACCELERATION: fmi2ValueReference = 20479;
+/// `wheel[13].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL13_ACCELERATION: fmi2ValueReference = 20480;
+/// `wheel[14].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL14_ACCELERATION: fmi2ValueReference = 20481;
+/// `wheel[15].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL15_ACCELERATION: fmi2ValueReference = 20482;
+/// `wheel[16].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL16_ACCELERATION: fmi2ValueReference = 20483;
+/// `wheel[17].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL17_ACCELERATION: fmi2ValueReference = 20484;
+/// `wheel[18].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL18_ACCELERATION: fmi2ValueReference = 20485;
+/// `wheel[19].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL19_ACCELERATION: fmi2ValueReference = 20486;
+/// `wheel[20].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL20_ACCELERATION: fmi2ValueReference = 20487;
+/// `wheel[21].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL21_ACCELERATION: fmi2ValueReference = 20488;
+/// `wheel[22].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL22_ACCELERATION: fmi2ValueReference = 20489;
+/// `wheel[23].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL23_ACCELERATION: fmi2ValueReference = 20490;
+/// `wheel[24].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL24_ACCELERATION: fmi2ValueReference = 20491;
+/// `wheel[25].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL25_ACCELERATION: fmi2ValueReference = 20492;
+/// `wheel[26].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL26_ACCELERATION: fmi2ValueReference = 20493;
+/// `wheel[27].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL27_ACCELERATION: fmi2ValueReference = 20494;
+/// `wheel[28].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL28_ACCELERATION: fmi2ValueReference = 20495;
+/// `wheel[29].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL29_ACCELERATION: fmi2ValueReference = 20496;
+/// `wheel[30].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL30_ACCELERATION: fmi2ValueReference = 20497;
+/// `wheel[31].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL31_ACCELERATION: fmi2ValueReference = 20498;
+/// `wheel[32].acceleration` (output Real, m/s2): wheel centre (axle box) acceleration, downward positive, from the equations of motion at the output time (the moving force: the rail's acceleration at the force)
+pub const WT_VR_WHEEL32_ACCELERATION: fmi2ValueReference = 20499;
+/// `bogie[1].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+pub const WT_VR_BOGIE1_ACCELERATION: fmi2ValueReference = 20500;
+/// `bogie[2].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+pub const WT_VR_BOGIE2_ACCELERATION: fmi2ValueReference = 20501;
+/// `bogie[3].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+pub const WT_VR_BOGIE3_ACCELERATION: fmi2ValueReference = 20502;
+/// `bogie[4].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+pub const WT_VR_BOGIE4_ACCELERATION: fmi2ValueReference = 20503;
+/// `bogie[5].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+pub const WT_VR_BOGIE5_ACCELERATION: fmi2ValueReference = 20504;
+/// `bogie[6].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+pub const WT_VR_BOGIE6_ACCELERATION: fmi2ValueReference = 20505;
+/// `bogie[7].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+pub const WT_VR_BOGIE7_ACCELERATION: fmi2ValueReference = 20506;
+/// `bogie[8].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+pub const WT_VR_BOGIE8_ACCELERATION: fmi2ValueReference = 20507;
+/// `bogie[9].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+pub const WT_VR_BOGIE9_ACCELERATION: fmi2ValueReference = 20508;
+/// `bogie[10].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+pub const WT_VR_BOGIE10_ACCELERATION: fmi2ValueReference = 20509;
+/// `bogie[11].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+pub const WT_VR_BOGIE11_ACCELERATION: fmi2ValueReference = 20510;
+/// `bogie[12].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+pub const WT_VR_BOGIE12_ACCELERATION: fmi2ValueReference = 20511;
+/// `bogie[13].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+pub const WT_VR_BOGIE13_ACCELERATION: fmi2ValueReference = 20512;
+/// `bogie[14].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+pub const WT_VR_BOGIE14_ACCELERATION: fmi2ValueReference = 20513;
+/// `bogie[15].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+pub const WT_VR_BOGIE15_ACCELERATION: fmi2ValueReference = 20514;
+/// `bogie[16].acceleration` (output Real, m/s2): bogie bounce acceleration (of the frame centre), downward positive, from the equations of motion at the output time
+pub const WT_VR_BOGIE16_ACCELERATION: fmi2ValueReference = 20515;
+/// `body[1].acceleration` (output Real, m/s2): car body bounce acceleration, downward positive, from the equations of motion at the output time
+pub const WT_VR_BODY1_ACCELERATION: fmi2ValueReference = 20516;
+/// `body[2].acceleration` (output Real, m/s2): car body bounce acceleration, downward positive, from the equations of motion at the output time
+pub const WT_VR_BODY2_ACCELERATION: fmi2ValueReference = 20517;
+/// `body[3].acceleration` (output Real, m/s2): car body bounce acceleration, downward positive, from the equations of motion at the output time
+pub const WT_VR_BODY3_ACCELERATION: fmi2ValueReference = 20518;
+/// `body[4].acceleration` (output Real, m/s2): car body bounce acceleration, downward positive, from the equations of motion at the output time
+pub const WT_VR_BODY4_ACCELERATION: fmi2ValueReference = 20519;
+/// `body[5].acceleration` (output Real, m/s2): car body bounce acceleration, downward positive, from the equations of motion at the output time
+pub const WT_VR_BODY5_ACCELERATION: fmi2ValueReference = 20520;
+/// `body[6].acceleration` (output Real, m/s2): car body bounce acceleration, downward positive, from the equations of motion at the output time
+pub const WT_VR_BODY6_ACCELERATION: fmi2ValueReference = 20521;
+/// `body[7].acceleration` (output Real, m/s2): car body bounce acceleration, downward positive, from the equations of motion at the output time
+pub const WT_VR_BODY7_ACCELERATION: fmi2ValueReference = 20522;
+/// `body[8].acceleration` (output Real, m/s2): car body bounce acceleration, downward positive, from the equations of motion at the output time
+pub const WT_VR_BODY8_ACCELERATION: fmi2ValueReference = 20523;
 /// `wheel[1].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w, the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL1_IMPACT_COUNT: fmi2ValueReference = 30001;
 /// `wheel[1].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count; 0 while there are none
@@ -3589,7 +3701,7 @@ pub const WT_VR_WHEEL32_IMPACT_MEAN: fmi2ValueReference = 30127;
 /// `wheel[32].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count; 0 while there are none
 pub const WT_VR_WHEEL32_IMPACT_MAX: fmi2ValueReference = 30128;
 /// Number of FMI variables.
-pub const WT_VARIABLE_COUNT: usize = 1792;
+pub const WT_VARIABLE_COUNT: usize = 1848;
 /// Stop time of the default experiment (the default scenario's duration), s.
 pub const WT_DEFAULT_STOP_TIME: f64 = 0.12;
 /// Communication step of the default experiment (the default scenario's output step), s.

@@ -23,7 +23,7 @@
 //! A harmonic slot with amplitude 0 and a flat slot of type 0 are unused.
 
 use crate::impacts::ImpactStatistics;
-use crate::outputs::{output_variables, sensor_output_variables, OutputVariable, Outputs, MAX_SENSORS, MAX_WHEELS};
+use crate::outputs::{acceleration_output_variables, output_variables, sensor_output_variables, OutputVariable, Outputs, MAX_SENSORS, MAX_WHEELS};
 use crate::params::{
     ContactModel, Flat, FlatShape, FlatType, Harmonic, IntegrationMethod, Params, Range, SensorParams, Speed, TrackKind, WindowPer,
     VehicleModel, ANGLE, AREA, BEDDING_MODULUS, CARS, CAR_SPACING, DAMPING, DENSITY, EXTERNAL_FORCE, FLAT_DEPTH, FLAT_LENGTH, HALF_BOGIE_DISTANCE,
@@ -187,7 +187,7 @@ pub enum Access {
     InitialAngle(usize),
     /// An input.
     Input(InputField),
-    /// An output of [`crate::output_variables`].
+    /// An output of [`crate::outputs::all_output_variables`].
     Output(&'static OutputVariable),
     /// An impact statistic of wheel `w` (0-based), [`impact_outputs`].
     Impacts(usize, ImpactField),
@@ -1502,7 +1502,9 @@ fn build() -> Vec<Variable> {
             access,
         });
     }
-    for (i, output) in output_variables().chain(sensor_output_variables(MAX_SENSORS)).enumerate() {
+    // The accelerations came later: after the sensors', so that no earlier
+    // output's value reference changed.
+    for (i, output) in output_variables().chain(sensor_output_variables(MAX_SENSORS)).chain(acceleration_output_variables()).enumerate() {
         table.push(Variable {
             name: output.name.to_string(),
             value_reference: FIRST_OUTPUT_VR + i as u32,

@@ -1,25 +1,29 @@
 //! CSV time histories: a `time` column and one column per chosen output
-//! (by default every output of [`crate::outputs::output_variables`] the
-//! vehicle has), Booleans as `0`/`1`, numbers as [`write_number`] writes them:
-//! the shortest digits that read back to the same `f64`, without an exponent
+//! (by default every output the vehicle and the sensors have, in the order
+//! of [`crate::outputs::all_output_variables`]), Booleans as `0`/`1`,
+//! numbers as [`write_number`] writes them: the shortest digits that read back to the same `f64`, without an exponent
 //! unless that is shorter (`66842.8875`, `0`, `3.7`, `1e-5`, `2.5e5`).
 //! The impacts of a run go to their own file ([`ImpactWriter`], columns
 //! [`IMPACT_COLUMNS`]), in the same number format.
 
 use crate::impacts::Impact;
-use crate::outputs::{output_variables, sensor_output_variables, OutputVariable, Outputs};
+use crate::outputs::{all_output_variables, OutputVariable, Outputs};
 use std::fmt::Write as _;
 use std::io::Write;
 
 /// The output columns of a vehicle with `wheel_count` wheels: every output
-/// whose wheel is at most `wheel_count` (track and vehicle outputs have wheel 0).
+/// whose wheel is at most `wheel_count` (track outputs have wheel 0), the
+/// accelerations last.
 pub fn columns(wheel_count: usize) -> Vec<&'static OutputVariable> {
     columns_with_sensors(wheel_count, 0)
 }
 
-/// [`columns`], then the `sensor[k].*` outputs of the first `sensor_count` sensors.
+/// The columns of [`crate::outputs::output_variables`] of a vehicle with `wheel_count`
+/// wheels, then the `sensor[k].*` outputs of the first `sensor_count`
+/// sensors, then the vehicle's accelerations (added later, at the end of the
+/// row, so that no earlier column moves): [`all_output_variables`].
 pub fn columns_with_sensors(wheel_count: usize, sensor_count: usize) -> Vec<&'static OutputVariable> {
-    output_variables().filter(|v| v.wheel <= wheel_count).chain(sensor_output_variables(sensor_count)).collect()
+    all_output_variables(wheel_count, sensor_count).collect()
 }
 
 /// Appends `v` in its shortest round-trip form: Rust's `{}` (positional,

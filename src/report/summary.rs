@@ -6,7 +6,8 @@
 //! integrated solution, located inside the steps, [`crate::step_control`]);
 //! the rest is taken from the output samples (every `output_step`): the
 //! start and end of a contact loss are placed by linear interpolation of the
-//! penetration between the samples around its sign change.
+//! penetration between the samples around its sign change; the peak axle-box
+//! acceleration is the largest `|wheel[i].acceleration|` of the samples.
 //!
 //! The impacts of a run ([`crate::impacts`], found by the model inside the
 //! steps) follow as a second table ([`impact_table`]): per run and wheel
@@ -36,6 +37,9 @@ pub struct WheelSummary {
     pub loss_duration: f64,
     /// Largest rail displacement under the wheel (downward positive), m.
     pub peak_rail_displacement: f64,
+    /// Largest magnitude of the wheel's (axle box) acceleration
+    /// `wheel[i].acceleration` over the output samples, m/s².
+    pub peak_acceleration: f64,
     /// Contact force of the first sample (at t = 0: the static load the
     /// static equilibrium found), N.
     pub static_load: f64,
@@ -62,6 +66,7 @@ impl WheelTracker {
                 contact_losses: 0,
                 loss_duration: 0.0,
                 peak_rail_displacement: f64::NEG_INFINITY,
+                peak_acceleration: 0.0,
                 static_load: f64::NAN,
             },
             previous: None,
@@ -83,6 +88,7 @@ impl WheelTracker {
             s.peak_position = w.peak_position;
         }
         s.peak_rail_displacement = s.peak_rail_displacement.max(w.rail_displacement);
+        s.peak_acceleration = s.peak_acceleration.max(w.acceleration.abs());
         match self.previous {
             None if !w.in_contact => {
                 s.contact_losses += 1;

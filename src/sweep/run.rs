@@ -30,7 +30,9 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// The per-wheel metric columns, after `wheel[i].`.
-pub const WHEEL_COLUMNS: [&str; 10] = [
+/// `peak_acceleration` (issue 27) came later: last, so that no earlier
+/// column moves.
+pub const WHEEL_COLUMNS: [&str; 11] = [
     "peak_force_ratio",
     "peak_time",
     "peak_position",
@@ -41,6 +43,7 @@ pub const WHEEL_COLUMNS: [&str; 10] = [
     "impact_min",
     "impact_mean",
     "impact_max",
+    "peak_acceleration",
 ];
 
 /// The metrics of one wheel over one point's run.
@@ -150,6 +153,7 @@ pub fn row(sweep: &Sweep, point: usize, outcome: &PointOutcome) -> String {
                         number(&mut line, m.impacts.min().unwrap_or(none));
                         number(&mut line, m.impacts.mean().unwrap_or(none));
                         number(&mut line, m.impacts.max().unwrap_or(none));
+                        number(&mut line, s.peak_acceleration);
                     }
                     None => line.push_str(&",".repeat(WHEEL_COLUMNS.len())),
                 }

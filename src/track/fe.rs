@@ -738,6 +738,8 @@ impl Driver for FeSimulation {
             peak_force_ratio: 1.0,
             peak_time: 0.0,
             peak_position: x - self.distance,
+            // The rail's acceleration at the force, as the modal track's.
+            acceleration: self.track.rail_displacement(&self.acceleration, x),
         };
         Outputs {
             time: self.time,
