@@ -150,3 +150,30 @@ fn the_clis_csv_has_the_accelerations_last() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn the_moving_forces_acceleration_is_the_rails_at_the_force() {
+    // The moving force has no wheel mass: its wheel[1].acceleration is the
+    // rail's Σ φ_k(x_P) q̈_k, which a wayside sensor standing where the force
+    // is at t = 0.01 s (3 m + 10 m/s · 0.01 s) reads at that moment; under
+    // the exact propagator (outputs evaluate the right-hand side for it) and
+    // the exponential method (whose first stage lacks the modes' own
+    // stiffness and damping: added back).
+    for method in ["exact_linear", "exponential_rk4"] {
+        let text = format!(
+            "duration = 0.01\nspeed = 10\n[vehicle]\nmodel = \"moving_force\"\ninitial_position = 3.0\n[solver]\nmethod = \"{method}\"\n[[sensors]]\nposition = 3.1\n"
+        );
+        let scenario = Scenario::from_toml_str(&text, "force.toml").unwrap();
+        let mut sim = Simulation::new(scenario.params).unwrap();
+        for k in 1..=100 {
+            sim.step_to(k as f64 * 1e-4).unwrap();
+        }
+        let o = sim.outputs();
+        let (force, sensor) = (o.wheels[0].acceleration, o.sensors[0].rail_acceleration);
+        assert!((o.wheels[0].position - 3.1).abs() < 1e-12, "{method}: the force stands at the sensor: {}", o.wheels[0].position);
+        assert!(sensor.abs() > 0.0 && o.sensors[0].covered, "{method}: {sensor}");
+        assert!((force - sensor).abs() <= 1e-9 * sensor.abs(), "{method}: {force} vs the sensor's {sensor}");
+        // No bogie or body: their outputs are 0, as their displacements.
+        assert_eq!([o.bogies[0].acceleration, o.bodies[0].acceleration, o.bogies[0].displacement], [0.0; 3], "{method}");
+    }
+}
