@@ -21,7 +21,7 @@ def main(argv=None):
     parser.add_argument("--out", required=True, help="output directory (created if missing)")
     parser.add_argument("--scheduler", help="address of a running Dask scheduler, e.g. tcp://10.0.0.5:8786 (default: a LocalCluster)")
     parser.add_argument("--fmu", default="fmu/WheelTrack.fmu", help="the FMU (default fmu/WheelTrack.fmu)")
-    parser.add_argument("--wheeltrack", default=None, help="the wheeltrack CLI that resolves the points (default: $WHEELTRACK, target/release/wheeltrack, or wheeltrack on PATH)")
+    parser.add_argument("--wheeltrack", default=None, help="the wheeltrack CLI that resolves the points (default: $WHEELTRACK_CLI (or $WHEELTRACK), wheeltrack on PATH, ./target/release/wheeltrack, or the build of the checkout an editable install sits in)")
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="LocalCluster worker processes (default: every core)")
     parser.add_argument("--timeout", type=float, default=10.0, help="seconds to wait for the scheduler (default 10)")
     args = parser.parse_args(argv)

@@ -63,15 +63,34 @@ def csv_cell(text):
     return text
 
 
-def find_wheeltrack(explicit=None):
-    """The wheeltrack CLI: explicit, $WHEELTRACK, the repository's release build, or on PATH."""
-    for candidate in (explicit, os.environ.get("WHEELTRACK"), REPO / "target" / "release" / "wheeltrack"):
-        if candidate and pathlib.Path(candidate).is_file():
-            return str(candidate)
+def find_wheeltrack(explicit=None, cwd=None, package_root=None):
+    """The wheeltrack CLI, first found of: `explicit` (--wheeltrack), $WHEELTRACK_CLI
+    (or the older $WHEELTRACK), `wheeltrack` on PATH, ./target/release/wheeltrack from
+    the working directory `cwd`, and the release build of the checkout the package
+    sits in (`package_root`: two folders up, true only of an editable install: one
+    installed with `pip install ./python` lives in site-packages, hence the working
+    directory). A path given explicitly or by a variable that is not a file is an
+    error (not passed over for another CLI); the error when none is found lists
+    every place looked at."""
+    for what, given in (("--wheeltrack", explicit), ("$WHEELTRACK_CLI", os.environ.get("WHEELTRACK_CLI")), ("$WHEELTRACK", os.environ.get("WHEELTRACK"))):
+        if given:
+            if pathlib.Path(given).is_file():
+                return str(given)
+            raise SweepError(f"{what} = {given}: not a file (the wheeltrack CLI, which resolves the sweep's points)")
     found = shutil.which("wheeltrack")
     if found:
         return found
-    raise SweepError("cannot find the wheeltrack CLI (it resolves the sweep's points): build it (cargo build --release), set $WHEELTRACK or pass --wheeltrack PATH")
+    looked = ["--wheeltrack, $WHEELTRACK_CLI, $WHEELTRACK: not given", "wheeltrack on PATH: not found"]
+    cwd = pathlib.Path.cwd() if cwd is None else pathlib.Path(cwd)
+    package_root = REPO if package_root is None else pathlib.Path(package_root)
+    for candidate in (cwd / "target" / "release" / "wheeltrack", package_root / "target" / "release" / "wheeltrack"):
+        if candidate.is_file():
+            return str(candidate)
+        looked.append(f"{candidate}: no such file")
+    raise SweepError(
+        "cannot find the wheeltrack CLI (it resolves the sweep's points): build it (cargo build --release) and run from "
+        "the repository's root, set $WHEELTRACK_CLI or pass --wheeltrack PATH; looked at: " + "; ".join(looked)
+    )
 
 
 def load_points(sweep_file, wheeltrack=None):
