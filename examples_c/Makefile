@@ -18,6 +18,11 @@
 # program loads; cargo writes only libwheeltrack.so, so BUILD/lib holds a
 # symlink of that name to it and speed_change's run path is BUILD/lib.
 #
+# make does not see a change of flags: BUILD/.flags holds the compiler and
+# flags the binaries were built with, rewritten only when they differ, and every
+# binary depends on it, so `make run SANITIZE=1` after `make run` rebuilds (and
+# back again) instead of running the other flavour's binaries.
+#
 # Variables: LIBDIR (where libwheeltrack.so is), FMU, BUILD (output folder),
 # FMI_INCLUDE (folder of fmi2Functions.h; found with the venv's python by default).
 
@@ -38,7 +43,7 @@ CFLAGS += -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame
 LDFLAGS += -fsanitize=address,undefined
 endif
 
-.PHONY: all run clean check-fmi-include
+.PHONY: all run clean check-fmi-include FORCE
 
 all: $(BUILD)/speed_change $(BUILD)/fmu_import
 
@@ -47,14 +52,24 @@ $(BUILD):
 
 SONAME := libwheeltrack.so.0
 
+FLAGS_STAMP := $(BUILD)/.flags
+EFFECTIVE_FLAGS := $(CC) $(CFLAGS) $(LDFLAGS)
+
+# Run every time, but the file is touched only when the flags changed, so
+# that an unchanged build stays up to date (make re-reads its time after the recipe).
+$(FLAGS_STAMP): FORCE | $(BUILD)
+	@echo '$(EFFECTIVE_FLAGS)' | cmp -s - $@ || echo '$(EFFECTIVE_FLAGS)' > $@
+
+FORCE:
+
 $(BUILD)/lib/$(SONAME): | $(BUILD)
 	mkdir -p $(@D)
 	ln -sfn $(LIBDIR)/libwheeltrack.so $@
 
-$(BUILD)/speed_change: speed_change.c $(ROOT)/include/wheeltrack.h $(BUILD)/lib/$(SONAME) | $(BUILD)
+$(BUILD)/speed_change: speed_change.c $(ROOT)/include/wheeltrack.h $(BUILD)/lib/$(SONAME) $(FLAGS_STAMP) | $(BUILD)
 	$(CC) $(CFLAGS) -I$(ROOT)/include $< -o $@ $(LDFLAGS) -L$(LIBDIR) -Wl,-rpath,$(BUILD)/lib -lwheeltrack
 
-$(BUILD)/fmu_import: fmu_import.c | $(BUILD) check-fmi-include
+$(BUILD)/fmu_import: fmu_import.c $(FLAGS_STAMP) | $(BUILD) check-fmi-include
 	$(CC) $(CFLAGS) -I$(FMI_INCLUDE) $< -o $@ $(LDFLAGS) -ldl
 
 check-fmi-include:

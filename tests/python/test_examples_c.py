@@ -56,3 +56,31 @@ def test_c_examples_build_warning_free_and_run_clean_under_sanitizers(built, fmu
     for name in ("wheel[1].contact_force", "wheel[2].contact_force", "wheel[1].force_ratio", "rail.observed_displacement",
                  "wheel[1].in_contact"):
         assert np.array_equal(imported[name], native[name]), name
+
+
+def asan_linked(binary):
+    """Whether `binary` was linked with AddressSanitizer: it calls __asan_init."""
+    symbols = subprocess.run(["nm", str(binary)], capture_output=True, text=True, check=True).stdout
+    return "__asan_init" in symbols
+
+
+def test_a_change_of_flags_rebuilds_the_c_examples(built, fmi_include, tmp_path):
+    """make does not track CFLAGS: the flags stamp (BUILD/.flags) makes
+    SANITIZE=1 after a plain build (in the same folder) rebuild with the
+    sanitizers, and back; the same flags twice rebuild nothing."""
+    build = tmp_path / "build"
+    binaries = [build / "speed_change", build / "fmu_import"]
+    fmu = tmp_path / "unused.fmu"  # `all` builds only
+    plain = make(build, fmu, fmi_include, "all", sanitize=False)
+    assert plain.returncode == 0, plain.stdout + plain.stderr
+    assert not any(asan_linked(b) for b in binaries)
+    again = make(build, fmu, fmi_include, "all", sanitize=False)
+    assert again.returncode == 0 and "-std=c99" not in again.stdout, again.stdout
+    sanitized = make(build, fmu, fmi_include, "all", sanitize=True)
+    assert sanitized.returncode == 0, sanitized.stdout + sanitized.stderr
+    assert sanitized.stdout.count("-fsanitize=address,undefined") >= 2
+    assert all(asan_linked(b) for b in binaries)
+    assert "-fsanitize=address" in (build / ".flags").read_text()
+    back = make(build, fmu, fmi_include, "all", sanitize=False)
+    assert back.returncode == 0, back.stdout + back.stderr
+    assert not any(asan_linked(b) for b in binaries)
