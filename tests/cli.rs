@@ -686,3 +686,109 @@ fn inputs_that_are_not_regular_files_are_refused_at_once() {
     }
     assert!(!out.exists() || entries(&out).is_empty(), "nothing written");
 }
+
+/// `profile FILE` writes its figure to the working directory, not beside
+/// FILE (a profile in the source tree gets no generated file next to it).
+#[test]
+fn profile_writes_its_figure_to_the_working_directory() {
+    let dir = fresh_dir("profile-cwd");
+    let source = dir.join("tree");
+    let work = dir.join("work");
+    std::fs::create_dir_all(&source).unwrap();
+    std::fs::create_dir_all(&work).unwrap();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    std::fs::copy(root.join("profiles/worn_wheel.csv"), source.join("worn_wheel.csv")).unwrap();
+    let o = Command::new(BIN).arg("profile").arg(source.join("worn_wheel.csv")).current_dir(&work).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(entries(&source), ["worn_wheel.csv"], "nothing written beside the profile");
+    assert!(std::fs::read_to_string(work.join("worn_wheel.svg")).unwrap().contains("<svg"));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("wrote worn_wheel.svg"));
+    let help = Command::new(BIN).args(["profile", "--help"]).output().unwrap();
+    assert!(String::from_utf8_lossy(&help.stdout).contains("in the current directory"));
+}
+
+/// A failed re-run leaves none of the earlier run's files of that scenario
+/// (they would pass for its results), and no other file is touched.
+#[test]
+fn a_failed_rerun_removes_the_earlier_results() {
+    let dir = fresh_dir("failed-rerun");
+    let out = dir.join("out");
+    std::fs::write(dir.join("short.toml"), SHORT).unwrap();
+    assert!(simulate(&dir.join("short.toml"), &out).status.success());
+    let written = ["short-1-mm-flat-impacts.csv", "short-1-mm-flat.csv", "short-round-impacts.csv", "short-round.csv", "short.svg"];
+    assert_eq!(entries(&out), written);
+    std::fs::write(out.join("other.csv"), "kept").unwrap();
+    // The same scenario, failing in its second run (as a_failure_in_a_later_run_leaves_nothing_behind).
+    let failing = SHORT.replace("speed_kmh = 120\n", "speed_kmh = 120\n[contact]\nbedding_half_length = 0.0095\n");
+    std::fs::write(dir.join("short.toml"), failing).unwrap();
+    let o = simulate(&dir.join("short.toml"), &out);
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("too short"));
+    assert_eq!(entries(&out), ["other.csv"]);
+    let help = Command::new(BIN).args(["simulate", "--help"]).output().unwrap();
+    assert!(String::from_utf8_lossy(&help.stdout).contains("of an earlier run are removed first"));
+}
+
+/// Off a terminal (stdout piped) `simulate` prints progress lines on
+/// stderr, every WHEELTRACK_PROGRESS_INTERVAL seconds (0.2 here, so the
+/// ~3–6 s long run prints many), and none with --quiet; a bad interval is an
+/// error naming the variable.
+#[test]
+fn progress_lines_off_a_terminal_and_none_with_quiet() {
+    let dir = fresh_dir("progress-lines");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let run = |quiet: bool, interval: &str| {
+        let mut c = Command::new(BIN);
+        c.arg("simulate").arg(root.join("scenarios/long_run.toml")).arg("--out").arg(dir.join("out"));
+        if quiet {
+            c.arg("--quiet");
+        }
+        // .output() pipes stdout: not a terminal.
+        c.env("WHEELTRACK_PROGRESS_INTERVAL", interval).output().unwrap()
+    };
+    let started = std::time::Instant::now();
+    let o = run(false, "0.2");
+    let seconds = started.elapsed().as_secs_f64();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    let lines: Vec<&str> = stderr.lines().filter(|l| l.starts_with("progress: ")).collect();
+    println!("{} progress lines in {seconds:.1} s", lines.len());
+    assert!(lines.len() >= 2, "{seconds:.1} s, stderr:\n{stderr}");
+    assert!(lines.iter().all(|l| l.contains(" of 30001 rows (") && l.contains(" m")), "{stderr}");
+    let o = run(true, "0.2");
+    assert!(o.status.success());
+    assert!(!String::from_utf8_lossy(&o.stderr).contains("progress:"), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = run(false, "fast");
+    assert!(!o.status.success());
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(stderr.contains("WHEELTRACK_PROGRESS_INTERVAL = \"fast\"") && stderr.contains("[0, 86400]"), "{stderr}");
+}
+
+/// Errors found while the file is resolved or by checks across keys give
+/// the line of the key to change, like every other parameter error.
+#[test]
+fn resolve_and_cross_key_errors_give_their_line() {
+    fails_cleanly("negative-kmh", "duration = 0.005\nspeed_kmh = -5\n", &["line 2: invalid parameter speed_kmh = -5", "[0, 540] km/h"]);
+    fails_cleanly(
+        "variant-kmh",
+        "duration = 0.005\n[[variants]]\nlabel = \"a\"\n[[variants]]\nlabel = \"b\"\nspeed_kmh = -3\n",
+        &["line 6: variants[2] (\"b\"): invalid parameter speed_kmh = -3"],
+    );
+    fails_cleanly("two-speeds", "duration = 0.005\n\nspeed = 5\nspeed_kmh = 18\n", &["line 3: give either speed (m/s) or speed_kmh"]);
+    fails_cleanly(
+        "full-car-finite",
+        "duration = 0.005\n\n[vehicle]\nmodel = \"full_car\"\n",
+        &["line 4: invalid parameter track.kind = finite", "full_car"],
+    );
+    let mut seven = String::from("duration = 0.005\n");
+    for k in 0..7 {
+        seven.push_str(&format!("[[wheel1.flats]]\ntype = \"new\"\ndepth = 1e-4\nposition_deg = {}\n", 10 + 50 * k));
+    }
+    // The seventh [[wheel1.flats]] header, on line 2 + 6·4.
+    fails_cleanly("seven-flats", &seven, &["line 26: invalid parameter wheel[1].flats = 7 flats", "at most 6"]);
+    fails_cleanly(
+        "two-positions",
+        "duration = 0.005\n[[wheel1.flats]]\ntype = \"new\"\ndepth = 1e-4\nposition_deg = 10\n[[wheel1.flats]]\ntype = \"new\"\ndepth = 1e-4\nposition = 1\nposition_deg = 90\n",
+        &["line 9: wheel1.flats[2]: give either position (rad) or position_deg, not both"],
+    );
+}

@@ -357,14 +357,15 @@ fn the_profile_command_round_trips_through_harmonic_tables() {
     }
     let rail_file = dir.join("rail.csv");
     std::fs::write(&rail_file, csv).unwrap();
-    let out = cli(&["profile", rail_file.to_str().unwrap()]);
+    // Run in `dir`: the figure goes to the working directory by default.
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_wheeltrack")).arg("profile").arg(&rail_file).current_dir(&dir).output().unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     assert!(String::from_utf8(out.stdout).unwrap().contains("rail profile"));
     assert!(dir.join("rail.svg").exists());
     // A bad file: one error naming file, line and reason, and no output at all.
     let bad = dir.join("bad.csv");
     std::fs::write(&bad, "angle_deg,deficit_m\n0,0\n90,0\n45,0\n135,0\n180,0\n225,0\n270,0\n315,0\n").unwrap();
-    let out = cli(&["profile", bad.to_str().unwrap()]);
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_wheeltrack")).arg("profile").arg(&bad).current_dir(&dir).output().unwrap();
     assert!(!out.status.success() && out.stdout.is_empty());
     let err = String::from_utf8(out.stderr).unwrap();
     assert!(err.contains("bad.csv: line 4: angles not increasing"), "{err}");

@@ -35,17 +35,19 @@ enum Command {
     /// histories, one SVG figure of all runs, and a summary table.
     ///
     /// Writes OUT/<name>.csv for a scenario without variants, else
-    /// OUT/<name>-<variant>.csv per variant, and OUT/<name>.svg. Nothing is
-    /// left in OUT when a run fails or is interrupted (SIGINT, SIGTERM: exit
-    /// status 130, 143).
+    /// OUT/<name>-<variant>.csv per variant, and OUT/<name>.svg. These files
+    /// of an earlier run are removed first; nothing is left of them in OUT
+    /// when a run fails or is interrupted (SIGINT, SIGTERM: exit status
+    /// 130, 143).
     Simulate {
         /// The scenario file (TOML), e.g. scenarios/default.toml.
         scenario: PathBuf,
         /// Output directory (created if missing).
         #[arg(long)]
         out: PathBuf,
-        /// No progress lines (printed every few seconds when standard output
-        /// is not a terminal: CI logs, notebooks, pipes).
+        /// No progress lines (printed every 5 s, or every
+        /// $WHEELTRACK_PROGRESS_INTERVAL seconds, when standard output is
+        /// not a terminal: CI logs, notebooks, pipes).
         #[arg(long)]
         quiet: bool,
     },
@@ -74,8 +76,9 @@ enum Command {
         /// Print the points as FMU start values (JSON, for python -m wheeltrack_sweep) and exit.
         #[arg(long, hide = true)]
         print_points: bool,
-        /// No progress lines (printed every few seconds when standard output
-        /// is not a terminal: CI logs, notebooks, pipes).
+        /// No progress lines (printed every 5 s, or every
+        /// $WHEELTRACK_PROGRESS_INTERVAL seconds, when standard output is
+        /// not a terminal: CI logs, notebooks, pipes).
         #[arg(long)]
         quiet: bool,
     },
@@ -91,7 +94,8 @@ enum Command {
     /// `deviation_m`/`_mm`) amplitude and phase per order and the level in
     /// dB re 1 µm per 1/3-octave wavelength band; for a rail (`position_m`
     /// and `dip_m`/`_mm` or `height_m`/`_mm`) the band levels. Writes the
-    /// figure to --svg (default: FILE with the extension .svg). When the
+    /// figure to --svg (default: FILE's name with the extension .svg in the
+    /// current directory, not beside FILE: profiles/x.csv gives ./x.svg). When the
     /// reader of standard output goes away (`| head -3`) it stops quietly
     /// with exit status 141 (128 + SIGPIPE, as a shell reports a tool its
     /// pipe ended); the figure is written whole before any text.
@@ -108,7 +112,7 @@ enum Command {
         /// tables (a wheel), for a scenario file; no figure.
         #[arg(long, value_name = "K")]
         harmonics: Option<usize>,
-        /// Where to write the SVG figure.
+        /// Where to write the SVG figure (default: ./<FILE's stem>.svg).
         #[arg(long)]
         svg: Option<PathBuf>,
     },
@@ -174,7 +178,9 @@ fn profile(file: &Path, radius: f64, orders: usize, harmonics: Option<usize>, sv
     }
     let text = report_text(&measured, &source, radius, orders);
     let figure = report_svg(&measured, &source, radius, orders)?;
-    let svg = svg.unwrap_or_else(|| file.with_extension("svg"));
+    // In the working directory, not beside the input: a profile shipped in
+    // the source tree (profiles/) must not get a generated file next to it.
+    let svg = svg.unwrap_or_else(|| PathBuf::from(file.file_name().unwrap_or(file.as_os_str())).with_extension("svg"));
     let temporary = svg.with_extension(format!("svg.tmp{}", std::process::id()));
     std::fs::write(&temporary, figure).and_then(|()| std::fs::rename(&temporary, &svg)).map_err(|e| {
         let _ = std::fs::remove_file(&temporary);
@@ -367,21 +373,51 @@ impl Progress {
 }
 
 /// Progress as a line on standard error every [`PROGRESS_LINE_INTERVAL`]
-/// when standard output is not a terminal (CI logs and notebooks show no
+/// (or [`PROGRESS_INTERVAL_VARIABLE`]) when standard output is not a terminal (CI logs and notebooks show no
 /// bar), unless `--quiet`.
 struct ProgressLines {
     enabled: bool,
+    interval: Duration,
     start: Instant,
     last: std::sync::Mutex<Instant>,
 }
 
-/// How often a progress line is printed off a terminal.
+/// How often a progress line is printed off a terminal, unless
+/// [`PROGRESS_INTERVAL_VARIABLE`] says otherwise.
 const PROGRESS_LINE_INTERVAL: Duration = Duration::from_secs(5);
 
+/// The environment variable that sets the progress lines' interval, in
+/// seconds (e.g. 60 for a quieter CI log; the tests use 0.2 so that a short
+/// run prints several lines).
+const PROGRESS_INTERVAL_VARIABLE: &str = "WHEELTRACK_PROGRESS_INTERVAL";
+
+/// The progress lines' interval: [`PROGRESS_INTERVAL_VARIABLE`] if set, else
+/// [`PROGRESS_LINE_INTERVAL`]; a value that is not seconds in [0, 86400] is
+/// an error rather than ignored (a typo would otherwise go unnoticed).
+fn progress_line_interval() -> wheeltrack::Result<Duration> {
+    let Some(text) = std::env::var_os(PROGRESS_INTERVAL_VARIABLE) else {
+        return Ok(PROGRESS_LINE_INTERVAL);
+    };
+    let text = text.to_string_lossy();
+    match text.trim().parse::<f64>() {
+        Ok(s) if s.is_finite() && (0.0..=86_400.0).contains(&s) => Ok(Duration::from_secs_f64(s)),
+        _ => Err(wheeltrack::Error::invalid(
+            PROGRESS_INTERVAL_VARIABLE,
+            format!("{:?}", wheeltrack::error::clip(&text)),
+            "seconds in [0, 86400] (the environment variable; default 5)",
+        )),
+    }
+}
+
 impl ProgressLines {
-    fn new(quiet: bool) -> Self {
+    fn new(quiet: bool) -> wheeltrack::Result<Self> {
         let now = Instant::now();
-        ProgressLines { enabled: !quiet && !std::io::stdout().is_terminal(), start: now, last: std::sync::Mutex::new(now) }
+        Ok(ProgressLines {
+            enabled: !quiet && !std::io::stdout().is_terminal(),
+            interval: progress_line_interval()?,
+            start: now,
+            last: std::sync::Mutex::new(now),
+        })
     }
 
     /// Prints `text()` if a line is due (callable from worker threads).
@@ -390,7 +426,7 @@ impl ProgressLines {
             return;
         }
         let Ok(mut last) = self.last.lock() else { return };
-        if last.elapsed() >= PROGRESS_LINE_INTERVAL {
+        if last.elapsed() >= self.interval {
             *last = Instant::now();
             eprintln!("progress: {:.0} s: {}", self.start.elapsed().as_secs_f64(), text());
         }
@@ -427,7 +463,7 @@ fn simulate(path: &Path, out: &Path, quiet: bool) -> wheeltrack::Result<()> {
         if runs.len() == 1 { "" } else { "s" },
         scenario.output_step
     );
-    let mut progress = Progress::new(ProgressLines::new(quiet));
+    let mut progress = Progress::new(ProgressLines::new(quiet)?);
     stop::install();
     let result = wheeltrack::report::simulate(&scenario, &path.display().to_string(), out, &mut |at| {
         progress.update(at);
@@ -473,7 +509,7 @@ fn sweep(file: &Path, out: Option<&Path>, jobs: Option<usize>, keep_histories: b
         None => cores,
     };
     // Every point is checked before anything runs, on the sweep's threads.
-    let checking = ProgressLines::new(quiet || print_points);
+    let checking = ProgressLines::new(quiet || print_points)?;
     let on_checked = move |checked: usize, points: usize| checking.tick(|| format!("checked {checked}/{points} points before running them"));
     let sweep = wheeltrack::sweep::Sweep::load_with_jobs_reporting(file, jobs, &on_checked)?;
     if print_points {
@@ -504,7 +540,7 @@ fn sweep(file: &Path, out: Option<&Path>, jobs: Option<usize>, keep_histories: b
     }
     stop::install();
     let options = wheeltrack::sweep::run::Options { jobs, keep_histories };
-    let lines = ProgressLines::new(quiet);
+    let lines = ProgressLines::new(quiet)?;
     let on_point = |done: usize| {
         bar.set_position(done as u64);
         lines.tick(|| format!("{done}/{points} points ({:.0} %)", 100.0 * done as f64 / points.max(1) as f64));

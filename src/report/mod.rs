@@ -15,6 +15,8 @@
 //! variables` choose (default: all); the figure's panels are its
 //! `[[plot.panels]]` (default: [`plot::default_panels`]).
 //!
+//! The files of an earlier study of the same name that this one would write
+//! are removed first, so a failed study leaves none to pass for its results.
 //! Everything is written to hidden temporary files in the output directory
 //! and renamed only when every run has succeeded; on any error the temporary
 //! files (and an output directory this call created) are removed, so no
@@ -149,8 +151,12 @@ pub fn simulate(
         };
         Error::Scenario { file: source.to_string(), message: format!("{what}: {e}") }
     };
+    // An earlier run's results must not pass for this one's if it fails: the
+    // files this study would write go first (as `wheeltrack sweep` removes its
+    // table), before anything can fail.
+    remove_earlier_results(scenario, &runs, out_dir)?;
     // Build every simulation first: bad parameters and a bedding too short at
-    // rest fail here, before any file is touched.
+    // rest fail here, before any file is written.
     let mut sims = Vec::with_capacity(runs.len());
     for run in &runs {
         sims.push(Simulation::new(run.params.clone()).map_err(|e| run_error(run, e))?);
@@ -228,6 +234,25 @@ pub fn simulate(
     std::fs::write(&tmp, svg).map_err(|e| Error::Io(format!("{}: {e}", tmp.display())))?;
     files.commit()?;
     Ok(StudyReport { runs: reports, svg: svg_path })
+}
+
+/// Removes the CSV, impacts CSV and SVG files `runs` of `scenario` would
+/// write into `out_dir` (only those: other scenarios' files and other
+/// variants' are left alone).
+fn remove_earlier_results(scenario: &Scenario, runs: &[Run], out_dir: &Path) -> Result<()> {
+    let names = runs
+        .iter()
+        .flat_map(|run| [csv_file_name(&scenario.name, run), impacts_file_name(&scenario.name, run)])
+        .chain(std::iter::once(format!("{}.svg", scenario.name)));
+    for name in names {
+        let path = out_dir.join(name);
+        match std::fs::remove_file(&path) {
+            Ok(()) => {}
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
+            Err(e) => return Err(Error::Io(format!("cannot remove the earlier result {}: {e}", path.display()))),
+        }
+    }
+    Ok(())
 }
 
 /// Output files written under temporary names, renamed on commit and
