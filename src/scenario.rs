@@ -229,7 +229,13 @@ impl Scenario {
         let raw: ScenarioFile = crate::toml_tables::from_str(text).map_err(|e| scenario_error(describe_toml_error(text, &e)))?;
         // Profile files are named relative to the scenario file.
         let base = Path::new(file).parent().filter(|p| !p.as_os_str().is_empty());
-        let scenario = raw.resolve(stem, base).map_err(scenario_error)?;
+        let scenario = raw.resolve(stem, base).map_err(|e| {
+            let line = e.at.as_deref().and_then(|name| locate(text, name));
+            scenario_error(match line {
+                Some(line) => format!("line {line}: {}", e.message),
+                None => e.message,
+            })
+        })?;
         scenario.validate().map_err(|e| {
             let line = match &e {
                 Error::InvalidParameter { name, .. } => locate(text, name),
@@ -583,6 +589,27 @@ fn locate(text: &str, name: &str) -> Option<usize> {
         text.lines().position(|l| l.trim_start().starts_with(&header)).map(|i| i + 1)
     })
     .or_else(|| {
+        // Too many flats or harmonics, as validate names them
+        // (`wheel[1].flats`): the first `[[wheel1.flats]]` beyond the last allowed.
+        let (wheel, list) = name.strip_prefix("wheel[")?.split_once("].")?;
+        let (list, most) = match list {
+            "flats" => ("flats", crate::params::MAX_FLATS),
+            "harmonics" => ("harmonics", crate::params::MAX_HARMONICS),
+            _ => return None,
+        };
+        let header = format!("[[wheel{wheel}.{list}]]");
+        let headers: Vec<usize> =
+            text.lines().enumerate().filter(|(_, l)| l.trim_start().starts_with(&header)).map(|(i, _)| i + 1).collect();
+        headers.get(most).or(headers.first()).copied()
+    })
+    .or_else(|| {
+        // The finite track is the default: a vehicle too long for it is
+        // refused as track.kind, which the file then usually sets nowhere;
+        // the key that made it wrong is vehicle.model.
+        (name == "track.kind").then_some(())?;
+        locate_key(text, "vehicle.model")
+    })
+    .or_else(|| {
         // Too many sensors: the first `[[sensors]]` beyond the last allowed.
         (name == "sensors").then_some(())?;
         let headers: Vec<usize> =
@@ -877,6 +904,39 @@ struct FlatFile {
 }
 
 
+/// An error of resolving the file into a [`Scenario`], and the parameter it
+/// is about as [`locate`] takes it (e.g. `wheel[1].flat[2].position`,
+/// `speed (variant "x")`), so that the message can give its line.
+struct ResolveError {
+    message: String,
+    at: Option<String>,
+}
+
+impl From<String> for ResolveError {
+    fn from(message: String) -> Self {
+        ResolveError { message, at: None }
+    }
+}
+
+impl From<&str> for ResolveError {
+    fn from(message: &str) -> Self {
+        ResolveError { message: message.to_string(), at: None }
+    }
+}
+
+/// `message` about parameter `at` ([`ResolveError`]).
+fn located(message: String, at: String) -> ResolveError {
+    ResolveError { message, at: Some(at) }
+}
+
+/// `name` as [`locate`] takes it, in `variant` when given.
+fn in_variant(name: String, variant: Option<&str>) -> String {
+    match variant {
+        Some(label) => format!("{name} (variant \"{label}\")"),
+        None => name,
+    }
+}
+
 /// An angle given in rad (`key`) or degrees (`key_deg`), not both.
 fn angle(rad: Option<f64>, deg: Option<f64>, what: &str, key: &str, required: bool) -> std::result::Result<f64, String> {
     match (rad, deg) {
@@ -928,16 +988,34 @@ impl FlatFile {
     }
 }
 
-fn harmonics(list: &[HarmonicFile], prefix: &str) -> std::result::Result<Vec<Harmonic>, String> {
-    list.iter().enumerate().map(|(j, h)| h.resolve(&format!("{prefix}.harmonics[{}]", j + 1))).collect()
+/// Wheel `wheel`'s harmonics (`prefix`: how messages name the wheel's table).
+fn harmonics(list: &[HarmonicFile], prefix: &str, wheel: usize, variant: Option<&str>) -> std::result::Result<Vec<Harmonic>, ResolveError> {
+    list.iter()
+        .enumerate()
+        .map(|(j, h)| {
+            h.resolve(&format!("{prefix}.harmonics[{}]", j + 1)).map_err(|message| ResolveError {
+                message,
+                at: Some(in_variant(format!("wheel[{wheel}].harmonic[{}].phase", j + 1), variant)),
+            })
+        })
+        .collect()
 }
 
-fn flats(list: &[FlatFile], prefix: &str) -> std::result::Result<Vec<Flat>, String> {
-    list.iter().enumerate().map(|(k, f)| f.resolve(&format!("{prefix}.flats[{}]", k + 1))).collect()
+/// Wheel `wheel`'s flats (`prefix`: how messages name the wheel's table).
+fn flats(list: &[FlatFile], prefix: &str, wheel: usize, variant: Option<&str>) -> std::result::Result<Vec<Flat>, ResolveError> {
+    list.iter()
+        .enumerate()
+        .map(|(k, f)| {
+            f.resolve(&format!("{prefix}.flats[{}]", k + 1)).map_err(|message| ResolveError {
+                message,
+                at: Some(in_variant(format!("wheel[{wheel}].flat[{}].position", k + 1), variant)),
+            })
+        })
+        .collect()
 }
 
 impl ScenarioFile {
-    fn resolve(self, stem: &str, base: Option<&Path>) -> std::result::Result<Scenario, String> {
+    fn resolve(self, stem: &str, base: Option<&Path>) -> std::result::Result<Scenario, ResolveError> {
         let mut wheels = Vec::with_capacity(MAX_WHEELS);
         for (i, w) in self.wheels().into_iter().enumerate() {
             let prefix = format!("wheel{}", i + 1);
@@ -945,7 +1023,11 @@ impl ScenarioFile {
                 Some(p) => Some(p.load(base, &prefix)?),
                 None => None,
             };
-            wheels.push(WheelDefects { harmonics: harmonics(&w.harmonics, &prefix)?, flats: flats(&w.flats, &prefix)?, profile });
+            wheels.push(WheelDefects {
+                harmonics: harmonics(&w.harmonics, &prefix, i + 1, None)?,
+                flats: flats(&w.flats, &prefix, i + 1, None)?,
+                profile,
+            });
         }
         let variables = match self.output.variables {
             Some(v) if v.is_empty() => {
@@ -971,7 +1053,7 @@ impl ScenarioFile {
             params.observation_point = x;
         }
         params.sensors = self.sensors;
-        if let Some(v) = speed(self.speed, self.speed_kmh, "")? {
+        if let Some(v) = speed(self.speed, self.speed_kmh, "").map_err(|e| located(e, "speed".to_string()))? {
             params.speed = v;
         }
         for (i, w) in wheels.into_iter().enumerate() {
@@ -984,17 +1066,18 @@ impl ScenarioFile {
         for (k, v) in self.variants.iter().enumerate() {
             let what = format!("variants[{}] (\"{}\")", k + 1, clip(&v.label));
             let mut p = params.clone();
-            if let Some(s) = speed(v.speed, v.speed_kmh, &format!("{what}: "))? {
+            let at = in_variant("speed".to_string(), Some(&v.label));
+            if let Some(s) = speed(v.speed, v.speed_kmh, &format!("{what}: ")).map_err(|e| located(e, at))? {
                 p.speed = s;
             }
             for (i, w) in v.wheels().into_iter().enumerate() {
                 let Some(w) = w else { continue };
                 let prefix = format!("{what}.wheel{}", i + 1);
                 if let Some(h) = &w.harmonics {
-                    p.wheels[i].harmonics = harmonics(h, &prefix)?;
+                    p.wheels[i].harmonics = harmonics(h, &prefix, i + 1, Some(&v.label))?;
                 }
                 if let Some(f) = &w.flats {
-                    p.wheels[i].flats = flats(f, &prefix)?;
+                    p.wheels[i].flats = flats(f, &prefix, i + 1, Some(&v.label))?;
                 }
             }
             variants.push(Variant { label: v.label.clone(), params: p, duration: v.duration.unwrap_or(self.duration) });

@@ -40,14 +40,14 @@ fn error(text: &str) -> String {
 #[test]
 fn a_grid_is_the_cartesian_product_with_the_last_axis_fastest() {
     let s = parse(&format!(
-        "{BASE}\n[[axes]]\nname = \"speed_kmh\"\nvalues = [60, 120]\n[[axes]]\nname = \"wheel1.flats[0].depth\"\nrange = {{ start = 1e-4, stop = 1e-3, count = 3 }}\n"
+        "{BASE}\n[[axes]]\nname = \"speed_kmh\"\nvalues = [60, 120]\n[[axes]]\nname = \"wheel1.flats[1].depth\"\nrange = {{ start = 1e-4, stop = 1e-3, count = 3 }}\n"
     ))
     .unwrap();
     assert_eq!(s.design, Design::Grid);
     assert_eq!(s.len(), 6);
-    assert_eq!(s.describe(&s.values(0)), "speed_kmh = 60, wheel1.flats[0].depth = 1e-4");
-    assert_eq!(s.describe(&s.values(1)), "speed_kmh = 60, wheel1.flats[0].depth = 5.5e-4");
-    assert_eq!(s.describe(&s.values(5)), "speed_kmh = 120, wheel1.flats[0].depth = 1e-3");
+    assert_eq!(s.describe(&s.values(0)), "speed_kmh = 60, wheel1.flats[1].depth = 1e-4");
+    assert_eq!(s.describe(&s.values(1)), "speed_kmh = 60, wheel1.flats[1].depth = 5.5e-4");
+    assert_eq!(s.describe(&s.values(5)), "speed_kmh = 120, wheel1.flats[1].depth = 1e-3");
     let p = s.scenario(4).unwrap().params;
     assert_eq!(p.speed.0, 120.0 / 3.6);
     assert_eq!(p.wheels[0].flats[0].depth, 5.5e-4);
@@ -77,8 +77,8 @@ fn bad_axes_are_one_error_naming_the_axis() {
     assert!(e.contains("axis track.railpad_stiff") && e.contains("unknown field `railpad_stiff`"), "{e}");
     let e = error(&axis("name = \"speed_kmh\"\nvalues = []"));
     assert!(e.contains("axis 1 (speed_kmh)") && e.contains("at least one value"), "{e}");
-    let e = error(&axis("name = \"wheel1.flats[0].depth\"\nvalues = [1e-3, 0.5]"));
-    assert!(e.contains("axis wheel1.flats[0].depth = 0.5") && e.contains("wheel[1].flat[1].depth"), "{e}");
+    let e = error(&axis("name = \"wheel1.flats[1].depth\"\nvalues = [1e-3, 0.5]"));
+    assert!(e.contains("axis wheel1.flats[1].depth = 0.5") && e.contains("wheel[1].flat[1].depth"), "{e}");
     let e = error(&axis("name = \"wheel1.flats[2].depth\"\nvalues = [1e-3]"));
     assert!(e.contains("axis wheel1.flats[2].depth") && e.contains("has 1 entry"), "{e}");
     let e = error(&axis("name = \"speed_kmh\"\nvalues = [100, 900]"));
@@ -103,9 +103,9 @@ fn bad_axes_are_one_error_naming_the_axis() {
     assert!(e.contains("axis 1 (speed_kmh)") && e.contains("std = 0 > 0"), "{e}");
     // Values drawn out of range: a normal law reaching negative depths.
     let e = error(&format!(
-        "samples = 200\n{BASE}\n[[axes]]\nname = \"wheel1.flats[0].depth\"\ndistribution = {{ law = \"normal\", mean = 1e-3, std = 1e-3 }}\n"
+        "samples = 200\n{BASE}\n[[axes]]\nname = \"wheel1.flats[1].depth\"\ndistribution = {{ law = \"normal\", mean = 1e-3, std = 1e-3 }}\n"
     ));
-    assert!(e.contains("wheel1.flats[0].depth = -") && e.contains("wheel[1].flat[1].depth"), "{e}");
+    assert!(e.contains("wheel1.flats[1].depth = -") && e.contains("wheel[1].flat[1].depth"), "{e}");
     // Sizes and spans the numbers cannot hold: refused before anything is built
     // (a count of 2^62 panicked allocating its values).
     let e = error(&axis("name = \"speed_kmh\"\nrange = { start = 40, stop = 200, count = 4611686018427387904 }"));
@@ -126,7 +126,7 @@ fn bad_axes_are_one_error_naming_the_axis() {
 fn random_sweeps_are_seeded_latin_hypercubes() {
     let text = |seed: u64| {
         format!(
-            "samples = 40\nseed = {seed}\n{BASE}\n[[axes]]\nname = \"wheel1.flats[0].depth\"\ndistribution = {{ law = \"log_normal\", median = 1e-3, sigma = 0.5 }}\n[[axes]]\nname = \"wheel1.flats[0].position_deg\"\ndistribution = {{ law = \"uniform\", low = 0, high = 360 }}\n"
+            "samples = 40\nseed = {seed}\n{BASE}\n[[axes]]\nname = \"wheel1.flats[1].depth\"\ndistribution = {{ law = \"log_normal\", median = 1e-3, sigma = 0.5 }}\n[[axes]]\nname = \"wheel1.flats[1].position_deg\"\ndistribution = {{ law = \"uniform\", low = 0, high = 360 }}\n"
         )
     };
     let a = parse(&text(5)).unwrap();
@@ -163,7 +163,7 @@ fn the_table_does_not_depend_on_jobs_bit_for_bit() {
     let file = sweep_file(
         &dir,
         "jobs",
-        &format!("name = \"jobs\"\n{BASE}\n[[axes]]\nname = \"speed_kmh\"\nvalues = [80, 100, 120]\n[[axes]]\nname = \"wheel1.flats[0].depth\"\nvalues = [5e-4, 1e-3, 2e-3]\n"),
+        &format!("name = \"jobs\"\n{BASE}\n[[axes]]\nname = \"speed_kmh\"\nvalues = [80, 100, 120]\n[[axes]]\nname = \"wheel1.flats[1].depth\"\nvalues = [5e-4, 1e-3, 2e-3]\n"),
     );
     let mut tables = Vec::new();
     for jobs in ["1", "2", "3"] {
@@ -177,7 +177,7 @@ fn the_table_does_not_depend_on_jobs_bit_for_bit() {
     assert_eq!(tables[0], tables[2]);
     let lines: Vec<&str> = tables[0].lines().collect();
     assert_eq!(lines.len(), 10);
-    assert!(lines[0].starts_with("point,speed_kmh,wheel1.flats[0].depth,status,wheel[1].peak_force_ratio,"), "{}", lines[0]);
+    assert!(lines[0].starts_with("point,speed_kmh,wheel1.flats[1].depth,status,wheel[1].peak_force_ratio,"), "{}", lines[0]);
     assert!(lines[0].ends_with("wheel[2].impact_max,error"));
     assert!(lines[1].starts_with("0,80,5e-4,ok,"), "{}", lines[1]);
     // Each point's metrics are those of the same scenario run by `wheeltrack simulate`.
@@ -216,7 +216,7 @@ type = "completely_rounded"
 depth = 1e-3
 position_deg = 10
 [[axes]]
-name = "wheel1.flats[0].depth"
+name = "wheel1.flats[1].depth"
 values = [1e-3, 3e-3, 5e-4]
 "#,
     );
@@ -224,7 +224,7 @@ values = [1e-3, 3e-3, 5e-4]
     let o = run(&["sweep", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "--jobs", "2"]);
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(101), "{stderr}");
-    assert!(stderr.contains("1 of 3 points failed") && stderr.contains("point 1 (wheel1.flats[0].depth = 3e-3)"), "{stderr}");
+    assert!(stderr.contains("1 of 3 points failed") && stderr.contains("point 1 (wheel1.flats[1].depth = 3e-3)"), "{stderr}");
     let table = std::fs::read_to_string(out.join("failing.csv")).unwrap();
     let rows: Vec<&str> = table.lines().collect();
     assert_eq!(rows.len(), 4);
@@ -297,7 +297,7 @@ fn the_figure_fits_the_design() {
     let random = sweep_file(
         &dir,
         "random",
-        &format!("name = \"random\"\nsamples = 12\n{BASE}\n[[axes]]\nname = \"wheel1.flats[0].depth\"\ndistribution = {{ law = \"uniform\", low = 1e-4, high = 2e-3 }}\n"),
+        &format!("name = \"random\"\nsamples = 12\n{BASE}\n[[axes]]\nname = \"wheel1.flats[1].depth\"\ndistribution = {{ law = \"uniform\", low = 1e-4, high = 2e-3 }}\n"),
     );
     // One axis: lines.
     let line = sweep_file(&dir, "line", &format!("name = \"line\"\n{BASE}\n[[axes]]\nname = \"speed_kmh\"\nvalues = [60, 120]\n"));
@@ -305,7 +305,7 @@ fn the_figure_fits_the_design() {
     let heat = sweep_file(
         &dir,
         "heat",
-        &format!("name = \"heat\"\n{BASE}\n[[axes]]\nname = \"speed_kmh\"\nvalues = [60, 120]\n[[axes]]\nname = \"wheel1.flats[0].depth\"\nvalues = [5e-4, 2e-3]\n"),
+        &format!("name = \"heat\"\n{BASE}\n[[axes]]\nname = \"speed_kmh\"\nvalues = [60, 120]\n[[axes]]\nname = \"wheel1.flats[1].depth\"\nvalues = [5e-4, 2e-3]\n"),
     );
     let out = dir.join("out");
     for (file, name, text) in [(&random, "random", "empirical CDF; share above 3 P_w"), (&line, "line", "largest peak"), (&heat, "heat", "contours labelled")] {
@@ -328,7 +328,7 @@ fn an_interrupted_sweep_leaves_no_table() {
     let file = sweep_file(
         &dir,
         "long",
-        &format!("name = \"long\"\nsamples = 100000\n{BASE}\n[[axes]]\nname = \"wheel1.flats[0].depth\"\ndistribution = {{ law = \"uniform\", low = 1e-4, high = 2e-3 }}\n"),
+        &format!("name = \"long\"\nsamples = 100000\n{BASE}\n[[axes]]\nname = \"wheel1.flats[1].depth\"\ndistribution = {{ law = \"uniform\", low = 1e-4, high = 2e-3 }}\n"),
     );
     let out = dir.join("out");
     let child = Command::new(BIN)
@@ -425,4 +425,39 @@ fn a_range_of_whole_numbers_sweeps_an_integer_parameter() {
     // A fractional step stays real: an integer parameter refuses it by name.
     let e = error(&format!("{BASE}\n[[axes]]\nname = \"vehicle.cars\"\nrange = {{start = 1, stop = 2, count = 3}}\n"));
     assert!(e.contains("vehicle.cars"), "{e}");
+}
+
+/// A sweep file that is not valid TOML: one line naming the file and the
+/// line (as `simulate` reports a scenario's), not toml's multi-line
+/// excerpt with its caret art.
+#[test]
+fn a_toml_error_is_one_line_with_its_line_number() {
+    let dir = temp_dir("toml-error");
+    let file = sweep_file(&dir, "broken", "name = \"broken\"\n[base]\nduration = 0.01\n[[axes]]\nname = \"speed_kmh\"\nvalues = [1, \n");
+    let o = run(&["sweep", file.to_str().unwrap(), "--out", dir.join("out").to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    let lines: Vec<&str> = stderr.lines().collect();
+    assert_eq!(lines.len(), 1, "{stderr}");
+    assert!(lines[0].starts_with("error: ") && lines[0].contains("broken.toml: line 7, column 1 (in [[axes]])"), "{stderr}");
+    assert!(!lines[0].contains('^') && !lines[0].contains(" | "), "no caret art: {stderr}");
+    assert!(!dir.join("out").exists());
+}
+
+/// List entries in axis names count from 1, as the scenario loader's
+/// messages (`wheel1.flats[1]`) and the FMU's names (`wheel[1].flat[1]`):
+/// `[1]` is the base's first `[[wheel1.flats]]`, `[0]` is refused.
+#[test]
+fn axis_list_indices_count_from_1_like_every_message() {
+    let two = format!("{BASE}[[base.wheel1.flats]]\ntype = \"new\"\ndepth = 2e-4\nposition_deg = 200\n");
+    let s = parse(&format!("{two}\n[[axes]]\nname = \"wheel1.flats[2].depth\"\nvalues = [3e-4]\n")).unwrap();
+    let p = s.scenario(0).unwrap().params;
+    assert_eq!((p.wheels[0].flats[0].depth, p.wheels[0].flats[1].depth), (1e-3, 3e-4), "[2] is the second flat");
+    let e = error(&format!("{two}\n[[axes]]\nname = \"wheel1.flats[0].depth\"\nvalues = [3e-4]\n"));
+    assert!(e.contains("axis wheel1.flats[0].depth") && e.contains("count from 1") && e.contains("no wheel1.flats[0]"), "{e}");
+    let e = error(&format!("{two}\n[[axes]]\nname = \"wheel1.flats[3].depth\"\nvalues = [3e-4]\n"));
+    assert!(e.contains("has 2 entries (counted from 1), so there is no wheel1.flats[3]"), "{e}");
+    // The axis's entry and the loader's name for it are the same flat.
+    let e = error(&format!("{two}\n[[axes]]\nname = \"wheel1.flats[2].depth\"\nvalues = [-1e-3]\n"));
+    assert!(e.contains("axis wheel1.flats[2].depth = -1e-3") && e.contains("wheel[1].flat[2].depth"), "{e}");
 }

@@ -31,7 +31,7 @@ type = "completely_rounded"
 depth = 1e-3
 position_deg = 180
 [[axes]]
-name = "wheel1.flats[0].depth"
+name = "wheel1.flats[1].depth"
 distribution = {{ law = "uniform", low = 1e-4, high = 2e-3 }}
 [[axes]]
 name = "speed_kmh"

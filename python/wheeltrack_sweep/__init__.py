@@ -3,7 +3,7 @@ with fmpy on a Dask cluster, writing the same table as ``wheeltrack sweep``.
 
 The points (each one's FMI start values, stop time and output step) come
 from the native CLI, ``wheeltrack sweep FILE --print-points``: the sweep's
-axes name scenario keys (``speed_kmh``, ``wheel1.flats[0].position_deg``,
+axes name scenario keys (``speed_kmh``, ``wheel1.flats[1].position_deg``,
 ``contact.model``) that only the scenario loader turns into FMI values, and
 random points come from the CLI's seeded generator, so both drivers run the
 same points bit for bit. The FMU is sent to the workers once (scattered to

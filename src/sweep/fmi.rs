@@ -7,7 +7,7 @@
 //! `speed`, …).
 //!
 //! Why the CLI resolves the points rather than the Python side: a sweep
-//! axis names a scenario key (`wheel1.flats[0].position_deg`, `speed_kmh`,
+//! axis names a scenario key (`wheel1.flats[1].position_deg`, `speed_kmh`,
 //! `contact.model = "hertz"`), which becomes FMI values only through the
 //! scenario loader (degrees to radians, km/h to m/s, names of enumerations
 //! to codes, defaults derived from other parameters); random points come from

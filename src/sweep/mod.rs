@@ -26,7 +26,8 @@
 //!
 //! [[axes]]
 //! name = "speed_kmh"               # the scenario key, dotted: track.railpad_stiffness,
-//!                                  #   wheel1.flats[0].depth (0-based list index), contact.model
+//!                                  #   wheel1.flats[1].depth (list entries counted from 1,
+//!                                  #   as in errors and the FMU's wheel[1].flat[1]), contact.model
 //! values = [40, 80, 120]           # grid: a list of values (numbers, strings), or
 //! range = { start = 40, stop = 200, count = 17, scale = "linear" }  # or "log"
 //! distribution = { law = "log_normal", median = 1e-3, sigma = 0.5 } # random sweeps:
@@ -189,7 +190,7 @@ struct Segment {
 }
 
 fn parse_name(name: &str) -> std::result::Result<Vec<Segment>, String> {
-    let bad = || format!("\"{}\" is not a dotted scenario key (e.g. speed_kmh, track.railpad_stiffness, wheel1.flats[0].depth)", clip(name));
+    let bad = || format!("\"{}\" is not a dotted scenario key (e.g. speed_kmh, track.railpad_stiffness, wheel1.flats[1].depth)", clip(name));
     if name.is_empty() {
         return Err(bad());
     }
@@ -244,9 +245,16 @@ fn set_path(table: &mut toml::Table, path: &[Segment], value: Value) -> std::res
                     Some(_) => return Err(format!("{walked} is not a list in the base scenario")),
                     None => return Err(format!("the base scenario has no {walked} list (an index needs its entry, e.g. a [[{walked}]] table)")),
                 };
+                // Counted from 1, as the scenario loader's messages
+                // (`wheel1.flats[1]`) and the FMU's names (`wheel[1].flat[1]`) count.
+                if i == 0 {
+                    return Err(format!(
+                        "list indices count from 1 ({walked}[1] is the first entry, as in the scenario's messages and the FMU's names), so there is no {walked}[0]"
+                    ));
+                }
                 let n = list.len();
-                let entry = list.get_mut(i).ok_or_else(|| {
-                    format!("the base scenario's {walked} has {n} entr{} (indices from 0), so there is no {walked}[{i}]", if n == 1 { "y" } else { "ies" })
+                let entry = list.get_mut(i - 1).ok_or_else(|| {
+                    format!("the base scenario's {walked} has {n} entr{} (counted from 1), so there is no {walked}[{i}]", if n == 1 { "y" } else { "ies" })
                 })?;
                 walked.push_str(&format!("[{i}]"));
                 if last {
@@ -787,9 +795,9 @@ mod tests {
 
     #[test]
     fn names_are_parsed_into_keys_and_indices() {
-        let p = parse_name("wheel1.flats[0].depth").unwrap();
+        let p = parse_name("wheel1.flats[1].depth").unwrap();
         assert_eq!(p.len(), 3);
-        assert_eq!(p[1], Segment { key: "flats".into(), index: Some(0) });
+        assert_eq!(p[1], Segment { key: "flats".into(), index: Some(1) });
         assert!(parse_name("wheel1..depth").is_err());
         assert!(parse_name("a[x]").is_err());
     }
