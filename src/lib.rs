@@ -37,6 +37,7 @@ pub mod profile;
 pub mod rail;
 pub mod report;
 pub mod scenario;
+pub mod sensor_coverage;
 pub mod simulation;
 pub mod solver;
 pub mod step_control;

@@ -293,7 +293,12 @@ fn fmu_sensors_report_what_the_native_sensors_report() {
     assert_eq!(fmu.set_integer(&[vr("sensors.count")], &[2]), fmi2OK);
     assert_eq!(fmu.set("sensor[1].position", 4.2), fmi2OK);
     assert_eq!(fmu.set("sensor[2].position", -3.0), fmi2OK);
-    assert_eq!(fmu.exit_init(), fmi2OK);
+    // Sensor 2 is off the rail: accepted, with a warning (issue 27.7).
+    assert_eq!(fmu.exit_init(), fmi2Status::fmi2Warning, "{}", fmu.log.text());
+    let warnings: Vec<_> = fmu.log.messages().into_iter().filter(|m| m.status == fmi2Status::fmi2Warning as i32).collect();
+    assert_eq!(warnings.len(), 1, "{}", fmu.log.text());
+    assert_eq!(warnings[0].category, "logStatusWarning");
+    assert!(warnings[0].text.starts_with("fmi2ExitInitializationMode: sensor[2].position = -3 m is off the finite track (0, L = 9 m)"), "{}", warnings[0].text);
     let mut p = default_params();
     p.sensors = [4.2, -3.0].map(|position| wheeltrack::params::SensorParams { position }).to_vec();
     let mut sim = Simulation::new(p).unwrap();
@@ -316,7 +321,9 @@ fn fmu_state_with_other_sensors_rebuilds_the_simulation() {
     let fmu = Fmu::initializing("sensor-state", None);
     assert_eq!(fmu.set_integer(&[vr("sensors.count")], &[2]), fmi2OK);
     assert_eq!(fmu.set("sensor[1].position", 4.2), fmi2OK);
-    assert_eq!(fmu.exit_init(), fmi2OK);
+    // On the rail (its start value 0 is the pinned end: off the track, a warning).
+    assert_eq!(fmu.set("sensor[2].position", 6.0), fmi2OK);
+    assert_eq!(fmu.exit_init(), fmi2OK, "{}", fmu.log.text());
     run(&fmu, 50, H);
     let (status, mut state) = fmu.get_state();
     assert_eq!(status, fmi2OK);

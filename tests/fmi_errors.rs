@@ -889,7 +889,10 @@ fn sensors_beyond_16_and_a_position_that_is_not_finite_are_named_at_exit_initial
     assert_eq!(fmu.enter_init(), fmi2OK);
     assert_eq!(fmu.set_integer(&[vr("sensors.count")], &[16]), fmi2OK);
     assert_eq!(fmu.set("sensor[16].position", -1e6), fmi2OK);
-    assert_eq!(fmu.exit_init(), fmi2OK, "{}", fmu.log.text());
+    // Accepted; the sensors off the rail (all 16: the others start at 0) are
+    // named in warnings (issue 27.7).
+    assert_eq!(fmu.exit_init(), fmi2Status::fmi2Warning, "{}", fmu.log.text());
+    assert!(fmu.log.text().contains("sensor[16].position = -1000000 m is off the finite track"), "{}", fmu.log.text());
 }
 
 /// Issue 11: a defect on a wheel the vehicle does not have, and a whole car

@@ -211,3 +211,59 @@ fn csv_columns_exist_only_for_the_defined_sensors() {
     let e = Scenario::from_toml_str("duration = 0.01\n[output]\nvariables = [\"sensor[1].*\"]\n", "d.toml").unwrap_err().to_string();
     assert!(e.contains("sensor[1].*"), "{e}");
 }
+
+/// Issue 27.7: a sensor the track never covers is accepted but warned about,
+/// from one place (`sensor_coverage::warnings`) for the CLI and the FMU:
+/// the finite track covers (0, L); on the moving track a sensor behind the
+/// vehicle's last wheel at the start is never passed.
+#[test]
+fn sensors_the_track_never_covers_are_warned_about() {
+    use wheeltrack::sensor_coverage::{fmi_name, scenario_name, warnings};
+    let mut p = default_params();
+    let length = p.track.rail_length();
+    assert_eq!(length, 9.0);
+    p.sensors = sensors(&[-1.0, 0.0, 4.8, 8.99, 9.0, 12.0]);
+    let w = warnings(&p, scenario_name);
+    assert_eq!(w.len(), 4, "{w:#?}");
+    for (line, (k, x)) in w.iter().zip([(1, "-1"), (2, "0"), (5, "9"), (6, "12")]) {
+        assert_eq!(line, &format!("sensors[{k}].position = {x} m is off the finite track (0, L = 9 m): it reads 0 for the whole run"));
+    }
+    assert!(warnings(&p, fmi_name)[3].starts_with("sensor[6].position = 12 m"));
+    // What the warning says: it reads 0 and is not covered all run.
+    p.sensors = sensors(&[12.0]);
+    assert!(run(p, 0.01, 1e-3).iter().all(|o| !o.sensors[0].covered && o.sensors[0].rail_displacement == 0.0));
+    // The moving track: the half car's rear wheel starts 2 l_t behind the front one.
+    let mut p = default_params();
+    p.track.kind = wheeltrack::params::TrackKind::Moving;
+    p.vehicle.initial_position = Some(50.0);
+    let rear = 50.0 - p.vehicle.wheel_offset(1);
+    p.sensors = sensors(&[rear - 0.5, rear + 0.5, 400.0]);
+    let w = warnings(&p, scenario_name);
+    assert_eq!(w.len(), 1, "{w:#?}");
+    assert!(w[0].starts_with(&format!("sensors[1].position = {} m is behind the vehicle's last wheel at the start (x = {rear} m)", rear - 0.5)), "{}", w[0]);
+    // Ahead of it (even far ahead) no warning: the run may reach it.
+    p.sensors = sensors(&[rear + 0.5, 400.0]);
+    assert!(warnings(&p, scenario_name).is_empty());
+}
+
+/// The CLI prints the warning on stderr and runs.
+#[test]
+fn simulate_warns_of_a_sensor_off_the_track_and_runs() {
+    let dir = std::env::temp_dir().join(format!("wheeltrack-sensor-warning-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("off.toml"), "duration = 0.002\n[[sensors]]\nposition = 4.8\n[[sensors]]\nposition = 10.5\n").unwrap();
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_wheeltrack"))
+        .arg("simulate")
+        .arg(dir.join("off.toml"))
+        .arg("--out")
+        .arg(dir.join("out"))
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    let warnings: Vec<&str> = stderr.lines().filter(|l| l.starts_with("warning: ")).collect();
+    assert_eq!(warnings.len(), 1, "{stderr}");
+    assert!(warnings[0].contains("off.toml: sensors[2].position = 10.5 m is off the finite track (0, L = 9 m)"), "{stderr}");
+    assert!(dir.join("out/off.csv").exists());
+}

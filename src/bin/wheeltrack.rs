@@ -463,6 +463,11 @@ fn simulate(path: &Path, out: &Path, quiet: bool) -> wheeltrack::Result<()> {
         if runs.len() == 1 { "" } else { "s" },
         scenario.output_step
     );
+    // A sensor the track never covers reads 0 all run: say so before it runs.
+    // Variants change speed, duration and wheels only, not the track or sensors.
+    for warning in wheeltrack::sensor_coverage::warnings(&scenario.params, wheeltrack::sensor_coverage::scenario_name) {
+        eprintln!("warning: {}: {warning}", path.display());
+    }
     let mut progress = Progress::new(ProgressLines::new(quiet)?);
     stop::install();
     let result = wheeltrack::report::simulate(&scenario, &path.display().to_string(), out, &mut |at| {

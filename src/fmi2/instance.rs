@@ -527,6 +527,7 @@ impl Instance {
         self.terminated = false;
         self.last_step_status = fmi2Status::fmi2OK;
         self.mode = Mode::StepComplete;
+        let mut status = fmi2Status::fmi2OK;
         if let Some(sim) = &self.simulation {
             let o = sim.outputs();
             self.event(&format!(
@@ -534,8 +535,13 @@ impl Instance {
                 o.wheels[0].contact_force,
                 sim.step_size()
             ));
+            // A sensor the track never covers reads 0 all run: say so (the CLI warns the same).
+            for warning in crate::sensor_coverage::warnings(sim.params(), crate::sensor_coverage::fmi_name) {
+                self.logger.log(fmi2Status::fmi2Warning, crate::fmi2::logger::LOG_STATUS_WARNING, &format!("fmi2ExitInitializationMode: {warning}"));
+                status = fmi2Status::fmi2Warning;
+            }
         }
-        Ok(fmi2Status::fmi2OK)
+        Ok(status)
     }
 
     /// `fmi2Terminate`.

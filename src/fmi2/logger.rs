@@ -51,7 +51,7 @@ pub const CATEGORIES: [Category; 10] = [
     Category { name: c"logSingularLinearSystems", description: "Singular linear systems (never raised: the static equilibrium is solved directly)", status: false },
     Category { name: c"logNonlinearSystems", description: "Nonlinear systems (the Newton solve of the static equilibrium)", status: false },
     Category { name: c"logDynamicsStateChanges", description: "Dynamic state selection changes (never raised)", status: false },
-    Category { name: c"logStatusWarning", description: "Why a function returned fmi2Warning (a step whose accuracy solver.tolerance could not meet)", status: true },
+    Category { name: c"logStatusWarning", description: "Why a function returned fmi2Warning (a step whose accuracy solver.tolerance could not meet; at fmi2ExitInitializationMode, a wayside sensor the track never covers)", status: true },
     Category { name: c"logStatusDiscard", description: "Why fmi2DoStep returned fmi2Discard (a wheel left the modelled track)", status: true },
     Category { name: c"logStatusError", description: "Why a function returned fmi2Error", status: true },
     Category { name: c"logStatusFatal", description: "Why a function returned fmi2Fatal", status: true },
