@@ -205,7 +205,7 @@ typedef int fmi2StatusKind;
 // `vehicle.moving_force` (parameter Real, N): moving constant load P (vehicle.model = 0), in (0, 1e7], downward
 #define WT_VR_VEHICLE_MOVING_FORCE 25
 
-// `vehicle.body_mass` (parameter Real, kg): car body mass over one bogie, one rail m_c (> 0)
+// `vehicle.body_mass` (parameter Real, kg): car body mass over one bogie, one rail m_c (> 0); for the full car and each train car M_c = 2 m_c (M_c has no parameter of its own)
 #define WT_VR_VEHICLE_BODY_MASS 26
 
 // `vehicle.bogie_mass` (parameter Real, kg): bogie frame mass, one rail m_t (> 0)

@@ -522,7 +522,7 @@ pub struct VehicleParams {
     pub model: VehicleModel,
     /// Moving constant load `P`, N. Default 250e3 (Table 1).
     pub moving_force: f64,
-    /// Car body mass over one bogie, one rail `m_c`, kg. Default 10 140 (Zhai, `Mc/4`).
+    /// Car body mass over one bogie, one rail `m_c`, kg. Default 10 140 (Zhai, `Mc/4`). The full car's body is `M_c = 2 m_c` (no key of its own).
     pub body_mass: f64,
     /// Bogie frame mass, one rail `m_t`, kg. Default 1 587.5 (Zhai, `Mt/2`).
     pub bogie_mass: f64,

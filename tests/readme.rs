@@ -124,3 +124,26 @@ fn the_readme_study_tables_are_what_the_program_prints() {
         "README study tables are stale: paste the summaries of ./scripts/run-all-scenarios.sh"
     );
 }
+
+/// docs/model.md §2.2/§3.3's train numbers are the program's: neighbouring
+/// cars' nearest wheels 4.0 m apart (`d − 2 l_c − 2 l_t`), and the default
+/// start with the last wheel two sleeper spacings in (46.2 m for 2 cars,
+/// 119.7 m for 5).
+#[test]
+fn model_md_train_spacing_and_start_are_the_programs() {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/model.md")).expect("docs/model.md");
+    assert!(!text.contains("4.5 m apart"), "the stale 4.5 m is gone");
+    let mut p = Params::default();
+    p.vehicle.model = wheeltrack::params::VehicleModel::Train;
+    for (cars, start) in [(2, "46.2 m for 2 cars"), (5, "119.7 m for 5")] {
+        p.vehicle.cars = cars;
+        // Wheel 4 is car 1's last, wheel 5 car 2's first.
+        let gap = p.vehicle.wheel_offset(4) - p.vehicle.wheel_offset(3);
+        assert!((gap - 4.0).abs() < 1e-12, "{gap}");
+        let x = p.vehicle.start_position(&p.track);
+        let stated: f64 = start.split(' ').next().unwrap().parse().unwrap();
+        assert!((x - stated).abs() < 1e-9, "{cars} cars: start {x} m, model.md says {start}");
+        assert!(text.contains(start), "{start}");
+    }
+    assert!(text.contains("= 4.0 m` apart"));
+}

@@ -54,7 +54,7 @@ pub const WT_VR_TRACK_WINDOW_PER: fmi2ValueReference = 23;
 pub const WT_VR_VEHICLE_MODEL: fmi2ValueReference = 24;
 /// `vehicle.moving_force` (parameter Real, N): moving constant load P (vehicle.model = 0), in (0, 1e7], downward
 pub const WT_VR_VEHICLE_MOVING_FORCE: fmi2ValueReference = 25;
-/// `vehicle.body_mass` (parameter Real, kg): car body mass over one bogie, one rail m_c (> 0)
+/// `vehicle.body_mass` (parameter Real, kg): car body mass over one bogie, one rail m_c (> 0); for the full car and each train car M_c = 2 m_c (M_c has no parameter of its own)
 pub const WT_VR_VEHICLE_BODY_MASS: fmi2ValueReference = 26;
 /// `vehicle.bogie_mass` (parameter Real, kg): bogie frame mass, one rail m_t (> 0)
 pub const WT_VR_VEHICLE_BOGIE_MASS: fmi2ValueReference = 27;

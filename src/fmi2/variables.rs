@@ -1012,7 +1012,7 @@ fn parameters() -> Vec<Proto> {
             [0 => VehicleModel::MovingForce, 1 => VehicleModel::HalfCar, 2 => VehicleModel::FullCar, 3 => VehicleModel::Train]
         ),
         real_field!("vehicle.moving_force", "N", "moving constant load P (vehicle.model = 0), in (0, 1e7], downward", vehicle.moving_force).range(MOVING_FORCE),
-        real_field!("vehicle.body_mass", "kg", "car body mass over one bogie, one rail m_c (> 0)", vehicle.body_mass).range(VEHICLE_MASS),
+        real_field!("vehicle.body_mass", "kg", "car body mass over one bogie, one rail m_c (> 0); for the full car and each train car M_c = 2 m_c (M_c has no parameter of its own)", vehicle.body_mass).range(VEHICLE_MASS),
         real_field!("vehicle.bogie_mass", "kg", "bogie frame mass, one rail m_t (> 0)", vehicle.bogie_mass).range(VEHICLE_MASS),
         real_field!("vehicle.bogie_inertia", "kg.m2", "bogie pitch inertia, one rail J_t (> 0)", vehicle.bogie_inertia).range(INERTIA),
         real_field!("vehicle.wheel_mass", "kg", "wheel (half wheelset) mass m_w (> 0)", vehicle.wheel_mass).range(VEHICLE_MASS),
