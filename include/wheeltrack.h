@@ -250,100 +250,100 @@ typedef int fmi2StatusKind;
 // `vehicle.initial_position` (parameter Real, m): start position of the front wheel (or the moving force) along the rail; 0 = default: 0 for the moving force, else the last wheel at 2·l (2·l_t + 2·l for the half car); on the finite track every wheel and bedding point must lie inside the rail
 #define WT_VR_VEHICLE_INITIAL_POSITION 40
 
-// `wheel[1].initial_angle` (parameter Real, rad): initial rotation angle of wheel 1 (the front wheel) theta_10, finite
+// `wheel[1].initial_angle` (parameter Real, rad): initial rotation angle of wheel 1 (the front wheel) theta_10, in [-1000, 1000]
 #define WT_VR_WHEEL1_INITIAL_ANGLE 41
 
-// `wheel[2].initial_angle` (parameter Real, rad): initial rotation angle of wheel 2 theta_20, finite
+// `wheel[2].initial_angle` (parameter Real, rad): initial rotation angle of wheel 2 theta_20, in [-1000, 1000]
 #define WT_VR_WHEEL2_INITIAL_ANGLE 42
 
-// `wheel[3].initial_angle` (parameter Real, rad): initial rotation angle of wheel 3 theta_30, finite
+// `wheel[3].initial_angle` (parameter Real, rad): initial rotation angle of wheel 3 theta_30, in [-1000, 1000]
 #define WT_VR_WHEEL3_INITIAL_ANGLE 43
 
-// `wheel[4].initial_angle` (parameter Real, rad): initial rotation angle of wheel 4 theta_40, finite
+// `wheel[4].initial_angle` (parameter Real, rad): initial rotation angle of wheel 4 theta_40, in [-1000, 1000]
 #define WT_VR_WHEEL4_INITIAL_ANGLE 44
 
-// `wheel[5].initial_angle` (parameter Real, rad): initial rotation angle of wheel 5 theta_50, finite
+// `wheel[5].initial_angle` (parameter Real, rad): initial rotation angle of wheel 5 theta_50, in [-1000, 1000]
 #define WT_VR_WHEEL5_INITIAL_ANGLE 45
 
-// `wheel[6].initial_angle` (parameter Real, rad): initial rotation angle of wheel 6 theta_60, finite
+// `wheel[6].initial_angle` (parameter Real, rad): initial rotation angle of wheel 6 theta_60, in [-1000, 1000]
 #define WT_VR_WHEEL6_INITIAL_ANGLE 46
 
-// `wheel[7].initial_angle` (parameter Real, rad): initial rotation angle of wheel 7 theta_70, finite
+// `wheel[7].initial_angle` (parameter Real, rad): initial rotation angle of wheel 7 theta_70, in [-1000, 1000]
 #define WT_VR_WHEEL7_INITIAL_ANGLE 47
 
-// `wheel[8].initial_angle` (parameter Real, rad): initial rotation angle of wheel 8 theta_80, finite
+// `wheel[8].initial_angle` (parameter Real, rad): initial rotation angle of wheel 8 theta_80, in [-1000, 1000]
 #define WT_VR_WHEEL8_INITIAL_ANGLE 48
 
-// `wheel[9].initial_angle` (parameter Real, rad): initial rotation angle of wheel 9 theta_90, finite
+// `wheel[9].initial_angle` (parameter Real, rad): initial rotation angle of wheel 9 theta_90, in [-1000, 1000]
 #define WT_VR_WHEEL9_INITIAL_ANGLE 49
 
-// `wheel[10].initial_angle` (parameter Real, rad): initial rotation angle of wheel 10 theta_100, finite
+// `wheel[10].initial_angle` (parameter Real, rad): initial rotation angle of wheel 10 theta_100, in [-1000, 1000]
 #define WT_VR_WHEEL10_INITIAL_ANGLE 50
 
-// `wheel[11].initial_angle` (parameter Real, rad): initial rotation angle of wheel 11 theta_110, finite
+// `wheel[11].initial_angle` (parameter Real, rad): initial rotation angle of wheel 11 theta_110, in [-1000, 1000]
 #define WT_VR_WHEEL11_INITIAL_ANGLE 51
 
-// `wheel[12].initial_angle` (parameter Real, rad): initial rotation angle of wheel 12 theta_120, finite
+// `wheel[12].initial_angle` (parameter Real, rad): initial rotation angle of wheel 12 theta_120, in [-1000, 1000]
 #define WT_VR_WHEEL12_INITIAL_ANGLE 52
 
-// `wheel[13].initial_angle` (parameter Real, rad): initial rotation angle of wheel 13 theta_130, finite
+// `wheel[13].initial_angle` (parameter Real, rad): initial rotation angle of wheel 13 theta_130, in [-1000, 1000]
 #define WT_VR_WHEEL13_INITIAL_ANGLE 53
 
-// `wheel[14].initial_angle` (parameter Real, rad): initial rotation angle of wheel 14 theta_140, finite
+// `wheel[14].initial_angle` (parameter Real, rad): initial rotation angle of wheel 14 theta_140, in [-1000, 1000]
 #define WT_VR_WHEEL14_INITIAL_ANGLE 54
 
-// `wheel[15].initial_angle` (parameter Real, rad): initial rotation angle of wheel 15 theta_150, finite
+// `wheel[15].initial_angle` (parameter Real, rad): initial rotation angle of wheel 15 theta_150, in [-1000, 1000]
 #define WT_VR_WHEEL15_INITIAL_ANGLE 55
 
-// `wheel[16].initial_angle` (parameter Real, rad): initial rotation angle of wheel 16 theta_160, finite
+// `wheel[16].initial_angle` (parameter Real, rad): initial rotation angle of wheel 16 theta_160, in [-1000, 1000]
 #define WT_VR_WHEEL16_INITIAL_ANGLE 56
 
-// `wheel[17].initial_angle` (parameter Real, rad): initial rotation angle of wheel 17 theta_170, finite
+// `wheel[17].initial_angle` (parameter Real, rad): initial rotation angle of wheel 17 theta_170, in [-1000, 1000]
 #define WT_VR_WHEEL17_INITIAL_ANGLE 57
 
-// `wheel[18].initial_angle` (parameter Real, rad): initial rotation angle of wheel 18 theta_180, finite
+// `wheel[18].initial_angle` (parameter Real, rad): initial rotation angle of wheel 18 theta_180, in [-1000, 1000]
 #define WT_VR_WHEEL18_INITIAL_ANGLE 58
 
-// `wheel[19].initial_angle` (parameter Real, rad): initial rotation angle of wheel 19 theta_190, finite
+// `wheel[19].initial_angle` (parameter Real, rad): initial rotation angle of wheel 19 theta_190, in [-1000, 1000]
 #define WT_VR_WHEEL19_INITIAL_ANGLE 59
 
-// `wheel[20].initial_angle` (parameter Real, rad): initial rotation angle of wheel 20 theta_200, finite
+// `wheel[20].initial_angle` (parameter Real, rad): initial rotation angle of wheel 20 theta_200, in [-1000, 1000]
 #define WT_VR_WHEEL20_INITIAL_ANGLE 60
 
-// `wheel[21].initial_angle` (parameter Real, rad): initial rotation angle of wheel 21 theta_210, finite
+// `wheel[21].initial_angle` (parameter Real, rad): initial rotation angle of wheel 21 theta_210, in [-1000, 1000]
 #define WT_VR_WHEEL21_INITIAL_ANGLE 61
 
-// `wheel[22].initial_angle` (parameter Real, rad): initial rotation angle of wheel 22 theta_220, finite
+// `wheel[22].initial_angle` (parameter Real, rad): initial rotation angle of wheel 22 theta_220, in [-1000, 1000]
 #define WT_VR_WHEEL22_INITIAL_ANGLE 62
 
-// `wheel[23].initial_angle` (parameter Real, rad): initial rotation angle of wheel 23 theta_230, finite
+// `wheel[23].initial_angle` (parameter Real, rad): initial rotation angle of wheel 23 theta_230, in [-1000, 1000]
 #define WT_VR_WHEEL23_INITIAL_ANGLE 63
 
-// `wheel[24].initial_angle` (parameter Real, rad): initial rotation angle of wheel 24 theta_240, finite
+// `wheel[24].initial_angle` (parameter Real, rad): initial rotation angle of wheel 24 theta_240, in [-1000, 1000]
 #define WT_VR_WHEEL24_INITIAL_ANGLE 64
 
-// `wheel[25].initial_angle` (parameter Real, rad): initial rotation angle of wheel 25 theta_250, finite
+// `wheel[25].initial_angle` (parameter Real, rad): initial rotation angle of wheel 25 theta_250, in [-1000, 1000]
 #define WT_VR_WHEEL25_INITIAL_ANGLE 65
 
-// `wheel[26].initial_angle` (parameter Real, rad): initial rotation angle of wheel 26 theta_260, finite
+// `wheel[26].initial_angle` (parameter Real, rad): initial rotation angle of wheel 26 theta_260, in [-1000, 1000]
 #define WT_VR_WHEEL26_INITIAL_ANGLE 66
 
-// `wheel[27].initial_angle` (parameter Real, rad): initial rotation angle of wheel 27 theta_270, finite
+// `wheel[27].initial_angle` (parameter Real, rad): initial rotation angle of wheel 27 theta_270, in [-1000, 1000]
 #define WT_VR_WHEEL27_INITIAL_ANGLE 67
 
-// `wheel[28].initial_angle` (parameter Real, rad): initial rotation angle of wheel 28 theta_280, finite
+// `wheel[28].initial_angle` (parameter Real, rad): initial rotation angle of wheel 28 theta_280, in [-1000, 1000]
 #define WT_VR_WHEEL28_INITIAL_ANGLE 68
 
-// `wheel[29].initial_angle` (parameter Real, rad): initial rotation angle of wheel 29 theta_290, finite
+// `wheel[29].initial_angle` (parameter Real, rad): initial rotation angle of wheel 29 theta_290, in [-1000, 1000]
 #define WT_VR_WHEEL29_INITIAL_ANGLE 69
 
-// `wheel[30].initial_angle` (parameter Real, rad): initial rotation angle of wheel 30 theta_300, finite
+// `wheel[30].initial_angle` (parameter Real, rad): initial rotation angle of wheel 30 theta_300, in [-1000, 1000]
 #define WT_VR_WHEEL30_INITIAL_ANGLE 70
 
-// `wheel[31].initial_angle` (parameter Real, rad): initial rotation angle of wheel 31 theta_310, finite
+// `wheel[31].initial_angle` (parameter Real, rad): initial rotation angle of wheel 31 theta_310, in [-1000, 1000]
 #define WT_VR_WHEEL31_INITIAL_ANGLE 71
 
-// `wheel[32].initial_angle` (parameter Real, rad): initial rotation angle of wheel 32 theta_320, finite
+// `wheel[32].initial_angle` (parameter Real, rad): initial rotation angle of wheel 32 theta_320, in [-1000, 1000]
 #define WT_VR_WHEEL32_INITIAL_ANGLE 72
 
 // `contact.model` (parameter Integer): contact law: 0 Hertz point contact, 1 Winkler bedding (the paper's non-Hertzian model)
@@ -367,7 +367,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC1_ORDER 79
 
-// `wheel[1].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 1, finite
+// `wheel[1].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC1_PHASE 80
 
 // `wheel[1].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -376,7 +376,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC2_ORDER 82
 
-// `wheel[1].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 1, finite
+// `wheel[1].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC2_PHASE 83
 
 // `wheel[1].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -385,7 +385,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC3_ORDER 85
 
-// `wheel[1].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 1, finite
+// `wheel[1].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC3_PHASE 86
 
 // `wheel[1].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -394,7 +394,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC4_ORDER 88
 
-// `wheel[1].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 1, finite
+// `wheel[1].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC4_PHASE 89
 
 // `wheel[1].harmonic[5].amplitude` (parameter Real, m): half amplitude A of harmonic 5 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -403,7 +403,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[5].order` (parameter Integer): order f (waves per revolution) of harmonic 5 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC5_ORDER 91
 
-// `wheel[1].harmonic[5].phase` (parameter Real, rad): phase chi of harmonic 5 of wheel 1, finite
+// `wheel[1].harmonic[5].phase` (parameter Real, rad): phase chi of harmonic 5 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC5_PHASE 92
 
 // `wheel[1].harmonic[6].amplitude` (parameter Real, m): half amplitude A of harmonic 6 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -412,7 +412,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[6].order` (parameter Integer): order f (waves per revolution) of harmonic 6 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC6_ORDER 94
 
-// `wheel[1].harmonic[6].phase` (parameter Real, rad): phase chi of harmonic 6 of wheel 1, finite
+// `wheel[1].harmonic[6].phase` (parameter Real, rad): phase chi of harmonic 6 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC6_PHASE 95
 
 // `wheel[1].harmonic[7].amplitude` (parameter Real, m): half amplitude A of harmonic 7 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -421,7 +421,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[7].order` (parameter Integer): order f (waves per revolution) of harmonic 7 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC7_ORDER 97
 
-// `wheel[1].harmonic[7].phase` (parameter Real, rad): phase chi of harmonic 7 of wheel 1, finite
+// `wheel[1].harmonic[7].phase` (parameter Real, rad): phase chi of harmonic 7 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC7_PHASE 98
 
 // `wheel[1].harmonic[8].amplitude` (parameter Real, m): half amplitude A of harmonic 8 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -430,7 +430,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[8].order` (parameter Integer): order f (waves per revolution) of harmonic 8 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC8_ORDER 100
 
-// `wheel[1].harmonic[8].phase` (parameter Real, rad): phase chi of harmonic 8 of wheel 1, finite
+// `wheel[1].harmonic[8].phase` (parameter Real, rad): phase chi of harmonic 8 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC8_PHASE 101
 
 // `wheel[1].harmonic[9].amplitude` (parameter Real, m): half amplitude A of harmonic 9 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -439,7 +439,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[9].order` (parameter Integer): order f (waves per revolution) of harmonic 9 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC9_ORDER 103
 
-// `wheel[1].harmonic[9].phase` (parameter Real, rad): phase chi of harmonic 9 of wheel 1, finite
+// `wheel[1].harmonic[9].phase` (parameter Real, rad): phase chi of harmonic 9 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC9_PHASE 104
 
 // `wheel[1].harmonic[10].amplitude` (parameter Real, m): half amplitude A of harmonic 10 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -448,7 +448,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[10].order` (parameter Integer): order f (waves per revolution) of harmonic 10 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC10_ORDER 106
 
-// `wheel[1].harmonic[10].phase` (parameter Real, rad): phase chi of harmonic 10 of wheel 1, finite
+// `wheel[1].harmonic[10].phase` (parameter Real, rad): phase chi of harmonic 10 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC10_PHASE 107
 
 // `wheel[1].harmonic[11].amplitude` (parameter Real, m): half amplitude A of harmonic 11 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -457,7 +457,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[11].order` (parameter Integer): order f (waves per revolution) of harmonic 11 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC11_ORDER 109
 
-// `wheel[1].harmonic[11].phase` (parameter Real, rad): phase chi of harmonic 11 of wheel 1, finite
+// `wheel[1].harmonic[11].phase` (parameter Real, rad): phase chi of harmonic 11 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC11_PHASE 110
 
 // `wheel[1].harmonic[12].amplitude` (parameter Real, m): half amplitude A of harmonic 12 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -466,7 +466,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[12].order` (parameter Integer): order f (waves per revolution) of harmonic 12 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC12_ORDER 112
 
-// `wheel[1].harmonic[12].phase` (parameter Real, rad): phase chi of harmonic 12 of wheel 1, finite
+// `wheel[1].harmonic[12].phase` (parameter Real, rad): phase chi of harmonic 12 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC12_PHASE 113
 
 // `wheel[1].harmonic[13].amplitude` (parameter Real, m): half amplitude A of harmonic 13 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -475,7 +475,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[13].order` (parameter Integer): order f (waves per revolution) of harmonic 13 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC13_ORDER 115
 
-// `wheel[1].harmonic[13].phase` (parameter Real, rad): phase chi of harmonic 13 of wheel 1, finite
+// `wheel[1].harmonic[13].phase` (parameter Real, rad): phase chi of harmonic 13 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC13_PHASE 116
 
 // `wheel[1].harmonic[14].amplitude` (parameter Real, m): half amplitude A of harmonic 14 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -484,7 +484,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[14].order` (parameter Integer): order f (waves per revolution) of harmonic 14 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC14_ORDER 118
 
-// `wheel[1].harmonic[14].phase` (parameter Real, rad): phase chi of harmonic 14 of wheel 1, finite
+// `wheel[1].harmonic[14].phase` (parameter Real, rad): phase chi of harmonic 14 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC14_PHASE 119
 
 // `wheel[1].harmonic[15].amplitude` (parameter Real, m): half amplitude A of harmonic 15 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -493,7 +493,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[15].order` (parameter Integer): order f (waves per revolution) of harmonic 15 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC15_ORDER 121
 
-// `wheel[1].harmonic[15].phase` (parameter Real, rad): phase chi of harmonic 15 of wheel 1, finite
+// `wheel[1].harmonic[15].phase` (parameter Real, rad): phase chi of harmonic 15 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC15_PHASE 122
 
 // `wheel[1].harmonic[16].amplitude` (parameter Real, m): half amplitude A of harmonic 16 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -502,7 +502,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[16].order` (parameter Integer): order f (waves per revolution) of harmonic 16 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC16_ORDER 124
 
-// `wheel[1].harmonic[16].phase` (parameter Real, rad): phase chi of harmonic 16 of wheel 1, finite
+// `wheel[1].harmonic[16].phase` (parameter Real, rad): phase chi of harmonic 16 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC16_PHASE 125
 
 // `wheel[1].harmonic[17].amplitude` (parameter Real, m): half amplitude A of harmonic 17 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -511,7 +511,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[17].order` (parameter Integer): order f (waves per revolution) of harmonic 17 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC17_ORDER 127
 
-// `wheel[1].harmonic[17].phase` (parameter Real, rad): phase chi of harmonic 17 of wheel 1, finite
+// `wheel[1].harmonic[17].phase` (parameter Real, rad): phase chi of harmonic 17 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC17_PHASE 128
 
 // `wheel[1].harmonic[18].amplitude` (parameter Real, m): half amplitude A of harmonic 18 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -520,7 +520,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[18].order` (parameter Integer): order f (waves per revolution) of harmonic 18 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC18_ORDER 130
 
-// `wheel[1].harmonic[18].phase` (parameter Real, rad): phase chi of harmonic 18 of wheel 1, finite
+// `wheel[1].harmonic[18].phase` (parameter Real, rad): phase chi of harmonic 18 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC18_PHASE 131
 
 // `wheel[1].harmonic[19].amplitude` (parameter Real, m): half amplitude A of harmonic 19 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -529,7 +529,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[19].order` (parameter Integer): order f (waves per revolution) of harmonic 19 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC19_ORDER 133
 
-// `wheel[1].harmonic[19].phase` (parameter Real, rad): phase chi of harmonic 19 of wheel 1, finite
+// `wheel[1].harmonic[19].phase` (parameter Real, rad): phase chi of harmonic 19 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC19_PHASE 134
 
 // `wheel[1].harmonic[20].amplitude` (parameter Real, m): half amplitude A of harmonic 20 of wheel 1 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -538,7 +538,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].harmonic[20].order` (parameter Integer): order f (waves per revolution) of harmonic 20 of wheel 1, in 1..=100
 #define WT_VR_WHEEL1_HARMONIC20_ORDER 136
 
-// `wheel[1].harmonic[20].phase` (parameter Real, rad): phase chi of harmonic 20 of wheel 1, finite
+// `wheel[1].harmonic[20].phase` (parameter Real, rad): phase chi of harmonic 20 of wheel 1, in [-1000, 1000]
 #define WT_VR_WHEEL1_HARMONIC20_PHASE 137
 
 // `wheel[1].flat[1].type` (parameter Integer): type of flat 1 of wheel 1: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -550,7 +550,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 1, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL1_FLAT1_LENGTH 140
 
-// `wheel[1].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 1 on the tread, finite
+// `wheel[1].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 1 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL1_FLAT1_POSITION 141
 
 // `wheel[1].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -565,7 +565,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 1, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL1_FLAT2_LENGTH 145
 
-// `wheel[1].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 1 on the tread, finite
+// `wheel[1].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 1 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL1_FLAT2_POSITION 146
 
 // `wheel[1].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -580,7 +580,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 1, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL1_FLAT3_LENGTH 150
 
-// `wheel[1].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 1 on the tread, finite
+// `wheel[1].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 1 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL1_FLAT3_POSITION 151
 
 // `wheel[1].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -595,7 +595,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].flat[4].length` (parameter Real, m): length l_F of flat 4 of wheel 1, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL1_FLAT4_LENGTH 155
 
-// `wheel[1].flat[4].position` (parameter Real, rad): centre angle chi_F of flat 4 of wheel 1 on the tread, finite
+// `wheel[1].flat[4].position` (parameter Real, rad): centre angle chi_F of flat 4 of wheel 1 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL1_FLAT4_POSITION 156
 
 // `wheel[1].flat[4].shape` (parameter Integer): profile of flat 4 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -610,7 +610,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].flat[5].length` (parameter Real, m): length l_F of flat 5 of wheel 1, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL1_FLAT5_LENGTH 160
 
-// `wheel[1].flat[5].position` (parameter Real, rad): centre angle chi_F of flat 5 of wheel 1 on the tread, finite
+// `wheel[1].flat[5].position` (parameter Real, rad): centre angle chi_F of flat 5 of wheel 1 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL1_FLAT5_POSITION 161
 
 // `wheel[1].flat[5].shape` (parameter Integer): profile of flat 5 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -625,7 +625,7 @@ typedef int fmi2StatusKind;
 // `wheel[1].flat[6].length` (parameter Real, m): length l_F of flat 6 of wheel 1, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL1_FLAT6_LENGTH 165
 
-// `wheel[1].flat[6].position` (parameter Real, rad): centre angle chi_F of flat 6 of wheel 1 on the tread, finite
+// `wheel[1].flat[6].position` (parameter Real, rad): centre angle chi_F of flat 6 of wheel 1 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL1_FLAT6_POSITION 166
 
 // `wheel[1].flat[6].shape` (parameter Integer): profile of flat 6 of wheel 1: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -637,7 +637,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC1_ORDER 169
 
-// `wheel[2].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 2, finite
+// `wheel[2].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC1_PHASE 170
 
 // `wheel[2].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -646,7 +646,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC2_ORDER 172
 
-// `wheel[2].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 2, finite
+// `wheel[2].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC2_PHASE 173
 
 // `wheel[2].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -655,7 +655,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC3_ORDER 175
 
-// `wheel[2].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 2, finite
+// `wheel[2].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC3_PHASE 176
 
 // `wheel[2].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -664,7 +664,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC4_ORDER 178
 
-// `wheel[2].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 2, finite
+// `wheel[2].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC4_PHASE 179
 
 // `wheel[2].harmonic[5].amplitude` (parameter Real, m): half amplitude A of harmonic 5 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -673,7 +673,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[5].order` (parameter Integer): order f (waves per revolution) of harmonic 5 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC5_ORDER 181
 
-// `wheel[2].harmonic[5].phase` (parameter Real, rad): phase chi of harmonic 5 of wheel 2, finite
+// `wheel[2].harmonic[5].phase` (parameter Real, rad): phase chi of harmonic 5 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC5_PHASE 182
 
 // `wheel[2].harmonic[6].amplitude` (parameter Real, m): half amplitude A of harmonic 6 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -682,7 +682,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[6].order` (parameter Integer): order f (waves per revolution) of harmonic 6 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC6_ORDER 184
 
-// `wheel[2].harmonic[6].phase` (parameter Real, rad): phase chi of harmonic 6 of wheel 2, finite
+// `wheel[2].harmonic[6].phase` (parameter Real, rad): phase chi of harmonic 6 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC6_PHASE 185
 
 // `wheel[2].harmonic[7].amplitude` (parameter Real, m): half amplitude A of harmonic 7 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -691,7 +691,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[7].order` (parameter Integer): order f (waves per revolution) of harmonic 7 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC7_ORDER 187
 
-// `wheel[2].harmonic[7].phase` (parameter Real, rad): phase chi of harmonic 7 of wheel 2, finite
+// `wheel[2].harmonic[7].phase` (parameter Real, rad): phase chi of harmonic 7 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC7_PHASE 188
 
 // `wheel[2].harmonic[8].amplitude` (parameter Real, m): half amplitude A of harmonic 8 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -700,7 +700,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[8].order` (parameter Integer): order f (waves per revolution) of harmonic 8 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC8_ORDER 190
 
-// `wheel[2].harmonic[8].phase` (parameter Real, rad): phase chi of harmonic 8 of wheel 2, finite
+// `wheel[2].harmonic[8].phase` (parameter Real, rad): phase chi of harmonic 8 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC8_PHASE 191
 
 // `wheel[2].harmonic[9].amplitude` (parameter Real, m): half amplitude A of harmonic 9 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -709,7 +709,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[9].order` (parameter Integer): order f (waves per revolution) of harmonic 9 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC9_ORDER 193
 
-// `wheel[2].harmonic[9].phase` (parameter Real, rad): phase chi of harmonic 9 of wheel 2, finite
+// `wheel[2].harmonic[9].phase` (parameter Real, rad): phase chi of harmonic 9 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC9_PHASE 194
 
 // `wheel[2].harmonic[10].amplitude` (parameter Real, m): half amplitude A of harmonic 10 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -718,7 +718,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[10].order` (parameter Integer): order f (waves per revolution) of harmonic 10 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC10_ORDER 196
 
-// `wheel[2].harmonic[10].phase` (parameter Real, rad): phase chi of harmonic 10 of wheel 2, finite
+// `wheel[2].harmonic[10].phase` (parameter Real, rad): phase chi of harmonic 10 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC10_PHASE 197
 
 // `wheel[2].harmonic[11].amplitude` (parameter Real, m): half amplitude A of harmonic 11 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -727,7 +727,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[11].order` (parameter Integer): order f (waves per revolution) of harmonic 11 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC11_ORDER 199
 
-// `wheel[2].harmonic[11].phase` (parameter Real, rad): phase chi of harmonic 11 of wheel 2, finite
+// `wheel[2].harmonic[11].phase` (parameter Real, rad): phase chi of harmonic 11 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC11_PHASE 200
 
 // `wheel[2].harmonic[12].amplitude` (parameter Real, m): half amplitude A of harmonic 12 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -736,7 +736,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[12].order` (parameter Integer): order f (waves per revolution) of harmonic 12 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC12_ORDER 202
 
-// `wheel[2].harmonic[12].phase` (parameter Real, rad): phase chi of harmonic 12 of wheel 2, finite
+// `wheel[2].harmonic[12].phase` (parameter Real, rad): phase chi of harmonic 12 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC12_PHASE 203
 
 // `wheel[2].harmonic[13].amplitude` (parameter Real, m): half amplitude A of harmonic 13 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -745,7 +745,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[13].order` (parameter Integer): order f (waves per revolution) of harmonic 13 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC13_ORDER 205
 
-// `wheel[2].harmonic[13].phase` (parameter Real, rad): phase chi of harmonic 13 of wheel 2, finite
+// `wheel[2].harmonic[13].phase` (parameter Real, rad): phase chi of harmonic 13 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC13_PHASE 206
 
 // `wheel[2].harmonic[14].amplitude` (parameter Real, m): half amplitude A of harmonic 14 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -754,7 +754,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[14].order` (parameter Integer): order f (waves per revolution) of harmonic 14 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC14_ORDER 208
 
-// `wheel[2].harmonic[14].phase` (parameter Real, rad): phase chi of harmonic 14 of wheel 2, finite
+// `wheel[2].harmonic[14].phase` (parameter Real, rad): phase chi of harmonic 14 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC14_PHASE 209
 
 // `wheel[2].harmonic[15].amplitude` (parameter Real, m): half amplitude A of harmonic 15 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -763,7 +763,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[15].order` (parameter Integer): order f (waves per revolution) of harmonic 15 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC15_ORDER 211
 
-// `wheel[2].harmonic[15].phase` (parameter Real, rad): phase chi of harmonic 15 of wheel 2, finite
+// `wheel[2].harmonic[15].phase` (parameter Real, rad): phase chi of harmonic 15 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC15_PHASE 212
 
 // `wheel[2].harmonic[16].amplitude` (parameter Real, m): half amplitude A of harmonic 16 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -772,7 +772,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[16].order` (parameter Integer): order f (waves per revolution) of harmonic 16 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC16_ORDER 214
 
-// `wheel[2].harmonic[16].phase` (parameter Real, rad): phase chi of harmonic 16 of wheel 2, finite
+// `wheel[2].harmonic[16].phase` (parameter Real, rad): phase chi of harmonic 16 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC16_PHASE 215
 
 // `wheel[2].harmonic[17].amplitude` (parameter Real, m): half amplitude A of harmonic 17 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -781,7 +781,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[17].order` (parameter Integer): order f (waves per revolution) of harmonic 17 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC17_ORDER 217
 
-// `wheel[2].harmonic[17].phase` (parameter Real, rad): phase chi of harmonic 17 of wheel 2, finite
+// `wheel[2].harmonic[17].phase` (parameter Real, rad): phase chi of harmonic 17 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC17_PHASE 218
 
 // `wheel[2].harmonic[18].amplitude` (parameter Real, m): half amplitude A of harmonic 18 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -790,7 +790,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[18].order` (parameter Integer): order f (waves per revolution) of harmonic 18 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC18_ORDER 220
 
-// `wheel[2].harmonic[18].phase` (parameter Real, rad): phase chi of harmonic 18 of wheel 2, finite
+// `wheel[2].harmonic[18].phase` (parameter Real, rad): phase chi of harmonic 18 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC18_PHASE 221
 
 // `wheel[2].harmonic[19].amplitude` (parameter Real, m): half amplitude A of harmonic 19 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -799,7 +799,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[19].order` (parameter Integer): order f (waves per revolution) of harmonic 19 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC19_ORDER 223
 
-// `wheel[2].harmonic[19].phase` (parameter Real, rad): phase chi of harmonic 19 of wheel 2, finite
+// `wheel[2].harmonic[19].phase` (parameter Real, rad): phase chi of harmonic 19 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC19_PHASE 224
 
 // `wheel[2].harmonic[20].amplitude` (parameter Real, m): half amplitude A of harmonic 20 of wheel 2 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -808,7 +808,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].harmonic[20].order` (parameter Integer): order f (waves per revolution) of harmonic 20 of wheel 2, in 1..=100
 #define WT_VR_WHEEL2_HARMONIC20_ORDER 226
 
-// `wheel[2].harmonic[20].phase` (parameter Real, rad): phase chi of harmonic 20 of wheel 2, finite
+// `wheel[2].harmonic[20].phase` (parameter Real, rad): phase chi of harmonic 20 of wheel 2, in [-1000, 1000]
 #define WT_VR_WHEEL2_HARMONIC20_PHASE 227
 
 // `wheel[2].flat[1].type` (parameter Integer): type of flat 1 of wheel 2: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -820,7 +820,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 2, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL2_FLAT1_LENGTH 230
 
-// `wheel[2].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 2 on the tread, finite
+// `wheel[2].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 2 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL2_FLAT1_POSITION 231
 
 // `wheel[2].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -835,7 +835,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 2, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL2_FLAT2_LENGTH 235
 
-// `wheel[2].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 2 on the tread, finite
+// `wheel[2].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 2 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL2_FLAT2_POSITION 236
 
 // `wheel[2].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -850,7 +850,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 2, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL2_FLAT3_LENGTH 240
 
-// `wheel[2].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 2 on the tread, finite
+// `wheel[2].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 2 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL2_FLAT3_POSITION 241
 
 // `wheel[2].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -865,7 +865,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].flat[4].length` (parameter Real, m): length l_F of flat 4 of wheel 2, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL2_FLAT4_LENGTH 245
 
-// `wheel[2].flat[4].position` (parameter Real, rad): centre angle chi_F of flat 4 of wheel 2 on the tread, finite
+// `wheel[2].flat[4].position` (parameter Real, rad): centre angle chi_F of flat 4 of wheel 2 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL2_FLAT4_POSITION 246
 
 // `wheel[2].flat[4].shape` (parameter Integer): profile of flat 4 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -880,7 +880,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].flat[5].length` (parameter Real, m): length l_F of flat 5 of wheel 2, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL2_FLAT5_LENGTH 250
 
-// `wheel[2].flat[5].position` (parameter Real, rad): centre angle chi_F of flat 5 of wheel 2 on the tread, finite
+// `wheel[2].flat[5].position` (parameter Real, rad): centre angle chi_F of flat 5 of wheel 2 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL2_FLAT5_POSITION 251
 
 // `wheel[2].flat[5].shape` (parameter Integer): profile of flat 5 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -895,7 +895,7 @@ typedef int fmi2StatusKind;
 // `wheel[2].flat[6].length` (parameter Real, m): length l_F of flat 6 of wheel 2, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL2_FLAT6_LENGTH 255
 
-// `wheel[2].flat[6].position` (parameter Real, rad): centre angle chi_F of flat 6 of wheel 2 on the tread, finite
+// `wheel[2].flat[6].position` (parameter Real, rad): centre angle chi_F of flat 6 of wheel 2 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL2_FLAT6_POSITION 256
 
 // `wheel[2].flat[6].shape` (parameter Integer): profile of flat 6 of wheel 2: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -907,7 +907,7 @@ typedef int fmi2StatusKind;
 // `wheel[3].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 3, in 1..=100
 #define WT_VR_WHEEL3_HARMONIC1_ORDER 259
 
-// `wheel[3].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 3, finite
+// `wheel[3].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 3, in [-1000, 1000]
 #define WT_VR_WHEEL3_HARMONIC1_PHASE 260
 
 // `wheel[3].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 3 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -916,7 +916,7 @@ typedef int fmi2StatusKind;
 // `wheel[3].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 3, in 1..=100
 #define WT_VR_WHEEL3_HARMONIC2_ORDER 262
 
-// `wheel[3].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 3, finite
+// `wheel[3].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 3, in [-1000, 1000]
 #define WT_VR_WHEEL3_HARMONIC2_PHASE 263
 
 // `wheel[3].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 3 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -925,7 +925,7 @@ typedef int fmi2StatusKind;
 // `wheel[3].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 3, in 1..=100
 #define WT_VR_WHEEL3_HARMONIC3_ORDER 265
 
-// `wheel[3].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 3, finite
+// `wheel[3].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 3, in [-1000, 1000]
 #define WT_VR_WHEEL3_HARMONIC3_PHASE 266
 
 // `wheel[3].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 3 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -934,7 +934,7 @@ typedef int fmi2StatusKind;
 // `wheel[3].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 3, in 1..=100
 #define WT_VR_WHEEL3_HARMONIC4_ORDER 268
 
-// `wheel[3].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 3, finite
+// `wheel[3].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 3, in [-1000, 1000]
 #define WT_VR_WHEEL3_HARMONIC4_PHASE 269
 
 // `wheel[3].flat[1].type` (parameter Integer): type of flat 1 of wheel 3: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -946,7 +946,7 @@ typedef int fmi2StatusKind;
 // `wheel[3].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 3, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL3_FLAT1_LENGTH 272
 
-// `wheel[3].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 3 on the tread, finite
+// `wheel[3].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 3 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL3_FLAT1_POSITION 273
 
 // `wheel[3].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 3: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -961,7 +961,7 @@ typedef int fmi2StatusKind;
 // `wheel[3].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 3, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL3_FLAT2_LENGTH 277
 
-// `wheel[3].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 3 on the tread, finite
+// `wheel[3].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 3 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL3_FLAT2_POSITION 278
 
 // `wheel[3].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 3: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -976,7 +976,7 @@ typedef int fmi2StatusKind;
 // `wheel[3].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 3, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL3_FLAT3_LENGTH 282
 
-// `wheel[3].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 3 on the tread, finite
+// `wheel[3].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 3 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL3_FLAT3_POSITION 283
 
 // `wheel[3].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 3: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -988,7 +988,7 @@ typedef int fmi2StatusKind;
 // `wheel[4].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 4, in 1..=100
 #define WT_VR_WHEEL4_HARMONIC1_ORDER 286
 
-// `wheel[4].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 4, finite
+// `wheel[4].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 4, in [-1000, 1000]
 #define WT_VR_WHEEL4_HARMONIC1_PHASE 287
 
 // `wheel[4].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 4 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -997,7 +997,7 @@ typedef int fmi2StatusKind;
 // `wheel[4].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 4, in 1..=100
 #define WT_VR_WHEEL4_HARMONIC2_ORDER 289
 
-// `wheel[4].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 4, finite
+// `wheel[4].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 4, in [-1000, 1000]
 #define WT_VR_WHEEL4_HARMONIC2_PHASE 290
 
 // `wheel[4].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 4 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1006,7 +1006,7 @@ typedef int fmi2StatusKind;
 // `wheel[4].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 4, in 1..=100
 #define WT_VR_WHEEL4_HARMONIC3_ORDER 292
 
-// `wheel[4].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 4, finite
+// `wheel[4].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 4, in [-1000, 1000]
 #define WT_VR_WHEEL4_HARMONIC3_PHASE 293
 
 // `wheel[4].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 4 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1015,7 +1015,7 @@ typedef int fmi2StatusKind;
 // `wheel[4].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 4, in 1..=100
 #define WT_VR_WHEEL4_HARMONIC4_ORDER 295
 
-// `wheel[4].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 4, finite
+// `wheel[4].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 4, in [-1000, 1000]
 #define WT_VR_WHEEL4_HARMONIC4_PHASE 296
 
 // `wheel[4].flat[1].type` (parameter Integer): type of flat 1 of wheel 4: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -1027,7 +1027,7 @@ typedef int fmi2StatusKind;
 // `wheel[4].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 4, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL4_FLAT1_LENGTH 299
 
-// `wheel[4].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 4 on the tread, finite
+// `wheel[4].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 4 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL4_FLAT1_POSITION 300
 
 // `wheel[4].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 4: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1042,7 +1042,7 @@ typedef int fmi2StatusKind;
 // `wheel[4].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 4, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL4_FLAT2_LENGTH 304
 
-// `wheel[4].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 4 on the tread, finite
+// `wheel[4].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 4 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL4_FLAT2_POSITION 305
 
 // `wheel[4].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 4: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1057,7 +1057,7 @@ typedef int fmi2StatusKind;
 // `wheel[4].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 4, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL4_FLAT3_LENGTH 309
 
-// `wheel[4].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 4 on the tread, finite
+// `wheel[4].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 4 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL4_FLAT3_POSITION 310
 
 // `wheel[4].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 4: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1069,7 +1069,7 @@ typedef int fmi2StatusKind;
 // `wheel[5].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 5, in 1..=100
 #define WT_VR_WHEEL5_HARMONIC1_ORDER 313
 
-// `wheel[5].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 5, finite
+// `wheel[5].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 5, in [-1000, 1000]
 #define WT_VR_WHEEL5_HARMONIC1_PHASE 314
 
 // `wheel[5].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 5 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1078,7 +1078,7 @@ typedef int fmi2StatusKind;
 // `wheel[5].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 5, in 1..=100
 #define WT_VR_WHEEL5_HARMONIC2_ORDER 316
 
-// `wheel[5].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 5, finite
+// `wheel[5].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 5, in [-1000, 1000]
 #define WT_VR_WHEEL5_HARMONIC2_PHASE 317
 
 // `wheel[5].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 5 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1087,7 +1087,7 @@ typedef int fmi2StatusKind;
 // `wheel[5].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 5, in 1..=100
 #define WT_VR_WHEEL5_HARMONIC3_ORDER 319
 
-// `wheel[5].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 5, finite
+// `wheel[5].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 5, in [-1000, 1000]
 #define WT_VR_WHEEL5_HARMONIC3_PHASE 320
 
 // `wheel[5].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 5 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1096,7 +1096,7 @@ typedef int fmi2StatusKind;
 // `wheel[5].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 5, in 1..=100
 #define WT_VR_WHEEL5_HARMONIC4_ORDER 322
 
-// `wheel[5].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 5, finite
+// `wheel[5].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 5, in [-1000, 1000]
 #define WT_VR_WHEEL5_HARMONIC4_PHASE 323
 
 // `wheel[5].flat[1].type` (parameter Integer): type of flat 1 of wheel 5: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -1108,7 +1108,7 @@ typedef int fmi2StatusKind;
 // `wheel[5].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 5, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL5_FLAT1_LENGTH 326
 
-// `wheel[5].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 5 on the tread, finite
+// `wheel[5].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 5 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL5_FLAT1_POSITION 327
 
 // `wheel[5].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 5: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1123,7 +1123,7 @@ typedef int fmi2StatusKind;
 // `wheel[5].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 5, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL5_FLAT2_LENGTH 331
 
-// `wheel[5].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 5 on the tread, finite
+// `wheel[5].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 5 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL5_FLAT2_POSITION 332
 
 // `wheel[5].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 5: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1138,7 +1138,7 @@ typedef int fmi2StatusKind;
 // `wheel[5].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 5, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL5_FLAT3_LENGTH 336
 
-// `wheel[5].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 5 on the tread, finite
+// `wheel[5].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 5 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL5_FLAT3_POSITION 337
 
 // `wheel[5].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 5: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1150,7 +1150,7 @@ typedef int fmi2StatusKind;
 // `wheel[6].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 6, in 1..=100
 #define WT_VR_WHEEL6_HARMONIC1_ORDER 340
 
-// `wheel[6].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 6, finite
+// `wheel[6].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 6, in [-1000, 1000]
 #define WT_VR_WHEEL6_HARMONIC1_PHASE 341
 
 // `wheel[6].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 6 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1159,7 +1159,7 @@ typedef int fmi2StatusKind;
 // `wheel[6].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 6, in 1..=100
 #define WT_VR_WHEEL6_HARMONIC2_ORDER 343
 
-// `wheel[6].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 6, finite
+// `wheel[6].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 6, in [-1000, 1000]
 #define WT_VR_WHEEL6_HARMONIC2_PHASE 344
 
 // `wheel[6].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 6 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1168,7 +1168,7 @@ typedef int fmi2StatusKind;
 // `wheel[6].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 6, in 1..=100
 #define WT_VR_WHEEL6_HARMONIC3_ORDER 346
 
-// `wheel[6].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 6, finite
+// `wheel[6].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 6, in [-1000, 1000]
 #define WT_VR_WHEEL6_HARMONIC3_PHASE 347
 
 // `wheel[6].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 6 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1177,7 +1177,7 @@ typedef int fmi2StatusKind;
 // `wheel[6].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 6, in 1..=100
 #define WT_VR_WHEEL6_HARMONIC4_ORDER 349
 
-// `wheel[6].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 6, finite
+// `wheel[6].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 6, in [-1000, 1000]
 #define WT_VR_WHEEL6_HARMONIC4_PHASE 350
 
 // `wheel[6].flat[1].type` (parameter Integer): type of flat 1 of wheel 6: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -1189,7 +1189,7 @@ typedef int fmi2StatusKind;
 // `wheel[6].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 6, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL6_FLAT1_LENGTH 353
 
-// `wheel[6].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 6 on the tread, finite
+// `wheel[6].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 6 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL6_FLAT1_POSITION 354
 
 // `wheel[6].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 6: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1204,7 +1204,7 @@ typedef int fmi2StatusKind;
 // `wheel[6].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 6, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL6_FLAT2_LENGTH 358
 
-// `wheel[6].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 6 on the tread, finite
+// `wheel[6].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 6 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL6_FLAT2_POSITION 359
 
 // `wheel[6].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 6: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1219,7 +1219,7 @@ typedef int fmi2StatusKind;
 // `wheel[6].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 6, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL6_FLAT3_LENGTH 363
 
-// `wheel[6].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 6 on the tread, finite
+// `wheel[6].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 6 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL6_FLAT3_POSITION 364
 
 // `wheel[6].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 6: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1231,7 +1231,7 @@ typedef int fmi2StatusKind;
 // `wheel[7].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 7, in 1..=100
 #define WT_VR_WHEEL7_HARMONIC1_ORDER 367
 
-// `wheel[7].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 7, finite
+// `wheel[7].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 7, in [-1000, 1000]
 #define WT_VR_WHEEL7_HARMONIC1_PHASE 368
 
 // `wheel[7].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 7 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1240,7 +1240,7 @@ typedef int fmi2StatusKind;
 // `wheel[7].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 7, in 1..=100
 #define WT_VR_WHEEL7_HARMONIC2_ORDER 370
 
-// `wheel[7].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 7, finite
+// `wheel[7].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 7, in [-1000, 1000]
 #define WT_VR_WHEEL7_HARMONIC2_PHASE 371
 
 // `wheel[7].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 7 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1249,7 +1249,7 @@ typedef int fmi2StatusKind;
 // `wheel[7].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 7, in 1..=100
 #define WT_VR_WHEEL7_HARMONIC3_ORDER 373
 
-// `wheel[7].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 7, finite
+// `wheel[7].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 7, in [-1000, 1000]
 #define WT_VR_WHEEL7_HARMONIC3_PHASE 374
 
 // `wheel[7].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 7 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1258,7 +1258,7 @@ typedef int fmi2StatusKind;
 // `wheel[7].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 7, in 1..=100
 #define WT_VR_WHEEL7_HARMONIC4_ORDER 376
 
-// `wheel[7].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 7, finite
+// `wheel[7].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 7, in [-1000, 1000]
 #define WT_VR_WHEEL7_HARMONIC4_PHASE 377
 
 // `wheel[7].flat[1].type` (parameter Integer): type of flat 1 of wheel 7: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -1270,7 +1270,7 @@ typedef int fmi2StatusKind;
 // `wheel[7].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 7, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL7_FLAT1_LENGTH 380
 
-// `wheel[7].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 7 on the tread, finite
+// `wheel[7].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 7 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL7_FLAT1_POSITION 381
 
 // `wheel[7].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 7: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1285,7 +1285,7 @@ typedef int fmi2StatusKind;
 // `wheel[7].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 7, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL7_FLAT2_LENGTH 385
 
-// `wheel[7].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 7 on the tread, finite
+// `wheel[7].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 7 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL7_FLAT2_POSITION 386
 
 // `wheel[7].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 7: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1300,7 +1300,7 @@ typedef int fmi2StatusKind;
 // `wheel[7].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 7, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL7_FLAT3_LENGTH 390
 
-// `wheel[7].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 7 on the tread, finite
+// `wheel[7].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 7 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL7_FLAT3_POSITION 391
 
 // `wheel[7].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 7: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1312,7 +1312,7 @@ typedef int fmi2StatusKind;
 // `wheel[8].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 8, in 1..=100
 #define WT_VR_WHEEL8_HARMONIC1_ORDER 394
 
-// `wheel[8].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 8, finite
+// `wheel[8].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 8, in [-1000, 1000]
 #define WT_VR_WHEEL8_HARMONIC1_PHASE 395
 
 // `wheel[8].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 8 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1321,7 +1321,7 @@ typedef int fmi2StatusKind;
 // `wheel[8].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 8, in 1..=100
 #define WT_VR_WHEEL8_HARMONIC2_ORDER 397
 
-// `wheel[8].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 8, finite
+// `wheel[8].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 8, in [-1000, 1000]
 #define WT_VR_WHEEL8_HARMONIC2_PHASE 398
 
 // `wheel[8].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 8 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1330,7 +1330,7 @@ typedef int fmi2StatusKind;
 // `wheel[8].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 8, in 1..=100
 #define WT_VR_WHEEL8_HARMONIC3_ORDER 400
 
-// `wheel[8].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 8, finite
+// `wheel[8].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 8, in [-1000, 1000]
 #define WT_VR_WHEEL8_HARMONIC3_PHASE 401
 
 // `wheel[8].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 8 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1339,7 +1339,7 @@ typedef int fmi2StatusKind;
 // `wheel[8].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 8, in 1..=100
 #define WT_VR_WHEEL8_HARMONIC4_ORDER 403
 
-// `wheel[8].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 8, finite
+// `wheel[8].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 8, in [-1000, 1000]
 #define WT_VR_WHEEL8_HARMONIC4_PHASE 404
 
 // `wheel[8].flat[1].type` (parameter Integer): type of flat 1 of wheel 8: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -1351,7 +1351,7 @@ typedef int fmi2StatusKind;
 // `wheel[8].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 8, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL8_FLAT1_LENGTH 407
 
-// `wheel[8].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 8 on the tread, finite
+// `wheel[8].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 8 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL8_FLAT1_POSITION 408
 
 // `wheel[8].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 8: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1366,7 +1366,7 @@ typedef int fmi2StatusKind;
 // `wheel[8].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 8, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL8_FLAT2_LENGTH 412
 
-// `wheel[8].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 8 on the tread, finite
+// `wheel[8].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 8 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL8_FLAT2_POSITION 413
 
 // `wheel[8].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 8: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1381,7 +1381,7 @@ typedef int fmi2StatusKind;
 // `wheel[8].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 8, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL8_FLAT3_LENGTH 417
 
-// `wheel[8].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 8 on the tread, finite
+// `wheel[8].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 8 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL8_FLAT3_POSITION 418
 
 // `wheel[8].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 8: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1393,7 +1393,7 @@ typedef int fmi2StatusKind;
 // `wheel[9].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 9, in 1..=100
 #define WT_VR_WHEEL9_HARMONIC1_ORDER 421
 
-// `wheel[9].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 9, finite
+// `wheel[9].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 9, in [-1000, 1000]
 #define WT_VR_WHEEL9_HARMONIC1_PHASE 422
 
 // `wheel[9].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 9 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1402,7 +1402,7 @@ typedef int fmi2StatusKind;
 // `wheel[9].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 9, in 1..=100
 #define WT_VR_WHEEL9_HARMONIC2_ORDER 424
 
-// `wheel[9].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 9, finite
+// `wheel[9].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 9, in [-1000, 1000]
 #define WT_VR_WHEEL9_HARMONIC2_PHASE 425
 
 // `wheel[9].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 9 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1411,7 +1411,7 @@ typedef int fmi2StatusKind;
 // `wheel[9].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 9, in 1..=100
 #define WT_VR_WHEEL9_HARMONIC3_ORDER 427
 
-// `wheel[9].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 9, finite
+// `wheel[9].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 9, in [-1000, 1000]
 #define WT_VR_WHEEL9_HARMONIC3_PHASE 428
 
 // `wheel[9].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 9 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1420,7 +1420,7 @@ typedef int fmi2StatusKind;
 // `wheel[9].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 9, in 1..=100
 #define WT_VR_WHEEL9_HARMONIC4_ORDER 430
 
-// `wheel[9].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 9, finite
+// `wheel[9].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 9, in [-1000, 1000]
 #define WT_VR_WHEEL9_HARMONIC4_PHASE 431
 
 // `wheel[9].flat[1].type` (parameter Integer): type of flat 1 of wheel 9: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -1432,7 +1432,7 @@ typedef int fmi2StatusKind;
 // `wheel[9].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 9, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL9_FLAT1_LENGTH 434
 
-// `wheel[9].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 9 on the tread, finite
+// `wheel[9].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 9 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL9_FLAT1_POSITION 435
 
 // `wheel[9].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 9: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1447,7 +1447,7 @@ typedef int fmi2StatusKind;
 // `wheel[9].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 9, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL9_FLAT2_LENGTH 439
 
-// `wheel[9].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 9 on the tread, finite
+// `wheel[9].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 9 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL9_FLAT2_POSITION 440
 
 // `wheel[9].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 9: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1462,7 +1462,7 @@ typedef int fmi2StatusKind;
 // `wheel[9].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 9, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL9_FLAT3_LENGTH 444
 
-// `wheel[9].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 9 on the tread, finite
+// `wheel[9].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 9 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL9_FLAT3_POSITION 445
 
 // `wheel[9].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 9: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1474,7 +1474,7 @@ typedef int fmi2StatusKind;
 // `wheel[10].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 10, in 1..=100
 #define WT_VR_WHEEL10_HARMONIC1_ORDER 448
 
-// `wheel[10].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 10, finite
+// `wheel[10].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 10, in [-1000, 1000]
 #define WT_VR_WHEEL10_HARMONIC1_PHASE 449
 
 // `wheel[10].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 10 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1483,7 +1483,7 @@ typedef int fmi2StatusKind;
 // `wheel[10].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 10, in 1..=100
 #define WT_VR_WHEEL10_HARMONIC2_ORDER 451
 
-// `wheel[10].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 10, finite
+// `wheel[10].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 10, in [-1000, 1000]
 #define WT_VR_WHEEL10_HARMONIC2_PHASE 452
 
 // `wheel[10].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 10 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1492,7 +1492,7 @@ typedef int fmi2StatusKind;
 // `wheel[10].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 10, in 1..=100
 #define WT_VR_WHEEL10_HARMONIC3_ORDER 454
 
-// `wheel[10].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 10, finite
+// `wheel[10].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 10, in [-1000, 1000]
 #define WT_VR_WHEEL10_HARMONIC3_PHASE 455
 
 // `wheel[10].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 10 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1501,7 +1501,7 @@ typedef int fmi2StatusKind;
 // `wheel[10].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 10, in 1..=100
 #define WT_VR_WHEEL10_HARMONIC4_ORDER 457
 
-// `wheel[10].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 10, finite
+// `wheel[10].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 10, in [-1000, 1000]
 #define WT_VR_WHEEL10_HARMONIC4_PHASE 458
 
 // `wheel[10].flat[1].type` (parameter Integer): type of flat 1 of wheel 10: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -1513,7 +1513,7 @@ typedef int fmi2StatusKind;
 // `wheel[10].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 10, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL10_FLAT1_LENGTH 461
 
-// `wheel[10].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 10 on the tread, finite
+// `wheel[10].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 10 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL10_FLAT1_POSITION 462
 
 // `wheel[10].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 10: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1528,7 +1528,7 @@ typedef int fmi2StatusKind;
 // `wheel[10].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 10, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL10_FLAT2_LENGTH 466
 
-// `wheel[10].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 10 on the tread, finite
+// `wheel[10].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 10 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL10_FLAT2_POSITION 467
 
 // `wheel[10].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 10: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1543,7 +1543,7 @@ typedef int fmi2StatusKind;
 // `wheel[10].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 10, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL10_FLAT3_LENGTH 471
 
-// `wheel[10].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 10 on the tread, finite
+// `wheel[10].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 10 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL10_FLAT3_POSITION 472
 
 // `wheel[10].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 10: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1555,7 +1555,7 @@ typedef int fmi2StatusKind;
 // `wheel[11].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 11, in 1..=100
 #define WT_VR_WHEEL11_HARMONIC1_ORDER 475
 
-// `wheel[11].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 11, finite
+// `wheel[11].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 11, in [-1000, 1000]
 #define WT_VR_WHEEL11_HARMONIC1_PHASE 476
 
 // `wheel[11].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 11 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1564,7 +1564,7 @@ typedef int fmi2StatusKind;
 // `wheel[11].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 11, in 1..=100
 #define WT_VR_WHEEL11_HARMONIC2_ORDER 478
 
-// `wheel[11].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 11, finite
+// `wheel[11].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 11, in [-1000, 1000]
 #define WT_VR_WHEEL11_HARMONIC2_PHASE 479
 
 // `wheel[11].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 11 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1573,7 +1573,7 @@ typedef int fmi2StatusKind;
 // `wheel[11].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 11, in 1..=100
 #define WT_VR_WHEEL11_HARMONIC3_ORDER 481
 
-// `wheel[11].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 11, finite
+// `wheel[11].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 11, in [-1000, 1000]
 #define WT_VR_WHEEL11_HARMONIC3_PHASE 482
 
 // `wheel[11].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 11 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1582,7 +1582,7 @@ typedef int fmi2StatusKind;
 // `wheel[11].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 11, in 1..=100
 #define WT_VR_WHEEL11_HARMONIC4_ORDER 484
 
-// `wheel[11].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 11, finite
+// `wheel[11].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 11, in [-1000, 1000]
 #define WT_VR_WHEEL11_HARMONIC4_PHASE 485
 
 // `wheel[11].flat[1].type` (parameter Integer): type of flat 1 of wheel 11: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -1594,7 +1594,7 @@ typedef int fmi2StatusKind;
 // `wheel[11].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 11, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL11_FLAT1_LENGTH 488
 
-// `wheel[11].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 11 on the tread, finite
+// `wheel[11].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 11 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL11_FLAT1_POSITION 489
 
 // `wheel[11].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 11: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1609,7 +1609,7 @@ typedef int fmi2StatusKind;
 // `wheel[11].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 11, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL11_FLAT2_LENGTH 493
 
-// `wheel[11].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 11 on the tread, finite
+// `wheel[11].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 11 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL11_FLAT2_POSITION 494
 
 // `wheel[11].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 11: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1624,7 +1624,7 @@ typedef int fmi2StatusKind;
 // `wheel[11].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 11, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL11_FLAT3_LENGTH 498
 
-// `wheel[11].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 11 on the tread, finite
+// `wheel[11].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 11 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL11_FLAT3_POSITION 499
 
 // `wheel[11].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 11: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1636,7 +1636,7 @@ typedef int fmi2StatusKind;
 // `wheel[12].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 12, in 1..=100
 #define WT_VR_WHEEL12_HARMONIC1_ORDER 502
 
-// `wheel[12].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 12, finite
+// `wheel[12].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 12, in [-1000, 1000]
 #define WT_VR_WHEEL12_HARMONIC1_PHASE 503
 
 // `wheel[12].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 12 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1645,7 +1645,7 @@ typedef int fmi2StatusKind;
 // `wheel[12].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 12, in 1..=100
 #define WT_VR_WHEEL12_HARMONIC2_ORDER 505
 
-// `wheel[12].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 12, finite
+// `wheel[12].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 12, in [-1000, 1000]
 #define WT_VR_WHEEL12_HARMONIC2_PHASE 506
 
 // `wheel[12].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 12 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1654,7 +1654,7 @@ typedef int fmi2StatusKind;
 // `wheel[12].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 12, in 1..=100
 #define WT_VR_WHEEL12_HARMONIC3_ORDER 508
 
-// `wheel[12].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 12, finite
+// `wheel[12].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 12, in [-1000, 1000]
 #define WT_VR_WHEEL12_HARMONIC3_PHASE 509
 
 // `wheel[12].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 12 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1663,7 +1663,7 @@ typedef int fmi2StatusKind;
 // `wheel[12].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 12, in 1..=100
 #define WT_VR_WHEEL12_HARMONIC4_ORDER 511
 
-// `wheel[12].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 12, finite
+// `wheel[12].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 12, in [-1000, 1000]
 #define WT_VR_WHEEL12_HARMONIC4_PHASE 512
 
 // `wheel[12].flat[1].type` (parameter Integer): type of flat 1 of wheel 12: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -1675,7 +1675,7 @@ typedef int fmi2StatusKind;
 // `wheel[12].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 12, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL12_FLAT1_LENGTH 515
 
-// `wheel[12].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 12 on the tread, finite
+// `wheel[12].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 12 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL12_FLAT1_POSITION 516
 
 // `wheel[12].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 12: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1690,7 +1690,7 @@ typedef int fmi2StatusKind;
 // `wheel[12].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 12, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL12_FLAT2_LENGTH 520
 
-// `wheel[12].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 12 on the tread, finite
+// `wheel[12].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 12 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL12_FLAT2_POSITION 521
 
 // `wheel[12].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 12: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1705,7 +1705,7 @@ typedef int fmi2StatusKind;
 // `wheel[12].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 12, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL12_FLAT3_LENGTH 525
 
-// `wheel[12].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 12 on the tread, finite
+// `wheel[12].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 12 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL12_FLAT3_POSITION 526
 
 // `wheel[12].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 12: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1717,7 +1717,7 @@ typedef int fmi2StatusKind;
 // `wheel[13].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 13, in 1..=100
 #define WT_VR_WHEEL13_HARMONIC1_ORDER 529
 
-// `wheel[13].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 13, finite
+// `wheel[13].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 13, in [-1000, 1000]
 #define WT_VR_WHEEL13_HARMONIC1_PHASE 530
 
 // `wheel[13].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 13 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1726,7 +1726,7 @@ typedef int fmi2StatusKind;
 // `wheel[13].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 13, in 1..=100
 #define WT_VR_WHEEL13_HARMONIC2_ORDER 532
 
-// `wheel[13].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 13, finite
+// `wheel[13].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 13, in [-1000, 1000]
 #define WT_VR_WHEEL13_HARMONIC2_PHASE 533
 
 // `wheel[13].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 13 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1735,7 +1735,7 @@ typedef int fmi2StatusKind;
 // `wheel[13].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 13, in 1..=100
 #define WT_VR_WHEEL13_HARMONIC3_ORDER 535
 
-// `wheel[13].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 13, finite
+// `wheel[13].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 13, in [-1000, 1000]
 #define WT_VR_WHEEL13_HARMONIC3_PHASE 536
 
 // `wheel[13].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 13 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1744,7 +1744,7 @@ typedef int fmi2StatusKind;
 // `wheel[13].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 13, in 1..=100
 #define WT_VR_WHEEL13_HARMONIC4_ORDER 538
 
-// `wheel[13].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 13, finite
+// `wheel[13].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 13, in [-1000, 1000]
 #define WT_VR_WHEEL13_HARMONIC4_PHASE 539
 
 // `wheel[13].flat[1].type` (parameter Integer): type of flat 1 of wheel 13: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -1756,7 +1756,7 @@ typedef int fmi2StatusKind;
 // `wheel[13].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 13, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL13_FLAT1_LENGTH 542
 
-// `wheel[13].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 13 on the tread, finite
+// `wheel[13].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 13 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL13_FLAT1_POSITION 543
 
 // `wheel[13].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 13: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1771,7 +1771,7 @@ typedef int fmi2StatusKind;
 // `wheel[13].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 13, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL13_FLAT2_LENGTH 547
 
-// `wheel[13].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 13 on the tread, finite
+// `wheel[13].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 13 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL13_FLAT2_POSITION 548
 
 // `wheel[13].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 13: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1786,7 +1786,7 @@ typedef int fmi2StatusKind;
 // `wheel[13].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 13, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL13_FLAT3_LENGTH 552
 
-// `wheel[13].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 13 on the tread, finite
+// `wheel[13].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 13 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL13_FLAT3_POSITION 553
 
 // `wheel[13].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 13: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1798,7 +1798,7 @@ typedef int fmi2StatusKind;
 // `wheel[14].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 14, in 1..=100
 #define WT_VR_WHEEL14_HARMONIC1_ORDER 556
 
-// `wheel[14].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 14, finite
+// `wheel[14].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 14, in [-1000, 1000]
 #define WT_VR_WHEEL14_HARMONIC1_PHASE 557
 
 // `wheel[14].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 14 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1807,7 +1807,7 @@ typedef int fmi2StatusKind;
 // `wheel[14].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 14, in 1..=100
 #define WT_VR_WHEEL14_HARMONIC2_ORDER 559
 
-// `wheel[14].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 14, finite
+// `wheel[14].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 14, in [-1000, 1000]
 #define WT_VR_WHEEL14_HARMONIC2_PHASE 560
 
 // `wheel[14].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 14 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1816,7 +1816,7 @@ typedef int fmi2StatusKind;
 // `wheel[14].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 14, in 1..=100
 #define WT_VR_WHEEL14_HARMONIC3_ORDER 562
 
-// `wheel[14].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 14, finite
+// `wheel[14].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 14, in [-1000, 1000]
 #define WT_VR_WHEEL14_HARMONIC3_PHASE 563
 
 // `wheel[14].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 14 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1825,7 +1825,7 @@ typedef int fmi2StatusKind;
 // `wheel[14].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 14, in 1..=100
 #define WT_VR_WHEEL14_HARMONIC4_ORDER 565
 
-// `wheel[14].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 14, finite
+// `wheel[14].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 14, in [-1000, 1000]
 #define WT_VR_WHEEL14_HARMONIC4_PHASE 566
 
 // `wheel[14].flat[1].type` (parameter Integer): type of flat 1 of wheel 14: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -1837,7 +1837,7 @@ typedef int fmi2StatusKind;
 // `wheel[14].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 14, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL14_FLAT1_LENGTH 569
 
-// `wheel[14].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 14 on the tread, finite
+// `wheel[14].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 14 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL14_FLAT1_POSITION 570
 
 // `wheel[14].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 14: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1852,7 +1852,7 @@ typedef int fmi2StatusKind;
 // `wheel[14].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 14, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL14_FLAT2_LENGTH 574
 
-// `wheel[14].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 14 on the tread, finite
+// `wheel[14].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 14 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL14_FLAT2_POSITION 575
 
 // `wheel[14].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 14: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1867,7 +1867,7 @@ typedef int fmi2StatusKind;
 // `wheel[14].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 14, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL14_FLAT3_LENGTH 579
 
-// `wheel[14].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 14 on the tread, finite
+// `wheel[14].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 14 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL14_FLAT3_POSITION 580
 
 // `wheel[14].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 14: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1879,7 +1879,7 @@ typedef int fmi2StatusKind;
 // `wheel[15].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 15, in 1..=100
 #define WT_VR_WHEEL15_HARMONIC1_ORDER 583
 
-// `wheel[15].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 15, finite
+// `wheel[15].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 15, in [-1000, 1000]
 #define WT_VR_WHEEL15_HARMONIC1_PHASE 584
 
 // `wheel[15].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 15 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1888,7 +1888,7 @@ typedef int fmi2StatusKind;
 // `wheel[15].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 15, in 1..=100
 #define WT_VR_WHEEL15_HARMONIC2_ORDER 586
 
-// `wheel[15].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 15, finite
+// `wheel[15].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 15, in [-1000, 1000]
 #define WT_VR_WHEEL15_HARMONIC2_PHASE 587
 
 // `wheel[15].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 15 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1897,7 +1897,7 @@ typedef int fmi2StatusKind;
 // `wheel[15].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 15, in 1..=100
 #define WT_VR_WHEEL15_HARMONIC3_ORDER 589
 
-// `wheel[15].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 15, finite
+// `wheel[15].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 15, in [-1000, 1000]
 #define WT_VR_WHEEL15_HARMONIC3_PHASE 590
 
 // `wheel[15].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 15 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1906,7 +1906,7 @@ typedef int fmi2StatusKind;
 // `wheel[15].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 15, in 1..=100
 #define WT_VR_WHEEL15_HARMONIC4_ORDER 592
 
-// `wheel[15].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 15, finite
+// `wheel[15].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 15, in [-1000, 1000]
 #define WT_VR_WHEEL15_HARMONIC4_PHASE 593
 
 // `wheel[15].flat[1].type` (parameter Integer): type of flat 1 of wheel 15: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -1918,7 +1918,7 @@ typedef int fmi2StatusKind;
 // `wheel[15].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 15, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL15_FLAT1_LENGTH 596
 
-// `wheel[15].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 15 on the tread, finite
+// `wheel[15].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 15 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL15_FLAT1_POSITION 597
 
 // `wheel[15].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 15: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1933,7 +1933,7 @@ typedef int fmi2StatusKind;
 // `wheel[15].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 15, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL15_FLAT2_LENGTH 601
 
-// `wheel[15].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 15 on the tread, finite
+// `wheel[15].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 15 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL15_FLAT2_POSITION 602
 
 // `wheel[15].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 15: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1948,7 +1948,7 @@ typedef int fmi2StatusKind;
 // `wheel[15].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 15, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL15_FLAT3_LENGTH 606
 
-// `wheel[15].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 15 on the tread, finite
+// `wheel[15].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 15 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL15_FLAT3_POSITION 607
 
 // `wheel[15].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 15: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -1960,7 +1960,7 @@ typedef int fmi2StatusKind;
 // `wheel[16].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 16, in 1..=100
 #define WT_VR_WHEEL16_HARMONIC1_ORDER 610
 
-// `wheel[16].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 16, finite
+// `wheel[16].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 16, in [-1000, 1000]
 #define WT_VR_WHEEL16_HARMONIC1_PHASE 611
 
 // `wheel[16].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 16 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1969,7 +1969,7 @@ typedef int fmi2StatusKind;
 // `wheel[16].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 16, in 1..=100
 #define WT_VR_WHEEL16_HARMONIC2_ORDER 613
 
-// `wheel[16].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 16, finite
+// `wheel[16].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 16, in [-1000, 1000]
 #define WT_VR_WHEEL16_HARMONIC2_PHASE 614
 
 // `wheel[16].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 16 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1978,7 +1978,7 @@ typedef int fmi2StatusKind;
 // `wheel[16].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 16, in 1..=100
 #define WT_VR_WHEEL16_HARMONIC3_ORDER 616
 
-// `wheel[16].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 16, finite
+// `wheel[16].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 16, in [-1000, 1000]
 #define WT_VR_WHEEL16_HARMONIC3_PHASE 617
 
 // `wheel[16].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 16 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -1987,7 +1987,7 @@ typedef int fmi2StatusKind;
 // `wheel[16].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 16, in 1..=100
 #define WT_VR_WHEEL16_HARMONIC4_ORDER 619
 
-// `wheel[16].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 16, finite
+// `wheel[16].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 16, in [-1000, 1000]
 #define WT_VR_WHEEL16_HARMONIC4_PHASE 620
 
 // `wheel[16].flat[1].type` (parameter Integer): type of flat 1 of wheel 16: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -1999,7 +1999,7 @@ typedef int fmi2StatusKind;
 // `wheel[16].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 16, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL16_FLAT1_LENGTH 623
 
-// `wheel[16].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 16 on the tread, finite
+// `wheel[16].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 16 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL16_FLAT1_POSITION 624
 
 // `wheel[16].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 16: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2014,7 +2014,7 @@ typedef int fmi2StatusKind;
 // `wheel[16].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 16, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL16_FLAT2_LENGTH 628
 
-// `wheel[16].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 16 on the tread, finite
+// `wheel[16].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 16 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL16_FLAT2_POSITION 629
 
 // `wheel[16].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 16: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2029,7 +2029,7 @@ typedef int fmi2StatusKind;
 // `wheel[16].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 16, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL16_FLAT3_LENGTH 633
 
-// `wheel[16].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 16 on the tread, finite
+// `wheel[16].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 16 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL16_FLAT3_POSITION 634
 
 // `wheel[16].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 16: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2041,7 +2041,7 @@ typedef int fmi2StatusKind;
 // `wheel[17].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 17, in 1..=100
 #define WT_VR_WHEEL17_HARMONIC1_ORDER 637
 
-// `wheel[17].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 17, finite
+// `wheel[17].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 17, in [-1000, 1000]
 #define WT_VR_WHEEL17_HARMONIC1_PHASE 638
 
 // `wheel[17].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 17 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2050,7 +2050,7 @@ typedef int fmi2StatusKind;
 // `wheel[17].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 17, in 1..=100
 #define WT_VR_WHEEL17_HARMONIC2_ORDER 640
 
-// `wheel[17].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 17, finite
+// `wheel[17].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 17, in [-1000, 1000]
 #define WT_VR_WHEEL17_HARMONIC2_PHASE 641
 
 // `wheel[17].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 17 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2059,7 +2059,7 @@ typedef int fmi2StatusKind;
 // `wheel[17].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 17, in 1..=100
 #define WT_VR_WHEEL17_HARMONIC3_ORDER 643
 
-// `wheel[17].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 17, finite
+// `wheel[17].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 17, in [-1000, 1000]
 #define WT_VR_WHEEL17_HARMONIC3_PHASE 644
 
 // `wheel[17].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 17 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2068,7 +2068,7 @@ typedef int fmi2StatusKind;
 // `wheel[17].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 17, in 1..=100
 #define WT_VR_WHEEL17_HARMONIC4_ORDER 646
 
-// `wheel[17].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 17, finite
+// `wheel[17].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 17, in [-1000, 1000]
 #define WT_VR_WHEEL17_HARMONIC4_PHASE 647
 
 // `wheel[17].flat[1].type` (parameter Integer): type of flat 1 of wheel 17: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -2080,7 +2080,7 @@ typedef int fmi2StatusKind;
 // `wheel[17].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 17, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL17_FLAT1_LENGTH 650
 
-// `wheel[17].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 17 on the tread, finite
+// `wheel[17].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 17 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL17_FLAT1_POSITION 651
 
 // `wheel[17].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 17: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2095,7 +2095,7 @@ typedef int fmi2StatusKind;
 // `wheel[17].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 17, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL17_FLAT2_LENGTH 655
 
-// `wheel[17].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 17 on the tread, finite
+// `wheel[17].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 17 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL17_FLAT2_POSITION 656
 
 // `wheel[17].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 17: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2110,7 +2110,7 @@ typedef int fmi2StatusKind;
 // `wheel[17].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 17, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL17_FLAT3_LENGTH 660
 
-// `wheel[17].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 17 on the tread, finite
+// `wheel[17].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 17 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL17_FLAT3_POSITION 661
 
 // `wheel[17].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 17: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2122,7 +2122,7 @@ typedef int fmi2StatusKind;
 // `wheel[18].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 18, in 1..=100
 #define WT_VR_WHEEL18_HARMONIC1_ORDER 664
 
-// `wheel[18].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 18, finite
+// `wheel[18].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 18, in [-1000, 1000]
 #define WT_VR_WHEEL18_HARMONIC1_PHASE 665
 
 // `wheel[18].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 18 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2131,7 +2131,7 @@ typedef int fmi2StatusKind;
 // `wheel[18].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 18, in 1..=100
 #define WT_VR_WHEEL18_HARMONIC2_ORDER 667
 
-// `wheel[18].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 18, finite
+// `wheel[18].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 18, in [-1000, 1000]
 #define WT_VR_WHEEL18_HARMONIC2_PHASE 668
 
 // `wheel[18].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 18 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2140,7 +2140,7 @@ typedef int fmi2StatusKind;
 // `wheel[18].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 18, in 1..=100
 #define WT_VR_WHEEL18_HARMONIC3_ORDER 670
 
-// `wheel[18].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 18, finite
+// `wheel[18].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 18, in [-1000, 1000]
 #define WT_VR_WHEEL18_HARMONIC3_PHASE 671
 
 // `wheel[18].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 18 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2149,7 +2149,7 @@ typedef int fmi2StatusKind;
 // `wheel[18].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 18, in 1..=100
 #define WT_VR_WHEEL18_HARMONIC4_ORDER 673
 
-// `wheel[18].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 18, finite
+// `wheel[18].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 18, in [-1000, 1000]
 #define WT_VR_WHEEL18_HARMONIC4_PHASE 674
 
 // `wheel[18].flat[1].type` (parameter Integer): type of flat 1 of wheel 18: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -2161,7 +2161,7 @@ typedef int fmi2StatusKind;
 // `wheel[18].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 18, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL18_FLAT1_LENGTH 677
 
-// `wheel[18].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 18 on the tread, finite
+// `wheel[18].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 18 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL18_FLAT1_POSITION 678
 
 // `wheel[18].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 18: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2176,7 +2176,7 @@ typedef int fmi2StatusKind;
 // `wheel[18].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 18, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL18_FLAT2_LENGTH 682
 
-// `wheel[18].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 18 on the tread, finite
+// `wheel[18].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 18 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL18_FLAT2_POSITION 683
 
 // `wheel[18].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 18: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2191,7 +2191,7 @@ typedef int fmi2StatusKind;
 // `wheel[18].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 18, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL18_FLAT3_LENGTH 687
 
-// `wheel[18].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 18 on the tread, finite
+// `wheel[18].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 18 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL18_FLAT3_POSITION 688
 
 // `wheel[18].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 18: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2203,7 +2203,7 @@ typedef int fmi2StatusKind;
 // `wheel[19].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 19, in 1..=100
 #define WT_VR_WHEEL19_HARMONIC1_ORDER 691
 
-// `wheel[19].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 19, finite
+// `wheel[19].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 19, in [-1000, 1000]
 #define WT_VR_WHEEL19_HARMONIC1_PHASE 692
 
 // `wheel[19].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 19 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2212,7 +2212,7 @@ typedef int fmi2StatusKind;
 // `wheel[19].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 19, in 1..=100
 #define WT_VR_WHEEL19_HARMONIC2_ORDER 694
 
-// `wheel[19].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 19, finite
+// `wheel[19].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 19, in [-1000, 1000]
 #define WT_VR_WHEEL19_HARMONIC2_PHASE 695
 
 // `wheel[19].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 19 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2221,7 +2221,7 @@ typedef int fmi2StatusKind;
 // `wheel[19].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 19, in 1..=100
 #define WT_VR_WHEEL19_HARMONIC3_ORDER 697
 
-// `wheel[19].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 19, finite
+// `wheel[19].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 19, in [-1000, 1000]
 #define WT_VR_WHEEL19_HARMONIC3_PHASE 698
 
 // `wheel[19].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 19 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2230,7 +2230,7 @@ typedef int fmi2StatusKind;
 // `wheel[19].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 19, in 1..=100
 #define WT_VR_WHEEL19_HARMONIC4_ORDER 700
 
-// `wheel[19].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 19, finite
+// `wheel[19].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 19, in [-1000, 1000]
 #define WT_VR_WHEEL19_HARMONIC4_PHASE 701
 
 // `wheel[19].flat[1].type` (parameter Integer): type of flat 1 of wheel 19: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -2242,7 +2242,7 @@ typedef int fmi2StatusKind;
 // `wheel[19].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 19, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL19_FLAT1_LENGTH 704
 
-// `wheel[19].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 19 on the tread, finite
+// `wheel[19].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 19 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL19_FLAT1_POSITION 705
 
 // `wheel[19].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 19: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2257,7 +2257,7 @@ typedef int fmi2StatusKind;
 // `wheel[19].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 19, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL19_FLAT2_LENGTH 709
 
-// `wheel[19].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 19 on the tread, finite
+// `wheel[19].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 19 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL19_FLAT2_POSITION 710
 
 // `wheel[19].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 19: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2272,7 +2272,7 @@ typedef int fmi2StatusKind;
 // `wheel[19].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 19, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL19_FLAT3_LENGTH 714
 
-// `wheel[19].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 19 on the tread, finite
+// `wheel[19].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 19 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL19_FLAT3_POSITION 715
 
 // `wheel[19].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 19: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2284,7 +2284,7 @@ typedef int fmi2StatusKind;
 // `wheel[20].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 20, in 1..=100
 #define WT_VR_WHEEL20_HARMONIC1_ORDER 718
 
-// `wheel[20].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 20, finite
+// `wheel[20].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 20, in [-1000, 1000]
 #define WT_VR_WHEEL20_HARMONIC1_PHASE 719
 
 // `wheel[20].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 20 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2293,7 +2293,7 @@ typedef int fmi2StatusKind;
 // `wheel[20].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 20, in 1..=100
 #define WT_VR_WHEEL20_HARMONIC2_ORDER 721
 
-// `wheel[20].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 20, finite
+// `wheel[20].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 20, in [-1000, 1000]
 #define WT_VR_WHEEL20_HARMONIC2_PHASE 722
 
 // `wheel[20].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 20 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2302,7 +2302,7 @@ typedef int fmi2StatusKind;
 // `wheel[20].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 20, in 1..=100
 #define WT_VR_WHEEL20_HARMONIC3_ORDER 724
 
-// `wheel[20].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 20, finite
+// `wheel[20].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 20, in [-1000, 1000]
 #define WT_VR_WHEEL20_HARMONIC3_PHASE 725
 
 // `wheel[20].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 20 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2311,7 +2311,7 @@ typedef int fmi2StatusKind;
 // `wheel[20].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 20, in 1..=100
 #define WT_VR_WHEEL20_HARMONIC4_ORDER 727
 
-// `wheel[20].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 20, finite
+// `wheel[20].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 20, in [-1000, 1000]
 #define WT_VR_WHEEL20_HARMONIC4_PHASE 728
 
 // `wheel[20].flat[1].type` (parameter Integer): type of flat 1 of wheel 20: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -2323,7 +2323,7 @@ typedef int fmi2StatusKind;
 // `wheel[20].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 20, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL20_FLAT1_LENGTH 731
 
-// `wheel[20].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 20 on the tread, finite
+// `wheel[20].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 20 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL20_FLAT1_POSITION 732
 
 // `wheel[20].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 20: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2338,7 +2338,7 @@ typedef int fmi2StatusKind;
 // `wheel[20].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 20, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL20_FLAT2_LENGTH 736
 
-// `wheel[20].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 20 on the tread, finite
+// `wheel[20].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 20 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL20_FLAT2_POSITION 737
 
 // `wheel[20].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 20: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2353,7 +2353,7 @@ typedef int fmi2StatusKind;
 // `wheel[20].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 20, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL20_FLAT3_LENGTH 741
 
-// `wheel[20].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 20 on the tread, finite
+// `wheel[20].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 20 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL20_FLAT3_POSITION 742
 
 // `wheel[20].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 20: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2365,7 +2365,7 @@ typedef int fmi2StatusKind;
 // `wheel[21].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 21, in 1..=100
 #define WT_VR_WHEEL21_HARMONIC1_ORDER 745
 
-// `wheel[21].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 21, finite
+// `wheel[21].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 21, in [-1000, 1000]
 #define WT_VR_WHEEL21_HARMONIC1_PHASE 746
 
 // `wheel[21].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 21 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2374,7 +2374,7 @@ typedef int fmi2StatusKind;
 // `wheel[21].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 21, in 1..=100
 #define WT_VR_WHEEL21_HARMONIC2_ORDER 748
 
-// `wheel[21].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 21, finite
+// `wheel[21].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 21, in [-1000, 1000]
 #define WT_VR_WHEEL21_HARMONIC2_PHASE 749
 
 // `wheel[21].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 21 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2383,7 +2383,7 @@ typedef int fmi2StatusKind;
 // `wheel[21].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 21, in 1..=100
 #define WT_VR_WHEEL21_HARMONIC3_ORDER 751
 
-// `wheel[21].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 21, finite
+// `wheel[21].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 21, in [-1000, 1000]
 #define WT_VR_WHEEL21_HARMONIC3_PHASE 752
 
 // `wheel[21].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 21 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2392,7 +2392,7 @@ typedef int fmi2StatusKind;
 // `wheel[21].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 21, in 1..=100
 #define WT_VR_WHEEL21_HARMONIC4_ORDER 754
 
-// `wheel[21].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 21, finite
+// `wheel[21].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 21, in [-1000, 1000]
 #define WT_VR_WHEEL21_HARMONIC4_PHASE 755
 
 // `wheel[21].flat[1].type` (parameter Integer): type of flat 1 of wheel 21: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -2404,7 +2404,7 @@ typedef int fmi2StatusKind;
 // `wheel[21].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 21, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL21_FLAT1_LENGTH 758
 
-// `wheel[21].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 21 on the tread, finite
+// `wheel[21].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 21 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL21_FLAT1_POSITION 759
 
 // `wheel[21].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 21: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2419,7 +2419,7 @@ typedef int fmi2StatusKind;
 // `wheel[21].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 21, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL21_FLAT2_LENGTH 763
 
-// `wheel[21].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 21 on the tread, finite
+// `wheel[21].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 21 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL21_FLAT2_POSITION 764
 
 // `wheel[21].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 21: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2434,7 +2434,7 @@ typedef int fmi2StatusKind;
 // `wheel[21].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 21, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL21_FLAT3_LENGTH 768
 
-// `wheel[21].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 21 on the tread, finite
+// `wheel[21].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 21 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL21_FLAT3_POSITION 769
 
 // `wheel[21].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 21: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2446,7 +2446,7 @@ typedef int fmi2StatusKind;
 // `wheel[22].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 22, in 1..=100
 #define WT_VR_WHEEL22_HARMONIC1_ORDER 772
 
-// `wheel[22].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 22, finite
+// `wheel[22].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 22, in [-1000, 1000]
 #define WT_VR_WHEEL22_HARMONIC1_PHASE 773
 
 // `wheel[22].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 22 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2455,7 +2455,7 @@ typedef int fmi2StatusKind;
 // `wheel[22].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 22, in 1..=100
 #define WT_VR_WHEEL22_HARMONIC2_ORDER 775
 
-// `wheel[22].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 22, finite
+// `wheel[22].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 22, in [-1000, 1000]
 #define WT_VR_WHEEL22_HARMONIC2_PHASE 776
 
 // `wheel[22].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 22 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2464,7 +2464,7 @@ typedef int fmi2StatusKind;
 // `wheel[22].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 22, in 1..=100
 #define WT_VR_WHEEL22_HARMONIC3_ORDER 778
 
-// `wheel[22].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 22, finite
+// `wheel[22].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 22, in [-1000, 1000]
 #define WT_VR_WHEEL22_HARMONIC3_PHASE 779
 
 // `wheel[22].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 22 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2473,7 +2473,7 @@ typedef int fmi2StatusKind;
 // `wheel[22].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 22, in 1..=100
 #define WT_VR_WHEEL22_HARMONIC4_ORDER 781
 
-// `wheel[22].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 22, finite
+// `wheel[22].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 22, in [-1000, 1000]
 #define WT_VR_WHEEL22_HARMONIC4_PHASE 782
 
 // `wheel[22].flat[1].type` (parameter Integer): type of flat 1 of wheel 22: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -2485,7 +2485,7 @@ typedef int fmi2StatusKind;
 // `wheel[22].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 22, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL22_FLAT1_LENGTH 785
 
-// `wheel[22].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 22 on the tread, finite
+// `wheel[22].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 22 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL22_FLAT1_POSITION 786
 
 // `wheel[22].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 22: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2500,7 +2500,7 @@ typedef int fmi2StatusKind;
 // `wheel[22].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 22, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL22_FLAT2_LENGTH 790
 
-// `wheel[22].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 22 on the tread, finite
+// `wheel[22].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 22 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL22_FLAT2_POSITION 791
 
 // `wheel[22].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 22: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2515,7 +2515,7 @@ typedef int fmi2StatusKind;
 // `wheel[22].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 22, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL22_FLAT3_LENGTH 795
 
-// `wheel[22].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 22 on the tread, finite
+// `wheel[22].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 22 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL22_FLAT3_POSITION 796
 
 // `wheel[22].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 22: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2527,7 +2527,7 @@ typedef int fmi2StatusKind;
 // `wheel[23].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 23, in 1..=100
 #define WT_VR_WHEEL23_HARMONIC1_ORDER 799
 
-// `wheel[23].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 23, finite
+// `wheel[23].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 23, in [-1000, 1000]
 #define WT_VR_WHEEL23_HARMONIC1_PHASE 800
 
 // `wheel[23].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 23 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2536,7 +2536,7 @@ typedef int fmi2StatusKind;
 // `wheel[23].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 23, in 1..=100
 #define WT_VR_WHEEL23_HARMONIC2_ORDER 802
 
-// `wheel[23].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 23, finite
+// `wheel[23].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 23, in [-1000, 1000]
 #define WT_VR_WHEEL23_HARMONIC2_PHASE 803
 
 // `wheel[23].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 23 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2545,7 +2545,7 @@ typedef int fmi2StatusKind;
 // `wheel[23].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 23, in 1..=100
 #define WT_VR_WHEEL23_HARMONIC3_ORDER 805
 
-// `wheel[23].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 23, finite
+// `wheel[23].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 23, in [-1000, 1000]
 #define WT_VR_WHEEL23_HARMONIC3_PHASE 806
 
 // `wheel[23].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 23 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2554,7 +2554,7 @@ typedef int fmi2StatusKind;
 // `wheel[23].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 23, in 1..=100
 #define WT_VR_WHEEL23_HARMONIC4_ORDER 808
 
-// `wheel[23].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 23, finite
+// `wheel[23].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 23, in [-1000, 1000]
 #define WT_VR_WHEEL23_HARMONIC4_PHASE 809
 
 // `wheel[23].flat[1].type` (parameter Integer): type of flat 1 of wheel 23: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -2566,7 +2566,7 @@ typedef int fmi2StatusKind;
 // `wheel[23].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 23, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL23_FLAT1_LENGTH 812
 
-// `wheel[23].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 23 on the tread, finite
+// `wheel[23].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 23 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL23_FLAT1_POSITION 813
 
 // `wheel[23].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 23: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2581,7 +2581,7 @@ typedef int fmi2StatusKind;
 // `wheel[23].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 23, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL23_FLAT2_LENGTH 817
 
-// `wheel[23].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 23 on the tread, finite
+// `wheel[23].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 23 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL23_FLAT2_POSITION 818
 
 // `wheel[23].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 23: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2596,7 +2596,7 @@ typedef int fmi2StatusKind;
 // `wheel[23].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 23, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL23_FLAT3_LENGTH 822
 
-// `wheel[23].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 23 on the tread, finite
+// `wheel[23].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 23 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL23_FLAT3_POSITION 823
 
 // `wheel[23].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 23: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2608,7 +2608,7 @@ typedef int fmi2StatusKind;
 // `wheel[24].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 24, in 1..=100
 #define WT_VR_WHEEL24_HARMONIC1_ORDER 826
 
-// `wheel[24].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 24, finite
+// `wheel[24].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 24, in [-1000, 1000]
 #define WT_VR_WHEEL24_HARMONIC1_PHASE 827
 
 // `wheel[24].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 24 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2617,7 +2617,7 @@ typedef int fmi2StatusKind;
 // `wheel[24].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 24, in 1..=100
 #define WT_VR_WHEEL24_HARMONIC2_ORDER 829
 
-// `wheel[24].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 24, finite
+// `wheel[24].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 24, in [-1000, 1000]
 #define WT_VR_WHEEL24_HARMONIC2_PHASE 830
 
 // `wheel[24].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 24 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2626,7 +2626,7 @@ typedef int fmi2StatusKind;
 // `wheel[24].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 24, in 1..=100
 #define WT_VR_WHEEL24_HARMONIC3_ORDER 832
 
-// `wheel[24].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 24, finite
+// `wheel[24].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 24, in [-1000, 1000]
 #define WT_VR_WHEEL24_HARMONIC3_PHASE 833
 
 // `wheel[24].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 24 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2635,7 +2635,7 @@ typedef int fmi2StatusKind;
 // `wheel[24].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 24, in 1..=100
 #define WT_VR_WHEEL24_HARMONIC4_ORDER 835
 
-// `wheel[24].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 24, finite
+// `wheel[24].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 24, in [-1000, 1000]
 #define WT_VR_WHEEL24_HARMONIC4_PHASE 836
 
 // `wheel[24].flat[1].type` (parameter Integer): type of flat 1 of wheel 24: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -2647,7 +2647,7 @@ typedef int fmi2StatusKind;
 // `wheel[24].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 24, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL24_FLAT1_LENGTH 839
 
-// `wheel[24].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 24 on the tread, finite
+// `wheel[24].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 24 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL24_FLAT1_POSITION 840
 
 // `wheel[24].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 24: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2662,7 +2662,7 @@ typedef int fmi2StatusKind;
 // `wheel[24].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 24, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL24_FLAT2_LENGTH 844
 
-// `wheel[24].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 24 on the tread, finite
+// `wheel[24].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 24 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL24_FLAT2_POSITION 845
 
 // `wheel[24].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 24: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2677,7 +2677,7 @@ typedef int fmi2StatusKind;
 // `wheel[24].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 24, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL24_FLAT3_LENGTH 849
 
-// `wheel[24].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 24 on the tread, finite
+// `wheel[24].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 24 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL24_FLAT3_POSITION 850
 
 // `wheel[24].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 24: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2689,7 +2689,7 @@ typedef int fmi2StatusKind;
 // `wheel[25].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 25, in 1..=100
 #define WT_VR_WHEEL25_HARMONIC1_ORDER 853
 
-// `wheel[25].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 25, finite
+// `wheel[25].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 25, in [-1000, 1000]
 #define WT_VR_WHEEL25_HARMONIC1_PHASE 854
 
 // `wheel[25].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 25 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2698,7 +2698,7 @@ typedef int fmi2StatusKind;
 // `wheel[25].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 25, in 1..=100
 #define WT_VR_WHEEL25_HARMONIC2_ORDER 856
 
-// `wheel[25].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 25, finite
+// `wheel[25].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 25, in [-1000, 1000]
 #define WT_VR_WHEEL25_HARMONIC2_PHASE 857
 
 // `wheel[25].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 25 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2707,7 +2707,7 @@ typedef int fmi2StatusKind;
 // `wheel[25].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 25, in 1..=100
 #define WT_VR_WHEEL25_HARMONIC3_ORDER 859
 
-// `wheel[25].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 25, finite
+// `wheel[25].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 25, in [-1000, 1000]
 #define WT_VR_WHEEL25_HARMONIC3_PHASE 860
 
 // `wheel[25].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 25 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2716,7 +2716,7 @@ typedef int fmi2StatusKind;
 // `wheel[25].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 25, in 1..=100
 #define WT_VR_WHEEL25_HARMONIC4_ORDER 862
 
-// `wheel[25].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 25, finite
+// `wheel[25].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 25, in [-1000, 1000]
 #define WT_VR_WHEEL25_HARMONIC4_PHASE 863
 
 // `wheel[25].flat[1].type` (parameter Integer): type of flat 1 of wheel 25: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -2728,7 +2728,7 @@ typedef int fmi2StatusKind;
 // `wheel[25].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 25, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL25_FLAT1_LENGTH 866
 
-// `wheel[25].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 25 on the tread, finite
+// `wheel[25].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 25 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL25_FLAT1_POSITION 867
 
 // `wheel[25].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 25: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2743,7 +2743,7 @@ typedef int fmi2StatusKind;
 // `wheel[25].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 25, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL25_FLAT2_LENGTH 871
 
-// `wheel[25].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 25 on the tread, finite
+// `wheel[25].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 25 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL25_FLAT2_POSITION 872
 
 // `wheel[25].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 25: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2758,7 +2758,7 @@ typedef int fmi2StatusKind;
 // `wheel[25].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 25, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL25_FLAT3_LENGTH 876
 
-// `wheel[25].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 25 on the tread, finite
+// `wheel[25].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 25 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL25_FLAT3_POSITION 877
 
 // `wheel[25].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 25: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2770,7 +2770,7 @@ typedef int fmi2StatusKind;
 // `wheel[26].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 26, in 1..=100
 #define WT_VR_WHEEL26_HARMONIC1_ORDER 880
 
-// `wheel[26].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 26, finite
+// `wheel[26].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 26, in [-1000, 1000]
 #define WT_VR_WHEEL26_HARMONIC1_PHASE 881
 
 // `wheel[26].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 26 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2779,7 +2779,7 @@ typedef int fmi2StatusKind;
 // `wheel[26].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 26, in 1..=100
 #define WT_VR_WHEEL26_HARMONIC2_ORDER 883
 
-// `wheel[26].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 26, finite
+// `wheel[26].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 26, in [-1000, 1000]
 #define WT_VR_WHEEL26_HARMONIC2_PHASE 884
 
 // `wheel[26].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 26 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2788,7 +2788,7 @@ typedef int fmi2StatusKind;
 // `wheel[26].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 26, in 1..=100
 #define WT_VR_WHEEL26_HARMONIC3_ORDER 886
 
-// `wheel[26].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 26, finite
+// `wheel[26].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 26, in [-1000, 1000]
 #define WT_VR_WHEEL26_HARMONIC3_PHASE 887
 
 // `wheel[26].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 26 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2797,7 +2797,7 @@ typedef int fmi2StatusKind;
 // `wheel[26].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 26, in 1..=100
 #define WT_VR_WHEEL26_HARMONIC4_ORDER 889
 
-// `wheel[26].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 26, finite
+// `wheel[26].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 26, in [-1000, 1000]
 #define WT_VR_WHEEL26_HARMONIC4_PHASE 890
 
 // `wheel[26].flat[1].type` (parameter Integer): type of flat 1 of wheel 26: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -2809,7 +2809,7 @@ typedef int fmi2StatusKind;
 // `wheel[26].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 26, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL26_FLAT1_LENGTH 893
 
-// `wheel[26].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 26 on the tread, finite
+// `wheel[26].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 26 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL26_FLAT1_POSITION 894
 
 // `wheel[26].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 26: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2824,7 +2824,7 @@ typedef int fmi2StatusKind;
 // `wheel[26].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 26, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL26_FLAT2_LENGTH 898
 
-// `wheel[26].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 26 on the tread, finite
+// `wheel[26].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 26 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL26_FLAT2_POSITION 899
 
 // `wheel[26].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 26: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2839,7 +2839,7 @@ typedef int fmi2StatusKind;
 // `wheel[26].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 26, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL26_FLAT3_LENGTH 903
 
-// `wheel[26].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 26 on the tread, finite
+// `wheel[26].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 26 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL26_FLAT3_POSITION 904
 
 // `wheel[26].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 26: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2851,7 +2851,7 @@ typedef int fmi2StatusKind;
 // `wheel[27].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 27, in 1..=100
 #define WT_VR_WHEEL27_HARMONIC1_ORDER 907
 
-// `wheel[27].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 27, finite
+// `wheel[27].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 27, in [-1000, 1000]
 #define WT_VR_WHEEL27_HARMONIC1_PHASE 908
 
 // `wheel[27].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 27 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2860,7 +2860,7 @@ typedef int fmi2StatusKind;
 // `wheel[27].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 27, in 1..=100
 #define WT_VR_WHEEL27_HARMONIC2_ORDER 910
 
-// `wheel[27].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 27, finite
+// `wheel[27].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 27, in [-1000, 1000]
 #define WT_VR_WHEEL27_HARMONIC2_PHASE 911
 
 // `wheel[27].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 27 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2869,7 +2869,7 @@ typedef int fmi2StatusKind;
 // `wheel[27].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 27, in 1..=100
 #define WT_VR_WHEEL27_HARMONIC3_ORDER 913
 
-// `wheel[27].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 27, finite
+// `wheel[27].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 27, in [-1000, 1000]
 #define WT_VR_WHEEL27_HARMONIC3_PHASE 914
 
 // `wheel[27].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 27 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2878,7 +2878,7 @@ typedef int fmi2StatusKind;
 // `wheel[27].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 27, in 1..=100
 #define WT_VR_WHEEL27_HARMONIC4_ORDER 916
 
-// `wheel[27].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 27, finite
+// `wheel[27].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 27, in [-1000, 1000]
 #define WT_VR_WHEEL27_HARMONIC4_PHASE 917
 
 // `wheel[27].flat[1].type` (parameter Integer): type of flat 1 of wheel 27: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -2890,7 +2890,7 @@ typedef int fmi2StatusKind;
 // `wheel[27].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 27, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL27_FLAT1_LENGTH 920
 
-// `wheel[27].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 27 on the tread, finite
+// `wheel[27].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 27 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL27_FLAT1_POSITION 921
 
 // `wheel[27].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 27: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2905,7 +2905,7 @@ typedef int fmi2StatusKind;
 // `wheel[27].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 27, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL27_FLAT2_LENGTH 925
 
-// `wheel[27].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 27 on the tread, finite
+// `wheel[27].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 27 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL27_FLAT2_POSITION 926
 
 // `wheel[27].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 27: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2920,7 +2920,7 @@ typedef int fmi2StatusKind;
 // `wheel[27].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 27, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL27_FLAT3_LENGTH 930
 
-// `wheel[27].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 27 on the tread, finite
+// `wheel[27].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 27 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL27_FLAT3_POSITION 931
 
 // `wheel[27].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 27: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2932,7 +2932,7 @@ typedef int fmi2StatusKind;
 // `wheel[28].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 28, in 1..=100
 #define WT_VR_WHEEL28_HARMONIC1_ORDER 934
 
-// `wheel[28].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 28, finite
+// `wheel[28].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 28, in [-1000, 1000]
 #define WT_VR_WHEEL28_HARMONIC1_PHASE 935
 
 // `wheel[28].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 28 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2941,7 +2941,7 @@ typedef int fmi2StatusKind;
 // `wheel[28].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 28, in 1..=100
 #define WT_VR_WHEEL28_HARMONIC2_ORDER 937
 
-// `wheel[28].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 28, finite
+// `wheel[28].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 28, in [-1000, 1000]
 #define WT_VR_WHEEL28_HARMONIC2_PHASE 938
 
 // `wheel[28].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 28 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2950,7 +2950,7 @@ typedef int fmi2StatusKind;
 // `wheel[28].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 28, in 1..=100
 #define WT_VR_WHEEL28_HARMONIC3_ORDER 940
 
-// `wheel[28].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 28, finite
+// `wheel[28].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 28, in [-1000, 1000]
 #define WT_VR_WHEEL28_HARMONIC3_PHASE 941
 
 // `wheel[28].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 28 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -2959,7 +2959,7 @@ typedef int fmi2StatusKind;
 // `wheel[28].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 28, in 1..=100
 #define WT_VR_WHEEL28_HARMONIC4_ORDER 943
 
-// `wheel[28].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 28, finite
+// `wheel[28].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 28, in [-1000, 1000]
 #define WT_VR_WHEEL28_HARMONIC4_PHASE 944
 
 // `wheel[28].flat[1].type` (parameter Integer): type of flat 1 of wheel 28: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -2971,7 +2971,7 @@ typedef int fmi2StatusKind;
 // `wheel[28].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 28, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL28_FLAT1_LENGTH 947
 
-// `wheel[28].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 28 on the tread, finite
+// `wheel[28].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 28 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL28_FLAT1_POSITION 948
 
 // `wheel[28].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 28: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -2986,7 +2986,7 @@ typedef int fmi2StatusKind;
 // `wheel[28].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 28, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL28_FLAT2_LENGTH 952
 
-// `wheel[28].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 28 on the tread, finite
+// `wheel[28].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 28 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL28_FLAT2_POSITION 953
 
 // `wheel[28].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 28: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -3001,7 +3001,7 @@ typedef int fmi2StatusKind;
 // `wheel[28].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 28, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL28_FLAT3_LENGTH 957
 
-// `wheel[28].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 28 on the tread, finite
+// `wheel[28].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 28 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL28_FLAT3_POSITION 958
 
 // `wheel[28].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 28: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -3013,7 +3013,7 @@ typedef int fmi2StatusKind;
 // `wheel[29].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 29, in 1..=100
 #define WT_VR_WHEEL29_HARMONIC1_ORDER 961
 
-// `wheel[29].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 29, finite
+// `wheel[29].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 29, in [-1000, 1000]
 #define WT_VR_WHEEL29_HARMONIC1_PHASE 962
 
 // `wheel[29].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 29 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -3022,7 +3022,7 @@ typedef int fmi2StatusKind;
 // `wheel[29].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 29, in 1..=100
 #define WT_VR_WHEEL29_HARMONIC2_ORDER 964
 
-// `wheel[29].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 29, finite
+// `wheel[29].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 29, in [-1000, 1000]
 #define WT_VR_WHEEL29_HARMONIC2_PHASE 965
 
 // `wheel[29].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 29 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -3031,7 +3031,7 @@ typedef int fmi2StatusKind;
 // `wheel[29].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 29, in 1..=100
 #define WT_VR_WHEEL29_HARMONIC3_ORDER 967
 
-// `wheel[29].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 29, finite
+// `wheel[29].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 29, in [-1000, 1000]
 #define WT_VR_WHEEL29_HARMONIC3_PHASE 968
 
 // `wheel[29].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 29 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -3040,7 +3040,7 @@ typedef int fmi2StatusKind;
 // `wheel[29].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 29, in 1..=100
 #define WT_VR_WHEEL29_HARMONIC4_ORDER 970
 
-// `wheel[29].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 29, finite
+// `wheel[29].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 29, in [-1000, 1000]
 #define WT_VR_WHEEL29_HARMONIC4_PHASE 971
 
 // `wheel[29].flat[1].type` (parameter Integer): type of flat 1 of wheel 29: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -3052,7 +3052,7 @@ typedef int fmi2StatusKind;
 // `wheel[29].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 29, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL29_FLAT1_LENGTH 974
 
-// `wheel[29].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 29 on the tread, finite
+// `wheel[29].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 29 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL29_FLAT1_POSITION 975
 
 // `wheel[29].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 29: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -3067,7 +3067,7 @@ typedef int fmi2StatusKind;
 // `wheel[29].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 29, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL29_FLAT2_LENGTH 979
 
-// `wheel[29].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 29 on the tread, finite
+// `wheel[29].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 29 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL29_FLAT2_POSITION 980
 
 // `wheel[29].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 29: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -3082,7 +3082,7 @@ typedef int fmi2StatusKind;
 // `wheel[29].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 29, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL29_FLAT3_LENGTH 984
 
-// `wheel[29].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 29 on the tread, finite
+// `wheel[29].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 29 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL29_FLAT3_POSITION 985
 
 // `wheel[29].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 29: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -3094,7 +3094,7 @@ typedef int fmi2StatusKind;
 // `wheel[30].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 30, in 1..=100
 #define WT_VR_WHEEL30_HARMONIC1_ORDER 988
 
-// `wheel[30].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 30, finite
+// `wheel[30].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 30, in [-1000, 1000]
 #define WT_VR_WHEEL30_HARMONIC1_PHASE 989
 
 // `wheel[30].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 30 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -3103,7 +3103,7 @@ typedef int fmi2StatusKind;
 // `wheel[30].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 30, in 1..=100
 #define WT_VR_WHEEL30_HARMONIC2_ORDER 991
 
-// `wheel[30].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 30, finite
+// `wheel[30].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 30, in [-1000, 1000]
 #define WT_VR_WHEEL30_HARMONIC2_PHASE 992
 
 // `wheel[30].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 30 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -3112,7 +3112,7 @@ typedef int fmi2StatusKind;
 // `wheel[30].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 30, in 1..=100
 #define WT_VR_WHEEL30_HARMONIC3_ORDER 994
 
-// `wheel[30].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 30, finite
+// `wheel[30].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 30, in [-1000, 1000]
 #define WT_VR_WHEEL30_HARMONIC3_PHASE 995
 
 // `wheel[30].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 30 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -3121,7 +3121,7 @@ typedef int fmi2StatusKind;
 // `wheel[30].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 30, in 1..=100
 #define WT_VR_WHEEL30_HARMONIC4_ORDER 997
 
-// `wheel[30].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 30, finite
+// `wheel[30].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 30, in [-1000, 1000]
 #define WT_VR_WHEEL30_HARMONIC4_PHASE 998
 
 // `wheel[30].flat[1].type` (parameter Integer): type of flat 1 of wheel 30: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -3133,7 +3133,7 @@ typedef int fmi2StatusKind;
 // `wheel[30].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 30, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL30_FLAT1_LENGTH 1001
 
-// `wheel[30].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 30 on the tread, finite
+// `wheel[30].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 30 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL30_FLAT1_POSITION 1002
 
 // `wheel[30].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 30: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -3148,7 +3148,7 @@ typedef int fmi2StatusKind;
 // `wheel[30].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 30, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL30_FLAT2_LENGTH 1006
 
-// `wheel[30].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 30 on the tread, finite
+// `wheel[30].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 30 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL30_FLAT2_POSITION 1007
 
 // `wheel[30].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 30: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -3163,7 +3163,7 @@ typedef int fmi2StatusKind;
 // `wheel[30].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 30, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL30_FLAT3_LENGTH 1011
 
-// `wheel[30].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 30 on the tread, finite
+// `wheel[30].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 30 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL30_FLAT3_POSITION 1012
 
 // `wheel[30].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 30: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -3175,7 +3175,7 @@ typedef int fmi2StatusKind;
 // `wheel[31].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 31, in 1..=100
 #define WT_VR_WHEEL31_HARMONIC1_ORDER 1015
 
-// `wheel[31].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 31, finite
+// `wheel[31].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 31, in [-1000, 1000]
 #define WT_VR_WHEEL31_HARMONIC1_PHASE 1016
 
 // `wheel[31].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 31 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -3184,7 +3184,7 @@ typedef int fmi2StatusKind;
 // `wheel[31].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 31, in 1..=100
 #define WT_VR_WHEEL31_HARMONIC2_ORDER 1018
 
-// `wheel[31].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 31, finite
+// `wheel[31].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 31, in [-1000, 1000]
 #define WT_VR_WHEEL31_HARMONIC2_PHASE 1019
 
 // `wheel[31].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 31 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -3193,7 +3193,7 @@ typedef int fmi2StatusKind;
 // `wheel[31].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 31, in 1..=100
 #define WT_VR_WHEEL31_HARMONIC3_ORDER 1021
 
-// `wheel[31].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 31, finite
+// `wheel[31].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 31, in [-1000, 1000]
 #define WT_VR_WHEEL31_HARMONIC3_PHASE 1022
 
 // `wheel[31].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 31 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -3202,7 +3202,7 @@ typedef int fmi2StatusKind;
 // `wheel[31].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 31, in 1..=100
 #define WT_VR_WHEEL31_HARMONIC4_ORDER 1024
 
-// `wheel[31].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 31, finite
+// `wheel[31].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 31, in [-1000, 1000]
 #define WT_VR_WHEEL31_HARMONIC4_PHASE 1025
 
 // `wheel[31].flat[1].type` (parameter Integer): type of flat 1 of wheel 31: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -3214,7 +3214,7 @@ typedef int fmi2StatusKind;
 // `wheel[31].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 31, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL31_FLAT1_LENGTH 1028
 
-// `wheel[31].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 31 on the tread, finite
+// `wheel[31].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 31 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL31_FLAT1_POSITION 1029
 
 // `wheel[31].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 31: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -3229,7 +3229,7 @@ typedef int fmi2StatusKind;
 // `wheel[31].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 31, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL31_FLAT2_LENGTH 1033
 
-// `wheel[31].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 31 on the tread, finite
+// `wheel[31].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 31 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL31_FLAT2_POSITION 1034
 
 // `wheel[31].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 31: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -3244,7 +3244,7 @@ typedef int fmi2StatusKind;
 // `wheel[31].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 31, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL31_FLAT3_LENGTH 1038
 
-// `wheel[31].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 31 on the tread, finite
+// `wheel[31].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 31 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL31_FLAT3_POSITION 1039
 
 // `wheel[31].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 31: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -3256,7 +3256,7 @@ typedef int fmi2StatusKind;
 // `wheel[32].harmonic[1].order` (parameter Integer): order f (waves per revolution) of harmonic 1 of wheel 32, in 1..=100
 #define WT_VR_WHEEL32_HARMONIC1_ORDER 1042
 
-// `wheel[32].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 32, finite
+// `wheel[32].harmonic[1].phase` (parameter Real, rad): phase chi of harmonic 1 of wheel 32, in [-1000, 1000]
 #define WT_VR_WHEEL32_HARMONIC1_PHASE 1043
 
 // `wheel[32].harmonic[2].amplitude` (parameter Real, m): half amplitude A of harmonic 2 of wheel 32 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -3265,7 +3265,7 @@ typedef int fmi2StatusKind;
 // `wheel[32].harmonic[2].order` (parameter Integer): order f (waves per revolution) of harmonic 2 of wheel 32, in 1..=100
 #define WT_VR_WHEEL32_HARMONIC2_ORDER 1045
 
-// `wheel[32].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 32, finite
+// `wheel[32].harmonic[2].phase` (parameter Real, rad): phase chi of harmonic 2 of wheel 32, in [-1000, 1000]
 #define WT_VR_WHEEL32_HARMONIC2_PHASE 1046
 
 // `wheel[32].harmonic[3].amplitude` (parameter Real, m): half amplitude A of harmonic 3 of wheel 32 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -3274,7 +3274,7 @@ typedef int fmi2StatusKind;
 // `wheel[32].harmonic[3].order` (parameter Integer): order f (waves per revolution) of harmonic 3 of wheel 32, in 1..=100
 #define WT_VR_WHEEL32_HARMONIC3_ORDER 1048
 
-// `wheel[32].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 32, finite
+// `wheel[32].harmonic[3].phase` (parameter Real, rad): phase chi of harmonic 3 of wheel 32, in [-1000, 1000]
 #define WT_VR_WHEEL32_HARMONIC3_PHASE 1049
 
 // `wheel[32].harmonic[4].amplitude` (parameter Real, m): half amplitude A of harmonic 4 of wheel 32 (radius deficit A·sin(f·psi + chi)), |A| < 0.1·R; 0 = unused
@@ -3283,7 +3283,7 @@ typedef int fmi2StatusKind;
 // `wheel[32].harmonic[4].order` (parameter Integer): order f (waves per revolution) of harmonic 4 of wheel 32, in 1..=100
 #define WT_VR_WHEEL32_HARMONIC4_ORDER 1051
 
-// `wheel[32].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 32, finite
+// `wheel[32].harmonic[4].phase` (parameter Real, rad): phase chi of harmonic 4 of wheel 32, in [-1000, 1000]
 #define WT_VR_WHEEL32_HARMONIC4_PHASE 1052
 
 // `wheel[32].flat[1].type` (parameter Integer): type of flat 1 of wheel 32: 0 none (slot unused), 1 new flat NFF, 2 partially rounded PRF, 3 completely rounded CRF
@@ -3295,7 +3295,7 @@ typedef int fmi2StatusKind;
 // `wheel[32].flat[1].length` (parameter Real, m): length l_F of flat 1 of wheel 32, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL32_FLAT1_LENGTH 1055
 
-// `wheel[32].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 32 on the tread, finite
+// `wheel[32].flat[1].position` (parameter Real, rad): centre angle chi_F of flat 1 of wheel 32 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL32_FLAT1_POSITION 1056
 
 // `wheel[32].flat[1].shape` (parameter Integer): profile of flat 1 of wheel 32: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -3310,7 +3310,7 @@ typedef int fmi2StatusKind;
 // `wheel[32].flat[2].length` (parameter Real, m): length l_F of flat 2 of wheel 32, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL32_FLAT2_LENGTH 1060
 
-// `wheel[32].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 32 on the tread, finite
+// `wheel[32].flat[2].position` (parameter Real, rad): centre angle chi_F of flat 2 of wheel 32 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL32_FLAT2_POSITION 1061
 
 // `wheel[32].flat[2].shape` (parameter Integer): profile of flat 2 of wheel 32: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -3325,7 +3325,7 @@ typedef int fmi2StatusKind;
 // `wheel[32].flat[3].length` (parameter Real, m): length l_F of flat 3 of wheel 32, in (0, 2·pi·R); 0 = from the depth by the paper's eqs. 17-19 (NFF sqrt(8Rd - 4d^2), CRF 4·sqrt(Rd), PRF their mean)
 #define WT_VR_WHEEL32_FLAT3_LENGTH 1065
 
-// `wheel[32].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 32 on the tread, finite
+// `wheel[32].flat[3].position` (parameter Real, rad): centre angle chi_F of flat 3 of wheel 32 on the tread, in [-1000, 1000]
 #define WT_VR_WHEEL32_FLAT3_POSITION 1066
 
 // `wheel[32].flat[3].shape` (parameter Integer): profile of flat 3 of wheel 32: 0 paper (d·cos(u·pi/Phi), eq. 22), 1 exact circle chord, 2 raised cosine
@@ -3346,52 +3346,52 @@ typedef int fmi2StatusKind;
 // `sensors.count` (parameter Integer): number of active wayside sensors, in 0..=16: sensor[1] to sensor[sensors.count] report, the other slots output 0
 #define WT_VR_SENSORS_COUNT 1072
 
-// `sensor[1].position` (parameter Real, m): position of wayside sensor 1 along the track, finite (used when sensors.count >= 1); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[1].position` (parameter Real, m): position of wayside sensor 1 along the track, in [-1e7, 1e7] (used when sensors.count >= 1); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR1_POSITION 1073
 
-// `sensor[2].position` (parameter Real, m): position of wayside sensor 2 along the track, finite (used when sensors.count >= 2); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[2].position` (parameter Real, m): position of wayside sensor 2 along the track, in [-1e7, 1e7] (used when sensors.count >= 2); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR2_POSITION 1074
 
-// `sensor[3].position` (parameter Real, m): position of wayside sensor 3 along the track, finite (used when sensors.count >= 3); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[3].position` (parameter Real, m): position of wayside sensor 3 along the track, in [-1e7, 1e7] (used when sensors.count >= 3); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR3_POSITION 1075
 
-// `sensor[4].position` (parameter Real, m): position of wayside sensor 4 along the track, finite (used when sensors.count >= 4); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[4].position` (parameter Real, m): position of wayside sensor 4 along the track, in [-1e7, 1e7] (used when sensors.count >= 4); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR4_POSITION 1076
 
-// `sensor[5].position` (parameter Real, m): position of wayside sensor 5 along the track, finite (used when sensors.count >= 5); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[5].position` (parameter Real, m): position of wayside sensor 5 along the track, in [-1e7, 1e7] (used when sensors.count >= 5); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR5_POSITION 1077
 
-// `sensor[6].position` (parameter Real, m): position of wayside sensor 6 along the track, finite (used when sensors.count >= 6); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[6].position` (parameter Real, m): position of wayside sensor 6 along the track, in [-1e7, 1e7] (used when sensors.count >= 6); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR6_POSITION 1078
 
-// `sensor[7].position` (parameter Real, m): position of wayside sensor 7 along the track, finite (used when sensors.count >= 7); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[7].position` (parameter Real, m): position of wayside sensor 7 along the track, in [-1e7, 1e7] (used when sensors.count >= 7); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR7_POSITION 1079
 
-// `sensor[8].position` (parameter Real, m): position of wayside sensor 8 along the track, finite (used when sensors.count >= 8); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[8].position` (parameter Real, m): position of wayside sensor 8 along the track, in [-1e7, 1e7] (used when sensors.count >= 8); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR8_POSITION 1080
 
-// `sensor[9].position` (parameter Real, m): position of wayside sensor 9 along the track, finite (used when sensors.count >= 9); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[9].position` (parameter Real, m): position of wayside sensor 9 along the track, in [-1e7, 1e7] (used when sensors.count >= 9); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR9_POSITION 1081
 
-// `sensor[10].position` (parameter Real, m): position of wayside sensor 10 along the track, finite (used when sensors.count >= 10); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[10].position` (parameter Real, m): position of wayside sensor 10 along the track, in [-1e7, 1e7] (used when sensors.count >= 10); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR10_POSITION 1082
 
-// `sensor[11].position` (parameter Real, m): position of wayside sensor 11 along the track, finite (used when sensors.count >= 11); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[11].position` (parameter Real, m): position of wayside sensor 11 along the track, in [-1e7, 1e7] (used when sensors.count >= 11); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR11_POSITION 1083
 
-// `sensor[12].position` (parameter Real, m): position of wayside sensor 12 along the track, finite (used when sensors.count >= 12); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[12].position` (parameter Real, m): position of wayside sensor 12 along the track, in [-1e7, 1e7] (used when sensors.count >= 12); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR12_POSITION 1084
 
-// `sensor[13].position` (parameter Real, m): position of wayside sensor 13 along the track, finite (used when sensors.count >= 13); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[13].position` (parameter Real, m): position of wayside sensor 13 along the track, in [-1e7, 1e7] (used when sensors.count >= 13); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR13_POSITION 1085
 
-// `sensor[14].position` (parameter Real, m): position of wayside sensor 14 along the track, finite (used when sensors.count >= 14); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[14].position` (parameter Real, m): position of wayside sensor 14 along the track, in [-1e7, 1e7] (used when sensors.count >= 14); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR14_POSITION 1086
 
-// `sensor[15].position` (parameter Real, m): position of wayside sensor 15 along the track, finite (used when sensors.count >= 15); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[15].position` (parameter Real, m): position of wayside sensor 15 along the track, in [-1e7, 1e7] (used when sensors.count >= 15); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR15_POSITION 1087
 
-// `sensor[16].position` (parameter Real, m): position of wayside sensor 16 along the track, finite (used when sensors.count >= 16); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
+// `sensor[16].position` (parameter Real, m): position of wayside sensor 16 along the track, in [-1e7, 1e7] (used when sensors.count >= 16); where the modelled track does not cover it (finite track: outside the rail (0, L); moving track: outside its sensor passage or in that passage's first two sleeper spacings, model.md 2.1, or where there are no passages outside the windows less their absorbing end zones) it reports 0 and covered = false
 #define WT_VR_SENSOR16_POSITION 1088
 
 // `wheel[1].profile_file` (parameter String): measured profile of wheel 1 (docs/model.md 4.1): a CSV file with angle_deg and deficit_m, deficit_mm, deviation_m or deviation_mm, relative to the FMU's resources folder; adds to the harmonics and flats; empty = none
@@ -3604,7 +3604,7 @@ typedef int fmi2StatusKind;
 // `track.irregularity.max_wavelength` (parameter Real, m): longest wavelength generated, at most the spectrum's longest (FRA and German 300 m, ISO 3095 the 40 cm band's upper edge 0.447 m); 0 = the spectrum's default (30 m; ISO 3095 0.25 m)
 #define WT_VR_TRACK_IRREGULARITY_MAX_WAVELENGTH 1158
 
-// `track.irregularity.start` (parameter Real, m): track coordinate where the generated rail starts, finite; outside it the rail is smooth
+// `track.irregularity.start` (parameter Real, m): track coordinate where the generated rail starts, in [-1e7, 1e7]; outside it the rail is smooth
 #define WT_VR_TRACK_IRREGULARITY_START 1159
 
 // `track.irregularity.length` (parameter Real, m): least length of the generated rail, in [track.irregularity.max_wavelength, 1e5] (rounded up to 2^p samples, at most 2^24)
