@@ -568,7 +568,7 @@ impl Sweep {
         let this = &*self;
         let result = (|| {
             // Out of reach is refused at once, before every point is checked.
-            let first = if this.len() > 0 { this.values(0) } else { Vec::new() };
+            let first = if !this.is_empty() { this.values(0) } else { Vec::new() };
             let mut t = base.clone();
             for (a, v) in this.axes.iter().zip(&first) {
                 set_path(&mut t, &a.path, v.clone()).map_err(|m| err(format!("axis {}: {m}", a.name)))?;
