@@ -792,3 +792,40 @@ fn resolve_and_cross_key_errors_give_their_line() {
         &["line 9: wheel1.flats[2]: give either position (rad) or position_deg, not both"],
     );
 }
+
+/// `simulate --units` adds a second header row of each column's unit (the
+/// output table's, as `describe` lists them) to every CSV; without it the
+/// files are as before (one header row, then numbers).
+#[test]
+fn units_add_a_second_header_row_of_units() {
+    let dir = fresh_dir("units");
+    std::fs::write(dir.join("short.toml"), SHORT).unwrap();
+    let plain = dir.join("plain");
+    let with = dir.join("with");
+    assert!(simulate(&dir.join("short.toml"), &plain).status.success());
+    let o = Command::new(BIN).arg("simulate").arg(dir.join("short.toml")).arg("--out").arg(&with).arg("--units").output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(with.join("short-round.csv")).unwrap();
+    let mut lines = text.lines();
+    let names: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let units: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(names.len(), units.len());
+    assert_eq!((names[0], units[0]), ("time", "s"));
+    for (name, unit) in names.iter().zip(&units).skip(1) {
+        let v = output_variables().find(|v| v.name == *name).unwrap();
+        assert_eq!(*unit, wheeltrack::report::csv::unit_text(v), "{name}");
+    }
+    let unit_of = |name: &str| units[names.iter().position(|n| *n == name).unwrap()];
+    assert_eq!(unit_of("wheel[1].contact_force"), "N");
+    assert_eq!(unit_of("wheel[1].force_ratio"), "-");
+    assert_eq!(unit_of("wheel[1].in_contact"), "0/1");
+    // The rest is the plain file's, row for row.
+    let plain_text = std::fs::read_to_string(plain.join("short-round.csv")).unwrap();
+    let mut plain_lines = plain_text.lines();
+    assert_eq!(plain_lines.next(), text.lines().next());
+    assert!(plain_lines.eq(text.lines().skip(2)));
+    let impacts = std::fs::read_to_string(with.join("short-1-mm-flat-impacts.csv")).unwrap();
+    assert!(impacts.starts_with(&format!("{IMPACT_HEADER}\n-,s,m,m,-,N,-,s\n")), "{impacts}");
+    let help = Command::new(BIN).args(["simulate", "--help"]).output().unwrap();
+    assert!(String::from_utf8_lossy(&help.stdout).contains("header=[0, 1]"));
+}

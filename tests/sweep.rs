@@ -461,3 +461,30 @@ fn axis_list_indices_count_from_1_like_every_message() {
     let e = error(&format!("{two}\n[[axes]]\nname = \"wheel1.flats[2].depth\"\nvalues = [-1e-3]\n"));
     assert!(e.contains("axis wheel1.flats[2].depth = -1e-3") && e.contains("wheel[1].flat[2].depth"), "{e}");
 }
+
+/// The heat map's axes and colour bar say what and in which unit
+/// (`wheel1.flats[1].depth (m)`, `speed_kmh (km/h)`, `peak F/P_w (-)`),
+/// with ticks of 3 significant digits, not every digit of a range step.
+#[test]
+fn the_figure_labels_its_axes_with_names_and_units() {
+    let dir = temp_dir("labels");
+    let file = sweep_file(
+        &dir,
+        "labels",
+        &format!("name = \"labels\"\n{BASE}\n[[axes]]\nname = \"speed_kmh\"\nvalues = [100, 120]\n[[axes]]\nname = \"wheel1.flats[1].depth\"\nrange = {{ start = 1e-4, stop = 3e-3, count = 9 }}\n"),
+    );
+    let o = run(&["sweep", file.to_str().unwrap(), "--out", dir.join("out").to_str().unwrap()]);
+    assert!(o.status.code() != Some(1), "{}", String::from_utf8_lossy(&o.stderr));
+    let svg = std::fs::read_to_string(dir.join("out/labels.svg")).unwrap();
+    for text in ["speed_kmh (km/h)", "wheel1.flats[1].depth (m)", "peak F/P_w (-)"] {
+        assert!(svg.contains(text), "no {text:?} in the figure");
+    }
+    // The SVG writes each text on a line of its own: 4.625e-4 as 4.63e-4.
+    for tick in ["1e-4", "4.63e-4", "3e-3"] {
+        assert!(svg.lines().any(|l| l.trim() == tick), "no tick {tick}");
+    }
+    for long in ["0.0026375", "2.6375e-3", "4.625e-4"] {
+        assert!(!svg.contains(long), "tick {long} not rounded");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -45,6 +45,12 @@ enum Command {
         /// Output directory (created if missing).
         #[arg(long)]
         out: PathBuf,
+        /// A second header row of units in every CSV (`s,N,-,0/1,…`; `-`
+        /// dimensionless, `0/1` Boolean), e.g. for pandas:
+        /// `pd.read_csv(f, header=[0, 1])` (columns are (name, unit) pairs).
+        /// Without it the files have one header row, as before.
+        #[arg(long)]
+        units: bool,
         /// No progress lines (printed every 5 s, or every
         /// $WHEELTRACK_PROGRESS_INTERVAL seconds, when standard output is
         /// not a terminal: CI logs, notebooks, pipes).
@@ -203,7 +209,7 @@ fn main() -> ExitCode {
             wheeltrack::fmi2::package::write_fmu_with_resources(&out, &library, &resources)
                 .map(|()| say!("wrote {}", out.display()))
         }
-        Command::Simulate { scenario, out, quiet } => simulate(&scenario, &out, quiet),
+        Command::Simulate { scenario, out, units, quiet } => simulate(&scenario, &out, units, quiet),
         Command::Describe { fmi_variables } => {
             if fmi_variables {
                 say_part!("{}", wheeltrack::fmi2::package::variable_list_markdown());
@@ -452,7 +458,7 @@ fn distance_text(metres: f64) -> String {
     }
 }
 
-fn simulate(path: &Path, out: &Path, quiet: bool) -> wheeltrack::Result<()> {
+fn simulate(path: &Path, out: &Path, units: bool, quiet: bool) -> wheeltrack::Result<()> {
     let scenario = Scenario::load(path)?;
     let runs = scenario.runs();
     let title = if scenario.title.is_empty() { String::new() } else { format!(": {}", scenario.title) };
@@ -470,7 +476,8 @@ fn simulate(path: &Path, out: &Path, quiet: bool) -> wheeltrack::Result<()> {
     }
     let mut progress = Progress::new(ProgressLines::new(quiet)?);
     stop::install();
-    let result = wheeltrack::report::simulate(&scenario, &path.display().to_string(), out, &mut |at| {
+    let options = wheeltrack::report::StudyOptions { units };
+    let result = wheeltrack::report::simulate_with(&scenario, &path.display().to_string(), out, &options, &mut |at| {
         progress.update(at);
         stop::check()
     });
@@ -585,7 +592,7 @@ fn describe() {
     say!("Output variables (CSV columns after `time`; wheel[2].* only for the half car):");
     let width = wheeltrack::output_variables().map(|v| v.name.len()).max().unwrap_or(0);
     for v in wheeltrack::output_variables() {
-        let unit = if v.boolean { "0/1" } else if v.unit.is_empty() { "-" } else { v.unit };
+        let unit = wheeltrack::report::csv::unit_text(v);
         say!("  {:<width$}  {:<4} {}", v.name, unit, v.description);
     }
     say!();

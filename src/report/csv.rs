@@ -41,6 +41,18 @@ pub fn write_number(line: &mut String, v: f64) {
     }
 }
 
+/// The unit of an output as the units row and `wheeltrack describe` write
+/// it: its SI unit, `-` when dimensionless, `0/1` for a Boolean.
+pub fn unit_text(v: &OutputVariable) -> &'static str {
+    if v.boolean {
+        "0/1"
+    } else if v.unit.is_empty() || v.unit == "1" {
+        "-"
+    } else {
+        v.unit
+    }
+}
+
 /// Writes rows of outputs as CSV.
 pub struct CsvWriter<W: Write> {
     out: W,
@@ -56,13 +68,29 @@ impl<W: Write> CsvWriter<W> {
     }
 
     /// Writes the header `time,<name>,…` of these columns, in this order.
-    pub fn with_columns(mut out: W, columns: Vec<&'static OutputVariable>) -> std::io::Result<Self> {
+    pub fn with_columns(out: W, columns: Vec<&'static OutputVariable>) -> std::io::Result<Self> {
+        Self::with_header(out, columns, false)
+    }
+
+    /// [`Self::with_columns`]; `units`: a second header row of each
+    /// column's unit ([`unit_text`]: `s,N,-,0/1,…`), for spreadsheets and
+    /// `pandas.read_csv(f, header=[0, 1])`. Off by default: existing readers
+    /// take the first row as the header and every later row as numbers.
+    pub fn with_header(mut out: W, columns: Vec<&'static OutputVariable>, units: bool) -> std::io::Result<Self> {
         let mut header = String::from("time");
         for c in &columns {
             header.push(',');
             header.push_str(c.name);
         }
         header.push('\n');
+        if units {
+            header.push('s');
+            for c in &columns {
+                header.push(',');
+                header.push_str(unit_text(c));
+            }
+            header.push('\n');
+        }
         out.write_all(header.as_bytes())?;
         Ok(CsvWriter { out, columns, line: String::with_capacity(64 * 24) })
     }
@@ -97,6 +125,9 @@ impl<W: Write> CsvWriter<W> {
 /// contact in the passage before the peak (s).
 pub const IMPACT_COLUMNS: &str = "wheel,time,distance,position,bay_fraction,peak_force,peak_force_ratio,loss_duration";
 
+/// The units row of an impacts file written with units ([`ImpactWriter::with_units`]).
+pub const IMPACT_UNITS: &str = "-,s,m,m,-,N,-,s";
+
 /// Writes impacts as CSV, one row each as they are found ([`crate::impacts`]).
 pub struct ImpactWriter<W: Write> {
     out: W,
@@ -105,9 +136,18 @@ pub struct ImpactWriter<W: Write> {
 
 impl<W: Write> ImpactWriter<W> {
     /// Writes the header [`IMPACT_COLUMNS`].
-    pub fn new(mut out: W) -> std::io::Result<Self> {
+    pub fn new(out: W) -> std::io::Result<Self> {
+        Self::with_units(out, false)
+    }
+
+    /// Writes the header [`IMPACT_COLUMNS`], and with `units` the row [`IMPACT_UNITS`].
+    pub fn with_units(mut out: W, units: bool) -> std::io::Result<Self> {
         out.write_all(IMPACT_COLUMNS.as_bytes())?;
         out.write_all(b"\n")?;
+        if units {
+            out.write_all(IMPACT_UNITS.as_bytes())?;
+            out.write_all(b"\n")?;
+        }
         Ok(ImpactWriter { out, line: String::with_capacity(8 * 24) })
     }
 

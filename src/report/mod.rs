@@ -142,6 +142,24 @@ pub fn simulate(
     out_dir: &Path,
     progress: &mut dyn FnMut(&StudyProgress) -> Result<()>,
 ) -> Result<StudyReport> {
+    simulate_with(scenario, source, out_dir, &StudyOptions::default(), progress)
+}
+
+/// How a study writes its files ([`simulate_with`]).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct StudyOptions {
+    /// A second header row of units in every CSV ([`csv::CsvWriter::with_header`]).
+    pub units: bool,
+}
+
+/// [`simulate`] with `options`.
+pub fn simulate_with(
+    scenario: &Scenario,
+    source: &str,
+    out_dir: &Path,
+    options: &StudyOptions,
+    progress: &mut dyn FnMut(&StudyProgress) -> Result<()>,
+) -> Result<StudyReport> {
     scenario.validate().map_err(|e| Error::Scenario { file: source.to_string(), message: e.to_string() })?;
     let runs = scenario.runs();
     let run_error = |run: &Run, e: Error| {
@@ -176,13 +194,13 @@ pub fn simulate(
         let wheels = sim.system().wheel_count();
         let io = |e: std::io::Error| Error::Io(format!("{}: {e}", tmp.display()));
         let columns = scenario.csv_columns(wheels)?;
-        let mut writer = csv::CsvWriter::with_columns(BufWriter::new(File::create(&tmp).map_err(io)?), columns).map_err(io)?;
+        let mut writer = csv::CsvWriter::with_header(BufWriter::new(File::create(&tmp).map_err(io)?), columns, options.units).map_err(io)?;
         let mut trackers: Vec<WheelTracker> = (1..=wheels).map(WheelTracker::new).collect();
         let impacts_path = out_dir.join(impacts_file_name(&scenario.name, run));
         let impacts_tmp = files.add(&impacts_path)?;
         let impacts_io = |e: std::io::Error| Error::Io(format!("{}: {e}", impacts_tmp.display()));
         let mut impact_writer =
-            csv::ImpactWriter::new(BufWriter::new(File::create(&impacts_tmp).map_err(impacts_io)?)).map_err(impacts_io)?;
+            csv::ImpactWriter::with_units(BufWriter::new(File::create(&impacts_tmp).map_err(impacts_io)?), options.units).map_err(impacts_io)?;
         let mut impacts = Vec::new();
         let n = scenario.output_count(run.duration);
         let mut plot = PanelSeries::new(run.display_label(), &panels, n + 1);

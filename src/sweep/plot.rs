@@ -19,6 +19,56 @@ pub const MAX_LINES: usize = 12;
 const PALETTE: [RGBColor; 6] =
     [RGBColor(31, 119, 180), RGBColor(214, 39, 40), RGBColor(44, 160, 44), RGBColor(148, 103, 189), RGBColor(255, 127, 14), RGBColor(23, 190, 207)];
 
+/// The label of the peak force ratio's axis and colour bar.
+pub const PEAK_LABEL: &str = "peak F/P_w (-)";
+
+/// An axis's label: its scenario key and, when known, its unit,
+/// e.g. `wheel1.flats[1].depth (m)`, `speed_kmh (km/h)`.
+pub fn axis_label(name: &str) -> String {
+    match axis_unit(name) {
+        Some(unit) => format!("{name} ({unit})"),
+        None => name.to_string(),
+    }
+}
+
+/// The unit of a scenario key: from its suffix (`_kmh`, `_deg`), else that
+/// of the FMU variable of the same quantity (the scenario's
+/// `wheel1.flats[1].depth` is the FMU's `wheel[1].flat[1].depth`); `None`
+/// for a dimensionless, enumerated or unknown key.
+fn axis_unit(name: &str) -> Option<&'static str> {
+    if name.ends_with("_kmh") {
+        return Some("km/h");
+    }
+    if name.ends_with("_deg") {
+        return Some("deg");
+    }
+    if matches!(name, "duration" | "output_step") {
+        return Some("s");
+    }
+    let fmi = fmi_name(name);
+    crate::fmi2::variables::by_name(&fmi).and_then(|v| v.unit).filter(|u| !u.is_empty() && *u != "1")
+}
+
+/// The FMU's name of a scenario key: `wheelN.flats[k].x` → `wheel[N].flat[k].x`
+/// (and harmonics alike); other keys are named alike in both.
+fn fmi_name(name: &str) -> String {
+    let Some((wheel, rest)) = name.strip_prefix("wheel").and_then(|r| r.split_once('.')) else { return name.to_string() };
+    if wheel.parse::<usize>().is_err() {
+        return name.to_string();
+    }
+    let rest = rest.replacen("flats[", "flat[", 1).replacen("harmonics[", "harmonic[", 1);
+    format!("wheel[{wheel}].{rest}")
+}
+
+/// A tick value with 3 significant digits in the table's number form
+/// (`2.64e-3`, `120`), not every digit a range step has (`0.0026375`).
+fn tick_text(v: f64) -> String {
+    let rounded: f64 = format!("{v:.2e}").parse().unwrap_or(v);
+    let mut s = String::new();
+    crate::report::csv::write_number(&mut s, rounded);
+    s
+}
+
 fn plot_error(e: impl std::fmt::Display) -> Error {
     Error::Io(format!("cannot draw the sweep figure: {e}"))
 }
@@ -94,8 +144,8 @@ fn lines(sweep: &Sweep, title: &str, peaks: &[Option<f64>], x: Option<usize>) ->
             .y_label_area_size(70)
             .build_cartesian_2d(x_lo..x_hi, y_lo..y_hi)
             .map_err(plot_error)?;
-        let x_desc = if x.is_some() { sweep.axes[x_axis].name.clone() } else { format!("{} (index)", sweep.axes[x_axis].name) };
-        chart.configure_mesh().x_desc(x_desc).y_desc("peak F_c / P_w (-)").label_style(("sans-serif", 13)).light_line_style(RGBColor(238, 238, 238)).draw().map_err(plot_error)?;
+        let x_desc = if x.is_some() { axis_label(&sweep.axes[x_axis].name) } else { format!("{} (index)", sweep.axes[x_axis].name) };
+        chart.configure_mesh().x_desc(x_desc).y_desc(PEAK_LABEL).label_style(("sans-serif", 13)).light_line_style(RGBColor(238, 238, 238)).draw().map_err(plot_error)?;
         chart
             .draw_series(LineSeries::new([(x_lo, sweep.threshold), (x_hi, sweep.threshold)], BLACK.mix(0.5).stroke_width(1)))
             .map_err(plot_error)?
@@ -209,7 +259,7 @@ fn heat_map(sweep: &Sweep, title: &str, peaks: &[Option<f64>]) -> Result<String>
         let label_of = |values: &[f64], v: f64| -> String {
             let k = v.round();
             if (v - k).abs() < 1e-6 && k >= 0.0 && (k as usize) < values.len() {
-                value_text(&toml::Value::Float(values[k as usize]))
+                tick_text(values[k as usize])
             } else {
                 String::new()
             }
@@ -228,8 +278,8 @@ fn heat_map(sweep: &Sweep, title: &str, peaks: &[Option<f64>]) -> Result<String>
             .y_labels(ny.min(17))
             .x_label_formatter(&|v| label_of(&xs, *v))
             .y_label_formatter(&|v| label_of(&ys, *v))
-            .x_desc(ax.name.as_str())
-            .y_desc(ay.name.as_str())
+            .x_desc(axis_label(&ax.name))
+            .y_desc(axis_label(&ay.name))
             .label_style(("sans-serif", 12))
             .draw()
             .map_err(plot_error)?;
@@ -263,10 +313,18 @@ fn heat_map(sweep: &Sweep, title: &str, peaks: &[Option<f64>]) -> Result<String>
             .margin_top(40)
             .margin_bottom(60)
             .margin_right(10)
-            .y_label_area_size(50)
+            .y_label_area_size(70)
             .build_cartesian_2d(0.0..1.0, lo..hi)
             .map_err(plot_error)?;
-        bar.configure_mesh().disable_mesh().disable_x_axis().y_labels(8).label_style(("sans-serif", 12)).draw().map_err(plot_error)?;
+        bar.configure_mesh()
+            .disable_mesh()
+            .disable_x_axis()
+            .y_labels(8)
+            .y_desc(PEAK_LABEL)
+            .y_label_formatter(&|v| tick_text(*v))
+            .label_style(("sans-serif", 12))
+            .draw()
+            .map_err(plot_error)?;
         let steps = 100;
         bar.draw_series((0..steps).map(|k| {
             let a = lo + (hi - lo) * k as f64 / steps as f64;
@@ -306,7 +364,7 @@ fn distribution(sweep: &Sweep, title: &str, peaks: &[Option<f64>]) -> Result<Str
             .y_label_area_size(70)
             .build_cartesian_2d(lo..hi, 0.0..top)
             .map_err(plot_error)?;
-        hist.configure_mesh().x_desc("peak F_c / P_w (-)").y_desc("points").label_style(("sans-serif", 13)).light_line_style(RGBColor(238, 238, 238)).draw().map_err(plot_error)?;
+        hist.configure_mesh().x_desc(PEAK_LABEL).y_desc("points").label_style(("sans-serif", 13)).light_line_style(RGBColor(238, 238, 238)).draw().map_err(plot_error)?;
         hist.draw_series(counts.iter().enumerate().map(|(k, &c)| {
             let a = lo + k as f64 * width;
             Rectangle::new([(a, 0.0), (a + width, c as f64)], PALETTE[0].mix(0.7).filled())
@@ -323,7 +381,7 @@ fn distribution(sweep: &Sweep, title: &str, peaks: &[Option<f64>]) -> Result<Str
             .y_label_area_size(70)
             .build_cartesian_2d(lo..hi, 0.0..1.0)
             .map_err(plot_error)?;
-        cdf.configure_mesh().x_desc("peak F_c / P_w (-)").y_desc("share of points at or below").label_style(("sans-serif", 13)).light_line_style(RGBColor(238, 238, 238)).draw().map_err(plot_error)?;
+        cdf.configure_mesh().x_desc(PEAK_LABEL).y_desc("share of points at or below").label_style(("sans-serif", 13)).light_line_style(RGBColor(238, 238, 238)).draw().map_err(plot_error)?;
         let steps = values.iter().enumerate().flat_map(|(k, &v)| [(v, k as f64 / n as f64), (v, (k + 1) as f64 / n as f64)]);
         cdf.draw_series(LineSeries::new(std::iter::once((lo, 0.0)).chain(steps).chain([(hi, 1.0)]), PALETTE[0].stroke_width(2))).map_err(plot_error)?;
         cdf.draw_series(LineSeries::new([(sweep.threshold, 0.0), (sweep.threshold, 1.0)], RED.stroke_width(2)))
