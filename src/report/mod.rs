@@ -15,6 +15,8 @@
 //! variables` choose (default: all); the figure's panels are its
 //! `[[plot.panels]]` (default: [`plot::default_panels`]).
 //!
+//! The files of an earlier study of the same name that this one would write
+//! are removed first, so a failed study leaves none to pass for its results.
 //! Everything is written to hidden temporary files in the output directory
 //! and renamed only when every run has succeeded; on any error the temporary
 //! files (and an output directory this call created) are removed, so no
@@ -140,6 +142,24 @@ pub fn simulate(
     out_dir: &Path,
     progress: &mut dyn FnMut(&StudyProgress) -> Result<()>,
 ) -> Result<StudyReport> {
+    simulate_with(scenario, source, out_dir, &StudyOptions::default(), progress)
+}
+
+/// How a study writes its files ([`simulate_with`]).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct StudyOptions {
+    /// A second header row of units in every CSV ([`csv::CsvWriter::with_header`]).
+    pub units: bool,
+}
+
+/// [`simulate`] with `options`.
+pub fn simulate_with(
+    scenario: &Scenario,
+    source: &str,
+    out_dir: &Path,
+    options: &StudyOptions,
+    progress: &mut dyn FnMut(&StudyProgress) -> Result<()>,
+) -> Result<StudyReport> {
     scenario.validate().map_err(|e| Error::Scenario { file: source.to_string(), message: e.to_string() })?;
     let runs = scenario.runs();
     let run_error = |run: &Run, e: Error| {
@@ -149,8 +169,12 @@ pub fn simulate(
         };
         Error::Scenario { file: source.to_string(), message: format!("{what}: {e}") }
     };
+    // An earlier run's results must not pass for this one's if it fails: the
+    // files this study would write go first (as `wheeltrack sweep` removes its
+    // table), before anything can fail.
+    remove_earlier_results(scenario, &runs, out_dir)?;
     // Build every simulation first: bad parameters and a bedding too short at
-    // rest fail here, before any file is touched.
+    // rest fail here, before any file is written.
     let mut sims = Vec::with_capacity(runs.len());
     for run in &runs {
         sims.push(Simulation::new(run.params.clone()).map_err(|e| run_error(run, e))?);
@@ -170,13 +194,13 @@ pub fn simulate(
         let wheels = sim.system().wheel_count();
         let io = |e: std::io::Error| Error::Io(format!("{}: {e}", tmp.display()));
         let columns = scenario.csv_columns(wheels)?;
-        let mut writer = csv::CsvWriter::with_columns(BufWriter::new(File::create(&tmp).map_err(io)?), columns).map_err(io)?;
+        let mut writer = csv::CsvWriter::with_header(BufWriter::new(File::create(&tmp).map_err(io)?), columns, options.units).map_err(io)?;
         let mut trackers: Vec<WheelTracker> = (1..=wheels).map(WheelTracker::new).collect();
         let impacts_path = out_dir.join(impacts_file_name(&scenario.name, run));
         let impacts_tmp = files.add(&impacts_path)?;
         let impacts_io = |e: std::io::Error| Error::Io(format!("{}: {e}", impacts_tmp.display()));
         let mut impact_writer =
-            csv::ImpactWriter::new(BufWriter::new(File::create(&impacts_tmp).map_err(impacts_io)?)).map_err(impacts_io)?;
+            csv::ImpactWriter::with_units(BufWriter::new(File::create(&impacts_tmp).map_err(impacts_io)?), options.units).map_err(impacts_io)?;
         let mut impacts = Vec::new();
         let n = scenario.output_count(run.duration);
         let mut plot = PanelSeries::new(run.display_label(), &panels, n + 1);
@@ -228,6 +252,25 @@ pub fn simulate(
     std::fs::write(&tmp, svg).map_err(|e| Error::Io(format!("{}: {e}", tmp.display())))?;
     files.commit()?;
     Ok(StudyReport { runs: reports, svg: svg_path })
+}
+
+/// Removes the CSV, impacts CSV and SVG files `runs` of `scenario` would
+/// write into `out_dir` (only those: other scenarios' files and other
+/// variants' are left alone).
+fn remove_earlier_results(scenario: &Scenario, runs: &[Run], out_dir: &Path) -> Result<()> {
+    let names = runs
+        .iter()
+        .flat_map(|run| [csv_file_name(&scenario.name, run), impacts_file_name(&scenario.name, run)])
+        .chain(std::iter::once(format!("{}.svg", scenario.name)));
+    for name in names {
+        let path = out_dir.join(name);
+        match std::fs::remove_file(&path) {
+            Ok(()) => {}
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
+            Err(e) => return Err(Error::Io(format!("cannot remove the earlier result {}: {e}", path.display()))),
+        }
+    }
+    Ok(())
 }
 
 /// Output files written under temporary names, renamed on commit and
