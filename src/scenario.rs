@@ -603,10 +603,10 @@ fn locate(text: &str, name: &str) -> Option<usize> {
         headers.get(most).or(headers.first()).copied()
     })
     .or_else(|| {
-        // The finite track is the default: a vehicle too long for it is
-        // refused as track.kind, which the file then usually sets nowhere;
-        // the key that made it wrong is vehicle.model.
-        (name == "track.kind").then_some(())?;
+        // The finite track of the default 14 sleepers: a vehicle too long
+        // for it is refused as track.sleepers, which the file then usually
+        // sets nowhere; the key that made it wrong is vehicle.model.
+        matches!(name, "track.kind" | "track.sleepers").then_some(())?;
         locate_key(text, "vehicle.model")
     })
     .or_else(|| {

@@ -783,7 +783,7 @@ fn resolve_and_cross_key_errors_give_their_line() {
     fails_cleanly(
         "full-car-finite",
         "duration = 0.005\n\n[vehicle]\nmodel = \"full_car\"\n",
-        &["line 4: invalid parameter track.kind = finite", "full_car"],
+        &["line 4: invalid parameter track.sleepers = 14", "longer than the 9 m rail", "track.kind = moving"],
     );
     let mut seven = String::from("duration = 0.005\n");
     for k in 0..7 {
@@ -817,7 +817,7 @@ fn units_add_a_second_header_row_of_units() {
     assert_eq!(names.len(), units.len());
     assert_eq!((names[0], units[0]), ("time", "s"));
     for (name, unit) in names.iter().zip(&units).skip(1) {
-        let v = output_variables().find(|v| v.name == *name).unwrap();
+        let v = wheeltrack::outputs::output_variable(name).unwrap_or_else(|| panic!("{name} is an output"));
         assert_eq!(*unit, wheeltrack::report::csv::unit_text(v), "{name}");
     }
     let unit_of = |name: &str| units[names.iter().position(|n| *n == name).unwrap()];
