@@ -2,6 +2,8 @@
 //! status with a logged message naming the problem, and nothing crashes.
 
 mod fmi_support;
+#[path = "common/hang_guard.rs"]
+mod hang_guard;
 
 use fmi_support::{vr, Args, Fmu};
 use std::ffi::CString;
@@ -661,8 +663,10 @@ fn the_moving_force_refuses_flats_and_harmonics() {
 /// Issue 9, item 5: `fmi2DoStep(c, 0, DBL_MAX, fmi2True)` never returned
 /// (H/h overflowed, the substep length became 0); at speed 0 a step of 1e6 s
 /// meant 1e10 substeps. Both are refused at once, before any work, naming
-/// communicationStepSize, solver.step and the cap; after fmi2Reset the
-/// instance runs again.
+/// communicationStepSize, solver.step and the cap (every output unchanged,
+/// bit for bit; work is checked, not time: [`hang_guard`] aborts the run if
+/// the call has not returned after a minute); after fmi2Reset the instance
+/// runs again.
 #[test]
 fn do_step_with_a_step_of_more_than_1e7_substeps_returns_at_once_with_an_error() {
     for (speed, h) in [(120.0 / 3.6, f64::MAX), (0.0, 1e6), (0.0, 1e-4 * 1.0e7 * (1.0 + 1e-9)), (33.0, 1e300)] {
@@ -670,11 +674,12 @@ fn do_step_with_a_step_of_more_than_1e7_substeps_returns_at_once_with_an_error()
         assert_eq!(fmu.set("speed", speed), fmi2OK);
         assert_eq!(fmu.enter_init(), fmi2OK);
         assert_eq!(fmu.exit_init(), fmi2OK);
-        let started = std::time::Instant::now();
+        let bits = |o: Vec<f64>| o.into_iter().map(f64::to_bits).collect::<Vec<_>>();
+        let outputs = bits(fmu.outputs());
         // SAFETY: a live instance.
-        let status = unsafe { fmi2DoStep(fmu.c, 0.0, h, fmi2True) };
-        assert!(started.elapsed().as_secs_f64() < 0.5, "H = {h}: {:?}", started.elapsed());
+        let status = hang_guard::returns(format!("fmi2DoStep(H = {h})"), || unsafe { fmi2DoStep(fmu.c, 0.0, h, fmi2True) });
         assert_eq!(status, fmi2Error, "H = {h}");
+        assert_eq!(bits(fmu.outputs()), outputs, "H = {h}: an output changed, so work was done");
         assert_logged(
             &fmu,
             &[

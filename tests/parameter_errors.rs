@@ -5,6 +5,9 @@
 //! observation point, the FE reference rail, and the inputs of a running
 //! simulation.
 
+#[path = "common/hang_guard.rs"]
+mod hang_guard;
+
 use wheeltrack::params::{Flat, FlatShape, FlatType, Harmonic, Params, VehicleModel};
 use wheeltrack::track::{static_deflection_under_load, FeSimulation};
 use wheeltrack::{Driver, Error, Result, Simulation};
@@ -214,16 +217,18 @@ fn a_solver_step_below_1e_7_is_refused_instead_of_running_for_hours() {
 /// Issue 9, item 5 in the Rust API (and so the CLI): an interval of more
 /// than 1e7 substeps, or one whose dt/h overflows, is refused before any
 /// work, naming the interval, solver.step and the cap; the simulation is
-/// untouched and goes on.
+/// untouched (no right-hand-side evaluation, the same snapshot) and goes on.
+/// (Work is counted, not time; [`hang_guard`] aborts the run if a call has
+/// not returned after a minute.)
 #[test]
 fn an_advance_of_more_than_1e7_substeps_is_refused_before_any_work() {
     use wheeltrack::simulation::MAX_SUBSTEPS;
     let mut sim = half_car(|p| p.speed = wheeltrack::params::Speed(0.0)).unwrap();
     let before = sim.snapshot();
+    let evaluations = sim.rhs_evaluations();
     for dt in [1e6, f64::MAX, 1e-4 * (MAX_SUBSTEPS as f64 + 1.0)] {
-        let started = std::time::Instant::now();
-        let err = sim.advance(dt).unwrap_err().to_string();
-        assert!(started.elapsed().as_secs_f64() < 0.1, "dt = {dt} took {:?}", started.elapsed());
+        let err = hang_guard::returns(format!("advance(dt = {dt})"), || sim.advance(dt)).unwrap_err().to_string();
+        assert_eq!(sim.rhs_evaluations(), evaluations, "dt = {dt}: right-hand-side evaluations before the refusal");
         for part in ["interval dt", "10000000 substeps", "solver.step = 0.0001 s", "dt <= 1000 s"] {
             assert!(err.contains(part), "{err:?} lacks {part:?}");
         }
@@ -380,12 +385,11 @@ fn rail_parameters_whose_mode_rates_overflow_are_refused_instead_of_hanging() {
         for base in [Params::default(), Params::moving_force()] {
             let mut p = base;
             change(&mut p);
-            let started = std::time::Instant::now();
-            let err = match Simulation::new(p) {
+            // A hang is the failure looked for: guarded, not timed.
+            let err = hang_guard::returns(format!("case {i}"), || match Simulation::new(p) {
                 Ok(mut sim) => sim.step_to(2e-4).expect_err("an overflowing track ran"),
                 Err(e) => e,
-            };
-            assert!(started.elapsed().as_secs_f64() < 1.0, "case {i} took {:?}", started.elapsed());
+            });
             let message = err.to_string();
             if matches!(i, 0 | 3) {
                 // Now outside their physical ranges (issue 26): refused by name.
