@@ -12,8 +12,12 @@
 //! WHEELTRACK_FUZZ_CALLS=1000000 cargo test --release --test fmi_fuzz -- --nocapture
 //! ```
 //!
-//! Asserted for every call: it returns within [`CALL_TIME_LIMIT`] (a hang is
-//! the failure looked for, not speed); its status is the one the state
+//! Asserted for every call: it returns (a hang is the failure looked for,
+//! not speed: a watchdog aborts the run, naming the call and the last calls
+//! before it, if one has not returned after [`CALL_TIME_LIMIT`], a minute
+//! against the milliseconds a call takes, so a loaded machine does not trip
+//! it; that a refused fmi2DoStep does no work is checked by its outputs,
+//! unchanged bit for bit, not by a clock); its status is the one the state
 //! machine fixes (fmi2Error outside the allowed states, and wherever the
 //! arguments alone decide), or one of those physics allows (OK, Discard,
 //! Error for fmi2DoStep and fmi2ExitInitializationMode) with the model
@@ -25,6 +29,8 @@
 //! one was changed, or restore to finite outputs and a working fmi2DoStep.
 
 mod fmi_support;
+#[path = "common/hang_guard.rs"]
+mod hang_guard;
 #[path = "common/rng.rs"]
 mod rng;
 
@@ -41,8 +47,10 @@ use wheeltrack::fmi2::types::fmi2Status::{self, fmi2Discard, fmi2Error, fmi2Fata
 use wheeltrack::fmi2::types::*;
 use wheeltrack::fmi2::variables::{variables, Causality, Value, VarType, Variable};
 
-/// The longest any single call may take.
-const CALL_TIME_LIMIT: Duration = Duration::from_secs(2);
+/// A hang guard, not a speed bound: after this long without returning, a
+/// call is taken to hang and the run is aborted (a normal call takes
+/// milliseconds; the slowest is printed with the summary).
+const CALL_TIME_LIMIT: Duration = hang_guard::HANG_LIMIT;
 
 /// Communication steps that must be refused at once: more than 1e7
 /// substeps at any allowed solver.step (<= 1e-3 s), overflowing H/h, or not > 0.
@@ -227,6 +235,8 @@ struct Fuzz {
     histogram: BTreeMap<String, u64>,
     per_function: BTreeMap<F, u64>,
     slowest: (Duration, String),
+    /// Aborts the run if a call has not returned after [`CALL_TIME_LIMIT`].
+    watchdog: hang_guard::Watchdog,
     reals: Vec<&'static Variable>,
     integers: Vec<&'static Variable>,
     booleans: Vec<&'static Variable>,
@@ -271,6 +281,7 @@ impl Fuzz {
             histogram: BTreeMap::new(),
             per_function: BTreeMap::new(),
             slowest: (Duration::ZERO, String::new()),
+            watchdog: hang_guard::Watchdog::new(CALL_TIME_LIMIT),
             reals: of(VarType::Real),
             integers: of(VarType::Integer),
             booleans: of(VarType::Boolean),
@@ -281,11 +292,12 @@ impl Fuzz {
         }
     }
 
-    /// Runs one exported call: times it, counts it, keeps a short trace.
+    /// Runs one exported call under the hang guard: times it (for the
+    /// summary only), counts it, keeps a short trace.
     fn call<R>(&mut self, f: F, what: impl FnOnce() -> String, body: impl FnOnce() -> R) -> R {
         let description = format!("[{}] {}", self.current, what());
         let started = Instant::now();
-        let result = body();
+        let result = self.watchdog.watch(format!("{description}\n{}", self.context()), body);
         let took = started.elapsed();
         self.calls += 1;
         *self.per_function.entry(f).or_default() += 1;
@@ -296,7 +308,6 @@ impl Fuzz {
         if self.trace.len() > 40 {
             self.trace.remove(0);
         }
-        assert!(took <= CALL_TIME_LIMIT, "{description} took {took:?} (limit {CALL_TIME_LIMIT:?})\n{}", self.context());
         result
     }
 
@@ -564,6 +575,15 @@ impl Fuzz {
     }
 
     /// Reads every output and asserts fmi2OK (where a simulation exists) and finite values.
+    /// Every real output's bits, read directly (not counted as a call), or
+    /// None if fmi2GetReal refuses.
+    fn output_bits(&self, c: fmi2Component) -> Option<Vec<u64>> {
+        let mut values = vec![f64::NAN; self.real_outputs.len()];
+        // SAFETY: arrays of the stated length.
+        let status = unsafe { fmi2GetReal(c, self.real_outputs.as_ptr(), self.real_outputs.len(), values.as_mut_ptr()) };
+        (status == fmi2OK).then(|| values.into_iter().map(f64::to_bits).collect())
+    }
+
     fn check_outputs(&mut self, slot: usize, when: &str) {
         let m = self.slots[slot].model.clone();
         if m.mode == Instantiated {
@@ -1063,9 +1083,15 @@ impl Fuzz {
             || !(end.is_finite() && (advance - h).abs() <= 1e-3 * h);
         let no_set = self.rng.pick(&[fmi2False, fmi2True]);
         let gate = self.gate(slot, F::DoStep);
+        // A refused step does no work: every real output unchanged, bit for
+        // bit (read past the call counts, where the outputs are computed).
+        let before = if refused && gate.is_none() && m.simulation == Some(true) { self.output_bits(c) } else { None };
         let status =
             // SAFETY: a live instance; plain values.
             self.call(F::DoStep, || format!("fmi2DoStep({current:?}, {h:?}) at {now:?}"), || unsafe { fmi2DoStep(c, current, h, no_set) });
+        if let (Some(before), fmi2Error) = (&before, status) {
+            assert_eq!(self.output_bits(c).as_ref(), Some(before), "fmi2DoStep(H = {h:?}) was refused but an output changed\n{}", self.context());
+        }
         // fmi2Warning: the step ran, but the accuracy control could not meet
         // solver.tolerance somewhere (a hostile restored state, say).
         let expected: &[fmi2Status] =
