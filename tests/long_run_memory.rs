@@ -90,7 +90,8 @@ fn peak_memory_does_not_grow_with_the_run_length() {
 
 /// The shipped `scenarios/long_run.toml` (1 km on the moving track, 30 s,
 /// 30 001 rows, 346 impacts) against its first 2 s: the peak memory of the
-/// whole run within 10 % of the short one's. The window holds no history;
+/// whole run within 10 % + 2 MiB of the short one's (the least of two runs
+/// each). The window holds no history;
 /// rows and impacts are streamed to their files; the figure draws at most
 /// 2000 points a line (the 2 s run 1334, the 30 s run 1936); the summary and
 /// the figure keep the impacts, 28 KiB a km. (With 4000 points a line the
@@ -128,5 +129,16 @@ fn the_long_run_on_the_moving_track_needs_no_more_memory_than_its_first_two_seco
         peaks.push(least);
     }
     let (first, whole) = (peaks[0], peaks[1]);
-    assert!(whole as f64 <= first as f64 * (1.0 + RELATIVE_SLACK), "the 30 s run's peak memory {whole} KiB exceeds its first 2 s's {first} KiB by more than 10 %");
+    // The same bound as the standing run's: 10 % plus an absolute slack, so
+    // that the run-to-run spread (a few hundred KiB, 4-5 % of a run) cannot
+    // fail it, while growth with the run's length (a history kept: tens of
+    // MiB) still does. Measured (release, 2 cores under load): first 2 s
+    // 10 888 and 10 688 KiB, whole 30 s 10 680 and 10 732 KiB; allowed
+    // 13 804 KiB.
+    let allowed = (first as f64 * (1.0 + RELATIVE_SLACK)) as i64 + ABSOLUTE_SLACK_KIB;
+    println!("allowed for the whole run: {allowed} KiB (first 2 s + 10 % + {ABSOLUTE_SLACK_KIB} KiB)");
+    assert!(
+        whole <= allowed,
+        "the 30 s run's peak memory {whole} KiB exceeds its first 2 s's {first} KiB by more than 10 % + {ABSOLUTE_SLACK_KIB} KiB"
+    );
 }
