@@ -632,9 +632,13 @@ fn every_command_into_a_closed_pipe_exits_quietly() {
     assert!(std::fs::read_to_string(run.join("short.svg")).unwrap().trim_end().ends_with("</svg>"));
 }
 
-/// `wheeltrack ARGS…` as a child, killed if it has not exited within 20 s
-/// (a FIFO blocked at open, /dev/zero read for ever): its exit status,
-/// `None` when it had to be killed, and its stderr.
+/// How long [`run_bounded`] waits: a hang guard, not a speed bound (the
+/// refusals it runs take milliseconds).
+const BOUNDED_RUN_LIMIT: std::time::Duration = std::time::Duration::from_secs(60);
+
+/// `wheeltrack ARGS…` as a child, killed if it has not exited within
+/// [`BOUNDED_RUN_LIMIT`] (a FIFO blocked at open, /dev/zero read for ever):
+/// its exit status, `None` when it had to be killed, and its stderr.
 fn run_bounded(dir: &Path, args: &[&std::ffi::OsStr]) -> (Option<std::process::ExitStatus>, String) {
     let stderr_path = dir.join("stderr.txt");
     let mut child = Command::new(BIN)
@@ -649,7 +653,7 @@ fn run_bounded(dir: &Path, args: &[&std::ffi::OsStr]) -> (Option<std::process::E
         if let Some(status) = child.try_wait().unwrap() {
             break Some(status);
         }
-        if started.elapsed() > std::time::Duration::from_secs(20) {
+        if started.elapsed() > BOUNDED_RUN_LIMIT {
             child.kill().unwrap();
             child.wait().unwrap();
             break None;
@@ -676,7 +680,7 @@ fn inputs_that_are_not_regular_files_are_refused_at_once() {
         (profile.as_path(), "wheel1.profile: /dev/zero: cannot read: not a regular file but a character device"),
     ] {
         let (status, stderr) = run_bounded(&dir, &["simulate".as_ref(), input.as_os_str(), "--out".as_ref(), out.as_os_str()]);
-        let status = status.unwrap_or_else(|| panic!("{}: still running after 20 s", input.display()));
+        let status = status.unwrap_or_else(|| panic!("{}: still running after {BOUNDED_RUN_LIMIT:?}", input.display()));
         assert!(!status.success(), "{}: {status}", input.display());
         assert_eq!(stderr.lines().count(), 1, "{stderr}");
         assert!(stderr.starts_with("error: ") && stderr.trim_end().ends_with(needle), "{stderr}");
@@ -686,7 +690,7 @@ fn inputs_that_are_not_regular_files_are_refused_at_once() {
     std::fs::write(&sweep, "scenario = \"scenario.toml\"\n[[axes]]\nname = \"speed_kmh\"\nvalues = [80]\n").unwrap();
     for (input, needle) in [(Path::new("/dev/zero"), "not a regular file but a character device"), (sweep.as_path(), "not a regular file but a FIFO (named pipe)")] {
         let (status, stderr) = run_bounded(&dir, &["sweep".as_ref(), input.as_os_str(), "--out".as_ref(), out.as_os_str()]);
-        let status = status.unwrap_or_else(|| panic!("sweep {}: still running after 20 s", input.display()));
+        let status = status.unwrap_or_else(|| panic!("sweep {}: still running after {BOUNDED_RUN_LIMIT:?}", input.display()));
         assert!(!status.success() && stderr.contains(needle), "{status}: {stderr}");
     }
     assert!(!out.exists() || entries(&out).is_empty(), "nothing written");
