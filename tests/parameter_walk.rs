@@ -37,7 +37,8 @@ fn try_one(v: &Variable, x: f64) -> bool {
         _ => fmu.set_integer(&[v.value_reference], &[x as i32]),
     };
     let status = if set == fmi2OK { fmu.exit_init() } else { set };
-    if status != fmi2OK {
+    // fmi2Warning: initialized, with a warning (e.g. a sensor off the track).
+    if !matches!(status, fmi2OK | fmi2Warning) {
         assert_eq!(status, fmi2Error, "{} = {x}", v.name);
         let text = fmu.log.text();
         assert!(text.contains("invalid parameter") || text.contains(&v.name) || text.contains("must be finite"), "{} = {x}: the refusal names it:\n{text}", v.name);
