@@ -1,6 +1,6 @@
 //! Native reference for the FMU tests: runs the default scenario with
 //! `Simulation::step_to(k·interval)` and writes `DIR/default.csv` with the
-//! header `time,<output names in output_variables() order>` (the same file
+//! header `time,<output names in all_output_variables() order, no sensors>` (the same columns as the file
 //! `wheeltrack simulate scenarios/default.toml --out DIR` writes).
 //!
 //! Usage: `cargo run --release --example native_csv -- DIR [INTERVAL]`;
@@ -9,7 +9,8 @@
 
 use std::io::Write;
 use wheeltrack::scenario::Scenario;
-use wheeltrack::{output_variables, Driver, Simulation};
+use wheeltrack::outputs::{all_output_variables, MAX_WHEELS};
+use wheeltrack::{Driver, Simulation};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
@@ -22,7 +23,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     std::fs::create_dir_all(&dir)?;
     let path = dir.join("default.csv");
     let mut out = std::io::BufWriter::new(std::fs::File::create(&path)?);
-    let names: Vec<_> = output_variables().map(|v| v.name).collect();
+    // Every wheel's columns (the accelerations too), as the FMU declares them.
+    let columns: Vec<_> = all_output_variables(MAX_WHEELS, 0).collect();
+    let names: Vec<_> = columns.iter().map(|v| v.name).collect();
     writeln!(out, "time,{}", names.join(","))?;
     let mut sim = Simulation::new(scenario.params.clone())?;
     let n = (scenario.duration / interval).round() as usize;
@@ -32,7 +35,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             sim.step_to(t)?;
         }
         let o = sim.outputs();
-        let row: Vec<String> = output_variables().map(|v| format!("{}", (v.read)(&o))).collect();
+        let row: Vec<String> = columns.iter().map(|v| format!("{}", (v.read)(&o))).collect();
         writeln!(out, "{t},{}", row.join(","))?;
     }
     out.flush()?;

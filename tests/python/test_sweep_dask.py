@@ -103,6 +103,6 @@ def test_an_unreachable_scheduler_is_a_clear_error_and_no_table(built, fmu_path,
 def test_a_bad_axis_is_the_native_error(built, fmu_path, tmp_path):
     sweep = tmp_path / "bad.toml"
     sweep.write_text(FAILING.replace("wheel1.flats[1].depth", "wheel1.flats[1].deep"))
-    with pytest.raises(SweepError, match=r"axis wheel1\.flats\[0\]\.deep"):
+    with pytest.raises(SweepError, match=r"axis wheel1\.flats\[1\]\.deep"):
         run_sweep(sweep, tmp_path / "out", fmu=fmu_path, wheeltrack=built / "wheeltrack")
     assert not (tmp_path / "out").exists()
