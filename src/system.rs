@@ -1634,18 +1634,26 @@ impl System {
     }
 
     /// The rail's vertical acceleration `Σ φ_k q̈_k` at track point `x` of
-    /// block `b` from the right-hand side `dy` at `y` (with the rail's
+    /// block `b` ([`Self::modal_rail_acceleration`]); `shapes` is scratch
+    /// for the mode shapes.
+    fn rail_acceleration_at(&self, y: &[f64], derivative: (&[f64], bool), b: usize, x: f64, shapes: &mut [f64]) -> f64 {
+        self.track.mode_shapes(x, shapes);
+        self.modal_rail_acceleration(shapes, y, derivative, b)
+    }
+
+    /// `Σ φ_k q̈_k` over block `b`'s modes with the mode shapes `shapes` at
+    /// a point, from the right-hand side `dy` at `y`: with the rail's
     /// bending when `full`, else the modes' own stiffness and damping are
-    /// added back, as for the sensors); `shapes` is scratch for the mode
-    /// shapes.
-    fn rail_acceleration_at(&self, y: &[f64], (dy, full): (&[f64], bool), b: usize, x: f64, shapes: &mut [f64]) -> f64 {
+    /// added back (the moving force's force and the sensors alike).
+    fn modal_rail_acceleration(&self, shapes: &[f64], y: &[f64], (dy, full): (&[f64], bool), b: usize) -> f64 {
         let np = self.layout.positions();
         let modal = self.layout.modal_range(b);
         let (q, qd, qdd) = (&y[modal.clone()], &y[np + modal.start..np + modal.end], &dy[np + modal.start..np + modal.end]);
         let (stiffness, damping) = (&self.oscillators.stiffness[modal.clone()], &self.oscillators.damping[modal]);
-        self.track.mode_shapes(x, shapes);
-        (0..qdd.len())
-            .map(|k| shapes[k] * if full { qdd[k] } else { qdd[k] - stiffness[k] * q[k] - damping[k] * qd[k] })
+        shapes
+            .iter()
+            .enumerate()
+            .map(|(k, phi)| phi * if full { qdd[k] } else { qdd[k] - stiffness[k] * q[k] - damping[k] * qd[k] })
             .sum()
     }
 
@@ -1745,26 +1753,14 @@ impl System {
     fn sensor_outputs(&self, y: &[f64], derivative: Option<(&[f64], bool)>, out: &mut [SensorOutputs; MAX_SENSORS]) {
         let lay = self.layout;
         let np = lay.positions();
-        let osc = &self.oscillators;
         for (o, places) in out.iter_mut().zip(&self.sensors) {
             *o = SensorOutputs::default(); // a sensor the track does not cover
             // Every block whose rail holds the sensor adds its share (model.md §2.2).
             for (i, TrackPoint { block, shapes, sleeper }) in places.iter().enumerate() {
                 let modal = lay.modal_range(*block);
-                let (q, qd) = (&y[modal.clone()], &y[np + modal.start..np + modal.end]);
+                let q = &y[modal];
                 let (pos, vel) = (self.block_state(y, 0, *block), self.block_state(y, np, *block));
-                let acceleration = derivative.map_or(0.0, |(dy, full)| {
-                    let qdd = &dy[np + modal.start..np + modal.end];
-                    let (stiffness, damping) = (&osc.stiffness[modal.clone()], &osc.damping[modal.clone()]);
-                    shapes
-                        .iter()
-                        .enumerate()
-                        .map(|(k, phi)| {
-                            let a = if full { qdd[k] } else { qdd[k] - stiffness[k] * q[k] - damping[k] * qd[k] };
-                            phi * a
-                        })
-                        .sum()
-                });
+                let acceleration = derivative.map_or(0.0, |d| self.modal_rail_acceleration(shapes, y, d, *block));
                 let share = SensorOutputs {
                     rail_displacement: crate::track::modal::dot(shapes, q),
                     rail_acceleration: acceleration,
