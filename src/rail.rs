@@ -49,8 +49,9 @@ pub struct RailProfile {
 /// Relative tolerance at which file positions count as equally spaced.
 const EQUAL_SPACING: f64 = 1e-6;
 
-/// Largest track position of a rail profile sample, m (10 000 km).
-pub const MAX_POSITION: f64 = 1e7;
+/// Largest track position of a rail profile sample, m (10 000 km): that
+/// of every position along the track.
+pub use crate::params::MAX_POSITION;
 
 impl RailProfile {
     /// The profile of a parsed table: columns `position_m` and one of
