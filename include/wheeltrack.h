@@ -13,7 +13,7 @@
 #include <stddef.h>
 
 // Number of FMI variables.
-#define WT_VARIABLE_COUNT 2155
+#define WT_VARIABLE_COUNT 2159
 
 // Stop time of the default experiment (the default scenario's duration), s.
 #define WT_DEFAULT_STOP_TIME 0.12
@@ -4347,6 +4347,18 @@ typedef int fmi2StatusKind;
 
 // `wheel[32].offset` (parameter Real, m): vehicle.model = 4: distance of wheelset 32 behind wheel 1 along the rail, in [0, 2000] m, greater than wheel[31].offset for the wheelsets in use; default 77.5 m (2.5 m apart: two wheelsets stand as the half car's)
 #define WT_VR_WHEEL32_OFFSET 1406
+
+// `track.rail_beam` (parameter Integer): beam theory of the rail: 0 Euler-Bernoulli (the paper's), 1 Timoshenko (shear deformation kappa·G·A and rotary inertia rho·I: two modes per wavenumber, track.modes of each branch); the same value as the Integer track.rail_beam_code (for masters without Enumeration variables): setting either sets it, getting either returns it
+#define WT_VR_TRACK_RAIL_BEAM 1407
+
+// `track.rail_beam_code` (parameter Integer): beam theory of the rail: 0 Euler-Bernoulli (the paper's), 1 Timoshenko (shear deformation kappa·G·A and rotary inertia rho·I: two modes per wavenumber, track.modes of each branch); the Integer twin of the Enumeration track.rail_beam (codes 0 euler_bernoulli, 1 timoshenko) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+#define WT_VR_TRACK_RAIL_BEAM_CODE 1408
+
+// `track.shear_modulus` (parameter Real, N/m2): track.rail_beam = 1: shear modulus of the rail G (> 0)
+#define WT_VR_TRACK_SHEAR_MODULUS 1409
+
+// `track.shear_coefficient` (parameter Real, 1): track.rail_beam = 1: shear coefficient kappa of the rail section, in (0, 1] (0.4 for a rail)
+#define WT_VR_TRACK_SHEAR_COEFFICIENT 1410
 
 // `speed` (input Real, m/s): vehicle speed v, in [0, 150] m/s; may change at every communication point
 #define WT_VR_SPEED 10001

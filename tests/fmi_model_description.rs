@@ -282,7 +282,7 @@ fn min_max_are_the_validation_ranges_and_the_enumerations_are_declared() {
     // TypeDefinitions: one SimpleType per enumeration, its items in order, and
     // the variables that use it are exactly the Integer codes of its range.
     let types: Vec<_> = all.iter().filter(|e| e.name == "SimpleType").map(|e| attr(e, "name").to_string()).collect();
-    assert_eq!(types, ["TrackKind", "WindowPer", "VehicleModel", "ContactModel", "IntegrationMethod", "FlatType", "FlatShape", "RailSpectrum"]);
+    assert_eq!(types, ["TrackKind", "WindowPer", "VehicleModel", "ContactModel", "IntegrationMethod", "FlatType", "FlatShape", "RailSpectrum", "RailBeam"]);
     let items: Vec<_> = all.iter().filter(|e| e.name == "Item").map(|e| (attr(e, "name").to_string(), attr(e, "value").parse::<i32>().unwrap())).collect();
     let expected: Vec<_> = ENUMERATIONS.iter().flat_map(|t| t.items.iter().map(|(n, v, _)| (n.to_string(), *v))).collect();
     assert_eq!(items, expected);
@@ -303,7 +303,7 @@ fn min_max_are_the_validation_ranges_and_the_enumerations_are_declared() {
             ("wheel[1].flat[1].type", "FlatType"),
             ("wheel[1].flat[1].shape", "FlatShape"),
             ("solver.method", "IntegrationMethod"),
-            ("track.irregularity.spectrum", "RailSpectrum"),
+            ("track.irregularity.spectrum", "RailSpectrum"), ("track.rail_beam", "RailBeam"),
         ]
     );
     let root = &all[0];
@@ -481,14 +481,21 @@ fn every_enumeration_parameter_has_an_integer_twin_of_the_same_value() {
         .map(|(i, e)| (attr(e, "name").to_string(), &all[i + 1]))
         .collect();
     let enumerated: Vec<&Variable> = variables().iter().filter(|v| v.enumeration.is_some()).collect();
-    assert_eq!(enumerated.len(), 210, "the 210 Enumeration variables libcosim skips");
+    assert_eq!(enumerated.len(), 211, "the 211 Enumeration variables libcosim skips");
     let parameters: Vec<&Variable> = variables().iter().filter(|v| v.causality == Causality::Parameter).collect();
     let (others, twins): (Vec<&Variable>, Vec<&Variable>) =
         parameters.iter().partition(|v| !(v.name.ends_with(TWIN_SUFFIX) && by_name(v.name.strip_suffix(TWIN_SUFFIX).unwrap()).is_some_and(|e| e.enumeration.is_some())));
     assert_eq!(twins.len(), enumerated.len());
     // The parameters before the twins keep value references 1..=N (the
     // passage sleepers, the last before issue 28, at 1163), the twins
-    // follow, then the wheelsets' (issue 29): vehicle.wheelsets and the 32 offsets.
+    // follow, then the wheelsets' (issue 29): vehicle.wheelsets and the 32
+    // offsets, then the Timoshenko rail's (issue 31): track.rail_beam, its
+    // twin, track.shear_modulus and track.shear_coefficient.
+    let (others, beam) = others.split_at(others.len() - 3);
+    let beam: Vec<(&str, u32)> = beam.iter().map(|v| (v.name.as_str(), v.value_reference)).collect();
+    assert_eq!(beam, [("track.rail_beam", 1407), ("track.shear_modulus", 1409), ("track.shear_coefficient", 1410)]);
+    let (twins, beam_twin) = twins.split_at(twins.len() - 1);
+    assert_eq!((beam_twin[0].name.as_str(), beam_twin[0].value_reference), ("track.rail_beam_code", 1408));
     let (earlier, wheelsets) = others.split_at(others.len() - 33);
     assert!(earlier.iter().enumerate().all(|(i, v)| v.value_reference == 1 + i as u32));
     assert_eq!(earlier.last().unwrap().name, "track.passage_sleepers");

@@ -2816,6 +2816,14 @@ pub const WT_VR_WHEEL30_OFFSET: fmi2ValueReference = 1404;
 pub const WT_VR_WHEEL31_OFFSET: fmi2ValueReference = 1405;
 /// `wheel[32].offset` (parameter Real, m): vehicle.model = 4: distance of wheelset 32 behind wheel 1 along the rail, in [0, 2000] m, greater than wheel[31].offset for the wheelsets in use; default 77.5 m (2.5 m apart: two wheelsets stand as the half car's)
 pub const WT_VR_WHEEL32_OFFSET: fmi2ValueReference = 1406;
+/// `track.rail_beam` (parameter Integer): beam theory of the rail: 0 Euler-Bernoulli (the paper's), 1 Timoshenko (shear deformation kappa·G·A and rotary inertia rho·I: two modes per wavenumber, track.modes of each branch); the same value as the Integer track.rail_beam_code (for masters without Enumeration variables): setting either sets it, getting either returns it
+pub const WT_VR_TRACK_RAIL_BEAM: fmi2ValueReference = 1407;
+/// `track.rail_beam_code` (parameter Integer): beam theory of the rail: 0 Euler-Bernoulli (the paper's), 1 Timoshenko (shear deformation kappa·G·A and rotary inertia rho·I: two modes per wavenumber, track.modes of each branch); the Integer twin of the Enumeration track.rail_beam (codes 0 euler_bernoulli, 1 timoshenko) for masters without Enumeration variables (e.g. libcosim): one value under two names, setting either sets it and getting either returns it
+pub const WT_VR_TRACK_RAIL_BEAM_CODE: fmi2ValueReference = 1408;
+/// `track.shear_modulus` (parameter Real, N/m2): track.rail_beam = 1: shear modulus of the rail G (> 0)
+pub const WT_VR_TRACK_SHEAR_MODULUS: fmi2ValueReference = 1409;
+/// `track.shear_coefficient` (parameter Real, 1): track.rail_beam = 1: shear coefficient kappa of the rail section, in (0, 1] (0.4 for a rail)
+pub const WT_VR_TRACK_SHEAR_COEFFICIENT: fmi2ValueReference = 1410;
 /// `speed` (input Real, m/s): vehicle speed v, in [0, 150] m/s; may change at every communication point
 pub const WT_VR_SPEED: fmi2ValueReference = 10001;
 /// `wheel[1].rail_irregularity` (input Real, m): rail surface irregularity r under wheel 1, positive = a dip (downward), |r| < 0.05 m; the static equilibrium at initialization is solved for r = 0
@@ -4315,7 +4323,7 @@ pub const WT_VR_WHEEL32_IMPACT_MEAN: fmi2ValueReference = 30127;
 /// `wheel[32].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL32_IMPACT_MAX: fmi2ValueReference = 30128;
 /// Number of FMI variables.
-pub const WT_VARIABLE_COUNT: usize = 2155;
+pub const WT_VARIABLE_COUNT: usize = 2159;
 /// Stop time of the default experiment (the default scenario's duration), s.
 pub const WT_DEFAULT_STOP_TIME: f64 = 0.12;
 /// Communication step of the default experiment (the default scenario's output step), s.

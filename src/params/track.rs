@@ -57,6 +57,15 @@ pub struct TrackParams {
     pub shear_damping: f64,
     /// Modal damping ratio `ζ_r` of the rail, –. Default 0 (extension, not in the paper).
     pub rail_damping_ratio: f64,
+    /// The rail's beam theory: `euler_bernoulli` (default, the paper's) or
+    /// `timoshenko` (shear deformation and rotary inertia `ρI`; model.md §2.3).
+    pub rail_beam: RailBeam,
+    /// Shear modulus of the rail `G`, N/m², for the Timoshenko rail. Default
+    /// 81e9 (rail steel, `E/(2(1+ν))` with ν = 0.3).
+    pub shear_modulus: f64,
+    /// Shear coefficient `κ` of the rail section, –, for the Timoshenko rail.
+    /// Default 0.4 (a rail section; 5/6 is a rectangle's).
+    pub shear_coefficient: f64,
     /// Which track the vehicle runs on: `finite` (default: the paper's
     /// pinned rail of `track.sleepers`) or `moving` (a window of the same
     /// track that follows the vehicle, so runs have no length limit;
@@ -139,6 +148,9 @@ impl Default for TrackParams {
             shear_stiffness: 7.84e7,
             shear_damping: 8.0e4,
             rail_damping_ratio: 0.0,
+            rail_beam: RailBeam::EulerBernoulli,
+            shear_modulus: 81e9,
+            shear_coefficient: 0.4,
             kind: TrackKind::Finite,
             window_margin: DEFAULT_WINDOW_MARGIN,
             window_sleepers: None,
@@ -165,6 +177,16 @@ impl TrackParams {
     /// Rail mass per unit length `m_r = ρ·S`, kg/m.
     pub fn rail_mass_per_length(&self) -> f64 {
         self.density * self.area
+    }
+
+    /// Shear stiffness of the rail section `κGA`, N.
+    pub fn section_shear_stiffness(&self) -> f64 {
+        self.shear_coefficient * self.shear_modulus * self.area
+    }
+
+    /// Rotary inertia per unit length `ρI`, kg·m.
+    pub fn rotary_inertia_per_length(&self) -> f64 {
+        self.density * self.second_moment
     }
 
     /// Bending stiffness `EI`, N·m².
@@ -201,6 +223,9 @@ impl TrackParams {
         within("track.shear_stiffness", self.shear_stiffness, SHEAR_STIFFNESS, "N/m")?;
         within("track.shear_damping", self.shear_damping, DAMPING, "N·s/m")?;
         in_range("track.rail_damping_ratio", self.rail_damping_ratio, RAIL_DAMPING_RATIO, "in [0, 1)")?;
+        // Checked whatever the beam, so that a bad value never waits for `timoshenko`.
+        within("track.shear_modulus", self.shear_modulus, SHEAR_MODULUS, "N/m²")?;
+        in_range("track.shear_coefficient", self.shear_coefficient, SHEAR_COEFFICIENT, "in (0, 1]")?;
         // Checked whatever the kind, so that a bad value never waits for `moving`.
         in_range("track.window_margin", self.window_margin, WINDOW_MARGIN, "in [0.6, 50] m")?;
         if let Some(given) = self.window_sleepers {
@@ -256,6 +281,34 @@ pub enum TrackKind {
     /// A window of the track that follows the vehicle (FMI code 1).
     Moving,
 }
+
+/// The rail's beam theory (model.md §2.3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RailBeam {
+    /// Euler–Bernoulli: bending only, one sine mode per wavenumber (FMI
+    /// code 0; the paper's rail).
+    EulerBernoulli,
+    /// Timoshenko: shear deformation (`κGA`) and rotary inertia (`ρI`), two
+    /// modes per wavenumber, the bending and the shear branch (FMI code 1).
+    Timoshenko,
+}
+
+impl RailBeam {
+    /// The name used in scenario files.
+    pub fn name(self) -> &'static str {
+        match self {
+            RailBeam::EulerBernoulli => "euler_bernoulli",
+            RailBeam::Timoshenko => "timoshenko",
+        }
+    }
+}
+
+/// `track.shear_modulus`: `(0, 1e13]` N/m².
+pub const SHEAR_MODULUS: Range = super::ranges::positive_up_to(1e13);
+
+/// `track.shear_coefficient`: `(0, 1]`.
+pub const SHEAR_COEFFICIENT: Range = Range { min: Some(0.0), min_open: true, max: Some(1.0), max_open: false };
 
 /// What one window of the moving track follows (model.md §2.2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]

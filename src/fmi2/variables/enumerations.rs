@@ -46,6 +46,16 @@ pub static TRACK_KIND: EnumerationType = EnumerationType {
     ],
 };
 
+/// `track.rail_beam`.
+pub static RAIL_BEAM: EnumerationType = EnumerationType {
+    name: "RailBeam",
+    description: "beam theory of the rail",
+    items: &[
+        ("euler_bernoulli", 0, "Euler-Bernoulli (bending only; the paper's rail)"),
+        ("timoshenko", 1, "Timoshenko (shear deformation and rotary inertia)"),
+    ],
+};
+
 /// `track.window_per`.
 pub static WINDOW_PER: EnumerationType = EnumerationType {
     name: "WindowPer",
@@ -112,5 +122,5 @@ pub static RAIL_SPECTRUM: EnumerationType = EnumerationType {
 };
 
 /// Every enumeration type, in `TypeDefinitions` order.
-pub static ENUMERATIONS: [&EnumerationType; 8] =
-    [&TRACK_KIND, &WINDOW_PER, &VEHICLE_MODEL, &CONTACT_MODEL, &INTEGRATION_METHOD, &FLAT_TYPE, &FLAT_SHAPE, &RAIL_SPECTRUM];
+pub static ENUMERATIONS: [&EnumerationType; 9] =
+    [&TRACK_KIND, &WINDOW_PER, &VEHICLE_MODEL, &CONTACT_MODEL, &INTEGRATION_METHOD, &FLAT_TYPE, &FLAT_SHAPE, &RAIL_SPECTRUM, &RAIL_BEAM];

@@ -4,13 +4,13 @@
 //! Integer twin.
 
 use super::config::{count_setter, flat_slots, harmonic_slots, Access};
-use super::enumerations::{CONTACT_MODEL, FLAT_SHAPE, FLAT_TYPE, INTEGRATION_METHOD, TRACK_KIND, VEHICLE_MODEL, WINDOW_PER};
+use super::enumerations::{CONTACT_MODEL, FLAT_SHAPE, FLAT_TYPE, INTEGRATION_METHOD, RAIL_BEAM, TRACK_KIND, VEHICLE_MODEL, WINDOW_PER};
 use super::kinds::{FlatField, HarmonicField, TextField, VarType};
 use super::proto::{integer, optional, real, zero_is_none, Proto};
 use super::rail_spectrum::rail_generation_parameters;
 use crate::outputs::{MAX_SENSORS, MAX_WHEELS};
 use crate::params::{
-    default_wheel_offset, ContactModel, IntegrationMethod, Range, TrackKind, VehicleModel, WindowPer, ANGLE, AREA, BEDDING_MODULUS, CARS, CAR_SPACING,
+    default_wheel_offset, ContactModel, RailBeam, SHEAR_COEFFICIENT, SHEAR_MODULUS, IntegrationMethod, Range, TrackKind, VehicleModel, WindowPer, ANGLE, AREA, BEDDING_MODULUS, CARS, CAR_SPACING,
     DAMPING, DENSITY, FLAT_DEPTH, FLAT_LENGTH, HALF_BOGIE_DISTANCE, HALF_WHEELBASE, HARMONIC_AMPLITUDE, HARMONIC_ORDER, HERTZ_CONSTANT,
     IMPACT_THRESHOLD, INERTIA, MAX_MODES, MAX_WHEEL_RADIUS, MAX_WINDOW_SLEEPERS, MOVING_FORCE, POISSON_RATIO, POSITION, RAIL_DAMPING_RATIO,
     SECOND_MOMENT, SHEAR_STIFFNESS, SLEEPERS, SLEEPER_SPACING, SPRINGS, STEP, STIFFNESS, TOLERANCE, TRACK_MASS, VEHICLE_MASS, WHEELSETS, WHEEL_OFFSET,
@@ -411,6 +411,21 @@ pub(super) fn parameters() -> Vec<Proto> {
             access: Access::WheelOffset(w),
         });
     }
+    // ----- The Timoshenko rail (issue 31, model.md 2.3), after the
+    // wheelsets so that every earlier value reference stays. -----
+    let mut beam = enum_field!(
+        "track.rail_beam",
+        "beam theory of the rail: 0 Euler-Bernoulli (the paper's), 1 Timoshenko (shear deformation kappa*G*A and rotary inertia rho*I: two modes per wavenumber, track.modes of each branch)",
+        track.rail_beam,
+        RAIL_BEAM,
+        "0 (euler_bernoulli) or 1 (timoshenko)",
+        [0 => RailBeam::EulerBernoulli, 1 => RailBeam::Timoshenko]
+    );
+    let beam_twin = integer_twin(&mut beam);
+    p.push(beam);
+    p.extend(beam_twin);
+    p.push(real_field!("track.shear_modulus", "N/m2", "track.rail_beam = 1: shear modulus of the rail G (> 0)", track.shear_modulus).range(SHEAR_MODULUS));
+    p.push(real_field!("track.shear_coefficient", "1", "track.rail_beam = 1: shear coefficient kappa of the rail section, in (0, 1] (0.4 for a rail)", track.shear_coefficient).range(SHEAR_COEFFICIENT));
     p
 }
 
