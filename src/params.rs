@@ -165,6 +165,13 @@ impl Params {
                     "rk4, exponential_rk4 or auto with track.kind = moving (the moving window moves and absorbs between Runge–Kutta steps)",
                 ));
             }
+            if self.track.rail_beam == RailBeam::Timoshenko {
+                return Err(Error::invalid(
+                    "solver.method",
+                    "exact_linear",
+                    "rk4, exponential_rk4 or auto with track.rail_beam = timoshenko (exact_linear's propagator is built for the Euler–Bernoulli rail; auto runs exponential_rk4, which integrates each Timoshenko mode exactly)",
+                ));
+            }
             let t = &self.modelled_track();
             ExactLinearLimits::check(t.mode_count(), t.sleepers, t.rail_length(), self.solver.step)?;
         }
@@ -507,7 +514,8 @@ impl Params {
                 let applies = ExactLinearLimits::check(t.mode_count(), t.sleepers, t.rail_length(), self.solver.step).is_ok();
                 // The moving track's window moves and absorbs between the
                 // steps of a Runge–Kutta integrator (model.md §2.1).
-                if self.vehicle.model == VehicleModel::MovingForce && applies && self.track.kind == TrackKind::Finite {
+                let euler_bernoulli = self.track.rail_beam == RailBeam::EulerBernoulli;
+                if self.vehicle.model == VehicleModel::MovingForce && applies && self.track.kind == TrackKind::Finite && euler_bernoulli {
                     IntegrationMethod::ExactLinear
                 } else {
                     IntegrationMethod::ExponentialRk4
@@ -559,7 +567,16 @@ impl Params {
     pub fn highest_rail_frequency(&self) -> f64 {
         let t = &self.modelled_track();
         let beta = t.mode_count() as f64 * std::f64::consts::PI / t.rail_length();
-        beta * beta * (t.bending_stiffness() / t.rail_mass_per_length()).sqrt()
+        match t.rail_beam {
+            RailBeam::EulerBernoulli => beta * beta * (t.bending_stiffness() / t.rail_mass_per_length()).sqrt(),
+            // The shear branch's ω² at the top wavenumber is below the sum
+            // of both branches' (the trace of M⁻¹K), which bounds it
+            // without the eigenvalues (track::modal::Branches).
+            RailBeam::Timoshenko => {
+                let (s, b2) = (t.section_shear_stiffness(), beta * beta);
+                (s * b2 / t.rail_mass_per_length() + (t.bending_stiffness() * b2 + s) / t.rotary_inertia_per_length()).sqrt()
+            }
+        }
     }
 
     /// Fastest rate of the coupling between the rail modes and the rest,

@@ -340,3 +340,11 @@ pub fn pinned_pinned_euler_bernoulli(params: &Params) -> f64 {
     let k = std::f64::consts::PI / t.sleeper_spacing;
     k * k * (t.youngs_modulus * t.second_moment / (t.density * t.area)).sqrt() / (2.0 * std::f64::consts::PI)
 }
+
+/// The free pinned–pinned frequency of one span between rigid supports for
+/// the Timoshenko rail (the bending branch at `k = π/l`, model.md §2.3,
+/// whatever `track.rail_beam` says), Hz.
+pub fn pinned_pinned_timoshenko(params: &Params) -> f64 {
+    let k = std::f64::consts::PI / params.track.sleeper_spacing;
+    crate::track::modal::branch_modes(&params.track, k)[0].0.sqrt() / (2.0 * std::f64::consts::PI)
+}

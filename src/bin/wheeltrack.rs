@@ -203,7 +203,7 @@ macro_rules! say {
 /// written, and the figure is written whole (a temporary file renamed), so a
 /// bad file leaves no partial output.
 fn receptance(file: Option<&Path>, out: &Path, sleepers: usize, distance: Option<f64>, (from, to, points): (f64, f64, usize)) -> wheeltrack::Result<()> {
-    use wheeltrack::receptance::{pinned_pinned_euler_bernoulli, receptance, ReceptanceSpec};
+    use wheeltrack::receptance::{pinned_pinned_euler_bernoulli, pinned_pinned_timoshenko, receptance, ReceptanceSpec};
     let (params, source) = match file {
         Some(f) => (wheeltrack::scenario::Scenario::load(f)?.params, f.display().to_string()),
         None => (wheeltrack::Params::default(), "the default track".to_string()),
@@ -245,7 +245,12 @@ fn receptance(file: Option<&Path>, out: &Path, sleepers: usize, distance: Option
             100.0 * x.energy[2]
         );
     }
-    say!("  free pinned-pinned span between rigid supports, closed form: Euler-Bernoulli {:.1} Hz", pinned_pinned_euler_bernoulli(&params));
+    say!(
+        "  free pinned-pinned span between rigid supports, closed form: Euler-Bernoulli {:.1} Hz, Timoshenko {:.1} Hz (this track's rail: {})",
+        pinned_pinned_euler_bernoulli(&params),
+        pinned_pinned_timoshenko(&params),
+        params.track.rail_beam.name()
+    );
     for (path, _) in &files {
         say!("wrote {}", path.display());
     }

@@ -58,12 +58,12 @@ impl Windows {
         let windows: Vec<TrackWindow> = match params.track.kind {
             TrackKind::Moving if held_at.is_some() => {
                 let origin = held_at.unwrap_or_default();
-                vec![TrackWindow::held(track.sleepers, track.spacing, track.modes, origin, params.track.window_margin, params.solver.step)]
+                vec![with_rotation(TrackWindow::held(track.sleepers, track.spacing, track.wavenumbers, origin, params.track.window_margin, params.solver.step), track)]
             }
             TrackKind::Moving => {
                 let (margin, step) = (params.track.window_margin, params.solver.step);
                 // All windows are the same track: one projection and absorber, shared.
-                let first = TrackWindow::new(track.sleepers, track.spacing, track.modes, start_position - group_centre_offsets[0], margin, step);
+                let first = with_rotation(TrackWindow::new(track.sleepers, track.spacing, track.wavenumbers, start_position - group_centre_offsets[0], margin, step), track);
                 group_centre_offsets.iter().map(|&offset| first.placed_for(start_position - offset)).collect()
             }
             TrackKind::Finite => Vec::new(),
@@ -276,5 +276,14 @@ impl Windows {
         let moved = window.placed_at(origin);
         let block = |window| Block { window, track, layout, index: 0 };
         project(block(window), &from, block(&moved), y, &|_| 1.0, false);
+    }
+}
+
+/// The window for `track`'s rail: with the Timoshenko rail's rotation
+/// ([`TrackWindow::with_branches`]), else as it is.
+fn with_rotation(window: TrackWindow, track: &ModalTrack) -> TrackWindow {
+    match &track.branches {
+        Some(branches) => window.with_branches(branches),
+        None => window,
     }
 }

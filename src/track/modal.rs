@@ -20,16 +20,18 @@
 //! `unsafe` here: AVX2 intrinsics behind a CPU check). Their public names
 //! are re-exported here.
 
+mod branches;
 mod expansion;
 mod harmonics;
 mod kernels;
 
+pub use branches::{branch_modes, Branches};
 pub use expansion::{PatchExpansion, PatchScratch};
 pub use harmonics::{dot, sin_cos_series};
 pub(crate) use harmonics::{harmonic_norm, sleeper_sine};
 pub use kernels::SpringSums;
 
-use crate::params::TrackParams;
+use crate::params::{RailBeam, TrackParams};
 #[cfg(test)]
 use harmonics::add_symmetric_product_reference;
 use harmonics::{add_sine_product, dot2, for_each_mode, unfold_accelerations, BLOCK};
@@ -38,8 +40,15 @@ use harmonics::{add_sine_product, dot2, for_each_mode, unfold_accelerations, BLO
 /// change in time precomputed.
 #[derive(Debug, Clone)]
 pub struct ModalTrack {
-    /// Number of modes `n`.
+    /// Number of modes: the modal coordinates in the state, `n` for the
+    /// Euler–Bernoulli rail, `2n` for the Timoshenko rail ([`Branches`]).
     pub modes: usize,
+    /// Number of wavenumbers `n`: the sine terms `sin(kπx/L)` of the
+    /// deflection (`track.modes`).
+    pub wavenumbers: usize,
+    /// The Timoshenko rail's normal coordinates; `None`: Euler–Bernoulli,
+    /// mode `k` is the sine `k` itself.
+    pub branches: Option<Branches>,
     /// Number of sleepers `m`.
     pub sleepers: usize,
     /// Rail length `L`, m.
@@ -48,13 +57,14 @@ pub struct ModalTrack {
     pub spacing: f64,
     /// Modal mass `m_r·L/2`, kg (the same for every mode).
     pub modal_mass: f64,
-    /// Modal stiffness `EI·(kπ/L)⁴·L/2` per mode, N/m.
+    /// Modal stiffness per mode, N/m: `EI·(kπ/L)⁴·L/2` (Euler–Bernoulli),
+    /// `ω²·m_r L/2` of each branch (Timoshenko).
     pub modal_stiffness: Vec<f64>,
     /// Modal damping `2 ζ_r ω_k m_r L/2` per mode, N·s/m.
     pub modal_damping: Vec<f64>,
-    /// `Δ_jk = sin(jkπ/(m+1))`, row-major `m × n` (eq. 7).
+    /// `Δ_jk = sin(jkπ/(m+1))`, row-major `m × n` over the wavenumbers (eq. 7).
     pub delta: Vec<f64>,
-    /// `d_k = Σ_j Δ_jk²`.
+    /// `d_k = Σ_j Δ_jk²` per wavenumber.
     railpad_diagonal: Vec<f64>,
     /// The first `⌈m/2⌉` columns of `S_rj = sin((r+1)(j+1)π/(m+1))`
     /// (symmetric), row-major `m × sine_stride`, padded with zeros: the
@@ -124,6 +134,9 @@ pub struct TrackWorkspace {
     /// The dense reference's supports at the sleepers: `Z_s`, `Ż_s`, `Z_b`,
     /// `Ż_b` and their accelerations.
     physical: [Vec<f64>; 6],
+    /// The Timoshenko rail's deflection coefficients `q`, `q̇` and their
+    /// pad load, per wavenumber (empty for Euler–Bernoulli).
+    deflection: [Vec<f64>; 3],
 }
 
 /// How the pad coupling `Δq` and `ΔᵀF` is evaluated.
@@ -145,12 +158,16 @@ impl ModalTrack {
         let length = p.rail_length();
         let modal_mass = p.rail_mass_per_length() * length / 2.0;
         let ei = p.bending_stiffness();
-        let modal_stiffness: Vec<f64> = (1..=n)
-            .map(|k| {
-                let beta = k as f64 * std::f64::consts::PI / length;
-                ei * beta.powi(4) * length / 2.0
-            })
-            .collect();
+        let branches = (p.rail_beam == RailBeam::Timoshenko).then(|| Branches::new(p, n, length));
+        let modal_stiffness: Vec<f64> = match &branches {
+            Some(b) => b.omega2.iter().map(|w2| w2 * modal_mass).collect(),
+            None => (1..=n)
+                .map(|k| {
+                    let beta = k as f64 * std::f64::consts::PI / length;
+                    ei * beta.powi(4) * length / 2.0
+                })
+                .collect(),
+        };
         let modal_damping = modal_stiffness
             .iter()
             .map(|&kk| 2.0 * p.rail_damping_ratio * (kk * modal_mass).sqrt())
@@ -185,7 +202,9 @@ impl ModalTrack {
             end_harmonic,
             shear_eigenvalue: (1..=m).map(|r| 2.0 - 2.0 * (r as f64 * std::f64::consts::PI / (m as f64 + 1.0)).cos()).collect(),
             pad_coupling: PadCoupling::Folded,
-            modes: n,
+            modes: modal_stiffness.len(),
+            wavenumbers: n,
+            branches,
             sleepers: m,
             length,
             spacing: p.sleeper_spacing,
@@ -258,11 +277,18 @@ impl ModalTrack {
     /// A workspace sized for this track.
     pub fn workspace(&self) -> TrackWorkspace {
         let m = self.sleepers;
-        TrackWorkspace { railpad_force: vec![0.0; m], folded: vec![0.0; m], physical: std::array::from_fn(|_| vec![0.0; m]) }
+        let deflection = if self.branches.is_some() { self.wavenumbers } else { 0 };
+        TrackWorkspace {
+            railpad_force: vec![0.0; m],
+            folded: vec![0.0; m],
+            physical: std::array::from_fn(|_| vec![0.0; m]),
+            deflection: std::array::from_fn(|_| vec![0.0; deflection]),
+        }
     }
 
-    /// Natural circular frequencies of the unsupported pinned rail,
-    /// `ω_k = (kπ/L)²·sqrt(EI/ρS)`, rad/s.
+    /// Natural circular frequencies of the unsupported pinned rail, rad/s:
+    /// `ω_k = (kπ/L)²·sqrt(EI/ρS)` (Euler–Bernoulli); the bending branch,
+    /// then the shear branch (Timoshenko, [`Branches`]).
     pub fn unsupported_frequencies(&self) -> Vec<f64> {
         self.modal_stiffness
             .iter()
@@ -270,10 +296,39 @@ impl ModalTrack {
             .collect()
     }
 
-    /// Writes `φ_k(x) = sin(kπx/L)` for `k = 1..n` into `shapes`.
+    /// Writes each mode's deflection shape at `x` into `shapes`:
+    /// `φ_k(x) = sin(kπx/L)` for `k = 1..n` (Euler–Bernoulli), `a_i sin(k_i πx/L)`
+    /// for the `2n` Timoshenko modes.
     pub fn mode_shapes(&self, x: f64, shapes: &mut [f64]) {
-        let n = self.modes.min(shapes.len());
-        for_each_mode(x, self.length, n, |k, s, _| shapes[k] = s);
+        match &self.branches {
+            None => {
+                let n = self.modes.min(shapes.len());
+                for_each_mode(x, self.length, n, |k, s, _| shapes[k] = s);
+            }
+            Some(b) => {
+                let n = self.wavenumbers;
+                let (bending, shear) = shapes[..2 * n].split_at_mut(n);
+                let (a1, a2) = b.deflection.split_at(n);
+                for_each_mode(x, self.length, n, |k, s, _| {
+                    bending[k] = a1[k] * s;
+                    shear[k] = a2[k] * s;
+                });
+            }
+        }
+    }
+
+    /// The deflection's sine coefficients `q_k` (`n`) of the modal
+    /// coordinates `modal`: `modal` itself for Euler–Bernoulli, gathered
+    /// into `buffer` for the Timoshenko branches.
+    #[inline]
+    pub fn deflection_coefficients<'a>(&self, modal: &'a [f64], buffer: &'a mut [f64]) -> &'a [f64] {
+        match &self.branches {
+            None => &modal[..self.wavenumbers],
+            Some(b) => {
+                b.deflection_of(modal, buffer);
+                &buffer[..self.wavenumbers]
+            }
+        }
     }
 
     /// Rail displacement `z_r(x) = Σ φ_k(x) q_k` given precomputed shapes.
@@ -285,21 +340,57 @@ impl ModalTrack {
     /// Rail displacement at `x` (allocates nothing; the sines by the angle-addition recurrence).
     pub fn displacement_at(&self, modal: &[f64], x: f64) -> f64 {
         let mut z = 0.0;
-        for_each_mode(x, self.length, self.modes.min(modal.len()), |k, s, _| z += s * modal[k]);
+        match &self.branches {
+            None => for_each_mode(x, self.length, self.modes.min(modal.len()), |k, s, _| z += s * modal[k]),
+            Some(b) => {
+                let n = self.wavenumbers;
+                for_each_mode(x, self.length, n, |k, s, _| z += s * (b.deflection[k] * modal[k] + b.deflection[n + k] * modal[n + k]));
+            }
+        }
         z
+    }
+
+    /// The rail's cross-section rotation at `x`, rad: the Timoshenko rail's
+    /// `ψ = Σ r_k cos(kπx/L)` ([`Branches`]); the slope `∂z_r/∂x` of the
+    /// Euler–Bernoulli rail.
+    pub fn rotation_at(&self, modal: &[f64], x: f64) -> f64 {
+        let mut psi = 0.0;
+        match &self.branches {
+            None => {
+                let step = std::f64::consts::PI / self.length;
+                for_each_mode(x, self.length, self.modes.min(modal.len()), |k, _, c| psi += (k + 1) as f64 * step * c * modal[k]);
+            }
+            Some(b) => {
+                let n = self.wavenumbers;
+                for_each_mode(x, self.length, n, |k, _, c| psi += c * (b.rotation[k] * modal[k] + b.rotation[n + k] * modal[n + k]));
+            }
+        }
+        psi
     }
 
     /// `Σ φ_k(x) (a_k − b_k)`: the difference of two rail shapes at `x` in one pass.
     pub fn displacement_difference_at(&self, a: &[f64], b: &[f64], x: f64) -> f64 {
         let mut z = 0.0;
-        for_each_mode(x, self.length, self.modes.min(a.len()).min(b.len()), |k, s, _| z += s * (a[k] - b[k]));
+        match &self.branches {
+            None => for_each_mode(x, self.length, self.modes.min(a.len()).min(b.len()), |k, s, _| z += s * (a[k] - b[k])),
+            Some(t) => {
+                let n = self.wavenumbers;
+                let w = &t.deflection;
+                for_each_mode(x, self.length, n, |k, s, _| z += s * (w[k] * (a[k] - b[k]) + w[n + k] * (a[n + k] - b[n + k])));
+            }
+        }
         z
     }
 
     /// Rail displacement over sleeper `j` (0-based): `(Δ q)_j`.
     #[inline]
     pub fn displacement_at_sleeper(&self, modal: &[f64], j: usize) -> f64 {
-        dot(&self.delta[j * self.modes..(j + 1) * self.modes], modal)
+        let n = self.wavenumbers;
+        let row = &self.delta[j * n..(j + 1) * n];
+        match &self.branches {
+            None => dot(row, modal),
+            Some(b) => row.iter().enumerate().map(|(k, d)| d * (b.deflection[k] * modal[k] + b.deflection[n + k] * modal[n + k])).sum(),
+        }
     }
 
     /// Rail pad force at sleeper `j` (0-based), N, compression positive.
@@ -317,14 +408,23 @@ impl ModalTrack {
 
     /// Stiffness and damping of each rail mode on its own, N/m and N·s/m:
     /// bending `EI(kπ/L)⁴L/2` plus the pads' diagonal `k_t d_k`, and the
-    /// modal damping plus `c_t d_k` ([`Self::railpad_diagonal`]).
+    /// modal damping plus `c_t d_k` ([`Self::railpad_diagonal`]); a
+    /// Timoshenko mode's pad share is `a² d_k` ([`Branches`]).
     pub fn mode_stiffness_and_damping(&self) -> (Vec<f64>, Vec<f64>) {
         let l = &self.layers;
-        let d = self.railpad_diagonal.as_slice();
+        let d = self.mode_pad_diagonal();
         (
-            self.modal_stiffness.iter().zip(d).map(|(k, d)| k + l.railpad_stiffness * d).collect(),
-            self.modal_damping.iter().zip(d).map(|(c, d)| c + l.railpad_damping * d).collect(),
+            self.modal_stiffness.iter().zip(&d).map(|(k, d)| k + l.railpad_stiffness * d).collect(),
+            self.modal_damping.iter().zip(&d).map(|(c, d)| c + l.railpad_damping * d).collect(),
         )
+    }
+
+    /// Each mode's share of the pads' diagonal: `d_k`, or `a_i² d_{k_i}`.
+    fn mode_pad_diagonal(&self) -> Vec<f64> {
+        match &self.branches {
+            None => self.railpad_diagonal.clone(),
+            Some(b) => (0..self.modes).map(|i| b.deflection[i] * b.deflection[i] * self.railpad_diagonal[i % self.wavenumbers]).collect(),
+        }
     }
 
     /// Track accelerations (eqs. 13–15 with the erratum of §12) under the
@@ -343,6 +443,10 @@ impl ModalTrack {
         acc: TrackAccelerations<'_>,
         rail_bending: bool,
     ) {
+        if self.branches.is_some() {
+            self.branch_accelerations(pos, vel, modal_load, ws, acc, rail_bending);
+            return;
+        }
         let n = self.modes;
         let (q, v, load) = (&pos.modal[..n], &vel.modal[..n], &modal_load[..n]);
         let (stiffness, damping) = (&self.modal_stiffness[..n], &self.modal_damping[..n]);
@@ -357,10 +461,48 @@ impl ModalTrack {
             acc_modal.copy_from_slice(load);
         }
         let acc = TrackAccelerations { modal: acc_modal, sleepers: acc.sleepers, ballast: acc.ballast };
+        self.add_support_accelerations(pos, vel, ws, acc, !rail_bending, 1.0 / self.modal_mass);
+    }
+
+    fn add_support_accelerations(&self, pos: TrackState<'_>, vel: TrackState<'_>, ws: &mut TrackWorkspace, acc: TrackAccelerations<'_>, pad_diagonal: bool, inv_mass: f64) {
         match self.pad_coupling {
-            PadCoupling::Folded => self.add_support_accelerations_by_harmonics(pos, vel, ws, acc, !rail_bending),
-            PadCoupling::Dense => self.add_support_accelerations_dense(pos, vel, ws, acc, !rail_bending),
+            PadCoupling::Folded => self.add_support_accelerations_by_harmonics(pos, vel, ws, acc, pad_diagonal, inv_mass),
+            PadCoupling::Dense => self.add_support_accelerations_dense(pos, vel, ws, acc, pad_diagonal, inv_mass),
         }
+    }
+
+    /// [`Self::accelerations_with`] of the Timoshenko rail: the pads and
+    /// supports on the deflection's sine coefficients `q = Σ_b a_b η_b`, as
+    /// for the Euler–Bernoulli rail, their load per wavenumber `g_k` taken
+    /// onto each mode as `a_i g_{k_i}`; each mode's own stiffness and damping
+    /// (branch frequency, modal damping, pad share `a_i² d_k`) as the
+    /// Euler–Bernoulli modes'.
+    fn branch_accelerations(&self, pos: TrackState<'_>, vel: TrackState<'_>, modal_load: &[f64], ws: &mut TrackWorkspace, acc: TrackAccelerations<'_>, rail_bending: bool) {
+        let Some(b) = &self.branches else { return };
+        let (n, modes) = (self.wavenumbers, self.modes);
+        let [mut q, mut qd, mut g] = std::mem::take(&mut ws.deflection);
+        b.deflection_of(pos.modal, &mut q);
+        b.deflection_of(vel.modal, &mut qd);
+        g[..n].fill(0.0);
+        let deflection = |modal| TrackState { modal, sleepers: pos.sleepers, ballast: pos.ballast };
+        let deflection_rate = |modal| TrackState { modal, sleepers: vel.sleepers, ballast: vel.ballast };
+        let supports = TrackAccelerations { modal: &mut g[..n], sleepers: acc.sleepers, ballast: acc.ballast };
+        self.add_support_accelerations(deflection(&q[..n]), deflection_rate(&qd[..n]), ws, supports, false, 1.0);
+        let inv_mass = 1.0 / self.modal_mass;
+        let l = &self.layers;
+        let (eta, eta_rate) = (&pos.modal[..modes], &vel.modal[..modes]);
+        for (i, a) in acc.modal[..modes].iter_mut().enumerate() {
+            let (k, w) = (i % n, b.deflection[i]);
+            let own = if rail_bending {
+                -(self.modal_stiffness[i] * eta[i] + self.modal_damping[i] * eta_rate[i])
+            } else {
+                // The pads' diagonal share, which the supports' load on the
+                // deflection took out with the rest (see `accelerations_with`).
+                w * w * self.railpad_diagonal[k] * (l.railpad_stiffness * eta[i] + l.railpad_damping * eta_rate[i])
+            };
+            *a = (modal_load[i] + w * g[k] + own) * inv_mass;
+        }
+        ws.deflection = [q, qd, g];
     }
 
     /// The pads' load on the modes and the supports' accelerations, with the
@@ -368,8 +510,8 @@ impl ModalTrack {
     /// its own but for the shear's two free ends, `O(n + m)`. With
     /// `pad_diagonal`, the pads' diagonal `d_k (k_t q_k + c_t q̇_k)` is added
     /// back to the modes ([`Self::accelerations_with`] without `rail_bending`).
-    fn add_support_accelerations_by_harmonics(&self, pos: TrackState<'_>, vel: TrackState<'_>, ws: &mut TrackWorkspace, acc: TrackAccelerations<'_>, pad_diagonal: bool) {
-        let (n, m) = (self.modes, self.sleepers);
+    fn add_support_accelerations_by_harmonics(&self, pos: TrackState<'_>, vel: TrackState<'_>, ws: &mut TrackWorkspace, acc: TrackAccelerations<'_>, pad_diagonal: bool, inv_mass: f64) {
+        let (n, m) = (self.wavenumbers, self.sleepers);
         let l = &self.layers;
         let (kt, ct) = (l.railpad_stiffness, l.railpad_damping);
         // The pads' harmonics F̃ = √h W − k_t u − c_t u̇ (F = Ŝ F̃), with
@@ -407,7 +549,7 @@ impl ModalTrack {
         for (g, &f) in w.iter_mut().zip(pad.iter()) {
             *g = root_h * f;
         }
-        unfold_accelerations(acc.modal, w, 1.0 / self.modal_mass);
+        unfold_accelerations(acc.modal, w, inv_mass);
         let (ub, vb) = (&pos.ballast[..m], &vel.ballast[..m]);
         let (acc_s, acc_b) = (&mut acc.sleepers[..m], &mut acc.ballast[..m]);
         let (inv_ms, inv_mb) = (1.0 / l.sleeper_mass, 1.0 / l.ballast_mass);
@@ -434,8 +576,8 @@ impl ModalTrack {
     /// [`Self::add_support_accelerations_by_harmonics`]: the supports taken
     /// to the sleepers (`Z = Ŝ u`), every pad through the dense `Δ`, the
     /// shear pair by pair, and the accelerations back to the harmonics.
-    fn add_support_accelerations_dense(&self, pos: TrackState<'_>, vel: TrackState<'_>, ws: &mut TrackWorkspace, acc: TrackAccelerations<'_>, pad_diagonal: bool) {
-        let (n, m) = (self.modes, self.sleepers);
+    fn add_support_accelerations_dense(&self, pos: TrackState<'_>, vel: TrackState<'_>, ws: &mut TrackWorkspace, acc: TrackAccelerations<'_>, pad_diagonal: bool, inv_mass: f64) {
+        let (n, m) = (self.wavenumbers, self.sleepers);
         let l = &self.layers;
         let (kt, ct) = (l.railpad_stiffness, l.railpad_damping);
         if pad_diagonal {
@@ -452,7 +594,6 @@ impl ModalTrack {
             let (z, v) = dot2(row, pos.modal, vel.modal);
             *f = kt * (z - zs[j]) + ct * (v - vs[j]);
         }
-        let inv_mass = 1.0 / self.modal_mass;
         for j in 0..m {
             let f = ws.railpad_force[j];
             let row = &self.delta[j * n..(j + 1) * n];

@@ -132,10 +132,13 @@ fn alias(k: usize, m: usize) -> Option<(usize, f64)> {
 impl TrackStatics {
     /// The factors for `track`.
     pub fn new(track: &ModalTrack) -> Self {
-        let (n, m) = (track.modes, track.sleepers);
+        let (n, m) = (track.wavenumbers, track.sleepers);
         let l = track.layers();
+        // The Timoshenko rail's deflection with its rotation relaxed: bending
+        // and shear in series, per wavenumber (`Branches::static_stiffness`).
+        let bending = track.branches.as_ref().map_or_else(|| track.modal_stiffness.clone(), |b| b.static_stiffness.clone());
         let mut folded_compliance = vec![0.0; m];
-        for (k, stiffness) in track.modal_stiffness.iter().enumerate().take(n) {
+        for (k, stiffness) in bending.iter().enumerate().take(n) {
             if let Some((r, _)) = alias(k, m) {
                 folded_compliance[r] += 1.0 / stiffness;
             }
@@ -161,7 +164,7 @@ impl TrackStatics {
         TrackStatics {
             modes: n,
             sleepers: m,
-            bending: track.modal_stiffness.clone(),
+            bending,
             harmonic_factor,
             ballast_compliance: 1.0 / l.ballast_stiffness,
             ground: Tridiagonal::new(diagonal, off),
@@ -239,7 +242,19 @@ impl TrackStatics {
         let (mut f_s, mut f_b) = (vec![0.0; m], vec![0.0; m]);
         track.support_transform(f.sleepers, &mut f_s);
         track.support_transform(f.ballast, &mut f_b);
-        let (f_q, f_s, f_b) = (&f.modal[..n], f_s.as_slice(), f_b.as_slice());
+        // The Timoshenko rail: the forces on deflection and rotation, the
+        // rotation's condensed onto the deflection.
+        let (mut f_q, mut f_r) = (vec![0.0; n], vec![0.0; n]);
+        match &track.branches {
+            None => f_q.copy_from_slice(&f.modal[..n]),
+            Some(b) => {
+                b.split_force(f.modal, &mut f_q, &mut f_r);
+                for (k, (q, &r)) in f_q.iter_mut().zip(&f_r).enumerate() {
+                    *q += b.condensed_force(k, r);
+                }
+            }
+        }
+        let (f_q, f_s, f_b) = (f_q.as_slice(), f_s.as_slice(), f_b.as_slice());
         let mut scratch = [vec![0.0; m], vec![0.0; m], vec![0.0; m]];
         // The supports' own deflection h₀ = B⁻¹(f_b + f_s) + f_s/k_s.
         let mut own: Vec<f64> = f_b.iter().zip(f_s).map(|(a, c)| a + c).collect();
@@ -252,7 +267,9 @@ impl TrackStatics {
         let mut support = own.clone();
         self.support_stiffness(&mut support, &mut scratch[0]);
         self.add_pad_load(track, &support, &mut b, &mut scratch[1]);
-        let (q, rest) = out.split_at_mut(n);
+        let (modal, rest) = out.split_at_mut(track.modes);
+        let mut deflection = vec![0.0; n];
+        let q = deflection.as_mut_slice();
         let iterations = self.conjugate_gradients(track, &b, q, &mut scratch);
         // Back substitution: F = T (Δq − h₀), then the ballast and sleepers.
         let [pad, folded, tmp] = &mut scratch;
@@ -268,6 +285,13 @@ impl TrackStatics {
         self.ground.solve(&mut z_b);
         for (((zs, zb), p), s) in z_s.iter_mut().zip(z_b.iter()).zip(pad.iter()).zip(f_s) {
             *zs = zb + (p + s) * self.ballast_compliance;
+        }
+        match &track.branches {
+            None => modal[..n].copy_from_slice(q),
+            Some(branches) => {
+                let r: Vec<f64> = (0..n).map(|k| branches.static_rotation(k, q[k], f_r[k])).collect();
+                branches.modal_of(q, &r, modal);
+            }
         }
         let (harmonic_s, harmonic_b) = rest.split_at_mut(m);
         track.support_transform(&z_s, harmonic_s);

@@ -26,7 +26,7 @@
 use std::sync::Arc;
 
 use crate::system::Layout;
-use crate::track::modal::ModalTrack;
+use crate::track::modal::{Branches, ModalTrack};
 
 /// The window's place on the track and the projection that moves it.
 #[derive(Debug, Clone)]
@@ -53,8 +53,26 @@ pub struct TrackWindow {
     absorber: Arc<[Vec<f64>; 2]>,
     /// Width of each absorbing end zone, m.
     absorber_width: f64,
+    /// The time one absorption covers ([`ABSORB_EVERY`] steps), s.
+    absorber_step: f64,
     /// A passage stretch (model.md §2.1): it stays where it was placed.
     held: bool,
+    /// The Timoshenko rail's rotation, moved and absorbed beside the
+    /// deflection ([`Self::with_branches`]); `None`: Euler–Bernoulli.
+    rotation: Option<Arc<RotationOperators>>,
+}
+
+/// What moves and absorbs the Timoshenko rail's cross-section rotation
+/// `ψ = Σ r_k cos(kπx/L)` (model.md §2.3): the modes are taken apart into
+/// deflection `q` and rotation `r` ([`Branches`]), each moved by its own
+/// projection and absorbed by its own layer, and put together again.
+#[derive(Debug)]
+struct RotationOperators {
+    branches: Branches,
+    /// `P^c_kj = (2/L) ∫_0^{L−l} τ(x) cos(jπ(x+l)/L) cos(kπx/L) dx`, row-major `n × n`.
+    projection: Vec<f64>,
+    /// The absorbing layer on the rotation rates, as [`TrackWindow::absorber`].
+    absorber: [Vec<f64>; 2],
 }
 
 impl TrackWindow {
@@ -65,7 +83,7 @@ impl TrackWindow {
     /// of it) and `step` the integration step the absorption is applied at.
     pub fn new(sleepers: usize, spacing: f64, modes: usize, centre: f64, margin: f64, step: f64) -> Self {
         let mut window = TrackWindow {
-            projection: shift_projection(sleepers, modes, spacing).into(),
+            projection: shift_projection(sleepers, modes, spacing, Shape::Sine).into(),
             support_taper: (1..=sleepers).map(|j| taper(j as f64 * spacing, sleepers as f64 * spacing, taper_width(spacing))).collect(),
             held: false,
             ..Self::held(sleepers, spacing, modes, 0, margin, step)
@@ -85,12 +103,27 @@ impl TrackWindow {
             length: (sleepers as f64 + 1.0) * spacing,
             modes,
             projection: Arc::from(Vec::new()),
-            absorber: Arc::new(absorber_blocks(sleepers, modes, spacing, absorber_width, ABSORB_EVERY as f64 * step)),
+            absorber: Arc::new(absorber_blocks(sleepers, modes, spacing, absorber_width, ABSORB_EVERY as f64 * step, Shape::Sine)),
             absorber_width,
+            absorber_step: ABSORB_EVERY as f64 * step,
             held: true,
             support_taper: Vec::new(),
-            scratch: vec![0.0; modes.max(sleepers)],
+            scratch: vec![0.0; (4 * modes).max(sleepers)],
+            rotation: None,
         }
+    }
+
+    /// This window for the Timoshenko rail of `branches` (model.md §2.3):
+    /// the rotation moves and is absorbed with the deflection.
+    pub fn with_branches(self, branches: &Branches) -> Self {
+        let (sleepers, n) = (((self.length / self.spacing).round() as usize).saturating_sub(1), self.modes);
+        let step = self.absorber_step;
+        let rotation = RotationOperators {
+            branches: branches.clone(),
+            projection: if self.held { Vec::new() } else { shift_projection(sleepers, n, self.spacing, Shape::Cosine) },
+            absorber: absorber_blocks(sleepers, n, self.spacing, self.absorber_width, step, Shape::Cosine),
+        };
+        TrackWindow { rotation: Some(Arc::new(rotation)), ..self }
     }
 
     /// The same window (sharing its projection and absorber) placed for
@@ -134,19 +167,22 @@ impl TrackWindow {
     }
 
     /// Absorbs one step's share of the waves in the window's end zones:
-    /// `q̇ ← q̇ − A q̇` on the rail's modal velocities (`velocities`, `n`
-    /// values), `scratch` of the same length.
+    /// `q̇ ← q̇ − A q̇` on the rail's modal velocities (`velocities`, the
+    /// track's modes), `scratch` of at least `n` values (`3n` for the
+    /// Timoshenko rail, whose deflection and rotation rates are absorbed
+    /// each by its own layer).
     pub fn absorb(&self, velocities: &mut [f64], scratch: &mut [f64]) {
         let n = self.modes;
-        for (parity, block) in self.absorber.iter().enumerate() {
-            // Modes parity + 1, parity + 3, …: gathered, multiplied, scattered back.
-            let size = (n - parity).div_ceil(2);
-            let (gathered, _) = scratch.split_at_mut(size);
-            for (g, v) in gathered.iter_mut().zip(velocities[parity..n].iter().step_by(2)) {
-                *g = *v;
-            }
-            for (row, v) in velocities[parity..n].iter_mut().step_by(2).enumerate() {
-                *v -= crate::track::modal::dot(&block[row * size..(row + 1) * size], gathered);
+        match &self.rotation {
+            None => absorb_parity_blocks(&self.absorber, n, velocities, scratch),
+            Some(rotation) => {
+                let (q, rest) = scratch.split_at_mut(n);
+                let (r, rest) = rest.split_at_mut(n);
+                rotation.branches.deflection_of(velocities, q);
+                rotation.branches.rotation_of(velocities, r);
+                absorb_parity_blocks(&self.absorber, n, q, rest);
+                absorb_parity_blocks(&rotation.absorber, n, r, rest);
+                rotation.branches.modal_of(q, r, velocities);
             }
         }
     }
@@ -197,10 +233,26 @@ impl TrackWindow {
         for offset in [0, np] {
             let modal = layout.modal_range(block);
             let q = &mut y[offset + modal.start..offset + modal.end];
-            let old = &mut self.scratch[..n];
-            old.copy_from_slice(q);
-            for (k, out) in q.iter_mut().enumerate() {
-                *out = crate::track::modal::dot(&self.projection[k * n..(k + 1) * n], old);
+            match &self.rotation {
+                None => {
+                    let old = &mut self.scratch[..n];
+                    old.copy_from_slice(q);
+                    for (k, out) in q.iter_mut().enumerate() {
+                        *out = crate::track::modal::dot(&self.projection[k * n..(k + 1) * n], old);
+                    }
+                }
+                Some(rotation) => {
+                    let (old, new) = self.scratch.split_at_mut(2 * n);
+                    let (old_q, old_r) = old.split_at_mut(n);
+                    let (new_q, new_r) = new[..2 * n].split_at_mut(n);
+                    rotation.branches.deflection_of(q, old_q);
+                    rotation.branches.rotation_of(q, old_r);
+                    for k in 0..n {
+                        new_q[k] = crate::track::modal::dot(&self.projection[k * n..(k + 1) * n], old_q);
+                        new_r[k] = crate::track::modal::dot(&rotation.projection[k * n..(k + 1) * n], old_r);
+                    }
+                    rotation.branches.modal_of(new_q, new_r, q);
+                }
             }
             for range in [layout.sleeper_range(block), layout.ballast_range(block)] {
                 // The supports move at the sleepers, not in their harmonics.
@@ -260,10 +312,14 @@ pub fn project(from: Block<'_>, from_y: &[f64], to: Block<'_>, to_y: &mut [f64],
     let (nodes, weights) = gauss_legendre(POINTS_PER_SPAN);
     let (from_np, to_np) = (from.layout.positions(), to.layout.positions());
     let (from_modes, to_modes) = (from.layout.modal_range(from.index), to.layout.modal_range(to.index));
+    let n_to = to_window.modes;
     for (from_offset, to_offset) in [(0, 0), (from_np, to_np)] {
         let q_from = &from_y[from_offset + from_modes.start..from_offset + from_modes.end];
-        let mut q_to = vec![0.0; to_window.modes];
-        let mut shapes = vec![0.0; to_window.modes];
+        // The deflection on `to`'s sines and, for the Timoshenko rail, the
+        // rotation on its cosines.
+        let mut q_to = vec![0.0; n_to];
+        let mut r_to = vec![0.0; if to.track.branches.is_some() { n_to } else { 0 }];
+        let (mut sines, mut cosines) = (vec![0.0; n_to], vec![0.0; n_to]);
         for span in 0..spans {
             for (&u, &w) in nodes.iter().zip(&weights) {
                 let local = (span as f64 + (u + 1.0) / 2.0) * l;
@@ -273,11 +329,22 @@ pub fn project(from: Block<'_>, from_y: &[f64], to: Block<'_>, to_y: &mut [f64],
                     continue;
                 }
                 let rail = from.track.displacement_at(q_from, x - from_window.origin_position());
-                to.track.mode_shapes(x - to_window.origin_position(), &mut shapes);
-                for (out, phi) in q_to.iter_mut().zip(&shapes) {
+                crate::track::modal::sin_cos_series(x - to_window.origin_position(), to_window.length, &mut sines, &mut cosines);
+                for (out, phi) in q_to.iter_mut().zip(&sines) {
                     *out += weight * rail * phi;
                 }
+                if !r_to.is_empty() {
+                    let rotation = from.track.rotation_at(q_from, x - from_window.origin_position());
+                    for (out, c) in r_to.iter_mut().zip(&cosines) {
+                        *out += weight * rotation * c;
+                    }
+                }
             }
+        }
+        if let Some(branches) = &to.track.branches {
+            let mut modal = vec![0.0; to.track.modes];
+            branches.modal_of(&q_to, &r_to, &mut modal);
+            q_to = modal;
         }
         let target = &mut to_y[to_offset + to_modes.start..to_offset + to_modes.end];
         for (t, q) in target.iter_mut().zip(&q_to) {
@@ -342,7 +409,7 @@ pub const TAPER_SPANS: usize = 3;
 /// vanish at its ends, the coefficients decay faster than any power, and
 /// what changes is the rail within three spans of the window's ends, where
 /// the window takes the track to be at rest anyway.
-fn shift_projection(sleepers: usize, modes: usize, spacing: f64) -> Vec<f64> {
+fn shift_projection(sleepers: usize, modes: usize, spacing: f64, shape: Shape) -> Vec<f64> {
     let length = (sleepers as f64 + 1.0) * spacing;
     let (nodes, weights) = gauss_legendre(POINTS_PER_SPAN);
     let shifted_length = sleepers as f64 * spacing;
@@ -357,8 +424,8 @@ fn shift_projection(sleepers: usize, modes: usize, spacing: f64) -> Vec<f64> {
             let weight = w * spacing / 2.0 * taper(x, shifted_length, taper_width(spacing)) * 2.0 / length;
             for k in 0..modes {
                 let beta = (k + 1) as f64 * std::f64::consts::PI / length;
-                new[(k, i)] = weight * (beta * x).sin();
-                old[(i, k)] = (beta * (x + spacing)).sin();
+                new[(k, i)] = weight * shape.at(beta * x);
+                old[(i, k)] = shape.at(beta * (x + spacing));
             }
         }
     }
@@ -414,8 +481,8 @@ pub const ABSORBER_DIFFUSIVITY: f64 = 40.0;
 /// zones are symmetric about the middle, where `cos(β_k ξ)` is odd for odd
 /// `k` and even for even `k`): `A` is computed and returned as its two
 /// parity blocks, `[modes 1, 3, …; modes 2, 4, …]`, each row-major.
-fn absorber_blocks(sleepers: usize, modes: usize, spacing: f64, width: f64, step: f64) -> [Vec<f64>; 2] {
-    let c = absorber_points(sleepers, modes, spacing, width);
+fn absorber_blocks(sleepers: usize, modes: usize, spacing: f64, width: f64, step: f64, shape: Shape) -> [Vec<f64>; 2] {
+    let c = absorber_points(sleepers, modes, spacing, width, shape);
     std::array::from_fn(|parity| {
         let part = c.select_columns(&(parity..modes).step_by(2).collect::<Vec<_>>());
         // Small spacings put more points in the zones than there are modes.
@@ -428,7 +495,7 @@ fn absorber_blocks(sleepers: usize, modes: usize, spacing: f64, width: f64, step
 /// `C` of [`absorber_blocks`]: `C_ik = sqrt(w_i D(ξ_i) 2/L) β_k cos(β_k ξ_i)`
 /// over the quadrature points `ξ_i` (weights `w_i`) of the spans that reach
 /// into a zone.
-fn absorber_points(sleepers: usize, modes: usize, spacing: f64, width: f64) -> nalgebra::DMatrix<f64> {
+fn absorber_points(sleepers: usize, modes: usize, spacing: f64, width: f64, shape: Shape) -> nalgebra::DMatrix<f64> {
     let length = (sleepers as f64 + 1.0) * spacing;
     let (nodes, weights) = gauss_legendre(POINTS_PER_SPAN);
     let spans = sleepers + 1;
@@ -445,7 +512,7 @@ fn absorber_points(sleepers: usize, modes: usize, spacing: f64, width: f64) -> n
             let root = (w * spacing / 2.0 * diffusivity * 2.0 / length).sqrt();
             for k in 0..modes {
                 let beta = (k + 1) as f64 * std::f64::consts::PI / length;
-                c[(i, k)] = root * beta * (beta * x).cos();
+                c[(i, k)] = root * beta * shape.slope_at(beta * x);
             }
         }
     }
@@ -464,6 +531,49 @@ fn one_minus_exponential(c: &nalgebra::DMatrix<f64>, t: f64, through_points: boo
         let whole = nalgebra::SymmetricEigen::new(c.transpose() * c);
         let decay = whole.eigenvalues.map(|x| -(-x.max(0.0) * t).exp_m1());
         &whole.eigenvectors * nalgebra::DMatrix::from_diagonal(&decay) * whole.eigenvectors.transpose()
+    }
+}
+
+/// The functions a field on the window is a series of: the deflection's
+/// sines, the Timoshenko rotation's cosines (model.md §2.3).
+#[derive(Debug, Clone, Copy)]
+enum Shape {
+    Sine,
+    Cosine,
+}
+
+impl Shape {
+    fn at(self, angle: f64) -> f64 {
+        match self {
+            Shape::Sine => angle.sin(),
+            Shape::Cosine => angle.cos(),
+        }
+    }
+
+    /// The derivative's shape (its sign is squared away in the absorber's `CᵀC`):
+    /// `cos` for the sines, `sin` for the cosines, which vanish at the
+    /// window's ends, where the absorber's integration by parts needs it.
+    fn slope_at(self, angle: f64) -> f64 {
+        match self {
+            Shape::Sine => angle.cos(),
+            Shape::Cosine => angle.sin(),
+        }
+    }
+}
+
+/// `v ← v − A v` for the absorber `A` of [`absorber_blocks`] given by its
+/// parity blocks, on the `n` values `v`; `scratch` of at least `⌈n/2⌉`.
+fn absorb_parity_blocks(absorber: &[Vec<f64>; 2], n: usize, velocities: &mut [f64], scratch: &mut [f64]) {
+    for (parity, block) in absorber.iter().enumerate() {
+        // Modes parity + 1, parity + 3, …: gathered, multiplied, scattered back.
+        let size = (n - parity).div_ceil(2);
+        let (gathered, _) = scratch.split_at_mut(size);
+        for (g, v) in gathered.iter_mut().zip(velocities[parity..n].iter().step_by(2)) {
+            *g = *v;
+        }
+        for (row, v) in velocities[parity..n].iter_mut().step_by(2).enumerate() {
+            *v -= crate::track::modal::dot(&block[row * size..(row + 1) * size], gathered);
+        }
     }
 }
 
@@ -516,7 +626,7 @@ mod tests {
     #[test]
     fn the_projection_is_the_tapered_shifted_rail_on_the_modes() {
         let (m, n, l) = (9usize, 30usize, 0.6);
-        let p = shift_projection(m, n, l);
+        let p = shift_projection(m, n, l, Shape::Sine);
         let length = (m as f64 + 1.0) * l;
         let c = length - l;
         let pieces = 400_000;
@@ -548,7 +658,7 @@ mod tests {
         // The whole A, from its parity blocks and from all modes at once:
         // the modes of different parity do not couple (the all-modes
         // eigenproblem's rounding is well under 1e-12 of the largest entry).
-        let blocks = absorber_blocks(m, n, l, ABSORBER_WIDTH, t);
+        let blocks = absorber_blocks(m, n, l, ABSORBER_WIDTH, t, Shape::Sine);
         let mut a = vec![0.0; n * n];
         for (parity, block) in blocks.iter().enumerate() {
             let size = (n - parity).div_ceil(2);
@@ -558,7 +668,7 @@ mod tests {
                 }
             }
         }
-        let all_at_once = one_minus_exponential(&absorber_points(m, n, l, ABSORBER_WIDTH), t, true);
+        let all_at_once = one_minus_exponential(&absorber_points(m, n, l, ABSORBER_WIDTH, Shape::Sine), t, true);
         // Modal coordinates of a wave packet of wavenumber `beta` about
         // `centre` (0.7 m wide; cut at the top mode, its series reaches
         // 6 m away at about 1e-8).

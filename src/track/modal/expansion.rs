@@ -92,6 +92,11 @@ pub struct PatchExpansion {
     /// Whether the CPU has AVX2 for the wide variants of the sums (the same
     /// operations in the same order: bitwise the same results).
     wide_registers: bool,
+    /// The Timoshenko rail's deflection amplitudes per mode (`2n`): the
+    /// expansion runs on the deflection's `n` sine coefficients, gathered
+    /// from the modes and its load scattered back onto them. Empty for
+    /// Euler–Bernoulli, whose modes are the sines.
+    branch_deflection: Vec<f64>,
 }
 
 /// Per-evaluation scratch of a [`PatchExpansion`], sized once.
@@ -119,13 +124,16 @@ pub struct PatchScratch {
     centre_at: f64,
     /// Number of modes `n` (the vectors above are padded).
     modes: usize,
+    /// The Timoshenko rail's deflection coefficients (empty for Euler–Bernoulli).
+    deflection: Vec<f64>,
 }
 
 impl PatchScratch {
     /// `sin(kπx_c/L)` for `k = 1..n` of the last [`PatchExpansion::prepare`],
     /// if its centre `x_c` lies within `near` of `x`.
     pub fn centre_sines_near(&self, x: f64, near: f64) -> Option<&[f64]> {
-        ((self.centre_at - x).abs() <= near).then_some(&self.centre_sin[..self.modes])
+        // The Timoshenko modes' shapes are not the sines (`deflection` in use).
+        ((self.centre_at - x).abs() <= near && self.deflection.is_empty()).then_some(&self.centre_sin[..self.modes])
     }
 }
 
@@ -141,7 +149,7 @@ impl PatchExpansion {
     /// The expansion for patch points within `±half_length` of the centre, or
     /// `None` when it would need more than [`Self::MAX_ORDER`] terms.
     pub fn new(track: &ModalTrack, half_length: f64) -> Option<Self> {
-        let n = track.modes;
+        let n = track.wavenumbers;
         let beta = |k: usize| k as f64 * std::f64::consts::PI / track.length;
         let largest = beta(n) * half_length;
         let mut order = 0;
@@ -178,7 +186,8 @@ impl PatchExpansion {
                 blocks[((k / LANES) * (order + 1) + p) * LANES + k % LANES] = weights[p * n + k];
             }
         }
-        Some(PatchExpansion { modes: n, order, half_length, weights, blocks, reach, wide_registers: wide_registers_available() })
+        let branch_deflection = track.branches.as_ref().map_or_else(Vec::new, |b| b.deflection.clone());
+        Some(PatchExpansion { modes: n, order, half_length, weights, blocks, reach, wide_registers: wide_registers_available(), branch_deflection })
     }
 
     /// The smallest order that meets the tolerance for points with `|u| ≤ u_max`.
@@ -221,6 +230,7 @@ impl PatchExpansion {
             variation: 0.0,
             centre_at: f64::NAN,
             modes: n,
+            deflection: vec![0.0; if self.branch_deflection.is_empty() { 0 } else { n }],
         }
     }
 
@@ -238,6 +248,28 @@ impl PatchExpansion {
 
     #[inline(always)]
     fn prepare_with(&self, x_c: f64, length: f64, modal: &[f64], ws: &mut PatchScratch) {
+        if !self.branch_deflection.is_empty() {
+            let mut q = std::mem::take(&mut ws.deflection);
+            self.gather_deflection(modal, &mut q);
+            self.prepare_sines(x_c, length, &q, ws);
+            ws.deflection = q;
+        } else {
+            self.prepare_sines(x_c, length, modal, ws);
+        }
+    }
+
+    /// `q_k = a_k η_k + a_{n+k} η_{n+k}` ([`crate::track::modal::Branches`]).
+    #[inline(always)]
+    fn gather_deflection(&self, modal: &[f64], q: &mut [f64]) {
+        let n = self.modes;
+        let (a1, a2) = self.branch_deflection.split_at(n);
+        for (k, o) in q[..n].iter_mut().enumerate() {
+            *o = a1[k] * modal[k] + a2[k] * modal[n + k];
+        }
+    }
+
+    #[inline(always)]
+    fn prepare_sines(&self, x_c: f64, length: f64, modal: &[f64], ws: &mut PatchScratch) {
         let n = self.modes;
         if x_c.to_bits() != ws.centre_at.to_bits() {
             sin_cos_series(x_c, length, &mut ws.centre_sin[..n], &mut ws.centre_cos[..n]);
@@ -450,8 +482,14 @@ impl PatchExpansion {
         }
         #[cfg(not(target_arch = "x86_64"))]
         modal_load_any(&self.blocks, rows, &c[..=order], sin, cos, out);
-        for (l, &f) in modal_load[..n].iter_mut().zip(&ws.even) {
-            *l += f;
+        if self.branch_deflection.is_empty() {
+            for (l, &f) in modal_load[..n].iter_mut().zip(&ws.even) {
+                *l += f;
+            }
+        } else {
+            for (i, (l, &a)) in modal_load[..2 * n].iter_mut().zip(&self.branch_deflection).enumerate() {
+                *l += a * ws.even[i % n];
+            }
         }
     }
 }
