@@ -266,3 +266,31 @@ fn fe_newmark_step_does_not_allocate() {
     assert!(fe.displacement().iter().any(|&u| u > 0.0), "the rail deflects under the force");
     assert_eq!(allocations, 0, "1000 Newmark steps allocated {allocations} times");
 }
+
+/// The FE reference rail with one wheel on a flat (the contact force solved
+/// in every step): 1000 Newmark steps, no allocation.
+#[test]
+fn fe_newmark_step_with_a_wheel_does_not_allocate() {
+    let mut params = Params::default();
+    params.vehicle.model = VehicleModel::Wheelsets;
+    params.vehicle.wheelsets = 1;
+    params.vehicle.suspension_force[0] = 5e4;
+    params.contact.model = ContactModel::Hertz;
+    params.wheels[0].flats = vec![wheeltrack::params::Flat {
+        kind: wheeltrack::params::FlatType::CompletelyRounded,
+        depth: 1e-3,
+        length: Some(0.095),
+        position: 0.2,
+        shape: Default::default(),
+    }];
+    let mut fe = FeSimulation::new(&params, 8, 1e-5).unwrap();
+    let mut failed_steps = 0;
+    let allocations = allocations_in(|| {
+        for _ in 0..1000 {
+            failed_steps += usize::from(fe.newmark_step().is_err());
+        }
+    });
+    assert_eq!(failed_steps, 0);
+    assert!(wheeltrack::Driver::outputs(&fe).wheels[0].peak_contact_force > 2.0 * params.vehicle.static_wheel_load(0), "the flat hits");
+    assert_eq!(allocations, 0, "1000 Newmark steps with a wheel allocated {allocations} times");
+}
