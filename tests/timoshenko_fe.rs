@@ -286,14 +286,25 @@ fn wheel_at_rest_carries_its_static_load() {
 /// force (45 modes, the default solver), on a 1 mm CRF at 120 km/h: the
 /// peak contact force within 2 %; the FE peak converges in the step (the
 /// contact force is implicit in the step: Newton to rounding); the wheel
-/// leaves the rail (the flat's unloading).
+/// leaves the rail (the flat's unloading); the contact force histories
+/// agree within 1 % of the peak (measured 0.20 %).
 #[test]
 fn wheel_on_crf_fe_against_modal() {
     let p = wheel_on_crf(RailBeam::EulerBernoulli);
     let load = p.vehicle.static_wheel_load(0);
+    // Both sampled every 1e-4 s: the contact force histories side by side.
+    let samples = (CRF_RUN / 1e-4).round() as usize;
     let mut modal = Simulation::new(p.clone()).unwrap();
-    modal.step_to(CRF_RUN).unwrap();
+    let mut fe = FeSimulation::new(&p, 8, 5e-6).unwrap();
+    let mut history_difference: f64 = 0.0;
+    for k in 1..=samples {
+        let t = k as f64 * 1e-4;
+        modal.step_to(t).unwrap();
+        fe.step_to(t).unwrap();
+        history_difference = history_difference.max((modal.outputs().wheels[0].contact_force - fe.contact_force()).abs());
+    }
     let modal_peak = modal.outputs().wheels[0].peak_contact_force;
+    let history_difference = history_difference / modal_peak;
     let started = std::time::Instant::now();
     let (fe_peak_1e5, lowest, iterations) = fe_peak(&p, 8, 1e-5);
     let fe_wall = started.elapsed();
@@ -305,12 +316,14 @@ fn wheel_on_crf_fe_against_modal() {
     eprintln!(
         "1 mm CRF, 120 km/h, one wheel, P_w = {load:.1} N: modal peak {modal_peak:.1} N ({:.4} P_w); FE 8/span h = 1e-5: {fe_peak_1e5:.1} N ({fe_wall:.2?}), \
          h = 5e-6: {fe_peak_half:.1} N, 16/span h = 5e-6: {fe_peak_16:.1} N; step change {:.3} %, mesh change {:.3} %, FE vs modal {:+.3} %; \
-         lowest FE force {lowest:.1} N; at most {iterations} Newton iterations a step",
+         lowest FE force {lowest:.1} N; at most {iterations} Newton iterations a step; largest |modal − FE (5e-6)| of the contact force sampled every 1e-4 s: {:.3} % of the peak",
         modal_peak / load,
         100.0 * step_change,
         100.0 * mesh_change,
-        100.0 * (fe_peak_half / modal_peak - 1.0)
+        100.0 * (fe_peak_half / modal_peak - 1.0),
+        100.0 * history_difference
     );
+    assert!(history_difference < 0.01, "histories apart by {:.3} % of the peak", 100.0 * history_difference);
     assert!(modal_peak > 1.5 * load, "an impact: {modal_peak} N");
     assert!(lowest == 0.0, "the wheel leaves the rail on the 1 mm CRF");
     assert!(iterations <= 10, "{iterations} Newton iterations");
