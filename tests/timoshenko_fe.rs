@@ -245,8 +245,8 @@ fn wheel_on_crf(beam: RailBeam) -> Params {
     p
 }
 
-/// Run time of [`wheel_on_crf`]: to x = 6 m.
-const CRF_RUN: f64 = 0.09;
+/// Run time of [`wheel_on_crf`]: to x = 5 m, past the impact at 4.5 m.
+const CRF_RUN: f64 = 0.06;
 
 /// The FE run's largest contact force over its steps, N, and the most
 /// Newton iterations a step took.
@@ -308,7 +308,7 @@ fn wheel_on_crf_fe_against_modal() {
     let started = std::time::Instant::now();
     let (fe_peak_1e5, lowest, iterations) = fe_peak(&p, 8, 1e-5);
     let fe_wall = started.elapsed();
-    let (fe_peak_half, _, _) = fe_peak(&p, 8, 5e-6);
+    let fe_peak_half = fe.outputs().wheels[0].peak_contact_force;
     let (fe_peak_16, _, _) = fe_peak(&p, 16, 5e-6);
     let step_change = (fe_peak_1e5 / fe_peak_half - 1.0).abs();
     let mesh_change = (fe_peak_16 / fe_peak_half - 1.0).abs();
