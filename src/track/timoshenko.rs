@@ -1,5 +1,5 @@
 //! Closed forms of the simply supported (pinned–pinned) Timoshenko beam
-//! (model.md §2.3, §9): the references the modal and the FE Timoshenko rails
+//! (model.md §9): the references the modal and the FE Timoshenko rails
 //! are checked against.
 //!
 //! A pinned–pinned beam vibrates in `w = q sin(kx)`, `ψ = r cos(kx)` with
