@@ -388,6 +388,31 @@ mod tests {
     /// allows, modes fewer and more than the spans (aliased, with modes at
     /// multiples of `m + 1`), with and without ballast shear, in a few
     /// iterations whatever the size.
+    /// The same for the Timoshenko rail (model.md §2.3): the rotation,
+    /// condensed out of the solve, is put back so that the modes' rows
+    /// balance too.
+    #[test]
+    fn the_structured_solve_inverts_the_timoshenko_track_stiffness() {
+        for (m, n) in [(1usize, 1usize), (2, 9), (14, 45), (59, 180), (500, 1503)] {
+            let p = TrackParams { sleepers: m, modes: Some(n), rail_beam: crate::params::RailBeam::Timoshenko, ..Default::default() };
+            for coupling in [PadCoupling::Dense, PadCoupling::Folded] {
+                let mut track = ModalTrack::new(&p);
+                track.pad_coupling = coupling;
+                let modes = track.modes;
+                assert_eq!(modes, 2 * n);
+                let statics = TrackStatics::new(&track);
+                let f: Vec<f64> = (0..modes + 2 * m).map(|i| 1e4 * ((i * 37 + 11) as f64).sin()).collect();
+                let mut u = vec![0.0; modes + 2 * m];
+                statics.solve(&track, TrackState { modal: &f[..modes], sleepers: &f[modes..modes + m], ballast: &f[modes + m..] }, &mut u);
+                let ku = stiffness_product(&track, &u);
+                let scale = f.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+                let error = ku.iter().zip(&f).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+                // Measured 1.9e-13 of the largest force at m = 500, 2.7e-14 at m = 59.
+                assert!(error <= 1e-12 * scale, "m = {m}, n = {n}, {coupling:?}: |K u − f| = {error:e} of {scale:e}");
+            }
+        }
+    }
+
     #[test]
     fn the_structured_solve_inverts_the_track_stiffness() {
         for (m, n) in [(1usize, 1usize), (1, 7), (2, 9), (3, 4), (14, 45), (14, 100), (40, 41), (59, 180), (500, 1503), (2000, 45)] {
