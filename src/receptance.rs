@@ -112,13 +112,22 @@ struct LinearTrack {
     load: [DVector<f64>; 2],
 }
 
+/// Wavenumbers per span of the receptance's rail, for either beam: the
+/// paper's three. The dense solve costs `(n + 2m)³` per frequency, so the
+/// Timoshenko rail's twelve per span of time-domain runs
+/// (`DEFAULT_TIMOSHENKO_MODES_PER_SPAN`) would cost 35 times as much; at
+/// three its static compliance under a point force is 0.9 % low (its
+/// series converges as `1/n`, model.md §2.3) and its resonances are where
+/// they are with more (the pinned–pinned one at the closed form, 0.003 %).
+pub const RECEPTANCE_MODES_PER_SPAN: usize = 3;
+
 /// The finite track of `params`' properties under a unit moving force that
 /// stands at `x`.
 fn track_params(params: &Params, sleepers: usize, x: f64, force: f64) -> Params {
     let mut p = params.clone();
     p.track.kind = TrackKind::Finite;
     p.track.sleepers = sleepers;
-    p.track.modes = None;
+    p.track.modes = Some(RECEPTANCE_MODES_PER_SPAN * (sleepers + 1));
     p.track.irregularity = None;
     p.track.window_sleepers = None;
     p.sensors.clear();

@@ -30,7 +30,8 @@ pub struct TrackParams {
     /// Number of sleepers `m`; the rail has `m + 1` spans. Default 14 (Table 1).
     pub sleepers: usize,
     /// Number of assumed sine modes `n`. Default `None` = three per span,
-    /// `3·(m+1)` (45 on the default 14 sleepers; paper §2): the modes follow
+    /// `3·(m+1)` (45 on the default 14 sleepers; paper §2), twelve per span
+    /// for the Timoshenko rail ([`DEFAULT_TIMOSHENKO_MODES_PER_SPAN`]): the modes follow
     /// the sleepers unless given ([`Self::mode_count`]). At least
     /// [`MIN_MODES_PER_SPAN`] per span, `2·(m+1)`, unless
     /// [`Self::allow_under_resolved_modes`].
@@ -112,6 +113,18 @@ pub const MODES: Range = Range::integers(1, MAX_MODES);
 /// Assumed modes per span when `track.modes` is not given (paper §2).
 pub const DEFAULT_MODES_PER_SPAN: usize = 3;
 
+/// Assumed modes (wavenumbers) per span of the Timoshenko rail when
+/// `track.modes` is not given (model.md §2.3). Its deflection under a point
+/// force has a kink (the shear force jumps), so its sine coefficients fall
+/// only as `1/k²` and the series converges as `1/n`, where the
+/// Euler–Bernoulli rail's converges as `1/n³`: on the default track the
+/// static deflection under a point force at mid-span is 0.89 % low with 3
+/// per span, 0.26 % with 12 (against the Timoshenko FE rail, 32 elements
+/// per span), and the 1 mm CRF's peak at 120 km/h 4.3 % high with 3, 1.2 %
+/// with 12 (against the modal rail at 24 per span and a tenth of the step;
+/// tests/timoshenko_modal.rs, `study_crf_modes_per_span`).
+pub const DEFAULT_TIMOSHENKO_MODES_PER_SPAN: usize = 12;
+
 /// Fewest assumed modes per span `track.modes` may give. With fewer the rail
 /// is under-resolved: the static deflection under a load at mid-span
 /// (V1-style, against the FE rail with 16 elements per span) is 1.8 % low
@@ -169,9 +182,14 @@ impl TrackParams {
     }
 
     /// Number of assumed sine modes `n`: `track.modes` if given, else
-    /// [`DEFAULT_MODES_PER_SPAN`] per span, `3·(m+1)`.
+    /// [`DEFAULT_MODES_PER_SPAN`] per span, `3·(m+1)`
+    /// ([`DEFAULT_TIMOSHENKO_MODES_PER_SPAN`] for the Timoshenko rail).
     pub fn mode_count(&self) -> usize {
-        self.modes.unwrap_or_else(|| DEFAULT_MODES_PER_SPAN.saturating_mul(self.sleepers.saturating_add(1)))
+        let per_span = match self.rail_beam {
+            RailBeam::EulerBernoulli => DEFAULT_MODES_PER_SPAN,
+            RailBeam::Timoshenko => DEFAULT_TIMOSHENKO_MODES_PER_SPAN,
+        };
+        self.modes.unwrap_or_else(|| per_span.saturating_mul(self.sleepers.saturating_add(1)))
     }
 
     /// Rail mass per unit length `m_r = ρ·S`, kg/m.

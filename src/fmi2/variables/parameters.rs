@@ -78,7 +78,7 @@ pub(super) fn parameters() -> Vec<Proto> {
         count_field!("track.sleepers", "number of sleepers m, in 1..=2000", track.sleepers, SLEEPERS),
         integer(
             "track.modes",
-            "number of assumed sine modes of the rail n: 0 (the default) for 3 per span, 3*(track.sleepers + 1); else at least 2 per span, 2*(track.sleepers + 1), and at most 6003",
+            "number of assumed sine modes of the rail n: 0 (the default) for 3 per span, 3*(track.sleepers + 1) (12 per span for track.rail_beam = 1, the Timoshenko rail); else at least 2 per span, 2*(track.sleepers + 1), and at most 6003",
             Some(Range::integers(0, MAX_MODES)),
             |c| c.params.track.modes.map_or(0, |n| i32::try_from(n).unwrap_or(i32::MAX)),
             |c, v| {
