@@ -440,6 +440,7 @@ pub fn run_all(scale: f64) -> Result<Vec<CaseResult>> {
     all.extend(r4(scale)?);
     all.extend(r6(scale)?);
     all.extend(r7(scale)?);
+    all.extend(timoshenko(scale)?);
     Ok(all)
 }
 
@@ -604,5 +605,28 @@ pub fn report(results: &[CaseResult]) -> String {
             passage.cost_per_simulated_second() / r6.cost_per_simulated_second()
         );
     }
+    if let (Some(r1), Some(r1_t), Some(r6), Some(r6_t)) = (find("R1"), find("R1 timoshenko"), find("R6"), find("R6 timoshenko")) {
+        s += &format!(
+            "Timoshenko rail: cost per simulated second / the Euler–Bernoulli row's: R1 {:.2}, R6 {:.2}\n",
+            r1_t.cost_per_simulated_second() / r1.cost_per_simulated_second(),
+            r6_t.cost_per_simulated_second() / r6.cost_per_simulated_second()
+        );
+    }
     s
+}
+
+/// R1 and R6 (its first 2 s) with the Timoshenko rail (issue 31):
+/// `track.rail_beam = timoshenko`, two rail modes per wavenumber
+/// (`solver.method = auto` runs `exponential_rk4` for both beams).
+fn timoshenko(scale: f64) -> Result<Vec<CaseResult>> {
+    let timoshenko = |mut p: Params| {
+        p.track.rail_beam = crate::params::RailBeam::Timoshenko;
+        p
+    };
+    let r1 = Scenario::default_scenario();
+    let r6 = Scenario::from_toml_str(LONG_RUN_TOML, "long_run.toml")?;
+    Ok(vec![
+        run_modal("R1 timoshenko", "R1 with track.rail_beam = timoshenko".into(), timoshenko(r1.params.clone()), r1.duration * scale, r1.output_step)?,
+        run_modal("R6 timoshenko", "R6 with track.rail_beam = timoshenko".into(), timoshenko(r6.params.clone()), 2.0 * scale, r6.output_step)?,
+    ])
 }
