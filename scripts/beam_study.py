@@ -14,11 +14,11 @@ A measurement, not a test: nothing here is asserted but that the runs
 succeed. The Timoshenko copy of each scenario is the shipped file with
 `rail_beam = "timoshenko"` added to its `[track]` table (checked: the copy
 parses to the shipped file's keys plus that one). With `--step H` both
-beams run with `solver.step = output_step = H` (a step check; the shipped
-files output every 1e-4 s, the default solver step, so the sensor's peaks
-are those of 10 kHz samples).
+beams run with `solver.step = output_step = H` (a step check); with
+`--output-step H` only the output step changes (the shipped files output
+every 1e-4 s, so the sensor's peaks are those of 10 kHz samples).
 
-Usage: python3 scripts/beam_study.py [--step H] [--out DIR]
+Usage: python3 scripts/beam_study.py [--step H | --output-step H] [--out DIR]
 (builds the CLI with `cargo build --release --bin wheeltrack` first; python3
 3.11 or later, standard library only)."""
 import argparse
@@ -115,6 +115,7 @@ def change(eb, ti):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--step", type=float, help="solver.step and output_step of every run, s (default: the files')")
+    parser.add_argument("--output-step", type=float, help="output_step of every run, s (default: the files')")
     parser.add_argument("--out", type=pathlib.Path, help="keep the scenario copies and outputs here (default: a temporary directory)")
     parser.add_argument("--no-build", action="store_true", help="use target/release/wheeltrack as it is")
     args = parser.parse_args()
@@ -128,6 +129,8 @@ def main():
             if args.step:
                 text = with_keys(text, "solver", {"step": args.step})
                 text = with_keys(text, None, {"output_step": args.step})
+            elif args.output_step:
+                text = with_keys(text, None, {"output_step": args.output_step})
             for beam in BEAMS:
                 variant = with_keys(text, "track", {"rail_beam": beam})
                 (work / beam).mkdir(parents=True, exist_ok=True)
@@ -135,12 +138,13 @@ def main():
                 scenario.write_text(variant)
                 runs, walls[case, beam] = simulate(scenario, work / beam / "out")
                 results[case, beam] = {label: measure(p) for label, p in runs.items()}
-        report(results, walls, args.step)
+        options = f" --step {args.step:g}" if args.step else f" --output-step {args.output_step:g}" if args.output_step else ""
+        report(results, walls, options)
 
 
-def report(results, walls, step):
+def report(results, walls, options):
     eb_name, ti_name = "Euler–Bernoulli", "Timoshenko"
-    print(f"Peak contact force ratio F/P_w per run (`python3 scripts/beam_study.py{f' --step {step:g}' if step else ''}`):\n")
+    print(f"Peak contact force ratio F/P_w per run (`python3 scripts/beam_study.py{options}`):\n")
     print(f"| case | run | wheel 1 peak F/P_w, {eb_name} | {ti_name} | change | wheel 1 mean of impacts, {eb_name} | {ti_name} | change | wheel 2 peak F/P_w, {eb_name} | {ti_name} | change |")
     print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for case in CASES:
