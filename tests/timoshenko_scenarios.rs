@@ -5,7 +5,7 @@
 //! (Euler–Bernoulli), and what the beam may and may not change:
 //!
 //! - the static wheel loads at t = 0 are the vehicle's statics, not the
-//!   track's: the same for both beams (relative 1e-9);
+//!   track's: the same for both beams (relative 1e-9; measured 1.5e-14);
 //! - the rail under each wheel sinks further in the static equilibrium:
 //!   the shear deformation adds compliance to the rail in series with its
 //!   bending (measured: +3.81 to +6.81 % over the 31 runs), so more than 1 %
@@ -48,6 +48,7 @@ fn every_shipped_scenario_runs_with_the_timoshenko_rail() {
     files.sort();
     assert!(files.len() >= 14, "{files:?}");
     let mut runs = 0;
+    let mut load_difference = 0.0f64;
     let mut sinks: Vec<(f64, String)> = Vec::new();
     let mut peaks: Vec<(f64, String)> = Vec::new();
     for file in &files {
@@ -68,6 +69,7 @@ fn every_shipped_scenario_runs_with_the_timoshenko_rail() {
             assert_eq!(e0.wheel_count, t0.wheel_count, "{what}");
             for w in 0..e0.wheel_count {
                 let (load_e, load_t) = (e0.wheels[w].contact_force, t0.wheels[w].contact_force);
+                load_difference = load_difference.max(((load_t - load_e) / load_e).abs());
                 assert!(load_e > 0.0 && ((load_t - load_e) / load_e).abs() <= 1e-9, "{what}, wheel {}: static load {load_t} N, Euler–Bernoulli {load_e} N", w + 1);
                 let (z_e, z_t) = (e0.wheels[w].rail_displacement, t0.wheels[w].rail_displacement);
                 let sink = z_t / z_e - 1.0;
@@ -93,7 +95,7 @@ fn every_shipped_scenario_runs_with_the_timoshenko_rail() {
     let ((sink_min, sink_min_at), (sink_max, sink_max_at)) = extremes(&mut sinks);
     let ((peak_min, peak_min_at), (peak_max, peak_max_at)) = extremes(&mut peaks);
     eprintln!(
-        "{runs} runs of {} files, {DURATION} s each: static rail displacement under the wheels +{:.2} % ({sink_min_at}) to +{:.2} % ({sink_max_at}), bounds 1-15 %; \
+        "{runs} runs of {} files, {DURATION} s each: static wheel loads within {load_difference:.1e} of Euler–Bernoulli's (bound 1e-9); static rail displacement under the wheels +{:.2} % ({sink_min_at}) to +{:.2} % ({sink_max_at}), bounds 1-15 %; \
          peak contact force Timoshenko / Euler–Bernoulli {peak_min:.4} ({peak_min_at}) to {peak_max:.4} ({peak_max_at}), bounds 0.7-1.15",
         files.len(),
         100.0 * sink_min,
