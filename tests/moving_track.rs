@@ -12,8 +12,15 @@
 //! so a finite track's figure depends on its length and on where its run
 //! started, for the CRF by up to 5.6 % as the wake of its earlier impacts
 //! reaches the sensors after the car
-//! (`the_undamped_rail_remembers_where_a_run_started`). A run that starts on a passage is
-//! held against 239 sleepers.
+//! (`the_undamped_rail_remembers_where_a_run_started`, a study of the
+//! reference, ignored). A run that starts on a passage is held against 239
+//! sleepers.
+//!
+//! Issue 34 made the file cheaper without loosening a bound: every finite
+//! reference and every comparison with the 239-sleeper layout is computed
+//! once per process, the passage tests run their six cases on two threads,
+//! and the study of the reference's memory of its start is ignored
+//! (CPU time 178 s → about 100 s).
 
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex, OnceLock};
@@ -92,6 +99,7 @@ fn finite_reference(speed_kmh: f64, flat: bool, sleepers: usize, p: Params) -> A
 }
 
 /// The largest differences, each over its own peak in the finite track's run.
+#[derive(Clone, Copy)]
 struct Comparison {
     /// Contact force of either wheel.
     force: f64,
@@ -107,7 +115,21 @@ struct Comparison {
 /// The run of `other` (the moving track, or a shorter finite track)
 /// against the finite track of `reference` sleepers; `other` meets the same
 /// sleepers at the same distances travelled.
+///
+/// Computed once per process for each comparison (issue 34: the default
+/// margin's figures and the references' table share the moving track's
+/// runs against the 239 sleepers; concurrent tests wait for the one
+/// computing it).
 fn compare(speed_kmh: f64, flat: bool, reference: usize, other: Params) -> Comparison {
+    type Cache = Mutex<HashMap<String, Arc<OnceLock<Comparison>>>>;
+    static CACHE: OnceLock<Cache> = OnceLock::new();
+    let key = format!("{speed_kmh:?} {flat} {reference} {other:?}");
+    let cell = CACHE.get_or_init(Default::default).lock().unwrap().entry(key).or_default().clone();
+    *cell.get_or_init(|| compare_once(speed_kmh, flat, reference, other))
+}
+
+/// [`compare`], computed.
+fn compare_once(speed_kmh: f64, flat: bool, reference: usize, other: Params) -> Comparison {
     let reference_params = params_on(TrackKind::Finite, speed_kmh, flat, reference);
     // The other run's track positions are the reference's less this.
     let offset = reference_params.vehicle.initial_position.unwrap() - other.vehicle.initial_position.unwrap();
@@ -119,7 +141,15 @@ fn compare(speed_kmh: f64, flat: bool, reference: usize, other: Params) -> Compa
         TrackKind::Finite => format!("finite {} against {reference}", other.track.sleepers),
     };
     let finite = finite_reference(speed_kmh, flat, reference, reference_params);
-    let moving = outputs_over(other, TRAVEL);
+    // A finite track of the comparisons' own layout is one of the
+    // references (the references' table compares 119 with 239 and 359, and
+    // 239 with 359): computed once.
+    let moving = match other.track.kind {
+        TrackKind::Finite if other == params_on(TrackKind::Finite, speed_kmh, flat, other.track.sleepers) => {
+            finite_reference(speed_kmh, flat, other.track.sleepers, other)
+        }
+        _ => Arc::new(outputs_over(other, TRAVEL)),
+    };
     let force = (0..2).map(|c| relative_difference(&finite, &moving, |o| o.wheels[c].contact_force)).fold(0.0, f64::max);
     let (mut sensor, mut acceleration, mut acceleration_absolute, mut acceleration_over_sleeper) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
     for (k, &position) in SENSORS.iter().enumerate() {
@@ -128,7 +158,7 @@ fn compare(speed_kmh: f64, flat: bool, reference: usize, other: Params) -> Compa
         let passing = |o: &Outputs| o.wheels[..2].iter().any(|w| (w.position - position).abs() < 1.0);
         assert!(moving.iter().filter(|o| passing(o)).all(|o| o.sensors[k].covered), "the window covers sensor {} while the car passes", k + 1);
         // Compared where the window covers the sensor (elsewhere it reports 0).
-        let pairs: Vec<(&Outputs, &Outputs)> = finite.iter().zip(&moving).filter(|(_, m)| m.sensors[k].covered).collect();
+        let pairs: Vec<(&Outputs, &Outputs)> = finite.iter().zip(moving.iter()).filter(|(_, m)| m.sensors[k].covered).collect();
         let worst = |read: &dyn Fn(&Outputs) -> f64| {
             let peak = finite.iter().map(|o| read(o).abs()).fold(0.0, f64::max);
             let worst = pairs.iter().map(|(x, y)| (read(x) - read(y)).abs()).fold(0.0, f64::max);
@@ -581,14 +611,25 @@ fn passage_comparison_from(start: Start, speed_kmh: f64, flat: bool, rail_dampin
 /// peak while covered.
 #[test]
 fn a_sensor_passage_reproduces_a_long_finite_track() {
-    for speed in [80.0, 120.0, 160.0] {
-        for flat in [false, true] {
-            let run = passage_comparison(speed, flat, LIGHTLY_DAMPED_RAIL, PASSAGE_REFERENCE, None, f64::INFINITY);
-            assert!(run.force < 5e-3, "contact force differs by {:.2e} of the peak", run.force);
-            run.assert_sensors_within(1e-2);
-            assert!(run.covered.0 < -30.0 && run.covered.1 > 30.0, "covered from {:?}", run.covered);
-        }
-    }
+    for_each_speed_and_wheel(|speed, flat| {
+        let run = passage_comparison(speed, flat, LIGHTLY_DAMPED_RAIL, PASSAGE_REFERENCE, None, f64::INFINITY);
+        assert!(run.force < 5e-3, "{speed} km/h, flat {flat}: contact force differs by {:.2e} of the peak", run.force);
+        run.assert_sensors_within(1e-2);
+        // docs/validation.md's table: ≤ 0.012 % lightly damped (measured
+        // 1.15e-4, the CRF at 160 km/h a third of a bay on).
+        run.assert_displacement_and_pad_force_within(4e-4);
+        assert!(run.covered.0 < -30.0 && run.covered.1 > 30.0, "{speed} km/h, flat {flat}: covered from {:?}", run.covered);
+    });
+}
+
+/// `case(speed, flat)` at 80, 120 and 160 km/h, for the round wheel and
+/// the 1 mm CRF, on two threads (issue 34: the six 959-sleeper runs of a
+/// passage test are independent; a failure is raised again here with its
+/// message; two, not six, to hold the memory of the 959-sleeper tracks at
+/// once to four while the two passage tests run side by side).
+fn for_each_speed_and_wheel(case: impl Fn(f64, bool) + Sync) {
+    let cases: Vec<(f64, bool)> = [80.0, 120.0, 160.0].into_iter().flat_map(|speed| [(speed, false), (speed, true)]).collect();
+    common::in_parallel(cases, 2, |(speed, flat)| case(speed, flat));
 }
 
 /// The same on the paper's undamped rail. The contact force, every sensor's
@@ -607,12 +648,13 @@ fn a_sensor_passage_reproduces_a_long_finite_track() {
 /// §2.1). Held within 2 % here for the CRF, 3 % for the round wheel.
 #[test]
 fn a_sensor_passage_on_the_undamped_rail() {
-    for speed in [80.0, 120.0, 160.0] {
-        for flat in [false, true] {
-            let run = passage_comparison(speed, flat, 0.0, PASSAGE_REFERENCE, None, f64::INFINITY);
-            run.assert_within(if flat { 2e-2 } else { 3e-2 });
-        }
-    }
+    for_each_speed_and_wheel(|speed, flat| {
+        let run = passage_comparison(speed, flat, 0.0, PASSAGE_REFERENCE, None, f64::INFINITY);
+        run.assert_within(if flat { 2e-2 } else { 3e-2 });
+        // model.md §2.1 and docs/validation.md's table: ≤ 0.032 % undamped
+        // (measured 3.23e-4, the CRF at 160 km/h a third of a bay on).
+        run.assert_displacement_and_pad_force_within(1e-3);
+    });
 }
 
 /// Where the flat strikes: the comparisons of the two tests above for the
@@ -698,61 +740,80 @@ fn the_passage_reference_against_a_longer_one() {
 /// that rail no reference pins this signal down to 1 %, for either wheel:
 /// not its length, nor where the run starts. With ζ_r = 0.001 every sensor
 /// signal of each pair agrees within 0.01 % (measured 0.000 %).
+///
+/// A study of the reference, not of the moving track (issue 34: at 53 s
+/// of 959-sleeper runs, eight of them 108–198 m long, it was half the CPU
+/// time of this file and the last test to finish): `cargo test --release
+/// --test moving_track -- --ignored --nocapture the_undamped_rail_remembers`,
+/// its four pairs in parallel, asserts the same bounds.
 #[test]
+#[ignore = "a study of the finite reference (docs/validation.md, sensor passages)"]
 fn the_undamped_rail_remembers_where_a_run_started() {
-    let speed: f64 = 80.0;
-    let h: f64 = 1e-4;
     let round = (false, 70.0, 20.0);
     let crf = (true, 120.0, 40.0);
-    for ((flat, later_start, earlier), rail_damping) in [(round, 0.0), (round, LIGHTLY_DAMPED_RAIL), (crf, 0.0), (crf, LIGHTLY_DAMPED_RAIL)] {
-        let lead = (earlier / (speed / 3.6) / h).round() as usize;
-        let run_from = |approach: f64| {
-            let mut p = passage_params(TrackKind::Finite, speed, flat, rail_damping, PASSAGE_REFERENCE, USUAL_START);
-            p.vehicle.initial_position = Some(p.sensors[0].position - approach);
-            // Turned back by the extra distance, so that the flat strikes at the same places.
-            let radius = p.vehicle.wheel_radius;
-            p.vehicle.initial_angle.iter_mut().for_each(|angle| *angle -= (approach - later_start) / radius);
-            Simulation::new(p).unwrap()
-        };
-        let (mut later, mut sooner) = (run_from(later_start), run_from(later_start + earlier));
-        for k in 1..=lead {
-            sooner.step_to(k as f64 * h).unwrap();
+    std::thread::scope(|scope| {
+        let pairs: Vec<_> = [(round, 0.0), (round, LIGHTLY_DAMPED_RAIL), (crf, 0.0), (crf, LIGHTLY_DAMPED_RAIL)]
+            .into_iter()
+            .map(|(case, rail_damping)| scope.spawn(move || a_finite_track_remembers_its_start(case, rail_damping)))
+            .collect();
+        for pair in pairs {
+            pair.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic));
         }
-        let sensor = later.params().sensors[0].position;
-        let steps = ((later_start + 38.0) / (speed / 3.6) / h).round() as usize;
-        let mut worst = [[0.0f64; 3]; 2];
-        let mut peak = [[0.0f64; 3]; 2];
-        for k in 1..=steps {
-            later.step_to(k as f64 * h).unwrap();
-            sooner.step_to((k + lead) as f64 * h).unwrap();
-            let (a, b) = (later.outputs(), sooner.outputs());
-            assert!((a.wheels[0].position - b.wheels[0].position).abs() < 1e-9, "the two runs at the same place");
-            let centre = (a.wheels[0].position + a.wheels[1].position) / 2.0 - sensor;
-            for s in 0..2 {
-                let read = |o: &Outputs| [o.sensors[s].rail_displacement, o.sensors[s].railpad_force, o.sensors[s].rail_acceleration];
-                let (x, y) = (read(&a), read(&b));
-                for i in 0..3 {
-                    peak[s][i] = peak[s][i].max(x[i].abs());
-                    if centre >= -38.0 {
-                        worst[s][i] = worst[s][i].max((x[i] - y[i]).abs());
-                    }
+    });
+}
+
+/// One pair of [`the_undamped_rail_remembers_where_a_run_started`]: the
+/// wheel (`flat`), the later start and how much earlier the other starts, m.
+fn a_finite_track_remembers_its_start((flat, later_start, earlier): (bool, f64, f64), rail_damping: f64) {
+    let speed: f64 = 80.0;
+    let h: f64 = 1e-4;
+    let lead = (earlier / (speed / 3.6) / h).round() as usize;
+    let run_from = |approach: f64| {
+        let mut p = passage_params(TrackKind::Finite, speed, flat, rail_damping, PASSAGE_REFERENCE, USUAL_START);
+        p.vehicle.initial_position = Some(p.sensors[0].position - approach);
+        // Turned back by the extra distance, so that the flat strikes at the same places.
+        let radius = p.vehicle.wheel_radius;
+        p.vehicle.initial_angle.iter_mut().for_each(|angle| *angle -= (approach - later_start) / radius);
+        Simulation::new(p).unwrap()
+    };
+    let (mut later, mut sooner) = (run_from(later_start), run_from(later_start + earlier));
+    for k in 1..=lead {
+        sooner.step_to(k as f64 * h).unwrap();
+    }
+    let sensor = later.params().sensors[0].position;
+    let steps = ((later_start + 38.0) / (speed / 3.6) / h).round() as usize;
+    let mut worst = [[0.0f64; 3]; 2];
+    let mut peak = [[0.0f64; 3]; 2];
+    for k in 1..=steps {
+        later.step_to(k as f64 * h).unwrap();
+        sooner.step_to((k + lead) as f64 * h).unwrap();
+        let (a, b) = (later.outputs(), sooner.outputs());
+        assert!((a.wheels[0].position - b.wheels[0].position).abs() < 1e-9, "the two runs at the same place");
+        let centre = (a.wheels[0].position + a.wheels[1].position) / 2.0 - sensor;
+        for s in 0..2 {
+            let read = |o: &Outputs| [o.sensors[s].rail_displacement, o.sensors[s].railpad_force, o.sensors[s].rail_acceleration];
+            let (x, y) = (read(&a), read(&b));
+            for i in 0..3 {
+                peak[s][i] = peak[s][i].max(x[i].abs());
+                if centre >= -38.0 {
+                    worst[s][i] = worst[s][i].max((x[i] - y[i]).abs());
                 }
             }
         }
-        let relative: [[f64; 3]; 2] = std::array::from_fn(|s| std::array::from_fn(|i| worst[s][i] / peak[s][i]));
-        println!(
-            "{}, rail damping {rail_damping}: runs started {later_start} and {} m before the sensors differ, of each peak, over the sleeper / \
-             a third of a bay on, by: rail displacement {:.2e} / {:.2e}, pad force {:.2e} / {:.2e}, rail acceleration {:.2e} / {:.2e}",
-            if flat { "1 mm CRF" } else { "round" },
-            later_start + earlier,
-            relative[0][0], relative[1][0], relative[0][1], relative[1][1], relative[0][2], relative[1][2],
-        );
-        if rail_damping == 0.0 {
-            let bound = if flat { 2e-2 } else { 3e-2 };
-            assert!(relative[1][2] > bound, "undamped, the start shows a third of a bay on: {:.2e} of the peak", relative[1][2]);
-        } else {
-            assert!(relative.iter().flatten().all(|&r| r < 1e-4), "lightly damped, the start is forgotten: {relative:?}");
-        }
+    }
+    let relative: [[f64; 3]; 2] = std::array::from_fn(|s| std::array::from_fn(|i| worst[s][i] / peak[s][i]));
+    println!(
+        "{}, rail damping {rail_damping}: runs started {later_start} and {} m before the sensors differ, of each peak, over the sleeper / \
+         a third of a bay on, by: rail displacement {:.2e} / {:.2e}, pad force {:.2e} / {:.2e}, rail acceleration {:.2e} / {:.2e}",
+        if flat { "1 mm CRF" } else { "round" },
+        later_start + earlier,
+        relative[0][0], relative[1][0], relative[0][1], relative[1][1], relative[0][2], relative[1][2],
+    );
+    if rail_damping == 0.0 {
+        let bound = if flat { 2e-2 } else { 3e-2 };
+        assert!(relative[1][2] > bound, "undamped, the start shows a third of a bay on: {:.2e} of the peak", relative[1][2]);
+    } else {
+        assert!(relative.iter().flatten().all(|&r| r < 1e-4), "lightly damped, the start is forgotten: {relative:?}");
     }
 }
 
@@ -792,6 +853,15 @@ impl SideBySide {
         assert!(self.force < 5e-3, "contact force differs by {:.2e} of the peak", self.force);
         assert!(over.iter().chain(&mid[..2]).all(|&r| r < 1e-2), "over the sleeper {over:?}, a third of a bay on {mid:?}");
         assert!(mid[2] < mid_bay_acceleration, "rail acceleration a third of a bay on differs by {:.2e} of its peak", mid[2]);
+    }
+
+    /// Every sensor's rail displacement and pad force within `bound` of
+    /// their peaks (issue 34: the passage tests held them at 1 %, 30 times
+    /// the 0.032 % stated).
+    fn assert_displacement_and_pad_force_within(&self, bound: f64) {
+        for (s, relative) in self.sensors.iter().enumerate() {
+            assert!(relative[..2].iter().all(|&r| r < bound), "sensor {}: rail displacement and pad force {:?} of their peaks", s + 1, &relative[..2]);
+        }
     }
 
     fn assert_sensors_within(&self, bound: f64) {

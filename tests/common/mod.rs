@@ -53,3 +53,36 @@ pub fn shipped_scenarios() -> Vec<std::path::PathBuf> {
     files.sort();
     files
 }
+
+/// `f` of every item, in their order, computed on `threads` threads that
+/// take the next item as they finish one (issue 34: independent runs of a
+/// slow test on the 2 cores of CI). A panic in `f` is raised again here,
+/// with its message, once every thread has stopped.
+pub fn in_parallel<T: Send, R: Send>(items: Vec<T>, threads: usize, f: impl Fn(T) -> R + Sync) -> Vec<R> {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    use std::sync::Mutex;
+    let count = items.len();
+    let items: Vec<Mutex<Option<T>>> = items.into_iter().map(|t| Mutex::new(Some(t))).collect();
+    let results: Vec<Mutex<Option<R>>> = (0..count).map(|_| Mutex::new(None)).collect();
+    let next = AtomicUsize::new(0);
+    std::thread::scope(|scope| {
+        let workers: Vec<_> = (0..threads.clamp(1, count.max(1)))
+            .map(|_| {
+                scope.spawn(|| loop {
+                    let i = next.fetch_add(1, Ordering::Relaxed);
+                    if i >= count {
+                        break;
+                    }
+                    let item = items[i].lock().unwrap().take().unwrap();
+                    let result = f(item);
+                    *results[i].lock().unwrap() = Some(result);
+                })
+            })
+            .collect();
+        let panics: Vec<_> = workers.into_iter().filter_map(|w| w.join().err()).collect();
+        if let Some(panic) = panics.into_iter().next() {
+            std::panic::resume_unwind(panic);
+        }
+    });
+    results.into_iter().map(|r| r.into_inner().unwrap().unwrap()).collect()
+}
