@@ -37,6 +37,8 @@ fn static_deflection_converges_with_elements_per_span() {
     let change = (deflections[3] - deflections[2]).abs() / deflections[3];
     eprintln!("FE static: change 16 -> 32: {:.3e} %", 100.0 * change);
     assert!(change < 0.005, "change from 16 to 32 elements per span: {:.4} %", 100.0 * change);
+    // docs/validation.md states 2.8e-4 % (measured 2.843e-6); bound 1e-5 (issue 34).
+    assert!(change < 1e-5, "change from 16 to 32 elements per span: {change:.3e}");
     // The error is of order l_e³: halving the element shrinks the change about eightfold.
     let ratio = steps[1] / steps[2];
     assert!(ratio > 4.0 && ratio < 16.0, "successive changes shrink by {ratio}, expected about 8");

@@ -55,7 +55,8 @@ fn exact_linear_matches_rk4_at_a_small_step() {
     );
     assert!(peak > 2e-3, "the load deflects the rail: {peak}");
     assert!(worst < 1e-4, "{name} differs by {worst:.3e} of its peak");
-    assert!(under_load < 1e-5, "under the load: {under_load:.3e}");
+    // Measured 2.698e-7 (docs/validation.md: 2.7e-7); bound 1e-6 (issue 34: it was 1e-5).
+    assert!(under_load < 1e-6, "under the load: {under_load:.3e}");
     assert!(rk4_change < 1e-6, "the reference is converged: {rk4_change:.3e}");
 }
 
@@ -73,7 +74,9 @@ fn exact_linear_is_exact_but_for_the_ballast_shear_ends() {
     for h in [1e-4, 1e-3] {
         let (worst, name) = worst_difference(&run(h), &fine);
         eprintln!("no shear: h = {h:e} vs 1e-5: {worst:.3e} of the peak in {name}");
-        assert!(worst < 1e-10, "h = {h}: {name} differs by {worst:.3e}");
+        // Measured 1.76e-12 and 1.74e-12 (docs/validation.md: 2e-12); bound
+        // 1e-11 (issue 34: it was 1e-10).
+        assert!(worst < 1e-11, "h = {h}: {name} differs by {worst:.3e}");
     }
     let p = moving_force();
     let rk4 = reference(&p);
@@ -81,6 +84,8 @@ fn exact_linear_is_exact_but_for_the_ballast_shear_ends() {
     let (coarse, half) = (error(5e-4), error(2.5e-4));
     eprintln!("with shear: 5e-4 s {coarse:.3e}, 2.5e-4 s {half:.3e} of the peak (ratio {:.2})", coarse / half);
     assert!((3.0..5.0).contains(&(coarse / half)), "second order: {coarse:.3e} / {half:.3e}");
+    // docs/validation.md states 6.7e-4 of the peak at 5e-4 s (measured 6.717e-4); bound 2e-3 (issue 34).
+    assert!(coarse < 2e-3, "at 5e-4 s: {coarse:.3e} of the peak");
 }
 
 /// A standing load (v = 0) from its static equilibrium stays at rest to

@@ -93,6 +93,9 @@ fn v1_static_load_at_mid_track() {
     assert!(fe_16 > 0.5e-3 && fe_16 < 5e-3, "FE deflection {fe_16} m");
     assert!(fe_vs_modal < 0.02, "modal (n = 45) vs FE (n_elt = 16): {:.3} %", 100.0 * fe_vs_modal);
     assert!(modes_45_vs_135 < 0.01, "modal n = 45 vs n = 135: {:.3} %", 100.0 * modes_45_vs_135);
+    // At the strength docs/validation.md states (issue 34): measured 0.034 %
+    // and 0.031 %; bound 0.1 % (model.md §10 asks 2 % and 1 %, above).
+    assert!(fe_vs_modal < 1e-3 && modes_45_vs_135 < 1e-3, "{fe_vs_modal:e}, {modes_45_vs_135:e}");
 }
 
 /// V2: 250 kN at 30 km/h over the default track: the rail displacement under
@@ -136,6 +139,8 @@ fn v2_moving_load_modal_vs_fe() {
     assert!(compared > 3000, "the central five spans are sampled densely");
     assert!(peak > 0.5e-3, "peak {peak} m");
     assert!(relative < 0.02, "modal vs FE: {:.3} % of the peak", 100.0 * relative);
+    // The stated 0.084 %; bound 0.3 % (issue 34; model.md §10 asks 2 %).
+    assert!(relative < 3e-3, "modal vs FE: {:.3} % of the peak", 100.0 * relative);
 }
 
 /// V3: peak rail displacement under the 250 kN load at 30 km/h over the whole
@@ -183,6 +188,9 @@ fn v3_mode_convergence() {
     );
     assert!(change < 0.01, "peak changes by {:.3} % from n = 45 to n = 90", 100.0 * change);
     assert!(change_central < 0.01, "central peak changes by {:.3} % from n = 45 to n = 90", 100.0 * change_central);
+    // The stated 0.025 % (central spans; whole passage 0.042 %); bound 0.1 %
+    // (issue 34; model.md §10 asks 1 %).
+    assert!(change_central < 1e-3 && change < 1.5e-3, "{change_central:e}, {change:e}");
     assert!(peaks.iter().all(|&(_, w, c)| w > 0.5e-3 && w.is_finite() && c > 0.5e-3 && c <= w));
 }
 

@@ -88,6 +88,9 @@ fn v4_bedding_matches_hertz_for_a_round_wheel_at_30_kmh() {
     eprintln!("V4 30 km/h: force differs at most {:.4} %, rail displacement {:.4} % of peak", worst_force * 100.0, worst_rail * 100.0);
     assert!(worst_force < 0.01, "contact force differs by {:.3} %", worst_force * 100.0);
     assert!(worst_rail < 0.01, "rail displacement differs by {:.3} % of its peak", worst_rail * 100.0);
+    // The stated 0.0007 % and 0.003 % (measured 0.0007 %, 0.0026 %); bounds
+    // 0.003 % and 0.01 % (issue 34; model.md §10 asks 1 %).
+    assert!(worst_force < 3e-5 && worst_rail < 1e-4, "{worst_force:e}, {worst_rail:e}");
     // The sleeper passing must actually modulate the force, or the comparison says nothing.
     let (lo, hi) = h.contact_force.iter().fold((f64::MAX, f64::MIN), |(a, b), &f| (a.min(f), b.max(f)));
     assert!(hi - lo > 1e-4 * h.static_load, "no dynamic variation: {lo} .. {hi}");
@@ -142,6 +145,7 @@ fn v4_bedding_modulus_default_is_the_hertz_calibration() {
 
 #[test]
 fn v5_round_wheel_at_rest_stays_in_static_equilibrium() {
+    let mut worst = 0.0f64;
     for model in [ContactModel::Winkler, ContactModel::Hertz] {
         let mut p = Params { speed: Speed(0.0), ..Params::default() };
         p.contact.model = model;
@@ -152,6 +156,7 @@ fn v5_round_wheel_at_rest_stays_in_static_equilibrium() {
             sim.step_to(k as f64 * 2e-3).unwrap();
             let o = sim.outputs();
             for w in &o.wheels[..o.wheel_count] {
+                worst = worst.max(relative_change(w.contact_force, static_load));
                 assert!(
                     relative_change(w.contact_force, static_load) < 1e-6,
                     "{model:?}: wheel force {} N vs static {static_load} N at t = {}",
@@ -163,6 +168,9 @@ fn v5_round_wheel_at_rest_stays_in_static_equilibrium() {
             assert!((o.rail_observed_displacement - start.rail_observed_displacement).abs() < 1e-12);
         }
     }
+    eprintln!("V5: largest |F_c/P_w - 1| at rest over 0.2 s, Winkler and Hertz: {worst:.2e}");
+    // model.md §10 asks 1e-6 (above); measured 1.85e-12, bound 1e-11 (issue 34).
+    assert!(worst < 1e-11, "{worst:e}");
 }
 
 #[test]
@@ -177,6 +185,9 @@ fn v6_halving_the_default_step_changes_the_1mm_flat_peak_force_below_half_a_perc
         relative_change(coarse, fine) < 0.005,
         "peak force {coarse:.1} N at h vs {fine:.1} N at h/2"
     );
+    // The stated 0.004 % (measured 0.0040 %); bound 0.015 % (issue 34;
+    // model.md §10 asks 0.5 %).
+    assert!(relative_change(coarse, fine) < 1.5e-4, "peak force {coarse:.1} N at h vs {fine:.1} N at h/2");
 }
 
 #[test]
@@ -241,6 +252,11 @@ fn v8_runout_peak_force_ratio_grows_with_amplitude() {
     assert!(ratios.windows(2).all(|w| w[0] < w[1]), "peak force ratios {ratios:?}");
     // 2 mm runout at 120 km/h: unsprung inertia m_w·A·(v/R)² ≈ 10 kN on 67 kN.
     assert!(ratios[4] > 1.08 && ratios[4] < 1.4, "2 mm runout ratio {}", ratios[4]);
+    // docs/validation.md's V8 row to its stated digits (± half a unit of
+    // the last; measured 1.01503 / 1.02205 / 1.08174 / 1.15744 / 1.30978).
+    for (ratio, stated) in ratios.iter().zip([1.015, 1.022, 1.082, 1.157, 1.310]) {
+        assert!((ratio - stated).abs() <= 5e-4, "{ratio} is not the stated {stated}");
+    }
 }
 
 #[test]
