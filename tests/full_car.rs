@@ -321,6 +321,9 @@ fn a_full_car_on_a_long_finite_track_agrees_with_the_moving_track() {
     println!("full car, finite 239 sleepers against the moving track (margin 16 m): contact forces within {worst:.3e} of the peak {:.4} P_w", peak / load);
     assert!(peak > 2.0 * load, "the flat strikes: peak {:.3} P_w", peak / load);
     assert!(worst < 5e-3, "contact forces {worst:.3e} of the peak apart");
+    // docs/validation.md §3.2 states 0.020 % (measured 2.002e-4); bound
+    // 0.06 % (issue 34).
+    assert!(worst < 6e-4, "contact forces {worst:.3e} of the peak apart");
 }
 
 #[test]

@@ -97,6 +97,8 @@ fn the_receptance_is_the_fourier_transform_of_the_time_domain_response() {
     println!("largest difference {:.3e} of the peak |H| = {peak:.3e} m/N, at {:.0} Hz", worst.1, worst.0);
     // Measured 3.1e-4 of the peak (at 43 Hz).
     assert!(worst.1 < 0.01, "time and frequency domain differ by {:.3} % of the peak at {:.0} Hz", 100.0 * worst.1, worst.0);
+    // docs/validation.md §8.2 states 3.1e-4 (measured 3.052e-4); bound 1e-3 (issue 34).
+    assert!(worst.1 < 1e-3, "time and frequency domain differ by {:.2e} of the peak at {:.0} Hz", worst.1, worst.0);
     // The static end: the compliance at 10 Hz near the static one.
     let low = r.sleeper[0].norm();
     println!("|H(10 Hz)| = {low:.4e} m/N, static compliance {static_deflection:.4e} m/N");

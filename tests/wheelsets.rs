@@ -194,6 +194,10 @@ fn the_split_half_car_reproduces_the_monolithic_one() {
         if h == 1e-4 {
             assert!(peak < 0.005, "peak error {:.4} % at h = 1e-4 s (bound 0.5 %)", 100.0 * peak);
             assert!(history < 0.01, "history error {:.4} % of the peak at h = 1e-4 s (bound 1 %)", 100.0 * history);
+            // At the strength README and docs/validation.md §3.4 state
+            // (0.03 %, 0.13 %; measured 0.0253 %, 0.1293 %): 0.1 % and 0.4 %
+            // (issue 34).
+            assert!(peak < 1e-3 && history < 4e-3, "peak error {:.4} %, history error {:.4} % at h = 1e-4 s", 100.0 * peak, 100.0 * history);
         }
         // A zero-order hold: the history error grows with the step.
         assert!(history > previous.1, "history error {history:.3e} at h = {h} s not above {:.3e} at the shorter step", previous.1);
