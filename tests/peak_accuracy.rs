@@ -18,6 +18,8 @@ const LONG_RUN_PREFIX: f64 = 0.3;
 
 /// How much of a train's run (more than four wheels) is compared, s.
 const TRAIN_PREFIX: f64 = 0.1;
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, OnceLock};
 use wheeltrack::scenario::Scenario;
 use wheeltrack::{Driver, Simulation};
 
@@ -39,6 +41,18 @@ fn reference(params: &Params) -> Params {
     p.solver.method = IntegrationMethod::Rk4;
     p.solver.step = 2.5e-6;
     p
+}
+
+/// The peaks of [`run`] of [`reference`]`(params)`, computed once per
+/// process for each run (issue 34: the default scenario's converged run,
+/// 48 000 RK4 steps, was computed by four tests here, and each flat
+/// scenario's by two; concurrent tests wait for the one computing it).
+fn converged(params: &Params, duration: f64, output_step: f64) -> Vec<f64> {
+    type Cache = Mutex<HashMap<String, Arc<OnceLock<Vec<f64>>>>>;
+    static CACHE: OnceLock<Cache> = OnceLock::new();
+    let key = format!("{params:?} {duration:?} {output_step:?}");
+    let cell = CACHE.get_or_init(Default::default).lock().unwrap().entry(key).or_default().clone();
+    cell.get_or_init(|| run(&reference(params), duration, output_step).0).clone()
 }
 
 fn shipped_runs() -> Vec<(String, Params, f64, f64)> {
@@ -66,16 +80,19 @@ fn shipped_runs() -> Vec<(String, Params, f64, f64)> {
 #[test]
 fn every_shipped_scenario_peaks_within_0_2_percent_of_the_converged_peak() {
     let mut worst = (0.0f64, String::new());
-    for (label, params, duration, output_step) in shipped_runs() {
+    // The runs on both cores (issue 34).
+    let results = common::in_parallel(shipped_runs(), 2, |(label, params, duration, output_step)| {
         let (peaks, sim) = run(&params, duration, output_step);
-        let (converged, _) = run(&reference(&params), duration, output_step);
+        (label, peaks, sim.step_statistics(), converged(&params, duration, output_step))
+    });
+    for (label, peaks, statistics, converged) in results {
         for (c, (p, r)) in peaks.iter().zip(&converged).enumerate() {
             let error = p / r - 1.0;
             eprintln!(
                 "{label:<62} wheel {}: {p:.5} vs converged {r:.5} ({:+.3} %); {:?}",
                 c + 1,
                 100.0 * error,
-                sim.step_statistics()
+                statistics
             );
             if error.abs() > worst.0 {
                 worst = (error.abs(), format!("{label}, wheel {}", c + 1));
@@ -93,7 +110,7 @@ fn the_peak_does_not_depend_on_the_output_step() {
     let sc = Scenario::default_scenario();
     let (every_step, _) = run(&sc.params, sc.duration, 1e-4);
     let (every_ten, _) = run(&sc.params, sc.duration, 1e-3);
-    let (converged, _) = run(&reference(&sc.params), sc.duration, 1e-4);
+    let converged = converged(&sc.params, sc.duration, 1e-4);
     eprintln!("default scenario peak: output every 1e-4 s {:.5}, every 1e-3 s {:.5}, converged {:.5}", every_step[0], every_ten[0], converged[0]);
     for c in 0..2 {
         assert!((every_step[c] - every_ten[c]).abs() <= 1e-12 * every_step[c], "wheel {}: {every_step:?} vs {every_ten:?}", c + 1);
@@ -111,7 +128,7 @@ fn a_step_too_long_for_accuracy_is_split_where_it_must_be() {
         let mut long = params.clone();
         long.solver.step = 5e-4;
         let (peaks, sim) = run(&long, duration, 5e-4);
-        let (converged, _) = run(&reference(&params), duration, 1e-4);
+        let converged = converged(&params, duration, 1e-4);
         let statistics = sim.step_statistics();
         let error = peaks[0] / converged[0] - 1.0;
         eprintln!("{label:<62} h = 5e-4 s: {:.5} vs converged {:.5} ({:+.3} %); {statistics:?}", peaks[0], converged[0], 100.0 * error);
@@ -132,7 +149,7 @@ fn with_the_loosest_tolerance_the_long_step_is_wrong() {
     long.solver.step = 5e-4;
     long.solver.tolerance = 1.0;
     let (uncontrolled, sim) = run(&long, sc.duration, 5e-4);
-    let (converged, _) = run(&reference(&sc.params), sc.duration, 1e-4);
+    let converged = converged(&sc.params, sc.duration, 1e-4);
     let error = uncontrolled[0] / converged[0] - 1.0;
     eprintln!("default scenario, h = 5e-4 s, tolerance 1: {:.4} vs converged {:.4} ({:+.1} %)", uncontrolled[0], converged[0], 100.0 * error);
     eprintln!("{:?}", sim.step_statistics());
