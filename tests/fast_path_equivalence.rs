@@ -190,8 +190,7 @@ fn every_shipped_scenario_matches_the_direct_bedding_evaluation() {
         let o = sim.outputs();
         ((0..o.wheel_count).map(|c| o.wheels[c].peak_force_ratio).collect::<Vec<f64>>(), forces)
     };
-    let (mut worst_peak, mut worst_history) = (0.0f64, 0.0f64);
-    let mut count = 0;
+    let mut runs = Vec::new();
     for file in common::shipped_scenarios() {
         let sc = Scenario::load(&file).unwrap();
         for r in sc.runs() {
@@ -199,32 +198,42 @@ fn every_shipped_scenario_matches_the_direct_bedding_evaluation() {
                 TrackKind::Moving => r.duration.min(LONG_RUN_PREFIX),
                 TrackKind::Finite => r.duration,
             };
-            let (fast_peaks, fast) = run(&r.params, PatchEvaluation::Expanded, duration, sc.output_step);
-            let (direct_peaks, direct) = run(&r.params, PatchEvaluation::Direct, duration, sc.output_step);
-            for c in 0..direct_peaks.len() {
-                let peak_error = (fast_peaks[c] / direct_peaks[c] - 1.0).abs();
-                let scale = direct.iter().fold(0.0f64, |m, row| m.max(row[c].abs()));
-                let history_error = fast.iter().zip(&direct).fold(0.0f64, |m, (a, b)| m.max((a[c] - b[c]).abs())) / scale;
-                eprintln!(
-                    "{:<20} {:<28} wheel {}: peak ratio {:.6} vs direct {:.6} ({:.2e} relative); force history within {:.2e} of its peak",
-                    sc.name,
-                    r.display_label(),
-                    c + 1,
-                    fast_peaks[c],
-                    direct_peaks[c],
-                    peak_error,
-                    history_error
-                );
-                // Measured over the 31 runs: peaks within 5.2e-14 relative, force
-                // histories within 5.2e-13 of their peaks; bounds 2e-13 and 2e-12
-                // (issue 34: they were 1e-3 and 2e-3).
-                assert!(peak_error < 2e-13, "{} / {}, wheel {}: peak {} vs {}", sc.name, r.display_label(), c + 1, fast_peaks[c], direct_peaks[c]);
-                assert!(history_error < 2e-12, "{} / {}, wheel {}: history {history_error:e}", sc.name, r.display_label(), c + 1);
-                worst_peak = worst_peak.max(peak_error);
-                worst_history = worst_history.max(history_error);
-            }
-            count += 1;
+            runs.push((sc.name.clone(), r.display_label().to_string(), r.params.clone(), duration, sc.output_step));
         }
+    }
+    // The runs on both cores (issue 34: this test was the file's 15 s, one
+    // core's), each fast run beside its direct one.
+    let results = common::in_parallel(runs, 2, |(name, label, params, duration, output_step)| {
+        let fast = run(&params, PatchEvaluation::Expanded, duration, output_step);
+        let direct = run(&params, PatchEvaluation::Direct, duration, output_step);
+        (name, label, fast, direct)
+    });
+    let (mut worst_peak, mut worst_history) = (0.0f64, 0.0f64);
+    let mut count = 0;
+    for (name, label, (fast_peaks, fast), (direct_peaks, direct)) in results {
+        for c in 0..direct_peaks.len() {
+            let peak_error = (fast_peaks[c] / direct_peaks[c] - 1.0).abs();
+            let scale = direct.iter().fold(0.0f64, |m, row| m.max(row[c].abs()));
+            let history_error = fast.iter().zip(&direct).fold(0.0f64, |m, (a, b)| m.max((a[c] - b[c]).abs())) / scale;
+            eprintln!(
+                "{:<20} {:<28} wheel {}: peak ratio {:.6} vs direct {:.6} ({:.2e} relative); force history within {:.2e} of its peak",
+                name,
+                label,
+                c + 1,
+                fast_peaks[c],
+                direct_peaks[c],
+                peak_error,
+                history_error
+            );
+            // Measured over the 31 runs: peaks within 5.2e-14 relative, force
+            // histories within 5.2e-13 of their peaks; bounds 2e-13 and 2e-12
+            // (issue 34: they were 1e-3 and 2e-3).
+            assert!(peak_error < 2e-13, "{name} / {label}, wheel {}: peak {} vs {}", c + 1, fast_peaks[c], direct_peaks[c]);
+            assert!(history_error < 2e-12, "{name} / {label}, wheel {}: history {history_error:e}", c + 1);
+            worst_peak = worst_peak.max(peak_error);
+            worst_history = worst_history.max(history_error);
+        }
+        count += 1;
     }
     assert!(count >= 10, "every shipped scenario's runs: {count}");
     eprintln!("{count} runs: largest peak ratio difference {worst_peak:.2e} relative, largest force history difference {worst_history:.2e} of the peak");
