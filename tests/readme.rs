@@ -360,3 +360,131 @@ fn model_md_train_spacing_and_start_are_the_programs() {
     }
     assert!(text.contains("= 4.0 m` apart"));
 }
+
+/// A test function found in the sources: where, whether it is ignored
+/// (`#[ignore]` among its attributes, `@pytest.mark.skip` above a Python
+/// test), and whether its body asserts anything (Rust: an `assert` in it,
+/// of its own or a helper's `assert_…`).
+struct FoundTest {
+    file: String,
+    ignored: bool,
+    asserts: bool,
+}
+
+/// Every `fn NAME(` in tests/ and src/ and every `def NAME(` in
+/// tests/python, by name.
+fn test_functions() -> std::collections::HashMap<String, Vec<FoundTest>> {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut found: std::collections::HashMap<String, Vec<FoundTest>> = Default::default();
+    let mut stack = vec![root.join("src"), root.join("tests")];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+                continue;
+            }
+            let python = p.extension().is_some_and(|x| x == "py");
+            if !python && p.extension().is_none_or(|x| x != "rs") {
+                continue;
+            }
+            let text = std::fs::read_to_string(&p).unwrap();
+            let lines: Vec<&str> = text.lines().collect();
+            for (i, line) in lines.iter().enumerate() {
+                let trimmed = line.trim_start();
+                let rest = if python { trimmed.strip_prefix("def ") } else { trimmed.strip_prefix("fn ") };
+                let Some(name) = rest.and_then(|r| r.split_once('(')).map(|(n, _)| n) else { continue };
+                if name.is_empty() || !name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
+                    continue;
+                }
+                // The attributes, decorators and comments above it.
+                let above = lines[..i].iter().rev().map(|l| l.trim_start()).take_while(|l| l.starts_with("#[") || l.starts_with("//") || l.starts_with('@'));
+                let ignored = above.clone().any(|l| l.starts_with("#[ignore") || l.starts_with("@pytest.mark.skip"));
+                let indent = &line[..line.len() - trimmed.len()];
+                let body = lines[i + 1..].iter().take_while(|l| python || **l != format!("{indent}}}"));
+                let asserts = python || body.clone().any(|l| l.contains("assert"));
+                found.entry(name.to_string()).or_default().push(FoundTest { file: p.strip_prefix(root).unwrap().display().to_string(), ignored, asserts });
+            }
+        }
+    }
+    found
+}
+
+/// Names of other things that docs/validation.md quotes and that look like
+/// test names: libcosimpy's function.
+const NOT_TESTS: [&str; 1] = ["from_ssp_file"];
+
+/// The test names a table row gives (backticked identifiers of at least
+/// three words, `v4_bedding_modulus_default_is_the_hertz_calibration`),
+/// and its study commands (`cargo test --release --test FILE -- --ignored
+/// … FILTER`) as (FILE, FILTER).
+fn named_tests(row: &str) -> (Vec<String>, Vec<(String, String)>) {
+    let (mut names, mut commands) = (Vec::new(), Vec::new());
+    for (k, quoted) in row.split('`').enumerate() {
+        if k % 2 == 0 {
+            continue;
+        }
+        if quoted.starts_with("cargo test") && quoted.contains("--ignored") {
+            let words: Vec<&str> = quoted.split_whitespace().collect();
+            let file = words.iter().position(|w| *w == "--test").map(|i| words[i + 1].to_string()).unwrap_or_default();
+            commands.push((file, words.last().unwrap().to_string()));
+        } else if !NOT_TESTS.contains(&quoted) && quoted.split('_').count() >= 3 && quoted.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_') {
+            names.push(quoted.to_string());
+        }
+    }
+    (names, commands)
+}
+
+/// What is wrong with the tests `text`'s table rows name: a test that
+/// does not exist, or is ignored or asserts nothing where the row does not
+/// say it is a study, or a study's command that runs no ignored test.
+fn table_test_problems(text: &str, tests: &std::collections::HashMap<String, Vec<FoundTest>>) -> Vec<String> {
+    let mut problems = Vec::new();
+    for row in text.lines().filter(|l| l.starts_with('|') && !l.starts_with("|---") && !l.starts_with("| ---")) {
+        let study = row.contains("study");
+        let (names, commands) = named_tests(row);
+        for name in names {
+            match tests.get(&name) {
+                None => problems.push(format!("{name}: no such test (row {row:?})")),
+                Some(found) if !study => {
+                    for f in found.iter().filter(|f| f.ignored || !f.asserts) {
+                        let what = if f.ignored { "ignored" } else { "asserts nothing" };
+                        problems.push(format!("{name} ({}) is {what}, but the row does not call it a study: {row:?}", f.file));
+                    }
+                }
+                Some(_) => {}
+            }
+        }
+        for (file, filter) in commands {
+            let runs = tests.iter().any(|(name, found)| name.contains(&filter) && found.iter().any(|f| f.ignored && f.file == format!("tests/{file}.rs")));
+            if !runs {
+                problems.push(format!("`--test {file} -- --ignored {filter}` runs no ignored test of tests/{file}.rs: {row:?}"));
+            }
+        }
+    }
+    problems
+}
+
+/// Issue 34: docs/validation.md's tables (its figures and the tests behind
+/// them, and the list "Figures and their bounds") name tests that exist; a
+/// figure stated as tested rests on a test that runs in the test command
+/// (not ignored) and asserts; a study's command runs an ignored test. Shown
+/// to find each kind of problem on rows made up for it.
+#[test]
+fn the_tests_docs_validation_names_exist_and_run() {
+    let tests = test_functions();
+    assert!(tests.len() > 300 && tests["the_readme_is_short_and_in_order"].len() == 1, "{} functions found", tests.len());
+    let made_up = "| a figure | 1 % | `no_such_test_anywhere` |\n\
+                   | a figure | 2 % | `where_the_flat_strikes` |\n\
+                   | a figure | 3 % | study: `cargo test --release --test moving_track -- --ignored --nocapture no_such_study` |\n\
+                   | a figure | 4 % | study: `cargo test --release --test moving_track -- --ignored --nocapture where_the_flat` |\n";
+    let found = table_test_problems(made_up, &tests);
+    assert_eq!(found.len(), 3, "{found:#?}");
+    assert!(found[0].contains("no such test") && found[1].contains("is ignored") && found[2].contains("no_such_study"), "{found:#?}");
+    let validation = read("docs/validation.md");
+    let ledger = &validation[validation.find("## Figures and their bounds").expect("docs/validation.md: the list of figures")..];
+    let listed: usize = ledger.lines().filter(|l| l.starts_with('|')).map(|l| named_tests(l).0.len()).sum();
+    assert!(listed > 20, "the list names {listed} tests");
+    let problems = table_test_problems(&validation, &tests);
+    assert!(problems.is_empty(), "docs/validation.md:\n  {}", problems.join("\n  "));
+}
