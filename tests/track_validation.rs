@@ -98,10 +98,39 @@ fn v1_static_load_at_mid_track() {
     assert!(fe_vs_modal < 1e-3 && modes_45_vs_135 < 1e-3, "{fe_vs_modal:e}, {modes_45_vs_135:e}");
 }
 
-/// V2: 250 kN at 30 km/h over the default track: the rail displacement under
-/// the load from modal (n = 45, RK4 h = 1e-5 s) and FE (n_elt = 8, Newmark
-/// h = 1e-5 s) agree within 2 % of the peak while the load crosses the
-/// central five spans (5·l ≤ x ≤ 10·l), compared at the same sample times.
+/// The figures of the refusal of too few modes (`track.modes`, docs/
+/// scenarios.md; src/params/track.rs): under a static load at mid-span the
+/// modal rail's deflection falls short of the FE rail's (16 elements per
+/// span) by 1.8 % with one mode per span, 0.3 % with two, 0.04 % with
+/// three, "on 14 and on 100 sleepers alike". Issue 34: stated, and no test
+/// measured them. Measured, the load at mid-track: 14 sleepers 1.649 %,
+/// 0.321 %, 0.034 %; 100 sleepers (mid-span of the middle bay) 1.844 %,
+/// 0.322 %, 0.036 %. Held: one per span between 1.5 % and 2 %, two within
+/// 0.3 ± 0.05 %, three below 0.05 %.
+#[test]
+fn fewer_modes_per_span_under_resolve_the_static_rail_as_the_refusal_says() {
+    for sleepers in [14, 100] {
+        let mut p = Params::moving_force();
+        p.track.sleepers = sleepers;
+        p.track.allow_under_resolved_modes = true;
+        // Mid-span of the middle bay (for 14 sleepers: mid-track).
+        let spacing = p.track.sleeper_spacing;
+        let x = p.track.rail_length() / 2.0 + if sleepers % 2 == 1 { spacing / 2.0 } else { 0.0 };
+        let fe_16 = static_deflection_under_load(&p, x, p.vehicle.moving_force, 16).unwrap();
+        let mut lows = Vec::new();
+        for per_span in 1..=3 {
+            p.track.modes = Some(per_span * (sleepers + 1));
+            p.vehicle.initial_position = Some(x);
+            p.solver.step = rk4_step_for(&p);
+            let modal = Simulation::new(p.clone()).unwrap().outputs().wheels[0].rail_displacement;
+            let low = 100.0 * (fe_16 - modal) / fe_16;
+            eprintln!("{sleepers} sleepers, {per_span} mode(s) per span: static deflection {:.6} mm against FE {:.6} mm, {low:.3} % low", modal * 1e3, fe_16 * 1e3);
+            lows.push(low);
+        }
+        assert!((1.5..2.0).contains(&lows[0]) && (lows[1] - 0.3).abs() <= 0.05 && (0.0..0.05).contains(&lows[2]), "{sleepers} sleepers: {lows:?} % low");
+    }
+}
+
 #[test]
 fn v2_moving_load_modal_vs_fe() {
     let p = moving_force(45, SPEED_30_KMH);
