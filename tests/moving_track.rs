@@ -200,6 +200,9 @@ fn a_run_started_on_a_sensor_passage_reproduces_a_long_finite_track() {
             let c = compare(speed, flat, REFERENCE, params(TrackKind::Moving, speed, flat));
             assert!(c.force < 1e-3, "contact force differs by {:.3e} of the peak", c.force);
             assert!(c.sensor < 1e-2, "sensor displacement or pad force differs by {:.3e} of its peak", c.sensor);
+            // docs/validation.md states 0.015 % and 0.01 % (measured 1.52e-4
+            // and 9.9e-5, the CRF at 120 km/h); bounds 5e-4 and 4e-4 (issue 34).
+            assert!(c.force < 5e-4 && c.sensor < 4e-4, "{speed} km/h, flat {flat}: contact force {:.3e}, sensor displacement or pad force {:.3e}", c.force, c.sensor);
             match flat {
                 true => assert!(c.acceleration < 1e-2, "rail acceleration differs by {:.3e} of its peak", c.acceleration),
                 false => {
