@@ -233,14 +233,15 @@ fn a_16_m_margin_keeps_every_sensor_signal_within_1_percent() {
 /// quotes it), the window alone against the 239-sleeper track at 80, 120,
 /// 160 km/h, round and 1 mm CRF: contact force within 0.29 % of its peak,
 /// the sensors' rail displacement and pad force within 0.60 %, the CRF's
-/// sensor rail acceleration 1.30–1.52 %; asserted to the stated digits (±
+/// sensor rail acceleration 1.30–1.52 %, the round wheel's 3.75 / 3.49 /
+/// 5.08 m/s²; asserted to the stated digits (±
 /// half a unit of the last), so a change that moves them fails here until
 /// the docs follow. (Issue 34: before, an ignored test printed them, at a
 /// 6 m margin by default.)
 #[test]
 fn the_window_error_at_the_default_margin_is_the_stated_one() {
     assert_eq!(Params::default().track.window_margin, 8.0);
-    let (mut force, mut sensor, mut crf_acceleration) = (0.0f64, 0.0f64, Vec::new());
+    let (mut force, mut sensor, mut crf_acceleration, mut round_acceleration) = (0.0f64, 0.0f64, Vec::new(), Vec::new());
     for speed in [80.0, 120.0, 160.0] {
         for flat in [false, true] {
             let c = compare(speed, flat, REFERENCE, without_passages(params(TrackKind::Moving, speed, flat)));
@@ -248,8 +249,16 @@ fn the_window_error_at_the_default_margin_is_the_stated_one() {
             sensor = sensor.max(c.sensor);
             if flat {
                 crf_acceleration.push(c.acceleration);
+            } else {
+                round_acceleration.push(c.acceleration_absolute);
             }
         }
+    }
+    // docs/validation.md §2.1: the round wheel's sensor rail acceleration is
+    // off by 3.75 / 3.49 / 5.08 m/s² at 80 / 120 / 160 km/h, to the stated
+    // digits (issue 34: stated as 3.5 / 3.5 / 5.1, and asserted nowhere).
+    for (measured, stated) in round_acceleration.iter().zip([3.75, 3.49, 5.08]) {
+        assert!((measured - stated).abs() <= 0.005, "round wheel: {measured:.3} m/s^2, stated {stated}");
     }
     let (low, high) = crf_acceleration.iter().fold((f64::INFINITY, 0.0f64), |(l, h), &a| (l.min(a), h.max(a)));
     println!("default margin: contact force {force:.3e}, sensor displacement and pad force {sensor:.3e}, CRF rail acceleration {low:.3e}..{high:.3e}");
