@@ -212,6 +212,17 @@ fn steep_flat_shapes_start_the_automatic_bedding_longer() {
     let mut p = with_flat(FlatType::New, 3e-3, 120.0);
     p.wheels[0].flats[0].shape = FlatShape::Chord;
     assert!(Simulation::new(p).unwrap().system().bedding_half_length() > 0.0525);
+    // model.md §5.2's starts to their stated digits (issue 34; measured
+    // 44.0 and 53.5 mm): a 2 mm chord at 44 mm, a 3 mm one at 53.5 mm, and
+    // the default scenario's 3 mm new flat (paper shape) at 40 mm.
+    for (depth, shape, stated_mm) in [(2e-3, FlatShape::Chord, 44.0), (3e-3, FlatShape::Chord, 53.5), (3e-3, FlatShape::Paper, 40.0)] {
+        let mut p = with_flat(FlatType::New, depth, 120.0);
+        p.wheels[0].flats[0].shape = shape;
+        let start = 1e3 * Simulation::new(p).unwrap().system().bedding_half_length();
+        assert!((start - stated_mm).abs() <= 0.05, "{shape:?} {depth} m: starts at {start} mm, stated {stated_mm} mm");
+    }
+    let default = Simulation::new(Scenario::default_scenario().params).unwrap();
+    assert_eq!(default.system().bedding_half_length(), DEFAULT_BEDDING_HALF_LENGTH, "the default scenario starts at 40 mm");
     eprintln!("worst peak change {worst:.1e}");
 }
 
