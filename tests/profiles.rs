@@ -4,6 +4,8 @@
 //! their spectra, every wheel meets the same rail, bad files are refused.
 //! Figures print under `--nocapture`.
 
+mod common;
+
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 use wheeltrack::params::{Harmonic, WheelDefects};
@@ -309,9 +311,14 @@ fn generated_rail_irregularities_follow_their_spectra() {
         case.validate("test").unwrap();
         let realisations = 100;
         let mut sums: Vec<(f64, f64)> = Vec::new();
-        for seed in 0..realisations {
+        // The realisations on two threads (issue 34: this test was the
+        // file's 10 s, one core's), summed in the order of their seeds.
+        let levels = common::in_parallel((0..realisations).collect(), 2, |seed| {
             let profile = Generation { seed, ..case }.generate();
-            for b in band_levels(&profile.values, profile.spacing) {
+            band_levels(&profile.values, profile.spacing)
+        });
+        for bands in levels {
+            for b in bands {
                 match sums.iter_mut().find(|(c, _)| (*c - b.centre).abs() < 1e-9 * c.abs()) {
                     Some((_, s)) => *s += b.mean_square,
                     None => sums.push((b.centre, b.mean_square)),
@@ -335,6 +342,9 @@ fn generated_rail_irregularities_follow_their_spectra() {
         }
         assert!(checked >= 10, "{checked} bands");
         assert!(worst <= 1.0, "{:?}: {worst} dB", case.spectrum);
+        // docs/validation.md §5 states 0.12 dB (measured 0.116 FRA, 0.103
+        // German high, 0.056 ISO 3095; the seeds fixed); bound 0.4 dB (issue 34).
+        assert!(worst <= 0.4, "{:?}: {worst} dB", case.spectrum);
     }
 }
 
