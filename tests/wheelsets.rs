@@ -181,7 +181,12 @@ fn the_split_half_car_reproduces_the_monolithic_one() {
     let reference = monolithic(sample);
     println!("monolithic half car: peaks {:.1} N, {:.1} N", reference.peaks[0], reference.peaks[1]);
     let mut previous = (0.0, 0.0);
-    for h in [1e-4, 5e-4, 1e-3] {
+    // docs/validation.md §3.4's table, peak and history errors in %, each to
+    // its stated digits (± half a unit of the last; issue 34: only the
+    // bounds at 1e-4 s were asserted). Measured 0.0253 / 0.1293,
+    // 0.1289 / 0.6443, 0.2619 / 1.2694.
+    let stated = [(1e-4, 0.025, 0.13), (5e-4, 0.13, 0.64), (1e-3, 0.26, 1.27)];
+    for (h, stated_peak, stated_history) in stated {
         let run = split(h, sample);
         let (peak, history) = errors(&run, &reference);
         println!(
@@ -199,6 +204,13 @@ fn the_split_half_car_reproduces_the_monolithic_one() {
             // (issue 34).
             assert!(peak < 1e-3 && history < 4e-3, "peak error {:.4} %, history error {:.4} % at h = 1e-4 s", 100.0 * peak, 100.0 * history);
         }
+        let half_unit = |x: f64| if x < 0.1 { 0.0005 } else { 0.005 };
+        assert!(
+            (100.0 * peak - stated_peak).abs() <= half_unit(stated_peak) && (100.0 * history - stated_history).abs() <= half_unit(stated_history),
+            "h = {h:e} s: peak error {:.4} %, history error {:.4} %; stated {stated_peak} %, {stated_history} %",
+            100.0 * peak,
+            100.0 * history
+        );
         // A zero-order hold: the history error grows with the step.
         assert!(history > previous.1, "history error {history:.3e} at h = {h} s not above {:.3e} at the shorter step", previous.1);
         previous = (peak, history);
