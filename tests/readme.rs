@@ -488,3 +488,39 @@ fn the_tests_docs_validation_names_exist_and_run() {
     let problems = table_test_problems(&validation, &tests);
     assert!(problems.is_empty(), "docs/validation.md:\n  {}", problems.join("\n  "));
 }
+
+/// Issue 34: the hand-written table of the paper's cases in
+/// docs/validation.md ("The study cases and every shipped scenario") holds
+/// the figures of the generated study tables below it, which
+/// `the_study_tables_are_what_the_program_prints` keeps equal to what the
+/// program prints: every peak F/Pw (four decimals) and every time without
+/// contact (ms, two decimals) of a case row is one of the generated block's.
+#[test]
+fn the_table_of_the_papers_cases_quotes_the_generated_study_tables() {
+    let text = read("docs/validation.md");
+    let generated = block(&text, "<!-- study-summaries:begin -->\n```\n", "```\n<!-- study-summaries:end -->", "docs/validation.md");
+    // The generated numbers with their decimals.
+    let printed: Vec<(f64, usize)> = generated
+        .split_whitespace()
+        .filter_map(|t| Some((t.parse::<f64>().ok()?, t.split_once('.')?.1.len())))
+        .collect();
+    // A figure of `decimals` decimals is a printed number of as many or more, rounded.
+    let quotes = |figure: &str, decimals: usize| {
+        let x: f64 = figure.parse().unwrap();
+        printed.iter().any(|&(p, d)| d >= decimals && (p - x).abs() <= 0.5 * 10f64.powi(-(decimals as i32)) + 1e-12)
+    };
+    let table = block(&text, "| case | variant | peak F/Pw |", "\n\n", "docs/validation.md's table of the cases");
+    let mut checked = 0;
+    for row in table.lines().filter(|l| l.starts_with("| ") && !l.starts_with("|---")) {
+        let cells: Vec<&str> = row.split('|').map(str::trim).collect();
+        // | case | variant | peak F/Pw | contact losses | time without contact (ms) |
+        for (cell, decimals) in [(cells[3], 4), (cells[5], 2)] {
+            for figure in cell.split(" / ").map(str::trim).filter(|f| f.split_once('.').is_some_and(|(_, d)| d.len() == decimals)) {
+                assert!(quotes(figure, decimals), "docs/validation.md's case table: {figure} is in no generated study table (row {row:?})");
+                checked += 1;
+            }
+        }
+    }
+    // 5 + 5 + 1 + 1 + 3 + 2 + 1 + 1 + 4 peaks, and the nonzero times.
+    assert!(checked >= 30, "{checked} figures checked");
+}
