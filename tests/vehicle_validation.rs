@@ -317,3 +317,19 @@ fn too_large_step_for_the_mode_count_is_rejected_before_running() {
         other => panic!("unexpected {other:?}"),
     }
 }
+
+/// The static wheel load the docs quote (docs/scenarios.md, model.md §3.1:
+/// `P_w = ((m_c + m_t)/2 + m_w)·g = 66.8 kN`; the CSV writes 66842.8875 N)
+/// and the half car's static share of a wheelset's suspension force
+/// (`P_w − m_w g`, docs/validation.md §3.4: 57 523.39 N), from the default
+/// masses (10 140, 1 587.5 and 950 kg) and g = 9.81 m/s² (issue 34).
+#[test]
+fn the_static_wheel_load_is_the_stated_66_8_kn() {
+    let v = Params::default().vehicle;
+    assert_eq!((v.body_mass, v.bogie_mass, v.wheel_mass), (10_140.0, 1_587.5, 950.0));
+    let load = v.static_wheel_load(0);
+    assert!((load - 66_842.887_5).abs() < 1e-6, "P_w = {load} N");
+    assert!((load / 1e3 - 66.8).abs() <= 0.05, "P_w = {load} N, stated 66.8 kN");
+    let share = load - v.wheel_mass * 9.81;
+    assert!((share - 57_523.39).abs() <= 0.005, "static share {share} N, stated 57 523.39 N");
+}
