@@ -93,12 +93,44 @@ fn v1_static_load_at_mid_track() {
     assert!(fe_16 > 0.5e-3 && fe_16 < 5e-3, "FE deflection {fe_16} m");
     assert!(fe_vs_modal < 0.02, "modal (n = 45) vs FE (n_elt = 16): {:.3} %", 100.0 * fe_vs_modal);
     assert!(modes_45_vs_135 < 0.01, "modal n = 45 vs n = 135: {:.3} %", 100.0 * modes_45_vs_135);
+    // At the strength docs/validation.md states (issue 34): measured 0.034 %
+    // and 0.031 %; bound 0.1 % (model.md §10 asks 2 % and 1 %, above).
+    assert!(fe_vs_modal < 1e-3 && modes_45_vs_135 < 1e-3, "{fe_vs_modal:e}, {modes_45_vs_135:e}");
 }
 
-/// V2: 250 kN at 30 km/h over the default track: the rail displacement under
-/// the load from modal (n = 45, RK4 h = 1e-5 s) and FE (n_elt = 8, Newmark
-/// h = 1e-5 s) agree within 2 % of the peak while the load crosses the
-/// central five spans (5·l ≤ x ≤ 10·l), compared at the same sample times.
+/// The figures of the refusal of too few modes (`track.modes`, docs/
+/// scenarios.md; src/params/track.rs): under a static load at mid-span the
+/// modal rail's deflection falls short of the FE rail's (16 elements per
+/// span) by 1.8 % with one mode per span, 0.3 % with two, 0.04 % with
+/// three, "on 14 and on 100 sleepers alike". Issue 34: stated, and no test
+/// measured them. Measured, the load at mid-track: 14 sleepers 1.649 %,
+/// 0.321 %, 0.034 %; 100 sleepers (mid-span of the middle bay) 1.844 %,
+/// 0.322 %, 0.036 %. Held: one per span between 1.5 % and 2 %, two within
+/// 0.3 ± 0.05 %, three below 0.05 %.
+#[test]
+fn fewer_modes_per_span_under_resolve_the_static_rail_as_the_refusal_says() {
+    for sleepers in [14, 100] {
+        let mut p = Params::moving_force();
+        p.track.sleepers = sleepers;
+        p.track.allow_under_resolved_modes = true;
+        // Mid-span of the middle bay (for 14 sleepers: mid-track).
+        let spacing = p.track.sleeper_spacing;
+        let x = p.track.rail_length() / 2.0 + if sleepers % 2 == 1 { spacing / 2.0 } else { 0.0 };
+        let fe_16 = static_deflection_under_load(&p, x, p.vehicle.moving_force, 16).unwrap();
+        let mut lows = Vec::new();
+        for per_span in 1..=3 {
+            p.track.modes = Some(per_span * (sleepers + 1));
+            p.vehicle.initial_position = Some(x);
+            p.solver.step = rk4_step_for(&p);
+            let modal = Simulation::new(p.clone()).unwrap().outputs().wheels[0].rail_displacement;
+            let low = 100.0 * (fe_16 - modal) / fe_16;
+            eprintln!("{sleepers} sleepers, {per_span} mode(s) per span: static deflection {:.6} mm against FE {:.6} mm, {low:.3} % low", modal * 1e3, fe_16 * 1e3);
+            lows.push(low);
+        }
+        assert!((1.5..2.0).contains(&lows[0]) && (lows[1] - 0.3).abs() <= 0.05 && (0.0..0.05).contains(&lows[2]), "{sleepers} sleepers: {lows:?} % low");
+    }
+}
+
 #[test]
 fn v2_moving_load_modal_vs_fe() {
     let p = moving_force(45, SPEED_30_KMH);
@@ -136,6 +168,8 @@ fn v2_moving_load_modal_vs_fe() {
     assert!(compared > 3000, "the central five spans are sampled densely");
     assert!(peak > 0.5e-3, "peak {peak} m");
     assert!(relative < 0.02, "modal vs FE: {:.3} % of the peak", 100.0 * relative);
+    // The stated 0.084 %; bound 0.3 % (issue 34; model.md §10 asks 2 %).
+    assert!(relative < 3e-3, "modal vs FE: {:.3} % of the peak", 100.0 * relative);
 }
 
 /// V3: peak rail displacement under the 250 kN load at 30 km/h over the whole
@@ -183,6 +217,9 @@ fn v3_mode_convergence() {
     );
     assert!(change < 0.01, "peak changes by {:.3} % from n = 45 to n = 90", 100.0 * change);
     assert!(change_central < 0.01, "central peak changes by {:.3} % from n = 45 to n = 90", 100.0 * change_central);
+    // The stated 0.025 % (central spans; whole passage 0.042 %); bound 0.1 %
+    // (issue 34; model.md §10 asks 1 %).
+    assert!(change_central < 1e-3 && change < 1.5e-3, "{change_central:e}, {change:e}");
     assert!(peaks.iter().all(|&(_, w, c)| w > 0.5e-3 && w.is_finite() && c > 0.5e-3 && c <= w));
 }
 
