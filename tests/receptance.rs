@@ -36,21 +36,25 @@ const SLEEPERS: usize = 39;
 
 #[test]
 fn the_receptance_is_the_fourier_transform_of_the_time_domain_response() {
-    // Measured 3.1e-4 of the peak (at 43 Hz).
-    fourier_check(RailBeam::EulerBernoulli, 3.1e-4);
+    let worst = fourier_check(RailBeam::EulerBernoulli, 3.05e-4);
+    // Measured 3.05e-4 of the peak (at 43 Hz).
+    assert!(worst < 1e-3, "{worst:e}");
 }
 
 /// The same for the Timoshenko rail (model.md §2.3): its two branches per
 /// wavenumber in the time and the frequency domain alike.
 #[test]
 fn the_timoshenko_receptance_is_the_fourier_transform_of_the_time_domain_response() {
-    fourier_check(RailBeam::Timoshenko, 3.1e-4);
+    let worst = fourier_check(RailBeam::Timoshenko, 3.06e-4);
+    // Measured 3.06e-4 of the peak (at 43 Hz).
+    assert!(worst < 1e-3, "{worst:e}");
 }
 
 /// The receptance above a sleeper against the Fourier transform of the
 /// response to a unit force switched on there, over 10 Hz–3 kHz: within 1 %
-/// of the peak |H|; `measured` is what this machine gave when the bound was set.
-fn fourier_check(beam: RailBeam, measured: f64) {
+/// of the peak |H|; `measured` is what this machine gave when the bound was
+/// set. Returns the largest difference, relative to the peak.
+fn fourier_check(beam: RailBeam, measured: f64) -> f64 {
     let params = damped_track(beam);
     let spacing = params.track.sleeper_spacing;
     let frequencies = ReceptanceSpec::log_grid(10.0, 3000.0, 60);
@@ -118,6 +122,7 @@ fn fourier_check(beam: RailBeam, measured: f64) {
     let low = r.sleeper[0].norm();
     println!("|H(10 Hz)| = {low:.4e} m/N, static compliance {static_deflection:.4e} m/N");
     assert!((low - static_deflection).abs() < 0.05 * static_deflection);
+    worst.1
 }
 
 #[test]

@@ -201,7 +201,7 @@ fn the_moving_track_is_the_long_finite_tracks() {
     assert!(d < 0.01, "{:.3} %", 100.0 * d);
 }
 
-/// Study (ignored; `cargo test --release --test timoshenko_modal study_modes_per_span -- --ignored --nocapture`):
+/// Study (ignored; `cargo test --release --test timoshenko_modal -- --ignored --nocapture study_modes_per_span`):
 /// the static deflection under 250 kN at mid-span and over a sleeper, modal
 /// against FE (32 elements per span), for both beams and 3–48 wavenumbers
 /// per span: Euler–Bernoulli converges as `1/n³`, Timoshenko as `1/n`
