@@ -5,14 +5,14 @@
 //! (Euler–Bernoulli), and what the beam may and may not change:
 //!
 //! - the static wheel loads at t = 0 are the vehicle's statics, not the
-//!   track's: the same for both beams (relative 1e-9; measured 1.5e-14);
+//!   track's: the same for both beams (relative 1e-9; measured 9.4e-15 at 12 wavenumbers per span);
 //! - the rail under each wheel sinks further in the static equilibrium:
 //!   the shear deformation adds compliance to the rail in series with its
-//!   bending (measured: +3.81 to +6.81 % over the 31 runs), so more than 1 %
+//!   bending (measured: +4.06 to +7.44 % over the 31 runs), so more than 1 %
 //!   and less than 15 % further;
 //! - every output is finite at every output time, and each wheel's peak
 //!   contact force over the run is 0.7 to 1.15 times the Euler–Bernoulli
-//!   run's (measured: 0.801-1.026; the softer rail lowers the impacts: the
+//!   run's (measured: 0.791-1.022; the softer rail lowers the impacts: the
 //!   study cases' full runs in docs/validation.md, 6-11 % lower peaks).
 
 use std::path::Path;
