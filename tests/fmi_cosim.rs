@@ -572,3 +572,51 @@ fn moving_track_state_serialized_after_window_moves_continues_bit_identically() 
         free_state(&a, state);
     }
 }
+
+/// The Timoshenko rail through the FMU (issue 31): set by the Integer twin
+/// `track.rail_beam_code` (what libcosim sees), with its shear modulus, it
+/// runs bit for bit as the native simulation, on the finite and on the
+/// moving track, and a serialized state continues in a fresh instance.
+#[test]
+fn the_timoshenko_rail_through_the_fmu_is_the_native_one() {
+    for moving in [false, true] {
+        let name = if moving { "timoshenko_moving" } else { "timoshenko" };
+        let fmu = Fmu::initializing(name, None);
+        assert_eq!(fmu.set_integer(&[vr("track.rail_beam_code")], &[1]), fmi2OK);
+        assert_eq!(fmu.set("track.shear_modulus", 70e9), fmi2OK);
+        if moving {
+            assert_eq!(fmu.set_integer(&[vr("track.kind")], &[1]), fmi2OK);
+        }
+        assert_eq!(fmu.exit_init(), fmi2OK, "{}", fmu.log.text());
+        assert_eq!(fmu.get_integer(&[vr("track.rail_beam")]).1, [1], "one value under both names");
+        let mut p = default_params();
+        p.track.rail_beam = wheeltrack::params::RailBeam::Timoshenko;
+        p.track.shear_modulus = 70e9;
+        if moving {
+            p.track.kind = wheeltrack::params::TrackKind::Moving;
+        }
+        let mut sim = Simulation::new(p).unwrap();
+        let eb = Simulation::new(default_params()).unwrap();
+        assert_ne!(native_outputs(&sim), native_outputs(&eb), "the Timoshenko rail is another rail");
+        let steps = 400;
+        for (k, fmu_out) in run(&fmu, steps, H).into_iter().enumerate() {
+            sim.step_to((k + 1) as f64 * H).unwrap();
+            assert_eq!(bits(&fmu_out), bits(&native_outputs(&sim)), "{name}: after step {}", k + 1);
+        }
+        let state = get_state(&fmu);
+        let blob = serialize_state(&fmu, state);
+        free_state(&fmu, state);
+        // A fresh instance at the defaults (the Euler–Bernoulli rail): the
+        // state brings the Timoshenko rail with it.
+        let fresh = Fmu::initialized(name, None);
+        set_serialized_state(&fresh, &blob);
+        let mut t = steps as f64 * H;
+        for _ in 0..100 {
+            assert_eq!(fmu.do_step(t, H), fmi2OK, "{}", fmu.log.text());
+            assert_eq!(fresh.do_step(t, H), fmi2OK, "{}", fresh.log.text());
+            t += H;
+        }
+        let again = fresh.outputs();
+        assert_eq!(bits(&again), bits(&fmu.outputs()), "{name}: the serialized state continues bit for bit");
+    }
+}

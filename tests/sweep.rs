@@ -556,3 +556,20 @@ fn jobs_0_is_refused_and_nothing_is_written() {
     assert!(!out.exists());
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The rail's beam as a sweep axis (issue 31): each point's parameters carry
+/// the beam, the Timoshenko points run and their peaks are the native
+/// simulation's; a beam that does not exist is refused naming the axis.
+#[test]
+fn the_rail_beam_is_an_axis() {
+    let s = parse(&format!("{BASE}\n[[axes]]\nname = \"track.rail_beam\"\nvalues = [\"euler_bernoulli\", \"timoshenko\"]\n")).unwrap();
+    let beams: Vec<_> = (0..2).map(|i| s.scenario(i).unwrap().params.track.rail_beam).collect();
+    assert_eq!(beams, [wheeltrack::params::RailBeam::EulerBernoulli, wheeltrack::params::RailBeam::Timoshenko]);
+    let scenario = s.scenario(1).unwrap();
+    let m = wheeltrack::sweep::run::run_point(&scenario, None).unwrap();
+    let mut sim = wheeltrack::Simulation::new(scenario.params.clone()).unwrap();
+    wheeltrack::Driver::step_to(&mut sim, scenario.duration).unwrap();
+    assert_eq!(m[0].summary.peak_force_ratio, wheeltrack::Driver::outputs(&sim).wheels[0].peak_force_ratio, "the point is the native run");
+    let e = error(&format!("{BASE}\n[[axes]]\nname = \"track.rail_beam\"\nvalues = [\"bernoulli\"]\n"));
+    assert!(e.contains("track.rail_beam"), "{e}");
+}
