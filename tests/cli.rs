@@ -877,7 +877,15 @@ fn receptance_writes_its_csv_and_figure_and_prints_the_resonances() {
     let o = Command::new(BIN).args(["receptance", "--sleepers", "29", "--points", "40", "--out"]).arg(&dir).output().unwrap();
     let stdout = String::from_utf8_lossy(&o.stdout);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    assert!(stdout.contains("pinned-pinned") && stdout.contains("closed form: Euler-Bernoulli 1435.4 Hz"), "{stdout}");
+    assert!(stdout.contains("pinned-pinned") && stdout.contains("closed form: Euler-Bernoulli 1435.4 Hz, Timoshenko 1078.8 Hz"), "{stdout}");
+    // Both beams' pinned–pinned resonances of the default track, printed
+    // (issue 31): the Timoshenko rail's in the measured 0.9–1.2 kHz.
+    let printed = |label: &str| -> f64 {
+        let line = stdout.lines().find(|l| l.contains(label)).unwrap_or_else(|| panic!("no {label} line: {stdout}"));
+        line.split_whitespace().find_map(|w| w.parse::<f64>().ok().filter(|&f| f > 300.0)).unwrap()
+    };
+    let (own, other) = (printed("pinned-pinned   "), printed("pinned-pinned with the timoshenko rail instead:"));
+    assert!((own - 1435.4).abs() < 0.2 && (900.0..=1200.0).contains(&other) && (other - 1078.8).abs() < 0.2, "{own} Hz, {other} Hz");
     let csv = read_csv(&dir.join("receptance.csv"));
     let columns = ["frequency_hz", "sleeper_magnitude_m_per_n", "sleeper_phase_deg", "midspan_magnitude_m_per_n", "midspan_phase_deg"];
     assert_eq!(csv.header[..5], columns);

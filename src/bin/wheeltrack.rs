@@ -203,6 +203,7 @@ macro_rules! say {
 /// written, and the figure is written whole (a temporary file renamed), so a
 /// bad file leaves no partial output.
 fn receptance(file: Option<&Path>, out: &Path, sleepers: usize, distance: Option<f64>, (from, to, points): (f64, f64, usize)) -> wheeltrack::Result<()> {
+    use wheeltrack::params::RailBeam;
     use wheeltrack::receptance::{pinned_pinned_euler_bernoulli, pinned_pinned_timoshenko, receptance, ReceptanceSpec};
     let (params, source) = match file {
         Some(f) => (wheeltrack::scenario::Scenario::load(f)?.params, f.display().to_string()),
@@ -244,6 +245,19 @@ fn receptance(file: Option<&Path>, out: &Path, sleepers: usize, distance: Option
             100.0 * x.energy[1],
             100.0 * x.energy[2]
         );
+    }
+    // The same track's pinned–pinned resonance with the other beam, on a
+    // coarse grid about it (the golden section refines it): both beams'
+    // figures side by side, as measured receptances are compared with them.
+    let mut other = params.clone();
+    other.track.rail_beam = match params.track.rail_beam {
+        RailBeam::EulerBernoulli => RailBeam::Timoshenko,
+        RailBeam::Timoshenko => RailBeam::EulerBernoulli,
+    };
+    let coarse = ReceptanceSpec { frequencies: ReceptanceSpec::log_grid(300.0, 3000.0, 40), ..spec };
+    let other_pinned = receptance(&other, &coarse)?.resonances.into_iter().find(|x| x.kind == "pinned-pinned");
+    if let Some(x) = other_pinned {
+        say!("  pinned-pinned with the {} rail instead: {:8.1} Hz", other.track.rail_beam.name(), x.frequency);
     }
     say!(
         "  free pinned-pinned span between rigid supports, closed form: Euler-Bernoulli {:.1} Hz, Timoshenko {:.1} Hz (this track's rail: {})",
