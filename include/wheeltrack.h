@@ -151,7 +151,7 @@ typedef int fmi2StatusKind;
 // `track.sleepers` (parameter Integer): number of sleepers m, in 1..=2000
 #define WT_VR_TRACK_SLEEPERS 7
 
-// `track.modes` (parameter Integer): number of assumed sine modes of the rail n: 0 (the default) for 3 per span, 3·(track.sleepers + 1); else at least 2 per span, 2·(track.sleepers + 1), and at most 6003
+// `track.modes` (parameter Integer): number of assumed sine modes of the rail n: 0 (the default) for 3 per span, 3·(track.sleepers + 1) (12 per span for track.rail_beam = 1, the Timoshenko rail); else at least 2 per span, 2·(track.sleepers + 1), and at most 6003
 #define WT_VR_TRACK_MODES 8
 
 // `track.railpad_stiffness` (parameter Real, N/m): rail pad stiffness k_t (> 0)

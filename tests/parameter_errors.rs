@@ -339,7 +339,7 @@ fn modes_follow_the_sleepers_unless_given() {
         let e = Simulation::new(coarse).unwrap_err();
         assert_invalid(Err::<(), _>(e.clone()), "track.modes", shown, "at least 2 per span, 2·(track.sleepers + 1) = 202");
         let message = e.to_string();
-        assert!(message.contains("under-resolve") && message.contains("1.8 % low"), "{message}");
+        assert!(message.contains("under-resolve") && message.contains("1.6–1.8 % low"), "{message}");
     }
     let mut two = p.clone();
     two.track.modes = Some(202);

@@ -18,7 +18,7 @@ pub const WT_VR_TRACK_POISSON_RATIO: fmi2ValueReference = 5;
 pub const WT_VR_TRACK_SLEEPER_SPACING: fmi2ValueReference = 6;
 /// `track.sleepers` (parameter Integer): number of sleepers m, in 1..=2000
 pub const WT_VR_TRACK_SLEEPERS: fmi2ValueReference = 7;
-/// `track.modes` (parameter Integer): number of assumed sine modes of the rail n: 0 (the default) for 3 per span, 3·(track.sleepers + 1); else at least 2 per span, 2·(track.sleepers + 1), and at most 6003
+/// `track.modes` (parameter Integer): number of assumed sine modes of the rail n: 0 (the default) for 3 per span, 3·(track.sleepers + 1) (12 per span for track.rail_beam = 1, the Timoshenko rail); else at least 2 per span, 2·(track.sleepers + 1), and at most 6003
 pub const WT_VR_TRACK_MODES: fmi2ValueReference = 8;
 /// `track.railpad_stiffness` (parameter Real, N/m): rail pad stiffness k_t (> 0)
 pub const WT_VR_TRACK_RAILPAD_STIFFNESS: fmi2ValueReference = 9;

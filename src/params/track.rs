@@ -127,7 +127,7 @@ pub const DEFAULT_TIMOSHENKO_MODES_PER_SPAN: usize = 12;
 
 /// Fewest assumed modes per span `track.modes` may give. With fewer the rail
 /// is under-resolved: the static deflection under a load at mid-span
-/// (V1-style, against the FE rail with 16 elements per span) is 1.8 % low
+/// (V1-style, against the FE rail with 16 elements per span) is 1.6–1.8 % low
 /// with one mode per span, 0.32 % with two and 0.04 % with three, on 14 and
 /// on 100 sleepers alike; 45 modes on 100 sleepers (0.45 per span) are 11.7 % low.
 pub const MIN_MODES_PER_SPAN: usize = 2;
@@ -280,8 +280,9 @@ impl TrackParams {
                 given,
                 &format!(
                     "at least {MIN_MODES_PER_SPAN} per span, {MIN_MODES_PER_SPAN}·(track.sleepers + 1) = {least} for track.sleepers = {m}: \
-                     fewer under-resolve the rail (its static deflection under a load at mid-span is 1.8 % low with 1 mode per span, \
-                     0.3 % with 2 and 0.04 % with 3); leave track.modes out for the default {DEFAULT_MODES_PER_SPAN} per span ({})",
+                     fewer under-resolve the rail (its static deflection under a load at mid-span is 1.6–1.8 % low with 1 mode per span, \
+                     0.3 % with 2 and 0.04 % with 3; the Timoshenko rail's converges more slowly, model.md §2.3); leave track.modes out for the default \
+                     {DEFAULT_MODES_PER_SPAN} per span ({}; {DEFAULT_TIMOSHENKO_MODES_PER_SPAN} for the Timoshenko rail)",
                     DEFAULT_MODES_PER_SPAN * (m + 1)
                 ),
             ));
