@@ -5,6 +5,7 @@
 mod contact;
 pub(crate) mod irregularity;
 mod ranges;
+mod sections;
 mod solver;
 mod track;
 mod vehicle;
@@ -13,6 +14,7 @@ mod wheels;
 pub use contact::*;
 pub use irregularity::{Generation, IrregularitySpec, RailProfile, RailSpectrum};
 pub use ranges::*;
+pub use sections::{shear_between, SleeperSupport, TrackSection, TrackVoid, MAX_SECTIONS, VOID_GAP};
 pub use solver::*;
 pub use track::*;
 pub use vehicle::*;
@@ -163,6 +165,13 @@ impl Params {
                     "solver.method",
                     "exact_linear",
                     "rk4, exponential_rk4 or auto with track.kind = moving (the moving window moves and absorbs between Runge–Kutta steps)",
+                ));
+            }
+            if self.track.sleeper_supports().is_some() {
+                return Err(Error::invalid(
+                    "solver.method",
+                    "exact_linear",
+                    "rk4, exponential_rk4 or auto with track.sections or track.voids (exact_linear's blocks are the sine harmonics of identical sleepers; auto runs exponential_rk4 there)",
                 ));
             }
             let t = &self.modelled_track();
@@ -507,7 +516,9 @@ impl Params {
                 let applies = ExactLinearLimits::check(t.mode_count(), t.sleepers, t.rail_length(), self.solver.step).is_ok();
                 // The moving track's window moves and absorbs between the
                 // steps of a Runge–Kutta integrator (model.md §2.1).
-                if self.vehicle.model == VehicleModel::MovingForce && applies && self.track.kind == TrackKind::Finite {
+                // Per-sleeper supports break its blocks (model.md §2.3).
+                let uniform = self.track.sections.is_empty() && self.track.voids.is_empty() || self.track.sleeper_supports().is_none();
+                if self.vehicle.model == VehicleModel::MovingForce && applies && self.track.kind == TrackKind::Finite && uniform {
                     IntegrationMethod::ExactLinear
                 } else {
                     IntegrationMethod::ExponentialRk4
@@ -524,7 +535,7 @@ impl Params {
     /// `(c_s + c_g + 4c_b)/m_b`; and the wheel on its contact spring at 8
     /// static wheel loads, `sqrt(k_c/m_w)` ([`Self::contact_stiffness`]).
     pub fn support_rate(&self) -> f64 {
-        let t = &self.track;
+        let t = &self.track.bounding_support();
         let sleeper = ((t.railpad_stiffness + t.ballast_stiffness) / t.sleeper_mass)
             .sqrt()
             .max((t.railpad_damping + t.ballast_damping) / t.sleeper_mass);
@@ -577,8 +588,9 @@ impl Params {
         let spans = t.sleepers as f64 + 1.0;
         let aliasing = (t.mode_count() as f64 / spans).ceil() * spans / 2.0;
         let modal_mass = t.rail_mass_per_length() * t.rail_length() / 2.0;
-        let pad_inverse_mass = aliasing / modal_mass + 1.0 / t.sleeper_mass;
-        let pad = (t.railpad_damping * pad_inverse_mass).max((t.railpad_stiffness * pad_inverse_mass).sqrt());
+        let s = self.track.bounding_support();
+        let pad_inverse_mass = aliasing / modal_mass + 1.0 / s.sleeper_mass;
+        let pad = (s.railpad_damping * pad_inverse_mass).max((s.railpad_stiffness * pad_inverse_mass).sqrt());
         let contact = match self.vehicle.model {
             VehicleModel::MovingForce => 0.0,
             _ => {

@@ -4,6 +4,7 @@
 //! irregularity along the track.
 
 use super::irregularity::IrregularitySpec;
+use super::sections::{SleeperSupport, TrackSection, TrackVoid};
 use super::ranges::{
     count, in_range, within, Range, AREA, DAMPING, DENSITY, POISSON_RATIO, RAIL_DAMPING_RATIO, SECOND_MOMENT, SHEAR_STIFFNESS, SLEEPER_SPACING,
     STIFFNESS, TRACK_MASS, YOUNGS_MODULUS,
@@ -92,6 +93,13 @@ pub struct TrackParams {
     /// `[track.irregularity]`); default none. Must be loaded
     /// ([`crate::rail::IrregularitySpec::load`]) before validation.
     pub irregularity: Option<IrregularitySpec>,
+    /// Ranges of the track with support properties of their own
+    /// (`[[track.sections]]`, model.md §2.3, [`TrackSection`]); default none.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub sections: Vec<TrackSection>,
+    /// Hanging sleepers (`[[track.voids]]`, model.md §2.3, [`TrackVoid`]); default none.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub voids: Vec<TrackVoid>,
 }
 
 /// `track.sleepers`: `1..=MAX_SLEEPERS`.
@@ -146,6 +154,8 @@ impl Default for TrackParams {
             passage_sleepers: DEFAULT_PASSAGE_SLEEPERS,
             allow_under_resolved_modes: false,
             irregularity: None,
+            sections: Vec::new(),
+            voids: Vec::new(),
         }
     }
 }
@@ -175,6 +185,43 @@ impl TrackParams {
     /// Position of sleeper `j` (1-based), m.
     pub fn sleeper_position(&self, j: usize) -> f64 {
         j as f64 * self.sleeper_spacing
+    }
+
+    /// The supports of a sleeper outside every section (model.md §2 Table 1 values as given).
+    pub fn own_support(&self) -> SleeperSupport {
+        SleeperSupport {
+            railpad_stiffness: self.railpad_stiffness,
+            railpad_damping: self.railpad_damping,
+            sleeper_mass: self.sleeper_mass,
+            ballast_stiffness: self.ballast_stiffness,
+            ballast_damping: self.ballast_damping,
+            ballast_mass: self.ballast_mass,
+            subgrade_stiffness: self.subgrade_stiffness,
+            subgrade_damping: self.subgrade_damping,
+            shear_stiffness: self.shear_stiffness,
+            shear_damping: self.shear_damping,
+            gap: None,
+        }
+    }
+
+    /// Every sleeper's supports (sleeper `j` at index `j − 1`) with the
+    /// sections and voids applied, or `None` where they are all
+    /// [`Self::own_support`] (model.md §2.3). For validated parameters.
+    pub fn sleeper_supports(&self) -> Option<Vec<SleeperSupport>> {
+        if self.sections.is_empty() && self.voids.is_empty() {
+            return None;
+        }
+        super::sections::sleeper_supports(self.own_support(), &self.sections, &self.voids, self.sleepers, self.sleeper_spacing)
+    }
+
+    /// The stiffest, most damped and lightest supports of any sleeper, field
+    /// by field (the track's own where it is uniform): what bounds the
+    /// integrators' steps (`Params::support_rate`, `Params::coupling_rate`).
+    pub fn bounding_support(&self) -> SleeperSupport {
+        match self.sleeper_supports() {
+            None => self.own_support(),
+            Some(all) => super::sections::bounding(&all),
+        }
     }
 
     /// Checks every field; the error names the first parameter out of range.
@@ -209,6 +256,11 @@ impl TrackParams {
         if self.passage_sleepers != 0 && !PASSAGE_SLEEPERS.contains(self.passage_sleepers as f64) {
             return Err(Error::invalid("track.passage_sleepers", self.passage_sleepers, &format!("0 (no sensor passages) or an integer in 40..={MAX_WINDOW_SLEEPERS}")));
         }
+        if self.kind == TrackKind::Moving && !(self.sections.is_empty() && self.voids.is_empty()) {
+            let key = if self.sections.is_empty() { "track.voids" } else { "track.sections" };
+            return Err(Error::invalid("track.kind", "moving", &format!("finite when {key} are given (the moving track does not carry them yet)")));
+        }
+        super::sections::validate(&self.sections, &self.voids, self.sleepers, self.sleeper_spacing)?;
         if let Some(spec) = &self.irregularity {
             spec.validate()?;
             match &spec.profile {

@@ -148,6 +148,13 @@ impl System {
 
     /// [`Self::static_equilibrium`] and what it cost.
     pub fn static_equilibrium_with_stats(&self, s: f64) -> Result<(Vec<f64>, StaticStats)> {
+        // Residuals are weighed by one mass per layer (the supports' state
+        // is their harmonics); the equilibrium does not depend on the masses.
+        if let Some(track) = self.track.with_uniform_support_masses() {
+            let mut twin = self.clone();
+            twin.track = track;
+            return twin.static_equilibrium_with_stats(s);
+        }
         let lay = self.layout;
         let track_len = lay.vehicle_start();
         let mut y = vec![0.0; lay.len()];
@@ -225,6 +232,13 @@ impl System {
         }
         self.rhs(y, &mut st.derivative, ws);
         stats.rhs_evaluations += 1;
+        // Hanging sleepers (model.md §2.3): the Jacobian takes each gap
+        // closed or open as it is at `y`.
+        if self.track.has_gaps() {
+            for b in 0..lay.blocks {
+                self.track.freeze_gaps(lay.block_state(y, 0, b), &mut st.track);
+            }
+        }
         for ((r, a), mass) in st.residual.iter_mut().zip(&st.derivative[np..2 * np]).zip(&st.masses) {
             *r = a * mass;
         }

@@ -29,8 +29,10 @@
 
 use crate::error::{Error, Result};
 use crate::outputs::{Outputs, WheelOutputs, MAX_WHEELS};
-use crate::params::{Params, TrackParams, VehicleModel};
+use crate::params::{shear_between, Params, SleeperSupport, TrackParams, VehicleModel};
 use crate::simulation::Driver;
+
+mod gaps;
 
 /// Default number of elements per sleeper span (model.md §9).
 pub const DEFAULT_ELEMENTS_PER_SPAN: usize = 8;
@@ -228,8 +230,10 @@ pub struct FeTrack {
     /// Per node: index of the deflection (None at the pinned ends) and of the rotation.
     nodes: Vec<(Option<usize>, usize)>,
     supports: Vec<SleeperDofs>,
-    railpad_stiffness: f64,
-    railpad_damping: f64,
+    /// Each sleeper's support values (model.md §2.3); a hanging sleeper's
+    /// ballast spring is not in the matrices but a force of its own
+    /// ([`Self::ballast_force`]).
+    sleeper_supports: Vec<SleeperSupport>,
     mass: SymmetricBand,
     damping: SymmetricBand,
     stiffness: SymmetricBand,
@@ -338,20 +342,26 @@ impl FeTrack {
             m.add(j, j, k);
             m.add(i, j, -k);
         };
+        // Each sleeper's own values: the track's, or its section's (model.md §2.3).
+        let sleeper_supports = track.sleeper_supports().unwrap_or_else(|| vec![track.own_support(); track.sleepers]);
         for (j, s) in supports.iter().enumerate() {
             let w = nodes[s.node].0.expect("sleeper nodes are interior");
-            mass.add(s.sleeper, s.sleeper, track.sleeper_mass);
-            mass.add(s.ballast, s.ballast, track.ballast_mass);
-            spring(&mut stiffness, w, s.sleeper, track.railpad_stiffness);
-            spring(&mut damping, w, s.sleeper, track.railpad_damping);
-            spring(&mut stiffness, s.sleeper, s.ballast, track.ballast_stiffness);
-            spring(&mut damping, s.sleeper, s.ballast, track.ballast_damping);
-            stiffness.add(s.ballast, s.ballast, track.subgrade_stiffness);
-            damping.add(s.ballast, s.ballast, track.subgrade_damping);
+            let t = &sleeper_supports[j];
+            mass.add(s.sleeper, s.sleeper, t.sleeper_mass);
+            mass.add(s.ballast, s.ballast, t.ballast_mass);
+            spring(&mut stiffness, w, s.sleeper, t.railpad_stiffness);
+            spring(&mut damping, w, s.sleeper, t.railpad_damping);
+            if t.gap.is_none() {
+                spring(&mut stiffness, s.sleeper, s.ballast, t.ballast_stiffness);
+                spring(&mut damping, s.sleeper, s.ballast, t.ballast_damping);
+            }
+            stiffness.add(s.ballast, s.ballast, t.subgrade_stiffness);
+            damping.add(s.ballast, s.ballast, t.subgrade_damping);
             // Shear coupling: one spring per neighbouring pair gives K of eq. 8.
             if let Some(next_support) = supports.get(j + 1) {
-                spring(&mut stiffness, s.ballast, next_support.ballast, track.shear_stiffness);
-                spring(&mut damping, s.ballast, next_support.ballast, track.shear_damping);
+                let u = &sleeper_supports[j + 1];
+                spring(&mut stiffness, s.ballast, next_support.ballast, shear_between(t.shear_stiffness, u.shear_stiffness));
+                spring(&mut damping, s.ballast, next_support.ballast, shear_between(t.shear_damping, u.shear_damping));
             }
         }
 
@@ -363,8 +373,7 @@ impl FeTrack {
             element_length,
             nodes,
             supports,
-            railpad_stiffness: track.railpad_stiffness,
-            railpad_damping: track.railpad_damping,
+            sleeper_supports,
             mass,
             damping,
             stiffness,
@@ -465,9 +474,9 @@ impl FeTrack {
 
     /// Rail pad force at sleeper `j` (0-based), N, compression positive.
     pub fn railpad_force(&self, u: &[f64], v: &[f64], j: usize) -> f64 {
-        let s = self.supports[j];
-        self.railpad_stiffness * (self.rail_displacement_at_sleeper(u, j) - u[s.sleeper])
-            + self.railpad_damping * (self.rail_displacement_at_sleeper(v, j) - v[s.sleeper])
+        let (s, t) = (self.supports[j], &self.sleeper_supports[j]);
+        t.railpad_stiffness * (self.rail_displacement_at_sleeper(u, j) - u[s.sleeper])
+            + t.railpad_damping * (self.rail_displacement_at_sleeper(v, j) - v[s.sleeper])
     }
 
     /// Index of the sleeper (0-based) nearest to `x`.
@@ -476,8 +485,12 @@ impl FeTrack {
         (j.clamp(1, self.sleepers as i64) - 1) as usize
     }
 
-    /// Static DOF vector `u = K⁻¹ f` under a point force `force` at `x`.
+    /// Static DOF vector `u = K⁻¹ f` under a point force `force` at `x`
+    /// (with hanging sleepers: [`Self::static_solution_with_gaps`]).
     pub fn static_solution(&self, x: f64, force: f64) -> Result<Vec<f64>> {
+        if self.has_gaps() {
+            return self.static_solution_with_gaps(x, force);
+        }
         let factor = self.stiffness.cholesky().ok_or_else(|| Error::NoEquilibrium {
             reason: "the FE stiffness matrix is not positive definite".into(),
         })?;
@@ -486,6 +499,7 @@ impl FeTrack {
         factor.solve_in_place(&mut u);
         Ok(u)
     }
+
 }
 
 /// Static rail deflection under a point force `load` (N, downward) at `x`
@@ -527,6 +541,8 @@ pub struct FeSimulation {
     rhs: Vec<f64>,
     /// Scratch: a matrix–vector product.
     product: Vec<f64>,
+    /// Scratch of the hanging sleepers' iteration (model.md §2.3).
+    gap_trial: [Vec<f64>; 2],
 }
 
 impl FeSimulation {
@@ -593,6 +609,7 @@ impl FeSimulation {
             acceleration: vec![0.0; n],
             rhs: vec![0.0; n],
             product: vec![0.0; n],
+            gap_trial: [vec![0.0; n], vec![0.0; n]],
             track,
         })
     }
@@ -665,8 +682,12 @@ impl FeSimulation {
         for (r, p) in self.rhs.iter_mut().zip(&self.product) {
             *r -= p;
         }
-        self.effective.solve_in_place(&mut self.rhs);
-        self.acceleration.copy_from_slice(&self.rhs);
+        if self.track.has_gaps() {
+            self.track.gap_step(&self.effective, h, (&self.displacement, &self.velocity), &self.rhs, &mut self.acceleration, &mut self.gap_trial)?;
+        } else {
+            self.effective.solve_in_place(&mut self.rhs);
+            self.acceleration.copy_from_slice(&self.rhs);
+        }
         // Corrector: u = ũ + βh² ü, u̇ = ṽ + γh ü.
         let cu = NEWMARK_BETA * h * h;
         let cv = NEWMARK_GAMMA * h;

@@ -23,6 +23,7 @@
 mod expansion;
 mod harmonics;
 mod kernels;
+mod supports;
 
 pub use expansion::{PatchExpansion, PatchScratch};
 pub use harmonics::{dot, sin_cos_series};
@@ -73,6 +74,9 @@ pub struct ModalTrack {
     /// The evaluation used by [`Self::accelerations_with`].
     pub pad_coupling: PadCoupling,
     layers: SupportLayers,
+    /// Each sleeper's own supports where they differ or a sleeper hangs
+    /// (model.md §2.3); `None`: every sleeper has `layers` (the fast path).
+    supports: Option<Box<supports::SleeperSupports>>,
 }
 
 /// Stiffness, damping and mass of the layers under each sleeper.
@@ -124,6 +128,8 @@ pub struct TrackWorkspace {
     /// The dense reference's supports at the sleepers: `Z_s`, `Ż_s`, `Z_b`,
     /// `Ż_b` and their accelerations.
     physical: [Vec<f64>; 6],
+    /// The per-sleeper supports' scratch (model.md §2.3).
+    supports: supports::SupportScratch,
 }
 
 /// How the pad coupling `Δq` and `ΔᵀF` is evaluated.
@@ -176,7 +182,7 @@ impl ModalTrack {
         }
         let harmonic_norm = harmonic_norm(m);
         let end_harmonic: Vec<f64> = (1..=m).map(|r| sleeper_sine(r, m) / harmonic_norm).collect();
-        ModalTrack {
+        let mut track = ModalTrack {
             railpad_diagonal,
             sine,
             sine_stride,
@@ -205,7 +211,12 @@ impl ModalTrack {
                 shear_stiffness: p.shear_stiffness,
                 shear_damping: p.shear_damping,
             },
+            supports: None,
+        };
+        if let Some(sleepers) = p.sleeper_supports() {
+            track.supports = Some(Box::new(supports::SleeperSupports::new(&track, sleepers)));
         }
+        track
     }
 
     /// `out = S x` for the DST-I matrix `S_rj = sin((r+1)(j+1)π/(m+1))` of
@@ -258,7 +269,7 @@ impl ModalTrack {
     /// A workspace sized for this track.
     pub fn workspace(&self) -> TrackWorkspace {
         let m = self.sleepers;
-        TrackWorkspace { railpad_force: vec![0.0; m], folded: vec![0.0; m], physical: std::array::from_fn(|_| vec![0.0; m]) }
+        TrackWorkspace { railpad_force: vec![0.0; m], folded: vec![0.0; m], physical: std::array::from_fn(|_| vec![0.0; m]), supports: supports::SupportScratch::new(m) }
     }
 
     /// Natural circular frequencies of the unsupported pinned rail,
@@ -304,6 +315,10 @@ impl ModalTrack {
 
     /// Rail pad force at sleeper `j` (0-based), N, compression positive.
     pub fn railpad_force(&self, pos: TrackState<'_>, vel: TrackState<'_>, j: usize) -> f64 {
+        if let Some(s) = &self.supports {
+            let relative = self.displacement_at_sleeper(pos.modal, j) - self.sleeper_displacement(pos, j);
+            return s.railpad_force(j, relative, self.displacement_at_sleeper(vel.modal, j) - self.sleeper_displacement(vel, j));
+        }
         let l = &self.layers;
         l.railpad_stiffness * (self.displacement_at_sleeper(pos.modal, j) - self.sleeper_displacement(pos, j))
             + l.railpad_damping * (self.displacement_at_sleeper(vel.modal, j) - self.sleeper_displacement(vel, j))
@@ -319,6 +334,13 @@ impl ModalTrack {
     /// bending `EI(kπ/L)⁴L/2` plus the pads' diagonal `k_t d_k`, and the
     /// modal damping plus `c_t d_k` ([`Self::railpad_diagonal`]).
     pub fn mode_stiffness_and_damping(&self) -> (Vec<f64>, Vec<f64>) {
+        if let Some(s) = &self.supports {
+            let (ks, cs) = s.pad_diagonals();
+            return (
+                self.modal_stiffness.iter().zip(ks).map(|(k, d)| k + d).collect(),
+                self.modal_damping.iter().zip(cs).map(|(c, d)| c + d).collect(),
+            );
+        }
         let l = &self.layers;
         let d = self.railpad_diagonal.as_slice();
         (
@@ -357,6 +379,9 @@ impl ModalTrack {
             acc_modal.copy_from_slice(load);
         }
         let acc = TrackAccelerations { modal: acc_modal, sleepers: acc.sleepers, ballast: acc.ballast };
+        if let Some(supports) = &self.supports {
+            return supports.add_support_accelerations(self, pos, vel, ws, acc, !rail_bending);
+        }
         match self.pad_coupling {
             PadCoupling::Folded => self.add_support_accelerations_by_harmonics(pos, vel, ws, acc, !rail_bending),
             PadCoupling::Dense => self.add_support_accelerations_dense(pos, vel, ws, acc, !rail_bending),
