@@ -1,0 +1,254 @@
+//! A track that varies along its length (model.md §2.3, issue 32):
+//! `[[track.sections]]` and `[[track.voids]]` against the finite element
+//! reference rail with the same supports (model.md §9), the fast path kept
+//! bit for bit where sections repeat the track, and bad input refused.
+//!
+//! `cargo test --release --test track_sections -- --nocapture` prints the figures.
+
+use wheeltrack::params::{IntegrationMethod, Params, Speed, TrackSection, TrackVoid};
+use wheeltrack::track::modal::TrackState;
+use wheeltrack::track::{FeSimulation, FeTrack};
+use wheeltrack::{Driver, Simulation};
+
+/// The moving force (250 kN) standing at `x` on the default 14-sleeper track.
+fn standing_force(x: f64) -> Params {
+    let mut p = Params::moving_force();
+    p.vehicle.initial_position = Some(x);
+    p.speed = Speed(0.0);
+    p
+}
+
+/// A soft spot: ballast and pads at a quarter of the track's over `[3.0, 6.0)` m (sleepers 5–9).
+fn soft_spot() -> TrackSection {
+    TrackSection { from: 3.0, to: 6.0, ballast_stiffness: Some(6e7), railpad_stiffness: Some(3e7), subgrade_stiffness: Some(2e7), ..Default::default() }
+}
+
+/// Positions and velocities of the track of a finite run's state.
+fn track_states<'a>(sim: &'a Simulation) -> (TrackState<'a>, TrackState<'a>) {
+    let (y, lay) = (sim.state(), sim.system().layout());
+    let np = lay.positions();
+    let view = |offset: usize| TrackState {
+        modal: &y[offset + lay.modal_range(0).start..offset + lay.modal_range(0).end],
+        sleepers: &y[offset + lay.sleeper_range(0).start..offset + lay.sleeper_range(0).end],
+        ballast: &y[offset + lay.ballast_range(0).start..offset + lay.ballast_range(0).end],
+    };
+    (view(0), view(np))
+}
+
+/// The modal run's pad force at every sleeper, N.
+fn modal_pad_forces(sim: &Simulation) -> Vec<f64> {
+    let (pos, vel) = track_states(sim);
+    let track = &sim.system().track;
+    (0..track.sleepers).map(|j| track.railpad_force(pos, vel, j)).collect()
+}
+
+/// Sections that repeat the track's own values change nothing, bit for
+/// bit: the half car over a 1 mm flat, every output of every sample.
+#[test]
+fn uniform_sections_equal_no_sections_bit_for_bit() {
+    let mut plain = Params::default();
+    plain.wheels[0].flats.truncate(1);
+    let mut same = plain.clone();
+    let t = &plain.track;
+    same.track.sections = vec![
+        TrackSection { from: 0.0, to: 4.0, ballast_stiffness: Some(t.ballast_stiffness), railpad_stiffness: Some(t.railpad_stiffness), ..Default::default() },
+        TrackSection {
+            from: 4.0,
+            to: 9.0,
+            sleeper_mass: Some(t.sleeper_mass),
+            shear_stiffness: Some(t.shear_stiffness),
+            shear_damping: Some(t.shear_damping),
+            subgrade_damping: Some(t.subgrade_damping),
+            ..Default::default()
+        },
+    ];
+    let mut a = Simulation::new(plain).unwrap();
+    let mut b = Simulation::new(same).unwrap();
+    assert!(!b.system().track.has_varying_supports(), "sections equal to the track's values must keep the fast path");
+    assert_eq!(a.state(), b.state());
+    for k in 1..=150 {
+        let t = k as f64 * 2e-4;
+        a.step_to(t).unwrap();
+        b.step_to(t).unwrap();
+        assert_eq!(format!("{:?}", a.outputs()), format!("{:?}", b.outputs()), "t = {t}");
+    }
+    assert_eq!(a.state(), b.state());
+}
+
+/// The per-sleeper path with every sleeper at the track's own values is
+/// the fast path to rounding: a half-car run, 30 ms.
+#[test]
+fn the_per_sleeper_path_with_identical_sleepers_is_the_fast_path() {
+    let mut p = Params::default();
+    p.wheels[0].flats.truncate(1);
+    // A section of one sleeper whose shear damping differs by an ulp
+    // makes the supports non-uniform without changing any figure.
+    p.track.sections = vec![TrackSection { from: 4.0, to: 4.5, shear_damping: Some(p.track.shear_damping * (1.0 + f64::EPSILON)), ..Default::default() }];
+    let mut varying = Simulation::new(p.clone()).unwrap();
+    assert!(varying.system().track.has_varying_supports());
+    p.track.sections.clear();
+    let mut fast = Simulation::new(p).unwrap();
+    let mut worst: f64 = 0.0;
+    let peak = 66.8e3 * 3.0;
+    for k in 1..=150 {
+        let t = k as f64 * 2e-4;
+        fast.step_to(t).unwrap();
+        varying.step_to(t).unwrap();
+        let (a, b) = (fast.outputs(), varying.outputs());
+        worst = worst.max((a.wheels[0].contact_force - b.wheels[0].contact_force).abs()).max((a.railpad_observed_force - b.railpad_observed_force).abs());
+    }
+    eprintln!("per-sleeper path against the fast path: largest force difference {worst:.3e} N");
+    // Measured 3.9e-10 N (of about 1e5 N): rounding.
+    assert!(worst < 1e-11 * peak, "{worst:e} N");
+}
+
+/// The static rail deflection over a soft spot against the FE rail with
+/// the same supports: under the load on, beside and off the soft spot,
+/// within 1 % (and the pad forces within 1 % of the largest).
+#[test]
+fn static_deflection_over_a_soft_section_matches_fe() {
+    for x in [4.7, 3.1, 2.0, 6.3] {
+        let mut p = standing_force(x);
+        p.track.sections = vec![soft_spot()];
+        let sim = Simulation::new(p.clone()).unwrap();
+        let modal = sim.outputs().wheels[0].rail_displacement;
+        let fe = FeTrack::new(&p.track, 16).unwrap();
+        let u = fe.static_solution(x, p.vehicle.moving_force).unwrap();
+        let reference = fe.rail_displacement(&u, x);
+        let mut uniform = standing_force(x);
+        uniform.track.sections.clear();
+        let stiff = Simulation::new(uniform).unwrap().outputs().wheels[0].rail_displacement;
+        let pads = modal_pad_forces(&sim);
+        let zero = vec![0.0; fe.dofs()];
+        let fe_pads: Vec<f64> = (0..pads.len()).map(|j| fe.railpad_force(&u, &zero, j)).collect();
+        let largest = fe_pads.iter().fold(0.0f64, |a, f| a.max(f.abs()));
+        let pad_error = pads.iter().zip(&fe_pads).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max) / largest;
+        let error = (modal / reference - 1.0).abs();
+        eprintln!(
+            "soft spot, load at {x} m: modal {:.6} mm, FE {:.6} mm ({:.3} %), uniform track {:.6} mm; pad forces within {:.3} % of {:.1} kN",
+            modal * 1e3,
+            reference * 1e3,
+            100.0 * error,
+            stiff * 1e3,
+            100.0 * pad_error,
+            largest / 1e3
+        );
+        // Measured 0.028–0.062 %, pads within 0.006–0.025 %.
+        assert!(error < 0.01, "load at {x} m: {:.3} %", 100.0 * error);
+        assert!(pad_error < 0.01, "load at {x} m: pads {:.3} %", 100.0 * pad_error);
+        if x == 4.7 {
+            assert!(modal > 1.5 * stiff, "the soft spot deflects more: {modal} against {stiff}");
+        }
+    }
+}
+
+/// A hanging sleeper under the standing load, against the FE rail with the
+/// same unilateral support: gaps that close (the sleeper hangs from the
+/// rail, so it closes a gap up to about the rail's deflection, 2.4 mm) and
+/// one that stays open; the rail deflection under the load and the pad forces of
+/// the hanging sleeper and its neighbours within 2 %.
+#[test]
+fn a_hanging_sleeper_statically_matches_fe() {
+    let x = 4.2; // over sleeper 7
+    for (gap, closes) in [(0.1e-3, true), (1e-3, true), (2e-3, true), (4e-3, false), (0.0, true)] {
+        let mut p = standing_force(x);
+        p.track.voids = vec![TrackVoid { sleeper: Some(7), at: None, gap }];
+        let sim = Simulation::new(p.clone()).unwrap();
+        let modal = sim.outputs().wheels[0].rail_displacement;
+        let (pos, _) = track_states(&sim);
+        assert_eq!(sim.system().track.gap_closed(pos, 6), closes, "gap {gap}");
+        let fe = FeTrack::new(&p.track, 16).unwrap();
+        let u = fe.static_solution(x, p.vehicle.moving_force).unwrap();
+        assert_eq!(fe.gap_closed(&u, 6), closes, "FE, gap {gap}");
+        let reference = fe.rail_displacement(&u, x);
+        let pads = modal_pad_forces(&sim);
+        let zero = vec![0.0; fe.dofs()];
+        let error = (modal / reference - 1.0).abs();
+        eprint!("hanging sleeper 7, gap {:.1} mm ({}): rail {:.5} mm against FE {:.5} mm ({:.3} %); pads", gap * 1e3, if closes { "closed" } else { "open" }, modal * 1e3, reference * 1e3, 100.0 * error);
+        // Measured 0.025–0.048 %; pads 0.009–0.18 % (the 2 mm gap's own, 30.6 kN).
+        assert!(error < 0.02, "gap {gap}: {:.3} %", 100.0 * error);
+        for j in [5, 6, 7] {
+            let f = fe.railpad_force(&u, &zero, j);
+            // Of the neighbours' force where the hanging sleeper's own is 0.
+            let e = (pads[j] - f).abs() / f.abs().max(fe.railpad_force(&u, &zero, 5).abs());
+            eprint!(" {}: {:.2} kN against {:.2} kN ({:.3} %)", j + 1, pads[j] / 1e3, f / 1e3, 100.0 * e);
+            assert!(e < 0.02, "gap {gap}, sleeper {}: {:.3} %", j + 1, 100.0 * e);
+        }
+        eprintln!();
+        if !closes {
+            // The hanging sleeper's pad only carries the sleeper itself (no weight: 0).
+            assert!(pads[6].abs() < 1e-6 * pads[5], "an open gap carries nothing: {}", pads[6]);
+        }
+    }
+}
+
+/// The peak pad forces of a hanging sleeper's neighbours under the moving
+/// force passing at 100 km/h, against the FE rail (Newmark, 1e-5 s) with
+/// the same unilateral support: within 3 %.
+#[test]
+fn the_peak_pad_force_beside_a_hanging_sleeper_matches_fe() {
+    let mut p = Params::moving_force();
+    p.speed = Speed(100.0 / 3.6);
+    p.vehicle.initial_position = Some(1.2);
+    p.track.voids = vec![TrackVoid { sleeper: Some(7), at: None, gap: 0.3e-3 }];
+    p.solver.step = 1e-5;
+    let mut modal = Simulation::new(p.clone()).unwrap();
+    assert_eq!(modal.integration_method(), IntegrationMethod::ExponentialRk4, "auto does not run exact_linear on varying supports");
+    let mut fe = FeSimulation::new(&p, 8, 1e-5).unwrap();
+    let sleepers = [5usize, 6, 7];
+    let (mut peak_modal, mut peak_fe) = ([0.0f64; 3], [0.0f64; 3]);
+    let mut closed_fe = false;
+    let end = (7.2 - 1.2) / p.speed.0;
+    let mut k = 0;
+    while (k as f64) * 1e-4 < end {
+        k += 1;
+        let t = k as f64 * 1e-4;
+        modal.step_to(t).unwrap();
+        fe.step_to(t).unwrap();
+        let pads = modal_pad_forces(&modal);
+        for (i, &j) in sleepers.iter().enumerate() {
+            peak_modal[i] = peak_modal[i].max(pads[j]);
+            peak_fe[i] = peak_fe[i].max(fe.track().railpad_force(fe.displacement(), fe.velocity(), j));
+        }
+        closed_fe |= fe.track().gap_closed(fe.displacement(), 6);
+    }
+    assert!(closed_fe, "the gap closes under the passing force");
+    for (i, &j) in sleepers.iter().enumerate() {
+        let e = (peak_modal[i] / peak_fe[i] - 1.0).abs();
+        eprintln!("passing force, hanging sleeper 7 (gap 0.3 mm): peak pad force at sleeper {}: modal {:.3} kN, FE {:.3} kN ({:.3} %)", j + 1, peak_modal[i] / 1e3, peak_fe[i] / 1e3, 100.0 * e);
+        // Measured 0.029 %, 0.038 %, 0.029 %.
+        assert!(e < 0.03, "sleeper {}: {:.3} %", j + 1, 100.0 * e);
+    }
+}
+
+/// `exact_linear` is refused where the supports vary, naming the method.
+#[test]
+fn exact_linear_is_refused_on_varying_supports() {
+    let mut p = Params::moving_force();
+    p.track.sections = vec![soft_spot()];
+    assert_eq!(p.integration_method(), IntegrationMethod::ExponentialRk4);
+    p.solver.method = IntegrationMethod::ExactLinear;
+    let e = p.validate().unwrap_err().to_string();
+    assert!(e.contains("solver.method") && e.contains("track.sections"), "{e}");
+}
+
+/// Bad sections and voids in a scenario file are refused naming the key.
+#[test]
+fn bad_sections_and_voids_in_a_scenario_are_refused_naming_the_key() {
+    let cases = [
+        ("[[track.sections]]\nfrom = 2.0\nto = 1.0\n", "track.sections[1].to"),
+        ("[[track.sections]]\nfrom = 1.0\nto = 20.0\n", "track.sections[1].to"),
+        ("[[track.sections]]\nfrom = 1.0\nto = 3.0\n[[track.sections]]\nfrom = 2.0\nto = 4.0\nballast_stiffness = 1e9\n", "track.sections[2].from"),
+        ("[[track.sections]]\nfrom = 1.0\nto = 3.0\nballast_stiffness = -1.0\n", "track.sections[1].ballast_stiffness"),
+        ("[[track.voids]]\nsleeper = 3\ngap = -1e-3\n", "track.voids[1].gap"),
+        ("[[track.voids]]\nsleeper = 30\ngap = 1e-3\n", "track.voids[1].sleeper"),
+        ("[[track.voids]]\nsleeper = 3\nat = 1.8\ngap = 1e-3\n", "track.voids[1].at"),
+        ("[track]\nkind = \"moving\"\n[[track.voids]]\nsleeper = 3\ngap = 1e-3\n", "track.kind"),
+    ];
+    for (track, key) in cases {
+        let text = format!("duration = 0.01\n{track}");
+        let result = wheeltrack::scenario::Scenario::from_toml_str(&text, "test.toml").and_then(|s| s.params.validate().map(|_| ()));
+        let e = result.expect_err(track).to_string();
+        assert!(e.contains(key), "{track}: {e}");
+    }
+}
