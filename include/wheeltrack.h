@@ -13,7 +13,7 @@
 #include <stddef.h>
 
 // Number of FMI variables.
-#define WT_VARIABLE_COUNT 2155
+#define WT_VARIABLE_COUNT 2171
 
 // Stop time of the default experiment (the default scenario's duration), s.
 #define WT_DEFAULT_STOP_TIME 0.12
@@ -6210,6 +6210,54 @@ typedef int fmi2StatusKind;
 
 // `wheel[32].velocity` (output Real, m/s): wheel centre velocity, downward positive (the moving force: the rail's velocity under it); with wheel[i].displacement what an outside vehicle's suspension acts on (vehicle.model = wheelsets)
 #define WT_VR_WHEEL32_VELOCITY 20555
+
+// `sensor[1].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+#define WT_VR_SENSOR1_GAP_CLOSED 20556
+
+// `sensor[2].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+#define WT_VR_SENSOR2_GAP_CLOSED 20557
+
+// `sensor[3].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+#define WT_VR_SENSOR3_GAP_CLOSED 20558
+
+// `sensor[4].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+#define WT_VR_SENSOR4_GAP_CLOSED 20559
+
+// `sensor[5].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+#define WT_VR_SENSOR5_GAP_CLOSED 20560
+
+// `sensor[6].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+#define WT_VR_SENSOR6_GAP_CLOSED 20561
+
+// `sensor[7].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+#define WT_VR_SENSOR7_GAP_CLOSED 20562
+
+// `sensor[8].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+#define WT_VR_SENSOR8_GAP_CLOSED 20563
+
+// `sensor[9].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+#define WT_VR_SENSOR9_GAP_CLOSED 20564
+
+// `sensor[10].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+#define WT_VR_SENSOR10_GAP_CLOSED 20565
+
+// `sensor[11].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+#define WT_VR_SENSOR11_GAP_CLOSED 20566
+
+// `sensor[12].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+#define WT_VR_SENSOR12_GAP_CLOSED 20567
+
+// `sensor[13].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+#define WT_VR_SENSOR13_GAP_CLOSED 20568
+
+// `sensor[14].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+#define WT_VR_SENSOR14_GAP_CLOSED 20569
+
+// `sensor[15].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+#define WT_VR_SENSOR15_GAP_CLOSED 20570
+
+// `sensor[16].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+#define WT_VR_SENSOR16_GAP_CLOSED 20571
 
 // `wheel[1].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 #define WT_VR_WHEEL1_IMPACT_COUNT 30001

@@ -91,6 +91,10 @@ pub struct SensorOutputs {
     pub railpad_force: f64,
     /// `sensor[k].covered`: whether the modelled track covers the sensor.
     pub covered: bool,
+    /// `sensor[k].gap_closed`: whether the sleeper nearest the sensor bears
+    /// on its ballast: a hanging sleeper's gap closed (model.md §2.3), and
+    /// always for a sleeper without a gap while the sensor is covered.
+    pub gap_closed: bool,
 }
 
 /// The largest contact force of one wheel so far, and when it occurred.
@@ -415,10 +419,48 @@ pub fn velocity_output_variables() -> impl Iterator<Item = &'static OutputVariab
     VELOCITIES.iter()
 }
 
+macro_rules! sensor_gap {
+    ($k:literal, $idx:literal) => {
+        OutputVariable { name: concat!("sensor[", $k, "].gap_closed"), unit: "", description: "true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)", boolean: true, wheel: 0, read: |o| if o.sensors[$idx].gap_closed { 1.0 } else { 0.0 } }
+    };
+}
+
+/// The sensors' gap states (issue 32): added after the velocities (CSV
+/// columns and FMI value references), so that none of theirs moves.
+static SENSOR_GAPS: [OutputVariable; MAX_SENSORS] = [
+    sensor_gap!(1, 0),
+    sensor_gap!(2, 1),
+    sensor_gap!(3, 2),
+    sensor_gap!(4, 3),
+    sensor_gap!(5, 4),
+    sensor_gap!(6, 5),
+    sensor_gap!(7, 6),
+    sensor_gap!(8, 7),
+    sensor_gap!(9, 8),
+    sensor_gap!(10, 9),
+    sensor_gap!(11, 10),
+    sensor_gap!(12, 11),
+    sensor_gap!(13, 12),
+    sensor_gap!(14, 13),
+    sensor_gap!(15, 14),
+    sensor_gap!(16, 15),
+];
+
+/// The outputs `sensor[k].gap_closed` of the first `count` sensors, after
+/// the velocities ([`all_output_variables`]).
+pub fn sensor_gap_output_variables(count: usize) -> impl Iterator<Item = &'static OutputVariable> {
+    SENSOR_GAPS[..count.min(MAX_SENSORS)].iter()
+}
+
 /// Every slot of every output, in the FMU's value reference order: the
-/// outputs, every sensor slot's, the accelerations, the velocities.
+/// outputs, every sensor slot's, the accelerations, the velocities, the
+/// sensors' gap states.
 pub fn fmu_output_variables() -> impl Iterator<Item = &'static OutputVariable> {
-    output_variables().chain(sensor_output_variables(MAX_SENSORS)).chain(acceleration_output_variables()).chain(velocity_output_variables())
+    output_variables()
+        .chain(sensor_output_variables(MAX_SENSORS))
+        .chain(acceleration_output_variables())
+        .chain(velocity_output_variables())
+        .chain(sensor_gap_output_variables(MAX_SENSORS))
 }
 
 /// Every output of a vehicle with `wheel_count` wheels and of the first
@@ -433,6 +475,7 @@ pub fn all_output_variables(wheel_count: usize, sensor_count: usize) -> impl Ite
         .chain(sensor_output_variables(sensor_count))
         .chain(acceleration_output_variables().filter(vehicle))
         .chain(velocity_output_variables().filter(vehicle))
+        .chain(sensor_gap_output_variables(sensor_count))
 }
 
 macro_rules! sensor_outputs {

@@ -192,12 +192,17 @@ fn the_peak_pad_force_beside_a_hanging_sleeper_matches_fe() {
     p.vehicle.initial_position = Some(1.2);
     p.track.voids = vec![TrackVoid { sleeper: Some(7), at: None, gap: 0.3e-3 }];
     p.solver.step = 1e-5;
+    // Sensors over the hanging sleeper and a neighbour: their gap states.
+    p.sensors = vec![wheeltrack::params::SensorParams { position: 4.2 }, wheeltrack::params::SensorParams { position: 3.6 }];
     let mut modal = Simulation::new(p.clone()).unwrap();
     assert_eq!(modal.integration_method(), IntegrationMethod::ExponentialRk4, "auto does not run exact_linear on varying supports");
     let mut fe = FeSimulation::new(&p, 8, 1e-5).unwrap();
     let sleepers = [5usize, 6, 7];
     let (mut peak_modal, mut peak_fe) = ([0.0f64; 3], [0.0f64; 3]);
     let mut closed_fe = false;
+    // The sensor's gap state: its changes, and the samples where it differs from the FE rail's.
+    let mut gap_states = vec![modal.outputs().sensors[0].gap_closed];
+    let mut disagreements = 0;
     let end = (7.2 - 1.2) / p.speed.0;
     let mut k = 0;
     while (k as f64) * 1e-4 < end {
@@ -211,8 +216,19 @@ fn the_peak_pad_force_beside_a_hanging_sleeper_matches_fe() {
             peak_fe[i] = peak_fe[i].max(fe.track().railpad_force(fe.displacement(), fe.velocity(), j));
         }
         closed_fe |= fe.track().gap_closed(fe.displacement(), 6);
+        let o = modal.outputs();
+        assert!(o.sensors[1].gap_closed && o.sensors[1].covered, "a sleeper without a gap bears on its ballast");
+        if *gap_states.last().unwrap() != o.sensors[0].gap_closed {
+            gap_states.push(o.sensors[0].gap_closed);
+        }
+        disagreements += usize::from(o.sensors[0].gap_closed != fe.track().gap_closed(fe.displacement(), 6));
     }
     assert!(closed_fe, "the gap closes under the passing force");
+    // Open before the force comes, closed while it passes, open again behind it.
+    assert_eq!(gap_states, [false, true, false], "sensor[1].gap_closed");
+    eprintln!("sensor over the hanging sleeper: gap states {gap_states:?}, {disagreements} samples of 1e-4 s differ from the FE rail's");
+    // Measured 0: the two agree at every sample.
+    assert!(disagreements <= 2, "{disagreements} samples differ");
     for (i, &j) in sleepers.iter().enumerate() {
         let e = (peak_modal[i] / peak_fe[i] - 1.0).abs();
         eprintln!("passing force, hanging sleeper 7 (gap 0.3 mm): peak pad force at sleeper {}: modal {:.3} kN, FE {:.3} kN ({:.3} %)", j + 1, peak_modal[i] / 1e3, peak_fe[i] / 1e3, 100.0 * e);

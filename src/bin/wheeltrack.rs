@@ -702,6 +702,11 @@ fn describe() {
         say!("  {:<width$}  {:<4} {}", v.name, v.unit, v.description);
     }
     say!();
+    say!("Each sensor's gap state (the last columns, for each defined sensor):");
+    for v in wheeltrack::outputs::sensor_gap_output_variables(1) {
+        say!("  {:<width$}  {:<4} {}", v.name.replace("[1]", "[k]"), "0/1", v.description);
+    }
+    say!();
     say!("Default parameters, as a scenario file (every key optional except duration):");
     say!();
     say_part!("{}", wheeltrack::scenario::default_parameters_toml());

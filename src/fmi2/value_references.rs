@@ -4058,6 +4058,38 @@ pub const WT_VR_WHEEL30_VELOCITY: fmi2ValueReference = 20553;
 pub const WT_VR_WHEEL31_VELOCITY: fmi2ValueReference = 20554;
 /// `wheel[32].velocity` (output Real, m/s): wheel centre velocity, downward positive (the moving force: the rail's velocity under it); with wheel[i].displacement what an outside vehicle's suspension acts on (vehicle.model = wheelsets)
 pub const WT_VR_WHEEL32_VELOCITY: fmi2ValueReference = 20555;
+/// `sensor[1].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+pub const WT_VR_SENSOR1_GAP_CLOSED: fmi2ValueReference = 20556;
+/// `sensor[2].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+pub const WT_VR_SENSOR2_GAP_CLOSED: fmi2ValueReference = 20557;
+/// `sensor[3].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+pub const WT_VR_SENSOR3_GAP_CLOSED: fmi2ValueReference = 20558;
+/// `sensor[4].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+pub const WT_VR_SENSOR4_GAP_CLOSED: fmi2ValueReference = 20559;
+/// `sensor[5].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+pub const WT_VR_SENSOR5_GAP_CLOSED: fmi2ValueReference = 20560;
+/// `sensor[6].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+pub const WT_VR_SENSOR6_GAP_CLOSED: fmi2ValueReference = 20561;
+/// `sensor[7].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+pub const WT_VR_SENSOR7_GAP_CLOSED: fmi2ValueReference = 20562;
+/// `sensor[8].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+pub const WT_VR_SENSOR8_GAP_CLOSED: fmi2ValueReference = 20563;
+/// `sensor[9].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+pub const WT_VR_SENSOR9_GAP_CLOSED: fmi2ValueReference = 20564;
+/// `sensor[10].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+pub const WT_VR_SENSOR10_GAP_CLOSED: fmi2ValueReference = 20565;
+/// `sensor[11].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+pub const WT_VR_SENSOR11_GAP_CLOSED: fmi2ValueReference = 20566;
+/// `sensor[12].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+pub const WT_VR_SENSOR12_GAP_CLOSED: fmi2ValueReference = 20567;
+/// `sensor[13].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+pub const WT_VR_SENSOR13_GAP_CLOSED: fmi2ValueReference = 20568;
+/// `sensor[14].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+pub const WT_VR_SENSOR14_GAP_CLOSED: fmi2ValueReference = 20569;
+/// `sensor[15].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+pub const WT_VR_SENSOR15_GAP_CLOSED: fmi2ValueReference = 20570;
+/// `sensor[16].gap_closed` (output Boolean): true while the sleeper nearest the wayside sensor bears on its ballast: a hanging sleeper's gap closed (track.voids), always for a sleeper without a gap (false when not covered)
+pub const WT_VR_SENSOR16_GAP_CLOSED: fmi2ValueReference = 20571;
 /// `wheel[1].impact_count` (output Integer): impacts so far (model.md 8.1): passages of a defect whose peak contact force reached impacts.threshold·P_w (P_w with body.external_force at initialization), the passage in progress counted once its peak so far reaches it (as at the end of a run); at most 2147483647
 pub const WT_VR_WHEEL1_IMPACT_COUNT: fmi2ValueReference = 30001;
 /// `wheel[1].impact_min` (output Real, 1): smallest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
@@ -4315,7 +4347,7 @@ pub const WT_VR_WHEEL32_IMPACT_MEAN: fmi2ValueReference = 30127;
 /// `wheel[32].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL32_IMPACT_MAX: fmi2ValueReference = 30128;
 /// Number of FMI variables.
-pub const WT_VARIABLE_COUNT: usize = 2155;
+pub const WT_VARIABLE_COUNT: usize = 2171;
 /// Stop time of the default experiment (the default scenario's duration), s.
 pub const WT_DEFAULT_STOP_TIME: f64 = 0.12;
 /// Communication step of the default experiment (the default scenario's output step), s.

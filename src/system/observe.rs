@@ -202,6 +202,7 @@ impl System {
                     rail_acceleration: acceleration,
                     railpad_force: self.track.railpad_force(pos, vel, *sleeper),
                     covered: true,
+                    gap_closed: self.track.gap_closed(pos, *sleeper),
                 };
                 if i == 0 {
                     *o = share;
@@ -209,6 +210,7 @@ impl System {
                     o.rail_displacement += share.rail_displacement;
                     o.rail_acceleration += share.rail_acceleration;
                     o.railpad_force += share.railpad_force;
+                    o.gap_closed &= share.gap_closed;
                 }
             }
         }
