@@ -961,6 +961,8 @@ enum fmi3Status fmi3ActivateModelPartition(fmi3Instance instance,
 #define WT3_SIZE_BODY_ACCELERATION 8
 #define WT3_VR_WHEEL_VELOCITY 20524
 #define WT3_SIZE_WHEEL_VELOCITY 32
+#define WT3_VR_SENSOR_GAP_CLOSED 20556
+#define WT3_SIZE_SENSOR_GAP_CLOSED 16
 #define WT3_VR_WHEEL_IMPACT_COUNT 30001
 #define WT3_SIZE_WHEEL_IMPACT_COUNT 32
 #define WT3_VR_WHEEL_IMPACT_MIN 30002
@@ -970,4 +972,4 @@ enum fmi3Status fmi3ActivateModelPartition(fmi3Instance instance,
 #define WT3_VR_WHEEL_IMPACT_MAX 30004
 #define WT3_SIZE_WHEEL_IMPACT_MAX 32
 // Number of FMI 3.0 variables (arrays counted once).
-#define WT3_VARIABLE_COUNT 210
+#define WT3_VARIABLE_COUNT 211

@@ -455,12 +455,15 @@ fn sensors_add_their_columns_and_only_theirs() {
         }))
         .chain(["wheel[1]", "wheel[2]", "bogie[1]", "body[1]"].map(|p| format!("{p}.acceleration")))
         .chain(["wheel[1]", "wheel[2]"].map(|p| format!("{p}.velocity")))
+        .chain((1..=2).map(|k| format!("sensor[{k}].gap_closed")))
         .collect();
     assert_eq!(csv.header, expected);
+    // No voids: the sleeper under a covered sensor bears on its ballast.
+    assert!(csv.column("sensor[1].gap_closed").iter().all(|&c| c == 1.0));
     // Sensor 1 stands on the rail (0, 9 m), sensor 2 beyond it: 0 and not covered.
     assert!(csv.column("sensor[1].covered").iter().all(|&c| c == 1.0));
     assert!(csv.column("sensor[1].railpad_force").iter().all(|&f| f > 10e3));
-    for name in ["sensor[2].covered", "sensor[2].rail_displacement", "sensor[2].rail_acceleration", "sensor[2].railpad_force"] {
+    for name in ["sensor[2].covered", "sensor[2].rail_displacement", "sensor[2].rail_acceleration", "sensor[2].railpad_force", "sensor[2].gap_closed"] {
         assert!(csv.column(name).iter().all(|&v| v == 0.0), "{name}");
     }
     // Without sensors: the columns of output_variables(), as before, then the accelerations and the velocities.

@@ -186,17 +186,18 @@ fn csv_columns_exist_only_for_the_defined_sensors() {
     let two = Scenario::from_toml_str("duration = 0.01\n[[sensors]]\nposition = 4.8\n[[sensors]]\nposition = 6\n", "b.toml").unwrap();
     let names: Vec<&str> = two.csv_columns(wheels).unwrap().iter().map(|c| c.name).collect();
     // The sensors' columns come after the vehicle's and the track's, before
-    // the accelerations and the wheels' velocities (added later, last).
+    // the accelerations and the wheels' velocities (added later), and
+    // their gap states after those (added last, issue 32).
     let accelerations = before.iter().filter(|c| c.name.ends_with(".acceleration")).count();
     assert_eq!(accelerations, 4, "the half car's wheels, bogie and body");
     let velocities = before.iter().filter(|c| c.name.ends_with(".velocity")).count();
     assert_eq!(velocities, 2, "the half car's wheels");
     let (vehicle, last) = before.split_at(before.len() - accelerations - velocities);
     let expected: Vec<&str> =
-        vehicle.iter().map(|c| c.name).chain(sensor_output_variables(2).map(|v| v.name)).chain(last.iter().map(|c| c.name)).collect();
+        vehicle.iter().map(|c| c.name).chain(sensor_output_variables(2).map(|v| v.name)).chain(last.iter().map(|c| c.name)).chain(["sensor[1].gap_closed", "sensor[2].gap_closed"]).collect();
     assert_eq!(names, expected);
     assert_eq!(
-        &names[names.len() - last.len() - 8..names.len() - last.len()],
+        &names[names.len() - last.len() - 10..names.len() - last.len() - 2],
         [
             "sensor[1].rail_displacement",
             "sensor[1].rail_acceleration",

@@ -34,36 +34,36 @@ pub struct TrackSection {
     /// `L = (m+1)·l`.
     pub to: f64,
     /// Rail pad stiffness `k_t` in the section, N/m. Default: the track's.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     pub railpad_stiffness: Option<f64>,
     /// Rail pad damping `c_t`, N·s/m. Default: the track's.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     pub railpad_damping: Option<f64>,
     /// Half sleeper mass `m_s`, kg. Default: the track's.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     pub sleeper_mass: Option<f64>,
     /// Ballast stiffness `k_s`, N/m. Default: the track's.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     pub ballast_stiffness: Option<f64>,
     /// Ballast damping `c_s`, N·s/m. Default: the track's.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     pub ballast_damping: Option<f64>,
     /// Ballast mass `m_b`, kg. Default: the track's.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     pub ballast_mass: Option<f64>,
     /// Subgrade stiffness `k_g`, N/m. Default: the track's.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     pub subgrade_stiffness: Option<f64>,
     /// Subgrade damping `c_g`, N·s/m. Default: the track's.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     pub subgrade_damping: Option<f64>,
     /// Ballast shear stiffness `k_b` of the sleepers in the section, N/m
     /// (the shear spring between two ballast blocks is half each block's:
     /// their values in series, model.md §2.3). Default: the track's.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     pub shear_stiffness: Option<f64>,
     /// Ballast shear damping `c_b`, N·s/m (in series as `k_b`). Default: the track's.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     pub shear_damping: Option<f64>,
 }
 
@@ -73,10 +73,10 @@ pub struct TrackSection {
 #[serde(deny_unknown_fields)]
 pub struct TrackVoid {
     /// The sleeper's index `j` (1-based, at `x = j·l`). Give this or `at`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     pub sleeper: Option<usize>,
     /// The sleeper nearest this position, m. Give this or `sleeper`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     pub at: Option<f64>,
     /// The gap `g` between the sleeper and its ballast at the unloaded
     /// track's datum, m: the ballast spring carries force only once the

@@ -95,10 +95,8 @@ pub struct TrackParams {
     pub irregularity: Option<IrregularitySpec>,
     /// Ranges of the track with support properties of their own
     /// (`[[track.sections]]`, model.md §2.3, [`TrackSection`]); default none.
-    #[serde(skip_serializing_if = "Vec::is_empty")]
     pub sections: Vec<TrackSection>,
     /// Hanging sleepers (`[[track.voids]]`, model.md §2.3, [`TrackVoid`]); default none.
-    #[serde(skip_serializing_if = "Vec::is_empty")]
     pub voids: Vec<TrackVoid>,
 }
 
