@@ -13,7 +13,7 @@
 #include <stddef.h>
 
 // Number of FMI variables.
-#define WT_VARIABLE_COUNT 2171
+#define WT_VARIABLE_COUNT 2173
 
 // Stop time of the default experiment (the default scenario's duration), s.
 #define WT_DEFAULT_STOP_TIME 0.12
@@ -4347,6 +4347,12 @@ typedef int fmi2StatusKind;
 
 // `wheel[32].offset` (parameter Real, m): vehicle.model = 4: distance of wheelset 32 behind wheel 1 along the rail, in [0, 2000] m, greater than wheel[31].offset for the wheelsets in use; default 77.5 m (2.5 m apart: two wheelsets stand as the half car's)
 #define WT_VR_WHEEL32_OFFSET 1406
+
+// `track.sections` (parameter String): ranges of the track with support properties of their own (docs/model.md 2.3): a TOML inline array of tables with the keys of [[track.sections]], e.g. [{from = 30.0, to = 50.0, ballast_stiffness = 9.6e8}] (from, to in m on the sleeper numbering x = j·l; any of railpad_stiffness, railpad_damping, sleeper_mass, ballast_stiffness, ballast_damping, ballast_mass, subgrade_stiffness, subgrade_damping, shear_stiffness, shear_damping); empty = none
+#define WT_VR_TRACK_SECTIONS 1407
+
+// `track.voids` (parameter String): hanging sleepers (docs/model.md 2.3): a TOML inline array of tables with the keys of [[track.voids]], e.g. [{sleeper = 7, gap = 1e-3}] (sleeper index j or at, a position in m; gap in [0, 0.05] m: the ballast carries no force until the sleeper has moved down by it); empty = none
+#define WT_VR_TRACK_VOIDS 1408
 
 // `speed` (input Real, m/s): vehicle speed v, in [0, 150] m/s; may change at every communication point
 #define WT_VR_SPEED 10001

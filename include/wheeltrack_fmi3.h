@@ -906,6 +906,8 @@ enum fmi3Status fmi3ActivateModelPartition(fmi3Instance instance,
 #define WT3_VR_VEHICLE_WHEELSETS 1374
 #define WT3_VR_WHEEL_OFFSET 1375
 #define WT3_SIZE_WHEEL_OFFSET 32
+#define WT3_VR_TRACK_SECTIONS 1407
+#define WT3_VR_TRACK_VOIDS 1408
 #define WT3_VR_SPEED 10001
 #define WT3_VR_WHEEL_RAIL_IRREGULARITY 10002
 #define WT3_SIZE_WHEEL_RAIL_IRREGULARITY 32
@@ -972,4 +974,4 @@ enum fmi3Status fmi3ActivateModelPartition(fmi3Instance instance,
 #define WT3_VR_WHEEL_IMPACT_MAX 30004
 #define WT3_SIZE_WHEEL_IMPACT_MAX 32
 // Number of FMI 3.0 variables (arrays counted once).
-#define WT3_VARIABLE_COUNT 211
+#define WT3_VARIABLE_COUNT 213

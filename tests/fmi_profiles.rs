@@ -319,3 +319,42 @@ fn bad_rail_generation_parameters_are_named() {
     assert_eq!(items.iter().skip(1).map(|i| i.0).collect::<Vec<_>>(), names);
     assert_eq!(items.iter().map(|i| i.1).collect::<Vec<_>>(), [0, 1, 2, 3, 4]);
 }
+
+/// Issue 32: `track.sections` and `track.voids` are String parameters
+/// holding the scenario tables as TOML inline arrays; the run is the Rust
+/// API's bit for bit, and bad text or a bad section is refused at
+/// fmi2ExitInitializationMode naming the parameter.
+#[test]
+fn sections_and_voids_as_string_parameters_drive_the_run() {
+    let dir = resources("sections");
+    let sections = "[{from = 3.0, to = 6.0, ballast_stiffness = 6e7, railpad_stiffness = 3e7}]";
+    let voids = "[{sleeper = 9, gap = 0.5e-3}]";
+    let fmu = instance(&dir, "sections");
+    assert_eq!(set_string(&fmu, "track.sections", sections), fmi2OK);
+    assert_eq!(set_string(&fmu, "track.voids", voids), fmi2OK);
+    let peak = peak_after(&fmu, 0.02);
+    assert_eq!(get_string(&fmu, "track.sections"), sections);
+    let mut params = wheeltrack::Params::default();
+    params.wheels[0].flats.clear();
+    params.track.sections = vec![wheeltrack::params::TrackSection { from: 3.0, to: 6.0, ballast_stiffness: Some(6e7), railpad_stiffness: Some(3e7), ..Default::default() }];
+    params.track.voids = vec![wheeltrack::params::TrackVoid { sleeper: Some(9), at: None, gap: 0.5e-3 }];
+    let mut sim = wheeltrack::Simulation::new(params).unwrap();
+    for k in 1..=20 {
+        wheeltrack::Driver::step_to(&mut sim, k as f64 * 1e-3).unwrap();
+    }
+    assert_eq!(peak, wheeltrack::Driver::outputs(&sim).wheels[0].peak_contact_force);
+    let plain = instance(&dir, "plain");
+    assert_ne!(peak_after(&plain, 0.02), peak, "the sections change the run");
+    for (name, text, expected) in [
+        ("track.sections", "[{from = 3.0, to = 2.0}]", "track.sections[1].to"),
+        ("track.sections", "not toml", "track.sections"),
+        ("track.voids", "[{sleeper = 40, gap = 1e-3}]", "track.voids[1].sleeper"),
+    ] {
+        let bad = instance(&dir, "bad");
+        assert_eq!(set_string(&bad, name, text), fmi2OK);
+        assert_eq!(bad.setup(0.0, None), fmi2OK);
+        assert_eq!(bad.enter_init(), fmi2OK);
+        assert_eq!(bad.exit_init(), fmi2Error, "{name} = {text}");
+        assert!(bad.log.text().contains(expected), "{name} = {text}: {}", bad.log.text());
+    }
+}

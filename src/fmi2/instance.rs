@@ -746,6 +746,8 @@ impl Instance {
             && self.config.flats == saved.config.flats
             && self.config.profile_files == saved.config.profile_files
             && self.config.rail_file == saved.config.rail_file
+            && self.config.sections_text == saved.config.sections_text
+            && self.config.voids_text == saved.config.voids_text
             && self.config.profile_max_order == saved.config.profile_max_order
             && self.config.sensor_count == saved.config.sensor_count
             && self.config.sensor_positions == saved.config.sensor_positions;

@@ -2816,6 +2816,10 @@ pub const WT_VR_WHEEL30_OFFSET: fmi2ValueReference = 1404;
 pub const WT_VR_WHEEL31_OFFSET: fmi2ValueReference = 1405;
 /// `wheel[32].offset` (parameter Real, m): vehicle.model = 4: distance of wheelset 32 behind wheel 1 along the rail, in [0, 2000] m, greater than wheel[31].offset for the wheelsets in use; default 77.5 m (2.5 m apart: two wheelsets stand as the half car's)
 pub const WT_VR_WHEEL32_OFFSET: fmi2ValueReference = 1406;
+/// `track.sections` (parameter String): ranges of the track with support properties of their own (docs/model.md 2.3): a TOML inline array of tables with the keys of [[track.sections]], e.g. [{from = 30.0, to = 50.0, ballast_stiffness = 9.6e8}] (from, to in m on the sleeper numbering x = j·l; any of railpad_stiffness, railpad_damping, sleeper_mass, ballast_stiffness, ballast_damping, ballast_mass, subgrade_stiffness, subgrade_damping, shear_stiffness, shear_damping); empty = none
+pub const WT_VR_TRACK_SECTIONS: fmi2ValueReference = 1407;
+/// `track.voids` (parameter String): hanging sleepers (docs/model.md 2.3): a TOML inline array of tables with the keys of [[track.voids]], e.g. [{sleeper = 7, gap = 1e-3}] (sleeper index j or at, a position in m; gap in [0, 0.05] m: the ballast carries no force until the sleeper has moved down by it); empty = none
+pub const WT_VR_TRACK_VOIDS: fmi2ValueReference = 1408;
 /// `speed` (input Real, m/s): vehicle speed v, in [0, 150] m/s; may change at every communication point
 pub const WT_VR_SPEED: fmi2ValueReference = 10001;
 /// `wheel[1].rail_irregularity` (input Real, m): rail surface irregularity r under wheel 1, positive = a dip (downward), |r| < 0.05 m; the static equilibrium at initialization is solved for r = 0
@@ -4347,7 +4351,7 @@ pub const WT_VR_WHEEL32_IMPACT_MEAN: fmi2ValueReference = 30127;
 /// `wheel[32].impact_max` (output Real, 1): largest peak F/P_w of the impacts counted by impact_count (P_w with body.external_force at initialization); 0 while there are none
 pub const WT_VR_WHEEL32_IMPACT_MAX: fmi2ValueReference = 30128;
 /// Number of FMI variables.
-pub const WT_VARIABLE_COUNT: usize = 2171;
+pub const WT_VARIABLE_COUNT: usize = 2173;
 /// Stop time of the default experiment (the default scenario's duration), s.
 pub const WT_DEFAULT_STOP_TIME: f64 = 0.12;
 /// Communication step of the default experiment (the default scenario's output step), s.

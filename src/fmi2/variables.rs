@@ -36,6 +36,7 @@ mod kinds;
 mod parameters;
 mod proto;
 mod rail_spectrum;
+mod track_sections;
 
 pub use config::*;
 pub use enumerations::*;

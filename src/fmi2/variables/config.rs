@@ -220,6 +220,10 @@ pub struct Config {
     pub profile_files: [String; MAX_WHEELS],
     /// `track.irregularity_file`: a rail profile file, "" none.
     pub rail_file: String,
+    /// `track.sections`: the sections as a TOML inline array, "" none (model.md §2.3).
+    pub sections_text: String,
+    /// `track.voids`: the hanging sleepers as a TOML inline array, "" none.
+    pub voids_text: String,
     /// `wheel[i].profile_max_order`: highest order kept of a wheel profile, 0 all.
     pub profile_max_order: [i32; MAX_WHEELS],
 }
@@ -334,6 +338,8 @@ impl Config {
             },
             profile_files: std::array::from_fn(|_| String::new()),
             rail_file: String::new(),
+            sections_text: super::track_sections::sections_text(&params.track.sections),
+            voids_text: super::track_sections::voids_text(&params.track.voids),
             profile_max_order: [0; MAX_WHEELS],
         }
     }
@@ -343,6 +349,8 @@ impl Config {
         match field {
             TextField::WheelProfile(w) => &self.profile_files[w],
             TextField::RailProfile => &self.rail_file,
+            TextField::Sections => &self.sections_text,
+            TextField::Voids => &self.voids_text,
         }
     }
 
@@ -351,6 +359,8 @@ impl Config {
         match field {
             TextField::WheelProfile(w) => self.profile_files[w] = value,
             TextField::RailProfile => self.rail_file = value,
+            TextField::Sections => self.sections_text = value,
+            TextField::Voids => self.voids_text = value,
         }
     }
 
@@ -397,6 +407,8 @@ impl Config {
     pub fn to_params(&self) -> Result<(Params, SlotMap), String> {
         let mut params = self.params.clone();
         let mut map = SlotMap::default();
+        params.track.sections = super::track_sections::parse_sections(&self.sections_text)?;
+        params.track.voids = super::track_sections::parse_voids(&self.voids_text)?;
         for w in 0..MAX_WHEELS {
             let defects = &mut params.wheels[w];
             defects.harmonics.clear();

@@ -120,6 +120,10 @@ pub enum TextField {
     WheelProfile(usize),
     /// `track.irregularity_file`.
     RailProfile,
+    /// `track.sections`: `[[track.sections]]` as a TOML inline array (model.md §2.3).
+    Sections,
+    /// `track.voids`: `[[track.voids]]` as a TOML inline array.
+    Voids,
 }
 
 /// The co-simulation inputs.

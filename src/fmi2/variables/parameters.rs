@@ -411,6 +411,9 @@ pub(super) fn parameters() -> Vec<Proto> {
             access: Access::WheelOffset(w),
         });
     }
+    // ----- A track that varies along its length (issue 32, model.md 2.3),
+    // after every earlier parameter. -----
+    p.extend(super::track_sections::track_section_parameters());
     p
 }
 
