@@ -1,6 +1,7 @@
 //! The benchmark of issue 5: reference cases R1–R4, R6 (long runs, issue
 //! 10) and R7 (whole vehicles, issue 11) run side by side in one
-//! process, each reporting its real-time factor (simulated seconds per wall
+//! process (and the varying track of issue 32: R1 with sections and with
+//! hanging sleepers, R4 m=119 with sections), each reporting its real-time factor (simulated seconds per wall
 //! second), right-hand-side evaluations per second and peak memory. Every
 //! case runs [`REPEATS`] times and reports its fastest run; set-up (static
 //! equilibrium, FE factorisation) is not timed.
@@ -440,7 +441,45 @@ pub fn run_all(scale: f64) -> Result<Vec<CaseResult>> {
     all.extend(r4(scale)?);
     all.extend(r6(scale)?);
     all.extend(r7(scale)?);
+    all.extend(varying_track(scale)?);
     Ok(all)
+}
+
+/// Ten sections over `track` (model.md §2.3): each tenth of the rail with
+/// its own ballast stiffness, from 0.6 to 1.5 times the track's.
+fn ten_sections(track: &crate::params::TrackParams) -> Vec<crate::params::TrackSection> {
+    let length = track.rail_length();
+    (0..10)
+        .map(|i| crate::params::TrackSection {
+            from: length * i as f64 / 10.0,
+            to: length * (i + 1) as f64 / 10.0,
+            ballast_stiffness: Some(track.ballast_stiffness * (0.6 + 0.1 * i as f64)),
+            ..Default::default()
+        })
+        .collect()
+}
+
+/// The varying track (issue 32, model.md §2.3): R1 with ten sections and
+/// with three hanging sleepers (the per-sleeper path: nine products with
+/// the sleepers' DST-I per right-hand side, `O(m²)`, and `exponential_rk4`
+/// where `exact_linear` does not apply), and R4's 119 sleepers with ten
+/// sections, where that `O(m²)` weighs. The moving track does not carry
+/// sections yet (model.md §2.3), so R6 has no such row.
+fn varying_track(scale: f64) -> Result<Vec<CaseResult>> {
+    let sc = Scenario::default_scenario();
+    let mut sections = sc.params.clone();
+    sections.track.sections = ten_sections(&sections.track);
+    let mut voids = sc.params.clone();
+    voids.track.voids = (6..=8).map(|j| crate::params::TrackVoid { sleeper: Some(j), at: None, gap: 0.5e-3 }).collect();
+    let mut long = sc.params.clone();
+    long.track.sleepers = 119;
+    long.track.modes = None;
+    long.track.sections = ten_sections(&long.track);
+    Ok(vec![
+        run_modal("R1 sections", "R1 with ten sections of ballast stiffness 0.6-1.5 times the track's".into(), sections, sc.duration * scale, sc.output_step)?,
+        run_modal("R1 voids", "R1 with three hanging sleepers (6-8, gaps of 0.5 mm)".into(), voids, sc.duration * scale, sc.output_step)?,
+        run_modal("R4 m=119 sections", "R4 m=119 with ten sections of ballast stiffness 0.6-1.5 times the track's".into(), long, sc.duration * scale, sc.output_step)?,
+    ])
 }
 
 /// R7: `scenarios/full_car.toml` (the full car, one 1 mm CRF on wheel 3,

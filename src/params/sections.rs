@@ -328,9 +328,20 @@ mod tests {
 
     #[test]
     fn sections_that_repeat_the_tracks_values_leave_it_uniform() {
-        let p = super::super::TrackParams::default();
-        let base = p.own_support();
-        let same = TrackSection { from: 1.0, to: 5.0, ballast_stiffness: Some(p.ballast_stiffness), railpad_damping: Some(p.railpad_damping), ..Default::default() };
+        let base = SleeperSupport {
+            railpad_stiffness: 1.2e8,
+            railpad_damping: 1.24e5,
+            sleeper_mass: 237.0,
+            ballast_stiffness: 2.4e8,
+            ballast_damping: 5.88e4,
+            ballast_mass: 683.0,
+            subgrade_stiffness: 6.5e7,
+            subgrade_damping: 3.12e4,
+            shear_stiffness: 7.84e7,
+            shear_damping: 8.0e4,
+            gap: None,
+        };
+        let same = TrackSection { from: 1.0, to: 5.0, ballast_stiffness: Some(base.ballast_stiffness), railpad_damping: Some(base.railpad_damping), ..Default::default() };
         assert!(sleeper_supports(base, &[same], &[], 14, 0.6).is_none());
         let soft = sleeper_supports(base, &[section(1.2, 3.0)], &[], 14, 0.6).unwrap();
         assert_eq!(soft.iter().filter(|s| s.ballast_stiffness == 1e9).count(), 3);

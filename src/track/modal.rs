@@ -24,6 +24,7 @@ mod expansion;
 mod harmonics;
 mod kernels;
 mod supports;
+mod varying;
 
 pub use expansion::{PatchExpansion, PatchScratch};
 pub use harmonics::{dot, sin_cos_series};
@@ -214,7 +215,7 @@ impl ModalTrack {
             supports: None,
         };
         if let Some(sleepers) = p.sleeper_supports() {
-            track.supports = Some(Box::new(supports::SleeperSupports::new(&track, sleepers)));
+            track.supports = Some(Box::new(supports::SleeperSupports::new(&track.delta, n, sleepers)));
         }
         track
     }
@@ -380,7 +381,14 @@ impl ModalTrack {
         }
         let acc = TrackAccelerations { modal: acc_modal, sleepers: acc.sleepers, ballast: acc.ballast };
         if let Some(supports) = &self.supports {
-            return supports.add_support_accelerations(self, pos, vel, ws, acc, !rail_bending);
+            let sine = supports::SineTable { half: &self.sine, stride: self.sine_stride, norm: self.harmonic_norm };
+            let m = self.sleepers;
+            let (pos, vel) = (
+                supports::SupportState { modal: pos.modal, sleepers: pos.sleepers, ballast: pos.ballast },
+                supports::SupportState { modal: vel.modal, sleepers: vel.sleepers, ballast: vel.ballast },
+            );
+            let acc = [acc.modal, &mut acc.sleepers[..m], &mut acc.ballast[..m]];
+            return supports.add_support_accelerations(sine, self.modal_mass, pos, vel, &mut ws.supports, acc, !rail_bending);
         }
         match self.pad_coupling {
             PadCoupling::Folded => self.add_support_accelerations_by_harmonics(pos, vel, ws, acc, !rail_bending),

@@ -12,35 +12,8 @@
 //! in fixed slots without a cap (and a value each) is why they are text:
 //! one variable per table, whatever its length.
 
-use super::kinds::{TextField, VarType};
-use super::proto::Proto;
-use super::config::Access;
 use crate::params::{TrackSection, TrackVoid};
 use serde::Deserialize;
-
-/// The two String parameters, appended after every earlier parameter.
-pub(super) fn track_section_parameters() -> [Proto; 2] {
-    [
-        Proto {
-            name: "track.sections".into(),
-            kind: VarType::String,
-            unit: "",
-            description: "ranges of the track with support properties of their own (docs/model.md 2.3): a TOML inline array of tables with the keys of [[track.sections]], e.g. [{from = 30.0, to = 50.0, ballast_stiffness = 9.6e8}] (from, to in m on the sleeper numbering x = j*l; any of railpad_stiffness, railpad_damping, sleeper_mass, ballast_stiffness, ballast_damping, ballast_mass, subgrade_stiffness, subgrade_damping, shear_stiffness, shear_damping); empty = none".into(),
-            range: None,
-            enumeration: None,
-            access: Access::Text(TextField::Sections),
-        },
-        Proto {
-            name: "track.voids".into(),
-            kind: VarType::String,
-            unit: "",
-            description: "hanging sleepers (docs/model.md 2.3): a TOML inline array of tables with the keys of [[track.voids]], e.g. [{sleeper = 7, gap = 1e-3}] (sleeper index j or at, a position in m; gap in [0, 0.05] m: the ballast carries no force until the sleeper has moved down by it); empty = none".into(),
-            range: None,
-            enumeration: None,
-            access: Access::Text(TextField::Voids),
-        },
-    ]
-}
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]

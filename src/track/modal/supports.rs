@@ -19,8 +19,11 @@
 //! frozen ([`ModalTrack::freeze_gaps`]): each is then a linear spring
 //! (closed) or none (open) as at the state it was frozen at, without the
 //! gap's offset, which is the derivative of the forces there.
+//!
+//! This room imports nothing from the track (`modal.rs` holds it); the
+//! track's methods about its supports are in `varying`.
 
-use super::{ModalTrack, TrackAccelerations, TrackState, TrackWorkspace};
+use super::harmonics::{add_sine_product, unfold_accelerations};
 use crate::params::{shear_between, SleeperSupport};
 
 /// The supports of every sleeper, and what the modes see of their pads.
@@ -42,29 +45,72 @@ pub(crate) struct SleeperSupports {
     pub(crate) has_gaps: bool,
 }
 
-/// The per-sleeper path's part of [`TrackWorkspace`].
+/// The per-sleeper path's scratch (part of the track's workspace).
 #[derive(Debug, Clone, Default)]
 pub(crate) struct SupportScratch {
     /// The gaps frozen closed (`true`) or open for the static solve, if frozen.
-    frozen: Option<Vec<bool>>,
-    /// The ballast forces of the last evaluation, N, per sleeper.
-    pub(crate) ballast_force: Vec<f64>,
+    pub(crate) frozen: Option<Vec<bool>>,
+    /// At the sleepers: `Z_s`, `Ż_s`, `Z_b`, `Ż_b`, the rail (then the
+    /// sleepers' accelerations), the rail's velocity (then the ballast's).
+    physical: [Vec<f64>; 6],
+    /// The pad forces, N.
+    pad: Vec<f64>,
+    /// The ballast forces, N.
+    ballast: Vec<f64>,
+    /// Folded modes, then the pads' harmonics `S F`.
+    folded: Vec<f64>,
 }
 
 impl SupportScratch {
     pub(crate) fn new(sleepers: usize) -> Self {
-        SupportScratch { frozen: None, ballast_force: vec![0.0; sleepers] }
+        let m = sleepers;
+        SupportScratch { frozen: None, physical: std::array::from_fn(|_| vec![0.0; m]), pad: vec![0.0; m], ballast: vec![0.0; m], folded: vec![0.0; m] }
     }
 }
 
+/// The DST-I of the sleepers as the track stores it: the first half of
+/// `S` (`harmonics::add_sine_product`) and `√h` (`Ŝ = S/√h`).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct SineTable<'a> {
+    pub(crate) half: &'a [f64],
+    pub(crate) stride: usize,
+    pub(crate) norm: f64,
+}
+
+impl SineTable<'_> {
+    /// `out = S x`.
+    fn product(&self, x: &[f64], out: &mut [f64]) {
+        out.fill(0.0);
+        add_sine_product(self.half, self.stride, x, out);
+    }
+
+    /// `out = Ŝ x`.
+    fn transform(&self, x: &[f64], out: &mut [f64]) {
+        self.product(x, out);
+        for o in out.iter_mut() {
+            *o /= self.norm;
+        }
+    }
+}
+
+/// One state of the track (positions or velocities): modes, sleepers' and
+/// ballast's harmonics.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct SupportState<'a> {
+    pub(crate) modal: &'a [f64],
+    pub(crate) sleepers: &'a [f64],
+    pub(crate) ballast: &'a [f64],
+}
+
 impl SleeperSupports {
-    /// The supports for `track`'s modes (`delta`) from each sleeper's values.
-    pub(crate) fn new(track: &ModalTrack, sleepers: Vec<SleeperSupport>) -> Self {
-        let (n, m) = (track.modes, track.sleepers);
+    /// The supports for `n` modes with pad coupling `delta` (`Δ`, row-major
+    /// `m × n`) from each sleeper's values.
+    pub(crate) fn new(delta: &[f64], n: usize, sleepers: Vec<SleeperSupport>) -> Self {
+        let m = sleepers.len();
         let mut pad_stiffness_diagonal = vec![0.0; n];
         let mut pad_damping_diagonal = vec![0.0; n];
         for (j, s) in sleepers.iter().enumerate() {
-            let row = &track.delta[j * n..(j + 1) * n];
+            let row = &delta[j * n..(j + 1) * n];
             for ((ks, cs), d) in pad_stiffness_diagonal.iter_mut().zip(pad_damping_diagonal.iter_mut()).zip(row) {
                 *ks += s.railpad_stiffness * d * d;
                 *cs += s.railpad_damping * d * d;
@@ -141,28 +187,32 @@ impl SleeperSupports {
     }
 
     /// The pads' load on the modes and the supports' accelerations with
-    /// every sleeper's own values (module doc). With `pad_diagonal`, the
-    /// pads' diagonal ([`Self::pad_diagonals`]) is added back to the modes,
-    /// as [`ModalTrack::accelerations_with`] without `rail_bending` asks.
-    pub(crate) fn add_support_accelerations(&self, track: &ModalTrack, pos: TrackState<'_>, vel: TrackState<'_>, ws: &mut TrackWorkspace, acc: TrackAccelerations<'_>, pad_diagonal: bool) {
-        let (n, m) = (track.modes, track.sleepers);
+    /// every sleeper's own values (module doc), into `acc` (modes,
+    /// sleepers' and ballast's harmonics; the modes hold the load less
+    /// their own bending and are divided by `modal_mass` here). With
+    /// `pad_diagonal`, the pads' diagonal ([`Self::pad_diagonals`]) is added
+    /// back to the modes, as the track's `accelerations_with` without
+    /// `rail_bending` asks.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn add_support_accelerations(&self, sine: SineTable<'_>, modal_mass: f64, pos: SupportState<'_>, vel: SupportState<'_>, ws: &mut SupportScratch, acc: [&mut [f64]; 3], pad_diagonal: bool) {
+        let [acc_modal, acc_sleepers, acc_ballast] = acc;
+        let (n, m) = (acc_modal.len(), self.sleepers.len());
         if pad_diagonal {
             let (ks, cs) = self.pad_diagonals();
-            for ((((a, &k), &c), &q), &v) in acc.modal[..n].iter_mut().zip(ks).zip(cs).zip(&pos.modal[..n]).zip(&vel.modal[..n]) {
+            for ((((a, &k), &c), &q), &v) in acc_modal.iter_mut().zip(ks).zip(cs).zip(&pos.modal[..n]).zip(&vel.modal[..n]) {
                 *a += k * q + c * v;
             }
         }
         let [zs, vs, zb, vb, rail, rail_velocity] = &mut ws.physical;
         fold(&pos.modal[..n], &mut ws.folded[..m]);
-        track.sine_product(&ws.folded, rail);
+        sine.product(&ws.folded, rail);
         fold(&vel.modal[..n], &mut ws.folded[..m]);
-        track.sine_product(&ws.folded, rail_velocity);
+        sine.product(&ws.folded, rail_velocity);
         for (harmonics, physical) in [(pos.sleepers, &mut *zs), (vel.sleepers, &mut *vs), (pos.ballast, &mut *zb), (vel.ballast, &mut *vb)] {
-            track.support_transform(harmonics, physical);
+            sine.transform(&harmonics[..m], physical);
         }
-        let frozen = ws.supports.frozen.as_deref();
-        let pad = &mut ws.railpad_force[..m];
-        let ballast = &mut ws.supports.ballast_force[..m];
+        let frozen = ws.frozen.as_deref();
+        let (pad, ballast) = (&mut ws.pad[..m], &mut ws.ballast[..m]);
         // The rail's slots now take the sleepers' and the ballast's accelerations.
         for j in 0..m {
             let s = &self.sleepers[j];
@@ -181,10 +231,10 @@ impl SleeperSupports {
             *a *= inv;
         }
         // Δᵀ F = σ_k (S F)_{r_k}, with the division by the modal mass.
-        track.sine_product(pad, &mut ws.folded[..m]);
-        super::harmonics::unfold_accelerations(&mut acc.modal[..n], &ws.folded[..m], 1.0 / track.modal_mass);
-        track.support_transform(rail, &mut acc.sleepers[..m]);
-        track.support_transform(acc_b, &mut acc.ballast[..m]);
+        sine.product(pad, &mut ws.folded[..m]);
+        unfold_accelerations(acc_modal, &ws.folded[..m], 1.0 / modal_mass);
+        sine.transform(rail, &mut acc_sleepers[..m]);
+        sine.transform(acc_b, &mut acc_ballast[..m]);
     }
 
     /// Rail pad force at sleeper `j`, N, given the rail's and the sleeper's
@@ -212,80 +262,3 @@ fn fold(x: &[f64], w: &mut [f64]) {
     }
 }
 
-impl ModalTrack {
-    /// Whether the supports differ from sleeper to sleeper or any sleeper
-    /// hangs (model.md §2.3): then the right-hand side goes through the
-    /// sleepers' physical values ([`SleeperSupports`]), not the fast path.
-    pub fn has_varying_supports(&self) -> bool {
-        self.supports.is_some()
-    }
-
-    /// Whether any sleeper hangs over a gap.
-    pub fn has_gaps(&self) -> bool {
-        self.supports.as_ref().is_some_and(|s| s.has_gaps)
-    }
-
-    /// The supports of sleeper `j` (0-based): its section's or the track's values.
-    pub fn sleeper_support(&self, j: usize) -> crate::params::SleeperSupport {
-        match &self.supports {
-            Some(s) => s.sleepers[j],
-            None => {
-                let l = &self.layers;
-                crate::params::SleeperSupport {
-                    railpad_stiffness: l.railpad_stiffness,
-                    railpad_damping: l.railpad_damping,
-                    sleeper_mass: l.sleeper_mass,
-                    ballast_stiffness: l.ballast_stiffness,
-                    ballast_damping: l.ballast_damping,
-                    ballast_mass: l.ballast_mass,
-                    subgrade_stiffness: l.subgrade_stiffness,
-                    subgrade_damping: l.subgrade_damping,
-                    shear_stiffness: l.shear_stiffness,
-                    shear_damping: l.shear_damping,
-                    gap: None,
-                }
-            }
-        }
-    }
-
-    /// Takes the per-sleeper path with every sleeper at the track's own
-    /// values, for tests of that path against the fast one.
-    #[doc(hidden)]
-    pub fn use_per_sleeper_supports(&mut self) {
-        let sleepers = (0..self.sleepers).map(|j| self.sleeper_support(j)).collect();
-        self.supports = Some(Box::new(SleeperSupports::new(self, sleepers)));
-    }
-
-    /// Whether the gap under sleeper `j` (0-based) is closed in state `pos`
-    /// (always for a sleeper without one).
-    pub fn gap_closed(&self, pos: TrackState<'_>, j: usize) -> bool {
-        match &self.supports {
-            Some(s) if s.sleepers[j].gap.is_some() => s.gap_closed(j, self.sleeper_displacement(pos, j) - self.ballast_displacement(pos, j)),
-            _ => true,
-        }
-    }
-
-    /// Freezes every gap of `ws`'s evaluations closed or open as it is in
-    /// state `pos` (module doc): the forces are then linear in the state,
-    /// the derivative of the unfrozen ones at `pos`.
-    pub fn freeze_gaps(&self, pos: TrackState<'_>, ws: &mut TrackWorkspace) {
-        if let Some(s) = &self.supports {
-            if s.has_gaps {
-                ws.supports.frozen = Some((0..self.sleepers).map(|j| self.gap_closed(pos, j)).collect());
-            }
-        }
-    }
-
-    /// The same track with every sleeper's mass and every ballast block's
-    /// the track's own, if they differ: the static equilibrium does not
-    /// depend on them, and its residuals are weighed by one mass per layer.
-    pub(crate) fn with_uniform_support_masses(&self) -> Option<ModalTrack> {
-        let s = self.supports.as_ref()?;
-        if !s.has_varying_masses() {
-            return None;
-        }
-        let mut t = self.clone();
-        t.supports = Some(Box::new(s.with_masses(self.layers.sleeper_mass, self.layers.ballast_mass)));
-        Some(t)
-    }
-}

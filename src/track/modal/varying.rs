@@ -1,0 +1,85 @@
+//! The modal track's methods about supports that differ from sleeper to
+//! sleeper (model.md §2.3): which path runs, each sleeper's values, the
+//! hanging sleepers' gaps and their freezing for the static solve. The
+//! supports themselves are [`SleeperSupports`] (`supports`).
+
+use super::supports::SleeperSupports;
+use super::{ModalTrack, TrackState, TrackWorkspace};
+
+impl ModalTrack {
+    /// Whether the supports differ from sleeper to sleeper or any sleeper
+    /// hangs (model.md §2.3): then the right-hand side goes through the
+    /// sleepers' physical values ([`SleeperSupports`]), not the fast path.
+    pub fn has_varying_supports(&self) -> bool {
+        self.supports.is_some()
+    }
+
+    /// Whether any sleeper hangs over a gap.
+    pub fn has_gaps(&self) -> bool {
+        self.supports.as_ref().is_some_and(|s| s.has_gaps)
+    }
+
+    /// The supports of sleeper `j` (0-based): its section's or the track's values.
+    pub fn sleeper_support(&self, j: usize) -> crate::params::SleeperSupport {
+        match &self.supports {
+            Some(s) => s.sleepers[j],
+            None => {
+                let l = &self.layers;
+                crate::params::SleeperSupport {
+                    railpad_stiffness: l.railpad_stiffness,
+                    railpad_damping: l.railpad_damping,
+                    sleeper_mass: l.sleeper_mass,
+                    ballast_stiffness: l.ballast_stiffness,
+                    ballast_damping: l.ballast_damping,
+                    ballast_mass: l.ballast_mass,
+                    subgrade_stiffness: l.subgrade_stiffness,
+                    subgrade_damping: l.subgrade_damping,
+                    shear_stiffness: l.shear_stiffness,
+                    shear_damping: l.shear_damping,
+                    gap: None,
+                }
+            }
+        }
+    }
+
+    /// Takes the per-sleeper path with every sleeper at the track's own
+    /// values, for tests of that path against the fast one.
+    #[doc(hidden)]
+    pub fn use_per_sleeper_supports(&mut self) {
+        let sleepers = (0..self.sleepers).map(|j| self.sleeper_support(j)).collect();
+        self.supports = Some(Box::new(SleeperSupports::new(&self.delta, self.modes, sleepers)));
+    }
+
+    /// Whether the gap under sleeper `j` (0-based) is closed in state `pos`
+    /// (always for a sleeper without one).
+    pub fn gap_closed(&self, pos: TrackState<'_>, j: usize) -> bool {
+        match &self.supports {
+            Some(s) if s.sleepers[j].gap.is_some() => s.gap_closed(j, self.sleeper_displacement(pos, j) - self.ballast_displacement(pos, j)),
+            _ => true,
+        }
+    }
+
+    /// Freezes every gap of `ws`'s evaluations closed or open as it is in
+    /// state `pos` (module doc): the forces are then linear in the state,
+    /// the derivative of the unfrozen ones at `pos`.
+    pub fn freeze_gaps(&self, pos: TrackState<'_>, ws: &mut TrackWorkspace) {
+        if let Some(s) = &self.supports {
+            if s.has_gaps {
+                ws.supports.frozen = Some((0..self.sleepers).map(|j| self.gap_closed(pos, j)).collect());
+            }
+        }
+    }
+
+    /// The same track with every sleeper's mass and every ballast block's
+    /// the track's own, if they differ: the static equilibrium does not
+    /// depend on them, and its residuals are weighed by one mass per layer.
+    pub(crate) fn with_uniform_support_masses(&self) -> Option<ModalTrack> {
+        let s = self.supports.as_ref()?;
+        if !s.has_varying_masses() {
+            return None;
+        }
+        let mut t = self.clone();
+        t.supports = Some(Box::new(s.with_masses(self.layers.sleeper_mass, self.layers.ballast_mass)));
+        Some(t)
+    }
+}
