@@ -221,10 +221,10 @@ fn sleepers_in(s: &TrackSection, sleepers: usize, spacing: f64) -> std::ops::Ran
         let x = j as f64 * spacing;
         x >= s.from && x < s.to
     };
-    match (1..=sleepers).find(|&j| inside(j)) {
-        None => 1..=0,
-        Some(first) => first..=(first..=sleepers).take_while(|&j| inside(j)).last().unwrap_or(first),
-    }
+    let first = (1..=sleepers).find(|&j| inside(j)).unwrap_or(sleepers + 1);
+    // Empty (`last < first`) where no sleeper is inside.
+    let last = (first..=sleepers).take_while(|&j| inside(j)).last().unwrap_or(first - 1);
+    first..=last
 }
 
 /// The supports of every sleeper (`j = 1..m` at index `j − 1`) given the
