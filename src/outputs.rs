@@ -609,12 +609,13 @@ mod tests {
         assert!(train.contains(&"bogie[8].displacement") && train.contains(&"body[4].pitch") && !train.contains(&"body[5].pitch"));
         assert_eq!(output_variables().count(), MAX_WHEELS * WHEEL_OUTPUTS + 3 + 2 * MAX_BOGIES + 2 * MAX_BODIES);
         // The accelerations after the sensors, each slot's with the wheel of
-        // its displacement; the velocities last.
+        // its displacement; the velocities, then the sensors' gap states, last.
         let last: Vec<&str> = all_output_variables(2, 1).map(|v| v.name).collect();
-        let n = last.len();
+        let n = last.len() - 1;
+        assert_eq!(last[n], "sensor[1].gap_closed");
         assert_eq!(last[n - 6..n - 2], ["wheel[1].acceleration", "wheel[2].acceleration", "bogie[1].acceleration", "body[1].acceleration"]);
         assert_eq!(last[n - 7], "sensor[1].covered");
-        assert_eq!(last[n - 2..], ["wheel[1].velocity", "wheel[2].velocity"]);
+        assert_eq!(last[n - 2..n], ["wheel[1].velocity", "wheel[2].velocity"]);
         for a in acceleration_output_variables() {
             let displacement = a.name.replace(".acceleration", ".displacement");
             assert_eq!(output_variables().find(|v| v.name == displacement).map(|v| v.wheel), Some(a.wheel), "{}", a.name);
