@@ -268,3 +268,22 @@ fn bad_sections_and_voids_in_a_scenario_are_refused_naming_the_key() {
         assert!(e.contains(key), "{track}: {e}");
     }
 }
+
+/// A section's value is a sweep axis by its dotted key, checked as in a
+/// scenario file.
+#[test]
+fn a_sections_value_is_a_sweep_axis() {
+    let sweep = |values: &str| {
+        let text = format!(
+            "name = \"soft\"\n[base]\nduration = 0.01\n[[base.track.sections]]\nfrom = 3.0\nto = 6.0\nballast_stiffness = 6e7\n\
+             [[axes]]\nname = \"track.sections[1].ballast_stiffness\"\nvalues = {values}\n"
+        );
+        wheeltrack::sweep::Sweep::parse(&text, "soft.toml", "soft", std::path::Path::new("."))
+    };
+    let s = sweep("[3e7, 1.2e8, 4.8e8]").unwrap();
+    assert_eq!(s.len(), 3);
+    let stiffness: Vec<f64> = (0..3).map(|i| s.scenario(i).unwrap().params.track.sections[0].ballast_stiffness.unwrap()).collect();
+    assert_eq!(stiffness, [3e7, 1.2e8, 4.8e8]);
+    let e = sweep("[1e8, -1.0]").unwrap_err().to_string();
+    assert!(e.contains("track.sections[1].ballast_stiffness"), "{e}");
+}
