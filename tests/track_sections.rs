@@ -184,14 +184,21 @@ fn a_hanging_sleeper_statically_matches_fe() {
 
 /// The peak pad forces of a hanging sleeper's neighbours under the moving
 /// force passing at 100 km/h, against the FE rail (Newmark, 1e-5 s) with
-/// the same unilateral support: within 3 %.
+/// the same unilateral support: within 3 %, with the modal track's
+/// exponential RK4 at 1e-5 s and at the default 1e-4 s.
 #[test]
 fn the_peak_pad_force_beside_a_hanging_sleeper_matches_fe() {
+    for step in [1e-5, 1e-4] {
+        passing_force_over_a_hanging_sleeper(step);
+    }
+}
+
+fn passing_force_over_a_hanging_sleeper(step: f64) {
     let mut p = Params::moving_force();
     p.speed = Speed(100.0 / 3.6);
     p.vehicle.initial_position = Some(1.2);
     p.track.voids = vec![TrackVoid { sleeper: Some(7), at: None, gap: 0.3e-3 }];
-    p.solver.step = 1e-5;
+    p.solver.step = step;
     // Sensors over the hanging sleeper and a neighbour: their gap states.
     p.sensors = vec![wheeltrack::params::SensorParams { position: 4.2 }, wheeltrack::params::SensorParams { position: 3.6 }];
     let mut modal = Simulation::new(p.clone()).unwrap();
@@ -231,8 +238,8 @@ fn the_peak_pad_force_beside_a_hanging_sleeper_matches_fe() {
     assert!(disagreements <= 2, "{disagreements} samples differ");
     for (i, &j) in sleepers.iter().enumerate() {
         let e = (peak_modal[i] / peak_fe[i] - 1.0).abs();
-        eprintln!("passing force, hanging sleeper 7 (gap 0.3 mm): peak pad force at sleeper {}: modal {:.3} kN, FE {:.3} kN ({:.3} %)", j + 1, peak_modal[i] / 1e3, peak_fe[i] / 1e3, 100.0 * e);
-        // Measured 0.029 %, 0.038 %, 0.029 %.
+        eprintln!("passing force, hanging sleeper 7 (gap 0.3 mm), modal step {step:e} s: peak pad force at sleeper {}: modal {:.3} kN, FE {:.3} kN ({:.3} %)", j + 1, peak_modal[i] / 1e3, peak_fe[i] / 1e3, 100.0 * e);
+        // Measured 0.029 %, 0.038 %, 0.029 % at 1e-5 s; 0.022 %, 0.028 %, 0.020 % at 1e-4 s.
         assert!(e < 0.03, "sleeper {}: {:.3} %", j + 1, 100.0 * e);
     }
 }
