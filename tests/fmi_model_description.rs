@@ -488,8 +488,11 @@ fn every_enumeration_parameter_has_an_integer_twin_of_the_same_value() {
     assert_eq!(twins.len(), enumerated.len());
     // The parameters before the twins keep value references 1..=N (the
     // passage sleepers, the last before issue 28, at 1163), the twins
-    // follow, then the wheelsets' (issue 29): vehicle.wheelsets and the 32 offsets.
-    let (earlier, wheelsets) = others.split_at(others.len() - 33);
+    // follow, then the wheelsets' (issue 29): vehicle.wheelsets and the 32
+    // offsets, then the varying track's (issue 32): track.sections, track.voids.
+    let (earlier, later) = others.split_at(others.len() - 35);
+    let (wheelsets, sections) = later.split_at(33);
+    assert_eq!(sections.iter().map(|v| (v.name.as_str(), v.value_reference)).collect::<Vec<_>>(), [("track.sections", 1407), ("track.voids", 1408)]);
     assert!(earlier.iter().enumerate().all(|(i, v)| v.value_reference == 1 + i as u32));
     assert_eq!(earlier.last().unwrap().name, "track.passage_sleepers");
     assert_eq!(earlier.last().unwrap().value_reference, 1163);
