@@ -359,6 +359,10 @@ impl ExactLinear {
     pub fn new(track: &ModalTrack, force: f64) -> Result<Self> {
         let (n, m) = (track.modes, track.sleepers);
         Self::check(n, m, track.length, 0.0)?;
+        if track.has_varying_supports() {
+            // Its blocks are the harmonics of identical sleepers (model.md §2.3).
+            return Err(crate::error::Error::invalid("solver.method", "exact_linear", "rk4, exponential_rk4 or auto with track.sections or track.voids"));
+        }
         let period = 2 * (m + 1);
         // Mode k (1-based) aliases onto harmonic r with sign σ, or vanishes
         // at every sleeper (k ≡ 0 mod m+1).
