@@ -181,7 +181,10 @@ impl System {
         let blocks = self.windows.all().len().max(1) as f64;
         let (m, n) = (self.track.sleepers as f64, self.track.modes as f64);
         let wheels = self.wheel_count as f64;
-        self.layout.len() as f64 + blocks * m * m / 8.0 + wheels * (n + 8.0 * self.patch.len() as f64)
+        // Supports that differ from sleeper to sleeper go through the sleepers:
+        // nine products with the DST-I, m²/2 each (model.md §2.3).
+        let supports = if self.track.has_varying_supports() { 4.5 * m * m } else { 0.0 };
+        self.layout.len() as f64 + blocks * m * m / 8.0 + wheels * (n + 8.0 * self.patch.len() as f64) + blocks * supports
     }
 
     /// The half-length the bedding springs span now, m (0 for a point contact).
