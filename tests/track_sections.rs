@@ -294,3 +294,37 @@ fn a_sections_value_is_a_sweep_axis() {
     let e = sweep("[1e8, -1.0]").unwrap_err().to_string();
     assert!(e.contains("track.sections[1].ballast_stiffness"), "{e}");
 }
+
+/// V5 on a varying track: the half car at rest over a soft section whose
+/// sleepers and ballast are heavier, beside two hanging sleepers (one gap
+/// that closes under the front wheel, one too wide to close), starts in
+/// static equilibrium (model.md §6 with §2.3) and stays there: every
+/// contact force the static wheel load within 1e-6, the rail still.
+#[test]
+fn the_half_car_at_rest_on_a_varying_track_stays_in_static_equilibrium() {
+    let mut p = Params { speed: Speed(0.0), ..Params::default() };
+    p.wheels = Default::default();
+    p.track.sections = vec![TrackSection { from: 3.0, to: 6.0, ballast_stiffness: Some(6e7), sleeper_mass: Some(400.0), ballast_mass: Some(1200.0), railpad_damping: Some(2e5), ..Default::default() }];
+    // The front wheel stands over sleeper 8 (4.8 m), the rear one at 2.3 m; sleeper 10 at 6.0 m.
+    p.vehicle.initial_position = Some(4.8);
+    p.track.voids = vec![TrackVoid { sleeper: Some(8), at: None, gap: 0.2e-3 }, TrackVoid { sleeper: Some(10), at: None, gap: 3e-3 }];
+    p.observation_point = 4.8;
+    let static_load = p.vehicle.static_wheel_load(0);
+    let mut sim = Simulation::new(p).unwrap();
+    let (pos, _) = track_states(&sim);
+    let track = &sim.system().track;
+    assert!(track.gap_closed(pos, 7) && !track.gap_closed(pos, 9), "the 0.2 mm gap closes under the wheel, the 3 mm one does not");
+    let start = sim.outputs();
+    let mut worst: f64 = 0.0;
+    for k in 1..=50 {
+        sim.step_to(k as f64 * 2e-3).unwrap();
+        let o = sim.outputs();
+        for w in &o.wheels[..o.wheel_count] {
+            worst = worst.max((w.contact_force / static_load - 1.0).abs());
+        }
+        assert!((o.rail_observed_displacement - start.rail_observed_displacement).abs() < 1e-12, "t = {}", o.time);
+    }
+    eprintln!("half car at rest on a varying track: contact forces within {worst:.2e} of the static wheel load");
+    // Measured 1.9e-12.
+    assert!(worst < 1e-6, "{worst:e}");
+}
