@@ -325,6 +325,6 @@ fn the_half_car_at_rest_on_a_varying_track_stays_in_static_equilibrium() {
         assert!((o.rail_observed_displacement - start.rail_observed_displacement).abs() < 1e-12, "t = {}", o.time);
     }
     eprintln!("half car at rest on a varying track: contact forces within {worst:.2e} of the static wheel load");
-    // Measured 1.9e-12.
+    // Measured 2.3e-12.
     assert!(worst < 1e-6, "{worst:e}");
 }
