@@ -270,7 +270,7 @@ impl ModalTrack {
     /// A workspace sized for this track.
     pub fn workspace(&self) -> TrackWorkspace {
         let m = self.sleepers;
-        TrackWorkspace { railpad_force: vec![0.0; m], folded: vec![0.0; m], physical: std::array::from_fn(|_| vec![0.0; m]), supports: supports::SupportScratch::new(m) }
+        TrackWorkspace { railpad_force: vec![0.0; m], folded: vec![0.0; m], physical: std::array::from_fn(|_| vec![0.0; m]), supports: supports::SupportScratch::new(if self.supports.is_some() { m } else { 0 }) }
     }
 
     /// Natural circular frequencies of the unsupported pinned rail,
