@@ -54,10 +54,12 @@ fn every_shipped_scenario_parses_validates_and_reaches_its_defects() {
         "default.toml",
         "detector_site.toml",
         "full_car.toml",
+        "hanging_sleepers.toml",
         "long_run.toml",
         "measured_worn_wheel.toml",
         "rough_rail.toml",
         "train.toml",
+        "transition.toml",
     ];
     assert_eq!(names, expected);
     for name in &names {
@@ -70,9 +72,16 @@ fn every_shipped_scenario_parses_validates_and_reaches_its_defects() {
             let travel = p.speed.0 * run.duration;
             let what = format!("{name} / {}", run.display_label());
             // Model.md §11: half car (rear wheel round), or a whole car or
-            // train on the moving track (§3.2, §3.3); Winkler contact.
+            // train on the moving track (§3.2, §3.3), or on a finite track
+            // with sections (§2.3) that holds its front wheel for the run;
+            // Winkler contact.
             match p.vehicle.model {
                 VehicleModel::HalfCar => assert!(p.wheels[1].is_round(), "{what}: rear wheel round"),
+                VehicleModel::FullCar | VehicleModel::Train if p.track.kind == wheeltrack::params::TrackKind::Finite => {
+                    assert!(!p.track.sections.is_empty(), "{what}: a whole car on the finite track runs over its sections");
+                    let end = p.vehicle.start_position(&p.track) + travel;
+                    assert!(end < p.track.rail_length() - p.track.sleeper_spacing, "{what}: front wheel ends at {end:.3} m, in the last span");
+                }
                 VehicleModel::FullCar | VehicleModel::Train => assert_eq!(p.track.kind, wheeltrack::params::TrackKind::Moving, "{what}"),
                 VehicleModel::MovingForce => panic!("{what}: a vehicle with wheels"),
                 VehicleModel::Wheelsets => panic!("{what}: a vehicle of its own (bare wheelsets need one outside)"),
