@@ -910,6 +910,8 @@ enum fmi3Status fmi3ActivateModelPartition(fmi3Instance instance,
 #define WT3_VR_TRACK_RAIL_BEAM_CODE 1408
 #define WT3_VR_TRACK_SHEAR_MODULUS 1409
 #define WT3_VR_TRACK_SHEAR_COEFFICIENT 1410
+#define WT3_VR_TRACK_SECTIONS 1411
+#define WT3_VR_TRACK_VOIDS 1412
 #define WT3_VR_SPEED 10001
 #define WT3_VR_WHEEL_RAIL_IRREGULARITY 10002
 #define WT3_SIZE_WHEEL_RAIL_IRREGULARITY 32
@@ -965,6 +967,8 @@ enum fmi3Status fmi3ActivateModelPartition(fmi3Instance instance,
 #define WT3_SIZE_BODY_ACCELERATION 8
 #define WT3_VR_WHEEL_VELOCITY 20524
 #define WT3_SIZE_WHEEL_VELOCITY 32
+#define WT3_VR_SENSOR_GAP_CLOSED 20556
+#define WT3_SIZE_SENSOR_GAP_CLOSED 16
 #define WT3_VR_WHEEL_IMPACT_COUNT 30001
 #define WT3_SIZE_WHEEL_IMPACT_COUNT 32
 #define WT3_VR_WHEEL_IMPACT_MIN 30002
@@ -974,4 +978,4 @@ enum fmi3Status fmi3ActivateModelPartition(fmi3Instance instance,
 #define WT3_VR_WHEEL_IMPACT_MAX 30004
 #define WT3_SIZE_WHEEL_IMPACT_MAX 32
 // Number of FMI 3.0 variables (arrays counted once).
-#define WT3_VARIABLE_COUNT 214
+#define WT3_VARIABLE_COUNT 217

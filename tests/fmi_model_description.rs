@@ -490,7 +490,10 @@ fn every_enumeration_parameter_has_an_integer_twin_of_the_same_value() {
     // passage sleepers, the last before issue 28, at 1163), the twins
     // follow, then the wheelsets' (issue 29): vehicle.wheelsets and the 32
     // offsets, then the Timoshenko rail's (issue 31): track.rail_beam, its
-    // twin, track.shear_modulus and track.shear_coefficient.
+    // twin, track.shear_modulus and track.shear_coefficient, then the
+    // varying track's (issue 32): track.sections, track.voids.
+    let (others, sections) = others.split_at(others.len() - 2);
+    assert_eq!(sections.iter().map(|v| (v.name.as_str(), v.value_reference)).collect::<Vec<_>>(), [("track.sections", 1411), ("track.voids", 1412)]);
     let (others, beam) = others.split_at(others.len() - 3);
     let beam: Vec<(&str, u32)> = beam.iter().map(|v| (v.name.as_str(), v.value_reference)).collect();
     assert_eq!(beam, [("track.rail_beam", 1407), ("track.shear_modulus", 1409), ("track.shear_coefficient", 1410)]);

@@ -24,6 +24,8 @@ mod branches;
 mod expansion;
 mod harmonics;
 mod kernels;
+mod supports;
+mod varying;
 
 pub use branches::{branch_modes, Branches};
 pub use expansion::{PatchExpansion, PatchScratch};
@@ -83,6 +85,9 @@ pub struct ModalTrack {
     /// The evaluation used by [`Self::accelerations_with`].
     pub pad_coupling: PadCoupling,
     layers: SupportLayers,
+    /// Each sleeper's own supports where they differ or a sleeper hangs
+    /// (model.md §2.4); `None`: every sleeper has `layers` (the fast path).
+    supports: Option<Box<supports::SleeperSupports>>,
 }
 
 /// Stiffness, damping and mass of the layers under each sleeper.
@@ -137,6 +142,8 @@ pub struct TrackWorkspace {
     /// The Timoshenko rail's deflection coefficients `q`, `q̇` and their
     /// pad load, per wavenumber (empty for Euler–Bernoulli).
     deflection: [Vec<f64>; 3],
+    /// The per-sleeper supports' scratch (model.md §2.4).
+    supports: supports::SupportScratch,
 }
 
 /// How the pad coupling `Δq` and `ΔᵀF` is evaluated.
@@ -193,7 +200,7 @@ impl ModalTrack {
         }
         let harmonic_norm = harmonic_norm(m);
         let end_harmonic: Vec<f64> = (1..=m).map(|r| sleeper_sine(r, m) / harmonic_norm).collect();
-        ModalTrack {
+        let mut track = ModalTrack {
             railpad_diagonal,
             sine,
             sine_stride,
@@ -224,7 +231,12 @@ impl ModalTrack {
                 shear_stiffness: p.shear_stiffness,
                 shear_damping: p.shear_damping,
             },
+            supports: None,
+        };
+        if let Some(sleepers) = p.sleeper_supports() {
+            track.supports = Some(Box::new(supports::SleeperSupports::new(&track.delta, n, sleepers)));
         }
+        track
     }
 
     /// `out = S x` for the DST-I matrix `S_rj = sin((r+1)(j+1)π/(m+1))` of
@@ -283,6 +295,7 @@ impl ModalTrack {
             folded: vec![0.0; m],
             physical: std::array::from_fn(|_| vec![0.0; m]),
             deflection: std::array::from_fn(|_| vec![0.0; deflection]),
+            supports: supports::SupportScratch::new(if self.supports.is_some() { m } else { 0 }),
         }
     }
 
@@ -395,6 +408,10 @@ impl ModalTrack {
 
     /// Rail pad force at sleeper `j` (0-based), N, compression positive.
     pub fn railpad_force(&self, pos: TrackState<'_>, vel: TrackState<'_>, j: usize) -> f64 {
+        if let Some(s) = &self.supports {
+            let relative = self.displacement_at_sleeper(pos.modal, j) - self.sleeper_displacement(pos, j);
+            return s.railpad_force(j, relative, self.displacement_at_sleeper(vel.modal, j) - self.sleeper_displacement(vel, j));
+        }
         let l = &self.layers;
         l.railpad_stiffness * (self.displacement_at_sleeper(pos.modal, j) - self.sleeper_displacement(pos, j))
             + l.railpad_damping * (self.displacement_at_sleeper(vel.modal, j) - self.sleeper_displacement(vel, j))
@@ -411,6 +428,16 @@ impl ModalTrack {
     /// modal damping plus `c_t d_k` ([`Self::railpad_diagonal`]); a
     /// Timoshenko mode's pad share is `a² d_k` ([`Branches`]).
     pub fn mode_stiffness_and_damping(&self) -> (Vec<f64>, Vec<f64>) {
+        if let Some(s) = &self.supports {
+            // Each wavenumber's pads, sleeper by sleeper; a Timoshenko mode's share a².
+            let (ks, cs) = s.pad_diagonals();
+            let n = self.wavenumbers;
+            let share = |i: usize| self.branches.as_ref().map_or(1.0, |b| b.deflection[i] * b.deflection[i]);
+            return (
+                self.modal_stiffness.iter().enumerate().map(|(i, k)| k + share(i) * ks[i % n]).collect(),
+                self.modal_damping.iter().enumerate().map(|(i, c)| c + share(i) * cs[i % n]).collect(),
+            );
+        }
         let l = &self.layers;
         let d = self.mode_pad_diagonal();
         (
@@ -461,10 +488,25 @@ impl ModalTrack {
             acc_modal.copy_from_slice(load);
         }
         let acc = TrackAccelerations { modal: acc_modal, sleepers: acc.sleepers, ballast: acc.ballast };
-        self.add_support_accelerations(pos, vel, ws, acc, !rail_bending, 1.0 / self.modal_mass);
+        self.add_support_accelerations(pos, vel, ws, acc, !rail_bending, self.modal_mass);
     }
 
-    fn add_support_accelerations(&self, pos: TrackState<'_>, vel: TrackState<'_>, ws: &mut TrackWorkspace, acc: TrackAccelerations<'_>, pad_diagonal: bool, inv_mass: f64) {
+    /// The pads' load on the modes (`acc.modal`, over `modal_mass`) and the
+    /// supports' accelerations: by the sleeper harmonics or densely for
+    /// identical sleepers, through each sleeper's own supports where they
+    /// differ (model.md §2.4).
+    fn add_support_accelerations(&self, pos: TrackState<'_>, vel: TrackState<'_>, ws: &mut TrackWorkspace, acc: TrackAccelerations<'_>, pad_diagonal: bool, modal_mass: f64) {
+        if let Some(supports) = &self.supports {
+            let sine = supports::SineTable { half: &self.sine, stride: self.sine_stride, norm: self.harmonic_norm };
+            let m = self.sleepers;
+            let (pos, vel) = (
+                supports::SupportState { modal: pos.modal, sleepers: pos.sleepers, ballast: pos.ballast },
+                supports::SupportState { modal: vel.modal, sleepers: vel.sleepers, ballast: vel.ballast },
+            );
+            let acc = [acc.modal, &mut acc.sleepers[..m], &mut acc.ballast[..m]];
+            return supports.add_support_accelerations(sine, modal_mass, pos, vel, &mut ws.supports, acc, pad_diagonal);
+        }
+        let inv_mass = 1.0 / modal_mass;
         match self.pad_coupling {
             PadCoupling::Folded => self.add_support_accelerations_by_harmonics(pos, vel, ws, acc, pad_diagonal, inv_mass),
             PadCoupling::Dense => self.add_support_accelerations_dense(pos, vel, ws, acc, pad_diagonal, inv_mass),
@@ -490,6 +532,7 @@ impl ModalTrack {
         self.add_support_accelerations(deflection(&q[..n]), deflection_rate(&qd[..n]), ws, supports, false, 1.0);
         let inv_mass = 1.0 / self.modal_mass;
         let l = &self.layers;
+        let pad_diagonals = self.supports.as_ref().map(|s| s.pad_diagonals());
         let (eta, eta_rate) = (&pos.modal[..modes], &vel.modal[..modes]);
         for (i, a) in acc.modal[..modes].iter_mut().enumerate() {
             let (k, w) = (i % n, b.deflection[i]);
@@ -498,7 +541,10 @@ impl ModalTrack {
             } else {
                 // The pads' diagonal share, which the supports' load on the
                 // deflection took out with the rest (see `accelerations_with`).
-                w * w * self.railpad_diagonal[k] * (l.railpad_stiffness * eta[i] + l.railpad_damping * eta_rate[i])
+                match &pad_diagonals {
+                    Some((ks, cs)) => w * w * (ks[k] * eta[i] + cs[k] * eta_rate[i]),
+                    None => w * w * self.railpad_diagonal[k] * (l.railpad_stiffness * eta[i] + l.railpad_damping * eta_rate[i]),
+                }
             };
             *a = (modal_load[i] + w * g[k] + own) * inv_mass;
         }

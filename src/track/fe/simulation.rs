@@ -65,6 +65,8 @@ pub struct FeSimulation {
     rhs: Vec<f64>,
     /// Scratch: a matrix–vector product.
     product: Vec<f64>,
+    /// Scratch of the hanging sleepers' iteration (model.md §2.4).
+    gap_trial: [Vec<f64>; 2],
 }
 
 impl FeSimulation {
@@ -101,6 +103,13 @@ impl FeSimulation {
             ));
         }
         let track = FeTrack::new(&params.track, elements_per_span)?;
+        if wheel.is_some() && track.has_gaps() {
+            return Err(Error::invalid(
+                "track.voids",
+                "given",
+                "none with the FE rail's wheel (the hanging sleepers' iteration runs under the moving force only)",
+            ));
+        }
         if !(step.is_finite()
             && (crate::params::MIN_STEP..=crate::params::MAX_STEP).contains(&step))
         {
@@ -160,6 +169,7 @@ impl FeSimulation {
             acceleration: vec![0.0; n],
             rhs: vec![0.0; n],
             product: vec![0.0; n],
+            gap_trial: [vec![0.0; n], vec![0.0; n]],
             track,
         })
     }
@@ -270,7 +280,12 @@ impl FeSimulation {
         if self.wheel.is_none() {
             self.track.add_point_load(x, self.force, &mut self.rhs);
             self.subtract_internal_forces();
-            self.effective.solve_in_place(&mut self.rhs);
+            if self.track.has_gaps() {
+                self.track.gap_step(&self.effective, h, (&self.displacement, &self.velocity), &self.rhs, &mut self.acceleration, &mut self.gap_trial)?;
+                self.rhs.copy_from_slice(&self.acceleration);
+            } else {
+                self.effective.solve_in_place(&mut self.rhs);
+            }
         } else {
             // ü = ü₀ + F·g with ü₀ the accelerations without contact and
             // g the response to a unit force at x: the rail under the
