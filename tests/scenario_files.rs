@@ -409,7 +409,7 @@ fn track_modes_follow_the_sleepers_unless_given() {
     assert_eq!(s.params.track.mode_count(), 250);
     let m = rejected("duration = 0.01\n[track]\nsleepers = 100\nmodes = 45\n");
     assert!(m.contains("line 4: invalid parameter track.modes = 45: allowed at least 2 per span"), "{m}");
-    assert!(m.contains("under-resolve the rail") && m.contains("default 3 per span (303)"), "{m}");
+    assert!(m.contains("under-resolve the rail") && m.contains("default 3 per span (303; 12 for the Timoshenko rail)"), "{m}");
 }
 
 /// Issue 9, item 3: flats or harmonics with the moving force are refused,

@@ -189,11 +189,15 @@ fn a_hanging_sleeper_statically_matches_fe() {
 #[test]
 fn the_peak_pad_force_beside_a_hanging_sleeper_matches_fe() {
     for step in [1e-5, 1e-4] {
-        passing_force_over_a_hanging_sleeper(step);
+        let worst = passing_force_over_a_hanging_sleeper(step);
+        // Measured 0.038 % at 1e-5 s, 0.028 % at 1e-4 s (issue 32 asks 3 %).
+        assert!(worst < 2e-3, "step {step:e}: {:.3} %", 100.0 * worst);
     }
 }
 
-fn passing_force_over_a_hanging_sleeper(step: f64) {
+/// The largest relative difference of the three peak pad forces, modal
+/// (at `step`) against FE.
+fn passing_force_over_a_hanging_sleeper(step: f64) -> f64 {
     let mut p = Params::moving_force();
     p.speed = Speed(100.0 / 3.6);
     p.vehicle.initial_position = Some(1.2);
@@ -236,12 +240,15 @@ fn passing_force_over_a_hanging_sleeper(step: f64) {
     eprintln!("sensor over the hanging sleeper: gap states {gap_states:?}, {disagreements} samples of 1e-4 s differ from the FE rail's");
     // Measured 0: the two agree at every sample.
     assert!(disagreements <= 2, "{disagreements} samples differ");
+    let mut worst: f64 = 0.0;
     for (i, &j) in sleepers.iter().enumerate() {
         let e = (peak_modal[i] / peak_fe[i] - 1.0).abs();
+        worst = worst.max(e);
         eprintln!("passing force, hanging sleeper 7 (gap 0.3 mm), modal step {step:e} s: peak pad force at sleeper {}: modal {:.3} kN, FE {:.3} kN ({:.3} %)", j + 1, peak_modal[i] / 1e3, peak_fe[i] / 1e3, 100.0 * e);
         // Measured 0.029 %, 0.038 %, 0.029 % at 1e-5 s; 0.022 %, 0.028 %, 0.020 % at 1e-4 s.
         assert!(e < 0.03, "sleeper {}: {:.3} %", j + 1, 100.0 * e);
     }
+    worst
 }
 
 /// `exact_linear` is refused where the supports vary, naming the method.
