@@ -616,7 +616,10 @@ pub fn report(results: &[CaseResult]) -> String {
 }
 
 /// R1 and R6 (its first 2 s) with the Timoshenko rail (issue 31):
-/// `track.rail_beam = timoshenko`, two rail modes per wavenumber
+/// `track.rail_beam = timoshenko` at its default
+/// [`DEFAULT_TIMOSHENKO_MODES_PER_SPAN`](crate::params::DEFAULT_TIMOSHENKO_MODES_PER_SPAN)
+/// (twelve) wavenumbers per span, two rail modes (branches) per wavenumber:
+/// 24 modes per span against the Euler–Bernoulli rail's three
 /// (`solver.method = auto` runs `exponential_rk4` for both beams).
 fn timoshenko(scale: f64) -> Result<Vec<CaseResult>> {
     let timoshenko = |mut p: Params| {
@@ -625,8 +628,9 @@ fn timoshenko(scale: f64) -> Result<Vec<CaseResult>> {
     };
     let r1 = Scenario::default_scenario();
     let r6 = Scenario::from_toml_str(LONG_RUN_TOML, "long_run.toml")?;
+    let per_span = crate::params::DEFAULT_TIMOSHENKO_MODES_PER_SPAN;
     Ok(vec![
-        run_modal("R1 timoshenko", "R1 with track.rail_beam = timoshenko".into(), timoshenko(r1.params.clone()), r1.duration * scale, r1.output_step)?,
-        run_modal("R6 timoshenko", "R6 with track.rail_beam = timoshenko".into(), timoshenko(r6.params.clone()), 2.0 * scale, r6.output_step)?,
+        run_modal("R1 timoshenko", format!("R1 with track.rail_beam = timoshenko ({per_span} wavenumbers per span)"), timoshenko(r1.params.clone()), r1.duration * scale, r1.output_step)?,
+        run_modal("R6 timoshenko", format!("R6 with track.rail_beam = timoshenko ({per_span} wavenumbers per span)"), timoshenko(r6.params.clone()), 2.0 * scale, r6.output_step)?,
     ])
 }
