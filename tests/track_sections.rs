@@ -335,3 +335,53 @@ fn the_half_car_at_rest_on_a_varying_track_stays_in_static_equilibrium() {
     // Measured 2.3e-12.
     assert!(worst < 1e-6, "{worst:e}");
 }
+
+/// The varying track under the Timoshenko rail (model.md §2.3 with §2.4):
+/// the per-sleeper path with identical sleepers is the fast path to
+/// rounding, and the static rail over a soft spot with a hanging sleeper
+/// in it matches the Timoshenko FE rail (32 elements per span) with the
+/// same supports within 1 % under the load, its pad forces within 1 % of
+/// the largest.
+#[test]
+fn the_timoshenko_rail_on_a_varying_track() {
+    let timoshenko = wheeltrack::params::RailBeam::Timoshenko;
+    let mut p = Params::default();
+    p.track.rail_beam = timoshenko;
+    p.wheels[0].flats.truncate(1);
+    p.track.sections = vec![TrackSection { from: 4.0, to: 4.5, shear_damping: Some(p.track.shear_damping * (1.0 + f64::EPSILON)), ..Default::default() }];
+    let mut varying = Simulation::new(p.clone()).unwrap();
+    assert!(varying.system().track.has_varying_supports());
+    p.track.sections.clear();
+    let mut fast = Simulation::new(p).unwrap();
+    let mut worst: f64 = 0.0;
+    for k in 1..=150 {
+        let t = k as f64 * 2e-4;
+        fast.step_to(t).unwrap();
+        varying.step_to(t).unwrap();
+        worst = worst.max((fast.outputs().wheels[0].contact_force - varying.outputs().wheels[0].contact_force).abs());
+    }
+    eprintln!("Timoshenko: per-sleeper path against the fast path: largest contact force difference {worst:.3e} N");
+    // Measured 2.6e-10 N: rounding.
+    assert!(worst < 1e-11 * 66.8e3 * 3.0, "{worst:e} N");
+    for x in [4.7, 3.1] {
+        let mut p = standing_force(x);
+        p.track.rail_beam = timoshenko;
+        p.track.sections = vec![soft_spot()];
+        p.track.voids = vec![TrackVoid { sleeper: Some(7), at: None, gap: 0.5e-3 }];
+        let sim = Simulation::new(p.clone()).unwrap();
+        let modal = sim.outputs().wheels[0].rail_displacement;
+        let fe = FeTrack::new(&p.track, 32).unwrap();
+        let u = fe.static_solution(x, p.vehicle.moving_force).unwrap();
+        let reference = fe.rail_displacement(&u, x);
+        let pads = modal_pad_forces(&sim);
+        let zero = vec![0.0; fe.dofs()];
+        let fe_pads: Vec<f64> = (0..pads.len()).map(|j| fe.railpad_force(&u, &zero, j)).collect();
+        let largest = fe_pads.iter().fold(0.0f64, |a, f| a.max(f.abs()));
+        let pad_error = pads.iter().zip(&fe_pads).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max) / largest;
+        let error = (modal / reference - 1.0).abs();
+        eprintln!("Timoshenko, soft spot with sleeper 7 hanging 0.5 mm, load at {x} m: modal {:.6} mm, FE {:.6} mm ({:.3} %); pads within {:.3} % of {:.1} kN", modal * 1e3, reference * 1e3, 100.0 * error, 100.0 * pad_error, largest / 1e3);
+        // Measured 0.034 % and 0.046 %, pads 0.022 % and 0.040 % (issue 32 asks 1 %).
+        assert!(error < 3e-3, "load at {x} m: {:.3} %", 100.0 * error);
+        assert!(pad_error < 3e-3, "load at {x} m: pads {:.3} %", 100.0 * pad_error);
+    }
+}
