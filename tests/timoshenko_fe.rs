@@ -17,12 +17,14 @@
 
 use nalgebra::{DMatrix, SymmetricEigen};
 use std::f64::consts::PI;
-use wheeltrack::params::{ContactModel, Flat, FlatShape, FlatType, Params, RailBeam, Speed, TrackParams, VehicleModel, GRAVITY};
+use wheeltrack::params::{ContactModel, Params, RailBeam, Speed, TrackParams, VehicleModel};
 use wheeltrack::track::timoshenko::{
     central_static_deflection, pinned_pinned_frequencies, shear_cutoff_frequency, span_euler_bernoulli_frequency, span_pinned_pinned_frequency,
 };
 use wheeltrack::track::{FeSimulation, FeTrack};
 use wheeltrack::{Driver, Error, Simulation};
+
+mod common;
 
 /// The rail alone: pads off (`k_t = c_t = 0`) leave the rail's DOFs uncoupled
 /// from the sleepers (built directly: the ranges do not allow pads off).
@@ -222,27 +224,9 @@ fn stiff_shear_approaches_euler_bernoulli() {
     assert!(d_default > 50.0 * d_stiff, "the difference falls with G: {d_default:e} then {d_stiff:e}");
 }
 
-/// The 1 mm deep, 95 mm long CRF of the paper (case 6), centred at `angle`.
-fn crf(angle: f64) -> Flat {
-    Flat { kind: FlatType::CompletelyRounded, depth: 1e-3, length: Some(0.095), position: angle, shape: FlatShape::Paper }
-}
-
-/// One bare wheelset with the half car's static share of the sprung mass
-/// above it as a constant suspension force, Hertz contact, 120 km/h,
-/// starting at 3 m with a 1 mm CRF that reaches the rail at mid-span
-/// x = 4.5 m (7.5 spans) after 1.5 m, once in the run.
+/// [`common::wheelset_on_crf`].
 fn wheel_on_crf(beam: RailBeam) -> Params {
-    let mut p = Params::default();
-    p.track.rail_beam = beam;
-    p.vehicle.model = VehicleModel::Wheelsets;
-    p.vehicle.wheelsets = 1;
-    p.vehicle.suspension_force[0] = 0.5 * (p.vehicle.body_mass + p.vehicle.bogie_mass) * GRAVITY;
-    p.vehicle.initial_position = Some(3.0);
-    p.contact.model = ContactModel::Hertz;
-    p.speed = Speed(120.0 / 3.6);
-    let impact_after = 1.5;
-    p.wheels[0].flats = vec![crf(impact_after / p.vehicle.wheel_radius)];
-    p
+    common::wheelset_on_crf(beam)
 }
 
 /// Run time of [`wheel_on_crf`]: to x = 5 m, past the impact at 4.5 m.

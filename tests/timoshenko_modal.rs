@@ -5,7 +5,7 @@
 //! (dense pad coupling, direct patch, classical RK4) and, on the moving
 //! track, a long finite track.
 
-use wheeltrack::params::{ContactModel, Flat, FlatShape, FlatType, Params, RailBeam, Speed, TrackKind, TrackParams, VehicleModel, GRAVITY};
+use wheeltrack::params::{Flat, FlatShape, FlatType, Params, RailBeam, Speed, TrackKind, TrackParams};
 use wheeltrack::system::PatchEvaluation;
 use wheeltrack::track::modal::{ModalTrack, PadCoupling};
 use wheeltrack::track::timoshenko::pinned_pinned_frequencies;
@@ -113,17 +113,9 @@ fn study_crf_modes_per_span() {
 /// and of the FE one (`elements` per span, 5e-6 s; 0: not run) on the 1 mm
 /// CRF, and the static wheel load, N.
 fn crf_peaks(modes: Option<usize>, step: f64, elements: usize) -> (f64, f64, f64) {
-    let mut p = timoshenko(Params::default());
+    let mut p = common::wheelset_on_crf(RailBeam::Timoshenko);
     p.track.modes = modes;
     p.solver.step = step;
-    p.vehicle.model = VehicleModel::Wheelsets;
-    p.vehicle.wheelsets = 1;
-    p.vehicle.suspension_force[0] = 0.5 * (p.vehicle.body_mass + p.vehicle.bogie_mass) * GRAVITY;
-    p.vehicle.initial_position = Some(3.0);
-    p.contact.model = ContactModel::Hertz;
-    p.speed = Speed(120.0 / 3.6);
-    let radius = p.vehicle.wheel_radius;
-    p.wheels[0].flats = vec![Flat { kind: FlatType::CompletelyRounded, depth: 1e-3, length: Some(0.095), position: 1.5 / radius, shape: FlatShape::Paper }];
     let duration = 0.06;
     let mut modal = Simulation::new(p.clone()).unwrap();
     modal.step_to(duration).unwrap();

@@ -79,17 +79,27 @@ fn uniform_sections_equal_no_sections_bit_for_bit() {
 /// the fast path to rounding: a half-car run, 30 ms.
 #[test]
 fn the_per_sleeper_path_with_identical_sleepers_is_the_fast_path() {
+    let worst = per_sleeper_path_against_the_fast_path(wheeltrack::params::RailBeam::EulerBernoulli);
+    eprintln!("per-sleeper path against the fast path: largest force difference {worst:.3e} N");
+    // Measured 3.9e-10 N (of about 1e5 N): rounding.
+    assert!(worst < 1e-11 * 66.8e3 * 3.0, "{worst:e} N");
+}
+
+/// The largest difference of the contact and the observed pad force, N,
+/// between the default scenario's first flat on the per-sleeper path (a
+/// section of one sleeper whose shear damping differs by an ulp makes the
+/// supports non-uniform without changing any figure) and on the fast path,
+/// 30 ms, with the rail `beam`.
+fn per_sleeper_path_against_the_fast_path(beam: wheeltrack::params::RailBeam) -> f64 {
     let mut p = Params::default();
+    p.track.rail_beam = beam;
     p.wheels[0].flats.truncate(1);
-    // A section of one sleeper whose shear damping differs by an ulp
-    // makes the supports non-uniform without changing any figure.
     p.track.sections = vec![TrackSection { from: 4.0, to: 4.5, shear_damping: Some(p.track.shear_damping * (1.0 + f64::EPSILON)), ..Default::default() }];
     let mut varying = Simulation::new(p.clone()).unwrap();
     assert!(varying.system().track.has_varying_supports());
     p.track.sections.clear();
     let mut fast = Simulation::new(p).unwrap();
     let mut worst: f64 = 0.0;
-    let peak = 66.8e3 * 3.0;
     for k in 1..=150 {
         let t = k as f64 * 2e-4;
         fast.step_to(t).unwrap();
@@ -97,9 +107,7 @@ fn the_per_sleeper_path_with_identical_sleepers_is_the_fast_path() {
         let (a, b) = (fast.outputs(), varying.outputs());
         worst = worst.max((a.wheels[0].contact_force - b.wheels[0].contact_force).abs()).max((a.railpad_observed_force - b.railpad_observed_force).abs());
     }
-    eprintln!("per-sleeper path against the fast path: largest force difference {worst:.3e} N");
-    // Measured 3.9e-10 N (of about 1e5 N): rounding.
-    assert!(worst < 1e-11 * peak, "{worst:e} N");
+    worst
 }
 
 /// The static rail deflection over a soft spot against the FE rail with
@@ -345,22 +353,8 @@ fn the_half_car_at_rest_on_a_varying_track_stays_in_static_equilibrium() {
 #[test]
 fn the_timoshenko_rail_on_a_varying_track() {
     let timoshenko = wheeltrack::params::RailBeam::Timoshenko;
-    let mut p = Params::default();
-    p.track.rail_beam = timoshenko;
-    p.wheels[0].flats.truncate(1);
-    p.track.sections = vec![TrackSection { from: 4.0, to: 4.5, shear_damping: Some(p.track.shear_damping * (1.0 + f64::EPSILON)), ..Default::default() }];
-    let mut varying = Simulation::new(p.clone()).unwrap();
-    assert!(varying.system().track.has_varying_supports());
-    p.track.sections.clear();
-    let mut fast = Simulation::new(p).unwrap();
-    let mut worst: f64 = 0.0;
-    for k in 1..=150 {
-        let t = k as f64 * 2e-4;
-        fast.step_to(t).unwrap();
-        varying.step_to(t).unwrap();
-        worst = worst.max((fast.outputs().wheels[0].contact_force - varying.outputs().wheels[0].contact_force).abs());
-    }
-    eprintln!("Timoshenko: per-sleeper path against the fast path: largest contact force difference {worst:.3e} N");
+    let worst = per_sleeper_path_against_the_fast_path(timoshenko);
+    eprintln!("Timoshenko: per-sleeper path against the fast path: largest force difference {worst:.3e} N");
     // Measured 2.6e-10 N: rounding.
     assert!(worst < 1e-11 * 66.8e3 * 3.0, "{worst:e} N");
     for x in [4.7, 3.1] {

@@ -86,3 +86,23 @@ pub fn in_parallel<T: Send, R: Send>(items: Vec<T>, threads: usize, f: impl Fn(T
     });
     results.into_iter().map(|r| r.into_inner().unwrap().unwrap()).collect()
 }
+
+/// One bare wheelset with the half car's static share of the sprung mass
+/// above it as a constant suspension force, Hertz contact, 120 km/h,
+/// starting at 3 m with the paper's 1 mm deep, 95 mm long CRF (case 6),
+/// which reaches the rail at mid-span x = 4.5 m (7.5 spans) after 1.5 m,
+/// once in the run: the configuration the FE rail's wheel takes (model.md §9).
+pub fn wheelset_on_crf(beam: wheeltrack::params::RailBeam) -> wheeltrack::Params {
+    use wheeltrack::params::{ContactModel, Flat, FlatShape, FlatType, Speed, VehicleModel, GRAVITY};
+    let mut p = wheeltrack::Params::default();
+    p.track.rail_beam = beam;
+    p.vehicle.model = VehicleModel::Wheelsets;
+    p.vehicle.wheelsets = 1;
+    p.vehicle.suspension_force[0] = 0.5 * (p.vehicle.body_mass + p.vehicle.bogie_mass) * GRAVITY;
+    p.vehicle.initial_position = Some(3.0);
+    p.contact.model = ContactModel::Hertz;
+    p.speed = Speed(120.0 / 3.6);
+    let impact_after = 1.5;
+    p.wheels[0].flats = vec![Flat { kind: FlatType::CompletelyRounded, depth: 1e-3, length: Some(0.095), position: impact_after / p.vehicle.wheel_radius, shape: FlatShape::Paper }];
+    p
+}
