@@ -173,7 +173,9 @@ fn a_grid_of_flats_and_speeds_runs_with_the_automatic_bedding() {
         }
     }
     eprintln!("{grown_count} of 90 grew; worst peak change against twice the length {worst:.1e}");
-    assert!(grown_count > 0);
+    // docs/validation.md §5 states 6 of the 90 (measured 6; issue 34: it
+    // was printed, and only some growth asserted).
+    assert_eq!(grown_count, 6, "runs whose bedding grew");
 }
 
 /// The chord and raised-cosine shapes: a chord falls away from the circle
@@ -231,6 +233,7 @@ fn steep_flat_shapes_start_the_automatic_bedding_longer() {
 #[test]
 fn the_shipped_harmonic_and_measured_wheels_run_at_low_speed() {
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/");
+    let (mut runs, mut grown_runs) = (0, Vec::new());
     for name in ["case2_runout_amplitudes", "case5_harmonic_wheel", "case7_harmonic_plus_flats", "measured_worn_wheel"] {
         let sc = Scenario::load(std::path::Path::new(&format!("{dir}{name}.toml"))).unwrap();
         for r in sc.runs() {
@@ -238,15 +241,22 @@ fn the_shipped_harmonic_and_measured_wheels_run_at_low_speed() {
                 let mut p = r.params.clone();
                 p.speed = kmh(speed);
                 let (peak, grown) = peak_and_bedding(p.clone()).unwrap_or_else(|e| panic!("{name} / {} at {speed} km/h: {e}", r.display_label()));
+                runs += 1;
                 if grown > DEFAULT_BEDDING_HALF_LENGTH {
                     let (reference, _) = peak_and_bedding(explicit_like_automatic(&p, springs_for(2.0 * grown))).unwrap();
                     eprintln!("{name} / {} at {speed} km/h: grew to {grown:.4} m, peak {peak:.5} vs {reference:.5}", r.display_label());
-                    // None of these grows today (measured); were one to, the grid's bound.
+                    // Were one to grow, the grid's bound.
                     assert!((peak / reference - 1.0).abs() < 1e-4, "{name} / {}: {peak} vs {reference}", r.display_label());
+                    grown_runs.push(format!("{name} / {} at {speed} km/h", r.display_label()));
                 }
             }
         }
     }
+    eprintln!("{runs} runs, {} grew", grown_runs.len());
+    // docs/validation.md §5 states that these wheels never grow the bedding
+    // (issue 34: it was printed, not asserted).
+    assert_eq!(runs, 26, "the shipped runs at two speeds");
+    assert!(grown_runs.is_empty(), "the bedding grew in {grown_runs:?}");
 }
 
 /// Through the FMU: the default scenario's three 3 mm flats at 40 km/h (the

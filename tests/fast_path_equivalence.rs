@@ -225,7 +225,7 @@ fn every_shipped_scenario_matches_the_direct_bedding_evaluation() {
                 peak_error,
                 history_error
             );
-            // Measured over the 31 runs: peaks within 5.2e-14 relative, force
+            // Measured over the 33 runs: peaks within 5.2e-14 relative, force
             // histories within 5.2e-13 of their peaks; bounds 2e-13 and 2e-12
             // (issue 34: they were 1e-3 and 2e-3).
             assert!(peak_error < 2e-13, "{name} / {label}, wheel {}: peak {} vs {}", c + 1, fast_peaks[c], direct_peaks[c]);

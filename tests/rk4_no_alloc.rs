@@ -150,7 +150,9 @@ fn half_car_meeting_a_flat(method: IntegrationMethod) -> Params {
     params
 }
 
-fn half_car_with_flats_does_not_allocate(method: IntegrationMethod) {
+/// Heap allocations of 1000 `method` steps of the half car through a flat
+/// impact (checking that the wheel passes the flat and loses contact).
+fn half_car_with_flats_allocations(method: IntegrationMethod) -> usize {
     let params = half_car_meeting_a_flat(method);
     assert_eq!(params.vehicle.model, VehicleModel::HalfCar);
     assert_eq!(params.contact.model, ContactModel::Winkler);
@@ -158,20 +160,22 @@ fn half_car_with_flats_does_not_allocate(method: IntegrationMethod) {
     let (allocations, distance, least) = step_allocations(&params, 1000);
     assert!(distance > 0.5, "the wheel travels past the flat: {distance} m");
     assert_eq!(least, 0.0, "the flat makes the wheel lose contact within the measured steps");
-    assert_eq!(allocations, 0, "1000 {method:?} steps of the half car allocated {allocations} times");
+    allocations
 }
 
 /// Half car with Winkler contact and three flats: 1000 RK4 steps through a
 /// flat impact, no allocation.
 #[test]
 fn rk4_step_of_half_car_with_flats_does_not_allocate() {
-    half_car_with_flats_does_not_allocate(IntegrationMethod::Rk4);
+    let allocations = half_car_with_flats_allocations(IntegrationMethod::Rk4);
+    assert_eq!(allocations, 0, "1000 RK4 steps of the half car allocated {allocations} times");
 }
 
 /// The same through the exponential RK4 (default step 1e-4 s, 3.3 m).
 #[test]
 fn exponential_rk4_step_of_half_car_with_flats_does_not_allocate() {
-    half_car_with_flats_does_not_allocate(IntegrationMethod::ExponentialRk4);
+    let allocations = half_car_with_flats_allocations(IntegrationMethod::ExponentialRk4);
+    assert_eq!(allocations, 0, "1000 exponential RK4 steps of the half car allocated {allocations} times");
 }
 
 /// Hertz contact, same vehicle and flats: no allocation either.
