@@ -8,7 +8,7 @@
 //!   track's: the same for both beams (relative 1e-9; measured 9.4e-15 at 12 wavenumbers per span);
 //! - the rail under each wheel sinks further in the static equilibrium:
 //!   the shear deformation adds compliance to the rail in series with its
-//!   bending (measured: +4.06 to +7.44 % over the 31 runs), so more than 1 %
+//!   bending (measured: +4.06 to +7.44 % over the 33 runs of 16 files), so more than 1 %
 //!   and less than 15 % further;
 //! - every output is finite at every output time, and each wheel's peak
 //!   contact force over the run is 0.7 to 1.15 times the Euler–Bernoulli
