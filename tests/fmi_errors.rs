@@ -196,8 +196,9 @@ fn every_parameter_out_of_range_is_named_at_exit_initialization_mode() {
     // 32 wheels and of slot 20 of wheels 1 and 2 (the others have 4 slots), the three ranged Real
     // fields of two flats, the five Real track.irregularity.* generation parameters (refused
     // off their start value without a spectrum) and the 32 wheelsets' offsets (checked whatever
-    // the model, as every vehicle parameter).
-    assert_eq!(checked, 40 + 32 + 2 + 3 + 5 + 32, "Real parameters with a range checked");
+    // the model, as every vehicle parameter), and the Timoshenko rail's shear modulus and
+    // coefficient (checked whatever track.rail_beam says).
+    assert_eq!(checked, 40 + 32 + 2 + 3 + 5 + 32 + 2, "Real parameters with a range checked");
 }
 
 #[test]

@@ -47,7 +47,8 @@ def csv_outputs_of(model_description):
     own file and the summary, not in the time history)."""
     outputs = [v for v in outputs_of(model_description) if not v.name.endswith(IMPACT_STATISTICS)]
     sensors = [v for v in outputs if v.name.startswith("sensor[")]
-    assert len(sensors) == 16 * 4
+    # rail displacement, acceleration, pad force, covered and (issue 32) gap_closed
+    assert len(sensors) == 16 * 5
     limits = {"wheel": 2, "bogie": 1, "body": 1}
 
     def of_the_half_car(name):
