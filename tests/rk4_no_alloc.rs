@@ -253,19 +253,44 @@ fn simulation_steps_do_not_allocate() {
     assert_eq!(allocations, 0, "1000 Simulation steps allocated {allocations} times");
 }
 
+/// Heap allocations of `steps` Newmark steps of `fe` (every step must succeed).
+fn fe_step_allocations(fe: &mut FeSimulation, steps: usize) -> usize {
+    let mut failed_steps = 0;
+    let allocations = allocations_in(|| {
+        for _ in 0..steps {
+            failed_steps += usize::from(fe.newmark_step().is_err());
+        }
+    });
+    assert_eq!(failed_steps, 0);
+    allocations
+}
+
+/// The Timoshenko rail (its deflection gathered from two branches per
+/// wavenumber, model.md §2.3) and a track with a soft section and a hanging
+/// sleeper (each sleeper's own supports, §2.4): 1000 exponential RK4 steps
+/// each through the flat impact, no allocation.
+#[test]
+fn timoshenko_and_varying_track_steps_do_not_allocate() {
+    let mut timoshenko = half_car_meeting_a_flat(IntegrationMethod::ExponentialRk4);
+    timoshenko.track.rail_beam = wheeltrack::params::RailBeam::Timoshenko;
+    let mut varying = half_car_meeting_a_flat(IntegrationMethod::ExponentialRk4);
+    varying.track.sections = vec![wheeltrack::params::TrackSection { from: 4.0, to: 6.0, ballast_stiffness: Some(6e7), ..Default::default() }];
+    varying.track.voids = vec![wheeltrack::params::TrackVoid { sleeper: Some(8), at: None, gap: 0.5e-3 }];
+    for (name, params) in [("timoshenko", timoshenko), ("varying track", varying)] {
+        let (allocations, distance, least) = step_allocations(&params, 1000);
+        assert!(distance > 0.5, "{name}: the wheel travels past the flat: {distance} m");
+        assert_eq!(least, 0.0, "{name}: the flat makes the wheel lose contact");
+        assert_eq!(allocations, 0, "{name}: 1000 steps allocated {allocations} times");
+    }
+}
+
 /// The FE reference rail: 1000 Newmark steps (the matrix was factored once,
 /// in `new`), no allocation.
 #[test]
 fn fe_newmark_step_does_not_allocate() {
     let params = Params::moving_force();
     let mut fe = FeSimulation::new(&params, 8, 1e-5).unwrap();
-    let mut failed_steps = 0;
-    let allocations = allocations_in(|| {
-        for _ in 0..1000 {
-            failed_steps += usize::from(fe.newmark_step().is_err());
-        }
-    });
-    assert_eq!(failed_steps, 0);
+    let allocations = fe_step_allocations(&mut fe, 1000);
     assert_eq!(fe.steps(), 1000);
     assert!(fe.displacement().iter().any(|&u| u > 0.0), "the rail deflects under the force");
     assert_eq!(allocations, 0, "1000 Newmark steps allocated {allocations} times");
@@ -288,13 +313,7 @@ fn fe_newmark_step_with_a_wheel_does_not_allocate() {
         shape: Default::default(),
     }];
     let mut fe = FeSimulation::new(&params, 8, 1e-5).unwrap();
-    let mut failed_steps = 0;
-    let allocations = allocations_in(|| {
-        for _ in 0..1000 {
-            failed_steps += usize::from(fe.newmark_step().is_err());
-        }
-    });
-    assert_eq!(failed_steps, 0);
+    let allocations = fe_step_allocations(&mut fe, 1000);
     assert!(wheeltrack::Driver::outputs(&fe).wheels[0].peak_contact_force > 2.0 * params.vehicle.static_wheel_load(0), "the flat hits");
     assert_eq!(allocations, 0, "1000 Newmark steps with a wheel allocated {allocations} times");
 }
