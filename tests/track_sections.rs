@@ -110,6 +110,31 @@ fn per_sleeper_path_against_the_fast_path(beam: wheeltrack::params::RailBeam) ->
     worst
 }
 
+/// The standing force's static rail deflection under it, modal and FE
+/// (`elements` per span, the same supports), their relative difference,
+/// and the largest pad-force difference relative to the largest FE pad force.
+struct StaticAgainstFe {
+    modal: f64,
+    reference: f64,
+    error: f64,
+    pad_error: f64,
+    largest: f64,
+}
+
+fn static_against_fe(p: &Params, x: f64, elements: usize) -> StaticAgainstFe {
+    let sim = Simulation::new(p.clone()).unwrap();
+    let modal = sim.outputs().wheels[0].rail_displacement;
+    let fe = FeTrack::new(&p.track, elements).unwrap();
+    let u = fe.static_solution(x, p.vehicle.moving_force).unwrap();
+    let reference = fe.rail_displacement(&u, x);
+    let pads = modal_pad_forces(&sim);
+    let zero = vec![0.0; fe.dofs()];
+    let fe_pads: Vec<f64> = (0..pads.len()).map(|j| fe.railpad_force(&u, &zero, j)).collect();
+    let largest = fe_pads.iter().fold(0.0f64, |a, f| a.max(f.abs()));
+    let pad_error = pads.iter().zip(&fe_pads).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max) / largest;
+    StaticAgainstFe { modal, reference, error: (modal / reference - 1.0).abs(), pad_error, largest }
+}
+
 /// The static rail deflection over a soft spot against the FE rail with
 /// the same supports: under the load on, beside and off the soft spot,
 /// within 1 % (and the pad forces within 1 % of the largest).
@@ -118,20 +143,10 @@ fn static_deflection_over_a_soft_section_matches_fe() {
     for x in [4.7, 3.1, 2.0, 6.3] {
         let mut p = standing_force(x);
         p.track.sections = vec![soft_spot()];
-        let sim = Simulation::new(p.clone()).unwrap();
-        let modal = sim.outputs().wheels[0].rail_displacement;
-        let fe = FeTrack::new(&p.track, 16).unwrap();
-        let u = fe.static_solution(x, p.vehicle.moving_force).unwrap();
-        let reference = fe.rail_displacement(&u, x);
+        let StaticAgainstFe { modal, reference, error, pad_error, largest } = static_against_fe(&p, x, 16);
         let mut uniform = standing_force(x);
         uniform.track.sections.clear();
         let stiff = Simulation::new(uniform).unwrap().outputs().wheels[0].rail_displacement;
-        let pads = modal_pad_forces(&sim);
-        let zero = vec![0.0; fe.dofs()];
-        let fe_pads: Vec<f64> = (0..pads.len()).map(|j| fe.railpad_force(&u, &zero, j)).collect();
-        let largest = fe_pads.iter().fold(0.0f64, |a, f| a.max(f.abs()));
-        let pad_error = pads.iter().zip(&fe_pads).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max) / largest;
-        let error = (modal / reference - 1.0).abs();
         eprintln!(
             "soft spot, load at {x} m: modal {:.6} mm, FE {:.6} mm ({:.3} %), uniform track {:.6} mm; pad forces within {:.3} % of {:.1} kN",
             modal * 1e3,
@@ -362,17 +377,7 @@ fn the_timoshenko_rail_on_a_varying_track() {
         p.track.rail_beam = timoshenko;
         p.track.sections = vec![soft_spot()];
         p.track.voids = vec![TrackVoid { sleeper: Some(7), at: None, gap: 0.5e-3 }];
-        let sim = Simulation::new(p.clone()).unwrap();
-        let modal = sim.outputs().wheels[0].rail_displacement;
-        let fe = FeTrack::new(&p.track, 32).unwrap();
-        let u = fe.static_solution(x, p.vehicle.moving_force).unwrap();
-        let reference = fe.rail_displacement(&u, x);
-        let pads = modal_pad_forces(&sim);
-        let zero = vec![0.0; fe.dofs()];
-        let fe_pads: Vec<f64> = (0..pads.len()).map(|j| fe.railpad_force(&u, &zero, j)).collect();
-        let largest = fe_pads.iter().fold(0.0f64, |a, f| a.max(f.abs()));
-        let pad_error = pads.iter().zip(&fe_pads).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max) / largest;
-        let error = (modal / reference - 1.0).abs();
+        let StaticAgainstFe { modal, reference, error, pad_error, largest } = static_against_fe(&p, x, 32);
         eprintln!("Timoshenko, soft spot with sleeper 7 hanging 0.5 mm, load at {x} m: modal {:.6} mm, FE {:.6} mm ({:.3} %); pads within {:.3} % of {:.1} kN", modal * 1e3, reference * 1e3, 100.0 * error, 100.0 * pad_error, largest / 1e3);
         // Measured 0.034 % and 0.046 %, pads 0.022 % and 0.040 % (issue 32 asks 1 %).
         assert!(error < 3e-3, "load at {x} m: {:.3} %", 100.0 * error);
