@@ -330,20 +330,6 @@ impl ModalTrack {
         }
     }
 
-    /// The deflection's sine coefficients `q_k` (`n`) of the modal
-    /// coordinates `modal`: `modal` itself for Euler–Bernoulli, gathered
-    /// into `buffer` for the Timoshenko branches.
-    #[inline]
-    pub fn deflection_coefficients<'a>(&self, modal: &'a [f64], buffer: &'a mut [f64]) -> &'a [f64] {
-        match &self.branches {
-            None => &modal[..self.wavenumbers],
-            Some(b) => {
-                b.deflection_of(modal, buffer);
-                &buffer[..self.wavenumbers]
-            }
-        }
-    }
-
     /// Rail displacement `z_r(x) = Σ φ_k(x) q_k` given precomputed shapes.
     #[inline]
     pub fn displacement_from_shapes(shapes: &[f64], modal: &[f64]) -> f64 {

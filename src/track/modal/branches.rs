@@ -123,16 +123,6 @@ impl Branches {
         }
     }
 
-    /// A generalised force on the modes from the forces `f_q` on the
-    /// deflection and `f_r` on the rotation coordinates: `f_η = Vᵀ f`.
-    pub fn modal_force_of(&self, f_q: &[f64], f_r: &[f64], out: &mut [f64]) {
-        let n = self.wavenumbers;
-        for (i, o) in out[..2 * n].iter_mut().enumerate() {
-            let k = i % n;
-            *o = self.deflection[i] * f_q[k] + self.rotation[i] * f_r[k];
-        }
-    }
-
     /// The forces on the deflection and rotation coordinates of a
     /// generalised force on the modes: `f = V⁻ᵀ f_η = diag(1, I/A) V f_η`.
     pub fn split_force(&self, f_modal: &[f64], f_q: &mut [f64], f_r: &mut [f64]) {
