@@ -14,7 +14,7 @@ mod wheels;
 pub use contact::*;
 pub use irregularity::{Generation, IrregularitySpec, RailProfile, RailSpectrum};
 pub use ranges::*;
-pub use sections::{shear_between, SleeperSupport, TrackSection, TrackVoid, MAX_SECTIONS, VOID_GAP};
+pub use sections::{shear_between, SleeperSupport, SupportsAlong, TrackSection, TrackVoid, MAX_SECTIONS, MOVING_TRACK_EXTENT, VOID_GAP};
 pub use solver::*;
 pub use track::*;
 pub use vehicle::*;

@@ -183,7 +183,7 @@ impl System {
         let wheels = self.wheel_count as f64;
         // Supports that differ from sleeper to sleeper go through the sleepers:
         // nine products with the DST-I, m²/2 each (model.md §2.4).
-        let supports = if self.track.has_varying_supports() { 4.5 * m * m } else { 0.0 };
+        let supports = if self.windows.any_varying_supports(&self.track) { 4.5 * m * m } else { 0.0 };
         self.layout.len() as f64 + blocks * m * m / 8.0 + wheels * (n + 8.0 * self.patch.len() as f64) + blocks * supports
     }
 
@@ -384,6 +384,12 @@ impl System {
     /// (whatever its origin) pick the same track sleeper.
     fn nearest_sleeper(&self, b: usize, x: f64) -> usize {
         self.windows.nearest_sleeper(b, x, &self.track)
+    }
+
+    /// The supports of block `b`'s sleepers where they vary (model.md §2.4):
+    /// its window's on the moving track, the track's own on the finite one.
+    fn block_supports(&self, b: usize) -> Option<&crate::track::modal::SleeperSupports> {
+        self.windows.supports(b, &self.track)
     }
 
     /// Whether block `b`'s rail holds the track point `x` more than `inset` from its ends.
@@ -648,7 +654,8 @@ impl System {
         let (_, acc) = dy.split_at_mut(np);
         let (acc, rest) = acc.split_at_mut(lay.vehicle_start());
         for b in 0..lay.blocks {
-            self.track.accelerations_with(
+            self.track.accelerations_on(
+                self.block_supports(b),
                 self.layout.block_state(y, 0, b),
                 self.layout.block_state(y, np, b),
                 &ws.modal_load[lay.modal_range(b)],

@@ -25,7 +25,7 @@
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex, OnceLock};
 use wheeltrack::outputs::Outputs;
-use wheeltrack::params::{ContactModel, Flat, FlatShape, FlatType, SensorParams, TrackKind, VehicleModel};
+use wheeltrack::params::{ContactModel, Flat, FlatShape, FlatType, SensorParams, TrackKind, TrackSection, TrackVoid, VehicleModel};
 use wheeltrack::{Driver, Params, Simulation};
 
 mod common;
@@ -887,7 +887,12 @@ impl SideBySide {
 /// `reference` and `other` over `travel` metres at the reference's speed,
 /// with `wheels` wheels; the sensors compared once the car's centre is past
 /// `from` (m, `other`'s track position).
-fn side_by_side(mut reference: Simulation, mut other: Simulation, travel: f64, wheels: usize, from: f64) -> SideBySide {
+fn side_by_side(reference: Simulation, other: Simulation, travel: f64, wheels: usize, from: f64) -> SideBySide {
+    side_by_side_observed(reference, other, travel, wheels, from, &mut |_, _| {})
+}
+
+/// [`side_by_side`], showing `observe` both runs' outputs at every sample.
+fn side_by_side_observed(mut reference: Simulation, mut other: Simulation, travel: f64, wheels: usize, from: f64, observe: &mut dyn FnMut(&Outputs, &Outputs)) -> SideBySide {
     let h: f64 = 1e-4;
     let steps = (travel / reference.params().speed.0 / h).round() as usize;
     let (mut force, mut force_peak) = (0.0f64, 0.0f64);
@@ -899,6 +904,7 @@ fn side_by_side(mut reference: Simulation, mut other: Simulation, travel: f64, w
         reference.step_to(t).unwrap();
         other.step_to(t).unwrap();
         let (a, b) = (reference.outputs(), other.outputs());
+        observe(&a, &b);
         for (x, y) in a.wheels[..wheels].iter().zip(&b.wheels[..wheels]) {
             force = force.max((x.contact_force - y.contact_force).abs());
             force_peak = force_peak.max(x.contact_force);
@@ -1241,4 +1247,111 @@ fn a_passage_begins_where_the_vehicle_reaches_it() {
     assert_eq!(whole.passage(), Some(0), "one call to step {k} is on the passage");
     let worst = whole.state().iter().zip(stepped.state()).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
     assert!(worst < 1e-12, "one call and single steps differ by up to {worst:e}");
+}
+
+/// A track that varies along its length (model.md §2.4) under
+/// [`params_on`]'s positions on the 239-sleeper layout: a soft spot
+/// (ballast and subgrade at 40 %) the car leaves early in its run, a
+/// hanging sleeper under the first sensor with a 0.1 mm gap that closes
+/// under each wheel, and from two sleepers past it a stiffer section
+/// (ballast × 4, pads × 2.5) that the car rides onto: each window carries
+/// the sleepers it stands on as it moves.
+fn on_varying_track(mut p: Params) -> Params {
+    let offset = shift(REFERENCE);
+    p.track.sections = vec![
+        TrackSection { from: 30.0 + offset, to: 33.6 + offset, ballast_stiffness: Some(9.6e7), subgrade_stiffness: Some(2.6e7), ..Default::default() },
+        TrackSection { from: 37.2 + offset, to: 80.0 + offset, ballast_stiffness: Some(9.6e8), railpad_stiffness: Some(3.0e8), ..Default::default() },
+    ];
+    p.track.voids = vec![TrackVoid { sleeper: None, at: Some(SENSORS[0] + offset), gap: 1e-4 }];
+    p
+}
+
+/// The moving track over a section boundary and a hanging sleeper
+/// (model.md §2.4) against the finite track of 239 sleepers with the same
+/// supports, within the moving track's own bounds (model.md §2.1): the
+/// window alone (it moves 15 times over the run, across the soft spot's
+/// end, the void and the stiffer section's start) and a run started on the
+/// sensors' passage, the 1 mm CRF at 120 km/h. Contact force within
+/// 0.5 % of its peak, the sensors' rail displacement and pad force
+/// within 1 % (the uniform track's figures: 0.29 % and 0.60 % for the
+/// window, 0.015 % and 0.01 % on the passage), and the hanging sleeper's gap
+/// closed and open at the same samples as on the finite track.
+#[test]
+fn the_moving_track_carries_sections_and_voids_as_a_long_finite_track() {
+    let speed = 120.0;
+    for passages in [false, true] {
+        let reference = Simulation::new(on_varying_track(params_on(TrackKind::Finite, speed, true, REFERENCE))).unwrap();
+        let mut moving = on_varying_track(params(TrackKind::Moving, speed, true));
+        if !passages {
+            moving = without_passages(moving);
+        }
+        let moving = Simulation::new(moving).unwrap();
+        assert!(reference.system().track.has_varying_supports() && !moving.system().track.has_varying_supports(), "the finite track's supports vary, the moving track's windows carry theirs");
+        let (run, gap) = side_by_side_with_gap(reference, moving, TRAVEL);
+        let [over, mid] = run.sensors;
+        println!(
+            "varying track, {speed} km/h, 1 mm CRF, {}: contact force {:.2e}; sensor over the void / a third of a bay on: rail displacement {:.2e} / {:.2e}, \
+             pad force {:.2e} / {:.2e}, rail acceleration {:.2e} / {:.2e} of their peaks; gap closed at {} of {} samples, {} disagree",
+            if passages { "started on the passage" } else { "the window alone" },
+            run.force, over[0], mid[0], over[1], mid[1], over[2], mid[2], gap.closed, gap.samples, gap.disagree,
+        );
+        assert!(run.force < 5e-3, "contact force differs by {:.2e} of its peak", run.force);
+        run.assert_displacement_and_pad_force_within(1e-2);
+        assert!(gap.closed > gap.samples / 10 && gap.closed < gap.samples, "the gap closes and opens: closed at {} of {}", gap.closed, gap.samples);
+        assert_eq!(gap.disagree, 0, "the gap's state disagrees with the finite track's at {} samples", gap.disagree);
+    }
+}
+
+/// How the first sensor's `gap_closed` went in [`side_by_side_with_gap`].
+struct GapAgreement {
+    samples: usize,
+    /// Samples where the finite track's gap was closed while covered.
+    closed: usize,
+    /// Samples where the two runs' gaps disagree while covered.
+    disagree: usize,
+}
+
+/// [`side_by_side`] of two runs with [`params_on`]'s two wheels from the
+/// start, and the first sensor's gap state compared at every sample.
+fn side_by_side_with_gap(reference: Simulation, other: Simulation, travel: f64) -> (SideBySide, GapAgreement) {
+    let mut gap = GapAgreement { samples: 0, closed: 0, disagree: 0 };
+    let mut record = |a: &Outputs, b: &Outputs| {
+        if b.sensors[0].covered {
+            gap.samples += 1;
+            gap.closed += usize::from(a.sensors[0].gap_closed);
+            gap.disagree += usize::from(a.sensors[0].gap_closed != b.sensors[0].gap_closed);
+        }
+    };
+    let run = side_by_side_observed(reference, other, travel, 2, f64::NEG_INFINITY, &mut record);
+    (run, gap)
+}
+
+/// A full car on one window per bogie (model.md §2.2) over a track that
+/// varies (model.md §2.4) — a soft spot, a hanging sleeper under each
+/// bogie at the start (so the static solve freezes the gaps of both
+/// windows), a third under the sensors and a stiffer section past them —
+/// through the sensors' passage and on, against the same car on one
+/// window of 359 sleepers: the contact forces within 0.5 % of their peak,
+/// the sensor signals within 1 % of theirs while covered.
+#[test]
+fn a_full_car_on_bogie_windows_carries_sections_and_voids() {
+    let build = |reference: bool| {
+        // The car's centre 40 m before the sensors at 100 m, its bogies' at 51 and 69 m.
+        let mut p = past_sensors(VehicleModel::FullCar, 100.0 - 40.0 + 10.25, 100.0);
+        p.track.kind = TrackKind::Moving;
+        p.track.sections = vec![
+            TrackSection { from: 60.0, to: 90.0, ballast_stiffness: Some(9.6e7), subgrade_stiffness: Some(2.6e7), ..Default::default() },
+            TrackSection { from: 101.4, to: 200.0, ballast_stiffness: Some(9.6e8), railpad_stiffness: Some(3.0e8), ..Default::default() },
+        ];
+        p.track.voids = [51.0, 69.0, 100.2].iter().map(|&at| TrackVoid { sleeper: None, at: Some(at), gap: 1e-4 }).collect();
+        Simulation::new(if reference { on_one_window(p, 359) } else { p }).unwrap()
+    };
+    let car = build(false);
+    assert_eq!(car.system().windows().len(), 2, "one window per bogie off the passage");
+    let hanging = |sim: &Simulation, b: usize| {
+        let window = &sim.system().windows()[b];
+        (1..=sim.system().track.sleepers as i64).filter(|i| [85, 115].contains(&(window.origin() + i))).count()
+    };
+    assert_eq!((hanging(&car, 0), hanging(&car, 1)), (1, 1), "each bogie's window holds one hanging sleeper at the start");
+    passes_as_on_one_window("full car on a varying track", build(true), car, 60.0);
 }

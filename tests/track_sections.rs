@@ -296,7 +296,10 @@ fn bad_sections_and_voids_in_a_scenario_are_refused_naming_the_key() {
         ("[[track.voids]]\nsleeper = 3\ngap = -1e-3\n", "track.voids[1].gap"),
         ("[[track.voids]]\nsleeper = 30\ngap = 1e-3\n", "track.voids[1].sleeper"),
         ("[[track.voids]]\nsleeper = 3\nat = 1.8\ngap = 1e-3\n", "track.voids[1].at"),
-        ("[track]\nkind = \"moving\"\n[[track.voids]]\nsleeper = 3\ngap = 1e-3\n", "track.kind"),
+        // The moving track's sleepers go on past `track.sleepers`, to 1000 km.
+        ("[track]\nkind = \"moving\"\n[[track.voids]]\nsleeper = 2000000\ngap = 1e-3\n", "track.voids[1].sleeper"),
+        ("[track]\nkind = \"moving\"\n[[track.sections]]\nfrom = 100.0\nto = 2e6\n", "track.sections[1].to"),
+        ("[track]\nkind = \"moving\"\n[[track.sections]]\nfrom = 100.25\nto = 100.5\n", "track.sections[1].to"),
     ];
     for (track, key) in cases {
         let text = format!("duration = 0.01\n{track}");
@@ -304,6 +307,9 @@ fn bad_sections_and_voids_in_a_scenario_are_refused_naming_the_key() {
         let e = result.expect_err(track).to_string();
         assert!(e.contains(key), "{track}: {e}");
     }
+    // On the moving track a section and a void past the finite track's 14 sleepers are taken.
+    let text = "duration = 0.01\n[track]\nkind = \"moving\"\n[[track.sections]]\nfrom = 100.0\nto = 200.0\nballast_stiffness = 1e9\n[[track.voids]]\nsleeper = 400\ngap = 1e-3\n";
+    wheeltrack::scenario::Scenario::from_toml_str(text, "test.toml").and_then(|s| s.params.validate()).unwrap();
 }
 
 /// A section's value is a sweep axis by its dotted key, checked as in a

@@ -18,6 +18,10 @@ use serde::{Deserialize, Serialize};
 /// Largest gap of a hanging sleeper, `track.voids[i].gap`: `[0, 0.05]` m.
 pub const VOID_GAP: Range = Range::closed(0.0, 0.05);
 
+/// How far along the moving track sections and voids may lie, m: its
+/// sleepers `j·l` up to 1000 km (a run at 300 km/h covers 2.5 km in 30 s).
+pub const MOVING_TRACK_EXTENT: f64 = 1e6;
+
 /// Most entries of `[[track.sections]]` and of `[[track.voids]]` each.
 pub const MAX_SECTIONS: usize = 1000;
 
@@ -128,12 +132,17 @@ pub fn shear_between(a: f64, b: f64) -> f64 {
 }
 
 /// Checks `[[track.sections]]` and `[[track.voids]]` against a track of
-/// `sleepers` sleepers at `spacing`: every range inside the rail and
-/// holding a sleeper, none overlapping another, every value in its range,
-/// every void on an existing sleeper, named by one of `sleeper` and `at`,
-/// with a gap in [`VOID_GAP`], one per sleeper.
-pub(super) fn validate(sections: &[TrackSection], voids: &[TrackVoid], sleepers: usize, spacing: f64) -> Result<()> {
-    let length = (sleepers as f64 + 1.0) * spacing;
+/// `sleepers` sleepers at `spacing` (`None`: the moving track's unbounded
+/// one, sleepers `j ≥ 1` counted from `x = 0`): every range inside the
+/// rail and holding a sleeper, none overlapping another, every value in
+/// its range, every void on an existing sleeper, named by one of `sleeper`
+/// and `at`, with a gap in [`VOID_GAP`], one per sleeper.
+pub(super) fn validate(sections: &[TrackSection], voids: &[TrackVoid], sleepers: Option<usize>, spacing: f64) -> Result<()> {
+    let length = sleepers.map_or(MOVING_TRACK_EXTENT, |m| (m as f64 + 1.0) * spacing);
+    let on_the_rail = match sleepers {
+        Some(_) => "on the rail, L = (track.sleepers + 1)·track.sleeper_spacing",
+        None => "on the moving track's first 1000 km, sleeper j at j·track.sleeper_spacing",
+    };
     if sections.len() > MAX_SECTIONS {
         return Err(Error::invalid("track.sections", sections.len(), &format!("at most {MAX_SECTIONS} sections")));
     }
@@ -143,12 +152,13 @@ pub(super) fn validate(sections: &[TrackSection], voids: &[TrackVoid], sleepers:
     for (i, s) in sections.iter().enumerate() {
         let key = |field: &str| format!("track.sections[{}].{field}", i + 1);
         if !(s.from.is_finite() && s.from >= 0.0 && s.from < length) {
-            return Err(Error::invalid(&key("from"), s.from, &format!("in [0, {length}) m: on the rail, L = (track.sleepers + 1)·track.sleeper_spacing")));
+            return Err(Error::invalid(&key("from"), s.from, &format!("in [0, {length}) m: {on_the_rail}")));
         }
         if !(s.to.is_finite() && s.to > s.from && s.to <= length) {
-            return Err(Error::invalid(&key("to"), s.to, &format!("in ({}, {length}] m: after `from`, on the rail", s.from)));
+            return Err(Error::invalid(&key("to"), s.to, &format!("in ({}, {length}] m: after `from`, {on_the_rail}", s.from)));
         }
-        if sleepers_in(s, sleepers, spacing).is_empty() {
+        let (first, last) = section_run(s, spacing);
+        if last < first.max(1) || sleepers.is_some_and(|m| sleepers_in(s, m, spacing).is_empty()) {
             return Err(Error::invalid(&key("to"), s.to, &format!("a range [from, to) that holds a sleeper (sleeper j at j·{spacing} m)")));
         }
         let checks: [(&str, Option<f64>, Range, &str); 10] = [
@@ -181,28 +191,29 @@ pub(super) fn validate(sections: &[TrackSection], voids: &[TrackVoid], sleepers:
             ));
         }
     }
-    let mut hanging = vec![false; sleepers];
+    let last_sleeper = sleepers.unwrap_or((MOVING_TRACK_EXTENT / spacing).floor() as usize - 1);
+    let mut hanging = std::collections::BTreeSet::new();
     for (i, v) in voids.iter().enumerate() {
         let key = |field: &str| format!("track.voids[{}].{field}", i + 1);
         let j = match (v.sleeper, v.at) {
             (Some(_), Some(at)) => return Err(Error::invalid(&key("at"), at, "not given with `sleeper`: one of `sleeper` and `at`")),
             (None, None) => return Err(Error::invalid(&key("sleeper"), "missing", "a sleeper index or `at`, a position in m")),
             (Some(j), None) => {
-                if !(1..=sleepers).contains(&j) {
-                    return Err(Error::invalid(&key("sleeper"), j, &format!("an existing sleeper, 1..={sleepers}")));
+                if !(1..=last_sleeper).contains(&j) {
+                    return Err(Error::invalid(&key("sleeper"), j, &format!("an existing sleeper, 1..={last_sleeper}")));
                 }
                 j
             }
             (None, Some(at)) => {
                 let nearest = (at / spacing).round();
-                if !(at.is_finite() && nearest >= 1.0 && nearest <= sleepers as f64) {
-                    return Err(Error::invalid(&key("at"), at, &format!("within half a spacing of a sleeper, in [{}, {}) m", 0.5 * spacing, (sleepers as f64 + 0.5) * spacing)));
+                if !(at.is_finite() && nearest >= 1.0 && nearest <= last_sleeper as f64) {
+                    return Err(Error::invalid(&key("at"), at, &format!("within half a spacing of a sleeper, in [{}, {}) m", 0.5 * spacing, (last_sleeper as f64 + 0.5) * spacing)));
                 }
                 nearest as usize
             }
         };
         in_gap_range(&key("gap"), v.gap)?;
-        if std::mem::replace(&mut hanging[j - 1], true) {
+        if !hanging.insert(j) {
             return Err(Error::invalid(&key("sleeper"), j, "a sleeper without another void (one gap per sleeper)"));
         }
     }
@@ -213,18 +224,98 @@ fn in_gap_range(name: &str, gap: f64) -> Result<()> {
     within(name, gap, VOID_GAP, "m")
 }
 
-/// The sleepers (1-based) of section `s`: `from ≤ j·l < to` (one
-/// contiguous run, empty if none), with `j·l` the positions the rest of the
-/// track computes.
+/// The sleepers (1-based) of section `s` on a track of `sleepers`
+/// sleepers: `from ≤ j·l < to` (one contiguous run, empty if none), with
+/// `j·l` the positions the rest of the track computes.
 fn sleepers_in(s: &TrackSection, sleepers: usize, spacing: f64) -> std::ops::RangeInclusive<usize> {
-    let inside = |j: usize| {
-        let x = j as f64 * spacing;
-        x >= s.from && x < s.to
-    };
-    let first = (1..=sleepers).find(|&j| inside(j)).unwrap_or(sleepers + 1);
-    // Empty (`last < first`) where no sleeper is inside.
-    let last = (first..=sleepers).take_while(|&j| inside(j)).last().unwrap_or(first - 1);
-    first..=last
+    let (first, last) = section_run(s, spacing);
+    // Empty where `last < first` (as `first..=first − 1` would be).
+    let (first, last) = (first.max(1), last.min(sleepers as i64).max(0));
+    first as usize..=last as usize
+}
+
+/// The sleepers `first..=last` of section `s` on the unbounded numbering
+/// (sleeper `j` at `j·l` for every integer `j`): `from ≤ j·l < to`, at the
+/// rounding of `j as f64 · l`; `last < first` where none is inside.
+fn section_run(s: &TrackSection, spacing: f64) -> (i64, i64) {
+    let at = |j: i64| j as f64 * spacing;
+    let mut first = (s.from / spacing).floor() as i64 - 1;
+    while at(first) < s.from {
+        first += 1;
+    }
+    let mut last = (s.to / spacing).ceil() as i64 + 1;
+    while at(last) >= s.to {
+        last -= 1;
+    }
+    (first, last)
+}
+
+/// The supports of every sleeper of the track, finite or unbounded (the
+/// moving track's windows take their sleepers' from it as they move,
+/// model.md §2.4): the track's own values, each section's over its run of
+/// sleepers, the voids' gaps. Built from validated parameters.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SupportsAlong {
+    base: SleeperSupport,
+    /// Each section's sleepers `first..=last` and their supports, in order along the track.
+    runs: Vec<(i64, i64, SleeperSupport)>,
+    /// Each hanging sleeper and its gap, in order along the track.
+    gaps: Vec<(i64, f64)>,
+}
+
+impl SupportsAlong {
+    /// The supports of the track whose own values are `base`, with
+    /// `sections` and `voids` on sleepers at `spacing`.
+    pub fn new(base: SleeperSupport, sections: &[TrackSection], voids: &[TrackVoid], spacing: f64) -> Self {
+        let mut runs: Vec<(i64, i64, SleeperSupport)> = sections.iter().map(|s| {
+            let (first, last) = section_run(s, spacing);
+            let pick = |given: Option<f64>, own: f64| given.unwrap_or(own);
+            let t = SleeperSupport {
+                railpad_stiffness: pick(s.railpad_stiffness, base.railpad_stiffness),
+                railpad_damping: pick(s.railpad_damping, base.railpad_damping),
+                sleeper_mass: pick(s.sleeper_mass, base.sleeper_mass),
+                ballast_stiffness: pick(s.ballast_stiffness, base.ballast_stiffness),
+                ballast_damping: pick(s.ballast_damping, base.ballast_damping),
+                ballast_mass: pick(s.ballast_mass, base.ballast_mass),
+                subgrade_stiffness: pick(s.subgrade_stiffness, base.subgrade_stiffness),
+                subgrade_damping: pick(s.subgrade_damping, base.subgrade_damping),
+                shear_stiffness: pick(s.shear_stiffness, base.shear_stiffness),
+                shear_damping: pick(s.shear_damping, base.shear_damping),
+                gap: None,
+            };
+            (first, last, t)
+        }).filter(|(first, last, _)| first <= last).collect();
+        runs.sort_by_key(|r| r.0);
+        let mut gaps: Vec<(i64, f64)> = voids.iter().map(|v| (v.sleeper.map_or_else(|| (v.at.unwrap_or(0.0) / spacing).round() as i64, |j| j as i64), v.gap)).collect();
+        gaps.sort_by_key(|g| g.0);
+        SupportsAlong { base, runs, gaps }
+    }
+
+    /// The supports of track sleeper `j`.
+    pub fn at(&self, j: i64) -> SleeperSupport {
+        let after = self.runs.partition_point(|r| r.0 <= j);
+        let mut s = match after.checked_sub(1).map(|i| &self.runs[i]) {
+            Some(&(_, last, t)) if j <= last => t,
+            _ => self.base,
+        };
+        if let Ok(i) = self.gaps.binary_search_by_key(&j, |g| g.0) {
+            s.gap = Some(self.gaps[i].1);
+        }
+        s
+    }
+
+    /// Whether every sleeper has the track's own values and none hangs (a
+    /// section that repeats the track's values changes nothing).
+    pub fn is_uniform(&self) -> bool {
+        self.gaps.is_empty() && self.runs.iter().all(|r| r.2 == self.base)
+    }
+
+    /// The stiffest, most damped and lightest supports of any sleeper of the
+    /// unbounded track, field by field ([`bounding`]).
+    pub fn bounding(&self) -> SleeperSupport {
+        let all: Vec<SleeperSupport> = std::iter::once(self.base).chain(self.runs.iter().map(|r| r.2)).collect();
+        bounding(&all)
+    }
 }
 
 /// The supports of every sleeper (`j = 1..m` at index `j − 1`) given the
@@ -232,29 +323,8 @@ fn sleepers_in(s: &TrackSection, sleepers: usize, spacing: f64) -> std::ops::Ran
 /// no sleeper hangs (a section that repeats the track's values changes
 /// nothing). For validated parameters.
 pub(super) fn sleeper_supports(base: SleeperSupport, sections: &[TrackSection], voids: &[TrackVoid], sleepers: usize, spacing: f64) -> Option<Vec<SleeperSupport>> {
-    let mut supports = vec![base; sleepers];
-    for s in sections {
-        for j in sleepers_in(s, sleepers, spacing) {
-            let t = &mut supports[j - 1];
-            let pick = |given: Option<f64>, own: f64| given.unwrap_or(own);
-            t.railpad_stiffness = pick(s.railpad_stiffness, t.railpad_stiffness);
-            t.railpad_damping = pick(s.railpad_damping, t.railpad_damping);
-            t.sleeper_mass = pick(s.sleeper_mass, t.sleeper_mass);
-            t.ballast_stiffness = pick(s.ballast_stiffness, t.ballast_stiffness);
-            t.ballast_damping = pick(s.ballast_damping, t.ballast_damping);
-            t.ballast_mass = pick(s.ballast_mass, t.ballast_mass);
-            t.subgrade_stiffness = pick(s.subgrade_stiffness, t.subgrade_stiffness);
-            t.subgrade_damping = pick(s.subgrade_damping, t.subgrade_damping);
-            t.shear_stiffness = pick(s.shear_stiffness, t.shear_stiffness);
-            t.shear_damping = pick(s.shear_damping, t.shear_damping);
-        }
-    }
-    for v in voids {
-        let j = v.sleeper.unwrap_or_else(|| (v.at.unwrap_or(0.0) / spacing).round() as usize);
-        if (1..=sleepers).contains(&j) {
-            supports[j - 1].gap = Some(v.gap);
-        }
-    }
+    let along = SupportsAlong::new(base, sections, voids, spacing);
+    let supports: Vec<SleeperSupport> = (1..=sleepers as i64).map(|j| along.at(j)).collect();
     if supports.iter().all(|s| *s == base) {
         None
     } else {
@@ -304,7 +374,7 @@ mod tests {
 
     #[test]
     fn bad_sections_and_voids_are_refused_naming_the_key() {
-        let err = |s: &[TrackSection], v: &[TrackVoid]| validate(s, v, 14, 0.6).unwrap_err().to_string();
+        let err = |s: &[TrackSection], v: &[TrackVoid]| validate(s, v, Some(14), 0.6).unwrap_err().to_string();
         assert!(err(&[section(3.0, 2.0)], &[]).contains("track.sections[1].to"));
         assert!(err(&[section(-1.0, 2.0)], &[]).contains("track.sections[1].from"));
         assert!(err(&[section(1.0, 9.5)], &[]).contains("track.sections[1].to"));
@@ -323,7 +393,7 @@ mod tests {
         assert!(err(&[], &[void(Some(3), None, f64::NAN)]).contains("track.voids[1].gap"));
         assert!(err(&[], &[void(Some(3), None, 1e-3), void(None, Some(1.75), 2e-3)]).contains("track.voids[2].sleeper"));
         // Adjacent sections touch without overlapping; a void anywhere on the track.
-        validate(&[section(1.2, 3.0), section(3.0, 4.0)], &[void(Some(14), None, 0.0), void(None, Some(0.31), 1e-3)], 14, 0.6).unwrap();
+        validate(&[section(1.2, 3.0), section(3.0, 4.0)], &[void(Some(14), None, 0.0), void(None, Some(0.31), 1e-3)], Some(14), 0.6).unwrap();
     }
 
     #[test]

@@ -4,7 +4,7 @@
 //! irregularity along the track.
 
 use super::irregularity::IrregularitySpec;
-use super::sections::{SleeperSupport, TrackSection, TrackVoid};
+use super::sections::{SleeperSupport, SupportsAlong, TrackSection, TrackVoid};
 use super::ranges::{
     count, in_range, within, Range, AREA, DAMPING, DENSITY, POISSON_RATIO, RAIL_DAMPING_RATIO, SECOND_MOMENT, SHEAR_STIFFNESS, SLEEPER_SPACING,
     STIFFNESS, TRACK_MASS, YOUNGS_MODULUS,
@@ -244,18 +244,33 @@ impl TrackParams {
 
     /// Every sleeper's supports (sleeper `j` at index `j − 1`) with the
     /// sections and voids applied, or `None` where they are all
-    /// [`Self::own_support`] (model.md §2.4). For validated parameters.
+    /// [`Self::own_support`] (model.md §2.4): the finite track's. For
+    /// validated parameters.
     pub fn sleeper_supports(&self) -> Option<Vec<SleeperSupport>> {
-        if self.sections.is_empty() && self.voids.is_empty() {
+        if self.kind == TrackKind::Moving || self.sections.is_empty() && self.voids.is_empty() {
             return None;
         }
         super::sections::sleeper_supports(self.own_support(), &self.sections, &self.voids, self.sleepers, self.sleeper_spacing)
+    }
+
+    /// The supports of every sleeper of the moving track, which its windows
+    /// take as they move (model.md §2.4), or `None` where they are all
+    /// [`Self::own_support`] and none hangs, and on the finite track
+    /// ([`Self::sleeper_supports`]).
+    pub fn supports_along(&self) -> Option<SupportsAlong> {
+        if self.kind == TrackKind::Finite {
+            return None;
+        }
+        Some(SupportsAlong::new(self.own_support(), &self.sections, &self.voids, self.sleeper_spacing)).filter(|a| !a.is_uniform())
     }
 
     /// The stiffest, most damped and lightest supports of any sleeper, field
     /// by field (the track's own where it is uniform): what bounds the
     /// integrators' steps (`Params::support_rate`, `Params::coupling_rate`).
     pub fn bounding_support(&self) -> SleeperSupport {
+        if let Some(along) = self.supports_along() {
+            return along.bounding();
+        }
         match self.sleeper_supports() {
             None => self.own_support(),
             Some(all) => super::sections::bounding(&all),
@@ -297,11 +312,9 @@ impl TrackParams {
         if self.passage_sleepers != 0 && !PASSAGE_SLEEPERS.contains(self.passage_sleepers as f64) {
             return Err(Error::invalid("track.passage_sleepers", self.passage_sleepers, &format!("0 (no sensor passages) or an integer in 40..={MAX_WINDOW_SLEEPERS}")));
         }
-        if self.kind == TrackKind::Moving && !(self.sections.is_empty() && self.voids.is_empty()) {
-            let key = if self.sections.is_empty() { "track.voids" } else { "track.sections" };
-            return Err(Error::invalid("track.kind", "moving", &format!("finite when {key} are given (the moving track does not carry them yet)")));
-        }
-        super::sections::validate(&self.sections, &self.voids, self.sleepers, self.sleeper_spacing)?;
+        // The moving track's sleepers go on beyond `track.sleepers`.
+        let extent = (self.kind == TrackKind::Finite).then_some(self.sleepers);
+        super::sections::validate(&self.sections, &self.voids, extent, self.sleeper_spacing)?;
         if let Some(spec) = &self.irregularity {
             spec.validate()?;
             match &spec.profile {

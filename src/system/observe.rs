@@ -200,9 +200,9 @@ impl System {
                 let share = SensorOutputs {
                     rail_displacement: crate::track::modal::dot(shapes, q),
                     rail_acceleration: acceleration,
-                    railpad_force: self.track.railpad_force(pos, vel, *sleeper),
+                    railpad_force: self.track.railpad_force_on(self.block_supports(*block), pos, vel, *sleeper),
                     covered: true,
-                    gap_closed: self.track.gap_closed(pos, *sleeper),
+                    gap_closed: self.track.gap_closed_on(self.block_supports(*block), pos, *sleeper),
                 };
                 if i == 0 {
                     *o = share;
@@ -236,7 +236,7 @@ impl System {
                 }
                 Some(_) => self.track.displacement_at(pos.modal, u),
             };
-            let share = (rail, self.track.sleeper_displacement(pos, j), self.track.railpad_force(pos, vel, j));
+            let share = (rail, self.track.sleeper_displacement(pos, j), self.track.railpad_force_on(self.block_supports(b), pos, vel, j));
             sums = Some(match sums {
                 None => share,
                 Some((r, z, f)) => (r + share.0, z + share.1, f + share.2),

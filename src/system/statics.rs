@@ -47,6 +47,9 @@ struct StaticScratch {
     shapes: Vec<f64>,
     patch: Option<PatchScratch>,
     track: TrackWorkspace,
+    /// Each block's hanging sleepers' gaps frozen closed or open at the
+    /// last residual, for the Jacobian (`None`: no sleeper of it hangs).
+    frozen_gaps: Vec<Option<Vec<bool>>>,
     /// Zero track velocities and load.
     zero: Vec<f64>,
     /// Track accelerations.
@@ -69,6 +72,7 @@ impl StaticScratch {
             shapes: vec![0.0; lay.modes],
             patch: system.contact.expansion_scratch(),
             track: system.track.workspace(),
+            frozen_gaps: vec![None; lay.blocks],
             zero: vec![0.0; track.max(lay.modes)],
             acceleration: vec![0.0; track],
         }
@@ -155,6 +159,12 @@ impl System {
             twin.track = track;
             return twin.static_equilibrium_with_stats(s);
         }
+        let layers = self.track.layers();
+        if let Some(windows) = self.windows.with_support_masses(layers.sleeper_mass, layers.ballast_mass) {
+            let mut twin = self.clone();
+            twin.windows = windows;
+            return twin.static_equilibrium_with_stats(s);
+        }
         let lay = self.layout;
         let track_len = lay.vehicle_start();
         let mut y = vec![0.0; lay.len()];
@@ -234,10 +244,8 @@ impl System {
         stats.rhs_evaluations += 1;
         // Hanging sleepers (model.md §2.4): the Jacobian takes each gap
         // closed or open as it is at `y`.
-        if self.track.has_gaps() {
-            for b in 0..lay.blocks {
-                self.track.freeze_gaps(lay.block_state(y, 0, b), &mut st.track);
-            }
+        for b in 0..lay.blocks {
+            st.frozen_gaps[b] = self.track.gaps_closed_on(self.block_supports(b), lay.block_state(y, 0, b));
         }
         for ((r, a), mass) in st.residual.iter_mut().zip(&st.derivative[np..2 * np]).zip(&st.masses) {
             *r = a * mass;
@@ -323,7 +331,10 @@ impl System {
         // K u = −(masses × accelerations) without load and velocities, block by block.
         let zero = &st.zero;
         for b in 0..lay.blocks {
-            self.track.accelerations_with(
+            // Each block's gaps as frozen at the residual ([`Self::static_residual`]).
+            std::mem::swap(st.track.frozen_gaps(), &mut st.frozen_gaps[b]);
+            self.track.accelerations_on(
+                self.block_supports(b),
                 self.layout.block_state(u, 0, b),
                 self.layout.block_state(zero, 0, b),
                 &zero[..self.track.modes],
@@ -331,6 +342,7 @@ impl System {
                 self.layout.block_accelerations(&mut st.acceleration, b),
                 true,
             );
+            std::mem::swap(st.track.frozen_gaps(), &mut st.frozen_gaps[b]);
         }
         for ((o, a), mass) in out.iter_mut().zip(&st.acceleration).zip(&st.masses) {
             *o = -a * mass;

@@ -9,7 +9,7 @@ use super::layout::Layout;
 use crate::error::{Error, Result};
 use crate::limits::MAX_WHEELS;
 use crate::params::{Params, TrackKind};
-use crate::track::modal::ModalTrack;
+use crate::track::modal::{ModalTrack, SleeperSupports};
 use crate::track::window::{project, smooth_step, Block, TrackWindow};
 
 /// By how many sleeper spacings each window moved ([`super::System::follow_vehicle`]).
@@ -55,15 +55,19 @@ impl Windows {
     pub(super) fn new(params: &Params, track: &ModalTrack, start_position: f64, held_at: Option<i64>) -> Self {
         let groups = params.window_groups();
         let group_centre_offsets: Vec<f64> = groups.iter().map(|g| (params.wheel_offset(g.start) + params.wheel_offset(g.end - 1)) / 2.0).collect();
+        // The ground's supports, which each window takes as it moves (model.md §2.4).
+        let along = params.track.supports_along().map(std::sync::Arc::new);
         let windows: Vec<TrackWindow> = match params.track.kind {
             TrackKind::Moving if held_at.is_some() => {
                 let origin = held_at.unwrap_or_default();
-                vec![with_rotation(TrackWindow::held(track.sleepers, track.spacing, track.wavenumbers, origin, params.track.window_margin, params.solver.step), track)]
+                let held = TrackWindow::held(track.sleepers, track.spacing, track.wavenumbers, origin, params.track.window_margin, params.solver.step);
+                vec![with_rotation(held, track).with_supports(along, track)]
             }
             TrackKind::Moving => {
                 let (margin, step) = (params.track.window_margin, params.solver.step);
                 // All windows are the same track: one projection and absorber, shared.
-                let first = with_rotation(TrackWindow::new(track.sleepers, track.spacing, track.wavenumbers, start_position - group_centre_offsets[0], margin, step), track);
+                let first = TrackWindow::new(track.sleepers, track.spacing, track.wavenumbers, start_position - group_centre_offsets[0], margin, step);
+                let first = with_rotation(first, track).with_supports(along, track);
                 group_centre_offsets.iter().map(|&offset| first.placed_for(start_position - offset)).collect()
             }
             TrackKind::Finite => Vec::new(),
@@ -73,6 +77,32 @@ impl Windows {
             wheel_block[g.clone()].fill(b);
         }
         Windows { windows, wheel_block, group_centre_offsets, start_position }
+    }
+
+    /// The supports of block `b`'s sleepers where they vary (model.md
+    /// §2.4): its window's on the moving track, the track's own on the
+    /// finite one; `None` where every sleeper has the track's values.
+    pub(super) fn supports<'a>(&'a self, b: usize, track: &'a ModalTrack) -> Option<&'a SleeperSupports> {
+        match self.windows.get(b) {
+            Some(window) => window.supports(),
+            None => track.own_supports(),
+        }
+    }
+
+    /// Whether any block's supports vary ([`Self::supports`]).
+    pub(super) fn any_varying_supports(&self, track: &ModalTrack) -> bool {
+        (0..self.blocks()).any(|b| self.supports(b, track).is_some())
+    }
+
+    /// The windows with every sleeper's and ballast block's mass the given
+    /// ones, if any window's supports vary in them (the static solve's twin).
+    pub(super) fn with_support_masses(&self, sleeper_mass: f64, ballast_mass: f64) -> Option<Self> {
+        let changed: Vec<Option<TrackWindow>> = self.windows.iter().map(|w| w.with_support_masses(sleeper_mass, ballast_mass)).collect();
+        if changed.iter().all(Option::is_none) {
+            return None;
+        }
+        let windows = changed.into_iter().zip(&self.windows).map(|(c, w)| c.unwrap_or_else(|| w.clone())).collect();
+        Some(Windows { windows, ..self.clone() })
     }
 
     /// Track blocks: one per group of wheels, at least one.

@@ -31,6 +31,7 @@ pub use branches::{branch_modes, Branches};
 pub use expansion::{PatchExpansion, PatchScratch};
 pub use harmonics::{dot, sin_cos_series};
 pub(crate) use harmonics::{harmonic_norm, sleeper_sine};
+pub(crate) use supports::SleeperSupports;
 pub use kernels::SpringSums;
 
 use crate::params::{RailBeam, TrackParams};
@@ -295,7 +296,8 @@ impl ModalTrack {
             folded: vec![0.0; m],
             physical: std::array::from_fn(|_| vec![0.0; m]),
             deflection: std::array::from_fn(|_| vec![0.0; deflection]),
-            supports: supports::SupportScratch::new(if self.supports.is_some() { m } else { 0 }),
+            // Also for a moving window's own supports (`Self::accelerations_on`).
+            supports: supports::SupportScratch::new(m),
         }
     }
 
@@ -394,7 +396,13 @@ impl ModalTrack {
 
     /// Rail pad force at sleeper `j` (0-based), N, compression positive.
     pub fn railpad_force(&self, pos: TrackState<'_>, vel: TrackState<'_>, j: usize) -> f64 {
-        if let Some(s) = &self.supports {
+        self.railpad_force_on(self.own_supports(), pos, vel, j)
+    }
+
+    /// [`Self::railpad_force`] on `supports` (a moving window's, or the
+    /// track's own: [`Self::own_supports`]).
+    pub(crate) fn railpad_force_on(&self, supports: Option<&SleeperSupports>, pos: TrackState<'_>, vel: TrackState<'_>, j: usize) -> f64 {
+        if let Some(s) = supports {
             let relative = self.displacement_at_sleeper(pos.modal, j) - self.sleeper_displacement(pos, j);
             return s.railpad_force(j, relative, self.displacement_at_sleeper(vel.modal, j) - self.sleeper_displacement(vel, j));
         }
@@ -456,8 +464,24 @@ impl ModalTrack {
         acc: TrackAccelerations<'_>,
         rail_bending: bool,
     ) {
+        self.accelerations_on(self.own_supports(), pos, vel, modal_load, ws, acc, rail_bending);
+    }
+
+    /// [`Self::accelerations_with`] on `supports`: a moving window's own
+    /// (model.md §2.4), or the track's ([`Self::own_supports`]).
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn accelerations_on(
+        &self,
+        supports: Option<&SleeperSupports>,
+        pos: TrackState<'_>,
+        vel: TrackState<'_>,
+        modal_load: &[f64],
+        ws: &mut TrackWorkspace,
+        acc: TrackAccelerations<'_>,
+        rail_bending: bool,
+    ) {
         if self.branches.is_some() {
-            self.branch_accelerations(pos, vel, modal_load, ws, acc, rail_bending);
+            self.branch_accelerations(supports, pos, vel, modal_load, ws, acc, rail_bending);
             return;
         }
         let n = self.modes;
@@ -474,15 +498,16 @@ impl ModalTrack {
             acc_modal.copy_from_slice(load);
         }
         let acc = TrackAccelerations { modal: acc_modal, sleepers: acc.sleepers, ballast: acc.ballast };
-        self.add_support_accelerations(pos, vel, ws, acc, !rail_bending, self.modal_mass);
+        self.add_support_accelerations(supports, pos, vel, ws, acc, !rail_bending, self.modal_mass);
     }
 
     /// The pads' load on the modes (`acc.modal`, over `modal_mass`) and the
     /// supports' accelerations: by the sleeper harmonics or densely for
     /// identical sleepers, through each sleeper's own supports where they
     /// differ (model.md §2.4).
-    fn add_support_accelerations(&self, pos: TrackState<'_>, vel: TrackState<'_>, ws: &mut TrackWorkspace, acc: TrackAccelerations<'_>, pad_diagonal: bool, modal_mass: f64) {
-        if let Some(supports) = &self.supports {
+    #[allow(clippy::too_many_arguments)]
+    fn add_support_accelerations(&self, supports: Option<&SleeperSupports>, pos: TrackState<'_>, vel: TrackState<'_>, ws: &mut TrackWorkspace, acc: TrackAccelerations<'_>, pad_diagonal: bool, modal_mass: f64) {
+        if let Some(supports) = supports {
             let sine = supports::SineTable { half: &self.sine, stride: self.sine_stride, norm: self.harmonic_norm };
             let m = self.sleepers;
             let (pos, vel) = (
@@ -505,7 +530,8 @@ impl ModalTrack {
     /// onto each mode as `a_i g_{k_i}`; each mode's own stiffness and damping
     /// (branch frequency, modal damping, pad share `a_i² d_k`) as the
     /// Euler–Bernoulli modes'.
-    fn branch_accelerations(&self, pos: TrackState<'_>, vel: TrackState<'_>, modal_load: &[f64], ws: &mut TrackWorkspace, acc: TrackAccelerations<'_>, rail_bending: bool) {
+    #[allow(clippy::too_many_arguments)]
+    fn branch_accelerations(&self, supports: Option<&SleeperSupports>, pos: TrackState<'_>, vel: TrackState<'_>, modal_load: &[f64], ws: &mut TrackWorkspace, acc: TrackAccelerations<'_>, rail_bending: bool) {
         let Some(b) = &self.branches else { return };
         let (n, modes) = (self.wavenumbers, self.modes);
         let [mut q, mut qd, mut g] = std::mem::take(&mut ws.deflection);
@@ -514,11 +540,11 @@ impl ModalTrack {
         g[..n].fill(0.0);
         let deflection = |modal| TrackState { modal, sleepers: pos.sleepers, ballast: pos.ballast };
         let deflection_rate = |modal| TrackState { modal, sleepers: vel.sleepers, ballast: vel.ballast };
-        let supports = TrackAccelerations { modal: &mut g[..n], sleepers: acc.sleepers, ballast: acc.ballast };
-        self.add_support_accelerations(deflection(&q[..n]), deflection_rate(&qd[..n]), ws, supports, false, 1.0);
+        let on_deflection = TrackAccelerations { modal: &mut g[..n], sleepers: acc.sleepers, ballast: acc.ballast };
+        self.add_support_accelerations(supports, deflection(&q[..n]), deflection_rate(&qd[..n]), ws, on_deflection, false, 1.0);
         let inv_mass = 1.0 / self.modal_mass;
         let l = &self.layers;
-        let pad_diagonals = self.supports.as_ref().map(|s| s.pad_diagonals());
+        let pad_diagonals = supports.map(|s| s.pad_diagonals());
         let (eta, eta_rate) = (&pos.modal[..modes], &vel.modal[..modes]);
         for (i, a) in acc.modal[..modes].iter_mut().enumerate() {
             let (k, w) = (i % n, b.deflection[i]);

@@ -26,7 +26,8 @@
 use std::sync::Arc;
 
 use crate::system::Layout;
-use crate::track::modal::{Branches, ModalTrack};
+use crate::params::SupportsAlong;
+use crate::track::modal::{Branches, ModalTrack, SleeperSupports};
 
 /// The window's place on the track and the projection that moves it.
 #[derive(Debug, Clone)]
@@ -60,6 +61,17 @@ pub struct TrackWindow {
     /// The Timoshenko rail's rotation, moved and absorbed beside the
     /// deflection ([`Self::with_branches`]); `None`: Euler–Bernoulli.
     rotation: Option<Arc<RotationOperators>>,
+    /// The supports of the window's sleepers where the track varies
+    /// (model.md §2.4): they are the ground's, so they change as the window
+    /// moves ([`Self::with_supports`]); `None`: every sleeper the track's own.
+    supports: Option<WindowSupports>,
+}
+
+/// A moving window's sleepers' own supports and the track's they come from.
+#[derive(Debug, Clone)]
+struct WindowSupports {
+    along: Arc<SupportsAlong>,
+    sleepers: SleeperSupports,
 }
 
 /// What moves and absorbs the Timoshenko rail's cross-section rotation
@@ -110,6 +122,42 @@ impl TrackWindow {
             support_taper: Vec::new(),
             scratch: vec![0.0; (4 * modes).max(sleepers)],
             rotation: None,
+            supports: None,
+        }
+    }
+
+    /// This window on a track whose supports vary along it (`along`, model.md
+    /// §2.4; `None`: they do not): its sleeper `i` takes the supports of
+    /// track sleeper `origin + i`, wherever the window is placed or moved.
+    pub fn with_supports(self, along: Option<Arc<SupportsAlong>>, track: &ModalTrack) -> Self {
+        let supports = along.map(|along| {
+            let sleepers = (1..=track.sleepers as i64).map(|i| along.at(self.origin + i)).collect();
+            WindowSupports { sleepers: track.window_supports(sleepers), along }
+        });
+        TrackWindow { supports, ..self }
+    }
+
+    /// The supports of the window's sleepers where the track varies, `None`
+    /// where every sleeper has the track's own.
+    pub(crate) fn supports(&self) -> Option<&SleeperSupports> {
+        self.supports.as_ref().map(|s| &s.sleepers)
+    }
+
+    /// The same window with every sleeper's and ballast block's mass the
+    /// given ones, if its supports vary (the static solve's twin,
+    /// [`crate::track::modal::ModalTrack::with_uniform_support_masses`]).
+    pub(crate) fn with_support_masses(&self, sleeper_mass: f64, ballast_mass: f64) -> Option<Self> {
+        let s = self.supports.as_ref().filter(|s| s.sleepers.has_varying_masses())?;
+        let supports = Some(WindowSupports { along: s.along.clone(), sleepers: s.sleepers.with_masses(sleeper_mass, ballast_mass) });
+        Some(TrackWindow { supports, ..self.clone() })
+    }
+
+    /// Gives each sleeper the supports of the track sleeper under it now.
+    fn refit_supports(&mut self) {
+        let origin = self.origin;
+        if let Some(s) = &mut self.supports {
+            let along = &s.along;
+            s.sleepers.refill(|j| Some(along.at(origin + j as i64 + 1)));
         }
     }
 
@@ -134,7 +182,9 @@ impl TrackWindow {
 
     /// The same window with its left end at track sleeper `origin`.
     pub fn placed_at(&self, origin: i64) -> Self {
-        TrackWindow { origin, ..self.clone() }
+        let mut window = TrackWindow { origin, ..self.clone() };
+        window.refit_supports();
+        window
     }
 
     /// The origin that keeps a vehicle centre at `centre` within half a
@@ -157,6 +207,7 @@ impl TrackWindow {
     /// any state (for restoring a snapshot, whose state is in that window).
     pub fn set_origin(&mut self, origin: i64) {
         self.origin = origin;
+        self.refit_supports();
     }
 
     /// Distance from either end of the window within which it does not
@@ -222,6 +273,9 @@ impl TrackWindow {
     pub fn shift(&mut self, y: &mut [f64], layout: Layout, track: &ModalTrack, block: usize) {
         self.carry_over(y, layout, track, block);
         self.origin += 1;
+        if let Some(s) = &mut self.supports {
+            s.sleepers.shift(s.along.at(self.origin + track.sleepers as i64));
+        }
     }
 
     /// Carries a state of the window over to the window one spacing on

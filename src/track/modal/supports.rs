@@ -16,7 +16,7 @@
 //! A hanging sleeper `j` with gap `g_j` carries on its ballast
 //! `G_j = max(0, k_s (δ_j − g_j) + c_s δ̇_j)` while `δ_j = Z_s,j − Z_b,j > g_j`,
 //! else nothing. For the static solve's Newton iteration the gaps can be
-//! frozen ([`ModalTrack::freeze_gaps`]): each is then a linear spring
+//! frozen (`ModalTrack::gaps_closed_on`): each is then a linear spring
 //! (closed) or none (open) as at the state it was frozen at, without the
 //! gap's offset, which is the derivative of the forces there.
 //!
@@ -106,7 +106,6 @@ impl SleeperSupports {
     /// The supports for `n` modes with pad coupling `delta` (`Δ`, row-major
     /// `m × n`) from each sleeper's values.
     pub(crate) fn new(delta: &[f64], n: usize, sleepers: Vec<SleeperSupport>) -> Self {
-        let m = sleepers.len();
         let mut pad_stiffness_diagonal = vec![0.0; n];
         let mut pad_damping_diagonal = vec![0.0; n];
         for (j, s) in sleepers.iter().enumerate() {
@@ -116,17 +115,59 @@ impl SleeperSupports {
                 *cs += s.railpad_damping * d * d;
             }
         }
-        let pairs = |value: fn(&SleeperSupport) -> f64| -> Vec<f64> { (0..m.saturating_sub(1)).map(|j| shear_between(value(&sleepers[j]), value(&sleepers[j + 1]))).collect() };
-        SleeperSupports {
-            inverse_sleeper_mass: sleepers.iter().map(|s| 1.0 / s.sleeper_mass).collect(),
-            inverse_ballast_mass: sleepers.iter().map(|s| 1.0 / s.ballast_mass).collect(),
-            pair_stiffness: pairs(|s| s.shear_stiffness),
-            pair_damping: pairs(|s| s.shear_damping),
+        Self::with_pad_diagonals(sleepers, pad_stiffness_diagonal, pad_damping_diagonal)
+    }
+
+    /// The supports of `sleepers` whose modes take as their own pads'
+    /// diagonal `pad_stiffness_diagonal`, `pad_damping_diagonal` (per
+    /// wavenumber), not their own: a moving window's, whose sleepers change
+    /// as it moves while the modes' propagators stay (model.md §2.4; the
+    /// difference is in the pads' coupling, which takes the whole pad
+    /// force). [`Self::refill`] keeps them.
+    pub(crate) fn with_pad_diagonals(sleepers: Vec<SleeperSupport>, pad_stiffness_diagonal: Vec<f64>, pad_damping_diagonal: Vec<f64>) -> Self {
+        let m = sleepers.len();
+        let mut s = SleeperSupports {
+            inverse_sleeper_mass: vec![0.0; m],
+            inverse_ballast_mass: vec![0.0; m],
+            pair_stiffness: vec![0.0; m.saturating_sub(1)],
+            pair_damping: vec![0.0; m.saturating_sub(1)],
             pad_stiffness_diagonal,
             pad_damping_diagonal,
-            has_gaps: sleepers.iter().any(|s| s.gap.is_some()),
+            has_gaps: false,
             sleepers,
+        };
+        s.refill(|_| None);
+        s
+    }
+
+    /// Gives sleeper `j` the supports `value(j)` where that is `Some`
+    /// (the others keep theirs) and updates what follows from them, without
+    /// allocating; the pads' diagonals stay as they are
+    /// ([`Self::with_pad_diagonals`]).
+    pub(crate) fn refill(&mut self, mut value: impl FnMut(usize) -> Option<SleeperSupport>) {
+        for (j, s) in self.sleepers.iter_mut().enumerate() {
+            if let Some(v) = value(j) {
+                *s = v;
+            }
         }
+        let sleepers = &self.sleepers;
+        for (j, s) in sleepers.iter().enumerate() {
+            self.inverse_sleeper_mass[j] = 1.0 / s.sleeper_mass;
+            self.inverse_ballast_mass[j] = 1.0 / s.ballast_mass;
+        }
+        for j in 0..sleepers.len().saturating_sub(1) {
+            self.pair_stiffness[j] = shear_between(sleepers[j].shear_stiffness, sleepers[j + 1].shear_stiffness);
+            self.pair_damping[j] = shear_between(sleepers[j].shear_damping, sleepers[j + 1].shear_damping);
+        }
+        self.has_gaps = sleepers.iter().any(|s| s.gap.is_some());
+    }
+
+    /// The sleepers moved on by one: sleeper `j + 1` becomes `j`, the new
+    /// last one is `last` (a moving window's move), without allocating.
+    pub(crate) fn shift(&mut self, last: SleeperSupport) {
+        self.sleepers.rotate_left(1);
+        let m = self.sleepers.len();
+        self.refill(|j| (j + 1 == m).then_some(last));
     }
 
     /// `Σ_j k_t,j Δ_jk²`, `Σ_j c_t,j Δ_jk²` per mode.

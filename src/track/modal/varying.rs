@@ -6,6 +6,14 @@
 use super::supports::SleeperSupports;
 use super::{ModalTrack, TrackState, TrackWorkspace};
 
+impl TrackWorkspace {
+    /// The gaps its evaluations take as frozen closed (`true`) or open
+    /// (module doc), `None`: as the state has them.
+    pub(crate) fn frozen_gaps(&mut self) -> &mut Option<Vec<bool>> {
+        &mut self.supports.frozen
+    }
+}
+
 impl ModalTrack {
     /// Whether the supports differ from sleeper to sleeper or any sleeper
     /// hangs (model.md §2.4): then the right-hand side goes through the
@@ -50,24 +58,42 @@ impl ModalTrack {
         self.supports = Some(Box::new(SleeperSupports::new(&self.delta, self.modes, sleepers)));
     }
 
+    /// The track's own per-sleeper supports (the finite track's), `None`
+    /// on the fast path; a moving window carries its own
+    /// ([`crate::track::window::TrackWindow::supports`]).
+    pub(crate) fn own_supports(&self) -> Option<&SleeperSupports> {
+        self.supports.as_deref()
+    }
+
+    /// Supports of `sleepers` (one per sleeper of this track, a moving
+    /// window's) whose pads' diagonal in the modes' own propagators is the
+    /// track's own, whatever the sleepers: it stays as the window moves.
+    pub(crate) fn window_supports(&self, sleepers: Vec<crate::params::SleeperSupport>) -> SleeperSupports {
+        let l = &self.layers;
+        let d = &self.railpad_diagonal;
+        SleeperSupports::with_pad_diagonals(sleepers, d.iter().map(|d| l.railpad_stiffness * d).collect(), d.iter().map(|d| l.railpad_damping * d).collect())
+    }
+
     /// Whether the gap under sleeper `j` (0-based) is closed in state `pos`
     /// (always for a sleeper without one).
     pub fn gap_closed(&self, pos: TrackState<'_>, j: usize) -> bool {
-        match &self.supports {
+        self.gap_closed_on(self.own_supports(), pos, j)
+    }
+
+    /// [`Self::gap_closed`] on `supports` (a moving window's, or the track's own).
+    pub(crate) fn gap_closed_on(&self, supports: Option<&SleeperSupports>, pos: TrackState<'_>, j: usize) -> bool {
+        match supports {
             Some(s) if s.sleepers[j].gap.is_some() => s.gap_closed(j, self.sleeper_displacement(pos, j) - self.ballast_displacement(pos, j)),
             _ => true,
         }
     }
 
-    /// Freezes every gap of `ws`'s evaluations closed or open as it is in
-    /// state `pos` (module doc): the forces are then linear in the state,
-    /// the derivative of the unfrozen ones at `pos`.
-    pub fn freeze_gaps(&self, pos: TrackState<'_>, ws: &mut TrackWorkspace) {
-        if let Some(s) = &self.supports {
-            if s.has_gaps {
-                ws.supports.frozen = Some((0..self.sleepers).map(|j| self.gap_closed(pos, j)).collect());
-            }
-        }
+    /// Each gap of `supports` closed or open as it is in state `pos`
+    /// (module doc), `None` where no sleeper hangs: what
+    /// [`TrackWorkspace::frozen_gaps`] takes to make the forces linear in
+    /// the state, the derivative of the unfrozen ones at `pos`.
+    pub(crate) fn gaps_closed_on(&self, supports: Option<&SleeperSupports>, pos: TrackState<'_>) -> Option<Vec<bool>> {
+        supports.filter(|s| s.has_gaps).map(|s| (0..self.sleepers).map(|j| self.gap_closed_on(Some(s), pos, j)).collect())
     }
 
     /// The same track with every sleeper's mass and every ballast block's
