@@ -474,9 +474,20 @@ fn moving_track_states_with_a_move_due_are_accepted() {
 /// window, enters the stretch, passes the sensor and leaves it within 0.9 s.
 const MOVING_SENSOR: f64 = 25.0;
 
-fn moving_fmu(name: &str) -> Fmu {
+/// The varying track of the moving-track state test (model.md §2.4, as
+/// `track.sections` and `track.voids` take them): a stiffer stretch the
+/// window moves over before the sensor, a hanging sleeper beside it that
+/// closes under the wheels, and softer pads past it.
+const MOVING_SECTIONS: &str = "[{from = 10.0, to = 20.0, ballast_stiffness = 9.6e8}, {from = 27.0, to = 40.0, railpad_stiffness = 4e7}]";
+const MOVING_VOIDS: &str = "[{sleeper = 40, gap = 1e-4}]";
+
+fn moving_fmu(name: &str, varying: bool) -> Fmu {
     let fmu = Fmu::initializing(name, None);
     assert_eq!(fmu.set_integer(&[vr("track.kind")], &[1]), fmi2OK);
+    if varying {
+        assert_eq!(fmu.set_string("track.sections", MOVING_SECTIONS), fmi2OK);
+        assert_eq!(fmu.set_string("track.voids", MOVING_VOIDS), fmi2OK);
+    }
     assert_eq!(fmu.set("track.window_margin", 3.0), fmi2OK);
     assert_eq!(fmu.set_integer(&[vr("track.passage_sleepers")], &[40]), fmi2OK);
     assert_eq!(fmu.set_integer(&[vr("sensors.count")], &[1]), fmi2OK);
@@ -485,8 +496,15 @@ fn moving_fmu(name: &str) -> Fmu {
     fmu
 }
 
-fn moving_native() -> Simulation {
+fn moving_native(varying: bool) -> Simulation {
     let mut p = default_params();
+    if varying {
+        p.track.sections = vec![
+            wheeltrack::params::TrackSection { from: 10.0, to: 20.0, ballast_stiffness: Some(9.6e8), ..Default::default() },
+            wheeltrack::params::TrackSection { from: 27.0, to: 40.0, railpad_stiffness: Some(4e7), ..Default::default() },
+        ];
+        p.track.voids = vec![wheeltrack::params::TrackVoid { sleeper: Some(40), at: None, gap: 1e-4 }];
+    }
     p.track.kind = wheeltrack::params::TrackKind::Moving;
     p.track.window_margin = 3.0;
     p.track.passage_sleepers = 40;
@@ -509,14 +527,29 @@ fn bits(v: &[f64]) -> Vec<u64> {
 /// passage happened: `window_origins`, `passage`).
 #[test]
 fn moving_track_state_serialized_after_window_moves_continues_bit_identically() {
+    moving_state_continues_bit_identically(false);
+}
+
+/// The same on a track that varies along its length (model.md §2.4): the
+/// window carries its sleepers' own supports through every move, the
+/// passage's stretch its own, and a restored state (a fresh instance's, or
+/// the first instance's rolled back) takes the supports of the track under
+/// its windows, bit for bit.
+#[test]
+fn moving_track_state_over_sections_and_voids_continues_bit_identically() {
+    moving_state_continues_bit_identically(true);
+}
+
+/// [`moving_track_state_serialized_after_window_moves_continues_bit_identically`], on the varying track or not.
+fn moving_state_continues_bit_identically(varying: bool) {
     const H_MOVING: f64 = 5e-4;
     const STEPS: usize = 2000;
     // Snapshots: at 0.2 s on the window (11 moves from origin -4 to 7), at
     // 0.55 s on the stretch (entered at 0.44 s; the sensor read from 0.48 s).
     const ON_WINDOW: usize = 400;
     const ON_PASSAGE: usize = 1100;
-    let a = moving_fmu("moving-a");
-    let mut sim = moving_native();
+    let a = moving_fmu("moving-a", varying);
+    let mut sim = moving_native(varying);
     let first_origin = sim.system().window_origin();
     let mut reference = Vec::with_capacity(STEPS);
     let mut blobs = Vec::new();

@@ -13,13 +13,6 @@ use wheeltrack::fmi2::exports::*;
 use wheeltrack::fmi2::types::fmi2Status::{fmi2Error, fmi2OK};
 use wheeltrack::fmi2::types::*;
 
-fn set_string(fmu: &Fmu, name: &str, value: &str) -> fmi2Status {
-    let text = CString::new(value).unwrap();
-    let pointer: fmi2String = text.as_ptr();
-    // SAFETY: arrays of length 1 with a live C string.
-    unsafe { fmi2SetString(fmu.c, &vr(name), 1, &pointer) }
-}
-
 fn get_string(fmu: &Fmu, name: &str) -> String {
     let mut out: fmi2String = ptr::null();
     // SAFETY: arrays of length 1.
@@ -71,7 +64,7 @@ fn a_profile_file_in_the_resources_folder_drives_the_run() {
     let round_peak = peak_after(&round, 0.03);
     assert_eq!(get_string(&round, "wheel[1].profile_file"), "");
     let worn = instance(&dir, "worn");
-    assert_eq!(set_string(&worn, "wheel[1].profile_file", "wheel.csv"), fmi2OK);
+    assert_eq!(worn.set_string("wheel[1].profile_file", "wheel.csv"), fmi2OK);
     let worn_peak = peak_after(&worn, 0.03);
     assert_eq!(get_string(&worn, "wheel[1].profile_file"), "wheel.csv");
     // The same wheel through the Rust API.
@@ -88,20 +81,20 @@ fn a_profile_file_in_the_resources_folder_drives_the_run() {
     assert!((worn_peak - api_peak).abs() <= 1e-6 * api_peak, "{worn_peak} vs {api_peak}");
     // wheel[1].profile_max_order = 2 low-passes the order-3 wheel away: round again.
     let low = instance(&dir, "lowpass");
-    assert_eq!(set_string(&low, "wheel[1].profile_file", "wheel.csv"), fmi2OK);
+    assert_eq!(low.set_string("wheel[1].profile_file", "wheel.csv"), fmi2OK);
     assert_eq!(low.set_integer(&[vr("wheel[1].profile_max_order")], &[2]), fmi2OK);
     let low_peak = peak_after(&low, 0.03);
     assert!((low_peak - round_peak).abs() <= 1e-9 * round_peak, "{low_peak} vs {round_peak}");
     assert_eq!(low.get_integer(&[vr("wheel[1].profile_max_order")]).1, vec![2]);
     // A parameter: fixed after initialization.
-    assert_eq!(set_string(&worn, "wheel[1].profile_file", "x.csv"), fmi2Error);
+    assert_eq!(worn.set_string("wheel[1].profile_file", "x.csv"), fmi2Error);
 }
 
 #[test]
 fn a_bad_profile_file_fails_exit_initialization_with_file_line_and_reason() {
     let dir = resources("bad");
     let fmu = instance(&dir, "bad");
-    assert_eq!(set_string(&fmu, "wheel[1].profile_file", "bad.csv"), fmi2OK);
+    assert_eq!(fmu.set_string("wheel[1].profile_file", "bad.csv"), fmi2OK);
     assert_eq!(fmu.setup(0.0, None), fmi2OK);
     assert_eq!(fmu.enter_init(), fmi2OK);
     assert_eq!(fmu.exit_init(), fmi2Error);
@@ -111,7 +104,7 @@ fn a_bad_profile_file_fails_exit_initialization_with_file_line_and_reason() {
     assert!(log.contains("wheel[1].profile_file") && log.contains(&file) && log.contains("line 5: duplicate angle 90°"), "{log}");
     // A missing rail file: the file and the reason.
     let fmu = instance(&dir, "missing");
-    assert_eq!(set_string(&fmu, "track.irregularity_file", "nowhere.csv"), fmi2OK);
+    assert_eq!(fmu.set_string("track.irregularity_file", "nowhere.csv"), fmi2OK);
     assert_eq!(fmu.setup(0.0, None), fmi2OK);
     assert_eq!(fmu.enter_init(), fmi2OK);
     assert_eq!(fmu.exit_init(), fmi2Error);
@@ -129,7 +122,7 @@ fn set_string_refuses_null_values_and_other_types() {
     assert_eq!(status, fmi2Error);
     assert!(fmu.log.text().contains("value[0] is NULL"), "{}", fmu.log.text());
     let fmu = instance(&dir, "type");
-    assert_eq!(set_string(&fmu, "speed", "1"), fmi2Error);
+    assert_eq!(fmu.set_string("speed", "1"), fmi2Error);
     assert!(fmu.log.text().contains("is the Real variable speed, not a String"));
 }
 
@@ -138,7 +131,7 @@ fn set_string_refuses_null_values_and_other_types() {
 fn a_serialized_state_keeps_the_profile_files() {
     let dir = resources("state");
     let fmu = instance(&dir, "state");
-    assert_eq!(set_string(&fmu, "wheel[1].profile_file", "wheel.csv"), fmi2OK);
+    assert_eq!(fmu.set_string("wheel[1].profile_file", "wheel.csv"), fmi2OK);
     peak_after(&fmu, 0.005);
     let mut state: fmi2FMUstate = ptr::null_mut();
     // SAFETY: a live instance and a writable state slot.
@@ -263,7 +256,7 @@ fn bad_rail_generation_parameters_are_named() {
         "both",
         &|fmu: &Fmu| {
             int("track.irregularity.spectrum", 4)(fmu);
-            assert_eq!(set_string(fmu, "track.irregularity_file", "rail.csv"), fmi2OK);
+            assert_eq!(fmu.set_string("track.irregularity_file", "rail.csv"), fmi2OK);
         },
         &["track.irregularity.spectrum = iso3095 with track.irregularity_file = \"rail.csv\"", "either a file or a spectrum"],
     );
@@ -330,8 +323,8 @@ fn sections_and_voids_as_string_parameters_drive_the_run() {
     let sections = "[{from = 3.0, to = 6.0, ballast_stiffness = 6e7, railpad_stiffness = 3e7}]";
     let voids = "[{sleeper = 9, gap = 0.5e-3}]";
     let fmu = instance(&dir, "sections");
-    assert_eq!(set_string(&fmu, "track.sections", sections), fmi2OK);
-    assert_eq!(set_string(&fmu, "track.voids", voids), fmi2OK);
+    assert_eq!(fmu.set_string("track.sections", sections), fmi2OK);
+    assert_eq!(fmu.set_string("track.voids", voids), fmi2OK);
     let peak = peak_after(&fmu, 0.02);
     assert_eq!(get_string(&fmu, "track.sections"), sections);
     let mut params = wheeltrack::Params::default();
@@ -351,7 +344,7 @@ fn sections_and_voids_as_string_parameters_drive_the_run() {
         ("track.voids", "[{sleeper = 40, gap = 1e-3}]", "track.voids[1].sleeper"),
     ] {
         let bad = instance(&dir, "bad");
-        assert_eq!(set_string(&bad, name, text), fmi2OK);
+        assert_eq!(bad.set_string(name, text), fmi2OK);
         assert_eq!(bad.setup(0.0, None), fmi2OK);
         assert_eq!(bad.enter_init(), fmi2OK);
         assert_eq!(bad.exit_init(), fmi2Error, "{name} = {text}");

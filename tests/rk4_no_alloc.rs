@@ -317,3 +317,34 @@ fn fe_newmark_step_with_a_wheel_does_not_allocate() {
     assert!(wheeltrack::Driver::outputs(&fe).wheels[0].peak_contact_force > 2.0 * params.vehicle.static_wheel_load(0), "the flat hits");
     assert_eq!(allocations, 0, "1000 Newmark steps with a wheel allocated {allocations} times");
 }
+
+/// The moving track's window carries its sleepers' own supports as it
+/// moves (model.md §2.4): a whole `Simulation` of the half car at 120
+/// km/h on the window alone over a soft section and a hanging sleeper,
+/// 1000 steps of 0.1 ms (3.3 m: five moves, each refilling the window's
+/// supports), allocates nothing after the first step.
+#[test]
+fn moving_track_steps_over_a_varying_track_do_not_allocate() {
+    use wheeltrack::{Driver, Simulation};
+    let mut params = Params::default();
+    params.track.kind = wheeltrack::params::TrackKind::Moving;
+    params.track.passage_sleepers = 0;
+    params.speed.0 = 120.0 / 3.6;
+    params.vehicle.initial_position = Some(30.0);
+    params.track.sections = vec![wheeltrack::params::TrackSection { from: 31.0, to: 60.0, ballast_stiffness: Some(9.6e8), ..Default::default() }];
+    params.track.voids = vec![wheeltrack::params::TrackVoid { sleeper: Some(55), at: None, gap: 1e-4 }];
+    params.sensors = vec![wheeltrack::params::SensorParams { position: 33.0 }];
+    let h = params.solver.step;
+    let mut sim = Simulation::new(params).unwrap();
+    sim.step_to(h).unwrap();
+    let origin = sim.system().window_origin();
+    let mut failed = 0;
+    let allocations = allocations_in(|| {
+        for k in 2..=1001 {
+            failed += usize::from(sim.step_to(k as f64 * h).is_err());
+        }
+    });
+    assert_eq!(failed, 0);
+    assert!(sim.system().window_origin() >= origin + 5, "the window moved on from {origin} to {}", sim.system().window_origin());
+    assert_eq!(allocations, 0, "1000 steps on the moving track allocated {allocations} times");
+}

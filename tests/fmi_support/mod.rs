@@ -223,6 +223,13 @@ impl Fmu {
         // SAFETY: arrays of the stated length.
         unsafe { fmi2SetReal(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }
     }
+    /// Sets the String variable `name` to `value`.
+    pub fn set_string(&self, name: &str, value: &str) -> fmi2Status {
+        let text = CString::new(value).unwrap();
+        let pointer: fmi2String = text.as_ptr();
+        // SAFETY: arrays of length 1 with a live C string.
+        unsafe { fmi2SetString(self.c, &vr(name), 1, &pointer) }
+    }
     pub fn set_integer(&self, vrs: &[u32], values: &[i32]) -> fmi2Status {
         assert_eq!(vrs.len(), values.len());
         // SAFETY: arrays of the stated length.
