@@ -464,8 +464,9 @@ fn ten_sections(track: &crate::params::TrackParams) -> Vec<crate::params::TrackS
 /// with three hanging sleepers (the per-sleeper path: nine products with
 /// the sleepers' DST-I per right-hand side, `O(m²)`, and `exponential_rk4`
 /// where `exact_linear` does not apply), and R4's 119 sleepers with ten
-/// sections, where that `O(m²)` weighs. The moving track does not carry
-/// sections yet (model.md §2.4), so R6 has no such row.
+/// sections, where that `O(m²)` weighs; and R6's first 2 s over a section
+/// boundary and three hanging sleepers on the moving track, whose windows
+/// refill their sleepers' supports at every move.
 fn varying_track(scale: f64) -> Result<Vec<CaseResult>> {
     let sc = Scenario::default_scenario();
     let mut sections = sc.params.clone();
@@ -480,7 +481,28 @@ fn varying_track(scale: f64) -> Result<Vec<CaseResult>> {
         run_modal("R1 sections", "R1 with ten sections of ballast stiffness 0.6-1.5 times the track's".into(), sections, sc.duration * scale, sc.output_step)?,
         run_modal("R1 voids", "R1 with three hanging sleepers (6-8, gaps of 0.5 mm)".into(), voids, sc.duration * scale, sc.output_step)?,
         run_modal("R4 m=119 sections", "R4 m=119 with ten sections of ballast stiffness 0.6-1.5 times the track's".into(), long, sc.duration * scale, sc.output_step)?,
+        r6_over_a_section_boundary(scale)?,
     ])
+}
+
+/// R6's first 2 s (the car from 10 m to 77 m) with the track's ballast 4
+/// times and its pads 2.5 times as stiff from 40 m on, and three sleepers
+/// hanging over 0.5 mm gaps at 60 m: the window crosses the boundary at
+/// about 0.8 s.
+fn r6_over_a_section_boundary(scale: f64) -> Result<CaseResult> {
+    let sc = Scenario::from_toml_str(LONG_RUN_TOML, "long_run.toml")?;
+    let mut p = sc.params.clone();
+    let t = &p.track;
+    p.track.sections = vec![crate::params::TrackSection {
+        from: 40.0,
+        to: 1500.0,
+        ballast_stiffness: Some(4.0 * t.ballast_stiffness),
+        railpad_stiffness: Some(2.5 * t.railpad_stiffness),
+        ..Default::default()
+    }];
+    p.track.voids = (99..=101).map(|j| crate::params::TrackVoid { sleeper: Some(j), at: None, gap: 0.5e-3 }).collect();
+    let description = "R6 over a section boundary at 40 m (ballast x4, pads x2.5 beyond) and three hanging sleepers at 60 m (gaps of 0.5 mm), first 2 s";
+    run_modal("R6 sections", description.into(), p, 2.0 * scale, sc.output_step)
 }
 
 /// R7: `scenarios/full_car.toml` (the full car, one 1 mm CRF on wheel 3,
@@ -642,6 +664,18 @@ pub fn report(results: &[CaseResult]) -> String {
         s += &format!(
             "R6 passage: cost per simulated second on a sensor passage's stretch / off it (R6) = {:.2}\n",
             passage.cost_per_simulated_second() / r6.cost_per_simulated_second()
+        );
+    }
+    if let (Some(r1), Some(sections), Some(voids), Some(r4), Some(r4_sections), Some(r6), Some(r6_sections)) =
+        (find("R1"), find("R1 sections"), find("R1 voids"), find("R4 m=119"), find("R4 m=119 sections"), find("R6"), find("R6 sections"))
+    {
+        let over = |a: &CaseResult, b: &CaseResult| a.cost_per_simulated_second() / b.cost_per_simulated_second();
+        s += &format!(
+            "Varying track (per-sleeper supports, model.md 2.4): cost per simulated second / the uniform row's: R1 sections {:.2}, R1 voids {:.2}, R4 m=119 sections {:.2}, R6 sections {:.2}\n",
+            over(sections, r1),
+            over(voids, r1),
+            over(r4_sections, r4),
+            over(r6_sections, r6)
         );
     }
     if let (Some(r1), Some(r1_t), Some(r6), Some(r6_t)) = (find("R1"), find("R1 timoshenko"), find("R6"), find("R6 timoshenko")) {

@@ -1295,8 +1295,14 @@ fn the_moving_track_carries_sections_and_voids_as_a_long_finite_track() {
             if passages { "started on the passage" } else { "the window alone" },
             run.force, over[0], mid[0], over[1], mid[1], over[2], mid[2], gap.closed, gap.samples, gap.disagree,
         );
+        // The moving track's own bounds (model.md §2.1), and closer to the
+        // measured figures (docs/validation.md §2.4): the window alone
+        // 8.9e-4 and 3.6e-3, on the passage 4.1e-5 and 1.9e-4.
         assert!(run.force < 5e-3, "contact force differs by {:.2e} of its peak", run.force);
         run.assert_displacement_and_pad_force_within(1e-2);
+        let (force, sensor) = if passages { (2e-4, 4e-4) } else { (1.5e-3, 6e-3) };
+        assert!(run.force < force, "contact force differs by {:.2e} of its peak (measured 8.9e-4 / 4.1e-5)", run.force);
+        run.assert_displacement_and_pad_force_within(sensor);
         assert!(gap.closed > gap.samples / 10 && gap.closed < gap.samples, "the gap closes and opens: closed at {} of {}", gap.closed, gap.samples);
         assert_eq!(gap.disagree, 0, "the gap's state disagrees with the finite track's at {} samples", gap.disagree);
     }
