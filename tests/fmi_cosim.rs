@@ -527,7 +527,9 @@ fn bits(v: &[f64]) -> Vec<u64> {
 /// passage happened: `window_origins`, `passage`).
 #[test]
 fn moving_track_state_serialized_after_window_moves_continues_bit_identically() {
-    moving_state_continues_bit_identically(false);
+    let (on_passage_steps, peak_pad) = moving_state_continues_bit_identically(false);
+    assert!(on_passage_steps > 500, "{on_passage_steps} steps on the passage");
+    assert!(peak_pad > 5e4, "sensor pad force peak {peak_pad} N (measured 83 kN)");
 }
 
 /// The same on a track that varies along its length (model.md §2.4): the
@@ -537,11 +539,14 @@ fn moving_track_state_serialized_after_window_moves_continues_bit_identically() 
 /// its windows, bit for bit.
 #[test]
 fn moving_track_state_over_sections_and_voids_continues_bit_identically() {
-    moving_state_continues_bit_identically(true);
+    let (on_passage_steps, peak_pad) = moving_state_continues_bit_identically(true);
+    assert!(on_passage_steps > 500, "{on_passage_steps} steps on the passage");
+    assert!(peak_pad > 5e4, "sensor pad force peak {peak_pad} N");
 }
 
-/// [`moving_track_state_serialized_after_window_moves_continues_bit_identically`], on the varying track or not.
-fn moving_state_continues_bit_identically(varying: bool) {
+/// [`moving_track_state_serialized_after_window_moves_continues_bit_identically`], on the varying track or not:
+/// the steps on the passage and the sensor's peak pad force, N.
+fn moving_state_continues_bit_identically(varying: bool) -> (usize, f64) {
     const H_MOVING: f64 = 5e-4;
     const STEPS: usize = 2000;
     // Snapshots: at 0.2 s on the window (11 moves from origin -4 to 7), at
@@ -579,8 +584,6 @@ fn moving_state_continues_bit_identically(varying: bool) {
     }
     // The run went through the passage and back onto the window, far on.
     assert!(sim.passage().is_none() && sim.system().window_origin() - first_origin >= 50, "origin {}", sim.system().window_origin());
-    assert!(on_passage_steps > 500, "{on_passage_steps} steps on the passage");
-    assert!(peak_pad > 5e4, "sensor pad force peak {peak_pad} N (measured 83 kN)");
     for (from, blob) in &blobs {
         let fresh = Fmu::new("moving-fresh");
         set_serialized_state(&fresh, blob);
@@ -604,6 +607,7 @@ fn moving_state_continues_bit_identically(varying: bool) {
         }
         free_state(&a, state);
     }
+    (on_passage_steps, peak_pad)
 }
 
 /// The Timoshenko rail through the FMU (issue 31): set by the Integer twin

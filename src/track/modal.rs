@@ -34,7 +34,7 @@ pub(crate) use harmonics::{harmonic_norm, sleeper_sine};
 pub(crate) use supports::SleeperSupports;
 pub use kernels::SpringSums;
 
-use crate::params::{RailBeam, TrackParams};
+use crate::params::{RailBeam, SleeperSupport, TrackParams};
 #[cfg(test)]
 use harmonics::add_symmetric_product_reference;
 use harmonics::{add_sine_product, dot2, for_each_mode, unfold_accelerations, BLOCK};
@@ -85,25 +85,11 @@ pub struct ModalTrack {
     shear_eigenvalue: Vec<f64>,
     /// The evaluation used by [`Self::accelerations_with`].
     pub pad_coupling: PadCoupling,
-    layers: SupportLayers,
+    /// The track's own supports under every sleeper (no gap).
+    layers: SleeperSupport,
     /// Each sleeper's own supports where they differ or a sleeper hangs
     /// (model.md §2.4); `None`: every sleeper has `layers` (the fast path).
     supports: Option<Box<supports::SleeperSupports>>,
-}
-
-/// Stiffness, damping and mass of the layers under each sleeper.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct SupportLayers {
-    pub(crate) railpad_stiffness: f64,
-    pub(crate) railpad_damping: f64,
-    pub(crate) sleeper_mass: f64,
-    pub(crate) ballast_stiffness: f64,
-    pub(crate) ballast_damping: f64,
-    pub(crate) ballast_mass: f64,
-    pub(crate) subgrade_stiffness: f64,
-    pub(crate) subgrade_damping: f64,
-    pub(crate) shear_stiffness: f64,
-    pub(crate) shear_damping: f64,
 }
 
 /// Views of the track part of a state vector (positions or velocities).
@@ -220,18 +206,7 @@ impl ModalTrack {
             modal_stiffness,
             modal_damping,
             delta,
-            layers: SupportLayers {
-                railpad_stiffness: p.railpad_stiffness,
-                railpad_damping: p.railpad_damping,
-                sleeper_mass: p.sleeper_mass,
-                ballast_stiffness: p.ballast_stiffness,
-                ballast_damping: p.ballast_damping,
-                ballast_mass: p.ballast_mass,
-                subgrade_stiffness: p.subgrade_stiffness,
-                subgrade_damping: p.subgrade_damping,
-                shear_stiffness: p.shear_stiffness,
-                shear_damping: p.shear_damping,
-            },
+            layers: p.own_support(),
             supports: None,
         };
         if let Some(sleepers) = p.sleeper_supports() {
@@ -283,7 +258,7 @@ impl ModalTrack {
     }
 
     /// The support layers' stiffness, damping and masses.
-    pub(crate) fn layers(&self) -> &SupportLayers {
+    pub(crate) fn layers(&self) -> &SleeperSupport {
         &self.layers
     }
 

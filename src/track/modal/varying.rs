@@ -31,22 +31,7 @@ impl ModalTrack {
     pub fn sleeper_support(&self, j: usize) -> crate::params::SleeperSupport {
         match &self.supports {
             Some(s) => s.sleepers[j],
-            None => {
-                let l = &self.layers;
-                crate::params::SleeperSupport {
-                    railpad_stiffness: l.railpad_stiffness,
-                    railpad_damping: l.railpad_damping,
-                    sleeper_mass: l.sleeper_mass,
-                    ballast_stiffness: l.ballast_stiffness,
-                    ballast_damping: l.ballast_damping,
-                    ballast_mass: l.ballast_mass,
-                    subgrade_stiffness: l.subgrade_stiffness,
-                    subgrade_damping: l.subgrade_damping,
-                    shear_stiffness: l.shear_stiffness,
-                    shear_damping: l.shear_damping,
-                    gap: None,
-                }
-            }
+            None => self.layers,
         }
     }
 
