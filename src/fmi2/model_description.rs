@@ -57,72 +57,87 @@ pub fn model_description() -> Result<String> {
 }
 
 fn write() -> io::Result<String> {
-    let scenario = Scenario::default_scenario();
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    let version = env!("CARGO_PKG_VERSION");
-    let generation = format!("wheeltrack {version}");
+    let guid = guid();
     let description = format!(
         "{}. min/max are inclusive as FMI 2.0 has them; where a variable's description says > 0 or a range with an open end, the FMU also refuses the limit itself",
         model_summary()
     );
-    w.create_element("fmiModelDescription")
-        .with_attributes([
-            ("fmiVersion", "2.0"),
-            ("modelName", MODEL_NAME),
-            ("guid", guid()),
-            ("description", description.as_str()),
-            ("version", version),
-            ("generationTool", generation.as_str()),
-            ("variableNamingConvention", "structured"),
-            ("numberOfEventIndicators", "0"),
-        ])
-        .write_inner_content(|w| {
-            w.create_element("CoSimulation").with_attributes(CAPABILITIES).write_empty()?;
-            write_units(w)?;
-            write_types(w)?;
-            w.create_element("LogCategories").write_inner_content(|w| {
-                for c in CATEGORIES {
-                    let name = c.name.to_string_lossy();
-                    w.create_element("Category")
-                        .with_attributes([("name", name.as_ref()), ("description", c.description)])
-                        .write_empty()?;
+    let root = [("fmiVersion", "2.0"), ("modelName", MODEL_NAME), ("guid", guid), ("description", description.as_str())];
+    write_document(&root, &[("numberOfEventIndicators", "0")], |w| {
+        w.create_element("CoSimulation").with_attributes(CAPABILITIES).write_empty()?;
+        write_units(w)?;
+        write_types(w)?;
+        write_log_categories(w, |text| text.into())?;
+        write_default_experiment(w)?;
+        write_variables(w)?;
+        w.create_element("ModelStructure").write_inner_content(|w| {
+            w.create_element("Outputs").write_inner_content(|w| {
+                for i in output_indices() {
+                    w.create_element("Unknown").with_attribute(("index", i.to_string().as_str())).write_empty()?;
                 }
                 Ok(())
             })?;
-            w.create_element("DefaultExperiment")
-                .with_attributes([
-                    ("startTime", "0".to_string()),
-                    ("stopTime", format_real(scenario.duration)),
-                    ("stepSize", format_real(scenario.output_step)),
-                ]
-                .iter()
-                .map(|(k, v)| (*k, v.as_str())))
-                .write_empty()?;
-            write_variables(w)?;
-            w.create_element("ModelStructure").write_inner_content(|w| {
-                w.create_element("Outputs").write_inner_content(|w| {
-                    for i in output_indices() {
-                        w.create_element("Unknown").with_attribute(("index", i.to_string().as_str())).write_empty()?;
-                    }
-                    Ok(())
-                })?;
-                w.create_element("InitialUnknowns").write_inner_content(|w| {
-                    for i in initial_unknown_indices() {
-                        w.create_element("Unknown").with_attribute(("index", i.to_string().as_str())).write_empty()?;
-                    }
-                    Ok(())
-                })?;
+            w.create_element("InitialUnknowns").write_inner_content(|w| {
+                for i in initial_unknown_indices() {
+                    w.create_element("Unknown").with_attribute(("index", i.to_string().as_str())).write_empty()?;
+                }
                 Ok(())
             })?;
             Ok(())
         })?;
+        Ok(())
+    })
+}
+
+/// A whole `modelDescription.xml` of either FMI version: the declaration
+/// and the root `fmiModelDescription` with the attributes `root` (version,
+/// name, token, description), then the library's version and generation
+/// tool, the structured naming convention and `trailing`, around what
+/// `inner` writes.
+pub(crate) fn write_document(
+    root: &[(&str, &str)],
+    trailing: &[(&str, &str)],
+    inner: impl FnOnce(&mut Writer<Vec<u8>>) -> io::Result<()>,
+) -> io::Result<String> {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    let version = env!("CARGO_PKG_VERSION");
+    let generation = format!("wheeltrack {version}");
+    let common = [("version", version), ("generationTool", generation.as_str()), ("variableNamingConvention", "structured")];
+    w.create_element("fmiModelDescription")
+        .with_attributes(root.iter().chain(&common).chain(trailing).copied())
+        .write_inner_content(inner)?;
     let mut text = String::from_utf8(w.into_inner()).map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))?;
     text.push('\n');
     Ok(text)
 }
 
-fn write_units(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+/// `<LogCategories>`: every category of the logger, its description as
+/// `describe` words it for the FMI version.
+pub(crate) fn write_log_categories(w: &mut Writer<Vec<u8>>, describe: impl Fn(&str) -> String) -> io::Result<()> {
+    w.create_element("LogCategories").write_inner_content(|w| {
+        for c in CATEGORIES {
+            let name = c.name.to_string_lossy();
+            let description = describe(c.description);
+            w.create_element("Category").with_attributes([("name", name.as_ref()), ("description", description.as_str())]).write_empty()?;
+        }
+        Ok(())
+    })?;
+    Ok(())
+}
+
+/// `<DefaultExperiment>`: the default scenario's duration and output step.
+pub(crate) fn write_default_experiment(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    let scenario = Scenario::default_scenario();
+    let (stop, step) = (format_real(scenario.duration), format_real(scenario.output_step));
+    w.create_element("DefaultExperiment")
+        .with_attributes([("startTime", "0"), ("stopTime", stop.as_str()), ("stepSize", step.as_str())])
+        .write_empty()?;
+    Ok(())
+}
+
+/// `<UnitDefinitions>`: the units any variable of the table uses.
+pub(crate) fn write_units(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     let used: BTreeSet<&str> = variables().iter().filter_map(|v| v.unit).collect();
     w.create_element("UnitDefinitions").write_inner_content(|w| {
         for (name, exponents) in UNITS.iter().filter(|(n, _)| used.contains(n)) {
@@ -135,13 +150,8 @@ fn write_units(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
                     unit.write_inner_content(|w| {
                         let names = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
                         let values: Vec<String> = e.iter().map(|x| x.to_string()).collect();
-                        let attributes: Vec<(&str, &str)> = names
-                            .iter()
-                            .zip(&values)
-                            .zip(e)
-                            .filter(|(_, x)| **x != 0)
-                            .map(|((n, v), _)| (*n, v.as_str()))
-                            .collect();
+                        let attributes: Vec<(&str, &str)> =
+                            names.iter().zip(&values).zip(e).filter(|(_, x)| **x != 0).map(|((n, v), _)| (*n, v.as_str())).collect();
                         w.create_element("BaseUnit").with_attributes(attributes).write_empty()?;
                         Ok(())
                     })?;

@@ -8,13 +8,9 @@
 
 use super::variables::{instantiation_token, variables3, Kind, Variable3};
 use crate::error::{Error, Result};
-use crate::fmi2::logger::CATEGORIES;
-use crate::fmi2::model_description::MODEL_NAME;
-use crate::fmi2::variables::{format_real, format_value, model_summary, variables, Causality, Value, VarType, ENUMERATIONS, UNITS};
-use crate::scenario::Scenario;
-use quick_xml::events::{BytesDecl, Event};
+use crate::fmi2::model_description::{write_default_experiment, write_document, write_log_categories, write_units, MODEL_NAME};
+use crate::fmi2::variables::{format_real, format_value, model_summary, Causality, Value, VarType, ENUMERATIONS};
 use quick_xml::Writer;
-use std::collections::BTreeSet;
 use std::io;
 
 /// The Co-Simulation capability flags, as written to the XML.
@@ -50,90 +46,36 @@ pub fn output_value_references() -> Vec<u32> {
 }
 
 fn write() -> io::Result<String> {
-    let scenario = Scenario::default_scenario();
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    let version = env!("CARGO_PKG_VERSION");
-    let generation = format!("wheeltrack {version}");
+    let token = instantiation_token();
     let description = format!(
         "{}. FMI 3.0 Co-Simulation from the same library and variable table as the FMI 2.0 WheelTrack.fmu; per-wheel, per-bogie, per-body and per-sensor variables are fixed-size arrays over the slots. min/max are inclusive; where a variable's description says > 0 or a range with an open end, the FMU also refuses the limit itself",
         model_summary()
     );
-    w.create_element("fmiModelDescription")
-        .with_attributes([
-            ("fmiVersion", "3.0"),
-            ("modelName", MODEL_NAME),
-            ("instantiationToken", instantiation_token()),
-            ("description", description.as_str()),
-            ("version", version),
-            ("generationTool", generation.as_str()),
-            ("variableNamingConvention", "structured"),
-        ])
-        .write_inner_content(|w| {
-            w.create_element("CoSimulation").with_attributes(CAPABILITIES).write_empty()?;
-            write_units(w)?;
-            write_types(w)?;
-            w.create_element("LogCategories").write_inner_content(|w| {
-                for c in CATEGORIES {
-                    let name = c.name.to_string_lossy();
-                    let text = c.description.replace("fmi2", "fmi3");
-                    w.create_element("Category")
-                        .with_attributes([("name", name.as_ref()), ("description", text.as_str())])
-                        .write_empty()?;
-                }
-                Ok(())
-            })?;
-            let (stop, step) = (format_real(scenario.duration), format_real(scenario.output_step));
-            w.create_element("DefaultExperiment")
-                .with_attributes([("startTime", "0"), ("stopTime", stop.as_str()), ("stepSize", step.as_str())])
-                .write_empty()?;
-            w.create_element("ModelVariables").write_inner_content(|w| {
-                for v in variables3() {
-                    write_variable(w, v)?;
-                }
-                Ok(())
-            })?;
-            w.create_element("ModelStructure").write_inner_content(|w| {
-                let outputs = output_value_references();
-                for vr in &outputs {
-                    w.create_element("Output").with_attribute(("valueReference", vr.to_string().as_str())).write_empty()?;
-                }
-                for vr in &outputs {
-                    w.create_element("InitialUnknown").with_attribute(("valueReference", vr.to_string().as_str())).write_empty()?;
-                }
-                Ok(())
-            })?;
+    let root = [("fmiVersion", "3.0"), ("modelName", MODEL_NAME), ("instantiationToken", token), ("description", description.as_str())];
+    write_document(&root, &[], |w| {
+        w.create_element("CoSimulation").with_attributes(CAPABILITIES).write_empty()?;
+        write_units(w)?;
+        write_types(w)?;
+        write_log_categories(w, |text| text.replace("fmi2", "fmi3"))?;
+        write_default_experiment(w)?;
+        w.create_element("ModelVariables").write_inner_content(|w| {
+            for v in variables3() {
+                write_variable(w, v)?;
+            }
             Ok(())
         })?;
-    let mut text = String::from_utf8(w.into_inner()).map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))?;
-    text.push('\n');
-    Ok(text)
-}
-
-fn write_units(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    let used: BTreeSet<&str> = variables().iter().filter_map(|v| v.unit).collect();
-    w.create_element("UnitDefinitions").write_inner_content(|w| {
-        for (name, exponents) in UNITS.iter().filter(|(n, _)| used.contains(n)) {
-            let unit = w.create_element("Unit").with_attribute(("name", *name));
-            match exponents {
-                None => {
-                    unit.write_empty()?;
-                }
-                Some(e) => {
-                    unit.write_inner_content(|w| {
-                        let names = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
-                        let values: Vec<String> = e.iter().map(|x| x.to_string()).collect();
-                        let attributes: Vec<(&str, &str)> =
-                            names.iter().zip(&values).zip(e).filter(|(_, x)| **x != 0).map(|((n, v), _)| (*n, v.as_str())).collect();
-                        w.create_element("BaseUnit").with_attributes(attributes).write_empty()?;
-                        Ok(())
-                    })?;
-                }
+        w.create_element("ModelStructure").write_inner_content(|w| {
+            let outputs = output_value_references();
+            for vr in &outputs {
+                w.create_element("Output").with_attribute(("valueReference", vr.to_string().as_str())).write_empty()?;
             }
-        }
+            for vr in &outputs {
+                w.create_element("InitialUnknown").with_attribute(("valueReference", vr.to_string().as_str())).write_empty()?;
+            }
+            Ok(())
+        })?;
         Ok(())
-    })?;
-    Ok(())
+    })
 }
 
 fn write_types(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
