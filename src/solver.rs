@@ -414,6 +414,10 @@ pub struct ExponentialRk4 {
     pub evaluations: u64,
     /// The first stage already holds `N(y)` of the state the next step starts from.
     primed: bool,
+    /// The oscillators every coefficient above was computed for: where the
+    /// system's change (a moving window over a varying track, model.md
+    /// §2.4), all are computed again ([`Self::follow`]).
+    computed_for: Oscillators,
 }
 
 /// The index ranges of a state outside the oscillators.
@@ -439,12 +443,29 @@ impl ExponentialRk4 {
             latest: 0,
             evaluations: 0,
             primed: false,
+            computed_for: oscillators.clone(),
+        }
+    }
+
+    /// Drops every coefficient computed for other oscillators than `osc`
+    /// (comparing `2n` values: cheap beside a step), without allocating.
+    fn follow(&mut self, osc: &Oscillators) {
+        if self.computed_for.stiffness != osc.stiffness || self.computed_for.damping != osc.damping {
+            self.computed_for.stiffness.clone_from(&osc.stiffness);
+            self.computed_for.damping.clone_from(&osc.damping);
+            for level in &mut self.dyadic.levels {
+                level.step = f64::NAN;
+            }
+            for f in &mut self.functions {
+                f.step = f64::NAN;
+            }
         }
     }
 
     /// Prepares the coefficients of `step` and of its halvings down to
     /// `step/2^DYADIC_LEVELS` at once (unless they are ready).
     pub fn prepare_halvings(&mut self, oscillators: &Oscillators, step: f64) {
+        self.follow(oscillators);
         if self.dyadic.step() != step {
             self.dyadic.set(oscillators, step);
         }
@@ -537,6 +558,7 @@ impl ExponentialRk4 {
     /// the last stage's state `c`.
     pub fn finish<S: SplitOdeSystem>(&mut self, system: &S, y: &mut [f64], h: f64, ws: &mut S::Workspace) {
         let osc = system.oscillators();
+        self.follow(osc);
         let f = Self::propagators_for(&self.dyadic, &mut self.functions, &mut self.latest, osc, h);
         Self::half_stage::<false>(f, osc, h, &mut self.a, y, &self.k1, 1.0, &self.k1, 0.0);
         system.nonlinear_rhs(&self.a, &mut self.ka, ws);

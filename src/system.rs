@@ -156,7 +156,29 @@ impl System {
         };
         system.install_patch(patch);
         system.locate_sensors();
+        system.refit_oscillators();
         system
+    }
+
+    /// Each block's rail modes' own stiffness and damping (the exactly
+    /// propagated part, [`SplitOdeSystem::oscillators`]) from its
+    /// supports: on the moving track over a varying one each window's
+    /// follow the sleepers it stands on, so that every window is split as a
+    /// finite track of its sleepers is (model.md §2.4); nothing to do
+    /// elsewhere. Allocates nothing.
+    fn refit_oscillators(&mut self) {
+        if self.windows.all().is_empty() || !self.windows.any_varying_supports(&self.track) {
+            return;
+        }
+        let n = self.track.modes;
+        for b in 0..self.layout.blocks {
+            let (stiffness, damping) = (&mut self.oscillators.stiffness[b * n..(b + 1) * n], &mut self.oscillators.damping[b * n..(b + 1) * n]);
+            self.track.mode_stiffness_and_damping_on(self.windows.supports(b, &self.track), stiffness, damping);
+            for (k, c) in stiffness.iter_mut().zip(damping.iter_mut()) {
+                *k /= self.track.modal_mass;
+                *c /= self.track.modal_mass;
+            }
+        }
     }
 
     /// Chooses how the rail under the contact patches is evaluated; the
@@ -341,6 +363,7 @@ impl System {
         let moves = self.windows.follow(y, self.layout, &self.track);
         if moves.any() {
             self.locate_sensors();
+            self.refit_oscillators();
         }
         moves
     }
@@ -358,6 +381,7 @@ impl System {
     pub fn set_window_origins(&mut self, origins: &[i64]) -> Result<()> {
         if self.windows.set_origins(origins)? {
             self.locate_sensors();
+            self.refit_oscillators();
         }
         Ok(())
     }
@@ -415,6 +439,7 @@ impl System {
     pub fn place_window(&mut self, origin: i64) {
         self.windows.place_first(origin);
         self.locate_sensors();
+        self.refit_oscillators();
     }
 
     /// Puts each moving-track window where it follows its group of bogies
@@ -423,6 +448,7 @@ impl System {
     pub fn place_windows_for(&mut self, s: f64) {
         self.windows.place_for(s);
         self.locate_sensors();
+        self.refit_oscillators();
     }
 
     /// Carries a state `y` of this system into `out`, a state of `to`: the

@@ -1254,13 +1254,13 @@ fn a_passage_begins_where_the_vehicle_reaches_it() {
 /// (ballast and subgrade at 40 %) the car leaves early in its run, a
 /// hanging sleeper under the first sensor with a 0.1 mm gap that closes
 /// under each wheel, and from two sleepers past it a stiffer section
-/// (ballast × 4, pads × 2.5) that the car rides onto: each window carries
+/// (ballast × 4, pads × 2.5 as stiff and 1.6 times as damped) that the car rides onto: each window carries
 /// the sleepers it stands on as it moves.
 fn on_varying_track(mut p: Params) -> Params {
     let offset = shift(REFERENCE);
     p.track.sections = vec![
         TrackSection { from: 30.0 + offset, to: 33.6 + offset, ballast_stiffness: Some(9.6e7), subgrade_stiffness: Some(2.6e7), ..Default::default() },
-        TrackSection { from: 37.2 + offset, to: 80.0 + offset, ballast_stiffness: Some(9.6e8), railpad_stiffness: Some(3.0e8), ..Default::default() },
+        TrackSection { from: 37.2 + offset, to: 80.0 + offset, ballast_stiffness: Some(9.6e8), railpad_stiffness: Some(3.0e8), railpad_damping: Some(2.0e5), ..Default::default() },
     ];
     p.track.voids = vec![TrackVoid { sleeper: None, at: Some(SENSORS[0] + offset), gap: 1e-4 }];
     p
@@ -1297,11 +1297,11 @@ fn the_moving_track_carries_sections_and_voids_as_a_long_finite_track() {
         );
         // The moving track's own bounds (model.md §2.1), and closer to the
         // measured figures (docs/validation.md §2.4): the window alone
-        // 8.9e-4 and 3.6e-3, on the passage 4.1e-5 and 1.9e-4.
+        // 8.4e-4 and 3.2e-3, on the passage 6.5e-5 and 2.0e-4.
         assert!(run.force < 5e-3, "contact force differs by {:.2e} of its peak", run.force);
         run.assert_displacement_and_pad_force_within(1e-2);
         let (force, sensor) = if passages { (2e-4, 4e-4) } else { (1.5e-3, 6e-3) };
-        assert!(run.force < force, "contact force differs by {:.2e} of its peak (measured 8.9e-4 / 4.1e-5)", run.force);
+        assert!(run.force < force, "contact force differs by {:.2e} of its peak (measured 8.4e-4 / 6.5e-5)", run.force);
         run.assert_displacement_and_pad_force_within(sensor);
         assert!(gap.closed > gap.samples / 10 && gap.closed < gap.samples, "the gap closes and opens: closed at {} of {}", gap.closed, gap.samples);
         assert_eq!(gap.disagree, 0, "the gap's state disagrees with the finite track's at {} samples", gap.disagree);

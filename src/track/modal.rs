@@ -210,7 +210,7 @@ impl ModalTrack {
             supports: None,
         };
         if let Some(sleepers) = p.sleeper_supports() {
-            track.supports = Some(Box::new(supports::SleeperSupports::new(&track.delta, n, sleepers)));
+            track.supports = Some(Box::new(track.supports_of(sleepers)));
         }
         track
     }
@@ -397,29 +397,36 @@ impl ModalTrack {
     /// modal damping plus `c_t d_k` ([`Self::railpad_diagonal`]); a
     /// Timoshenko mode's pad share is `a² d_k` ([`Branches`]).
     pub fn mode_stiffness_and_damping(&self) -> (Vec<f64>, Vec<f64>) {
-        if let Some(s) = &self.supports {
-            // Each wavenumber's pads, sleeper by sleeper; a Timoshenko mode's share a².
-            let (ks, cs) = s.pad_diagonals();
-            let n = self.wavenumbers;
-            let share = |i: usize| self.branches.as_ref().map_or(1.0, |b| b.deflection[i] * b.deflection[i]);
-            return (
-                self.modal_stiffness.iter().enumerate().map(|(i, k)| k + share(i) * ks[i % n]).collect(),
-                self.modal_damping.iter().enumerate().map(|(i, c)| c + share(i) * cs[i % n]).collect(),
-            );
-        }
-        let l = &self.layers;
-        let d = self.mode_pad_diagonal();
-        (
-            self.modal_stiffness.iter().zip(&d).map(|(k, d)| k + l.railpad_stiffness * d).collect(),
-            self.modal_damping.iter().zip(&d).map(|(c, d)| c + l.railpad_damping * d).collect(),
-        )
+        let (mut stiffness, mut damping) = (vec![0.0; self.modes], vec![0.0; self.modes]);
+        self.mode_stiffness_and_damping_on(self.own_supports(), &mut stiffness, &mut damping);
+        (stiffness, damping)
     }
 
-    /// Each mode's share of the pads' diagonal: `d_k`, or `a_i² d_{k_i}`.
-    fn mode_pad_diagonal(&self) -> Vec<f64> {
-        match &self.branches {
-            None => self.railpad_diagonal.clone(),
-            Some(b) => (0..self.modes).map(|i| b.deflection[i] * b.deflection[i] * self.railpad_diagonal[i % self.wavenumbers]).collect(),
+    /// [`Self::mode_stiffness_and_damping`] on `supports` (a moving
+    /// window's, or the track's own) into `stiffness` and `damping`, one per
+    /// mode, without allocating.
+    pub(crate) fn mode_stiffness_and_damping_on(&self, supports: Option<&SleeperSupports>, stiffness: &mut [f64], damping: &mut [f64]) {
+        let n = self.wavenumbers;
+        let share = |i: usize| self.branches.as_ref().map_or(1.0, |b| b.deflection[i] * b.deflection[i]);
+        let modes = self.modal_stiffness.iter().zip(&self.modal_damping).zip(stiffness.iter_mut().zip(damping.iter_mut()));
+        match supports {
+            // Each wavenumber's pads, sleeper by sleeper; a Timoshenko mode's share a².
+            Some(s) => {
+                let (ks, cs) = s.pad_diagonals();
+                for (i, ((k, c), (k_out, c_out))) in modes.enumerate() {
+                    *k_out = k + share(i) * ks[i % n];
+                    *c_out = c + share(i) * cs[i % n];
+                }
+            }
+            None => {
+                let l = &self.layers;
+                for (i, ((k, c), (k_out, c_out))) in modes.enumerate() {
+                    // A Timoshenko mode's share of the pads: a² d_k.
+                    let d = share(i) * self.railpad_diagonal[i % n];
+                    *k_out = k + l.railpad_stiffness * d;
+                    *c_out = c + l.railpad_damping * d;
+                }
+            }
         }
     }
 

@@ -132,7 +132,7 @@ impl TrackWindow {
     pub fn with_supports(self, along: Option<Arc<SupportsAlong>>, track: &ModalTrack) -> Self {
         let supports = along.map(|along| {
             let sleepers = (1..=track.sleepers as i64).map(|i| along.at(self.origin + i)).collect();
-            WindowSupports { sleepers: track.window_supports(sleepers), along }
+            WindowSupports { sleepers: track.supports_of(sleepers), along }
         });
         TrackWindow { supports, ..self }
     }

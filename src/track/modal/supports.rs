@@ -25,6 +25,7 @@
 
 use super::harmonics::{add_sine_product, unfold_accelerations};
 use crate::params::{shear_between, SleeperSupport};
+use std::sync::Arc;
 
 /// The supports of every sleeper, and what the modes see of their pads.
 #[derive(Debug, Clone)]
@@ -43,6 +44,9 @@ pub(crate) struct SleeperSupports {
     pad_damping_diagonal: Vec<f64>,
     /// Any sleeper with a gap.
     pub(crate) has_gaps: bool,
+    /// `Δ` of the track, row-major `m × n` (shared by a moving track's
+    /// windows, whose diagonals follow their sleepers).
+    delta: Arc<[f64]>,
 }
 
 /// The per-sleeper path's scratch (part of the track's workspace).
@@ -103,37 +107,19 @@ pub(crate) struct SupportState<'a> {
 }
 
 impl SleeperSupports {
-    /// The supports for `n` modes with pad coupling `delta` (`Δ`, row-major
-    /// `m × n`) from each sleeper's values.
-    pub(crate) fn new(delta: &[f64], n: usize, sleepers: Vec<SleeperSupport>) -> Self {
-        let mut pad_stiffness_diagonal = vec![0.0; n];
-        let mut pad_damping_diagonal = vec![0.0; n];
-        for (j, s) in sleepers.iter().enumerate() {
-            let row = &delta[j * n..(j + 1) * n];
-            for ((ks, cs), d) in pad_stiffness_diagonal.iter_mut().zip(pad_damping_diagonal.iter_mut()).zip(row) {
-                *ks += s.railpad_stiffness * d * d;
-                *cs += s.railpad_damping * d * d;
-            }
-        }
-        Self::with_pad_diagonals(sleepers, pad_stiffness_diagonal, pad_damping_diagonal)
-    }
-
-    /// The supports of `sleepers` whose modes take as their own pads'
-    /// diagonal `pad_stiffness_diagonal`, `pad_damping_diagonal` (per
-    /// wavenumber), not their own: a moving window's, whose sleepers change
-    /// as it moves while the modes' propagators stay (model.md §2.4; the
-    /// difference is in the pads' coupling, which takes the whole pad
-    /// force). [`Self::refill`] keeps them.
-    pub(crate) fn with_pad_diagonals(sleepers: Vec<SleeperSupport>, pad_stiffness_diagonal: Vec<f64>, pad_damping_diagonal: Vec<f64>) -> Self {
+    /// The supports for `n` wavenumbers with pad coupling `delta` (`Δ`,
+    /// row-major `m × n`) from each sleeper's values.
+    pub(crate) fn new(delta: Arc<[f64]>, n: usize, sleepers: Vec<SleeperSupport>) -> Self {
         let m = sleepers.len();
         let mut s = SleeperSupports {
             inverse_sleeper_mass: vec![0.0; m],
             inverse_ballast_mass: vec![0.0; m],
             pair_stiffness: vec![0.0; m.saturating_sub(1)],
             pair_damping: vec![0.0; m.saturating_sub(1)],
-            pad_stiffness_diagonal,
-            pad_damping_diagonal,
+            pad_stiffness_diagonal: vec![0.0; n],
+            pad_damping_diagonal: vec![0.0; n],
             has_gaps: false,
+            delta,
             sleepers,
         };
         s.refill(|_| None);
@@ -141,9 +127,8 @@ impl SleeperSupports {
     }
 
     /// Gives sleeper `j` the supports `value(j)` where that is `Some`
-    /// (the others keep theirs) and updates what follows from them, without
-    /// allocating; the pads' diagonals stay as they are
-    /// ([`Self::with_pad_diagonals`]).
+    /// (the others keep theirs) and updates what follows from them, the
+    /// pads' diagonals too, without allocating (`O(n m)`).
     pub(crate) fn refill(&mut self, mut value: impl FnMut(usize) -> Option<SleeperSupport>) {
         for (j, s) in self.sleepers.iter_mut().enumerate() {
             if let Some(v) = value(j) {
@@ -160,6 +145,16 @@ impl SleeperSupports {
             self.pair_damping[j] = shear_between(sleepers[j].shear_damping, sleepers[j + 1].shear_damping);
         }
         self.has_gaps = sleepers.iter().any(|s| s.gap.is_some());
+        let n = self.pad_stiffness_diagonal.len();
+        self.pad_stiffness_diagonal.fill(0.0);
+        self.pad_damping_diagonal.fill(0.0);
+        for (j, s) in sleepers.iter().enumerate() {
+            let row = &self.delta[j * n..(j + 1) * n];
+            for ((ks, cs), d) in self.pad_stiffness_diagonal.iter_mut().zip(self.pad_damping_diagonal.iter_mut()).zip(row) {
+                *ks += s.railpad_stiffness * d * d;
+                *cs += s.railpad_damping * d * d;
+            }
+        }
     }
 
     /// The sleepers moved on by one: sleeper `j + 1` becomes `j`, the new

@@ -35,14 +35,6 @@ impl ModalTrack {
         }
     }
 
-    /// Takes the per-sleeper path with every sleeper at the track's own
-    /// values, for tests of that path against the fast one.
-    #[doc(hidden)]
-    pub fn use_per_sleeper_supports(&mut self) {
-        let sleepers = (0..self.sleepers).map(|j| self.sleeper_support(j)).collect();
-        self.supports = Some(Box::new(SleeperSupports::new(&self.delta, self.modes, sleepers)));
-    }
-
     /// The track's own per-sleeper supports (the finite track's), `None`
     /// on the fast path; a moving window carries its own
     /// ([`crate::track::window::TrackWindow::supports`]).
@@ -50,13 +42,10 @@ impl ModalTrack {
         self.supports.as_deref()
     }
 
-    /// Supports of `sleepers` (one per sleeper of this track, a moving
-    /// window's) whose pads' diagonal in the modes' own propagators is the
-    /// track's own, whatever the sleepers: it stays as the window moves.
-    pub(crate) fn window_supports(&self, sleepers: Vec<crate::params::SleeperSupport>) -> SleeperSupports {
-        let l = &self.layers;
-        let d = &self.railpad_diagonal;
-        SleeperSupports::with_pad_diagonals(sleepers, d.iter().map(|d| l.railpad_stiffness * d).collect(), d.iter().map(|d| l.railpad_damping * d).collect())
+    /// Supports of `sleepers`, one per sleeper of this track (the finite
+    /// track's, or a moving window's, model.md §2.4).
+    pub(crate) fn supports_of(&self, sleepers: Vec<crate::params::SleeperSupport>) -> SleeperSupports {
+        SleeperSupports::new(self.delta.as_slice().into(), self.wavenumbers, sleepers)
     }
 
     /// Whether the gap under sleeper `j` (0-based) is closed in state `pos`
