@@ -275,3 +275,63 @@ fn simulation_reuses_the_output_evaluation_without_changing_the_result() {
     assert_eq!((statistics.accepted, statistics.rejected), (steps as u64, 0));
     assert_eq!(sim.rhs_evaluations(), 3 * steps as u64 + 2 + statistics.search_evaluations);
 }
+
+/// The spectral radius of the exponential RK4's one-step map of the linear
+/// track under a standing force (the map is affine; its linear part from
+/// unit perturbations), with the DOF block its least stable eigenvector
+/// lives in most.
+fn one_step_spectral_radius(p: &Params, h: f64) -> (f64, String) {
+    let system = System::new(p);
+    let y0 = system.static_equilibrium(0.0).unwrap();
+    let mut ws = system.workspace();
+    let len = y0.len();
+    let mut etd = ExponentialRk4::new(len, system.oscillators());
+    let mut base = y0.clone();
+    etd.step(&system, &mut base, h, &mut ws, |_| {});
+    let n = len - 1; // the distance travelled stays
+    let mut g = nalgebra::DMatrix::<f64>::zeros(n, n);
+    let scale = 1e-6;
+    for i in 0..n {
+        let mut y = y0.clone();
+        y[i] += scale;
+        let mut etd = ExponentialRk4::new(len, system.oscillators());
+        etd.step(&system, &mut y, h, &mut ws, |_| {});
+        for k in 0..n {
+            g[(k, i)] = (y[k] - base[k]) / scale;
+        }
+    }
+    let eigen = g.clone().complex_eigenvalues();
+    let (mut radius, mut at) = (0.0f64, 0);
+    for (k, e) in eigen.iter().enumerate() {
+        if e.norm() > radius {
+            radius = e.norm();
+            at = k;
+        }
+    }
+    let lay = system.layout();
+    let lambda = eigen[at];
+    (radius, format!("eigenvalue {lambda:.6} (|.| {radius:.8}, arg {:.4} rad); modes {} sleepers {} vehicle {}", lambda.arg(), lay.modes, lay.sleepers, lay.vehicle))
+}
+
+/// A study of the exponential RK4's stability on the pads' damping.
+#[test]
+#[ignore = "a study"]
+fn study_pad_damping_stability() {
+    let sleepers: usize = std::env::var("SLEEPERS").ok().and_then(|s| s.parse().ok()).unwrap_or(59);
+    let per_span: usize = std::env::var("PER_SPAN").ok().and_then(|s| s.parse().ok()).unwrap_or(3);
+    let dampings: Vec<f64> = std::env::var("DAMPINGS").ok().map(|s| s.split(',').map(|x| x.parse().unwrap()).collect()).unwrap_or(vec![1.24e5, 2e5, 2.5e5, 3e5, 4e5, 6e5]);
+    let steps: Vec<f64> = std::env::var("STEPS").ok().map(|s| s.split(',').map(|x| x.parse().unwrap()).collect()).unwrap_or(vec![1e-4, 5e-5]);
+    for &c in &dampings {
+        for &h in &steps {
+            let mut p = Params::moving_force();
+            p.track.modes = Some(per_span * (sleepers + 1));
+            p.speed = wheeltrack::params::Speed(0.0);
+            p.track.sleepers = sleepers;
+            p.track.railpad_damping = c;
+            p.vehicle.initial_position = Some((sleepers + 1) as f64 * 0.3);
+            p.solver.method = IntegrationMethod::ExponentialRk4;
+            let (r, what) = one_step_spectral_radius(&p, h);
+            println!("m {sleepers} c_t {c:.3e} h {h:.0e}: c_t h/(rho A l) {:.3}: radius {r:.8} {what}", c * h / (p.track.density * p.track.area * 0.6));
+        }
+    }
+}
