@@ -280,7 +280,7 @@ fn simulation_reuses_the_output_evaluation_without_changing_the_result() {
 /// track under a standing force (the map is affine; its linear part from
 /// unit perturbations), with the DOF block its least stable eigenvector
 /// lives in most.
-fn one_step_spectral_radius(p: &Params, h: f64) -> (f64, String) {
+fn one_step_spectral_radius(p: &Params, h: f64) -> (f64, f64, String) {
     let system = System::new(p);
     let y0 = system.static_equilibrium(0.0).unwrap();
     let mut ws = system.workspace();
@@ -310,7 +310,7 @@ fn one_step_spectral_radius(p: &Params, h: f64) -> (f64, String) {
     }
     let lay = system.layout();
     let lambda = eigen[at];
-    (radius, format!("eigenvalue {lambda:.6} (|.| {radius:.8}, arg {:.4} rad); modes {} sleepers {} vehicle {}", lambda.arg(), lay.modes, lay.sleepers, lay.vehicle))
+    (radius, lambda.arg().abs(), format!("eigenvalue {lambda:.6} (|.| {radius:.8}, arg {:.4} rad); modes {} sleepers {} vehicle {}", lambda.arg(), lay.modes, lay.sleepers, lay.vehicle))
 }
 
 /// A study of the exponential RK4's stability on the pads' damping.
@@ -330,8 +330,32 @@ fn study_pad_damping_stability() {
             p.track.railpad_damping = c;
             p.vehicle.initial_position = Some((sleepers + 1) as f64 * 0.3);
             p.solver.method = IntegrationMethod::ExponentialRk4;
-            let (r, what) = one_step_spectral_radius(&p, h);
+            let (r, _, what) = one_step_spectral_radius(&p, h);
             println!("m {sleepers} c_t {c:.3e} h {h:.0e}: c_t h/(rho A l) {:.3}: radius {r:.8} {what}", c * h / (p.track.density * p.track.area * 0.6));
         }
     }
+}
+
+/// The limit of docs/validation.md ("A limit of the exponential RK4 found in
+/// session 15"): on the passage stretch's 159 sleepers (the longest track
+/// the moving track runs on by default) the default pad damping is stable
+/// at the default step (the one-step map's spectral radius 1 to 1e-9: the
+/// undamped pinned–pinned modes), and 2e5 N·s/m grows at the pinned–pinned
+/// band edge (radius 1.00031, `h·ω` = 0.90). A split that removes the limit
+/// turns the second half of this test, and the docs' table, over.
+#[test]
+fn the_pad_damping_limit_of_the_exponential_rk4_is_the_documented_one() {
+    let stretch = |c_t: f64| {
+        let mut p = Params::moving_force();
+        p.speed = wheeltrack::params::Speed(0.0);
+        p.track.sleepers = 159;
+        p.track.railpad_damping = c_t;
+        p.vehicle.initial_position = Some(48.0);
+        p.solver.method = IntegrationMethod::ExponentialRk4;
+        one_step_spectral_radius(&p, 1e-4)
+    };
+    let (default, _, what) = stretch(Params::default().track.railpad_damping);
+    assert!(default <= 1.0 + 1e-9, "default pad damping: {what}");
+    let (stiff, arg, what) = stretch(2e5);
+    assert!((stiff - 1.00031).abs() < 2e-5 && (arg - 0.90).abs() < 0.01, "2e5 N·s/m: {what}");
 }
