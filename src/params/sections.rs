@@ -4,7 +4,8 @@
 //! ballast carries no force until the gap under them has closed.
 //!
 //! Sections and voids are given on the track's own sleeper numbering,
-//! sleeper `j` at `x = j·l` (`j = 1..m`). Outside every section a sleeper
+//! sleeper `j` at `x = j·l` (`j = 1..m`; on the moving track every `j ≥ 1`,
+//! up to 1000 km, [`MOVING_TRACK_EXTENT`]). Outside every section a sleeper
 //! has the track's own values ([`super::TrackParams`]). What the track
 //! models is [`SleeperSupport`], one per sleeper
 //! ([`super::TrackParams::sleeper_supports`]), `None` where every sleeper
@@ -191,7 +192,8 @@ pub(super) fn validate(sections: &[TrackSection], voids: &[TrackVoid], sleepers:
             ));
         }
     }
-    let last_sleeper = sleepers.unwrap_or((MOVING_TRACK_EXTENT / spacing).floor() as usize - 1);
+    // On the moving track the last sleeper a section can hold, `j·l < 1000 km`.
+    let last_sleeper = sleepers.unwrap_or((MOVING_TRACK_EXTENT / spacing).ceil() as usize - 1);
     let mut hanging = std::collections::BTreeSet::new();
     for (i, v) in voids.iter().enumerate() {
         let key = |field: &str| format!("track.voids[{}].{field}", i + 1);
@@ -268,7 +270,9 @@ impl SupportsAlong {
     /// `sections` and `voids` on sleepers at `spacing`.
     pub fn new(base: SleeperSupport, sections: &[TrackSection], voids: &[TrackVoid], spacing: f64) -> Self {
         let mut runs: Vec<(i64, i64, SleeperSupport)> = sections.iter().map(|s| {
+            // Sleepers count from j = 1 (validate), on the moving track too.
             let (first, last) = section_run(s, spacing);
+            let first = first.max(1);
             let pick = |given: Option<f64>, own: f64| given.unwrap_or(own);
             let t = SleeperSupport {
                 railpad_stiffness: pick(s.railpad_stiffness, base.railpad_stiffness),
@@ -396,9 +400,25 @@ mod tests {
         validate(&[section(1.2, 3.0), section(3.0, 4.0)], &[void(Some(14), None, 0.0), void(None, Some(0.31), 1e-3)], Some(14), 0.6).unwrap();
     }
 
+    /// On the moving track's unbounded numbering: a section from 0 starts at
+    /// sleeper 1, as the validation counts; a void and a section reach the
+    /// same last sleeper below 1000 km; any sleeper outside takes the track's.
     #[test]
-    fn sections_that_repeat_the_tracks_values_leave_it_uniform() {
-        let base = SleeperSupport {
+    fn the_supports_along_the_moving_track_are_those_validated() {
+        let base = default_support();
+        let along = SupportsAlong::new(base, &[section(0.0, 1.5), section(999_999.0, MOVING_TRACK_EXTENT)], &[TrackVoid { sleeper: Some(1_666_666), at: None, gap: 1e-3 }], 0.6);
+        assert_eq!((along.at(0), along.at(-5), along.at(3)), (base, base, base));
+        assert_eq!((along.at(1).ballast_stiffness, along.at(2).ballast_stiffness), (1e9, 1e9));
+        assert_eq!((along.at(1_666_666).ballast_stiffness, along.at(1_666_666).gap), (1e9, Some(1e-3)));
+        assert!(!along.is_uniform());
+        validate(&[section(999_999.0, MOVING_TRACK_EXTENT)], &[TrackVoid { sleeper: Some(1_666_666), at: None, gap: 1e-3 }], None, 0.6).unwrap();
+        let too_far = validate(&[], &[TrackVoid { sleeper: Some(1_666_667), at: None, gap: 1e-3 }], None, 0.6).unwrap_err().to_string();
+        assert!(too_far.contains("track.voids[1].sleeper"), "{too_far}");
+    }
+
+    /// The default track's supports.
+    fn default_support() -> SleeperSupport {
+        SleeperSupport {
             railpad_stiffness: 1.2e8,
             railpad_damping: 1.24e5,
             sleeper_mass: 237.0,
@@ -410,7 +430,12 @@ mod tests {
             shear_stiffness: 7.84e7,
             shear_damping: 8.0e4,
             gap: None,
-        };
+        }
+    }
+
+    #[test]
+    fn sections_that_repeat_the_tracks_values_leave_it_uniform() {
+        let base = default_support();
         let same = TrackSection { from: 1.0, to: 5.0, ballast_stiffness: Some(base.ballast_stiffness), railpad_damping: Some(base.railpad_damping), ..Default::default() };
         assert!(sleeper_supports(base, &[same], &[], 14, 0.6).is_none());
         let soft = sleeper_supports(base, &[section(1.2, 3.0)], &[], 14, 0.6).unwrap();

@@ -66,7 +66,9 @@ pub struct ModalTrack {
     /// Modal damping `2 ζ_r ω_k m_r L/2` per mode, N·s/m.
     pub modal_damping: Vec<f64>,
     /// `Δ_jk = sin(jkπ/(m+1))`, row-major `m × n` over the wavenumbers (eq. 7).
-    pub delta: Vec<f64>,
+    /// (Shared with the per-sleeper supports, which recompute their pads'
+    /// diagonals from it.)
+    pub delta: std::sync::Arc<[f64]>,
     /// `d_k = Σ_j Δ_jk²` per wavenumber.
     railpad_diagonal: Vec<f64>,
     /// The first `⌈m/2⌉` columns of `S_rj = sin((r+1)(j+1)π/(m+1))`
@@ -205,7 +207,7 @@ impl ModalTrack {
             modal_mass,
             modal_stiffness,
             modal_damping,
-            delta,
+            delta: delta.into(),
             layers: p.own_support(),
             supports: None,
         };

@@ -45,7 +45,7 @@ impl ModalTrack {
     /// Supports of `sleepers`, one per sleeper of this track (the finite
     /// track's, or a moving window's, model.md §2.4).
     pub(crate) fn supports_of(&self, sleepers: Vec<crate::params::SleeperSupport>) -> SleeperSupports {
-        SleeperSupports::new(self.delta.as_slice().into(), self.wavenumbers, sleepers)
+        SleeperSupports::new(self.delta.clone(), self.wavenumbers, sleepers)
     }
 
     /// Whether the gap under sleeper `j` (0-based) is closed in state `pos`
