@@ -22,19 +22,6 @@ impl ModalTrack {
         self.supports.is_some()
     }
 
-    /// Whether any sleeper hangs over a gap.
-    pub fn has_gaps(&self) -> bool {
-        self.supports.as_ref().is_some_and(|s| s.has_gaps)
-    }
-
-    /// The supports of sleeper `j` (0-based): its section's or the track's values.
-    pub fn sleeper_support(&self, j: usize) -> crate::params::SleeperSupport {
-        match &self.supports {
-            Some(s) => s.sleepers[j],
-            None => self.layers,
-        }
-    }
-
     /// The track's own per-sleeper supports (the finite track's), `None`
     /// on the fast path; a moving window carries its own
     /// ([`crate::track::window::TrackWindow::supports`]).
