@@ -15,37 +15,33 @@
 use crate::params::{TrackSection, TrackVoid};
 use serde::Deserialize;
 
+/// One TOML inline array of tables, read as the value of a key.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-struct Sections {
-    sections: Vec<TrackSection>,
+struct Tables<T> {
+    tables: Vec<T>,
 }
 
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct Voids {
-    voids: Vec<TrackVoid>,
-}
-
-/// The sections of the String parameter `track.sections` (empty: none);
-/// the error names the parameter.
-pub(super) fn parse_sections(text: &str) -> Result<Vec<TrackSection>, String> {
+/// The tables of the String parameter `name` (`track.sections` or
+/// `track.voids`: a TOML inline array with the keys of `[[name]]`; empty:
+/// none); the error names the parameter.
+fn parse_tables<T: serde::de::DeserializeOwned>(name: &str, text: &str) -> Result<Vec<T>, String> {
     if text.trim().is_empty() {
         return Ok(Vec::new());
     }
-    toml::from_str::<Sections>(&format!("sections = {text}"))
-        .map(|s| s.sections)
-        .map_err(|e| format!("invalid parameter track.sections = {text:?}: allowed a TOML inline array of tables with the keys of [[track.sections]] ({})", e.message()))
+    toml::from_str::<Tables<T>>(&format!("tables = {text}"))
+        .map(|t| t.tables)
+        .map_err(|e| format!("invalid parameter {name} = {text:?}: allowed a TOML inline array of tables with the keys of [[{name}]] ({})", e.message()))
+}
+
+/// The sections of the String parameter `track.sections` (empty: none).
+pub(super) fn parse_sections(text: &str) -> Result<Vec<TrackSection>, String> {
+    parse_tables("track.sections", text)
 }
 
 /// The voids of the String parameter `track.voids` (empty: none).
 pub(super) fn parse_voids(text: &str) -> Result<Vec<TrackVoid>, String> {
-    if text.trim().is_empty() {
-        return Ok(Vec::new());
-    }
-    toml::from_str::<Voids>(&format!("voids = {text}"))
-        .map(|s| s.voids)
-        .map_err(|e| format!("invalid parameter track.voids = {text:?}: allowed a TOML inline array of tables with the keys of [[track.voids]] ({})", e.message()))
+    parse_tables("track.voids", text)
 }
 
 /// A TOML float that reads back to the same `f64`.
